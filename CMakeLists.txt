@@ -1,0 +1,54 @@
+# SPDX-License-Identifier: GPL-3.0-or-later
+cmake_minimum_required(VERSION 3.16)
+project(FlowRep VERSION 0.1.0 LANGUAGES CXX
+        DESCRIPTION "Descriptive curve networks from curvature-aligned quad meshes (Gori et al. 2017)")
+
+# A Debug build runs jet fitting ~20x slower: default to Release (DESIGN §8).
+if(NOT CMAKE_BUILD_TYPE AND NOT CMAKE_CONFIGURATION_TYPES)
+  set(CMAKE_BUILD_TYPE Release CACHE STRING "Build type" FORCE)
+endif()
+
+option(FLOWREP_BUILD_EXAMPLES   "Build the example programs and the flowrep tool" ON)
+option(FLOWREP_BUILD_TESTS      "Build the GoogleTest suite"                      ON)
+option(FLOWREP_BUILD_DOC        "Build the Doxygen HTML reference"                OFF)
+option(FLOWREP_BUILD_BENCHMARKS "Build the Google Benchmark programs"             OFF)
+set(FLOWREP_SANITIZE "" CACHE STRING "Sanitizers to enable, e.g. address,undefined")
+
+find_program(CCACHE_PROGRAM ccache)
+if(CCACHE_PROGRAM AND NOT CMAKE_CXX_COMPILER_LAUNCHER)
+  set(CMAKE_CXX_COMPILER_LAUNCHER "${CCACHE_PROGRAM}")
+endif()
+
+list(APPEND CMAKE_MODULE_PATH "${CMAKE_CURRENT_SOURCE_DIR}/cmake")
+include(FlowRepDependencies)   # CGAL, Eigen3 (+ CGAL_Eigen3_support), Boost.Graph, Threads
+include(GNUInstallDirs)
+include(FlowRepWarnings)       # flowrep_set_warnings(target)
+
+# ---------------------------------------------------------------- the package
+add_library(FlowRep INTERFACE)
+add_library(FlowRep::FlowRep ALIAS FlowRep)
+target_include_directories(FlowRep INTERFACE
+  $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/FlowRep/include>
+  $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}>)
+target_link_libraries(FlowRep INTERFACE CGAL::CGAL CGAL::Eigen3_support Boost::graph Threads::Threads)
+target_compile_features(FlowRep INTERFACE cxx_std_17)
+set_target_properties(FlowRep PROPERTIES EXPORT_NAME FlowRep)
+
+if(FLOWREP_SANITIZE)
+  target_compile_options(FlowRep INTERFACE -fsanitize=${FLOWREP_SANITIZE} -fno-omit-frame-pointer)
+  target_link_options(FlowRep INTERFACE -fsanitize=${FLOWREP_SANITIZE})
+endif()
+
+include(FlowRepInstall)
+
+# ---------------------------------------------------------------- consumers
+if(FLOWREP_BUILD_EXAMPLES)
+  add_subdirectory(examples)
+endif()
+if(FLOWREP_BUILD_TESTS)
+  enable_testing()
+  add_subdirectory(test)
+endif()
+if(FLOWREP_BUILD_DOC)
+  add_subdirectory(doc)
+endif()

@@ -1,0 +1,12 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
+// Copyright (c) 2026 The FlowRep developers.
+#ifndef CGAL_FLOWREP_H
+#define CGAL_FLOWREP_H
+
+/// \file FlowRep.h
+/// \ingroup PkgFlowRepRef
+/// Convenience header: includes the whole public API of the FlowRep package.
+
+#include <CGAL/FlowRep/version.h>
+
+#endif // CGAL_FLOWREP_H

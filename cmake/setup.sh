@@ -1,0 +1,60 @@
+#!/usr/bin/env bash
+# SPDX-License-Identifier: GPL-3.0-or-later
+# The two set-up commands of README.md, on a fresh Debian 12 machine:
+#   bash cmake/setup.sh run    install what is missing, build (Release), run flowrep
+#                              on every bundled mesh in data/, writing out/<mesh name>/
+#   bash cmake/setup.sh test   install what is missing, build (Release), run all tests (ctest)
+# Environment: BUILD_DIR (default build), OUT_DIR (default out), JOBS (default 2),
+#              CMAKE_ARGS (extra configure arguments).
+set -euo pipefail
+
+mode="${1:-run}"
+root="$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)"
+build="${BUILD_DIR:-$root/build}"
+out="${OUT_DIR:-$root/out}"
+jobs="${JOBS:-2}"   # 2 cores; a CGAL translation unit takes ~2.5 GB to compile
+
+packages=(cmake make g++ libcgal-dev libeigen3-dev libboost-graph-dev libgtest-dev
+          libgmock-dev libbenchmark-dev nlohmann-json3-dev libcli11-dev doxygen ccache)
+
+install_missing_packages() {
+  local missing=() p
+  for p in "${packages[@]}"; do
+    dpkg-query -W -f='${Status}' "$p" 2>/dev/null | grep -q "install ok installed" || missing+=("$p")
+  done
+  [ ${#missing[@]} -eq 0 ] && return 0
+  if [ "$(id -u)" -ne 0 ]; then
+    echo "FlowRep needs these Debian packages; install them as root, then run this again:" >&2
+    echo "  sudo apt-get update && sudo apt-get install -y ${missing[*]}" >&2
+    exit 1
+  fi
+  echo "== installing ${missing[*]}"
+  export DEBIAN_FRONTEND=noninteractive
+  apt-get update -qq
+  apt-get install -y -qq "${missing[@]}" >/dev/null
+}
+
+build_release() {
+  echo "== configuring and building in $build (Release, $jobs jobs)"
+  cmake -S "$root" -B "$build" -DCMAKE_BUILD_TYPE=Release ${CMAKE_ARGS:-} >/dev/null
+  cmake --build "$build" -j "$jobs"
+}
+
+run_on_bundled_meshes() {
+  local mesh name status=0
+  shopt -s nullglob
+  for mesh in "$root"/data/*.obj "$root"/data/*.off "$root"/data/*.ply; do
+    name="$(basename "${mesh%.*}")"
+    echo "== flowrep $mesh -> $out/$name/"
+    "$build/examples/flowrep" "$mesh" -o "$out/$name" || status=1
+  done
+  return $status
+}
+
+case "$mode" in
+  run)  install_missing_packages; build_release; run_on_bundled_meshes ;;
+  test) install_missing_packages; build_release
+        echo "== running the test suite"
+        ctest --test-dir "$build" --output-on-failure -j "$jobs" ;;
+  *)    echo "usage: bash cmake/setup.sh run|test" >&2; exit 2 ;;
+esac

@@ -1,0 +1,24 @@
+# SPDX-License-Identifier: GPL-3.0-or-later
+# Each CGAL-heavy translation unit costs ~50 s and 2.5 GB to compile (DESIGN §8):
+# keep the number of test executables small and group related tests.
+find_package(GTest REQUIRED)
+include(GoogleTest)
+
+# flowrep_add_test(<name> <sources>...): a GoogleTest executable registered with ctest.
+function(flowrep_add_test name)
+  add_executable(${name} ${ARGN})
+  target_link_libraries(${name} PRIVATE FlowRep::FlowRep GTest::gtest GTest::gtest_main)
+  target_include_directories(${name} PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
+  target_compile_definitions(${name} PRIVATE
+    FLOWREP_DATA_DIR="${PROJECT_SOURCE_DIR}/data"
+    FLOWREP_TEST_DIR="${CMAKE_CURRENT_SOURCE_DIR}"
+    FLOWREP_BINARY_DIR="${PROJECT_BINARY_DIR}")
+  flowrep_set_warnings(${name})
+  gtest_discover_tests(${name} DISCOVERY_TIMEOUT 120)
+endfunction()
+
+flowrep_add_test(test_package test_package.cpp)
+
+if(FLOWREP_BUILD_BENCHMARKS)
+  add_subdirectory(benchmark)
+endif()
