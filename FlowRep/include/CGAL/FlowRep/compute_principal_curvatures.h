@@ -1,0 +1,354 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
+// Copyright (c) 2026 The FlowRep developers.
+#ifndef CGAL_FLOWREP_COMPUTE_PRINCIPAL_CURVATURES_H
+#define CGAL_FLOWREP_COMPUTE_PRINCIPAL_CURVATURES_H
+
+/// \file compute_principal_curvatures.h
+/// \ingroup PkgFlowRepRef
+/// Per-vertex principal curvatures and directions by jet fitting (stage 1 of
+/// DESIGN §2, thesis §7.1.1), with the third- and fourth-order coefficients
+/// that `CGAL::Ridge_approximation` needs.
+
+#include <CGAL/FlowRep/Mesh_context.h>
+#include <CGAL/FlowRep/internal/vertex_rings.h>
+
+#include <CGAL/Monge_via_jet_fitting.h>
+#include <CGAL/Named_function_parameters.h>
+#include <CGAL/Simple_cartesian.h>
+#include <CGAL/boost/graph/named_params_helper.h>
+
+#include <boost/property_map/property_map.hpp>
+
+#include <algorithm>
+#include <atomic>
+#include <cmath>
+#include <cstddef>
+#include <exception>
+#include <stdexcept>
+#include <thread>
+#include <vector>
+
+namespace CGAL {
+namespace FlowRep {
+
+/*!
+  \ingroup PkgFlowRepRef
+  Options of `compute_principal_curvatures()`.
+*/
+struct Principal_curvature_options
+{
+  /// Degree `d` of the fitted jet (bivariate polynomial height function),
+  /// 1 to 4 are meaningful; default 4. A degree-`d` fit has (d+1)(d+2)/2
+  /// coefficients (15 for d = 4) and needs at least that many points.
+  std::size_t jet_degree = 4;
+  /// Degree `d'` of the Monge form extracted from the jet, `2 <= d' <= d`,
+  /// default 4. Ridges need `d' >= 3` (the extremalities b0, b3); `d' = 4`
+  /// also gives P1, P2 (used by `CGAL::Ridge_order_4` only).
+  std::size_t monge_degree = 4;
+  /// Minimum number of neighbours (the vertex itself not counted) gathered
+  /// for each fit; 0 (default) means "the number of jet coefficients", i.e.
+  /// 15 for degree 4. Whole rings are always taken.
+  std::size_t min_neighbours = 0;
+  /// Minimum number of face rings (vertices sharing a face with the previous
+  /// ring), default 1.
+  std::size_t min_rings = 1;
+  /// Rings stop growing here even if `min_neighbours` is not reached (the
+  /// vertex is then marked invalid if the fit is impossible); default 8.
+  std::size_t max_rings = 8;
+  /// Number of worker threads for the per-vertex fits; 0 (default) means
+  /// `std::thread::hardware_concurrency()` (2 if that is unknown). The result
+  /// does not depend on it: every vertex's fit is independent and deterministic.
+  unsigned threads = 0;
+};
+
+/*!
+  \ingroup PkgFlowRepRef
+
+  Per-vertex differential quantities of a surface mesh, as fitted by
+  `compute_principal_curvatures()`, stored in vectors indexed by the mesh's
+  vertex index and exposed as read-only property maps.
+
+  Sign convention (CGAL's Monge form): the normal `n` is the vertex normal of
+  `Mesh_context` (outward on a consistently oriented closed mesh); a curvature
+  is positive where the surface bends towards `n`, so a convex region with
+  outward normals has `k1 >= k2` both negative. `k1 >= k2` always; `d1` is the
+  direction of `k1` ("maximal" principal direction), `d2` that of `k2`, and
+  `(d1, d2, n)` is a direct orthonormal frame.
+
+  `b0` and `b3` are the extremalities (the derivatives of `k1` along `d1` and of
+  `k2` along `d2`, the third-order Monge coefficients), `P1` and `P2` the
+  fourth-order quantities `3 b1^2 + (k1 - k2)(c0 - 3 k1^3)` and
+  `3 b2^2 + (k2 - k1)(c4 - 3 k2^3)` that `CGAL::Ridge_approximation` reads
+  (zero when the Monge degree is below 4).
+
+  A vertex whose fit was impossible (too few neighbours in its component, or
+  a degenerate neighbourhood) is *invalid*: its curvatures and coefficients are
+  0 and `d1`, `d2` an arbitrary tangent frame.
+*/
+template <class PolygonMesh, class GeomTraits>
+class Principal_curvatures
+{
+  using GT = boost::graph_traits<PolygonMesh>;
+
+public:
+  using FT = typename GeomTraits::FT;
+  using Vector_3 = typename GeomTraits::Vector_3;
+  using vertex_descriptor = typename GT::vertex_descriptor;
+  using Vertex_index_map = typename CGAL::GetInitializedVertexIndexMap<PolygonMesh>::const_type;
+  /// Read-only property map from vertices to a scalar quantity.
+  using Scalar_map = boost::iterator_property_map<typename std::vector<FT>::const_iterator,
+                                                  Vertex_index_map, FT, const FT&>;
+  /// Read-only property map from vertices to a vector quantity.
+  using Vector_map = boost::iterator_property_map<typename std::vector<Vector_3>::const_iterator,
+                                                  Vertex_index_map, Vector_3, const Vector_3&>;
+
+  Principal_curvatures(Vertex_index_map vim, std::size_t nv)
+      : m_vim(vim), m_k1(nv, FT(0)), m_k2(nv, FT(0)), m_b0(nv, FT(0)), m_b3(nv, FT(0)),
+        m_P1(nv, FT(0)), m_P2(nv, FT(0)), m_d1(nv, Vector_3(1, 0, 0)), m_d2(nv, Vector_3(0, 1, 0)),
+        m_normal(nv, Vector_3(0, 0, 1)), m_valid(nv, 0)
+  {}
+
+  std::size_t size() const { return m_k1.size(); }
+  std::size_t index(vertex_descriptor v) const { return get(m_vim, v); }
+
+  /// \name Per-vertex access
+  /// @{
+  FT k1(vertex_descriptor v) const { return m_k1[index(v)]; }
+  FT k2(vertex_descriptor v) const { return m_k2[index(v)]; }
+  FT b0(vertex_descriptor v) const { return m_b0[index(v)]; }
+  FT b3(vertex_descriptor v) const { return m_b3[index(v)]; }
+  FT P1(vertex_descriptor v) const { return m_P1[index(v)]; }
+  FT P2(vertex_descriptor v) const { return m_P2[index(v)]; }
+  const Vector_3& d1(vertex_descriptor v) const { return m_d1[index(v)]; }
+  const Vector_3& d2(vertex_descriptor v) const { return m_d2[index(v)]; }
+  /// Unit normal of the fitted Monge frame, oriented like the vertex normal.
+  const Vector_3& normal(vertex_descriptor v) const { return m_normal[index(v)]; }
+  bool is_valid(vertex_descriptor v) const { return m_valid[index(v)] != 0; }
+  /// Number of vertices whose fit failed.
+  std::size_t number_of_invalid_vertices() const
+  {
+    return std::size_t(std::count(m_valid.begin(), m_valid.end(), 0));
+  }
+  /// @}
+
+  /// \name Property maps
+  /// @{
+  Scalar_map k1_map() const { return Scalar_map(m_k1.cbegin(), m_vim); }
+  Scalar_map k2_map() const { return Scalar_map(m_k2.cbegin(), m_vim); }
+  Scalar_map b0_map() const { return Scalar_map(m_b0.cbegin(), m_vim); }
+  Scalar_map b3_map() const { return Scalar_map(m_b3.cbegin(), m_vim); }
+  Scalar_map P1_map() const { return Scalar_map(m_P1.cbegin(), m_vim); }
+  Scalar_map P2_map() const { return Scalar_map(m_P2.cbegin(), m_vim); }
+  Vector_map d1_map() const { return Vector_map(m_d1.cbegin(), m_vim); }
+  Vector_map d2_map() const { return Vector_map(m_d2.cbegin(), m_vim); }
+  Vector_map normal_map() const { return Vector_map(m_normal.cbegin(), m_vim); }
+  /// @}
+
+  /// \name Storage by vertex index (for code that works on indices)
+  /// @{
+  const std::vector<FT>& k1_values() const { return m_k1; }
+  const std::vector<FT>& k2_values() const { return m_k2; }
+  const std::vector<FT>& b0_values() const { return m_b0; }
+  const std::vector<FT>& b3_values() const { return m_b3; }
+  const std::vector<FT>& P1_values() const { return m_P1; }
+  const std::vector<FT>& P2_values() const { return m_P2; }
+  const std::vector<Vector_3>& d1_values() const { return m_d1; }
+  const std::vector<Vector_3>& d2_values() const { return m_d2; }
+  const std::vector<Vector_3>& normal_values() const { return m_normal; }
+  /// @}
+
+  /// Sets the values of the vertex of index `i` (used by the fitting code).
+  void set(std::size_t i, FT k1, FT k2, FT b0, FT b3, FT P1, FT P2, const Vector_3& d1,
+           const Vector_3& d2, const Vector_3& n)
+  {
+    m_k1[i] = k1; m_k2[i] = k2; m_b0[i] = b0; m_b3[i] = b3; m_P1[i] = P1; m_P2[i] = P2;
+    m_d1[i] = d1; m_d2[i] = d2; m_normal[i] = n; m_valid[i] = 1;
+  }
+
+private:
+  Vertex_index_map m_vim;
+  std::vector<FT> m_k1, m_k2, m_b0, m_b3, m_P1, m_P2;
+  std::vector<Vector_3> m_d1, m_d2, m_normal;
+  std::vector<unsigned char> m_valid;
+};
+
+namespace internal {
+
+// Fits the jets of the vertices handed out by `next` (shared counter) and
+// stores them in `out`. Everything a fit reads is in plain vectors.
+template <class Result>
+void fit_jets_worker(const std::vector<CGAL::Simple_cartesian<double>::Point_3>& points,
+                     const std::vector<CGAL::Simple_cartesian<double>::Vector_3>& normals,
+                     const Face_adjacency& adj, const Principal_curvature_options& opt,
+                     std::size_t min_neighbours, std::atomic<std::size_t>& next, Result& out)
+{
+  using SC = CGAL::Simple_cartesian<double>;
+  using Monge_via_jet_fitting = CGAL::Monge_via_jet_fitting<SC>;
+  using FT = typename Result::FT;
+  using Vector_3 = typename Result::Vector_3;
+  const std::size_t nv = points.size();
+  const std::size_t n_coeffs = (opt.jet_degree + 1) * (opt.jet_degree + 2) / 2;
+  const std::size_t block = 64;
+
+  Ring_collector collector(adj);
+  std::vector<std::size_t> ring;
+  std::vector<SC::Point_3> fit_points;
+  Monge_via_jet_fitting fitter;
+  auto to_vector = [](const SC::Vector_3& v) { return Vector_3(FT(v.x()), FT(v.y()), FT(v.z())); };
+
+  for(;;) {
+    const std::size_t first = next.fetch_add(block);
+    if(first >= nv)
+      return;
+    const std::size_t last = (std::min)(nv, first + block);
+    for(std::size_t i = first; i < last; ++i) {
+      collector.collect(i, min_neighbours, opt.min_rings, opt.max_rings, ring);
+      if(ring.size() < n_coeffs || ring.size() < 2)
+        continue; // least-squares system not solvable: invalid vertex
+      fit_points.clear();
+      for(std::size_t j : ring) // the first point is the origin of the fit
+        fit_points.push_back(points[j]);
+      typename Monge_via_jet_fitting::Monge_form monge =
+          fitter(fit_points.begin(), fit_points.end(), opt.jet_degree, opt.monge_degree);
+      if(normals[i] != CGAL::NULL_VECTOR)
+        monge.comply_wrt_given_normal(normals[i]);
+      const std::vector<double>& c = monge.coefficients();
+      const double k1 = c[0], k2 = c[1];
+      const double b0 = c.size() >= 6 ? c[2] : 0., b3 = c.size() >= 6 ? c[5] : 0.;
+      double P1 = 0., P2 = 0.;
+      if(c.size() >= 11) {
+        P1 = 3 * c[3] * c[3] + (k1 - k2) * (c[6] - 3 * k1 * k1 * k1);  // 3 b1^2 + (k1-k2)(c0-3k1^3)
+        P2 = 3 * c[4] * c[4] + (k2 - k1) * (c[10] - 3 * k2 * k2 * k2); // 3 b2^2 + (k2-k1)(c4-3k2^3)
+      }
+      const SC::Vector_3 d1 = monge.maximal_principal_direction(), d2 = monge.minimal_principal_direction(),
+                         n = monge.normal_direction();
+      const bool finite = std::isfinite(k1) && std::isfinite(k2) && std::isfinite(b0) && std::isfinite(b3) &&
+                          std::isfinite(P1) && std::isfinite(P2) && std::isfinite(d1.squared_length()) &&
+                          std::isfinite(d2.squared_length()) && std::isfinite(n.squared_length()) &&
+                          d1.squared_length() > 0.5;
+      if(!finite)
+        continue;
+      out.set(i, FT(k1), FT(k2), FT(b0), FT(b3), FT(P1), FT(P2), to_vector(d1), to_vector(d2), to_vector(n));
+    }
+  }
+}
+
+inline unsigned resolve_thread_count(unsigned requested)
+{
+  if(requested > 0)
+    return requested;
+  const unsigned hw = std::thread::hardware_concurrency();
+  return hw > 0 ? hw : 2u;
+}
+
+} // namespace internal
+
+/*!
+  \ingroup PkgFlowRepRef
+
+  Fits a degree-`options.jet_degree` jet at every vertex of `ctx.mesh()` with
+  `CGAL::Monge_via_jet_fitting` on its face rings (vertex first, then whole
+  rings of vertices sharing a face, grown until at least
+  `options.min_neighbours` neighbours — 15 for degree 4 — are gathered; on a
+  regular quad grid that is two rings, 24 neighbours, three at the border),
+  extracts the Monge form of degree `options.monge_degree` and orients it by
+  the vertex normal of `ctx` (thesis §7.1.1; DESIGN §3.13).
+
+  The fits run on `options.threads` threads; the result is identical for every
+  thread count.
+
+  \throws std::invalid_argument if the degrees are out of range
+          (need `2 <= monge_degree <= 4` and `monge_degree <= jet_degree`).
+*/
+template <class PolygonMesh, class VertexPointMap, class GeomTraits>
+Principal_curvatures<PolygonMesh, typename Mesh_context<PolygonMesh, VertexPointMap, GeomTraits>::Geom_traits>
+compute_principal_curvatures(const Mesh_context<PolygonMesh, VertexPointMap, GeomTraits>& ctx,
+                             const Principal_curvature_options& options = Principal_curvature_options())
+{
+  using Context = Mesh_context<PolygonMesh, VertexPointMap, GeomTraits>;
+  using Result = Principal_curvatures<PolygonMesh, typename Context::Geom_traits>;
+  using SC = CGAL::Simple_cartesian<double>;
+
+  if(options.monge_degree < 2 || options.monge_degree > 4 || options.jet_degree < options.monge_degree)
+    throw std::invalid_argument("compute_principal_curvatures: need 2 <= monge_degree <= min(4, jet_degree)");
+
+  const PolygonMesh& pm = ctx.mesh();
+  const std::size_t nv = ctx.number_of_vertices();
+  Result result(CGAL::get_initialized_vertex_index_map(pm), nv);
+
+  // Everything the threads read goes into plain vectors first.
+  std::vector<SC::Point_3> points(nv, SC::Point_3(0, 0, 0));
+  std::vector<SC::Vector_3> normals(nv, SC::Vector_3(0, 0, 0));
+  for(auto v : vertices(pm)) {
+    const auto& p = ctx.point(v);
+    const auto& n = ctx.vertex_normal(v);
+    points[ctx.index(v)] = SC::Point_3(CGAL::to_double(p.x()), CGAL::to_double(p.y()), CGAL::to_double(p.z()));
+    normals[ctx.index(v)] = SC::Vector_3(CGAL::to_double(n.x()), CGAL::to_double(n.y()), CGAL::to_double(n.z()));
+  }
+  const internal::Face_adjacency adj =
+      internal::Face_adjacency::build(pm, nv, [&ctx](typename Context::vertex_descriptor v) { return ctx.index(v); });
+
+  const std::size_t n_coeffs = (options.jet_degree + 1) * (options.jet_degree + 2) / 2;
+  const std::size_t min_neighbours = options.min_neighbours > 0 ? options.min_neighbours : n_coeffs;
+
+  const unsigned n_threads =
+      static_cast<unsigned>((std::min<std::size_t>)(internal::resolve_thread_count(options.threads), (nv + 63) / 64 + 1));
+  std::atomic<std::size_t> next(0);
+  if(n_threads <= 1) {
+    internal::fit_jets_worker(points, normals, adj, options, min_neighbours, next, result);
+    return result;
+  }
+  std::vector<std::exception_ptr> errors(n_threads);
+  std::vector<std::thread> workers;
+  workers.reserve(n_threads);
+  for(unsigned t = 0; t < n_threads; ++t)
+    workers.emplace_back([&, t]() {
+      try {
+        internal::fit_jets_worker(points, normals, adj, options, min_neighbours, next, result);
+      } catch(...) {
+        errors[t] = std::current_exception();
+        next.store(nv); // stop the others early
+      }
+    });
+  for(std::thread& w : workers)
+    w.join();
+  for(const std::exception_ptr& e : errors)
+    if(e)
+      std::rethrow_exception(e);
+  return result;
+}
+
+/*!
+  \ingroup PkgFlowRepRef
+  Same as above, building the `Mesh_context` of `pm` first.
+
+  \cgalNamedParamsBegin
+    \cgalParamNBegin{vertex_point_map}
+      \cgalParamDescription{a property map associating points to the vertices of `pm`}
+      \cgalParamDefault{`boost::get(CGAL::vertex_point, pm)`}
+    \cgalParamNEnd
+    \cgalParamNBegin{geom_traits}
+      \cgalParamDescription{an instance of a geometric traits class (a kernel)}
+      \cgalParamDefault{the kernel of the point type}
+    \cgalParamNEnd
+  \cgalNamedParamsEnd
+*/
+template <class PolygonMesh, class NamedParameters = parameters::Default_named_parameters>
+auto compute_principal_curvatures(const PolygonMesh& pm,
+                                  const Principal_curvature_options& options = Principal_curvature_options(),
+                                  const NamedParameters& np = parameters::default_values())
+{
+  using VPM = typename CGAL::GetVertexPointMap<PolygonMesh, NamedParameters>::const_type;
+  using GT = typename CGAL::GetGeomTraits<PolygonMesh, NamedParameters>::type;
+  using parameters::choose_parameter;
+  using parameters::get_parameter;
+  const VPM vpm = choose_parameter(get_parameter(np, internal_np::vertex_point), get_const_property_map(vertex_point, pm));
+  const GT gt = choose_parameter<GT>(get_parameter(np, internal_np::geom_traits));
+  const Mesh_context<PolygonMesh, VPM, GT> ctx(pm, vpm, gt);
+  return compute_principal_curvatures(ctx, options);
+}
+
+} // namespace FlowRep
+} // namespace CGAL
+
+#endif // CGAL_FLOWREP_COMPUTE_PRINCIPAL_CURVATURES_H
