@@ -69,3 +69,163 @@ TEST(PrincipalCurvatures, ThreadCountInvariance)
     EXPECT_TRUE(pc.d2_values() == ref.d2_values()) << t;
   }
 }
+
+// ---------------------------------------------------------------- trim curves
+#include <CGAL/FlowRep/detect_trim_curves.h>
+#include <CGAL/FlowRep/IO/write_trim_curves_obj.h>
+
+#include "trim_test_shapes.h"
+
+#include <map>
+
+namespace {
+
+using Curves = std::vector<FR::Trim_curve<Mesh>>;
+
+struct Summary
+{
+  std::size_t boundary = 0, crease = 0, ridge = 0, closed = 0;
+  std::size_t total() const { return boundary + crease + ridge; }
+};
+
+Summary summarize(const Curves& curves)
+{
+  Summary s;
+  for(const auto& c : curves) {
+    s.boundary += c.source == FR::Trim_source::BOUNDARY;
+    s.crease += c.source == FR::Trim_source::CREASE;
+    s.ridge += c.source == FR::Trim_source::RIDGE;
+    s.closed += c.closed;
+  }
+  return s;
+}
+
+// Structural invariants every output must satisfy.
+void check_well_formed(const Mesh& mesh, const Curves& curves)
+{
+  for(const auto& c : curves) {
+    ASSERT_GE(c.vertices.size(), 2u);
+    ASSERT_EQ(c.halfedges.size(), c.closed ? c.vertices.size() : c.vertices.size() - 1);
+    if(c.closed) {
+      EXPECT_NE(c.vertices.front(), c.vertices.back());
+    }
+    for(std::size_t i = 0; i < c.halfedges.size(); ++i) {
+      EXPECT_EQ(mesh.source(c.halfedges[i]), c.vertices[i]);
+      EXPECT_EQ(mesh.target(c.halfedges[i]), c.vertices[(i + 1) % c.vertices.size()]);
+      if(c.source == FR::Trim_source::BOUNDARY) {
+        EXPECT_FALSE(mesh.is_border(c.halfedges[i]));
+      }
+    }
+  }
+  // No edge in two curves.
+  std::map<std::size_t, int> uses;
+  for(const auto& c : curves)
+    for(auto h : c.halfedges)
+      EXPECT_EQ(++uses[std::size_t(mesh.edge(h))], 1);
+}
+
+Curves run(const Mesh& mesh, FR::Trim_curve_statistics* st = nullptr,
+           const FR::Trim_curve_options& opt = FR::Trim_curve_options())
+{
+  const FR::Mesh_context<Mesh> ctx(mesh);
+  FR::Trim_curve_statistics local;
+  Curves c = FR::detect_trim_curves(ctx, opt, st ? st : &local);
+  const FR::Trim_curve_statistics& s = st ? *st : local;
+  std::printf("  boundary %zu crease %zu ridges %zu strong %zu max %.3f snapped %zu dup %zu absorbed %zu gaps %zu spurs %zu -> %zu curves:",
+              s.boundary_edges, s.crease_edges, s.ridge_lines, s.strong_ridge_lines, s.max_ridge_measure,
+              s.snapped_ridge_edges, s.duplicate_ridge_edges, s.absorbed_crease_edges, s.gaps_closed, s.spur_edges_removed, c.size());
+  for(const auto& cc : c)
+    std::printf(" %s%s%zu", FR::trim_source_name(cc.source), cc.closed ? "*" : "-", cc.halfedges.size());
+  std::printf("\n");
+  check_well_formed(mesh, c);
+  return c;
+}
+
+Mesh perturbed(const trim_test::Polygon_soup& soup)
+{
+  return trim_test::jitter(trim_test::to_mesh(trim_test::split_quads(soup, 0.10)), 0.05);
+}
+
+} // namespace
+
+TEST(TrimCurves, CappedCylinderHasTwoRimLoops)
+{
+  for(int variant = 0; variant < 2; ++variant) {
+    const auto soup = trim_test::capped_cylinder();
+    const Mesh mesh = variant == 0 ? trim_test::to_mesh(soup) : perturbed(soup);
+    const Curves curves = run(mesh);
+    ASSERT_EQ(curves.size(), 2u) << "variant " << variant;
+    // Rim edges: both faces' normals differ by 90 degrees.
+    const FR::Mesh_context<Mesh> ctx(mesh);
+    std::size_t rim = 0;
+    for(auto e : edges(mesh)) {
+      const auto n1 = ctx.face_normal(face(halfedge(e, mesh), mesh));
+      const auto n2 = ctx.face_normal(face(opposite(halfedge(e, mesh), mesh), mesh));
+      rim += std::abs(n1 * n2) < 0.5;
+    }
+    const auto mask = FR::trim_edge_mask(mesh, curves);
+    std::size_t covered = 0;
+    for(auto e : edges(mesh)) {
+      const auto n1 = ctx.face_normal(face(halfedge(e, mesh), mesh));
+      const auto n2 = ctx.face_normal(face(opposite(halfedge(e, mesh), mesh), mesh));
+      if(std::abs(n1 * n2) < 0.5)
+        covered += mask[std::size_t(e)];
+    }
+    EXPECT_EQ(rim, 2u * 48u);
+    EXPECT_EQ(covered, rim) << "variant " << variant;
+    for(const auto& c : curves) {
+      EXPECT_TRUE(c.closed);
+      EXPECT_EQ(c.vertices.size(), 48u);
+    }
+  }
+}
+
+TEST(TrimCurves, VaseHasCreaseAndBoundaryLoops)
+{
+  for(int variant = 0; variant < 2; ++variant) {
+    const auto soup = trim_test::vase();
+    const Mesh mesh = variant == 0 ? trim_test::to_mesh(soup) : perturbed(soup);
+    const Summary s = summarize(run(mesh));
+    EXPECT_EQ(s.boundary, 2u) << "variant " << variant;
+    EXPECT_EQ(s.crease + s.ridge, 1u) << "variant " << variant;
+    EXPECT_EQ(s.closed, 3u) << "variant " << variant;
+  }
+}
+
+TEST(TrimCurves, TorusHasNone)
+{
+  FR::shapes::Torus_parameters tp;
+  const Mesh mesh = FR::shapes::make_torus(tp);
+  EXPECT_EQ(run(mesh).size(), 0u);
+}
+
+TEST(TrimCurves, CylinderBandHasTwoBoundaryLoops)
+{
+  for(int variant = 0; variant < 2; ++variant) {
+    const auto soup = trim_test::cylinder_band();
+    const Mesh mesh = variant == 0 ? trim_test::to_mesh(soup) : perturbed(soup);
+    const Summary s = summarize(run(mesh));
+    EXPECT_EQ(s.boundary, 2u) << "variant " << variant;
+    EXPECT_EQ(s.total(), 2u) << "variant " << variant;
+    EXPECT_EQ(s.closed, 2u) << "variant " << variant;
+  }
+}
+
+TEST(TrimCurves, BentSheets)
+{
+  for(int bend : {1, 2, 4, 5}) {
+    for(int variant = 0; variant < 2; ++variant) {
+      const auto soup = trim_test::bent_sheet(bend);
+      const Mesh mesh = variant == 0 ? trim_test::to_mesh(soup) : perturbed(soup);
+      std::printf("bend %d variant %d\n", bend, variant);
+      const Summary s = summarize(run(mesh));
+      if(bend <= 2) {  // a crease, or one beveled over two rows: sharp
+        EXPECT_EQ(s.crease + s.ridge, 1u) << "bend " << bend << " variant " << variant;
+        EXPECT_EQ(s.boundary, 2u) << "bend " << bend << " variant " << variant;
+      } else {  // a rounding over >= 4 rows: smooth
+        EXPECT_EQ(s.crease + s.ridge, 0u) << "bend " << bend << " variant " << variant;
+        EXPECT_EQ(s.boundary, 1u) << "bend " << bend << " variant " << variant;
+      }
+    }
+  }
+}

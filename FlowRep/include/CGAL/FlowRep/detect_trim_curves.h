@@ -1,0 +1,405 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
+// Copyright (c) 2026 The FlowRep developers.
+#ifndef CGAL_FLOWREP_DETECT_TRIM_CURVES_H
+#define CGAL_FLOWREP_DETECT_TRIM_CURVES_H
+
+/// \file detect_trim_curves.h
+/// \ingroup PkgFlowRepRef
+/// Trim curves: open boundaries and sharp features (stage 1 of DESIGN §2,
+/// thesis §7.1.1, decisions in DESIGN §3.13).
+
+#include <CGAL/FlowRep/Mesh_context.h>
+#include <CGAL/FlowRep/compute_principal_curvatures.h>
+#include <CGAL/FlowRep/internal/merge_ridges.h>
+#include <CGAL/FlowRep/internal/ridge_snapping.h>
+#include <CGAL/FlowRep/internal/trim_edge_graph.h>
+#include <CGAL/FlowRep/internal/vertex_rings.h>
+
+#include <CGAL/Named_function_parameters.h>
+#include <CGAL/boost/graph/helpers.h>
+#include <CGAL/boost/graph/iterator.h>
+#include <CGAL/boost/graph/named_params_helper.h>
+
+#include <algorithm>
+#include <array>
+#include <cmath>
+#include <cstddef>
+#include <vector>
+
+namespace CGAL {
+namespace FlowRep {
+
+/// \ingroup PkgFlowRepRef
+/// What made an edge a trim edge.
+enum class Trim_source
+{
+  BOUNDARY, ///< an open boundary of the mesh
+  CREASE,   ///< a sharp dihedral angle
+  RIDGE     ///< a strong crest line of `CGAL::Ridge_approximation`, snapped to mesh edges
+};
+
+/*!
+  \ingroup PkgFlowRepRef
+  A trim curve: an ordered path of mesh edges.
+
+  `halfedges[i]` runs from `vertices[i]` to `vertices[i + 1]` (to `vertices[0]`
+  for the last one of a closed curve), so a closed curve has as many halfedges
+  as vertices and an open one has one fewer. A closed curve repeats no vertex
+  (`vertices.front() != vertices.back()`); when a loop passes through a corner
+  (a vertex with more than two trim edges) it starts there.
+
+  Boundary curves are oriented so that their halfedges are *not* border
+  halfedges (the surface is to their left).
+*/
+template <class PolygonMesh>
+struct Trim_curve
+{
+  std::vector<typename boost::graph_traits<PolygonMesh>::vertex_descriptor> vertices;
+  std::vector<typename boost::graph_traits<PolygonMesh>::halfedge_descriptor> halfedges;
+  bool closed = false;
+  /// The source of the majority of the curve's edges (ties: boundary, then crease, then ridge).
+  Trim_source source = Trim_source::CREASE;
+};
+
+/*!
+  \ingroup PkgFlowRepRef
+  Options of `detect_trim_curves()`. Lengths are in units of the mean edge
+  length `h` of the mesh; angles in degrees. The defaults are the values of
+  DESIGN §3.13.
+*/
+struct Trim_curve_options
+{
+  /// Border edges are trim edges. Default `true`.
+  bool boundaries = true;
+  /// Edges whose dihedral angle deviates from flat by more than
+  /// `dihedral_angle_deg` are trim edges. Default `true`.
+  bool creases = true;
+  /// Crease threshold: angle between the two face normals, in degrees. Default 45.
+  double dihedral_angle_deg = 45;
+  /// Strong crest lines of Ridges_3 (snapped to mesh edges) are trim edges. Default `true`.
+  bool ridges = true;
+  /// A crest line is strong when its strength / length x `h` (its mean
+  /// principal curvature in units of 1/h) is at least this. Default 0.6:
+  /// a 90° turn spread over 2 edge rows measures about 0.79 (sharp), over
+  /// 4 rows about 0.39 (smooth). Dimensionless.
+  double ridge_strength_threshold = 0.6;
+  /// A crest line needs at least this many points. Default 2.
+  std::size_t min_ridge_points = 2;
+  /// The snapping search stays within this many face rings of the edges a crest
+  /// line crosses. Default 2.
+  std::size_t snap_corridor_rings = 2;
+  /// Spacing of the waypoints along a crest line between which shortest paths
+  /// are computed, in units of `h`. Default 4.
+  double snap_waypoint_spacing = 4;
+  /// A run of at least `duplicate_min_edges` consecutive snapped ridge edges
+  /// whose endpoints all lie within `duplicate_rings` face rings of a crease
+  /// vertex is that crease found twice and is dropped (before corners are
+  /// found). Default 1.
+  std::size_t duplicate_rings = 1;
+  /// See `duplicate_rings`. Shorter runs are where a ridge meets the crease
+  /// and are kept. Default 2.
+  std::size_t duplicate_min_edges = 2;
+  /// Smeared creases: a snapped ridge path of which no single crease chain
+  /// covers this share (edges within `duplicate_rings` of the chain) takes the
+  /// place of the crease chains lying (by this share at least) within
+  /// `duplicate_rings` of it, since a crease whose dihedral angles hover around
+  /// the threshold is found in fragments while Ridges_3 finds it whole. A path
+  /// covered by one crease chain is the duplicate instead (see
+  /// `duplicate_rings`). Default 0.8.
+  double crease_absorb_share = 0.8;
+  /// The same rule for boundary vertices (a one-sided jet fit next to a border
+  /// is not a feature of its own). Default `true`.
+  bool drop_ridges_near_boundary = true;
+  /// Open chains with a free end and fewer edges than this are spurs and are
+  /// dropped (boundary edges never are). Default 3.
+  std::size_t min_spur_edges = 3;
+  /// One-edge gaps are closed: between two free ends when the pieces are
+  /// collinear, and between a free end and a trim curve straight ahead of it
+  /// (a T-junction missed by one edge). Default `true`.
+  bool close_gaps = true;
+  /// Collinearity of a gap: the maximum turn, in degrees, at each end of the gap edge. Default 30.
+  double gap_max_turn_deg = 30;
+  /// Jet fitting (degrees 4 / 4 by default) and its thread count.
+  Principal_curvature_options curvature;
+};
+
+/// \ingroup PkgFlowRepRef
+/// Counters filled by `detect_trim_curves()` when asked (for diagnostics and tests).
+struct Trim_curve_statistics
+{
+  std::size_t boundary_edges = 0;         ///< border edges
+  std::size_t crease_edges = 0;           ///< dihedral creases, after their own spurs were dropped
+  std::size_t ridge_lines = 0;            ///< crest lines found by Ridges_3
+  std::size_t strong_ridge_lines = 0;     ///< ... of which strong enough
+  double max_ridge_measure = 0;           ///< largest strength / length x h over all crest lines with enough points
+  std::size_t snapped_ridge_edges = 0;    ///< distinct edges of the snapped strong lines
+  std::size_t duplicate_ridge_edges = 0;  ///< ... dropped as a crease (or boundary) found twice
+  std::size_t absorbed_crease_edges = 0;  ///< crease fragments replaced by a ridge path (smeared creases)
+  std::size_t gaps_closed = 0;            ///< one-edge gaps closed
+  std::size_t spur_edges_removed = 0;     ///< edges of dropped spurs
+  std::size_t invalid_curvature_vertices = 0; ///< vertices where jet fitting failed
+  bool ridges_ok = true;                  ///< false if no safe input for Ridges_3 could be made (no ridges then)
+};
+
+namespace internal {
+
+template <class PolygonMesh, class Graph>
+std::vector<Trim_curve<PolygonMesh>> make_trim_curves(const PolygonMesh& pm, const Graph& g,
+                                                      const std::vector<signed char>& source)
+{
+  const std::vector<std::size_t> deg = trim_degrees(g, source);
+  std::vector<Trim_curve<PolygonMesh>> curves;
+  for(Edge_chain& c : chain_trim_edges(g, source)) {
+    std::size_t count[3] = {0, 0, 0};
+    for(std::size_t e : c.edges)
+      ++count[std::size_t(source[e])];
+    int best = 0;
+    for(int s = 1; s < 3; ++s)
+      if(count[s] > count[best])
+        best = s;
+    const Trim_source src = static_cast<Trim_source>(best);
+
+    // Canonical form: loops without a corner start at their smallest vertex index.
+    if(c.closed && deg[c.vertices.front()] == 2) {
+      const std::size_t k = std::size_t(std::min_element(c.vertices.begin(), c.vertices.end()) - c.vertices.begin());
+      std::rotate(c.vertices.begin(), c.vertices.begin() + std::ptrdiff_t(k), c.vertices.end());
+      std::rotate(c.edges.begin(), c.edges.begin() + std::ptrdiff_t(k), c.edges.end());
+    }
+    auto reverse = [&c]() {
+      if(c.closed) { // keep the start vertex
+        std::reverse(c.vertices.begin() + 1, c.vertices.end());
+        std::reverse(c.edges.begin(), c.edges.end());
+      } else {
+        std::reverse(c.vertices.begin(), c.vertices.end());
+        std::reverse(c.edges.begin(), c.edges.end());
+      }
+    };
+    if(src == Trim_source::BOUNDARY) {
+      const auto h = g.halfedge_from(c.edges.front(), c.vertices.front(), pm);
+      if(is_border(h, pm))
+        reverse();
+    } else if(c.closed ? c.vertices[1] > c.vertices.back() : c.vertices.front() > c.vertices.back()) {
+      reverse();
+    }
+
+    Trim_curve<PolygonMesh> t;
+    t.closed = c.closed;
+    t.source = src;
+    for(std::size_t v : c.vertices)
+      t.vertices.push_back(g.vertex[v]);
+    for(std::size_t i = 0; i < c.edges.size(); ++i)
+      t.halfedges.push_back(g.halfedge_from(c.edges[i], c.vertices[i], pm));
+    curves.push_back(std::move(t));
+  }
+  return curves;
+}
+
+} // namespace internal
+
+/*!
+  \ingroup PkgFlowRepRef
+
+  Detects the trim curves of a polygon mesh (thesis §7.1.1, DESIGN §3.13):
+
+  1. *boundary* edges;
+  2. *creases*: edges whose two face normals make an angle above
+     `options.dihedral_angle_deg`; crease pieces shorter than
+     `options.min_spur_edges` with a free end are dropped at once;
+  3. *ridges*: `CGAL::Ridge_approximation::compute_crest_ridges()`
+     (`Ridge_order_3`, MAX and MIN crest lines) on a triangulated copy of the mesh
+     (same vertices), fed with `curvatures`; lines with at least
+     `options.min_ridge_points` points and strength / length x h at least
+     `options.ridge_strength_threshold` are snapped to paths of the mesh's own
+     edges (never a triangulation diagonal) by Dijkstra with cost
+     length x (1 + distance to the line / h); runs of snapped edges along a crease (or boundary), within
+     `options.duplicate_rings` face rings of it, are dropped;
+  4. one-edge gaps between collinear free ends are closed, spurs are dropped,
+     and the union is chained into curves split at corners (vertices with a
+     number of trim edges other than 2).
+
+  The result is deterministic (independent of `options.curvature.threads`).
+
+  \param ctx the mesh context (normals, mean edge length).
+  \param curvatures the jet-fitting result for the same mesh (only read when
+         `options.ridges` is set).
+  \param options thresholds.
+  \param statistics if not null, receives counters of the intermediate steps.
+*/
+template <class PolygonMesh, class VertexPointMap, class GeomTraits, class Curvatures>
+std::vector<Trim_curve<PolygonMesh>>
+detect_trim_curves(const Mesh_context<PolygonMesh, VertexPointMap, GeomTraits>& ctx,
+                   const Curvatures& curvatures,
+                   const Trim_curve_options& options = Trim_curve_options(),
+                   Trim_curve_statistics* statistics = nullptr)
+{
+  using Graph = internal::Edge_graph<PolygonMesh>;
+  const PolygonMesh& pm = ctx.mesh();
+  Trim_curve_statistics stats;
+  const Graph g = Graph::build(pm, ctx);
+  const std::size_t nv = g.number_of_vertices(), ne = g.number_of_edges();
+  const double h = CGAL::to_double(ctx.mean_edge_length());
+  std::vector<signed char> source(ne, internal::no_trim);
+  const signed char boundary = static_cast<signed char>(Trim_source::BOUNDARY);
+  const signed char crease = static_cast<signed char>(Trim_source::CREASE);
+  const signed char ridge = static_cast<signed char>(Trim_source::RIDGE);
+
+  // 1. Boundaries.
+  if(options.boundaries)
+    for(std::size_t e = 0; e < ne; ++e)
+      if(g.border[e]) {
+        source[e] = boundary;
+        ++stats.boundary_edges;
+      }
+
+  // 2. Dihedral creases.
+  if(options.creases) {
+    const double cos_max = std::cos(options.dihedral_angle_deg * std::acos(-1.0) / 180.0);
+    for(std::size_t e = 0; e < ne; ++e) {
+      if(g.border[e])
+        continue;
+      const auto& n1 = ctx.face_normal(face(g.he[e], pm));
+      const auto& n2 = ctx.face_normal(face(opposite(g.he[e], pm), pm));
+      const double l1 = CGAL::to_double(n1.squared_length()), l2 = CGAL::to_double(n2.squared_length());
+      if(l1 == 0 || l2 == 0)
+        continue; // degenerate face: no reliable angle
+      if(CGAL::to_double(n1 * n2) < cos_max)
+        source[e] = crease;
+    }
+    internal::remove_spurs(g, source, options.min_spur_edges, boundary);
+    for(std::size_t e = 0; e < ne; ++e)
+      stats.crease_edges += source[e] == crease ? 1 : 0;
+  }
+
+  // 3. Ridges, snapped to mesh edges.
+  const internal::Face_adjacency adj =
+      internal::Face_adjacency::build(pm, nv, [&ctx](typename Graph::vertex_descriptor v) { return ctx.index(v); });
+  if(options.ridges && nv > 0) {
+    std::vector<std::vector<std::size_t>> face_vertices;
+    face_vertices.reserve(ctx.number_of_faces());
+    for(auto f : faces(pm)) {
+      face_vertices.emplace_back();
+      for(auto v : CGAL::vertices_around_face(halfedge(f, pm), pm))
+        face_vertices.back().push_back(ctx.index(v));
+    }
+    CGAL::Surface_mesh<CGAL::Epick::Point_3> tm;
+    std::vector<internal::Ridge_polyline> lines;
+    stats.ridges_ok = internal::make_triangulated_copy(g, face_vertices, tm) && internal::crest_lines(tm, curvatures, lines);
+    if(stats.ridges_ok) {
+      stats.ridge_lines = lines.size();
+
+      // Snap the strong lines, then merge them with the creases (DESIGN §3.13:
+      // one feature seen twice must become one curve, before corners are found).
+      internal::Ridge_snapper<Graph> snapper(g, adj, h, options.snap_corridor_rings, options.snap_waypoint_spacing * h);
+      std::vector<std::vector<std::size_t>> paths;
+      for(const internal::Ridge_polyline& r : lines) {
+        if(r.points.size() < options.min_ridge_points || r.points.size() < 2)
+          continue;
+        const double m = r.measure(h);
+        stats.max_ridge_measure = (std::max)(stats.max_ridge_measure, m);
+        if(m < options.ridge_strength_threshold)
+          continue;
+        ++stats.strong_ridge_lines;
+        paths.push_back(snapper.snap(r));
+      }
+      internal::Ridge_merge_parameters mp;
+      mp.duplicate_rings = options.duplicate_rings;
+      mp.duplicate_min_edges = options.duplicate_min_edges;
+      mp.near_boundary = options.drop_ridges_near_boundary;
+      mp.absorb_share = options.crease_absorb_share;
+      mp.boundary = boundary;
+      mp.crease = crease;
+      mp.ridge = ridge;
+      const internal::Ridge_merge_counts mc = internal::merge_ridge_paths(g, adj, source, paths, mp);
+      stats.snapped_ridge_edges = mc.snapped_edges;
+      stats.duplicate_ridge_edges = mc.duplicate_edges;
+      stats.absorbed_crease_edges = mc.absorbed_crease_edges;
+    }
+  }
+
+  // 4. Gaps, spurs, chaining.
+  if(options.close_gaps)
+    stats.gaps_closed = internal::close_gaps(g, source, options.gap_max_turn_deg, [=](signed char a, signed char b) {
+      return (a == crease && (b == crease || b == boundary)) ? crease : ridge;
+    });
+  stats.spur_edges_removed = internal::remove_spurs(g, source, options.min_spur_edges, boundary);
+
+  if(statistics != nullptr) {
+    stats.invalid_curvature_vertices = options.ridges ? curvatures.number_of_invalid_vertices() : 0;
+    *statistics = stats;
+  }
+  return internal::make_trim_curves(pm, g, source);
+}
+
+/*!
+  \ingroup PkgFlowRepRef
+  Same as above; computes the principal curvatures itself (with
+  `options.curvature`) when `options.ridges` is set.
+*/
+template <class PolygonMesh, class VertexPointMap, class GeomTraits>
+std::vector<Trim_curve<PolygonMesh>>
+detect_trim_curves(const Mesh_context<PolygonMesh, VertexPointMap, GeomTraits>& ctx,
+                   const Trim_curve_options& options = Trim_curve_options(),
+                   Trim_curve_statistics* statistics = nullptr)
+{
+  using Context = Mesh_context<PolygonMesh, VertexPointMap, GeomTraits>;
+  if(options.ridges)
+    return detect_trim_curves(ctx, compute_principal_curvatures(ctx, options.curvature), options, statistics);
+  const Principal_curvatures<PolygonMesh, typename Context::Geom_traits> none(
+      CGAL::get_initialized_vertex_index_map(ctx.mesh()), 0);
+  return detect_trim_curves(ctx, none, options, statistics);
+}
+
+/*!
+  \ingroup PkgFlowRepRef
+  Detects the trim curves of `pm` (see the overload taking a `Mesh_context`).
+
+  \tparam PolygonMesh a model of `FaceListGraph`.
+  \param pm the mesh (any polygons: quads, triangles, n-gons).
+  \param options thresholds.
+  \param np optional named parameters:
+  \cgalNamedParamsBegin
+    \cgalParamNBegin{vertex_point_map}
+      \cgalParamDescription{a property map associating points to the vertices of `pm`}
+      \cgalParamDefault{`boost::get(CGAL::vertex_point, pm)`}
+    \cgalParamNEnd
+    \cgalParamNBegin{geom_traits}
+      \cgalParamDescription{an instance of a geometric traits class (a kernel)}
+      \cgalParamDefault{the kernel of the point type}
+    \cgalParamNEnd
+  \cgalNamedParamsEnd
+*/
+template <class PolygonMesh, class NamedParameters = parameters::Default_named_parameters>
+std::vector<Trim_curve<PolygonMesh>> detect_trim_curves(const PolygonMesh& pm,
+                                                        const Trim_curve_options& options = Trim_curve_options(),
+                                                        const NamedParameters& np = parameters::default_values())
+{
+  using VPM = typename CGAL::GetVertexPointMap<PolygonMesh, NamedParameters>::const_type;
+  using GT = typename CGAL::GetGeomTraits<PolygonMesh, NamedParameters>::type;
+  using parameters::choose_parameter;
+  using parameters::get_parameter;
+  const VPM vpm = choose_parameter(get_parameter(np, internal_np::vertex_point), get_const_property_map(vertex_point, pm));
+  const GT gt = choose_parameter<GT>(get_parameter(np, internal_np::geom_traits));
+  const Mesh_context<PolygonMesh, VPM, GT> ctx(pm, vpm, gt);
+  return detect_trim_curves(ctx, options, static_cast<Trim_curve_statistics*>(nullptr));
+}
+
+/*!
+  \ingroup PkgFlowRepRef
+  The per-edge "is a trim edge" mask of a list of curves, indexed by the mesh's
+  (initialized) edge index.
+*/
+template <class PolygonMesh>
+std::vector<bool> trim_edge_mask(const PolygonMesh& pm, const std::vector<Trim_curve<PolygonMesh>>& curves)
+{
+  const auto eim = CGAL::get_initialized_edge_index_map(pm);
+  std::vector<bool> mask(static_cast<std::size_t>(num_edges(pm)), false);
+  for(const Trim_curve<PolygonMesh>& c : curves)
+    for(auto h : c.halfedges)
+      mask[get(eim, edge(h, pm))] = true;
+  return mask;
+}
+
+} // namespace FlowRep
+} // namespace CGAL
+
+#endif // CGAL_FLOWREP_DETECT_TRIM_CURVES_H

@@ -1,0 +1,308 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
+// Copyright (c) 2026 The FlowRep developers.
+#ifndef CGAL_FLOWREP_INTERNAL_TRIM_EDGE_GRAPH_H
+#define CGAL_FLOWREP_INTERNAL_TRIM_EDGE_GRAPH_H
+
+/// \file trim_edge_graph.h
+/// The edge graph of a polygon mesh in index form, and the combinatorial part of
+/// trim-curve detection (§7.1.1, DESIGN §3.13 (c)): chaining a set of trim edges
+/// into curves split at corners, dropping spurs, closing one-edge gaps.
+
+#include <CGAL/boost/graph/helpers.h>
+#include <CGAL/boost/graph/iterator.h>
+
+#include <algorithm>
+#include <array>
+#include <cmath>
+#include <cstddef>
+#include <limits>
+#include <utility>
+#include <vector>
+
+namespace CGAL {
+namespace FlowRep {
+namespace internal {
+
+/// No trim source on this edge (the values >= 0 are `Trim_source` values).
+constexpr signed char no_trim = -1;
+
+/// Mesh edges by dense index, with endpoints, lengths and sorted vertex incidences.
+template <class PolygonMesh>
+struct Edge_graph
+{
+  using GT = boost::graph_traits<PolygonMesh>;
+  using vertex_descriptor = typename GT::vertex_descriptor;
+  using halfedge_descriptor = typename GT::halfedge_descriptor;
+  using Incidence = std::pair<std::size_t, std::size_t>; // (neighbour vertex, edge)
+
+  std::vector<vertex_descriptor> vertex;      // by vertex index
+  std::vector<std::array<double, 3>> point;   // by vertex index
+  std::vector<std::size_t> eu, ev;            // halfedge(e) runs eu -> ev
+  std::vector<halfedge_descriptor> he;        // halfedge(e)
+  std::vector<double> length;
+  std::vector<unsigned char> border;          // border edge
+  std::vector<std::size_t> offsets;           // incidences of vertex v: [offsets[v], offsets[v+1])
+  std::vector<Incidence> incidences;          // sorted by neighbour index
+
+  std::size_t number_of_vertices() const { return vertex.size(); }
+  std::size_t number_of_edges() const { return eu.size(); }
+  const Incidence* begin(std::size_t v) const { return incidences.data() + offsets[v]; }
+  const Incidence* end(std::size_t v) const { return incidences.data() + offsets[v + 1]; }
+  std::size_t other(std::size_t e, std::size_t v) const { return eu[e] == v ? ev[e] : eu[e]; }
+
+  /// Edge between vertex indices `a` and `b`, or `npos`.
+  std::size_t edge_between(std::size_t a, std::size_t b) const
+  {
+    const Incidence* lo = std::lower_bound(begin(a), end(a), Incidence(b, 0));
+    return (lo != end(a) && lo->first == b) ? lo->second : npos;
+  }
+  /// Halfedge from vertex index `a` to its neighbour `b` along edge `e`.
+  halfedge_descriptor halfedge_from(std::size_t e, std::size_t a, const PolygonMesh& pm) const
+  {
+    return eu[e] == a ? he[e] : opposite(he[e], pm);
+  }
+  double squared_distance(std::size_t a, std::size_t b) const
+  {
+    double s = 0;
+    for(int c = 0; c < 3; ++c)
+      s += (point[a][c] - point[b][c]) * (point[a][c] - point[b][c]);
+    return s;
+  }
+
+  static constexpr std::size_t npos = (std::numeric_limits<std::size_t>::max)();
+
+  /// `ctx` is a `Mesh_context` of `pm` (dense indices, points).
+  template <class Context>
+  static Edge_graph build(const PolygonMesh& pm, const Context& ctx)
+  {
+    Edge_graph g;
+    const std::size_t nv = ctx.number_of_vertices(), ne = ctx.number_of_edges();
+    g.vertex.resize(nv);
+    g.point.resize(nv);
+    for(vertex_descriptor v : vertices(pm)) {
+      const std::size_t i = ctx.index(v);
+      g.vertex[i] = v;
+      const auto& p = ctx.point(v);
+      g.point[i] = {{CGAL::to_double(p.x()), CGAL::to_double(p.y()), CGAL::to_double(p.z())}};
+    }
+    g.eu.resize(ne);
+    g.ev.resize(ne);
+    g.he.resize(ne);
+    g.length.resize(ne);
+    g.border.resize(ne);
+    std::vector<std::size_t> degree(nv, 0);
+    for(auto e : edges(pm)) {
+      const std::size_t i = ctx.index(e);
+      const halfedge_descriptor h = halfedge(e, pm);
+      g.he[i] = h;
+      g.eu[i] = ctx.index(source(h, pm));
+      g.ev[i] = ctx.index(target(h, pm));
+      g.length[i] = std::sqrt(g.squared_distance(g.eu[i], g.ev[i]));
+      g.border[i] = ctx.is_border(e) ? 1 : 0;
+      ++degree[g.eu[i]];
+      ++degree[g.ev[i]];
+    }
+    g.offsets.assign(nv + 1, 0);
+    for(std::size_t v = 0; v < nv; ++v)
+      g.offsets[v + 1] = g.offsets[v] + degree[v];
+    g.incidences.resize(g.offsets[nv]);
+    std::vector<std::size_t> fill(g.offsets.begin(), g.offsets.end() - 1);
+    for(std::size_t e = 0; e < ne; ++e) {
+      g.incidences[fill[g.eu[e]]++] = Incidence(g.ev[e], e);
+      g.incidences[fill[g.ev[e]]++] = Incidence(g.eu[e], e);
+    }
+    for(std::size_t v = 0; v < nv; ++v)
+      std::sort(g.incidences.begin() + std::ptrdiff_t(g.offsets[v]), g.incidences.begin() + std::ptrdiff_t(g.offsets[v + 1]));
+    return g;
+  }
+};
+
+/// A chain of trim edges between two corners, or a loop.
+struct Edge_chain
+{
+  std::vector<std::size_t> vertices; // closed: first != last
+  std::vector<std::size_t> edges;    // edges[i] joins vertices[i] and vertices[i+1 (mod n if closed)]
+  bool closed = false;
+};
+
+/// Number of trim edges at every vertex.
+template <class Graph>
+std::vector<std::size_t> trim_degrees(const Graph& g, const std::vector<signed char>& source)
+{
+  std::vector<std::size_t> deg(g.number_of_vertices(), 0);
+  for(std::size_t e = 0; e < g.number_of_edges(); ++e)
+    if(source[e] != no_trim) {
+      ++deg[g.eu[e]];
+      ++deg[g.ev[e]];
+    }
+  return deg;
+}
+
+/// Chains the trim edges (`source[e] != no_trim`) into maximal paths whose
+/// interior vertices have exactly two trim edges; corners are the vertices with
+/// another number of trim edges (DESIGN §3.13 (c)). A path that returns to its
+/// start is closed. Deterministic: corners and edges are visited by index.
+template <class Graph>
+std::vector<Edge_chain> chain_trim_edges(const Graph& g, const std::vector<signed char>& source)
+{
+  const std::vector<std::size_t> deg = trim_degrees(g, source);
+  std::vector<unsigned char> visited(g.number_of_edges(), 0);
+  std::vector<Edge_chain> chains;
+
+  auto walk = [&](std::size_t start, std::size_t first_edge) {
+    Edge_chain c;
+    c.vertices.push_back(start);
+    std::size_t cur = start, e = first_edge;
+    for(;;) {
+      visited[e] = 1;
+      const std::size_t w = g.other(e, cur);
+      c.edges.push_back(e);
+      if(w == start) {
+        c.closed = true;
+        break;
+      }
+      c.vertices.push_back(w);
+      if(deg[w] != 2)
+        break;
+      std::size_t next = Graph::npos;
+      for(auto it = g.begin(w); it != g.end(w); ++it)
+        if(it->second != e && source[it->second] != no_trim)
+          next = it->second;
+      if(next == Graph::npos || visited[next])
+        break;
+      cur = w;
+      e = next;
+    }
+    chains.push_back(std::move(c));
+  };
+
+  for(std::size_t v = 0; v < g.number_of_vertices(); ++v) {
+    if(deg[v] == 2 || deg[v] == 0)
+      continue;
+    for(auto it = g.begin(v); it != g.end(v); ++it)
+      if(source[it->second] != no_trim && !visited[it->second])
+        walk(v, it->second);
+  }
+  for(std::size_t e = 0; e < g.number_of_edges(); ++e) // loops without corners
+    if(source[e] != no_trim && !visited[e])
+      walk((std::min)(g.eu[e], g.ev[e]), e);
+  return chains;
+}
+
+/// Removes open chains of fewer than `min_edges` edges that have a free end (a
+/// vertex with one trim edge), repeatedly, since removing a spur can turn a
+/// corner into an ordinary vertex. Edges whose source is `protected_source`
+/// (the boundary) are never removed. Returns the number of removed edges.
+template <class Graph>
+std::size_t remove_spurs(const Graph& g, std::vector<signed char>& source, std::size_t min_edges,
+                         signed char protected_source)
+{
+  std::size_t removed = 0;
+  for(bool changed = true; changed;) {
+    changed = false;
+    const std::vector<std::size_t> deg = trim_degrees(g, source);
+    for(const Edge_chain& c : chain_trim_edges(g, source)) {
+      if(c.closed || c.edges.size() >= min_edges)
+        continue;
+      if(deg[c.vertices.front()] != 1 && deg[c.vertices.back()] != 1)
+        continue;
+      for(std::size_t e : c.edges)
+        if(source[e] != protected_source) {
+          source[e] = no_trim;
+          ++removed;
+          changed = true;
+        }
+    }
+  }
+  return removed;
+}
+
+/// Closes one-edge gaps. Two free ends (vertices with one trim edge) joined by
+/// a mesh edge get that edge when the three directions (into the first end, the
+/// gap edge, out of the second end) turn by at most `max_turn_deg` each; failing
+/// that, a free end gets the edge that continues it (turn at most
+/// `max_turn_deg`) onto a vertex of another trim curve (a T-junction missed by
+/// one edge). End-to-end gaps win over T gaps, then the straightest; ties by
+/// index. Returns the number of closed gaps. The gap edge takes the source
+/// `gap_source(s1, s2)` of the two pieces.
+template <class Graph, class GapSource>
+std::size_t close_gaps(const Graph& g, std::vector<signed char>& source, double max_turn_deg, GapSource gap_source)
+{
+  std::vector<std::size_t> deg = trim_degrees(g, source);
+  const double cos_max = std::cos(max_turn_deg * std::acos(-1.0) / 180.0);
+  auto direction = [&](std::size_t a, std::size_t b) { // unit vector a -> b
+    std::array<double, 3> d;
+    double n = 0;
+    for(int c = 0; c < 3; ++c) {
+      d[c] = g.point[b][c] - g.point[a][c];
+      n += d[c] * d[c];
+    }
+    n = std::sqrt(n);
+    for(int c = 0; c < 3; ++c)
+      d[c] = n > 0 ? d[c] / n : 0;
+    return d;
+  };
+  auto dot = [](const std::array<double, 3>& a, const std::array<double, 3>& b) {
+    return a[0] * b[0] + a[1] * b[1] + a[2] * b[2];
+  };
+  // The trim neighbour and trim edge of a free end.
+  auto free_end = [&](std::size_t v, std::size_t& nb, std::size_t& te) {
+    for(auto it = g.begin(v); it != g.end(v); ++it)
+      if(source[it->second] != no_trim) {
+        nb = it->first;
+        te = it->second;
+      }
+  };
+  std::size_t closed = 0;
+  for(std::size_t a = 0; a < g.number_of_vertices(); ++a) {
+    if(deg[a] != 1)
+      continue;
+    std::size_t na = 0, ea = 0;
+    free_end(a, na, ea);
+    const std::array<double, 3> ta = direction(na, a);
+    double best = -2;
+    int best_kind = -1; // 1: end to end, 0: T
+    std::size_t best_b = Graph::npos, best_e = Graph::npos, best_eb = Graph::npos;
+    for(auto it = g.begin(a); it != g.end(a); ++it) {
+      const std::size_t b = it->first;
+      if(source[it->second] != no_trim || deg[b] == 0)
+        continue;
+      const std::array<double, 3> tab = direction(a, b);
+      double score = dot(ta, tab);
+      int kind = 0;
+      std::size_t eb = Graph::npos;
+      if(deg[b] == 1) {
+        std::size_t nb = 0;
+        free_end(b, nb, eb);
+        score = (std::min)(score, dot(tab, direction(b, nb)));
+        kind = 1;
+      } else {
+        for(auto jt = g.begin(b); jt != g.end(b); ++jt) // any trim edge at b names its source
+          if(source[jt->second] != no_trim)
+            eb = jt->second;
+      }
+      if(score < cos_max)
+        continue;
+      if(kind > best_kind || (kind == best_kind && score > best)) {
+        best_kind = kind;
+        best = score;
+        best_b = b;
+        best_e = it->second;
+        best_eb = eb;
+      }
+    }
+    if(best_b == Graph::npos)
+      continue;
+    source[best_e] = gap_source(source[ea], source[best_eb]);
+    ++deg[a];
+    ++deg[best_b];
+    ++closed;
+  }
+  return closed;
+}
+
+} // namespace internal
+} // namespace FlowRep
+} // namespace CGAL
+
+#endif // CGAL_FLOWREP_INTERNAL_TRIM_EDGE_GRAPH_H
