@@ -34,9 +34,23 @@ target_link_libraries(FlowRep INTERFACE CGAL::CGAL CGAL::Eigen3_support Boost::g
 target_compile_features(FlowRep INTERFACE cxx_std_17)
 set_target_properties(FlowRep PROPERTIES EXPORT_NAME FlowRep)
 
+# Sanitizers (doc/reliability.md): e.g. -DFLOWREP_SANITIZE=address,undefined.
+# Build-tree only: the flags reach our tests and examples, never the installed package.
 if(FLOWREP_SANITIZE)
-  target_compile_options(FlowRep INTERFACE -fsanitize=${FLOWREP_SANITIZE} -fno-omit-frame-pointer)
-  target_link_options(FlowRep INTERFACE -fsanitize=${FLOWREP_SANITIZE})
+  if(NOT CMAKE_CXX_COMPILER_ID MATCHES "GNU|Clang")
+    message(FATAL_ERROR "FLOWREP_SANITIZE needs GCC or Clang (have ${CMAKE_CXX_COMPILER_ID})")
+  endif()
+  string(REPLACE ";" "," _flowrep_sanitizers "${FLOWREP_SANITIZE}")
+  set(_flowrep_sanitize_flags -fsanitize=${_flowrep_sanitizers} -fno-omit-frame-pointer)
+  if(_flowrep_sanitizers MATCHES "undefined")
+    list(APPEND _flowrep_sanitize_flags -fno-sanitize-recover=undefined)  # UB fails the test
+  endif()
+  target_compile_options(FlowRep INTERFACE "$<BUILD_INTERFACE:${_flowrep_sanitize_flags}>")
+  # Bounds-checked std::vector::operator[] etc.: cheap, and catches what ASan's
+  # redzones miss inside a vector's capacity.
+  target_compile_definitions(FlowRep INTERFACE $<BUILD_INTERFACE:_GLIBCXX_ASSERTIONS>)
+  target_link_options(FlowRep INTERFACE $<BUILD_INTERFACE:-fsanitize=${_flowrep_sanitizers}>)
+  message(STATUS "FlowRep: sanitizers ${_flowrep_sanitizers}")
 endif()
 
 include(FlowRepInstall)

@@ -4,9 +4,18 @@
 find_package(GTest REQUIRED)
 include(GoogleTest)
 
-# flowrep_add_test(<name> <sources>...): a GoogleTest executable registered with ctest.
+# Tests that also run in the sanitizer tree (doc/reliability.md): the SANITIZE
+# keyword labels them `sanitize` and adds them to the target flowrep_sanitize_tests,
+# which is all that cmake/setup.sh builds there. Mark an executable SANITIZE when it
+# runs in a few seconds on small meshes (ASan+UBSan cost 2-3x). A test that runs a
+# program (e.g. flowrep) under sanitizers needs LABELS sanitize and
+#   add_dependencies(flowrep_sanitize_tests <program>)
+add_custom_target(flowrep_sanitize_tests)
+
+# flowrep_add_test(<name> <sources>... [SANITIZE]): a GoogleTest executable registered with ctest.
 function(flowrep_add_test name)
-  add_executable(${name} ${ARGN})
+  cmake_parse_arguments(PARSE_ARGV 1 arg "SANITIZE" "" "")
+  add_executable(${name} ${arg_UNPARSED_ARGUMENTS})
   target_link_libraries(${name} PRIVATE FlowRep::FlowRep GTest::gtest GTest::gtest_main)
   target_include_directories(${name} PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
   target_compile_definitions(${name} PRIVATE
@@ -14,11 +23,38 @@ function(flowrep_add_test name)
     FLOWREP_TEST_DIR="${CMAKE_CURRENT_SOURCE_DIR}"
     FLOWREP_BINARY_DIR="${PROJECT_BINARY_DIR}")
   flowrep_set_warnings(${name})
-  gtest_discover_tests(${name} DISCOVERY_TIMEOUT 120)
+  if(FLOWREP_SANITIZE)   # default ASAN_OPTIONS / UBSAN_OPTIONS, compiled in
+    target_sources(${name} PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/sanitizer_options.cpp)
+  endif()
+  set(properties)
+  if(arg_SANITIZE)
+    set(properties PROPERTIES LABELS sanitize)   # one label: a list would not survive discovery
+    add_dependencies(flowrep_sanitize_tests ${name})
+  endif()
+  gtest_discover_tests(${name} DISCOVERY_TIMEOUT 120 ${properties})
 endfunction()
 
-flowrep_add_test(test_package test_package.cpp)
-flowrep_add_test(test_mesh_context test_mesh_context.cpp)
+flowrep_add_test(test_package test_package.cpp SANITIZE)
+flowrep_add_test(test_mesh_context test_mesh_context.cpp SANITIZE)
+
+# find_package(FlowRep) from a separate project (test/consumer/): install the package
+# component of this build tree into a scratch prefix, then configure, build and run
+# the consumer against it. Needs nothing built here, only configured.
+set(_consumer_prefix ${CMAKE_CURRENT_BINARY_DIR}/consumer/prefix)
+add_test(NAME find_package_install
+  COMMAND ${CMAKE_COMMAND} -DSTEP=install -DBUILD_DIR=${PROJECT_BINARY_DIR}
+          -DPREFIX=${_consumer_prefix} -P ${CMAKE_CURRENT_SOURCE_DIR}/consumer/run_consumer_test.cmake)
+add_test(NAME find_package_consumer
+  COMMAND ${CMAKE_COMMAND} -DSTEP=consumer -DPREFIX=${_consumer_prefix}
+          -DSOURCE_DIR=${CMAKE_CURRENT_SOURCE_DIR}/consumer
+          -DWORK_DIR=${CMAKE_CURRENT_BINARY_DIR}/consumer/build
+          -DGENERATOR=${CMAKE_GENERATOR} -DCXX_COMPILER=${CMAKE_CXX_COMPILER}
+          -DLAUNCHER=${CMAKE_CXX_COMPILER_LAUNCHER} -DVERSION=${PROJECT_VERSION}
+          -P ${CMAKE_CURRENT_SOURCE_DIR}/consumer/run_consumer_test.cmake)
+set_tests_properties(find_package_install PROPERTIES
+  FIXTURES_SETUP flowrep_installed LABELS find_package TIMEOUT 60)
+set_tests_properties(find_package_consumer PROPERTIES
+  FIXTURES_REQUIRED flowrep_installed LABELS find_package TIMEOUT 300)
 
 if(FLOWREP_BUILD_BENCHMARKS)
   add_subdirectory(benchmark)
