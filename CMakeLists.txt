@@ -56,11 +56,13 @@ endif()
 include(FlowRepInstall)
 
 # ---------------------------------------------------------------- consumers
+if(FLOWREP_BUILD_TESTS)
+  enable_testing()   # before examples/: they register smoke tests of their own
+endif()
 if(FLOWREP_BUILD_EXAMPLES)
   add_subdirectory(examples)
 endif()
 if(FLOWREP_BUILD_TESTS)
-  enable_testing()
   add_subdirectory(test)
 endif()
 if(FLOWREP_BUILD_DOC)

@@ -5,3 +5,10 @@ function(flowrep_add_example name)
   target_link_libraries(${name} PRIVATE FlowRep::FlowRep)
   flowrep_set_warnings(${name})
 endfunction()
+
+flowrep_add_example(mesh_context_example mesh_context_example.cpp)
+if(FLOWREP_BUILD_TESTS)   # the README example runs and finds the regular torus
+  add_test(NAME example_mesh_context COMMAND mesh_context_example)
+  set_tests_properties(example_mesh_context PROPERTIES LABELS example
+    PASS_REGULAR_EXPRESSION "^768 quads, mean edge length [0-9.]+, bbox diagonal [0-9.]+, 0 irregular vertices")
+endif()

@@ -59,20 +59,33 @@ class Mesh_context
 public:
   /// \name Types
   /// @{
+
+  /// The vertex point map: `VertexPointMap`, or the mesh's internal `vertex_point` map.
   using Vertex_point_map = typename CGAL::Default::Get<
       VertexPointMap,
       typename boost::property_map<PolygonMesh, CGAL::vertex_point_t>::const_type>::type;
+  /// The point type (value type of `Vertex_point_map`).
   using Point_3 = typename boost::property_traits<Vertex_point_map>::value_type;
+  /// The kernel: `GeomTraits`, or the kernel of `Point_3`.
   using Geom_traits = typename CGAL::Default::Get<
       GeomTraits, typename CGAL::Kernel_traits<Point_3>::Kernel>::type;
+  /// The number type of `Geom_traits`.
   using FT = typename Geom_traits::FT;
+  /// The vector type of `Geom_traits`.
   using Vector_3 = typename Geom_traits::Vector_3;
+  /// Vertex descriptor of `PolygonMesh` (`boost::graph_traits`).
   using vertex_descriptor = typename GT::vertex_descriptor;
+  /// Halfedge descriptor of `PolygonMesh`.
   using halfedge_descriptor = typename GT::halfedge_descriptor;
+  /// Edge descriptor of `PolygonMesh`.
   using edge_descriptor = typename GT::edge_descriptor;
+  /// Face descriptor of `PolygonMesh`.
   using face_descriptor = typename GT::face_descriptor;
+  /// Read-only property map from vertices to dense indices in `[0, number_of_vertices())`.
   using Vertex_index_map = typename CGAL::GetInitializedVertexIndexMap<PolygonMesh>::const_type;
+  /// Read-only property map from edges to dense indices in `[0, number_of_edges())`.
   using Edge_index_map = typename CGAL::GetInitializedEdgeIndexMap<PolygonMesh>::const_type;
+  /// Read-only property map from faces to dense indices in `[0, number_of_faces())`.
   using Face_index_map = typename CGAL::GetInitializedFaceIndexMap<PolygonMesh>::const_type;
   /// Read-only property map from vertices to unit normals.
   using Vertex_normal_map =
@@ -105,9 +118,14 @@ public:
 
   /// \name Access
   /// @{
+
+  /// The mesh this context was computed for.
   const PolygonMesh& mesh() const { return m_mesh; }
+  /// The vertex point map positions are read from.
   Vertex_point_map vertex_point_map() const { return m_vpm; }
+  /// The kernel instance.
   const Geom_traits& geom_traits() const { return m_traits; }
+  /// Position of `v`.
   const Point_3& point(vertex_descriptor v) const { return get(m_vpm, v); }
 
   /// Dense index in `[0, number_of_vertices())`.
@@ -117,8 +135,11 @@ public:
   /// Dense index in `[0, number_of_faces())`.
   std::size_t index(face_descriptor f) const { return get(m_fim, f); }
 
+  /// Number of vertices of the mesh at construction.
   std::size_t number_of_vertices() const { return m_vertex_normals.size(); }
+  /// Number of edges of the mesh at construction.
   std::size_t number_of_edges() const { return m_edge_is_border.size(); }
+  /// Number of faces of the mesh at construction.
   std::size_t number_of_faces() const { return m_face_normals.size(); }
 
   /// Unit area-weighted vertex normal (the null vector at an isolated vertex).
@@ -127,7 +148,9 @@ public:
   const Vector_3& face_normal(face_descriptor f) const { return m_face_normals[index(f)]; }
   /// Face area (magnitude of the Newell vector / 2; exact for planar polygons).
   FT face_area(face_descriptor f) const { return m_face_areas[index(f)]; }
+  /// The vertex normals as a property map (valid while the context lives).
   Vertex_normal_map vertex_normal_map() const { return Vertex_normal_map(m_vertex_normals.cbegin(), m_vim); }
+  /// The face normals as a property map (valid while the context lives).
   Face_normal_map face_normal_map() const { return Face_normal_map(m_face_normals.cbegin(), m_fim); }
 
   /// Number of incident edges.
