@@ -1,17 +1,25 @@
 #!/usr/bin/env bash
 # SPDX-License-Identifier: GPL-3.0-or-later
 # The two set-up commands of README.md, on a fresh Debian 12 machine:
-#   bash cmake/setup.sh run    install what is missing, build (Release), run flowrep
-#                              on every bundled mesh in data/, writing out/<mesh name>/
-#   bash cmake/setup.sh test   install what is missing, build (Release), run all tests (ctest)
-# Environment: BUILD_DIR (default build), OUT_DIR (default out), JOBS (default 2),
-#              CMAKE_ARGS (extra configure arguments).
+#   bash cmake/setup.sh run       install what is missing, build (Release), run flowrep
+#                                 on every bundled mesh in data/, writing out/<mesh name>/
+#   bash cmake/setup.sh test      install what is missing, build (Release), run all tests
+#                                 (ctest), then build the sanitizer tree and run the tests
+#                                 labelled `sanitize` under ASan+UBSan (doc/reliability.md)
+# and one more:
+#   bash cmake/setup.sh sanitize  only the sanitizer part of `test`
+# Environment: BUILD_DIR (default build), ASAN_BUILD_DIR (default build-asan),
+#              OUT_DIR (default out), JOBS (default 2), CMAKE_ARGS (extra configure
+#              arguments for both trees), SANITIZE=0 (skip the sanitizer part of `test`).
+# As root it apt-get installs missing packages; as anyone else it prints the exact
+# install line and exits 1.
 set -euo pipefail
 
 mode="${1:-run}"
 root="$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)"
 build="${BUILD_DIR:-$root/build}"
 out="${OUT_DIR:-$root/out}"
+asan_build="${ASAN_BUILD_DIR:-$root/build-asan}"
 jobs="${JOBS:-2}"   # 2 cores; a CGAL translation unit takes ~2.5 GB to compile
 
 packages=(cmake make g++ libcgal-dev libeigen3-dev libboost-graph-dev libgtest-dev
@@ -36,8 +44,21 @@ install_missing_packages() {
 
 build_release() {
   echo "== configuring and building in $build (Release, $jobs jobs)"
-  cmake -S "$root" -B "$build" -DCMAKE_BUILD_TYPE=Release ${CMAKE_ARGS:-} >/dev/null
+  cmake -S "$root" -B "$build" -DCMAKE_BUILD_TYPE=Release -DFLOWREP_BUILD_DOC=ON \
+        -DFLOWREP_SANITIZE= ${CMAKE_ARGS:-} >/dev/null
   cmake --build "$build" -j "$jobs"
+}
+
+# ASan + UBSan, Debug at -O1 (CGAL assertions on, still fast enough); only the test
+# executables marked SANITIZE in test/CMakeLists.txt are built and run.
+sanitize_tests() {
+  echo "== sanitizer tree $asan_build (address,undefined; Debug -O1, $jobs jobs)"
+  cmake -S "$root" -B "$asan_build" -DCMAKE_BUILD_TYPE=Debug -DCMAKE_CXX_FLAGS_DEBUG="-g -O1" \
+        -DFLOWREP_SANITIZE=address,undefined -DFLOWREP_BUILD_EXAMPLES=OFF -DFLOWREP_BUILD_DOC=OFF \
+        -DCGAL_DO_NOT_WARN_ABOUT_CMAKE_BUILD_TYPE=TRUE ${CMAKE_ARGS:-} >/dev/null
+  cmake --build "$asan_build" -j "$jobs" --target flowrep_sanitize_tests
+  echo "== running the tests labelled 'sanitize' under ASan+UBSan"
+  ctest --test-dir "$asan_build" -L sanitize --output-on-failure -j "$jobs" --no-tests=error
 }
 
 run_on_bundled_meshes() {
@@ -55,6 +76,8 @@ case "$mode" in
   run)  install_missing_packages; build_release; run_on_bundled_meshes ;;
   test) install_missing_packages; build_release
         echo "== running the test suite"
-        ctest --test-dir "$build" --output-on-failure -j "$jobs" ;;
-  *)    echo "usage: bash cmake/setup.sh run|test" >&2; exit 2 ;;
+        ctest --test-dir "$build" --output-on-failure -j "$jobs"
+        if [ "${SANITIZE:-1}" != 0 ]; then sanitize_tests; fi ;;
+  sanitize) install_missing_packages; sanitize_tests ;;
+  *)    echo "usage: bash cmake/setup.sh run|test|sanitize" >&2; exit 2 ;;
 esac
