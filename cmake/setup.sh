@@ -25,6 +25,9 @@ jobs="${JOBS:-2}"   # 2 cores; a CGAL translation unit takes ~2.5 GB to compile
 packages=(cmake make g++ libcgal-dev libeigen3-dev libboost-graph-dev libgtest-dev
           libgmock-dev libbenchmark-dev nlohmann-json3-dev libcli11-dev doxygen ccache)
 
+# "== <what> took N s": CI must stay well under 20 minutes on 2 cores (README).
+since() { echo "== $1 took $((SECONDS - $2)) s"; }
+
 install_missing_packages() {
   local missing=() p
   for p in "${packages[@]}"; do
@@ -46,7 +49,9 @@ build_release() {
   echo "== configuring and building in $build (Release, $jobs jobs)"
   cmake -S "$root" -B "$build" -DCMAKE_BUILD_TYPE=Release -DFLOWREP_BUILD_DOC=ON \
         -DFLOWREP_SANITIZE= ${CMAKE_ARGS:-} >/dev/null
+  local t0=$SECONDS
   cmake --build "$build" -j "$jobs"
+  since "Release build" $t0
 }
 
 # ASan + UBSan, Debug at -O1 (CGAL assertions on, still fast enough); only the test
@@ -56,9 +61,13 @@ sanitize_tests() {
   cmake -S "$root" -B "$asan_build" -DCMAKE_BUILD_TYPE=Debug -DCMAKE_CXX_FLAGS_DEBUG="-g -O1" \
         -DFLOWREP_SANITIZE=address,undefined -DFLOWREP_BUILD_EXAMPLES=OFF -DFLOWREP_BUILD_DOC=OFF \
         -DCGAL_DO_NOT_WARN_ABOUT_CMAKE_BUILD_TYPE=TRUE ${CMAKE_ARGS:-} >/dev/null
+  local t0=$SECONDS
   cmake --build "$asan_build" -j "$jobs" --target flowrep_sanitize_tests
+  since "sanitizer build" $t0
   echo "== running the tests labelled 'sanitize' under ASan+UBSan"
+  t0=$SECONDS
   ctest --test-dir "$asan_build" -L sanitize --output-on-failure -j "$jobs" --no-tests=error
+  since "sanitizer tests" $t0
 }
 
 run_on_bundled_meshes() {
@@ -76,7 +85,9 @@ case "$mode" in
   run)  install_missing_packages; build_release; run_on_bundled_meshes ;;
   test) install_missing_packages; build_release
         echo "== running the test suite"
+        t0=$SECONDS
         ctest --test-dir "$build" --output-on-failure -j "$jobs"
+        since "test suite" $t0
         if [ "${SANITIZE:-1}" != 0 ]; then sanitize_tests; fi ;;
   sanitize) install_missing_packages; sanitize_tests ;;
   *)    echo "usage: bash cmake/setup.sh run|test|sanitize" >&2; exit 2 ;;
