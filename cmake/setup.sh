@@ -21,6 +21,8 @@ build="${BUILD_DIR:-$root/build}"
 out="${OUT_DIR:-$root/out}"
 asan_build="${ASAN_BUILD_DIR:-$root/build-asan}"
 jobs="${JOBS:-2}"   # 2 cores; a CGAL translation unit takes ~2.5 GB to compile
+# ccache hashes absolute paths; relative to the checkout, a fresh clone reuses the cache.
+export CCACHE_BASEDIR="${CCACHE_BASEDIR:-$root}"
 
 packages=(cmake make g++ libcgal-dev libeigen3-dev libboost-graph-dev libgtest-dev
           libgmock-dev libbenchmark-dev nlohmann-json3-dev libcli11-dev doxygen ccache)
