@@ -3,6 +3,8 @@
 #include <CGAL/FlowRep/compute_principal_curvatures.h>
 #include <CGAL/FlowRep/generate_shapes.h>
 
+#include "trim_test_shapes.h"
+
 #include <gtest/gtest.h>
 
 #include <algorithm>
@@ -46,6 +48,60 @@ TEST(PrincipalCurvatures, TorusMatchesAnalytic)
   EXPECT_LT(worst_d2, 2.0);
 }
 
+// CGAL's SVD and the (default) complete orthogonal decomposition solve the same
+// least-squares systems: same minimum-norm solution.
+TEST(PrincipalCurvatures, SolversAgree)
+{
+  FR::shapes::Torus_parameters tp;
+  tp.meridians = 40;
+  tp.parallels = 17;
+  const Mesh mesh = FR::shapes::make_torus(tp);
+  FR::Principal_curvature_options svd;
+  svd.solver = FR::Jet_fitting_solver::SVD;
+  const auto a = FR::compute_principal_curvatures(mesh);
+  const auto b = FR::compute_principal_curvatures(mesh, svd);
+  for(auto v : vertices(mesh)) {
+    EXPECT_NEAR(a.k1(v), b.k1(v), 1e-9);
+    EXPECT_NEAR(a.k2(v), b.k2(v), 1e-9);
+    EXPECT_NEAR(a.b0(v), b.b0(v), 1e-7);
+    EXPECT_NEAR(a.b3(v), b.b3(v), 1e-7);
+    EXPECT_NEAR(std::abs(a.d1(v) * b.d1(v)), 1.0, 1e-9);
+  }
+}
+
+// A fit needs (d+1)(d+2)/2 points: on a component that small every vertex is
+// invalid (and has zero curvature), whatever the rings.
+TEST(PrincipalCurvatures, TooFewPointsAreInvalid)
+{
+  Mesh mesh;
+  auto a = mesh.add_vertex(Kernel::Point_3(0, 0, 0)), b = mesh.add_vertex(Kernel::Point_3(1, 0, 0)),
+       c = mesh.add_vertex(Kernel::Point_3(1, 1, 0.2)), d = mesh.add_vertex(Kernel::Point_3(0, 1, 0));
+  mesh.add_face(a, b, c, d);
+  const auto pc = FR::compute_principal_curvatures(mesh);
+  EXPECT_EQ(pc.number_of_invalid_vertices(), 4u);
+  EXPECT_EQ(pc.k1(a), 0.0);
+  FR::Principal_curvature_options bad;
+  bad.monge_degree = 5;
+  EXPECT_THROW(FR::compute_principal_curvatures(mesh, bad), std::invalid_argument);
+}
+
+// Tangential jitter of 5 % of an edge moves the fitted curvature little.
+TEST(PrincipalCurvatures, JitteredTorusStaysClose)
+{
+  FR::shapes::Torus_parameters tp;
+  const double R = tp.major_radius, r = tp.minor_radius;
+  const Mesh mesh = trim_test::jitter(FR::shapes::make_torus(tp), 0.05);
+  const auto pc = FR::compute_principal_curvatures(mesh);
+  double worst = 0;
+  for(auto v : vertices(mesh)) {
+    const auto& p = mesh.point(v);
+    const double tv = std::atan2(p.z(), std::hypot(p.x(), p.y()) - R);
+    worst = std::max(worst, std::abs(pc.k1(v) + std::cos(tv) / (R + r * std::cos(tv))) * r);
+    worst = std::max(worst, std::abs(pc.k2(v) + 1 / r) * r);
+  }
+  EXPECT_LT(worst, 0.10);
+}
+
 TEST(PrincipalCurvatures, ThreadCountInvariance)
 {
   FR::shapes::Torus_parameters tp;
@@ -73,8 +129,6 @@ TEST(PrincipalCurvatures, ThreadCountInvariance)
 // ---------------------------------------------------------------- trim curves
 #include <CGAL/FlowRep/detect_trim_curves.h>
 #include <CGAL/FlowRep/IO/write_trim_curves_obj.h>
-
-#include "trim_test_shapes.h"
 
 #include <map>
 

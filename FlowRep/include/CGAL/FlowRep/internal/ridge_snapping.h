@@ -119,10 +119,13 @@ bool crest_lines(CGAL::Surface_mesh<CGAL::Epick::Point_3>& tm, const Curvatures&
 
   // Ridges_3 assumes every regular facet is crossed on 0 or 2 edges; under
   // NDEBUG a facet with 1 or 3 crossings reads uninitialized halfedges. That
-  // parity holds when no extremality is exactly 0 and no edge has exactly
-  // orthogonal d1's (both happen on planar or axis-aligned parts, e.g. where a
-  // fit is exact). So: zero extremalities become a positive infinitesimal (the
-  // convention Ridges_3 documents), orthogonal d1's are rotated by 1e-7 rad.
+  // parity holds when no extremality is exactly 0 and no edge has (nearly)
+  // orthogonal d1's: the facet regularity test multiplies the three dot
+  // products in an order whose rounding can flip a near-zero sign. Both happen
+  // on planar or symmetric parts (where a fit is exact). So: zero extremalities
+  // become a positive infinitesimal (the convention Ridges_3 documents), and
+  // the frames at the facets that would break the parity are rotated by a
+  // micro-radian until none does.
   const double tiny = 1e-100;
   for(V v : tm.vertices()) {
     if(b0[v] == 0 || !(std::abs(b0[v]) >= tiny))
@@ -130,42 +133,53 @@ bool crest_lines(CGAL::Surface_mesh<CGAL::Epick::Point_3>& tm, const Curvatures&
     if(b3[v] == 0 || !(std::abs(b3[v]) >= tiny))
       b3[v] = b3[v] < 0 ? -tiny : tiny;
   }
-  for(int pass = 0; pass < 8; ++pass) {
-    bool changed = false;
-    for(TM::Edge_index e : tm.edges()) {
-      const V p = tm.vertex(e, 0), q = tm.vertex(e, 1);
-      if(d1[p] * d1[q] != 0)
-        continue;
-      const V w = std::size_t(p) > std::size_t(q) ? p : q;
-      const double c = std::cos(1e-7 * (pass + 1)), sn = std::sin(1e-7 * (pass + 1));
-      const Vector_3 a = d1[w], b = d2[w];
-      d1[w] = c * a + sn * b;
-      d2[w] = c * b - sn * a;
-      changed = true;
-    }
-    if(!changed)
-      break;
-  }
-  for(TM::Edge_index e : tm.edges()) // give up rather than crash
-    if(d1[tm.vertex(e, 0)] * d1[tm.vertex(e, 1)] == 0)
-      return false;
-  for(TM::Face_index f : tm.faces()) { // the parity itself, as Ridges_3 computes the crossings
+  // Rotates the frame of a vertex by a tiny angle in its tangent plane.
+  auto nudge = [&](V w, double angle) {
+    const double c = std::cos(angle), sn = std::sin(angle);
+    const Vector_3 a = d1[w], b = d2[w];
+    d1[w] = c * a + sn * b;
+    d2[w] = c * b - sn * a;
+  };
+  // A facet Ridges_3 deems regular (its own expression and vertex order, so the
+  // rounding is the same) must have an even number of crossings for both colours.
+  auto facet_is_safe = [&](TM::Face_index f) {
+    const TM::Halfedge_index h1 = tm.halfedge(f), h2 = tm.next(h1), h3 = tm.next(h2);
+    const V v1 = tm.target(h3), v2 = tm.target(h1), v3 = tm.target(h2);
+    if(d1[v1] * d1[v2] * d1[v1] * d1[v3] * d1[v2] * d1[v3] < 0)
+      return true; // irregular: skipped by Ridges_3
     for(int colour = 0; colour < 2; ++colour) {
       int crossed = 0;
-      for(TM::Halfedge_index h : CGAL::halfedges_around_face(tm.halfedge(f), tm)) {
+      for(TM::Halfedge_index h : {h1, h2, h3}) {
         const V p = tm.source(h), q = tm.target(h);
         const double bp = colour == 0 ? b0[p] : b3[p], bq = colour == 0 ? b0[q] : b3[q];
-        crossed += (d1[p] * d1[q]) * bp * bq < 0 ? 1 : 0;
+        const double sign = d1[p] * d1[q] * bp * bq;
+        if(sign == 0)
+          return false; // orthogonal directions or underflow: parity not guaranteed
+        crossed += sign < 0 ? 1 : 0;
       }
-      if(crossed % 2 != 0) {
-        const V v1 = tm.target(tm.halfedge(f)), v2 = tm.target(tm.next(tm.halfedge(f))),
-                v3 = tm.source(tm.halfedge(f));
-        const bool irregular = (d1[v1] * d1[v2]) * (d1[v1] * d1[v3]) * (d1[v2] * d1[v3]) < 0;
-        if(!irregular) // Ridges_3 skips irregular facets before counting
-          return false;
-      }
+      if(crossed % 2 != 0)
+        return false;
     }
+    return true;
+  };
+  bool safe = false;
+  for(int pass = 0; pass < 8 && !safe; ++pass) {
+    safe = true;
+    for(TM::Face_index f : tm.faces())
+      if(!facet_is_safe(f)) {
+        safe = false;
+        const TM::Halfedge_index h = tm.halfedge(f);
+        V w = tm.target(h);
+        for(V u : {tm.source(h), tm.target(tm.next(h))})
+          if(std::size_t(u) > std::size_t(w))
+            w = u;
+        nudge(w, 1e-6 * (pass + 1)); // makes a near-zero dot product clearly signed
+      }
   }
+  if(!safe)
+    for(TM::Face_index f : tm.faces())
+      if(!facet_is_safe(f))
+        return false; // give up rather than let Ridges_3 read uninitialized halfedges
 
   using Scalar_map = decltype(k1);
   using Vector_map = decltype(d1);
