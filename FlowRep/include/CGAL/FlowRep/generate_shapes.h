@@ -335,9 +335,11 @@ inline void fill_disk(Mesh& mesh, const std::vector<Mesh::Vertex_index>& rim, do
     }
 }
 
-inline int disk_rings(double rd, double spacing)
+// Rings between the square and the rim: about 0.4 rd (the mean gap) over the
+// rim spacing 2π rd / sectors, so that the ring quads are nearly square.
+inline int disk_rings(int sectors)
 {
-  return std::max(1, int(std::lround(0.4 * rd / spacing)));
+  return std::max(1, int(std::lround(0.4 * sectors / (2 * pi()))));
 }
 
 // The sector angles start at θ0 = -π/4, so that the cap's square patch is axis aligned.
@@ -350,7 +352,7 @@ inline double sector_start() { return -0.25 * pi(); }
   outside on its right. A sample on the axis becomes a pole with a fan of
   triangles; flat end pieces reaching the axis become `fill_disk()` caps.
 */
-inline Mesh revolve(const Profile& profile, int sectors, double spacing)
+inline Mesh revolve(const Profile& profile, int sectors)
 {
   Mesh mesh;
   Edge_feature_map feat = edge_feature_map(mesh);
@@ -381,11 +383,11 @@ inline Mesh revolve(const Profile& profile, int sectors, double spacing)
     }
   if(profile.bottom_disk()) {
     const Profile_piece& d = profile.pieces.front();
-    fill_disk(mesh, ring.front(), d.p1.r, d.p1.z, theta0, false, disk_rings(d.p1.r, spacing));
+    fill_disk(mesh, ring.front(), d.p1.r, d.p1.z, theta0, false, disk_rings(sectors));
   }
   if(profile.top_disk()) {
     const Profile_piece& d = profile.pieces.back();
-    fill_disk(mesh, ring.back(), d.p0.r, d.p0.z, theta0, true, disk_rings(d.p0.r, spacing));
+    fill_disk(mesh, ring.back(), d.p0.r, d.p0.z, theta0, true, disk_rings(sectors));
   }
   for(std::size_t j = 0; j < samples.size(); ++j)
     if(ring[j].size() > 1 && samples[j].ring != Ring_kind::SMOOTH)
@@ -401,11 +403,11 @@ inline int rows_for(double len, double spacing, int min_rows)
   return std::max(min_rows, int(std::lround(len / spacing)));
 }
 
-inline Generated_shape revolution_shape(std::string name, Profile profile, int sectors, double spacing)
+inline Generated_shape revolution_shape(std::string name, Profile profile, int sectors)
 {
   Generated_shape s;
   s.name = std::move(name);
-  s.mesh = revolve(profile, sectors, spacing);
+  s.mesh = revolve(profile, sectors);
   s.revolution = true;
   s.min_curvature_radius = profile.min_curvature_radius();
   s.min_rounding_rows = profile.min_rounding_rows();
@@ -454,7 +456,7 @@ inline Generated_shape capped_cylinder_shape(const Capped_cylinder_parameters& p
   prof.pieces.push_back(Profile_piece::line({p.radius, -h}, {p.radius, h}));
   prof.pieces.back().rows = rows_for(p.height, sp, 1);
   prof.pieces.push_back(Profile_piece::line({p.radius, h}, {0, h}));
-  return revolution_shape("capped_cylinder", std::move(prof), p.sectors, sp);
+  return revolution_shape("capped_cylinder", std::move(prof), p.sectors);
 }
 
 inline Generated_shape beveled_cylinder_shape(const Beveled_cylinder_parameters& p)
@@ -477,7 +479,7 @@ inline Generated_shape beveled_cylinder_shape(const Beveled_cylinder_parameters&
   prof.pieces.back().rows = 2;
   prof.pieces.back().bevel = true;
   prof.pieces.push_back(Profile_piece::line({p.radius - rb, h}, {0, h}));
-  return revolution_shape("beveled_crease", std::move(prof), p.sectors, sp);
+  return revolution_shape("beveled_crease", std::move(prof), p.sectors);
 }
 
 inline Generated_shape vase_shape(const Vase_parameters& p)
@@ -503,9 +505,14 @@ inline Generated_shape vase_shape(const Vase_parameters& p)
   prof.pieces.push_back(Profile_piece::line(crease, Pz));
   prof.pieces.push_back(Profile_piece::arc(c2, r2, pi() + al, pi()));
   prof.pieces.push_back(Profile_piece::line({p.neck_radius, c2.z}, {p.neck_radius, p.height}));
-  for(std::size_t i = 1; i < prof.pieces.size(); ++i)
-    prof.pieces[i].rows = rows_for(prof.pieces[i].length(), sp, prof.pieces[i].kind == Profile_piece::ARC ? 4 : 1);
-  Generated_shape s = revolution_shape("vase", std::move(prof), p.sectors, sp);
+  // Rows at the local circumferential spacing (mean radius of the piece), so
+  // that the quads are nearly square also on the narrow neck.
+  for(std::size_t i = 1; i < prof.pieces.size(); ++i) {
+    Profile_piece& pc = prof.pieces[i];
+    const double local = sp * 0.5 * (pc.point(0).r + pc.point(1).r) / R;
+    pc.rows = rows_for(pc.length(), local, pc.kind == Profile_piece::ARC ? 4 : 1);
+  }
+  Generated_shape s = revolution_shape("vase", std::move(prof), p.sectors);
   s.closed = false;
   s.border_loops = 1;
   return s;
@@ -522,7 +529,7 @@ inline Generated_shape spheroid_shape(const Spheroid_parameters& p)
       [a, c](double t) { return Rz{a * std::sin(pi() * t), -c * std::cos(pi() * t)}; }));
   const double sp = 2 * pi() * a / p.sectors;
   prof.pieces[0].rows = rows_for(prof.pieces[0].length(), sp, 3);
-  return revolution_shape("spheroid", std::move(prof), p.sectors, sp);
+  return revolution_shape("spheroid", std::move(prof), p.sectors);
 }
 
 inline Generated_shape cylinder_band_shape(const Cylinder_band_parameters& p)
@@ -534,7 +541,7 @@ inline Generated_shape cylinder_band_shape(const Cylinder_band_parameters& p)
   Profile prof;
   prof.pieces.push_back(Profile_piece::line({p.radius, -0.5 * p.height}, {p.radius, 0.5 * p.height}));
   prof.pieces[0].rows = rows_for(p.height, sp, 1);
-  Generated_shape s = revolution_shape("cylinder_band", std::move(prof), p.sectors, sp);
+  Generated_shape s = revolution_shape("cylinder_band", std::move(prof), p.sectors);
   s.closed = false;
   s.border_loops = 2;
   return s;
@@ -554,7 +561,7 @@ inline Generated_shape hyperboloid_band_shape(const Hyperboloid_band_parameters&
   const double rim = a * std::sqrt(1 + h * h / (c * c));
   const double sp = 2 * pi() * 0.5 * (a + rim) / p.sectors;
   prof.pieces[0].rows = rows_for(prof.pieces[0].length(), sp, 1);
-  Generated_shape s = revolution_shape("hyperboloid_band", std::move(prof), p.sectors, sp);
+  Generated_shape s = revolution_shape("hyperboloid_band", std::move(prof), p.sectors);
   s.closed = false;
   s.border_loops = 2;
   return s;
@@ -730,8 +737,8 @@ inline Generated_shape torus_shape(const Torus_parameters& p)
   A closed capped cylinder (axis z, centred at the origin) with sharp 90°
   rims (edges labelled `Edge_feature::CREASE`). The side is gridded by
   meridians and parallels. Each flat cap is a central (sectors/4)²
-  grid of quads on a square of half side R/2, plus round(0.4 R / s) rings of
-  `sectors` quads out to the rim (s = 2πR/sectors): the 4 corners of each
+  grid of quads on a square of half side R/2, plus round(0.4 sectors / 2π)
+  rings of `sectors` quads out to the rim: the 4 corners of each
   central square are valence-3 vertices, so the mesh has 8 irregular
   vertices and only quads. Default: 2304 quads.
   \throws std::invalid_argument on invalid parameters.
@@ -764,7 +771,9 @@ inline Mesh make_beveled_cylinder(const Beveled_cylinder_parameters& p = Beveled
   circle fillet (≥ 4 rows), a vertical wall, one sharp crease (the shoulder,
   where the profile turns inward by `shoulder_angle`), a straight shoulder
   cone, a concave fillet (≥ 4 rows) and a vertical neck ending in the open top
-  boundary (one border loop). Only quads. Default: 2112 quads.
+  boundary (one border loop). Each piece has rows at the local
+  circumferential spacing, so quads are nearly square. Only quads.
+  Default: 2880 quads.
   \throws std::invalid_argument on inconsistent parameters.
 */
 inline Mesh make_vase(const Vase_parameters& p = Vase_parameters())
@@ -1069,12 +1078,16 @@ inline void jitter(Mesh& mesh, double fraction, Shape_random& rng,
     const double len = std::sqrt(step.squared_length());
     if(len > 0.25 * shortest)
       step = step * (0.25 * shortest / len);
-    Point_3 q = p + step;
-    if(project)
-      q = project(q);
-    const double moved = std::sqrt(CGAL::squared_distance(p, q));
-    if(moved > bound && moved > 0) // only the projection can add this (second order)
-      q = p + (q - p) * (bound / moved);
+    Point_3 q = project ? project(p + step) : p + step;
+    // Only the projection can push a move past the bound (second order in
+    // the step): shrink the step and project again.
+    for(int it = 0; it < 8; ++it) {
+      const double moved = std::sqrt(CGAL::squared_distance(p, q));
+      if(moved <= bound)
+        break;
+      step = step * (0.999 * bound / moved);
+      q = project ? project(p + step) : p + step;
+    }
     out.push_back(q);
   }
   for(std::size_t i = 0; i < verts.size(); ++i)
