@@ -8,7 +8,8 @@
 #include <gtest/gtest.h>
 
 #include <algorithm>
-#include <iostream>
+#include <fstream>
+#include <sstream>
 #include <cmath>
 #include <map>
 #include <string>
@@ -316,7 +317,6 @@ TEST_P(Shape, CurvatureAligned)
   const S::Generated_shape s = S::make_shape(ex.name);
   const Alignment a = alignment(s);
   EXPECT_LT(a.mean, 1.0) << ex.name;
-  std::cout << "DIAG align " << ex.name << " mean " << a.mean << " max " << a.max << " measured " << a.measured << "/" << a.edges << "\n";
   EXPECT_LT(a.max, 1.0) << ex.name;
   // The measure is not vacuous: a good share of the edges has defined directions.
   EXPECT_GT(double(a.measured), 0.2 * double(a.edges)) << ex.name;
@@ -372,9 +372,6 @@ TEST_P(Shape, SmoothPartsAreSmoothAtEveryResolution)
       }
     }
     EXPECT_GE(min_radius, 3 * h) << ex.name << " scale " << scale;
-    std::cout << "DIAG " << ex.name << " scale " << scale << " h " << h << " minR(analytic) " << s.min_curvature_radius
-              << " minR(mesh) " << min_radius << " ratio " << min_radius / h << " maxsmooth " << max_smooth
-              << " mincrease " << min_crease << " rows " << s.min_rounding_rows << " faces " << m.number_of_faces() << "\n";
     // A 90° rounding over >= 4 rows turns by <= 22.5° per row.
     EXPECT_LE(max_smooth, 22.5) << ex.name << " scale " << scale;
     if(creases > 0) {
@@ -392,6 +389,44 @@ TEST_P(Shape, SmoothPartsAreSmoothAtEveryResolution)
       EXPECT_NEAR(bevel, 45.0, 0.5);      // the middle ring
       EXPECT_NEAR(bevel_side, 22.5, 0.5); // the two outer rings
     }
+  }
+}
+
+// data/<name>.obj is the default clean shape, written by
+// `make_shapes data` with 17 significant digits (exact round trip).
+TEST_P(Shape, BundledDataMatchesGenerator)
+{
+  const Expected& ex = GetParam();
+  std::ifstream in(std::string(FLOWREP_DATA_DIR) + "/" + ex.name + ".obj");
+  ASSERT_TRUE(in.good()) << "missing data/" << ex.name << ".obj";
+  std::vector<Point_3> pts;
+  std::vector<std::vector<std::size_t>> faces;
+  std::string line;
+  while(std::getline(in, line)) {
+    std::istringstream ls(line);
+    std::string tag;
+    ls >> tag;
+    if(tag == "v") {
+      double x, y, z;
+      ls >> x >> y >> z;
+      pts.emplace_back(x, y, z);
+    } else if(tag == "f") {
+      std::vector<std::size_t> f;
+      std::string tok;
+      while(ls >> tok)
+        f.push_back(std::stoul(tok.substr(0, tok.find('/'))) - 1);
+      faces.push_back(f);
+    }
+  }
+  const S::Generated_shape s = S::make_shape(ex.name);
+  EXPECT_EQ(pts, points(s.mesh)) << "regenerate data/ with: make_shapes data";
+  ASSERT_EQ(faces.size(), s.mesh.number_of_faces());
+  std::size_t i = 0;
+  for(auto f : s.mesh.faces()) {
+    std::vector<std::size_t> g;
+    for(auto v : CGAL::vertices_around_face(s.mesh.halfedge(f), s.mesh))
+      g.push_back(std::size_t(v));
+    ASSERT_EQ(faces[i++], g);
   }
 }
 
@@ -463,7 +498,6 @@ TEST(Perturbation, JitterIsBoundedTangentialAndOnSurface)
           << name;
     }
     EXPECT_LE(max_move, 0.25 * h * (1 + 1e-9)) << name;
-    std::cout << "DIAG jitter " << name << " max " << max_move / h << " mean " << sum / double(clean.mesh.number_of_vertices()) / h << "\n";
     EXPECT_GT(sum / double(clean.mesh.number_of_vertices()), 0.05 * h) << name; // it did move
     EXPECT_TRUE(CGAL::is_valid_polygon_mesh(jit.mesh)) << name;
     EXPECT_TRUE(no_fold(jit.mesh)) << name;
@@ -540,7 +574,6 @@ TEST(Perturbation, HelicalGridIsMisaligned)
     EXPECT_TRUE(no_fold(s.mesh));
     const Alignment a = alignment(s);
     EXPECT_GT(a.mean, 5.0) << name; // about half the edges are at ~20°
-    std::cout << "DIAG helix " << name << " mean " << a.mean << " max " << a.max << "\n";
     EXPECT_NEAR(a.max, 20.0, 1.0) << name;
     for(auto v : s.mesh.vertices())
       ASSERT_LT(std::sqrt(CGAL::squared_distance(s.mesh.point(v), s.project(s.mesh.point(v)))), 1e-9);
