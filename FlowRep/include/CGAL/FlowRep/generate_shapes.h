@@ -688,8 +688,7 @@ inline Generated_shape rounded_box_shape(const Rounded_box_parameters& p)
     if(outside != 2) // flat face or spherical corner (umbilic)
       return d;
     const Vector_3 n(nrm[0], nrm[1], nrm[2]);
-    Vector_3 e(0, 0, 0);
-    e = Vector_3(axis == 0, axis == 1, axis == 2);
+    const Vector_3 e(axis == 0 ? 1.0 : 0.0, axis == 1 ? 1.0 : 0.0, axis == 2 ? 1.0 : 0.0); // fillet axis
     d.defined = true;
     d.d1 = e;
     const Vector_3 t = CGAL::cross_product(n, e);
