@@ -5,3 +5,9 @@ function(flowrep_add_example name)
   target_link_libraries(${name} PRIVATE FlowRep::FlowRep)
   flowrep_set_warnings(${name})
 endfunction()
+
+# The command-line program (DESIGN §6): CLI11 for the options, nlohmann/json for network.json.
+find_package(CLI11 REQUIRED)
+find_package(nlohmann_json 3 REQUIRED)
+flowrep_add_example(flowrep flowrep.cpp)
+target_link_libraries(flowrep PRIVATE CLI11::CLI11 nlohmann_json::nlohmann_json)

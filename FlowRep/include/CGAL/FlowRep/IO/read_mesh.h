@@ -1,0 +1,642 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
+// Copyright (c) 2026 The FlowRep developers.
+#ifndef CGAL_FLOWREP_IO_READ_MESH_H
+#define CGAL_FLOWREP_IO_READ_MESH_H
+
+/// \file read_mesh.h
+/// \ingroup PkgFlowRepRef
+/// Reading and validating the input polygon mesh (pipeline stage 0, DESIGN §2), and writing
+/// a mesh losslessly.
+///
+/// Error reporting: `read_mesh()` never throws for bad input and never crashes; it returns a
+/// `Mesh_read_result` whose `status` names the cause (one `Mesh_read_status` per cause) and
+/// whose `message` says what and where (with the 1-based line for OBJ and OFF files).
+/// On failure the mesh is empty; a half-read mesh is never returned.
+
+#include <CGAL/FlowRep/internal/ascii_mesh_parser.h>
+
+#include <CGAL/IO/OFF.h>
+#include <CGAL/IO/PLY.h>
+#include <CGAL/Kernel_traits.h>
+#include <CGAL/boost/graph/IO/polygon_mesh_io.h>
+#include <CGAL/Polygon_mesh_processing/orient_polygon_soup.h>
+#include <CGAL/Polygon_mesh_processing/polygon_soup_to_polygon_mesh.h>
+#include <CGAL/Polygon_mesh_processing/repair_polygon_soup.h>
+#include <CGAL/boost/graph/iterator.h>
+#include <CGAL/boost/graph/properties.h>
+
+#include <boost/graph/graph_traits.hpp>
+
+#include <algorithm>
+#include <array>
+#include <cctype>
+#include <cmath>
+#include <cstddef>
+#include <filesystem>
+#include <fstream>
+#include <map>
+#include <string>
+#include <system_error>
+#include <utility>
+#include <vector>
+
+namespace CGAL {
+namespace FlowRep {
+
+/// \ingroup PkgFlowRepRef
+/// Why `read_mesh()` rejected a file. Exactly one code per cause.
+enum class Mesh_read_status
+{
+  OK = 0,                  ///< the mesh was read (possibly with warnings, possibly repaired)
+  FILE_NOT_FOUND,          ///< the path does not exist
+  FILE_UNREADABLE,         ///< the path exists but cannot be opened for reading (directory, permissions)
+  UNKNOWN_FORMAT,          ///< the extension is not `.obj`, `.off` or `.ply` (case-insensitive)
+  PARSE_ERROR,             ///< malformed content, or a face index that names no vertex
+  EMPTY_MESH,              ///< the file holds no face
+  NON_FINITE_COORDINATES,  ///< a vertex coordinate is NaN or infinite
+  DEGENERATE_FACE,         ///< a face has < 3 vertices, repeats a vertex, has two vertices at one position, or has zero area
+  NON_MANIFOLD             ///< not a manifold, consistently oriented mesh, and repair was disabled or failed
+};
+
+/// \ingroup PkgFlowRepRef
+/// The enumerator name of `status`, e.g. `"PARSE_ERROR"`.
+inline const char* to_string(Mesh_read_status status)
+{
+  switch(status)
+  {
+    case Mesh_read_status::OK: return "OK";
+    case Mesh_read_status::FILE_NOT_FOUND: return "FILE_NOT_FOUND";
+    case Mesh_read_status::FILE_UNREADABLE: return "FILE_UNREADABLE";
+    case Mesh_read_status::UNKNOWN_FORMAT: return "UNKNOWN_FORMAT";
+    case Mesh_read_status::PARSE_ERROR: return "PARSE_ERROR";
+    case Mesh_read_status::EMPTY_MESH: return "EMPTY_MESH";
+    case Mesh_read_status::NON_FINITE_COORDINATES: return "NON_FINITE_COORDINATES";
+    case Mesh_read_status::DEGENERATE_FACE: return "DEGENERATE_FACE";
+    case Mesh_read_status::NON_MANIFOLD: return "NON_MANIFOLD";
+  }
+  return "UNKNOWN";
+}
+
+/// \ingroup PkgFlowRepRef
+/// Something `read_mesh()` noticed or changed while still returning a usable mesh.
+enum class Mesh_read_warning_code
+{
+  NO_QUADS,                   ///< no face has 4 vertices: FlowRep expects a quad-dominant mesh, and continues
+  ISOLATED_VERTICES_REMOVED,  ///< vertices used by no face were dropped (vertex ids shift)
+  DUPLICATE_VERTICES_MERGED,  ///< distinct vertices at exactly the same position were merged (repair)
+  DUPLICATE_FACES_REMOVED,    ///< faces on the same vertex set were kept once (repair)
+  ORIENTATION_REPAIRED,       ///< some faces were reversed to orient the mesh consistently (repair)
+  NON_MANIFOLD_SPLIT          ///< vertices were duplicated to cut non-manifold edges / vertices apart (repair)
+};
+
+/// \ingroup PkgFlowRepRef
+/// The enumerator name of `code`, e.g. `"NO_QUADS"`.
+inline const char* to_string(Mesh_read_warning_code code)
+{
+  switch(code)
+  {
+    case Mesh_read_warning_code::NO_QUADS: return "NO_QUADS";
+    case Mesh_read_warning_code::ISOLATED_VERTICES_REMOVED: return "ISOLATED_VERTICES_REMOVED";
+    case Mesh_read_warning_code::DUPLICATE_VERTICES_MERGED: return "DUPLICATE_VERTICES_MERGED";
+    case Mesh_read_warning_code::DUPLICATE_FACES_REMOVED: return "DUPLICATE_FACES_REMOVED";
+    case Mesh_read_warning_code::ORIENTATION_REPAIRED: return "ORIENTATION_REPAIRED";
+    case Mesh_read_warning_code::NON_MANIFOLD_SPLIT: return "NON_MANIFOLD_SPLIT";
+  }
+  return "UNKNOWN";
+}
+
+/// \ingroup PkgFlowRepRef
+/// A warning with its human-readable explanation.
+struct Mesh_read_warning
+{
+  Mesh_read_warning_code code;  ///< what happened
+  std::string message;          ///< one sentence, with counts
+};
+
+/// \ingroup PkgFlowRepRef
+/// Repair policy of `read_mesh()` (see doc/design_decisions.md, "Mesh input").
+struct Mesh_read_options
+{
+  /// Type `bool`, default `true`. When the soup is not a valid polygon mesh (or has duplicate
+  /// vertices), try CGAL's soup repair and `orient_polygon_soup()`; when `false` such a file is
+  /// rejected with `Mesh_read_status::NON_MANIFOLD`.
+  bool repair = true;
+  /// Type `bool`, default `true`. Merge distinct vertices with bit-identical coordinates
+  /// (welds seams of files written face by face). Only with `repair`.
+  bool merge_duplicate_vertices = true;
+  /// Type `bool`, default `true`. Accept the repair `orient_polygon_soup()` makes at a
+  /// non-manifold edge or vertex (or a non-orientable strip): it duplicates the vertices
+  /// there, so the surface is cut open along them. When `false`, such a file is rejected
+  /// with `Mesh_read_status::NON_MANIFOLD`, naming the first offending edge or vertex.
+  bool split_non_manifold = true;
+  /// Type `double`, unitless, default `1e-12`. A face is degenerate (zero area) when the norm
+  /// of its vector area is at most this fraction of the square of its longest edge.
+  double degenerate_area_tolerance = 1e-12;
+};
+
+/// \ingroup PkgFlowRepRef
+/// What `read_mesh()` did. `ok()` tells whether the mesh can be used.
+struct Mesh_read_result
+{
+  Mesh_read_status status = Mesh_read_status::OK;  ///< the cause of failure, `OK` on success
+  std::string message;           ///< empty on success; otherwise "<path>: <what>" (with "line N: " when known)
+  std::size_t line = 0;          ///< 1-based line of the offending input in OBJ/OFF files, 0 when unknown
+  std::string format;            ///< "obj", "off" or "ply" once the extension is recognised
+  std::size_t file_vertices = 0; ///< vertices in the file
+  std::size_t file_faces = 0;    ///< faces in the file
+  std::vector<Mesh_read_warning> warnings;  ///< usable-but-noteworthy findings, in the order found
+
+  /// `true` when the mesh differs from the file's faces in file vertex order: isolated
+  /// vertices removed, vertices merged or split, faces removed or reversed.
+  bool repaired = false;
+  /// `true` when mesh vertex i is file vertex i for every i (DESIGN §6). Reversing faces
+  /// keeps it `true`; removing, merging or splitting vertices makes it `false`.
+  bool vertex_ids_match_file = true;
+  /// For every mesh vertex, in `vertices(mesh)` order, the 0-based index of the file vertex
+  /// it comes from (after merging: the first file vertex at that position; after splitting:
+  /// the vertex that was split). Identity when `vertex_ids_match_file`.
+  std::vector<std::size_t> file_vertex_index;
+
+  std::size_t removed_isolated_vertices = 0;  ///< vertices used by no face, dropped
+  std::size_t merged_vertices = 0;            ///< vertices removed by merging duplicates
+  std::size_t removed_duplicate_faces = 0;    ///< duplicate faces removed
+  std::size_t reversed_faces = 0;             ///< faces whose orientation was reversed
+  std::size_t non_manifold_edges = 0;         ///< non-manifold edges found by the orientation step
+  std::size_t non_manifold_vertices = 0;      ///< non-manifold vertices found by the orientation step
+  std::size_t split_vertices = 0;             ///< vertex copies added to cut them apart
+
+  /// `true` when the mesh was read (status `OK`).
+  bool ok() const { return status == Mesh_read_status::OK; }
+  /// `true` when a warning with `code` was issued.
+  bool has_warning(Mesh_read_warning_code code) const
+  {
+    return std::any_of(warnings.begin(), warnings.end(),
+                       [code](const Mesh_read_warning& w) { return w.code == code; });
+  }
+};
+
+namespace internal {
+
+inline std::string lower_extension(const std::string& path)
+{
+  std::string ext = std::filesystem::path(path).extension().string();
+  if(!ext.empty() && ext[0] == '.')
+    ext.erase(0, 1);
+  for(char& c : ext)
+    c = static_cast<char>(std::tolower(static_cast<unsigned char>(c)));
+  return ext;
+}
+
+inline Mesh_read_result& set_error(Mesh_read_result& r, const std::string& path, Mesh_read_status status,
+                                   const std::string& what, std::size_t line = 0)
+{
+  r.status = status;
+  r.line = line;
+  r.message = path + ": " + what;
+  return r;
+}
+
+// Collects what orient_polygon_soup() found (the visitor is copied, so it points to the record).
+struct Orientation_record
+{
+  std::size_t reversed = 0;
+  std::vector<std::array<std::size_t, 3> > non_manifold_edges;  // (i, j, number of faces)
+  std::vector<std::pair<std::size_t, std::size_t> > non_manifold_vertices; // (v, number of fans)
+  std::size_t duplicated = 0;
+};
+
+struct Recording_orientation_visitor : public CGAL::Polygon_mesh_processing::Default_orientation_visitor
+{
+  Orientation_record* record;
+  explicit Recording_orientation_visitor(Orientation_record* r = nullptr) : record(r) {}
+  void non_manifold_edge(std::size_t i, std::size_t j, std::size_t n)
+  {
+    // Reported once per incident face side; keep each edge once.
+    const std::array<std::size_t, 3> e{{(std::min)(i, j), (std::max)(i, j), n}};
+    if(std::find(record->non_manifold_edges.begin(), record->non_manifold_edges.end(), e) ==
+       record->non_manifold_edges.end())
+      record->non_manifold_edges.push_back(e);
+  }
+  void non_manifold_vertex(std::size_t v, std::size_t fans) { record->non_manifold_vertices.emplace_back(v, fans); }
+  void duplicated_vertex(std::size_t, std::size_t) { ++record->duplicated; }
+  void polygon_orientation_reversed(std::size_t) { ++record->reversed; }
+};
+
+template <typename Point>
+std::array<double, 3> to_double_array(const Point& p)
+{
+  return {{CGAL::to_double(p.x()), CGAL::to_double(p.y()), CGAL::to_double(p.z())}};
+}
+
+// "face 12 (line 40)" or "face 12".
+inline std::string face_label(std::size_t f, const std::vector<std::size_t>& face_lines)
+{
+  std::string s = "face " + std::to_string(f);
+  if(f < face_lines.size())
+    s += " (line " + std::to_string(face_lines[f]) + ")";
+  return s;
+}
+
+// Checks finiteness, index ranges and face degeneracy (everything but topology).
+template <typename Point>
+bool validate_soup(const std::vector<Point>& points, const std::vector<std::vector<std::size_t> >& faces,
+                   const std::vector<std::size_t>& point_lines, const std::vector<std::size_t>& face_lines,
+                   const Mesh_read_options& options, const std::string& path, Mesh_read_result& r)
+{
+  auto line_of = [](std::size_t i, const std::vector<std::size_t>& lines) -> std::size_t {
+    return i < lines.size() ? lines[i] : 0;
+  };
+  if(faces.empty())
+  {
+    set_error(r, path, Mesh_read_status::EMPTY_MESH,
+              "the file has no faces (" + std::to_string(points.size()) + " vertices)");
+    return false;
+  }
+  for(std::size_t i = 0; i < points.size(); ++i)
+  {
+    const std::array<double, 3> c = to_double_array(points[i]);
+    if(!std::isfinite(c[0]) || !std::isfinite(c[1]) || !std::isfinite(c[2]))
+    {
+      set_error(r, path, Mesh_read_status::NON_FINITE_COORDINATES,
+                "vertex " + std::to_string(i) + " has a non-finite coordinate", line_of(i, point_lines));
+      return false;
+    }
+  }
+  for(std::size_t f = 0; f < faces.size(); ++f)
+  {
+    const std::vector<std::size_t>& face = faces[f];
+    const std::size_t line = line_of(f, face_lines);
+    const std::string label = face_label(f, face_lines);
+    for(std::size_t v : face)
+      if(v >= points.size())
+      {
+        set_error(r, path, Mesh_read_status::PARSE_ERROR,
+                  label + " references vertex " + std::to_string(v) + " but there are only " +
+                  std::to_string(points.size()) + " vertices", line);
+        return false;
+      }
+    if(face.size() < 3)
+    {
+      set_error(r, path, Mesh_read_status::DEGENERATE_FACE,
+                label + " has only " + std::to_string(face.size()) + " vertices", line);
+      return false;
+    }
+    for(std::size_t a = 0; a < face.size(); ++a)
+      for(std::size_t b = a + 1; b < face.size(); ++b)
+      {
+        if(face[a] == face[b])
+        {
+          set_error(r, path, Mesh_read_status::DEGENERATE_FACE,
+                    label + " uses vertex " + std::to_string(face[a]) + " twice", line);
+          return false;
+        }
+        if(points[face[a]] == points[face[b]])
+        {
+          set_error(r, path, Mesh_read_status::DEGENERATE_FACE,
+                    label + " has vertices " + std::to_string(face[a]) + " and " + std::to_string(face[b]) +
+                    " at the same position", line);
+          return false;
+        }
+      }
+    // Vector area (sum of p_i x p_{i+1}, relative to p_0) against the longest edge squared.
+    const std::array<double, 3> p0 = to_double_array(points[face[0]]);
+    std::array<double, 3> area{{0, 0, 0}};
+    double longest2 = 0;
+    for(std::size_t k = 0; k < face.size(); ++k)
+    {
+      const std::array<double, 3> a = to_double_array(points[face[k]]);
+      const std::array<double, 3> b = to_double_array(points[face[(k + 1) % face.size()]]);
+      const double ax = a[0] - p0[0], ay = a[1] - p0[1], az = a[2] - p0[2];
+      const double bx = b[0] - p0[0], by = b[1] - p0[1], bz = b[2] - p0[2];
+      area[0] += ay * bz - az * by;
+      area[1] += az * bx - ax * bz;
+      area[2] += ax * by - ay * bx;
+      const double ex = b[0] - a[0], ey = b[1] - a[1], ez = b[2] - a[2];
+      longest2 = (std::max)(longest2, ex * ex + ey * ey + ez * ez);
+    }
+    const double area_norm = 0.5 * std::sqrt(area[0] * area[0] + area[1] * area[1] + area[2] * area[2]);
+    if(!(area_norm > options.degenerate_area_tolerance * longest2))
+    {
+      set_error(r, path, Mesh_read_status::DEGENERATE_FACE, label + " has zero area", line);
+      return false;
+    }
+  }
+  return true;
+}
+
+inline void warn(Mesh_read_result& r, Mesh_read_warning_code code, const std::string& message)
+{
+  r.warnings.push_back(Mesh_read_warning{code, message});
+}
+
+// Reads the file into a soup; false (with r set) on failure.
+template <typename Point>
+bool read_soup(const std::string& path, const std::string& ext, std::vector<Point>& points,
+               std::vector<std::vector<std::size_t> >& faces, std::vector<std::size_t>& point_lines,
+               std::vector<std::size_t>& face_lines, Mesh_read_result& r)
+{
+  if(ext == "obj" || ext == "off")
+  {
+    std::ifstream in(path, std::ios::binary);
+    Ascii_soup soup = (ext == "obj") ? parse_obj(in) : parse_off(in);
+    if(in.bad())
+    {
+      set_error(r, path, Mesh_read_status::FILE_UNREADABLE, "read error");
+      return false;
+    }
+    if(soup.status == Ascii_parse_status::BINARY_OFF)
+    {
+      // Binary OFF: CGAL's scanner; no line numbers.
+      if(!CGAL::IO::read_OFF(path, points, faces))
+      {
+        set_error(r, path, Mesh_read_status::PARSE_ERROR, "malformed binary OFF file");
+        return false;
+      }
+      return true;
+    }
+    if(soup.status != Ascii_parse_status::OK)
+    {
+      set_error(r, path,
+                soup.status == Ascii_parse_status::NON_FINITE_COORDINATES ? Mesh_read_status::NON_FINITE_COORDINATES
+                                                                           : Mesh_read_status::PARSE_ERROR,
+                soup.message, soup.line);
+      return false;
+    }
+    points.reserve(soup.points.size());
+    for(const std::array<double, 3>& c : soup.points)
+      points.push_back(Point(c[0], c[1], c[2]));
+    faces = std::move(soup.faces);
+    point_lines = std::move(soup.point_lines);
+    face_lines = std::move(soup.face_lines);
+    return true;
+  }
+  // PLY (ASCII or binary): CGAL's reader; it gives no line numbers.
+  if(!CGAL::IO::read_PLY(path, points, faces))
+  {
+    set_error(r, path, Mesh_read_status::PARSE_ERROR, "not a valid PLY polygon file");
+    return false;
+  }
+  return true;
+}
+
+// Removes vertices used by no face, keeping file order; fills r.file_vertex_index.
+template <typename Point>
+void remove_isolated_vertices(std::vector<Point>& points, std::vector<std::vector<std::size_t> >& faces,
+                              Mesh_read_result& r)
+{
+  std::vector<char> used(points.size(), 0);
+  for(const auto& face : faces)
+    for(std::size_t v : face)
+      used[v] = 1;
+  std::vector<std::size_t> new_index(points.size(), 0);
+  std::vector<Point> kept;
+  kept.reserve(points.size());
+  r.file_vertex_index.clear();
+  for(std::size_t i = 0; i < points.size(); ++i)
+    if(used[i])
+    {
+      new_index[i] = kept.size();
+      kept.push_back(points[i]);
+      r.file_vertex_index.push_back(i);
+    }
+  r.removed_isolated_vertices = points.size() - kept.size();
+  if(r.removed_isolated_vertices == 0)
+    return;
+  for(auto& face : faces)
+    for(std::size_t& v : face)
+      v = new_index[v];
+  points.swap(kept);
+  warn(r, Mesh_read_warning_code::ISOLATED_VERTICES_REMOVED,
+       std::to_string(r.removed_isolated_vertices) + " vertices used by no face were removed");
+}
+
+template <typename Point>
+bool has_duplicate_points(const std::vector<Point>& points)
+{
+  std::vector<std::array<double, 3> > c;
+  c.reserve(points.size());
+  for(const Point& p : points)
+    c.push_back(to_double_array(p));
+  std::sort(c.begin(), c.end());
+  return std::adjacent_find(c.begin(), c.end()) != c.end();
+}
+
+// Repair path: merge duplicates, orient, split non-manifold simplices (CGAL PMP).
+template <typename Point>
+bool repair_soup(std::vector<Point>& points, std::vector<std::vector<std::size_t> >& faces, bool merge_points,
+                 const Mesh_read_options& options, const std::string& path, Mesh_read_result& r)
+{
+  namespace PMP = CGAL::Polygon_mesh_processing;
+  // Position -> first (lowest) file vertex there, to trace every repaired vertex back to the file.
+  std::map<std::array<double, 3>, std::size_t> file_vertex_at;
+  for(std::size_t i = 0; i < points.size(); ++i)
+    file_vertex_at.emplace(to_double_array(points[i]), r.file_vertex_index[i]);
+
+  if(merge_points)
+  {
+    r.merged_vertices = PMP::merge_duplicate_points_in_polygon_soup(points, faces);
+    if(r.merged_vertices > 0)
+      warn(r, Mesh_read_warning_code::DUPLICATE_VERTICES_MERGED,
+           std::to_string(r.merged_vertices) + " vertices at the position of another vertex were merged into it");
+  }
+  r.removed_duplicate_faces = PMP::merge_duplicate_polygons_in_polygon_soup(points, faces);
+  if(r.removed_duplicate_faces > 0)
+    warn(r, Mesh_read_warning_code::DUPLICATE_FACES_REMOVED,
+         std::to_string(r.removed_duplicate_faces) + " duplicate faces were removed");
+
+  Orientation_record record;
+  const std::vector<Point> points_before_split = points;
+  PMP::orient_polygon_soup(points, faces, CGAL::parameters::visitor(Recording_orientation_visitor(&record)));
+  r.reversed_faces = record.reversed;
+  r.non_manifold_edges = record.non_manifold_edges.size();
+  r.non_manifold_vertices = record.non_manifold_vertices.size();
+  r.split_vertices = record.duplicated;
+
+  auto file_id = [&](std::size_t soup_id) {
+    return std::to_string(file_vertex_at.at(to_double_array(points_before_split[soup_id])));
+  };
+  if(record.duplicated > 0 && !options.split_non_manifold)
+  {
+    std::string what;
+    if(!record.non_manifold_edges.empty())
+    {
+      const auto& e = record.non_manifold_edges.front();
+      what = "the edge between vertices " + file_id(e[0]) + " and " + file_id(e[1]) + " has " +
+             std::to_string(e[2]) + " faces";
+    }
+    else if(!record.non_manifold_vertices.empty())
+    {
+      const auto& v = record.non_manifold_vertices.front();
+      what = "vertex " + file_id(v.first) + " joins " + std::to_string(v.second) +
+             " separate fans of faces";
+    }
+    else
+      what = "the faces cannot be oriented consistently (non-orientable surface)";
+    set_error(r, path, Mesh_read_status::NON_MANIFOLD,
+              "non-manifold: " + what + " (" + std::to_string(r.non_manifold_edges) + " non-manifold edges, " +
+              std::to_string(r.non_manifold_vertices) + " non-manifold vertices); splitting is disabled");
+    return false;
+  }
+  if(!PMP::is_polygon_soup_a_polygon_mesh(faces))
+  {
+    set_error(r, path, Mesh_read_status::NON_MANIFOLD,
+              "non-manifold: the faces do not form a manifold polygon mesh even after repair");
+    return false;
+  }
+  if(r.reversed_faces > 0)
+    warn(r, Mesh_read_warning_code::ORIENTATION_REPAIRED,
+         std::to_string(r.reversed_faces) + " faces were reversed to orient the mesh consistently");
+  if(r.split_vertices > 0)
+    warn(r, Mesh_read_warning_code::NON_MANIFOLD_SPLIT,
+         std::to_string(r.non_manifold_edges) + " non-manifold edges and " +
+         std::to_string(r.non_manifold_vertices) + " non-manifold vertices were cut apart by adding " +
+         std::to_string(r.split_vertices) + " vertex copies");
+
+  r.file_vertex_index.clear();
+  for(const Point& p : points)
+    r.file_vertex_index.push_back(file_vertex_at.at(to_double_array(p)));
+  return true;
+}
+
+} // namespace internal
+
+/// \ingroup PkgFlowRepRef
+/// Reads an OBJ, OFF or PLY polygon mesh (chosen by the extension, case-insensitive) into
+/// `mesh`, keeping quads and n-gons as they are.
+///
+/// Steps: the file is read as a polygon soup (own strict parser for ASCII OBJ and OFF, giving
+/// line numbers; CGAL's reader for PLY and binary OFF); coordinates, face indices and face
+/// shapes are validated; vertices used by no face are dropped. If the soup is a valid polygon
+/// mesh (`is_polygon_soup_a_polygon_mesh()`) and has no duplicate vertices, the mesh is built
+/// directly. Otherwise, if `options.repair`, duplicate vertices and faces are merged,
+/// `orient_polygon_soup()` orients the faces and cuts non-manifold edges and vertices apart
+/// (subject to `options.split_non_manifold`), and the result is checked again; if it still is
+/// no polygon mesh, the file is rejected. What was changed is in the result (`repaired`,
+/// `vertex_ids_match_file`, `file_vertex_index`, `warnings`).
+///
+/// \tparam PolygonMesh a model of `MutableFaceGraph`, default constructible and move
+///         assignable, with an internal `vertex_point` property, e.g.
+///         `CGAL::Surface_mesh<CGAL::Epick::Point_3>`.
+/// \param path the file to read
+/// \param mesh receives the mesh; it is replaced (emptied first), and empty on failure
+/// \param options the repair policy
+/// \return the status (`ok()`), an error message and the repair report. No exception is
+///         thrown for bad input.
+template <typename PolygonMesh>
+Mesh_read_result read_mesh(const std::string& path, PolygonMesh& mesh,
+                           const Mesh_read_options& options = Mesh_read_options())
+{
+  typedef typename boost::property_map<PolygonMesh, CGAL::vertex_point_t>::type Vertex_point_map;
+  typedef typename boost::property_traits<Vertex_point_map>::value_type Point;
+
+  mesh = PolygonMesh();
+  Mesh_read_result r;
+
+  std::error_code ec;
+  const std::filesystem::path fs_path(path);
+  if(!std::filesystem::exists(fs_path, ec))
+    return internal::set_error(r, path, Mesh_read_status::FILE_NOT_FOUND, "no such file");
+  if(std::filesystem::is_directory(fs_path, ec))
+    return internal::set_error(r, path, Mesh_read_status::FILE_UNREADABLE, "is a directory, not a file");
+  {
+    std::ifstream probe(path, std::ios::binary);
+    if(!probe)
+      return internal::set_error(r, path, Mesh_read_status::FILE_UNREADABLE, "cannot be opened for reading");
+  }
+
+  const std::string ext = internal::lower_extension(path);
+  if(ext != "obj" && ext != "off" && ext != "ply")
+    return internal::set_error(r, path, Mesh_read_status::UNKNOWN_FORMAT,
+                               (ext.empty() ? std::string("no file extension") : "unknown format '." + ext + "'") +
+                               " (supported: .obj, .off, .ply)");
+  r.format = ext;
+
+  std::vector<Point> points;
+  std::vector<std::vector<std::size_t> > faces;
+  std::vector<std::size_t> point_lines, face_lines;
+  if(!internal::read_soup(path, ext, points, faces, point_lines, face_lines, r))
+    return r;
+  r.file_vertices = points.size();
+  r.file_faces = faces.size();
+  if(!internal::validate_soup(points, faces, point_lines, face_lines, options, path, r))
+    return r;
+
+  internal::remove_isolated_vertices(points, faces, r);
+
+  namespace PMP = CGAL::Polygon_mesh_processing;
+  const bool merge = options.repair && options.merge_duplicate_vertices && internal::has_duplicate_points(points);
+  if(merge || !PMP::is_polygon_soup_a_polygon_mesh(faces))
+  {
+    if(!options.repair)
+      return internal::set_error(r, path, Mesh_read_status::NON_MANIFOLD,
+                                 "non-manifold: the faces do not form a manifold, consistently oriented polygon "
+                                 "mesh, and repair is disabled");
+    if(!internal::repair_soup(points, faces, merge, options, path, r))
+      return r;
+  }
+
+  PolygonMesh built;
+  PMP::polygon_soup_to_polygon_mesh(points, faces, built);
+  mesh = std::move(built);
+
+  r.repaired = r.removed_isolated_vertices > 0 || r.merged_vertices > 0 || r.removed_duplicate_faces > 0 ||
+               r.reversed_faces > 0 || r.split_vertices > 0;
+  r.vertex_ids_match_file = r.file_vertex_index.size() == r.file_vertices;
+  for(std::size_t i = 0; r.vertex_ids_match_file && i < r.file_vertex_index.size(); ++i)
+    r.vertex_ids_match_file = r.file_vertex_index[i] == i;
+
+  std::size_t quads = 0;
+  for(const std::vector<std::size_t>& face : faces)
+    quads += face.size() == 4 ? 1 : 0;
+  if(quads == 0)
+    internal::warn(r, Mesh_read_warning_code::NO_QUADS,
+                   "the mesh has no quads (" + std::to_string(faces.size()) +
+                   " faces): FlowRep expects a quad-dominant mesh; continuing");
+  return r;
+}
+
+/// \ingroup PkgFlowRepRef
+/// Options of `write_mesh()`.
+struct Mesh_write_options
+{
+  /// Type `int`, default `17`: significant digits of ASCII coordinates (17 round-trips doubles exactly).
+  int stream_precision = 17;
+  /// Type `bool`, default `false`: write binary PLY instead of ASCII PLY (`.ply` only).
+  bool binary_ply = false;
+};
+
+/// \ingroup PkgFlowRepRef
+/// Writes `mesh` as OBJ, OFF or PLY (by the extension, case-insensitive), keeping n-gons,
+/// with `stream_precision(17)` so that `read_mesh()` gets the same coordinates back.
+/// \return `false` for an unknown extension or when the file cannot be written.
+template <typename PolygonMesh>
+bool write_mesh(const std::string& path, const PolygonMesh& mesh,
+                const Mesh_write_options& options = Mesh_write_options())
+{
+  const std::string ext = internal::lower_extension(path);
+  const auto np = CGAL::parameters::stream_precision(options.stream_precision);
+  if(ext == "obj" || ext == "off")
+  {
+    std::ofstream out(path);
+    if(!out)
+      return false;
+    const bool ok = (ext == "obj") ? CGAL::IO::write_OBJ(out, mesh, np) : CGAL::IO::write_OFF(out, mesh, np);
+    out.close();
+    return ok && !out.fail();
+  }
+  if(ext == "ply")
+  {
+    std::ofstream out(path, std::ios::binary);
+    if(!out)
+      return false;
+    const bool ok = CGAL::IO::write_PLY(out, mesh, np.use_binary_mode(options.binary_ply));
+    out.close();
+    return ok && !out.fail();
+  }
+  return false;
+}
+
+} // namespace FlowRep
+} // namespace CGAL
+
+#endif // CGAL_FLOWREP_IO_READ_MESH_H

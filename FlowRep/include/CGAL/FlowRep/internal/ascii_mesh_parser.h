@@ -1,0 +1,345 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
+// Copyright (c) 2026 The FlowRep developers.
+#ifndef CGAL_FLOWREP_INTERNAL_ASCII_MESH_PARSER_H
+#define CGAL_FLOWREP_INTERNAL_ASCII_MESH_PARSER_H
+
+/// \file ascii_mesh_parser.h
+/// Strict line-based parsers for ASCII OBJ and OFF polygon soups, used by
+/// `CGAL::FlowRep::read_mesh()`. They exist because the CGAL 5.5.1 OBJ reader
+/// accepts a face index one past the last vertex, truncates a face at a
+/// malformed index (`f 1 2 x` becomes a 2-gon), drops every index after a TAB,
+/// and neither reader says on which line a file is broken.
+
+#include <array>
+#include <cmath>
+#include <cerrno>
+#include <cstddef>
+#include <cstdlib>
+#include <istream>
+#include <limits>
+#include <set>
+#include <sstream>
+#include <string>
+#include <vector>
+
+namespace CGAL {
+namespace FlowRep {
+namespace internal {
+
+/// What went wrong while parsing; mirrors the parse-level codes of `Mesh_read_status`.
+enum class Ascii_parse_status { OK, PARSE_ERROR, NON_FINITE_COORDINATES, BINARY_OFF };
+
+/// A polygon soup in file order, with the 1-based line of every vertex and face.
+struct Ascii_soup
+{
+  std::vector<std::array<double, 3> > points;
+  std::vector<std::vector<std::size_t> > faces;
+  std::vector<std::size_t> point_lines;
+  std::vector<std::size_t> face_lines;
+
+  Ascii_parse_status status = Ascii_parse_status::OK;
+  std::size_t line = 0;        // offending line (1-based), 0 if none
+  std::string message;         // empty when OK
+};
+
+inline std::vector<std::string> split_tokens(const std::string& line)
+{
+  std::vector<std::string> tokens;
+  std::istringstream iss(line);
+  std::string t;
+  while(iss >> t)
+    tokens.push_back(t);
+  return tokens;
+}
+
+// Strips a trailing '\r' (Windows line ends) and everything from '#' on.
+inline std::string strip_comment(std::string line)
+{
+  if(!line.empty() && line.back() == '\r')
+    line.pop_back();
+  const std::size_t hash = line.find('#');
+  if(hash != std::string::npos)
+    line.erase(hash);
+  return line;
+}
+
+// Whole-token conversion; accepts "nan"/"inf" (reported separately as non-finite).
+inline bool parse_double(const std::string& token, double& value)
+{
+  if(token.empty())
+    return false;
+  const char* begin = token.c_str();
+  char* end = nullptr;
+  errno = 0;
+  value = std::strtod(begin, &end);
+  if(end != begin + token.size())
+    return false;
+  if(errno == ERANGE && std::isfinite(value))  // underflow to (sub)normal: fine
+    errno = 0;
+  if(errno == ERANGE)                           // overflow: treat as infinite
+    value = std::numeric_limits<double>::infinity();
+  return true;
+}
+
+inline bool parse_long(const std::string& token, long long& value)
+{
+  if(token.empty())
+    return false;
+  const char* begin = token.c_str();
+  char* end = nullptr;
+  errno = 0;
+  value = std::strtoll(begin, &end, 10);
+  return end == begin + token.size() && errno == 0;
+}
+
+inline bool fail(Ascii_soup& soup, Ascii_parse_status status, std::size_t line, const std::string& what)
+{
+  soup.status = status;
+  soup.line = line;
+  soup.message = "line " + std::to_string(line) + ": " + what;
+  return false;
+}
+
+// Parses x y z from tokens[first..]; reports non-numeric and non-finite values.
+inline bool parse_point(Ascii_soup& soup, const std::vector<std::string>& tokens, std::size_t first,
+                        bool homogeneous, std::size_t line, const char* what)
+{
+  const std::size_t needed = homogeneous ? 4 : 3;
+  if(tokens.size() < first + needed)
+    return fail(soup, Ascii_parse_status::PARSE_ERROR, line,
+                std::string(what) + " needs " + std::to_string(needed) + " coordinates, found " +
+                std::to_string(tokens.size() - first));
+  std::array<double, 4> c{{0, 0, 0, 1}};
+  for(std::size_t k = 0; k < needed; ++k)
+  {
+    if(!parse_double(tokens[first + k], c[k]))
+      return fail(soup, Ascii_parse_status::PARSE_ERROR, line,
+                  std::string(what) + " coordinate '" + tokens[first + k] + "' is not a number");
+    if(!std::isfinite(c[k]))
+      return fail(soup, Ascii_parse_status::NON_FINITE_COORDINATES, line,
+                  std::string(what) + " " + std::to_string(soup.points.size()) +
+                  " has a non-finite coordinate '" + tokens[first + k] + "'");
+  }
+  if(homogeneous)
+  {
+    if(c[3] == 0)
+      return fail(soup, Ascii_parse_status::NON_FINITE_COORDINATES, line,
+                  std::string(what) + " " + std::to_string(soup.points.size()) +
+                  " has homogeneous weight 0 (a point at infinity)");
+    c[0] /= c[3]; c[1] /= c[3]; c[2] /= c[3];
+  }
+  soup.points.push_back({{c[0], c[1], c[2]}});
+  soup.point_lines.push_back(line);
+  return true;
+}
+
+inline bool is_ignored_obj_statement(const std::string& s)
+{
+  // Valid OBJ statements that carry nothing FlowRep uses (same list as CGAL's reader).
+  static const std::set<std::string> ignored = {
+    "vt", "vn", "vp", "l", "p", "o", "g", "s", "mg", "usemtl", "mtllib", "bevel", "lod", "ctech",
+    "c_interp", "usemap", "maplib", "stech", "d_interp", "shadow_obj", "trace_obj", "cstype", "deg",
+    "step", "bmat", "con", "curv", "curv2", "surf", "parm", "trim", "hole", "scrv", "sp", "end",
+    "bsp", "bzp", "cdc", "cdp", "res"};
+  return ignored.count(s) > 0;
+}
+
+/// Parses an ASCII OBJ stream: `v x y z [w | r g b]`, `f i[/t][/n] ...` with 1-based or
+/// negative (relative) indices; other known statements are skipped; anything else is an error.
+inline Ascii_soup parse_obj(std::istream& in)
+{
+  Ascii_soup soup;
+  std::string raw;
+  std::size_t line = 0;
+  std::vector<std::pair<std::size_t, long long> > forward_refs; // (face, 1-based index) to check at the end
+  while(std::getline(in, raw))
+  {
+    ++line;
+    const std::vector<std::string> tokens = split_tokens(strip_comment(raw));
+    if(tokens.empty())
+      continue;
+    const std::string& s = tokens[0];
+    if(s == "v")
+    {
+      if(!parse_point(soup, tokens, 1, false, line, "vertex"))
+        return soup;
+    }
+    else if(s == "f")
+    {
+      std::vector<std::size_t> face;
+      for(std::size_t k = 1; k < tokens.size(); ++k)
+      {
+        const std::string& t = tokens[k];
+        const std::string index_part = t.substr(0, t.find('/'));
+        long long i = 0;
+        if(!parse_long(index_part, i))
+        {
+          fail(soup, Ascii_parse_status::PARSE_ERROR, line, "face index '" + t + "' is not an integer");
+          return soup;
+        }
+        if(i == 0)
+        {
+          fail(soup, Ascii_parse_status::PARSE_ERROR, line, "face index 0 (OBJ indices start at 1)");
+          return soup;
+        }
+        if(i < 0)
+        {
+          const long long resolved = static_cast<long long>(soup.points.size()) + i;
+          if(resolved < 0)
+          {
+            fail(soup, Ascii_parse_status::PARSE_ERROR, line,
+                 "relative face index " + index_part + " points before the first vertex");
+            return soup;
+          }
+          face.push_back(static_cast<std::size_t>(resolved));
+        }
+        else
+        {
+          face.push_back(static_cast<std::size_t>(i - 1));
+          forward_refs.emplace_back(soup.faces.size(), i);
+        }
+      }
+      soup.faces.push_back(face);
+      soup.face_lines.push_back(line);
+    }
+    else if(is_ignored_obj_statement(s))
+    {
+    }
+    else
+    {
+      std::string shown = s.substr(0, 16);
+      for(char& c : shown)
+        if(static_cast<unsigned char>(c) < 32 || static_cast<unsigned char>(c) > 126)
+          c = '?';
+      fail(soup, Ascii_parse_status::PARSE_ERROR, line, "unknown OBJ statement '" + shown + "'");
+      return soup;
+    }
+  }
+  for(const auto& ref : forward_refs)
+    if(ref.second > static_cast<long long>(soup.points.size()))
+    {
+      fail(soup, Ascii_parse_status::PARSE_ERROR, soup.face_lines[ref.first],
+           "face index " + std::to_string(ref.second) + " exceeds the vertex count " +
+           std::to_string(soup.points.size()));
+      return soup;
+    }
+  return soup;
+}
+
+/// Parses an ASCII OFF stream (header `[ST][C][N][4]OFF`, counts, one vertex per line,
+/// one face per line `k i_1 ... i_k [colour]`). `BINARY` headers are left to CGAL.
+inline Ascii_soup parse_off(std::istream& in)
+{
+  Ascii_soup soup;
+  std::string raw;
+  std::size_t line = 0;
+
+  // Next non-empty line (comments stripped); false at end of file.
+  std::vector<std::string> tokens;
+  auto next_line = [&]() -> bool {
+    while(std::getline(in, raw))
+    {
+      ++line;
+      tokens = split_tokens(strip_comment(raw));
+      if(!tokens.empty())
+        return true;
+    }
+    return false;
+  };
+
+  if(!next_line())
+  {
+    fail(soup, Ascii_parse_status::PARSE_ERROR, line == 0 ? 1 : line, "empty file, expected an OFF header");
+    return soup;
+  }
+  std::string keyword = tokens[0];
+  const std::size_t off_pos = keyword.size() >= 3 ? keyword.size() - 3 : std::string::npos;
+  if(off_pos == std::string::npos || keyword.compare(off_pos, 3, "OFF") != 0 ||
+     keyword.substr(0, off_pos).find_first_not_of("STCN4") != std::string::npos)
+  {
+    fail(soup, Ascii_parse_status::PARSE_ERROR, line, "expected an OFF header, found '" +
+         keyword.substr(0, 16) + "'");
+    return soup;
+  }
+  const bool homogeneous = keyword.find('4') < off_pos;
+  std::vector<std::string> counts(tokens.begin() + 1, tokens.end());
+  if(!counts.empty() && counts[0] == "BINARY")
+  {
+    soup.status = Ascii_parse_status::BINARY_OFF;
+    return soup;
+  }
+  if(counts.empty())
+  {
+    if(!next_line())
+    {
+      fail(soup, Ascii_parse_status::PARSE_ERROR, line, "unexpected end of file, expected the vertex and face counts");
+      return soup;
+    }
+    counts = tokens;
+  }
+  long long nv = -1, nf = -1;
+  if(counts.size() < 2 || !parse_long(counts[0], nv) || !parse_long(counts[1], nf) || nv < 0 || nf < 0)
+  {
+    fail(soup, Ascii_parse_status::PARSE_ERROR, line, "expected vertex and face counts 'nv nf [ne]'");
+    return soup;
+  }
+
+  for(long long i = 0; i < nv; ++i)
+  {
+    if(!next_line())
+    {
+      fail(soup, Ascii_parse_status::PARSE_ERROR, line, "unexpected end of file after " + std::to_string(i) +
+           " of " + std::to_string(nv) + " vertices");
+      return soup;
+    }
+    if(!parse_point(soup, tokens, 0, homogeneous, line, "vertex"))
+      return soup;
+  }
+  for(long long i = 0; i < nf; ++i)
+  {
+    if(!next_line())
+    {
+      fail(soup, Ascii_parse_status::PARSE_ERROR, line, "unexpected end of file after " + std::to_string(i) +
+           " of " + std::to_string(nf) + " faces");
+      return soup;
+    }
+    long long k = 0;
+    if(!parse_long(tokens[0], k) || k < 0)
+    {
+      fail(soup, Ascii_parse_status::PARSE_ERROR, line, "face size '" + tokens[0] + "' is not a count");
+      return soup;
+    }
+    if(static_cast<long long>(tokens.size()) - 1 < k)
+    {
+      fail(soup, Ascii_parse_status::PARSE_ERROR, line, "face announces " + std::to_string(k) +
+           " vertices but lists " + std::to_string(tokens.size() - 1));
+      return soup;
+    }
+    std::vector<std::size_t> face;
+    for(long long j = 1; j <= k; ++j)
+    {
+      long long id = 0;
+      if(!parse_long(tokens[j], id))
+      {
+        fail(soup, Ascii_parse_status::PARSE_ERROR, line, "face index '" + tokens[j] + "' is not an integer");
+        return soup;
+      }
+      if(id < 0 || id >= nv)
+      {
+        fail(soup, Ascii_parse_status::PARSE_ERROR, line, "face index " + tokens[j] +
+             " is outside [0, " + std::to_string(nv) + ")");
+        return soup;
+      }
+      face.push_back(static_cast<std::size_t>(id));
+    }
+    soup.faces.push_back(face);
+    soup.face_lines.push_back(line);
+  }
+  return soup;
+}
+
+} // namespace internal
+} // namespace FlowRep
+} // namespace CGAL
+
+#endif // CGAL_FLOWREP_INTERNAL_ASCII_MESH_PARSER_H
