@@ -19,6 +19,9 @@ endfunction()
 
 flowrep_add_test(test_package test_package.cpp)
 flowrep_add_test(test_mesh_context test_mesh_context.cpp)
+flowrep_add_test(test_io test_io.cpp)
+find_package(nlohmann_json 3 REQUIRED)
+target_link_libraries(test_io PRIVATE GTest::gmock nlohmann_json::nlohmann_json)
 
 if(FLOWREP_BUILD_BENCHMARKS)
   add_subdirectory(benchmark)

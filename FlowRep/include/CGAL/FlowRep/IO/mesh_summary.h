@@ -56,7 +56,15 @@ Mesh_summary summarize_mesh(const Mesh_context<PolygonMesh, VertexPointMap, Geom
   s.edges = static_cast<std::size_t>(num_edges(pm));
   s.faces = static_cast<std::size_t>(num_faces(pm));
   for(typename GT::face_descriptor f : faces(pm))
-    ++s.faces_by_degree[static_cast<std::size_t>(CGAL::degree(f, pm))];
+  {
+    std::size_t d = 0;
+    for(typename GT::halfedge_descriptor h : CGAL::halfedges_around_face(halfedge(f, pm), pm))
+    {
+      (void)h;
+      ++d;
+    }
+    ++s.faces_by_degree[d];
+  }
   for(typename GT::vertex_descriptor v : vertices(pm))
     if(!context.is_regular(v))
       ++s.irregular_vertices;

@@ -347,7 +347,7 @@ bool read_soup(const std::string& path, const std::string& ext, std::vector<Poin
     if(soup.status == Ascii_parse_status::BINARY_OFF)
     {
       // Binary OFF: CGAL's scanner; no line numbers.
-      if(!CGAL::IO::read_OFF(path, points, faces))
+      if(!CGAL::IO::read_OFF(path, points, faces, CGAL::parameters::verbose(false)))
       {
         set_error(r, path, Mesh_read_status::PARSE_ERROR, "malformed binary OFF file");
         return false;
@@ -371,7 +371,7 @@ bool read_soup(const std::string& path, const std::string& ext, std::vector<Poin
     return true;
   }
   // PLY (ASCII or binary): CGAL's reader; it gives no line numbers.
-  if(!CGAL::IO::read_PLY(path, points, faces))
+  if(!CGAL::IO::read_PLY(path, points, faces, CGAL::parameters::verbose(false)))
   {
     set_error(r, path, Mesh_read_status::PARSE_ERROR, "not a valid PLY polygon file");
     return false;

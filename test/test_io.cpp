@@ -1,0 +1,633 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
+// Copyright (c) 2026 The FlowRep developers.
+//
+// Tests of IO/read_mesh.h (reader, validation, repair policy, writer), IO/mesh_summary.h
+// and IO/input_summary_json.h. Every bad-input cause of issue 2 has its own test, with
+// its status and message checked.
+
+#include <CGAL/FlowRep/IO/input_summary_json.h>
+#include <CGAL/FlowRep/IO/mesh_summary.h>
+#include <CGAL/FlowRep/IO/read_mesh.h>
+#include <CGAL/FlowRep/generate_shapes.h>
+
+#include <CGAL/Exact_predicates_inexact_constructions_kernel.h>
+#include <CGAL/Polyhedron_3.h>
+#include <CGAL/Surface_mesh.h>
+#include <CGAL/boost/graph/helpers.h>
+
+#include <gmock/gmock.h>
+#include <gtest/gtest.h>
+
+#include <algorithm>
+#include <cmath>
+#include <cstdint>
+#include <cstring>
+#include <filesystem>
+#include <fstream>
+#include <limits>
+#include <string>
+#include <vector>
+
+namespace FR = CGAL::FlowRep;
+namespace fs = std::filesystem;
+using Mesh = CGAL::Surface_mesh<CGAL::Epick::Point_3>;
+using Point = CGAL::Epick::Point_3;
+using Status = FR::Mesh_read_status;
+using Warning = FR::Mesh_read_warning_code;
+using ::testing::HasSubstr;
+
+namespace {
+
+// A fresh directory per test; bad files are written into it.
+class IO_test : public ::testing::Test
+{
+protected:
+  void SetUp() override
+  {
+    const auto* info = ::testing::UnitTest::GetInstance()->current_test_info();
+    std::string name = std::string("flowrep_test_io_") + info->test_suite_name() + "_" + info->name();
+    for(char& c : name)
+      if(c == '/')
+        c = '_';
+    m_dir = fs::temp_directory_path() / name;
+    fs::remove_all(m_dir);
+    fs::create_directories(m_dir);
+  }
+  void TearDown() override { fs::remove_all(m_dir); }
+
+  std::string write(const std::string& name, const std::string& content) const
+  {
+    const fs::path p = m_dir / name;
+    std::ofstream out(p, std::ios::binary);
+    out << content;
+    return p.string();
+  }
+  std::string path(const std::string& name) const { return (m_dir / name).string(); }
+
+  // Reads `content` written as `name`; checks that failure leaves an empty mesh.
+  FR::Mesh_read_result read(const std::string& name, const std::string& content, Mesh& mesh,
+                            const FR::Mesh_read_options& options = FR::Mesh_read_options()) const
+  {
+    mesh.add_vertex(Point(7, 7, 7)); // must be gone afterwards, whatever the outcome
+    const FR::Mesh_read_result r = FR::read_mesh(write(name, content), mesh, options);
+    if(!r.ok())
+    {
+      EXPECT_EQ(num_vertices(mesh), 0u) << "a rejected file must leave an empty mesh";
+      EXPECT_EQ(num_faces(mesh), 0u);
+      EXPECT_FALSE(r.message.empty());
+    }
+    else
+      EXPECT_TRUE(CGAL::is_valid_polygon_mesh(mesh));
+    return r;
+  }
+
+  fs::path m_dir;
+};
+
+// Face i as a list of vertex indices.
+std::vector<std::vector<std::size_t> > face_lists(const Mesh& m)
+{
+  std::vector<std::vector<std::size_t> > out;
+  for(Mesh::Face_index f : m.faces())
+  {
+    out.emplace_back();
+    for(Mesh::Vertex_index v : CGAL::vertices_around_face(m.halfedge(f), m))
+      out.back().push_back(std::size_t(v));
+  }
+  return out;
+}
+
+// Quads, triangles, a pentagon and a hexagon, with coordinates that need all 17 digits.
+Mesh mixed_mesh()
+{
+  // A 3x1 strip of quads, a triangle fan on one side, a pentagon and a hexagon on the other.
+  Mesh m;
+  std::vector<Mesh::Vertex_index> v;
+  const double third = 1.0 / 3.0, pi = std::acos(-1.0);
+  const double xs[] = {0, third, 2 * third, 1};
+  for(double x : xs) v.push_back(m.add_vertex(Point(x, 0.1, 1e-7 * pi)));
+  for(double x : xs) v.push_back(m.add_vertex(Point(x, 1.0 + 1e-9, -pi)));
+  for(int i = 0; i < 3; ++i) m.add_face(v[i], v[i + 1], v[i + 5], v[i + 4]);
+  const auto apex = m.add_vertex(Point(0.5, -0.7, 123456.789));
+  for(int i = 0; i < 3; ++i) m.add_face(v[i + 1], v[i], apex);
+  // pentagon and hexagon above the strip
+  const auto a = m.add_vertex(Point(0.0, 2.0, std::sqrt(2.0)));
+  const auto b = m.add_vertex(Point(third, 2.1, std::exp(1.0)));
+  const auto c = m.add_vertex(Point(2 * third, 2.0, 0.0));
+  const auto d = m.add_vertex(Point(1.0, 2.2, -1e-300));
+  m.add_face(v[4], v[5], b, a);                 // quad
+  m.add_face(v[5], v[6], c, b);                 // quad
+  const auto e = m.add_vertex(Point(1.3, 1.5, 0.25));
+  m.add_face(std::vector<Mesh::Vertex_index>{v[6], v[7], e, d, c});              // pentagon
+  const auto f = m.add_vertex(Point(1.5, 0.5, 1e10));
+  const auto g = m.add_vertex(Point(1.4, -0.2, -3.5));
+  const auto h = m.add_vertex(Point(1.2, 1.0, 4.0 / 7.0));
+  m.add_face(std::vector<Mesh::Vertex_index>{v[3], g, f, h, e, v[7]});           // hexagon
+  return m;
+}
+
+const char* tetra_like_quads =  // an open 2x1 quad strip, OBJ
+    "v 0 0 0\nv 1 0 0\nv 2 0 0\nv 0 1 0\nv 1 1 0\nv 2 1 0\n";
+
+// A closed cube of 6 quads, outward oriented; `flip` reverses the last face.
+std::string cube_obj(bool flip)
+{
+  std::string s = "v 0 0 0\nv 1 0 0\nv 1 1 0\nv 0 1 0\nv 0 0 1\nv 1 0 1\nv 1 1 1\nv 0 1 1\n"
+                  "f 1 4 3 2\nf 5 6 7 8\nf 1 2 6 5\nf 2 3 7 6\nf 3 4 8 7\n";
+  s += flip ? "f 4 8 5 1\n" : "f 4 1 5 8\n";
+  return s;
+}
+
+} // namespace
+
+// ------------------------------------------------------------------ round trips
+
+class Round_trip : public IO_test, public ::testing::WithParamInterface<std::string>
+{};
+
+TEST_P(Round_trip, KeepsNgonsAndCoordinatesExactly)
+{
+  const Mesh original = mixed_mesh();
+  const std::string file = path("mixed." + GetParam());
+  ASSERT_TRUE(FR::write_mesh(file, original));
+  Mesh back;
+  const FR::Mesh_read_result r = FR::read_mesh(file, back);
+  ASSERT_TRUE(r.ok()) << r.message;
+  EXPECT_FALSE(r.repaired);
+  EXPECT_TRUE(r.vertex_ids_match_file);
+  EXPECT_TRUE(r.warnings.empty());
+  ASSERT_EQ(num_vertices(back), num_vertices(original));
+  ASSERT_EQ(num_faces(back), num_faces(original));
+  EXPECT_EQ(face_lists(back), face_lists(original));
+  for(Mesh::Vertex_index v : original.vertices())
+    EXPECT_EQ(back.point(v), original.point(v)) << "vertex " << std::size_t(v);
+  const FR::Mesh_summary s = FR::summarize_mesh(back);
+  EXPECT_EQ(s.faces_of_degree(3), 3u);
+  EXPECT_EQ(s.faces_of_degree(4), 5u);
+  EXPECT_EQ(s.faces_of_degree(5), 1u);
+  EXPECT_EQ(s.faces_of_degree(6), 1u);
+}
+
+INSTANTIATE_TEST_SUITE_P(Formats, Round_trip, ::testing::Values("obj", "off", "ply", "OBJ"));
+
+TEST_F(IO_test, RoundTripBinaryPlyAndTorus)
+{
+  FR::shapes::Torus_parameters tp;
+  tp.meridians = 12;
+  tp.parallels = 8;
+  const Mesh torus = FR::shapes::make_torus(tp);
+  FR::Mesh_write_options wo;
+  wo.binary_ply = true;
+  ASSERT_TRUE(FR::write_mesh(path("torus.ply"), torus, wo));
+  Mesh back;
+  const FR::Mesh_read_result r = FR::read_mesh(path("torus.ply"), back);
+  ASSERT_TRUE(r.ok()) << r.message;
+  EXPECT_EQ(face_lists(back), face_lists(torus));
+  for(Mesh::Vertex_index v : torus.vertices())
+    EXPECT_EQ(back.point(v), torus.point(v));
+  const FR::Mesh_summary s = FR::summarize_mesh(back);
+  EXPECT_EQ(s.faces_of_degree(4), 96u);
+  EXPECT_EQ(s.boundary_loops, 0u);
+  EXPECT_EQ(s.irregular_vertices, 0u);
+}
+
+TEST_F(IO_test, WriteMeshRejectsUnknownExtension)
+{
+  EXPECT_FALSE(FR::write_mesh(path("mixed.stl"), mixed_mesh()));
+  EXPECT_FALSE(FR::write_mesh((m_dir / "no_such_dir" / "m.obj").string(), mixed_mesh()));
+}
+
+TEST_F(IO_test, ReadsIntoPolyhedron)
+{
+  ASSERT_TRUE(FR::write_mesh(path("mixed.off"), mixed_mesh()));
+  CGAL::Polyhedron_3<CGAL::Epick> poly;
+  const FR::Mesh_read_result r = FR::read_mesh(path("mixed.off"), poly);
+  ASSERT_TRUE(r.ok()) << r.message;
+  EXPECT_EQ(poly.size_of_vertices(), 17u);
+  EXPECT_EQ(poly.size_of_facets(), 10u);
+}
+
+// ------------------------------------------------------------------ accepted syntax
+
+TEST_F(IO_test, ObjSyntaxVariants)
+{
+  Mesh m;
+  // CRLF, comments, texture/normal indices, negative indices, tabs, ignored statements.
+  const FR::Mesh_read_result r =
+      read("variants.obj",
+           "# a comment\r\nmtllib x.mtl\r\no strip\r\nv 0 0 0\r\nv 1 0 0 # trailing\r\nv 2 0 0\r\n"
+           "v 0 1 0\nv 1 1 0\nv 2 1 0 1.0 0.5 0.5\nvt 0 0\nvn 0 0 1\ng g1\ns off\nusemtl m\n"
+           "f 1/1/1 2/1/1 5/1/1 4/1/1\nf\t-5//1\t-4//1\t-1//1\t-2//1\nl 1 2\n",
+           m);
+  ASSERT_TRUE(r.ok()) << r.message;
+  EXPECT_EQ(num_vertices(m), 6u);
+  const auto faces = face_lists(m);
+  ASSERT_EQ(faces.size(), 2u);
+  EXPECT_EQ(faces[0], (std::vector<std::size_t>{0, 1, 4, 3}));
+  EXPECT_EQ(faces[1], (std::vector<std::size_t>{1, 2, 5, 4}));
+}
+
+TEST_F(IO_test, OffSyntaxVariants)
+{
+  Mesh m;
+  // Counts on the header line, comments, vertex colours, face colours, NOFF normals.
+  FR::Mesh_read_result r = read("a.off",
+                                "OFF 4 1 0\n# comment\n\n0 0 0 255 0 0\n1 0 0\n1 1 0 # c\n0 1 0\n"
+                                "4 0 1 2 3 0.5 0.5 0.5\n",
+                                m);
+  ASSERT_TRUE(r.ok()) << r.message;
+  EXPECT_EQ(num_faces(m), 1u);
+  EXPECT_EQ(CGAL::degree(*m.faces().begin(), m), 4u);
+  r = read("b.off", "NOFF\n3 1 3\n0 0 0 0 0 1\n1 0 0 0 0 1\n0 1 0 0 0 1\n3 0 1 2\n", m);
+  ASSERT_TRUE(r.ok()) << r.message;
+  EXPECT_EQ(m.point(Mesh::Vertex_index(1)), Point(1, 0, 0));
+  r = read("c.off", "4OFF\n3 1 0\n0 0 0 2\n2 0 0 2\n0 2 0 2\n3 0 1 2\n", m);
+  ASSERT_TRUE(r.ok()) << r.message;
+  EXPECT_EQ(m.point(Mesh::Vertex_index(1)), Point(1, 0, 0));
+}
+
+// ------------------------------------------------------------------ bad input, one test per cause
+
+TEST_F(IO_test, MissingFile)
+{
+  Mesh m;
+  const FR::Mesh_read_result r = FR::read_mesh(path("absent.obj"), m);
+  EXPECT_EQ(r.status, Status::FILE_NOT_FOUND);
+  EXPECT_THAT(r.message, HasSubstr("absent.obj: no such file"));
+  EXPECT_STREQ(FR::to_string(r.status), "FILE_NOT_FOUND");
+}
+
+TEST_F(IO_test, UnreadableFile)
+{
+  Mesh m;
+  fs::create_directories(m_dir / "folder.obj");
+  const FR::Mesh_read_result r = FR::read_mesh(path("folder.obj"), m);
+  EXPECT_EQ(r.status, Status::FILE_UNREADABLE);
+  EXPECT_THAT(r.message, HasSubstr("folder.obj: is a directory"));
+}
+
+TEST_F(IO_test, UnknownFormat)
+{
+  Mesh m;
+  FR::Mesh_read_result r = read("mesh.stl", "solid x\nendsolid x\n", m);
+  EXPECT_EQ(r.status, Status::UNKNOWN_FORMAT);
+  EXPECT_THAT(r.message, HasSubstr("unknown format '.stl' (supported: .obj, .off, .ply)"));
+  r = read("mesh", cube_obj(false), m);
+  EXPECT_EQ(r.status, Status::UNKNOWN_FORMAT);
+  EXPECT_THAT(r.message, HasSubstr("no file extension"));
+}
+
+TEST_F(IO_test, GarbageContent)
+{
+  Mesh m;
+  std::string garbage = "\x7f" "ELF\x02\x01\x01";
+  garbage += std::string("\0\0\0\x13\x37 binary junk\n\xff\xfe", 19);
+  FR::Mesh_read_result r = read("garbage.obj", garbage, m);
+  EXPECT_EQ(r.status, Status::PARSE_ERROR);
+  EXPECT_EQ(r.line, 1u);
+  EXPECT_THAT(r.message, HasSubstr("line 1: unknown OBJ statement '?ELF"));
+  r = read("garbage.off", garbage, m);
+  EXPECT_EQ(r.status, Status::PARSE_ERROR);
+  EXPECT_EQ(r.line, 1u);
+  EXPECT_THAT(r.message, HasSubstr("line 1: expected an OFF header"));
+  r = read("garbage.ply", garbage, m);
+  EXPECT_EQ(r.status, Status::PARSE_ERROR);
+  EXPECT_EQ(r.line, 0u);
+  EXPECT_THAT(r.message, HasSubstr("not a valid PLY polygon file"));
+}
+
+TEST_F(IO_test, MalformedObjLineHasLineNumber)
+{
+  Mesh m;
+  FR::Mesh_read_result r = read("bad_face.obj", std::string(tetra_like_quads) + "f 1 2 5 4\nf 2 3 x 5\n", m);
+  EXPECT_EQ(r.status, Status::PARSE_ERROR);
+  EXPECT_EQ(r.line, 8u);
+  EXPECT_THAT(r.message, HasSubstr("bad_face.obj: line 8: face index 'x' is not an integer"));
+  r = read("bad_vertex.obj", "v 0 0 0\n# c\nv 1 0\nv 0 1 0\nf 1 2 3\n", m);
+  EXPECT_EQ(r.status, Status::PARSE_ERROR);
+  EXPECT_EQ(r.line, 3u);
+  EXPECT_THAT(r.message, HasSubstr("line 3: vertex needs 3 coordinates, found 2"));
+  r = read("bad_number.obj", "v 0 0 0\nv 1 0 zero\n", m);
+  EXPECT_EQ(r.status, Status::PARSE_ERROR);
+  EXPECT_THAT(r.message, HasSubstr("line 2: vertex coordinate 'zero' is not a number"));
+}
+
+TEST_F(IO_test, FaceIndexOutOfRange)
+{
+  Mesh m;
+  // CGAL 5.5.1's own OBJ reader accepts this index (one past the end).
+  FR::Mesh_read_result r = read("range.obj", "v 0 0 0\nv 1 0 0\nv 0 1 0\n\nf 1 2 4\n", m);
+  EXPECT_EQ(r.status, Status::PARSE_ERROR);
+  EXPECT_EQ(r.line, 5u);
+  EXPECT_THAT(r.message, HasSubstr("line 5: face index 4 exceeds the vertex count 3"));
+  r = read("zero.obj", "v 0 0 0\nv 1 0 0\nv 0 1 0\nf 0 1 2\n", m);
+  EXPECT_EQ(r.status, Status::PARSE_ERROR);
+  EXPECT_THAT(r.message, HasSubstr("line 4: face index 0 (OBJ indices start at 1)"));
+  r = read("range.off", "OFF\n3 1 0\n0 0 0\n1 0 0\n0 1 0\n3 0 1 3\n", m);
+  EXPECT_EQ(r.status, Status::PARSE_ERROR);
+  EXPECT_EQ(r.line, 6u);
+  EXPECT_THAT(r.message, HasSubstr("line 6: face index 3 is outside [0, 3)"));
+  r = read("range.ply",
+           "ply\nformat ascii 1.0\nelement vertex 3\nproperty double x\nproperty double y\n"
+           "property double z\nelement face 1\nproperty list uchar int vertex_indices\nend_header\n"
+           "0 0 0\n1 0 0\n0 1 0\n3 0 1 9\n",
+           m);
+  EXPECT_EQ(r.status, Status::PARSE_ERROR);
+  EXPECT_THAT(r.message, HasSubstr("face 0 references vertex 9 but there are only 3 vertices"));
+}
+
+TEST_F(IO_test, TruncatedOff)
+{
+  Mesh m;
+  FR::Mesh_read_result r = read("short.off", "OFF\n3 1 0\n0 0 0\n1 0 0\n", m);
+  EXPECT_EQ(r.status, Status::PARSE_ERROR);
+  EXPECT_THAT(r.message, HasSubstr("line 4: unexpected end of file after 2 of 3 vertices"));
+  r = read("short_face.off", "OFF\n3 1 0\n0 0 0\n1 0 0\n0 1 0\n4 0 1 2\n", m);
+  EXPECT_EQ(r.status, Status::PARSE_ERROR);
+  EXPECT_EQ(r.line, 6u);
+  EXPECT_THAT(r.message, HasSubstr("line 6: face announces 4 vertices but lists 3"));
+}
+
+TEST_F(IO_test, EmptyMesh)
+{
+  Mesh m;
+  FR::Mesh_read_result r = read("points.obj", "v 0 0 0\nv 1 0 0\nv 0 1 0\n", m);
+  EXPECT_EQ(r.status, Status::EMPTY_MESH);
+  EXPECT_THAT(r.message, HasSubstr("points.obj: the file has no faces (3 vertices)"));
+  r = read("empty.obj", "", m);
+  EXPECT_EQ(r.status, Status::EMPTY_MESH);
+  EXPECT_THAT(r.message, HasSubstr("the file has no faces (0 vertices)"));
+  r = read("empty.off", "OFF\n0 0 0\n", m);
+  EXPECT_EQ(r.status, Status::EMPTY_MESH);
+}
+
+TEST_F(IO_test, NanCoordinate)
+{
+  Mesh m;
+  FR::Mesh_read_result r = read("nan.obj", "v 0 0 0\nv 1 nan 0\nv 0 1 0\nf 1 2 3\n", m);
+  EXPECT_EQ(r.status, Status::NON_FINITE_COORDINATES);
+  EXPECT_EQ(r.line, 2u);
+  EXPECT_THAT(r.message, HasSubstr("line 2: vertex 1 has a non-finite coordinate 'nan'"));
+  EXPECT_STREQ(FR::to_string(r.status), "NON_FINITE_COORDINATES");
+
+  // Binary PLY: the check runs on the soup CGAL read.
+  std::string ply = "ply\nformat binary_little_endian 1.0\nelement vertex 3\nproperty float x\n"
+                    "property float y\nproperty float z\nelement face 1\n"
+                    "property list uchar int vertex_indices\nend_header\n";
+  const float coords[9] = {0, 0, 0, 1, 0, std::numeric_limits<float>::quiet_NaN(), 0, 1, 0};
+  ply.append(reinterpret_cast<const char*>(coords), sizeof coords);
+  const unsigned char n = 3;
+  const std::int32_t ids[3] = {0, 1, 2};
+  ply.append(reinterpret_cast<const char*>(&n), 1);
+  ply.append(reinterpret_cast<const char*>(ids), sizeof ids);
+  r = read("nan.ply", ply, m);
+  EXPECT_EQ(r.status, Status::NON_FINITE_COORDINATES);
+  EXPECT_THAT(r.message, HasSubstr("nan.ply: vertex 1 has a non-finite coordinate"));
+}
+
+TEST_F(IO_test, InfCoordinate)
+{
+  Mesh m;
+  FR::Mesh_read_result r = read("inf.off", "OFF\n3 1 0\n0 0 0\n1 0 0\n0 1 -inf\n3 0 1 2\n", m);
+  EXPECT_EQ(r.status, Status::NON_FINITE_COORDINATES);
+  EXPECT_EQ(r.line, 5u);
+  EXPECT_THAT(r.message, HasSubstr("line 5: vertex 2 has a non-finite coordinate '-inf'"));
+  r = read("overflow.obj", "v 0 0 0\nv 1e999 0 0\nv 0 1 0\nf 1 2 3\n", m);
+  EXPECT_EQ(r.status, Status::NON_FINITE_COORDINATES);
+  EXPECT_THAT(r.message, HasSubstr("line 2: vertex 1 has a non-finite coordinate '1e999'"));
+}
+
+TEST_F(IO_test, DegenerateFaceRepeatedVertex)
+{
+  Mesh m;
+  const FR::Mesh_read_result r = read("repeat.obj", std::string(tetra_like_quads) + "f 1 2 5 4\nf 2 3 3 5\n", m);
+  EXPECT_EQ(r.status, Status::DEGENERATE_FACE);
+  EXPECT_EQ(r.line, 8u);
+  EXPECT_THAT(r.message, HasSubstr("repeat.obj: face 1 (line 8) uses vertex 2 twice"));
+  EXPECT_STREQ(FR::to_string(r.status), "DEGENERATE_FACE");
+}
+
+TEST_F(IO_test, DegenerateFaceZeroArea)
+{
+  Mesh m;
+  FR::Mesh_read_result r = read("flat.obj", "v 0 0 0\nv 1 1 1\nv 2 2 2\nv 0 1 0\nf 1 2 4\nf 2 3 4\nf 1 2 3\n", m);
+  EXPECT_EQ(r.status, Status::DEGENERATE_FACE);
+  EXPECT_EQ(r.line, 7u);
+  EXPECT_THAT(r.message, HasSubstr("face 2 (line 7) has zero area"));
+  r = read("pinched.obj", "v 0 0 0\nv 1 0 0\nv 1 0 0\nv 0 1 0\nf 1 2 3 4\n", m);
+  EXPECT_EQ(r.status, Status::DEGENERATE_FACE);
+  EXPECT_THAT(r.message, HasSubstr("face 0 (line 5) has vertices 1 and 2 at the same position"));
+  r = read("two.obj", "v 0 0 0\nv 1 0 0\nv 0 1 0\nf 1 2 3\nf 1 2\n", m);
+  EXPECT_EQ(r.status, Status::DEGENERATE_FACE);
+  EXPECT_THAT(r.message, HasSubstr("face 1 (line 5) has only 2 vertices"));
+}
+
+// Three triangles on the edge (0, 1): a fin. orient_polygon_soup() (CGAL 5.5.1) marks the
+// edge and cuts *every* face at it off from the others: both edge vertices become
+// non-manifold and get two copies each, leaving three separate triangles.
+const char* fin_obj = "v 0 0 0\nv 1 0 0\nv 0.5 1 0\nv 0.5 -1 0\nv 0.5 0 1\n"
+                      "f 1 2 3\nf 2 1 4\nf 1 2 5\n";
+
+TEST_F(IO_test, NonManifoldEdgeIsSplitByDefault)
+{
+  Mesh m;
+  const FR::Mesh_read_result r = read("fin.obj", fin_obj, m);
+  ASSERT_TRUE(r.ok()) << r.message;
+  EXPECT_TRUE(r.repaired);
+  EXPECT_FALSE(r.vertex_ids_match_file);
+  EXPECT_TRUE(r.has_warning(Warning::NON_MANIFOLD_SPLIT));
+  EXPECT_TRUE(r.has_warning(Warning::NO_QUADS));
+  EXPECT_EQ(r.non_manifold_edges, 1u);
+  EXPECT_EQ(r.non_manifold_vertices, 2u);
+  EXPECT_EQ(r.split_vertices, 4u);
+  EXPECT_EQ(num_faces(m), 3u);
+  EXPECT_EQ(num_vertices(m), 9u);
+  ASSERT_EQ(r.file_vertex_index.size(), 9u);
+  // The four copies trace back to the edge's file vertices 0 and 1.
+  std::vector<std::size_t> copies(r.file_vertex_index.begin() + 5, r.file_vertex_index.end());
+  std::sort(copies.begin(), copies.end());
+  EXPECT_EQ(copies, (std::vector<std::size_t>{0, 0, 1, 1}));
+  const FR::Mesh_summary s = FR::summarize_mesh(m);
+  EXPECT_EQ(s.boundary_loops, 3u);  // three separate triangles
+  EXPECT_EQ(s.boundary_edges, 9u);
+  for(const auto& w : r.warnings)
+    if(w.code == Warning::NON_MANIFOLD_SPLIT)
+    {
+      EXPECT_EQ(w.message, "1 non-manifold edges and 2 non-manifold vertices were cut apart by adding 4 vertex copies");
+    }
+}
+
+TEST_F(IO_test, NonManifoldEdgeRejectedWhenSplittingIsOff)
+{
+  Mesh m;
+  FR::Mesh_read_options o;
+  o.split_non_manifold = false;
+  const FR::Mesh_read_result r = read("fin.obj", fin_obj, m, o);
+  EXPECT_EQ(r.status, Status::NON_MANIFOLD);
+  EXPECT_THAT(r.message, HasSubstr("fin.obj: non-manifold: the edge between vertices 0 and 1 has 3 faces"));
+  EXPECT_THAT(r.message, HasSubstr("splitting is disabled"));
+  EXPECT_STREQ(FR::to_string(r.status), "NON_MANIFOLD");
+}
+
+// Two cones (open square pyramids) whose apexes are the same file vertex 0.
+const char* bowtie_obj =
+    "v 0 0 0\n"
+    "v 1 -1 -1\nv 1 1 -1\nv 1 1 1\nv 1 -1 1\n"
+    "v -1 -1 -1\nv -1 -1 1\nv -1 1 1\nv -1 1 -1\n"
+    "f 1 2 3\nf 1 3 4\nf 1 4 5\nf 1 5 2\n"
+    "f 1 6 7\nf 1 7 8\nf 1 8 9\nf 1 9 6\n";
+
+TEST_F(IO_test, NonManifoldVertexIsSplitByDefault)
+{
+  Mesh m;
+  const FR::Mesh_read_result r = read("bowtie.obj", bowtie_obj, m);
+  ASSERT_TRUE(r.ok()) << r.message;
+  EXPECT_TRUE(r.repaired);
+  EXPECT_FALSE(r.vertex_ids_match_file);
+  EXPECT_TRUE(r.has_warning(Warning::NON_MANIFOLD_SPLIT));
+  EXPECT_EQ(r.non_manifold_vertices, 1u);
+  EXPECT_EQ(r.non_manifold_edges, 0u);
+  EXPECT_EQ(r.split_vertices, 1u);
+  EXPECT_EQ(num_vertices(m), 10u);
+  ASSERT_EQ(r.file_vertex_index.size(), 10u);
+  EXPECT_EQ(r.file_vertex_index.back(), 0u);  // the copy of the apex
+  EXPECT_EQ(FR::summarize_mesh(m).boundary_loops, 2u);
+}
+
+TEST_F(IO_test, NonManifoldVertexRejectedWhenSplittingIsOff)
+{
+  Mesh m;
+  FR::Mesh_read_options o;
+  o.split_non_manifold = false;
+  const FR::Mesh_read_result r = read("bowtie.obj", bowtie_obj, m, o);
+  EXPECT_EQ(r.status, Status::NON_MANIFOLD);
+  EXPECT_THAT(r.message, HasSubstr("non-manifold: vertex 0 joins 2 separate fans of faces"));
+}
+
+TEST_F(IO_test, InconsistentOrientationIsRepaired)
+{
+  Mesh m;
+  const FR::Mesh_read_result r = read("flipped_cube.obj", cube_obj(true), m);
+  ASSERT_TRUE(r.ok()) << r.message;
+  EXPECT_TRUE(r.repaired);
+  EXPECT_TRUE(r.vertex_ids_match_file);  // only a face was reversed
+  EXPECT_TRUE(r.has_warning(Warning::ORIENTATION_REPAIRED));
+  EXPECT_FALSE(r.has_warning(Warning::NON_MANIFOLD_SPLIT));
+  EXPECT_EQ(r.reversed_faces, 1u);
+  EXPECT_TRUE(CGAL::is_closed(m));
+  EXPECT_EQ(num_vertices(m), 8u);
+  EXPECT_EQ(num_faces(m), 6u);
+  // The clean cube needs no repair at all.
+  const FR::Mesh_read_result clean = read("cube.obj", cube_obj(false), m);
+  ASSERT_TRUE(clean.ok());
+  EXPECT_FALSE(clean.repaired);
+  EXPECT_TRUE(clean.warnings.empty());
+}
+
+TEST_F(IO_test, InconsistentOrientationRejectedWithoutRepair)
+{
+  Mesh m;
+  FR::Mesh_read_options o;
+  o.repair = false;
+  const FR::Mesh_read_result r = read("flipped_cube.obj", cube_obj(true), m, o);
+  EXPECT_EQ(r.status, Status::NON_MANIFOLD);
+  EXPECT_THAT(r.message, HasSubstr("consistently oriented polygon mesh, and repair is disabled"));
+}
+
+TEST_F(IO_test, AllTrianglesGiveNoQuadsWarning)
+{
+  Mesh m;
+  const FR::Mesh_read_result r = read("tris.obj", "v 0 0 0\nv 1 0 0\nv 1 1 0\nv 0 1 0\nf 1 2 3\nf 1 3 4\n", m);
+  ASSERT_TRUE(r.ok()) << r.message;
+  ASSERT_EQ(r.warnings.size(), 1u);
+  EXPECT_EQ(r.warnings[0].code, Warning::NO_QUADS);
+  EXPECT_EQ(r.warnings[0].message,
+            "the mesh has no quads (2 faces): FlowRep expects a quad-dominant mesh; continuing");
+  EXPECT_FALSE(r.repaired);
+  EXPECT_EQ(num_faces(m), 2u);
+}
+
+TEST_F(IO_test, IsolatedVerticesAreRemovedAndTraced)
+{
+  Mesh m;
+  const FR::Mesh_read_result r =
+      read("isolated.obj", "v 9 9 9\nv 0 0 0\nv 1 0 0\nv 5 5 5\nv 1 1 0\nv 0 1 0\nf 2 3 5 6\n", m);
+  ASSERT_TRUE(r.ok()) << r.message;
+  EXPECT_TRUE(r.has_warning(Warning::ISOLATED_VERTICES_REMOVED));
+  EXPECT_EQ(r.removed_isolated_vertices, 2u);
+  EXPECT_TRUE(r.repaired);
+  EXPECT_FALSE(r.vertex_ids_match_file);
+  EXPECT_EQ(r.file_vertex_index, (std::vector<std::size_t>{1, 2, 4, 5}));
+  EXPECT_EQ(num_vertices(m), 4u);
+}
+
+TEST_F(IO_test, DuplicateVerticesAndFacesAreMerged)
+{
+  Mesh m;
+  // Two quads written face by face (seam vertices repeated), plus a repeated face.
+  const std::string obj = "v 0 0 0\nv 1 0 0\nv 1 1 0\nv 0 1 0\nv 1 0 0\nv 2 0 0\nv 2 1 0\nv 1 1 0\n"
+                          "f 1 2 3 4\nf 5 6 7 8\nf 6 7 8 5\n";
+  FR::Mesh_read_result r = read("seam.obj", obj, m);
+  ASSERT_TRUE(r.ok()) << r.message;
+  EXPECT_TRUE(r.has_warning(Warning::DUPLICATE_VERTICES_MERGED));
+  EXPECT_TRUE(r.has_warning(Warning::DUPLICATE_FACES_REMOVED));
+  EXPECT_EQ(r.merged_vertices, 2u);
+  EXPECT_EQ(r.removed_duplicate_faces, 1u);
+  EXPECT_EQ(num_vertices(m), 6u);
+  EXPECT_EQ(num_faces(m), 2u);
+  EXPECT_EQ(FR::summarize_mesh(m).boundary_edges, 6u);  // welded: one interior edge
+  for(std::size_t i : r.file_vertex_index)
+    EXPECT_LT(i, 7u);  // merged copies trace to the first file vertex at that position (never 7)
+
+  FR::Mesh_read_options o;
+  o.merge_duplicate_vertices = false;
+  r = read("seam.obj", "v 0 0 0\nv 1 0 0\nv 1 1 0\nv 0 1 0\nv 1 0 0\nv 2 0 0\nv 2 1 0\nv 1 1 0\n"
+                       "f 1 2 3 4\nf 5 6 7 8\n", m, o);
+  ASSERT_TRUE(r.ok()) << r.message;
+  EXPECT_FALSE(r.repaired);
+  EXPECT_EQ(num_vertices(m), 8u);
+  EXPECT_EQ(FR::summarize_mesh(m).boundary_loops, 2u);
+}
+
+// ------------------------------------------------------------------ summary and JSON
+
+TEST_F(IO_test, SummaryAndInputJson)
+{
+  Mesh m;
+  const FR::Mesh_read_result r =
+      read("strip.obj", std::string(tetra_like_quads) + "v 3 0.5 0\nf 1 2 5 4\nf 2 3 6 5\nf 3 7 6\n", m);
+  ASSERT_TRUE(r.ok()) << r.message;
+  const FR::Mesh_summary s = FR::summarize_mesh(m);
+  EXPECT_EQ(s.vertices, 7u);
+  EXPECT_EQ(s.faces, 3u);
+  EXPECT_EQ(s.edges, 9u);
+  EXPECT_EQ(s.faces_of_degree(4), 2u);
+  EXPECT_EQ(s.faces_of_degree(3), 1u);
+  EXPECT_EQ(s.boundary_loops, 1u);
+  EXPECT_EQ(s.boundary_edges, 7u);
+  // Every vertex is on the boundary; valence 2 (irregular) at 0, 3 and 6, valence 3 elsewhere.
+  EXPECT_EQ(s.irregular_vertices, 3u);
+  const double expected_mean = (7.0 + 2.0 * std::sqrt(1.25)) / 9.0;
+  EXPECT_NEAR(s.mean_edge_length, expected_mean, 1e-12);
+
+  const nlohmann::ordered_json j = FR::input_summary_json("strip.obj", s, r);
+  EXPECT_EQ(j.at("path"), "strip.obj");
+  EXPECT_EQ(j.at("vertices"), 7);
+  EXPECT_EQ(j.at("faces"), 3);
+  EXPECT_EQ(j.at("faces_by_degree").at("4"), 2);
+  EXPECT_EQ(j.at("faces_by_degree").at("3"), 1);
+  EXPECT_EQ(j.at("boundary_loops"), 1);
+  EXPECT_EQ(j.at("irregular_vertices"), 3);
+  EXPECT_NEAR(j.at("mean_edge_length").get<double>(), expected_mean, 1e-12);
+  EXPECT_EQ(j.at("repaired"), false);
+  EXPECT_FALSE(j.contains("repair"));
+
+  const FR::Mesh_read_result rr = read("fin.obj", fin_obj, m);
+  ASSERT_TRUE(rr.ok());
+  const nlohmann::ordered_json jr = FR::input_summary_json("fin.obj", FR::summarize_mesh(m), rr, "repaired_mesh.obj");
+  EXPECT_EQ(jr.at("repaired"), true);
+  EXPECT_EQ(jr.at("vertex_ids_match_file"), false);
+  EXPECT_EQ(jr.at("repaired_mesh"), "repaired_mesh.obj");
+  EXPECT_EQ(jr.at("repair").at("split_vertices"), 4);
+  EXPECT_EQ(jr.at("warnings").size(), 2u);
+}
