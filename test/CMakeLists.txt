@@ -23,6 +23,14 @@ flowrep_add_test(test_io test_io.cpp)
 find_package(nlohmann_json 3 REQUIRED)
 target_link_libraries(test_io PRIVATE GTest::gmock nlohmann_json::nlohmann_json)
 
+# End-to-end test of the flowrep program: exit codes 0/1/2 and network.json.
+if(TARGET flowrep)
+  add_test(NAME flowrep_cli
+           COMMAND ${CMAKE_COMMAND} -DFLOWREP=$<TARGET_FILE:flowrep>
+                   -DWORK_DIR=${CMAKE_CURRENT_BINARY_DIR}/flowrep_cli
+                   -P ${CMAKE_CURRENT_SOURCE_DIR}/flowrep_cli_test.cmake)
+endif()
+
 if(FLOWREP_BUILD_BENCHMARKS)
   add_subdirectory(benchmark)
 endif()

@@ -1,0 +1,120 @@
+# SPDX-License-Identifier: GPL-3.0-or-later
+# End-to-end test of the flowrep program (exit codes and network.json).
+# Usage: cmake -DFLOWREP=<path to flowrep> -DWORK_DIR=<scratch dir> -P flowrep_cli_test.cmake
+cmake_minimum_required(VERSION 3.19)  # string(JSON)
+if(NOT FLOWREP OR NOT WORK_DIR)
+  message(FATAL_ERROR "pass -DFLOWREP=... -DWORK_DIR=...")
+endif()
+file(REMOVE_RECURSE "${WORK_DIR}")
+file(MAKE_DIRECTORY "${WORK_DIR}")
+
+# run(<expected exit code> <name> args...): runs flowrep in WORK_DIR, keeps stdout/stderr in
+# OUT_<name> / ERR_<name>.
+function(run expected name)
+  execute_process(COMMAND "${FLOWREP}" ${ARGN} WORKING_DIRECTORY "${WORK_DIR}"
+                  RESULT_VARIABLE rc OUTPUT_VARIABLE out ERROR_VARIABLE err)
+  if(NOT rc STREQUAL "${expected}")
+    message(FATAL_ERROR "[${name}] flowrep ${ARGN}: exit code ${rc}, expected ${expected}\nstdout:\n${out}\nstderr:\n${err}")
+  endif()
+  set(OUT_${name} "${out}" PARENT_SCOPE)
+  set(ERR_${name} "${err}" PARENT_SCOPE)
+endfunction()
+
+function(expect_contains name text what)
+  string(FIND "${text}" "${what}" pos)
+  if(pos EQUAL -1)
+    message(FATAL_ERROR "[${name}] expected to find '${what}' in:\n${text}")
+  endif()
+endfunction()
+
+function(expect_json_equal name json expected)
+  string(JSON value ERROR_VARIABLE error GET "${json}" ${ARGN})
+  if(error OR NOT value STREQUAL "${expected}")
+    message(FATAL_ERROR "[${name}] JSON ${ARGN} = '${value}' (${error}), expected '${expected}'")
+  endif()
+endfunction()
+
+# A 2x1 strip of quads plus a triangle.
+file(WRITE "${WORK_DIR}/strip.obj"
+  "v 0 0 0\nv 1 0 0\nv 2 0 0\nv 0 1 0\nv 1 1 0\nv 2 1 0\nv 3 0.5 0\n"
+  "f 1 2 5 4\nf 2 3 6 5\nf 3 7 6\n")
+
+# 0: explicit output directory
+run(0 explicit strip.obj -o explicit_out --dmax 15)
+expect_contains(explicit "${OUT_explicit}" "vertices           7")
+expect_contains(explicit "${OUT_explicit}" "4-gons 2")
+set(json_file "${WORK_DIR}/explicit_out/network.json")
+if(NOT EXISTS "${json_file}")
+  message(FATAL_ERROR "[explicit] ${json_file} was not written")
+endif()
+file(READ "${json_file}" json)
+string(JSON ignored ERROR_VARIABLE parse_error TYPE "${json}")
+if(parse_error)
+  message(FATAL_ERROR "[explicit] network.json does not parse: ${parse_error}")
+endif()
+expect_json_equal(explicit "${json}" 1 schema_version)
+expect_json_equal(explicit "${json}" strip.obj input path)
+expect_json_equal(explicit "${json}" 7 input vertices)
+expect_json_equal(explicit "${json}" 3 input faces)
+expect_json_equal(explicit "${json}" 2 input faces_by_degree 4)
+expect_json_equal(explicit "${json}" 1 input faces_by_degree 3)
+expect_json_equal(explicit "${json}" 1 input boundary_loops)
+expect_json_equal(explicit "${json}" 3 input irregular_vertices)
+expect_json_equal(explicit "${json}" OFF input repaired)
+expect_json_equal(explicit "${json}" 15.0 options dmax_deg)
+expect_json_equal(explicit "${json}" 0 summary curves)
+expect_json_equal(explicit "${json}" 0 summary junctions x_crossings)
+string(JSON n_curves LENGTH "${json}" curves)
+string(JSON n_regions LENGTH "${json}" regions)
+if(NOT n_curves EQUAL 0 OR NOT n_regions EQUAL 0)
+  message(FATAL_ERROR "[explicit] curves/regions should be empty for now")
+endif()
+
+# 0: default output directory out/<mesh name>, quiet prints nothing
+run(0 default strip.obj --quiet)
+if(NOT EXISTS "${WORK_DIR}/out/strip/network.json")
+  message(FATAL_ERROR "[default] out/strip/network.json was not written")
+endif()
+if(NOT OUT_default STREQUAL "")
+  message(FATAL_ERROR "[default] --quiet printed:\n${OUT_default}")
+endif()
+
+# 0: a repaired mesh (a fin: 3 faces on an edge) is written beside network.json
+file(WRITE "${WORK_DIR}/fin.obj"
+  "v 0 0 0\nv 1 0 0\nv 0.5 1 0\nv 0.5 -1 0\nv 0.5 0 1\nf 1 2 3\nf 2 1 4\nf 1 2 5\n")
+run(0 repaired fin.obj -o fin_out)
+expect_contains(repaired "${ERR_repaired}" "non-manifold edges")
+expect_contains(repaired "${ERR_repaired}" "no quads")
+file(READ "${WORK_DIR}/fin_out/network.json" json)
+expect_json_equal(repaired "${json}" ON input repaired)
+expect_json_equal(repaired "${json}" OFF input vertex_ids_match_file)
+expect_json_equal(repaired "${json}" repaired_mesh.obj input repaired_mesh)
+if(NOT EXISTS "${WORK_DIR}/fin_out/repaired_mesh.obj")
+  message(FATAL_ERROR "[repaired] repaired_mesh.obj was not written")
+endif()
+
+# 1: bad input
+run(1 missing no_such_mesh.obj)
+expect_contains(missing "${ERR_missing}" "FILE_NOT_FOUND")
+file(WRITE "${WORK_DIR}/degenerate.obj" "v 0 0 0\nv 1 0 0\nv 0 1 0\nf 1 2 2\n")
+run(1 degenerate degenerate.obj)
+expect_contains(degenerate "${ERR_degenerate}" "DEGENERATE_FACE")
+if(EXISTS "${WORK_DIR}/out/degenerate")
+  message(FATAL_ERROR "[degenerate] no output may be written for a rejected mesh")
+endif()
+
+# 2: bad usage
+run(2 bad_option strip.obj --no-such-option)
+run(2 no_input)
+run(2 bad_dmax strip.obj --dmax abc)
+run(2 dmax_range strip.obj --dmax 0)
+run(2 quiet_verbose strip.obj --quiet --verbose)
+
+# 0: --help and --version
+run(0 help --help)
+expect_contains(help "${OUT_help}" "--dmax")
+expect_contains(help "${OUT_help}" "Exit codes")
+run(0 version --version)
+expect_contains(version "${OUT_version}" "flowrep 0.1.0")
+
+message(STATUS "flowrep CLI: all checks passed")
