@@ -32,6 +32,7 @@
 #include <cctype>
 #include <cmath>
 #include <cstddef>
+#include <exception>
 #include <filesystem>
 #include <fstream>
 #include <map>
@@ -521,7 +522,7 @@ bool repair_soup(std::vector<Point>& points, std::vector<std::vector<std::size_t
 /// \param mesh receives the mesh; it is replaced (emptied first), and empty on failure
 /// \param options the repair policy
 /// \return the status (`ok()`), an error message and the repair report. No exception is
-///         thrown for bad input.
+///         thrown for bad input (only `std::bad_alloc` when a valid mesh does not fit in memory).
 template <typename PolygonMesh>
 Mesh_read_result read_mesh(const std::string& path, PolygonMesh& mesh,
                            const Mesh_read_options& options = Mesh_read_options())
@@ -554,8 +555,15 @@ Mesh_read_result read_mesh(const std::string& path, PolygonMesh& mesh,
   std::vector<Point> points;
   std::vector<std::vector<std::size_t> > faces;
   std::vector<std::size_t> point_lines, face_lines;
-  if(!internal::read_soup(path, ext, points, faces, point_lines, face_lines, r))
-    return r;
+  try
+  {
+    if(!internal::read_soup(path, ext, points, faces, point_lines, face_lines, r))
+      return r;
+  }
+  catch(const std::exception& e)  // e.g. a PLY header announcing more elements than fit in memory
+  {
+    return internal::set_error(r, path, Mesh_read_status::PARSE_ERROR, std::string("the reader failed: ") + e.what());
+  }
   r.file_vertices = points.size();
   r.file_faces = faces.size();
   if(!internal::validate_soup(points, faces, point_lines, face_lines, options, path, r))
