@@ -6,6 +6,13 @@ function(flowrep_add_example name)
   flowrep_set_warnings(${name})
 endfunction()
 
+flowrep_add_example(mesh_context_example mesh_context_example.cpp)
+if(FLOWREP_BUILD_TESTS)   # the README example runs and finds the regular torus
+  add_test(NAME example_mesh_context COMMAND mesh_context_example)
+  set_tests_properties(example_mesh_context PROPERTIES LABELS example
+    PASS_REGULAR_EXPRESSION "^768 quads, mean edge length [0-9.]+, bbox diagonal [0-9.]+, 0 irregular vertices")
+endif()
+
 # The command-line program (DESIGN §6): CLI11 for the options, nlohmann/json for network.json.
 find_package(CLI11 REQUIRED)
 find_package(nlohmann_json 3 REQUIRED)
