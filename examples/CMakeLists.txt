@@ -13,4 +13,10 @@ if(FLOWREP_BUILD_TESTS)   # the README example runs and finds the regular torus
     PASS_REGULAR_EXPRESSION "^768 quads, mean edge length [0-9.]+, bbox diagonal [0-9.]+, 0 irregular vertices")
 endif()
 
+# The command-line program (DESIGN §6): CLI11 for the options, nlohmann/json for network.json.
+find_package(CLI11 REQUIRED)
+find_package(nlohmann_json 3 REQUIRED)
+flowrep_add_example(flowrep flowrep.cpp)
+target_link_libraries(flowrep PRIVATE CLI11::CLI11 nlohmann_json::nlohmann_json)
+
 flowrep_add_example(make_shapes make_shapes.cpp)
