@@ -37,6 +37,20 @@ endfunction()
 flowrep_add_test(test_package test_package.cpp SANITIZE)
 flowrep_add_test(test_mesh_context test_mesh_context.cpp SANITIZE)
 flowrep_add_test(test_trim_curves test_trim_curves.cpp)
+flowrep_add_test(test_generate_shapes test_generate_shapes.cpp SANITIZE)
+flowrep_add_test(test_io test_io.cpp SANITIZE)
+find_package(nlohmann_json 3 REQUIRED)
+target_link_libraries(test_io PRIVATE GTest::gmock nlohmann_json::nlohmann_json)
+
+# End-to-end test of the flowrep program: exit codes 0/1/2 and network.json.
+if(TARGET flowrep)
+  add_test(NAME flowrep_cli
+           COMMAND ${CMAKE_COMMAND} -DFLOWREP=$<TARGET_FILE:flowrep>
+                   -DWORK_DIR=${CMAKE_CURRENT_BINARY_DIR}/flowrep_cli
+                   -P ${CMAKE_CURRENT_SOURCE_DIR}/flowrep_cli_test.cmake)
+  set_tests_properties(flowrep_cli PROPERTIES LABELS sanitize TIMEOUT 120)
+  add_dependencies(flowrep_sanitize_tests flowrep)
+endif()
 
 # find_package(FlowRep) from a separate project (test/consumer/): install the package
 # component of this build tree into a scratch prefix, then configure, build and run
