@@ -90,7 +90,9 @@ TEST(PrincipalCurvatures, JitteredTorusStaysClose)
 {
   FR::shapes::Torus_parameters tp;
   const double R = tp.major_radius, r = tp.minor_radius;
-  const Mesh mesh = trim_test::jitter(FR::shapes::make_torus(tp), 0.05);
+  FR::shapes::Perturbation jitter;
+  jitter.jitter = 0.05;
+  const Mesh mesh = FR::shapes::make_shape("torus", 1.0, jitter).mesh; // the default torus, on-surface jitter
   const auto pc = FR::compute_principal_curvatures(mesh);
   double worst = 0;
   for(auto v : vertices(mesh)) {
@@ -128,9 +130,12 @@ TEST(PrincipalCurvatures, ThreadCountInvariance)
 
 // ---------------------------------------------------------------- trim curves
 #include <CGAL/FlowRep/detect_trim_curves.h>
+#include <CGAL/FlowRep/IO/read_mesh.h>
 #include <CGAL/FlowRep/IO/write_trim_curves_obj.h>
 
 #include <map>
+#include <sstream>
+#include <string>
 
 namespace {
 
@@ -176,6 +181,22 @@ void check_well_formed(const Mesh& mesh, const Curves& curves)
   for(const auto& c : curves)
     for(auto h : c.halfedges)
       EXPECT_EQ(++uses[std::size_t(mesh.edge(h))], 1);
+  // Curves are split exactly at corners (trim degree != 2), and no spur
+  // (open curve with a free end) is shorter than the default 3 edges.
+  std::map<std::size_t, int> degree;
+  for(const auto& c : curves)
+    for(auto h : c.halfedges) {
+      ++degree[std::size_t(mesh.source(h))];
+      ++degree[std::size_t(mesh.target(h))];
+    }
+  for(const auto& c : curves) {
+    for(std::size_t i = 1; i + 1 < c.vertices.size(); ++i)
+      EXPECT_EQ(degree[std::size_t(c.vertices[i])], 2);
+    if(!c.closed && c.source != FR::Trim_source::BOUNDARY &&
+       (degree[std::size_t(c.vertices.front())] == 1 || degree[std::size_t(c.vertices.back())] == 1)) {
+      EXPECT_GE(c.halfedges.size(), 3u);
+    }
+  }
 }
 
 Curves run(const Mesh& mesh, FR::Trim_curve_statistics* st = nullptr,
@@ -197,73 +218,121 @@ Curves run(const Mesh& mesh, FR::Trim_curve_statistics* st = nullptr,
 
 Mesh perturbed(const trim_test::Polygon_soup& soup)
 {
-  return trim_test::jitter(trim_test::to_mesh(trim_test::split_quads(soup, 0.10)), 0.05);
+  Mesh mesh = trim_test::to_mesh(soup);
+  FR::shapes::Perturbation p;
+  p.jitter = 0.05;
+  p.triangle_fraction = 0.10;
+  FR::shapes::perturb_mesh(mesh, p);
+  return mesh;
 }
 
 } // namespace
 
-TEST(TrimCurves, CappedCylinderHasTwoRimLoops)
+// ------------------------------------------------- the generated shapes (DESIGN §5)
+
+namespace {
+
+namespace S = FR::shapes;
+
+// Expected trim curves of each generated shape: `sharp` closed non-boundary
+// loops (creases, or the beveled creases for which Ridges_3 is needed) and
+// `boundary` loops, nothing else.
+struct Expected
 {
-  for(int variant = 0; variant < 2; ++variant) {
-    const auto soup = trim_test::capped_cylinder();
-    const Mesh mesh = variant == 0 ? trim_test::to_mesh(soup) : perturbed(soup);
-    const Curves curves = run(mesh);
-    ASSERT_EQ(curves.size(), 2u) << "variant " << variant;
-    // Rim edges: both faces' normals differ by 90 degrees.
-    const FR::Mesh_context<Mesh> ctx(mesh);
-    std::size_t rim = 0;
-    for(auto e : edges(mesh)) {
-      const auto n1 = ctx.face_normal(face(halfedge(e, mesh), mesh));
-      const auto n2 = ctx.face_normal(face(opposite(halfedge(e, mesh), mesh), mesh));
-      rim += std::abs(n1 * n2) < 0.5;
-    }
-    const auto mask = FR::trim_edge_mask(mesh, curves);
-    std::size_t covered = 0;
-    for(auto e : edges(mesh)) {
-      const auto n1 = ctx.face_normal(face(halfedge(e, mesh), mesh));
-      const auto n2 = ctx.face_normal(face(opposite(halfedge(e, mesh), mesh), mesh));
-      if(std::abs(n1 * n2) < 0.5)
-        covered += mask[std::size_t(e)];
-    }
-    EXPECT_EQ(rim, 2u * 48u);
-    EXPECT_EQ(covered, rim) << "variant " << variant;
-    for(const auto& c : curves) {
-      EXPECT_TRUE(c.closed);
-      EXPECT_EQ(c.vertices.size(), 48u);
-    }
+  const char* name;
+  std::size_t sharp;
+  std::size_t boundary;
+};
+
+const Expected expected[] = {
+    {"torus", 0, 0},         {"capped_cylinder", 2, 0}, {"vase", 1, 1},          {"spheroid", 0, 0},
+    {"rounded_box", 0, 0},   {"cylinder_band", 0, 2},   {"hyperboloid_band", 0, 2}, {"beveled_crease", 2, 0},
+};
+
+// 0: clean; 1: 5 % tangential jitter + 10 % of the quads split into triangles
+// (the "Done when" variant of issue 3); 2: the same plus 6 singular pairs.
+S::Perturbation variant_perturbation(int variant)
+{
+  S::Perturbation p;
+  if(variant >= 1) {
+    p.jitter = 0.05;
+    p.triangle_fraction = 0.10;
+  }
+  if(variant >= 2)
+    p.singular_pairs = 6;
+  return p;
+}
+
+class Generated : public ::testing::TestWithParam<std::tuple<Expected, int>>
+{};
+
+std::string generated_name(const ::testing::TestParamInfo<std::tuple<Expected, int>>& info)
+{
+  return std::string(std::get<0>(info.param).name) + "_v" + std::to_string(std::get<1>(info.param));
+}
+
+} // namespace
+
+void check_expected(const Expected& ex, int variant, double scale, std::uint32_t seed)
+{
+  S::Perturbation pert = variant_perturbation(variant);
+  pert.seed = seed;
+  S::Generated_shape shape = S::make_shape(ex.name, scale, pert);
+  const Mesh& mesh = shape.mesh;
+  std::printf("%s variant %d scale %.2f seed %u: %zu V %zu F\n", ex.name, variant, scale, unsigned(seed), std::size_t(num_vertices(mesh)), std::size_t(num_faces(mesh)));
+  const Curves curves = run(mesh);
+  const Summary s = summarize(curves);
+  EXPECT_EQ(s.boundary, ex.boundary);
+  EXPECT_EQ(s.crease + s.ridge, ex.sharp);
+  EXPECT_EQ(s.closed, s.total()) << "every expected trim curve is a loop";
+
+  // Ground truth: every border and crease edge is covered; a beveled crease is
+  // followed within one ring of its middle line.
+  const auto feature = S::edge_feature_map(shape.mesh);
+  const auto mask = FR::trim_edge_mask(mesh, curves);
+  std::size_t missed = 0, bevel = 0;
+  for(auto e : edges(mesh)) {
+    const S::Edge_feature f = feature[e];
+    if((f == S::Edge_feature::BORDER || f == S::Edge_feature::CREASE) && !mask[std::size_t(e)])
+      ++missed;
+    bevel += f == S::Edge_feature::BEVEL;
+  }
+  EXPECT_EQ(missed, 0u);
+  if(bevel > 0) {
+    std::vector<char> near_bevel(num_vertices(mesh), 0);
+    for(auto e : edges(mesh))
+      if(feature[e] != S::Edge_feature::SMOOTH)
+        for(auto h : {halfedge(e, mesh), opposite(halfedge(e, mesh), mesh)})
+          for(auto v : CGAL::vertices_around_face(h, mesh))
+            near_bevel[std::size_t(v)] = 1;
+    std::size_t off = 0;
+    for(const auto& c : curves)
+      for(auto v : c.vertices)
+        off += !near_bevel[std::size_t(v)];
+    EXPECT_EQ(off, 0u) << "trim vertices away from the bevel";
   }
 }
 
-TEST(TrimCurves, VaseHasCreaseAndBoundaryLoops)
+TEST_P(Generated, ExpectedTrimCurves)
 {
-  for(int variant = 0; variant < 2; ++variant) {
-    const auto soup = trim_test::vase();
-    const Mesh mesh = variant == 0 ? trim_test::to_mesh(soup) : perturbed(soup);
-    const Summary s = summarize(run(mesh));
-    EXPECT_EQ(s.boundary, 2u) << "variant " << variant;
-    EXPECT_EQ(s.crease + s.ridge, 1u) << "variant " << variant;
-    EXPECT_EQ(s.closed, 3u) << "variant " << variant;
-  }
+  check_expected(std::get<0>(GetParam()), std::get<1>(GetParam()), 1.0, 1);
 }
 
-TEST(TrimCurves, TorusHasNone)
+// Other resolutions and random seeds of the perturbed variant.
+class Generated_sweep : public ::testing::TestWithParam<Expected>
+{};
+
+TEST_P(Generated_sweep, OtherResolutionsAndSeeds)
 {
-  FR::shapes::Torus_parameters tp;
-  const Mesh mesh = FR::shapes::make_torus(tp);
-  EXPECT_EQ(run(mesh).size(), 0u);
+  for(double scale : {0.75, 1.5})
+    for(std::uint32_t seed : {2u, 3u})
+      check_expected(GetParam(), 1, scale, seed);
 }
 
-TEST(TrimCurves, CylinderBandHasTwoBoundaryLoops)
-{
-  for(int variant = 0; variant < 2; ++variant) {
-    const auto soup = trim_test::cylinder_band();
-    const Mesh mesh = variant == 0 ? trim_test::to_mesh(soup) : perturbed(soup);
-    const Summary s = summarize(run(mesh));
-    EXPECT_EQ(s.boundary, 2u) << "variant " << variant;
-    EXPECT_EQ(s.total(), 2u) << "variant " << variant;
-    EXPECT_EQ(s.closed, 2u) << "variant " << variant;
-  }
-}
+INSTANTIATE_TEST_SUITE_P(Shapes, Generated, ::testing::Combine(::testing::ValuesIn(expected), ::testing::Values(0, 1, 2)),
+                         generated_name);
+INSTANTIATE_TEST_SUITE_P(Shapes, Generated_sweep, ::testing::ValuesIn(expected),
+                         [](const ::testing::TestParamInfo<Expected>& info) { return std::string(info.param.name); });
 
 TEST(TrimCurves, BentSheets)
 {
@@ -282,4 +351,160 @@ TEST(TrimCurves, BentSheets)
       }
     }
   }
+}
+
+// Real quad meshes (not curvature-aligned): robustness. Spot is smooth and
+// closed; the oloid (convex hull of two circles) is smooth except along its
+// two circular arcs, where the surface has a crease of varying angle.
+TEST(TrimCurves, RealMeshes)
+{
+  for(const char* file : {"spot_quadrangulated.obj", "oloid1024_quad.obj"}) {
+    Mesh mesh;
+    const auto r = FR::read_mesh(std::string(FLOWREP_DATA_DIR) + "/" + file, mesh);
+    ASSERT_TRUE(r.ok()) << r.message;
+    std::printf("%s: %zu V %zu F\n", file, std::size_t(num_vertices(mesh)), std::size_t(num_faces(mesh)));
+    const Curves curves = run(mesh);
+    const Summary sm = summarize(curves);
+    EXPECT_EQ(sm.boundary, 0u);
+    if(std::string(file).find("oloid") != std::string::npos) {
+      // The two arcs (creases whose angle fades to 0 at their ends), each in a
+      // few pieces: the mesh is made of slivers (edge lengths 2e-5 to 1.7), so
+      // curvature there is noise; the creases must still be found.
+      EXPECT_GE(sm.crease, 2u);
+      EXPECT_LE(sm.total(), 10u);
+      const FR::Mesh_context<Mesh> ctx(mesh);
+      const auto mask = FR::trim_edge_mask(mesh, curves);
+      std::size_t sharp = 0, covered = 0;
+      for(auto e : edges(mesh)) {
+        const auto& n1 = ctx.face_normal(face(halfedge(e, mesh), mesh));
+        const auto& n2 = ctx.face_normal(face(opposite(halfedge(e, mesh), mesh), mesh));
+        if(n1 * n2 < 0.5) { // more than 60 degrees
+          ++sharp;
+          covered += mask[std::size_t(e)];
+        }
+      }
+      EXPECT_GT(sharp, 700u);
+      EXPECT_GE(double(covered), 0.95 * double(sharp));
+    } else {
+      EXPECT_LE(sm.total(), 40u); // Spot: ears, horns, hooves are sharp at this resolution
+    }
+  }
+}
+
+TEST(TrimCurves, ThreadCountInvariance)
+{
+  S::Perturbation pert = variant_perturbation(1);
+  const Mesh mesh = S::make_shape("beveled_crease", 1.0, pert).mesh;
+  const FR::Mesh_context<Mesh> ctx(mesh);
+  FR::Trim_curve_options o1, o2;
+  o1.curvature.threads = 1;
+  o2.curvature.threads = 2;
+  const Curves a = FR::detect_trim_curves(ctx, o1), b = FR::detect_trim_curves(ctx, o2);
+  ASSERT_EQ(a.size(), b.size());
+  for(std::size_t i = 0; i < a.size(); ++i) {
+    EXPECT_EQ(a[i].vertices, b[i].vertices);
+    EXPECT_EQ(a[i].halfedges, b[i].halfedges);
+    EXPECT_EQ(a[i].closed, b[i].closed);
+    EXPECT_EQ(a[i].source, b[i].source);
+  }
+}
+
+// The named-parameter overload reads the points from `vertex_point_map`: a
+// rigidly moved copy of the positions gives the same curves.
+TEST(TrimCurves, VertexPointMapNamedParameter)
+{
+  Mesh mesh = S::make_capped_cylinder();
+  auto moved = mesh.add_property_map<Mesh::Vertex_index, Kernel::Point_3>("v:moved").first;
+  for(auto v : vertices(mesh)) {
+    const auto& p = mesh.point(v);
+    moved[v] = Kernel::Point_3(p.z() + 5, p.x() - 2, p.y()); // a rotation and a translation
+  }
+  const Curves a = FR::detect_trim_curves(mesh);
+  const Curves b = FR::detect_trim_curves(mesh, FR::Trim_curve_options(), CGAL::parameters::vertex_point_map(moved));
+  ASSERT_EQ(a.size(), 2u);
+  ASSERT_EQ(a.size(), b.size());
+  for(std::size_t i = 0; i < a.size(); ++i)
+    EXPECT_EQ(a[i].vertices, b[i].vertices);
+  // Points read from the map, not from the mesh: raising the two caps into
+  // shallow cones (10 degrees) makes the rims 80-degree creases.
+  auto dipped = mesh.add_property_map<Mesh::Vertex_index, Kernel::Point_3>("v:dipped").first;
+  for(auto v : vertices(mesh)) {
+    const auto& p = mesh.point(v);
+    const double rho = std::hypot(p.x(), p.y());
+    const double dz = std::abs(p.z()) > 0.999 ? (1 - rho) * std::tan(10 * pi / 180) : 0;
+    dipped[v] = Kernel::Point_3(p.x(), p.y(), p.z() > 0 ? p.z() + dz : p.z() - dz); // convex cones
+  }
+  EXPECT_EQ(FR::detect_trim_curves(mesh, FR::Trim_curve_options(), CGAL::parameters::vertex_point_map(dipped)).size(), 2u);
+  FR::Trim_curve_options high;
+  high.dihedral_angle_deg = 85; // the dipped rims (80 degrees) fall below it, the original ones (90) do not
+  high.ridges = false;
+  EXPECT_EQ(FR::detect_trim_curves(mesh, high).size(), 2u);
+  EXPECT_EQ(FR::detect_trim_curves(mesh, high, CGAL::parameters::vertex_point_map(dipped)).size(), 0u);
+}
+
+TEST(TrimCurves, OptionsSwitchSourcesOff)
+{
+  const Mesh vase = S::make_vase();
+  FR::Trim_curve_options o;
+  o.creases = false;
+  o.ridges = false;
+  const Summary only_boundary = summarize(run(vase, nullptr, o));
+  EXPECT_EQ(only_boundary.boundary, 1u);
+  EXPECT_EQ(only_boundary.total(), 1u);
+  o.boundaries = false;
+  EXPECT_EQ(run(vase, nullptr, o).size(), 0u);
+  // A threshold above the vase's 60 degree shoulder loses the crease (the
+  // ridge detector alone does not see a single-row crease on this clean mesh).
+  FR::Trim_curve_options high;
+  high.dihedral_angle_deg = 70;
+  EXPECT_EQ(summarize(run(vase, nullptr, high)).crease, 0u);
+}
+
+TEST(TrimCurves, EdgeMaskAndObjWriter)
+{
+  const Mesh mesh = S::make_vase();
+  const Curves curves = FR::detect_trim_curves(mesh);
+  ASSERT_EQ(curves.size(), 2u);
+  const auto mask = FR::trim_edge_mask(mesh, curves);
+  ASSERT_EQ(mask.size(), std::size_t(num_edges(mesh)));
+  EXPECT_EQ(std::size_t(std::count(mask.begin(), mask.end(), true)), curves[0].halfedges.size() + curves[1].halfedges.size());
+
+  std::ostringstream os;
+  ASSERT_TRUE(FR::write_trim_curves_obj(os, mesh, curves));
+  std::istringstream is(os.str());
+  std::string line;
+  std::size_t objects = 0, vertices_written = 0, lines = 0;
+  std::vector<std::vector<std::size_t>> polylines;
+  while(std::getline(is, line)) {
+    std::istringstream ls(line);
+    std::string tag;
+    ls >> tag;
+    if(tag == "o") {
+      std::string name;
+      ls >> name;
+      EXPECT_EQ(name, "trim_" + std::to_string(objects));
+      ++objects;
+    } else if(tag == "v") {
+      double x, y, z;
+      EXPECT_TRUE(bool(ls >> x >> y >> z));
+      ++vertices_written;
+    } else if(tag == "l") {
+      ++lines;
+      polylines.emplace_back();
+      std::size_t k;
+      while(ls >> k)
+        polylines.back().push_back(k);
+    }
+  }
+  EXPECT_EQ(objects, 2u);
+  EXPECT_EQ(lines, 2u);
+  EXPECT_EQ(vertices_written, curves[0].vertices.size() + curves[1].vertices.size());
+  for(std::size_t i = 0; i < 2; ++i) {
+    ASSERT_EQ(polylines[i].size(), curves[i].vertices.size() + 1); // closed: first index repeated
+    EXPECT_EQ(polylines[i].front(), polylines[i].back());
+  }
+  EXPECT_NE(os.str().find("# trim_0 "), std::string::npos);
+  const std::string path = std::string(FLOWREP_BINARY_DIR) + "/test_trim_curves_vase.obj";
+  EXPECT_TRUE(FR::write_trim_curves_obj(path, mesh, curves));
+  EXPECT_FALSE(FR::write_trim_curves_obj(std::string("/nonexistent-dir/x.obj"), mesh, curves));
 }

@@ -6,7 +6,6 @@
 #include <CGAL/FlowRep/detect_trim_curves.h>
 #include <CGAL/FlowRep/generate_shapes.h>
 
-#include "trim_test_shapes.h"
 
 #include <benchmark/benchmark.h>
 
@@ -27,10 +26,10 @@ const Mesh& torus_30k()
   return mesh;
 }
 
-// 192 around x (120 side rows + 2 x 20 cap rings) = 30720 faces, two sharp rims.
+// The generated capped cylinder at 4x resolution, two sharp rims.
 const Mesh& capped_cylinder_30k()
 {
-  static const Mesh mesh = trim_test::to_mesh(trim_test::capped_cylinder(1.0, 6.0, 192, 120));
+  static const Mesh mesh = FR::shapes::make_shape("capped_cylinder", 4.0).mesh;
   return mesh;
 }
 

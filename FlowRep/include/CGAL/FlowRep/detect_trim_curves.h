@@ -97,8 +97,9 @@ struct Trim_curve_options
   /// found). Default 1.
   std::size_t duplicate_rings = 1;
   /// See `duplicate_rings`. Shorter runs are where a ridge meets the crease
-  /// and are kept. Default 2.
-  std::size_t duplicate_min_edges = 2;
+  /// (or a boundary) and are kept; short leftovers of a duplicate are removed
+  /// as spurs afterwards. Default 3.
+  std::size_t duplicate_min_edges = 3;
   /// Smeared creases: a snapped ridge path of which no single crease chain
   /// covers this share (edges within `duplicate_rings` of the chain) takes the
   /// place of the crease chains lying (by this share at least) within
@@ -111,7 +112,8 @@ struct Trim_curve_options
   /// is not a feature of its own). Default `true`.
   bool drop_ridges_near_boundary = true;
   /// Open chains with a free end and fewer edges than this are spurs and are
-  /// dropped (boundary edges never are). Default 3.
+  /// dropped (boundary edges never are); so are chains this short made only of
+  /// snapped ridge edges, whatever their ends. Default 3.
   std::size_t min_spur_edges = 3;
   /// One-edge gaps are closed: between two free ends when the pieces are
   /// collinear, and between a free end and a trim curve straight ahead of it
@@ -316,12 +318,14 @@ detect_trim_curves(const Mesh_context<PolygonMesh, VertexPointMap, GeomTraits>& 
     }
   }
 
-  // 4. Gaps, spurs, chaining.
+  // 4. Gaps, spurs, chaining. Short ridge fragments go first, so that closing a
+  // gap cannot turn one into a connector.
+  stats.spur_edges_removed = internal::remove_spurs(g, source, options.min_spur_edges, boundary, ridge);
   if(options.close_gaps)
     stats.gaps_closed = internal::close_gaps(g, source, options.gap_max_turn_deg, [=](signed char a, signed char b) {
       return (a == crease && (b == crease || b == boundary)) ? crease : ridge;
     });
-  stats.spur_edges_removed = internal::remove_spurs(g, source, options.min_spur_edges, boundary);
+  stats.spur_edges_removed += internal::remove_spurs(g, source, options.min_spur_edges, boundary, ridge);
 
   if(statistics != nullptr) {
     stats.invalid_curvature_vertices = options.ridges ? curvatures.number_of_invalid_vertices() : 0;

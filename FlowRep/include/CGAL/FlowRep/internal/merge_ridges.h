@@ -22,7 +22,7 @@ namespace internal {
 struct Ridge_merge_parameters
 {
   std::size_t duplicate_rings = 1;     // the neighbourhood of a crease, in face rings
-  std::size_t duplicate_min_edges = 2; // shorter runs near a crease are kept (they meet it)
+  std::size_t duplicate_min_edges = 3; // shorter runs near a crease are kept (they meet it)
   bool near_boundary = true;           // the duplicate rule also applies along boundaries
   double absorb_share = 0.8;           // see merge_ridge_paths()
   signed char boundary = 0, crease = 1, ridge = 2;

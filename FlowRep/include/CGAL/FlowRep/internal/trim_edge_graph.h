@@ -190,12 +190,14 @@ std::vector<Edge_chain> chain_trim_edges(const Graph& g, const std::vector<signe
 }
 
 /// Removes open chains of fewer than `min_edges` edges that have a free end (a
-/// vertex with one trim edge), repeatedly, since removing a spur can turn a
-/// corner into an ordinary vertex. Edges whose source is `protected_source`
-/// (the boundary) are never removed. Returns the number of removed edges.
+/// vertex with one trim edge), and chains of fewer than `min_edges` edges made
+/// only of `weak_source` edges (snapped ridges) whatever their ends, repeatedly,
+/// since removing a spur can turn a corner into an ordinary vertex. Edges whose
+/// source is `protected_source` (the boundary) are never removed. Returns the
+/// number of removed edges.
 template <class Graph>
 std::size_t remove_spurs(const Graph& g, std::vector<signed char>& source, std::size_t min_edges,
-                         signed char protected_source)
+                         signed char protected_source, signed char weak_source = no_trim)
 {
   std::size_t removed = 0;
   for(bool changed = true; changed;) {
@@ -204,7 +206,9 @@ std::size_t remove_spurs(const Graph& g, std::vector<signed char>& source, std::
     for(const Edge_chain& c : chain_trim_edges(g, source)) {
       if(c.closed || c.edges.size() >= min_edges)
         continue;
-      if(deg[c.vertices.front()] != 1 && deg[c.vertices.back()] != 1)
+      const bool weak = weak_source != no_trim &&
+                        std::all_of(c.edges.begin(), c.edges.end(), [&](std::size_t e) { return source[e] == weak_source; });
+      if(!weak && deg[c.vertices.front()] != 1 && deg[c.vertices.back()] != 1)
         continue;
       for(std::size_t e : c.edges)
         if(source[e] != protected_source) {
