@@ -9,6 +9,10 @@
 
 #include <benchmark/benchmark.h>
 
+#include <cmath>
+#include <map>
+#include <string>
+
 namespace FR = CGAL::FlowRep;
 using FR::shapes::Mesh;
 
@@ -26,15 +30,25 @@ const Mesh& torus_30k()
   return mesh;
 }
 
-// The generated capped cylinder at 4x resolution, two sharp rims.
-const Mesh& capped_cylinder_30k()
+// The generated capped cylinder (two sharp rims) and beveled crease (two
+// rims beveled over two edge rows: the Ridges_3 case), scaled to ~30K faces.
+const Mesh& generated_30k(const char* name)
 {
-  static const Mesh mesh = FR::shapes::make_shape("capped_cylinder", 4.0).mesh;
-  return mesh;
+  static std::map<std::string, Mesh> cache;
+  auto it = cache.find(name);
+  if(it == cache.end()) {
+    double scale = 1.0;
+    for(int k = 0; k < 2; ++k) { // face count grows with scale^2
+      const std::size_t f = num_faces(FR::shapes::make_shape(name, scale).mesh);
+      scale *= std::sqrt(30000.0 / double(f));
+    }
+    it = cache.emplace(name, FR::shapes::make_shape(name, scale).mesh).first;
+  }
+  return it->second;
 }
 
-const Mesh& shape(int id) { return id == 0 ? torus_30k() : capped_cylinder_30k(); }
-const char* shape_name(int id) { return id == 0 ? "torus" : "capped_cylinder"; }
+const char* shape_name(int id) { return id == 0 ? "torus" : id == 1 ? "capped_cylinder" : "beveled_crease"; }
+const Mesh& shape(int id) { return id == 0 ? torus_30k() : generated_30k(shape_name(id)); }
 
 void BM_principal_curvatures(benchmark::State& state)
 {
@@ -83,7 +97,7 @@ void BM_detect_trim_curves(benchmark::State& state)
 
 } // namespace
 
-BENCHMARK(BM_principal_curvatures)->ArgsProduct({{0, 1}, {1, 2}})->Unit(benchmark::kMillisecond)->UseRealTime();
-BENCHMARK(BM_trims_after_curvature)->Arg(0)->Arg(1)->Unit(benchmark::kMillisecond)->UseRealTime();
-BENCHMARK(BM_detect_trim_curves)->ArgsProduct({{0, 1}, {1, 2}})->Unit(benchmark::kMillisecond)->UseRealTime();
+BENCHMARK(BM_principal_curvatures)->ArgsProduct({{0, 1, 2}, {1, 2}})->Unit(benchmark::kMillisecond)->UseRealTime();
+BENCHMARK(BM_trims_after_curvature)->DenseRange(0, 2)->Unit(benchmark::kMillisecond)->UseRealTime();
+BENCHMARK(BM_detect_trim_curves)->ArgsProduct({{0, 1, 2}, {1, 2}})->Unit(benchmark::kMillisecond)->UseRealTime();
 BENCHMARK_MAIN();
