@@ -54,29 +54,31 @@ enum class Jet_fitting_solver
 */
 struct Principal_curvature_options
 {
-  /// Degree `d` of the fitted jet (bivariate polynomial height function),
-  /// 1 to 4 are meaningful; default 4. A degree-`d` fit has (d+1)(d+2)/2
-  /// coefficients (15 for d = 4) and needs at least that many points.
+  /// Type `std::size_t`, default 4: degree d of the fitted jet (bivariate
+  /// polynomial height function), at least `monge_degree`. A degree-d fit has
+  /// (d+1)(d+2)/2 coefficients (15 for d = 4) and needs at least that many points.
   std::size_t jet_degree = 4;
-  /// Degree `d'` of the Monge form extracted from the jet, `2 <= d' <= d`,
-  /// default 4. Ridges need `d' >= 3` (the extremalities b0, b3); `d' = 4`
-  /// also gives P1, P2 (used by `CGAL::Ridge_order_4` only).
+  /// Type `std::size_t`, default 4: degree of the Monge form extracted from the
+  /// jet, from 2 to min(4, `jet_degree`). Ridges need at least 3 (the
+  /// extremalities b0, b3); 4 also gives P1, P2 (used by `CGAL::Ridge_order_4` only).
   std::size_t monge_degree = 4;
-  /// Minimum number of neighbours (the vertex itself not counted) gathered
-  /// for each fit; 0 (default) means "the number of jet coefficients", i.e.
-  /// 15 for degree 4. Whole rings are always taken.
+  /// Type `std::size_t`, default 0: minimum number of neighbours (the vertex
+  /// itself not counted) gathered for each fit; 0 means "the number of jet
+  /// coefficients", i.e. 15 for degree 4. Whole rings are always taken.
   std::size_t min_neighbours = 0;
-  /// Minimum number of face rings (vertices sharing a face with the previous
-  /// ring), default 1.
+  /// Type `std::size_t`, default 1: minimum number of face rings (a ring is
+  /// every vertex sharing a face with the previous ring).
   std::size_t min_rings = 1;
-  /// Rings stop growing here even if `min_neighbours` is not reached (the
-  /// vertex is then marked invalid if the fit is impossible); default 8.
+  /// Type `std::size_t`, default 8: rings stop growing here even if
+  /// `min_neighbours` is not reached (the vertex is then invalid if the fit is impossible).
   std::size_t max_rings = 8;
-  /// Number of worker threads for the per-vertex fits; 0 (default) means
-  /// `std::thread::hardware_concurrency()` (2 if that is unknown). The result
-  /// does not depend on it: every vertex's fit is independent and deterministic.
+  /// Type `unsigned`, default 0: number of worker threads for the per-vertex
+  /// fits; 0 means `std::thread::hardware_concurrency()` (2 if that is
+  /// unknown). The result does not depend on it: every vertex's fit is
+  /// independent and deterministic.
   unsigned threads = 0;
-  /// Least-squares solver of the fit. Default: complete orthogonal decomposition.
+  /// Type `Jet_fitting_solver`, default `COMPLETE_ORTHOGONAL_DECOMPOSITION`:
+  /// the least-squares solver of the fit.
   Jet_fitting_solver solver = Jet_fitting_solver::COMPLETE_ORTHOGONAL_DECOMPOSITION;
 };
 
@@ -110,9 +112,16 @@ class Principal_curvatures
   using GT = boost::graph_traits<PolygonMesh>;
 
 public:
+  /// \name Types
+  /// @{
+
+  /// The number type of the kernel.
   using FT = typename GeomTraits::FT;
+  /// The vector type of the kernel.
   using Vector_3 = typename GeomTraits::Vector_3;
+  /// The vertex type of the mesh.
   using vertex_descriptor = typename GT::vertex_descriptor;
+  /// The vertex index map the values are indexed by.
   using Vertex_index_map = typename CGAL::GetInitializedVertexIndexMap<PolygonMesh>::const_type;
   /// Read-only property map from vertices to a scalar quantity.
   using Scalar_map = boost::iterator_property_map<typename std::vector<FT>::const_iterator,
@@ -120,28 +129,42 @@ public:
   /// Read-only property map from vertices to a vector quantity.
   using Vector_map = boost::iterator_property_map<typename std::vector<Vector_3>::const_iterator,
                                                   Vertex_index_map, Vector_3, const Vector_3&>;
+  /// @}
 
+  /// All `nv` vertices invalid (zero values), indexed by `vim`.
   Principal_curvatures(Vertex_index_map vim, std::size_t nv)
       : m_vim(vim), m_k1(nv, FT(0)), m_k2(nv, FT(0)), m_b0(nv, FT(0)), m_b3(nv, FT(0)),
         m_P1(nv, FT(0)), m_P2(nv, FT(0)), m_d1(nv, Vector_3(1, 0, 0)), m_d2(nv, Vector_3(0, 1, 0)),
         m_normal(nv, Vector_3(0, 0, 1)), m_valid(nv, 0)
   {}
 
+  /// Number of vertices.
   std::size_t size() const { return m_k1.size(); }
+  /// The index of `v` in the value vectors.
   std::size_t index(vertex_descriptor v) const { return get(m_vim, v); }
 
   /// \name Per-vertex access
   /// @{
+
+  /// Maximal principal curvature (unit 1/length).
   FT k1(vertex_descriptor v) const { return m_k1[index(v)]; }
+  /// Minimal principal curvature (unit 1/length), `k2 <= k1`.
   FT k2(vertex_descriptor v) const { return m_k2[index(v)]; }
+  /// Extremality of `k1`: its derivative along `d1` (third-order Monge coefficient b0).
   FT b0(vertex_descriptor v) const { return m_b0[index(v)]; }
+  /// Extremality of `k2`: its derivative along `d2` (third-order Monge coefficient b3).
   FT b3(vertex_descriptor v) const { return m_b3[index(v)]; }
+  /// Fourth-order quantity P1 = 3 b1² + (k1 − k2)(c0 − 3 k1³) of Ridges_3.
   FT P1(vertex_descriptor v) const { return m_P1[index(v)]; }
+  /// Fourth-order quantity P2 = 3 b2² + (k2 − k1)(c4 − 3 k2³) of Ridges_3.
   FT P2(vertex_descriptor v) const { return m_P2[index(v)]; }
+  /// Unit direction of `k1` (tangent).
   const Vector_3& d1(vertex_descriptor v) const { return m_d1[index(v)]; }
+  /// Unit direction of `k2`; `(d1, d2, normal)` is direct.
   const Vector_3& d2(vertex_descriptor v) const { return m_d2[index(v)]; }
   /// Unit normal of the fitted Monge frame, oriented like the vertex normal.
   const Vector_3& normal(vertex_descriptor v) const { return m_normal[index(v)]; }
+  /// `false` if the fit at `v` was impossible (values are then 0).
   bool is_valid(vertex_descriptor v) const { return m_valid[index(v)] != 0; }
   /// Number of vertices whose fit failed.
   std::size_t number_of_invalid_vertices() const
@@ -151,29 +174,30 @@ public:
   /// @}
 
   /// \name Property maps
+  /// The maps read this object's storage: it must outlive them.
   /// @{
-  Scalar_map k1_map() const { return Scalar_map(m_k1.cbegin(), m_vim); }
-  Scalar_map k2_map() const { return Scalar_map(m_k2.cbegin(), m_vim); }
-  Scalar_map b0_map() const { return Scalar_map(m_b0.cbegin(), m_vim); }
-  Scalar_map b3_map() const { return Scalar_map(m_b3.cbegin(), m_vim); }
-  Scalar_map P1_map() const { return Scalar_map(m_P1.cbegin(), m_vim); }
-  Scalar_map P2_map() const { return Scalar_map(m_P2.cbegin(), m_vim); }
-  Vector_map d1_map() const { return Vector_map(m_d1.cbegin(), m_vim); }
-  Vector_map d2_map() const { return Vector_map(m_d2.cbegin(), m_vim); }
-  Vector_map normal_map() const { return Vector_map(m_normal.cbegin(), m_vim); }
+  Scalar_map k1_map() const { return Scalar_map(m_k1.cbegin(), m_vim); } ///< map of `k1()`
+  Scalar_map k2_map() const { return Scalar_map(m_k2.cbegin(), m_vim); } ///< map of `k2()`
+  Scalar_map b0_map() const { return Scalar_map(m_b0.cbegin(), m_vim); } ///< map of `b0()`
+  Scalar_map b3_map() const { return Scalar_map(m_b3.cbegin(), m_vim); } ///< map of `b3()`
+  Scalar_map P1_map() const { return Scalar_map(m_P1.cbegin(), m_vim); } ///< map of `P1()`
+  Scalar_map P2_map() const { return Scalar_map(m_P2.cbegin(), m_vim); } ///< map of `P2()`
+  Vector_map d1_map() const { return Vector_map(m_d1.cbegin(), m_vim); } ///< map of `d1()`
+  Vector_map d2_map() const { return Vector_map(m_d2.cbegin(), m_vim); } ///< map of `d2()`
+  Vector_map normal_map() const { return Vector_map(m_normal.cbegin(), m_vim); } ///< map of `normal()`
   /// @}
 
   /// \name Storage by vertex index (for code that works on indices)
   /// @{
-  const std::vector<FT>& k1_values() const { return m_k1; }
-  const std::vector<FT>& k2_values() const { return m_k2; }
-  const std::vector<FT>& b0_values() const { return m_b0; }
-  const std::vector<FT>& b3_values() const { return m_b3; }
-  const std::vector<FT>& P1_values() const { return m_P1; }
-  const std::vector<FT>& P2_values() const { return m_P2; }
-  const std::vector<Vector_3>& d1_values() const { return m_d1; }
-  const std::vector<Vector_3>& d2_values() const { return m_d2; }
-  const std::vector<Vector_3>& normal_values() const { return m_normal; }
+  const std::vector<FT>& k1_values() const { return m_k1; }             ///< `k1` by vertex index
+  const std::vector<FT>& k2_values() const { return m_k2; }             ///< `k2` by vertex index
+  const std::vector<FT>& b0_values() const { return m_b0; }             ///< `b0` by vertex index
+  const std::vector<FT>& b3_values() const { return m_b3; }             ///< `b3` by vertex index
+  const std::vector<FT>& P1_values() const { return m_P1; }             ///< `P1` by vertex index
+  const std::vector<FT>& P2_values() const { return m_P2; }             ///< `P2` by vertex index
+  const std::vector<Vector_3>& d1_values() const { return m_d1; }       ///< `d1` by vertex index
+  const std::vector<Vector_3>& d2_values() const { return m_d2; }       ///< `d2` by vertex index
+  const std::vector<Vector_3>& normal_values() const { return m_normal; } ///< `normal` by vertex index
   /// @}
 
   /// Sets the values of the vertex of index `i` (used by the fitting code).

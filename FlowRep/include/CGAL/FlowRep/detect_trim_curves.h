@@ -54,8 +54,11 @@ enum class Trim_source
 template <class PolygonMesh>
 struct Trim_curve
 {
+  /// The vertices in order; a closed curve does not repeat its first vertex.
   std::vector<typename boost::graph_traits<PolygonMesh>::vertex_descriptor> vertices;
+  /// `halfedges[i]`: from `vertices[i]` to `vertices[i + 1]` (mod n if closed).
   std::vector<typename boost::graph_traits<PolygonMesh>::halfedge_descriptor> halfedges;
+  /// Whether the curve is a loop.
   bool closed = false;
   /// The source of the majority of the curve's edges (ties: boundary, then crease, then ridge).
   Trim_source source = Trim_source::CREASE;
