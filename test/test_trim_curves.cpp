@@ -442,6 +442,17 @@ TEST(TrimCurves, VertexPointMapNamedParameter)
   EXPECT_EQ(FR::detect_trim_curves(mesh, high, CGAL::parameters::vertex_point_map(dipped)).size(), 0u);
 }
 
+TEST(TrimCurves, CurvaturesOfAnotherMeshAreRefused)
+{
+  const Mesh vase = S::make_vase(), cylinder = S::make_capped_cylinder();
+  const FR::Mesh_context<Mesh> ctx(vase), other(cylinder);
+  const auto pc = FR::compute_principal_curvatures(other);
+  EXPECT_THROW(FR::detect_trim_curves(ctx, pc), std::invalid_argument);
+  FR::Trim_curve_options no_ridges;
+  no_ridges.ridges = false; // then the curvatures are not read
+  EXPECT_EQ(FR::detect_trim_curves(ctx, pc, no_ridges).size(), 2u);
+}
+
 TEST(TrimCurves, OptionsSwitchSourcesOff)
 {
   const Mesh vase = S::make_vase();

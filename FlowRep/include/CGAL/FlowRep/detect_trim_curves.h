@@ -24,6 +24,7 @@
 #include <array>
 #include <cmath>
 #include <cstddef>
+#include <stdexcept>
 #include <vector>
 
 namespace CGAL {
@@ -226,14 +227,19 @@ std::vector<Trim_curve<PolygonMesh>> make_trim_curves(const PolygonMesh& pm, con
 
   \param ctx the mesh context (normals, mean edge length).
   \param curvatures the jet-fitting result for the same mesh (only read when
-         `options.ridges` is set).
+         `options.ridges` is set), e.g. from `compute_principal_curvatures(ctx)`:
+         later stages reuse it.
   \param options thresholds.
   \param statistics if not null, receives counters of the intermediate steps.
+  \throws std::invalid_argument if `options.ridges` is set and `curvatures`
+          does not have one entry per vertex of the mesh.
 */
-template <class PolygonMesh, class VertexPointMap, class GeomTraits, class Curvatures>
+template <class PolygonMesh, class VertexPointMap, class GeomTraits>
 std::vector<Trim_curve<PolygonMesh>>
 detect_trim_curves(const Mesh_context<PolygonMesh, VertexPointMap, GeomTraits>& ctx,
-                   const Curvatures& curvatures,
+                   const Principal_curvatures<PolygonMesh,
+                                              typename Mesh_context<PolygonMesh, VertexPointMap, GeomTraits>::Geom_traits>&
+                       curvatures,
                    const Trim_curve_options& options = Trim_curve_options(),
                    Trim_curve_statistics* statistics = nullptr)
 {
@@ -276,9 +282,11 @@ detect_trim_curves(const Mesh_context<PolygonMesh, VertexPointMap, GeomTraits>& 
   }
 
   // 3. Ridges, snapped to mesh edges.
-  const internal::Face_adjacency adj =
-      internal::Face_adjacency::build(pm, nv, [&ctx](typename Graph::vertex_descriptor v) { return ctx.index(v); });
+  if(options.ridges && curvatures.size() != nv)
+    throw std::invalid_argument("detect_trim_curves: the curvatures are not those of this mesh");
   if(options.ridges && nv > 0) {
+    const internal::Face_adjacency adj =
+        internal::Face_adjacency::build(pm, nv, [&ctx](typename Graph::vertex_descriptor v) { return ctx.index(v); });
     std::vector<std::vector<std::size_t>> face_vertices;
     face_vertices.reserve(ctx.number_of_faces());
     for(auto f : faces(pm)) {

@@ -264,7 +264,7 @@ class Ridge_snapper
 public:
   Ridge_snapper(const Graph& g, const Face_adjacency& adj, double h, std::size_t corridor_rings,
                 double waypoint_spacing)
-      : m_g(g), m_adj(adj), m_h(h > 0 ? h : 1.0), m_corridor_rings(corridor_rings),
+      : m_g(g), m_h(h > 0 ? h : 1.0), m_corridor_rings(corridor_rings),
         m_spacing(waypoint_spacing), m_collector(adj),
         m_in_corridor(g.number_of_vertices(), 0), m_distance(g.number_of_vertices(), 0.0),
         m_cost(g.number_of_vertices(), 0.0), m_prev(g.number_of_vertices(), Graph::npos),
@@ -407,7 +407,6 @@ private:
   }
 
   const Graph& m_g;
-  const Face_adjacency& m_adj;
   double m_h;
   std::size_t m_corridor_rings;
   double m_spacing;
