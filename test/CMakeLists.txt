@@ -19,6 +19,7 @@ endfunction()
 
 flowrep_add_test(test_package test_package.cpp)
 flowrep_add_test(test_mesh_context test_mesh_context.cpp)
+flowrep_add_test(test_curve_network test_curve_network.cpp test_descriptiveness.cpp)
 
 if(FLOWREP_BUILD_BENCHMARKS)
   add_subdirectory(benchmark)

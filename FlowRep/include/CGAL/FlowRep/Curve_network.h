@@ -1,0 +1,1020 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
+// Copyright (c) 2026 The FlowRep developers.
+#ifndef CGAL_FLOWREP_CURVE_NETWORK_H
+#define CGAL_FLOWREP_CURVE_NETWORK_H
+
+/// \file Curve_network.h
+/// \ingroup PkgFlowRepRef
+/// The network model of stage 6 (thesis §4.1, DESIGN §2): curves on mesh
+/// edges, junctions, and the regions (cycles) they bound, kept up to date
+/// incrementally under insertion, removal and shortening of curves.
+
+#include <CGAL/FlowRep/Mesh_context.h>
+
+#include <CGAL/boost/graph/helpers.h>
+#include <CGAL/boost/graph/iterator.h>
+
+#include <algorithm>
+#include <cstddef>
+#include <set>
+#include <stdexcept>
+#include <string>
+#include <utility>
+#include <vector>
+
+namespace CGAL {
+namespace FlowRep {
+
+/// \ingroup PkgFlowRepRef
+/// The two kinds of network curves (DESIGN §1).
+enum class Curve_kind
+{
+  TRIM,    ///< open boundary or sharp feature
+  FLOWLINE ///< curve following a principal-curvature direction
+};
+
+/*!
+  \ingroup PkgFlowRepRef
+  Junction types (thesis §3.3, §5.2.1, §7.1.3; DESIGN §6). The classification
+  rules are those of `Curve_network::junction_at()`.
+*/
+enum class Junction_type
+{
+  X_CROSSING,          ///< two flowlines cross (valence 4)
+  X_FLOWLINE_TRIM,     ///< a flowline crosses a trim curve (valence 4)
+  T_FLOWLINE_TRIM,     ///< a flowline ends on a trim curve that passes through (valence 3)
+  T_FLOWLINE_FLOWLINE, ///< a flowline ends on a flowline that passes through (valence 3)
+  VALENCE2,            ///< L / valence-2 joint: curve ends meet at a vertex with two network edges
+  DANGLING,            ///< an open end touching no other network edge (valence 1)
+  OTHER                ///< anything else: valence >= 5 (e.g. a pole), trim-only T / X, Y-joints, ...
+};
+
+/// \ingroup PkgFlowRepRef
+/// Number of `Junction_type` values.
+constexpr std::size_t number_of_junction_types = 7;
+
+/// \ingroup PkgFlowRepRef
+/// The `network.json` key of a junction type (DESIGN §6): `x_crossings`,
+/// `x_flowline_trim`, `t_flowline_trim`, `t_flowline_flowline`, `valence2`,
+/// `dangling`, `other`.
+inline const char* to_string(Junction_type t)
+{
+  switch(t) {
+    case Junction_type::X_CROSSING: return "x_crossings";
+    case Junction_type::X_FLOWLINE_TRIM: return "x_flowline_trim";
+    case Junction_type::T_FLOWLINE_TRIM: return "t_flowline_trim";
+    case Junction_type::T_FLOWLINE_FLOWLINE: return "t_flowline_flowline";
+    case Junction_type::VALENCE2: return "valence2";
+    case Junction_type::DANGLING: return "dangling";
+    case Junction_type::OTHER: return "other";
+  }
+  return "other";
+}
+
+/// \ingroup PkgFlowRepRef
+/// The `network.json` name of a curve kind: `trim` or `flowline`.
+inline const char* to_string(Curve_kind k) { return k == Curve_kind::TRIM ? "trim" : "flowline"; }
+
+/*!
+  \ingroup PkgFlowRepRef
+  One curve of a `Curve_network`: an ordered path of mesh vertices in which
+  consecutive vertices share a mesh edge. A closed curve also uses the edge
+  from the last vertex back to the first; the first vertex is *not* repeated
+  at the end.
+*/
+template <class PolygonMesh>
+struct Network_curve
+{
+  using vertex_descriptor = typename boost::graph_traits<PolygonMesh>::vertex_descriptor;
+
+  Curve_kind kind = Curve_kind::FLOWLINE;   ///< trim curve or flowline
+  std::vector<vertex_descriptor> vertices;  ///< the vertex path; closed: first != last
+  bool closed = false;                      ///< closed loop (uses the edge last -> first)
+  std::size_t strand = std::size_t(-1);     ///< reliable strand id of a flowline; -1 = none
+
+  /// Number of mesh edges the curve uses.
+  std::size_t number_of_edges() const
+  {
+    if(vertices.size() < 2)
+      return 0;
+    return closed ? vertices.size() : vertices.size() - 1;
+  }
+};
+
+/*!
+  \ingroup PkgFlowRepRef
+
+  A network of trim curves and flowlines on a polygon mesh (thesis §4.1) with
+  its junctions and its *regions* (the cycles): the maximal sets of faces
+  connected across edges that carry no network curve.
+
+  Region maintenance is incremental: removing a curve merges the regions on
+  both sides of each edge that stops being a network edge (union by size: the
+  smaller region's faces are relabelled into the larger one, which keeps its
+  id); inserting a curve flood-fills only the regions that contain one of its
+  new edges and splits them into their connected components (the largest
+  component keeps the id). A region id is never reused; `changed_regions()`,
+  `removed_regions()` and `region_stamp()` tell callers whose cached
+  descriptiveness is stale. `recompute_regions()` rebuilds everything from
+  scratch (for testing).
+
+  Curve ids are stable (never reused) and returned by `add_curve()`.
+
+  The network keeps a reference to the `Mesh_context` (and through it to the
+  mesh): both must outlive it and must not change while it is in use.
+
+  \tparam PolygonMesh a model of `FaceListGraph` and `HalfedgeListGraph`.
+  \tparam VertexPointMap, GeomTraits as in `Mesh_context`.
+*/
+template <class PolygonMesh, class VertexPointMap = CGAL::Default, class GeomTraits = CGAL::Default>
+class Curve_network
+{
+  using GT = boost::graph_traits<PolygonMesh>;
+
+public:
+  /// \name Types
+  /// @{
+  using Context = Mesh_context<PolygonMesh, VertexPointMap, GeomTraits>;
+  using Curve = Network_curve<PolygonMesh>;
+  using vertex_descriptor = typename GT::vertex_descriptor;
+  using halfedge_descriptor = typename GT::halfedge_descriptor;
+  using edge_descriptor = typename GT::edge_descriptor;
+  using face_descriptor = typename GT::face_descriptor;
+
+  /// A vertex where curves meet or end.
+  struct Junction
+  {
+    vertex_descriptor vertex;  ///< the mesh vertex
+    std::size_t valence = 0;   ///< number of distinct network edges incident to `vertex`
+    Junction_type type = Junction_type::OTHER; ///< classification (see `junction_at()`)
+  };
+
+  /// One passage of a curve through a vertex: curve id and index in its vertex path.
+  struct Visit
+  {
+    std::size_t curve;
+    std::size_t position;
+  };
+
+  /// "No region": returned by `region_of()` for a null face.
+  static constexpr std::size_t null_region = std::size_t(-1);
+  /// @}
+
+  /// An empty network: one region per connected component of the mesh.
+  explicit Curve_network(const Context& ctx)
+      : m_ctx(ctx), m_mesh(ctx.mesh()),
+        m_edge_curves(ctx.number_of_edges()),
+        m_vertex_valence(ctx.number_of_vertices(), 0),
+        m_vertex_visits(ctx.number_of_vertices()),
+        m_face_region(ctx.number_of_faces(), null_region),
+        m_face_mark(ctx.number_of_faces(), 0),
+        m_faces_by_index(ctx.number_of_faces())
+  {
+    for(face_descriptor f : faces(m_mesh))
+      m_faces_by_index[ctx.index(f)] = f;
+    recompute_regions();
+  }
+
+  /// \name Access
+  /// @{
+  const Context& context() const { return m_ctx; }
+  const PolygonMesh& mesh() const { return m_mesh; }
+  /// @}
+
+  /// \name Curves
+  /// @{
+
+  /*!
+    Inserts a curve and splits the regions it separates.
+    \returns its id (stable, never reused).
+    \throws std::invalid_argument if the path has fewer than 2 vertices (3 when
+            closed), if two consecutive vertices (or last and first of a closed
+            curve) do not share a mesh edge, or if a closed path repeats its first vertex at the end.
+  */
+  std::size_t add_curve(const Curve& c)
+  {
+    std::vector<edge_descriptor> edges = path_edges(c.vertices, c.closed);
+    begin_operation();
+    const std::size_t id = m_curves.size();
+    m_curves.push_back(Record{true, c, {}});
+    std::vector<edge_descriptor> added;
+    attach(id, std::move(edges), added);
+    apply_added_edges(added);
+    finish_operation();
+    return id;
+  }
+
+  /*!
+    Removes a curve and merges the regions it separated.
+    \throws std::out_of_range if `id` is not a curve of the network.
+  */
+  void remove_curve(std::size_t id)
+  {
+    check_id(id);
+    begin_operation();
+    std::vector<edge_descriptor> freed;
+    detach(id, freed);
+    m_curves[id].alive = false;
+    m_curves[id].curve.vertices.clear();
+    apply_removed_edges(freed);
+    finish_operation();
+  }
+
+  /*!
+    Replaces the vertex path of curve `id` (e.g. to shorten it at an end),
+    keeping its kind, strand and closedness, and updates the regions: the
+    regions across edges it no longer uses are merged, those it newly cuts are split.
+    \throws std::out_of_range on an unknown id, std::invalid_argument on an invalid path.
+  */
+  void set_curve_vertices(std::size_t id, std::vector<vertex_descriptor> path)
+  {
+    check_id(id);
+    set_curve_vertices(id, std::move(path), m_curves[id].curve.closed);
+  }
+
+  /// As above, also setting whether the curve is closed.
+  void set_curve_vertices(std::size_t id, std::vector<vertex_descriptor> path, bool closed)
+  {
+    check_id(id);
+    std::vector<edge_descriptor> edges = path_edges(path, closed);
+    begin_operation();
+    // Remember the old network status of every edge we touch.
+    std::vector<edge_descriptor> touched = m_curves[id].edges;
+    touched.insert(touched.end(), edges.begin(), edges.end());
+    std::vector<std::pair<edge_descriptor, bool>> before;
+    for(edge_descriptor e : touched)
+      before.emplace_back(e, is_network_edge(e));
+    std::vector<edge_descriptor> dummy;
+    detach(id, dummy);
+    m_curves[id].curve.vertices = std::move(path);
+    m_curves[id].curve.closed = closed;
+    attach(id, std::move(edges), dummy);
+    std::vector<edge_descriptor> freed, added;
+    std::set<std::size_t> done;
+    for(const auto& eb : before) {
+      const std::size_t ei = m_ctx.index(eb.first);
+      if(!done.insert(ei).second)
+        continue;
+      const bool now = is_network_edge(eb.first);
+      if(eb.second && !now) {
+        freed.push_back(eb.first);
+      } else if(!eb.second && now) {
+        added.push_back(eb.first);
+      }
+    }
+    // Vertex valences follow the edge statuses.
+    for(edge_descriptor e : freed)
+      update_valence(e, -1);
+    for(edge_descriptor e : added)
+      update_valence(e, +1);
+    merge_across(freed); // merge first, then split what the new edges cut
+    split_at(added);
+    finish_operation();
+  }
+
+  /// `true` if `id` is a live curve.
+  bool has_curve(std::size_t id) const { return id < m_curves.size() && m_curves[id].alive; }
+
+  /// The curve with id `id` (precondition: `has_curve(id)`).
+  const Curve& curve(std::size_t id) const { return m_curves[id].curve; }
+
+  /// The mesh edges of curve `id` in path order.
+  const std::vector<edge_descriptor>& curve_edges(std::size_t id) const { return m_curves[id].edges; }
+
+  /// Ids of all live curves, increasing.
+  std::vector<std::size_t> curve_ids() const
+  {
+    std::vector<std::size_t> ids;
+    for(std::size_t i = 0; i < m_curves.size(); ++i)
+      if(m_curves[i].alive)
+        ids.push_back(i);
+    return ids;
+  }
+
+  /// Number of live curves.
+  std::size_t number_of_curves() const { return m_number_of_curves; }
+  /// @}
+
+  /// \name Edges and vertices
+  /// @{
+
+  /// `true` if at least one curve uses `e`.
+  bool is_network_edge(edge_descriptor e) const { return !m_edge_curves[m_ctx.index(e)].empty(); }
+
+  /// Ids of the curves using `e` (one entry per use).
+  const std::vector<std::size_t>& curves_on_edge(edge_descriptor e) const { return m_edge_curves[m_ctx.index(e)]; }
+
+  /// Number of distinct network edges incident to `v`.
+  std::size_t network_valence(vertex_descriptor v) const { return m_vertex_valence[m_ctx.index(v)]; }
+
+  /// `true` if a network edge is incident to `v`.
+  bool is_network_vertex(vertex_descriptor v) const { return network_valence(v) > 0; }
+
+  /// Every passage of a curve through `v` (a closed curve or a self-touching path may pass several times).
+  const std::vector<Visit>& visits(vertex_descriptor v) const { return m_vertex_visits[m_ctx.index(v)]; }
+  /// @}
+
+  /// \name Regions (cycles)
+  /// @{
+
+  /// Number of regions.
+  std::size_t number_of_regions() const { return m_alive_regions.size(); }
+
+  /// Ids of the regions, increasing.
+  std::vector<std::size_t> region_ids() const { return std::vector<std::size_t>(m_alive_regions.begin(), m_alive_regions.end()); }
+
+  /// `true` if `r` is the id of a current region.
+  bool has_region(std::size_t r) const { return r < m_regions.size() && m_regions[r].alive; }
+
+  /// The region of face `f`.
+  std::size_t region_of(face_descriptor f) const
+  {
+    return f == GT::null_face() ? null_region : m_face_region[m_ctx.index(f)];
+  }
+
+  /// The faces of region `r` (no particular order).
+  const std::vector<face_descriptor>& faces_of_region(std::size_t r) const { return m_regions[r].faces; }
+
+  /*!
+    Value of the operation counter when region `r`'s face set or boundary
+    last changed (or when it was created). A cache of per-region measures keyed
+    by `(r, region_stamp(r))` is always valid.
+  */
+  std::size_t region_stamp(std::size_t r) const { return m_regions[r].stamp; }
+
+  /// Number of mutating operations so far (`add_curve`, `remove_curve`, `set_curve_vertices`, `recompute_regions`).
+  std::size_t operation_count() const { return m_operation; }
+
+  /// Regions created or modified by the last operation (increasing ids): their d_c must be recomputed.
+  const std::vector<std::size_t>& changed_regions() const { return m_changed; }
+
+  /// Region ids that ceased to exist in the last operation (increasing).
+  const std::vector<std::size_t>& removed_regions() const { return m_removed; }
+
+  /*!
+    `true` if halfedge `h` bounds region `region_of(face(h))`: its face is in a
+    region, and its edge is a network edge or the opposite face is null or in
+    another region. Both halfedges of a network edge with the same region on both
+    sides (a slit, e.g. a dangling curve) are boundary halfedges.
+  */
+  bool is_boundary_halfedge(halfedge_descriptor h) const
+  {
+    const face_descriptor f = face(h, m_mesh);
+    if(f == GT::null_face())
+      return false;
+    if(is_network_edge(edge(h, m_mesh)))
+      return true;
+    return region_of(face(opposite(h, m_mesh), m_mesh)) != region_of(f);
+  }
+
+  /*!
+    The boundary loops of region `r`: closed cycles of boundary halfedges
+    (see `is_boundary_halfedge()`), each in the order of the halfedges' face
+    orientation; the region lies to the left of every loop. Empty for a region
+    without boundary (e.g. a whole closed surface).
+  */
+  std::vector<std::vector<halfedge_descriptor>> boundary_loops(std::size_t r) const
+  {
+    std::vector<halfedge_descriptor> hs;
+    for(face_descriptor f : m_regions[r].faces)
+      for(halfedge_descriptor h : CGAL::halfedges_around_face(halfedge(f, m_mesh), m_mesh))
+        if(is_boundary_halfedge(h))
+          hs.push_back(h);
+    std::sort(hs.begin(), hs.end());
+    std::vector<char> used(hs.size(), 0);
+    auto slot = [&](halfedge_descriptor h) {
+      return std::size_t(std::lower_bound(hs.begin(), hs.end(), h) - hs.begin());
+    };
+    std::vector<std::vector<halfedge_descriptor>> loops;
+    for(face_descriptor f : m_regions[r].faces)
+      for(halfedge_descriptor h0 : CGAL::halfedges_around_face(halfedge(f, m_mesh), m_mesh)) {
+        if(!is_boundary_halfedge(h0) || used[slot(h0)])
+          continue;
+        std::vector<halfedge_descriptor> loop;
+        halfedge_descriptor h = h0;
+        while(!used[slot(h)]) {
+          used[slot(h)] = 1;
+          loop.push_back(h);
+          // Next boundary halfedge: turn around target(h) inside the region's fan.
+          halfedge_descriptor n = next(h, m_mesh);
+          std::size_t guard = 0;
+          while(!is_boundary_halfedge(n) && guard++ < hs.size() + 64)
+            n = next(opposite(n, m_mesh), m_mesh);
+          h = n;
+        }
+        loops.push_back(std::move(loop));
+      }
+    return loops;
+  }
+
+  /*!
+    Rebuilds all regions from scratch by flood fill (new ids; for testing and
+    as a reset). Counts as an operation: every new region is "changed".
+  */
+  void recompute_regions()
+  {
+    begin_operation();
+    for(std::size_t r : m_alive_regions) {
+      m_regions[r].alive = false;
+      m_regions[r].faces.clear();
+      m_removed.push_back(r);
+    }
+    m_alive_regions.clear();
+    std::fill(m_face_region.begin(), m_face_region.end(), null_region);
+    for(face_descriptor f : faces(m_mesh)) {
+      if(m_face_region[m_ctx.index(f)] != null_region)
+        continue;
+      const std::size_t r = new_region();
+      flood(f, [&](face_descriptor g) { return m_face_region[m_ctx.index(g)] == null_region; },
+            [&](face_descriptor g) {
+              m_face_region[m_ctx.index(g)] = r;
+              m_regions[r].faces.push_back(g);
+            });
+    }
+    finish_operation();
+  }
+
+  /*!
+    Region labels computed from scratch, without touching the network: for each
+    face index, the smallest face index of its region. Compare with
+    `canonical_region_labels()` to check the incremental maintenance.
+  */
+  std::vector<std::size_t> region_labels_from_scratch() const
+  {
+    const std::size_t nf = m_ctx.number_of_faces();
+    std::vector<std::size_t> label(nf, null_region);
+    std::vector<face_descriptor> stack;
+    for(std::size_t i = 0; i < nf; ++i) {
+      if(label[i] != null_region)
+        continue;
+      label[i] = i;
+      stack.assign(1, m_faces_by_index[i]);
+      while(!stack.empty()) {
+        const face_descriptor g = stack.back();
+        stack.pop_back();
+        for(halfedge_descriptor h : CGAL::halfedges_around_face(halfedge(g, m_mesh), m_mesh)) {
+          if(is_network_edge(edge(h, m_mesh)))
+            continue;
+          const face_descriptor o = face(opposite(h, m_mesh), m_mesh);
+          if(o == GT::null_face() || label[m_ctx.index(o)] != null_region)
+            continue;
+          label[m_ctx.index(o)] = i;
+          stack.push_back(o);
+        }
+      }
+    }
+    return label;
+  }
+
+  /// The current (incremental) regions in the canonical form of `region_labels_from_scratch()`.
+  std::vector<std::size_t> canonical_region_labels() const
+  {
+    std::vector<std::size_t> label(m_ctx.number_of_faces(), null_region);
+    for(std::size_t r : m_alive_regions) {
+      std::size_t m = null_region;
+      for(face_descriptor f : m_regions[r].faces)
+        m = (std::min)(m, m_ctx.index(f));
+      for(face_descriptor f : m_regions[r].faces)
+        label[m_ctx.index(f)] = m;
+    }
+    return label;
+  }
+  /// @}
+
+  /// \name Junctions
+  /// @{
+
+  /*!
+    `true` if `v` is a junction: a network vertex that is not a plain passage
+    of a single curve (valence 2 with exactly one visit, an interior vertex of
+    an open curve or any vertex of a closed one).
+  */
+  bool is_junction(vertex_descriptor v) const
+  {
+    const std::size_t val = network_valence(v);
+    if(val == 0)
+      return false;
+    if(val == 2) {
+      const auto& vs = visits(v);
+      if(vs.size() == 1 && !is_end_visit(vs.front()))
+        return false;
+    }
+    return true;
+  }
+
+  /*!
+    Classifies vertex `v` (meaningful when `is_junction(v)`; for other vertices
+    the type is `OTHER` with valence 0 or 2). Rules, with the *valence* being the
+    number of distinct network edges at `v`, a *through* visit being a curve
+    passing `v` (interior vertex of an open path, any vertex of a closed one) and
+    an *end* visit the first or last vertex of an open curve:
+    - valence 1: `DANGLING`;
+    - valence 2: `VALENCE2`;
+    - valence 3, one through visit and one flowline end: `T_FLOWLINE_TRIM` if the
+      through curve is a trim curve, `T_FLOWLINE_FLOWLINE` if it is a flowline;
+    - valence 4, the four edges form two *lines* that interleave in the cyclic
+      order around `v` (DESIGN §3.6), a line being a through visit or two ends of
+      curves of the same kind on opposite edges: `X_CROSSING` for two flowline
+      lines, `X_FLOWLINE_TRIM` for a flowline line and a trim line;
+    - everything else (valence >= 5, trim-only T or X junctions, three ends at
+      valence 3, touching curves, curves sharing edges, ...): `OTHER`.
+  */
+  Junction junction_at(vertex_descriptor v) const
+  {
+    Junction j;
+    j.vertex = v;
+    j.valence = network_valence(v);
+    j.type = Junction_type::OTHER;
+    if(!is_junction(v))
+      return j;
+    if(j.valence == 1) {
+      j.type = Junction_type::DANGLING;
+      return j;
+    }
+    if(j.valence == 2) {
+      j.type = Junction_type::VALENCE2;
+      return j;
+    }
+    if(j.valence != 3 && j.valence != 4)
+      return j;
+
+    // Incidences: (neighbour vertex, curve, through-pair id or -1 for an end).
+    struct Inc
+    {
+      vertex_descriptor nb;
+      std::size_t curve;
+      int line;
+    };
+    std::vector<Inc> incs;
+    int lines = 0;
+    for(const Visit& vi : visits(v)) {
+      const Curve& c = m_curves[vi.curve].curve;
+      const std::size_t n = c.vertices.size();
+      const bool end_first = !c.closed && vi.position == 0;
+      const bool end_last = !c.closed && vi.position + 1 == n;
+      if(!end_first && !end_last) {
+        const std::size_t prev = vi.position == 0 ? n - 1 : vi.position - 1;
+        const std::size_t nxt = vi.position + 1 == n ? 0 : vi.position + 1;
+        incs.push_back(Inc{c.vertices[prev], vi.curve, lines});
+        incs.push_back(Inc{c.vertices[nxt], vi.curve, lines});
+        ++lines;
+      } else {
+        if(n < 2)
+          continue;
+        if(end_first)
+          incs.push_back(Inc{c.vertices[1], vi.curve, -1});
+        if(end_last)
+          incs.push_back(Inc{c.vertices[n - 2], vi.curve, -1});
+      }
+    }
+    if(incs.size() != j.valence)
+      return j; // shared edges: OTHER
+    {
+      std::vector<vertex_descriptor> nbs;
+      for(const Inc& i : incs)
+        nbs.push_back(i.nb);
+      std::sort(nbs.begin(), nbs.end());
+      if(std::adjacent_find(nbs.begin(), nbs.end()) != nbs.end())
+        return j; // two incidences on the same edge: OTHER
+    }
+    if(j.valence == 3) {
+      if(lines != 1)
+        return j;
+      const Inc* end = nullptr;
+      const Inc* thru = nullptr;
+      for(const Inc& i : incs)
+        (i.line < 0 ? end : thru) = &i;
+      if(end == nullptr || thru == nullptr || kind(end->curve) != Curve_kind::FLOWLINE)
+        return j;
+      j.type = kind(thru->curve) == Curve_kind::TRIM ? Junction_type::T_FLOWLINE_TRIM
+                                                      : Junction_type::T_FLOWLINE_FLOWLINE;
+      return j;
+    }
+    // valence 4: cyclic positions of the four network neighbours.
+    std::vector<vertex_descriptor> ring;
+    for(halfedge_descriptor h : CGAL::halfedges_around_target(v, m_mesh))
+      ring.push_back(source(h, m_mesh));
+    auto pos = [&](vertex_descriptor u) {
+      std::size_t p = 0;
+      for(vertex_descriptor w : ring) {
+        if(w == u)
+          return p;
+        bool net = false;
+        for(const Inc& i : incs)
+          net = net || i.nb == w;
+        if(net)
+          ++p;
+      }
+      return p;
+    };
+    int slot[4] = {-1, -1, -1, -1};
+    for(std::size_t k = 0; k < incs.size(); ++k)
+      slot[pos(incs[k].nb) % 4] = int(k);
+    // Lines connect opposite slots (0,2) and (1,3).
+    Curve_kind line_kind[2];
+    for(int a = 0; a < 2; ++a) {
+      const Inc& p = incs[std::size_t(slot[a])];
+      const Inc& q = incs[std::size_t(slot[a + 2])];
+      const bool through_line = p.line >= 0 && p.line == q.line;
+      const bool end_line = p.line < 0 && q.line < 0 && kind(p.curve) == kind(q.curve);
+      if(!through_line && !end_line)
+        return j;
+      line_kind[a] = kind(p.curve);
+    }
+    if(line_kind[0] == Curve_kind::FLOWLINE && line_kind[1] == Curve_kind::FLOWLINE)
+      j.type = Junction_type::X_CROSSING;
+    else if(line_kind[0] != line_kind[1])
+      j.type = Junction_type::X_FLOWLINE_TRIM;
+    return j;
+  }
+
+  /// All junctions, in the order of the mesh's vertex range.
+  std::vector<Junction> junctions() const
+  {
+    std::vector<Junction> js;
+    for(vertex_descriptor v : vertices(m_mesh))
+      if(is_junction(v))
+        js.push_back(junction_at(v));
+    return js;
+  }
+
+  /// `true` if a trim curve passes through `v` (a through visit of a trim curve, DESIGN §3.10).
+  bool trim_passes_through(vertex_descriptor v) const
+  {
+    for(const Visit& vi : visits(v))
+      if(kind(vi.curve) == Curve_kind::TRIM && !is_end_visit(vi))
+        return true;
+    return false;
+  }
+  /// @}
+
+private:
+  struct Record
+  {
+    bool alive = false;
+    Curve curve;
+    std::vector<edge_descriptor> edges;
+  };
+  struct Region_record
+  {
+    bool alive = false;
+    std::vector<face_descriptor> faces;
+    std::size_t stamp = 0;
+  };
+
+  Curve_kind kind(std::size_t id) const { return m_curves[id].curve.kind; }
+
+  bool is_end_visit(const Visit& vi) const
+  {
+    const Curve& c = m_curves[vi.curve].curve;
+    return !c.closed && (vi.position == 0 || vi.position + 1 == c.vertices.size());
+  }
+
+  void check_id(std::size_t id) const
+  {
+    if(!has_curve(id))
+      throw std::out_of_range("Curve_network: no curve with id " + std::to_string(id));
+  }
+
+  std::vector<edge_descriptor> path_edges(const std::vector<vertex_descriptor>& p, bool closed) const
+  {
+    if(p.size() < (closed ? 3u : 2u))
+      throw std::invalid_argument("Curve_network: a curve needs at least 2 vertices (3 if closed)");
+    if(closed && p.front() == p.back())
+      throw std::invalid_argument("Curve_network: a closed curve must not repeat its first vertex");
+    std::vector<edge_descriptor> es;
+    const std::size_t ne = closed ? p.size() : p.size() - 1;
+    es.reserve(ne);
+    for(std::size_t i = 0; i < ne; ++i) {
+      const auto hb = halfedge(p[i], p[(i + 1) % p.size()], m_mesh);
+      if(!hb.second)
+        throw std::invalid_argument("Curve_network: consecutive curve vertices do not share a mesh edge");
+      es.push_back(edge(hb.first, m_mesh));
+    }
+    return es;
+  }
+
+  void attach(std::size_t id, std::vector<edge_descriptor> edges, std::vector<edge_descriptor>& added)
+  {
+    for(edge_descriptor e : edges) {
+      auto& list = m_edge_curves[m_ctx.index(e)];
+      if(list.empty())
+        added.push_back(e);
+      list.push_back(id);
+    }
+    const Curve& c = m_curves[id].curve;
+    for(std::size_t i = 0; i < c.vertices.size(); ++i)
+      m_vertex_visits[m_ctx.index(c.vertices[i])].push_back(Visit{id, i});
+    m_curves[id].edges = std::move(edges);
+    ++m_number_of_curves;
+  }
+
+  void detach(std::size_t id, std::vector<edge_descriptor>& freed)
+  {
+    for(edge_descriptor e : m_curves[id].edges) {
+      auto& list = m_edge_curves[m_ctx.index(e)];
+      auto it = std::find(list.begin(), list.end(), id);
+      if(it != list.end())
+        list.erase(it);
+      if(list.empty())
+        freed.push_back(e);
+    }
+    for(vertex_descriptor v : m_curves[id].curve.vertices) {
+      auto& vs = m_vertex_visits[m_ctx.index(v)];
+      vs.erase(std::remove_if(vs.begin(), vs.end(), [id](const Visit& x) { return x.curve == id; }), vs.end());
+    }
+    m_curves[id].edges.clear();
+    --m_number_of_curves;
+  }
+
+  void update_valence(edge_descriptor e, int delta)
+  {
+    const halfedge_descriptor h = halfedge(e, m_mesh);
+    for(vertex_descriptor v : {source(h, m_mesh), target(h, m_mesh)}) {
+      std::size_t& val = m_vertex_valence[m_ctx.index(v)];
+      val = delta > 0 ? val + 1 : val - 1;
+    }
+  }
+
+  void apply_added_edges(const std::vector<edge_descriptor>& added)
+  {
+    for(edge_descriptor e : added)
+      update_valence(e, +1);
+    split_at(added);
+  }
+
+  void apply_removed_edges(const std::vector<edge_descriptor>& freed)
+  {
+    for(edge_descriptor e : freed)
+      update_valence(e, -1);
+    merge_across(freed);
+  }
+
+  void begin_operation()
+  {
+    ++m_operation;
+    m_changed.clear();
+    m_removed.clear();
+  }
+
+  void finish_operation()
+  {
+    std::vector<std::size_t> ch;
+    for(std::size_t r : m_changed_set)
+      if(m_regions[r].alive)
+        ch.push_back(r);
+    m_changed = std::move(ch);
+    m_changed_set.clear();
+    std::sort(m_removed.begin(), m_removed.end());
+    m_removed.erase(std::unique(m_removed.begin(), m_removed.end()), m_removed.end());
+  }
+
+  void mark_changed(std::size_t r)
+  {
+    if(r == null_region)
+      return;
+    m_regions[r].stamp = m_operation;
+    m_changed_set.insert(r);
+  }
+
+  std::size_t new_region()
+  {
+    const std::size_t r = m_regions.size();
+    m_regions.push_back(Region_record{true, {}, m_operation});
+    m_alive_regions.insert(r);
+    m_changed_set.insert(r);
+    return r;
+  }
+
+  /// Depth-first flood fill from `seed` across non-network edges, visiting faces accepted by `accept`.
+  template <class Accept, class Visit_face>
+  void flood(face_descriptor seed, Accept accept, Visit_face visit)
+  {
+    std::vector<face_descriptor> stack(1, seed);
+    visit(seed);
+    while(!stack.empty()) {
+      const face_descriptor g = stack.back();
+      stack.pop_back();
+      for(halfedge_descriptor h : CGAL::halfedges_around_face(halfedge(g, m_mesh), m_mesh)) {
+        if(is_network_edge(edge(h, m_mesh)))
+          continue;
+        const face_descriptor o = face(opposite(h, m_mesh), m_mesh);
+        if(o == GT::null_face() || !accept(o))
+          continue;
+        visit(o);
+        stack.push_back(o);
+      }
+    }
+  }
+
+  /// Removal: union by size of the regions on both sides of each freed edge (§4.1).
+  void merge_across(const std::vector<edge_descriptor>& freed)
+  {
+    for(edge_descriptor e : freed) {
+      const halfedge_descriptor h = halfedge(e, m_mesh);
+      const std::size_t a = region_of(face(h, m_mesh));
+      const std::size_t b = region_of(face(opposite(h, m_mesh), m_mesh));
+      if(a == null_region || b == null_region || a == b) {
+        mark_changed(a);
+        mark_changed(b);
+        continue;
+      }
+      std::size_t big = a, small = b;
+      if(m_regions[a].faces.size() < m_regions[b].faces.size() ||
+         (m_regions[a].faces.size() == m_regions[b].faces.size() && b < a))
+        std::swap(big, small);
+      for(face_descriptor f : m_regions[small].faces) {
+        m_face_region[m_ctx.index(f)] = big;
+        m_regions[big].faces.push_back(f);
+      }
+      m_regions[small].faces.clear();
+      m_regions[small].faces.shrink_to_fit();
+      m_regions[small].alive = false;
+      m_alive_regions.erase(small);
+      m_changed_set.erase(small);
+      m_removed.push_back(small);
+      mark_changed(big);
+    }
+  }
+
+  /// Insertion: flood fill of each region holding a new network edge, split into components.
+  void split_at(const std::vector<edge_descriptor>& added)
+  {
+    std::set<std::size_t> affected;
+    for(edge_descriptor e : added) {
+      const halfedge_descriptor h = halfedge(e, m_mesh);
+      for(halfedge_descriptor g : {h, opposite(h, m_mesh)}) {
+        const std::size_t r = region_of(face(g, m_mesh));
+        if(r != null_region)
+          affected.insert(r);
+      }
+    }
+    for(std::size_t r : affected) {
+      mark_changed(r);
+      split_region(r);
+    }
+  }
+
+  void split_region(std::size_t r)
+  {
+    ++m_mark;
+    std::vector<std::vector<face_descriptor>> comps;
+    for(face_descriptor f : m_regions[r].faces) {
+      if(m_face_mark[m_ctx.index(f)] == m_mark)
+        continue;
+      comps.emplace_back();
+      auto& comp = comps.back();
+      flood(f,
+            [&](face_descriptor g) {
+              return m_face_mark[m_ctx.index(g)] != m_mark && m_face_region[m_ctx.index(g)] == r;
+            },
+            [&](face_descriptor g) {
+              m_face_mark[m_ctx.index(g)] = m_mark;
+              comp.push_back(g);
+            });
+    }
+    if(comps.size() <= 1)
+      return;
+    std::size_t keep = 0;
+    for(std::size_t i = 1; i < comps.size(); ++i)
+      if(comps[i].size() > comps[keep].size())
+        keep = i;
+    for(std::size_t i = 0; i < comps.size(); ++i) {
+      if(i == keep)
+        continue;
+      const std::size_t nr = new_region();
+      for(face_descriptor f : comps[i])
+        m_face_region[m_ctx.index(f)] = nr;
+      m_regions[nr].faces = std::move(comps[i]);
+    }
+    m_regions[r].faces = std::move(comps[keep]);
+  }
+
+  const Context& m_ctx;
+  const PolygonMesh& m_mesh;
+  std::vector<Record> m_curves;
+  std::size_t m_number_of_curves = 0;
+  std::vector<std::vector<std::size_t>> m_edge_curves;
+  std::vector<std::size_t> m_vertex_valence;
+  std::vector<std::vector<Visit>> m_vertex_visits;
+  std::vector<std::size_t> m_face_region;
+  std::vector<std::size_t> m_face_mark;
+  std::size_t m_mark = 0;
+  std::vector<face_descriptor> m_faces_by_index;
+  std::vector<Region_record> m_regions;
+  std::set<std::size_t> m_alive_regions;
+  std::set<std::size_t> m_changed_set;
+  std::vector<std::size_t> m_changed;
+  std::vector<std::size_t> m_removed;
+  std::size_t m_operation = 0;
+};
+
+/*!
+  \ingroup PkgFlowRepRef
+  Junction counts by type, named like the `summary.junctions` object of
+  `network.json` (DESIGN §6).
+*/
+struct Junction_counts
+{
+  std::size_t x_crossings = 0;         ///< `Junction_type::X_CROSSING`
+  std::size_t x_flowline_trim = 0;     ///< `Junction_type::X_FLOWLINE_TRIM`
+  std::size_t t_flowline_trim = 0;     ///< `Junction_type::T_FLOWLINE_TRIM`
+  std::size_t t_flowline_flowline = 0; ///< `Junction_type::T_FLOWLINE_FLOWLINE`
+  std::size_t valence2 = 0;            ///< `Junction_type::VALENCE2`
+  std::size_t dangling = 0;            ///< `Junction_type::DANGLING`
+  std::size_t other = 0;               ///< `Junction_type::OTHER`
+
+  /// The counter of type `t`.
+  std::size_t& operator[](Junction_type t)
+  {
+    switch(t) {
+      case Junction_type::X_CROSSING: return x_crossings;
+      case Junction_type::X_FLOWLINE_TRIM: return x_flowline_trim;
+      case Junction_type::T_FLOWLINE_TRIM: return t_flowline_trim;
+      case Junction_type::T_FLOWLINE_FLOWLINE: return t_flowline_flowline;
+      case Junction_type::VALENCE2: return valence2;
+      case Junction_type::DANGLING: return dangling;
+      default: return other;
+    }
+  }
+  /// The counter of type `t`.
+  std::size_t operator[](Junction_type t) const { return const_cast<Junction_counts&>(*this)[t]; }
+  /// Sum over all types.
+  std::size_t total() const
+  {
+    return x_crossings + x_flowline_trim + t_flowline_trim + t_flowline_flowline + valence2 + dangling + other;
+  }
+};
+
+/// \ingroup PkgFlowRepRef
+/// One region in a `Network_summary` (the `regions` array of `network.json`).
+struct Region_summary
+{
+  std::size_t id = 0;          ///< region id in the `Curve_network`
+  std::size_t faces = 0;       ///< number of faces
+  double error_deg = 0;        ///< d_c, degrees (0 when not evaluated)
+  bool used_fallback = false;  ///< d_c came from the planarity fallback (§5.1)
+};
+
+/*!
+  \ingroup PkgFlowRepRef
+  Plain-struct summary of a network for `network.json` (DESIGN §6): curve
+  counts by kind, closed loops, junction counts by type, valence histogram,
+  and the per-region and maximum d_c. Filled by `summarize_network_topology()`
+  (no d_c) or `summarize_network()` (in `descriptiveness.h`).
+*/
+struct Network_summary
+{
+  std::size_t curves = 0;              ///< all curves
+  std::size_t trim_curves = 0;         ///< curves of kind TRIM
+  std::size_t flowlines = 0;           ///< curves of kind FLOWLINE
+  std::size_t closed_curves = 0;       ///< closed loops of either kind
+  std::size_t closed_trim_curves = 0;  ///< closed trim loops
+  std::size_t closed_flowlines = 0;    ///< closed flowline loops
+  std::size_t network_edges = 0;       ///< distinct mesh edges used by the network
+  Junction_counts junctions;           ///< junctions by type
+  /// Junctions by valence: `valence_histogram[k]` = number of junctions with k network edges.
+  std::vector<std::size_t> valence_histogram;
+  std::vector<Region_summary> regions; ///< every region, increasing id
+  double max_region_error_deg = 0;     ///< max d_c over the regions, degrees
+  bool errors_evaluated = false;       ///< `true` if the d_c values were computed
+};
+
+/// \ingroup PkgFlowRepRef
+/// Counts of `network` without d_c (region errors left at 0).
+template <class PolygonMesh, class VPM, class GT>
+Network_summary summarize_network_topology(const Curve_network<PolygonMesh, VPM, GT>& network)
+{
+  Network_summary s;
+  for(std::size_t id : network.curve_ids()) {
+    const auto& c = network.curve(id);
+    ++s.curves;
+    const bool trim = c.kind == Curve_kind::TRIM;
+    ++(trim ? s.trim_curves : s.flowlines);
+    if(c.closed) {
+      ++s.closed_curves;
+      ++(trim ? s.closed_trim_curves : s.closed_flowlines);
+    }
+  }
+  for(auto e : edges(network.mesh()))
+    if(network.is_network_edge(e))
+      ++s.network_edges;
+  for(const auto& j : network.junctions()) {
+    ++s.junctions[j.type];
+    if(s.valence_histogram.size() <= j.valence)
+      s.valence_histogram.resize(j.valence + 1, 0);
+    ++s.valence_histogram[j.valence];
+  }
+  for(std::size_t r : network.region_ids()) {
+    Region_summary rs;
+    rs.id = r;
+    rs.faces = network.faces_of_region(r).size();
+    s.regions.push_back(rs);
+  }
+  return s;
+}
+
+} // namespace FlowRep
+} // namespace CGAL
+
+#endif // CGAL_FLOWREP_CURVE_NETWORK_H

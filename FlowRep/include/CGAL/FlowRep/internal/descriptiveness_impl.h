@@ -1,0 +1,304 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
+// Copyright (c) 2026 The FlowRep developers.
+#ifndef CGAL_FLOWREP_INTERNAL_DESCRIPTIVENESS_IMPL_H
+#define CGAL_FLOWREP_INTERNAL_DESCRIPTIVENESS_IMPL_H
+
+/// \file descriptiveness_impl.h
+/// The cycle-descriptiveness engine behind `descriptiveness.h` (§5.1,
+/// DESIGN §3.7-3.8). Not part of the public API.
+
+#include <CGAL/FlowRep/internal/network_geometry.h>
+#include <CGAL/FlowRep/internal/region_view.h>
+
+#include <CGAL/boost/graph/helpers.h>
+#include <CGAL/boost/graph/iterator.h>
+
+#include <algorithm>
+#include <cstddef>
+#include <cstdint>
+#include <map>
+#include <unordered_map>
+#include <unordered_set>
+#include <utility>
+#include <vector>
+
+namespace CGAL {
+namespace FlowRep {
+namespace internal {
+
+/// `true` if the unordered pairs {a1, b1} and {a2, b2} of neighbours of `v`
+/// interleave in the cyclic order of the edges around `v` (DESIGN §3.6).
+template <class PolygonMesh, class Vertex>
+bool interleave_around(const PolygonMesh& pm, Vertex v, Vertex a1, Vertex b1, Vertex a2, Vertex b2)
+{
+  int pa1 = -1, pb1 = -1, pa2 = -1, pb2 = -1, k = 0;
+  for(auto h : CGAL::halfedges_around_target(v, pm)) {
+    const Vertex u = source(h, pm);
+    if(u == a1) pa1 = k;
+    if(u == b1) pb1 = k;
+    if(u == a2) pa2 = k;
+    if(u == b2) pb2 = k;
+    ++k;
+  }
+  if(pa1 < 0 || pb1 < 0 || pa2 < 0 || pb2 < 0)
+    return false;
+  if(pa1 == pa2 || pa1 == pb2 || pb1 == pa2 || pb1 == pb2 || pa1 == pb1 || pa2 == pb2)
+    return false;
+  const int lo = (std::min)(pa1, pb1), hi = (std::max)(pa1, pb1);
+  const bool in_a = pa2 > lo && pa2 < hi;
+  const bool in_b = pb2 > lo && pb2 < hi;
+  return in_a != in_b;
+}
+
+/// The flowline f of the restricted variant (§5.2.2): which vertices it passes and how.
+template <class PolygonMesh>
+class Crossing_test
+{
+  using vertex_descriptor = typename boost::graph_traits<PolygonMesh>::vertex_descriptor;
+
+public:
+  template <class Context>
+  Crossing_test(const Context& ctx, const std::vector<vertex_descriptor>& path, bool closed)
+      : m_pm(ctx.mesh()), m_path(path), m_closed(closed)
+  {
+    for(std::size_t i = 0; i < path.size(); ++i)
+      m_pos[ctx.index(path[i])].push_back(i);
+  }
+
+  /*
+    `true` if a curve passing through `v` from `a` to `b` crosses f at `v`: f
+    passes through `v` too (as an interior vertex, or any vertex when closed)
+    and the two pairs of edges interleave around `v`.
+  */
+  template <class Context>
+  bool crosses_at(const Context& ctx, vertex_descriptor v, vertex_descriptor a, vertex_descriptor b) const
+  {
+    auto it = m_pos.find(ctx.index(v));
+    if(it == m_pos.end())
+      return false;
+    const std::size_t n = m_path.size();
+    for(std::size_t i : it->second) {
+      if(!m_closed && (i == 0 || i + 1 == n))
+        continue;
+      const vertex_descriptor fa = m_path[i == 0 ? n - 1 : i - 1];
+      const vertex_descriptor fb = m_path[i + 1 == n ? 0 : i + 1];
+      if(interleave_around(m_pm, v, fa, fb, a, b))
+        return true;
+    }
+    return false;
+  }
+
+private:
+  const PolygonMesh& m_pm;
+  std::vector<vertex_descriptor> m_path;
+  bool m_closed;
+  std::unordered_map<std::size_t, std::vector<std::size_t>> m_pos;
+};
+
+/// Mean of the normals of the faces around `v` that `view` contains (§5.1: "that belong to the region").
+template <class Context, class View, class Vertex>
+Vec3 region_vertex_normal(const Context& ctx, const View& view, Vertex v, bool area_weighted)
+{
+  Vec3 s;
+  const auto& pm = ctx.mesh();
+  for(auto h : CGAL::halfedges_around_target(v, pm)) {
+    if(CGAL::is_border(h, pm))
+      continue;
+    const auto f = face(h, pm);
+    if(!view.contains(f))
+      continue;
+    const Vec3 n = Vec3::from(ctx.face_normal(f));
+    s += area_weighted ? n * CGAL::to_double(ctx.face_area(f)) : n;
+  }
+  return s.normalized();
+}
+
+/// Everything the engine reports; the public `Descriptiveness_result` copies it.
+struct Dc_raw
+{
+  double error_deg = 0;
+  bool has_boundary = true;
+  bool used_fallback = false;
+  double fallback_error_deg = 0;
+  std::size_t interior_vertices = 0;
+  std::size_t boundary_vertices = 0;
+  std::size_t predicted_vertices = 0;
+  std::size_t predictions = 0;
+  std::size_t runs = 0;
+  std::vector<std::pair<std::size_t, double>> strand_errors;
+};
+
+/// Max angle between a face normal and the region's mean face normal (§5.1 fallback).
+template <class Context, class View>
+double planarity_fallback(const Context& ctx, const View& view, bool area_weighted)
+{
+  Vec3 mean;
+  view.for_each_face([&](auto f) {
+    const Vec3 n = Vec3::from(ctx.face_normal(f));
+    mean += area_weighted ? n * CGAL::to_double(ctx.face_area(f)) : n;
+  });
+  if(mean.norm() <= 1e-12 * double((std::max)(std::size_t(1), view.number_of_faces())))
+    return 180.0; // no meaningful mean normal (e.g. a sphere with a pin hole)
+  double worst = 0;
+  view.for_each_face([&](auto f) {
+    const Vec3 n = Vec3::from(ctx.face_normal(f));
+    if(!n.is_null())
+      worst = (std::max)(worst, angle_deg(n, mean));
+  });
+  return worst;
+}
+
+/*
+  The engine. `Probes` is a `Flowline_probes`; `Options` a
+  `Descriptiveness_options`; `restriction` (may be null) limits predictions to
+  runs that cross the given flowline (§5.2.2): then no planarity fallback is
+  applied (the caller decides from `predictions == 0`).
+*/
+template <class Network, class Probes, class Options, class Restriction>
+Dc_raw compute_descriptiveness_impl(const Network& net,
+                                    const Region_view<Network>& view,
+                                    const Probes& probes,
+                                    const Options& opt,
+                                    const Restriction* restriction)
+{
+  using vertex_descriptor = typename Network::vertex_descriptor;
+  const auto& ctx = net.context();
+  const auto& pm = net.mesh();
+  Dc_raw out;
+
+  // 1. The region's vertices, split into boundary (network or mesh border) and interior.
+  std::vector<std::pair<std::size_t, vertex_descriptor>> verts;
+  view.for_each_face([&](auto f) {
+    for(auto h : CGAL::halfedges_around_face(halfedge(f, pm), pm)) {
+      const vertex_descriptor v = target(h, pm);
+      verts.emplace_back(ctx.index(v), v);
+    }
+  });
+  std::sort(verts.begin(), verts.end(), [](const auto& a, const auto& b) { return a.first < b.first; });
+  verts.erase(std::unique(verts.begin(), verts.end(), [](const auto& a, const auto& b) { return a.first == b.first; }),
+              verts.end());
+  std::vector<std::size_t> interior;           // sorted vertex indices
+  std::vector<vertex_descriptor> interior_desc; // same order
+  for(const auto& iv : verts) {
+    if(view.on_network(iv.second) || ctx.is_border(iv.second))
+      ++out.boundary_vertices;
+    else {
+      interior.push_back(iv.first);
+      interior_desc.push_back(iv.second);
+    }
+  }
+  out.interior_vertices = interior.size();
+  if(out.boundary_vertices == 0) { // DESIGN §3.8: a whole closed surface is uncovered
+    out.has_boundary = false;
+    out.error_deg = opt.no_boundary_error_deg;
+    return out;
+  }
+  auto interior_slot = [&](std::size_t vi) -> std::size_t {
+    auto it = std::lower_bound(interior.begin(), interior.end(), vi);
+    return (it != interior.end() && *it == vi) ? std::size_t(it - interior.begin()) : std::size_t(-1);
+  };
+  std::vector<char> predicted(interior.size(), 0);
+  std::vector<Vec3> interior_normal(interior.size());
+  for(std::size_t i = 0; i < interior.size(); ++i)
+    interior_normal[i] = region_vertex_normal(ctx, view, interior_desc[i], opt.area_weighted_normals);
+
+  // 2. Every maximal run of a probe flowline through interior vertices that goes
+  //    from boundary to boundary predicts its vertices' normals (Eq. 5.1, DESIGN §3.7).
+  std::map<std::size_t, std::vector<double>> per_strand;
+  std::unordered_set<std::uint64_t> seen; // (probe, position) already in a run
+  auto key = [](std::size_t p, std::size_t i) { return (std::uint64_t(p) << 32) ^ std::uint64_t(i); };
+
+  for(std::size_t slot = 0; slot < interior.size(); ++slot) {
+    for(const auto& occ : probes.occurrences(interior[slot])) {
+      const std::size_t p = occ.first;
+      if(seen.count(key(p, occ.second)))
+        continue;
+      const auto& path = probes.path(p);
+      const bool closed = probes.closed(p);
+      const long long n = (long long)path.size();
+      auto at = [&](long long k) { return path[std::size_t(((k % n) + n) % n)]; };
+      auto is_int = [&](long long k) { return interior_slot(ctx.index(at(k))) != std::size_t(-1); };
+      long long s = (long long)occ.second, t = s;
+      bool whole_loop = false;
+      while(true) {
+        if(!closed && s == 0)
+          break;
+        if(closed && t - (s - 1) >= n) {
+          whole_loop = true;
+          break;
+        }
+        if(!is_int(s - 1))
+          break;
+        --s;
+      }
+      while(!whole_loop) {
+        if(!closed && t + 1 == n)
+          break;
+        if(closed && (t + 1) - s >= n) {
+          whole_loop = true;
+          break;
+        }
+        if(!is_int(t + 1))
+          break;
+        ++t;
+      }
+      for(long long k = s; k <= t; ++k)
+        seen.insert(key(p, std::size_t(((k % n) + n) % n)));
+      if(whole_loop || (!closed && (s == 0 || t + 1 == n)))
+        continue; // the run does not reach the boundary at both ends
+      const vertex_descriptor b1 = at(s - 1), b2 = at(t + 1);
+      if(restriction != nullptr) {
+        bool crosses = false;
+        for(long long k = s - 1; k <= t + 1 && !crosses; ++k) {
+          if(!closed && (k == 0 || k + 1 == n))
+            continue; // the probe must pass through the crossing vertex
+          crosses = restriction->crosses_at(ctx, at(k), at(k - 1), at(k + 1));
+        }
+        if(!crosses)
+          continue;
+      }
+      ++out.runs;
+      const Vec3 n1 = region_vertex_normal(ctx, view, b1, opt.area_weighted_normals);
+      const Vec3 n2 = region_vertex_normal(ctx, view, b2, opt.area_weighted_normals);
+      const double a0 = probes.arc(p, s - 1), a1 = probes.arc(p, t + 1);
+      std::vector<double>& bucket = per_strand[probes.strand_key(p)];
+      for(long long k = s; k <= t; ++k) {
+        const std::size_t sl = interior_slot(ctx.index(at(k)));
+        const double d1 = probes.arc(p, k) - a0, d2 = a1 - probes.arc(p, k);
+        // Eq. 5.1 with the weights of true linear interpolation (DESIGN §3.7).
+        const Vec3 np = (n1 * d2 + n2 * d1).normalized();
+        const Vec3& nt = interior_normal[sl];
+        const double err = (np.is_null() || nt.is_null()) ? 180.0 : angle_deg(np, nt); // Eq. 5.2
+        bucket.push_back(err);
+        predicted[sl] = 1;
+        ++out.predictions;
+      }
+    }
+  }
+  for(char c : predicted)
+    out.predicted_vertices += c ? 1 : 0;
+
+  // 3. 90th percentile per strand, maximum over strands (§5.1).
+  for(auto& kv : per_strand) {
+    const double q = percentile(kv.second, opt.percentile);
+    out.strand_errors.emplace_back(kv.first, q);
+    out.error_deg = (std::max)(out.error_deg, q);
+  }
+
+  // 4. Planarity fallback when too many interior vertices got no prediction (§5.1).
+  if(restriction == nullptr && !interior.empty()) {
+    const std::size_t unpredicted = interior.size() - out.predicted_vertices;
+    if(double(unpredicted) / double(interior.size()) > opt.fallback_unpredicted_fraction) {
+      out.used_fallback = true;
+      out.fallback_error_deg = planarity_fallback(ctx, view, opt.area_weighted_normals);
+      out.error_deg = out.fallback_error_deg;
+    }
+  }
+  return out;
+}
+
+} // namespace internal
+} // namespace FlowRep
+} // namespace CGAL
+
+#endif // CGAL_FLOWREP_INTERNAL_DESCRIPTIVENESS_IMPL_H
