@@ -111,7 +111,8 @@ TEST(CycleDescriptiveness, PlanarPatchIsZero)
 TEST(CycleDescriptiveness, CylinderPatchMatchesAnalyticNlerpError)
 {
   for(double theta : {60.0, 90.0, 150.0}) {
-    const int nphi = int(theta / 0.5); // 0.5 degree per face column
+    const int nphi = int(theta / 0.25); // 0.25 degree per face column: the region-restricted
+                                        // boundary normals lean 0.125° inwards
     const int nz = 8;
     const Cylinder_patch c = make_cylinder_patch(nphi, nz, theta, 1.0, 0.5);
     const Context ctx(c.mesh);
