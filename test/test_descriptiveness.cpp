@@ -7,6 +7,7 @@
 #include <CGAL/FlowRep/Mesh_context.h>
 #include <CGAL/FlowRep/descriptiveness.h>
 #include <CGAL/FlowRep/flowline_costs.h>
+#include <CGAL/FlowRep/IO/network_summary_json.h>
 
 #include <gtest/gtest.h>
 
@@ -385,7 +386,18 @@ TEST(Dominance, MiddleRulingOfThreeOnAHalfCylinder)
   EXPECT_NEAR(FR::flowline_dominance(net, r3, pr).dominance_deg, dom_mid.dominance_deg, 0.3);
 
   // The virtual merged regions agree with actually removing the ruling.
+  const auto predicted = FR::descriptiveness_after_removal(net, r2, pr);
+  ASSERT_EQ(predicted.size(), 2u);
   net.remove_curve(r2);
+  ASSERT_EQ(net.changed_regions().size(), 2u);
+  std::vector<double> expected_dc, actual_dc;
+  for(const auto& d : predicted)
+    expected_dc.push_back(d.error_deg);
+  for(std::size_t r : net.changed_regions())
+    actual_dc.push_back(FR::cycle_descriptiveness(net, r, pr));
+  std::sort(expected_dc.begin(), expected_dc.end());
+  std::sort(actual_dc.begin(), actual_dc.end());
+  EXPECT_EQ(expected_dc, actual_dc);
   ASSERT_EQ(net.number_of_regions(), 6u);
   double after = 0;
   for(std::size_t r : net.region_ids()) {
@@ -424,4 +436,18 @@ TEST(NetworkSummary, RegionErrorsAndMaximum)
   }
   EXPECT_DOUBLE_EQ(s.max_region_error_deg, mx);
   EXPECT_GT(mx, 0.1);
+
+  const nlohmann::json j = s;
+  EXPECT_EQ(j.at("curves").get<int>(), 5);
+  EXPECT_EQ(j.at("trim_curves").get<int>(), 4);
+  EXPECT_EQ(j.at("flowlines").get<int>(), 1);
+  EXPECT_DOUBLE_EQ(j.at("max_region_error_deg").get<double>(), mx);
+  for(const char* key : {"x_crossings", "x_flowline_trim", "t_flowline_trim", "t_flowline_flowline", "valence2",
+                         "dangling", "other"})
+    EXPECT_TRUE(j.at("junctions").contains(key)) << key;
+  EXPECT_EQ(j.at("junctions").at("t_flowline_trim").get<int>(), 2);
+  const nlohmann::json regions = FR::regions_to_json(s);
+  ASSERT_EQ(regions.size(), 2u);
+  EXPECT_EQ(regions[0].at("faces").get<int>(), 108);
+  EXPECT_TRUE(regions[0].contains("error_deg"));
 }

@@ -925,24 +925,28 @@ struct Junction_counts
   std::size_t other = 0;               ///< `Junction_type::OTHER`
 
   /// The counter of type `t`.
-  std::size_t& operator[](Junction_type t)
-  {
-    switch(t) {
-      case Junction_type::X_CROSSING: return x_crossings;
-      case Junction_type::X_FLOWLINE_TRIM: return x_flowline_trim;
-      case Junction_type::T_FLOWLINE_TRIM: return t_flowline_trim;
-      case Junction_type::T_FLOWLINE_FLOWLINE: return t_flowline_flowline;
-      case Junction_type::VALENCE2: return valence2;
-      case Junction_type::DANGLING: return dangling;
-      default: return other;
-    }
-  }
+  std::size_t& operator[](Junction_type t) { return *slot(this, t); }
   /// The counter of type `t`.
-  std::size_t operator[](Junction_type t) const { return const_cast<Junction_counts&>(*this)[t]; }
+  std::size_t operator[](Junction_type t) const { return *slot(this, t); }
   /// Sum over all types.
   std::size_t total() const
   {
     return x_crossings + x_flowline_trim + t_flowline_trim + t_flowline_flowline + valence2 + dangling + other;
+  }
+
+private:
+  template <class Self>
+  static auto slot(Self* self, Junction_type t) -> decltype(&self->other)
+  {
+    switch(t) {
+      case Junction_type::X_CROSSING: return &self->x_crossings;
+      case Junction_type::X_FLOWLINE_TRIM: return &self->x_flowline_trim;
+      case Junction_type::T_FLOWLINE_TRIM: return &self->t_flowline_trim;
+      case Junction_type::T_FLOWLINE_FLOWLINE: return &self->t_flowline_flowline;
+      case Junction_type::VALENCE2: return &self->valence2;
+      case Junction_type::DANGLING: return &self->dangling;
+      default: return &self->other;
+    }
   }
 };
 

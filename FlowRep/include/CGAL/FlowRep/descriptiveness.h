@@ -266,6 +266,33 @@ Descriptiveness_result restricted_cycle_descriptiveness(const Curve_network<Poly
 
 /*!
   \ingroup PkgFlowRepRef
+  The ordinary d_c of each region that removing curve `id` would create, without
+  modifying the network (for the optimizer's "may f be removed?" test, §7.2.1):
+  the regions on both sides of the edges only `id` uses, merged across them.
+  One result per merged region; empty when every edge of `id` is shared with
+  another curve (removing it changes no region).
+*/
+template <class PolygonMesh, class VPM, class GT>
+std::vector<Descriptiveness_result> descriptiveness_after_removal(const Curve_network<PolygonMesh, VPM, GT>& network,
+                                                                  std::size_t id,
+                                                                  const Flowline_probes<PolygonMesh>& probes,
+                                                                  const Descriptiveness_options& options = Descriptiveness_options())
+{
+  using Net = Curve_network<PolygonMesh, VPM, GT>;
+  std::vector<std::size_t> freed;
+  std::vector<std::vector<std::size_t>> groups;
+  internal::regions_merged_by_removal(network, id, freed, groups);
+  std::vector<Descriptiveness_result> out;
+  for(const auto& g : groups) {
+    const internal::Region_view<Net> view(network, g, freed);
+    out.push_back(internal::to_result(internal::compute_descriptiveness_impl(
+        network, view, probes, options, static_cast<const internal::Crossing_test<PolygonMesh>*>(nullptr))));
+  }
+  return out;
+}
+
+/*!
+  \ingroup PkgFlowRepRef
   Full `Network_summary` of `network`: the counts of
   `summarize_network_topology()` plus d_c of every region (with `probes`) and
   their maximum.

@@ -280,37 +280,14 @@ Dominance_result flowline_dominance(const Curve_network<PolygonMesh, VPM, GT>& n
 {
   using Net = Curve_network<PolygonMesh, VPM, GT>;
   const auto& ctx = network.context();
-  const auto& pm = network.mesh();
   Dominance_result out;
-  // Edges only this curve uses: they stop being network edges on removal.
   std::vector<std::size_t> freed;
-  std::map<std::size_t, std::size_t> parent; // union-find over region ids
-  auto find = [&](std::size_t r) {
-    while(parent[r] != r)
-      r = parent[r] = parent[parent[r]];
-    return r;
-  };
-  for(const auto e : network.curve_edges(id)) {
-    const auto& users = network.curves_on_edge(e);
-    if(!std::all_of(users.begin(), users.end(), [id](std::size_t c) { return c == id; }))
-      continue;
-    freed.push_back(ctx.index(e));
-    const auto h = halfedge(e, pm);
-    const std::size_t a = network.region_of(face(h, pm));
-    const std::size_t b = network.region_of(face(opposite(h, pm), pm));
-    for(std::size_t r : {a, b})
-      if(r != Net::null_region && !parent.count(r))
-        parent[r] = r;
-    if(a != Net::null_region && b != Net::null_region)
-      parent[find(a)] = find(b);
-  }
-  std::map<std::size_t, std::vector<std::size_t>> groups;
-  for(const auto& kv : parent)
-    groups[find(kv.first)].push_back(kv.first);
+  std::vector<std::vector<std::size_t>> groups;
+  internal::regions_merged_by_removal(network, id, freed, groups);
   const auto& c = network.curve(id);
   const internal::Crossing_test<PolygonMesh> crossing(ctx, c.vertices, c.closed);
-  for(auto& g : groups) {
-    const internal::Region_view<Net> view(network, g.second, freed);
+  for(const auto& g : groups) {
+    const internal::Region_view<Net> view(network, g, freed);
     internal::Dc_raw r = internal::compute_descriptiveness_impl(network, view, probes, options.descriptiveness, &crossing);
     if(r.predictions == 0) { // DESIGN §3.8: fall back to the merged region's ordinary d_c
       r = internal::compute_descriptiveness_impl(network, view, probes, options.descriptiveness,

@@ -13,6 +13,7 @@
 
 #include <algorithm>
 #include <cstddef>
+#include <map>
 #include <vector>
 
 namespace CGAL {
@@ -92,6 +93,53 @@ private:
   std::vector<std::size_t> m_regions;
   std::vector<std::size_t> m_excluded;
 };
+
+/*
+  What removing curve `id` would do, without doing it: the indices of the edges
+  only `id` uses (they stop being network edges), and the groups of current
+  region ids that merge across them (each group sorted; groups ordered by
+  their smallest id). A region on one side only of such an edge (slit, mesh
+  border) forms or joins a group too: its boundary changes.
+*/
+template <class Network>
+void regions_merged_by_removal(const Network& network,
+                               std::size_t id,
+                               std::vector<std::size_t>& freed_edges,
+                               std::vector<std::vector<std::size_t>>& groups)
+{
+  const auto& ctx = network.context();
+  const auto& pm = network.mesh();
+  freed_edges.clear();
+  groups.clear();
+  std::map<std::size_t, std::size_t> parent; // union-find over region ids
+  auto find = [&](std::size_t r) {
+    while(parent[r] != r)
+      r = parent[r] = parent[parent[r]];
+    return r;
+  };
+  for(const auto e : network.curve_edges(id)) {
+    const auto& users = network.curves_on_edge(e);
+    if(!std::all_of(users.begin(), users.end(), [id](std::size_t c) { return c == id; }))
+      continue;
+    freed_edges.push_back(ctx.index(e));
+    const auto h = halfedge(e, pm);
+    const std::size_t a = network.region_of(face(h, pm));
+    const std::size_t b = network.region_of(face(opposite(h, pm), pm));
+    for(std::size_t r : {a, b})
+      if(r != Network::null_region && !parent.count(r))
+        parent[r] = r;
+    if(a != Network::null_region && b != Network::null_region)
+      parent[find(a)] = find(b);
+  }
+  std::map<std::size_t, std::vector<std::size_t>> by_root;
+  for(const auto& kv : parent)
+    by_root[find(kv.first)].push_back(kv.first);
+  for(auto& kv : by_root)
+    groups.push_back(std::move(kv.second));
+  std::sort(groups.begin(), groups.end());
+  std::sort(freed_edges.begin(), freed_edges.end());
+  freed_edges.erase(std::unique(freed_edges.begin(), freed_edges.end()), freed_edges.end());
+}
 
 } // namespace internal
 } // namespace FlowRep

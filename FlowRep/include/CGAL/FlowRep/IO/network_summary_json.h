@@ -1,0 +1,71 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
+// Copyright (c) 2026 The FlowRep developers.
+#ifndef CGAL_FLOWREP_IO_NETWORK_SUMMARY_JSON_H
+#define CGAL_FLOWREP_IO_NETWORK_SUMMARY_JSON_H
+
+/// \file network_summary_json.h
+/// \ingroup PkgFlowRepRef
+/// nlohmann::json conversions of `Network_summary` with the key names of
+/// `network.json` (DESIGN §6). The only FlowRep header that needs nlohmann-json.
+
+#include <CGAL/FlowRep/Curve_network.h>
+
+#include <nlohmann/json.hpp>
+
+namespace CGAL {
+namespace FlowRep {
+
+/// \ingroup PkgFlowRepRef
+/// `{"x_crossings": n, "x_flowline_trim": n, "t_flowline_trim": n,
+/// "t_flowline_flowline": n, "valence2": n, "dangling": n, "other": n}`.
+inline void to_json(nlohmann::json& j, const Junction_counts& c)
+{
+  j = nlohmann::json::object();
+  for(std::size_t t = 0; t < number_of_junction_types; ++t)
+    j[to_string(Junction_type(t))] = c[Junction_type(t)];
+}
+
+/// \ingroup PkgFlowRepRef
+/// One entry of the `regions` array: `{"id", "faces", "error_deg", "fallback"}`.
+inline void to_json(nlohmann::json& j, const Region_summary& r)
+{
+  j = nlohmann::json{{"id", r.id}, {"faces", r.faces}, {"error_deg", r.error_deg}, {"fallback", r.used_fallback}};
+}
+
+/*!
+  \ingroup PkgFlowRepRef
+  The `summary` object of `network.json`: the required keys `curves`,
+  `trim_curves`, `flowlines`, `max_region_error_deg`, `junctions`, plus
+  `closed_curves`, `closed_trim_curves`, `closed_flowlines`, `network_edges`,
+  `regions` (the count) and `valence_histogram`. The per-region list goes
+  into the top-level `regions` array: use `regions_to_json()`.
+*/
+inline void to_json(nlohmann::json& j, const Network_summary& s)
+{
+  j = nlohmann::json{{"curves", s.curves},
+                     {"trim_curves", s.trim_curves},
+                     {"flowlines", s.flowlines},
+                     {"closed_curves", s.closed_curves},
+                     {"closed_trim_curves", s.closed_trim_curves},
+                     {"closed_flowlines", s.closed_flowlines},
+                     {"network_edges", s.network_edges},
+                     {"regions", s.regions.size()},
+                     {"max_region_error_deg", s.max_region_error_deg},
+                     {"junctions", s.junctions},
+                     {"valence_histogram", s.valence_histogram}};
+}
+
+/// \ingroup PkgFlowRepRef
+/// The top-level `regions` array of `network.json` (DESIGN §6).
+inline nlohmann::json regions_to_json(const Network_summary& s)
+{
+  nlohmann::json a = nlohmann::json::array();
+  for(const Region_summary& r : s.regions)
+    a.push_back(r);
+  return a;
+}
+
+} // namespace FlowRep
+} // namespace CGAL
+
+#endif // CGAL_FLOWREP_IO_NETWORK_SUMMARY_JSON_H
