@@ -8,5 +8,8 @@
 /// Convenience header: includes the whole public API of the FlowRep package.
 
 #include <CGAL/FlowRep/version.h>
+#include <CGAL/FlowRep/Curve_network.h>
+#include <CGAL/FlowRep/descriptiveness.h>
+#include <CGAL/FlowRep/flowline_costs.h>
 
 #endif // CGAL_FLOWREP_H
