@@ -85,6 +85,7 @@ inline const char* to_string(Curve_kind k) { return k == Curve_kind::TRIM ? "tri
 template <class PolygonMesh>
 struct Network_curve
 {
+  /// Vertex of the mesh.
   using vertex_descriptor = typename boost::graph_traits<PolygonMesh>::vertex_descriptor;
 
   Curve_kind kind = Curve_kind::FLOWLINE;   ///< trim curve or flowline
@@ -121,7 +122,10 @@ struct Network_curve
   Curve ids are stable (never reused) and returned by `add_curve()`.
 
   The network keeps a reference to the `Mesh_context` (and through it to the
-  mesh): both must outlive it and must not change while it is in use.
+  mesh): both must outlive it and must not change while it is in use. Const
+  member functions (and the measures of `descriptiveness.h` and
+  `flowline_costs.h`, which only read the network) keep no scratch state and
+  may run concurrently while nobody modifies the network.
 
   \tparam PolygonMesh a model of `FaceListGraph` and `HalfedgeListGraph`.
   \tparam VertexPointMap, GeomTraits as in `Mesh_context`.
@@ -134,11 +138,18 @@ class Curve_network
 public:
   /// \name Types
   /// @{
+
+  /// The per-mesh data the network reads (normals, indices, border flags).
   using Context = Mesh_context<PolygonMesh, VertexPointMap, GeomTraits>;
+  /// A network curve.
   using Curve = Network_curve<PolygonMesh>;
+  /// Vertex of the mesh.
   using vertex_descriptor = typename GT::vertex_descriptor;
+  /// Halfedge of the mesh.
   using halfedge_descriptor = typename GT::halfedge_descriptor;
+  /// Edge of the mesh.
   using edge_descriptor = typename GT::edge_descriptor;
+  /// Face of the mesh.
   using face_descriptor = typename GT::face_descriptor;
 
   /// A vertex where curves meet or end.
@@ -152,8 +163,8 @@ public:
   /// One passage of a curve through a vertex: curve id and index in its vertex path.
   struct Visit
   {
-    std::size_t curve;
-    std::size_t position;
+    std::size_t curve;    ///< curve id
+    std::size_t position; ///< index of the vertex in the curve's path
   };
 
   /// "No region": returned by `region_of()` for a null face.
@@ -177,7 +188,10 @@ public:
 
   /// \name Access
   /// @{
+
+  /// The mesh context the network was built on.
   const Context& context() const { return m_ctx; }
+  /// The mesh.
   const PolygonMesh& mesh() const { return m_mesh; }
   /// @}
 

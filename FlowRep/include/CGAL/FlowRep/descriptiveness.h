@@ -73,7 +73,9 @@ template <class PolygonMesh>
 class Flowline_probes
 {
 public:
+  /// A probe flowline as given to the constructor.
   using Curve = Network_curve<PolygonMesh>;
+  /// Vertex of the mesh.
   using vertex_descriptor = typename boost::graph_traits<PolygonMesh>::vertex_descriptor;
 
   /// Indexes `flowlines` (a range of `Network_curve<PolygonMesh>`) on the mesh of `ctx` (a `Mesh_context`).
@@ -140,10 +142,13 @@ public:
   /// A range of (probe, position) pairs.
   struct Occurrence_range
   {
-    const std::pair<std::size_t, std::size_t>* first;
-    const std::pair<std::size_t, std::size_t>* last;
+    const std::pair<std::size_t, std::size_t>* first; ///< first (probe, position) pair
+    const std::pair<std::size_t, std::size_t>* last;  ///< past the last pair
+    /// Start of the range.
     const std::pair<std::size_t, std::size_t>* begin() const { return first; }
+    /// End of the range.
     const std::pair<std::size_t, std::size_t>* end() const { return last; }
+    /// Number of pairs.
     std::size_t size() const { return std::size_t(last - first); }
   };
 
