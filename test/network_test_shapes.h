@@ -4,17 +4,14 @@
 #define FLOWREP_TEST_NETWORK_TEST_SHAPES_H
 
 // Small shapes with known structure for the network tests and benchmarks:
-// a planar quad grid, an open cylinder patch, a lat/long sphere, a perturbed
-// torus, plus helpers to build vertex paths on them.
+// a planar quad grid, an open cylinder patch, a lat/long sphere, plus helpers
+// to build vertex paths on them and on the torus of generate_shapes.h.
 
 #include <CGAL/FlowRep/Curve_network.h>
 #include <CGAL/FlowRep/generate_shapes.h>
 
-#include <CGAL/boost/graph/Euler_operations.h>
-
 #include <cmath>
 #include <cstdint>
-#include <random>
 #include <vector>
 
 namespace flowrep_test {
@@ -155,30 +152,6 @@ inline Curve torus_parallel(const FR::shapes::Torus_parameters& tp, int j, FR::C
   for(int i = 0; i < tp.meridians; ++i)
     c.vertices.push_back(torus_at(tp, i, j));
   return c;
-}
-
-/*
-  The torus with deterministic tangential-ish jitter (amplitude `jitter` times
-  the smaller grid step) and every `split_every`-th quad split into two
-  triangles (vertex indices unchanged, so `torus_at` still applies).
-*/
-inline Mesh make_perturbed_torus(const FR::shapes::Torus_parameters& tp, double jitter, int split_every, unsigned seed)
-{
-  Mesh m = FR::shapes::make_torus(tp);
-  std::mt19937 rng(seed);
-  auto unit = [&]() { return double(rng()) / double(rng.max()) * 2.0 - 1.0; };
-  const double step = std::min(2 * pi * tp.minor_radius / tp.parallels,
-                               2 * pi * (tp.major_radius - tp.minor_radius) / tp.meridians);
-  for(V v : m.vertices()) {
-    const Point& p = m.point(v);
-    m.point(v) = Point(p.x() + jitter * step * unit(), p.y() + jitter * step * unit(), p.z() + jitter * step * unit());
-  }
-  std::vector<Mesh::Face_index> fs(m.faces().begin(), m.faces().end());
-  for(std::size_t k = 0; k < fs.size(); k += std::size_t(split_every)) {
-    const auto h = m.halfedge(fs[k]);
-    CGAL::Euler::split_face(h, m.next(m.next(h)), m);
-  }
-  return m;
 }
 
 inline Curve make_curve(std::vector<V> vs, FR::Curve_kind k = FR::Curve_kind::FLOWLINE, bool closed = false,

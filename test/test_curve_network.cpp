@@ -180,7 +180,13 @@ TEST(CurveNetworkRegions, RandomOperationsMatchFromScratch)
   FR::shapes::Torus_parameters tp;
   tp.meridians = 16;
   tp.parallels = 8;
-  const Mesh mesh = make_perturbed_torus(tp, 0.15, 7, 4242u);
+  Mesh mesh = FR::shapes::make_torus(tp);
+  FR::shapes::Perturbation pert;
+  pert.seed = 4242u;
+  pert.jitter = 0.2;
+  pert.triangle_fraction = 0.15;
+  pert.singular_pairs = 2;
+  ASSERT_EQ(FR::shapes::perturb_mesh(mesh, pert), 2);
   const Context ctx(mesh);
   ASSERT_GT(ctx.number_of_faces(), 128u); // the splits added triangles
   Network net(ctx);
@@ -205,7 +211,7 @@ TEST(CurveNetworkRegions, RandomOperationsMatchFromScratch)
     return path;
   };
 
-  std::size_t adds = 0, removes = 0, edits = 0, splits_seen = 0, merges_seen = 0;
+  std::size_t adds = 0, removes = 0, edits = 0, rejected = 0, splits_seen = 0, merges_seen = 0;
   for(int op = 0; op < 1000; ++op) {
     const std::vector<std::size_t> ids = net.curve_ids();
     const std::size_t kind = uniform(100);
@@ -217,8 +223,13 @@ TEST(CurveNetworkRegions, RandomOperationsMatchFromScratch)
       net.add_curve(make_curve(p, uniform(2) ? Curve_kind::TRIM : Curve_kind::FLOWLINE));
       ++adds;
     } else if(kind < 50) {
-      net.add_curve(uniform(2) ? torus_meridian(tp, int(uniform(16))) : torus_parallel(tp, int(uniform(8))));
-      ++adds;
+      // Grid loops; an edge rotation may have broken one: then it is rejected.
+      try {
+        net.add_curve(uniform(2) ? torus_meridian(tp, int(uniform(16))) : torus_parallel(tp, int(uniform(8))));
+        ++adds;
+      } catch(const std::invalid_argument&) {
+        ++rejected;
+      }
     } else if(kind < 80) {
       net.remove_curve(ids[uniform(ids.size())]);
       ++removes;
@@ -254,6 +265,7 @@ TEST(CurveNetworkRegions, RandomOperationsMatchFromScratch)
   }
   expect_consistent(net);
   EXPECT_GT(adds, 300u);
+  EXPECT_LT(rejected, 50u);
   EXPECT_GT(removes, 200u);
   EXPECT_GT(edits, 100u);
   EXPECT_GT(splits_seen, 20u); // the test exercised both directions
