@@ -1,0 +1,464 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
+// Copyright (c) 2026 The FlowRep developers.
+#ifndef CGAL_FLOWREP_IO_RENDER_SVG_H
+#define CGAL_FLOWREP_IO_RENDER_SVG_H
+
+/// \file render_svg.h
+/// \ingroup PkgFlowRepRef
+/// Line drawings of a curve network (pipeline stage 11, DESIGN §6): the
+/// network seen from a general viewpoint with its hidden parts removed, the
+/// way the thesis shows its results (Figs. 1.1, 8.1).
+///
+/// The view is an orthographic projection along the direction given by an
+/// azimuth and an elevation (z is up). Visibility: each curve segment is cut
+/// into samples about `sample_spacing` mean edge lengths apart; a sample is
+/// visible when a ray from its closest point on the mesh (offset by
+/// `visibility_offset` towards the viewer) towards the viewer hits no face of
+/// the mesh (CGAL AABB tree of the fan-triangulated faces). Where visibility
+/// changes between two samples, the transition is located by bisection.
+
+#include <CGAL/FlowRep/Curve_network.h>
+#include <CGAL/FlowRep/internal/network_polylines.h>
+#include <CGAL/FlowRep/version.h>
+
+#include <CGAL/AABB_traits.h>
+#include <CGAL/AABB_tree.h>
+#include <CGAL/AABB_triangle_primitive.h>
+#include <CGAL/boost/graph/iterator.h>
+
+#include <algorithm>
+#include <array>
+#include <cmath>
+#include <cstddef>
+#include <cstdint>
+#include <fstream>
+#include <limits>
+#include <ostream>
+#include <sstream>
+#include <string>
+#include <vector>
+
+namespace CGAL {
+namespace FlowRep {
+
+/// \ingroup PkgFlowRepRef
+/// A viewpoint: the direction from the object towards the viewer.
+struct Svg_view
+{
+  /// Type `double`, degrees, default 45. Angle in the xy plane from the +x axis towards +y.
+  double azimuth_deg = 45.0;
+  /// Type `double`, degrees, default 30. Angle above the xy plane (z is up), in [-90, 90].
+  double elevation_deg = 30.0;
+};
+
+/// \ingroup PkgFlowRepRef
+/// Options of `render_network_svg()`. Lengths in SVG user units (pixels) unless stated.
+struct Svg_options
+{
+  Svg_view view;                       ///< the viewpoint; default: a 3/4 view from above
+  double width = 800;                  ///< Type `double`, default 800: page width
+  double height = 800;                 ///< Type `double`, default 800: page height
+  double margin = 24;                  ///< Type `double`, default 24: free border around the drawing
+  bool remove_hidden = true;           ///< Type `bool`, default `true`: hidden-line removal
+  bool silhouette = true;              ///< Type `bool`, default `true`: draw the mesh silhouette and boundary
+  /// Type `double`, in mean edge lengths, default 0.5: distance between visibility samples.
+  double sample_spacing = 0.5;
+  /// Type `double`, in mean edge lengths, default 0.01: ray start offset towards the viewer.
+  double visibility_offset = 0.01;
+  /// Type `int`, default 5: bisection steps locating a visibility change between two samples.
+  int transition_bisections = 5;
+  double trim_width = 2.2;                   ///< Type `double`, default 2.2: trim curve stroke width
+  std::string trim_color = "#1a1a1a";        ///< Type `std::string`, default `#1a1a1a`: trim curve colour
+  double flowline_width = 1.1;               ///< Type `double`, default 1.1: flowline stroke width
+  std::string flowline_color = "#3d6fb0";    ///< Type `std::string`, default `#3d6fb0`: flowline colour
+  /// Type `bool`, default `false`: colour flowlines by strand (a fixed 8-colour palette) instead of `flowline_color`.
+  bool color_flowlines_by_strand = false;
+  double silhouette_width = 0.8;             ///< Type `double`, default 0.8: silhouette stroke width
+  std::string silhouette_color = "#c4c4c4";  ///< Type `std::string`, default `#c4c4c4`: silhouette colour
+  std::string background = "#ffffff";       ///< Type `std::string`, default white; empty: transparent
+  int decimals = 2;                          ///< Type `int`, default 2 (0 to 6): decimals of the coordinates
+};
+
+/*!
+  \ingroup PkgFlowRepRef
+  The orthographic projection of an `Svg_view`, scaled and centred so that a
+  set of points (the mesh vertices in `render_network_svg()`) fits the page
+  inside the margin. Page coordinates: x to the right, y down.
+*/
+class Svg_projection
+{
+public:
+  /// A 2D page point.
+  using Point_2d = std::array<double, 2>;
+  /// A 3D point or vector.
+  using Point_3d = std::array<double, 3>;
+
+  /// Projection for `view` fitting `points` into a `width` x `height` page with `margin`.
+  Svg_projection(const Svg_view& view, const std::vector<Point_3d>& points, double width, double height, double margin)
+  {
+    const double deg = std::acos(-1.0) / 180.0;
+    const double az = view.azimuth_deg * deg, el = view.elevation_deg * deg;
+    m_d = {{std::cos(el) * std::cos(az), std::cos(el) * std::sin(az), std::sin(el)}};
+    m_r = {{-std::sin(az), std::cos(az), 0.0}};
+    m_u = {{-std::sin(el) * std::cos(az), -std::sin(el) * std::sin(az), std::cos(el)}};
+    double x0 = std::numeric_limits<double>::max(), y0 = x0, x1 = -x0, y1 = -x0;
+    for(const Point_3d& p : points) {
+      const double x = dot(p, m_r), y = -dot(p, m_u);
+      x0 = (std::min)(x0, x); x1 = (std::max)(x1, x);
+      y0 = (std::min)(y0, y); y1 = (std::max)(y1, y);
+    }
+    if(points.empty()) {
+      x0 = y0 = -1;
+      x1 = y1 = 1;
+    }
+    const double dx = (std::max)(x1 - x0, 1e-300), dy = (std::max)(y1 - y0, 1e-300);
+    const double aw = (std::max)(width - 2 * margin, 1.0), ah = (std::max)(height - 2 * margin, 1.0);
+    m_scale = (std::min)(aw / dx, ah / dy);
+    m_ox = 0.5 * width - m_scale * 0.5 * (x0 + x1);
+    m_oy = 0.5 * height - m_scale * 0.5 * (y0 + y1);
+  }
+
+  /// The page position of `p`.
+  Point_2d to_page(const Point_3d& p) const { return {{m_ox + m_scale * dot(p, m_r), m_oy - m_scale * dot(p, m_u)}}; }
+  /// Unit vector from the object towards the viewer.
+  const Point_3d& eye_direction() const { return m_d; }
+  /// Page units per model unit.
+  double scale() const { return m_scale; }
+
+private:
+  static double dot(const Point_3d& a, const Point_3d& b) { return a[0] * b[0] + a[1] * b[1] + a[2] * b[2]; }
+  Point_3d m_d{}, m_r{}, m_u{};
+  double m_scale = 1, m_ox = 0, m_oy = 0;
+};
+
+namespace internal {
+
+template <class Point>
+std::array<double, 3> to_array(const Point& p)
+{
+  return {{CGAL::to_double(p.x()), CGAL::to_double(p.y()), CGAL::to_double(p.z())}};
+}
+
+/// Locale-independent fixed-point formatting ("-0.00" printed as "0.00").
+inline std::string format_fixed(double x, int decimals)
+{
+  decimals = std::clamp(decimals, 0, 6);
+  if(!std::isfinite(x))
+    x = 0;
+  long long scale = 1;
+  for(int i = 0; i < decimals; ++i)
+    scale *= 10;
+  const long long q = std::llround(x * double(scale));
+  const bool neg = q < 0;
+  const unsigned long long a = static_cast<unsigned long long>(neg ? -q : q);
+  std::string s = neg ? "-" : "";
+  s += std::to_string(a / static_cast<unsigned long long>(scale));
+  if(decimals > 0) {
+    std::string frac = std::to_string(a % static_cast<unsigned long long>(scale));
+    s += '.' + std::string(std::size_t(decimals) - frac.size(), '0') + frac;
+  }
+  return s;
+}
+
+/// Hidden-line test against the mesh: AABB tree of its fan-triangulated faces.
+template <class Context>
+class Visibility_tester
+{
+  using K = typename Context::Geom_traits;
+  using Triangle = typename K::Triangle_3;
+  using Point = typename K::Point_3;
+  using Iterator = typename std::vector<Triangle>::const_iterator;
+  using Primitive = CGAL::AABB_triangle_primitive<K, Iterator>;
+  using Tree = CGAL::AABB_tree<CGAL::AABB_traits<K, Primitive>>;
+
+public:
+  Visibility_tester(const Context& ctx, const std::array<double, 3>& eye, double offset, bool enabled)
+      : m_eye(eye[0], eye[1], eye[2]), m_offset(offset), m_enabled(enabled)
+  {
+    if(!enabled)
+      return;
+    const auto& mesh = ctx.mesh();
+    for(auto f : faces(mesh)) {
+      std::vector<Point> ps;
+      for(auto v : CGAL::vertices_around_face(halfedge(f, mesh), mesh)) {
+        const auto p = to_array(ctx.point(v));
+        ps.emplace_back(p[0], p[1], p[2]);
+      }
+      for(std::size_t i = 1; i + 1 < ps.size(); ++i) {
+        Triangle t(ps[0], ps[i], ps[i + 1]);
+        if(!t.is_degenerate())
+          m_triangles.push_back(t);
+      }
+    }
+    m_tree.insert(m_triangles.begin(), m_triangles.end());
+    m_tree.build();
+    m_tree.accelerate_distance_queries();
+    m_enabled = !m_triangles.empty();
+  }
+
+  bool visible(const std::array<double, 3>& p) const
+  {
+    if(!m_enabled)
+      return true;
+    const Point foot = m_tree.closest_point(Point(p[0], p[1], p[2]));
+    const Point start = foot + m_offset * m_eye;
+    return !m_tree.do_intersect(typename K::Ray_3(start, m_eye));
+  }
+
+private:
+  typename K::Vector_3 m_eye;
+  double m_offset;
+  bool m_enabled;
+  std::vector<Triangle> m_triangles;
+  Tree m_tree;
+};
+
+/// Collects the visible parts of 3D polylines as page-space runs.
+template <class Tester>
+class Svg_path_builder
+{
+public:
+  using P3 = std::array<double, 3>;
+  using P2 = std::array<double, 2>;
+
+  Svg_path_builder(const Svg_projection& proj, const Tester& tester, double spacing, int bisections)
+      : m_proj(proj), m_tester(tester), m_spacing(spacing), m_bisections(bisections)
+  {
+  }
+
+  /// Adds the visible part of segment ab.
+  void add_segment(const P3& a, const P3& b)
+  {
+    const double len = std::sqrt(sq(b[0] - a[0]) + sq(b[1] - a[1]) + sq(b[2] - a[2]));
+    const std::size_t n = (std::max)(std::size_t(1), std::size_t(std::ceil(len / m_spacing - 1e-9)));
+    bool vprev = m_tester.visible(a);
+    for(std::size_t k = 0; k < n; ++k) {
+      const double t0 = double(k) / double(n), t1 = double(k + 1) / double(n);
+      const bool vnext = m_tester.visible(lerp(a, b, t1));
+      if(vprev && vnext) {
+        add_piece(lerp(a, b, t0), lerp(a, b, t1));
+      } else if(vprev != vnext) {
+        double lo = t0, hi = t1; // visibility at lo is vprev, at hi is vnext
+        for(int i = 0; i < m_bisections; ++i) {
+          const double mid = 0.5 * (lo + hi);
+          (m_tester.visible(lerp(a, b, mid)) == vprev ? lo : hi) = mid;
+        }
+        if(vprev)
+          add_piece(lerp(a, b, t0), lerp(a, b, lo));
+        else
+          add_piece(lerp(a, b, hi), lerp(a, b, t1));
+      }
+      vprev = vnext;
+    }
+  }
+
+  /// Ends the current run (the next piece starts a new subpath).
+  void break_run() { m_open = false; }
+
+  const std::vector<std::vector<P2>>& runs() const { return m_runs; }
+
+private:
+  static double sq(double x) { return x * x; }
+  static P3 lerp(const P3& a, const P3& b, double t)
+  {
+    if(t <= 0)
+      return a; // exact ends, so that consecutive segments chain into one run
+    if(t >= 1)
+      return b;
+    return {{a[0] + t * (b[0] - a[0]), a[1] + t * (b[1] - a[1]), a[2] + t * (b[2] - a[2])}};
+  }
+
+  void add_piece(const P3& a, const P3& b)
+  {
+    const P2 pa = m_proj.to_page(a), pb = m_proj.to_page(b);
+    if(!m_open || m_runs.back().back() != pa) {
+      m_runs.push_back({pa});
+      m_open = true;
+    }
+    m_runs.back().push_back(pb);
+  }
+
+  const Svg_projection& m_proj;
+  const Tester& m_tester;
+  double m_spacing;
+  int m_bisections;
+  bool m_open = false;
+  std::vector<std::vector<P2>> m_runs;
+};
+
+/// The SVG `d` attribute of page-space runs: "M x y L x y ..." per run.
+inline std::string svg_path_data(const std::vector<std::vector<std::array<double, 2>>>& runs, int decimals)
+{
+  std::string d;
+  for(const auto& run : runs) {
+    for(std::size_t i = 0; i < run.size(); ++i) {
+      if(!d.empty())
+        d += ' ';
+      d += (i == 0 ? 'M' : 'L');
+      d += format_fixed(run[i][0], decimals) + ' ' + format_fixed(run[i][1], decimals);
+    }
+  }
+  return d;
+}
+
+inline std::string xml_escape(const std::string& s)
+{
+  std::string o;
+  for(char c : s) {
+    switch(c) {
+      case '&': o += "&amp;"; break;
+      case '<': o += "&lt;"; break;
+      case '>': o += "&gt;"; break;
+      case '"': o += "&quot;"; break;
+      default: o += c;
+    }
+  }
+  return o;
+}
+
+inline const char* strand_color(std::size_t strand)
+{
+  static const char* palette[8] = {"#3d6fb0", "#c0504d", "#4f9a59", "#8064a2", "#d08a2e", "#2f9fa8", "#a0527c", "#6b7a2f"};
+  return strand == std::size_t(-1) ? nullptr : palette[strand % 8];
+}
+
+} // namespace internal
+
+/*!
+  \ingroup PkgFlowRepRef
+  The projection `render_network_svg()` uses for `network` and `options`
+  (fits the mesh vertices to the page). Tests use it to locate points in the drawing.
+*/
+template <class PolygonMesh, class VPM, class GT>
+Svg_projection svg_projection(const Curve_network<PolygonMesh, VPM, GT>& network, const Svg_options& options)
+{
+  std::vector<Svg_projection::Point_3d> pts;
+  for(auto v : vertices(network.mesh()))
+    pts.push_back(internal::to_array(network.context().point(v)));
+  return Svg_projection(options.view, pts, options.width, options.height, options.margin);
+}
+
+/*!
+  \ingroup PkgFlowRepRef
+  Draws `network` as an SVG document (a string) following `options`.
+
+  Structure (stable, so that tools and tests can read it): a background
+  `rect` (unless `background` is empty), then the groups `g id="silhouette"`
+  (one `path`; mesh edges between a front- and a back-facing face, and mesh
+  boundary edges; visibility-tested like the curves), `g id="flowlines"` and
+  `g id="trims"` (trims drawn last, on top), each curve one `path` with
+  `id="trim_<id>"` / `id="flowline_<id>"` holding one `M ... L ...` subpath
+  per visible run. A curve with no visible part has no `path`. Coordinates are
+  printed with `decimals` fixed decimals, so the output is deterministic.
+
+  `polylines` as in write_network.h: indexed by curve id, empty entries fall
+  back to the edge-path geometry.
+*/
+template <class PolygonMesh, class VPM, class GT, class Point>
+std::string render_network_svg(const Curve_network<PolygonMesh, VPM, GT>& network, const Svg_options& options,
+                               const std::vector<std::vector<Point>>& polylines)
+{
+  using Context = typename Curve_network<PolygonMesh, VPM, GT>::Context;
+  const Context& ctx = network.context();
+  const PolygonMesh& mesh = network.mesh();
+  const Svg_projection proj = svg_projection(network, options);
+  const double h = (std::max)(double(CGAL::to_double(ctx.mean_edge_length())), 1e-300);
+  const internal::Visibility_tester<Context> tester(ctx, proj.eye_direction(), options.visibility_offset * h,
+                                                    options.remove_hidden);
+  const double spacing = (std::max)(options.sample_spacing, 1e-3) * h;
+  using Builder = internal::Svg_path_builder<internal::Visibility_tester<Context>>;
+  const int dec = std::clamp(options.decimals, 0, 6);
+  const std::string W = internal::format_fixed(options.width, dec), H = internal::format_fixed(options.height, dec);
+
+  std::ostringstream os;
+  os << "<?xml version=\"1.0\" encoding=\"UTF-8\"?>\n"
+     << "<svg xmlns=\"http://www.w3.org/2000/svg\" width=\"" << W << "\" height=\"" << H << "\" viewBox=\"0 0 " << W
+     << ' ' << H << "\">\n"
+     << "<!-- FlowRep " << version_string << " curve network: orthographic view, azimuth "
+     << internal::format_fixed(options.view.azimuth_deg, 2) << " deg, elevation "
+     << internal::format_fixed(options.view.elevation_deg, 2) << " deg"
+     << (options.remove_hidden ? ", hidden lines removed" : "") << " -->\n";
+  if(!options.background.empty())
+    os << "<rect x=\"0\" y=\"0\" width=\"" << W << "\" height=\"" << H << "\" fill=\""
+       << internal::xml_escape(options.background) << "\"/>\n";
+
+  if(options.silhouette) {
+    const auto& e = proj.eye_direction();
+    auto front = [&](typename Context::face_descriptor f) {
+      const auto n = ctx.face_normal(f);
+      return CGAL::to_double(n.x()) * e[0] + CGAL::to_double(n.y()) * e[1] + CGAL::to_double(n.z()) * e[2] > 0;
+    };
+    Builder b(proj, tester, spacing, options.transition_bisections);
+    for(auto ed : edges(mesh)) {
+      const auto hd = halfedge(ed, mesh);
+      const auto f1 = face(hd, mesh), f2 = face(opposite(hd, mesh), mesh);
+      const bool border = f1 == boost::graph_traits<PolygonMesh>::null_face() ||
+                          f2 == boost::graph_traits<PolygonMesh>::null_face();
+      if(!border && front(f1) == front(f2))
+        continue;
+      b.add_segment(internal::to_array(ctx.point(source(hd, mesh))), internal::to_array(ctx.point(target(hd, mesh))));
+    }
+    os << "<g id=\"silhouette\" fill=\"none\" stroke=\"" << internal::xml_escape(options.silhouette_color)
+       << "\" stroke-width=\"" << internal::format_fixed(options.silhouette_width, 2)
+       << "\" stroke-linecap=\"round\" stroke-linejoin=\"round\">\n";
+    if(!b.runs().empty())
+      os << "<path d=\"" << internal::svg_path_data(b.runs(), dec) << "\"/>\n";
+    os << "</g>\n";
+  }
+
+  for(const Curve_kind kind : {Curve_kind::FLOWLINE, Curve_kind::TRIM}) {
+    const bool trim = kind == Curve_kind::TRIM;
+    os << "<g id=\"" << (trim ? "trims" : "flowlines") << "\" fill=\"none\" stroke=\""
+       << internal::xml_escape(trim ? options.trim_color : options.flowline_color) << "\" stroke-width=\""
+       << internal::format_fixed(trim ? options.trim_width : options.flowline_width, 2)
+       << "\" stroke-linecap=\"round\" stroke-linejoin=\"round\">\n";
+    for(std::size_t id : network.curve_ids()) {
+      const auto& c = network.curve(id);
+      if(c.kind != kind)
+        continue;
+      const std::vector<Point> pts = internal::curve_polyline(network, id, polylines);
+      Builder b(proj, tester, spacing, options.transition_bisections);
+      const std::size_t n = pts.size();
+      const std::size_t ne = n < 2 ? 0 : (c.closed ? n : n - 1);
+      for(std::size_t i = 0; i < ne; ++i)
+        b.add_segment(internal::to_array(pts[i]), internal::to_array(pts[(i + 1) % n]));
+      if(b.runs().empty())
+        continue;
+      os << "<path id=\"" << to_string(kind) << '_' << id << '"';
+      const char* sc = trim || !options.color_flowlines_by_strand ? nullptr : internal::strand_color(c.strand);
+      if(sc)
+        os << " stroke=\"" << sc << '"';
+      os << " d=\"" << internal::svg_path_data(b.runs(), dec) << "\"/>\n";
+    }
+    os << "</g>\n";
+  }
+  os << "</svg>\n";
+  return os.str();
+}
+
+/// \ingroup PkgFlowRepRef
+/// `render_network_svg()` with the edge-path geometry.
+template <class PolygonMesh, class VPM, class GT>
+std::string render_network_svg(const Curve_network<PolygonMesh, VPM, GT>& network,
+                               const Svg_options& options = Svg_options())
+{
+  using Point = typename Curve_network<PolygonMesh, VPM, GT>::Context::Point_3;
+  return render_network_svg(network, options, std::vector<std::vector<Point>>());
+}
+
+/// \ingroup PkgFlowRepRef
+/// Writes `render_network_svg()` to the file `path`. \returns `true` on success.
+template <class PolygonMesh, class VPM, class GT, class Point>
+bool write_network_svg(const std::string& path, const Curve_network<PolygonMesh, VPM, GT>& network,
+                       const Svg_options& options, const std::vector<std::vector<Point>>& polylines)
+{
+  std::ofstream out(path, std::ios::binary);
+  out << render_network_svg(network, options, polylines);
+  out.close();
+  return bool(out);
+}
+
+} // namespace FlowRep
+} // namespace CGAL
+
+#endif // CGAL_FLOWREP_IO_RENDER_SVG_H

@@ -1,0 +1,679 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
+// Copyright (c) 2026 The FlowRep developers.
+//
+// Tests of the output writers (IO/write_network.h, IO/render_svg.h,
+// IO/write_network_outputs.h): JSON round trip and schema, OBJ objects, PLY
+// region labels, SVG hidden-line removal, well-formedness and determinism.
+
+#include "network_test_shapes.h"
+
+#include <CGAL/FlowRep/Curve_network.h>
+#include <CGAL/FlowRep/IO/render_svg.h>
+#include <CGAL/FlowRep/IO/write_network.h>
+#include <CGAL/FlowRep/IO/write_network_outputs.h>
+#include <CGAL/FlowRep/Mesh_context.h>
+#include <CGAL/FlowRep/generate_shapes.h>
+
+#include <gtest/gtest.h>
+#include <nlohmann/json.hpp>
+
+#include <algorithm>
+#include <array>
+#include <memory>
+#include <cmath>
+#include <filesystem>
+#include <fstream>
+#include <map>
+#include <set>
+#include <sstream>
+#include <string>
+#include <vector>
+
+namespace {
+
+using namespace flowrep_test;
+using Context = FR::Mesh_context<Mesh>;
+using Network = FR::Curve_network<Mesh>;
+using Polylines = std::vector<std::vector<Point>>;
+
+// ---------------------------------------------------------------- test networks
+
+/// Torus with 4 meridians, 2 parallels and one open flowline piece.
+struct Torus_case
+{
+  FR::shapes::Torus_parameters tp;
+  Mesh mesh;
+  std::unique_ptr<Context> ctx;
+  std::unique_ptr<Network> net;
+  Torus_case()
+  {
+    tp.meridians = 24;
+    tp.parallels = 12;
+    mesh = FR::shapes::make_torus(tp);
+    ctx = std::make_unique<Context>(mesh);
+    net = std::make_unique<Network>(*ctx);
+    for(int i : {0, 6, 12, 18})
+      net->add_curve(torus_meridian(tp, i));
+    for(int j : {0, 6})
+      net->add_curve(torus_parallel(tp, j));
+    std::vector<V> piece;
+    for(int i = 1; i <= 5; ++i)
+      piece.push_back(torus_at(tp, i, 3));
+    net->add_curve(make_curve(piece, FR::Curve_kind::FLOWLINE, false, 7));
+  }
+};
+
+/// Capped cylinder (axis z, radius 1, z in [-1, 1]) with both rims as closed trims
+/// and two side meridians from rim to rim as flowlines.
+struct Cylinder_case
+{
+  Mesh mesh;
+  std::unique_ptr<Context> ctx;
+  std::unique_ptr<Network> net;
+  std::size_t bottom_rim = 0, top_rim = 0;
+  std::vector<V> bottom, top;
+
+  static double angle(const Point& p) { return std::atan2(p.y(), p.x()); }
+
+  std::vector<V> rim(double z) const
+  {
+    std::vector<V> r;
+    for(V v : mesh.vertices()) {
+      const Point& p = mesh.point(v);
+      if(std::abs(p.z() - z) < 1e-9 && std::abs(std::hypot(p.x(), p.y()) - 1.0) < 1e-9)
+        r.push_back(v);
+    }
+    std::sort(r.begin(), r.end(), [&](V a, V b) { return angle(mesh.point(a)) < angle(mesh.point(b)); });
+    return r;
+  }
+
+  std::vector<V> side_meridian(double theta) const
+  {
+    std::vector<V> r;
+    for(V v : mesh.vertices()) {
+      const Point& p = mesh.point(v);
+      if(std::abs(std::hypot(p.x(), p.y()) - 1.0) < 1e-9 && std::abs(angle(p) - theta) < 1e-9)
+        r.push_back(v);
+    }
+    std::sort(r.begin(), r.end(), [&](V a, V b) { return mesh.point(a).z() < mesh.point(b).z(); });
+    return r;
+  }
+
+  Cylinder_case()
+  {
+    mesh = FR::shapes::make_shape("capped_cylinder").mesh;
+    ctx = std::make_unique<Context>(mesh);
+    net = std::make_unique<Network>(*ctx);
+    bottom = rim(-1.0);
+    top = rim(1.0);
+    bottom_rim = net->add_curve(make_curve(bottom, FR::Curve_kind::TRIM, true));
+    top_rim = net->add_curve(make_curve(top, FR::Curve_kind::TRIM, true));
+    for(std::size_t k : {std::size_t(0), bottom.size() / 2}) {
+      const double th = angle(mesh.point(bottom[k]));
+      net->add_curve(make_curve(side_meridian(th), FR::Curve_kind::FLOWLINE, false, 0));
+    }
+  }
+};
+
+/// Regularized-looking polylines: every curve point pushed outwards by 1 %, for curve `id` only.
+Polylines fake_polylines(const Network& net, std::size_t id)
+{
+  Polylines pl(id + 1);
+  for(V v : net.curve(id).vertices) {
+    const Point& p = net.mesh().point(v);
+    pl[id].push_back(Point(1.01 * p.x(), 1.01 * p.y(), 1.01 * p.z()));
+  }
+  return pl;
+}
+
+void expect_same_curves(const Network& a, const Network& b, const std::vector<std::size_t>& ids_in_b)
+{
+  const std::vector<std::size_t> ia = a.curve_ids();
+  ASSERT_EQ(ia.size(), ids_in_b.size());
+  ASSERT_EQ(b.number_of_curves(), ia.size());
+  for(std::size_t k = 0; k < ia.size(); ++k) {
+    const auto& ca = a.curve(ia[k]);
+    const auto& cb = b.curve(ids_in_b[k]);
+    EXPECT_EQ(ca.kind, cb.kind) << "curve " << ia[k];
+    EXPECT_EQ(ca.closed, cb.closed) << "curve " << ia[k];
+    EXPECT_EQ(ca.vertices, cb.vertices) << "curve " << ia[k];
+    if(ca.kind == FR::Curve_kind::FLOWLINE) {
+      EXPECT_EQ(ca.strand, cb.strand) << "curve " << ia[k];
+    }
+  }
+  EXPECT_EQ(a.number_of_regions(), b.number_of_regions());
+  const auto sa = FR::summarize_network_topology(a), sb = FR::summarize_network_topology(b);
+  EXPECT_EQ(sa.junctions.total(), sb.junctions.total());
+  EXPECT_EQ(sa.network_edges, sb.network_edges);
+}
+
+// ---------------------------------------------------------------- JSON
+
+TEST(NetworkJson, TorusRoundTripRebuildsTheSameNetwork)
+{
+  Torus_case t;
+  const Polylines pl = fake_polylines(*t.net, 4);  // parallel j = 0 "regularized"
+  FR::Network_json_info info;
+  info.input_path = "torus.obj";
+  const std::string text = FR::network_to_json(*t.net, info, pl).dump(2);
+
+  Network rebuilt(*t.ctx);
+  std::istringstream is(text);
+  const auto r = FR::read_network_json(is, rebuilt);
+  ASSERT_TRUE(r.ok()) << r.message;
+  expect_same_curves(*t.net, rebuilt, r.curve_ids);
+  // The regularized polyline comes back, bit for bit; the others are not regularized.
+  ASSERT_GT(r.polylines.size(), r.curve_ids[4]);
+  EXPECT_EQ(r.polylines[r.curve_ids[4]], pl[4]);
+  EXPECT_TRUE(r.polylines[r.curve_ids[0]].empty());
+  // Writing the rebuilt network gives the same document.
+  EXPECT_EQ(FR::network_to_json(rebuilt, info, r.polylines).dump(2), text);
+}
+
+TEST(NetworkJson, CappedCylinderRoundTripKeepsTrimRims)
+{
+  Cylinder_case c;
+  FR::Network_json_info info;
+  const nlohmann::json j = nlohmann::json::parse(FR::network_to_json(*c.net, info).dump());
+  Network rebuilt(*c.ctx);
+  const auto r = FR::read_network_json(j, rebuilt);
+  ASSERT_TRUE(r.ok()) << r.message;
+  expect_same_curves(*c.net, rebuilt, r.curve_ids);
+  EXPECT_EQ(rebuilt.curve(r.curve_ids[0]).kind, FR::Curve_kind::TRIM);
+  EXPECT_TRUE(rebuilt.curve(r.curve_ids[0]).closed);
+  // caps, and the side cut in two by the meridians
+  EXPECT_EQ(rebuilt.number_of_regions(), 4u);
+}
+
+TEST(NetworkJson, FileVertexIdsAndMeshVertexIds)
+{
+  Torus_case t;
+  FR::Network_json_info info;
+  const std::size_t n = t.ctx->number_of_vertices();
+  info.file_vertex_index.resize(n);
+  for(std::size_t k = 0; k < n; ++k)
+    info.file_vertex_index[k] = n - 1 - k;  // as if the file listed them in reverse
+  info.input = {{"path", "x.obj"}, {"vertices", n}, {"faces", t.ctx->number_of_faces()}, {"vertex_ids_match_file", false}};
+  const nlohmann::json j = nlohmann::json::parse(FR::network_to_json(*t.net, info).dump());
+  const auto& c0 = j["curves"][0];
+  ASSERT_TRUE(c0.contains("mesh_vertices"));
+  const auto& v0 = t.net->curve(0).vertices;
+  for(std::size_t k = 0; k < v0.size(); ++k) {
+    EXPECT_EQ(c0["mesh_vertices"][k].get<std::size_t>(), std::size_t(v0[k]));
+    EXPECT_EQ(c0["vertices"][k].get<std::size_t>(), n - 1 - std::size_t(v0[k]));
+  }
+  Network rebuilt(*t.ctx);
+  const auto r = FR::read_network_json(j, rebuilt);
+  ASSERT_TRUE(r.ok()) << r.message;
+  expect_same_curves(*t.net, rebuilt, r.curve_ids);
+
+  // Without mesh_vertices, file ids that do not match the mesh cannot be used.
+  nlohmann::json k = j;
+  for(auto& c : k["curves"])
+    c.erase("mesh_vertices");
+  Network other(*t.ctx);
+  EXPECT_EQ(FR::read_network_json(k, other).status, FR::Network_json_read_status::MESH_MISMATCH);
+  EXPECT_EQ(other.number_of_curves(), 0u);
+  // Identity numbering: no mesh_vertices key.
+  FR::Network_json_info plain;
+  EXPECT_FALSE(FR::network_to_json(*t.net, plain)["curves"][0].contains("mesh_vertices"));
+}
+
+TEST(NetworkJson, BadDocumentsAreRejectedAndLeaveNoCurve)
+{
+  Torus_case t;
+  const nlohmann::json good = nlohmann::json::parse(FR::network_to_json(*t.net, FR::Network_json_info()).dump());
+  auto status_of = [&](const nlohmann::json& j) {
+    Network n(*t.ctx);
+    const auto r = FR::read_network_json(j, n);
+    EXPECT_EQ(n.number_of_curves(), 0u) << r.message;
+    return r.status;
+  };
+  nlohmann::json j = good;
+  j["schema_version"] = 2;
+  EXPECT_EQ(status_of(j), FR::Network_json_read_status::WRONG_SCHEMA);
+  j = good;
+  j.erase("curves");
+  EXPECT_EQ(status_of(j), FR::Network_json_read_status::PARSE_ERROR);
+  j = good;
+  j["curves"][1]["kind"] = "ridge";
+  EXPECT_EQ(status_of(j), FR::Network_json_read_status::PARSE_ERROR);
+  j = good;
+  j["curves"][2]["vertices"][0] = 1000000;
+  EXPECT_EQ(status_of(j), FR::Network_json_read_status::MESH_MISMATCH);
+  j = good;
+  j["input"]["vertices"] = 5;
+  EXPECT_EQ(status_of(j), FR::Network_json_read_status::MESH_MISMATCH);
+  j = good;  // the last curve gets a jump between non-adjacent vertices: earlier curves are rolled back
+  j["curves"][6]["vertices"][2] = std::size_t(torus_at(t.tp, 12, 9));
+  EXPECT_EQ(status_of(j), FR::Network_json_read_status::INVALID_CURVE);
+  Network n(*t.ctx);
+  std::istringstream garbage("{ \"schema_version\": 1, ");
+  EXPECT_EQ(FR::read_network_json(garbage, n).status, FR::Network_json_read_status::PARSE_ERROR);
+}
+
+TEST(NetworkJson, HasEveryDesignKeyWithTheRightType)
+{
+  Cylinder_case c;
+  FR::Network_json_info info;
+  info.input_path = "capped_cylinder.obj";
+  info.dmax_deg = 20;
+  info.options = {{"threads", 1}};
+  info.timings_s = {{"read", 0.25}, {"network", 1.5}};
+  const nlohmann::json j = nlohmann::json::parse(FR::network_to_json(*c.net, info).dump());
+
+  ASSERT_TRUE(j.is_object());
+  ASSERT_TRUE(j["schema_version"].is_number_integer());
+  EXPECT_EQ(j["schema_version"].get<int>(), 1);
+
+  const auto& in = j["input"];
+  ASSERT_TRUE(in.is_object());
+  EXPECT_TRUE(in["path"].is_string());
+  EXPECT_EQ(in["path"].get<std::string>(), "capped_cylinder.obj");
+  ASSERT_TRUE(in["vertices"].is_number_integer());
+  EXPECT_EQ(in["vertices"].get<std::size_t>(), c.mesh.number_of_vertices());
+  ASSERT_TRUE(in["faces"].is_number_integer());
+  EXPECT_EQ(in["faces"].get<std::size_t>(), c.mesh.number_of_faces());
+
+  ASSERT_TRUE(j["options"].is_object());
+  EXPECT_TRUE(j["options"]["dmax_deg"].is_number_float());
+  EXPECT_EQ(j["options"]["threads"].get<int>(), 1);
+
+  ASSERT_TRUE(j["curves"].is_array());
+  ASSERT_EQ(j["curves"].size(), c.net->number_of_curves());
+  std::size_t trims = 0;
+  for(const auto& jc : j["curves"]) {
+    ASSERT_TRUE(jc["id"].is_number_integer());
+    ASSERT_TRUE(jc["kind"].is_string());
+    const std::string kind = jc["kind"].get<std::string>();
+    EXPECT_TRUE(kind == "trim" || kind == "flowline");
+    trims += kind == "trim";
+    ASSERT_TRUE(jc["closed"].is_boolean());
+    ASSERT_TRUE(jc["vertices"].is_array());
+    ASSERT_GE(jc["vertices"].size(), 2u);
+    for(const auto& v : jc["vertices"])
+      ASSERT_TRUE(v.is_number_integer());
+    if(jc["closed"].get<bool>()) {
+      EXPECT_NE(jc["vertices"].front(), jc["vertices"].back());
+    }
+    ASSERT_TRUE(jc["polyline"].is_array());
+    EXPECT_EQ(jc["polyline"].size(), jc["vertices"].size());
+    for(const auto& p : jc["polyline"]) {
+      ASSERT_TRUE(p.is_array());
+      ASSERT_EQ(p.size(), 3u);
+      for(const auto& x : p)
+        ASSERT_TRUE(x.is_number());
+    }
+    EXPECT_TRUE(jc["length"].is_number());
+  }
+  EXPECT_EQ(trims, 2u);
+
+  ASSERT_TRUE(j["regions"].is_array());
+  ASSERT_EQ(j["regions"].size(), c.net->number_of_regions());
+  std::size_t faces = 0;
+  for(const auto& r : j["regions"]) {
+    ASSERT_TRUE(r["id"].is_number_integer());
+    ASSERT_TRUE(r["faces"].is_number_integer());
+    ASSERT_TRUE(r["error_deg"].is_number());
+    faces += r["faces"].get<std::size_t>();
+  }
+  EXPECT_EQ(faces, c.mesh.number_of_faces());
+
+  const auto& s = j["summary"];
+  ASSERT_TRUE(s.is_object());
+  for(const char* k : {"curves", "trim_curves", "flowlines"})
+    ASSERT_TRUE(s[k].is_number_integer()) << k;
+  EXPECT_EQ(s["curves"].get<std::size_t>(), 4u);
+  EXPECT_EQ(s["trim_curves"].get<std::size_t>(), 2u);
+  EXPECT_EQ(s["flowlines"].get<std::size_t>(), 2u);
+  EXPECT_TRUE(s["max_region_error_deg"].is_number_float());
+  ASSERT_TRUE(s["junctions"].is_object());
+  for(const char* k : {"x_crossings", "x_flowline_trim", "t_flowline_trim", "t_flowline_flowline", "valence2",
+                       "dangling", "other"})
+    ASSERT_TRUE(s["junctions"][k].is_number_integer()) << k;
+  // each meridian ends on both rims: 4 flowline-trim T junctions
+  EXPECT_EQ(s["junctions"]["t_flowline_trim"].get<int>(), 4);
+
+  const auto& t = j["timings_s"];
+  ASSERT_TRUE(t.is_object());
+  ASSERT_TRUE(t["total"].is_number_float());
+  EXPECT_DOUBLE_EQ(t["total"].get<double>(), 1.75);
+  EXPECT_DOUBLE_EQ(t["read"].get<double>(), 0.25);
+}
+
+// ---------------------------------------------------------------- OBJ
+
+TEST(NetworkObj, OneObjectPerCurveWithItsVertices)
+{
+  Cylinder_case c;
+  const Polylines pl = fake_polylines(*c.net, 2);
+  std::ostringstream os;
+  ASSERT_TRUE(FR::write_network_obj(os, *c.net, pl));
+  std::istringstream is(os.str());
+  std::string line, current;
+  std::map<std::string, std::size_t> nv;
+  std::map<std::string, std::vector<std::size_t>> lines;
+  std::size_t total = 0;
+  std::map<std::string, std::size_t> first;
+  while(std::getline(is, line)) {
+    std::istringstream ls(line);
+    std::string tag;
+    ls >> tag;
+    if(tag == "o") {
+      ls >> current;
+      ASSERT_EQ(nv.count(current), 0u) << "duplicate object " << current;
+      nv[current] = 0;
+      first[current] = total + 1;
+    } else if(tag == "v") {
+      ASSERT_FALSE(current.empty());
+      double x, y, z;
+      ASSERT_TRUE(bool(ls >> x >> y >> z));
+      ++nv[current];
+      ++total;
+    } else if(tag == "l") {
+      std::size_t k;
+      while(ls >> k)
+        lines[current].push_back(k);
+    }
+  }
+  ASSERT_EQ(nv.size(), c.net->number_of_curves());
+  for(std::size_t id : c.net->curve_ids()) {
+    const auto& cv = c.net->curve(id);
+    const std::string name = std::string(cv.kind == FR::Curve_kind::TRIM ? "trim_" : "flowline_") + std::to_string(id);
+    ASSERT_EQ(nv.count(name), 1u) << name;
+    EXPECT_EQ(nv[name], cv.vertices.size()) << name;
+    const auto& l = lines[name];
+    ASSERT_EQ(l.size(), cv.vertices.size() + (cv.closed ? 1 : 0)) << name;
+    EXPECT_EQ(l.front(), first[name]);
+    if(cv.closed) {
+      EXPECT_EQ(l.back(), l.front());
+    }
+    for(std::size_t k : l) {
+      EXPECT_GE(k, first[name]);
+      EXPECT_LT(k, first[name] + nv[name]);
+    }
+  }
+  // The regularized polyline of curve 2 is written instead of its edge path.
+  std::ostringstream plain;
+  FR::write_network_obj(plain, *c.net);
+  EXPECT_NE(plain.str(), os.str());
+  EXPECT_NE(os.str().find("o flowline_2"), std::string::npos);
+}
+
+// ---------------------------------------------------------------- PLY
+
+TEST(RegionsPly, FaceCountAndRegionIdsMatch)
+{
+  Cylinder_case c;
+  std::ostringstream os;
+  ASSERT_TRUE(FR::write_regions_ply(os, *c.net));
+  std::istringstream is(os.str());
+  std::string line;
+  std::size_t nv = 0, nf = 0;
+  std::vector<std::string> face_props;
+  bool in_face = false;
+  while(std::getline(is, line) && line != "end_header") {
+    std::istringstream ls(line);
+    std::string a, b;
+    ls >> a >> b;
+    if(a == "element") {
+      in_face = b == "face";
+      (b == "vertex" ? nv : nf) = [&] { std::size_t n; ls >> n; return n; }();
+    } else if(a == "property" && in_face) {
+      face_props.push_back(line);
+    }
+  }
+  ASSERT_EQ(nv, c.mesh.number_of_vertices());
+  ASSERT_EQ(nf, c.mesh.number_of_faces());
+  ASSERT_EQ(face_props.size(), 5u);
+  EXPECT_EQ(face_props[1], "property int region");
+  for(std::size_t k = 0; k < nv; ++k)
+    ASSERT_TRUE(bool(std::getline(is, line)));
+  std::map<long long, std::set<std::vector<int>>> colours;
+  std::size_t k = 0;
+  for(auto f : c.mesh.faces()) {
+    ASSERT_TRUE(bool(std::getline(is, line)));
+    std::istringstream ls(line);
+    std::size_t deg;
+    ls >> deg;
+    EXPECT_EQ(deg, c.mesh.degree(f));
+    std::vector<std::size_t> ids(deg);
+    for(auto& i : ids) {
+      ls >> i;
+      EXPECT_LT(i, nv);
+    }
+    long long region;
+    int r, g, b;
+    ASSERT_TRUE(bool(ls >> region >> r >> g >> b));
+    EXPECT_EQ(region, (long long)(c.net->region_of(f))) << "face " << k;
+    colours[region].insert({r, g, b});
+    ++k;
+  }
+  EXPECT_EQ(k, nf);
+  ASSERT_EQ(colours.size(), c.net->number_of_regions());
+  std::set<std::vector<int>> distinct;
+  for(const auto& kv : colours) {
+    EXPECT_EQ(kv.second.size(), 1u) << "region " << kv.first << " has several colours";
+    distinct.insert(*kv.second.begin());
+  }
+  EXPECT_EQ(distinct.size(), colours.size()) << "two regions share a colour";
+}
+
+// ---------------------------------------------------------------- SVG
+
+struct Svg_path
+{
+  std::string id;
+  std::vector<std::vector<std::array<double, 2>>> runs;
+};
+
+/// The `path` elements of an SVG written by render_network_svg (id and M/L runs).
+std::vector<Svg_path> parse_paths(const std::string& svg)
+{
+  std::vector<Svg_path> out;
+  std::size_t pos = 0;
+  while((pos = svg.find("<path", pos)) != std::string::npos) {
+    const std::size_t end = svg.find("/>", pos);
+    const std::string el = svg.substr(pos, end - pos);
+    pos = end;
+    Svg_path p;
+    const std::size_t ip = el.find(" id=\"");
+    if(ip != std::string::npos)
+      p.id = el.substr(ip + 5, el.find('"', ip + 5) - ip - 5);
+    const std::size_t dp = el.find(" d=\"");
+    std::istringstream ds(el.substr(dp + 4, el.find('"', dp + 4) - dp - 4));
+    std::string tok;
+    while(ds >> tok) {
+      const char cmd = tok[0];
+      double x = std::stod(tok.substr(1)), y;
+      ds >> y;
+      if(cmd == 'M')
+        p.runs.emplace_back();
+      p.runs.back().push_back({{x, y}});
+    }
+    out.push_back(std::move(p));
+  }
+  return out;
+}
+
+double distance_to_runs(const std::array<double, 2>& q, const Svg_path& p)
+{
+  double best = 1e300;
+  for(const auto& run : p.runs)
+    for(std::size_t i = 0; i + 1 < run.size(); ++i) {
+      const double ax = run[i][0], ay = run[i][1], bx = run[i + 1][0], by = run[i + 1][1];
+      const double dx = bx - ax, dy = by - ay, l2 = dx * dx + dy * dy;
+      const double t = l2 > 0 ? std::clamp(((q[0] - ax) * dx + (q[1] - ay) * dy) / l2, 0.0, 1.0) : 0.0;
+      best = std::min(best, std::hypot(q[0] - ax - t * dx, q[1] - ay - t * dy));
+    }
+  return best;
+}
+
+const Svg_path* find_path(const std::vector<Svg_path>& ps, const std::string& id)
+{
+  for(const auto& p : ps)
+    if(p.id == id)
+      return &p;
+  return nullptr;
+}
+
+TEST(NetworkSvg, HiddenRearHalfOfTheBottomRimIsNotDrawn)
+{
+  Cylinder_case c;
+  FR::Svg_options o;
+  o.view.azimuth_deg = 30;
+  o.view.elevation_deg = 20;
+  const std::string svg = FR::render_network_svg(*c.net, o);
+  const FR::Svg_projection proj = FR::svg_projection(*c.net, o);
+  const auto paths = parse_paths(svg);
+  const Svg_path* bottom = find_path(paths, "trim_" + std::to_string(c.bottom_rim));
+  const Svg_path* top = find_path(paths, "trim_" + std::to_string(c.top_rim));
+  ASSERT_NE(bottom, nullptr);
+  ASSERT_NE(top, nullptr);
+  std::size_t front = 0, rear = 0;
+  for(V v : c.bottom) {
+    const Point& p = c.mesh.point(v);
+    double delta = std::atan2(p.y(), p.x()) * 180 / pi - o.view.azimuth_deg;
+    delta = std::remainder(delta, 360.0);
+    const double d = distance_to_runs(proj.to_page({{p.x(), p.y(), p.z()}}), *bottom);
+    if(std::abs(delta) < 80) {
+      EXPECT_LT(d, 0.5) << "front rim vertex at " << delta << " deg not drawn";
+      ++front;
+    } else if(std::abs(delta) > 100) {
+      EXPECT_GT(d, 3.0) << "rear rim vertex at " << delta << " deg drawn";
+      ++rear;
+    }
+  }
+  EXPECT_GT(front, 20u);
+  EXPECT_GT(rear, 20u);
+  // The top rim is seen from above: all of it is drawn.
+  for(V v : c.top) {
+    const Point& p = c.mesh.point(v);
+    EXPECT_LT(distance_to_runs(proj.to_page({{p.x(), p.y(), p.z()}}), *top), 0.5);
+  }
+  // Control: without hidden-line removal the rear half is drawn.
+  o.remove_hidden = false;
+  const auto all = parse_paths(FR::render_network_svg(*c.net, o));
+  const Svg_path* bottom_all = find_path(all, "trim_" + std::to_string(c.bottom_rim));
+  ASSERT_NE(bottom_all, nullptr);
+  for(V v : c.bottom) {
+    const Point& p = c.mesh.point(v);
+    EXPECT_LT(distance_to_runs(proj.to_page({{p.x(), p.y(), p.z()}}), *bottom_all), 0.5);
+  }
+}
+
+/// Minimal XML check: balanced tags, one root `svg`, attributes quoted.
+bool well_formed(const std::string& s, std::string& why)
+{
+  std::vector<std::string> stack;
+  std::size_t pos = 0, roots = 0;
+  while((pos = s.find('<', pos)) != std::string::npos) {
+    if(s.compare(pos, 5, "<?xml") == 0) {
+      pos = s.find("?>", pos);
+      continue;
+    }
+    if(s.compare(pos, 4, "<!--") == 0) {
+      pos = s.find("-->", pos);
+      if(pos == std::string::npos) { why = "unterminated comment"; return false; }
+      continue;
+    }
+    const std::size_t end = s.find('>', pos);
+    if(end == std::string::npos) { why = "unterminated tag"; return false; }
+    std::string tag = s.substr(pos + 1, end - pos - 1);
+    pos = end;
+    if(std::count(tag.begin(), tag.end(), '"') % 2 != 0) { why = "unbalanced quotes in <" + tag + ">"; return false; }
+    if(tag[0] == '/') {
+      if(stack.empty() || stack.back() != tag.substr(1)) { why = "unexpected </" + tag.substr(1) + ">"; return false; }
+      stack.pop_back();
+      continue;
+    }
+    const bool self = tag.back() == '/';
+    const std::string name = tag.substr(0, tag.find_first_of(" /"));
+    if(stack.empty())
+      ++roots;
+    if(!self)
+      stack.push_back(name);
+  }
+  if(!stack.empty()) { why = "unclosed <" + stack.back() + ">"; return false; }
+  if(roots != 1) { why = "not exactly one root element"; return false; }
+  return true;
+}
+
+TEST(NetworkSvg, WellFormedDeterministicAndOnThePage)
+{
+  Torus_case t;
+  FR::Svg_options o;
+  o.color_flowlines_by_strand = true;
+  const std::string a = FR::render_network_svg(*t.net, o);
+  const std::string b = FR::render_network_svg(*t.net, o);
+  EXPECT_EQ(a, b);
+  std::string why;
+  EXPECT_TRUE(well_formed(a, why)) << why;
+  EXPECT_EQ(a.rfind("<?xml", 0), 0u);
+  EXPECT_NE(a.find("<svg xmlns=\"http://www.w3.org/2000/svg\""), std::string::npos);
+  EXPECT_NE(a.find("<g id=\"silhouette\""), std::string::npos);
+  EXPECT_NE(a.find("<g id=\"flowlines\""), std::string::npos);
+  EXPECT_NE(a.find("<g id=\"trims\""), std::string::npos);
+  const auto paths = parse_paths(a);
+  std::size_t curves = 0;
+  for(const auto& p : paths) {
+    curves += !p.id.empty();
+    for(const auto& run : p.runs) {
+      EXPECT_GE(run.size(), 2u);
+      for(const auto& q : run) {
+        EXPECT_GE(q[0], o.margin - 0.01);
+        EXPECT_LE(q[0], o.width - o.margin + 0.01);
+        EXPECT_GE(q[1], o.margin - 0.01);
+        EXPECT_LE(q[1], o.height - o.margin + 0.01);
+      }
+    }
+  }
+  EXPECT_EQ(curves, t.net->number_of_curves());  // from a 3/4 view every torus curve shows somewhere
+  // Parts of the torus are hidden behind the tube: the drawing with hidden lines has less ink.
+  o.remove_hidden = false;
+  const std::string full = FR::render_network_svg(*t.net, o);
+  EXPECT_GT(full.size(), a.size());
+  // Another view is another drawing; fixed two-decimal coordinates.
+  o.remove_hidden = true;
+  o.view.azimuth_deg = -30;
+  EXPECT_NE(FR::render_network_svg(*t.net, o), a);
+  EXPECT_EQ(FR::internal::format_fixed(-0.001, 2), "0.00");
+  EXPECT_EQ(FR::internal::format_fixed(-12.345, 2), "-12.35");
+  EXPECT_EQ(FR::internal::format_fixed(3.0, 0), "3");
+}
+
+// ---------------------------------------------------------------- everything at once
+
+TEST(NetworkOutputs, WritesEveryFileIntoTheDirectory)
+{
+  Cylinder_case c;
+  namespace fs = std::filesystem;
+  const fs::path dir = fs::path(FLOWREP_BINARY_DIR) / "test_outputs" / "capped_cylinder";
+  fs::remove_all(dir);
+  FR::Network_json_info info;
+  info.input_path = "capped_cylinder.obj";
+  info.timings_s = {{"network", 0.5}, {"total", 0.75}};
+  FR::Network_outputs_options opt;
+  opt.views = {FR::Svg_view{-30, 20}, FR::Svg_view{90.5, 0}};
+  const auto r = FR::write_network_outputs(dir.string(), *c.net, info, opt);
+  ASSERT_TRUE(r.ok) << r.message;
+  EXPECT_EQ(r.files.size(), 6u);
+  for(const char* f : {"network.obj", "network.json", "regions.ply", "network.svg", "network_az-30_el20.svg",
+                       "network_az90.5_el0.svg"})
+    EXPECT_TRUE(fs::exists(dir / f)) << f;
+  std::ifstream in(dir / "network.json");
+  const nlohmann::json j = nlohmann::json::parse(in);
+  ASSERT_TRUE(j["timings_s"]["outputs"].is_number());
+  EXPECT_GE(j["timings_s"]["total"].get<double>(), 0.75);
+  Network rebuilt(*c.ctx);
+  const auto rr = FR::read_network_json(j, rebuilt);
+  ASSERT_TRUE(rr.ok()) << rr.message;
+  expect_same_curves(*c.net, rebuilt, rr.curve_ids);
+
+  // An impossible directory is reported, not thrown.
+  const auto bad = FR::write_network_outputs((dir / "network.obj" / "sub").string(), *c.net, info, opt);
+  EXPECT_FALSE(bad.ok);
+  EXPECT_FALSE(bad.message.empty());
+}
+
+} // namespace
