@@ -20,3 +20,13 @@ flowrep_add_example(flowrep flowrep.cpp)
 target_link_libraries(flowrep PRIVATE CLI11::CLI11 nlohmann_json::nlohmann_json)
 
 flowrep_add_example(make_shapes make_shapes.cpp)
+
+# The output files (OBJ, JSON, PLY, SVG) of a hand-made network on the torus.
+flowrep_add_example(network_outputs_example network_outputs_example.cpp)
+target_link_libraries(network_outputs_example PRIVATE nlohmann_json::nlohmann_json)
+if(FLOWREP_BUILD_TESTS)
+  add_test(NAME example_network_outputs
+           COMMAND network_outputs_example ${CMAKE_CURRENT_BINARY_DIR}/network_outputs_example_out)
+  set_tests_properties(example_network_outputs PROPERTIES LABELS example
+    PASS_REGULAR_EXPRESSION "wrote .*network.json")
+endif()
