@@ -661,6 +661,18 @@ TEST(NetworkOutputs, WritesEveryFileIntoTheDirectory)
   for(const char* f : {"network.obj", "network.json", "regions.ply", "network.svg", "network_az-30_el20.svg",
                        "network_az90.5_el0.svg"})
     EXPECT_TRUE(fs::exists(dir / f)) << f;
+  // The drawing on disk is the rendered string, byte for byte.
+  {
+    std::ifstream svg(dir / "network.svg", std::ios::binary);
+    std::stringstream ss;
+    ss << svg.rdbuf();
+    EXPECT_EQ(ss.str(), FR::render_network_svg(*c.net, opt.svg));
+    ASSERT_TRUE(FR::write_network_svg((dir / "again.svg").string(), *c.net, opt.svg));
+    std::ifstream again(dir / "again.svg", std::ios::binary);
+    std::stringstream sa;
+    sa << again.rdbuf();
+    EXPECT_EQ(sa.str(), ss.str());
+  }
   std::ifstream in(dir / "network.json");
   const nlohmann::json j = nlohmann::json::parse(in);
   ASSERT_TRUE(j["timings_s"]["outputs"].is_number());

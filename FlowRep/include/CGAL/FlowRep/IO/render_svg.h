@@ -458,6 +458,16 @@ bool write_network_svg(const std::string& path, const Curve_network<PolygonMesh,
   return bool(out);
 }
 
+/// \ingroup PkgFlowRepRef
+/// `write_network_svg()` with the edge-path geometry.
+template <class PolygonMesh, class VPM, class GT>
+bool write_network_svg(const std::string& path, const Curve_network<PolygonMesh, VPM, GT>& network,
+                       const Svg_options& options = Svg_options())
+{
+  using Point = typename Curve_network<PolygonMesh, VPM, GT>::Context::Point_3;
+  return write_network_svg(path, network, options, std::vector<std::vector<Point>>());
+}
+
 } // namespace FlowRep
 } // namespace CGAL
 

@@ -305,6 +305,15 @@ bool write_network_json(std::ostream& os, const Curve_network<PolygonMesh, VPM, 
 }
 
 /// \ingroup PkgFlowRepRef
+/// `write_network_json()` with the edge-path geometry.
+template <class PolygonMesh, class VPM, class GT>
+bool write_network_json(std::ostream& os, const Curve_network<PolygonMesh, VPM, GT>& network, const Network_json_info& info)
+{
+  using Point = typename Curve_network<PolygonMesh, VPM, GT>::Context::Point_3;
+  return write_network_json(os, network, info, std::vector<std::vector<Point>>());
+}
+
+/// \ingroup PkgFlowRepRef
 /// Why `read_network_json()` failed.
 enum class Network_json_read_status
 {
