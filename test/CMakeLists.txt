@@ -18,6 +18,7 @@ function(flowrep_add_test name)
 endfunction()
 
 flowrep_add_test(test_package test_package.cpp)
+flowrep_add_test(test_correlation_clustering test_correlation_clustering.cpp)
 
 if(FLOWREP_BUILD_BENCHMARKS)
   add_subdirectory(benchmark)
