@@ -20,108 +20,162 @@ namespace CGAL {
 namespace FlowRep {
 namespace internal {
 
-/// Open-addressing map from a neighbouring cluster to the summed arc weight
-/// (linear probing, backward-shift deletion, load factor <= 1/2). One per
-/// cluster in GAEC: far fewer allocations and cache misses than
-/// `std::unordered_map`, which matters because the adjacency of a long strand
-/// grows to thousands of entries.
-class Cluster_adjacency
+/// The adjacency of every cluster during GAEC: for each cluster an
+/// open-addressing hash table (linear probing, backward-shift deletion, load
+/// factor <= 3/4) from neighbouring cluster to summed arc weight. All tables
+/// live in one arena, in node order at the start (neighbouring nodes'
+/// tables are neighbours in memory), and freed blocks are recycled by size
+/// class: no allocation per cluster, few cache misses and page faults, which
+/// is what GAEC's run time is made of on large edge graphs.
+class Cluster_adjacency_pool
 {
 public:
   static constexpr Cc_node empty_key = UINT32_MAX;
-  struct Slot { Cc_node key; double value; };
 
-  std::size_t size() const { return m_size; }
+  explicit Cluster_adjacency_pool(std::size_t number_of_clusters) : m_blocks(number_of_clusters) {}
 
-  void reserve(std::size_t n)
+  std::size_t size(Cc_node c) const { return m_blocks[c].size; }
+
+  /// Reserves arena room for `slots` slots (avoids moving the arena while it grows).
+  void reserve_arena(std::size_t slots) { m_slots.reserve(slots); }
+
+  /// Gives `c` room for `n` entries (call in increasing c for a compact start).
+  void reserve(Cc_node c, std::size_t n)
   {
-    std::size_t capacity = 4;
-    while(capacity < 2 * n) capacity *= 2;
-    if(capacity > m_slots.size()) rehash(capacity);
+    unsigned log2 = 2;
+    while((std::size_t(3) << log2) < 4 * n) ++log2; // capacity 2^log2 >= 4n/3
+    if(log2 > m_blocks[c].log2_capacity) regrow(c, log2);
   }
 
-  /// The weight to `key`, or nullptr.
-  double* find(Cc_node key)
+  /// The weight to `key`, or nullptr (valid until the next insertion).
+  const double* find(Cc_node c, Cc_node key) const
   {
-    if(m_slots.empty()) return nullptr;
-    for(std::size_t i = home(key);; i = (i + 1) & m_mask) {
-      if(m_slots[i].key == key) return &m_slots[i].value;
-      if(m_slots[i].key == empty_key) return nullptr;
+    const Block& b = m_blocks[c];
+    if(b.log2_capacity == 0) return nullptr;
+    const std::size_t mask = (std::size_t(1) << b.log2_capacity) - 1;
+    for(std::size_t i = home(key, b);; i = (i + 1) & mask) {
+      const Slot& s = m_slots[b.begin + i];
+      if(s.key == key) return &s.value;
+      if(s.key == empty_key) return nullptr;
     }
   }
 
-  /// The weight to `key`, inserted as 0 if absent.
-  double& operator[](Cc_node key)
+  /// Adds `delta` to the weight to `key` (inserting it at 0 first if absent,
+  /// which `*inserted` tells); returns the new weight.
+  double add(Cc_node c, Cc_node key, double delta, bool* inserted = nullptr)
   {
-    if(2 * (m_size + 1) > m_slots.size()) rehash((std::max)(std::size_t(4), 2 * m_slots.size()));
-    std::size_t i = home(key);
-    for(; m_slots[i].key != empty_key; i = (i + 1) & m_mask)
-      if(m_slots[i].key == key) return m_slots[i].value;
-    m_slots[i] = {key, 0.};
-    ++m_size;
-    return m_slots[i].value;
+    if(inserted) *inserted = false;
+    if(4 * (m_blocks[c].size + 1) > 3 * capacity(c))
+      regrow(c, (std::max)(2u, m_blocks[c].log2_capacity + 1));
+    Block& b = m_blocks[c];
+    const std::size_t mask = (std::size_t(1) << b.log2_capacity) - 1;
+    std::size_t i = home(key, b);
+    for(; m_slots[b.begin + i].key != empty_key; i = (i + 1) & mask)
+      if(m_slots[b.begin + i].key == key) return m_slots[b.begin + i].value += delta;
+    m_slots[b.begin + i] = {key, delta};
+    ++b.size;
+    if(inserted) *inserted = true;
+    return delta;
   }
 
-  void erase(Cc_node key)
+  void erase(Cc_node c, Cc_node key)
   {
-    if(m_slots.empty()) return;
-    std::size_t i = home(key);
-    for(; m_slots[i].key != key; i = (i + 1) & m_mask)
-      if(m_slots[i].key == empty_key) return;
+    Block& b = m_blocks[c];
+    if(b.log2_capacity == 0) return;
+    const std::size_t mask = (std::size_t(1) << b.log2_capacity) - 1;
+    Slot* t = m_slots.data() + b.begin;
+    std::size_t i = home(key, b);
+    for(; t[i].key != key; i = (i + 1) & mask)
+      if(t[i].key == empty_key) return;
     // Backward shift: pull later entries of the probe run into the hole.
-    for(std::size_t j = (i + 1) & m_mask; m_slots[j].key != empty_key; j = (j + 1) & m_mask) {
-      const std::size_t h = home(m_slots[j].key);
-      if(((j - h) & m_mask) >= ((j - i) & m_mask)) {
-        m_slots[i] = m_slots[j];
+    for(std::size_t j = (i + 1) & mask; t[j].key != empty_key; j = (j + 1) & mask) {
+      const std::size_t h = home(t[j].key, b);
+      if(((j - h) & mask) >= ((j - i) & mask)) {
+        t[i] = t[j];
         i = j;
       }
     }
-    m_slots[i].key = empty_key;
-    --m_size;
+    t[i].key = empty_key;
+    --b.size;
   }
 
+  /// Calls f(neighbour, weight) for each entry of `c`; f may modify other
+  /// clusters' tables (not the table of `c`).
   template <class F>
-  void for_each(F f) const
+  void for_each(Cc_node c, F f) const
   {
-    for(const Slot& s : m_slots)
+    const Block b = m_blocks[c];
+    if(b.log2_capacity == 0) return;
+    const std::size_t end = b.begin + (std::size_t(1) << b.log2_capacity);
+    for(std::size_t i = b.begin; i < end; ++i) {
+      const Slot s = m_slots[i]; // by value: f may reallocate the arena
       if(s.key != empty_key) f(s.key, s.value);
+    }
   }
 
-  void release()
+  /// Frees the table of `c` for reuse.
+  void release(Cc_node c)
   {
-    std::vector<Slot>().swap(m_slots);
-    m_size = 0;
-    m_mask = 0;
-    m_shift = 0;
+    Block& b = m_blocks[c];
+    if(b.log2_capacity != 0) free_block(b.begin, b.log2_capacity);
+    b = Block();
   }
 
 private:
-  std::size_t home(Cc_node key) const
+  struct Slot { Cc_node key = empty_key; double value = 0; };
+  struct Block { std::size_t begin = 0; std::uint32_t size = 0; unsigned log2_capacity = 0; };
+
+  std::size_t capacity(Cc_node c) const
   {
-    return std::size_t((std::uint64_t(key) * 0x9E3779B97F4A7C15ull) >> m_shift); // Fibonacci hashing
+    return m_blocks[c].log2_capacity == 0 ? 0 : std::size_t(1) << m_blocks[c].log2_capacity;
   }
 
-  void rehash(std::size_t capacity)
+  static std::size_t home(Cc_node key, const Block& b)
   {
-    std::vector<Slot> old;
-    old.swap(m_slots);
-    m_slots.assign(capacity, Slot{empty_key, 0.});
-    m_mask = capacity - 1;
-    m_shift = 64;
-    for(std::size_t c = capacity; c > 1; c /= 2) --m_shift;
-    m_size = 0;
-    for(const Slot& s : old)
-      if(s.key != empty_key) {
-        std::size_t i = home(s.key);
-        while(m_slots[i].key != empty_key) i = (i + 1) & m_mask;
-        m_slots[i] = s;
-        ++m_size;
+    // Fibonacci hashing: the top log2_capacity bits of key * 2^64/phi.
+    return std::size_t((std::uint64_t(key) * 0x9E3779B97F4A7C15ull) >> (64 - b.log2_capacity));
+  }
+
+  std::size_t allocate_block(unsigned log2)
+  {
+    if(log2 >= m_free.size()) m_free.resize(log2 + 1);
+    if(m_free[log2].empty()) { // fresh slots are constructed empty
+      const std::size_t begin = m_slots.size();
+      m_slots.resize(begin + (std::size_t(1) << log2));
+      return begin;
+    }
+    const std::size_t begin = m_free[log2].back();
+    m_free[log2].pop_back();
+    std::fill_n(m_slots.begin() + std::ptrdiff_t(begin), std::size_t(1) << log2, Slot());
+    return begin;
+  }
+
+  void free_block(std::size_t begin, unsigned log2) { m_free[log2].push_back(begin); }
+
+  void regrow(Cc_node c, unsigned log2)
+  {
+    const Block old = m_blocks[c];
+    Block b;
+    b.begin = allocate_block(log2);
+    b.log2_capacity = log2;
+    const std::size_t mask = (std::size_t(1) << log2) - 1;
+    if(old.log2_capacity != 0) {
+      for(std::size_t k = 0; k < (std::size_t(1) << old.log2_capacity); ++k) {
+        const Slot s = m_slots[old.begin + k];
+        if(s.key == empty_key) continue;
+        std::size_t i = home(s.key, b);
+        while(m_slots[b.begin + i].key != empty_key) i = (i + 1) & mask;
+        m_slots[b.begin + i] = s;
+        ++b.size;
       }
+      free_block(old.begin, old.log2_capacity);
+    }
+    m_blocks[c] = b;
   }
 
   std::vector<Slot> m_slots;
-  std::size_t m_size = 0, m_mask = 0;
-  unsigned m_shift = 64;
+  std::vector<Block> m_blocks;
+  std::vector<std::vector<std::size_t>> m_free; // free blocks by log2 capacity
 };
 
 /// A candidate contraction in the max-heap; entries go stale when a cluster
@@ -147,20 +201,26 @@ struct Gaec_entry_less
 /// GAEC: repeatedly contracts the heaviest positive arc of the cluster graph,
 /// merging the adjacency of the cluster with fewer neighbours into the other
 /// one and summing parallel arcs, until no positive arc is left.
-/// Returns a label per node (the id of the surviving representative node).
+///
+/// Heap entries name arcs by any two nodes of the two clusters: an entry is
+/// resolved through the union–find when popped, and is current if the
+/// clusters differ and their arc still has the entry's weight. So an arc
+/// that only changes its end cluster in a contraction (no parallel arc to
+/// sum) keeps its entry; only summed arcs are pushed again.
+/// Returns a label per node (the surviving representative node).
 inline std::vector<Cc_node> greedy_additive_edge_contraction(const Weighted_csr_graph& g)
 {
   const std::size_t n = g.number_of_nodes;
-  std::vector<Cluster_adjacency> adjacency(n);
+  Cluster_adjacency_pool adjacency(n);
   std::vector<Cc_node> parent(n);
-  std::vector<char> active(n, 1);
   std::vector<Gaec_entry> initial;
 
+  adjacency.reserve_arena(3 * g.neighbor.size() + 64);
   for(Cc_node v = 0; v < n; ++v) {
     parent[v] = v;
-    adjacency[v].reserve(g.degree(v));
+    adjacency.reserve(v, g.degree(v));
     for(std::size_t k = g.offset[v]; k < g.offset[v + 1]; ++k) {
-      adjacency[v][g.neighbor[k]] = g.weight[k];
+      adjacency.add(v, g.neighbor[k], g.weight[k]);
       if(g.neighbor[k] > v && g.weight[k] > 0)
         initial.push_back({g.weight[k], v, g.neighbor[k]});
     }
@@ -168,44 +228,41 @@ inline std::vector<Cc_node> greedy_additive_edge_contraction(const Weighted_csr_
   std::priority_queue<Gaec_entry, std::vector<Gaec_entry>, Gaec_entry_less>
     heap(Gaec_entry_less(), std::move(initial));
 
+  const auto find = [&parent](Cc_node x) {
+    while(parent[x] != x) {
+      parent[x] = parent[parent[x]]; // path halving
+      x = parent[x];
+    }
+    return x;
+  };
+
   while(!heap.empty()) {
     const Gaec_entry top = heap.top();
     heap.pop();
-    if(!active[top.a] || !active[top.b]) continue;
-    const double* w_ab = adjacency[top.a].find(top.b);
-    if(w_ab == nullptr || *w_ab != top.w) continue; // stale
+    Cc_node s = find(top.a), r = find(top.b);
+    if(s == r) continue;
+    const double* w_sr = adjacency.find(s, r);
+    if(w_sr == nullptr || *w_sr != top.w) continue; // stale
 
-    // The survivor keeps the larger adjacency (ties: smaller index).
-    Cc_node s = top.a, r = top.b;
-    if(adjacency[r].size() > adjacency[s].size()) std::swap(s, r);
-    adjacency[s].erase(r);
-    adjacency[r].erase(s);
-    adjacency[s].reserve(adjacency[s].size() + adjacency[r].size());
-    adjacency[r].for_each([&](Cc_node c, double w) {
-      adjacency[c].erase(r);
-      double& sum = adjacency[s][c];
-      sum += w;
-      adjacency[c][s] = sum;
-      if(sum > 0)
+    // The survivor keeps the larger adjacency (ties: the first end of the entry).
+    if(adjacency.size(r) > adjacency.size(s)) std::swap(s, r);
+    adjacency.erase(s, r);
+    adjacency.erase(r, s);
+    adjacency.reserve(s, adjacency.size(s) + adjacency.size(r));
+    adjacency.for_each(r, [&](Cc_node c, double w) {
+      adjacency.erase(c, r);
+      bool is_new = false;
+      const double sum = adjacency.add(s, c, w, &is_new);
+      adjacency.add(c, s, w); // same sum: w(c,s) == w(s,c) before, both gain w
+      if(!is_new && sum > 0) // a summed arc: its old entries are stale now
         heap.push({sum, (std::min)(s, c), (std::max)(s, c)});
     });
-    adjacency[r].release();
-    active[r] = 0;
+    adjacency.release(r);
     parent[r] = s;
   }
 
-  // Path-compressed find: every merged node points (transitively) to an active root.
   std::vector<Cc_node> label(n);
-  for(Cc_node v = 0; v < n; ++v) {
-    Cc_node root = v;
-    while(parent[root] != root) root = parent[root];
-    for(Cc_node x = v; parent[x] != root && x != root;) {
-      const Cc_node next = parent[x];
-      parent[x] = root;
-      x = next;
-    }
-    label[v] = root;
-  }
+  for(Cc_node v = 0; v < n; ++v) label[v] = find(v);
   return label;
 }
 
