@@ -154,7 +154,7 @@ Correlation_clustering_result correlation_clustering(const Graph& g, WeightMap w
   if(options.run_kernighan_lin && options.max_kernighan_lin_iterations > 0 && n > 1) {
     // Tentative moves per sequence without a better prefix (internal bound, see
     // internal::Kernighan_lin_with_joins).
-    const std::size_t max_moves_without_improvement = 64;
+    const std::size_t max_moves_without_improvement = 16;
     internal::Kernighan_lin_with_joins kl(csr, label, max_moves_without_improvement);
     const double epsilon = 1e-10 * csr.max_abs_weight;
     for(std::size_t it = 0; it < options.max_kernighan_lin_iterations; ++it) {

@@ -58,9 +58,12 @@ Weighted_csr_graph make_weighted_csr_graph(const Graph& g, WeightMap weight_map)
   csr.number_of_nodes = n;
   auto vertex_index = get(boost::vertex_index, g);
 
-  struct Half_arc { Cc_node from, to; double w; };
-  std::vector<Half_arc> half;
-  half.reserve(2 * static_cast<std::size_t>(num_edges(g)));
+  // Bucket the half-arcs by source (counting sort), then sort each row by
+  // (target, weight): a total order on the data, independent of input order.
+  struct Half_arc { Cc_node to; double w; };
+  std::vector<std::size_t> start(n + 1, 0);
+  std::vector<std::pair<Cc_node, Half_arc>> arcs;
+  arcs.reserve(static_cast<std::size_t>(num_edges(g)));
   for(auto [e, e_end] = edges(g); e != e_end; ++e) {
     const std::size_t s = static_cast<std::size_t>(get(vertex_index, source(*e, g)));
     const std::size_t t = static_cast<std::size_t>(get(vertex_index, target(*e, g)));
@@ -70,27 +73,34 @@ Weighted_csr_graph make_weighted_csr_graph(const Graph& g, WeightMap weight_map)
     if(!std::isfinite(w))
       throw std::invalid_argument("correlation_clustering: arc weight is not finite");
     if(s == t) continue; // self-loops never cross a cut: ignored
-    half.push_back({Cc_node(s), Cc_node(t), w});
-    half.push_back({Cc_node(t), Cc_node(s), w});
+    arcs.push_back({Cc_node(s), {Cc_node(t), w}});
+    ++start[s + 1];
+    ++start[t + 1];
   }
-  // Sort by (from, to, w): a total order on the data, independent of input order.
-  std::sort(half.begin(), half.end(), [](const Half_arc& a, const Half_arc& b) {
-    if(a.from != b.from) return a.from < b.from;
-    if(a.to != b.to) return a.to < b.to;
-    return a.w < b.w;
-  });
+  for(std::size_t v = 0; v < n; ++v) start[v + 1] += start[v];
+  std::vector<Half_arc> half(start[n]);
+  {
+    std::vector<std::size_t> fill(start.begin(), start.end() - 1);
+    for(const auto& [s, arc] : arcs) {
+      half[fill[s]++] = arc;
+      half[fill[arc.to]++] = {s, arc.w};
+    }
+  }
+  std::vector<std::pair<Cc_node, Half_arc>>().swap(arcs);
 
   csr.offset.assign(n + 1, 0);
   csr.neighbor.reserve(half.size());
   csr.weight.reserve(half.size());
-  std::size_t i = 0;
   for(std::size_t v = 0; v < n; ++v) {
     csr.offset[v] = csr.neighbor.size();
-    while(i < half.size() && half[i].from == v) {
-      const Cc_node to = half[i].to;
+    const auto row = half.begin() + std::ptrdiff_t(start[v]), row_end = half.begin() + std::ptrdiff_t(start[v + 1]);
+    std::sort(row, row_end, [](const Half_arc& a, const Half_arc& b) {
+      return a.to != b.to ? a.to < b.to : a.w < b.w;
+    });
+    for(auto i = row; i != row_end;) {
+      const Cc_node to = i->to;
       double sum = 0;
-      for(; i < half.size() && half[i].from == v && half[i].to == to; ++i)
-        sum += half[i].w;
+      for(; i != row_end && i->to == to; ++i) sum += i->w;
       csr.neighbor.push_back(to);
       csr.weight.push_back(sum);
       csr.max_abs_weight = (std::max)(csr.max_abs_weight, std::abs(sum));
