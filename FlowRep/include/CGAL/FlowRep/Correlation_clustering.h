@@ -93,8 +93,9 @@ inline Correlation_clustering_result make_correlation_clustering_result(
 /// Correlation clustering: finds a partition of the nodes of `g` that
 /// (approximately) maximises Σ_e c_e Y_e, where c_e is the weight of arc e and
 /// Y_e = 1 if both ends of e are in the same cluster, 0 otherwise (thesis §6;
-/// the problem is NP-hard, this is the heuristic of the thesis' reference [30],
-/// Keuper et al. 2015).
+/// the problem is NP-hard; this is the heuristic pair fixed by DESIGN §3.1 for
+/// the thesis' "method of [30]": GAEC and KLj as in Keuper et al., "Efficient
+/// decomposition of image and mesh graphs by lifted multicuts", ICCV 2015).
 ///
 /// 1. **GAEC** (greedy additive edge contraction): repeatedly contracts the
 ///    heaviest positive arc of the cluster graph, the cluster with fewer
@@ -105,6 +106,8 @@ inline Correlation_clustering_result make_correlation_clustering_result(
 ///    boundary nodes between them by best gain, with tentative moves and a
 ///    best-prefix rollback, or joins the two clusters whole if that gains
 ///    more; then tries to split a new cluster off each cluster the same way.
+///    A tentative move sequence ends after 16 moves that did not improve its
+///    best prefix (a full KL sweep costs O(|A| + |B|) per pair).
 ///    Repeats (only around clusters that changed) until an iteration does not
 ///    improve the objective, or `max_kernighan_lin_iterations` is reached.
 ///    The refinement never lowers the objective.

@@ -5,7 +5,7 @@
 
 /// \file internal/Correlation_clustering_gaec.h
 /// Greedy additive edge contraction (GAEC) for correlation clustering
-/// (DESIGN §3.1; Keuper et al. 2015, the thesis' reference [30]). Not part of the API.
+/// (DESIGN §3.1; Keuper et al., ICCV 2015). Not part of the API.
 
 #include <CGAL/FlowRep/internal/Correlation_clustering_graph.h>
 
@@ -225,8 +225,14 @@ inline std::vector<Cc_node> greedy_additive_edge_contraction(const Weighted_csr_
         initial.push_back({g.weight[k], v, g.neighbor[k]});
     }
   }
-  std::priority_queue<Gaec_entry, std::vector<Gaec_entry>, Gaec_entry_less>
-    heap(Gaec_entry_less(), std::move(initial));
+  // The arcs of the input in decreasing order, then a heap for summed arcs:
+  // the next contraction candidate is the larger of the two heads. (Most
+  // candidates are input arcs: a sorted scan is much cheaper than heap pops.)
+  const Gaec_entry_less less;
+  std::sort(initial.begin(), initial.end(), [&less](const Gaec_entry& x, const Gaec_entry& y) {
+    return less(y, x);
+  });
+  std::priority_queue<Gaec_entry, std::vector<Gaec_entry>, Gaec_entry_less> heap;
 
   const auto find = [&parent](Cc_node x) {
     while(parent[x] != x) {
@@ -236,9 +242,15 @@ inline std::vector<Cc_node> greedy_additive_edge_contraction(const Weighted_csr_
     return x;
   };
 
-  while(!heap.empty()) {
-    const Gaec_entry top = heap.top();
-    heap.pop();
+  std::size_t next_initial = 0;
+  while(next_initial < initial.size() || !heap.empty()) {
+    Gaec_entry top;
+    if(heap.empty() || (next_initial < initial.size() && !less(initial[next_initial], heap.top())))
+      top = initial[next_initial++];
+    else {
+      top = heap.top();
+      heap.pop();
+    }
     Cc_node s = find(top.a), r = find(top.b);
     if(s == r) continue;
     const double* w_sr = adjacency.find(s, r);
@@ -248,7 +260,6 @@ inline std::vector<Cc_node> greedy_additive_edge_contraction(const Weighted_csr_
     if(adjacency.size(r) > adjacency.size(s)) std::swap(s, r);
     adjacency.erase(s, r);
     adjacency.erase(r, s);
-    adjacency.reserve(s, adjacency.size(s) + adjacency.size(r));
     adjacency.for_each(r, [&](Cc_node c, double w) {
       adjacency.erase(c, r);
       bool is_new = false;

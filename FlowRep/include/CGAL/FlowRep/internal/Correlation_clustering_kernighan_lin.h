@@ -5,7 +5,7 @@
 
 /// \file internal/Correlation_clustering_kernighan_lin.h
 /// Kernighan–Lin with joins (KLj) refinement of a clustering (DESIGN §3.1;
-/// Keuper et al. 2015, the thesis' reference [30]). Not part of the API.
+/// Keuper et al., ICCV 2015). Not part of the API.
 
 #include <CGAL/FlowRep/internal/Correlation_clustering_graph.h>
 
@@ -71,23 +71,39 @@ public:
     m_changed_next.assign(k, 0);
     bool improved = false;
 
-    // 1. Pairs of adjacent clusters, each with the nodes on its boundary.
+    // 1. Pairs of adjacent clusters, each with the nodes on its boundary:
+    // (a, b, v) triples bucketed by a (counting sort), then sorted by (b, v)
+    // within each bucket (buckets are small: far cheaper than one big sort).
     struct Pair_node { Cc_node a, b, v; };
-    std::vector<Pair_node> boundary;
-    for(Cc_node v = 0; v < m_g.number_of_nodes; ++v)
-      for(std::size_t i = m_g.offset[v]; i < m_g.offset[v + 1]; ++i) {
-        const Cc_node x = m_g.neighbor[i];
-        const Cc_node lv = m_label[v], lx = m_label[x];
-        if(x < v || lv == lx || !(m_changed[lv] || m_changed[lx])) continue;
-        const Cc_node a = (std::min)(lv, lx), b = (std::max)(lv, lx);
-        boundary.push_back({a, b, v});
-        boundary.push_back({a, b, x});
-      }
-    std::sort(boundary.begin(), boundary.end(), [](const Pair_node& p, const Pair_node& q) {
-      if(p.a != q.a) return p.a < q.a;
-      if(p.b != q.b) return p.b < q.b;
-      return p.v < q.v;
+    std::vector<std::size_t> bucket(std::size_t(k) + 1, 0);
+    const auto for_each_cut_arc = [&](auto f) {
+      for(Cc_node v = 0; v < m_g.number_of_nodes; ++v)
+        for(std::size_t i = m_g.offset[v]; i < m_g.offset[v + 1]; ++i) {
+          const Cc_node x = m_g.neighbor[i];
+          const Cc_node lv = m_label[v], lx = m_label[x];
+          if(x < v || lv == lx || !(m_changed[lv] || m_changed[lx])) continue;
+          f(v, x, lv, lx);
+        }
+    };
+    for_each_cut_arc([&](Cc_node, Cc_node, Cc_node lv, Cc_node lx) {
+      bucket[std::size_t((std::min)(lv, lx)) + 1] += 2;
     });
+    for(std::size_t c = 0; c < k; ++c) bucket[c + 1] += bucket[c];
+    std::vector<Pair_node> boundary(bucket[k]);
+    {
+      std::vector<std::size_t> fill(bucket.begin(), bucket.end() - 1);
+      for_each_cut_arc([&](Cc_node v, Cc_node x, Cc_node lv, Cc_node lx) {
+        const Cc_node a = (std::min)(lv, lx), b = (std::max)(lv, lx);
+        boundary[fill[a]++] = {a, b, v};
+        boundary[fill[a]++] = {a, b, x};
+      });
+    }
+    const auto by_b_then_v = [](const Pair_node& p, const Pair_node& q) {
+      return p.b != q.b ? p.b < q.b : p.v < q.v;
+    };
+    for(std::size_t c = 0; c < k; ++c)
+      std::sort(boundary.begin() + std::ptrdiff_t(bucket[c]), boundary.begin() + std::ptrdiff_t(bucket[c + 1]),
+                by_b_then_v);
     boundary.erase(std::unique(boundary.begin(), boundary.end(),
                                [](const Pair_node& p, const Pair_node& q) {
                                  return p.a == q.a && p.b == q.b && p.v == q.v;
