@@ -6,6 +6,9 @@
 // positions get a light deterministic tangential jitter so that the angles
 // (and thus the weights) vary as on a real curvature-aligned mesh.
 // Run: build/test/benchmark/bench_correlation_clustering
+// peak_rss_MB is the process's peak resident set (getrusage ru_maxrss);
+// graph_rss_MB the peak before the first solve (input graph built). Run one
+// benchmark per process (--benchmark_filter) to read the solver's share.
 #include <CGAL/FlowRep/Correlation_clustering.h>
 
 #include <boost/graph/adjacency_list.hpp>
@@ -160,6 +163,7 @@ void run(benchmark::State& state, bool gaec, bool kl, double jitter)
   options.run_gaec = gaec;
   options.run_kernighan_lin = kl;
   CGAL::FlowRep::Correlation_clustering_result result;
+  const double peak_before = peak_rss_mb(); // graph built; run one benchmark per process to isolate
   for(auto _ : state) {
     result = CGAL::FlowRep::correlation_clustering(g, get(&Arc::weight, g), options);
     benchmark::DoNotOptimize(result.cluster.data());
@@ -174,6 +178,7 @@ void run(benchmark::State& state, bool gaec, bool kl, double jitter)
   state.counters["s_gaec"] = result.statistics.seconds_gaec;
   state.counters["s_kl"] = result.statistics.seconds_kernighan_lin;
   state.counters["peak_rss_MB"] = peak_rss_mb();
+  state.counters["graph_rss_MB"] = peak_before;
 }
 
 void BM_gaec_kl(benchmark::State& s) { run(s, true, true, 0.1); }

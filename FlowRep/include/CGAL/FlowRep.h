@@ -8,5 +8,6 @@
 /// Convenience header: includes the whole public API of the FlowRep package.
 
 #include <CGAL/FlowRep/version.h>
+#include <CGAL/FlowRep/Correlation_clustering.h>
 
 #endif // CGAL_FLOWREP_H

@@ -76,7 +76,7 @@ struct Correlation_clustering_result
 
 namespace internal {
 
-/// Builds the public result from solver labels; renumbers and splits into connected parts.
+// Builds the public result from solver labels; renumbers and splits into connected parts.
 inline Correlation_clustering_result make_correlation_clustering_result(
   const Weighted_csr_graph& g, std::vector<Cc_node> label)
 {
@@ -192,6 +192,7 @@ Correlation_clustering_result correlation_clustering(const Graph& g, WeightMap w
 /// (parallel arcs summed, self-loops ignored, as in `correlation_clustering()`).
 /// \param g, weight as in `correlation_clustering()`.
 /// \param cluster a label per node (by `vertex_index`); labels need not be dense.
+/// \returns Σ c_e over the arcs whose ends have equal labels.
 /// \throws std::invalid_argument if `cluster.size() != num_vertices(g)` or as
 ///         `correlation_clustering()`.
 template <class Graph, class WeightMap>
