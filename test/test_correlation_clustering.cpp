@@ -378,3 +378,35 @@ TEST(CorrelationClustering, RejectsNonFiniteWeights)
   const Graph h = make_graph(2, {{0, 1, std::numeric_limits<double>::infinity()}});
   EXPECT_THROW(solve(h), std::invalid_argument);
 }
+
+TEST(CorrelationClustering, KernighanLinImprovesGaecOnNoisyGrid)
+{
+  // 8-neighbourhood grid with U(-1, 1) weights: GAEC leaves room that KLj takes
+  // (+1.2 % on a 150 x 150 grid, see doc/design_decisions.md).
+  std::mt19937 rng(17);
+  const std::size_t side = 60;
+  std::uniform_real_distribution<double> w(-1, 1);
+  Edge_list edges;
+  for(std::size_t i = 0; i < side; ++i)
+    for(std::size_t j = 0; j < side; ++j) {
+      const std::size_t v = i * side + j;
+      if(j + 1 < side) edges.emplace_back(v, v + 1, w(rng));
+      if(i + 1 < side) edges.emplace_back(v, v + side, w(rng));
+      if(i + 1 < side && j + 1 < side) edges.emplace_back(v, v + side + 1, w(rng));
+      if(i + 1 < side && j > 0) edges.emplace_back(v, v + side - 1, w(rng));
+    }
+  const Graph g = make_graph(side * side, edges);
+  const auto r = solve(g);
+  const auto& st = r.statistics;
+  EXPECT_GT(st.objective_after_kernighan_lin, st.objective_after_gaec * 1.002);
+  EXPECT_GE(st.kernighan_lin_iterations, 2u);
+  EXPECT_FALSE(st.hit_iteration_cap);
+  for(std::size_t i = 1; i < st.objective_per_kl_iteration.size(); ++i)
+    EXPECT_GE(st.objective_per_kl_iteration[i], st.objective_per_kl_iteration[i - 1]);
+  EXPECT_NEAR(r.objective, objective_of(side * side, edges, r.cluster), 1e-9);
+  expect_canonical(g, r);
+  std::printf("[ noisy grid  ] %zu nodes: GAEC %.3f, GAEC + KL %.3f (+%.2f %%), %zu KL iterations\n",
+              side * side, st.objective_after_gaec, st.objective_after_kernighan_lin,
+              100 * (st.objective_after_kernighan_lin / st.objective_after_gaec - 1),
+              st.kernighan_lin_iterations);
+}
