@@ -37,7 +37,11 @@ public:
   std::size_t size(Cc_node c) const { return m_blocks[c].size; }
 
   /// Reserves arena room for `slots` slots (avoids moving the arena while it grows).
-  void reserve_arena(std::size_t slots) { m_slots.reserve(slots); }
+  void reserve_arena(std::size_t slots)
+  {
+    m_keys.reserve(slots);
+    m_values.reserve(slots);
+  }
 
   /// Gives `c` room for `n` entries (call in increasing c for a compact start).
   void reserve(Cc_node c, std::size_t n)
@@ -53,10 +57,10 @@ public:
     const Block& b = m_blocks[c];
     if(b.log2_capacity == 0) return nullptr;
     const std::size_t mask = (std::size_t(1) << b.log2_capacity) - 1;
+    const Cc_node* keys = m_keys.data() + b.begin;
     for(std::size_t i = home(key, b);; i = (i + 1) & mask) {
-      const Slot& s = m_slots[b.begin + i];
-      if(s.key == key) return &s.value;
-      if(s.key == empty_key) return nullptr;
+      if(keys[i] == key) return m_values.data() + b.begin + i;
+      if(keys[i] == empty_key) return nullptr;
     }
   }
 
@@ -69,10 +73,13 @@ public:
       regrow(c, (std::max)(2u, m_blocks[c].log2_capacity + 1));
     Block& b = m_blocks[c];
     const std::size_t mask = (std::size_t(1) << b.log2_capacity) - 1;
+    Cc_node* keys = m_keys.data() + b.begin;
+    double* values = m_values.data() + b.begin;
     std::size_t i = home(key, b);
-    for(; m_slots[b.begin + i].key != empty_key; i = (i + 1) & mask)
-      if(m_slots[b.begin + i].key == key) return m_slots[b.begin + i].value += delta;
-    m_slots[b.begin + i] = {key, delta};
+    for(; keys[i] != empty_key; i = (i + 1) & mask)
+      if(keys[i] == key) return values[i] += delta;
+    keys[i] = key;
+    values[i] = delta;
     ++b.size;
     if(inserted) *inserted = true;
     return delta;
@@ -83,19 +90,21 @@ public:
     Block& b = m_blocks[c];
     if(b.log2_capacity == 0) return;
     const std::size_t mask = (std::size_t(1) << b.log2_capacity) - 1;
-    Slot* t = m_slots.data() + b.begin;
+    Cc_node* keys = m_keys.data() + b.begin;
+    double* values = m_values.data() + b.begin;
     std::size_t i = home(key, b);
-    for(; t[i].key != key; i = (i + 1) & mask)
-      if(t[i].key == empty_key) return;
+    for(; keys[i] != key; i = (i + 1) & mask)
+      if(keys[i] == empty_key) return;
     // Backward shift: pull later entries of the probe run into the hole.
-    for(std::size_t j = (i + 1) & mask; t[j].key != empty_key; j = (j + 1) & mask) {
-      const std::size_t h = home(t[j].key, b);
+    for(std::size_t j = (i + 1) & mask; keys[j] != empty_key; j = (j + 1) & mask) {
+      const std::size_t h = home(keys[j], b);
       if(((j - h) & mask) >= ((j - i) & mask)) {
-        t[i] = t[j];
+        keys[i] = keys[j];
+        values[i] = values[j];
         i = j;
       }
     }
-    t[i].key = empty_key;
+    keys[i] = empty_key;
     --b.size;
   }
 
@@ -108,8 +117,8 @@ public:
     if(b.log2_capacity == 0) return;
     const std::size_t end = b.begin + (std::size_t(1) << b.log2_capacity);
     for(std::size_t i = b.begin; i < end; ++i) {
-      const Slot s = m_slots[i]; // by value: f may reallocate the arena
-      if(s.key != empty_key) f(s.key, s.value);
+      const Cc_node key = m_keys[i]; // by index: f may reallocate the arena
+      if(key != empty_key) f(key, m_values[i]);
     }
   }
 
@@ -117,12 +126,11 @@ public:
   void release(Cc_node c)
   {
     Block& b = m_blocks[c];
-    if(b.log2_capacity != 0) free_block(b.begin, b.log2_capacity);
+    if(b.log2_capacity != 0) m_free[b.log2_capacity].push_back(b.begin);
     b = Block();
   }
 
 private:
-  struct Slot { Cc_node key = empty_key; double value = 0; };
   struct Block { std::size_t begin = 0; std::uint32_t size = 0; unsigned log2_capacity = 0; };
 
   std::size_t capacity(Cc_node c) const
@@ -136,21 +144,22 @@ private:
     return std::size_t((std::uint64_t(key) * 0x9E3779B97F4A7C15ull) >> (64 - b.log2_capacity));
   }
 
+  // Keys and weights in separate arrays: probing reads keys only (16 per cache line).
   std::size_t allocate_block(unsigned log2)
   {
+    const std::size_t capacity = std::size_t(1) << log2;
     if(log2 >= m_free.size()) m_free.resize(log2 + 1);
-    if(m_free[log2].empty()) { // fresh slots are constructed empty
-      const std::size_t begin = m_slots.size();
-      m_slots.resize(begin + (std::size_t(1) << log2));
+    if(m_free[log2].empty()) {
+      const std::size_t begin = m_keys.size();
+      m_keys.resize(begin + capacity, empty_key);
+      m_values.resize(begin + capacity);
       return begin;
     }
     const std::size_t begin = m_free[log2].back();
     m_free[log2].pop_back();
-    std::fill_n(m_slots.begin() + std::ptrdiff_t(begin), std::size_t(1) << log2, Slot());
+    std::fill_n(m_keys.begin() + std::ptrdiff_t(begin), capacity, empty_key);
     return begin;
   }
-
-  void free_block(std::size_t begin, unsigned log2) { m_free[log2].push_back(begin); }
 
   void regrow(Cc_node c, unsigned log2)
   {
@@ -160,20 +169,21 @@ private:
     b.log2_capacity = log2;
     const std::size_t mask = (std::size_t(1) << log2) - 1;
     if(old.log2_capacity != 0) {
-      for(std::size_t k = 0; k < (std::size_t(1) << old.log2_capacity); ++k) {
-        const Slot s = m_slots[old.begin + k];
-        if(s.key == empty_key) continue;
-        std::size_t i = home(s.key, b);
-        while(m_slots[b.begin + i].key != empty_key) i = (i + 1) & mask;
-        m_slots[b.begin + i] = s;
+      for(std::size_t k = old.begin; k < old.begin + (std::size_t(1) << old.log2_capacity); ++k) {
+        if(m_keys[k] == empty_key) continue;
+        std::size_t i = home(m_keys[k], b);
+        while(m_keys[b.begin + i] != empty_key) i = (i + 1) & mask;
+        m_keys[b.begin + i] = m_keys[k];
+        m_values[b.begin + i] = m_values[k];
         ++b.size;
       }
-      free_block(old.begin, old.log2_capacity);
+      m_free[old.log2_capacity].push_back(old.begin);
     }
     m_blocks[c] = b;
   }
 
-  std::vector<Slot> m_slots;
+  std::vector<Cc_node> m_keys;
+  std::vector<double> m_values;
   std::vector<Block> m_blocks;
   std::vector<std::vector<std::size_t>> m_free; // free blocks by log2 capacity
 };

@@ -58,55 +58,59 @@ Weighted_csr_graph make_weighted_csr_graph(const Graph& g, WeightMap weight_map)
   csr.number_of_nodes = n;
   auto vertex_index = get(boost::vertex_index, g);
 
-  // Bucket the half-arcs by source (counting sort), then sort each row by
-  // (target, weight): a total order on the data, independent of input order.
-  struct Half_arc { Cc_node to; double w; };
+  // Two passes over edges(g): count, then fill each node's row (counting
+  // sort, no temporary arc list); then sort each row by (target, weight),
+  // a total order on the data independent of the input order, and sum
+  // parallel arcs while compacting the rows in place.
   std::vector<std::size_t> start(n + 1, 0);
-  std::vector<std::pair<Cc_node, Half_arc>> arcs;
-  arcs.reserve(static_cast<std::size_t>(num_edges(g)));
   for(auto [e, e_end] = edges(g); e != e_end; ++e) {
     const std::size_t s = static_cast<std::size_t>(get(vertex_index, source(*e, g)));
     const std::size_t t = static_cast<std::size_t>(get(vertex_index, target(*e, g)));
-    const double w = static_cast<double>(get(weight_map, *e));
     if(s >= n || t >= n)
       throw std::invalid_argument("correlation_clustering: vertex index out of range");
-    if(!std::isfinite(w))
+    if(!std::isfinite(static_cast<double>(get(weight_map, *e))))
       throw std::invalid_argument("correlation_clustering: arc weight is not finite");
     if(s == t) continue; // self-loops never cross a cut: ignored
-    arcs.push_back({Cc_node(s), {Cc_node(t), w}});
     ++start[s + 1];
     ++start[t + 1];
   }
   for(std::size_t v = 0; v < n; ++v) start[v + 1] += start[v];
-  std::vector<Half_arc> half(start[n]);
+  csr.neighbor.resize(start[n]);
+  csr.weight.resize(start[n]);
   {
     std::vector<std::size_t> fill(start.begin(), start.end() - 1);
-    for(const auto& [s, arc] : arcs) {
-      half[fill[s]++] = arc;
-      half[fill[arc.to]++] = {s, arc.w};
+    for(auto [e, e_end] = edges(g); e != e_end; ++e) {
+      const std::size_t s = static_cast<std::size_t>(get(vertex_index, source(*e, g)));
+      const std::size_t t = static_cast<std::size_t>(get(vertex_index, target(*e, g)));
+      if(s == t) continue;
+      const double w = static_cast<double>(get(weight_map, *e));
+      csr.neighbor[fill[s]] = Cc_node(t);
+      csr.weight[fill[s]++] = w;
+      csr.neighbor[fill[t]] = Cc_node(s);
+      csr.weight[fill[t]++] = w;
     }
   }
-  std::vector<std::pair<Cc_node, Half_arc>>().swap(arcs);
 
   csr.offset.assign(n + 1, 0);
-  csr.neighbor.reserve(half.size());
-  csr.weight.reserve(half.size());
+  std::vector<std::pair<Cc_node, double>> row;
+  std::size_t out = 0;
   for(std::size_t v = 0; v < n; ++v) {
-    csr.offset[v] = csr.neighbor.size();
-    const auto row = half.begin() + std::ptrdiff_t(start[v]), row_end = half.begin() + std::ptrdiff_t(start[v + 1]);
-    std::sort(row, row_end, [](const Half_arc& a, const Half_arc& b) {
-      return a.to != b.to ? a.to < b.to : a.w < b.w;
-    });
-    for(auto i = row; i != row_end;) {
-      const Cc_node to = i->to;
+    row.clear();
+    for(std::size_t k = start[v]; k < start[v + 1]; ++k) row.emplace_back(csr.neighbor[k], csr.weight[k]);
+    std::sort(row.begin(), row.end()); // by (target, weight)
+    csr.offset[v] = out;
+    for(std::size_t i = 0; i < row.size();) {
+      const Cc_node to = row[i].first;
       double sum = 0;
-      for(; i != row_end && i->to == to; ++i) sum += i->w;
-      csr.neighbor.push_back(to);
-      csr.weight.push_back(sum);
+      for(; i < row.size() && row[i].first == to; ++i) sum += row[i].second;
+      csr.neighbor[out] = to; // out <= start[v]: never overwrites an unread row
+      csr.weight[out++] = sum;
       csr.max_abs_weight = (std::max)(csr.max_abs_weight, std::abs(sum));
     }
   }
-  csr.offset[n] = csr.neighbor.size();
+  csr.neighbor.resize(out);
+  csr.weight.resize(out);
+  csr.offset[n] = out;
   return csr;
 }
 
