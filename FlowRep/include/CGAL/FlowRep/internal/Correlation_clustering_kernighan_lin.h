@@ -69,47 +69,55 @@ public:
     const Cc_node k = Cc_node(m_members.size());
     m_modified.assign(k, 0);
     m_changed_next.assign(k, 0);
-    bool improved = false;
+    const bool pairs_improved = refine_adjacent_pairs(boundary_triples());
+    const bool splits_improved = split_changed_clusters(k);
+    compact();
+    return pairs_improved || splits_improved;
+  }
 
-    // 1. Pairs of adjacent clusters, each with the nodes on its boundary:
-    // (a, b, v) triples bucketed by a (counting sort), then sorted by (b, v)
-    // within each bucket (buckets are small: far cheaper than one big sort).
-    struct Pair_node { Cc_node a, b, v; };
-    std::vector<std::size_t> bucket(std::size_t(k) + 1, 0);
+private:
+  struct Pair_node { Cc_node a, b, v; }; // v is on the boundary of clusters a < b
+
+  // The (a, b, v) triples of the pairs of adjacent clusters of which one
+  // changed in the previous iteration, sorted by (a, b, v), without repeats:
+  // bucketed by a (counting sort), then sorted by (b, v) within each bucket
+  // (buckets are small: far cheaper than one big sort).
+  std::vector<Pair_node> boundary_triples() const
+  {
+    const std::size_t k = m_members.size();
+    std::vector<std::size_t> bucket(k + 1, 0);
     const auto for_each_cut_arc = [&](auto f) {
       for(Cc_node v = 0; v < m_g.number_of_nodes; ++v)
         for(std::size_t i = m_g.offset[v]; i < m_g.offset[v + 1]; ++i) {
           const Cc_node x = m_g.neighbor[i];
           const Cc_node lv = m_label[v], lx = m_label[x];
           if(x < v || lv == lx || !(m_changed[lv] || m_changed[lx])) continue;
-          f(v, x, lv, lx);
+          f(v, x, (std::min)(lv, lx), (std::max)(lv, lx));
         }
     };
-    for_each_cut_arc([&](Cc_node, Cc_node, Cc_node lv, Cc_node lx) {
-      bucket[std::size_t((std::min)(lv, lx)) + 1] += 2;
-    });
+    for_each_cut_arc([&](Cc_node, Cc_node, Cc_node a, Cc_node) { bucket[std::size_t(a) + 1] += 2; });
     for(std::size_t c = 0; c < k; ++c) bucket[c + 1] += bucket[c];
     std::vector<Pair_node> boundary(bucket[k]);
-    {
-      std::vector<std::size_t> fill(bucket.begin(), bucket.end() - 1);
-      for_each_cut_arc([&](Cc_node v, Cc_node x, Cc_node lv, Cc_node lx) {
-        const Cc_node a = (std::min)(lv, lx), b = (std::max)(lv, lx);
-        boundary[fill[a]++] = {a, b, v};
-        boundary[fill[a]++] = {a, b, x};
-      });
-    }
-    const auto by_b_then_v = [](const Pair_node& p, const Pair_node& q) {
-      return p.b != q.b ? p.b < q.b : p.v < q.v;
-    };
+    std::vector<std::size_t> fill(bucket.begin(), bucket.end() - 1);
+    for_each_cut_arc([&](Cc_node v, Cc_node x, Cc_node a, Cc_node b) {
+      boundary[fill[a]++] = {a, b, v};
+      boundary[fill[a]++] = {a, b, x};
+    });
     for(std::size_t c = 0; c < k; ++c)
       std::sort(boundary.begin() + std::ptrdiff_t(bucket[c]), boundary.begin() + std::ptrdiff_t(bucket[c + 1]),
-                by_b_then_v);
+                [](const Pair_node& p, const Pair_node& q) { return p.b != q.b ? p.b < q.b : p.v < q.v; });
     boundary.erase(std::unique(boundary.begin(), boundary.end(),
                                [](const Pair_node& p, const Pair_node& q) {
                                  return p.a == q.a && p.b == q.b && p.v == q.v;
                                }),
                    boundary.end());
+    return boundary;
+  }
 
+  // Step 1: a bipartition update (moves or join) for every listed pair, in order.
+  bool refine_adjacent_pairs(const std::vector<Pair_node>& boundary)
+  {
+    bool improved = false;
     std::vector<Cc_node> candidates;
     for(std::size_t i = 0; i < boundary.size();) {
       const Cc_node a = boundary[i].a, b = boundary[i].b;
@@ -125,8 +133,14 @@ public:
       }
       i = j;
     }
+    return improved;
+  }
 
-    // 2. Splitting a new cluster off each changed cluster.
+  // Step 2: try to split a new cluster off each of the first k clusters that changed.
+  bool split_changed_clusters(Cc_node k)
+  {
+    bool improved = false;
+    std::vector<Cc_node> candidates;
     for(Cc_node a = 0; a < k; ++a) {
       if(!m_changed[a] || m_members[a].size() < 2) continue;
       const Cc_node b = Cc_node(m_members.size());
@@ -141,12 +155,9 @@ public:
         m_changed_next.pop_back();
       }
     }
-
-    compact();
     return improved;
   }
 
-private:
   struct Entry { double gain; Cc_node v; };
   struct Entry_less
   {
