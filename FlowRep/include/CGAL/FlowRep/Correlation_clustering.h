@@ -100,8 +100,9 @@ inline Correlation_clustering_result make_correlation_clustering_result(
 /// 1. **GAEC** (greedy additive edge contraction): repeatedly contracts the
 ///    heaviest positive arc of the cluster graph, the cluster with fewer
 ///    neighbours being merged into the other one and parallel arcs summed;
-///    stops when no positive arc is left. A max-heap with lazy deletion and a
-///    union–find; O(m log n) hash-map operations.
+///    stops when no positive arc is left. The input arcs are sorted once by
+///    weight, arcs created by summing go to a max-heap with lazy deletion,
+///    clusters are tracked by a union–find; O(m log n) hash-table operations.
 /// 2. **Kernighan–Lin with joins**: for each pair of adjacent clusters, moves
 ///    boundary nodes between them by best gain, with tentative moves and a
 ///    best-prefix rollback, or joins the two clusters whole if that gains
@@ -127,7 +128,8 @@ inline Correlation_clustering_result make_correlation_clustering_result(
 /// \param g the graph; parallel arcs are summed, self-loops ignored.
 /// \param weight the arc weights c_e (positive: the ends like to be together).
 /// \param options which passes to run and the iteration cap.
-/// \returns the clustering with its objective and statistics.
+/// \returns the clustering with its objective and statistics. Memory: about
+///         100 bytes per arc on top of the input graph (measured on mesh edge graphs).
 /// \throws std::invalid_argument if a weight is NaN or infinite, a vertex index
 ///         is out of range, or there are 2^32 - 1 nodes or more.
 template <class Graph, class WeightMap>
