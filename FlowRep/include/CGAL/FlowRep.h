@@ -9,5 +9,8 @@
 
 #include <CGAL/FlowRep/version.h>
 #include <CGAL/FlowRep/Correlation_clustering.h>
+#include <CGAL/FlowRep/Curve_network.h>
+#include <CGAL/FlowRep/descriptiveness.h>
+#include <CGAL/FlowRep/flowline_costs.h>
 
 #endif // CGAL_FLOWREP_H
