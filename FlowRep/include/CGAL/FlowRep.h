@@ -8,6 +8,7 @@
 /// Convenience header: includes the whole public API of the FlowRep package.
 
 #include <CGAL/FlowRep/version.h>
+#include <CGAL/FlowRep/Correlation_clustering.h>
 #include <CGAL/FlowRep/Curve_network.h>
 #include <CGAL/FlowRep/descriptiveness.h>
 #include <CGAL/FlowRep/flowline_costs.h>
