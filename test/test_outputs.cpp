@@ -642,6 +642,22 @@ TEST(NetworkSvg, WellFormedDeterministicAndOnThePage)
   EXPECT_EQ(FR::internal::format_fixed(3.0, 0), "3");
 }
 
+TEST(NetworkSvg, ParseView)
+{
+  FR::Svg_view v;
+  ASSERT_TRUE(FR::parse_svg_view("30,20", v));
+  EXPECT_DOUBLE_EQ(v.azimuth_deg, 30);
+  EXPECT_DOUBLE_EQ(v.elevation_deg, 20);
+  ASSERT_TRUE(FR::parse_svg_view(" -45.5 , 90 ", v));
+  EXPECT_DOUBLE_EQ(v.azimuth_deg, -45.5);
+  EXPECT_DOUBLE_EQ(v.elevation_deg, 90);
+  for(const char* bad : {"", "30", "30,", ",20", "30,20,1", "a,b", "30,91", "30,-90.5", "nan,0", "30;20", "1e999,0"}) {
+    FR::Svg_view w;
+    EXPECT_FALSE(FR::parse_svg_view(bad, w)) << bad;
+    EXPECT_DOUBLE_EQ(w.azimuth_deg, FR::Svg_view().azimuth_deg) << bad;
+  }
+}
+
 // ---------------------------------------------------------------- everything at once
 
 TEST(NetworkOutputs, WritesEveryFileIntoTheDirectory)

@@ -33,6 +33,7 @@
 #include <cstdint>
 #include <fstream>
 #include <limits>
+#include <locale>
 #include <ostream>
 #include <sstream>
 #include <string>
@@ -78,6 +79,36 @@ struct Svg_options
   std::string background = "#ffffff";       ///< Type `std::string`, default white; empty: transparent
   int decimals = 2;                          ///< Type `int`, default 2 (0 to 6): decimals of the coordinates
 };
+
+/*!
+  \ingroup PkgFlowRepRef
+  Parses a view given as `"AZIMUTH,ELEVATION"` in degrees (e.g. `"30,20"`, the
+  form of `flowrep --view`; spaces around the numbers are allowed; the decimal
+  point is `.` whatever the locale). The elevation must be in [-90, 90], both
+  numbers finite.
+  \returns `true` and sets `view` on success; `false` (leaving `view` alone) otherwise.
+*/
+inline bool parse_svg_view(const std::string& text, Svg_view& view)
+{
+  const std::size_t comma = text.find(',');
+  if(comma == std::string::npos || text.find(',', comma + 1) != std::string::npos)
+    return false;
+  auto number = [](const std::string& t, double& x) {
+    std::istringstream is(t);
+    is.imbue(std::locale::classic());
+    is >> x;
+    if(is.fail())
+      return false;
+    is >> std::ws;
+    return is.eof() && std::isfinite(x);
+  };
+  double az = 0, el = 0;
+  if(!number(text.substr(0, comma), az) || !number(text.substr(comma + 1), el) || el < -90 || el > 90)
+    return false;
+  view.azimuth_deg = az;
+  view.elevation_deg = el;
+  return true;
+}
 
 /*!
   \ingroup PkgFlowRepRef
