@@ -8,5 +8,11 @@
 /// Convenience header: includes the whole public API of the FlowRep package.
 
 #include <CGAL/FlowRep/version.h>
+#include <CGAL/FlowRep/Correlation_clustering.h>
+#include <CGAL/FlowRep/Curve_network.h>
+#include <CGAL/FlowRep/compute_principal_curvatures.h>
+#include <CGAL/FlowRep/descriptiveness.h>
+#include <CGAL/FlowRep/detect_trim_curves.h>
+#include <CGAL/FlowRep/flowline_costs.h>
 
 #endif // CGAL_FLOWREP_H
