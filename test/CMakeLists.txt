@@ -36,11 +36,8 @@ endfunction()
 
 flowrep_add_test(test_package test_package.cpp SANITIZE)
 flowrep_add_test(test_mesh_context test_mesh_context.cpp SANITIZE)
-<<<<<<< HEAD
-flowrep_add_test(test_trim_curves test_trim_curves.cpp)
-=======
 flowrep_add_test(test_correlation_clustering test_correlation_clustering.cpp SANITIZE)
->>>>>>> main
+flowrep_add_test(test_trim_curves test_trim_curves.cpp)
 flowrep_add_test(test_generate_shapes test_generate_shapes.cpp SANITIZE)
 flowrep_add_test(test_io test_io.cpp SANITIZE)
 find_package(nlohmann_json 3 REQUIRED)
