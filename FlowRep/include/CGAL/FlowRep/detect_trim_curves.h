@@ -149,6 +149,83 @@ struct Trim_curve_statistics
 
 namespace internal {
 
+constexpr signed char boundary_source = static_cast<signed char>(Trim_source::BOUNDARY);
+constexpr signed char crease_source = static_cast<signed char>(Trim_source::CREASE);
+constexpr signed char ridge_source = static_cast<signed char>(Trim_source::RIDGE);
+
+// Edges whose face normals differ by more than the threshold; then crease
+// fragments too short to be anything (a spur with a free end) go at once.
+template <class Context, class Graph>
+void mark_creases(const Context& ctx, const Graph& g, const Trim_curve_options& options,
+                  std::vector<signed char>& source, Trim_curve_statistics& stats)
+{
+  const auto& pm = ctx.mesh();
+  const double cos_max = std::cos(options.dihedral_angle_deg * std::acos(-1.0) / 180.0);
+  for(std::size_t e = 0; e < g.number_of_edges(); ++e) {
+    if(g.border[e])
+      continue;
+    const auto& n1 = ctx.face_normal(face(g.he[e], pm));
+    const auto& n2 = ctx.face_normal(face(opposite(g.he[e], pm), pm));
+    if(CGAL::to_double(n1.squared_length()) == 0 || CGAL::to_double(n2.squared_length()) == 0)
+      continue; // degenerate face: no reliable angle
+    if(CGAL::to_double(n1 * n2) < cos_max)
+      source[e] = crease_source;
+  }
+  remove_spurs(g, source, options.min_spur_edges, boundary_source);
+  stats.crease_edges = std::size_t(std::count(source.begin(), source.end(), crease_source));
+}
+
+// Crest lines of Ridges_3 on a triangulated copy, the strong ones snapped to
+// mesh edge paths and merged with the creases (DESIGN §3.13: one feature seen
+// twice must become one curve, before corners are found).
+template <class Context, class Graph, class Curvatures>
+void add_ridges(const Context& ctx, const Graph& g, const Curvatures& curvatures, const Trim_curve_options& options,
+                std::vector<signed char>& source, Trim_curve_statistics& stats)
+{
+  const auto& pm = ctx.mesh();
+  const std::size_t nv = g.number_of_vertices();
+  const double h = CGAL::to_double(ctx.mean_edge_length());
+  std::vector<std::vector<std::size_t>> face_vertices;
+  face_vertices.reserve(ctx.number_of_faces());
+  for(auto f : faces(pm)) {
+    face_vertices.emplace_back();
+    for(auto v : CGAL::vertices_around_face(halfedge(f, pm), pm))
+      face_vertices.back().push_back(ctx.index(v));
+  }
+  CGAL::Surface_mesh<CGAL::Epick::Point_3> tm;
+  std::vector<Ridge_polyline> lines;
+  stats.ridges_ok = make_triangulated_copy(g, face_vertices, tm) && crest_lines(tm, curvatures, lines);
+  if(!stats.ridges_ok)
+    return;
+  stats.ridge_lines = lines.size();
+
+  const Face_adjacency adj = Face_adjacency::build(pm, nv, [&ctx](typename Graph::vertex_descriptor v) { return ctx.index(v); });
+  Ridge_snapper<Graph> snapper(g, adj, h, options.snap_corridor_rings, options.snap_waypoint_spacing * h);
+  std::vector<std::vector<std::size_t>> paths;
+  for(const Ridge_polyline& r : lines) {
+    if(r.points.size() < options.min_ridge_points || r.points.size() < 2)
+      continue;
+    const double m = r.measure(h);
+    stats.max_ridge_measure = (std::max)(stats.max_ridge_measure, m);
+    if(m < options.ridge_strength_threshold)
+      continue;
+    ++stats.strong_ridge_lines;
+    paths.push_back(snapper.snap(r));
+  }
+  Ridge_merge_parameters mp;
+  mp.duplicate_rings = options.duplicate_rings;
+  mp.duplicate_min_edges = options.duplicate_min_edges;
+  mp.near_boundary = options.drop_ridges_near_boundary;
+  mp.absorb_share = options.crease_absorb_share;
+  mp.boundary = boundary_source;
+  mp.crease = crease_source;
+  mp.ridge = ridge_source;
+  const Ridge_merge_counts mc = merge_ridge_paths(g, adj, source, paths, mp);
+  stats.snapped_ridge_edges = mc.snapped_edges;
+  stats.duplicate_ridge_edges = mc.duplicate_edges;
+  stats.absorbed_crease_edges = mc.absorbed_crease_edges;
+}
+
 template <class PolygonMesh, class Graph>
 std::vector<Trim_curve<PolygonMesh>> make_trim_curves(const PolygonMesh& pm, const Graph& g,
                                                       const std::vector<signed char>& source)
@@ -248,11 +325,9 @@ detect_trim_curves(const Mesh_context<PolygonMesh, VertexPointMap, GeomTraits>& 
   Trim_curve_statistics stats;
   const Graph g = Graph::build(pm, ctx);
   const std::size_t nv = g.number_of_vertices(), ne = g.number_of_edges();
-  const double h = CGAL::to_double(ctx.mean_edge_length());
   std::vector<signed char> source(ne, internal::no_trim);
-  const signed char boundary = static_cast<signed char>(Trim_source::BOUNDARY);
-  const signed char crease = static_cast<signed char>(Trim_source::CREASE);
-  const signed char ridge = static_cast<signed char>(Trim_source::RIDGE);
+  const signed char boundary = internal::boundary_source, crease = internal::crease_source,
+                    ridge = internal::ridge_source;
 
   // 1. Boundaries.
   if(options.boundaries)
@@ -262,72 +337,13 @@ detect_trim_curves(const Mesh_context<PolygonMesh, VertexPointMap, GeomTraits>& 
         ++stats.boundary_edges;
       }
 
-  // 2. Dihedral creases.
-  if(options.creases) {
-    const double cos_max = std::cos(options.dihedral_angle_deg * std::acos(-1.0) / 180.0);
-    for(std::size_t e = 0; e < ne; ++e) {
-      if(g.border[e])
-        continue;
-      const auto& n1 = ctx.face_normal(face(g.he[e], pm));
-      const auto& n2 = ctx.face_normal(face(opposite(g.he[e], pm), pm));
-      const double l1 = CGAL::to_double(n1.squared_length()), l2 = CGAL::to_double(n2.squared_length());
-      if(l1 == 0 || l2 == 0)
-        continue; // degenerate face: no reliable angle
-      if(CGAL::to_double(n1 * n2) < cos_max)
-        source[e] = crease;
-    }
-    internal::remove_spurs(g, source, options.min_spur_edges, boundary);
-    for(std::size_t e = 0; e < ne; ++e)
-      stats.crease_edges += source[e] == crease ? 1 : 0;
-  }
-
-  // 3. Ridges, snapped to mesh edges.
+  // 2. Dihedral creases; 3. ridges, snapped to mesh edges and merged with them.
+  if(options.creases)
+    internal::mark_creases(ctx, g, options, source, stats);
   if(options.ridges && curvatures.size() != nv)
     throw std::invalid_argument("detect_trim_curves: the curvatures are not those of this mesh");
-  if(options.ridges && nv > 0) {
-    const internal::Face_adjacency adj =
-        internal::Face_adjacency::build(pm, nv, [&ctx](typename Graph::vertex_descriptor v) { return ctx.index(v); });
-    std::vector<std::vector<std::size_t>> face_vertices;
-    face_vertices.reserve(ctx.number_of_faces());
-    for(auto f : faces(pm)) {
-      face_vertices.emplace_back();
-      for(auto v : CGAL::vertices_around_face(halfedge(f, pm), pm))
-        face_vertices.back().push_back(ctx.index(v));
-    }
-    CGAL::Surface_mesh<CGAL::Epick::Point_3> tm;
-    std::vector<internal::Ridge_polyline> lines;
-    stats.ridges_ok = internal::make_triangulated_copy(g, face_vertices, tm) && internal::crest_lines(tm, curvatures, lines);
-    if(stats.ridges_ok) {
-      stats.ridge_lines = lines.size();
-
-      // Snap the strong lines, then merge them with the creases (DESIGN §3.13:
-      // one feature seen twice must become one curve, before corners are found).
-      internal::Ridge_snapper<Graph> snapper(g, adj, h, options.snap_corridor_rings, options.snap_waypoint_spacing * h);
-      std::vector<std::vector<std::size_t>> paths;
-      for(const internal::Ridge_polyline& r : lines) {
-        if(r.points.size() < options.min_ridge_points || r.points.size() < 2)
-          continue;
-        const double m = r.measure(h);
-        stats.max_ridge_measure = (std::max)(stats.max_ridge_measure, m);
-        if(m < options.ridge_strength_threshold)
-          continue;
-        ++stats.strong_ridge_lines;
-        paths.push_back(snapper.snap(r));
-      }
-      internal::Ridge_merge_parameters mp;
-      mp.duplicate_rings = options.duplicate_rings;
-      mp.duplicate_min_edges = options.duplicate_min_edges;
-      mp.near_boundary = options.drop_ridges_near_boundary;
-      mp.absorb_share = options.crease_absorb_share;
-      mp.boundary = boundary;
-      mp.crease = crease;
-      mp.ridge = ridge;
-      const internal::Ridge_merge_counts mc = internal::merge_ridge_paths(g, adj, source, paths, mp);
-      stats.snapped_ridge_edges = mc.snapped_edges;
-      stats.duplicate_ridge_edges = mc.duplicate_edges;
-      stats.absorbed_crease_edges = mc.absorbed_crease_edges;
-    }
-  }
+  if(options.ridges && nv > 0)
+    internal::add_ridges(ctx, g, curvatures, options, source, stats);
 
   // 4. Gaps, spurs, chaining. Short ridge fragments go first, so that closing a
   // gap cannot turn one into a connector.
