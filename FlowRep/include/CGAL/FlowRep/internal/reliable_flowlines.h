@@ -1,0 +1,301 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
+// Copyright (c) 2026 The FlowRep developers.
+#ifndef CGAL_FLOWREP_INTERNAL_RELIABLE_FLOWLINES_H
+#define CGAL_FLOWREP_INTERNAL_RELIABLE_FLOWLINES_H
+
+/// \file internal/reliable_flowlines.h
+/// Reliable flowline extraction (thesis §6.2.2): per reliable strand, join
+/// initial flowlines at their shared ends into closed loops first (most
+/// projectable first), then into the longest open paths that cannot be
+/// extended (ties: most projectable). Not part of the API.
+
+#include <CGAL/FlowRep/internal/flowline_mesh_data.h>
+#include <CGAL/FlowRep/internal/flowline_paths.h>
+#include <CGAL/FlowRep/internal/flowline_projectivity.h>
+
+#include <algorithm>
+#include <cstddef>
+#include <queue>
+#include <tuple>
+#include <vector>
+
+namespace CGAL {
+namespace FlowRep {
+namespace internal {
+
+struct Reliable_extraction_parameters
+{
+  double max_join_angle = 45; // degrees between the end tangents of two joined flowlines
+  double max_turn_angle = 45; // degrees between the joined mesh edges (waived at trim vertices)
+  double tangent_window = 5;  // in mean edge lengths
+  Projectivity_parameters projectivity;
+};
+
+/*
+  The join graph of one strand labelling: the ends of the open initial
+  flowlines (end 2i = front of flowline i, 2i+1 = back) and, for every end,
+  the ends of the same strand at the same vertex that may continue it,
+  straightest first.
+*/
+template <class MeshData>
+class Flowline_joiner
+{
+public:
+  Flowline_joiner(const MeshData& d, const std::vector<Edge_path>& initial, const std::vector<std::size_t>& strand,
+                  const Reliable_extraction_parameters& prm)
+      : m_d(d), m_initial(initial), m_strand(strand), m_prm(prm)
+  {
+    build_transitions();
+  }
+
+  /// Runs the greedy extraction; every initial flowline ends up in exactly one result path.
+  std::vector<Edge_path> extract()
+  {
+    const std::size_t n = m_initial.size();
+    m_used.assign(n, 0);
+    m_stamp.assign(n, 0);
+    std::vector<Edge_path> out;
+    // Closed initial flowlines are reliable loops as they are.
+    for(std::size_t i = 0; i < n; ++i)
+      if(m_initial[i].closed) {
+        m_used[i] = 1;
+        out.push_back(concatenate({{i, true}}, true));
+      }
+    extract_loops(out);
+    extract_open_paths(out);
+    return out;
+  }
+
+private:
+  using Step = std::pair<std::size_t, bool>; // (initial flowline, traversed forward)
+
+  void build_transitions()
+  {
+    const std::size_t n = m_initial.size();
+    const double window = m_prm.tangent_window * m_d.h;
+    m_end_vertex.assign(2 * n, fl_npos);
+    m_end_tangent.assign(2 * n, Vec3{0, 0, 0});
+    m_end_edge.assign(2 * n, Vec3{0, 0, 0});
+    std::vector<std::size_t> order;
+    for(std::size_t i = 0; i < n; ++i) {
+      const Edge_path& p = m_initial[i];
+      if(p.closed)
+        continue;
+      for(std::size_t s = 0; s < 2; ++s) {
+        const std::size_t end = 2 * i + s;
+        const std::size_t v = s == 0 ? p.verts.front() : p.verts.back();
+        m_end_vertex[end] = v;
+        m_end_tangent[end] = end_tangent(m_d, p, s, window);
+        m_end_edge[end] = m_d.direction_from(s == 0 ? p.edges.front() : p.edges.back(), v);
+        order.push_back(end);
+      }
+    }
+    std::sort(order.begin(), order.end(), [&](std::size_t a, std::size_t b) {
+      return std::make_tuple(m_strand[a / 2], m_end_vertex[a], a) < std::make_tuple(m_strand[b / 2], m_end_vertex[b], b);
+    });
+    m_offset.assign(2 * n + 1, 0);
+    std::vector<std::vector<std::pair<double, std::size_t>>> lists(2 * n);
+    for(std::size_t i = 0; i < order.size();) {
+      std::size_t j = i;
+      while(j < order.size() && m_strand[order[j] / 2] == m_strand[order[i] / 2] &&
+            m_end_vertex[order[j]] == m_end_vertex[order[i]])
+        ++j;
+      const std::size_t v = m_end_vertex[order[i]];
+      for(std::size_t x = i; x < j; ++x)
+        for(std::size_t y = i; y < j; ++y) {
+          if(x == y)
+            continue;
+          const std::size_t a = order[x], b = order[y];
+          const double tangent = turn_angle_deg(m_end_tangent[a], m_end_tangent[b], m_d.normal[v]);
+          if(tangent > m_prm.max_join_angle)
+            continue;
+          const double turn = turn_angle_deg(m_end_edge[a], m_end_edge[b], m_d.normal[v]);
+          if(!m_d.vertex_is_trim[v] && turn > m_prm.max_turn_angle)
+            continue;
+          lists[a].emplace_back(tangent + 1e-3 * turn, b);
+        }
+      i = j;
+    }
+    for(std::size_t a = 0; a < 2 * n; ++a) {
+      std::sort(lists[a].begin(), lists[a].end());
+      m_offset[a + 1] = m_offset[a] + lists[a].size();
+      for(const auto& [c, b] : lists[a])
+        m_next.push_back(b);
+    }
+  }
+
+  /// Extends from end `exit` (the end we leave the path through) with the
+  /// straightest unused continuation; returns true if `close_to` is reachable
+  /// (a closed loop), leaving the appended steps in `steps`.
+  bool walk(std::size_t exit, std::size_t close_to, std::vector<Step>& steps)
+  {
+    while(true) {
+      std::size_t chosen = fl_npos;
+      for(std::size_t k = m_offset[exit]; k < m_offset[exit + 1]; ++k) {
+        const std::size_t b = m_next[k];
+        if(b == close_to)
+          return true;
+        if(chosen == fl_npos && !m_used[b / 2] && m_stamp[b / 2] != m_walk)
+          chosen = b;
+      }
+      if(chosen == fl_npos)
+        return false;
+      m_stamp[chosen / 2] = m_walk;
+      steps.emplace_back(chosen / 2, chosen % 2 == 0);
+      exit = chosen ^ 1;
+    }
+  }
+
+  Edge_path concatenate(const std::vector<Step>& steps, bool closed) const
+  {
+    Edge_path r;
+    r.closed = closed;
+    r.strand = m_strand[steps.front().first];
+    for(const auto& [i, fwd] : steps) {
+      const Edge_path& p = m_initial[i];
+      if(fwd) {
+        r.verts.insert(r.verts.end(), p.verts.begin() + (r.verts.empty() ? 0 : 1), p.verts.end());
+        r.edges.insert(r.edges.end(), p.edges.begin(), p.edges.end());
+      } else {
+        r.verts.insert(r.verts.end(), p.verts.rbegin() + (r.verts.empty() ? 0 : 1), p.verts.rend());
+        r.edges.insert(r.edges.end(), p.edges.rbegin(), p.edges.rend());
+      }
+    }
+    if(closed && r.verts.size() > 1 && r.verts.front() == r.verts.back())
+      r.verts.pop_back(); // closed paths do not repeat their first vertex
+    return r;
+  }
+
+  struct Candidate
+  {
+    double key1, key2; // loops: (cost, 0); open paths: (-edges, cost)
+    std::size_t seed;
+    std::vector<Step> steps;
+    bool closed;
+  };
+  struct Worse
+  {
+    bool operator()(const Candidate& a, const Candidate& b) const
+    {
+      return std::tie(a.key1, a.key2, a.seed) > std::tie(b.key1, b.key2, b.seed);
+    }
+  };
+
+  bool all_unused(const std::vector<Step>& steps) const
+  {
+    for(const auto& s : steps)
+      if(m_used[s.first])
+        return false;
+    return true;
+  }
+
+  // A loop through seed end `start` (seed = 2i + s: flowline i entered through end s).
+  bool loop_from(std::size_t seed, Candidate& c)
+  {
+    const std::size_t i = seed / 2;
+    if(m_used[i] || m_initial[i].closed)
+      return false;
+    ++m_walk;
+    m_stamp[i] = m_walk;
+    c.steps.assign(1, Step(i, seed % 2 == 0));
+    if(!walk(seed ^ 1, seed, c.steps))
+      return false;
+    const Edge_path p = concatenate(c.steps, true);
+    c.key1 = path_projectivity(m_d, p.verts, true, m_prm.projectivity);
+    c.key2 = 0;
+    c.seed = seed;
+    c.closed = true;
+    return true;
+  }
+
+  void extract_loops(std::vector<Edge_path>& out)
+  {
+    std::priority_queue<Candidate, std::vector<Candidate>, Worse> queue;
+    for(std::size_t seed = 0; seed < 2 * m_initial.size(); ++seed) {
+      Candidate c;
+      if(loop_from(seed, c))
+        queue.push(std::move(c));
+    }
+    while(!queue.empty()) {
+      Candidate c = queue.top();
+      queue.pop();
+      if(all_unused(c.steps)) {
+        for(const auto& s : c.steps)
+          m_used[s.first] = 1;
+        out.push_back(concatenate(c.steps, true));
+        continue;
+      }
+      Candidate again;
+      if(loop_from(c.seed, again))
+        queue.push(std::move(again));
+    }
+  }
+
+  // The maximal open path through flowline `seed`, extended at both ends.
+  bool path_from(std::size_t seed, Candidate& c)
+  {
+    if(m_used[seed] || m_initial[seed].closed)
+      return false;
+    ++m_walk;
+    m_stamp[seed] = m_walk;
+    std::vector<Step> back, fwd{Step(seed, true)};
+    walk(2 * seed + 1, fl_npos, fwd);
+    walk(2 * seed, fl_npos, back);
+    c.steps.clear();
+    for(auto it = back.rbegin(); it != back.rend(); ++it)
+      c.steps.emplace_back(it->first, !it->second);
+    c.steps.insert(c.steps.end(), fwd.begin(), fwd.end());
+    // A path whose two ends may continue each other is a loop after all.
+    const std::size_t first_end = 2 * c.steps.front().first + (c.steps.front().second ? 0 : 1);
+    const std::size_t last_end = 2 * c.steps.back().first + (c.steps.back().second ? 1 : 0);
+    c.closed = false;
+    for(std::size_t k = m_offset[last_end]; k < m_offset[last_end + 1]; ++k)
+      if(m_next[k] == first_end)
+        c.closed = true;
+    const Edge_path p = concatenate(c.steps, c.closed);
+    c.key1 = -double(p.edges.size());
+    c.key2 = path_projectivity(m_d, p.verts, c.closed, m_prm.projectivity);
+    c.seed = seed;
+    return true;
+  }
+
+  void extract_open_paths(std::vector<Edge_path>& out)
+  {
+    std::priority_queue<Candidate, std::vector<Candidate>, Worse> queue;
+    for(std::size_t i = 0; i < m_initial.size(); ++i) {
+      Candidate c;
+      if(path_from(i, c))
+        queue.push(std::move(c));
+    }
+    while(!queue.empty()) {
+      Candidate c = queue.top();
+      queue.pop();
+      if(all_unused(c.steps)) {
+        for(const auto& s : c.steps)
+          m_used[s.first] = 1;
+        out.push_back(concatenate(c.steps, c.closed));
+        continue;
+      }
+      Candidate again;
+      if(path_from(c.seed, again))
+        queue.push(std::move(again));
+    }
+  }
+
+  const MeshData& m_d;
+  const std::vector<Edge_path>& m_initial;
+  const std::vector<std::size_t>& m_strand; // reliable strand of each initial flowline
+  Reliable_extraction_parameters m_prm;
+  std::vector<std::size_t> m_end_vertex;
+  std::vector<Vec3> m_end_tangent, m_end_edge;
+  std::vector<std::size_t> m_offset, m_next; // CSR of allowed continuations per end
+  std::vector<char> m_used;
+  std::vector<std::size_t> m_stamp;
+  std::size_t m_walk = 0;
+};
+
+} // namespace internal
+} // namespace FlowRep
+} // namespace CGAL
+
+#endif // CGAL_FLOWREP_INTERNAL_RELIABLE_FLOWLINES_H

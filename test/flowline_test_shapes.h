@@ -1,0 +1,292 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
+// Copyright (c) 2026 The FlowRep developers.
+#ifndef FLOWREP_TEST_FLOWLINE_TEST_SHAPES_H
+#define FLOWREP_TEST_FLOWLINE_TEST_SHAPES_H
+
+// Test meshes for the flowline extraction whose ground truth (which vertex
+// sequences are the clean loops / rulings) the tests must know exactly: a
+// perturbed torus that records what each perturbation did, a capped cylinder
+// with polar caps, and a helical grid on a cylinder band.
+
+#include <CGAL/FlowRep/Mesh_context.h>
+#include <CGAL/FlowRep/generate_shapes.h>
+
+#include <array>
+#include <cmath>
+#include <cstddef>
+#include <map>
+#include <random>
+#include <set>
+#include <utility>
+#include <vector>
+
+namespace flowline_test {
+
+namespace FR = CGAL::FlowRep;
+using Mesh = FR::shapes::Mesh;
+using Point = FR::shapes::Kernel::Point_3;
+using VI = Mesh::Vertex_index;
+
+inline std::size_t id(VI v) { return std::size_t(v); }
+inline std::pair<std::size_t, std::size_t> key(std::size_t a, std::size_t b)
+{
+  return a < b ? std::make_pair(a, b) : std::make_pair(b, a);
+}
+
+// Dense trim mask from a predicate on edges.
+template <class Pred>
+std::vector<bool> edge_mask(const Mesh& m, Pred pred)
+{
+  std::vector<bool> mask(num_edges(m), false);
+  for(auto e : edges(m))
+    mask[std::size_t(e)] = pred(e);
+  return mask;
+}
+
+// Edges with a dihedral angle above `deg` (a stand-in for the trim detector).
+inline std::vector<bool> sharp_edges(const Mesh& m, double deg)
+{
+  const FR::Mesh_context<Mesh> ctx(m);
+  const double c = std::cos(deg * std::acos(-1.0) / 180);
+  return edge_mask(m, [&](Mesh::Edge_index e) {
+    if(m.is_border(e))
+      return false;
+    const auto h = m.halfedge(e);
+    const auto n1 = ctx.face_normal(m.face(h)), n2 = ctx.face_normal(m.face(m.opposite(h)));
+    return n1 * n2 < c;
+  });
+}
+
+/*
+  A torus grid with the perturbations of the issue: tangential jitter,
+  a share of quads split into triangles, and inserted singular vertices
+  (a vertex in the middle of a grid edge; one adjacent quad becomes a quad and a
+  triangle (valence 3) or a fan of three triangles on one side and a triangle
+  plus quad on the other (valence 5)). Loops are recorded as the original
+  vertex sequences; `replaced` maps a split grid edge to its inserted vertex.
+*/
+struct Perturbed_torus
+{
+  Mesh mesh;
+  int n = 0, m = 0; // meridians, parallels
+  std::vector<std::vector<std::size_t>> loops; // closed vertex sequences: n meridians then m parallels
+  std::map<std::pair<std::size_t, std::size_t>, std::size_t> replaced; // grid edge -> inserted vertex
+  std::size_t triangle_splits = 0, singular_inserted = 0;
+};
+
+inline Perturbed_torus make_perturbed_torus(int n, int m, double jitter, double split_share, double singular_share,
+                                            unsigned seed)
+{
+  Perturbed_torus t;
+  t.n = n;
+  t.m = m;
+  FR::shapes::Torus_parameters tp;
+  tp.meridians = n;
+  tp.parallels = m;
+  const Mesh clean = FR::shapes::make_torus(tp);
+  auto at = [&](int i, int j) { return std::size_t(((j % m + m) % m) + ((i % n + n) % n) * m); };
+  for(int i = 0; i < n; ++i) {
+    std::vector<std::size_t> loop;
+    for(int j = 0; j < m; ++j)
+      loop.push_back(at(i, j));
+    t.loops.push_back(loop);
+  }
+  for(int j = 0; j < m; ++j) {
+    std::vector<std::size_t> loop;
+    for(int i = 0; i < n; ++i)
+      loop.push_back(at(i, j));
+    t.loops.push_back(loop);
+  }
+  std::mt19937 rng(seed);
+  std::uniform_real_distribution<double> uni(0, 1);
+  // Tangential jitter of every vertex within jitter * h.
+  const FR::Mesh_context<Mesh> ctx(clean);
+  const double h = ctx.mean_edge_length();
+  std::vector<Point> pts;
+  for(auto v : vertices(clean)) {
+    const auto& p = clean.point(v);
+    const auto& nn = ctx.vertex_normal(v);
+    // tangent basis
+    FR::shapes::Kernel::Vector_3 a = std::abs(nn.z()) < 0.9 ? FR::shapes::Kernel::Vector_3(0, 0, 1)
+                                                             : FR::shapes::Kernel::Vector_3(1, 0, 0);
+    auto t1 = CGAL::cross_product(nn, a);
+    t1 = t1 / std::sqrt(t1.squared_length());
+    const auto t2 = CGAL::cross_product(nn, t1);
+    const double r = jitter * h * std::sqrt(uni(rng)), phi = 2 * std::acos(-1.0) * uni(rng);
+    pts.push_back(p + r * std::cos(phi) * t1 + r * std::sin(phi) * t2);
+  }
+  for(const auto& p : pts)
+    t.mesh.add_vertex(p);
+  // Faces of the grid; choose the perturbation of each quad.
+  // Quad q = (i, j) has corners (i,j), (i+1,j), (i+1,j+1), (i,j+1).
+  const int nq = n * m;
+  std::vector<int> kind(std::size_t(nq), 0); // 0 quad, 1 diagonal split, 2 singular insertion host
+  std::set<int> touched;                      // quads already modified (and their neighbours for insertions)
+  for(int q = 0; q < nq; ++q)
+    if(uni(rng) < split_share)
+      kind[std::size_t(q)] = 1;
+  const int wanted_singular = int(std::lround(singular_share * double(n * m)));
+  // Singular vertices go in the middle of a meridian-direction grid edge
+  // (i,j)-(i,j+1), shared by quads (i-1, j) and (i, j); both must be plain quads.
+  std::vector<std::array<int, 2>> inserts;
+  std::set<int> blocked;
+  for(int tries = 0; tries < 100 * (wanted_singular + 1) && int(inserts.size()) < wanted_singular; ++tries) {
+    const int i = int(uni(rng) * n) % n, j = int(uni(rng) * m) % m;
+    const int qa = ((i - 1 + n) % n) * m + j, qb = i * m + j;
+    if(kind[std::size_t(qa)] || kind[std::size_t(qb)] || blocked.count(qa) || blocked.count(qb))
+      continue;
+    // keep insertions apart so that their modified faces never touch
+    for(int di = -2; di <= 2; ++di)
+      for(int dj = -2; dj <= 2; ++dj)
+        blocked.insert(((i + di + n) % n) * m + (j + dj + m) % m);
+    kind[std::size_t(qa)] = kind[std::size_t(qb)] = 2;
+    inserts.push_back({i, j});
+  }
+  auto V = [&](std::size_t k) { return VI(static_cast<Mesh::size_type>(k)); };
+  for(int i = 0; i < n; ++i)
+    for(int j = 0; j < m; ++j) {
+      const int q = i * m + j;
+      const std::size_t a = at(i, j), b = at(i + 1, j), c = at(i + 1, j + 1), d = at(i, j + 1);
+      if(kind[std::size_t(q)] == 0)
+        t.mesh.add_face(V(a), V(b), V(c), V(d));
+      else if(kind[std::size_t(q)] == 1) {
+        ++t.triangle_splits;
+        if(uni(rng) < 0.5) {
+          t.mesh.add_face(V(a), V(b), V(c));
+          t.mesh.add_face(V(a), V(c), V(d));
+        } else {
+          t.mesh.add_face(V(a), V(b), V(d));
+          t.mesh.add_face(V(b), V(c), V(d));
+        }
+      }
+    }
+  for(std::size_t k = 0; k < inserts.size(); ++k) {
+    const int i = inserts[k][0], j = inserts[k][1];
+    // grid edge e = (i,j)-(i,j+1): left quad (i-1,j) = (l0, e0, e1, l1), right quad (i,j) = (e0, r0, r1, e1)
+    const std::size_t e0 = at(i, j), e1 = at(i, j + 1);
+    const std::size_t l0 = at(i - 1, j), l1 = at(i - 1, j + 1), r0 = at(i + 1, j), r1 = at(i + 1, j + 1);
+    const auto p = CGAL::midpoint(t.mesh.point(V(e0)), t.mesh.point(V(e1)));
+    const std::size_t s = id(t.mesh.add_vertex(p));
+    t.replaced[key(e0, e1)] = s;
+    ++t.singular_inserted;
+    // Right side: quad (e0, r0, r1, s) + triangle (s, r1, e1): s gets r1.
+    t.mesh.add_face(V(e0), V(r0), V(r1), V(s));
+    t.mesh.add_face(V(s), V(r1), V(e1));
+    if(k % 2 == 0) {
+      // Valence 3: left side stays one face, a pentagon (l0, e0, s, e1, l1).
+      t.mesh.add_face(std::vector<VI>{V(l0), V(e0), V(s), V(e1), V(l1)});
+    } else {
+      // Valence 5: left side becomes the fan (l0, e0, s), (l0, s, l1), (l1, s, e1).
+      t.mesh.add_face(V(l0), V(e0), V(s));
+      t.mesh.add_face(V(l0), V(s), V(l1));
+      t.mesh.add_face(V(l1), V(s), V(e1));
+    }
+  }
+  return t;
+}
+
+/*
+  Capped cylinder: side grid of `around` x `rows` quads (radius R, height H),
+  caps of `rings` rings of quads around a triangle fan at the centre. The
+  rims are sharp 90° creases. `rulings[i]` is the bottom-to-top vertex
+  sequence of ruling i, `side_loops[k]` the k-th interior horizontal loop.
+*/
+struct Capped_cylinder
+{
+  Mesh mesh;
+  std::vector<std::vector<std::size_t>> rulings, side_loops;
+};
+
+inline Capped_cylinder make_capped_cylinder(int around, int rows, int rings, double R, double H)
+{
+  Capped_cylinder c;
+  const double two_pi = 2 * std::acos(-1.0);
+  // side vertices (i, k), k = 0..rows
+  std::vector<std::vector<std::size_t>> side(std::size_t(around), std::vector<std::size_t>(std::size_t(rows + 1)));
+  for(int i = 0; i < around; ++i)
+    for(int k = 0; k <= rows; ++k) {
+      const double u = two_pi * i / around;
+      side[std::size_t(i)][std::size_t(k)] =
+          id(c.mesh.add_vertex(Point(R * std::cos(u), R * std::sin(u), H * k / rows)));
+    }
+  auto V = [](std::size_t k) { return VI(static_cast<Mesh::size_type>(k)); };
+  for(int i = 0; i < around; ++i)
+    for(int k = 0; k < rows; ++k) {
+      const int i1 = (i + 1) % around;
+      c.mesh.add_face(V(side[std::size_t(i)][std::size_t(k)]), V(side[std::size_t(i1)][std::size_t(k)]),
+                      V(side[std::size_t(i1)][std::size_t(k + 1)]), V(side[std::size_t(i)][std::size_t(k + 1)]));
+    }
+  for(int i = 0; i < around; ++i)
+    c.rulings.push_back(side[std::size_t(i)]);
+  for(int k = 1; k < rows; ++k) {
+    std::vector<std::size_t> loop;
+    for(int i = 0; i < around; ++i)
+      loop.push_back(side[std::size_t(i)][std::size_t(k)]);
+    c.side_loops.push_back(loop);
+  }
+  // caps: ring r = rings is the rim (shared), r = 1..rings-1 interior, centre
+  for(int top = 0; top < 2; ++top) {
+    const double z = top ? H : 0;
+    std::vector<std::vector<std::size_t>> ring(std::size_t(rings + 1));
+    ring[std::size_t(rings)].resize(std::size_t(around));
+    for(int i = 0; i < around; ++i)
+      ring[std::size_t(rings)][std::size_t(i)] = side[std::size_t(i)][std::size_t(top ? rows : 0)];
+    for(int r = 1; r < rings; ++r)
+      for(int i = 0; i < around; ++i) {
+        const double u = two_pi * i / around, rad = R * r / rings;
+        ring[std::size_t(r)].push_back(id(c.mesh.add_vertex(Point(rad * std::cos(u), rad * std::sin(u), z))));
+      }
+    const std::size_t centre = id(c.mesh.add_vertex(Point(0, 0, z)));
+    for(int i = 0; i < around; ++i) {
+      const std::size_t i1 = std::size_t((i + 1) % around), ii = std::size_t(i);
+      // outward normal: +z on top, -z at the bottom
+      for(int r = 1; r < rings; ++r) {
+        const auto& in = ring[std::size_t(r)];
+        const auto& out = ring[std::size_t(r + 1)];
+        if(top)
+          c.mesh.add_face(V(in[ii]), V(out[ii]), V(out[i1]), V(in[i1]));
+        else
+          c.mesh.add_face(V(in[ii]), V(in[i1]), V(out[i1]), V(out[ii]));
+      }
+      const auto& in = ring[1];
+      if(top)
+        c.mesh.add_face(V(centre), V(in[ii]), V(in[i1]));
+      else
+        c.mesh.add_face(V(centre), V(in[i1]), V(in[ii]));
+    }
+  }
+  return c;
+}
+
+/*
+  A helical (misaligned) grid on a cylinder band: vertex k sits at angle
+  2πk/around and height k·dz/around, with dz = 2πR/around; edges (k, k+1)
+  form one long helix and edges (k, k+around) vertical rulings. After
+  `turns` turns the band ends. helix_edge(a, b) tells the helix edges.
+*/
+struct Helical_grid
+{
+  Mesh mesh;
+  int around = 0;
+  bool helix_edge(std::size_t a, std::size_t b) const { return (a > b ? a - b : b - a) == 1; }
+};
+
+inline Helical_grid make_helical_grid(int around, int turns, double R)
+{
+  Helical_grid g;
+  g.around = around;
+  const double two_pi = 2 * std::acos(-1.0), dz = two_pi * R / around;
+  const int N = around * (turns + 1) + 1;
+  for(int k = 0; k < N; ++k) {
+    const double u = two_pi * k / around;
+    g.mesh.add_vertex(Point(R * std::cos(u), R * std::sin(u), dz * k / around));
+  }
+  auto V = [](int k) { return VI(static_cast<Mesh::size_type>(k)); };
+  for(int k = 0; k + around + 1 < N; ++k)
+    g.mesh.add_face(V(k), V(k + 1), V(k + 1 + around), V(k + around));
+  return g;
+}
+
+} // namespace flowline_test
+
+#endif // FLOWREP_TEST_FLOWLINE_TEST_SHAPES_H
