@@ -287,6 +287,27 @@ inline Helical_grid make_helical_grid(int around, int turns, double R)
   return g;
 }
 
+/*
+  A torus with a helical grid: vertex k (k < N = around * rows) sits at
+  u = 2πk/around, v = 2πk/N; edges (k, k+1 mod N) form one closed spiral
+  that winds `rows` times around the axis, edges (k, k+around mod N) form
+  `around` closed meridian loops of `rows` edges.
+*/
+inline Mesh make_helical_torus(int around, int rows, double R, double r)
+{
+  Mesh mesh;
+  const double two_pi = 2 * std::acos(-1.0);
+  const int N = around * rows;
+  for(int k = 0; k < N; ++k) {
+    const double u = two_pi * k / around, v = two_pi * k / N, rho = R + r * std::cos(v);
+    mesh.add_vertex(Point(rho * std::cos(u), rho * std::sin(u), r * std::sin(v)));
+  }
+  auto V = [N](int k) { return VI(static_cast<Mesh::size_type>(k % N)); };
+  for(int k = 0; k < N; ++k)
+    mesh.add_face(V(k), V(k + 1), V(k + 1 + around), V(k + around));
+  return mesh;
+}
+
 } // namespace flowline_test
 
 #endif // FLOWREP_TEST_FLOWLINE_TEST_SHAPES_H

@@ -172,3 +172,341 @@ TEST_P(CleanTorus, MeridiansAndParallelsAreExactlyTheLoops)
 
 INSTANTIATE_TEST_SUITE_P(Grids, CleanTorus,
                          ::testing::Values(std::make_pair(24, 12), std::make_pair(17, 9), std::make_pair(48, 16)));
+
+// ---------------------------------------------------------------- perturbed torus
+
+namespace {
+
+// Share of the clean loops recovered by single flowlines (issue 5): a
+// flowline recovers a loop if >= 95 % of its edges lie on the loop's edges
+// or their replacements (the two halves of a grid edge split by an inserted
+// vertex) and it covers >= 95 % of the loop's edges.
+double recovered_share(const Perturbed_torus& t, const std::vector<Line>& lines, int* recovered_count = nullptr)
+{
+  // flowline edges, and for every edge key the flowline holding it
+  std::map<std::pair<std::size_t, std::size_t>, std::size_t> line_of_edge;
+  std::vector<std::vector<std::pair<std::size_t, std::size_t>>> line_edges;
+  for(std::size_t i = 0; i < lines.size(); ++i) {
+    line_edges.push_back(edge_keys(lines[i]));
+    for(const auto& e : line_edges.back())
+      line_of_edge[e] = i;
+  }
+  int recovered = 0;
+  for(const auto& loop : t.loops) {
+    std::set<std::pair<std::size_t, std::size_t>> on_loop;
+    std::vector<std::vector<std::pair<std::size_t, std::size_t>>> pieces; // per loop edge: its current edges
+    for(std::size_t k = 0; k < loop.size(); ++k) {
+      const auto e = key(loop[k], loop[(k + 1) % loop.size()]);
+      const auto it = t.replaced.find(e);
+      if(it == t.replaced.end())
+        pieces.push_back({e});
+      else
+        pieces.push_back({key(e.first, it->second), key(it->second, e.second)});
+      on_loop.insert(pieces.back().begin(), pieces.back().end());
+    }
+    // candidate flowlines: those holding an edge of the loop
+    std::set<std::size_t> candidates;
+    for(const auto& p : pieces)
+      for(const auto& e : p)
+        if(line_of_edge.count(e))
+          candidates.insert(line_of_edge[e]);
+    bool ok = false;
+    for(std::size_t c : candidates) {
+      const auto& le = line_edges[c];
+      const std::size_t inside = std::size_t(std::count_if(le.begin(), le.end(), [&](const auto& e) { return on_loop.count(e) > 0; }));
+      const std::set<std::pair<std::size_t, std::size_t>> mine(le.begin(), le.end());
+      std::size_t covered = 0;
+      for(const auto& p : pieces)
+        if(std::all_of(p.begin(), p.end(), [&](const auto& e) { return mine.count(e) > 0; }))
+          ++covered;
+      if(double(inside) >= 0.95 * double(le.size()) && double(covered) >= 0.95 * double(pieces.size()))
+        ok = true;
+    }
+    recovered += ok ? 1 : 0;
+  }
+  if(recovered_count)
+    *recovered_count = recovered;
+  return double(recovered) / double(t.loops.size());
+}
+
+} // namespace
+
+class PerturbedTorus : public ::testing::TestWithParam<unsigned> {};
+
+TEST_P(PerturbedTorus, LoopsAreRecoveredAndTwoStagesBeatOne)
+{
+  // 5 % tangential jitter, 10 % of quads split into triangles, 1 % inserted singular vertices.
+  const Perturbed_torus t = make_perturbed_torus(60, 20, 0.05, 0.10, 0.01, GetParam());
+  ASSERT_GE(t.singular_inserted, 10u);
+  ASSERT_GE(t.triangle_splits, 90u);
+  const FR::Mesh_context<Mesh> ctx(t.mesh);
+  const std::vector<bool> trim(num_edges(t.mesh), false);
+  const Result r = FR::extract_flowlines(ctx, trim);
+  check_partition(t.mesh, trim, r.initial_flowlines, r.initial_strand_of_edge);
+  check_partition(t.mesh, trim, r.reliable_flowlines, r.reliable_strand_of_edge);
+
+  int rec_initial = 0, rec_reliable = 0;
+  const double share_initial = recovered_share(t, r.initial_flowlines, &rec_initial);
+  const double share = recovered_share(t, r.reliable_flowlines, &rec_reliable);
+  EXPECT_GE(share, 0.90) << rec_reliable << " of " << t.loops.size() << " loops recovered";
+  EXPECT_GT(share, share_initial);
+
+  // No flowline turns by more than 45° between consecutive edges (no trims here).
+  double worst_plane = 0, worst_3d = 0;
+  for(const auto* lines : {&r.initial_flowlines, &r.reliable_flowlines})
+    for(const Line& f : *lines) {
+      const auto [p, q] = max_turn(ctx, f, {});
+      worst_plane = std::max(worst_plane, p);
+      worst_3d = std::max(worst_3d, q);
+    }
+  EXPECT_LE(worst_plane, 45.0);
+  EXPECT_LE(worst_3d, 45.0);
+
+  // Two stages beat one (§6.2, Fig. 4.6): reliable flowlines are longer on average.
+  const double mi = mean_edges(r.initial_flowlines), mr = mean_edges(r.reliable_flowlines);
+  EXPECT_GT(mr, mi);
+  EXPECT_DOUBLE_EQ(mi, r.statistics.mean_initial_edges);
+  EXPECT_DOUBLE_EQ(mr, r.statistics.mean_reliable_edges);
+  std::cout << "[ perturbed torus seed " << GetParam() << " ] initial flowlines " << r.initial_flowlines.size()
+            << " (mean " << mi << " edges, " << rec_initial << " loops recovered), reliable " << r.reliable_flowlines.size()
+            << " (mean " << mr << " edges, " << rec_reliable << " of " << t.loops.size()
+            << " loops recovered); strands " << r.statistics.initial_strands << " -> " << r.statistics.reliable_strands
+            << "; max turn " << worst_plane << " deg (tangent plane), " << worst_3d << " deg (3D)\n";
+  RecordProperty("mean_initial_edges", std::to_string(mi));
+  RecordProperty("mean_reliable_edges", std::to_string(mr));
+}
+
+INSTANTIATE_TEST_SUITE_P(Seeds, PerturbedTorus, ::testing::Values(1u, 2u, 3u));
+
+// ---------------------------------------------------------------- capped cylinder
+
+TEST(CappedCylinder, RulingsSpanRimToRimAndHorizontalLoopsClose)
+{
+  const Capped_cylinder c = make_capped_cylinder(32, 12, 6, 1.0, 2.0);
+  const FR::Mesh_context<Mesh> ctx(c.mesh);
+  const std::vector<bool> trim = sharp_edges(c.mesh, 45);
+  ASSERT_EQ(std::count(trim.begin(), trim.end(), true), 64); // the two rims
+  const Result r = FR::extract_flowlines(ctx, trim);
+  check_partition(c.mesh, trim, r.initial_flowlines, r.initial_strand_of_edge);
+  check_partition(c.mesh, trim, r.reliable_flowlines, r.reliable_strand_of_edge);
+
+  std::map<std::pair<std::size_t, std::size_t>, std::size_t> line_of_edge;
+  for(std::size_t i = 0; i < r.reliable_flowlines.size(); ++i)
+    for(const auto& e : edge_keys(r.reliable_flowlines[i]))
+      line_of_edge[e] = i;
+  std::set<std::size_t> trim_vertices;
+  for(auto e : edges(c.mesh))
+    if(trim[std::size_t(e)]) {
+      trim_vertices.insert(id(c.mesh.vertex(e, 0)));
+      trim_vertices.insert(id(c.mesh.vertex(e, 1)));
+    }
+  // Every ruling lies in one reliable flowline (which may continue onto the caps).
+  for(const auto& ruling : c.rulings) {
+    std::set<std::size_t> holders;
+    for(std::size_t k = 0; k + 1 < ruling.size(); ++k)
+      holders.insert(line_of_edge.at(key(ruling[k], ruling[k + 1])));
+    EXPECT_EQ(holders.size(), 1u) << "a ruling is split";
+  }
+  // Horizontal side loops are closed reliable flowlines of exactly their edges.
+  for(const auto& loop : c.side_loops) {
+    const std::size_t f = line_of_edge.at(key(loop[0], loop[1]));
+    const Line& line = r.reliable_flowlines[f];
+    EXPECT_TRUE(line.closed);
+    EXPECT_EQ(line.number_of_edges(), loop.size());
+    for(std::size_t k = 0; k < loop.size(); ++k)
+      EXPECT_EQ(line_of_edge.at(key(loop[k], loop[(k + 1) % loop.size()])), f);
+  }
+  // No turn above 45° except at trim vertices.
+  for(const Line& f : r.reliable_flowlines)
+    EXPECT_LE(max_turn(ctx, f, trim_vertices).first, 45.0);
+}
+
+// ---------------------------------------------------------------- helical grid
+
+TEST(HelicalGrid, SpiralsAreSplitIntoSingleTurns)
+{
+  const int around = 24, turns = 8;
+  const Helical_grid g = make_helical_grid(around, turns, 1.0);
+  const FR::Mesh_context<Mesh> ctx(g.mesh);
+  const std::vector<bool> trim(num_edges(g.mesh), false); // the border is trim by default
+  const Result r = FR::extract_flowlines(ctx, trim);
+  check_partition(g.mesh, trim, r.initial_flowlines, r.initial_strand_of_edge);
+  check_partition(g.mesh, trim, r.reliable_flowlines, r.reliable_strand_of_edge);
+  EXPECT_GT(r.statistics.initial_spiral_splits, 0u);
+
+  for(const auto* lines : {&r.initial_flowlines, &r.reliable_flowlines}) {
+    std::size_t helix_lines = 0, full_turns = 0, helix_edges = 0;
+    for(const Line& f : *lines) {
+      const auto ek = edge_keys(f);
+      const auto h = std::count_if(ek.begin(), ek.end(), [&](const auto& e) { return g.helix_edge(e.first, e.second); });
+      ASSERT_TRUE(h == 0 || std::size_t(h) == ek.size()) << "a flowline mixes helix and ruling edges";
+      if(h == 0)
+        continue;
+      ++helix_lines;
+      helix_edges += ek.size();
+      EXPECT_FALSE(f.closed);
+      // a single turn: at most `around` edges, so no edge is quad-opposite
+      // to another one of the same flowline (edge k and edge k + around)
+      EXPECT_LE(ek.size(), std::size_t(around));
+      const std::set<std::pair<std::size_t, std::size_t>> es(ek.begin(), ek.end());
+      for(const auto& e : ek)
+        EXPECT_EQ(es.count(key(e.first + std::size_t(around), e.second + std::size_t(around))), 0u)
+            << "flowline winds more than once";
+      full_turns += ek.size() == std::size_t(around) ? 1 : 0;
+    }
+    // interior helix: (turns - 1) turns between the two border turns
+    EXPECT_EQ(helix_edges, std::size_t((turns - 1) * around));
+    EXPECT_GE(full_turns, std::size_t(turns - 3));
+    EXPECT_LE(helix_lines, std::size_t(turns + 1));
+  }
+}
+
+TEST(HelicalTorus, ClosedSpiralIsCutIntoTurnsAndMeridiansStayLoops)
+{
+  const int around = 20, rows = 10, N = around * rows;
+  const Mesh mesh = make_helical_torus(around, rows, 1.0, 0.35);
+  const FR::Mesh_context<Mesh> ctx(mesh);
+  const std::vector<bool> trim(num_edges(mesh), false);
+  const Result r = FR::extract_flowlines(ctx, trim);
+  check_partition(mesh, trim, r.reliable_flowlines, r.reliable_strand_of_edge);
+  auto spiral_edge = [&](const std::pair<std::size_t, std::size_t>& e) {
+    return (e.second - e.first) % std::size_t(N) == 1 || (e.first + std::size_t(N) - e.second) % std::size_t(N) == 1;
+  };
+  std::size_t meridians = 0, pieces = 0, full_turns = 0, spiral_edges = 0;
+  for(const Line& f : r.reliable_flowlines) {
+    const auto ek = edge_keys(f);
+    const auto sp = std::count_if(ek.begin(), ek.end(), spiral_edge);
+    ASSERT_TRUE(sp == 0 || std::size_t(sp) == ek.size());
+    if(sp == 0) {
+      EXPECT_TRUE(f.closed);
+      EXPECT_EQ(ek.size(), std::size_t(rows));
+      ++meridians;
+    } else {
+      EXPECT_FALSE(f.closed) << "the spiral must be cut";
+      EXPECT_LE(ek.size(), std::size_t(around));
+      ++pieces;
+      spiral_edges += ek.size();
+      full_turns += ek.size() == std::size_t(around) ? 1 : 0;
+    }
+  }
+  EXPECT_EQ(meridians, std::size_t(around));
+  EXPECT_EQ(spiral_edges, std::size_t(N));
+  EXPECT_EQ(pieces, std::size_t(rows));
+  EXPECT_EQ(full_turns, std::size_t(rows));
+}
+
+// ---------------------------------------------------------------- options, inputs, debug dump
+
+TEST(ExtractFlowlines, PropertyMapTrimsAndWrongMaskSize)
+{
+  FR::shapes::Torus_parameters tp;
+  tp.meridians = 12;
+  tp.parallels = 8;
+  Mesh mesh = FR::shapes::make_torus(tp);
+  auto pmap = mesh.add_property_map<Mesh::Edge_index, bool>("e:test_trim", false).first;
+  const FR::Mesh_context<Mesh> ctx(mesh);
+  // Trim one parallel loop through a property map on edges.
+  std::vector<bool> mask(num_edges(mesh), false);
+  for(int i = 0; i < tp.meridians; ++i) {
+    const auto h = mesh.halfedge(VI(Mesh::size_type(i * tp.parallels)), VI(Mesh::size_type(((i + 1) % tp.meridians) * tp.parallels)));
+    ASSERT_TRUE(h.is_valid());
+    pmap[mesh.edge(h)] = true;
+    mask[std::size_t(mesh.edge(h))] = true;
+  }
+  const Result a = FR::extract_flowlines(ctx, pmap);
+  const Result b = FR::extract_flowlines(ctx, mask);
+  check_partition(mesh, mask, a.reliable_flowlines, a.reliable_strand_of_edge);
+  ASSERT_EQ(a.reliable_flowlines.size(), b.reliable_flowlines.size());
+  for(std::size_t i = 0; i < a.reliable_flowlines.size(); ++i)
+    EXPECT_EQ(ids(a.reliable_flowlines[i]), ids(b.reliable_flowlines[i])); // deterministic, same input
+  // The meridians now start and end at the trim loop (they may cross it:
+  // DESIGN §3.2), the 7 other parallels stay closed loops.
+  std::size_t closed_parallels = 0;
+  for(const Line& f : a.reliable_flowlines)
+    if(f.closed && f.number_of_edges() == std::size_t(tp.meridians))
+      ++closed_parallels;
+  EXPECT_EQ(closed_parallels, std::size_t(tp.parallels - 1));
+  EXPECT_THROW(FR::extract_flowlines(ctx, std::vector<bool>(3, false)), std::invalid_argument);
+}
+
+TEST(ExtractFlowlines, EmptyMeshAndAllTrim)
+{
+  const Mesh empty;
+  const FR::Mesh_context<Mesh> c0(empty);
+  const Result r0 = FR::extract_flowlines(c0, std::vector<bool>());
+  EXPECT_TRUE(r0.reliable_flowlines.empty());
+  FR::shapes::Torus_parameters tp;
+  tp.meridians = 6;
+  tp.parallels = 4;
+  const Mesh mesh = FR::shapes::make_torus(tp);
+  const FR::Mesh_context<Mesh> ctx(mesh);
+  const Result r = FR::extract_flowlines(ctx, std::vector<bool>(num_edges(mesh), true));
+  EXPECT_TRUE(r.initial_flowlines.empty());
+  EXPECT_TRUE(r.reliable_flowlines.empty());
+  EXPECT_EQ(r.statistics.edge_graph_nodes, 0u);
+}
+
+TEST(WriteFlowlines, ObjAndPlyDumpsMatchTheFlowlines)
+{
+  FR::shapes::Torus_parameters tp;
+  tp.meridians = 10;
+  tp.parallels = 6;
+  const Mesh mesh = FR::shapes::make_torus(tp);
+  const FR::Mesh_context<Mesh> ctx(mesh);
+  const Result r = FR::extract_flowlines(ctx, std::vector<bool>(num_edges(mesh), false));
+  const auto& lines = r.reliable_flowlines;
+  ASSERT_EQ(lines.size(), 16u);
+
+  std::ostringstream obj;
+  ASSERT_TRUE(FR::write_flowlines_OBJ(obj, mesh, lines));
+  std::istringstream in(obj.str());
+  std::string tok, line;
+  std::size_t nv = 0, nl = 0, objects = 0, l_refs = 0;
+  std::set<std::string> colours;
+  while(std::getline(in, line)) {
+    std::istringstream ls(line);
+    ls >> tok;
+    if(tok == "v") {
+      ++nv;
+      double x, y, z, cr, cg, cb;
+      ASSERT_TRUE(bool(ls >> x >> y >> z >> cr >> cg >> cb));
+      EXPECT_TRUE(cr >= 0 && cr <= 1 && cg >= 0 && cg <= 1 && cb >= 0 && cb <= 1);
+      colours.insert(std::to_string(cr) + std::to_string(cg) + std::to_string(cb));
+    } else if(tok == "l") {
+      ++nl;
+      std::size_t k;
+      while(ls >> k) {
+        ++l_refs;
+        EXPECT_GE(k, 1u);
+        EXPECT_LE(k, nv);
+      }
+    } else if(tok == "o")
+      ++objects;
+  }
+  EXPECT_EQ(nl, lines.size());
+  EXPECT_EQ(objects, lines.size());
+  std::size_t expect_v = 0, expect_refs = 0, expect_e = 0;
+  for(const Line& f : lines) {
+    expect_v += f.vertices.size();
+    expect_refs += f.vertices.size() + (f.closed ? 1 : 0);
+    expect_e += f.number_of_edges();
+  }
+  EXPECT_EQ(nv, expect_v);
+  EXPECT_EQ(l_refs, expect_refs);
+  EXPECT_EQ(colours.size(), r.statistics.reliable_strands) << "one colour per strand";
+
+  std::ostringstream ply;
+  ASSERT_TRUE(FR::write_flowlines_PLY(ply, mesh, lines));
+  const std::string s = ply.str();
+  EXPECT_NE(s.find("element vertex " + std::to_string(expect_v) + "\n"), std::string::npos);
+  EXPECT_NE(s.find("element edge " + std::to_string(expect_e) + "\n"), std::string::npos);
+  const std::size_t body = s.find("end_header\n") + 11;
+  EXPECT_EQ(std::size_t(std::count(s.begin() + std::ptrdiff_t(body), s.end(), '\n')), expect_v + expect_e);
+
+  const std::string dir = FLOWREP_BINARY_DIR;
+  EXPECT_TRUE(FR::write_flowlines(dir + "/test_flowlines_dump.obj", mesh, lines));
+  EXPECT_TRUE(FR::write_flowlines(dir + "/test_flowlines_dump.PLY", mesh, lines));
+  EXPECT_FALSE(FR::write_flowlines(dir + "/test_flowlines_dump.txt", mesh, lines));
+  EXPECT_FALSE(FR::write_flowlines(dir + "/no/such/dir/x.obj", mesh, lines));
+  EXPECT_NE(FR::strand_colour(0), FR::strand_colour(1));
+}

@@ -102,6 +102,10 @@ struct Flowline_extraction_options
   bool split_spirals = true;
   /// Number of split phases tried per spiral; the most projectable wins. Default 8.
   std::size_t spiral_phase_candidates = 8;
+  /// Longest chain of opposite quad edges followed when looking for the
+  /// earlier edge a spiral has come back to (DESIGN §3.5), in edges: spirals
+  /// whose turns lie further apart than this are not split. Default 256.
+  std::size_t spiral_chain_limit = 256;
   /// Treat border edges as trim edges (boundary loops are trim curves, DESIGN
   /// §3.13) even if the trim map does not say so. Default `true`.
   bool border_edges_are_trim = true;
@@ -197,13 +201,11 @@ std::vector<Edge_path> split_spirals(const MeshData& d, std::vector<Edge_path> p
 {
   if(!opt.split_spirals)
     return paths;
-  const std::vector<std::size_t> cls = opposite_classes(d, label);
-  std::vector<std::size_t> stamp(d.ne, 0);
-  std::size_t stamp_id = 0;
+  Spiral_splitter<MeshData> splitter(d, label, opt.spiral_chain_limit, opt.spiral_phase_candidates, prm);
   std::vector<Edge_path> out;
   out.reserve(paths.size());
   for(const Edge_path& p : paths)
-    for(Edge_path& q : split_spiral(d, p, cls, opt.spiral_phase_candidates, prm, stamp, stamp_id, splits))
+    for(Edge_path& q : splitter.split(p, splits))
       out.push_back(std::move(q));
   return out;
 }

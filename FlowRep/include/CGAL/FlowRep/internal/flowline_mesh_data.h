@@ -124,8 +124,12 @@ struct Flowline_mesh_data
   // Edges around each vertex in cyclic order (CSR: around[around_offset[v] .. around_offset[v+1])).
   std::vector<std::size_t> around_offset, around;
   // Quad-opposite edge pairs (DESIGN §3.3) with the unsigned angle between them
-  // in the quad's plane (for Eqs. 6.2 and 6.3).
-  struct Opposite_pair { std::size_t a, b; double angle; };
+  // in the quad's plane (for Eqs. 6.2 and 6.3). `same` says whether the
+  // canonical directions (source -> target) of a and b correspond across the
+  // quad: walking a along its direction corresponds to walking b along its
+  // own (true) or against it (false). Spiral detection transports
+  // orientations with it.
+  struct Opposite_pair { std::size_t a, b; double angle; bool same; };
   std::vector<Opposite_pair> opposite_pairs;
   double h = 0; // mean edge length
 
@@ -223,13 +227,17 @@ auto make_flowline_mesh_data(const Context& ctx, const TrimEdgeMap& trim, bool b
       continue;
     const auto& fn = ctx.face_normal(f);
     const Vec3 n = {CGAL::to_double(fn.x()), CGAL::to_double(fn.y()), CGAL::to_double(fn.z())};
-    const std::size_t e[4] = {ctx.index(edge(h0, pm)), ctx.index(edge(h1, pm)), ctx.index(edge(h2, pm)),
-                              ctx.index(edge(h3, pm))};
+    const typename GT::halfedge_descriptor hs[4] = {h0, h1, h2, h3};
     for(int k = 0; k < 2; ++k) {
-      if(e[k] == e[k + 2])
+      const std::size_t ea = ctx.index(edge(hs[k], pm)), eb = ctx.index(edge(hs[k + 2], pm));
+      if(ea == eb)
         continue;
-      const double a = unsigned_angle_in_plane_deg(d.edge_direction[e[k]], d.edge_direction[e[k + 2]], n);
-      d.opposite_pairs.push_back({(std::min)(e[k], e[k + 2]), (std::max)(e[k], e[k + 2]), a});
+      // Walking hs[k] corresponds to walking hs[k+2] backwards (the quad's
+      // opposite sides run in opposite directions around it).
+      const bool ca = ctx.index(source(hs[k], pm)) == d.edge_vertices[ea][0];
+      const bool cb = ctx.index(source(hs[k + 2], pm)) == d.edge_vertices[eb][0];
+      const double a = unsigned_angle_in_plane_deg(d.edge_direction[ea], d.edge_direction[eb], n);
+      d.opposite_pairs.push_back({(std::min)(ea, eb), (std::max)(ea, eb), a, ca != cb});
     }
   }
   return d;

@@ -133,118 +133,190 @@ std::vector<Edge_path> trace_strand_paths(const MeshData& d, const std::vector<s
   return paths;
 }
 
-/// Classes of edges that are quad-opposite directly or through a chain of
-/// opposite edges with the same label (DESIGN §3.5); class id = smallest edge index.
-template <class MeshData>
-std::vector<std::size_t> opposite_classes(const MeshData& d, const std::vector<std::size_t>& label)
-{
-  Union_find uf(d.ne);
-  for(const auto& op : d.opposite_pairs)
-    if(label[op.a] != fl_npos && label[op.a] == label[op.b])
-      uf.unite(op.a, op.b);
-  std::vector<std::size_t> cls(d.ne);
-  for(std::size_t e = 0; e < d.ne; ++e)
-    cls[e] = uf.find(e);
-  return cls;
-}
-
-/// Cuts of `edges` (from position `from`) into maximal pieces without two
-/// edges of one opposite class: returns the piece start positions (first = from).
-inline std::vector<std::size_t> greedy_spiral_cuts(const std::vector<std::size_t>& edges, std::size_t from,
-                                                   const std::vector<std::size_t>& cls,
-                                                   std::vector<std::size_t>& stamp, std::size_t& stamp_id)
-{
-  std::vector<std::size_t> starts{from};
-  ++stamp_id;
-  for(std::size_t k = from; k < edges.size(); ++k) {
-    const std::size_t c = cls[edges[k]];
-    if(stamp[c] == stamp_id) {
-      starts.push_back(k);
-      ++stamp_id;
-    }
-    stamp[c] = stamp_id;
-  }
-  return starts;
-}
-
 /*
-  Splits a spiral (DESIGN §3.5, §6.2.2): a path is cut where an edge becomes
-  (chain-)opposite to an earlier edge of the same piece, i.e. where it has
-  completed a turn but not yet become parallel to itself. Among up to
-  `phase_candidates` choices of the first cut (open paths) or of the point
-  where a closed loop is opened, the one with the smallest total projectivity
-  cost of the pieces wins (ties: the earliest candidate). Paths that do not
-  spiral are returned unchanged. `splits` counts the pieces added.
+  Spiral detection and splitting (DESIGN §3.5, §6.2.2).
+
+  Opposite edges of quads with the same label form chains across the strand
+  (each edge has at most two quads, so the chains are paths or cycles).
+  Position k of a flowline "has completed a turn" when a chain of c opposite
+  steps leads from its edge e_k to an earlier edge e_j of the same piece such
+  that
+   - the flowline runs through e_j in the direction the chain transports
+     from e_k (it came back beside itself going the same way: a closed planar
+     loop over two poles meets its own edges running the other way), and
+   - c < k - j: the flowline travelled further than the chain, so it is the
+     flowline that winds, not the chain (on a helical grid the straight
+     rulings are linked to their next edge by a chain once around the
+     cylinder, c = around > 1 = k - j).
+  Chains are followed for at most `chain_limit` steps.
 */
 template <class MeshData>
-std::vector<Edge_path> split_spiral(const MeshData& d, const Edge_path& p, const std::vector<std::size_t>& cls,
-                                    std::size_t phase_candidates, const Projectivity_parameters& prm,
-                                    std::vector<std::size_t>& stamp, std::size_t& stamp_id, std::size_t& splits)
+class Spiral_splitter
 {
-  const std::size_t m = p.edges.size();
-  // Does it spiral at all? First repeat position from the start.
-  const std::vector<std::size_t> greedy = greedy_spiral_cuts(p.edges, 0, cls, stamp, stamp_id);
-  if(greedy.size() == 1)
-    return {p};
-  const std::size_t first_cut = greedy[1]; // length of the longest non-spiralling prefix
-
-  // Rotated copy of a closed loop, opened at vertex position s.
-  auto opened = [&](std::size_t s) {
-    Edge_path q;
-    q.strand = p.strand;
-    q.closed = false;
-    for(std::size_t k = 0; k < m; ++k) {
-      q.edges.push_back(p.edges[(s + k) % m]);
-      q.verts.push_back(p.verts[(s + k) % m]);
-    }
-    q.verts.push_back(p.verts[s % m]);
-    return q;
-  };
-  auto pieces_of = [&](const Edge_path& q, const std::vector<std::size_t>& starts) {
-    std::vector<Edge_path> out;
-    for(std::size_t i = 0; i < starts.size(); ++i) {
-      const std::size_t a = starts[i], b = i + 1 < starts.size() ? starts[i + 1] : q.edges.size();
-      if(b <= a)
+public:
+  Spiral_splitter(const MeshData& d, const std::vector<std::size_t>& label, std::size_t chain_limit,
+                  std::size_t phase_candidates, const Projectivity_parameters& prm)
+      : m_d(d), m_chain_limit(chain_limit), m_phase_candidates(phase_candidates), m_prm(prm),
+        m_opp(2 * d.ne, Link{fl_npos, false}), m_pos(d.ne, 0), m_stamp(d.ne, 0)
+  {
+    for(const auto& op : d.opposite_pairs) {
+      if(label[op.a] == fl_npos || label[op.a] != label[op.b])
         continue;
-      Edge_path r;
-      r.strand = q.strand;
-      r.edges.assign(q.edges.begin() + std::ptrdiff_t(a), q.edges.begin() + std::ptrdiff_t(b));
-      r.verts.assign(q.verts.begin() + std::ptrdiff_t(a), q.verts.begin() + std::ptrdiff_t(b) + 1);
-      out.push_back(std::move(r));
-    }
-    return out;
-  };
-  auto cost_of = [&](const std::vector<Edge_path>& pieces) {
-    double c = 0;
-    for(const Edge_path& r : pieces)
-      c += path_projectivity(d, r.verts, false, prm);
-    return c;
-  };
-
-  const std::size_t nc = (std::max<std::size_t>)(1, (std::min)(phase_candidates, first_cut));
-  std::vector<Edge_path> best;
-  double best_cost = 0;
-  for(std::size_t c = 0; c < nc; ++c) {
-    std::vector<Edge_path> pieces;
-    if(p.closed) {
-      const std::size_t s = c * first_cut / nc; // where the loop is opened, in [0, first_cut)
-      const Edge_path q = opened(s);
-      pieces = pieces_of(q, greedy_spiral_cuts(q.edges, 0, cls, stamp, stamp_id));
-    } else {
-      const std::size_t t = first_cut - c * (first_cut - 1) / (nc > 1 ? nc - 1 : 1); // first cut in [1, first_cut]
-      std::vector<std::size_t> starts = greedy_spiral_cuts(p.edges, t, cls, stamp, stamp_id);
-      starts.insert(starts.begin(), 0);
-      pieces = pieces_of(p, starts);
-    }
-    const double cost = cost_of(pieces);
-    if(best.empty() || cost < best_cost) {
-      best = std::move(pieces);
-      best_cost = cost;
+      add_link(op.a, op.b, op.same);
+      add_link(op.b, op.a, op.same);
     }
   }
-  splits += best.size() - 1;
-  return best;
-}
+
+  /// The pieces of p (p itself if it does not spiral); `splits` counts the added pieces.
+  std::vector<Edge_path> split(const Edge_path& p, std::size_t& splits)
+  {
+    const std::size_t m = p.edges.size();
+    std::vector<char> fwd = traversal(p);
+    // On a closed loop the distance along the flowline is the cyclic one (a
+    // loop's last edge is next to its first).
+    const std::size_t first_cut = first_turn(p.edges, fwd, 0, p.closed ? m : 0);
+    if(first_cut >= m)
+      return {p};
+
+    auto opened = [&](std::size_t s) { // a closed loop opened at vertex position s
+      Edge_path q;
+      q.strand = p.strand;
+      for(std::size_t k = 0; k < m; ++k) {
+        q.edges.push_back(p.edges[(s + k) % m]);
+        q.verts.push_back(p.verts[(s + k) % m]);
+      }
+      q.verts.push_back(p.verts[s % m]);
+      return q;
+    };
+    auto pieces_of = [&](const Edge_path& q, const std::vector<std::size_t>& starts) {
+      std::vector<Edge_path> out;
+      for(std::size_t i = 0; i < starts.size(); ++i) {
+        const std::size_t a = starts[i], b = i + 1 < starts.size() ? starts[i + 1] : q.edges.size();
+        if(b <= a)
+          continue;
+        Edge_path r;
+        r.strand = q.strand;
+        r.edges.assign(q.edges.begin() + std::ptrdiff_t(a), q.edges.begin() + std::ptrdiff_t(b));
+        r.verts.assign(q.verts.begin() + std::ptrdiff_t(a), q.verts.begin() + std::ptrdiff_t(b) + 1);
+        out.push_back(std::move(r));
+      }
+      return out;
+    };
+    // Try several phases (where the first piece ends, or where a loop is
+    // opened); keep the most projectable set of pieces (ties: the first).
+    const std::size_t nc = (std::max<std::size_t>)(1, (std::min)(m_phase_candidates, first_cut));
+    std::vector<Edge_path> best;
+    double best_cost = 0;
+    for(std::size_t c = 0; c < nc; ++c) {
+      std::vector<std::size_t> starts;
+      std::vector<Edge_path> pieces;
+      if(p.closed) {
+        const Edge_path q = opened(c * first_cut / nc); // opened in [0, first_cut)
+        pieces = pieces_of(q, greedy_cuts(q.edges, traversal(q), 0));
+      } else {
+        const std::size_t t = first_cut - c * (first_cut - 1) / (nc > 1 ? nc - 1 : 1); // first cut in [1, first_cut]
+        starts = greedy_cuts(p.edges, fwd, t);
+        starts.insert(starts.begin(), 0);
+        pieces = pieces_of(p, starts);
+      }
+      double cost = 0;
+      for(const Edge_path& r : pieces)
+        cost += path_projectivity(m_d, r.verts, false, m_prm);
+      if(best.empty() || cost < best_cost) {
+        best = std::move(pieces);
+        best_cost = cost;
+      }
+    }
+    splits += best.size() - 1;
+    return best;
+  }
+
+private:
+  struct Link { std::size_t to; bool same; };
+
+  void add_link(std::size_t a, std::size_t b, bool same)
+  {
+    for(std::size_t s = 0; s < 2; ++s)
+      if(m_opp[2 * a + s].to == fl_npos) {
+        m_opp[2 * a + s] = Link{b, same};
+        return;
+      }
+  }
+
+  // Whether path p runs through each of its edges along the edge's canonical direction.
+  std::vector<char> traversal(const Edge_path& p) const
+  {
+    std::vector<char> fwd(p.edges.size());
+    for(std::size_t k = 0; k < p.edges.size(); ++k)
+      fwd[k] = m_d.edge_vertices[p.edges[k]][0] == p.verts[k] ? 1 : 0;
+    return fwd;
+  }
+
+  // Smallest k > from at which the piece starting at `from` has completed a
+  // turn; edges.size() if none. `cyclic` is the loop length for a closed
+  // loop seen as a whole, 0 for open pieces.
+  std::size_t first_turn(const std::vector<std::size_t>& edges, const std::vector<char>& fwd, std::size_t from,
+                         std::size_t cyclic = 0)
+  {
+    ++m_stamp_id;
+    for(std::size_t k = from; k < edges.size(); ++k) {
+      if(k > from && turned(edges, fwd, from, k, cyclic))
+        return k;
+      m_stamp[edges[k]] = m_stamp_id;
+      m_pos[edges[k]] = k;
+    }
+    return edges.size();
+  }
+
+  bool turned(const std::vector<std::size_t>& edges, const std::vector<char>& fwd, std::size_t from, std::size_t k,
+              std::size_t cyclic) const
+  {
+    const std::size_t ek = edges[k];
+    const std::size_t depth = (std::min)(k - from, m_chain_limit);
+    for(std::size_t s = 0; s < 2; ++s) {
+      Link l = m_opp[2 * ek + s];
+      std::size_t prev = ek;
+      bool orient = fwd[k] != 0; // transported direction, relative to the current edge's canonical one
+      for(std::size_t c = 1; c < depth && l.to != fl_npos && l.to != ek; ++c) {
+        const std::size_t x = l.to;
+        orient = l.same ? orient : !orient;
+        if(m_stamp[x] == m_stamp_id) {
+          const std::size_t j = m_pos[x];
+          const std::size_t along = cyclic > 0 ? (std::min)(k - j, cyclic - (k - j)) : k - j;
+          if(j < k && along > c && (fwd[j] != 0) == orient)
+            return true;
+        }
+        const Link& a = m_opp[2 * x];
+        const Link& b = m_opp[2 * x + 1];
+        const Link next = a.to != prev ? a : b;
+        if(next.to == prev) // dead end (the only neighbour is where we came from)
+          break;
+        prev = x;
+        l = next;
+      }
+    }
+    return false;
+  }
+
+  std::vector<std::size_t> greedy_cuts(const std::vector<std::size_t>& edges, const std::vector<char>& fwd,
+                                       std::size_t from)
+  {
+    std::vector<std::size_t> starts{from};
+    while(true) {
+      const std::size_t k = first_turn(edges, fwd, starts.back());
+      if(k >= edges.size())
+        return starts;
+      starts.push_back(k);
+    }
+  }
+
+  const MeshData& m_d;
+  std::size_t m_chain_limit, m_phase_candidates;
+  Projectivity_parameters m_prm;
+  std::vector<Link> m_opp;
+  std::vector<std::size_t> m_pos, m_stamp;
+  std::size_t m_stamp_id = 0;
+};
 
 /// Unit chord from the end vertex of an open path (side 0 = front, 1 = back) to
 /// the point at arc length `window` along it (the whole path if shorter): the
