@@ -178,6 +178,7 @@ struct Flowline_extraction_result
 };
 
 namespace internal {
+namespace flowlines {
 
 template <class Context>
 using Context_mesh_t = std::decay_t<decltype(std::declval<const Context&>().mesh())>;
@@ -220,6 +221,7 @@ inline double mean_edges(const std::vector<Edge_path>& paths)
   return s / double(paths.size());
 }
 
+} // namespace flowlines
 } // namespace internal
 
 /*!
@@ -261,22 +263,23 @@ inline double mean_edges(const std::vector<Edge_path>& paths)
   \throws std::invalid_argument if a vector mask does not have one entry per edge.
 */
 template <class Context, class TrimEdgeMap>
-Flowline_extraction_result<internal::Context_mesh_t<Context>>
+Flowline_extraction_result<internal::flowlines::Context_mesh_t<Context>>
 extract_flowlines(const Context& ctx, const TrimEdgeMap& is_trim_edge,
                   const Flowline_extraction_options& options = Flowline_extraction_options())
 {
-  using PolygonMesh = internal::Context_mesh_t<Context>;
+  namespace fl = internal::flowlines;
+  using PolygonMesh = fl::Context_mesh_t<Context>;
   using Clock = std::chrono::steady_clock;
-  using internal::Edge_path;
-  using internal::fl_npos;
+  using fl::Edge_path;
+  using fl::fl_npos;
   auto seconds = [](Clock::time_point a, Clock::time_point b) { return std::chrono::duration<double>(b - a).count(); };
 
   Flowline_extraction_result<PolygonMesh> result;
   auto& st = result.statistics;
   const auto t_start = Clock::now();
-  const auto d = internal::make_flowline_mesh_data(ctx, is_trim_edge, options.border_edges_are_trim);
+  const auto d = fl::make_flowline_mesh_data(ctx, is_trim_edge, options.border_edges_are_trim);
 
-  internal::Affinity_weights w;
+  fl::Affinity_weights w;
   w.w_n = options.w_n;
   w.sigma1 = options.sigma1;
   w.sigma2 = options.sigma2;
@@ -285,7 +288,7 @@ extract_flowlines(const Context& ctx, const TrimEdgeMap& is_trim_edge,
   w.sigma1_flowline = options.sigma1_flowline;
   w.crossing_weight = options.crossing_weight;
   w.tangent_window = options.tangent_window;
-  internal::Projectivity_parameters prm;
+  fl::Projectivity_parameters prm;
   prm.k = options.projectivity_window;
   prm.geodesicity_cap = options.geodesicity_cap;
   prm.dmax = options.dmax;
@@ -295,7 +298,7 @@ extract_flowlines(const Context& ctx, const TrimEdgeMap& is_trim_edge,
   // 1. G1 (Eqs. 6.1, 6.2).
   auto t0 = Clock::now();
   std::vector<std::size_t> node_of_edge, edge_of_node;
-  const internal::Affinity_graph g1 = internal::build_edge_graph(d, w, node_of_edge, edge_of_node);
+  const fl::Affinity_graph g1 = fl::build_edge_graph(d, w, node_of_edge, edge_of_node);
   st.edge_graph_nodes = num_vertices(g1);
   st.edge_graph_arcs = num_edges(g1);
   auto t1 = Clock::now();
@@ -305,7 +308,7 @@ extract_flowlines(const Context& ctx, const TrimEdgeMap& is_trim_edge,
   std::vector<std::size_t> initial_label(d.ne, fl_npos);
   if(num_vertices(g1) > 0) {
     const Correlation_clustering_result cc1 =
-        correlation_clustering(g1, get(&internal::Affinity_arc::weight, g1), options.clustering);
+        correlation_clustering(g1, get(&fl::Affinity_arc::weight, g1), options.clustering);
     st.initial_objective = cc1.objective;
     st.initial_strands = cc1.number_of_clusters;
     for(std::size_t i = 0; i < edge_of_node.size(); ++i)
@@ -315,13 +318,13 @@ extract_flowlines(const Context& ctx, const TrimEdgeMap& is_trim_edge,
   st.time_initial_clustering = seconds(t1, t0);
 
   // 3. Initial flowlines (§6.1.2, DESIGN §3.4, §3.5).
-  std::vector<Edge_path> initial = internal::trace_strand_paths(d, initial_label, options.max_turn_angle);
-  initial = internal::split_spirals(d, std::move(initial), initial_label, options, prm, st.initial_spiral_splits);
+  std::vector<Edge_path> initial = fl::trace_strand_paths(d, initial_label, options.max_turn_angle);
+  initial = fl::split_spirals(d, std::move(initial), initial_label, options, prm, st.initial_spiral_splits);
   t1 = Clock::now();
   st.time_initial_flowlines = seconds(t0, t1);
 
   // 4. G2 (Eqs. 6.1, 6.3, crossings).
-  const internal::Affinity_graph g2 = internal::build_flowline_graph(d, initial, w);
+  const fl::Affinity_graph g2 = fl::build_flowline_graph(d, initial, w);
   st.flowline_graph_nodes = num_vertices(g2);
   st.flowline_graph_arcs = num_edges(g2);
   t0 = Clock::now();
@@ -331,7 +334,7 @@ extract_flowlines(const Context& ctx, const TrimEdgeMap& is_trim_edge,
   std::vector<std::size_t> reliable_of_initial(initial.size(), fl_npos);
   if(num_vertices(g2) > 0) {
     const Correlation_clustering_result cc2 =
-        correlation_clustering(g2, get(&internal::Affinity_arc::weight, g2), options.clustering);
+        correlation_clustering(g2, get(&fl::Affinity_arc::weight, g2), options.clustering);
     st.reliable_objective = cc2.objective;
     st.reliable_strands = cc2.number_of_clusters;
     for(std::size_t i = 0; i < initial.size(); ++i)
@@ -345,27 +348,27 @@ extract_flowlines(const Context& ctx, const TrimEdgeMap& is_trim_edge,
   st.time_reliable_clustering = seconds(t0, t1);
 
   // 6. Reliable flowlines (§6.2.2).
-  internal::Reliable_extraction_parameters rp;
+  fl::Reliable_extraction_parameters rp;
   rp.max_join_angle = options.max_join_angle;
   rp.max_turn_angle = options.max_turn_angle;
   rp.tangent_window = options.tangent_window;
   rp.projectivity = prm;
-  std::vector<Edge_path> reliable = internal::Flowline_joiner<std::decay_t<decltype(d)>>(d, initial, reliable_of_initial, rp).extract();
-  reliable = internal::split_spirals(d, std::move(reliable), reliable_label, options, prm, st.reliable_spiral_splits);
+  std::vector<Edge_path> reliable = fl::Flowline_joiner<std::decay_t<decltype(d)>>(d, initial, reliable_of_initial, rp).extract();
+  reliable = fl::split_spirals(d, std::move(reliable), reliable_label, options, prm, st.reliable_spiral_splits);
   t0 = Clock::now();
   st.time_reliable_flowlines = seconds(t1, t0);
 
   // Output.
-  st.mean_initial_edges = internal::mean_edges(initial);
-  st.mean_reliable_edges = internal::mean_edges(reliable);
+  st.mean_initial_edges = fl::mean_edges(initial);
+  st.mean_reliable_edges = fl::mean_edges(reliable);
   result.initial_strand_of_edge = std::move(initial_label);
   result.reliable_strand_of_edge = std::move(reliable_label);
   result.initial_flowlines.reserve(initial.size());
   for(const Edge_path& p : initial)
-    result.initial_flowlines.push_back(internal::make_flowline<PolygonMesh>(d, p));
+    result.initial_flowlines.push_back(fl::make_flowline<PolygonMesh>(d, p));
   result.reliable_flowlines.reserve(reliable.size());
   for(const Edge_path& p : reliable)
-    result.reliable_flowlines.push_back(internal::make_flowline<PolygonMesh>(d, p));
+    result.reliable_flowlines.push_back(fl::make_flowline<PolygonMesh>(d, p));
   st.time_total = seconds(t_start, Clock::now());
   return result;
 }

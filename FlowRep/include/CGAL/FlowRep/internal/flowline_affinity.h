@@ -22,6 +22,7 @@
 namespace CGAL {
 namespace FlowRep {
 namespace internal {
+namespace flowlines { // names of the flowline extraction, apart from other stages' helpers
 
 /// Bundled arc property of the affinity graphs (DESIGN §2, "Boost.Graph").
 struct Affinity_arc
@@ -209,6 +210,7 @@ Affinity_graph build_flowline_graph(const MeshData& d, const std::vector<Edge_pa
   return arcs.build(paths.size());
 }
 
+} // namespace flowlines
 } // namespace internal
 } // namespace FlowRep
 } // namespace CGAL

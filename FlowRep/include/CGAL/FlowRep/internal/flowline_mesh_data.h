@@ -26,6 +26,7 @@
 namespace CGAL {
 namespace FlowRep {
 namespace internal {
+namespace flowlines { // names of the flowline extraction, apart from other stages' helpers
 
 constexpr std::size_t fl_npos = std::size_t(-1);
 
@@ -269,6 +270,7 @@ struct Union_find
   }
 };
 
+} // namespace flowlines
 } // namespace internal
 } // namespace FlowRep
 } // namespace CGAL

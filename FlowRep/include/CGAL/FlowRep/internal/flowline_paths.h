@@ -19,6 +19,7 @@
 namespace CGAL {
 namespace FlowRep {
 namespace internal {
+namespace flowlines { // names of the flowline extraction, apart from other stages' helpers
 
 /// A flowline as indices: open paths have |edges| = |verts| - 1; closed ones
 /// have |edges| = |verts| and edges[k] joins verts[k] and verts[(k+1) % n].
@@ -402,6 +403,7 @@ std::vector<std::pair<std::size_t, std::size_t>> crossing_pairs(const MeshData& 
   return out;
 }
 
+} // namespace flowlines
 } // namespace internal
 } // namespace FlowRep
 } // namespace CGAL

@@ -20,6 +20,7 @@
 namespace CGAL {
 namespace FlowRep {
 namespace internal {
+namespace flowlines { // names of the flowline extraction, apart from other stages' helpers
 
 struct Projectivity_parameters
 {
@@ -125,6 +126,7 @@ double path_projectivity(const MeshData& d, const std::vector<std::size_t>& vert
   return projectivity_cost(pg, e1, e2, prm);
 }
 
+} // namespace flowlines
 } // namespace internal
 } // namespace FlowRep
 } // namespace CGAL

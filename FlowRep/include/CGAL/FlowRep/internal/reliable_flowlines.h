@@ -22,6 +22,7 @@
 namespace CGAL {
 namespace FlowRep {
 namespace internal {
+namespace flowlines { // names of the flowline extraction, apart from other stages' helpers
 
 struct Reliable_extraction_parameters
 {
@@ -294,6 +295,7 @@ private:
   std::size_t m_walk = 0;
 };
 
+} // namespace flowlines
 } // namespace internal
 } // namespace FlowRep
 } // namespace CGAL
