@@ -38,6 +38,7 @@ flowrep_add_test(test_package test_package.cpp SANITIZE)
 flowrep_add_test(test_mesh_context test_mesh_context.cpp SANITIZE)
 flowrep_add_test(test_correlation_clustering test_correlation_clustering.cpp)
 flowrep_add_test(test_extract_flowlines test_extract_flowlines.cpp SANITIZE)
+flowrep_add_test(test_curve_network test_curve_network.cpp test_descriptiveness.cpp)
 
 # find_package(FlowRep) from a separate project (test/consumer/): install the package
 # component of this build tree into a scratch prefix, then configure, build and run
