@@ -10,10 +10,10 @@
 /// (thesis chapter 6, Algorithm 1).
 
 #include <CGAL/FlowRep/Correlation_clustering.h>
+#include <CGAL/FlowRep/flowline_costs.h>
 #include <CGAL/FlowRep/internal/flowline_affinity.h>
 #include <CGAL/FlowRep/internal/flowline_mesh_data.h>
 #include <CGAL/FlowRep/internal/flowline_paths.h>
-#include <CGAL/FlowRep/internal/flowline_projectivity.h>
 #include <CGAL/FlowRep/internal/reliable_flowlines.h>
 
 #include <boost/graph/graph_traits.hpp>
@@ -111,19 +111,10 @@ struct Flowline_extraction_options
   bool border_edges_are_trim = true;
   /// @}
 
-  /// \name Projectivity used to rank alternatives (§5.2.1, Eq. 5.5)
-  /// @{
-  /// Half window k of the planarity/geodesicity measure. Default 5.
-  std::size_t projectivity_window = 5;
-  /// G_m of Eq. 5.4, degrees. Default 15°.
-  double geodesicity_cap = 15;
-  /// d_max, degrees: geodesicity is weighted by d_max / G_m in Eq. 5.5. Default 20°.
-  double dmax = 20;
-  /// Endiness of an open end at a trim vertex (flowline–trim T-junction). Default 30.
-  double endiness_trim = 30;
-  /// Endiness of any other open end. Default 60.
-  double endiness_other = 60;
-  /// @}
+  /// Projectivity p_f (§5.2.1, Eq. 5.5) that ranks alternatives: closed
+  /// loops and open paths of equal length, spiral split phases. An open end
+  /// at a trim vertex counts as a flowline–trim T-junction. Thesis defaults.
+  Projectivity_options projectivity;
 
   /// Options of both correlation-clustering rounds.
   Correlation_clustering_options clustering;
@@ -197,12 +188,12 @@ Flowline<PolygonMesh> make_flowline(const MeshData& d, const Edge_path& p)
 
 template <class MeshData>
 std::vector<Edge_path> split_spirals(const MeshData& d, std::vector<Edge_path> paths, const std::vector<std::size_t>& label,
-                                     const Flowline_extraction_options& opt, const Projectivity_parameters& prm,
+                                     const Flowline_extraction_options& opt, const Path_scorer& score,
                                      std::size_t& splits)
 {
   if(!opt.split_spirals)
     return paths;
-  Spiral_splitter<MeshData> splitter(d, label, opt.spiral_chain_limit, opt.spiral_phase_candidates, prm);
+  Spiral_splitter<MeshData> splitter(d, label, opt.spiral_chain_limit, opt.spiral_phase_candidates, score);
   std::vector<Edge_path> out;
   out.reserve(paths.size());
   for(const Edge_path& p : paths)
@@ -288,12 +279,18 @@ extract_flowlines(const Context& ctx, const TrimEdgeMap& is_trim_edge,
   w.sigma1_flowline = options.sigma1_flowline;
   w.crossing_weight = options.crossing_weight;
   w.tangent_window = options.tangent_window;
-  fl::Projectivity_parameters prm;
-  prm.k = options.projectivity_window;
-  prm.geodesicity_cap = options.geodesicity_cap;
-  prm.dmax = options.dmax;
-  prm.endiness_trim = options.endiness_trim;
-  prm.endiness_other = options.endiness_other;
+  // p_f of §5.2.1 (flowline_costs.h); an open end at a trim vertex is a
+  // flowline-trim T-junction (endiness 30), any other open end costs 60.
+  std::vector<typename Context::vertex_descriptor> scratch_path;
+  const fl::Path_scorer score = [&](const std::vector<std::size_t>& verts, bool closed) {
+    scratch_path.clear();
+    for(std::size_t v : verts)
+      scratch_path.push_back(d.vertex[v]);
+    const auto& po = options.projectivity;
+    auto endiness = [&](std::size_t v) { return d.vertex_is_trim[v] ? po.trim_t_endiness : po.other_endiness; };
+    const double e1 = verts.empty() ? 0 : endiness(verts.front()), e2 = verts.empty() ? 0 : endiness(verts.back());
+    return path_projectivity(ctx, scratch_path, closed, e1, e2, po).value_deg;
+  };
 
   // 1. G1 (Eqs. 6.1, 6.2).
   auto t0 = Clock::now();
@@ -319,7 +316,7 @@ extract_flowlines(const Context& ctx, const TrimEdgeMap& is_trim_edge,
 
   // 3. Initial flowlines (§6.1.2, DESIGN §3.4, §3.5).
   std::vector<Edge_path> initial = fl::trace_strand_paths(d, initial_label, options.max_turn_angle);
-  initial = fl::split_spirals(d, std::move(initial), initial_label, options, prm, st.initial_spiral_splits);
+  initial = fl::split_spirals(d, std::move(initial), initial_label, options, score, st.initial_spiral_splits);
   t1 = Clock::now();
   st.time_initial_flowlines = seconds(t0, t1);
 
@@ -352,9 +349,8 @@ extract_flowlines(const Context& ctx, const TrimEdgeMap& is_trim_edge,
   rp.max_join_angle = options.max_join_angle;
   rp.max_turn_angle = options.max_turn_angle;
   rp.tangent_window = options.tangent_window;
-  rp.projectivity = prm;
-  std::vector<Edge_path> reliable = fl::Flowline_joiner<std::decay_t<decltype(d)>>(d, initial, reliable_of_initial, rp).extract();
-  reliable = fl::split_spirals(d, std::move(reliable), reliable_label, options, prm, st.reliable_spiral_splits);
+  std::vector<Edge_path> reliable = fl::Flowline_joiner<std::decay_t<decltype(d)>>(d, initial, reliable_of_initial, rp, score).extract();
+  reliable = fl::split_spirals(d, std::move(reliable), reliable_label, options, score, st.reliable_spiral_splits);
   t0 = Clock::now();
   st.time_reliable_flowlines = seconds(t1, t0);
 

@@ -10,16 +10,19 @@
 /// flowline affinity graph. Not part of the API.
 
 #include <CGAL/FlowRep/internal/flowline_mesh_data.h>
-#include <CGAL/FlowRep/internal/flowline_projectivity.h>
-
 #include <algorithm>
 #include <cstddef>
+#include <functional>
 #include <vector>
 
 namespace CGAL {
 namespace FlowRep {
 namespace internal {
 namespace flowlines { // names of the flowline extraction, apart from other stages' helpers
+
+/// Projectivity cost p_f (Eq. 5.5) of a vertex path given by vertex indices
+/// (open or closed), used to rank alternatives ("most projectable first").
+using Path_scorer = std::function<double(const std::vector<std::size_t>& verts, bool closed)>;
 
 /// A flowline as indices: open paths have |edges| = |verts| - 1; closed ones
 /// have |edges| = |verts| and edges[k] joins verts[k] and verts[(k+1) % n].
@@ -156,8 +159,8 @@ class Spiral_splitter
 {
 public:
   Spiral_splitter(const MeshData& d, const std::vector<std::size_t>& label, std::size_t chain_limit,
-                  std::size_t phase_candidates, const Projectivity_parameters& prm)
-      : m_d(d), m_chain_limit(chain_limit), m_phase_candidates(phase_candidates), m_prm(prm),
+                  std::size_t phase_candidates, const Path_scorer& score)
+      : m_d(d), m_chain_limit(chain_limit), m_phase_candidates(phase_candidates), m_score(score),
         m_opp(2 * d.ne, Link{fl_npos, false}), m_pos(d.ne, 0), m_stamp(d.ne, 0)
   {
     for(const auto& op : d.opposite_pairs) {
@@ -222,7 +225,7 @@ public:
       }
       double cost = 0;
       for(const Edge_path& r : pieces)
-        cost += path_projectivity(m_d, r.verts, false, m_prm);
+        cost += m_score(r.verts, false);
       if(best.empty() || cost < best_cost) {
         best = std::move(pieces);
         best_cost = cost;
@@ -313,7 +316,7 @@ private:
 
   const MeshData& m_d;
   std::size_t m_chain_limit, m_phase_candidates;
-  Projectivity_parameters m_prm;
+  const Path_scorer& m_score;
   std::vector<Link> m_opp;
   std::vector<std::size_t> m_pos, m_stamp;
   std::size_t m_stamp_id = 0;

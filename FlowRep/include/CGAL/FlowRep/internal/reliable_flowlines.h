@@ -11,7 +11,6 @@
 
 #include <CGAL/FlowRep/internal/flowline_mesh_data.h>
 #include <CGAL/FlowRep/internal/flowline_paths.h>
-#include <CGAL/FlowRep/internal/flowline_projectivity.h>
 
 #include <algorithm>
 #include <cstddef>
@@ -29,7 +28,6 @@ struct Reliable_extraction_parameters
   double max_join_angle = 45; // degrees between the end tangents of two joined flowlines
   double max_turn_angle = 45; // degrees between the joined mesh edges (waived at trim vertices)
   double tangent_window = 5;  // in mean edge lengths
-  Projectivity_parameters projectivity;
 };
 
 /*
@@ -43,8 +41,8 @@ class Flowline_joiner
 {
 public:
   Flowline_joiner(const MeshData& d, const std::vector<Edge_path>& initial, const std::vector<std::size_t>& strand,
-                  const Reliable_extraction_parameters& prm)
-      : m_d(d), m_initial(initial), m_strand(strand), m_prm(prm)
+                  const Reliable_extraction_parameters& prm, const Path_scorer& score)
+      : m_d(d), m_initial(initial), m_strand(strand), m_prm(prm), m_score(score)
   {
     build_transitions();
   }
@@ -202,7 +200,7 @@ private:
     if(!walk(seed ^ 1, seed, c.steps))
       return false;
     const Edge_path p = concatenate(c.steps, true);
-    c.key1 = path_projectivity(m_d, p.verts, true, m_prm.projectivity);
+    c.key1 = m_score(p.verts, true);
     c.key2 = 0;
     c.seed = seed;
     c.closed = true;
@@ -255,7 +253,7 @@ private:
         c.closed = true;
     const Edge_path p = concatenate(c.steps, c.closed);
     c.key1 = -double(p.edges.size());
-    c.key2 = path_projectivity(m_d, p.verts, c.closed, m_prm.projectivity);
+    c.key2 = m_score(p.verts, c.closed);
     c.seed = seed;
     return true;
   }
@@ -287,6 +285,7 @@ private:
   const std::vector<Edge_path>& m_initial;
   const std::vector<std::size_t>& m_strand; // reliable strand of each initial flowline
   Reliable_extraction_parameters m_prm;
+  const Path_scorer& m_score;
   std::vector<std::size_t> m_end_vertex;
   std::vector<Vec3> m_end_tangent, m_end_edge;
   std::vector<std::size_t> m_offset, m_next; // CSR of allowed continuations per end
