@@ -104,8 +104,8 @@ struct Flowline_extraction_options
   std::size_t spiral_phase_candidates = 8;
   /// Longest chain of opposite quad edges followed when looking for the
   /// earlier edge a spiral has come back to (DESIGN §3.5), in edges: spirals
-  /// whose turns lie further apart than this are not split. Default 256.
-  std::size_t spiral_chain_limit = 256;
+  /// whose turns lie further apart than this are not split. Default 64.
+  std::size_t spiral_chain_limit = 64;
   /// Treat border edges as trim edges (boundary loops are trim curves, DESIGN
   /// §3.13) even if the trim map does not say so. Default `true`.
   bool border_edges_are_trim = true;

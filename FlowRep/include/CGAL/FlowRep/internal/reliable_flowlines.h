@@ -15,6 +15,7 @@
 #include <algorithm>
 #include <cstddef>
 #include <queue>
+#include <set>
 #include <tuple>
 #include <vector>
 
@@ -188,8 +189,25 @@ private:
     return true;
   }
 
+  // Which initial flowlines a candidate uses, independent of where it was
+  // seeded and of its direction (loops: also of the rotation), so that a
+  // candidate waiting in the queue is not scored and queued again.
+  static std::vector<std::size_t> signature(const std::vector<Step>& steps, bool closed)
+  {
+    std::vector<std::size_t> a;
+    for(const auto& st : steps)
+      a.push_back(st.first);
+    std::vector<std::size_t> b(a.rbegin(), a.rend());
+    if(closed) {
+      std::rotate(a.begin(), std::min_element(a.begin(), a.end()), a.end());
+      std::rotate(b.begin(), std::min_element(b.begin(), b.end()), b.end());
+    }
+    return (std::min)(a, b);
+  }
+
   // A loop through seed end `start` (seed = 2i + s: flowline i entered through end s).
-  bool loop_from(std::size_t seed, Candidate& c)
+  // A loop already in `pending` is not scored again (returns false).
+  bool loop_from(std::size_t seed, Candidate& c, std::set<std::vector<std::size_t>>& pending)
   {
     const std::size_t i = seed / 2;
     if(m_used[i] || m_initial[i].closed)
@@ -198,6 +216,8 @@ private:
     m_stamp[i] = m_walk;
     c.steps.assign(1, Step(i, seed % 2 == 0));
     if(!walk(seed ^ 1, seed, c.steps))
+      return false;
+    if(!pending.insert(signature(c.steps, true)).second)
       return false;
     const Edge_path p = concatenate(c.steps, true);
     c.key1 = m_score(p.verts, true);
@@ -210,28 +230,36 @@ private:
   void extract_loops(std::vector<Edge_path>& out)
   {
     std::priority_queue<Candidate, std::vector<Candidate>, Worse> queue;
+    std::set<std::vector<std::size_t>> pending;
     for(std::size_t seed = 0; seed < 2 * m_initial.size(); ++seed) {
       Candidate c;
-      if(loop_from(seed, c))
+      if(loop_from(seed, c, pending))
         queue.push(std::move(c));
     }
     while(!queue.empty()) {
       Candidate c = queue.top();
       queue.pop();
+      pending.erase(signature(c.steps, c.closed));
       if(all_unused(c.steps)) {
         for(const auto& s : c.steps)
           m_used[s.first] = 1;
         out.push_back(concatenate(c.steps, true));
         continue;
       }
-      Candidate again;
-      if(loop_from(c.seed, again))
-        queue.push(std::move(again));
+      // Stale: walk again from every still unused flowline of it (the first
+      // pass may have skipped them as duplicates of this candidate).
+      for(const auto& st : c.steps)
+        for(std::size_t side = 0; side < 2; ++side) {
+          Candidate again;
+          if(loop_from(2 * st.first + side, again, pending))
+            queue.push(std::move(again));
+        }
     }
   }
 
   // The maximal open path through flowline `seed`, extended at both ends.
-  bool path_from(std::size_t seed, Candidate& c)
+  // A path already in `pending` is not scored again (returns false).
+  bool path_from(std::size_t seed, Candidate& c, std::set<std::vector<std::size_t>>& pending)
   {
     if(m_used[seed] || m_initial[seed].closed)
       return false;
@@ -251,6 +279,8 @@ private:
     for(std::size_t k = m_offset[last_end]; k < m_offset[last_end + 1]; ++k)
       if(m_next[k] == first_end)
         c.closed = true;
+    if(!pending.insert(signature(c.steps, c.closed)).second)
+      return false;
     const Edge_path p = concatenate(c.steps, c.closed);
     c.key1 = -double(p.edges.size());
     c.key2 = m_score(p.verts, c.closed);
@@ -261,23 +291,27 @@ private:
   void extract_open_paths(std::vector<Edge_path>& out)
   {
     std::priority_queue<Candidate, std::vector<Candidate>, Worse> queue;
+    std::set<std::vector<std::size_t>> pending;
     for(std::size_t i = 0; i < m_initial.size(); ++i) {
       Candidate c;
-      if(path_from(i, c))
+      if(path_from(i, c, pending))
         queue.push(std::move(c));
     }
     while(!queue.empty()) {
       Candidate c = queue.top();
       queue.pop();
+      pending.erase(signature(c.steps, c.closed));
       if(all_unused(c.steps)) {
         for(const auto& s : c.steps)
           m_used[s.first] = 1;
         out.push_back(concatenate(c.steps, c.closed));
         continue;
       }
-      Candidate again;
-      if(path_from(c.seed, again))
-        queue.push(std::move(again));
+      for(const auto& st : c.steps) {
+        Candidate again;
+        if(path_from(st.first, again, pending))
+          queue.push(std::move(again));
+      }
     }
   }
 
