@@ -7,6 +7,12 @@
 
 #include "flowline_test_shapes.h"
 
+#include <CGAL/Polyhedron_3.h>
+#include <CGAL/Polyhedron_items_with_id_3.h>
+#include <CGAL/boost/graph/copy_face_graph.h>
+#include <CGAL/boost/graph/graph_traits_Polyhedron_3.h>
+#include <CGAL/boost/graph/properties_Polyhedron_3.h>
+
 #include <gtest/gtest.h>
 
 #include <algorithm>
@@ -427,6 +433,27 @@ TEST(ExtractFlowlines, PropertyMapTrimsAndWrongMaskSize)
       ++closed_parallels;
   EXPECT_EQ(closed_parallels, std::size_t(tp.parallels - 1));
   EXPECT_THROW(FR::extract_flowlines(ctx, std::vector<bool>(3, false)), std::invalid_argument);
+}
+
+TEST(ExtractFlowlines, WorksOnPolyhedron3)
+{
+  using Polyhedron = CGAL::Polyhedron_3<FR::shapes::Kernel, CGAL::Polyhedron_items_with_id_3>;
+  FR::shapes::Torus_parameters tp;
+  tp.meridians = 14;
+  tp.parallels = 7;
+  Polyhedron poly;
+  CGAL::copy_face_graph(FR::shapes::make_torus(tp), poly);
+  CGAL::set_halfedgeds_items_id(poly);
+  const FR::Mesh_context<Polyhedron> ctx(poly);
+  const auto r = FR::extract_flowlines(ctx, std::vector<bool>(ctx.number_of_edges(), false));
+  ASSERT_EQ(r.reliable_flowlines.size(), std::size_t(tp.meridians + tp.parallels));
+  std::size_t edges_total = 0;
+  for(const auto& f : r.reliable_flowlines) {
+    EXPECT_TRUE(f.closed);
+    EXPECT_TRUE(f.number_of_edges() == std::size_t(tp.meridians) || f.number_of_edges() == std::size_t(tp.parallels));
+    edges_total += f.number_of_edges();
+  }
+  EXPECT_EQ(edges_total, ctx.number_of_edges());
 }
 
 TEST(ExtractFlowlines, EmptyMeshAndAllTrim)

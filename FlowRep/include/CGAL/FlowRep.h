@@ -8,5 +8,7 @@
 /// Convenience header: includes the whole public API of the FlowRep package.
 
 #include <CGAL/FlowRep/version.h>
+#include <CGAL/FlowRep/extract_flowlines.h>
+#include <CGAL/FlowRep/IO/write_flowlines.h>
 
 #endif // CGAL_FLOWREP_H

@@ -64,6 +64,7 @@ struct Flowline_extraction_options
 {
   /// \name Edge affinity graph G1 (§6.1.1)
   /// @{
+
   /// w_n of Eq. 6.1, the weight of orthogonal edges sharing a vertex (negative). Default −5.
   double w_n = -5;
   /// σ1 of Eq. 6.1 for edges sharing a vertex, degrees. Default 5°.
@@ -78,6 +79,7 @@ struct Flowline_extraction_options
 
   /// \name Flowline affinity graph G2 (§6.2.1)
   /// @{
+
   /// σ1 of Eq. 6.1 on the end tangents of initial flowlines, degrees. Default 7.5°.
   double sigma1_flowline = 7.5;
   /// Length over which flowline end tangents are averaged, in mean edge lengths. Default 5.
@@ -88,6 +90,7 @@ struct Flowline_extraction_options
 
   /// \name Flowline formation (§6.1.2, §6.2.2)
   /// @{
+
   /// Largest turn, in degrees, between consecutive edges of a flowline at a
   /// vertex, measured in the vertex's tangent plane. Initial flowlines end
   /// where their strand turns more; reliable flowlines join initial ones only
