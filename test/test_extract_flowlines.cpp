@@ -237,14 +237,47 @@ double recovered_share(const Perturbed_torus& t, const std::vector<Line>& lines,
 
 } // namespace
 
-class PerturbedTorus : public ::testing::TestWithParam<unsigned> {};
+// The perturbed torus of the issue, from the shape generator: 5 % tangential
+// jitter, 10 % of the quads split into triangles, 1 % of the vertices made
+// singular (edge rotations: each adds two valence-3 and two valence-5
+// vertices and removes one loop edge, so that loop can be recovered only up
+// to that edge). The clean loops are the vertex sequences of the unperturbed
+// grid (the perturbation keeps the vertex indices).
+Perturbed_torus generated_perturbed_torus(int n, int m, unsigned seed)
+{
+  Perturbed_torus t = make_perturbed_torus(n, m, 0, 0, 0, seed); // clean grid: its loops
+  FR::shapes::Torus_parameters tp;
+  tp.meridians = n;
+  tp.parallels = m;
+  FR::shapes::Generated_shape shape = FR::shapes::internal::torus_shape(tp);
+  FR::shapes::Perturbation pert;
+  pert.seed = seed;
+  pert.jitter = 0.05;
+  pert.triangle_fraction = 0.10;
+  pert.singular_pairs = int(std::lround(0.01 * n * m / 4.0));
+  FR::shapes::perturb(shape, pert);
+  t.mesh = shape.mesh;
+  t.singular_inserted = std::size_t(4 * pert.singular_pairs);
+  t.triangle_splits = std::size_t(std::count_if(faces(t.mesh).begin(), faces(t.mesh).end(),
+                                                [&](Mesh::Face_index f) { return t.mesh.degree(f) == 3; }) / 2);
+  return t;
+}
+
+struct Perturbed_case
+{
+  bool generator; // true: generate_shapes.h perturbation; false: flowline_test_shapes.h (edge-midpoint insertions, n-gons)
+  unsigned seed;
+};
+
+class PerturbedTorus : public ::testing::TestWithParam<Perturbed_case> {};
 
 TEST_P(PerturbedTorus, LoopsAreRecoveredAndTwoStagesBeatOne)
 {
-  // 5 % tangential jitter, 10 % of quads split into triangles, 1 % inserted singular vertices.
-  const Perturbed_torus t = make_perturbed_torus(60, 20, 0.05, 0.10, 0.01, GetParam());
-  ASSERT_GE(t.singular_inserted, 10u);
-  ASSERT_GE(t.triangle_splits, 90u);
+  const auto [generator, seed] = GetParam();
+  const Perturbed_torus t =
+      generator ? generated_perturbed_torus(80, 24, seed) : make_perturbed_torus(60, 20, 0.05, 0.10, 0.01, seed);
+  ASSERT_GE(t.singular_inserted, generator ? 16u : 10u);
+  ASSERT_GE(t.triangle_splits, generator ? 180u : 90u);
   const FR::Mesh_context<Mesh> ctx(t.mesh);
   const std::vector<bool> trim(num_edges(t.mesh), false);
   const Result r = FR::extract_flowlines(ctx, trim);
@@ -273,48 +306,57 @@ TEST_P(PerturbedTorus, LoopsAreRecoveredAndTwoStagesBeatOne)
   EXPECT_GT(mr, mi);
   EXPECT_DOUBLE_EQ(mi, r.statistics.mean_initial_edges);
   EXPECT_DOUBLE_EQ(mr, r.statistics.mean_reliable_edges);
-  std::cout << "[ perturbed torus seed " << GetParam() << " ] initial flowlines " << r.initial_flowlines.size()
-            << " (mean " << mi << " edges, " << rec_initial << " loops recovered), reliable " << r.reliable_flowlines.size()
-            << " (mean " << mr << " edges, " << rec_reliable << " of " << t.loops.size()
-            << " loops recovered); strands " << r.statistics.initial_strands << " -> " << r.statistics.reliable_strands
-            << "; max turn " << worst_plane << " deg (tangent plane), " << worst_3d << " deg (3D)\n";
+  std::cout << "[ perturbed torus, " << (generator ? "generate_shapes" : "midpoint insertions") << ", seed " << seed
+            << " ] initial flowlines " << r.initial_flowlines.size() << " (mean " << mi << " edges, " << rec_initial
+            << " loops recovered), reliable " << r.reliable_flowlines.size() << " (mean " << mr << " edges, "
+            << rec_reliable << " of " << t.loops.size() << " loops recovered); strands "
+            << r.statistics.initial_strands << " -> " << r.statistics.reliable_strands << "; max turn " << worst_plane
+            << " deg (tangent plane), " << worst_3d << " deg (3D)\n";
   RecordProperty("mean_initial_edges", std::to_string(mi));
   RecordProperty("mean_reliable_edges", std::to_string(mr));
 }
 
-INSTANTIATE_TEST_SUITE_P(Seeds, PerturbedTorus, ::testing::Values(1u, 2u, 3u));
+INSTANTIATE_TEST_SUITE_P(Seeds, PerturbedTorus,
+                         ::testing::Values(Perturbed_case{true, 1u}, Perturbed_case{true, 2u}, Perturbed_case{true, 3u},
+                                           Perturbed_case{false, 1u}, Perturbed_case{false, 2u}));
 
 // ---------------------------------------------------------------- capped cylinder
 
-TEST(CappedCylinder, RulingsSpanRimToRimAndHorizontalLoopsClose)
-{
-  const Capped_cylinder c = make_capped_cylinder(32, 12, 6, 1.0, 2.0);
-  const FR::Mesh_context<Mesh> ctx(c.mesh);
-  const std::vector<bool> trim = sharp_edges(c.mesh, 45);
-  ASSERT_EQ(std::count(trim.begin(), trim.end(), true), 64); // the two rims
-  const Result r = FR::extract_flowlines(ctx, trim);
-  check_partition(c.mesh, trim, r.initial_flowlines, r.initial_strand_of_edge);
-  check_partition(c.mesh, trim, r.reliable_flowlines, r.reliable_strand_of_edge);
+namespace {
 
+// Every ruling of the side lies in one reliable flowline (which may continue
+// onto the caps); every interior horizontal loop is a closed reliable
+// flowline of exactly its edges; no turn above 45° except at trim vertices.
+void check_capped_cylinder(const Mesh& mesh, const std::vector<bool>& trim,
+                           const std::vector<std::vector<std::size_t>>& rulings,
+                           const std::vector<std::vector<std::size_t>>& side_loops)
+{
+  const FR::Mesh_context<Mesh> ctx(mesh);
+  const Result r = FR::extract_flowlines(ctx, trim);
+  check_partition(mesh, trim, r.initial_flowlines, r.initial_strand_of_edge);
+  check_partition(mesh, trim, r.reliable_flowlines, r.reliable_strand_of_edge);
   std::map<std::pair<std::size_t, std::size_t>, std::size_t> line_of_edge;
   for(std::size_t i = 0; i < r.reliable_flowlines.size(); ++i)
     for(const auto& e : edge_keys(r.reliable_flowlines[i]))
       line_of_edge[e] = i;
   std::set<std::size_t> trim_vertices;
-  for(auto e : edges(c.mesh))
+  for(auto e : edges(mesh))
     if(trim[std::size_t(e)]) {
-      trim_vertices.insert(id(c.mesh.vertex(e, 0)));
-      trim_vertices.insert(id(c.mesh.vertex(e, 1)));
+      trim_vertices.insert(id(mesh.vertex(e, 0)));
+      trim_vertices.insert(id(mesh.vertex(e, 1)));
     }
-  // Every ruling lies in one reliable flowline (which may continue onto the caps).
-  for(const auto& ruling : c.rulings) {
+  ASSERT_FALSE(rulings.empty());
+  ASSERT_FALSE(side_loops.empty());
+  std::size_t continuing = 0;
+  for(const auto& ruling : rulings) {
     std::set<std::size_t> holders;
     for(std::size_t k = 0; k + 1 < ruling.size(); ++k)
       holders.insert(line_of_edge.at(key(ruling[k], ruling[k + 1])));
     EXPECT_EQ(holders.size(), 1u) << "a ruling is split";
+    if(r.reliable_flowlines[*holders.begin()].number_of_edges() > ruling.size() - 1)
+      ++continuing;
   }
-  // Horizontal side loops are closed reliable flowlines of exactly their edges.
-  for(const auto& loop : c.side_loops) {
+  for(const auto& loop : side_loops) {
     const std::size_t f = line_of_edge.at(key(loop[0], loop[1]));
     const Line& line = r.reliable_flowlines[f];
     EXPECT_TRUE(line.closed);
@@ -322,9 +364,105 @@ TEST(CappedCylinder, RulingsSpanRimToRimAndHorizontalLoopsClose)
     for(std::size_t k = 0; k < loop.size(); ++k)
       EXPECT_EQ(line_of_edge.at(key(loop[k], loop[(k + 1) % loop.size()])), f);
   }
-  // No turn above 45° except at trim vertices.
   for(const Line& f : r.reliable_flowlines)
     EXPECT_LE(max_turn(ctx, f, trim_vertices).first, 45.0);
+  std::cout << "[ capped cylinder ] " << rulings.size() << " rulings, " << continuing
+            << " of them continue across a rim onto a cap; " << r.reliable_flowlines.size() << " reliable flowlines\n";
+}
+
+} // namespace
+
+TEST(CappedCylinder, PolarCapsRulingsSpanRimToRimAndHorizontalLoopsClose)
+{
+  const Capped_cylinder c = make_capped_cylinder(32, 12, 6, 1.0, 2.0);
+  const std::vector<bool> trim = sharp_edges(c.mesh, 45);
+  ASSERT_EQ(std::count(trim.begin(), trim.end(), true), 64); // the two rims
+  check_capped_cylinder(c.mesh, trim, c.rulings, c.side_loops);
+}
+
+TEST(CappedCylinder, GeneratedShapeRulingsSpanRimToRimAndHorizontalLoopsClose)
+{
+  // generate_shapes.h: caps are a square grid with four valence-3 corners and rings to the rim.
+  FR::shapes::Generated_shape shape = FR::shapes::make_shape("capped_cylinder", 0.5);
+  const Mesh& mesh = shape.mesh;
+  const auto feat = FR::shapes::edge_feature_map(shape.mesh);
+  const std::vector<bool> trim = edge_mask(mesh, [&](Mesh::Edge_index e) {
+    return feat[e] == FR::shapes::Edge_feature::CREASE || feat[e] == FR::shapes::Edge_feature::BORDER;
+  });
+  // Side vertices: on the unit cylinder; rulings by angle, horizontal loops by height.
+  double zmin = 1e300, zmax = -1e300;
+  for(auto v : vertices(mesh)) {
+    zmin = std::min(zmin, mesh.point(v).z());
+    zmax = std::max(zmax, mesh.point(v).z());
+  }
+  std::map<long, std::vector<std::pair<double, std::size_t>>> by_angle;
+  std::map<long, std::vector<std::pair<double, std::size_t>>> by_height;
+  for(auto v : vertices(mesh)) {
+    const auto& p = mesh.point(v);
+    if(std::abs(std::hypot(p.x(), p.y()) - 1.0) > 1e-9)
+      continue;
+    by_angle[std::lround(std::atan2(p.y(), p.x()) * 1e6)].emplace_back(p.z(), id(v));
+    if(p.z() > zmin + 1e-9 && p.z() < zmax - 1e-9)
+      by_height[std::lround(p.z() * 1e6)].emplace_back(std::atan2(p.y(), p.x()), id(v));
+  }
+  std::vector<std::vector<std::size_t>> rulings, loops;
+  for(auto& [a, list] : by_angle) {
+    std::sort(list.begin(), list.end());
+    rulings.emplace_back();
+    for(const auto& [z, v] : list)
+      rulings.back().push_back(v);
+  }
+  for(auto& [h, list] : by_height) {
+    std::sort(list.begin(), list.end());
+    loops.emplace_back();
+    for(const auto& [a, v] : list)
+      loops.back().push_back(v);
+  }
+  ASSERT_EQ(rulings.size(), 32u);
+  for(const auto& ruling : rulings)
+    for(std::size_t k = 0; k + 1 < ruling.size(); ++k)
+      ASSERT_TRUE(mesh.halfedge(VI(Mesh::size_type(ruling[k])), VI(Mesh::size_type(ruling[k + 1]))).is_valid());
+  check_capped_cylinder(mesh, trim, rulings, loops);
+}
+
+TEST(CylinderBand, TwistedGridKeepsFamiliesApart)
+{
+  // generate_shapes.h "helical grid": the rulings become helices at 30° to the axis.
+  FR::shapes::Perturbation pert;
+  pert.helix_angle = 30;
+  FR::shapes::Generated_shape shape = FR::shapes::make_shape("cylinder_band", 0.5, pert);
+  const Mesh& mesh = shape.mesh;
+  const FR::Mesh_context<Mesh> ctx(mesh);
+  const std::vector<bool> trim(num_edges(mesh), false); // the two border loops are trim by default
+  const Result r = FR::extract_flowlines(ctx, trim);
+  check_partition(mesh, trim, r.reliable_flowlines, r.reliable_strand_of_edge);
+  double zmin = 1e300, zmax = -1e300;
+  std::set<long> heights;
+  for(auto v : vertices(mesh)) {
+    zmin = std::min(zmin, mesh.point(v).z());
+    zmax = std::max(zmax, mesh.point(v).z());
+    heights.insert(std::lround(mesh.point(v).z() * 1e6));
+  }
+  std::size_t helices = 0, loops = 0;
+  for(const Line& f : r.reliable_flowlines) {
+    std::size_t rising = 0;
+    for(const auto& e : edge_keys(f))
+      rising += std::abs(mesh.point(VI(Mesh::size_type(e.first))).z() - mesh.point(VI(Mesh::size_type(e.second))).z()) > 1e-9;
+    ASSERT_TRUE(rising == 0 || rising == f.number_of_edges()) << "a flowline mixes helices and horizontal edges";
+    if(rising == 0) {
+      EXPECT_TRUE(f.closed);
+      ++loops;
+    } else {
+      EXPECT_FALSE(f.closed);
+      // border to border
+      const double z0 = mesh.point(f.vertices.front()).z(), z1 = mesh.point(f.vertices.back()).z();
+      EXPECT_NEAR(std::min(z0, z1), zmin, 1e-9);
+      EXPECT_NEAR(std::max(z0, z1), zmax, 1e-9);
+      ++helices;
+    }
+  }
+  EXPECT_EQ(helices, 48u);
+  EXPECT_EQ(loops, heights.size() - 2); // every interior ring
 }
 
 // ---------------------------------------------------------------- helical grid
