@@ -2,24 +2,25 @@
 // Copyright (c) 2026 The FlowRep developers.
 // Benchmark of CGAL/FlowRep/extract_flowlines.h (thesis chapter 6) on ~30K-face
 // tori: the clean 240 x 128 grid and the perturbed one of the tests (5 %
-// tangential jitter, 10 % of the quads split into triangles, 1 % inserted
-// singular vertices). Counters split the time between building G1, the two
+// tangential jitter, 10 % of the quads split into triangles, 1 % of the
+// vertices made singular by edge rotations; generate_shapes.h). Counters split the time between building G1, the two
 // clustering rounds, and the extraction stages (seconds per run).
 // Run: build/test/benchmark/bench_extract_flowlines
 #include <CGAL/FlowRep/Mesh_context.h>
 #include <CGAL/FlowRep/extract_flowlines.h>
 
-#include "flowline_test_shapes.h"
+#include <CGAL/FlowRep/generate_shapes.h>
 
 #include <benchmark/benchmark.h>
 
+#include <cmath>
 #include <memory>
 #include <vector>
 
 namespace {
 
 namespace FR = CGAL::FlowRep;
-using flowline_test::Mesh;
+using Mesh = FR::shapes::Mesh;
 
 const Mesh& mesh_for(int kind)
 {
@@ -33,8 +34,19 @@ const Mesh& mesh_for(int kind)
     }
     return *clean;
   }
-  if(!perturbed)
-    perturbed = std::make_unique<Mesh>(flowline_test::make_perturbed_torus(240, 128, 0.05, 0.10, 0.01, 7).mesh);
+  if(!perturbed) {
+    FR::shapes::Torus_parameters tp;
+    tp.meridians = 240;
+    tp.parallels = 128;
+    FR::shapes::Generated_shape shape = FR::shapes::internal::torus_shape(tp);
+    FR::shapes::Perturbation pert;
+    pert.seed = 7;
+    pert.jitter = 0.05;
+    pert.triangle_fraction = 0.10;
+    pert.singular_pairs = int(std::lround(0.01 * 240 * 128 / 4.0)); // 1 % of the vertices singular
+    FR::shapes::perturb(shape, pert);
+    perturbed = std::make_unique<Mesh>(std::move(shape.mesh));
+  }
   return *perturbed;
 }
 
