@@ -17,6 +17,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <limits>
 #include <map>
 #include <set>
 #include <sstream>
@@ -571,6 +572,15 @@ TEST(ExtractFlowlines, PropertyMapTrimsAndWrongMaskSize)
       ++closed_parallels;
   EXPECT_EQ(closed_parallels, std::size_t(tp.parallels - 1));
   EXPECT_THROW(FR::extract_flowlines(ctx, std::vector<bool>(3, false)), std::invalid_argument);
+  FR::Flowline_extraction_options bad;
+  bad.sigma1 = 0;
+  EXPECT_THROW(FR::extract_flowlines(ctx, mask, bad), std::invalid_argument);
+  bad = FR::Flowline_extraction_options();
+  bad.max_turn_angle = -1;
+  EXPECT_THROW(FR::extract_flowlines(ctx, mask, bad), std::invalid_argument);
+  bad = FR::Flowline_extraction_options();
+  bad.crossing_weight = std::numeric_limits<double>::quiet_NaN();
+  EXPECT_THROW(FR::extract_flowlines(ctx, mask, bad), std::invalid_argument);
 }
 
 TEST(ExtractFlowlines, WorksOnPolyhedron3)

@@ -19,6 +19,7 @@
 #include <boost/graph/graph_traits.hpp>
 
 #include <chrono>
+#include <cmath>
 #include <cstddef>
 #include <stdexcept>
 #include <type_traits>
@@ -205,6 +206,19 @@ std::vector<Edge_path> split_spirals(const MeshData& d, std::vector<Edge_path> p
   return out;
 }
 
+inline void check_options(const Flowline_extraction_options& o)
+{
+  auto positive = [](double x) { return x > 0 && std::isfinite(x); };
+  auto angle = [](double x) { return x >= 0 && x <= 180; };
+  if(!positive(o.sigma1) || !positive(o.sigma2) || !positive(o.sigma3) || !positive(o.sigma1_flowline) ||
+     !positive(o.tangent_window))
+    throw std::invalid_argument("extract_flowlines: sigma1, sigma2, sigma3, sigma1_flowline and tangent_window must be positive");
+  if(!angle(o.max_turn_angle) || !angle(o.max_join_angle))
+    throw std::invalid_argument("extract_flowlines: max_turn_angle and max_join_angle must be in [0, 180] degrees");
+  if(!std::isfinite(o.w_n) || !std::isfinite(o.w_p) || !std::isfinite(o.crossing_weight))
+    throw std::invalid_argument("extract_flowlines: w_n, w_p and crossing_weight must be finite");
+}
+
 inline double mean_edges(const std::vector<Edge_path>& paths)
 {
   if(paths.empty())
@@ -254,7 +268,9 @@ inline double mean_edges(const std::vector<Edge_path>& paths)
   \param is_trim_edge which edges belong to trim curves (boundaries, creases).
   \param options parameters (thesis defaults).
 
-  \throws std::invalid_argument if a vector mask does not have one entry per edge.
+  \throws std::invalid_argument if a vector mask does not have one entry per
+          edge, or an option is out of range (a σ or the tangent window not
+          positive, an angle limit outside [0°, 180°], a non-finite weight).
 */
 template <class Context, class TrimEdgeMap>
 Flowline_extraction_result<internal::flowlines::Context_mesh_t<Context>>
@@ -268,6 +284,7 @@ extract_flowlines(const Context& ctx, const TrimEdgeMap& is_trim_edge,
   using fl::fl_npos;
   auto seconds = [](Clock::time_point a, Clock::time_point b) { return std::chrono::duration<double>(b - a).count(); };
 
+  fl::check_options(options);
   Flowline_extraction_result<PolygonMesh> result;
   auto& st = result.statistics;
   const auto t_start = Clock::now();
