@@ -36,6 +36,7 @@ endfunction()
 
 flowrep_add_test(test_package test_package.cpp SANITIZE)
 flowrep_add_test(test_mesh_context test_mesh_context.cpp SANITIZE)
+flowrep_add_test(test_correlation_clustering test_correlation_clustering.cpp SANITIZE)
 flowrep_add_test(test_generate_shapes test_generate_shapes.cpp SANITIZE)
 flowrep_add_test(test_correlation_clustering test_correlation_clustering.cpp)
 flowrep_add_test(test_extract_flowlines test_extract_flowlines.cpp SANITIZE)
@@ -43,6 +44,8 @@ flowrep_add_test(test_curve_network test_curve_network.cpp test_descriptiveness.
 flowrep_add_test(test_io test_io.cpp SANITIZE)
 find_package(nlohmann_json 3 REQUIRED)
 target_link_libraries(test_io PRIVATE GTest::gmock nlohmann_json::nlohmann_json)
+flowrep_add_test(test_curve_network test_curve_network.cpp test_descriptiveness.cpp SANITIZE)
+target_link_libraries(test_curve_network PRIVATE nlohmann_json::nlohmann_json)
 
 # End-to-end test of the flowrep program: exit codes 0/1/2 and network.json.
 if(TARGET flowrep)

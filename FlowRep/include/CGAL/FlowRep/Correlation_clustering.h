@@ -76,7 +76,7 @@ struct Correlation_clustering_result
 
 namespace internal {
 
-/// Builds the public result from solver labels; renumbers and splits into connected parts.
+// Builds the public result from solver labels; renumbers and splits into connected parts.
 inline Correlation_clustering_result make_correlation_clustering_result(
   const Weighted_csr_graph& g, std::vector<Cc_node> label)
 {
@@ -93,18 +93,22 @@ inline Correlation_clustering_result make_correlation_clustering_result(
 /// Correlation clustering: finds a partition of the nodes of `g` that
 /// (approximately) maximises Σ_e c_e Y_e, where c_e is the weight of arc e and
 /// Y_e = 1 if both ends of e are in the same cluster, 0 otherwise (thesis §6;
-/// the problem is NP-hard, this is the heuristic of the thesis' reference [30],
-/// Keuper et al. 2015).
+/// the problem is NP-hard; this is the heuristic pair fixed by DESIGN §3.1 for
+/// the thesis' "method of [30]": GAEC and KLj as in Keuper et al., "Efficient
+/// decomposition of image and mesh graphs by lifted multicuts", ICCV 2015).
 ///
 /// 1. **GAEC** (greedy additive edge contraction): repeatedly contracts the
 ///    heaviest positive arc of the cluster graph, the cluster with fewer
 ///    neighbours being merged into the other one and parallel arcs summed;
-///    stops when no positive arc is left. A max-heap with lazy deletion and a
-///    union–find; O(m log n) hash-map operations.
+///    stops when no positive arc is left. The input arcs are sorted once by
+///    weight, arcs created by summing go to a max-heap with lazy deletion,
+///    clusters are tracked by a union–find; O(m log n) hash-table operations.
 /// 2. **Kernighan–Lin with joins**: for each pair of adjacent clusters, moves
 ///    boundary nodes between them by best gain, with tentative moves and a
 ///    best-prefix rollback, or joins the two clusters whole if that gains
 ///    more; then tries to split a new cluster off each cluster the same way.
+///    A tentative move sequence ends after 16 moves that did not improve its
+///    best prefix (a full KL sweep costs O(|A| + |B|) per pair).
 ///    Repeats (only around clusters that changed) until an iteration does not
 ///    improve the objective, or `max_kernighan_lin_iterations` is reached.
 ///    The refinement never lowers the objective.
@@ -124,7 +128,8 @@ inline Correlation_clustering_result make_correlation_clustering_result(
 /// \param g the graph; parallel arcs are summed, self-loops ignored.
 /// \param weight the arc weights c_e (positive: the ends like to be together).
 /// \param options which passes to run and the iteration cap.
-/// \returns the clustering with its objective and statistics.
+/// \returns the clustering with its objective and statistics. Memory: about
+///         100 bytes per arc on top of the input graph (measured on mesh edge graphs).
 /// \throws std::invalid_argument if a weight is NaN or infinite, a vertex index
 ///         is out of range, or there are 2^32 - 1 nodes or more.
 template <class Graph, class WeightMap>
@@ -189,6 +194,7 @@ Correlation_clustering_result correlation_clustering(const Graph& g, WeightMap w
 /// (parallel arcs summed, self-loops ignored, as in `correlation_clustering()`).
 /// \param g, weight as in `correlation_clustering()`.
 /// \param cluster a label per node (by `vertex_index`); labels need not be dense.
+/// \returns Σ c_e over the arcs whose ends have equal labels.
 /// \throws std::invalid_argument if `cluster.size() != num_vertices(g)` or as
 ///         `correlation_clustering()`.
 template <class Graph, class WeightMap>
