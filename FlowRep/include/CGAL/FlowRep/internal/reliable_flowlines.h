@@ -61,8 +61,8 @@ public:
         m_used[i] = 1;
         out.push_back(concatenate({{i, true}}, true));
       }
-    extract_loops(out);
-    extract_open_paths(out);
+    greedy(out, true);  // closed loops first
+    greedy(out, false); // then the longest open paths
     return out;
   }
 
@@ -205,8 +205,8 @@ private:
     return (std::min)(a, b);
   }
 
-  // A loop through seed end `start` (seed = 2i + s: flowline i entered through end s).
-  // A loop already in `pending` is not scored again (returns false).
+  // A loop through seed end `seed` (seed = 2i + s: flowline i entered through
+  // end s). A loop already in `pending` is not returned again.
   bool loop_from(std::size_t seed, Candidate& c, std::set<std::vector<std::size_t>>& pending)
   {
     const std::size_t i = seed / 2;
@@ -217,48 +217,13 @@ private:
     c.steps.assign(1, Step(i, seed % 2 == 0));
     if(!walk(seed ^ 1, seed, c.steps))
       return false;
-    if(!pending.insert(signature(c.steps, true)).second)
-      return false;
-    const Edge_path p = concatenate(c.steps, true);
-    c.key1 = m_score(p.verts, true);
-    c.key2 = 0;
-    c.seed = seed;
     c.closed = true;
-    return true;
-  }
-
-  void extract_loops(std::vector<Edge_path>& out)
-  {
-    std::priority_queue<Candidate, std::vector<Candidate>, Worse> queue;
-    std::set<std::vector<std::size_t>> pending;
-    for(std::size_t seed = 0; seed < 2 * m_initial.size(); ++seed) {
-      Candidate c;
-      if(loop_from(seed, c, pending))
-        queue.push(std::move(c));
-    }
-    while(!queue.empty()) {
-      Candidate c = queue.top();
-      queue.pop();
-      pending.erase(signature(c.steps, c.closed));
-      if(all_unused(c.steps)) {
-        for(const auto& s : c.steps)
-          m_used[s.first] = 1;
-        out.push_back(concatenate(c.steps, true));
-        continue;
-      }
-      // Stale: walk again from every still unused flowline of it (the first
-      // pass may have skipped them as duplicates of this candidate).
-      for(const auto& st : c.steps)
-        for(std::size_t side = 0; side < 2; ++side) {
-          Candidate again;
-          if(loop_from(2 * st.first + side, again, pending))
-            queue.push(std::move(again));
-        }
-    }
+    c.seed = seed;
+    return pending.insert(signature(c.steps, true)).second;
   }
 
   // The maximal open path through flowline `seed`, extended at both ends.
-  // A path already in `pending` is not scored again (returns false).
+  // A path already in `pending` is not returned again.
   bool path_from(std::size_t seed, Candidate& c, std::set<std::vector<std::size_t>>& pending)
   {
     if(m_used[seed] || m_initial[seed].closed)
@@ -279,39 +244,78 @@ private:
     for(std::size_t k = m_offset[last_end]; k < m_offset[last_end + 1]; ++k)
       if(m_next[k] == first_end)
         c.closed = true;
-    if(!pending.insert(signature(c.steps, c.closed)).second)
-      return false;
-    const Edge_path p = concatenate(c.steps, c.closed);
-    c.key1 = -double(p.edges.size());
-    c.key2 = m_score(p.verts, c.closed);
     c.seed = seed;
-    return true;
+    return pending.insert(signature(c.steps, c.closed)).second;
   }
 
-  void extract_open_paths(std::vector<Edge_path>& out)
+  // Priority keys: loops by p_f; open paths by length (mesh edges), then p_f.
+  void score(Candidate& c, bool loop_stage) const
   {
-    std::priority_queue<Candidate, std::vector<Candidate>, Worse> queue;
+    const Edge_path p = concatenate(c.steps, c.closed);
+    const double pf = m_score(p.verts, c.closed);
+    c.key1 = loop_stage ? pf : -double(p.edges.size());
+    c.key2 = loop_stage ? 0 : pf;
+  }
+
+  void commit(const Candidate& c, std::vector<Edge_path>& out)
+  {
+    for(const auto& s : c.steps)
+      m_used[s.first] = 1;
+    out.push_back(concatenate(c.steps, c.closed));
+  }
+
+  /*
+    Lazy greedy over the candidates found from every seed. A first-pass
+    candidate that shares no initial flowline with any other one is
+    committed at once (its rank changes nothing, so it is not scored); the
+    others are committed best first. A candidate that lost a flowline to a
+    better one is walked again from each of its still unused flowlines.
+  */
+  void greedy(std::vector<Edge_path>& out, bool loop_stage)
+  {
+    const std::size_t seeds = loop_stage ? 2 * m_initial.size() : m_initial.size();
+    auto from = [&](std::size_t seed, Candidate& c, std::set<std::vector<std::size_t>>& pending) {
+      return loop_stage ? loop_from(seed, c, pending) : path_from(seed, c, pending);
+    };
     std::set<std::vector<std::size_t>> pending;
-    for(std::size_t i = 0; i < m_initial.size(); ++i) {
+    std::vector<Candidate> first;
+    for(std::size_t seed = 0; seed < seeds; ++seed) {
       Candidate c;
-      if(path_from(i, c, pending))
+      if(from(seed, c, pending))
+        first.push_back(std::move(c));
+    }
+    std::vector<std::size_t> holders(m_initial.size(), 0);
+    for(const Candidate& c : first)
+      for(const auto& st : c.steps)
+        ++holders[st.first];
+    std::priority_queue<Candidate, std::vector<Candidate>, Worse> queue;
+    for(Candidate& c : first) {
+      const bool alone =
+          std::all_of(c.steps.begin(), c.steps.end(), [&](const Step& st) { return holders[st.first] == 1; });
+      if(alone) {
+        pending.erase(signature(c.steps, c.closed));
+        commit(c, out);
+      } else {
+        score(c, loop_stage);
         queue.push(std::move(c));
+      }
     }
     while(!queue.empty()) {
       Candidate c = queue.top();
       queue.pop();
       pending.erase(signature(c.steps, c.closed));
       if(all_unused(c.steps)) {
-        for(const auto& s : c.steps)
-          m_used[s.first] = 1;
-        out.push_back(concatenate(c.steps, c.closed));
+        commit(c, out);
         continue;
       }
-      for(const auto& st : c.steps) {
-        Candidate again;
-        if(path_from(st.first, again, pending))
-          queue.push(std::move(again));
-      }
+      for(const auto& st : c.steps)
+        for(std::size_t side = 0; side < (loop_stage ? 2u : 1u); ++side) {
+          Candidate again;
+          if(from(loop_stage ? 2 * st.first + side : st.first, again, pending)) {
+            score(again, loop_stage);
+            queue.push(std::move(again));
+          }
+        }
     }
   }
 
