@@ -74,8 +74,12 @@ bool write_flowlines_OBJ(std::ostream& os, const PolygonMesh& pm, const std::vec
   for(std::size_t i = 0; i < flowlines.size(); ++i) {
     const auto& f = flowlines[i];
     const auto c = strand_colour(f.strand);
-    os << "o flowline_" << i << "\n# strand " << (f.strand == std::size_t(-1) ? -1.0 : double(f.strand))
-       << " closed " << (f.closed ? 1 : 0) << "\n";
+    os << "o flowline_" << i << "\n# strand ";
+    if(f.strand == std::size_t(-1))
+      os << "none";
+    else
+      os << f.strand;
+    os << " closed " << (f.closed ? 1 : 0) << "\n";
     for(auto v : f.vertices) {
       const auto& p = get(vpm, v);
       os << "v " << CGAL::to_double(p.x()) << ' ' << CGAL::to_double(p.y()) << ' ' << CGAL::to_double(p.z()) << ' '
