@@ -14,5 +14,7 @@
 #include <CGAL/FlowRep/descriptiveness.h>
 #include <CGAL/FlowRep/detect_trim_curves.h>
 #include <CGAL/FlowRep/flowline_costs.h>
+#include <CGAL/FlowRep/extract_flowlines.h>
+#include <CGAL/FlowRep/IO/write_flowlines.h>
 
 #endif // CGAL_FLOWREP_H
