@@ -19,6 +19,7 @@ endfunction()
 
 flowrep_add_test(test_package test_package.cpp)
 flowrep_add_test(test_mesh_context test_mesh_context.cpp)
+flowrep_add_test(test_network_optimizer test_network_optimizer.cpp)
 
 if(FLOWREP_BUILD_BENCHMARKS)
   add_subdirectory(benchmark)

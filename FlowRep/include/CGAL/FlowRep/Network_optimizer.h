@@ -1,0 +1,497 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
+// Copyright (c) 2026 The FlowRep developers.
+#ifndef CGAL_FLOWREP_NETWORK_OPTIMIZER_H
+#define CGAL_FLOWREP_NETWORK_OPTIMIZER_H
+
+/// \file Network_optimizer.h
+/// \ingroup PkgFlowRepRef
+/// Stages 8–9 of the pipeline (DESIGN §2): the dense descriptive network by
+/// refinement and shortening (thesis §7.1), then composite flowlines, greedy
+/// simplification, local optimisation, the parallel-pair clean-up and the final
+/// shortening (§7.2, Algorithm 2).
+
+#include <CGAL/FlowRep/Curve_network.h>
+#include <CGAL/FlowRep/Mesh_context.h>
+#include <CGAL/FlowRep/Network_optimizer_options.h>
+#include <CGAL/FlowRep/Network_optimizer_traits.h>
+#include <CGAL/FlowRep/internal/Optimizer_network_state.h>
+
+#include <algorithm>
+#include <chrono>
+#include <cmath>
+#include <cstddef>
+#include <limits>
+#include <map>
+#include <queue>
+#include <set>
+#include <utility>
+#include <vector>
+
+namespace CGAL {
+namespace FlowRep {
+
+/*!
+  \ingroup PkgFlowRepRef
+
+  Computes a compact descriptive curve network (thesis Eq. 4.1: minimise
+  E_N = Σ_f cost(f) subject to max_c d_c < d_max) from the trim curves and the
+  reliable flowlines of a mesh, by the mixed top-down / bottom-up strategy of
+  thesis chapter 7 (Algorithm 2):
+
+  1. `initialize()`: the network holds the trim curves; every region gets its d_c (§7.1.1).
+  2. `refine()`: for every uncovered region (d_c >= d_max) all candidate
+     flowlines that span it are added, shortened (§7.1.2, §7.1.3); when no
+     candidate splits a region (a whole torus), every candidate that crosses it
+     from boundary to boundary or cuts a handle is added (DESIGN §3.11).
+     Repeats until every region is covered or nothing can be added.
+  3. `simplify()`: composite flowlines (§7.2.2) and a max-priority queue on the
+     traits cost; the highest-cost flowline whose removal (plus the shortening of
+     the ends it leaves dangling or at valence 2) keeps every region below d_max
+     is removed (§7.2.1), until nothing can be removed.
+  4. `optimize_locally()`: swap a flowline for its left / right neighbour in the
+     same strand when that lowers E_N and keeps the constraint (§7.2.3).
+  5. `clean_up_parallel_pairs()`: of two network flowlines closer than 2 h,
+     remove the one whose removal raises d_c least, if by less than 20 % (§7.2.3).
+  6. `shorten_final()`: move ends from valence 1 / 2 joints to T-junctions, and
+     from flowline–flowline T-junctions to flowline–trim ones, when that keeps
+     the constraint (§7.2.3).
+
+  `run()` does all six. Every phase terminates (iteration caps in the options);
+  regions that stay at or above d_max are listed in the report with the reason.
+
+  The network is edited through the `Curve_network` given to the constructor;
+  the optimizer keeps the candidate flowlines (also the probes of d_c,
+  DESIGN §3.8) and its own bookkeeping of which curve came from which candidate.
+
+  \tparam PolygonMesh a model of `FaceListGraph`.
+  \tparam OptimizerTraits a model of `NetworkOptimizerTraits`;
+          default `Descriptive_network_traits`.
+  \tparam VertexPointMap, GeomTraits as in `Mesh_context`.
+*/
+template <class PolygonMesh,
+          class OptimizerTraits = Descriptive_network_traits,
+          class VertexPointMap = CGAL::Default,
+          class GeomTraits = CGAL::Default>
+class Network_optimizer
+{
+  using State = internal::Optimizer_network_state<PolygonMesh, VertexPointMap, GeomTraits>;
+
+public:
+  /// \name Types
+  /// @{
+  using Context = Mesh_context<PolygonMesh, VertexPointMap, GeomTraits>;  ///< mesh data
+  using Network = typename State::Network;                                ///< the edited network
+  using Traits = OptimizerTraits;                                          ///< cost model
+  using vertex_descriptor = typename State::vertex_descriptor;
+  using Vertex_path = std::vector<vertex_descriptor>; ///< an edge path as its vertices
+  using Measures_base = typename State::Path_measures;
+
+  /*!
+    What a `NetworkOptimizerTraits` model sees of one network flowline (or of a
+    composite flowline): its measures, computed lazily. See the concept page.
+  */
+  class Flowline_measures
+  {
+  public:
+    /// p_f, Eq. 5.5, degrees (endiness 0 at ends interior to a composite).
+    double projectivity() const { return m_state->projectivity(m_members); }
+    /// d_f = 360 − D(f), Eq. 5.6, degrees.
+    double dominance() const { return 360.0 - dominance_error(); }
+    /// D(f): largest restricted d_c of the regions removing f creates, degrees.
+    double dominance_error() const
+    {
+      if(!m_has_dominance) {
+        m_dominance_error = m_state->dominance_error(m_members);
+        m_has_dominance = true;
+      }
+      return m_dominance_error;
+    }
+    /// Length in mesh units.
+    double length() const { return m_state->length(m_members); }
+    /// Vertices of the edge path.
+    std::size_t number_of_vertices() const { return m_state->number_of_vertices(m_members); }
+    /// `true` for a closed loop.
+    bool is_closed() const { return m_state->is_closed_chain(m_members); }
+    /// `true` for a composite of several network curves.
+    bool is_composite() const { return m_members.size() > 1; }
+    /// d_max, degrees.
+    double d_max() const { return m_state->options().d_max; }
+
+    /// \cond SKIP_IN_MANUAL
+    Flowline_measures(State& s, std::vector<std::size_t> members) : m_state(&s), m_members(std::move(members)) {}
+    /// \endcond
+
+  private:
+    State* m_state;
+    std::vector<std::size_t> m_members;
+    mutable bool m_has_dominance = false;
+    mutable double m_dominance_error = 0;
+  };
+  /// @}
+
+  /*!
+    Prepares the optimizer. `network` must be empty or hold only curves the
+    caller wants kept fixed (they are treated like trim curves); it is edited in
+    place by the phases. `candidates` are the reliable flowlines (a range of
+    objects with members `vertices`, `closed` and `strand`, e.g.
+    `Flowline<PolygonMesh>`); they are copied.
+    \pre `ctx` and `network` outlive the optimizer.
+  */
+  template <class FlowlineRange>
+  Network_optimizer(const Context& ctx,
+                    Network& network,
+                    const FlowlineRange& candidates,
+                    const Network_optimizer_options& options = Network_optimizer_options(),
+                    const OptimizerTraits& traits = OptimizerTraits())
+      : m_state(ctx, network, options), m_traits(traits)
+  {
+    for(const auto& f : candidates)
+      m_state.add_candidate(f.vertices, f.closed, int(f.strand));
+    m_state.finish_candidates();
+  }
+
+  /// The options.
+  const Network_optimizer_options& options() const { return m_state.options(); }
+  /// The network being optimized.
+  const Network& network() const { return m_state.network(); }
+  /// What happened so far.
+  const Network_optimizer_report& report() const { return m_report; }
+
+  /*!
+    §7.1.1: adds the trim curves (a range of objects with members `vertices` and
+    `closed`, e.g. `Trim_curve<PolygonMesh>`) and evaluates every region.
+  */
+  template <class TrimRange>
+  void initialize(const TrimRange& trims)
+  {
+    const auto t0 = clock();
+    for(const auto& t : trims)
+      m_state.add_trim(Vertex_path(t.vertices.begin(), t.vertices.end()), bool(t.closed));
+    end_phase(Optimizer_phase::INITIALIZATION, t0);
+  }
+
+  /// §7.1.2–7.1.3: builds the dense descriptive network. Always terminates.
+  void refine()
+  {
+    const auto t0 = clock();
+    const Network_optimizer_options& op = options();
+    std::size_t round = 0;
+    for(; round < op.max_refinement_rounds; ++round) {
+      const std::vector<std::size_t> uncovered = m_state.uncovered_regions();
+      if(uncovered.empty())
+        break;
+      if(m_state.refine_once(uncovered) == 0)
+        break; // nothing left to add: those regions stay uncovered (reported)
+    }
+    m_report.refinement_rounds = round;
+    m_report.refinement_complete = m_state.uncovered_regions().empty();
+    m_report.dense_flowlines = m_state.number_of_flowlines();
+    end_phase(Optimizer_phase::REFINEMENT, t0);
+  }
+
+  /// §7.2.1–7.2.2: composites and greedy simplification by a max-priority queue.
+  void simplify()
+  {
+    const auto t0 = clock();
+    if(options().simplify)
+      run_simplification();
+    end_phase(Optimizer_phase::SIMPLIFICATION, t0);
+  }
+
+  /// §7.2.3: strand-neighbour swaps while E_N drops.
+  void optimize_locally()
+  {
+    const auto t0 = clock();
+    if(options().local_optimization)
+      run_local_optimization();
+    end_phase(Optimizer_phase::LOCAL_OPTIMIZATION, t0);
+  }
+
+  /// §7.2.3: the parallel-pair clean-up.
+  void clean_up_parallel_pairs()
+  {
+    const auto t0 = clock();
+    if(options().parallel_pair_cleanup)
+      run_parallel_cleanup();
+    end_phase(Optimizer_phase::PARALLEL_PAIR_CLEANUP, t0);
+  }
+
+  /// §7.2.3: the final shortening pass; then fills the report's region notes.
+  void shorten_final()
+  {
+    const auto t0 = clock();
+    if(options().final_shortening)
+      m_report.final_shortenings += m_state.shorten_ends_toward_trims();
+    fill_region_notes();
+    end_phase(Optimizer_phase::FINAL_SHORTENING, t0);
+  }
+
+  /// Runs all phases (thesis Algorithm 2) and returns the report.
+  template <class TrimRange>
+  const Network_optimizer_report& run(const TrimRange& trims)
+  {
+    initialize(trims);
+    refine();
+    simplify();
+    optimize_locally();
+    clean_up_parallel_pairs();
+    shorten_final();
+    return m_report;
+  }
+
+  /// E_N = Σ cost(f) over the flowlines of the current network (Eq. 4.1), degrees.
+  double energy()
+  {
+    double e = 0;
+    for(std::size_t w : m_state.flowline_ids())
+      e += cost({w});
+    return e;
+  }
+
+  /// The traits cost of network flowline curve `w` (an index of the optimizer's bookkeeping).
+  double cost(const std::vector<std::size_t>& members)
+  {
+    Flowline_measures m(m_state, members);
+    return m_traits.cost(m);
+  }
+
+  /// The optimizer's state, for tests and tools (read-only).
+  const State& state() const { return m_state; }
+
+private:
+  using Clock = std::chrono::steady_clock;
+  static Clock::time_point clock() { return Clock::now(); }
+
+  void end_phase(Optimizer_phase p, Clock::time_point t0)
+  {
+    Optimizer_phase_statistics s;
+    s.phase = p;
+    s.flowlines = m_state.number_of_flowlines();
+    s.trim_curves = m_state.number_of_trims();
+    s.regions = m_state.number_of_regions();
+    s.max_region_error = m_state.max_region_error();
+    if(options().compute_energy)
+      s.energy = energy();
+    s.seconds = std::chrono::duration<double>(clock() - t0).count();
+    m_report.phases.push_back(s);
+    if(options().progress)
+      options().progress(s);
+  }
+
+  // ------------------------------------------------------------ §7.2.1–7.2.2
+  struct Item
+  {
+    std::vector<std::size_t> members; // working-curve ids (one, or a composite chain)
+    double cost = 0;
+    bool stale = true;
+    bool queued = false;
+    bool dead = false;
+  };
+
+  void run_simplification()
+  {
+    std::vector<Item> items;
+    std::map<std::vector<std::size_t>, std::size_t> item_of;
+    using Entry = std::pair<double, std::size_t>;
+    std::priority_queue<Entry> queue; // max cost first (§7.2.1)
+
+    auto ensure_item = [&](std::vector<std::size_t> members) {
+      std::vector<std::size_t> key = members;
+      std::sort(key.begin(), key.end());
+      auto it = item_of.find(key);
+      if(it != item_of.end())
+        return it->second;
+      Item item;
+      item.members = std::move(members);
+      items.push_back(item);
+      item_of.emplace(key, items.size() - 1);
+      return items.size() - 1;
+    };
+    auto push = [&](std::size_t i) {
+      Item& it = items[i];
+      if(it.dead || it.queued)
+        return;
+      if(it.stale) {
+        it.cost = cost(it.members);
+        it.stale = false;
+      }
+      it.queued = true;
+      queue.push(Entry(it.cost, i));
+    };
+    auto rebuild_composites = [&]() {
+      for(Item& it : items)
+        if(!it.dead)
+          for(std::size_t w : it.members)
+            if(!m_state.is_alive_flowline(w)) {
+              it.dead = true;
+              break;
+            }
+      m_state.build_composites();
+      std::vector<std::size_t> fresh;
+      for(std::size_t w : m_state.flowline_ids())
+        fresh.push_back(ensure_item({w}));
+      if(options().use_composites)
+        for(const std::vector<std::size_t>& chain : m_state.composites())
+          fresh.push_back(ensure_item(chain));
+      // composites that no longer exist are dead
+      std::set<std::vector<std::size_t>> current;
+      for(const std::vector<std::size_t>& chain : m_state.composites()) {
+        std::vector<std::size_t> k = chain;
+        std::sort(k.begin(), k.end());
+        current.insert(k);
+      }
+      for(auto& kv : item_of)
+        if(kv.first.size() > 1 && !current.count(kv.first))
+          items[kv.second].dead = true;
+      return fresh;
+    };
+
+    if(options().use_composites)
+      m_state.set_composites_enabled(true);
+    for(std::size_t i : rebuild_composites())
+      push(i);
+    m_report.composites = m_state.composites().size();
+
+    const std::size_t max_pops =
+        (items.size() + 1) * (std::max<std::size_t>)(1, options().max_queue_pops_per_flowline);
+    std::size_t pops = 0;
+    while(!queue.empty() && pops < max_pops) {
+      ++pops;
+      const std::size_t i = queue.top().second;
+      queue.pop();
+      Item& it = items[i];
+      it.queued = false;
+      if(it.dead)
+        continue;
+      if(it.stale) { // lazy update: re-evaluate and put back
+        push(i);
+        continue;
+      }
+      // §7.2.1: remove if every region stays below d_max (and the traits agree)
+      Flowline_measures m(m_state, it.members);
+      if(!internal::traits_allow_removal(m_traits, m)) {
+        ++m_report.rejected_removals;
+        continue;
+      }
+      std::vector<std::size_t> neighbours;
+      if(!m_state.try_remove(it.members, &neighbours)) {
+        ++m_report.rejected_removals;
+        continue;
+      }
+      ++m_report.removals;
+      it.dead = true;
+      const std::vector<std::size_t> fresh = rebuild_composites();
+      // neighbours' costs (and merged regions' d_c, cached by content) change
+      std::set<std::size_t> touched(neighbours.begin(), neighbours.end());
+      for(std::size_t j = 0; j < items.size(); ++j) {
+        Item& o = items[j];
+        if(o.dead)
+          continue;
+        bool hit = false;
+        for(std::size_t w : o.members)
+          hit = hit || touched.count(w) != 0;
+        if(hit) {
+          o.stale = true;
+          if(!o.queued)
+            push(j);
+        }
+      }
+      for(std::size_t j : fresh)
+        push(j);
+    }
+  }
+
+  // ------------------------------------------------------------ §7.2.3 swaps
+  void run_local_optimization()
+  {
+    const double tol = options().energy_tolerance;
+    for(std::size_t pass = 0; pass < options().max_local_optimization_passes; ++pass) {
+      std::size_t swaps = 0;
+      for(std::size_t w : m_state.flowline_ids()) {
+        if(!m_state.is_alive_flowline(w))
+          continue;
+        for(std::size_t cand : m_state.strand_neighbours(w)) {
+          if(!m_state.is_alive_flowline(w))
+            break;
+          const double before = cost({w});
+          std::size_t added = 0;
+          if(!m_state.begin_swap(w, cand, &added))
+            continue; // the swapped network violates d_max or leaves bad ends
+          const double after = cost({added});
+          if(after < before - tol) {
+            m_state.commit();
+            ++swaps;
+            w = added;
+          } else {
+            m_state.rollback();
+          }
+        }
+      }
+      m_report.swaps += swaps;
+      if(swaps == 0)
+        break;
+    }
+  }
+
+  // ------------------------------------------------------------ §7.2.3 pairs
+  void run_parallel_cleanup()
+  {
+    const double tol = options().parallel_pair_tolerance;
+    bool changed = true;
+    std::size_t guard = 0;
+    while(changed && guard++ < 4 * (m_state.number_of_flowlines() + 1)) {
+      changed = false;
+      for(const auto& pr : m_state.parallel_pairs()) {
+        if(!m_state.is_alive_flowline(pr.first) || !m_state.is_alive_flowline(pr.second))
+          continue;
+        // pick the one whose removal increases the error least
+        double best_increase = std::numeric_limits<double>::infinity();
+        std::size_t best = pr.first;
+        for(std::size_t w : {pr.first, pr.second}) {
+          double before = 0, after = 0;
+          if(!m_state.evaluate_removal(w, &before, &after))
+            continue; // leaves an end that shortening cannot fix
+          const double inc = before > 0 ? (after - before) / before : (after > 0 ? 1e9 : 0);
+          if(inc < best_increase) {
+            best_increase = inc;
+            best = w;
+          }
+        }
+        if(best_increase < tol) {
+          std::vector<std::size_t> faces;
+          if(m_state.remove_relaxed(best, (1.0 + tol), &faces)) {
+            ++m_report.parallel_removals;
+            m_report.parallel_cleanup_faces.insert(m_report.parallel_cleanup_faces.end(), faces.begin(),
+                                                   faces.end());
+            changed = true;
+            break;
+          }
+        }
+      }
+    }
+  }
+
+  void fill_region_notes()
+  {
+    m_report.regions_above_threshold.clear();
+    std::set<std::size_t> parallel_regions;
+    for(std::size_t f : m_report.parallel_cleanup_faces)
+      parallel_regions.insert(m_state.region_of_face_index(f));
+    for(const auto& note : m_state.regions_above(options().d_max)) {
+      Optimizer_region_note n = note;
+      n.reason = parallel_regions.count(m_state.region_of_face_index(n.representative_face))
+                     ? "parallel-pair clean-up"
+                     : "no flowline left to add";
+      m_report.regions_above_threshold.push_back(n);
+    }
+  }
+
+  State m_state;
+  OptimizerTraits m_traits;
+  Network_optimizer_report m_report;
+};
+
+} // namespace FlowRep
+} // namespace CGAL
+
+#endif // CGAL_FLOWREP_NETWORK_OPTIMIZER_H

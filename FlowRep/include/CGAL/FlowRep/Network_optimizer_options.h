@@ -1,0 +1,159 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
+// Copyright (c) 2026 The FlowRep developers.
+#ifndef CGAL_FLOWREP_NETWORK_OPTIMIZER_OPTIONS_H
+#define CGAL_FLOWREP_NETWORK_OPTIMIZER_OPTIONS_H
+
+/// \file Network_optimizer_options.h
+/// \ingroup PkgFlowRepRef
+/// Options and report of `Network_optimizer` (stages 8–9, thesis chapter 7).
+
+#include <cstddef>
+#include <functional>
+#include <string>
+#include <vector>
+
+namespace CGAL {
+namespace FlowRep {
+
+/*!
+  \ingroup PkgFlowRepRef
+  The phases of `Network_optimizer`, in the order `Network_optimizer::run()`
+  executes them (thesis Algorithm 2).
+*/
+enum class Optimizer_phase
+{
+  INITIALIZATION,        ///< network = trim curves (§7.1.1)
+  REFINEMENT,            ///< dense network: spanning flowlines, shortened (§7.1.2, §7.1.3)
+  SIMPLIFICATION,        ///< composites + greedy removal by a max-priority queue (§7.2.1, §7.2.2)
+  LOCAL_OPTIMIZATION,    ///< strand-neighbour swaps while E_N drops (§7.2.3)
+  PARALLEL_PAIR_CLEANUP, ///< close parallel pairs: remove one if d_c rises < 20 % (§7.2.3)
+  FINAL_SHORTENING       ///< last shortening pass (§7.2.3)
+};
+
+/// \ingroup PkgFlowRepRef
+/// Human-readable name of a phase ("initialization", "refinement", ...).
+inline const char* phase_name(Optimizer_phase p)
+{
+  switch(p) {
+  case Optimizer_phase::INITIALIZATION: return "initialization";
+  case Optimizer_phase::REFINEMENT: return "refinement";
+  case Optimizer_phase::SIMPLIFICATION: return "simplification";
+  case Optimizer_phase::LOCAL_OPTIMIZATION: return "local_optimization";
+  case Optimizer_phase::PARALLEL_PAIR_CLEANUP: return "parallel_pair_cleanup";
+  case Optimizer_phase::FINAL_SHORTENING: return "final_shortening";
+  }
+  return "unknown";
+}
+
+/*!
+  \ingroup PkgFlowRepRef
+  State of the network after one phase (the `--verbose` diagnostics of issue 7).
+*/
+struct Optimizer_phase_statistics
+{
+  Optimizer_phase phase = Optimizer_phase::INITIALIZATION; ///< which phase just ended
+  std::size_t flowlines = 0;      ///< flowline curves in the network
+  std::size_t trim_curves = 0;    ///< trim curves in the network
+  std::size_t regions = 0;        ///< regions (cycles)
+  double max_region_error = 0;    ///< max d_c over all regions, degrees
+  double energy = 0;              ///< E_N = Σ cost(f) over the network flowlines (Eq. 4.1), degrees; 0 if not computed
+  double seconds = 0;             ///< wall-clock time of the phase
+};
+
+/*!
+  \ingroup PkgFlowRepRef
+  Options of `Network_optimizer`. Angles in degrees, distances in mean edge
+  lengths h (`Mesh_context::mean_edge_length()`).
+*/
+struct Network_optimizer_options
+{
+  /// d_max, the descriptiveness threshold: every region must end with d_c < d_max
+  /// (Eq. 4.1). Degrees; default 20 (thesis §9.2; 10–30 useful).
+  double d_max = 20.0;
+
+  /// Refinement rounds at most (§7.1.2). Each round adds at least one candidate
+  /// flowline, so the refinement always terminates; this only bounds the time. Default 64.
+  std::size_t max_refinement_rounds = 64;
+
+  /// Run the simplification (§7.2.1, §7.2.2). Default `true`.
+  bool simplify = true;
+  /// Form composite flowlines before simplifying (§7.2.2). Default `true`.
+  bool use_composites = true;
+  /// Two flowline ends at the same vertex are compatible (composite, or joined at a
+  /// valence-2 joint) when the angle between their tangents, taken pointing away
+  /// from the vertex, is above this. Degrees; default 90 ("obtuse", §7.2.2).
+  double composite_min_angle = 90.0;
+  /// Arc length over which end tangents are averaged. Mean edge lengths; default 5 (§6.2.1).
+  double tangent_length = 5.0;
+  /// Bound on priority-queue pops per flowline in the simplification (stale
+  /// re-evaluations included); guarantees termination. Default 16.
+  std::size_t max_queue_pops_per_flowline = 16;
+
+  /// Run the local optimisation (§7.2.3). Default `true`.
+  bool local_optimization = true;
+  /// Full passes of local optimisation at most; a pass that swaps nothing ends it. Default 8.
+  std::size_t max_local_optimization_passes = 8;
+  /// A swap must lower E_N by more than this (degrees) to be accepted. Default 1e-6.
+  double energy_tolerance = 1e-6;
+
+  /// Run the parallel-pair clean-up (§7.2.3). Default `true`.
+  bool parallel_pair_cleanup = true;
+  /// Two network flowlines are a close parallel pair when at least half of the
+  /// vertices of the shorter one lie within this distance of the other. Mean edge
+  /// lengths; default 2 (§7.2.3).
+  double parallel_pair_distance = 2.0;
+  /// A flowline of such a pair is removed when max d_c of the affected regions
+  /// grows by less than this fraction. Default 0.2 (20 %, §7.2.3).
+  double parallel_pair_tolerance = 0.2;
+
+  /// Run the final shortening pass (§7.2.3). Default `true`.
+  bool final_shortening = true;
+
+  /// Compute E_N after each phase for the statistics (costs one tentative removal per
+  /// flowline when the traits use dominance). Default `true`.
+  bool compute_energy = true;
+
+  /// Called after each phase with its statistics (e.g. for `--verbose`). Default: none.
+  std::function<void(const Optimizer_phase_statistics&)> progress;
+};
+
+/*!
+  \ingroup PkgFlowRepRef
+  One region of the final network whose d_c is not below d_max, and why.
+*/
+struct Optimizer_region_note
+{
+  std::size_t representative_face = 0; ///< index of one face of the region (`Mesh_context::index(f)`)
+  std::size_t faces = 0;               ///< face count of the region
+  double error = 0;                    ///< its d_c, degrees
+  std::string reason;                  ///< "no flowline left to add" or "parallel-pair clean-up"
+};
+
+/*!
+  \ingroup PkgFlowRepRef
+  What `Network_optimizer` did: per-phase statistics and the diagnostics of
+  issue 7.
+*/
+struct Network_optimizer_report
+{
+  std::vector<Optimizer_phase_statistics> phases; ///< one entry per phase that ran
+  std::size_t refinement_rounds = 0;              ///< rounds the refinement took
+  bool refinement_complete = true;                ///< `false` if some region stayed uncovered after refinement
+  std::size_t dense_flowlines = 0;                ///< flowlines in the dense (refined) network
+  std::size_t composites = 0;                     ///< composite flowlines formed before the simplification
+  std::size_t removals = 0;                       ///< flowlines (or composites) removed by the simplification
+  std::size_t rejected_removals = 0;              ///< removal attempts undone because they violated d_max
+  std::size_t swaps = 0;                          ///< accepted local-optimisation swaps
+  std::size_t parallel_removals = 0;              ///< flowlines removed by the parallel-pair clean-up
+  std::size_t final_shortenings = 0;              ///< ends moved by the final shortening
+  /// Regions of the final network with d_c >= d_max, each with its reason.
+  std::vector<Optimizer_region_note> regions_above_threshold;
+  /// Representative faces of the regions the parallel-pair clean-up merged (they may reach
+  /// (1 + tolerance) · d_max); map them with `Curve_network::region_of()`.
+  std::vector<std::size_t> parallel_cleanup_faces;
+};
+
+} // namespace FlowRep
+} // namespace CGAL
+
+#endif // CGAL_FLOWREP_NETWORK_OPTIMIZER_OPTIONS_H

@@ -1,0 +1,1284 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
+// Copyright (c) 2026 The FlowRep developers.
+#ifndef CGAL_FLOWREP_INTERNAL_OPTIMIZER_NETWORK_STATE_H
+#define CGAL_FLOWREP_INTERNAL_OPTIMIZER_NETWORK_STATE_H
+
+/// \file internal/Optimizer_network_state.h
+/// The network editing machinery of `Network_optimizer`: stable working ids over
+/// `Curve_network` curve ids, undoable edit transactions, the d_c cache, the
+/// shortening rules of §7.1.3 / §7.2.1 / §7.2.3, composite chains (§7.2.2),
+/// strand neighbours and parallel pairs (§7.2.3). Not part of the API.
+
+#include <CGAL/FlowRep/Curve_network.h>
+#include <CGAL/FlowRep/Mesh_context.h>
+#include <CGAL/FlowRep/Network_optimizer_options.h>
+#include <CGAL/FlowRep/internal/optimizer_measures.h>
+
+#include <CGAL/boost/graph/helpers.h>
+#include <CGAL/boost/graph/iterator.h>
+
+#include <algorithm>
+#include <array>
+#include <tuple>
+#include <cmath>
+#include <cstddef>
+#include <cstdint>
+#include <limits>
+#include <map>
+#include <set>
+#include <unordered_map>
+#include <utility>
+#include <vector>
+
+namespace CGAL {
+namespace FlowRep {
+namespace internal {
+
+template <class PolygonMesh, class VertexPointMap, class GeomTraits>
+class Optimizer_network_state
+{
+  using GT = boost::graph_traits<PolygonMesh>;
+
+public:
+  using Context = Mesh_context<PolygonMesh, VertexPointMap, GeomTraits>;
+  using Network = Curve_network<PolygonMesh, VertexPointMap, GeomTraits>;
+  using Measures = Optimizer_measures<PolygonMesh, VertexPointMap, GeomTraits>;
+  using vertex_descriptor = typename GT::vertex_descriptor;
+  using halfedge_descriptor = typename GT::halfedge_descriptor;
+  using edge_descriptor = typename GT::edge_descriptor;
+  using face_descriptor = typename GT::face_descriptor;
+  using Path = std::vector<vertex_descriptor>;
+  using Path_measures = Measures;
+  static constexpr std::size_t npos = std::size_t(-1);
+
+  struct Candidate
+  {
+    Path vertices;
+    bool closed = false;
+    int strand = -1;
+  };
+
+  Optimizer_network_state(const Context& ctx, Network& network, const Network_optimizer_options& options)
+      : m_ctx(ctx), m_mesh(ctx.mesh()), m_net(network), m_options(options),
+        m_h(double(ctx.mean_edge_length())),
+        m_edge_candidate(ctx.number_of_edges(), npos),
+        m_face_mask(ctx.number_of_faces(), 0),
+        m_face_stamp(ctx.number_of_faces(), 0),
+        m_faces(ctx.number_of_faces()),
+        m_measures(ctx, network, m_options)
+  {
+    for(face_descriptor f : faces(m_mesh))
+      m_faces[ctx.index(f)] = f;
+    // curves already in the network are kept fixed (treated like trims)
+    for(std::size_t id : m_net.curve_ids())
+      register_existing(id);
+  }
+
+  const Network_optimizer_options& options() const { return m_options; }
+  const Network& network() const { return m_net; }
+  const Context& context() const { return m_ctx; }
+
+  // ------------------------------------------------------------------ input
+  template <class Range>
+  void add_candidate(const Range& vertices, bool closed, int strand)
+  {
+    Candidate c;
+    c.vertices.assign(vertices.begin(), vertices.end());
+    c.closed = closed;
+    if(c.closed && c.vertices.size() > 1 && c.vertices.front() == c.vertices.back())
+      c.vertices.pop_back();
+    c.strand = strand;
+    if(c.vertices.size() < (c.closed ? 3u : 2u))
+      return;
+    m_candidates.push_back(std::move(c));
+  }
+
+  void finish_candidates()
+  {
+    m_candidate_curve.assign(m_candidates.size(), npos);
+    m_candidate_tried.assign(m_candidates.size(), 0);
+    for(std::size_t c = 0; c < m_candidates.size(); ++c) {
+      const Candidate& cand = m_candidates[c];
+      for(std::size_t i = 0; i + 1 < cand.vertices.size() + (cand.closed ? 1 : 0); ++i) {
+        const auto hb = halfedge(cand.vertices[i], cand.vertices[(i + 1) % cand.vertices.size()], m_mesh);
+        if(hb.second)
+          m_edge_candidate[m_ctx.index(edge(hb.first, m_mesh))] = c;
+      }
+    }
+    std::vector<Path> probes;
+    std::vector<bool> closed;
+    std::vector<int> strands;
+    for(const Candidate& c : m_candidates) {
+      probes.push_back(c.vertices);
+      closed.push_back(c.closed);
+      strands.push_back(c.strand);
+    }
+    m_measures.set_probes(std::move(probes), std::move(closed), std::move(strands));
+  }
+
+  void add_trim(Path vertices, bool closed)
+  {
+    if(closed && vertices.size() > 1 && vertices.front() == vertices.back())
+      vertices.pop_back();
+    if(vertices.size() < (closed ? 3u : 2u))
+      return;
+    Network_curve<PolygonMesh> c;
+    c.kind = Curve_kind::TRIM;
+    c.vertices = std::move(vertices);
+    c.closed = closed;
+    Info info;
+    info.fixed = true;
+    add_curve(c, info);
+  }
+
+  // ------------------------------------------------------------------ curves
+  std::size_t number_of_flowlines() const { return flowline_ids().size(); }
+  std::size_t number_of_trims() const
+  {
+    std::size_t n = 0;
+    for(std::size_t w = 0; w < m_info.size(); ++w)
+      n += (m_info[w].alive && m_info[w].fixed) ? 1 : 0;
+    return n;
+  }
+  std::size_t number_of_regions() const { return m_net.number_of_regions(); }
+
+  /// Working ids of the live optimizable flowlines, increasing.
+  std::vector<std::size_t> flowline_ids() const
+  {
+    std::vector<std::size_t> ids;
+    for(std::size_t w = 0; w < m_info.size(); ++w)
+      if(m_info[w].alive && !m_info[w].fixed)
+        ids.push_back(w);
+    return ids;
+  }
+  bool is_alive_flowline(std::size_t w) const { return w < m_info.size() && m_info[w].alive && !m_info[w].fixed; }
+  const Network_curve<PolygonMesh>& curve(std::size_t w) const { return m_net.curve(m_info[w].net); }
+  std::size_t network_id(std::size_t w) const { return m_info[w].net; }
+  std::size_t working_id(std::size_t net_id) const { return m_working_of_net[net_id]; }
+  std::size_t candidate_of(std::size_t w) const { return m_info[w].candidate; }
+  const std::vector<Candidate>& candidates() const { return m_candidates; }
+
+  // ------------------------------------------------------------------ regions
+  double region_error(std::size_t r) { return m_measures.region_error(r); }
+
+  std::vector<std::size_t> uncovered_regions()
+  {
+    std::vector<std::size_t> out;
+    for(std::size_t r : m_net.region_ids())
+      if(!(region_error(r) < m_options.d_max))
+        out.push_back(r);
+    return out;
+  }
+
+  double max_region_error()
+  {
+    double m = 0;
+    for(std::size_t r : m_net.region_ids())
+      m = (std::max)(m, region_error(r));
+    return m;
+  }
+
+  std::size_t region_of_face_index(std::size_t fi) const { return m_net.region_of(m_faces[fi]); }
+
+  std::vector<Optimizer_region_note> regions_above(double limit)
+  {
+    std::vector<Optimizer_region_note> out;
+    for(std::size_t r : m_net.region_ids()) {
+      const double e = region_error(r);
+      if(e < limit)
+        continue;
+      Optimizer_region_note n;
+      n.representative_face = representative_face(r);
+      n.faces = m_net.faces_of_region(r).size();
+      n.error = e;
+      out.push_back(n);
+    }
+    return out;
+  }
+
+  // ------------------------------------------------------------ transactions
+  std::size_t mark() const { return m_log.size(); }
+
+  void rollback_to(std::size_t mk)
+  {
+    while(m_log.size() > mk) {
+      Op op = m_log.back();
+      m_log.pop_back();
+      m_logging_suspended = true;
+      switch(op.type) {
+      case Op::ADD: erase_curve(op.w); break;
+      case Op::REMOVE: restore_curve(op.w, op.curve); break;
+      case Op::SET: set_path(op.w, op.curve.vertices, op.curve.closed); break;
+      }
+      Info& info = m_info[op.w];
+      info.begin = op.info.begin;
+      info.end = op.info.end;
+      info.keep_first = op.info.keep_first;
+      info.keep_last = op.info.keep_last;
+      m_logging_suspended = false;
+    }
+  }
+
+  void commit()
+  {
+    if(m_open.empty())
+      return;
+    m_open.pop_back();
+    if(m_open.empty())
+      m_log.clear();
+  }
+  void rollback()
+  {
+    if(m_open.empty())
+      return;
+    const std::size_t mk = m_open.back();
+    m_open.pop_back();
+    rollback_to(mk);
+    if(m_open.empty())
+      m_log.clear();
+  }
+  void begin() { m_open.push_back(mark()); }
+
+  /// Regions touched by the edits since `mk` (faces beside changed edges).
+  std::vector<std::size_t> affected_regions(std::size_t mk) const
+  {
+    std::set<std::size_t> rs;
+    for(std::size_t i = mk; i < m_log.size(); ++i) {
+      const Op& op = m_log[i];
+      add_path_regions(op.curve.vertices, op.curve.closed, rs);
+      if(m_info[op.w].alive) {
+        const auto& c = m_net.curve(m_info[op.w].net);
+        add_path_regions(c.vertices, c.closed, rs);
+      }
+    }
+    rs.erase(Network::null_region);
+    return std::vector<std::size_t>(rs.begin(), rs.end());
+  }
+
+  double max_error_of(const std::vector<std::size_t>& regions)
+  {
+    double m = 0;
+    for(std::size_t r : regions)
+      m = (std::max)(m, region_error(r));
+    return m;
+  }
+
+  // ------------------------------------------------------------ refinement
+  /// One refinement round (§7.1.2): returns the number of candidates added.
+  std::size_t refine_once(const std::vector<std::size_t>& uncovered)
+  {
+    std::map<std::size_t, std::pair<std::size_t, std::size_t>> additions; // candidate -> section
+    for(std::size_t r : uncovered) {
+      set_mask(r, 1);
+      std::vector<std::size_t> cands = candidates_in_mask(r);
+      std::vector<std::pair<std::size_t, std::pair<std::size_t, std::size_t>>> splitters, crossers;
+      for(std::size_t c : cands) {
+        Span s = span_in_mask(c, r);
+        if(!s.crosses)
+          continue;
+        (s.splits ? splitters : crossers).push_back({c, {s.first, s.last}});
+      }
+      // DESIGN §3.11: no splitter -> everything that crosses or cuts a handle
+      const auto& chosen = splitters.empty() ? crossers : splitters;
+      for(const auto& cs : chosen) {
+        auto it = additions.find(cs.first);
+        if(it == additions.end())
+          additions.emplace(cs.first, cs.second);
+        else {
+          it->second.first = (std::min)(it->second.first, cs.second.first);
+          it->second.second = (std::max)(it->second.second, cs.second.second);
+        }
+      }
+      set_mask(r, 0);
+    }
+    std::vector<std::size_t> added;
+    for(const auto& a : additions) {
+      const std::size_t c = a.first;
+      m_candidate_tried[c] = 1;
+      const Candidate& cand = m_candidates[c];
+      Network_curve<PolygonMesh> nc;
+      nc.kind = Curve_kind::FLOWLINE;
+      nc.vertices = cand.vertices;
+      nc.closed = cand.closed;
+      nc.strand = cand.strand < 0 ? std::size_t(-1) : std::size_t(cand.strand);
+      Info info;
+      info.candidate = c;
+      info.begin = 0;
+      info.end = cand.vertices.size() - 1;
+      info.keep_first = a.second.first;
+      info.keep_last = a.second.second;
+      added.push_back(add_curve(nc, info));
+    }
+    // §7.1.3: shorten the excess ends; repeat while anything moves (only shrinks)
+    for(int pass = 0; pass < 8; ++pass) {
+      bool moved = false;
+      for(std::size_t w : added)
+        if(m_info[w].alive && !curve(w).closed)
+          moved = shorten_refined(w) || moved;
+      if(!moved)
+        break;
+    }
+    return added.size();
+  }
+
+  // ------------------------------------------------------------ simplification
+  /// Removes `members` and fixes the ends they leave; keeps it if every touched
+  /// region stays below d_max. Fills `neighbours` with working ids whose cost may change.
+  bool try_remove(const std::vector<std::size_t>& members, std::vector<std::size_t>* neighbours)
+  {
+    begin();
+    const std::size_t mk = m_open.back();
+    for(std::size_t w : members)
+      if(m_info[w].alive)
+        erase_curve(w);
+    if(!fix_bad_ends(mk)) {
+      rollback();
+      return false;
+    }
+    const std::vector<std::size_t> regions = affected_regions(mk);
+    if(!(max_error_of(regions) < m_options.d_max)) {
+      rollback();
+      return false;
+    }
+    if(neighbours != nullptr) {
+      *neighbours = curves_bounding(regions);
+      for(std::size_t i = mk; i < m_log.size(); ++i)
+        neighbours->push_back(m_log[i].w);
+    }
+    commit();
+    return true;
+  }
+
+  /// D(f) of §5.2.2 for the union of `members`: removes them tentatively.
+  double dominance_error(const std::vector<std::size_t>& members)
+  {
+    begin();
+    const std::size_t mk = m_open.back();
+    std::vector<Network_curve<PolygonMesh>> removed;
+    for(std::size_t w : members)
+      if(m_info[w].alive) {
+        removed.push_back(curve(w));
+        erase_curve(w);
+      }
+    double d = 0;
+    for(std::size_t r : affected_regions(mk))
+      d = (std::max)(d, m_measures.restricted_region_error(r, removed));
+    rollback();
+    return d;
+  }
+
+  double projectivity(const std::vector<std::size_t>& members)
+  {
+    bool closed = false;
+    std::vector<std::pair<std::size_t, int>> outer;
+    const Path p = chain_path(members, &closed, &outer);
+    double e = 0;
+    if(!closed)
+      for(const auto& end : outer)
+        e += endiness(end.first, end.second, members.size() > 1);
+    return m_measures.path_projectivity(p, closed) + e;
+  }
+
+  double length(const std::vector<std::size_t>& members) const
+  {
+    double l = 0;
+    for(std::size_t w : members) {
+      const auto& c = curve(w);
+      const std::size_t n = c.vertices.size();
+      for(std::size_t i = 0; i + 1 < n + (c.closed ? 1 : 0); ++i)
+        l += distance(c.vertices[i], c.vertices[(i + 1) % n]);
+    }
+    return l;
+  }
+  std::size_t number_of_vertices(const std::vector<std::size_t>& members) const
+  {
+    std::size_t n = 0;
+    for(std::size_t w : members)
+      n += curve(w).vertices.size();
+    return members.empty() ? 0 : n - (members.size() - 1);
+  }
+  bool is_closed_chain(const std::vector<std::size_t>& members) const
+  {
+    if(members.size() == 1)
+      return curve(members[0]).closed;
+    for(const Chain& ch : m_chains)
+      if(same_set(ch.members, members))
+        return ch.closed;
+    return false;
+  }
+
+  // ------------------------------------------------------------ composites
+  void set_composites_enabled(bool b) { m_composites_enabled = b; }
+
+  /// §7.2.2: chains of open flowlines meeting at shared ends with obtuse tangents.
+  void build_composites()
+  {
+    m_chains.clear();
+    for(Info& i : m_info)
+      i.interior_end[0] = i.interior_end[1] = false;
+    if(!m_composites_enabled)
+      return;
+    // ends grouped by vertex
+    std::map<std::size_t, std::vector<std::pair<std::size_t, int>>> ends;
+    for(std::size_t w : flowline_ids()) {
+      const auto& c = curve(w);
+      if(c.closed)
+        continue;
+      ends[m_ctx.index(c.vertices.front())].push_back({w, 0});
+      ends[m_ctx.index(c.vertices.back())].push_back({w, 1});
+    }
+    std::map<std::pair<std::size_t, int>, std::pair<std::size_t, int>> partner;
+    const double min_cos = std::cos(m_options.composite_min_angle * 3.14159265358979323846 / 180.0);
+    for(auto& kv : ends) {
+      auto& list = kv.second;
+      if(list.size() < 2)
+        continue;
+      std::vector<std::tuple<double, std::size_t, std::size_t>> pairs;
+      for(std::size_t a = 0; a < list.size(); ++a)
+        for(std::size_t b = a + 1; b < list.size(); ++b) {
+          if(list[a].first == list[b].first)
+            continue;
+          const double c = cosine(end_tangent(list[a].first, list[a].second),
+                                  end_tangent(list[b].first, list[b].second));
+          if(c < min_cos)
+            pairs.emplace_back(c, a, b);
+        }
+      std::sort(pairs.begin(), pairs.end());
+      std::vector<char> used(list.size(), 0);
+      for(const auto& p : pairs) {
+        const std::size_t a = std::get<1>(p), b = std::get<2>(p);
+        if(used[a] || used[b])
+          continue;
+        used[a] = used[b] = 1;
+        partner[list[a]] = list[b];
+        partner[list[b]] = list[a];
+      }
+    }
+    std::set<std::size_t> visited;
+    for(std::size_t w : flowline_ids()) {
+      if(curve(w).closed || visited.count(w))
+        continue;
+      // walk back to a chain start
+      std::size_t start = w;
+      int start_free_side = 0; // the side of `start` that is the chain's outer end
+      {
+        std::size_t cur = w;
+        int side = 0; // walk out of side 0
+        std::set<std::size_t> seen{cur};
+        while(true) {
+          auto it = partner.find({cur, side});
+          if(it == partner.end()) {
+            start = cur;
+            start_free_side = side;
+            break;
+          }
+          cur = it->second.first;
+          side = 1 - it->second.second;
+          if(!seen.insert(cur).second) { // a cycle
+            start = w;
+            start_free_side = 0;
+            break;
+          }
+        }
+      }
+      Chain ch;
+      std::size_t cur = start;
+      int in_side = start_free_side; // members are entered at in_side and left at 1-in_side
+      while(true) {
+        if(!visited.insert(cur).second) {
+          ch.closed = ch.members.size() > 1;
+          break;
+        }
+        ch.members.push_back(cur);
+        ch.reversed.push_back(in_side == 1);
+        auto it = partner.find({cur, 1 - in_side});
+        if(it == partner.end())
+          break;
+        cur = it->second.first;
+        in_side = it->second.second;
+      }
+      if(ch.members.size() > 1) {
+        for(std::size_t k = 0; k < ch.members.size(); ++k) {
+          const std::size_t m = ch.members[k];
+          for(int s = 0; s < 2; ++s)
+            if(partner.count({m, s}))
+              m_info[m].interior_end[s] = true;
+        }
+        m_chains.push_back(ch);
+      }
+    }
+  }
+
+  std::vector<std::vector<std::size_t>> composites() const
+  {
+    std::vector<std::vector<std::size_t>> out;
+    for(const Chain& c : m_chains)
+      out.push_back(c.members);
+    return out;
+  }
+
+  // ------------------------------------------------------------ local optimisation
+  /// The immediate left and right neighbours of `w` in its strand (§7.2.3):
+  /// candidates across quads from its edges, not in the network.
+  std::vector<std::size_t> strand_neighbours(std::size_t w) const
+  {
+    const auto& c = curve(w);
+    std::map<std::size_t, std::size_t> count[2];
+    const std::size_t n = c.vertices.size();
+    for(std::size_t i = 0; i + 1 < n + (c.closed ? 1 : 0); ++i) {
+      const auto hb = halfedge(c.vertices[i], c.vertices[(i + 1) % n], m_mesh);
+      if(!hb.second)
+        continue;
+      const halfedge_descriptor hs[2] = {hb.first, opposite(hb.first, m_mesh)};
+      for(int side = 0; side < 2; ++side) {
+        const halfedge_descriptor h = hs[side];
+        if(is_border(h, m_mesh) || CGAL::halfedges_around_face(h, m_mesh).size() != 4)
+          continue;
+        const std::size_t o = m_edge_candidate[m_ctx.index(edge(next(next(h, m_mesh), m_mesh), m_mesh))];
+        if(o == npos || o == m_info[w].candidate || m_candidate_curve[o] != npos)
+          continue;
+        if(int(c.strand) != m_candidates[o].strand && c.strand != std::size_t(-1))
+          continue;
+        ++count[side][o];
+      }
+    }
+    std::vector<std::size_t> out;
+    for(int side = 0; side < 2; ++side) {
+      std::size_t best = npos, bc = 0;
+      for(const auto& kv : count[side])
+        if(kv.second > bc) {
+          bc = kv.second;
+          best = kv.first;
+        }
+      if(best != npos && std::find(out.begin(), out.end(), best) == out.end())
+        out.push_back(best);
+    }
+    return out;
+  }
+
+  /// Opens a transaction replacing `w` by candidate `cand`; true (transaction left
+  /// open: commit() or rollback()) if the result keeps d_max and has no bad end.
+  bool begin_swap(std::size_t w, std::size_t cand, std::size_t* added)
+  {
+    begin();
+    const std::size_t mk = m_open.back();
+    const Candidate& cd = m_candidates[cand];
+    // protected section: the part of `cand` beside `w`
+    std::set<std::size_t> wv;
+    for(vertex_descriptor v : curve(w).vertices)
+      wv.insert(m_ctx.index(v));
+    std::size_t lo = npos, hi = 0;
+    for(std::size_t i = 0; i < cd.vertices.size(); ++i)
+      for(halfedge_descriptor h : CGAL::halfedges_around_target(cd.vertices[i], m_mesh))
+        if(wv.count(m_ctx.index(source(h, m_mesh)))) {
+          lo = (std::min)(lo, i);
+          hi = (std::max)(hi, i);
+        }
+    if(lo == npos || lo == hi) {
+      rollback();
+      return false;
+    }
+    erase_curve(w);
+    Network_curve<PolygonMesh> nc;
+    nc.kind = Curve_kind::FLOWLINE;
+    nc.vertices = cd.vertices;
+    nc.closed = cd.closed;
+    nc.strand = cd.strand < 0 ? std::size_t(-1) : std::size_t(cd.strand);
+    Info info;
+    info.candidate = cand;
+    info.begin = 0;
+    info.end = cd.vertices.size() - 1;
+    info.keep_first = lo;
+    info.keep_last = hi;
+    const std::size_t nw = add_curve(nc, info);
+    if(!cd.closed)
+      for(int pass = 0; pass < 4 && shorten_refined(nw); ++pass) {
+      }
+    if(!fix_bad_ends(mk) || !m_info[nw].alive ||
+       !(max_error_of(affected_regions(mk)) < m_options.d_max)) {
+      rollback();
+      return false;
+    }
+    *added = nw;
+    return true;
+  }
+
+  // ------------------------------------------------------------ parallel pairs
+  std::vector<std::pair<std::size_t, std::size_t>> parallel_pairs() const
+  {
+    const double d = m_options.parallel_pair_distance * m_h;
+    const double d2 = d * d;
+    std::vector<std::size_t> ids = flowline_ids();
+    std::vector<std::array<double, 6>> box;
+    for(std::size_t w : ids) {
+      std::array<double, 6> b = {1e300, 1e300, 1e300, -1e300, -1e300, -1e300};
+      for(vertex_descriptor v : curve(w).vertices) {
+        const auto p = m_ctx.point(v);
+        for(int k = 0; k < 3; ++k) {
+          b[k] = (std::min)(b[k], CGAL::to_double(p[k]) - d);
+          b[k + 3] = (std::max)(b[k + 3], CGAL::to_double(p[k]) + d);
+        }
+      }
+      box.push_back(b);
+    }
+    std::vector<std::pair<std::size_t, std::size_t>> out;
+    for(std::size_t a = 0; a < ids.size(); ++a)
+      for(std::size_t b = a + 1; b < ids.size(); ++b) {
+        bool overlap = true;
+        for(int k = 0; k < 3; ++k)
+          overlap = overlap && box[a][k] <= box[b][k + 3] && box[b][k] <= box[a][k + 3];
+        if(!overlap)
+          continue;
+        const Path& pa = curve(ids[a]).vertices;
+        const Path& pb = curve(ids[b]).vertices;
+        const Path& s = pa.size() <= pb.size() ? pa : pb;
+        const Path& l = pa.size() <= pb.size() ? pb : pa;
+        std::size_t close = 0;
+        for(vertex_descriptor v : s) {
+          double best = 1e300;
+          for(vertex_descriptor u : l)
+            best = (std::min)(best, squared_distance(v, u));
+          close += (best <= d2 && best > 0) ? 1 : 0;
+        }
+        if(2 * close >= s.size())
+          out.emplace_back(ids[a], ids[b]);
+      }
+    return out;
+  }
+
+  /// Error before / after removing `w` (with end fixing), without keeping the removal.
+  bool evaluate_removal(std::size_t w, double* before, double* after)
+  {
+    *before = max_error_of(regions_beside(w));
+    begin();
+    const std::size_t mk = m_open.back();
+    erase_curve(w);
+    const bool ok = fix_bad_ends(mk);
+    *after = ok ? max_error_of(affected_regions(mk)) : 0;
+    rollback();
+    return ok;
+  }
+
+  /// Removes `w` if the max error of the touched regions stays below `factor` × before.
+  bool remove_relaxed(std::size_t w, double factor, std::vector<std::size_t>* faces_out)
+  {
+    const double before = max_error_of(regions_beside(w));
+    begin();
+    const std::size_t mk = m_open.back();
+    erase_curve(w);
+    if(!fix_bad_ends(mk)) {
+      rollback();
+      return false;
+    }
+    const std::vector<std::size_t> regions = affected_regions(mk);
+    const double after = max_error_of(regions);
+    if(!(after < factor * before) && !(after < m_options.d_max)) {
+      rollback();
+      return false;
+    }
+    for(std::size_t r : regions)
+      faces_out->push_back(representative_face(r));
+    commit();
+    return true;
+  }
+
+  // ------------------------------------------------------------ final shortening
+  /// §7.2.3: bad ends to the nearest intersection; flowline–flowline T ends back to
+  /// the nearest trim crossing; each only if d_max still holds. Returns moves made.
+  std::size_t shorten_ends_toward_trims()
+  {
+    std::size_t moves = 0;
+    for(std::size_t w : flowline_ids())
+      for(int side = 0; side < 2; ++side) {
+        if(!m_info[w].alive || curve(w).closed)
+          break;
+        const Path& p = curve(w).vertices;
+        const std::size_t n = p.size();
+        const vertex_descriptor v = side == 0 ? p.front() : p.back();
+        if(m_net.trim_passes_through(v))
+          continue;
+        // nearest trim crossing from this end, inward
+        std::size_t cut = npos;
+        for(std::size_t k = 1; k + 1 < n; ++k) {
+          const std::size_t i = side == 0 ? k : n - 1 - k;
+          if(m_net.trim_passes_through(p[i])) {
+            cut = i;
+            break;
+          }
+        }
+        const bool bad = m_net.network_valence(v) <= 2;
+        if(cut == npos && !bad)
+          continue;
+        begin();
+        const std::size_t mk = m_open.back();
+        if(cut != npos) {
+          Path q = side == 0 ? Path(p.begin() + std::ptrdiff_t(cut), p.end())
+                             : Path(p.begin(), p.begin() + std::ptrdiff_t(cut) + 1);
+          set_path(w, q, false);
+        }
+        if(!fix_bad_ends(mk) || !(max_error_of(affected_regions(mk)) < m_options.d_max)) {
+          rollback();
+          continue;
+        }
+        const bool changed = m_log.size() > mk;
+        commit();
+        moves += changed ? 1 : 0;
+      }
+    return moves;
+  }
+
+private:
+  struct Info
+  {
+    bool alive = false;
+    bool fixed = false;                 // trim or pre-existing curve: never edited
+    std::size_t net = npos;             // current Curve_network id
+    std::size_t candidate = npos;       // source candidate flowline
+    std::size_t begin = 0, end = 0;     // current range in the candidate's vertices (open)
+    std::size_t keep_first = 0, keep_last = 0; // §7.1.3 protected (spanning) section
+    bool interior_end[2] = {false, false};     // §7.2.2 end interior to a composite
+  };
+  struct Op
+  {
+    enum Type { ADD, REMOVE, SET } type;
+    std::size_t w;
+    Network_curve<PolygonMesh> curve; // REMOVE: the removed curve; SET: the old path
+    Info info;
+  };
+  struct Chain
+  {
+    std::vector<std::size_t> members;
+    std::vector<bool> reversed;
+    bool closed = false;
+  };
+  struct Span
+  {
+    bool crosses = false; // has a boundary-to-boundary run (or a closed run) in the region
+    bool splits = false;  // its runs split the region (§7.1.2)
+    std::size_t first = 0, last = 0;
+  };
+
+  // --------------------------------------------------------- raw curve edits
+  void register_existing(std::size_t id)
+  {
+    Info info;
+    info.alive = true;
+    info.fixed = true;
+    info.net = id;
+    m_info.push_back(info);
+    set_working(id, m_info.size() - 1);
+  }
+
+  void set_working(std::size_t net, std::size_t w)
+  {
+    if(m_working_of_net.size() <= net)
+      m_working_of_net.resize(net + 1, npos);
+    m_working_of_net[net] = w;
+  }
+
+  std::size_t add_curve(const Network_curve<PolygonMesh>& c, Info info)
+  {
+    info.alive = true;
+    info.net = m_net.add_curve(c);
+    m_info.push_back(info);
+    const std::size_t w = m_info.size() - 1;
+    set_working(info.net, w);
+    if(info.candidate != npos)
+      m_candidate_curve[info.candidate] = w;
+    log(Op{Op::ADD, w, Network_curve<PolygonMesh>(), info});
+    return w;
+  }
+
+  void erase_curve(std::size_t w)
+  {
+    Info& info = m_info[w];
+    Network_curve<PolygonMesh> old = m_net.curve(info.net);
+    m_net.remove_curve(info.net);
+    info.alive = false;
+    if(info.candidate != npos && m_candidate_curve[info.candidate] == w)
+      m_candidate_curve[info.candidate] = npos;
+    log(Op{Op::REMOVE, w, std::move(old), info});
+  }
+
+  void restore_curve(std::size_t w, const Network_curve<PolygonMesh>& c)
+  {
+    Info& info = m_info[w];
+    info.net = m_net.add_curve(c);
+    info.alive = true;
+    set_working(info.net, w);
+    if(info.candidate != npos)
+      m_candidate_curve[info.candidate] = w;
+  }
+
+  void set_path(std::size_t w, const Path& p, bool closed)
+  {
+    Info& info = m_info[w];
+    Network_curve<PolygonMesh> old = m_net.curve(info.net);
+    const Info old_info = info;
+    // keep the candidate range in sync (open curves cut from their candidate)
+    if(info.candidate != npos && !closed && !old.closed && !p.empty()) {
+      const Path& cv = m_candidates[info.candidate].vertices;
+      for(std::size_t i = info.begin; i <= info.end && i < cv.size(); ++i)
+        if(cv[i] == p.front() && i + p.size() - 1 <= info.end && cv[i + p.size() - 1] == p.back()) {
+          const std::size_t b = i, e = i + p.size() - 1;
+          info.begin = b;
+          info.end = e;
+          break;
+        }
+    }
+    m_net.set_curve_vertices(info.net, p, closed);
+    log(Op{Op::SET, w, std::move(old), old_info});
+  }
+
+  void log(Op op)
+  {
+    if(!m_logging_suspended && !m_open.empty())
+      m_log.push_back(std::move(op));
+  }
+
+  // --------------------------------------------------------- shortening
+  /// §7.1.3 for a freshly added open flowline: each excess end is cut back to
+  /// the trim crossing nearest its current end, else kept if it ends on a
+  /// curve, else cut to the nearest curve crossing; never into the spanning section.
+  bool shorten_refined(std::size_t w)
+  {
+    Info& info = m_info[w];
+    if(info.candidate == npos)
+      return false;
+    const Path& cv = m_candidates[info.candidate].vertices;
+    const std::size_t b = cut_index(w, info.begin, info.keep_first, +1);
+    const std::size_t e = cut_index(w, info.end, info.keep_last, -1);
+    if(b == info.begin && e == info.end)
+      return false;
+    if(e <= b)
+      return false;
+    set_path(w, Path(cv.begin() + std::ptrdiff_t(b), cv.begin() + std::ptrdiff_t(e) + 1), false);
+    m_info[w].begin = b;
+    m_info[w].end = e;
+    return true;
+  }
+
+  std::size_t cut_index(std::size_t w, std::size_t from, std::size_t keep, int dir) const
+  {
+    const Path& cv = m_candidates[m_info[w].candidate].vertices;
+    if((dir > 0 && from >= keep) || (dir < 0 && from <= keep))
+      return from;
+    for(std::size_t i = from;; i = std::size_t(std::ptrdiff_t(i) + dir)) {
+      if(trim_at(cv[i], w))
+        return i;
+      if(i == keep)
+        break;
+    }
+    if(on_other_curve(cv[from], w))
+      return from;
+    for(std::size_t i = from;; i = std::size_t(std::ptrdiff_t(i) + dir)) {
+      if(on_other_curve(cv[i], w))
+        return i;
+      if(i == keep)
+        break;
+    }
+    return keep;
+  }
+
+  bool trim_at(vertex_descriptor v, std::size_t w) const
+  {
+    for(const auto& vi : m_net.visits(v))
+      if(m_working_of_net[vi.curve] != w && m_net.curve(vi.curve).kind == Curve_kind::TRIM)
+        return true;
+    return false;
+  }
+
+  bool on_other_curve(vertex_descriptor v, std::size_t w) const
+  {
+    for(const auto& vi : m_net.visits(v))
+      if(m_working_of_net[vi.curve] != w)
+        return true;
+    return false;
+  }
+
+  /// §7.2.1: after edits since `mk`, shorten every flowline end at a valence 1 or 2
+  /// joint back to its nearest network intersection (joining two compatible ends
+  /// at a valence-2 joint into one curve instead). False if a bad end remains.
+  bool fix_bad_ends(std::size_t mk)
+  {
+    const std::size_t cap = 4 * (m_info.size() + 4);
+    for(std::size_t it = 0; it < cap; ++it) {
+      // vertices touched since mk
+      std::set<vertex_descriptor> touched;
+      for(std::size_t i = mk; i < m_log.size(); ++i) {
+        for(vertex_descriptor v : m_log[i].curve.vertices)
+          touched.insert(v);
+        if(m_info[m_log[i].w].alive) {
+          const auto& c = curve(m_log[i].w);
+          if(!c.closed && !c.vertices.empty()) {
+            touched.insert(c.vertices.front());
+            touched.insert(c.vertices.back());
+          }
+        }
+      }
+      bool changed = false, bad = false;
+      for(vertex_descriptor v : touched) {
+        const std::size_t val = m_net.network_valence(v);
+        if(val == 0 || val >= 3)
+          continue;
+        // flowline ends at v
+        std::vector<std::pair<std::size_t, int>> ends;
+        for(const auto& vi : m_net.visits(v)) {
+          const std::size_t w = m_working_of_net[vi.curve];
+          const auto& c = m_net.curve(vi.curve);
+          if(c.closed || m_info[w].fixed)
+            continue;
+          if(vi.position == 0)
+            ends.push_back({w, 0});
+          if(vi.position + 1 == c.vertices.size())
+            ends.push_back({w, 1});
+        }
+        if(ends.empty())
+          continue; // only trims here: not ours to fix
+        if(val == 2 && ends.size() == 2 && try_join(ends[0], ends[1])) {
+          changed = true;
+          break;
+        }
+        if(!shorten_to_intersection(ends[0].first, ends[0].second))
+          bad = true;
+        changed = true;
+        break;
+      }
+      if(!changed)
+        return !bad;
+    }
+    return false;
+  }
+
+  /// Cuts end `side` of `w` back to its nearest vertex on another curve (or
+  /// removes `w` if it has none). Always changes the network.
+  bool shorten_to_intersection(std::size_t w, int side)
+  {
+    const Path p = curve(w).vertices;
+    const std::size_t n = p.size();
+    for(std::size_t k = 1; k < n; ++k) {
+      const std::size_t i = side == 0 ? k : n - 1 - k;
+      if(on_other_curve(p[i], w)) {
+        if(k + 1 == n) // the whole curve lies between two intersections? keep >= 1 edge
+          break;
+        Path q = side == 0 ? Path(p.begin() + std::ptrdiff_t(i), p.end())
+                           : Path(p.begin(), p.begin() + std::ptrdiff_t(i) + 1);
+        set_path(w, q, false);
+        return true;
+      }
+    }
+    erase_curve(w);
+    return true;
+  }
+
+  /// Joins two flowline ends meeting at a valence-2 joint when their tangents are compatible.
+  bool try_join(std::pair<std::size_t, int> a, std::pair<std::size_t, int> b)
+  {
+    const double min_cos = std::cos(m_options.composite_min_angle * 3.14159265358979323846 / 180.0);
+    if(!(cosine(end_tangent(a.first, a.second), end_tangent(b.first, b.second)) < min_cos))
+      return false;
+    if(a.first == b.first) { // both ends of one curve: close it
+      Path p = curve(a.first).vertices;
+      if(p.size() < 4)
+        return false;
+      p.pop_back();
+      set_path(a.first, p, true);
+      return true;
+    }
+    Path pa = curve(a.first).vertices, pb = curve(b.first).vertices;
+    if(a.second == 0)
+      std::reverse(pa.begin(), pa.end()); // pa now ends at the joint
+    if(b.second == 1)
+      std::reverse(pb.begin(), pb.end()); // pb now starts at the joint
+    pa.insert(pa.end(), pb.begin() + 1, pb.end());
+    erase_curve(b.first);
+    m_info[a.first].candidate = m_info[a.first].candidate; // keeps its own candidate
+    set_path(a.first, pa, false);
+    return true;
+  }
+
+  // --------------------------------------------------------- refinement helpers
+  void set_mask(std::size_t r, char value)
+  {
+    for(face_descriptor f : m_net.faces_of_region(r))
+      m_face_mask[m_ctx.index(f)] = value;
+  }
+
+  bool in_mask(face_descriptor f) const { return f != GT::null_face() && m_face_mask[m_ctx.index(f)] != 0; }
+
+  std::vector<std::size_t> candidates_in_mask(std::size_t r) const
+  {
+    std::set<std::size_t> cs;
+    for(face_descriptor f : m_net.faces_of_region(r))
+      for(halfedge_descriptor h : CGAL::halfedges_around_face(halfedge(f, m_mesh), m_mesh)) {
+        const std::size_t c = m_edge_candidate[m_ctx.index(edge(h, m_mesh))];
+        if(c != npos && !m_candidate_tried[c])
+          cs.insert(c);
+      }
+    return std::vector<std::size_t>(cs.begin(), cs.end());
+  }
+
+  /// Runs of candidate `c` inside the masked region `r` and whether they split it.
+  Span span_in_mask(std::size_t c, std::size_t r)
+  {
+    const Candidate& cd = m_candidates[c];
+    const std::size_t n = cd.vertices.size();
+    const std::size_t ne = cd.closed ? n : n - 1;
+    std::vector<char> inside(ne, 0);
+    std::vector<edge_descriptor> es(ne);
+    std::size_t count = 0;
+    for(std::size_t i = 0; i < ne; ++i) {
+      const auto hb = halfedge(cd.vertices[i], cd.vertices[(i + 1) % n], m_mesh);
+      if(!hb.second)
+        continue;
+      es[i] = edge(hb.first, m_mesh);
+      if(m_net.is_network_edge(es[i]))
+        continue;
+      if(in_mask(face(hb.first, m_mesh)) && in_mask(face(opposite(hb.first, m_mesh), m_mesh))) {
+        inside[i] = 1;
+        ++count;
+      }
+    }
+    Span s;
+    if(count == 0)
+      return s;
+    std::vector<edge_descriptor> blocked;
+    if(cd.closed && count == ne) { // a closed run: cuts a handle or splits
+      s.crosses = true;
+      s.first = 0;
+      s.last = n - 1;
+      for(std::size_t i = 0; i < ne; ++i)
+        blocked.push_back(es[i]);
+    } else {
+      // maximal runs [a, b] of inside edges (open indexing; a closed candidate's
+      // run through the seam is split there, which only narrows the hull)
+      std::size_t first = npos, last = 0;
+      for(std::size_t i = 0; i < ne;) {
+        if(!inside[i]) {
+          ++i;
+          continue;
+        }
+        std::size_t j = i;
+        while(j + 1 < ne && inside[j + 1])
+          ++j;
+        const vertex_descriptor va = cd.vertices[i];
+        const vertex_descriptor vb = cd.vertices[(j + 1) % n];
+        if(m_net.is_network_vertex(va) && m_net.is_network_vertex(vb)) {
+          first = (std::min)(first, i);
+          last = (std::max)(last, j + 1);
+          for(std::size_t k = i; k <= j; ++k)
+            blocked.push_back(es[k]);
+        }
+        i = j + 1;
+      }
+      if(first == npos)
+        return s;
+      s.crosses = true;
+      s.first = first;
+      s.last = (std::min)(last, n - 1);
+      if(cd.closed) { // closed candidates are added whole
+        s.first = 0;
+        s.last = n - 1;
+      }
+    }
+    s.splits = splits_region(r, blocked);
+    return s;
+  }
+
+  /// Whether blocking `extra` edges disconnects the masked region `r`.
+  bool splits_region(std::size_t r, const std::vector<edge_descriptor>& extra)
+  {
+    const auto& fs = m_net.faces_of_region(r);
+    if(fs.empty())
+      return false;
+    std::set<std::size_t> block;
+    for(edge_descriptor e : extra)
+      block.insert(m_ctx.index(e));
+    ++m_stamp;
+    std::vector<face_descriptor> stack(1, fs.front());
+    m_face_stamp[m_ctx.index(fs.front())] = m_stamp;
+    std::size_t reached = 1;
+    while(!stack.empty()) {
+      const face_descriptor g = stack.back();
+      stack.pop_back();
+      for(halfedge_descriptor h : CGAL::halfedges_around_face(halfedge(g, m_mesh), m_mesh)) {
+        const edge_descriptor e = edge(h, m_mesh);
+        if(m_net.is_network_edge(e) || block.count(m_ctx.index(e)))
+          continue;
+        const face_descriptor o = face(opposite(h, m_mesh), m_mesh);
+        if(!in_mask(o) || m_face_stamp[m_ctx.index(o)] == m_stamp)
+          continue;
+        m_face_stamp[m_ctx.index(o)] = m_stamp;
+        ++reached;
+        stack.push_back(o);
+      }
+    }
+    return reached < fs.size();
+  }
+
+  // --------------------------------------------------------- misc geometry
+  void add_path_regions(const Path& p, bool closed, std::set<std::size_t>& rs) const
+  {
+    const std::size_t n = p.size();
+    if(n < 2)
+      return;
+    for(std::size_t i = 0; i + 1 < n + (closed ? 1 : 0); ++i) {
+      const auto hb = halfedge(p[i], p[(i + 1) % n], m_mesh);
+      if(!hb.second)
+        continue;
+      rs.insert(m_net.region_of(face(hb.first, m_mesh)));
+      rs.insert(m_net.region_of(face(opposite(hb.first, m_mesh), m_mesh)));
+    }
+  }
+
+  std::vector<std::size_t> regions_beside(std::size_t w) const
+  {
+    std::set<std::size_t> rs;
+    add_path_regions(curve(w).vertices, curve(w).closed, rs);
+    rs.erase(Network::null_region);
+    return std::vector<std::size_t>(rs.begin(), rs.end());
+  }
+
+  std::vector<std::size_t> curves_bounding(const std::vector<std::size_t>& regions) const
+  {
+    std::set<std::size_t> ws;
+    for(std::size_t r : regions)
+      for(face_descriptor f : m_net.faces_of_region(r))
+        for(halfedge_descriptor h : CGAL::halfedges_around_face(halfedge(f, m_mesh), m_mesh))
+          for(std::size_t id : m_net.curves_on_edge(edge(h, m_mesh)))
+            ws.insert(m_working_of_net[id]);
+    return std::vector<std::size_t>(ws.begin(), ws.end());
+  }
+
+  std::size_t representative_face(std::size_t r) const
+  {
+    std::size_t m = npos;
+    for(face_descriptor f : m_net.faces_of_region(r))
+      m = (std::min)(m, m_ctx.index(f));
+    return m;
+  }
+
+  /// The vertex path of a chain of members (a single curve, or a composite).
+  Path chain_path(const std::vector<std::size_t>& members, bool* closed,
+                  std::vector<std::pair<std::size_t, int>>* outer) const
+  {
+    if(members.size() == 1) {
+      const auto& c = curve(members[0]);
+      *closed = c.closed;
+      outer->push_back({members[0], 0});
+      outer->push_back({members[0], 1});
+      return c.vertices;
+    }
+    for(const Chain& ch : m_chains) {
+      if(!same_set(ch.members, members))
+        continue;
+      Path p;
+      for(std::size_t k = 0; k < ch.members.size(); ++k) {
+        Path q = curve(ch.members[k]).vertices;
+        if(ch.reversed[k])
+          std::reverse(q.begin(), q.end());
+        p.insert(p.end(), p.empty() ? q.begin() : q.begin() + 1, q.end());
+      }
+      *closed = ch.closed;
+      if(ch.closed && p.size() > 1 && p.front() == p.back())
+        p.pop_back();
+      outer->push_back({ch.members.front(), ch.reversed.front() ? 1 : 0});
+      outer->push_back({ch.members.back(), ch.reversed.back() ? 0 : 1});
+      return p;
+    }
+    // not a current chain: treat as separate curves
+    Path p;
+    *closed = false;
+    for(std::size_t w : members) {
+      const auto& c = curve(w);
+      p.insert(p.end(), c.vertices.begin(), c.vertices.end());
+      outer->push_back({w, 0});
+      outer->push_back({w, 1});
+    }
+    return p;
+  }
+
+  /// DESIGN §3.10: 30 at a flowline–trim T, 60 for other open ends, 0 inside a composite.
+  double endiness(std::size_t w, int side, bool outer_of_composite) const
+  {
+    if(!outer_of_composite && m_info[w].interior_end[side])
+      return 0;
+    const auto& c = curve(w);
+    const vertex_descriptor v = side == 0 ? c.vertices.front() : c.vertices.back();
+    return m_net.trim_passes_through(v) ? 30.0 : 60.0;
+  }
+
+  /// Tangent at end `side` of `w`, pointing into the curve, averaged over tangent_length · h.
+  std::array<double, 3> end_tangent(std::size_t w, int side) const
+  {
+    const Path& p = curve(w).vertices;
+    const std::size_t n = p.size();
+    const vertex_descriptor v0 = side == 0 ? p.front() : p.back();
+    const double reach = m_options.tangent_length * m_h;
+    double acc = 0;
+    vertex_descriptor far = v0;
+    for(std::size_t k = 1; k < n; ++k) {
+      const vertex_descriptor a = side == 0 ? p[k - 1] : p[n - k];
+      const vertex_descriptor b = side == 0 ? p[k] : p[n - 1 - k];
+      acc += distance(a, b);
+      far = b;
+      if(acc >= reach)
+        break;
+    }
+    const auto a = m_ctx.point(v0), b = m_ctx.point(far);
+    return {CGAL::to_double(b.x() - a.x()), CGAL::to_double(b.y() - a.y()), CGAL::to_double(b.z() - a.z())};
+  }
+
+  static double cosine(const std::array<double, 3>& a, const std::array<double, 3>& b)
+  {
+    const double la = std::sqrt(a[0] * a[0] + a[1] * a[1] + a[2] * a[2]);
+    const double lb = std::sqrt(b[0] * b[0] + b[1] * b[1] + b[2] * b[2]);
+    if(!(la > 0) || !(lb > 0))
+      return 1;
+    return (a[0] * b[0] + a[1] * b[1] + a[2] * b[2]) / (la * lb);
+  }
+
+  double squared_distance(vertex_descriptor u, vertex_descriptor v) const
+  {
+    const auto a = m_ctx.point(u), b = m_ctx.point(v);
+    const double dx = CGAL::to_double(a.x() - b.x()), dy = CGAL::to_double(a.y() - b.y()),
+                 dz = CGAL::to_double(a.z() - b.z());
+    return dx * dx + dy * dy + dz * dz;
+  }
+  double distance(vertex_descriptor u, vertex_descriptor v) const { return std::sqrt(squared_distance(u, v)); }
+
+  static bool same_set(std::vector<std::size_t> a, std::vector<std::size_t> b)
+  {
+    std::sort(a.begin(), a.end());
+    std::sort(b.begin(), b.end());
+    return a == b;
+  }
+
+  const Context& m_ctx;
+  const PolygonMesh& m_mesh;
+  Network& m_net;
+  Network_optimizer_options m_options;
+  double m_h;
+  std::vector<Candidate> m_candidates;
+  std::vector<std::size_t> m_edge_candidate;
+  std::vector<std::size_t> m_candidate_curve;
+  std::vector<char> m_candidate_tried;
+  std::vector<Info> m_info;
+  std::vector<std::size_t> m_working_of_net;
+  std::vector<Op> m_log;
+  std::vector<std::size_t> m_open;
+  bool m_logging_suspended = false;
+  std::vector<char> m_face_mask;
+  std::vector<std::size_t> m_face_stamp;
+  std::size_t m_stamp = 0;
+  std::vector<face_descriptor> m_faces;
+  std::vector<Chain> m_chains;
+  bool m_composites_enabled = false;
+  Measures m_measures;
+};
+
+} // namespace internal
+} // namespace FlowRep
+} // namespace CGAL
+
+#endif // CGAL_FLOWREP_INTERNAL_OPTIMIZER_NETWORK_STATE_H

@@ -1,0 +1,213 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
+// Copyright (c) 2026 The FlowRep developers.
+#ifndef CGAL_FLOWREP_INTERNAL_OPTIMIZER_MEASURES_H
+#define CGAL_FLOWREP_INTERNAL_OPTIMIZER_MEASURES_H
+
+/// \file internal/optimizer_measures.h
+/// The measures `Network_optimizer` evaluates on a `Curve_network`: d_c of a
+/// region (cached), the restricted d_c of dominance (§5.2.2) and the path part
+/// of projectivity (Eq. 5.3–5.5 without endiness). A thin layer over
+/// `descriptiveness.h` and `flowline_costs.h`. Not part of the API.
+
+#include <CGAL/FlowRep/Curve_network.h>
+#include <CGAL/FlowRep/Mesh_context.h>
+#include <CGAL/FlowRep/Network_optimizer_options.h>
+#include <CGAL/FlowRep/descriptiveness.h>
+#include <CGAL/FlowRep/internal/network_geometry.h>
+
+#include <algorithm>
+#include <cmath>
+#include <cstddef>
+#include <cstdint>
+#include <map>
+#include <memory>
+#include <unordered_map>
+#include <utility>
+#include <vector>
+
+namespace CGAL {
+namespace FlowRep {
+namespace internal {
+
+template <class PolygonMesh, class VertexPointMap, class GeomTraits>
+class Optimizer_measures
+{
+  using GT = boost::graph_traits<PolygonMesh>;
+
+public:
+  using Context = Mesh_context<PolygonMesh, VertexPointMap, GeomTraits>;
+  using Network = Curve_network<PolygonMesh, VertexPointMap, GeomTraits>;
+  using vertex_descriptor = typename GT::vertex_descriptor;
+  using halfedge_descriptor = typename GT::halfedge_descriptor;
+  using face_descriptor = typename GT::face_descriptor;
+  using Path = std::vector<vertex_descriptor>;
+
+  Optimizer_measures(const Context& ctx, const Network& net, const Network_optimizer_options& options)
+      : m_ctx(ctx), m_net(net), m_options(options)
+  {}
+
+  void set_probes(std::vector<Path> paths, std::vector<bool> closed, std::vector<int> strands)
+  {
+    std::vector<Network_curve<PolygonMesh>> curves;
+    for(std::size_t i = 0; i < paths.size(); ++i) {
+      Network_curve<PolygonMesh> c;
+      c.kind = Curve_kind::FLOWLINE;
+      c.vertices = std::move(paths[i]);
+      c.closed = closed[i];
+      c.strand = strands[i] < 0 ? std::size_t(-1) : std::size_t(strands[i]);
+      curves.push_back(std::move(c));
+    }
+    m_probes = std::make_unique<Flowline_probes<PolygonMesh>>(m_ctx, curves);
+    m_by_stamp.clear();
+    m_by_content.clear();
+  }
+
+  /// d_c of region `r` (§5.1), cached by (id, stamp) and by content.
+  double region_error(std::size_t r)
+  {
+    ensure_probes();
+    const std::pair<std::size_t, std::size_t> sk(r, m_net.region_stamp(r));
+    auto it = m_by_stamp.find(sk);
+    if(it != m_by_stamp.end())
+      return it->second;
+    const std::uint64_t ck = content_key(r);
+    auto jt = m_by_content.find(ck);
+    double d;
+    if(jt != m_by_content.end())
+      d = jt->second;
+    else {
+      d = cycle_descriptiveness(m_net, r, *m_probes, descriptiveness_options());
+      m_by_content.emplace(ck, d);
+    }
+    m_by_stamp.emplace(sk, d);
+    return d;
+  }
+
+  /// Restricted d_c of region `r` for the removed flowlines `removed` (§5.2.2):
+  /// the maximum over them; falls back to the region's d_c when no flowline
+  /// crossing them gives a prediction (DESIGN §3.8).
+  double restricted_region_error(std::size_t r, const std::vector<Network_curve<PolygonMesh>>& removed)
+  {
+    ensure_probes();
+    double d = 0;
+    bool any = false;
+    for(const Network_curve<PolygonMesh>& f : removed) {
+      const Descriptiveness_result res =
+          restricted_cycle_descriptiveness(m_net, r, *m_probes, f, descriptiveness_options());
+      if(res.predictions > 0) {
+        any = true;
+        d = (std::max)(d, res.error_deg);
+      }
+    }
+    return any ? d : region_error(r);
+  }
+
+  /// P(f) + (d_max / G_m) · G(f) of a vertex path (Eq. 5.3–5.5 without endiness).
+  double path_projectivity(const Path& p, bool closed) const
+  {
+    const double Gm = 15.0;
+    double P = 0, G = 0;
+    planarity_geodesicity(p, closed, P, G);
+    return P + (m_options.d_max / Gm) * G;
+  }
+
+  /// Eq. 5.3 / 5.4 with DESIGN §3.9 (k = 5, G_m = 15°).
+  void planarity_geodesicity(const Path& p, bool closed, double& P, double& G) const
+  {
+    P = G = 0;
+    const std::size_t n = p.size();
+    if(n < 3)
+      return;
+    std::size_t k = 5;
+    if(!closed && 2 * k + 1 > n)
+      k = (n - 1) / 2;
+    if(closed && 2 * k + 1 > n)
+      k = (n - 1) / 2;
+    if(k < 1)
+      return;
+    const std::size_t windows = closed ? n : n - 2 * k;
+    double sp = 0, sg = 0;
+    for(std::size_t i = 0; i < windows; ++i) {
+      auto at = [&](std::size_t t) { return Vec3::from(m_ctx.point(p[closed ? (i + t) % n : i + t])); };
+      const Vec3 a = at(0), c = at(2 * k);
+      Vec3 nk;
+      if(!plane(a, at(k), c, nk))
+        continue; // no valid central plane: P = G = 0 for this window
+      double s = 0;
+      std::size_t cnt = 0;
+      for(std::size_t j = 1; j < 2 * k; ++j) {
+        if(j == k)
+          continue;
+        Vec3 nj;
+        if(!plane(a, at(j), c, nj))
+          continue;
+        s += unoriented_angle_deg(nj, nk);
+        ++cnt;
+      }
+      sp += cnt ? s / double(cnt) : 0.0;
+      const Vec3 nv = Vec3::from(m_ctx.vertex_normal(p[closed ? (i + k) % n : i + k]));
+      if(!nv.is_null()) {
+        // angle between the surface normal and the plane = 90° − angle to the plane normal
+        const double g = 90.0 - unoriented_angle_deg(nv, nk);
+        sg += (std::min)(g, 15.0);
+      }
+    }
+    P = sp / double(windows);
+    G = sg / double(windows);
+  }
+
+private:
+  static bool plane(const Vec3& a, const Vec3& b, const Vec3& c, Vec3& n)
+  {
+    const Vec3 u = b - a, w = c - a;
+    const Vec3 x = u.cross(w);
+    const double lx = x.norm();
+    if(!(lx > 1e-3 * u.norm() * w.norm()) || !(lx > 0))
+      return false;
+    n = x * (1.0 / lx);
+    return true;
+  }
+
+  void ensure_probes()
+  {
+    if(!m_probes)
+      m_probes = std::make_unique<Flowline_probes<PolygonMesh>>(m_ctx, std::vector<Network_curve<PolygonMesh>>());
+  }
+
+  Descriptiveness_options descriptiveness_options() const { return Descriptiveness_options(); }
+
+  static std::uint64_t mix(std::uint64_t x)
+  {
+    x += 0x9e3779b97f4a7c15ULL;
+    x = (x ^ (x >> 30)) * 0xbf58476d1ce4e5b9ULL;
+    x = (x ^ (x >> 27)) * 0x94d049bb133111ebULL;
+    return x ^ (x >> 31);
+  }
+
+  /// Order-independent hash of the region's faces and of the network edges on them.
+  std::uint64_t content_key(std::size_t r) const
+  {
+    std::uint64_t h = 0, e = 0;
+    const auto& fs = m_net.faces_of_region(r);
+    for(face_descriptor f : fs) {
+      h += mix(m_ctx.index(f));
+      for(halfedge_descriptor hd : CGAL::halfedges_around_face(halfedge(f, m_ctx.mesh()), m_ctx.mesh()))
+        if(m_net.is_network_edge(edge(hd, m_ctx.mesh())))
+          e += mix(m_ctx.index(edge(hd, m_ctx.mesh())) * 7919u + 13u);
+    }
+    return mix(h ^ mix(e + fs.size()));
+  }
+
+  const Context& m_ctx;
+  const Network& m_net;
+  const Network_optimizer_options& m_options;
+  std::unique_ptr<Flowline_probes<PolygonMesh>> m_probes;
+  std::map<std::pair<std::size_t, std::size_t>, double> m_by_stamp;
+  std::unordered_map<std::uint64_t, double> m_by_content;
+};
+
+} // namespace internal
+} // namespace FlowRep
+} // namespace CGAL
+
+#endif // CGAL_FLOWREP_INTERNAL_OPTIMIZER_MEASURES_H
