@@ -11,6 +11,8 @@
 #include <gtest/gtest.h>
 
 #include <cstddef>
+#include <cstdio>
+#include <cstdlib>
 #include <set>
 #include <vector>
 
@@ -175,6 +177,16 @@ TEST(NetworkOptimizer, ResolutionControlOnTorus)
     Network net(ctx);
     optimize_torus(dmax[k], net, fl);
     counts[k] = count_flowlines(net);
+    if(std::getenv("FLOWREP_DEBUG")) {
+      std::printf("dmax %g:", dmax[k]);
+      for(std::size_t id : net.curve_ids()) {
+        const auto& c = net.curve(id);
+        const std::size_t a = std::size_t(c.vertices[0]), b = std::size_t(c.vertices[1]);
+        if(b == a + 1) std::printf(" M%zu", a / std::size_t(tp.parallels));
+        else std::printf(" P%zu", a % std::size_t(tp.parallels));
+      }
+      std::printf("  maxerr %.2f\n", max_error_from_network(net, fl));
+    }
     EXPECT_LT(max_error_from_network(net, fl), dmax[k]);
   }
   RecordProperty("flowlines_10", int(counts[0]));
