@@ -20,6 +20,7 @@ endfunction()
 flowrep_add_test(test_package test_package.cpp)
 flowrep_add_test(test_mesh_context test_mesh_context.cpp)
 flowrep_add_test(test_network_optimizer test_network_optimizer.cpp)
+flowrep_add_test(test_compute_curve_network test_compute_curve_network.cpp)
 flowrep_add_test(test_correlation_clustering test_correlation_clustering.cpp)
 flowrep_add_test(test_trim_curves test_trim_curves.cpp)
 

@@ -1,0 +1,226 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
+// The whole pipeline (compute_curve_network, Curve_network_extractor) on the
+// generated shapes: the d_c constraint checked from the network itself, junction
+// hygiene, the shape-specific expectations of issue 7, resolution control,
+// simplification ratio, and genericity (Polyhedron_3, custom vertex point map).
+#include <CGAL/FlowRep/compute_curve_network.h>
+#include <CGAL/FlowRep/descriptiveness.h>
+#include <CGAL/FlowRep/generate_shapes.h>
+
+#include <CGAL/Polyhedron_3.h>
+#include <CGAL/Polyhedron_items_with_id_3.h>
+#include <CGAL/boost/graph/copy_face_graph.h>
+#include <CGAL/boost/graph/graph_traits_Polyhedron_3.h>
+
+#include <gtest/gtest.h>
+
+#include <cstdio>
+#include <cstdlib>
+#include <map>
+#include <string>
+#include <vector>
+
+namespace FR = CGAL::FlowRep;
+using FR::shapes::Mesh;
+using Result = FR::Curve_network_result<Mesh>;
+
+namespace {
+
+bool debug() { return std::getenv("FLOWREP_DEBUG") != nullptr; }
+
+template <class R>
+double max_error_from_network(const R& res)
+{
+  using PM = std::decay_t<decltype(res.context().mesh())>;
+  std::vector<FR::Network_curve<PM>> probes;
+  for(const auto& f : res.flowlines().reliable_flowlines) {
+    FR::Network_curve<PM> c;
+    c.vertices = f.vertices;
+    c.closed = f.closed;
+    c.strand = f.strand;
+    probes.push_back(c);
+  }
+  const FR::Flowline_probes<PM> pr(res.context(), probes);
+  double m = 0;
+  for(std::size_t r : res.network().region_ids())
+    m = (std::max)(m, FR::cycle_descriptiveness(res.network(), r, pr));
+  return m;
+}
+
+template <class Net>
+std::map<FR::Junction_type, std::size_t> junction_counts(const Net& net)
+{
+  std::map<FR::Junction_type, std::size_t> c;
+  for(const auto& j : net.junctions())
+    ++c[j.type];
+  return c;
+}
+
+template <class Net>
+std::size_t count_kind(const Net& net, FR::Curve_kind k)
+{
+  std::size_t n = 0;
+  for(std::size_t id : net.curve_ids())
+    n += net.curve(id).kind == k ? 1 : 0;
+  return n;
+}
+
+struct Shape_run
+{
+  std::size_t trims = 0, flowlines = 0, dense = 0, regions = 0;
+  double max_error = 0;
+  std::map<FR::Junction_type, std::size_t> junctions;
+  bool all_closed = true;
+};
+
+std::size_t jc(const Shape_run& r, FR::Junction_type t)
+{
+  const auto it = r.junctions.find(t);
+  return it == r.junctions.end() ? 0u : it->second;
+}
+
+Shape_run run_shape(const Mesh& mesh, double dmax, const std::string& label)
+{
+  FR::Curve_network_options op;
+  op.d_max = dmax;
+  Result res;
+  FR::compute_curve_network(mesh, res, op);
+  Shape_run r;
+  r.trims = count_kind(res.network(), FR::Curve_kind::TRIM);
+  r.flowlines = count_kind(res.network(), FR::Curve_kind::FLOWLINE);
+  r.dense = res.optimizer_report().dense_flowlines;
+  r.regions = res.network().number_of_regions();
+  r.max_error = max_error_from_network(res);
+  r.junctions = junction_counts(res.network());
+  for(std::size_t id : res.network().curve_ids())
+    r.all_closed = r.all_closed && res.network().curve(id).closed;
+  // regions above d_max are only allowed where the parallel-pair clean-up merged
+  for(const auto& note : res.optimizer_report().regions_above_threshold) {
+    EXPECT_EQ(note.reason, "parallel-pair clean-up") << label;
+    EXPECT_LT(note.error, (1.0 + op.optimizer.parallel_pair_tolerance) * dmax) << label;
+  }
+  if(res.optimizer_report().regions_above_threshold.empty())
+    EXPECT_LT(r.max_error, dmax) << label;
+  if(debug()) {
+    std::printf("%s dmax %g: trims %zu flowlines %zu (dense %zu, reliable %zu) regions %zu maxerr %.2f | T_ff %zu "
+                "dangling %zu val2 %zu X %zu | %.3f s\n",
+                label.c_str(), dmax, r.trims, r.flowlines, r.dense, res.flowlines().reliable_flowlines.size(),
+                r.regions, r.max_error, r.junctions[FR::Junction_type::T_FLOWLINE_FLOWLINE],
+                r.junctions[FR::Junction_type::DANGLING], r.junctions[FR::Junction_type::VALENCE2],
+                r.junctions[FR::Junction_type::X_CROSSING], res.timings().total);
+    for(const auto& s : res.timings().stages)
+      std::printf("   %s %.3f\n", s.first.c_str(), s.second);
+  }
+  EXPECT_EQ(r.junctions[FR::Junction_type::DANGLING], 0u) << label;
+  EXPECT_EQ(r.junctions[FR::Junction_type::VALENCE2], 0u) << label;
+  if(r.dense > 4)
+    EXPECT_LE(2 * r.flowlines, r.dense) << label;
+  return r;
+}
+
+} // namespace
+
+TEST(ComputeCurveNetwork, CleanTorus)
+{
+  const auto shape = FR::shapes::make_shape("torus", 0.75);
+  const Shape_run r = run_shape(shape.mesh, 20.0, "torus");
+  EXPECT_EQ(r.trims, 0u);
+  EXPECT_TRUE(r.all_closed);
+  EXPECT_LE(r.flowlines, 16u);
+  EXPECT_GE(r.flowlines, 2u);
+  for(const auto& kv : r.junctions)
+    EXPECT_EQ(kv.first, FR::Junction_type::X_CROSSING);
+}
+
+TEST(ComputeCurveNetwork, CappedCylinderKeepsTheRims)
+{
+  const auto shape = FR::shapes::make_shape("capped_cylinder", 0.75);
+  const Shape_run r = run_shape(shape.mesh, 20.0, "capped_cylinder");
+  EXPECT_EQ(r.trims, 2u);
+  EXPECT_EQ(jc(r, FR::Junction_type::T_FLOWLINE_FLOWLINE), 0u);
+}
+
+TEST(ComputeCurveNetwork, SpheroidResolutionControl)
+{
+  const auto shape = FR::shapes::make_shape("spheroid", 0.5);
+  const Shape_run r10 = run_shape(shape.mesh, 10.0, "spheroid");
+  const Shape_run r20 = run_shape(shape.mesh, 20.0, "spheroid");
+  const Shape_run r30 = run_shape(shape.mesh, 30.0, "spheroid");
+  RecordProperty("flowlines_10", int(r10.flowlines));
+  RecordProperty("flowlines_20", int(r20.flowlines));
+  RecordProperty("flowlines_30", int(r30.flowlines));
+  EXPECT_LE(r30.flowlines, r10.flowlines);
+  EXPECT_EQ(jc(r20, FR::Junction_type::T_FLOWLINE_FLOWLINE), 0u);
+}
+
+TEST(ComputeCurveNetwork, ExtractorStepByStepMatchesOneCall)
+{
+  const auto shape = FR::shapes::make_shape("torus", 0.75);
+  FR::Curve_network_options op;
+  FR::Curve_network_extractor<Mesh> ex(shape.mesh, op);
+  std::vector<std::string> seen;
+  ex.refine();
+  const std::size_t dense = ex.network().number_of_curves();
+  EXPECT_EQ(ex.next_stage(), FR::Pipeline_stage::SIMPLIFICATION);
+  const Result res = ex.release_result();
+  EXPECT_EQ(res.optimizer_report().dense_flowlines, dense);
+  EXPECT_EQ(res.timings().stages.size(), 9u);
+  EXPECT_GT(res.timings().total, 0.0);
+
+  Result one;
+  FR::compute_curve_network(shape.mesh, one, op);
+  EXPECT_EQ(one.network().number_of_curves(), res.network().number_of_curves());
+  EXPECT_EQ(one.network().number_of_regions(), res.network().number_of_regions());
+}
+
+TEST(ComputeCurveNetwork, ProgressCallbackSeesEveryStage)
+{
+  const auto shape = FR::shapes::make_shape("torus", 0.75);
+  FR::Curve_network_options op;
+  std::vector<FR::Pipeline_stage> stages;
+  op.progress = [&](const FR::Pipeline_progress& p) { stages.push_back(p.stage); };
+  Result res;
+  FR::compute_curve_network(shape.mesh, res, op);
+  ASSERT_EQ(stages.size(), 9u);
+  EXPECT_EQ(stages.front(), FR::Pipeline_stage::CONTEXT);
+  EXPECT_EQ(stages.back(), FR::Pipeline_stage::FINAL_SHORTENING);
+}
+
+TEST(ComputeCurveNetwork, GenericOverPolyhedronAndCustomPointMap)
+{
+  const auto shape = FR::shapes::make_shape("capped_cylinder", 0.75);
+  Result plain;
+  FR::compute_curve_network(shape.mesh, plain, FR::Curve_network_options());
+
+  using Poly = CGAL::Polyhedron_3<FR::shapes::Kernel, CGAL::Polyhedron_items_with_id_3>;
+  Poly poly;
+  CGAL::copy_face_graph(shape.mesh, poly);
+  FR::Curve_network_result<Poly> pres;
+  FR::compute_curve_network(poly, pres, FR::Curve_network_options());
+  EXPECT_EQ(pres.network().number_of_curves(), plain.network().number_of_curves());
+  EXPECT_EQ(pres.network().number_of_regions(), plain.network().number_of_regions());
+
+  // a custom vertex point map: the same positions in a separate property
+  Mesh copy = shape.mesh;
+  auto pm = copy.add_property_map<Mesh::Vertex_index, FR::shapes::Kernel::Point_3>("v:my_points").first;
+  for(auto v : vertices(copy))
+    pm[v] = copy.point(v);
+  using VPM = decltype(pm);
+  FR::Curve_network_result<Mesh, VPM> cres;
+  FR::compute_curve_network(copy, cres, FR::Curve_network_options(), CGAL::parameters::vertex_point_map(pm));
+  EXPECT_EQ(cres.network().number_of_curves(), plain.network().number_of_curves());
+  EXPECT_EQ(cres.network().number_of_regions(), plain.network().number_of_regions());
+  std::vector<std::size_t> a, b;
+  for(std::size_t id : plain.network().curve_ids())
+    a.push_back(plain.network().curve(id).vertices.size());
+  for(std::size_t id : cres.network().curve_ids())
+    b.push_back(cres.network().curve(id).vertices.size());
+  EXPECT_EQ(a, b);
+}
+
+TEST(ComputeCurveNetwork, RejectsAnEmptyMesh)
+{
+  const Mesh empty;
+  Result res;
+  EXPECT_THROW(FR::compute_curve_network(empty, res), std::invalid_argument);
+}
