@@ -23,6 +23,7 @@ flowrep_add_test(test_network_optimizer test_network_optimizer.cpp)
 flowrep_add_test(test_compute_curve_network test_compute_curve_network.cpp)
 flowrep_add_test(test_correlation_clustering test_correlation_clustering.cpp)
 flowrep_add_test(test_trim_curves test_trim_curves.cpp)
+flowrep_add_test(test_curve_network test_curve_network.cpp test_descriptiveness.cpp)
 
 if(FLOWREP_BUILD_BENCHMARKS)
   add_subdirectory(benchmark)
