@@ -110,6 +110,21 @@ Shape_run run_shape(const Mesh& mesh, double dmax, const std::string& label)
                 r.junctions[FR::Junction_type::X_CROSSING], res.timings().total);
     for(const auto& s : res.timings().stages)
       std::printf("   %s %.3f\n", s.first.c_str(), s.second);
+    for(const auto& ph : res.optimizer_report().phases)
+      std::printf("   phase %s: flowlines %zu regions %zu maxerr %.2f E %.1f\n", FR::phase_name(ph.phase), ph.flowlines,
+                  ph.regions, ph.max_region_error, ph.energy);
+    for(std::size_t id : res.network().curve_ids()) {
+      const auto& c = res.network().curve(id);
+      double zmin = 1e9, zmax = -1e9;
+      for(auto v : c.vertices) {
+        zmin = (std::min)(zmin, res.context().point(v).z());
+        zmax = (std::max)(zmax, res.context().point(v).z());
+      }
+      std::printf("   curve %zu %s %s n=%zu strand=%zu z=[%.2f,%.2f]\n", id, FR::to_string(c.kind),
+                  c.closed ? "closed" : "open", c.vertices.size(), c.strand, zmin, zmax);
+    }
+    for(std::size_t rg : res.network().region_ids())
+      std::printf("   region %zu faces %zu\n", rg, res.network().faces_of_region(rg).size());
   }
   EXPECT_EQ(r.junctions[FR::Junction_type::DANGLING], 0u) << label;
   EXPECT_EQ(r.junctions[FR::Junction_type::VALENCE2], 0u) << label;

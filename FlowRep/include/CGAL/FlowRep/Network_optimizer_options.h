@@ -71,6 +71,14 @@ struct Network_optimizer_options
   /// (Eq. 4.1). Degrees; default 20 (thesis §9.2; 10–30 useful).
   double d_max = 20.0;
 
+  /// A region without any interior vertex (a strip one face wide) receives no
+  /// normal prediction, so its d_c would be 0 whatever its shape; with this
+  /// set, its d_c is at least the §5.1 planarity fallback (largest angle between
+  /// a face normal and the mean face normal). Without it, the simplification
+  /// can strip a dense network down to one-face-wide strips that it can never
+  /// simplify further (e.g. a spheroid's pole-to-pole lunes). Default `true`.
+  bool strip_regions_use_fallback = true;
+
   /// Refinement rounds at most (§7.1.2). Each round adds at least one candidate
   /// flowline, so the refinement always terminates; this only bounds the time. Default 64.
   std::size_t max_refinement_rounds = 64;

@@ -13,6 +13,7 @@
 #include <CGAL/FlowRep/Mesh_context.h>
 #include <CGAL/FlowRep/Network_optimizer_options.h>
 #include <CGAL/FlowRep/descriptiveness.h>
+#include <CGAL/FlowRep/flowline_costs.h>
 #include <CGAL/FlowRep/internal/network_geometry.h>
 
 #include <algorithm>
@@ -76,7 +77,14 @@ public:
     if(jt != m_by_content.end())
       d = jt->second;
     else {
-      d = cycle_descriptiveness(m_net, r, *m_probes, descriptiveness_options());
+      const Descriptiveness_result res =
+          compute_cycle_descriptiveness(m_net, r, *m_probes, descriptiveness_options());
+      d = res.error_deg;
+      // A region without interior vertex (a strip one face wide) gets no
+      // prediction at all and would count as perfectly described: judge it by
+      // the planarity fallback of §5.1 instead (doc/design_decisions.md).
+      if(res.has_boundary && res.interior_vertices == 0 && m_options.strip_regions_use_fallback)
+        d = (std::max)(d, planarity_error(r));
       m_by_content.emplace(ck, d);
     }
     m_by_stamp.emplace(sk, d);
@@ -102,72 +110,35 @@ public:
     return any ? d : region_error(r);
   }
 
-  /// P(f) + (d_max / G_m) · G(f) of a vertex path (Eq. 5.3–5.5 without endiness).
-  double path_projectivity(const Path& p, bool closed) const
+  /// §5.1 fallback: the largest angle between a face normal of region `r` and their mean, degrees.
+  double planarity_error(std::size_t r) const
   {
-    const double Gm = 15.0;
-    double P = 0, G = 0;
-    planarity_geodesicity(p, closed, P, G);
-    return P + (m_options.d_max / Gm) * G;
+    Vec3 mean;
+    const auto& fs = m_net.faces_of_region(r);
+    for(face_descriptor f : fs)
+      mean += Vec3::from(m_ctx.face_normal(f));
+    if(mean.is_null())
+      return 180.0;
+    double m = 0;
+    for(face_descriptor f : fs) {
+      const Vec3 n = Vec3::from(m_ctx.face_normal(f));
+      if(!n.is_null())
+        m = (std::max)(m, angle_deg(n, mean));
+    }
+    return m;
   }
 
-  /// Eq. 5.3 / 5.4 with DESIGN §3.9 (k = 5, G_m = 15°).
-  void planarity_geodesicity(const Path& p, bool closed, double& P, double& G) const
+  /// P(f) + (d_max / G_m) · G(f) of a vertex path (Eq. 5.3–5.5 without endiness,
+  /// computed by `planarity_and_geodesicity()` of flowline_costs.h).
+  double path_projectivity(const Path& p, bool closed) const
   {
-    P = G = 0;
-    const std::size_t n = p.size();
-    if(n < 3)
-      return;
-    std::size_t k = 5;
-    if(!closed && 2 * k + 1 > n)
-      k = (n - 1) / 2;
-    if(closed && 2 * k + 1 > n)
-      k = (n - 1) / 2;
-    if(k < 1)
-      return;
-    const std::size_t windows = closed ? n : n - 2 * k;
-    double sp = 0, sg = 0;
-    for(std::size_t i = 0; i < windows; ++i) {
-      auto at = [&](std::size_t t) { return Vec3::from(m_ctx.point(p[closed ? (i + t) % n : i + t])); };
-      const Vec3 a = at(0), c = at(2 * k);
-      Vec3 nk;
-      if(!plane(a, at(k), c, nk))
-        continue; // no valid central plane: P = G = 0 for this window
-      double s = 0;
-      std::size_t cnt = 0;
-      for(std::size_t j = 1; j < 2 * k; ++j) {
-        if(j == k)
-          continue;
-        Vec3 nj;
-        if(!plane(a, at(j), c, nj))
-          continue;
-        s += unoriented_angle_deg(nj, nk);
-        ++cnt;
-      }
-      sp += cnt ? s / double(cnt) : 0.0;
-      const Vec3 nv = Vec3::from(m_ctx.vertex_normal(p[closed ? (i + k) % n : i + k]));
-      if(!nv.is_null()) {
-        // angle between the surface normal and the plane = 90° − angle to the plane normal
-        const double g = 90.0 - unoriented_angle_deg(nv, nk);
-        sg += (std::min)(g, 15.0);
-      }
-    }
-    P = sp / double(windows);
-    G = sg / double(windows);
+    Projectivity_options po;
+    po.dmax_deg = m_options.d_max;
+    const Planarity_geodesicity pg = planarity_and_geodesicity(m_ctx, p, closed, po);
+    return pg.planarity_deg + po.dmax_deg / po.geodesicity_cap_deg * pg.geodesicity_deg; // Eq. 5.5
   }
 
 private:
-  static bool plane(const Vec3& a, const Vec3& b, const Vec3& c, Vec3& n)
-  {
-    const Vec3 u = b - a, w = c - a;
-    const Vec3 x = u.cross(w);
-    const double lx = x.norm();
-    if(!(lx > 1e-3 * u.norm() * w.norm()) || !(lx > 0))
-      return false;
-    n = x * (1.0 / lx);
-    return true;
-  }
-
   void ensure_probes()
   {
     if(!m_probes)
