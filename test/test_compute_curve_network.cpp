@@ -9,6 +9,7 @@
 
 #include <CGAL/Polyhedron_3.h>
 #include <CGAL/Polyhedron_items_with_id_3.h>
+#include <CGAL/boost/graph/helpers.h>
 #include <CGAL/boost/graph/copy_face_graph.h>
 #include <CGAL/boost/graph/graph_traits_Polyhedron_3.h>
 
@@ -144,7 +145,8 @@ TEST(ComputeCurveNetwork, CleanTorus)
   EXPECT_LE(r.flowlines, 16u);
   EXPECT_GE(r.flowlines, 2u);
   for(const auto& kv : r.junctions)
-    EXPECT_EQ(kv.first, FR::Junction_type::X_CROSSING);
+    if(kv.second > 0)
+      EXPECT_EQ(kv.first, FR::Junction_type::X_CROSSING) << kv.second;
 }
 
 TEST(ComputeCurveNetwork, CappedCylinderKeepsTheRims)
@@ -210,6 +212,7 @@ TEST(ComputeCurveNetwork, GenericOverPolyhedronAndCustomPointMap)
   using Poly = CGAL::Polyhedron_3<FR::shapes::Kernel, CGAL::Polyhedron_items_with_id_3>;
   Poly poly;
   CGAL::copy_face_graph(shape.mesh, poly);
+  CGAL::set_halfedgeds_items_id(poly); // index maps of a const Polyhedron_3 need initialized ids
   FR::Curve_network_result<Poly> pres;
   FR::compute_curve_network(poly, pres, FR::Curve_network_options());
   EXPECT_EQ(pres.network().number_of_curves(), plain.network().number_of_curves());

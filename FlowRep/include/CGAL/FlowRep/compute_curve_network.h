@@ -405,6 +405,9 @@ private:
           `Descriptive_network_traits`, cost p_f + d_f); give it explicitly,
           e.g. `compute_curve_network<Projectivity_only_traits>(mesh, result)`.
   \tparam PolygonMesh a model of `FaceListGraph` (e.g. `Surface_mesh`, `Polyhedron_3`).
+          Its vertex, halfedge, edge and face index maps must be valid: for a
+          `Polyhedron_3`, use `Polyhedron_items_with_id_3` and call
+          `CGAL::set_halfedgeds_items_id()` first (the mesh is taken as const).
   \param mesh the input; it must outlive `result`.
   \param result receives the context, the network and the diagnostics; its
          `VertexPointMap` / `GeomTraits` must match those of `np`.
