@@ -36,6 +36,7 @@ endfunction()
 
 flowrep_add_test(test_package test_package.cpp SANITIZE)
 flowrep_add_test(test_mesh_context test_mesh_context.cpp SANITIZE)
+flowrep_add_test(test_trim_curves test_trim_curves.cpp)
 flowrep_add_test(test_generate_shapes test_generate_shapes.cpp SANITIZE)
 flowrep_add_test(test_correlation_clustering test_correlation_clustering.cpp)
 flowrep_add_test(test_extract_flowlines test_extract_flowlines.cpp SANITIZE)
