@@ -10,5 +10,8 @@
 #include <CGAL/FlowRep/version.h>
 #include <CGAL/FlowRep/extract_flowlines.h>
 #include <CGAL/FlowRep/IO/write_flowlines.h>
+#include <CGAL/FlowRep/Curve_network.h>
+#include <CGAL/FlowRep/descriptiveness.h>
+#include <CGAL/FlowRep/flowline_costs.h>
 
 #endif // CGAL_FLOWREP_H
