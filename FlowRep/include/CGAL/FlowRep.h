@@ -13,5 +13,8 @@
 #include <CGAL/FlowRep/Curve_network.h>
 #include <CGAL/FlowRep/descriptiveness.h>
 #include <CGAL/FlowRep/flowline_costs.h>
+#include <CGAL/FlowRep/Network_optimizer_traits.h>
+#include <CGAL/FlowRep/Network_optimizer.h>
+#include <CGAL/FlowRep/compute_curve_network.h>
 
 #endif // CGAL_FLOWREP_H

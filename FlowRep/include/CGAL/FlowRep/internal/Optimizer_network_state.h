@@ -574,7 +574,7 @@ public:
           lo = (std::min)(lo, i);
           hi = (std::max)(hi, i);
         }
-    if(lo == npos || lo == hi) {
+    if(lo == npos || lo == hi || uses_network_edge(cd, w)) {
       rollback();
       return false;
     }
@@ -715,6 +715,8 @@ public:
           Path q = side == 0 ? Path(p.begin() + std::ptrdiff_t(cut), p.end())
                              : Path(p.begin(), p.begin() + std::ptrdiff_t(cut) + 1);
           set_path(w, q, false);
+        } else {
+          shorten_to_intersection(w, side); // a valence 1 / 2 end left over
         }
         if(!fix_bad_ends(mk) || !(max_error_of(affected_regions(mk)) < m_options.d_max)) {
           rollback();
@@ -995,6 +997,21 @@ private:
     m_info[a.first].candidate = m_info[a.first].candidate; // keeps its own candidate
     set_path(a.first, pa, false);
     return true;
+  }
+
+  /// `true` if candidate `cd` uses an edge of a network curve other than `w`.
+  bool uses_network_edge(const Candidate& cd, std::size_t w) const
+  {
+    const std::size_t n = cd.vertices.size();
+    for(std::size_t i = 0; i + 1 < n + (cd.closed ? 1 : 0); ++i) {
+      const auto hb = halfedge(cd.vertices[i], cd.vertices[(i + 1) % n], m_mesh);
+      if(!hb.second)
+        continue;
+      for(std::size_t id : m_net.curves_on_edge(edge(hb.first, m_mesh)))
+        if(m_working_of_net[id] != w)
+          return true;
+    }
+    return false;
   }
 
   // --------------------------------------------------------- refinement helpers

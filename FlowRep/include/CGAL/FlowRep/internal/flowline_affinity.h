@@ -144,7 +144,7 @@ Affinity_graph build_flowline_graph(const MeshData& d, const std::vector<Edge_pa
   Arc_list arcs;
   const double window = w.tangent_window * d.h;
   // Shared ends.
-  struct End { std::size_t v, path; Vec3 t; };
+  struct End { std::size_t v, path; Fl_vec3 t; };
   std::vector<End> ends;
   for(std::size_t i = 0; i < paths.size(); ++i) {
     if(paths[i].closed)

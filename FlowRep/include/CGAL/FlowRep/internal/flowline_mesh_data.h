@@ -30,46 +30,46 @@ namespace flowlines { // names of the flowline extraction, apart from other stag
 
 constexpr std::size_t fl_npos = std::size_t(-1);
 
-using Vec3 = std::array<double, 3>;
+using Fl_vec3 = std::array<double, 3>;
 
-inline Vec3 operator-(const Vec3& a, const Vec3& b) { return {a[0] - b[0], a[1] - b[1], a[2] - b[2]}; }
-inline Vec3 operator+(const Vec3& a, const Vec3& b) { return {a[0] + b[0], a[1] + b[1], a[2] + b[2]}; }
-inline Vec3 operator*(double s, const Vec3& a) { return {s * a[0], s * a[1], s * a[2]}; }
-inline double dot(const Vec3& a, const Vec3& b) { return a[0] * b[0] + a[1] * b[1] + a[2] * b[2]; }
-inline Vec3 cross(const Vec3& a, const Vec3& b)
+inline Fl_vec3 operator-(const Fl_vec3& a, const Fl_vec3& b) { return {a[0] - b[0], a[1] - b[1], a[2] - b[2]}; }
+inline Fl_vec3 operator+(const Fl_vec3& a, const Fl_vec3& b) { return {a[0] + b[0], a[1] + b[1], a[2] + b[2]}; }
+inline Fl_vec3 operator*(double s, const Fl_vec3& a) { return {s * a[0], s * a[1], s * a[2]}; }
+inline double dot(const Fl_vec3& a, const Fl_vec3& b) { return a[0] * b[0] + a[1] * b[1] + a[2] * b[2]; }
+inline Fl_vec3 cross(const Fl_vec3& a, const Fl_vec3& b)
 {
   return {a[1] * b[2] - a[2] * b[1], a[2] * b[0] - a[0] * b[2], a[0] * b[1] - a[1] * b[0]};
 }
-inline double norm(const Vec3& a) { return std::sqrt(dot(a, a)); }
-inline Vec3 normalized(const Vec3& a)
+inline double norm(const Fl_vec3& a) { return std::sqrt(dot(a, a)); }
+inline Fl_vec3 normalized(const Fl_vec3& a)
 {
   const double l = norm(a);
   return l > 0 ? (1.0 / l) * a : a;
 }
 
-inline double rad_to_deg(double a) { return a * 57.295779513082320876798154814105; }
+inline double fl_rad_to_deg(double a) { return a * 57.295779513082320876798154814105; }
 
 /// Angle in degrees in [0°, 180°] between two non-null vectors (0 if either is null).
-inline double angle_deg(const Vec3& a, const Vec3& b)
+inline double angle_deg(const Fl_vec3& a, const Fl_vec3& b)
 {
   const double la = norm(a), lb = norm(b);
   if(!(la > 0) || !(lb > 0))
     return 0;
   const double c = (std::max)(-1.0, (std::min)(1.0, dot(a, b) / (la * lb)));
-  return rad_to_deg(std::acos(c));
+  return fl_rad_to_deg(std::acos(c));
 }
 
 /// `d` projected to the plane with unit normal `n`; `d` itself when the
 /// projection degenerates (d almost along n) or n is null.
-inline Vec3 project_to_plane(const Vec3& d, const Vec3& n)
+inline Fl_vec3 project_to_plane(const Fl_vec3& d, const Fl_vec3& n)
 {
-  const Vec3 p = d - dot(d, n) * n;
+  const Fl_vec3 p = d - dot(d, n) * n;
   return norm(p) > 1e-9 * norm(d) ? p : d;
 }
 
 /// Unsigned angle between two lines (DESIGN §3.2), in [0°, 90°], after
 /// projecting both directions to the plane with unit normal `n`.
-inline double unsigned_angle_in_plane_deg(const Vec3& a, const Vec3& b, const Vec3& n)
+inline double unsigned_angle_in_plane_deg(const Fl_vec3& a, const Fl_vec3& b, const Fl_vec3& n)
 {
   const double t = angle_deg(project_to_plane(a, n), project_to_plane(b, n));
   return (std::min)(t, 180.0 - t);
@@ -78,7 +78,7 @@ inline double unsigned_angle_in_plane_deg(const Vec3& a, const Vec3& b, const Ve
 /// Turning angle in degrees between an incoming direction and an outgoing
 /// one at a vertex with unit normal `n` (0 = straight on), measured in the
 /// tangent plane. `into_a` and `into_b` both point away from the vertex.
-inline double turn_angle_deg(const Vec3& into_a, const Vec3& into_b, const Vec3& n)
+inline double turn_angle_deg(const Fl_vec3& into_a, const Fl_vec3& into_b, const Fl_vec3& n)
 {
   return angle_deg(-1.0 * project_to_plane(into_a, n), project_to_plane(into_b, n));
 }
@@ -113,10 +113,10 @@ struct Flowline_mesh_data
 
   std::size_t nv = 0, ne = 0;
   std::vector<vertex_descriptor> vertex;  // by vertex index
-  std::vector<Vec3> point, normal;        // by vertex index (unit normals)
+  std::vector<Fl_vec3> point, normal;        // by vertex index (unit normals)
   std::vector<std::array<std::size_t, 2>> edge_vertices; // by edge index: (source, target)
   std::vector<double> edge_length;
-  std::vector<Vec3> edge_direction;       // unit, source -> target
+  std::vector<Fl_vec3> edge_direction;       // unit, source -> target
   std::vector<char> edge_is_trim;
   std::vector<char> edge_is_border;
   std::vector<char> vertex_is_trim;       // incident to a trim edge
@@ -139,7 +139,7 @@ struct Flowline_mesh_data
     return edge_vertices[e][0] == v ? edge_vertices[e][1] : edge_vertices[e][0];
   }
   /// Unit direction of edge e leaving vertex v.
-  Vec3 direction_from(std::size_t e, std::size_t v) const
+  Fl_vec3 direction_from(std::size_t e, std::size_t v) const
   {
     return edge_vertices[e][0] == v ? edge_direction[e] : -1.0 * edge_direction[e];
   }
@@ -194,7 +194,7 @@ auto make_flowline_mesh_data(const Context& ctx, const TrimEdgeMap& trim, bool b
     const auto hd = halfedge(e, pm);
     const std::size_t s = ctx.index(source(hd, pm)), t = ctx.index(target(hd, pm));
     d.edge_vertices[i] = {s, t};
-    const Vec3 v = d.point[t] - d.point[s];
+    const Fl_vec3 v = d.point[t] - d.point[s];
     d.edge_length[i] = norm(v);
     d.edge_direction[i] = normalized(v);
     d.edge_is_border[i] = ctx.is_border(e) ? 1 : 0;
@@ -227,7 +227,7 @@ auto make_flowline_mesh_data(const Context& ctx, const TrimEdgeMap& trim, bool b
     if(next(h3, pm) != h0)
       continue;
     const auto& fn = ctx.face_normal(f);
-    const Vec3 n = {CGAL::to_double(fn.x()), CGAL::to_double(fn.y()), CGAL::to_double(fn.z())};
+    const Fl_vec3 n = {CGAL::to_double(fn.x()), CGAL::to_double(fn.y()), CGAL::to_double(fn.z())};
     const typename GT::halfedge_descriptor hs[4] = {h0, h1, h2, h3};
     for(int k = 0; k < 2; ++k) {
       const std::size_t ea = ctx.index(edge(hs[k], pm)), eb = ctx.index(edge(hs[k + 2], pm));

@@ -326,16 +326,16 @@ private:
 /// the point at arc length `window` along it (the whole path if shorter): the
 /// flowline tangent "averaged over a neighbourhood" of §6.2.1.
 template <class MeshData>
-Vec3 end_tangent(const MeshData& d, const Edge_path& p, std::size_t side, double window)
+Fl_vec3 end_tangent(const MeshData& d, const Edge_path& p, std::size_t side, double window)
 {
   const std::size_t n = p.verts.size();
   auto vert = [&](std::size_t k) { return side == 0 ? p.verts[k] : p.verts[n - 1 - k]; };
-  const Vec3& o = d.point[vert(0)];
+  const Fl_vec3& o = d.point[vert(0)];
   double acc = 0;
-  Vec3 target = d.point[vert(n - 1)];
+  Fl_vec3 target = d.point[vert(n - 1)];
   for(std::size_t k = 1; k < n; ++k) {
-    const Vec3& a = d.point[vert(k - 1)];
-    const Vec3& b = d.point[vert(k)];
+    const Fl_vec3& a = d.point[vert(k - 1)];
+    const Fl_vec3& b = d.point[vert(k)];
     const double l = norm(b - a);
     if(acc + l >= window && l > 0) {
       target = a + ((window - acc) / l) * (b - a);
@@ -343,7 +343,7 @@ Vec3 end_tangent(const MeshData& d, const Edge_path& p, std::size_t side, double
     }
     acc += l;
   }
-  Vec3 t = target - o;
+  Fl_vec3 t = target - o;
   if(!(norm(t) > 1e-12 * (d.h > 0 ? d.h : 1.0))) { // degenerate (path folds back onto its end): first edge
     const std::size_t e = side == 0 ? p.edges.front() : p.edges.back();
     t = d.direction_from(e, vert(0));

@@ -74,8 +74,8 @@ private:
     const std::size_t n = m_initial.size();
     const double window = m_prm.tangent_window * m_d.h;
     m_end_vertex.assign(2 * n, fl_npos);
-    m_end_tangent.assign(2 * n, Vec3{0, 0, 0});
-    m_end_edge.assign(2 * n, Vec3{0, 0, 0});
+    m_end_tangent.assign(2 * n, Fl_vec3{0, 0, 0});
+    m_end_edge.assign(2 * n, Fl_vec3{0, 0, 0});
     std::vector<std::size_t> order;
     for(std::size_t i = 0; i < n; ++i) {
       const Edge_path& p = m_initial[i];
@@ -321,7 +321,7 @@ private:
   Reliable_extraction_parameters m_prm;
   const Path_scorer& m_score;
   std::vector<std::size_t> m_end_vertex;
-  std::vector<Vec3> m_end_tangent, m_end_edge;
+  std::vector<Fl_vec3> m_end_tangent, m_end_edge;
   std::vector<std::size_t> m_offset, m_next; // CSR of allowed continuations per end
   std::vector<char> m_used;
   std::vector<std::size_t> m_stamp;
