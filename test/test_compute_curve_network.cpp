@@ -15,6 +15,7 @@
 
 #include <gtest/gtest.h>
 
+#include <cmath>
 #include <cstdio>
 #include <cstdlib>
 #include <map>
@@ -92,6 +93,9 @@ Shape_run run_shape(const Mesh& mesh, double dmax, const std::string& label)
   r.dense = res.optimizer_report().dense_flowlines;
   r.regions = res.network().number_of_regions();
   r.max_error = max_error_from_network(res);
+  // the result's own region table: one entry per region, never below the fresh d_c
+  EXPECT_EQ(res.region_errors().size(), res.network().number_of_regions()) << label;
+  EXPECT_GE(res.max_region_error() + 1e-9, r.max_error) << label;
   r.junctions = junction_counts(res.network());
   for(std::size_t id : res.network().curve_ids())
     r.all_closed = r.all_closed && res.network().curve(id).closed;
@@ -100,8 +104,10 @@ Shape_run run_shape(const Mesh& mesh, double dmax, const std::string& label)
     EXPECT_EQ(note.reason, "parallel-pair clean-up") << label;
     EXPECT_LT(note.error, (1.0 + op.optimizer.parallel_pair_tolerance) * dmax) << label;
   }
-  if(res.optimizer_report().regions_above_threshold.empty())
+  if(res.optimizer_report().regions_above_threshold.empty()) {
     EXPECT_LT(r.max_error, dmax) << label;
+    EXPECT_LT(res.max_region_error(), dmax) << label;
+  }
   if(debug()) {
     std::printf("%s dmax %g: trims %zu flowlines %zu (dense %zu, reliable %zu) regions %zu maxerr %.2f | T_ff %zu "
                 "dangling %zu val2 %zu X %zu | %.3f s\n",
@@ -168,6 +174,61 @@ TEST(ComputeCurveNetwork, SpheroidResolutionControl)
   RecordProperty("flowlines_30", int(r30.flowlines));
   EXPECT_LE(r30.flowlines, r10.flowlines);
   EXPECT_EQ(jc(r20, FR::Junction_type::T_FLOWLINE_FLOWLINE), 0u);
+}
+
+TEST(ComputeCurveNetwork, RoundedBoxHasNoTrimAndNoCurveDeepInAFlatFace)
+{
+  const auto shape = FR::shapes::make_shape("rounded_box", 0.6);
+  FR::Curve_network_options op;
+  Result res;
+  FR::compute_curve_network(shape.mesh, res, op);
+  const Shape_run r = run_shape(shape.mesh, 20.0, "rounded_box");
+  EXPECT_EQ(r.trims, 0u);
+  EXPECT_GE(r.flowlines, 1u);
+  // flat face x = +-hx: |y| <= hy - rad and |z| <= hz - rad (likewise for y, z);
+  // depth inside the face = distance to the nearest edge of the flat part
+  const FR::shapes::Rounded_box_parameters bp;
+  const double half[3] = {bp.half_x, bp.half_y, bp.half_z};
+  const double h = res.context().mean_edge_length();
+  double deepest = 0;
+  for(std::size_t id : res.network().curve_ids())
+    for(auto v : res.network().curve(id).vertices) {
+      const auto& p = res.context().point(v);
+      const double c[3] = {p.x(), p.y(), p.z()};
+      for(int a = 0; a < 3; ++a) {
+        if(std::abs(std::abs(c[a]) - half[a]) > 1e-6)
+          continue; // not on the flat face normal to axis a
+        double depth = 1e9;
+        for(int b = 0; b < 3; ++b)
+          if(b != a)
+            depth = (std::min)(depth, (half[b] - bp.radius) - std::abs(c[b]));
+        deepest = (std::max)(deepest, depth);
+      }
+    }
+  RecordProperty("deepest_in_flat_face_h", int(std::lround(100 * deepest / h)));
+  EXPECT_LE(deepest, 2.0 * h + 1e-9);
+}
+
+TEST(ComputeCurveNetwork, PerturbedVariantsKeepTheCurveCounts)
+{
+  for(const std::string name : {"torus", "spheroid", "capped_cylinder"}) {
+    const double scale = name == "torus" ? 0.75 : (name == "spheroid" ? 0.5 : 0.75);
+    const auto clean = FR::shapes::make_shape(name, scale);
+    const Shape_run c = run_shape(clean.mesh, 20.0, name + " clean");
+    FR::shapes::Perturbation pj;
+    pj.jitter = 0.15;
+    FR::shapes::Perturbation pt;
+    pt.triangle_fraction = 0.05;
+    for(const auto& pert : {pj, pt}) {
+      const auto shape = FR::shapes::make_shape(name, scale, pert);
+      const Shape_run r = run_shape(shape.mesh, 20.0, name + " perturbed");
+      const double tol = (std::max)(1.0, 0.2 * double(c.flowlines + c.trims));
+      EXPECT_LE(std::abs(double(r.flowlines + r.trims) - double(c.flowlines + c.trims)), tol)
+          << name << " jitter " << pert.jitter << " triangles " << pert.triangle_fraction << ": "
+          << r.flowlines + r.trims << " vs " << c.flowlines + c.trims;
+      EXPECT_EQ(r.trims, c.trims) << name;
+    }
+  }
 }
 
 TEST(ComputeCurveNetwork, ExtractorStepByStepMatchesOneCall)

@@ -255,6 +255,10 @@ public:
     return m_traits.cost(m);
   }
 
+  /// d_c of region `r` of the current network, degrees (§5.1, DESIGN §3.8, with
+  /// the strip rule of `Network_optimizer_options::strip_regions_use_fallback`).
+  double region_error(std::size_t r) { return m_state.region_error(r); }
+
   /// The optimizer's state, for tests and tools (read-only).
   const State& state() const { return m_state; }
 

@@ -19,6 +19,7 @@
 #include <CGAL/Default.h>
 #include <CGAL/boost/graph/named_params_helper.h>
 
+#include <algorithm>
 #include <chrono>
 #include <cstddef>
 #include <functional>
@@ -128,6 +129,18 @@ struct Curve_network_options
 
 /*!
   \ingroup PkgFlowRepRef
+  One region of the final network with its descriptiveness (the `regions`
+  entries of `network.json`, DESIGN §6).
+*/
+struct Region_error
+{
+  std::size_t region = 0;  ///< region id in the result's `Curve_network`
+  std::size_t faces = 0;   ///< number of faces
+  double error_deg = 0;    ///< d_c, degrees
+};
+
+/*!
+  \ingroup PkgFlowRepRef
   The output of the pipeline: owns the `Mesh_context` and the `Curve_network`
   built on it, plus the intermediate results and the diagnostics. Movable,
   not copyable; the mesh it was computed on must outlive it.
@@ -159,6 +172,16 @@ public:
   const Network_optimizer_report& optimizer_report() const { return m_report; }
   /// Per-stage times.
   const Pipeline_timings& timings() const { return m_timings; }
+  /// Every region of the final network with its d_c, by increasing region id.
+  const std::vector<Region_error>& region_errors() const { return m_region_errors; }
+  /// The largest d_c over all regions, degrees (0 without regions).
+  double max_region_error() const
+  {
+    double m = 0;
+    for(const Region_error& r : m_region_errors)
+      m = (std::max)(m, r.error_deg);
+    return m;
+  }
   /// The d_max the network was computed with, degrees.
   double d_max() const { return m_d_max; }
 
@@ -169,6 +192,7 @@ public:
   Flowline_extraction_result<PolygonMesh> m_flowlines;
   Network_optimizer_report m_report;
   Pipeline_timings m_timings;
+  std::vector<Region_error> m_region_errors;
   double m_d_max = 20.0;
   /// \endcond
 };
@@ -325,6 +349,10 @@ public:
   {
     run();
     m_result.m_report = m_optimizer->report();
+    m_result.m_region_errors.clear();
+    for(std::size_t r : m_result.m_network->region_ids())
+      m_result.m_region_errors.push_back(
+          Region_error{r, m_result.m_network->faces_of_region(r).size(), m_optimizer->region_error(r)});
     m_optimizer.reset();
     return std::move(m_result);
   }
