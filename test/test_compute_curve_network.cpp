@@ -231,6 +231,23 @@ TEST(ComputeCurveNetwork, PerturbedVariantsKeepTheCurveCounts)
   }
 }
 
+class OtherShapes : public ::testing::TestWithParam<const char*>
+{};
+
+// The generic guarantees on the remaining generated shapes: d_c below d_max (or
+// listed), no dangling end, no valence-2 joint, simplification at least halves.
+TEST_P(OtherShapes, ConstraintAndJunctionHygiene)
+{
+  const auto shape = FR::shapes::make_shape(GetParam(), 0.75);
+  const Shape_run r = run_shape(shape.mesh, 20.0, GetParam());
+  EXPECT_GE(r.trims + r.flowlines, 1u);
+  if(!shape.closed)
+    EXPECT_GE(r.trims, shape.border_loops); // every boundary loop is a trim curve
+}
+
+INSTANTIATE_TEST_SUITE_P(ComputeCurveNetwork, OtherShapes,
+                         ::testing::Values("vase", "cylinder_band", "hyperboloid_band", "beveled_crease"));
+
 TEST(ComputeCurveNetwork, ExtractorStepByStepMatchesOneCall)
 {
   const auto shape = FR::shapes::make_shape("torus", 0.75);

@@ -331,12 +331,16 @@ private:
               break;
             }
       m_state.build_composites();
+      // only items created now are "fresh": rejected ones come back through stale marking
       std::vector<std::size_t> fresh;
+      const std::size_t before = items.size();
       for(std::size_t w : m_state.flowline_ids())
-        fresh.push_back(ensure_item({w}));
+        ensure_item({w});
       if(options().use_composites)
         for(const std::vector<std::size_t>& chain : m_state.composites())
-          fresh.push_back(ensure_item(chain));
+          ensure_item(chain);
+      for(std::size_t j = before; j < items.size(); ++j)
+        fresh.push_back(j);
       // composites that no longer exist are dead
       std::set<std::vector<std::size_t>> current;
       for(const std::vector<std::size_t>& chain : m_state.composites()) {

@@ -1108,10 +1108,11 @@ private:
     const auto& fs = m_net.faces_of_region(r);
     if(fs.empty())
       return false;
-    std::set<std::size_t> block;
-    for(edge_descriptor e : extra)
-      block.insert(m_ctx.index(e));
     ++m_stamp;
+    if(m_edge_stamp.size() != m_ctx.number_of_edges())
+      m_edge_stamp.assign(m_ctx.number_of_edges(), 0);
+    for(edge_descriptor e : extra)
+      m_edge_stamp[m_ctx.index(e)] = m_stamp;
     std::vector<face_descriptor> stack(1, fs.front());
     m_face_stamp[m_ctx.index(fs.front())] = m_stamp;
     std::size_t reached = 1;
@@ -1120,7 +1121,7 @@ private:
       stack.pop_back();
       for(halfedge_descriptor h : CGAL::halfedges_around_face(halfedge(g, m_mesh), m_mesh)) {
         const edge_descriptor e = edge(h, m_mesh);
-        if(m_net.is_network_edge(e) || block.count(m_ctx.index(e)))
+        if(m_net.is_network_edge(e) || m_edge_stamp[m_ctx.index(e)] == m_stamp)
           continue;
         const face_descriptor o = face(opposite(h, m_mesh), m_mesh);
         if(!in_mask(o) || m_face_stamp[m_ctx.index(o)] == m_stamp)
@@ -1287,6 +1288,7 @@ private:
   bool m_logging_suspended = false;
   std::vector<char> m_face_mask;
   std::vector<std::size_t> m_face_stamp;
+  std::vector<std::size_t> m_edge_stamp;
   std::size_t m_stamp = 0;
   std::vector<face_descriptor> m_faces;
   std::vector<Chain> m_chains;
