@@ -269,6 +269,7 @@ private:
   void end_phase(Optimizer_phase p, Clock::time_point t0)
   {
     Optimizer_phase_statistics s;
+    s.seconds = std::chrono::duration<double>(clock() - t0).count(); // the diagnostics below are not timed
     s.phase = p;
     s.flowlines = m_state.number_of_flowlines();
     s.trim_curves = m_state.number_of_trims();
@@ -276,7 +277,6 @@ private:
     s.max_region_error = m_state.max_region_error();
     if(options().compute_energy)
       s.energy = energy();
-    s.seconds = std::chrono::duration<double>(clock() - t0).count();
     m_report.phases.push_back(s);
     if(options().progress)
       options().progress(s);

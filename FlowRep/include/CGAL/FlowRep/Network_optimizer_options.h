@@ -56,7 +56,7 @@ struct Optimizer_phase_statistics
   std::size_t trim_curves = 0;    ///< trim curves in the network
   std::size_t regions = 0;        ///< regions (cycles)
   double max_region_error = 0;    ///< max d_c over all regions, degrees
-  double energy = 0;              ///< E_N = Σ cost(f) over the network flowlines (Eq. 4.1), degrees; 0 if not computed
+  double energy = 0;              ///< E_N = Σ cost(f) over the network flowlines (Eq. 4.1), degrees; 0 unless `compute_energy`
   double seconds = 0;             ///< wall-clock time of the phase
 };
 
@@ -118,8 +118,9 @@ struct Network_optimizer_options
   bool final_shortening = true;
 
   /// Compute E_N after each phase for the statistics (costs one tentative removal per
-  /// flowline when the traits use dominance). Default `true`.
-  bool compute_energy = true;
+  /// flowline when the traits use dominance; not counted in the phase times).
+  /// Default `false` (`flowrep --verbose` turns it on).
+  bool compute_energy = false;
 
   /// Called after each phase with its statistics (e.g. for `--verbose`). Default: none.
   std::function<void(const Optimizer_phase_statistics&)> progress;
