@@ -12,3 +12,4 @@ flowrep_add_benchmark(bench_correlation_clustering bench_correlation_clustering.
 flowrep_add_benchmark(bench_descriptiveness bench_descriptiveness.cpp)
 flowrep_add_benchmark(bench_trim_curves bench_trim_curves.cpp)
 flowrep_add_benchmark(bench_extract_flowlines bench_extract_flowlines.cpp)
+flowrep_add_benchmark(bench_compute_curve_network bench_compute_curve_network.cpp)

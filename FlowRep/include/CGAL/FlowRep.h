@@ -16,5 +16,8 @@
 #include <CGAL/FlowRep/flowline_costs.h>
 #include <CGAL/FlowRep/extract_flowlines.h>
 #include <CGAL/FlowRep/IO/write_flowlines.h>
+#include <CGAL/FlowRep/Network_optimizer_traits.h>
+#include <CGAL/FlowRep/Network_optimizer.h>
+#include <CGAL/FlowRep/compute_curve_network.h>
 
 #endif // CGAL_FLOWREP_H
