@@ -42,6 +42,7 @@ find_package(nlohmann_json 3 REQUIRED)
 target_link_libraries(test_io PRIVATE GTest::gmock nlohmann_json::nlohmann_json)
 flowrep_add_test(test_curve_network test_curve_network.cpp test_descriptiveness.cpp SANITIZE)
 target_link_libraries(test_curve_network PRIVATE nlohmann_json::nlohmann_json)
+flowrep_add_test(test_regularize test_regularize.cpp SANITIZE)
 
 # End-to-end test of the flowrep program: exit codes 0/1/2 and network.json.
 if(TARGET flowrep)

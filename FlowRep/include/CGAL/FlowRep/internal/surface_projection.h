@@ -1,0 +1,143 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
+// Copyright (c) 2026 The FlowRep developers.
+#ifndef CGAL_FLOWREP_INTERNAL_SURFACE_PROJECTION_H
+#define CGAL_FLOWREP_INTERNAL_SURFACE_PROJECTION_H
+
+// Closest-point projection onto a polygon mesh through an AABB tree on a
+// triangulated copy of its faces (fan triangulation; n-gons are split from
+// their first vertex). Used by regularize_network.h (§4.5) and
+// realign_to_curvature.h (§9.4.1) to keep moved positions on the *input*
+// surface: the copy is taken at construction, so later edits of the mesh
+// do not change the target surface.
+
+#include <CGAL/AABB_traits.h>
+#include <CGAL/AABB_tree.h>
+#include <CGAL/AABB_triangle_primitive.h>
+#include <CGAL/boost/graph/helpers.h>
+#include <CGAL/boost/graph/iterator.h>
+#include <CGAL/boost/graph/named_params_helper.h>
+
+#include <array>
+#include <cmath>
+#include <cstddef>
+#include <vector>
+
+namespace CGAL {
+namespace FlowRep {
+namespace internal {
+
+template <class GeomTraits>
+class Surface_projector
+{
+public:
+  using Point_3 = typename GeomTraits::Point_3;
+  using Vector_3 = typename GeomTraits::Vector_3;
+  using Triangle_3 = typename GeomTraits::Triangle_3;
+
+  struct Hit
+  {
+    Point_3 point;        // closest point on the triangulated surface
+    std::size_t triangle; // index of the triangle it lies in
+    Vector_3 face_normal; // unit normal of that triangle (exact local geometry)
+    Vector_3 normal;      // unit vertex normals interpolated barycentrically (smooth)
+  };
+
+  template <class PolygonMesh, class VertexPointMap>
+  Surface_projector(const PolygonMesh& pm, VertexPointMap vpm)
+  {
+    using GTr = boost::graph_traits<PolygonMesh>;
+    const auto vim = CGAL::get_initialized_vertex_index_map(pm);
+    std::vector<Vector_3> vn(static_cast<std::size_t>(num_vertices(pm)), Vector_3(0, 0, 0));
+    for(typename GTr::face_descriptor f : faces(pm)) {
+      std::vector<typename GTr::vertex_descriptor> vs;
+      for(typename GTr::halfedge_descriptor h : CGAL::halfedges_around_face(halfedge(f, pm), pm))
+        vs.push_back(target(h, pm));
+      if(vs.size() < 3)
+        continue;
+      // Newell vector: area-weighted face normal for the vertex normals.
+      double nx = 0, ny = 0, nz = 0;
+      for(std::size_t i = 0; i < vs.size(); ++i) {
+        const Point_3& p = get(vpm, vs[i]);
+        const Point_3& q = get(vpm, vs[(i + 1) % vs.size()]);
+        nx += (CGAL::to_double(p.y()) - CGAL::to_double(q.y())) * (CGAL::to_double(p.z()) + CGAL::to_double(q.z()));
+        ny += (CGAL::to_double(p.z()) - CGAL::to_double(q.z())) * (CGAL::to_double(p.x()) + CGAL::to_double(q.x()));
+        nz += (CGAL::to_double(p.x()) - CGAL::to_double(q.x())) * (CGAL::to_double(p.y()) + CGAL::to_double(q.y()));
+      }
+      const Vector_3 newell(nx, ny, nz);
+      for(auto v : vs)
+        vn[get(vim, v)] = vn[get(vim, v)] + newell;
+      for(std::size_t i = 1; i + 1 < vs.size(); ++i) {
+        m_triangles.emplace_back(get(vpm, vs[0]), get(vpm, vs[i]), get(vpm, vs[i + 1]));
+        m_corners.push_back({get(vim, vs[0]), get(vim, vs[i]), get(vim, vs[i + 1])});
+      }
+    }
+    m_vertex_normals.reserve(vn.size());
+    for(const Vector_3& n : vn)
+      m_vertex_normals.push_back(unit(n));
+    m_face_normals.reserve(m_triangles.size());
+    for(const Triangle_3& t : m_triangles)
+      m_face_normals.push_back(unit(CGAL::cross_product(t[1] - t[0], t[2] - t[0])));
+    m_tree.insert(m_triangles.begin(), m_triangles.end());
+    if(!m_triangles.empty())
+      m_tree.accelerate_distance_queries();
+  }
+
+  Surface_projector(const Surface_projector&) = delete;
+  Surface_projector& operator=(const Surface_projector&) = delete;
+
+  bool empty() const { return m_triangles.empty(); }
+
+  /// Closest point of the surface with its triangle and normals (precondition: `!empty()`).
+  Hit closest(const Point_3& p) const
+  {
+    const auto pp = m_tree.closest_point_and_primitive(p);
+    Hit hit;
+    hit.point = pp.first;
+    hit.triangle = static_cast<std::size_t>(pp.second - m_triangles.begin());
+    hit.face_normal = m_face_normals[hit.triangle];
+    // Barycentric interpolation of the corner normals.
+    const Triangle_3& t = m_triangles[hit.triangle];
+    const Vector_3 e1 = t[1] - t[0], e2 = t[2] - t[0], d = hit.point - t[0];
+    const double d11 = CGAL::to_double(e1 * e1), d12 = CGAL::to_double(e1 * e2), d22 = CGAL::to_double(e2 * e2);
+    const double d1 = CGAL::to_double(d * e1), d2 = CGAL::to_double(d * e2);
+    const double den = d11 * d22 - d12 * d12;
+    double b1 = 0, b2 = 0;
+    if(den > 0) {
+      b1 = (d22 * d1 - d12 * d2) / den;
+      b2 = (d11 * d2 - d12 * d1) / den;
+    }
+    const auto& c = m_corners[hit.triangle];
+    const Vector_3 n = (1 - b1 - b2) * m_vertex_normals[c[0]] + b1 * m_vertex_normals[c[1]] + b2 * m_vertex_normals[c[2]];
+    hit.normal = unit(n);
+    if(hit.normal == Vector_3(0, 0, 0))
+      hit.normal = hit.face_normal;
+    return hit;
+  }
+
+  Point_3 project(const Point_3& p) const { return m_tree.closest_point(p); }
+
+  double distance(const Point_3& p) const { return std::sqrt(CGAL::to_double(m_tree.squared_distance(p))); }
+
+  static Vector_3 unit(const Vector_3& v)
+  {
+    const double l = std::sqrt(CGAL::to_double(v.squared_length()));
+    return l > 0 ? v / l : Vector_3(0, 0, 0);
+  }
+
+private:
+  using Iterator = typename std::vector<Triangle_3>::const_iterator;
+  using Primitive = CGAL::AABB_triangle_primitive<GeomTraits, Iterator>;
+  using Tree = CGAL::AABB_tree<CGAL::AABB_traits<GeomTraits, Primitive>>;
+
+  std::vector<Triangle_3> m_triangles;
+  std::vector<std::array<std::size_t, 3>> m_corners;
+  std::vector<Vector_3> m_face_normals;
+  std::vector<Vector_3> m_vertex_normals;
+  Tree m_tree;
+};
+
+} // namespace internal
+} // namespace FlowRep
+} // namespace CGAL
+
+#endif // CGAL_FLOWREP_INTERNAL_SURFACE_PROJECTION_H

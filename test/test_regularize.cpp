@@ -1,0 +1,420 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
+// Regularization of the network geometry (§4.5) and curvature re-alignment
+// (§9.4.1): curves stay on the surface, crossings become orthogonal, parallel
+// loops become planar, topology is unchanged; re-alignment straightens face
+// angles of a jittered torus without leaving the surface.
+#include "network_test_shapes.h"
+
+#include <CGAL/FlowRep/Curve_network.h>
+#include <CGAL/FlowRep/Mesh_context.h>
+#include <CGAL/FlowRep/realign_to_curvature.h>
+#include <CGAL/FlowRep/regularize_network.h>
+
+#include <CGAL/AABB_face_graph_triangle_primitive.h>
+#include <CGAL/AABB_traits.h>
+#include <CGAL/AABB_tree.h>
+#include <CGAL/Polygon_mesh_processing/triangulate_faces.h>
+
+#include <gtest/gtest.h>
+
+#include <Eigen/Dense>
+
+#include <algorithm>
+#include <cmath>
+#include <iostream>
+#include <random>
+#include <vector>
+
+using namespace flowrep_test;
+using Context = FR::Mesh_context<Mesh>;
+using Network = FR::Curve_network<Mesh>;
+using FR::Curve_kind;
+using FR::Regularized_shape;
+using K = FR::shapes::Kernel;
+
+namespace {
+
+/// Independent distance-to-mesh oracle (CGAL's face-graph AABB tree on a triangulated copy).
+struct Mesh_distance
+{
+  using Primitive = CGAL::AABB_face_graph_triangle_primitive<Mesh>;
+  using Tree = CGAL::AABB_tree<CGAL::AABB_traits<K, Primitive>>;
+  Mesh tri;
+  Tree tree;
+  explicit Mesh_distance(const Mesh& m) : tri(m)
+  {
+    CGAL::Polygon_mesh_processing::triangulate_faces(tri);
+    tree.insert(faces(tri).first, faces(tri).second, tri);
+    tree.accelerate_distance_queries();
+  }
+  double operator()(const Point& p) const { return std::sqrt(tree.squared_distance(p)); }
+};
+
+struct Torus_setup
+{
+  FR::shapes::Torus_parameters tp; // defaults of make_shape("torus", 1)
+  FR::shapes::Generated_shape shape;
+  explicit Torus_setup(double jitter, std::uint32_t seed = 7)
+  {
+    FR::shapes::Perturbation pert;
+    pert.seed = seed;
+    pert.jitter = jitter;
+    shape = FR::shapes::make_shape("torus", 1.0, pert);
+  }
+};
+
+/// 8 meridian loops (i = 0, 12, ...) and 8 parallel loops (j = 0, 4, ..., 28): 64 X crossings.
+std::vector<std::size_t> add_grid_network(Network& net, const FR::shapes::Torus_parameters& tp, std::vector<int>* parallel_j = nullptr)
+{
+  std::vector<std::size_t> ids;
+  for(int i = 0; i < tp.meridians; i += 12)
+    ids.push_back(net.add_curve(torus_meridian(tp, i)));
+  for(int j = 0; j < tp.parallels; j += 4) {
+    ids.push_back(net.add_curve(torus_parallel(tp, j)));
+    if(parallel_j)
+      parallel_j->push_back(j);
+  }
+  return ids;
+}
+
+double angle_deg(const K::Vector_3& a, const K::Vector_3& b)
+{
+  const double c = a * b / std::sqrt(a.squared_length() * b.squared_length());
+  return std::acos(std::max(-1.0, std::min(1.0, c))) * 180.0 / pi;
+}
+
+/// Mean |angle − 90°| between consecutive segments at the X crossings, with
+/// positions taken from `pos(curve id, index in path)`.
+template <class Pos>
+double mean_crossing_deviation(const Network& net, Pos pos)
+{
+  double sum = 0;
+  std::size_t n = 0;
+  for(const auto& j : net.junctions()) {
+    if(j.type != FR::Junction_type::X_CROSSING)
+      continue;
+    const auto& vs = net.visits(j.vertex);
+    EXPECT_EQ(vs.size(), 2u);
+    K::Vector_3 seg[2][2];
+    for(int c = 0; c < 2; ++c) {
+      const auto& cu = net.curve(vs[std::size_t(c)].curve);
+      const std::size_t k = cu.vertices.size(), p = vs[std::size_t(c)].position;
+      const Point x = pos(vs[std::size_t(c)].curve, p);
+      seg[c][0] = pos(vs[std::size_t(c)].curve, (p + 1) % k) - x;
+      seg[c][1] = pos(vs[std::size_t(c)].curve, (p + k - 1) % k) - x;
+    }
+    for(int a = 0; a < 2; ++a)
+      for(int b = 0; b < 2; ++b) {
+        sum += std::abs(angle_deg(seg[0][a], seg[1][b]) - 90.0);
+        ++n;
+      }
+  }
+  return n ? sum / double(n) : 0.0;
+}
+
+double max_plane_distance(const std::vector<Point>& pts)
+{
+  Eigen::Vector3d c = Eigen::Vector3d::Zero();
+  for(const Point& p : pts)
+    c += Eigen::Vector3d(p.x(), p.y(), p.z());
+  c /= double(pts.size());
+  Eigen::Matrix3d cov = Eigen::Matrix3d::Zero();
+  for(const Point& p : pts) {
+    const Eigen::Vector3d d = Eigen::Vector3d(p.x(), p.y(), p.z()) - c;
+    cov += d * d.transpose();
+  }
+  Eigen::SelfAdjointEigenSolver<Eigen::Matrix3d> es(cov);
+  const Eigen::Vector3d nrm = es.eigenvectors().col(0);
+  double m = 0;
+  for(const Point& p : pts)
+    m = std::max(m, std::abs((Eigen::Vector3d(p.x(), p.y(), p.z()) - c).dot(nrm)));
+  return m;
+}
+
+} // namespace
+
+TEST(Regularize, CurvesStayOnTheSurfaceOfAJitteredTorus)
+{
+  Torus_setup t(0.25);
+  Context ctx(t.shape.mesh);
+  Network net(ctx);
+  add_grid_network(net, t.tp);
+  const auto reg = FR::regularize_network(net);
+  const Mesh_distance dist(t.shape.mesh);
+  const double diag = ctx.bbox_diagonal(), h = ctx.mean_edge_length();
+  std::size_t checked = 0;
+  double worst_mesh = 0, worst_true = 0;
+  for(std::size_t id : net.curve_ids()) {
+    ASSERT_TRUE(reg.has_curve(id));
+    ASSERT_EQ(reg.polyline(id).size(), net.curve(id).vertices.size());
+    const bool straight = reg.curves[id].shape == Regularized_shape::STRAIGHT;
+    for(const Point& p : reg.polyline(id)) {
+      const double dm = dist(p);
+      const double dt = std::sqrt(CGAL::squared_distance(p, t.shape.project(p)));
+      if(straight) {
+        EXPECT_LT(dm, 0.5 * h);
+      } else {
+        worst_mesh = std::max(worst_mesh, dm);
+        worst_true = std::max(worst_true, dt);
+      }
+      ++checked;
+    }
+  }
+  EXPECT_GT(checked, 1000u);
+  EXPECT_LT(worst_mesh, 1e-3 * diag);
+  EXPECT_LT(worst_true, 1e-3 * diag);
+  std::cout << "[regularize] sweeps " << reg.iterations << (reg.converged ? " (converged)" : "")
+            << ", planar " << reg.planar_curves << ", rejected planar " << reg.rejected_planar
+            << ", max distance to mesh " << worst_mesh / diag << " diag, to torus " << worst_true / diag << " diag\n";
+}
+
+TEST(Regularize, CrossingsBecomeMoreOrthogonalOnAPerturbedTorus)
+{
+  Torus_setup t(0.3, 11);
+  Context ctx(t.shape.mesh);
+  Network net(ctx);
+  add_grid_network(net, t.tp);
+  ASSERT_EQ(FR::summarize_network_topology(net).junctions.x_crossings, 64u);
+  const double before = mean_crossing_deviation(net, [&](std::size_t id, std::size_t i) {
+    return ctx.point(net.curve(id).vertices[i]);
+  });
+  FR::Regularization_options opt;
+  opt.make_planar = false; // measure the smoother itself
+  const auto reg = FR::regularize_network(net, opt);
+  const double after = mean_crossing_deviation(net, [&](std::size_t id, std::size_t i) { return reg.polyline(id)[i]; });
+  const auto full = FR::regularize_network(net);
+  const double after_full =
+      mean_crossing_deviation(net, [&](std::size_t id, std::size_t i) { return full.polyline(id)[i]; });
+  std::cout << "[regularize] mean |X-crossing angle - 90 deg|: before " << before << ", smoothed " << after
+            << ", smoothed + planarized " << after_full << "\n";
+  RecordProperty("crossing_deviation_before_deg", std::to_string(before));
+  RecordProperty("crossing_deviation_after_deg", std::to_string(after_full));
+  EXPECT_GT(before, 1.0); // the jitter really disturbed them
+  EXPECT_LT(after, 0.5 * before);
+  EXPECT_LT(after_full, 0.5 * before);
+}
+
+TEST(Regularize, ParallelLoopOfAJitteredTorusBecomesPlanar)
+{
+  Torus_setup t(0.25);
+  Context ctx(t.shape.mesh);
+  Network net(ctx);
+  std::vector<int> js;
+  const auto ids = add_grid_network(net, t.tp, &js);
+  const double diag = ctx.bbox_diagonal();
+  const auto reg = FR::regularize_network(net);
+  std::size_t planar_parallels = 0;
+  for(std::size_t k = 0; k < js.size(); ++k) {
+    const std::size_t id = ids[8 + k];
+    if(reg.curves[id].shape == Regularized_shape::PLANAR) {
+      ++planar_parallels;
+      EXPECT_LT(max_plane_distance(reg.polyline(id)), 1e-3 * diag) << "parallel j = " << js[k];
+    }
+  }
+  // j = 4 (v = 45°): transversal plane; the input loop is not planar.
+  const std::size_t id = ids[8 + 1];
+  ASSERT_EQ(js[1], 4);
+  std::vector<Point> input;
+  for(auto v : net.curve(id).vertices)
+    input.push_back(ctx.point(v));
+  EXPECT_GT(max_plane_distance(input), 1e-3 * diag);
+  EXPECT_EQ(reg.curves[id].shape, Regularized_shape::PLANAR);
+  EXPECT_LT(max_plane_distance(reg.polyline(id)), 1e-3 * diag);
+  // Every parallel except the two tangent ones (j = 8, 24) should make it; meridians too.
+  EXPECT_GE(planar_parallels, 6u);
+  EXPECT_GE(reg.planar_curves, 14u);
+  std::cout << "[regularize] planar parallels " << planar_parallels << " of 8, planar curves " << reg.planar_curves
+            << " of 16; parallel j=4 off-plane " << max_plane_distance(input) / diag << " -> "
+            << max_plane_distance(reg.polyline(id)) / diag << " diag\n";
+}
+
+TEST(Regularize, TopologyIsUnchanged)
+{
+  Torus_setup t(0.25);
+  Context ctx(t.shape.mesh);
+  Network net(ctx);
+  add_grid_network(net, t.tp);
+  // A trim curve and an open flowline ending on it (T junction), to cover fixed points.
+  std::vector<V> open;
+  for(int j = 0; j <= 10; ++j)
+    open.push_back(torus_at(t.tp, 6, j));
+  const std::size_t open_id = net.add_curve(make_curve(open));
+  const std::size_t trim_id = net.add_curve(torus_parallel(t.tp, 10, Curve_kind::TRIM));
+  std::vector<std::vector<V>> paths;
+  for(std::size_t id : net.curve_ids())
+    paths.push_back(net.curve(id).vertices);
+  const auto labels = net.canonical_region_labels();
+  const auto summary = FR::summarize_network_topology(net);
+  const std::size_t ops = net.operation_count();
+
+  const auto reg = FR::regularize_network(net);
+
+  EXPECT_EQ(net.operation_count(), ops);
+  EXPECT_EQ(net.canonical_region_labels(), labels);
+  const auto after = FR::summarize_network_topology(net);
+  EXPECT_EQ(after.curves, summary.curves);
+  EXPECT_EQ(after.junctions.total(), summary.junctions.total());
+  EXPECT_EQ(after.regions.size(), summary.regions.size());
+  std::size_t k = 0;
+  for(std::size_t id : net.curve_ids()) {
+    EXPECT_EQ(net.curve(id).vertices, paths[k++]);
+    EXPECT_EQ(reg.polyline(id).size(), net.curve(id).vertices.size());
+    EXPECT_EQ(reg.curves[id].closed, net.curve(id).closed);
+    EXPECT_EQ(reg.curves[id].kind, net.curve(id).kind);
+  }
+  // Shared points are shared: a vertex on several curves has one position.
+  for(std::size_t a : net.curve_ids())
+    for(std::size_t i = 0; i < net.curve(a).vertices.size(); ++i)
+      for(const auto& vi : net.visits(net.curve(a).vertices[i]))
+        EXPECT_EQ(reg.polyline(vi.curve)[vi.position], reg.polyline(a)[i]);
+  // Trim curves keep their geometry, and so does the flowline end on the trim.
+  EXPECT_EQ(reg.curves[trim_id].shape, Regularized_shape::TRIM);
+  for(std::size_t i = 0; i < net.curve(trim_id).vertices.size(); ++i)
+    EXPECT_EQ(reg.polyline(trim_id)[i], ctx.point(net.curve(trim_id).vertices[i]));
+  EXPECT_EQ(reg.polyline(open_id).back(), ctx.point(open.back()));
+}
+
+TEST(Regularize, CleanTorusStaysPut)
+{
+  Torus_setup t(0.0);
+  Context ctx(t.shape.mesh);
+  Network net(ctx);
+  add_grid_network(net, t.tp);
+  FR::Regularization_options opt;
+  opt.make_planar = false;
+  const auto reg = FR::regularize_network(net, opt);
+  EXPECT_TRUE(reg.converged);
+  double worst = 0;
+  for(std::size_t id : net.curve_ids())
+    for(std::size_t i = 0; i < net.curve(id).vertices.size(); ++i)
+      worst = std::max(worst, std::sqrt(CGAL::squared_distance(reg.polyline(id)[i], ctx.point(net.curve(id).vertices[i]))));
+  EXPECT_LT(worst, 0.02 * ctx.mean_edge_length());
+}
+
+TEST(Regularize, NearLinearFlowlineIsStraightened)
+{
+  Grid g = make_grid(10, 10, 1.0);
+  std::mt19937 rng(3);
+  std::uniform_real_distribution<double> u(-0.2, 0.2);
+  for(int j = 1; j < 10; ++j)
+    for(int i = 1; i < 10; ++i) {
+      const Point p = g.mesh.point(g.at(i, j));
+      g.mesh.point(g.at(i, j)) = Point(p.x() + u(rng), p.y() + u(rng), 0);
+    }
+  Context ctx(g.mesh);
+  Network net(ctx);
+  const std::size_t row = net.add_curve(make_curve(grid_row(g, 5, 0, 10)));
+  const std::size_t col = net.add_curve(make_curve(grid_col(g, 5, 0, 10)));
+  const auto reg = FR::regularize_network(net);
+  for(std::size_t id : {row, col}) {
+    ASSERT_EQ(reg.curves[id].shape, Regularized_shape::STRAIGHT) << id;
+    const auto& pl = reg.polyline(id);
+    // Straight between the anchors (ends and the crossing at index 5).
+    for(std::size_t i : {std::size_t(1), std::size_t(4), std::size_t(6), std::size_t(9)}) {
+      const std::size_t a = i < 5 ? 0 : 5, b = i < 5 ? 5 : 10;
+      const double d = std::sqrt(CGAL::squared_distance(pl[i], K::Line_3(pl[a], pl[b])));
+      EXPECT_LT(d, 1e-9);
+    }
+    for(const Point& p : pl)
+      EXPECT_NEAR(p.z(), 0.0, 1e-12);
+  }
+  EXPECT_EQ(reg.straight_curves, 2u);
+  EXPECT_EQ(reg.polyline(row)[5], reg.polyline(col)[5]);
+}
+
+TEST(Regularize, RejectsInvalidOptions)
+{
+  Grid g = make_grid(3, 3);
+  Context ctx(g.mesh);
+  Network net(ctx);
+  FR::Regularization_options opt;
+  opt.step = 0;
+  EXPECT_THROW(FR::regularize_network(net, opt), std::invalid_argument);
+  opt = FR::Regularization_options();
+  opt.max_offset = -1;
+  EXPECT_THROW(FR::regularize_network(net, opt), std::invalid_argument);
+  EXPECT_NO_THROW(FR::regularize_network(net)); // empty network
+}
+
+namespace {
+
+double mean_quad_angle_deviation(const Mesh& m)
+{
+  double sum = 0;
+  std::size_t n = 0;
+  for(auto f : m.faces()) {
+    std::vector<Point> c;
+    for(auto v : CGAL::vertices_around_face(m.halfedge(f), m))
+      c.push_back(m.point(v));
+    if(c.size() != 4)
+      continue;
+    for(std::size_t i = 0; i < 4; ++i) {
+      sum += std::abs(angle_deg(c[(i + 3) % 4] - c[i], c[(i + 1) % 4] - c[i]) - 90.0);
+      ++n;
+    }
+  }
+  return sum / double(n);
+}
+
+} // namespace
+
+TEST(Realign, JitteredTorusFaceAnglesApproachTheCleanOnes)
+{
+  const double clean = mean_quad_angle_deviation(Torus_setup(0.0).shape.mesh);
+  Torus_setup t(0.25);
+  Mesh& m = t.shape.mesh;
+  const Mesh input = m;
+  const double jittered = mean_quad_angle_deviation(m);
+  // Parallel j = 0 plays a trim curve: its vertices must not move.
+  std::vector<V> fixed;
+  for(int i = 0; i < t.tp.meridians; ++i)
+    fixed.push_back(torus_at(t.tp, i, 0));
+  const auto res = FR::realign_to_curvature(m, fixed);
+  const double after = mean_quad_angle_deviation(m);
+  std::cout << "[realign] mean |quad angle - 90 deg|: clean " << clean << ", jittered " << jittered << ", realigned "
+            << after << " (" << res.iterations << " sweeps" << (res.converged ? ", converged" : "") << ")\n";
+  EXPECT_GT(jittered - clean, 1.0);
+  EXPECT_LE(after - clean, 0.5 * (jittered - clean));
+  EXPECT_EQ(res.movable_vertices, m.number_of_vertices() - fixed.size());
+  for(V v : fixed)
+    EXPECT_EQ(m.point(v), input.point(v));
+  const Mesh_distance dist(input);
+  const double diag = Context(input).bbox_diagonal();
+  double worst = 0, worst_true = 0;
+  for(auto v : m.vertices()) {
+    worst = std::max(worst, dist(m.point(v)));
+    worst_true = std::max(worst_true, std::sqrt(CGAL::squared_distance(m.point(v), t.shape.project(m.point(v)))));
+  }
+  EXPECT_LT(worst, 1e-3 * diag);
+  EXPECT_LT(worst_true, 1e-3 * diag);
+}
+
+TEST(Realign, HighValenceAndBorderVerticesStayFixed)
+{
+  FR::shapes::Perturbation pert;
+  pert.seed = 5;
+  pert.jitter = 0.2;
+  pert.singular_pairs = 2;
+  auto band = FR::shapes::make_shape("cylinder_band", 1.0, pert);
+  Mesh& m = band.mesh;
+  const Mesh input = m;
+  const auto res = FR::realign_to_curvature(m, std::vector<V>());
+  std::size_t high = 0, border = 0, moved = 0;
+  for(auto v : m.vertices()) {
+    const bool b = m.is_border(v);
+    const bool hv = m.degree(v) > 4;
+    high += hv;
+    border += b;
+    if(b || hv)
+      EXPECT_EQ(m.point(v), input.point(v));
+    else
+      moved += m.point(v) != input.point(v);
+  }
+  EXPECT_EQ(high, 4u); // two valence-5 vertices per singular pair
+  EXPECT_GT(border, 0u);
+  EXPECT_GT(moved, m.number_of_vertices() / 2);
+  EXPECT_EQ(res.movable_vertices, m.number_of_vertices() - high - border);
+  FR::Realignment_options bad;
+  bad.step = -1;
+  EXPECT_THROW(FR::realign_to_curvature(m, std::vector<V>(), bad), std::invalid_argument);
+}
