@@ -418,3 +418,138 @@ TEST(Realign, HighValenceAndBorderVerticesStayFixed)
   bad.step = -1;
   EXPECT_THROW(FR::realign_to_curvature(m, std::vector<V>(), bad), std::invalid_argument);
 }
+
+TEST(Regularize, PlainThesisRuleSlidesAParallelTowardsTheEquator)
+{
+  // Why `curvature_preserving` is the default: the plain Laplacian is a
+  // curve-shortening flow; a torus parallel is not a geodesic and slides.
+  Torus_setup t(0.0);
+  Context ctx(t.shape.mesh);
+  Network net(ctx);
+  const std::size_t id = net.add_curve(torus_parallel(t.tp, 4));
+  FR::Regularization_options opt;
+  opt.make_planar = false;
+  opt.curvature_preserving = false;
+  const auto plain = FR::regularize_network(net, opt);
+  opt.curvature_preserving = true;
+  const auto kept = FR::regularize_network(net, opt);
+  auto max_move = [&](const std::vector<Point>& pl) {
+    double m = 0;
+    for(std::size_t i = 0; i < pl.size(); ++i)
+      m = std::max(m, std::sqrt(CGAL::squared_distance(pl[i], ctx.point(net.curve(id).vertices[i]))));
+    return m / ctx.mean_edge_length();
+  };
+  EXPECT_GT(max_move(plain.polyline(id)), 0.3);
+  EXPECT_LT(max_move(kept.polyline(id)), 0.02);
+  EXPECT_TRUE(kept.converged);
+}
+
+namespace {
+
+/// Walks straight (opposite edge at valence-4 vertices) from halfedge h until
+/// the border or back to the start; returns the vertices visited.
+std::vector<V> walk_straight(const Mesh& m, Mesh::Halfedge_index h, bool* closed)
+{
+  std::vector<V> path{m.source(h)};
+  *closed = false;
+  for(;;) {
+    const V v = m.target(h);
+    if(v == path.front()) {
+      *closed = true;
+      break;
+    }
+    path.push_back(v);
+    if(m.is_border(v) || m.degree(v) != 4)
+      break;
+    h = m.next(m.opposite(m.next(h)));
+  }
+  return path;
+}
+
+} // namespace
+
+class Regularize_band : public ::testing::TestWithParam<const char*>
+{};
+
+TEST_P(Regularize_band, FlowlinesBetweenBorderTrimsBecomePlanarOrStraight)
+{
+  FR::shapes::Perturbation pert;
+  pert.seed = 9;
+  pert.jitter = 0.2;
+  auto shape = FR::shapes::make_shape(GetParam(), 1.0, pert);
+  const Mesh& m = shape.mesh;
+  Context ctx(m);
+  Network net(ctx);
+  // The two border loops as trim curves.
+  std::vector<std::size_t> trims;
+  std::vector<char> done(m.number_of_halfedges(), 0);
+  for(auto h : m.halfedges()) {
+    if(!m.is_border(h) || done[std::size_t(h)])
+      continue;
+    std::vector<V> loop;
+    for(auto g : CGAL::halfedges_around_face(h, m)) {
+      done[std::size_t(g)] = 1;
+      loop.push_back(m.target(g));
+    }
+    trims.push_back(net.add_curve(make_curve(loop, Curve_kind::TRIM, true)));
+  }
+  ASSERT_EQ(trims.size(), 2u);
+  // Six meridian flowlines from border to border, started at bottom-border vertices.
+  const std::vector<V> bottom = net.curve(trims[0]).vertices; // a copy: add_curve() reallocates
+  std::vector<std::size_t> meridians;
+  std::vector<V> middles;
+  for(std::size_t k = 0; k < 6; ++k) {
+    const V b = bottom[k * bottom.size() / 6];
+    Mesh::Halfedge_index up;
+    for(auto h : CGAL::halfedges_around_source(b, m))
+      if(!m.is_border(m.edge(h)))
+        up = h;
+    bool closed = false;
+    const std::vector<V> path = walk_straight(m, up, &closed);
+    ASSERT_FALSE(closed);
+    ASSERT_GT(path.size(), 10u);
+    meridians.push_back(net.add_curve(make_curve(path)));
+    middles.push_back(path[path.size() / 2]);
+  }
+  // One parallel loop through the middle of the first meridian.
+  {
+    const auto& mp = net.curve(meridians[0]).vertices;
+    const std::size_t i = mp.size() / 2;
+    const auto side = m.halfedge(mp[i], mp[i + 1]);
+    bool closed = false;
+    const auto along = m.next(m.opposite(side)); // leaves mp[i] along the parallel
+    const std::vector<V> loop = walk_straight(m, along, &closed);
+    ASSERT_TRUE(closed);
+    net.add_curve(make_curve(loop, Curve_kind::FLOWLINE, true));
+  }
+  const std::size_t parallel = net.curve_ids().back();
+  const auto reg = FR::regularize_network(net);
+  const Mesh_distance dist(m);
+  const double diag = ctx.bbox_diagonal(), h = ctx.mean_edge_length();
+  for(std::size_t id : trims) {
+    EXPECT_EQ(reg.curves[id].shape, Regularized_shape::TRIM);
+    for(std::size_t i = 0; i < net.curve(id).vertices.size(); ++i)
+      EXPECT_EQ(reg.polyline(id)[i], ctx.point(net.curve(id).vertices[i]));
+  }
+  std::size_t shaped = 0;
+  for(std::size_t id : meridians) {
+    const auto s = reg.curves[id].shape;
+    shaped += s == Regularized_shape::PLANAR || s == Regularized_shape::STRAIGHT;
+    EXPECT_EQ(reg.polyline(id).front(), ctx.point(net.curve(id).vertices.front()));
+    EXPECT_EQ(reg.polyline(id).back(), ctx.point(net.curve(id).vertices.back()));
+    for(const Point& p : reg.polyline(id))
+      EXPECT_LT(dist(p), s == Regularized_shape::STRAIGHT ? 0.5 * h : 1e-3 * diag);
+    if(s == Regularized_shape::PLANAR) {
+      EXPECT_LT(max_plane_distance(reg.polyline(id)), 1e-3 * diag);
+    }
+  }
+  EXPECT_EQ(shaped, meridians.size());
+  EXPECT_EQ(reg.curves[parallel].shape, Regularized_shape::PLANAR);
+  EXPECT_LT(max_plane_distance(reg.polyline(parallel)), 1e-3 * diag);
+  for(const Point& p : reg.polyline(parallel))
+    EXPECT_LT(dist(p), 1e-3 * diag);
+  std::cout << "[regularize] " << GetParam() << ": planar " << reg.planar_curves << ", straight "
+            << reg.straight_curves << ", rejected " << reg.rejected_planar << "\n";
+}
+
+INSTANTIATE_TEST_SUITE_P(Bands, Regularize_band, ::testing::Values("cylinder_band", "hyperboloid_band"));

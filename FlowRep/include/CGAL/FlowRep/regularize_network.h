@@ -148,7 +148,8 @@ struct Regularized_network
      ≥ 3 points within `linearity_threshold` × h of its least-squares line is
      *near-linear*; any other flowline of ≥ 3 points within
      `planarity_threshold` × h of its least-squares plane is *near-planar*
-     (fixed points weigh 10⁴ in the plane fit, so the plane passes through them).
+     (the plane fit is constrained to pass through the curve's fixed points:
+     through the one, or containing the line through the two farthest apart).
   3. *Planarization* of the near-planar curves: each point is moved onto
      plane ∩ surface by Gauss–Newton steps in the tangent plane of the
      closest surface triangle, each followed by a projection to the surface,

@@ -54,6 +54,57 @@ inline Principal_fit principal_fit(const std::vector<Eigen::Vector3d>& pts, cons
   return f;
 }
 
+// Least-squares plane of pts constrained to pass through the fixed ones
+// (fixed[i] != 0): through the single fixed point, or containing the line
+// through the two fixed points farthest apart (further fixed points are not
+// enforced; the caller verifies). Returns (normal, offset) of n·x = d.
+inline Eigen::Vector4d constrained_plane(const std::vector<Eigen::Vector3d>& pts, const std::vector<char>& fixed)
+{
+  std::vector<std::size_t> f;
+  for(std::size_t i = 0; i < pts.size(); ++i)
+    if(fixed[i])
+      f.push_back(i);
+  Eigen::Vector3d c, n;
+  if(f.empty()) {
+    const Principal_fit pf = principal_fit(pts, std::vector<double>(pts.size(), 1.0));
+    c = pf.centroid;
+    n = pf.normal;
+  } else {
+    std::size_t a = f[0], b = f[0];
+    double best = -1;
+    for(std::size_t i : f)
+      for(std::size_t j : f)
+        if((pts[i] - pts[j]).norm() > best) {
+          best = (pts[i] - pts[j]).norm();
+          a = i;
+          b = j;
+        }
+    c = pts[a];
+    Eigen::Matrix3d P = Eigen::Matrix3d::Identity();
+    Eigen::Vector3d u = Eigen::Vector3d::Zero();
+    if(best > 0) {
+      u = (pts[b] - pts[a]).normalized();
+      P -= u * u.transpose();
+    }
+    Eigen::Matrix3d cov = Eigen::Matrix3d::Zero();
+    for(const auto& x : pts) {
+      const Eigen::Vector3d d = P * (x - c);
+      cov += d * d.transpose();
+    }
+    Eigen::SelfAdjointEigenSolver<Eigen::Matrix3d> es(cov);
+    n = es.eigenvectors().col(0);
+    for(int k = 0; k < 3; ++k) // smallest eigenvalue among the directions normal to the line
+      if(std::abs(es.eigenvectors().col(k).dot(u)) < 0.5) {
+        n = es.eigenvectors().col(k);
+        break;
+      }
+    n.normalize();
+  }
+  Eigen::Vector4d r;
+  r << n, n.dot(c);
+  return r;
+}
+
 template <class Network, class Options, class Result, class Shape>
 class Network_regularizer
 {
@@ -109,10 +160,10 @@ public:
       if(c.kind == Curve_kind::TRIM || m_surface.empty())
         continue;
       std::vector<Eigen::Vector3d> pts;
-      std::vector<double> w;
+      std::vector<char> fixed;
       for(vertex_descriptor v : c.vertices) {
         pts.push_back(eig(node_of(v).pos));
-        w.push_back(node_of(v).role == FIXED ? 1e4 : 1.0);
+        fixed.push_back(node_of(v).role == FIXED ? 1 : 0);
       }
       const double thr_l = m_opt.linearity_threshold * m_h, thr_p = m_opt.planarity_threshold * m_h;
       if(m_opt.straighten && !c.closed && pts.size() >= 3) {
@@ -128,13 +179,13 @@ public:
         }
       }
       if(m_opt.make_planar && pts.size() >= 3) {
-        const Principal_fit f = principal_fit(pts, w);
+        const Eigen::Vector4d pl = constrained_plane(pts, fixed);
         bool ok = true;
         for(const auto& p : pts)
-          ok = ok && std::abs((p - f.centroid).dot(f.normal)) <= thr_p;
+          ok = ok && std::abs(pl.head<3>().dot(p) - pl[3]) <= thr_p;
         if(ok) {
           planar[id] = 1;
-          planes[id] << f.normal, f.normal.dot(f.centroid);
+          planes[id] = pl;
         }
       }
     }
