@@ -11,5 +11,7 @@
 #include <CGAL/FlowRep/Curve_network.h>
 #include <CGAL/FlowRep/descriptiveness.h>
 #include <CGAL/FlowRep/flowline_costs.h>
+#include <CGAL/FlowRep/realign_to_curvature.h>
+#include <CGAL/FlowRep/regularize_network.h>
 
 #endif // CGAL_FLOWREP_H
