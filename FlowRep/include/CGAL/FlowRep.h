@@ -19,5 +19,7 @@
 #include <CGAL/FlowRep/Network_optimizer_traits.h>
 #include <CGAL/FlowRep/Network_optimizer.h>
 #include <CGAL/FlowRep/compute_curve_network.h>
+#include <CGAL/FlowRep/realign_to_curvature.h>
+#include <CGAL/FlowRep/regularize_network.h>
 
 #endif // CGAL_FLOWREP_H
