@@ -12,6 +12,7 @@ option(FLOWREP_BUILD_EXAMPLES   "Build the example programs and the flowrep tool
 option(FLOWREP_BUILD_TESTS      "Build the GoogleTest suite"                      ON)
 option(FLOWREP_BUILD_DOC        "Build the Doxygen HTML reference"                OFF)
 option(FLOWREP_BUILD_BENCHMARKS "Build the Google Benchmark programs"             OFF)
+option(FLOWREP_BUILD_FUZZERS    "Build the libFuzzer targets (Clang only; cmake/fuzz.sh)" OFF)
 set(FLOWREP_SANITIZE "" CACHE STRING "Sanitizers to enable, e.g. address,undefined")
 
 find_program(CCACHE_PROGRAM ccache)
@@ -64,6 +65,9 @@ if(FLOWREP_BUILD_EXAMPLES)
 endif()
 if(FLOWREP_BUILD_TESTS)
   add_subdirectory(test)
+endif()
+if(FLOWREP_BUILD_FUZZERS)
+  add_subdirectory(test/fuzz)   # doc/reliability.md, "Fuzzing"
 endif()
 if(FLOWREP_BUILD_DOC)
   add_subdirectory(doc)
