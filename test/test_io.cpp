@@ -24,6 +24,7 @@
 #include <cstring>
 #include <filesystem>
 #include <fstream>
+#include <iterator>
 #include <limits>
 #include <string>
 #include <vector>
@@ -630,4 +631,111 @@ TEST_F(IO_test, SummaryAndInputJson)
   EXPECT_EQ(jr.at("repaired_mesh"), "repaired_mesh.obj");
   EXPECT_EQ(jr.at("repair").at("split_vertices"), 4);
   EXPECT_EQ(jr.at("warnings").size(), 2u);
+}
+
+// ------------------------------------------------------------------ fuzzer findings
+// Inputs found by cmake/fuzz.sh (doc/reliability.md, "Fuzzing"); the files are kept in
+// test/fuzz/regressions/ as the fuzzer wrote them.
+
+namespace {
+
+std::string be32(std::uint32_t w)
+{
+  const char b[4] = {char(w >> 24), char(w >> 16), char(w >> 8), char(w)};
+  return std::string(b, 4);
+}
+std::string be_float(float f)
+{
+  std::uint32_t w;
+  std::memcpy(&w, &f, 4);
+  return be32(w);
+}
+
+// Binary OFF, Geomview layout: counts, float32 vertices, faces "k i_1..i_k ncolours".
+std::string binary_cube_off(const std::string& keyword = "OFF")
+{
+  const float p[8][3] = {{0, 0, 0}, {1, 0, 0}, {1, 1, 0}, {0, 1, 0}, {0, 0, 1}, {1, 0, 1}, {1, 1, 1}, {0, 1, 1}};
+  const int f[6][4] = {{0, 3, 2, 1}, {4, 5, 6, 7}, {0, 1, 5, 4}, {1, 2, 6, 5}, {2, 3, 7, 6}, {3, 0, 4, 7}};
+  std::string s = keyword + " BINARY\n" + be32(8) + be32(6) + be32(12);
+  for(const auto& q : p)
+  {
+    for(float c : q)
+      s += be_float(c);
+    if(keyword == "COFF")
+      s += be_float(1) + be_float(0) + be_float(0) + be_float(1);  // RGBA
+  }
+  for(int i = 0; i < 6; ++i)
+  {
+    s += be32(4);
+    for(int k : f[i])
+      s += be32(std::uint32_t(k));
+    s += be32(i == 0 ? 3 : 0);  // the first face carries an RGB colour
+    if(i == 0)
+      s += be_float(0.5f) + be_float(0.5f) + be_float(0.5f);
+  }
+  return s;
+}
+
+std::string read_file(const std::string& path)
+{
+  std::ifstream in(path, std::ios::binary);
+  return std::string(std::istreambuf_iterator<char>(in), std::istreambuf_iterator<char>());
+}
+
+} // namespace
+
+// CGAL's binary OFF reader skipped the per-face colour count, so a file with more than one
+// face did not read; ours follows the Geomview layout.
+TEST_F(IO_test, BinaryOffCubeWithFaceColours)
+{
+  for(const std::string keyword : {"OFF", "COFF"})
+  {
+    Mesh m;
+    const FR::Mesh_read_result r = read("cube.off", binary_cube_off(keyword), m);
+    ASSERT_TRUE(r.ok()) << keyword << ": " << r.message;
+    EXPECT_EQ(num_vertices(m), 8u);
+    EXPECT_EQ(num_faces(m), 6u);
+    EXPECT_TRUE(CGAL::is_closed(m));
+    EXPECT_FALSE(r.repaired);
+  }
+}
+
+// fuzz_read_off: a face announcing 0x23000000 vertices made CGAL's reader allocate 4.7 GB
+// before reading them (libFuzzer: out-of-memory).
+TEST_F(IO_test, FuzzBinaryOffHugeFaceCountIsRejectedWithoutAllocating)
+{
+  Mesh m;
+  FR::Mesh_read_result r =
+      read("huge_face.off", read_file(FLOWREP_TEST_DIR "/fuzz/regressions/off_binary_huge_face_count.off"), m);
+  EXPECT_EQ(r.status, Status::PARSE_ERROR);
+  EXPECT_THAT(r.message, HasSubstr("binary OFF: face 0 index 67108864 is outside [0, 4)"));
+
+  std::string s = "OFF BINARY\n" + be32(3) + be32(1) + be32(0);
+  for(float c : {0.f, 0.f, 0.f, 1.f, 0.f, 0.f, 0.f, 1.f, 0.f})
+    s += be_float(c);
+  r = read("max_face.off", s + be32(0x7fffffff) + be32(0) + be32(1), m);
+  EXPECT_EQ(r.status, Status::PARSE_ERROR);
+  EXPECT_THAT(r.message, HasSubstr("file ends inside face 0"));
+  r = read("negative_face.off", s + be32(0xffffffff), m);
+  EXPECT_EQ(r.status, Status::PARSE_ERROR);
+  EXPECT_THAT(r.message, HasSubstr("face 0 has a negative vertex count"));
+  r = read("bad_index.off", s + be32(3) + be32(0) + be32(1) + be32(3) + be32(0), m);
+  EXPECT_EQ(r.status, Status::PARSE_ERROR);
+  EXPECT_THAT(r.message, HasSubstr("face 0 index 3 is outside [0, 3)"));
+  r = read("no_colour_count.off", s + be32(3) + be32(0) + be32(1) + be32(2), m);
+  EXPECT_EQ(r.status, Status::PARSE_ERROR);
+  EXPECT_THAT(r.message, HasSubstr("lacks a colour count"));
+  r = read("negative_counts.off", "OFF BINARY\n" + be32(0xfffffffe) + be32(1) + be32(0), m);
+  EXPECT_EQ(r.status, Status::PARSE_ERROR);
+  EXPECT_THAT(r.message, HasSubstr("negative vertex or face count"));
+  r = read("ok.off", s + be32(3) + be32(0) + be32(1) + be32(2) + be32(0), m);
+  EXPECT_TRUE(r.ok()) << r.message;
+  EXPECT_EQ(num_faces(m), 1u);
+
+  std::string nan = "OFF BINARY\n" + be32(3) + be32(1) + be32(0);
+  for(float c : {0.f, 0.f, 0.f, 1.f, std::numeric_limits<float>::quiet_NaN(), 0.f, 0.f, 1.f, 0.f})
+    nan += be_float(c);
+  r = read("nan.off", nan + be32(3) + be32(0) + be32(1) + be32(2) + be32(0), m);
+  EXPECT_EQ(r.status, Status::NON_FINITE_COORDINATES);
+  EXPECT_THAT(r.message, HasSubstr("vertex 1 has a non-finite coordinate"));
 }

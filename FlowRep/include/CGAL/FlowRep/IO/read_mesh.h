@@ -32,6 +32,7 @@
 #include <cctype>
 #include <cmath>
 #include <cstddef>
+#include <cstdint>
 #include <exception>
 #include <filesystem>
 #include <fstream>
@@ -345,16 +346,6 @@ bool read_soup(const std::string& path, const std::string& ext, std::vector<Poin
       set_error(r, path, Mesh_read_status::FILE_UNREADABLE, "read error");
       return false;
     }
-    if(soup.status == Ascii_parse_status::BINARY_OFF)
-    {
-      // Binary OFF: CGAL's scanner; no line numbers.
-      if(!CGAL::IO::read_OFF(path, points, faces, CGAL::parameters::verbose(false)))
-      {
-        set_error(r, path, Mesh_read_status::PARSE_ERROR, "malformed binary OFF file");
-        return false;
-      }
-      return true;
-    }
     if(soup.status != Ascii_parse_status::OK)
     {
       set_error(r, path,
@@ -506,7 +497,7 @@ bool repair_soup(std::vector<Point>& points, std::vector<std::vector<std::size_t
 /// `mesh`, keeping quads and n-gons as they are.
 ///
 /// Steps: the file is read as a polygon soup (own strict parser for ASCII OBJ and OFF, giving
-/// line numbers; CGAL's reader for PLY and binary OFF); coordinates, face indices and face
+/// line numbers, and for binary OFF; CGAL's reader for PLY); coordinates, face indices and face
 /// shapes are validated; vertices used by no face are dropped. If the soup is a valid polygon
 /// mesh (`is_polygon_soup_a_polygon_mesh()`) and has no duplicate vertices, the mesh is built
 /// directly. Otherwise, if `options.repair`, duplicate vertices and faces are merged,

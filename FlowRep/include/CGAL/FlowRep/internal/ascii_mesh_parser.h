@@ -4,17 +4,22 @@
 #define CGAL_FLOWREP_INTERNAL_ASCII_MESH_PARSER_H
 
 /// \file ascii_mesh_parser.h
-/// Strict line-based parsers for ASCII OBJ and OFF polygon soups, used by
-/// `CGAL::FlowRep::read_mesh()`. They exist because the CGAL 5.5.1 OBJ reader
-/// accepts a face index one past the last vertex, truncates a face at a
-/// malformed index (`f 1 2 x` becomes a 2-gon), drops every index after a TAB,
-/// and neither reader says on which line a file is broken.
+/// Strict line-based parsers for ASCII OBJ and OFF polygon soups (and a strict
+/// parser for binary OFF), used by `CGAL::FlowRep::read_mesh()`. They exist because
+/// the CGAL 5.5.1 OBJ reader accepts a face index one past the last vertex,
+/// truncates a face at a malformed index (`f 1 2 x` becomes a 2-gon), drops every
+/// index after a TAB, and neither reader says on which line a file is broken; and
+/// because CGAL's binary OFF reader allocates what a face's vertex count announces
+/// before reading it (a 100-byte file asked for 4.7 GB under the fuzzer,
+/// doc/reliability.md) and skips the per-face colour count of the format.
 
 #include <array>
 #include <cmath>
 #include <cerrno>
 #include <cstddef>
+#include <cstdint>
 #include <cstdlib>
+#include <cstring>
 #include <istream>
 #include <limits>
 #include <set>
@@ -27,7 +32,7 @@ namespace FlowRep {
 namespace internal {
 
 /// What went wrong while parsing; mirrors the parse-level codes of `Mesh_read_status`.
-enum class Ascii_parse_status { OK, PARSE_ERROR, NON_FINITE_COORDINATES, BINARY_OFF };
+enum class Ascii_parse_status { OK, PARSE_ERROR, NON_FINITE_COORDINATES };
 
 /// A polygon soup in file order, with the 1-based line of every vertex and face.
 struct Ascii_soup
@@ -226,8 +231,151 @@ inline Ascii_soup parse_obj(std::istream& in)
   return soup;
 }
 
+// Reads one big-endian 32-bit word; false at end of file.
+inline bool read_be32(std::istream& in, std::uint32_t& word)
+{
+  unsigned char b[4];
+  if(!in.read(reinterpret_cast<char*>(b), 4))
+    return false;
+  word = (std::uint32_t(b[0]) << 24) | (std::uint32_t(b[1]) << 16) | (std::uint32_t(b[2]) << 8) | std::uint32_t(b[3]);
+  return true;
+}
+
+inline bool read_be_int32(std::istream& in, long long& value)
+{
+  std::uint32_t w = 0;
+  if(!read_be32(in, w))
+    return false;
+  value = w >= 0x80000000u ? static_cast<long long>(w) - 0x100000000LL : static_cast<long long>(w);
+  return true;
+}
+
+inline bool read_be_float32(std::istream& in, double& value)
+{
+  std::uint32_t w = 0;
+  if(!read_be32(in, w))
+    return false;
+  float f;
+  std::memcpy(&f, &w, sizeof f);
+  value = f;
+  return true;
+}
+
+inline bool fail_binary(Ascii_soup& soup, Ascii_parse_status status, const std::string& what)
+{
+  soup.status = status;
+  soup.line = 0;
+  soup.message = "binary OFF: " + what;
+  return false;
+}
+
+/// Parses the body of a binary OFF file (Geomview layout, all words big-endian), the stream
+/// positioned just after the `[ST][C][N][4]OFF BINARY` line: int32 counts nv nf ne; per vertex
+/// float32 x y z [w] [nx ny nz] [r g b a] [s t]; per face int32 k, k int32 indices, int32
+/// colour count c in [0, 4], c float32. Nothing is allocated ahead of the bytes read, so a
+/// count announcing more than the file holds only runs into its end.
+inline void parse_binary_off(std::istream& in, bool textures, bool colours, bool normals, bool homogeneous,
+                             Ascii_soup& soup)
+{
+  long long nv = 0, nf = 0, ne = 0;
+  if(!read_be_int32(in, nv) || !read_be_int32(in, nf) || !read_be_int32(in, ne))
+  {
+    fail_binary(soup, Ascii_parse_status::PARSE_ERROR, "file ends before the vertex and face counts");
+    return;
+  }
+  if(nv < 0 || nf < 0)
+  {
+    fail_binary(soup, Ascii_parse_status::PARSE_ERROR, "negative vertex or face count");
+    return;
+  }
+  const int extra = (normals ? 3 : 0) + (colours ? 4 : 0) + (textures ? 2 : 0);
+  for(long long i = 0; i < nv; ++i)
+  {
+    std::array<double, 4> c{{0, 0, 0, 1}};
+    for(int k = 0; k < (homogeneous ? 4 : 3); ++k)
+      if(!read_be_float32(in, c[k]))
+      {
+        fail_binary(soup, Ascii_parse_status::PARSE_ERROR, "file ends after " + std::to_string(i) + " of " +
+                    std::to_string(nv) + " vertices");
+        return;
+      }
+    double ignored = 0;
+    for(int k = 0; k < extra; ++k)
+      if(!read_be_float32(in, ignored))
+      {
+        fail_binary(soup, Ascii_parse_status::PARSE_ERROR, "file ends inside vertex " + std::to_string(i));
+        return;
+      }
+    if(homogeneous && c[3] == 0)
+    {
+      fail_binary(soup, Ascii_parse_status::NON_FINITE_COORDINATES,
+                  "vertex " + std::to_string(i) + " has homogeneous weight 0 (a point at infinity)");
+      return;
+    }
+    if(homogeneous)
+    {
+      c[0] /= c[3]; c[1] /= c[3]; c[2] /= c[3];
+    }
+    if(!std::isfinite(c[0]) || !std::isfinite(c[1]) || !std::isfinite(c[2]))
+    {
+      fail_binary(soup, Ascii_parse_status::NON_FINITE_COORDINATES,
+                  "vertex " + std::to_string(i) + " has a non-finite coordinate");
+      return;
+    }
+    soup.points.push_back({{c[0], c[1], c[2]}});
+  }
+  for(long long i = 0; i < nf; ++i)
+  {
+    long long k = 0;
+    if(!read_be_int32(in, k))
+    {
+      fail_binary(soup, Ascii_parse_status::PARSE_ERROR, "file ends after " + std::to_string(i) + " of " +
+                  std::to_string(nf) + " faces");
+      return;
+    }
+    if(k < 0)
+    {
+      fail_binary(soup, Ascii_parse_status::PARSE_ERROR, "face " + std::to_string(i) + " has a negative vertex count");
+      return;
+    }
+    std::vector<std::size_t> face;
+    for(long long j = 0; j < k; ++j)
+    {
+      long long id = 0;
+      if(!read_be_int32(in, id))
+      {
+        fail_binary(soup, Ascii_parse_status::PARSE_ERROR, "file ends inside face " + std::to_string(i));
+        return;
+      }
+      if(id < 0 || id >= nv)
+      {
+        fail_binary(soup, Ascii_parse_status::PARSE_ERROR, "face " + std::to_string(i) + " index " +
+                    std::to_string(id) + " is outside [0, " + std::to_string(nv) + ")");
+        return;
+      }
+      face.push_back(static_cast<std::size_t>(id));
+    }
+    long long n_colour = 0;
+    if(!read_be_int32(in, n_colour) || n_colour < 0 || n_colour > 4)
+    {
+      fail_binary(soup, Ascii_parse_status::PARSE_ERROR, "face " + std::to_string(i) +
+                  " lacks a colour count in [0, 4] after its indices");
+      return;
+    }
+    double ignored = 0;
+    for(long long j = 0; j < n_colour; ++j)
+      if(!read_be_float32(in, ignored))
+      {
+        fail_binary(soup, Ascii_parse_status::PARSE_ERROR, "file ends inside face " + std::to_string(i));
+        return;
+      }
+    soup.faces.push_back(std::move(face));
+  }
+}
+
 /// Parses an ASCII OFF stream (header `[ST][C][N][4]OFF`, counts, one vertex per line,
-/// one face per line `k i_1 ... i_k [colour]`). `BINARY` headers are left to CGAL.
+/// one face per line `k i_1 ... i_k [colour]`); a `BINARY` header hands the rest to
+/// `parse_binary_off()`.
 inline Ascii_soup parse_off(std::istream& in)
 {
   Ascii_soup soup;
@@ -265,7 +413,9 @@ inline Ascii_soup parse_off(std::istream& in)
   std::vector<std::string> counts(tokens.begin() + 1, tokens.end());
   if(!counts.empty() && counts[0] == "BINARY")
   {
-    soup.status = Ascii_parse_status::BINARY_OFF;
+    const std::string flags = keyword.substr(0, off_pos);
+    parse_binary_off(in, flags.find("ST") != std::string::npos, flags.find('C') != std::string::npos,
+                     flags.find('N') != std::string::npos, homogeneous, soup);
     return soup;
   }
   if(counts.empty())
