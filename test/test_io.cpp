@@ -739,3 +739,65 @@ TEST_F(IO_test, FuzzBinaryOffHugeFaceCountIsRejectedWithoutAllocating)
   EXPECT_EQ(r.status, Status::NON_FINITE_COORDINATES);
   EXPECT_THAT(r.message, HasSubstr("vertex 1 has a non-finite coordinate"));
 }
+
+// fuzz_read_ply: a 'property' line before any 'element' made CGAL's PLY_reader call
+// back() on an empty vector (undefined behaviour; abort under _GLIBCXX_ASSERTIONS).
+TEST_F(IO_test, FuzzPlyPropertyBeforeElementIsRejected)
+{
+  Mesh m;
+  FR::Mesh_read_result r =
+      read("fuzz.ply", read_file(FLOWREP_TEST_DIR "/fuzz/regressions/ply_property_before_element.ply"), m);
+  // The mutated 'element' line (which CGAL skips as unknown) is rejected first.
+  EXPECT_EQ(r.status, Status::PARSE_ERROR);
+  EXPECT_EQ(r.line, 4u);
+  EXPECT_THAT(r.message, HasSubstr("line 4: unknown header keyword 'elemint8vertex'"));
+  r = read("first.ply", "ply\nformat ascii 1.0\nproperty float x\nend_header\n", m);
+  EXPECT_EQ(r.status, Status::PARSE_ERROR);
+  EXPECT_THAT(r.message, HasSubstr("line 3: 'property' before any 'element'"));
+}
+
+// List counts and element counts are checked against the bytes that follow, before CGAL
+// resizes anything to them; an element without properties cannot spin for 10^17 entries.
+TEST_F(IO_test, PlyCountsMustFitInTheFile)
+{
+  const std::string header = "ply\nformat ascii 1.0\nelement vertex 3\nproperty float x\nproperty float y\n"
+                             "property float z\nelement face 1\nproperty list uchar int vertex_indices\nend_header\n";
+  const std::string vertices = "0 0 0\n1 0 0\n0 1 0\n";
+  Mesh m;
+  FR::Mesh_read_result r = read("ok.ply", header + vertices + "3 0 1 2\n", m);
+  ASSERT_TRUE(r.ok()) << r.message;
+  r = read("long_list.ply", header + vertices + "4000000000 0 1 2\n", m);
+  EXPECT_EQ(r.status, Status::PARSE_ERROR);
+  EXPECT_THAT(r.message, HasSubstr("element 'face' entry 0: a list of 4000000000 items does not fit"));
+  r = read("negative_list.ply", header + vertices + "-3 0 1 2\n", m);
+  EXPECT_EQ(r.status, Status::PARSE_ERROR);
+  EXPECT_THAT(r.message, HasSubstr("list count '-3' is not a non-negative integer"));
+  r = read("short.ply", header + "0 0 0\n1 0 0\n", m);
+  EXPECT_EQ(r.status, Status::PARSE_ERROR);
+  EXPECT_THAT(r.message, HasSubstr("the file ends at element 'vertex' entry 2 (the header announces 3)"));
+  r = read("empty_element.ply", "ply\nformat ascii 1.0\nelement junk 100000000000000000\n" + header.substr(21), m);
+  EXPECT_EQ(r.status, Status::PARSE_ERROR);
+  EXPECT_THAT(r.message, HasSubstr("element 'junk' has 100000000000000000 entries but no properties"));
+  r = read("no_end.ply", "ply\nformat ascii 1.0\nelement vertex 3\n", m);
+  EXPECT_EQ(r.status, Status::PARSE_ERROR);
+  EXPECT_THAT(r.message, HasSubstr("no 'end_header'"));
+  r = read("bad_type.ply", "ply\nformat ascii 1.0\nelement vertex 3\nproperty quad x\nend_header\n", m);
+  EXPECT_EQ(r.status, Status::PARSE_ERROR);
+  EXPECT_THAT(r.message, HasSubstr("line 4: unknown property type 'quad'"));
+
+  // Binary: a uint list count of 2^32 - 16.
+  std::string bin = "ply\nformat binary_little_endian 1.0\nelement vertex 3\nproperty float x\nproperty float y\n"
+                    "property float z\nelement face 1\nproperty list uint int vertex_indices\nend_header\n";
+  const float coords[9] = {0, 0, 0, 1, 0, 0, 0, 1, 0};
+  bin.append(reinterpret_cast<const char*>(coords), sizeof coords);
+  const std::uint32_t n = 0xfffffff0u;
+  const std::int32_t ids[3] = {0, 1, 2};
+  r = read("huge_list.ply", bin + std::string(reinterpret_cast<const char*>(&n), 4) +
+                                std::string(reinterpret_cast<const char*>(ids), sizeof ids), m);
+  EXPECT_EQ(r.status, Status::PARSE_ERROR);
+  EXPECT_THAT(r.message, HasSubstr("a list of 4294967280 items does not fit in the rest of the file"));
+  const std::uint32_t three = 3;
+  r = read("binary_ok.ply", bin + std::string(reinterpret_cast<const char*>(&three), 4) +
+                                std::string(reinterpret_cast<const char*>(ids), sizeof ids), m);
+  EXPECT_TRUE(r.ok()) << r.message;
+}

@@ -14,6 +14,7 @@
 /// On failure the mesh is empty; a half-read mesh is never returned.
 
 #include <CGAL/FlowRep/internal/ascii_mesh_parser.h>
+#include <CGAL/FlowRep/internal/ply_prescan.h>
 
 #include <CGAL/IO/OFF.h>
 #include <CGAL/IO/PLY.h>
@@ -362,7 +363,21 @@ bool read_soup(const std::string& path, const std::string& ext, std::vector<Poin
     face_lines = std::move(soup.face_lines);
     return true;
   }
-  // PLY (ASCII or binary): CGAL's reader; it gives no line numbers.
+  // PLY (ASCII or binary): a structural pass first (internal/ply_prescan.h: CGAL's reader
+  // has undefined behaviour on some malformed headers and trusts list counts), then CGAL's
+  // reader; it gives no line numbers.
+  {
+    std::ifstream in(path, std::ios::binary);
+    std::error_code ec;
+    const std::uintmax_t size = std::filesystem::file_size(path, ec);
+    std::string what;
+    std::size_t line = 0;
+    if(ec || !prescan_ply(in, static_cast<std::size_t>(size), what, line))
+    {
+      set_error(r, path, Mesh_read_status::PARSE_ERROR, ec ? "cannot determine the file size" : what, line);
+      return false;
+    }
+  }
   if(!CGAL::IO::read_PLY(path, points, faces, CGAL::parameters::verbose(false)))
   {
     set_error(r, path, Mesh_read_status::PARSE_ERROR, "not a valid PLY polygon file");
