@@ -5,7 +5,8 @@
 // input mesh, prints a summary and writes OUTDIR/network.json with the input summary,
 // the options and empty curve / region lists; later stages fill in the pipeline.
 //
-// Exit codes: 0 ok, 1 bad input (the mesh was rejected), 2 bad usage (command line),
+// Exit codes: 0 ok, 1 bad input (the mesh was rejected, or has more faces than --max-faces),
+//             2 bad usage (command line),
 //             3 the output could not be written.
 
 #include <CGAL/Exact_predicates_inexact_constructions_kernel.h>
@@ -40,6 +41,7 @@ struct Command_line
   std::string input;
   std::string outdir;
   double dmax_deg = 20.0;  // DESIGN §4
+  std::size_t max_faces = 2000000;  // face budget (doc/reliability.md): refuse bigger meshes
   bool quiet = false;
   bool verbose = false;
 };
@@ -114,6 +116,16 @@ int main(int argc, char** argv)
             return number && d > 0 && d <= 90 ? std::string() : "must be a number in (0, 90]";
           },
           "DEG in (0, 90]"));
+  app.add_option("--max-faces", cl.max_faces,
+                 "refuse meshes with more faces than N (exit 1; default 2000000)")
+      ->check(CLI::Validator(
+          [](std::string& s) {
+            const bool digits = !s.empty() && s.find_first_not_of("0123456789") == std::string::npos;
+            return digits && s.find_first_not_of('0') != std::string::npos ? std::string()
+                                                                            : "must be a positive integer";
+          },
+          ""))
+      ->type_name("N");
   auto* quiet = app.add_flag("-q,--quiet", cl.quiet, "print errors only");
   app.add_flag("-v,--verbose", cl.verbose, "print more details")->excludes(quiet);
 
@@ -137,6 +149,12 @@ int main(int argc, char** argv)
   if(!r.ok())
   {
     std::cerr << "flowrep: error: " << FR::to_string(r.status) << ": " << r.message << "\n";
+    return EXIT_BAD_INPUT;
+  }
+  if(static_cast<std::size_t>(num_faces(mesh)) > cl.max_faces)
+  {
+    std::cerr << "flowrep: error: out of budget: the mesh has " << num_faces(mesh) << " faces, more than --max-faces "
+              << cl.max_faces << "; raise --max-faces to process it anyway\n";
     return EXIT_BAD_INPUT;
   }
   if(!cl.quiet)
