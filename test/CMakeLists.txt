@@ -48,6 +48,12 @@ if(TARGET flowrep)
                    -P ${CMAKE_CURRENT_SOURCE_DIR}/flowrep_cli_test.cmake)
   set_tests_properties(flowrep_cli PROPERTIES LABELS sanitize TIMEOUT 120)
   add_dependencies(flowrep_sanitize_tests flowrep)
+  # The bad-input matrix of doc/reliability.md: one row per bad input, exit code + message.
+  add_test(NAME flowrep_bad_input
+           COMMAND ${CMAKE_COMMAND} -DFLOWREP=$<TARGET_FILE:flowrep>
+                   -DWORK_DIR=${CMAKE_CURRENT_BINARY_DIR}/flowrep_bad_input
+                   -P ${CMAKE_CURRENT_SOURCE_DIR}/flowrep_bad_input_test.cmake)
+  set_tests_properties(flowrep_bad_input PROPERTIES LABELS sanitize TIMEOUT 300)
 endif()
 
 # find_package(FlowRep) from a separate project (test/consumer/): install the package

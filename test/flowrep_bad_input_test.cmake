@@ -1,0 +1,179 @@
+# SPDX-License-Identifier: GPL-3.0-or-later
+# The bad-input matrix of doc/reliability.md: every row runs the flowrep program on one bad
+# (or awkward) input and checks its exit code and a substring of what it prints. Keep the
+# rows in the same order as the table in doc/reliability.md.
+# Usage: cmake -DFLOWREP=<path to flowrep> -DWORK_DIR=<scratch dir> -P flowrep_bad_input_test.cmake
+cmake_minimum_required(VERSION 3.19)  # string(JSON)
+if(NOT FLOWREP OR NOT WORK_DIR)
+  message(FATAL_ERROR "pass -DFLOWREP=... -DWORK_DIR=...")
+endif()
+file(REMOVE_RECURSE "${WORK_DIR}")
+file(MAKE_DIRECTORY "${WORK_DIR}")
+
+set(failures "")
+set(rows 0)
+
+# row(<name> <exit code> <stream: OUT|ERR> <expected substring> <flowrep args>...):
+# runs flowrep in WORK_DIR with output to out_<name>/ and checks exit code and message.
+# A failed row is recorded and the next one still runs; the script fails at the end.
+function(row name expected stream substring)
+  math(EXPR n "${rows} + 1")
+  set(rows ${n} PARENT_SCOPE)
+  execute_process(COMMAND "${FLOWREP}" ${ARGN} -o "out_${name}" WORKING_DIRECTORY "${WORK_DIR}"
+                  RESULT_VARIABLE rc OUTPUT_VARIABLE out ERROR_VARIABLE err TIMEOUT 60)
+  set(text "${err}")
+  if(stream STREQUAL "OUT")
+    set(text "${out}")
+  endif()
+  string(FIND "${text}" "${substring}" pos)
+  if(NOT rc STREQUAL "${expected}" OR pos EQUAL -1)
+    string(REPLACE ";" " " args "${ARGN}")
+    set(failures "${failures}\n[${name}] flowrep ${args}: exit ${rc} (expected ${expected}), std${stream} should contain '${substring}'\nstdout:\n${out}\nstderr:\n${err}" PARENT_SCOPE)
+    return()
+  endif()
+  # A rejected input writes nothing; an accepted one writes network.json.
+  if(expected STREQUAL "0" AND NOT EXISTS "${WORK_DIR}/out_${name}/network.json")
+    set(failures "${failures}\n[${name}] exit 0 but out_${name}/network.json missing" PARENT_SCOPE)
+  elseif(NOT expected STREQUAL "0" AND EXISTS "${WORK_DIR}/out_${name}/network.json")
+    set(failures "${failures}\n[${name}] exit ${rc} but out_${name}/network.json was written" PARENT_SCOPE)
+  endif()
+  set(OUT_${name} "${out}" PARENT_SCOPE)
+  set(ERR_${name} "${err}" PARENT_SCOPE)
+endfunction()
+
+# json_equal(<name> <expected> <json path>...): a value of out_<name>/network.json.
+function(json_equal name expected)
+  set(file "${WORK_DIR}/out_${name}/network.json")
+  if(NOT EXISTS "${file}")
+    return()  # already reported by row()
+  endif()
+  file(READ "${file}" json)
+  string(JSON value ERROR_VARIABLE error GET "${json}" ${ARGN})
+  if(error OR NOT value STREQUAL "${expected}")
+    set(failures "${failures}\n[${name}] network.json ${ARGN} = '${value}' (${error}), expected '${expected}'"
+        PARENT_SCOPE)
+  endif()
+endfunction()
+
+macro(write name content)
+  file(WRITE "${WORK_DIR}/${name}" "${content}")
+endmacro()
+
+set(quad "v 0 0 0\nv 1 0 0\nv 1 1 0\nv 0 1 0\n")
+set(cube_v "v 0 0 0\nv 1 0 0\nv 1 1 0\nv 0 1 0\nv 0 0 1\nv 1 0 1\nv 1 1 1\nv 0 1 1\n")
+set(cube_f "f 1 4 3 2\nf 5 6 7 8\nf 1 2 6 5\nf 2 3 7 6\nf 3 4 8 7\nf 4 1 5 8\n")
+
+# ---------------------------------------------------------------- files that are not meshes
+row(missing 1 ERR "FILE_NOT_FOUND: no_such_mesh.obj: no such file" no_such_mesh.obj)
+file(MAKE_DIRECTORY "${WORK_DIR}/a_directory.obj")
+row(directory 1 ERR "FILE_UNREADABLE: a_directory.obj: is a directory" a_directory.obj)
+write(empty.obj "")
+row(empty_obj 1 ERR "EMPTY_MESH: empty.obj: the file has no faces (0 vertices)" empty.obj)
+write(empty.off "")
+row(empty_off 1 ERR "PARSE_ERROR: empty.off: line 1: empty file, expected an OFF header" empty.off)
+write(empty.ply "")
+row(empty_ply 1 ERR "PARSE_ERROR: empty.ply: not a valid PLY polygon file" empty.ply)
+write(vertices_only.obj "${quad}")
+row(no_faces 1 ERR "EMPTY_MESH: vertices_only.obj: the file has no faces (4 vertices)" vertices_only.obj)
+# Binary garbage: the flowrep executable itself, under each extension.
+foreach(ext obj off ply)
+  configure_file("${FLOWREP}" "${WORK_DIR}/garbage.${ext}" COPYONLY)
+endforeach()
+row(garbage_obj 1 ERR "PARSE_ERROR: garbage.obj: line 1: unknown OBJ statement" garbage.obj)
+row(garbage_off 1 ERR "PARSE_ERROR: garbage.off: line 1: expected an OFF header" garbage.off)
+row(garbage_ply 1 ERR "PARSE_ERROR: garbage.ply: not a valid PLY polygon file" garbage.ply)
+write(mesh.stl "solid x\nendsolid x\n")
+row(unsupported_extension 1 ERR "UNKNOWN_FORMAT: mesh.stl: unknown format '.stl' (supported: .obj, .off, .ply)" mesh.stl)
+write(no_extension "${quad}f 1 2 3 4\n")
+row(no_extension 1 ERR "UNKNOWN_FORMAT: no_extension: no file extension" no_extension)
+write(truncated.off "OFF\n4 1 0\n0 0 0\n1 0 0\n")
+row(truncated 1 ERR "PARSE_ERROR: truncated.off: line 4: unexpected end of file after 2 of 4 vertices" truncated.off)
+write(bad_index.obj "${quad}f 1 2 3 5\n")
+row(index_out_of_range 1 ERR "PARSE_ERROR: bad_index.obj: line 5: face index 5 exceeds the vertex count 4" bad_index.obj)
+
+# ---------------------------------------------------------------- bad coordinates and faces
+write(nan.obj "v 0 0 0\nv 1 nan 0\nv 0 1 0\nf 1 2 3\n")
+row(nan 1 ERR "NON_FINITE_COORDINATES: nan.obj: line 2: vertex 1 has a non-finite coordinate 'nan'" nan.obj)
+write(inf.off "OFF\n3 1 0\n0 0 0\n1 0 0\n0 1 -inf\n3 0 1 2\n")
+row(inf 1 ERR "NON_FINITE_COORDINATES: inf.off: line 5: vertex 2 has a non-finite coordinate '-inf'" inf.off)
+write(overflow.obj "v 0 0 0\nv 1e999 0 0\nv 0 1 0\nf 1 2 3\n")
+row(overflow 1 ERR "NON_FINITE_COORDINATES: overflow.obj: line 2: vertex 1 has a non-finite coordinate '1e999'" overflow.obj)
+write(zero_area.obj "v 0 0 0\nv 1 0 0\nv 2 0 0\nf 1 2 3\n")
+row(zero_area 1 ERR "DEGENERATE_FACE: zero_area.obj: face 0 (line 4) has zero area" zero_area.obj)
+write(repeated.obj "${quad}f 1 2 2 3\n")
+row(repeated_vertex 1 ERR "DEGENERATE_FACE: repeated.obj: face 0 (line 5) uses vertex 1 twice" repeated.obj)
+write(coincident.obj "${quad}v 1 0 0\nf 1 2 5 3\n")
+row(coincident_vertices 1 ERR "face 0 (line 6) has vertices 1 and 4 at the same position" coincident.obj)
+write(two_gon.obj "${quad}f 1 2\n")
+row(two_vertex_face 1 ERR "DEGENERATE_FACE: two_gon.obj: face 0 (line 5) has only 2 vertices" two_gon.obj)
+
+# ---------------------------------------------------------------- repaired, with a warning (exit 0)
+# Duplicated vertices: two quads sharing an edge by position only (a seam).
+write(seam.obj "${quad}v 1 0 0\nv 2 0 0\nv 2 1 0\nv 1 1 0\nf 1 2 3 4\nf 5 6 7 8\n")
+row(duplicated_vertices 0 ERR "2 vertices at the position of another vertex were merged into it" seam.obj)
+json_equal(duplicated_vertices 6 input vertices)
+json_equal(duplicated_vertices ON input repaired)
+# Non-manifold edge: three triangles on one edge (a fin).
+write(fin.obj "v 0 0 0\nv 1 0 0\nv 0.5 1 0\nv 0.5 -1 0\nv 0.5 0 1\nf 1 2 3\nf 2 1 4\nf 1 2 5\n")
+row(non_manifold_edge 0 ERR "1 non-manifold edges and 2 non-manifold vertices were cut apart by adding 4 vertex copies" fin.obj)
+json_equal(non_manifold_edge repaired_mesh.obj input repaired_mesh)
+# Non-manifold vertex: two quads touching at one corner (a bowtie).
+write(bowtie.obj "${quad}v 2 1 0\nv 2 2 0\nv 1 2 0\nf 1 2 3 4\nf 3 5 6 7\n")
+row(non_manifold_vertex 0 ERR "0 non-manifold edges and 1 non-manifold vertices were cut apart by adding 1 vertex copies" bowtie.obj)
+json_equal(non_manifold_vertex 8 input vertices)
+# Inconsistent orientation: a cube with one face reversed.
+write(flipped.obj "${cube_v}f 1 4 3 2\nf 5 6 7 8\nf 1 2 6 5\nf 2 3 7 6\nf 3 4 8 7\nf 4 8 5 1\n")
+row(inconsistent_orientation 0 ERR "1 faces were reversed to orient the mesh consistently" flipped.obj)
+json_equal(inconsistent_orientation 0 input boundary_loops)
+# Non-orientable: a Moebius strip of 6 quads is cut open to orient it.
+string(CONCAT moebius "v 1.3 0 0\nv 0.6299 1.091 0.15\nv -0.575 0.9959 0.2598\nv -1 0 0.3\nv -0.425 -0.7361 0.2598\n"
+      "v 0.3701 -0.641 0.15\nv 0.7 0 0\nv 0.3701 0.641 -0.15\nv -0.425 0.7361 -0.2598\nv -1 0 -0.3\n"
+      "v -0.575 -0.9959 -0.2598\nv 0.6299 -1.091 -0.15\n"
+      "f 1 2 8 7\nf 2 3 9 8\nf 3 4 10 9\nf 4 5 11 10\nf 5 6 12 11\nf 6 7 1 12\n")
+write(moebius.obj "${moebius}")
+row(non_orientable 0 ERR "were cut apart" moebius.obj)
+# Isolated vertices: dropped, vertex ids then refer to repaired_mesh.obj.
+write(isolated.obj "v 9 9 9\n${quad}v 5 5 5\nf 2 3 4 5\n")
+row(isolated_vertices 0 ERR "2 vertices used by no face were removed" isolated.obj)
+json_equal(isolated_vertices 4 input vertices)
+json_equal(isolated_vertices OFF input vertex_ids_match_file)
+
+# ---------------------------------------------------------------- valid but unusual (exit 0)
+write(triangle.obj "v 0 0 0\nv 1 0 0\nv 0 1 0\nf 1 2 3\n")
+row(single_triangle 0 ERR "the mesh has no quads (1 faces)" triangle.obj)
+json_equal(single_triangle 1 input faces)
+json_equal(single_triangle 1 input boundary_loops)
+write(tetrahedron.off "OFF\n4 4 0\n0 0 0\n1 0 0\n0 1 0\n0 0 1\n3 0 2 1\n3 0 1 3\n3 1 2 3\n3 0 3 2\n")
+row(no_quads 0 ERR "the mesh has no quads (4 faces): FlowRep expects a quad-dominant mesh; continuing" tetrahedron.off)
+json_equal(no_quads 4 input faces_by_degree 3)
+json_equal(no_quads 0 input boundary_loops)
+write(single_quad.obj "${quad}f 1 2 3 4\n")
+row(single_quad 0 OUT "4-gons 1" single_quad.obj)
+# Several connected components: a closed cube and a separate open quad; each is read whole.
+write(components.obj "${cube_v}${cube_f}v 3 0 0\nv 4 0 0\nv 4 1 0\nv 3 1 0\nf 9 10 11 12\n")
+row(components 0 OUT "boundary loops     1" components.obj)
+json_equal(components 12 input vertices)
+json_equal(components 7 input faces)
+json_equal(components OFF input repaired)
+
+# ---------------------------------------------------------------- budget (--max-faces)
+write(cube.obj "${cube_v}${cube_f}")
+row(over_budget 1 ERR "out of budget: the mesh has 6 faces, more than --max-faces 5; raise --max-faces" cube.obj --max-faces 5)
+row(within_budget 0 OUT "faces              6" cube.obj --max-faces 6)
+row(budget_zero 2 ERR "--max-faces" cube.obj --max-faces 0)
+row(budget_not_a_number 2 ERR "--max-faces" cube.obj --max-faces many)
+
+# ---------------------------------------------------------------- output that cannot be written
+write(a_file "")
+execute_process(COMMAND "${FLOWREP}" cube.obj -o a_file/sub WORKING_DIRECTORY "${WORK_DIR}"
+                RESULT_VARIABLE rc ERROR_VARIABLE err OUTPUT_QUIET)
+math(EXPR rows "${rows} + 1")
+string(FIND "${err}" "flowrep: error: cannot create a_file/sub" pos)
+if(NOT rc EQUAL 3 OR pos EQUAL -1)
+  set(failures "${failures}\n[output_not_writable] exit ${rc} (expected 3), stderr:\n${err}")
+endif()
+
+if(failures)
+  message(FATAL_ERROR "bad-input matrix: failures${failures}")
+endif()
+message(STATUS "bad-input matrix: all ${rows} rows passed")
