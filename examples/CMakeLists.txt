@@ -18,3 +18,5 @@ find_package(CLI11 REQUIRED)
 find_package(nlohmann_json 3 REQUIRED)
 flowrep_add_example(flowrep flowrep.cpp)
 target_link_libraries(flowrep PRIVATE CLI11::CLI11 nlohmann_json::nlohmann_json)
+
+flowrep_add_example(make_shapes make_shapes.cpp)
