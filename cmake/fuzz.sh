@@ -8,7 +8,9 @@
 # Environment: FUZZ_BUILD_DIR (default build-fuzz), JOBS (build jobs, default 2),
 #   FUZZ_MAX_LEN (largest input in bytes, default 4096), FUZZ_RSS_MB (memory cap per
 #   fuzzer, default 2048), FUZZ_TIMEOUT (seconds one input may take, default 10),
-#   CXX (default clang++), BUILD_ONLY=1 (build, do not run).
+#   CXX (default clang++), BUILD_ONLY=1 (build, do not run), FUZZ_RUNS=N (instead of a
+#   time limit: N inputs per target from a fresh copy of the seeds with -seed=1, so every
+#   run tries the same inputs; what cmake/setup.sh test uses), FUZZ_SEED (default 1).
 # Corpus: the seeds in test/fuzz/corpus/<format>/ plus the meshes of data/ up to 64 KB are
 # copied into $FUZZ_BUILD_DIR/corpus/<format>/, which keeps what the fuzzer finds across
 # runs. A crash, leak, timeout or out-of-memory input lands in
@@ -51,6 +53,14 @@ status=0
 for target in "${targets[@]}"; do
   format="${target##*_}"
   corpus="$build/corpus/$format"
+  limit=(-max_total_time="$seconds")
+  what="$seconds s"
+  if [ -n "${FUZZ_RUNS:-}" ]; then  # reproducible: fixed seed, fixed starting corpus
+    corpus="$build/corpus-fixed/$format"
+    rm -rf "$corpus"
+    limit=(-runs="$FUZZ_RUNS" -seed="${FUZZ_SEED:-1}")
+    what="$FUZZ_RUNS inputs, seed ${FUZZ_SEED:-1}"
+  fi
   artifacts="$build/artifacts/$target"
   mkdir -p "$corpus" "$artifacts"
   cp -n "$root/test/fuzz/corpus/$format/"* "$corpus/" 2>/dev/null || true
@@ -60,10 +70,11 @@ for target in "${targets[@]}"; do
   done
   shopt -u nullglob
   log="$build/$target.log"
-  echo "== $target: $seconds s, corpus $corpus ($(ls "$corpus" | wc -l) inputs)"
+  echo "== $target: $what, corpus $corpus ($(ls "$corpus" | wc -l) inputs)"
   rc=0
+  t0=$SECONDS
   "$build/test/fuzz/$target" "$corpus" -dict="$root/test/fuzz/$format.dict" \
-      -max_total_time="$seconds" -max_len="${FUZZ_MAX_LEN:-4096}" -timeout="${FUZZ_TIMEOUT:-10}" \
+      "${limit[@]}" -max_len="${FUZZ_MAX_LEN:-4096}" -timeout="${FUZZ_TIMEOUT:-10}" \
       -rss_limit_mb="${FUZZ_RSS_MB:-2048}" -malloc_limit_mb="${FUZZ_RSS_MB:-2048}" \
       -artifact_prefix="$artifacts/" -print_final_stats=1 >"$log" 2>&1 || rc=$?
   runs="$(grep -o 'stat::number_of_executed_units: *[0-9]*' "$log" | grep -o '[0-9]*$' || echo '?')"
@@ -72,7 +83,7 @@ for target in "${targets[@]}"; do
     grep -E 'ERROR|SUMMARY|invariant violated|Test unit written' "$log" | head -20 || true
     status=1
   else
-    echo "== $target: no crash in $runs inputs ($(ls "$corpus" | wc -l) in the corpus now)"
+    echo "== $target: no crash in $runs inputs, $((SECONDS - t0)) s ($(ls "$corpus" | wc -l) in the corpus now)"
   fi
 done
 exit $status

@@ -5,12 +5,15 @@
 #                                 on every bundled mesh in data/, writing out/<mesh name>/
 #   bash cmake/setup.sh test      install what is missing, build (Release), run all tests
 #                                 (ctest), then build the sanitizer tree and run the tests
-#                                 labelled `sanitize` under ASan+UBSan (doc/reliability.md)
-# and one more:
+#                                 labelled `sanitize` under ASan+UBSan (doc/reliability.md),
+#                                 then a short fuzz run of the mesh readers (cmake/fuzz.sh)
+# and two more:
 #   bash cmake/setup.sh sanitize  only the sanitizer part of `test`
+#   bash cmake/setup.sh fuzz      only the fuzz part of `test`
 # Environment: BUILD_DIR (default build), ASAN_BUILD_DIR (default build-asan),
 #              OUT_DIR (default out), JOBS (default 2), CMAKE_ARGS (extra configure
-#              arguments for both trees), SANITIZE=0 (skip the sanitizer part of `test`).
+#              arguments for both trees), SANITIZE=0 (skip the sanitizer part of `test`),
+#              FUZZ=0 (skip the fuzz part), FUZZ_RUNS (inputs per fuzz target, default 20000).
 # As root it apt-get installs missing packages; as anyone else it prints the exact
 # install line and exits 1.
 set -euo pipefail
@@ -25,7 +28,8 @@ jobs="${JOBS:-2}"   # 2 cores; a CGAL translation unit takes ~2.5 GB to compile
 export CCACHE_BASEDIR="${CCACHE_BASEDIR:-$root}"
 
 packages=(cmake make g++ libcgal-dev libeigen3-dev libboost-graph-dev libgtest-dev
-          libgmock-dev libbenchmark-dev nlohmann-json3-dev libcli11-dev doxygen ccache)
+          libgmock-dev libbenchmark-dev nlohmann-json3-dev libcli11-dev doxygen ccache
+          clang libclang-rt-14-dev)   # clang + libFuzzer: the fuzz step (cmake/fuzz.sh)
 
 # "== <what> took N s": CI must stay well under 20 minutes on 2 cores (README).
 since() { echo "== $1 took $((SECONDS - $2)) s"; }
@@ -72,6 +76,15 @@ sanitize_tests() {
   since "sanitizer tests" $t0
 }
 
+# libFuzzer on the three mesh readers (doc/reliability.md, "Fuzzing"): a fixed number of
+# inputs per target from the seed corpus, with a fixed seed; any crash fails CI.
+fuzz_readers() {
+  echo "== fuzzing the mesh readers (${FUZZ_RUNS:-20000} inputs per target)"
+  local t0=$SECONDS
+  FUZZ_RUNS="${FUZZ_RUNS:-20000}" JOBS="$jobs" bash "$root/cmake/fuzz.sh"
+  since "fuzzing (build included)" $t0
+}
+
 run_on_bundled_meshes() {
   local mesh name status=0
   shopt -s nullglob
@@ -90,7 +103,9 @@ case "$mode" in
         t0=$SECONDS
         ctest --test-dir "$build" --output-on-failure -j "$jobs"
         since "test suite" $t0
-        if [ "${SANITIZE:-1}" != 0 ]; then sanitize_tests; fi ;;
+        if [ "${SANITIZE:-1}" != 0 ]; then sanitize_tests; fi
+        if [ "${FUZZ:-1}" != 0 ]; then fuzz_readers; fi ;;
   sanitize) install_missing_packages; sanitize_tests ;;
-  *)    echo "usage: bash cmake/setup.sh run|test|sanitize" >&2; exit 2 ;;
+  fuzz) install_missing_packages; fuzz_readers ;;
+  *)    echo "usage: bash cmake/setup.sh run|test|sanitize|fuzz" >&2; exit 2 ;;
 esac

@@ -66,7 +66,11 @@ extern "C" int LLVMFuzzerInitialize(int*, char***)
 {
   // /dev/shm when there is one: no disk traffic for ~10^4 files per second.
   const char* dir = (access("/dev/shm", W_OK) == 0) ? "/dev/shm" : (std::getenv("TMPDIR") ? std::getenv("TMPDIR") : "/tmp");
-  scratch_path() = std::string(dir) + "/flowrep_fuzz_" + std::to_string(getpid()) + "." + flowrep_fuzz_format;
+  // Fixed-length name: the path is part of every message, and a message of another length
+  // would take other paths through std::string and make runs with a fixed seed differ.
+  char pid[16];
+  std::snprintf(pid, sizeof pid, "%010ld", static_cast<long>(getpid()));
+  scratch_path() = std::string(dir) + "/flowrep_fuzz_" + pid + "." + flowrep_fuzz_format;
   std::atexit(remove_scratch);
   return 0;
 }
