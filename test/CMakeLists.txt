@@ -57,6 +57,12 @@ if(TARGET flowrep)
                    -DWORK_DIR=${CMAKE_CURRENT_BINARY_DIR}/flowrep_bad_input
                    -P ${CMAKE_CURRENT_SOURCE_DIR}/flowrep_bad_input_test.cmake)
   set_tests_properties(flowrep_bad_input PROPERTIES LABELS sanitize TIMEOUT 300)
+  # Determinism: identical network.json (timings excluded) across runs and --threads.
+  add_test(NAME flowrep_determinism
+           COMMAND ${CMAKE_COMMAND} -DFLOWREP=$<TARGET_FILE:flowrep> -DDATA_DIR=${PROJECT_SOURCE_DIR}/data
+                   -DWORK_DIR=${CMAKE_CURRENT_BINARY_DIR}/flowrep_determinism
+                   -P ${CMAKE_CURRENT_SOURCE_DIR}/flowrep_determinism_test.cmake)
+  set_tests_properties(flowrep_determinism PROPERTIES LABELS determinism TIMEOUT 600)
 endif()
 
 # find_package(FlowRep) from a separate project (test/consumer/): install the package
