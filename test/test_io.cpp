@@ -801,3 +801,23 @@ TEST_F(IO_test, PlyCountsMustFitInTheFile)
                                 std::string(reinterpret_cast<const char*>(ids), sizeof ids), m);
   EXPECT_TRUE(r.ok()) << r.message;
 }
+
+// Coordinates whose squared edge lengths leave double precision used to be reported as
+// "zero area"; the message now names the cause (found while building the bad-input matrix).
+TEST_F(IO_test, FaceTooLargeOrSmallForDoublePrecision)
+{
+  Mesh m;
+  FR::Mesh_read_result r = read("huge.obj", "v 0 0 0\nv 1e200 0 0\nv 0 1e200 0\nf 1 2 3\n", m);
+  EXPECT_EQ(r.status, Status::DEGENERATE_FACE);
+  EXPECT_THAT(r.message, HasSubstr("face 0 (line 4) cannot be measured in double precision (its squared edge "
+                                   "lengths overflow"));
+  r = read("tiny.obj", "v 0 0 0\nv 1e-200 0 0\nv 0 1e-200 0\nf 1 2 3\n", m);
+  EXPECT_EQ(r.status, Status::DEGENERATE_FACE);
+  EXPECT_THAT(r.message, HasSubstr("lengths underflow to 0"));
+  r = read("big.obj", "v 0 0 0\nv 1e150 0 0\nv 0 1e150 0\nf 1 2 3\n", m);  // still fine
+  EXPECT_TRUE(r.ok()) << r.message;
+  r = read("small.obj", "v 0 0 0\nv 1e-150 0 0\nv 0 1e-150 0\nf 1 2 3\n", m);
+  EXPECT_TRUE(r.ok()) << r.message;
+  r = read("flat.obj", "v 0 0 0\nv 1e200 0 0\nv 2e200 0 0\nf 1 2 3\n", m);  // overflow wins over zero area
+  EXPECT_EQ(r.status, Status::DEGENERATE_FACE);
+}

@@ -57,7 +57,7 @@ enum class Mesh_read_status
   PARSE_ERROR,             ///< malformed content, or a face index that names no vertex
   EMPTY_MESH,              ///< the file holds no face
   NON_FINITE_COORDINATES,  ///< a vertex coordinate is NaN or infinite
-  DEGENERATE_FACE,         ///< a face has < 3 vertices, repeats a vertex, has two vertices at one position, or has zero area
+  DEGENERATE_FACE,         ///< a face has < 3 vertices, repeats a vertex, has two vertices at one position, has zero area, or is too large or small to measure in double precision
   NON_MANIFOLD             ///< not a manifold, consistently oriented mesh, and repair was disabled or failed
 };
 
@@ -317,7 +317,23 @@ bool validate_soup(const std::vector<Point>& points, const std::vector<std::vect
       const double ex = b[0] - a[0], ey = b[1] - a[1], ez = b[2] - a[2];
       longest2 = (std::max)(longest2, ex * ex + ey * ey + ez * ez);
     }
-    const double area_norm = 0.5 * std::sqrt(area[0] * area[0] + area[1] * area[1] + area[2] * area[2]);
+    // |area| scaled by its largest component, so that squaring neither overflows (edges beyond
+    // ~1e77) nor underflows (edges below ~1e-81) before the squared edge lengths do.
+    const double amax = (std::max)({std::abs(area[0]), std::abs(area[1]), std::abs(area[2])});
+    const double area_norm =
+        amax == 0 ? 0.0
+                  : 0.5 * amax * std::sqrt(CGAL::square(area[0] / amax) + CGAL::square(area[1] / amax) +
+                                           CGAL::square(area[2] / amax));
+    // The vertices are distinct, so a squared edge length of 0 or infinity is an underflow or
+    // overflow of double precision, not a zero-area face: say so.
+    if(!std::isfinite(area_norm) || !std::isfinite(longest2) || longest2 == 0)
+    {
+      set_error(r, path, Mesh_read_status::DEGENERATE_FACE,
+                label + " cannot be measured in double precision (its squared edge lengths " +
+                (longest2 == 0 ? "underflow to 0: edges are shorter than about 1e-162)"
+                               : "overflow: edges are longer than about 1e154)"), line);
+      return false;
+    }
     if(!(area_norm > options.degenerate_area_tolerance * longest2))
     {
       set_error(r, path, Mesh_read_status::DEGENERATE_FACE, label + " has zero area", line);
