@@ -14,6 +14,7 @@
 /// On failure the mesh is empty; a half-read mesh is never returned.
 
 #include <CGAL/FlowRep/internal/ascii_mesh_parser.h>
+#include <CGAL/FlowRep/internal/ply_prescan.h>
 
 #include <CGAL/IO/OFF.h>
 #include <CGAL/IO/PLY.h>
@@ -32,6 +33,7 @@
 #include <cctype>
 #include <cmath>
 #include <cstddef>
+#include <cstdint>
 #include <exception>
 #include <filesystem>
 #include <fstream>
@@ -55,7 +57,7 @@ enum class Mesh_read_status
   PARSE_ERROR,             ///< malformed content, or a face index that names no vertex
   EMPTY_MESH,              ///< the file holds no face
   NON_FINITE_COORDINATES,  ///< a vertex coordinate is NaN or infinite
-  DEGENERATE_FACE,         ///< a face has < 3 vertices, repeats a vertex, has two vertices at one position, or has zero area
+  DEGENERATE_FACE,         ///< a face has < 3 vertices, repeats a vertex, has two vertices at one position, has zero area, or is too large or small to measure in double precision
   NON_MANIFOLD             ///< not a manifold, consistently oriented mesh, and repair was disabled or failed
 };
 
@@ -315,7 +317,23 @@ bool validate_soup(const std::vector<Point>& points, const std::vector<std::vect
       const double ex = b[0] - a[0], ey = b[1] - a[1], ez = b[2] - a[2];
       longest2 = (std::max)(longest2, ex * ex + ey * ey + ez * ez);
     }
-    const double area_norm = 0.5 * std::sqrt(area[0] * area[0] + area[1] * area[1] + area[2] * area[2]);
+    // |area| scaled by its largest component, so that squaring neither overflows (edges beyond
+    // ~1e77) nor underflows (edges below ~1e-81) before the squared edge lengths do.
+    const double amax = (std::max)({std::abs(area[0]), std::abs(area[1]), std::abs(area[2])});
+    const double area_norm =
+        amax == 0 ? 0.0
+                  : 0.5 * amax * std::sqrt(CGAL::square(area[0] / amax) + CGAL::square(area[1] / amax) +
+                                           CGAL::square(area[2] / amax));
+    // The vertices are distinct, so a squared edge length of 0 or infinity is an underflow or
+    // overflow of double precision, not a zero-area face: say so.
+    if(!std::isfinite(area_norm) || !std::isfinite(longest2) || longest2 == 0)
+    {
+      set_error(r, path, Mesh_read_status::DEGENERATE_FACE,
+                label + " cannot be measured in double precision (its squared edge lengths " +
+                (longest2 == 0 ? "underflow to 0: edges are shorter than about 1e-162)"
+                               : "overflow: edges are longer than about 1e154)"), line);
+      return false;
+    }
     if(!(area_norm > options.degenerate_area_tolerance * longest2))
     {
       set_error(r, path, Mesh_read_status::DEGENERATE_FACE, label + " has zero area", line);
@@ -345,16 +363,6 @@ bool read_soup(const std::string& path, const std::string& ext, std::vector<Poin
       set_error(r, path, Mesh_read_status::FILE_UNREADABLE, "read error");
       return false;
     }
-    if(soup.status == Ascii_parse_status::BINARY_OFF)
-    {
-      // Binary OFF: CGAL's scanner; no line numbers.
-      if(!CGAL::IO::read_OFF(path, points, faces, CGAL::parameters::verbose(false)))
-      {
-        set_error(r, path, Mesh_read_status::PARSE_ERROR, "malformed binary OFF file");
-        return false;
-      }
-      return true;
-    }
     if(soup.status != Ascii_parse_status::OK)
     {
       set_error(r, path,
@@ -371,7 +379,21 @@ bool read_soup(const std::string& path, const std::string& ext, std::vector<Poin
     face_lines = std::move(soup.face_lines);
     return true;
   }
-  // PLY (ASCII or binary): CGAL's reader; it gives no line numbers.
+  // PLY (ASCII or binary): a structural pass first (internal/ply_prescan.h: CGAL's reader
+  // has undefined behaviour on some malformed headers and trusts list counts), then CGAL's
+  // reader; it gives no line numbers.
+  {
+    std::ifstream in(path, std::ios::binary);
+    std::error_code ec;
+    const std::uintmax_t size = std::filesystem::file_size(path, ec);
+    std::string what;
+    std::size_t line = 0;
+    if(ec || !prescan_ply(in, static_cast<std::size_t>(size), what, line))
+    {
+      set_error(r, path, Mesh_read_status::PARSE_ERROR, ec ? "cannot determine the file size" : what, line);
+      return false;
+    }
+  }
   if(!CGAL::IO::read_PLY(path, points, faces, CGAL::parameters::verbose(false)))
   {
     set_error(r, path, Mesh_read_status::PARSE_ERROR, "not a valid PLY polygon file");
@@ -506,7 +528,7 @@ bool repair_soup(std::vector<Point>& points, std::vector<std::vector<std::size_t
 /// `mesh`, keeping quads and n-gons as they are.
 ///
 /// Steps: the file is read as a polygon soup (own strict parser for ASCII OBJ and OFF, giving
-/// line numbers; CGAL's reader for PLY and binary OFF); coordinates, face indices and face
+/// line numbers, and for binary OFF; CGAL's reader for PLY); coordinates, face indices and face
 /// shapes are validated; vertices used by no face are dropped. If the soup is a valid polygon
 /// mesh (`is_polygon_soup_a_polygon_mesh()`) and has no duplicate vertices, the mesh is built
 /// directly. Otherwise, if `options.repair`, duplicate vertices and faces are merged,
