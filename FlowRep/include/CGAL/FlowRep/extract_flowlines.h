@@ -257,7 +257,8 @@ inline double mean_edges(const std::vector<Edge_path>& paths)
   initial and exactly one reliable flowline. The result is deterministic.
 
   \tparam Context `Mesh_context<PolygonMesh, ...>` or any type with the same
-          accessors (`mesh()`, `point(v)`, `vertex_normal(v)`, `face_normal(f)`,
+          `vertex_descriptor` type and accessors (`mesh()`, `point(v)`,
+          `vertex_normal(v)`, `face_normal(f)`,
           `index(v)`, `index(e)`, `number_of_vertices()`, `number_of_edges()`,
           `is_regular(v)`, `is_border(v)`, `is_border(e)`, `mean_edge_length()`).
   \tparam TrimEdgeMap either a `std::vector<bool>` (or any `std::vector` of
