@@ -10,7 +10,9 @@
 
 #include <CGAL/FlowRep/internal/surface_projection.h>
 
+#include <CGAL/Kernel/global_functions.h>
 #include <CGAL/Kernel_traits.h>
+#include <CGAL/Origin.h>
 #include <CGAL/boost/graph/helpers.h>
 #include <CGAL/boost/graph/iterator.h>
 #include <CGAL/boost/graph/named_params_helper.h>

@@ -8,6 +8,7 @@
 #include <CGAL/FlowRep/Curve_network.h>
 #include <CGAL/FlowRep/internal/surface_projection.h>
 
+#include <CGAL/Kernel/global_functions.h>
 #include <CGAL/boost/graph/iterator.h>
 
 #include <Eigen/Dense>
