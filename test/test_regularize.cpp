@@ -262,6 +262,10 @@ TEST(Regularize, TopologyIsUnchanged)
     EXPECT_EQ(reg.curves[id].closed, net.curve(id).closed);
     EXPECT_EQ(reg.curves[id].kind, net.curve(id).kind);
   }
+  const auto all = reg.polylines();
+  ASSERT_EQ(all.size(), reg.curves.size());
+  for(std::size_t id : net.curve_ids())
+    EXPECT_EQ(all[id], reg.polyline(id));
   // Shared points are shared: a vertex on several curves has one position.
   for(std::size_t a : net.curve_ids())
     for(std::size_t i = 0; i < net.curve(a).vertices.size(); ++i)
