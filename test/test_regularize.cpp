@@ -271,6 +271,14 @@ TEST(Regularize, TopologyIsUnchanged)
     for(std::size_t i = 0; i < net.curve(a).vertices.size(); ++i)
       for(const auto& vi : net.visits(net.curve(a).vertices[i]))
         EXPECT_EQ(reg.polyline(vi.curve)[vi.position], reg.polyline(a)[i]);
+  // Everything (incl. the T foot sliding along parallel 0) stays on the surface.
+  const Mesh_distance dist(t.shape.mesh);
+  for(std::size_t id : net.curve_ids())
+    for(const Point& p : reg.polyline(id))
+      EXPECT_LT(dist(p), reg.curves[id].shape == Regularized_shape::STRAIGHT ? 0.5 * ctx.mean_edge_length()
+                                                                             : 1e-3 * ctx.bbox_diagonal());
+  EXPECT_EQ(net.junction_at(open.front()).type, FR::Junction_type::T_FLOWLINE_FLOWLINE);
+  EXPECT_NE(reg.polyline(open_id).front(), ctx.point(open.front())); // the foot moved (smoothed)
   // Trim curves keep their geometry, and so does the flowline end on the trim.
   EXPECT_EQ(reg.curves[trim_id].shape, Regularized_shape::TRIM);
   for(std::size_t i = 0; i < net.curve(trim_id).vertices.size(); ++i)
