@@ -110,6 +110,16 @@ struct Regularized_network
   bool has_curve(std::size_t id) const { return id < curves.size() && !curves[id].points.empty(); }
   /// The polyline of curve `id` (precondition: `has_curve(id)`).
   const std::vector<Point_3>& polyline(std::size_t id) const { return curves[id].points; }
+  /// All polylines indexed by curve id (empty for ids without a curve), the
+  /// form the writers of `IO/write_network.h` and `IO/write_network_outputs.h` take.
+  std::vector<std::vector<Point_3>> polylines() const
+  {
+    std::vector<std::vector<Point_3>> out;
+    out.reserve(curves.size());
+    for(const auto& c : curves)
+      out.push_back(c.points);
+    return out;
+  }
 };
 
 /*!
