@@ -133,6 +133,8 @@ TEST(PrincipalCurvatures, ThreadCountInvariance)
 #include <CGAL/FlowRep/IO/read_mesh.h>
 #include <CGAL/FlowRep/IO/write_trim_curves_obj.h>
 
+#include <CGAL/boost/graph/Euler_operations.h>
+
 #include <map>
 #include <sstream>
 #include <string>
@@ -440,6 +442,55 @@ TEST(TrimCurves, VertexPointMapNamedParameter)
   high.ridges = false;
   EXPECT_EQ(FR::detect_trim_curves(mesh, high).size(), 2u);
   EXPECT_EQ(FR::detect_trim_curves(mesh, high, CGAL::parameters::vertex_point_map(dipped)).size(), 0u);
+}
+
+// n-gons and a zero-area face go through the triangulated copy too (CDT for the
+// n-gons, a fan for the face the triangulator refuses): ridges still run.
+TEST(TrimCurves, PolygonsAndDegenerateFaces)
+{
+  Mesh band = S::make_cylinder_band();
+  // Join every other pair of neighbouring quads of each row into a hexagon.
+  std::vector<Mesh::Halfedge_index> joins;
+  std::vector<char> used(num_faces(band), 0);
+  for(auto e : edges(band)) {
+    const auto h = halfedge(e, band);
+    if(is_border_edge(h, band))
+      continue;
+    const auto f = face(h, band), g = face(opposite(h, band), band);
+    const auto& p = band.point(source(h, band));
+    const auto& q = band.point(target(h, band));
+    if(std::abs(p.z() - q.z()) < 1e-9 || used[std::size_t(f)] || used[std::size_t(g)])
+      continue; // only vertical edges, each face once
+    used[std::size_t(f)] = used[std::size_t(g)] = 1;
+    joins.push_back(h);
+  }
+  for(auto h : joins)
+    CGAL::Euler::join_face(h, band);
+  band.collect_garbage();
+  std::size_t hexagons = 0;
+  for(auto f : faces(band))
+    hexagons += band.degree(f) == 6;
+  EXPECT_GT(hexagons, 500u);
+  FR::Trim_curve_statistics st;
+  const Summary s = summarize(run(band, &st));
+  EXPECT_TRUE(st.ridges_ok);
+  EXPECT_GT(st.ridge_lines, 0u);
+  EXPECT_EQ(s.boundary, 2u);
+  EXPECT_EQ(s.total(), 2u);
+
+  // A quad squashed onto a segment (zero area) in the middle of a flat sheet.
+  trim_test::Polygon_soup sheet = trim_test::sheet({{{0, 0}}, {{0.1, 0}}, {{0.2, 0}}, {{0.3, 0}}, {{0.4, 0}}, {{0.5, 0}}}, 0.5, 5);
+  Mesh flat = trim_test::to_mesh(sheet);
+  const auto f0 = *std::next(faces(flat).begin(), 12);
+  std::vector<Mesh::Vertex_index> quad;
+  for(auto v : CGAL::vertices_around_face(halfedge(f0, flat), flat))
+    quad.push_back(v);
+  const auto a = flat.point(quad[0]), c = flat.point(quad[2]);
+  flat.point(quad[1]) = CGAL::midpoint(a, c);
+  flat.point(quad[3]) = CGAL::midpoint(a, c);
+  const Summary fs = summarize(run(flat, &st));
+  EXPECT_TRUE(st.ridges_ok);
+  EXPECT_EQ(fs.boundary, 1u);
 }
 
 TEST(TrimCurves, CurvaturesOfAnotherMeshAreRefused)
