@@ -1,7 +1,7 @@
 // SPDX-License-Identifier: GPL-3.0-or-later
 // Stage 1 timings (doc/benchmarks.md, "Trim curves"): jet fitting, Ridges_3 +
 // snapping + chaining, and the whole detect_trim_curves() call, on ~30K-face
-// quad meshes.
+// quad meshes. The CPU column is the CPU time of the whole process (all threads).
 #include <CGAL/FlowRep/compute_principal_curvatures.h>
 #include <CGAL/FlowRep/detect_trim_curves.h>
 #include <CGAL/FlowRep/generate_shapes.h>
@@ -97,7 +97,7 @@ void BM_detect_trim_curves(benchmark::State& state)
 
 } // namespace
 
-BENCHMARK(BM_principal_curvatures)->ArgsProduct({{0, 1, 2}, {1, 2}})->Unit(benchmark::kMillisecond)->UseRealTime();
-BENCHMARK(BM_trims_after_curvature)->DenseRange(0, 2)->Unit(benchmark::kMillisecond)->UseRealTime();
-BENCHMARK(BM_detect_trim_curves)->ArgsProduct({{0, 1, 2}, {1, 2}})->Unit(benchmark::kMillisecond)->UseRealTime();
+BENCHMARK(BM_principal_curvatures)->ArgsProduct({{0, 1, 2}, {1, 2}})->Unit(benchmark::kMillisecond)->MeasureProcessCPUTime()->UseRealTime();
+BENCHMARK(BM_trims_after_curvature)->DenseRange(0, 2)->Unit(benchmark::kMillisecond)->MeasureProcessCPUTime()->UseRealTime();
+BENCHMARK(BM_detect_trim_curves)->ArgsProduct({{0, 1, 2}, {1, 2}})->Unit(benchmark::kMillisecond)->MeasureProcessCPUTime()->UseRealTime();
 BENCHMARK_MAIN();
