@@ -78,7 +78,8 @@ struct Trim_curve_options
   /// Edges whose dihedral angle deviates from flat by more than
   /// `dihedral_angle_deg` are trim edges. Default `true`.
   bool creases = true;
-  /// Crease threshold: angle between the two face normals, in degrees. Default 45.
+  /// Crease threshold: angle between the two face normals, in degrees (an edge
+  /// is a crease when the angle is larger). Default 45.
   double dihedral_angle_deg = 45;
   /// Strong crest lines of Ridges_3 (snapped to mesh edges) are trim edges. Default `true`.
   bool ridges = true;
@@ -112,8 +113,9 @@ struct Trim_curve_options
   /// covered by one crease chain is the duplicate instead (see
   /// `duplicate_rings`). Default 0.8.
   double crease_absorb_share = 0.8;
-  /// The same rule for boundary vertices (a one-sided jet fit next to a border
-  /// is not a feature of its own). Default `true`.
+  /// The duplicate rule of `duplicate_rings` and `duplicate_min_edges` also
+  /// applies along boundaries (a crest line hugging a border comes from the
+  /// one-sided jet fit there, it is not a feature of its own). Default `true`.
   bool drop_ridges_near_boundary = true;
   /// Open chains with a free end and fewer edges than this are spurs and are
   /// dropped (boundary edges never are); so are chains this short made only of
@@ -125,7 +127,8 @@ struct Trim_curve_options
   bool close_gaps = true;
   /// Collinearity of a gap: the maximum turn, in degrees, at each end of the gap edge. Default 30.
   double gap_max_turn_deg = 30;
-  /// Jet fitting (degrees 4 / 4 by default) and its thread count.
+  /// Jet fitting (degrees 4 / 4 by default) and its thread count, used by the
+  /// overloads that compute the curvatures themselves.
   Principal_curvature_options curvature;
 };
 
