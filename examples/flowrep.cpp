@@ -1,9 +1,11 @@
 // SPDX-License-Identifier: GPL-3.0-or-later
 // Copyright (c) 2026 The FlowRep developers.
 //
-// flowrep: the command-line program (DESIGN §6). For now it reads and validates the
-// input mesh, prints a summary and writes OUTDIR/network.json with the input summary,
-// the options and empty curve / region lists; later stages fill in the pipeline.
+// flowrep: the command-line program (DESIGN §6), a thin layer over the API. It reads and
+// validates the input mesh, runs the whole pipeline (compute_curve_network: trim curves,
+// strands and flowlines, refinement, simplification, local optimisation), regularizes the
+// curve geometry, and writes OUTDIR/network.obj, network.json, regions.ply and network.svg
+// (plus one SVG per --view).
 //
 // Exit codes: 0 ok, 1 bad input (the mesh was rejected, or has more faces than --max-faces),
 //             2 bad usage (command line),
@@ -15,7 +17,14 @@
 #include <CGAL/FlowRep/IO/input_summary_json.h>
 #include <CGAL/FlowRep/IO/mesh_summary.h>
 #include <CGAL/FlowRep/IO/read_mesh.h>
+#include <CGAL/FlowRep/IO/write_flowlines.h>
+#include <CGAL/FlowRep/IO/write_network_outputs.h>
+#include <CGAL/FlowRep/IO/write_trim_curves_obj.h>
 #include <CGAL/FlowRep/Mesh_context.h>
+#include <CGAL/FlowRep/compute_curve_network.h>
+#include <CGAL/FlowRep/detect_trim_curves.h>
+#include <CGAL/FlowRep/realign_to_curvature.h>
+#include <CGAL/FlowRep/regularize_network.h>
 #include <CGAL/FlowRep/version.h>
 
 #include <CLI/CLI.hpp>
@@ -28,6 +37,8 @@
 #include <iomanip>
 #include <iostream>
 #include <string>
+#include <utility>
+#include <vector>
 
 namespace FR = CGAL::FlowRep;
 using Mesh = CGAL::Surface_mesh<CGAL::Epick::Point_3>;
@@ -44,33 +55,13 @@ struct Command_line
   std::size_t max_faces = 2000000;  // face budget (doc/reliability.md): refuse bigger meshes
   bool quiet = false;
   bool verbose = false;
+  bool realign = false;
+  bool regularize = true;
+  bool dump_trims = false;
+  bool dump_flowlines = false;
+  unsigned threads = 2;
+  std::vector<std::string> views;
 };
-
-// The network.json skeleton of DESIGN §6 with nothing computed yet (to be replaced by
-// IO/write_network_json.h once the pipeline exists).
-nlohmann::ordered_json network_json(const nlohmann::ordered_json& input, const Command_line& cl, double read_s, double total_s)
-{
-  return {{"schema_version", FR::json_schema_version},
-          {"flowrep_version", FR::version_string},
-          {"input", input},
-          {"options", {{"dmax_deg", cl.dmax_deg}}},
-          {"curves", nlohmann::ordered_json::array()},
-          {"regions", nlohmann::ordered_json::array()},
-          {"summary",
-           {{"curves", 0},
-            {"trim_curves", 0},
-            {"flowlines", 0},
-            {"max_region_error_deg", 0.0},
-            {"junctions",
-             {{"x_crossings", 0},
-              {"x_flowline_trim", 0},
-              {"t_flowline_trim", 0},
-              {"t_flowline_flowline", 0},
-              {"valence2", 0},
-              {"dangling", 0},
-              {"other", 0}}}}},
-          {"timings_s", {{"read", read_s}, {"total", total_s}}}};
-}
 
 void print_summary(std::ostream& os, const std::string& path, const FR::Mesh_summary& s, const FR::Mesh_read_result& r,
                    bool verbose)
@@ -127,7 +118,14 @@ int main(int argc, char** argv)
           ""))
       ->type_name("N");
   auto* quiet = app.add_flag("-q,--quiet", cl.quiet, "print errors only");
-  app.add_flag("-v,--verbose", cl.verbose, "print more details")->excludes(quiet);
+  app.add_flag("-v,--verbose", cl.verbose, "print more details (per-stage diagnostics)")->excludes(quiet);
+  app.add_flag("--realign", cl.realign, "re-align the mesh to curvature before extraction (thesis §9.4.1)");
+  app.add_flag("!--no-regularize", cl.regularize, "keep the raw edge-path geometry (skip §4.5 regularization)");
+  app.add_option("--view", cl.views, "extra SVG view AZIMUTH,ELEVATION in degrees (repeatable)")->type_name("AZ,EL");
+  app.add_option("--threads", cl.threads, "worker threads for the curvature fits (default 2; results do not depend on it)")
+      ->check(CLI::Range(1u, 256u));
+  app.add_flag("--dump-trims", cl.dump_trims, "also write trims.obj (the trim curves of stage 1)");
+  app.add_flag("--dump-flowlines", cl.dump_flowlines, "also write flowlines.obj (reliable flowlines coloured by strand)");
 
   try
   {
@@ -188,19 +186,129 @@ int main(int argc, char** argv)
     }
   }
 
-  const double total_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
-  const nlohmann::ordered_json j =
-      network_json(FR::input_summary_json(cl.input, summary, r, repaired_name), cl, read_s, total_s);
-  const fs::path json_path = outdir / "network.json";
-  std::ofstream out(json_path);
-  out << j.dump(2) << "\n";
-  out.close();
-  if(!out)
-  {
-    std::cerr << "flowrep: error: cannot write " << json_path.string() << "\n";
+  // ------------------------------------------------------------- the pipeline
+  std::vector<FR::Svg_view> views;
+  for(const std::string& text : cl.views) {
+    FR::Svg_view v;
+    if(!FR::parse_svg_view(text, v)) {
+      std::cerr << "flowrep: error: --view " << text << ": expected AZIMUTH,ELEVATION in degrees\n";
+      return EXIT_BAD_USAGE;
+    }
+    views.push_back(v);
+  }
+
+  FR::Curve_network_options options;
+  options.d_max = cl.dmax_deg;
+  options.trim_curves.curvature.threads = cl.threads;
+  options.optimizer.compute_energy = cl.verbose;
+  const auto pipeline_start = std::chrono::steady_clock::now();
+  options.progress = [&](const FR::Pipeline_progress& p) {
+    const double elapsed = std::chrono::duration<double>(std::chrono::steady_clock::now() - pipeline_start).count();
+    if(cl.quiet || (!cl.verbose && elapsed < 1.0))
+      return; // progress only for runs longer than a second
+    std::cerr << "flowrep: [" << std::setw(3) << (100 * (p.stage_index + 1)) / p.number_of_stages << "%] "
+              << FR::stage_name(p.stage) << " (" << std::fixed << std::setprecision(2) << p.seconds << " s)\n"
+              << std::defaultfloat;
+  };
+  if(cl.verbose)
+    options.optimizer.progress = [](const FR::Optimizer_phase_statistics& s) {
+      std::cerr << "flowrep:        " << FR::phase_name(s.phase) << ": " << s.flowlines << " flowlines, " << s.regions
+                << " regions, max d_c " << std::setprecision(4) << s.max_region_error << " deg, E_N " << s.energy
+                << "\n";
+    };
+
+  std::vector<std::pair<std::string, double>> timings{{"read", read_s}};
+  if(cl.realign) {
+    // §9.4.1: trim vertices stay fixed, so the trim curves come first (DESIGN §3.12).
+    const auto t0 = std::chrono::steady_clock::now();
+    std::vector<Mesh::Vertex_index> fixed;
+    for(const auto& t : FR::detect_trim_curves(mesh, options.trim_curves))
+      fixed.insert(fixed.end(), t.vertices.begin(), t.vertices.end());
+    const FR::Realignment_result rr = FR::realign_to_curvature(mesh, fixed);
+    timings.emplace_back("realign", std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count());
+    if(cl.verbose)
+      std::cerr << "flowrep: re-alignment: " << rr.iterations << " sweeps, " << rr.movable_vertices
+                << " movable vertices, max displacement " << rr.max_total_displacement << "\n";
+  }
+
+  FR::Curve_network_result<Mesh> result;
+  try {
+    FR::compute_curve_network(mesh, result, options);
+  } catch(const std::exception& e) {
+    std::cerr << "flowrep: error: the pipeline failed: " << e.what() << "\n";
+    return EXIT_BAD_INPUT;
+  }
+  for(const auto& st : result.timings().stages)
+    timings.push_back(st);
+
+  std::vector<std::vector<Mesh::Point>> polylines;
+  if(cl.regularize) {
+    const auto t0 = std::chrono::steady_clock::now();
+    polylines = FR::regularize_network(result.network()).polylines();
+    timings.emplace_back("regularize", std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count());
+  }
+
+  // ------------------------------------------------------------- outputs
+  FR::Network_json_info info;
+  info.input = FR::input_summary_json(cl.input, summary, r, repaired_name);
+  info.input_path = cl.input;
+  info.dmax_deg = cl.dmax_deg;
+  info.options = {{"realign", cl.realign}, {"regularize", cl.regularize}}; // --threads does not change the result
+  info.file_vertex_index = r.file_vertex_index;
+  info.summary = FR::summarize_network_topology(result.network());
+  for(FR::Region_summary& rs : info.summary.regions)
+    for(const FR::Region_error& re : result.region_errors())
+      if(re.region == rs.id)
+        rs.error_deg = re.error_deg;
+  info.summary.max_region_error_deg = result.max_region_error();
+  info.summary.errors_evaluated = true;
+  info.has_summary = true;
+  const auto& report = result.optimizer_report();
+  info.extra = {{"optimizer",
+                 {{"dense_flowlines", report.dense_flowlines},
+                  {"refinement_complete", report.refinement_complete},
+                  {"regions_above_dmax", report.regions_above_threshold.size()}}}};
+  double total_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+  timings.emplace_back("total", total_s);
+  info.timings_s = timings;
+
+  FR::Network_outputs_options out;
+  out.views = views;
+  const FR::Network_outputs_result written =
+      cl.regularize ? FR::write_network_outputs(outdir.string(), result.network(), info, out, polylines)
+                    : FR::write_network_outputs(outdir.string(), result.network(), info, out);
+  if(!written.ok) {
+    std::cerr << "flowrep: error: " << written.message << "\n";
     return EXIT_OUTPUT_FAILED;
   }
-  if(!cl.quiet)
-    std::cout << "wrote " << json_path.string() << "\n";
+  if(cl.dump_trims && !FR::write_trim_curves_obj((outdir / "trims.obj").string(), mesh, result.trim_curves())) {
+    std::cerr << "flowrep: error: cannot write " << (outdir / "trims.obj").string() << "\n";
+    return EXIT_OUTPUT_FAILED;
+  }
+  if(cl.dump_flowlines) {
+    std::ofstream os(outdir / "flowlines.obj");
+    if(!os || !FR::write_flowlines_OBJ(os, mesh, result.flowlines().reliable_flowlines, mesh.points())) {
+      std::cerr << "flowrep: error: cannot write " << (outdir / "flowlines.obj").string() << "\n";
+      return EXIT_OUTPUT_FAILED;
+    }
+  }
+
+  total_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+  if(!cl.quiet) {
+    const FR::Network_summary& ns = info.summary;
+    std::cout << "network: " << ns.curves << " curves (" << ns.trim_curves << " trim, " << ns.flowlines
+              << " flowlines, " << ns.closed_curves << " closed), " << ns.regions.size() << " regions, max d_c "
+              << std::setprecision(4) << ns.max_region_error_deg << " deg (d_max " << cl.dmax_deg << ")\n";
+    std::cout << "junctions: " << ns.junctions.x_crossings << " X, " << ns.junctions.x_flowline_trim
+              << " X flowline-trim, " << ns.junctions.t_flowline_trim << " T flowline-trim, "
+              << ns.junctions.t_flowline_flowline << " T flowline-flowline, " << ns.junctions.valence2
+              << " valence-2, " << ns.junctions.dangling << " dangling, " << ns.junctions.other << " other\n";
+    for(const FR::Optimizer_region_note& note : report.regions_above_threshold)
+      std::cout << "note: a region of " << note.faces << " faces has d_c " << note.error << " deg: " << note.reason
+                << "\n";
+    for(const std::string& f : written.files)
+      std::cout << "wrote " << f << "\n";
+    std::cout << "total " << std::setprecision(3) << total_s << " s\n";
+  }
   return EXIT_OK;
 }
