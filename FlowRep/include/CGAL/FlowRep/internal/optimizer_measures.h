@@ -61,6 +61,7 @@ public:
     m_probes = std::make_unique<Flowline_probes<PolygonMesh>>(m_ctx, curves);
     m_by_stamp.clear();
     m_by_content.clear();
+    m_restricted.clear();
   }
 
   /// d_c of region `r` (§5.1), cached by (id, stamp) and by content.
@@ -97,6 +98,19 @@ public:
   double restricted_region_error(std::size_t r, const std::vector<Network_curve<PolygonMesh>>& removed)
   {
     ensure_probes();
+    // cached by the region's content and the removed paths: a flowline's dominance
+    // is re-evaluated after every change next to it, but most of its merged
+    // regions are the same as last time
+    std::uint64_t key = content_key(r);
+    for(const Network_curve<PolygonMesh>& f : removed) {
+      std::uint64_t ph = f.closed ? 0x51ed27u : 0x2545f4u;
+      for(vertex_descriptor v : f.vertices)
+        ph = mix(ph ^ std::uint64_t(m_ctx.index(v)));
+      key = mix(key + ph);
+    }
+    auto it = m_restricted.find(key);
+    if(it != m_restricted.end())
+      return it->second;
     double d = 0;
     bool any = false;
     for(const Network_curve<PolygonMesh>& f : removed) {
@@ -107,7 +121,9 @@ public:
         d = (std::max)(d, res.error_deg);
       }
     }
-    return any ? d : region_error(r);
+    const double out = any ? d : region_error(r);
+    m_restricted.emplace(key, out);
+    return out;
   }
 
   /// §5.1 fallback: the largest angle between a face normal of region `r` and their mean, degrees.
@@ -126,6 +142,16 @@ public:
         m = (std::max)(m, angle_deg(n, mean));
     }
     return m;
+  }
+
+  /// D(f) of network curve `net_id` (§5.2.2) by a virtual merge (`flowline_dominance()`
+  /// of flowline_costs.h: one crossing test for all the regions it merges).
+  double dominance_error(std::size_t net_id)
+  {
+    ensure_probes();
+    Dominance_options o;
+    o.descriptiveness = descriptiveness_options();
+    return flowline_dominance(m_net, net_id, *m_probes, o).dominance_deg;
   }
 
   /// P(f) + (d_max / G_m) · G(f) of a vertex path (Eq. 5.3–5.5 without endiness,
@@ -175,6 +201,7 @@ private:
   std::unique_ptr<Flowline_probes<PolygonMesh>> m_probes;
   std::map<std::pair<std::size_t, std::size_t>, double> m_by_stamp;
   std::unordered_map<std::uint64_t, double> m_by_content;
+  std::unordered_map<std::uint64_t, double> m_restricted;
 };
 
 } // namespace internal
