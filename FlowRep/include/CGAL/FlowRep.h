@@ -10,6 +10,7 @@
 #include <CGAL/FlowRep/version.h>
 #include <CGAL/FlowRep/extract_flowlines.h>
 #include <CGAL/FlowRep/IO/write_flowlines.h>
+#include <CGAL/FlowRep/Correlation_clustering.h>
 #include <CGAL/FlowRep/Curve_network.h>
 #include <CGAL/FlowRep/descriptiveness.h>
 #include <CGAL/FlowRep/flowline_costs.h>
