@@ -12,7 +12,9 @@
 #include <CGAL/FlowRep/IO/write_flowlines.h>
 #include <CGAL/FlowRep/Correlation_clustering.h>
 #include <CGAL/FlowRep/Curve_network.h>
+#include <CGAL/FlowRep/compute_principal_curvatures.h>
 #include <CGAL/FlowRep/descriptiveness.h>
+#include <CGAL/FlowRep/detect_trim_curves.h>
 #include <CGAL/FlowRep/flowline_costs.h>
 #include <CGAL/FlowRep/Network_optimizer_traits.h>
 #include <CGAL/FlowRep/Network_optimizer.h>

@@ -24,6 +24,7 @@
 #include <array>
 #include <cmath>
 #include <cstddef>
+#include <stdexcept>
 #include <vector>
 
 namespace CGAL {
@@ -54,8 +55,11 @@ enum class Trim_source
 template <class PolygonMesh>
 struct Trim_curve
 {
+  /// The vertices in order; a closed curve does not repeat its first vertex.
   std::vector<typename boost::graph_traits<PolygonMesh>::vertex_descriptor> vertices;
+  /// `halfedges[i]`: from `vertices[i]` to `vertices[i + 1]` (mod n if closed).
   std::vector<typename boost::graph_traits<PolygonMesh>::halfedge_descriptor> halfedges;
+  /// Whether the curve is a loop.
   bool closed = false;
   /// The source of the majority of the curve's edges (ties: boundary, then crease, then ridge).
   Trim_source source = Trim_source::CREASE;
@@ -97,8 +101,9 @@ struct Trim_curve_options
   /// found). Default 1.
   std::size_t duplicate_rings = 1;
   /// See `duplicate_rings`. Shorter runs are where a ridge meets the crease
-  /// and are kept. Default 2.
-  std::size_t duplicate_min_edges = 2;
+  /// (or a boundary) and are kept; short leftovers of a duplicate are removed
+  /// as spurs afterwards. Default 3.
+  std::size_t duplicate_min_edges = 3;
   /// Smeared creases: a snapped ridge path of which no single crease chain
   /// covers this share (edges within `duplicate_rings` of the chain) takes the
   /// place of the crease chains lying (by this share at least) within
@@ -111,7 +116,8 @@ struct Trim_curve_options
   /// is not a feature of its own). Default `true`.
   bool drop_ridges_near_boundary = true;
   /// Open chains with a free end and fewer edges than this are spurs and are
-  /// dropped (boundary edges never are). Default 3.
+  /// dropped (boundary edges never are); so are chains this short made only of
+  /// snapped ridge edges, whatever their ends. Default 3.
   std::size_t min_spur_edges = 3;
   /// One-edge gaps are closed: between two free ends when the pieces are
   /// collinear, and between a free end and a trim curve straight ahead of it
@@ -142,6 +148,83 @@ struct Trim_curve_statistics
 };
 
 namespace internal {
+
+constexpr signed char boundary_source = static_cast<signed char>(Trim_source::BOUNDARY);
+constexpr signed char crease_source = static_cast<signed char>(Trim_source::CREASE);
+constexpr signed char ridge_source = static_cast<signed char>(Trim_source::RIDGE);
+
+// Edges whose face normals differ by more than the threshold; then crease
+// fragments too short to be anything (a spur with a free end) go at once.
+template <class Context, class Graph>
+void mark_creases(const Context& ctx, const Graph& g, const Trim_curve_options& options,
+                  std::vector<signed char>& source, Trim_curve_statistics& stats)
+{
+  const auto& pm = ctx.mesh();
+  const double cos_max = std::cos(options.dihedral_angle_deg * std::acos(-1.0) / 180.0);
+  for(std::size_t e = 0; e < g.number_of_edges(); ++e) {
+    if(g.border[e])
+      continue;
+    const auto& n1 = ctx.face_normal(face(g.he[e], pm));
+    const auto& n2 = ctx.face_normal(face(opposite(g.he[e], pm), pm));
+    if(CGAL::to_double(n1.squared_length()) == 0 || CGAL::to_double(n2.squared_length()) == 0)
+      continue; // degenerate face: no reliable angle
+    if(CGAL::to_double(n1 * n2) < cos_max)
+      source[e] = crease_source;
+  }
+  remove_spurs(g, source, options.min_spur_edges, boundary_source);
+  stats.crease_edges = std::size_t(std::count(source.begin(), source.end(), crease_source));
+}
+
+// Crest lines of Ridges_3 on a triangulated copy, the strong ones snapped to
+// mesh edge paths and merged with the creases (DESIGN §3.13: one feature seen
+// twice must become one curve, before corners are found).
+template <class Context, class Graph, class Curvatures>
+void add_ridges(const Context& ctx, const Graph& g, const Curvatures& curvatures, const Trim_curve_options& options,
+                std::vector<signed char>& source, Trim_curve_statistics& stats)
+{
+  const auto& pm = ctx.mesh();
+  const std::size_t nv = g.number_of_vertices();
+  const double h = CGAL::to_double(ctx.mean_edge_length());
+  std::vector<std::vector<std::size_t>> face_vertices;
+  face_vertices.reserve(ctx.number_of_faces());
+  for(auto f : faces(pm)) {
+    face_vertices.emplace_back();
+    for(auto v : CGAL::vertices_around_face(halfedge(f, pm), pm))
+      face_vertices.back().push_back(ctx.index(v));
+  }
+  CGAL::Surface_mesh<CGAL::Epick::Point_3> tm;
+  std::vector<Ridge_polyline> lines;
+  stats.ridges_ok = make_triangulated_copy(g, face_vertices, tm) && crest_lines(tm, curvatures, lines);
+  if(!stats.ridges_ok)
+    return;
+  stats.ridge_lines = lines.size();
+
+  const Face_adjacency adj = Face_adjacency::build(pm, nv, [&ctx](typename Graph::vertex_descriptor v) { return ctx.index(v); });
+  Ridge_snapper<Graph> snapper(g, adj, h, options.snap_corridor_rings, options.snap_waypoint_spacing * h);
+  std::vector<std::vector<std::size_t>> paths;
+  for(const Ridge_polyline& r : lines) {
+    if(r.points.size() < options.min_ridge_points || r.points.size() < 2)
+      continue;
+    const double m = r.measure(h);
+    stats.max_ridge_measure = (std::max)(stats.max_ridge_measure, m);
+    if(m < options.ridge_strength_threshold)
+      continue;
+    ++stats.strong_ridge_lines;
+    paths.push_back(snapper.snap(r));
+  }
+  Ridge_merge_parameters mp;
+  mp.duplicate_rings = options.duplicate_rings;
+  mp.duplicate_min_edges = options.duplicate_min_edges;
+  mp.near_boundary = options.drop_ridges_near_boundary;
+  mp.absorb_share = options.crease_absorb_share;
+  mp.boundary = boundary_source;
+  mp.crease = crease_source;
+  mp.ridge = ridge_source;
+  const Ridge_merge_counts mc = merge_ridge_paths(g, adj, source, paths, mp);
+  stats.snapped_ridge_edges = mc.snapped_edges;
+  stats.duplicate_ridge_edges = mc.duplicate_edges;
+  stats.absorbed_crease_edges = mc.absorbed_crease_edges;
+}
 
 template <class PolygonMesh, class Graph>
 std::vector<Trim_curve<PolygonMesh>> make_trim_curves(const PolygonMesh& pm, const Graph& g,
@@ -221,14 +304,19 @@ std::vector<Trim_curve<PolygonMesh>> make_trim_curves(const PolygonMesh& pm, con
 
   \param ctx the mesh context (normals, mean edge length).
   \param curvatures the jet-fitting result for the same mesh (only read when
-         `options.ridges` is set).
+         `options.ridges` is set), e.g. from `compute_principal_curvatures(ctx)`:
+         later stages reuse it.
   \param options thresholds.
   \param statistics if not null, receives counters of the intermediate steps.
+  \throws std::invalid_argument if `options.ridges` is set and `curvatures`
+          does not have one entry per vertex of the mesh.
 */
-template <class PolygonMesh, class VertexPointMap, class GeomTraits, class Curvatures>
+template <class PolygonMesh, class VertexPointMap, class GeomTraits>
 std::vector<Trim_curve<PolygonMesh>>
 detect_trim_curves(const Mesh_context<PolygonMesh, VertexPointMap, GeomTraits>& ctx,
-                   const Curvatures& curvatures,
+                   const Principal_curvatures<PolygonMesh,
+                                              typename Mesh_context<PolygonMesh, VertexPointMap, GeomTraits>::Geom_traits>&
+                       curvatures,
                    const Trim_curve_options& options = Trim_curve_options(),
                    Trim_curve_statistics* statistics = nullptr)
 {
@@ -237,11 +325,9 @@ detect_trim_curves(const Mesh_context<PolygonMesh, VertexPointMap, GeomTraits>& 
   Trim_curve_statistics stats;
   const Graph g = Graph::build(pm, ctx);
   const std::size_t nv = g.number_of_vertices(), ne = g.number_of_edges();
-  const double h = CGAL::to_double(ctx.mean_edge_length());
   std::vector<signed char> source(ne, internal::no_trim);
-  const signed char boundary = static_cast<signed char>(Trim_source::BOUNDARY);
-  const signed char crease = static_cast<signed char>(Trim_source::CREASE);
-  const signed char ridge = static_cast<signed char>(Trim_source::RIDGE);
+  const signed char boundary = internal::boundary_source, crease = internal::crease_source,
+                    ridge = internal::ridge_source;
 
   // 1. Boundaries.
   if(options.boundaries)
@@ -251,77 +337,22 @@ detect_trim_curves(const Mesh_context<PolygonMesh, VertexPointMap, GeomTraits>& 
         ++stats.boundary_edges;
       }
 
-  // 2. Dihedral creases.
-  if(options.creases) {
-    const double cos_max = std::cos(options.dihedral_angle_deg * std::acos(-1.0) / 180.0);
-    for(std::size_t e = 0; e < ne; ++e) {
-      if(g.border[e])
-        continue;
-      const auto& n1 = ctx.face_normal(face(g.he[e], pm));
-      const auto& n2 = ctx.face_normal(face(opposite(g.he[e], pm), pm));
-      const double l1 = CGAL::to_double(n1.squared_length()), l2 = CGAL::to_double(n2.squared_length());
-      if(l1 == 0 || l2 == 0)
-        continue; // degenerate face: no reliable angle
-      if(CGAL::to_double(n1 * n2) < cos_max)
-        source[e] = crease;
-    }
-    internal::remove_spurs(g, source, options.min_spur_edges, boundary);
-    for(std::size_t e = 0; e < ne; ++e)
-      stats.crease_edges += source[e] == crease ? 1 : 0;
-  }
+  // 2. Dihedral creases; 3. ridges, snapped to mesh edges and merged with them.
+  if(options.creases)
+    internal::mark_creases(ctx, g, options, source, stats);
+  if(options.ridges && curvatures.size() != nv)
+    throw std::invalid_argument("detect_trim_curves: the curvatures are not those of this mesh");
+  if(options.ridges && nv > 0)
+    internal::add_ridges(ctx, g, curvatures, options, source, stats);
 
-  // 3. Ridges, snapped to mesh edges.
-  const internal::Face_adjacency adj =
-      internal::Face_adjacency::build(pm, nv, [&ctx](typename Graph::vertex_descriptor v) { return ctx.index(v); });
-  if(options.ridges && nv > 0) {
-    std::vector<std::vector<std::size_t>> face_vertices;
-    face_vertices.reserve(ctx.number_of_faces());
-    for(auto f : faces(pm)) {
-      face_vertices.emplace_back();
-      for(auto v : CGAL::vertices_around_face(halfedge(f, pm), pm))
-        face_vertices.back().push_back(ctx.index(v));
-    }
-    CGAL::Surface_mesh<CGAL::Epick::Point_3> tm;
-    std::vector<internal::Ridge_polyline> lines;
-    stats.ridges_ok = internal::make_triangulated_copy(g, face_vertices, tm) && internal::crest_lines(tm, curvatures, lines);
-    if(stats.ridges_ok) {
-      stats.ridge_lines = lines.size();
-
-      // Snap the strong lines, then merge them with the creases (DESIGN §3.13:
-      // one feature seen twice must become one curve, before corners are found).
-      internal::Ridge_snapper<Graph> snapper(g, adj, h, options.snap_corridor_rings, options.snap_waypoint_spacing * h);
-      std::vector<std::vector<std::size_t>> paths;
-      for(const internal::Ridge_polyline& r : lines) {
-        if(r.points.size() < options.min_ridge_points || r.points.size() < 2)
-          continue;
-        const double m = r.measure(h);
-        stats.max_ridge_measure = (std::max)(stats.max_ridge_measure, m);
-        if(m < options.ridge_strength_threshold)
-          continue;
-        ++stats.strong_ridge_lines;
-        paths.push_back(snapper.snap(r));
-      }
-      internal::Ridge_merge_parameters mp;
-      mp.duplicate_rings = options.duplicate_rings;
-      mp.duplicate_min_edges = options.duplicate_min_edges;
-      mp.near_boundary = options.drop_ridges_near_boundary;
-      mp.absorb_share = options.crease_absorb_share;
-      mp.boundary = boundary;
-      mp.crease = crease;
-      mp.ridge = ridge;
-      const internal::Ridge_merge_counts mc = internal::merge_ridge_paths(g, adj, source, paths, mp);
-      stats.snapped_ridge_edges = mc.snapped_edges;
-      stats.duplicate_ridge_edges = mc.duplicate_edges;
-      stats.absorbed_crease_edges = mc.absorbed_crease_edges;
-    }
-  }
-
-  // 4. Gaps, spurs, chaining.
+  // 4. Gaps, spurs, chaining. Short ridge fragments go first, so that closing a
+  // gap cannot turn one into a connector.
+  stats.spur_edges_removed = internal::remove_spurs(g, source, options.min_spur_edges, boundary, ridge);
   if(options.close_gaps)
     stats.gaps_closed = internal::close_gaps(g, source, options.gap_max_turn_deg, [=](signed char a, signed char b) {
       return (a == crease && (b == crease || b == boundary)) ? crease : ridge;
     });
-  stats.spur_edges_removed = internal::remove_spurs(g, source, options.min_spur_edges, boundary);
+  stats.spur_edges_removed += internal::remove_spurs(g, source, options.min_spur_edges, boundary, ridge);
 
   if(statistics != nullptr) {
     stats.invalid_curvature_vertices = options.ridges ? curvatures.number_of_invalid_vertices() : 0;
