@@ -82,9 +82,8 @@ public:
   using Context = Mesh_context<PolygonMesh, VertexPointMap, GeomTraits>;  ///< mesh data
   using Network = typename State::Network;                                ///< the edited network
   using Traits = OptimizerTraits;                                          ///< cost model
-  using vertex_descriptor = typename State::vertex_descriptor;
+  using vertex_descriptor = typename State::vertex_descriptor; ///< mesh vertex
   using Vertex_path = std::vector<vertex_descriptor>; ///< an edge path as its vertices
-  using Measures_base = typename State::Path_measures;
 
   /*!
     What a `NetworkOptimizerTraits` model sees of one network flowline (or of a
@@ -248,7 +247,8 @@ public:
     return e;
   }
 
-  /// The traits cost of network flowline curve `w` (an index of the optimizer's bookkeeping).
+  /// The traits cost of the flowline made of `members` (working ids of the
+  /// optimizer's bookkeeping, `state().flowline_ids()`; several for a composite).
   double cost(const std::vector<std::size_t>& members)
   {
     Flowline_measures m(m_state, members);

@@ -451,6 +451,7 @@ private:
       \cgalParamDefault{the kernel of the point type}
     \cgalParamNEnd
   \cgalNamedParamsEnd
+  \param traits the cost model (default-constructed by default).
 
   \throws std::invalid_argument if `mesh` has no face.
 */
