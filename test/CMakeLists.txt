@@ -50,6 +50,7 @@ target_link_libraries(test_curve_network PRIVATE nlohmann_json::nlohmann_json)
 flowrep_add_test(test_outputs test_outputs.cpp SANITIZE)
 target_link_libraries(test_outputs PRIVATE nlohmann_json::nlohmann_json)
 flowrep_add_test(test_regularize test_regularize.cpp SANITIZE)
+flowrep_add_test(test_evaluate_network test_evaluate_network.cpp SANITIZE)
 
 # End-to-end test of the flowrep program: exit codes 0/1/2 and network.json.
 if(TARGET flowrep)
