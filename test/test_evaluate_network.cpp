@@ -80,7 +80,7 @@ TEST(EvaluateNetwork, FairingIgnoresStartPositions)
   const Context ctx(g.mesh);
   Network net(ctx);
   net.add_curve(make_curve(grid_row(g, 4, 0, 8)));
-  FR::internal::Evaluation_mesh<Point> rec;
+  FR::Reconstruction_mesh<Point> rec;
   const Reconstruction_result r = FR::reconstruct_from_network(net, Reconstruction_options(), &rec);
   ASSERT_TRUE(r.success) << r.message;
   EXPECT_EQ(r.faired_vertices, 7u * 7u - 7u);

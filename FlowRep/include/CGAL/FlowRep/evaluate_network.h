@@ -96,17 +96,19 @@ struct Network_evaluation
   Reconstruction_result positions_and_normals; ///< `Reconstruction_variant::POSITIONS_AND_NORMALS`
 };
 
-namespace internal {
-
+/// \ingroup PkgFlowRepRef
+/// The triangle mesh a reconstruction is computed on (and can be returned as).
 template <class Point_3>
-using Evaluation_mesh = CGAL::Surface_mesh<Point_3>;
+using Reconstruction_mesh = CGAL::Surface_mesh<Point_3>;
+
+namespace internal {
 
 // A triangulated copy of the network's mesh; vertex i of the copy is the
 // vertex of context index i. Returns false (with `why`) if the copy fails.
 template <class Network, class Point_3>
-bool triangulated_copy(const Network& net, Evaluation_mesh<Point_3>& tm, std::string& why)
+bool triangulated_copy(const Network& net, Reconstruction_mesh<Point_3>& tm, std::string& why)
 {
-  using Tri = Evaluation_mesh<Point_3>;
+  using Tri = Reconstruction_mesh<Point_3>;
   const auto& ctx = net.context();
   const auto& mesh = net.mesh();
   std::vector<Point_3> pts(ctx.number_of_vertices());
@@ -155,16 +157,18 @@ bool triangulated_copy(const Network& net, Evaluation_mesh<Point_3>& tm, std::st
   success with zero error.
 
   \tparam Network a `Curve_network`.
+  \param net the network; its mesh (through `net.context()`) is the input surface.
+  \param options which vertices stay fixed and the fairing continuity.
   \param reconstruction if not null, receives the reconstructed triangle mesh
          (vertex i is the vertex of context index i).
 */
 template <class Network>
 Reconstruction_result
 reconstruct_from_network(const Network& net, const Reconstruction_options& options = Reconstruction_options(),
-                         internal::Evaluation_mesh<typename Network::Context::Point_3>* reconstruction = nullptr)
+                         Reconstruction_mesh<typename Network::Context::Point_3>* reconstruction = nullptr)
 {
   using Point_3 = typename Network::Context::Point_3;
-  using Tri = internal::Evaluation_mesh<Point_3>;
+  using Tri = Reconstruction_mesh<Point_3>;
   using K = typename CGAL::Kernel_traits<Point_3>::Kernel;
   using TV = typename Tri::Vertex_index;
   namespace PMP = CGAL::Polygon_mesh_processing;
@@ -293,6 +297,9 @@ reconstruct_from_network(const Network& net, const Reconstruction_options& optio
   \ingroup PkgFlowRepRef
   Runs `reconstruct_from_network()` for both variants (`options.variant` is
   ignored). Never throws for a bad network; see the two results' `success`.
+  \tparam Network a `Curve_network`.
+  \param net the network; its mesh is the input surface.
+  \param options border handling and fairing continuity.
 */
 template <class Network>
 Network_evaluation evaluate_network(const Network& net,
