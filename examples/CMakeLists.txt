@@ -30,3 +30,9 @@ if(FLOWREP_BUILD_TESTS)
   set_tests_properties(example_network_outputs PROPERTIES LABELS example
     PASS_REGULAR_EXPRESSION "wrote .*network.json")
 endif()
+flowrep_add_example(evaluate_shapes evaluate_shapes.cpp)
+if(FLOWREP_BUILD_TESTS)   # every generated shape gets a reconstruction error (issue 9)
+  add_test(NAME example_evaluate_shapes COMMAND evaluate_shapes 0.75)
+  set_tests_properties(example_evaluate_shapes PROPERTIES LABELS example TIMEOUT 120
+    FAIL_REGULAR_EXPRESSION "n/a|error")
+endif()
