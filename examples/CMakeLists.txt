@@ -13,6 +13,13 @@ if(FLOWREP_BUILD_TESTS)   # the README example runs and finds the regular torus
     PASS_REGULAR_EXPRESSION "^768 quads, mean edge length [0-9.]+, bbox diagonal [0-9.]+, 0 irregular vertices")
 endif()
 
+flowrep_add_example(one_call_example one_call_example.cpp)
+if(FLOWREP_BUILD_TESTS)   # the README one-call example: a network on the bundled torus, every d_c < d_max
+  add_test(NAME example_one_call COMMAND one_call_example ${PROJECT_SOURCE_DIR}/data/torus.obj)
+  set_tests_properties(example_one_call PROPERTIES LABELS example TIMEOUT 120
+    PASS_REGULAR_EXPRESSION "^[1-9][0-9]* curves, [1-9][0-9]* regions, max d_c [0-9.e+-]+ deg < d_max 20")
+endif()
+
 # The command-line program (DESIGN §6): CLI11 for the options, nlohmann/json for network.json.
 find_package(CLI11 REQUIRED)
 find_package(nlohmann_json 3 REQUIRED)
