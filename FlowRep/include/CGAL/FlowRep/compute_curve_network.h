@@ -152,8 +152,11 @@ public:
   using Context = Mesh_context<PolygonMesh, VertexPointMap, GeomTraits>; ///< mesh data
   using Network = Curve_network<PolygonMesh, VertexPointMap, GeomTraits>; ///< the network
 
+  /// An empty result (`has_network()` is `false`).
   Curve_network_result() = default;
+  /// Move constructor (the network keeps referring to the moved context).
   Curve_network_result(Curve_network_result&&) = default;
+  /// Move assignment.
   Curve_network_result& operator=(Curve_network_result&&) = default;
 
   /// `true` once a pipeline filled it.
