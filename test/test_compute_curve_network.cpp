@@ -135,8 +135,9 @@ Shape_run run_shape(const Mesh& mesh, double dmax, const std::string& label)
   }
   EXPECT_EQ(r.junctions[FR::Junction_type::DANGLING], 0u) << label;
   EXPECT_EQ(r.junctions[FR::Junction_type::VALENCE2], 0u) << label;
-  if(r.dense > 4)
+  if(r.dense > 4) {
     EXPECT_LE(2 * r.flowlines, r.dense) << label;
+  }
   return r;
 }
 
@@ -150,9 +151,11 @@ TEST(ComputeCurveNetwork, CleanTorus)
   EXPECT_TRUE(r.all_closed);
   EXPECT_LE(r.flowlines, 16u);
   EXPECT_GE(r.flowlines, 2u);
-  for(const auto& kv : r.junctions)
-    if(kv.second > 0)
+  for(const auto& kv : r.junctions) {
+    if(kv.second > 0) {
       EXPECT_EQ(kv.first, FR::Junction_type::X_CROSSING) << kv.second;
+    }
+  }
 }
 
 TEST(ComputeCurveNetwork, CappedCylinderKeepsTheRims)
@@ -241,8 +244,9 @@ TEST_P(OtherShapes, ConstraintAndJunctionHygiene)
   const auto shape = FR::shapes::make_shape(GetParam(), 0.75);
   const Shape_run r = run_shape(shape.mesh, 20.0, GetParam());
   EXPECT_GE(r.trims + r.flowlines, 1u);
-  if(!shape.closed)
+  if(!shape.closed) {
     EXPECT_GE(r.trims, shape.border_loops); // every boundary loop is a trim curve
+  }
 }
 
 INSTANTIATE_TEST_SUITE_P(ComputeCurveNetwork, OtherShapes,
