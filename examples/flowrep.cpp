@@ -23,6 +23,7 @@
 #include <CGAL/FlowRep/Mesh_context.h>
 #include <CGAL/FlowRep/compute_curve_network.h>
 #include <CGAL/FlowRep/detect_trim_curves.h>
+#include <CGAL/FlowRep/evaluate_network.h>
 #include <CGAL/FlowRep/realign_to_curvature.h>
 #include <CGAL/FlowRep/regularize_network.h>
 #include <CGAL/FlowRep/version.h>
@@ -59,6 +60,7 @@ struct Command_line
   bool regularize = true;
   bool dump_trims = false;
   bool dump_flowlines = false;
+  bool evaluate = false;
   unsigned threads = 2;
   std::vector<std::string> views;
 };
@@ -125,6 +127,8 @@ int main(int argc, char** argv)
   app.add_option("--threads", cl.threads, "worker threads for the curvature fits (default 2; results do not depend on it)")
       ->check(CLI::Range(1u, 256u));
   app.add_flag("--dump-trims", cl.dump_trims, "also write trims.obj (the trim curves of stage 1)");
+  app.add_flag("--evaluate", cl.evaluate,
+               "reconstruct the surface from the network (thesis §8.4) and add the errors to network.json");
   app.add_flag("--dump-flowlines", cl.dump_flowlines, "also write flowlines.obj (reliable flowlines coloured by strand)");
 
   try
@@ -268,6 +272,32 @@ int main(int argc, char** argv)
                  {{"dense_flowlines", report.dense_flowlines},
                   {"refinement_complete", report.refinement_complete},
                   {"regions_above_dmax", report.regions_above_threshold.size()}}}};
+  if(cl.evaluate) {
+    // DESIGN §7: fair everything but the network (and its one-ring) and measure the distance.
+    const auto t0 = std::chrono::steady_clock::now();
+    const FR::Network_evaluation ev = FR::evaluate_network(result.network());
+    nlohmann::ordered_json rec = nlohmann::ordered_json::object();
+    for(const FR::Reconstruction_result* rr : {&ev.positions, &ev.positions_and_normals}) {
+      nlohmann::ordered_json j = {{"success", rr->success}};
+      if(rr->success)
+        j.update({{"rms_percent", rr->rms_percent}, {"max_percent", rr->max_percent},
+                  {"fixed_vertices", rr->fixed_vertices}, {"faired_vertices", rr->faired_vertices}});
+      else
+        j["message"] = rr->message;
+      rec[FR::to_string(rr->variant)] = j;
+    }
+    info.extra["reconstruction"] = rec;
+    timings.emplace_back("evaluate", std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count());
+    if(!cl.quiet)
+      for(const FR::Reconstruction_result* rr : {&ev.positions, &ev.positions_and_normals}) {
+        std::cout << "reconstruction (" << FR::to_string(rr->variant) << "): ";
+        if(rr->success)
+          std::cout << "RMS " << std::setprecision(3) << rr->rms_percent << " %, max " << rr->max_percent
+                    << " % of the bbox diagonal\n";
+        else
+          std::cout << "not evaluable: " << rr->message << "\n";
+      }
+  }
   double total_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
   timings.emplace_back("total", total_s);
   info.timings_s = timings;

@@ -91,6 +91,15 @@ foreach(f trims.obj flowlines.obj network_az30_el20.svg)
 endforeach()
 file(READ "${WORK_DIR}/extras_out/network.json" json)
 expect_json_equal(extras "${json}" OFF options regularize)
+# 0: --evaluate adds the reconstruction errors of both variants
+run(0 evaluate strip.obj -o evaluate_out --evaluate -q)
+file(READ "${WORK_DIR}/evaluate_out/network.json" json)
+string(JSON has_positions ERROR_VARIABLE no_positions GET "${json}" reconstruction positions success)
+string(JSON has_normals ERROR_VARIABLE no_normals GET "${json}" reconstruction positions_and_normals success)
+if(no_positions OR no_normals)
+  message(FATAL_ERROR "[evaluate] reconstruction keys missing: ${no_positions} ${no_normals}")
+endif()
+
 # 2: a malformed view
 run(2 bad_view strip.obj -o bad_view_out --view 30)
 
