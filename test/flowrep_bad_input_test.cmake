@@ -159,6 +159,17 @@ row(components 0 OUT "boundary loops     1" components.obj)
 json_equal(components 12 input vertices)
 json_equal(components 7 input faces)
 json_equal(components OFF input repaired)
+# ... and each is processed: the cube's 12 crease edges and the quad's boundary loop are trims,
+# the cube's 6 faces and the quad are the 7 regions.
+json_equal(components 13 summary trim_curves)
+json_equal(components 1 summary closed_trim_curves)
+json_equal(components 7 summary regions)
+# A closed all-triangle mesh with no quad grid at all (an icosahedron): a warning, then a
+# network whose every region meets d_max or is reported (never a silent wrong network).
+write(icosahedron.obj "v -1 1.618034 0\nv 1 1.618034 0\nv -1 -1.618034 0\nv 1 -1.618034 0\nv 0 -1 1.618034\nv 0 1 1.618034\nv 0 -1 -1.618034\nv 0 1 -1.618034\nv 1.618034 0 -1\nv 1.618034 0 1\nv -1.618034 0 -1\nv -1.618034 0 1\nf 1 12 6\nf 1 6 2\nf 1 2 8\nf 1 8 11\nf 1 11 12\nf 2 6 10\nf 6 12 5\nf 12 11 3\nf 11 8 7\nf 8 2 9\nf 4 10 5\nf 4 5 3\nf 4 3 7\nf 4 7 9\nf 4 9 10\nf 5 10 6\nf 3 5 12\nf 7 3 11\nf 9 7 8\nf 10 9 2\n")
+row(icosahedron 0 ERR "the mesh has no quads (20 faces)" icosahedron.obj)
+json_equal(icosahedron 0 optimizer regions_above_dmax)
+json_equal(icosahedron ON optimizer refinement_complete)
 
 # ---------------------------------------------------------------- budget (--max-faces)
 write(cube.obj "${cube_v}${cube_f}")
