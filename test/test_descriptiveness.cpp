@@ -1,7 +1,7 @@
 // SPDX-License-Identifier: GPL-3.0-or-later
 // Cycle descriptiveness d_c, projectivity p_f and dominance d_f on shapes
 // whose answers are known analytically.
-#include "network_test_shapes.h"
+#include "test_shapes.h"
 
 #include <CGAL/FlowRep/Curve_network.h>
 #include <CGAL/FlowRep/Mesh_context.h>

@@ -4,7 +4,7 @@
 
 #include <CGAL/FlowRep/evaluate_network.h>
 
-#include "network_test_shapes.h"
+#include "test_shapes.h"
 
 #include <gtest/gtest.h>
 

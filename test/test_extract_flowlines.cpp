@@ -5,7 +5,7 @@
 #include <CGAL/FlowRep/Mesh_context.h>
 #include <CGAL/FlowRep/generate_shapes.h>
 
-#include "flowline_test_shapes.h"
+#include "test_shapes.h"
 
 #include <CGAL/Polyhedron_3.h>
 #include <CGAL/Polyhedron_items_with_id_3.h>
@@ -266,7 +266,7 @@ Perturbed_torus generated_perturbed_torus(int n, int m, unsigned seed)
 
 struct Perturbed_case
 {
-  bool generator; // true: generate_shapes.h perturbation; false: flowline_test_shapes.h (edge-midpoint insertions, n-gons)
+  bool generator; // true: generate_shapes.h perturbation; false: test_shapes.h (edge-midpoint insertions, n-gons)
   unsigned seed;
 };
 

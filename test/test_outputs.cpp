@@ -5,7 +5,7 @@
 // IO/write_network_outputs.h): JSON round trip and schema, OBJ objects, PLY
 // region labels, SVG hidden-line removal, well-formedness and determinism.
 
-#include "network_test_shapes.h"
+#include "test_shapes.h"
 
 #include <CGAL/FlowRep/Curve_network.h>
 #include <CGAL/FlowRep/IO/render_svg.h>

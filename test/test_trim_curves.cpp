@@ -3,7 +3,7 @@
 #include <CGAL/FlowRep/compute_principal_curvatures.h>
 #include <CGAL/FlowRep/generate_shapes.h>
 
-#include "trim_test_shapes.h"
+#include "test_shapes.h"
 
 #include <gtest/gtest.h>
 

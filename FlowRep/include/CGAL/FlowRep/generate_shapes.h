@@ -57,6 +57,19 @@ struct Torus_parameters
 
 /*!
   \ingroup PkgFlowRepRef
+  The index of torus vertex (i, j) of `make_torus(p)`: j + i · parallels,
+  with i taken modulo `meridians` and j modulo `parallels` (negative values
+  wrap too).
+*/
+inline Mesh::Vertex_index torus_vertex(const Torus_parameters& p, int i, int j)
+{
+  i = ((i % p.meridians) + p.meridians) % p.meridians;
+  j = ((j % p.parallels) + p.parallels) % p.parallels;
+  return Mesh::Vertex_index(std::uint32_t(j + i * p.parallels));
+}
+
+/*!
+  \ingroup PkgFlowRepRef
   A closed quad torus gridded by its principal directions: vertex (i, j) sits at
   u = 2πi/meridians, v = 2πj/parallels,
   p = ((R + r cos v) cos u, (R + r cos v) sin u, r sin v); faces are oriented
@@ -71,21 +84,110 @@ inline Mesh make_torus(const Torus_parameters& p = Torus_parameters())
     throw std::invalid_argument("make_torus: need meridians, parallels >= 3 and 0 < r < R");
   Mesh mesh;
   const double two_pi = 2.0 * std::acos(-1.0);
-  std::vector<Mesh::Vertex_index> vid(std::size_t(p.meridians) * std::size_t(p.parallels));
-  for(int i = 0; i < p.meridians; ++i) {
+  for(int i = 0; i < p.meridians; ++i) { // vertices in index order j + i · parallels
     const double u = two_pi * i / p.meridians;
     for(int j = 0; j < p.parallels; ++j) {
       const double v = two_pi * j / p.parallels;
       const double rho = p.major_radius + p.minor_radius * std::cos(v);
-      vid[std::size_t(j + i * p.parallels)] =
-          mesh.add_vertex(Kernel::Point_3(rho * std::cos(u), rho * std::sin(u), p.minor_radius * std::sin(v)));
+      mesh.add_vertex(Kernel::Point_3(rho * std::cos(u), rho * std::sin(u), p.minor_radius * std::sin(v)));
     }
   }
-  auto at = [&](int i, int j) {
-    return vid[std::size_t((j % p.parallels) + (i % p.meridians) * p.parallels)];
-  };
+  auto at = [&](int i, int j) { return torus_vertex(p, i, j); };
   for(int i = 0; i < p.meridians; ++i)
     for(int j = 0; j < p.parallels; ++j)
+      mesh.add_face(at(i, j), at(i + 1, j), at(i + 1, j + 1), at(i, j + 1));
+  return mesh;
+}
+
+/// \ingroup PkgFlowRepRef
+/// Parameters of `make_quad_grid()`.
+struct Quad_grid_parameters
+{
+  int x_cells = 10;     ///< quads along x, at least 1
+  int y_cells = 10;     ///< quads along y, at least 1
+  double spacing = 1.0; ///< edge length h (model units), positive
+};
+
+/*!
+  \ingroup PkgFlowRepRef
+  The index of grid vertex (i, j), 0 ≤ i ≤ x_cells, 0 ≤ j ≤ y_cells, of
+  `make_quad_grid(p)`: i + j · (x_cells + 1).
+*/
+inline Mesh::Vertex_index quad_grid_vertex(const Quad_grid_parameters& p, int i, int j)
+{
+  return Mesh::Vertex_index(std::uint32_t(i + j * (p.x_cells + 1)));
+}
+
+/*!
+  \ingroup PkgFlowRepRef
+  A flat open quad grid in the plane z = 0: vertex (i, j) at (i h, j h, 0)
+  with index `quad_grid_vertex(p, i, j)`, faces (i,j) (i+1,j) (i+1,j+1)
+  (i,j+1) with normal +z, row by row. No edge feature labels are added.
+  \throws std::invalid_argument if a cell count is below 1 or the spacing is not positive.
+*/
+inline Mesh make_quad_grid(const Quad_grid_parameters& p = Quad_grid_parameters())
+{
+  if(p.x_cells < 1 || p.y_cells < 1 || !(p.spacing > 0))
+    throw std::invalid_argument("make_quad_grid: need x_cells, y_cells >= 1 and spacing > 0");
+  Mesh mesh;
+  for(int j = 0; j <= p.y_cells; ++j)
+    for(int i = 0; i <= p.x_cells; ++i)
+      mesh.add_vertex(Kernel::Point_3(i * p.spacing, j * p.spacing, 0));
+  auto at = [&](int i, int j) { return quad_grid_vertex(p, i, j); };
+  for(int j = 0; j < p.y_cells; ++j)
+    for(int i = 0; i < p.x_cells; ++i)
+      mesh.add_face(at(i, j), at(i + 1, j), at(i + 1, j + 1), at(i, j + 1));
+  return mesh;
+}
+
+/// \ingroup PkgFlowRepRef
+/// Parameters of `make_cylinder_patch()`.
+struct Cylinder_patch_parameters
+{
+  int segments = 16;    ///< quads around the axis, at least 1
+  int rows = 4;         ///< quads along the axis, at least 1
+  double angle = 90.0;  ///< opening angle θ of the patch (degrees), in (0, 360)
+  double radius = 1.0;  ///< ρ (model units), positive
+  double height = 0.0;  ///< H (model units); 0 (default): square faces, H = rows · ρ θ / segments
+};
+
+/*!
+  \ingroup PkgFlowRepRef
+  The index of patch vertex (i, j), 0 ≤ i ≤ segments, 0 ≤ j ≤ rows, of
+  `make_cylinder_patch(p)`: i + j · (segments + 1).
+*/
+inline Mesh::Vertex_index cylinder_patch_vertex(const Cylinder_patch_parameters& p, int i, int j)
+{
+  return Mesh::Vertex_index(std::uint32_t(i + j * (p.segments + 1)));
+}
+
+/*!
+  \ingroup PkgFlowRepRef
+  An open quad patch of the cylinder x² + y² = ρ² gridded by its principal
+  directions: vertex (i, j) at angle φ = θ i / segments and height
+  z = H j / rows, with index `cylinder_patch_vertex(p, i, j)`; faces
+  (i,j) (i+1,j) (i+1,j+1) (i,j+1), row by row, with outward normals. Unlike
+  `make_cylinder_band()` the patch does not close around the axis and its
+  row count is given. No edge feature labels are added.
+  \throws std::invalid_argument if a count is below 1, the angle is not in
+  (0, 360), the radius is not positive or the height is negative.
+*/
+inline Mesh make_cylinder_patch(const Cylinder_patch_parameters& p = Cylinder_patch_parameters())
+{
+  if(p.segments < 1 || p.rows < 1 || !(p.angle > 0 && p.angle < 360) || !(p.radius > 0) || !(p.height >= 0))
+    throw std::invalid_argument("make_cylinder_patch: need segments, rows >= 1, 0 < angle < 360, radius > 0 and "
+                                "height >= 0");
+  const double theta = p.angle * std::acos(-1.0) / 180.0;
+  const double height = p.height > 0 ? p.height : p.rows * p.radius * theta / p.segments;
+  Mesh mesh;
+  for(int j = 0; j <= p.rows; ++j)
+    for(int i = 0; i <= p.segments; ++i) {
+      const double phi = theta * i / p.segments;
+      mesh.add_vertex(Kernel::Point_3(p.radius * std::cos(phi), p.radius * std::sin(phi), height * j / p.rows));
+    }
+  auto at = [&](int i, int j) { return cylinder_patch_vertex(p, i, j); };
+  for(int j = 0; j < p.rows; ++j)
+    for(int i = 0; i < p.segments; ++i)
       mesh.add_face(at(i, j), at(i + 1, j), at(i + 1, j + 1), at(i, j + 1));
   return mesh;
 }

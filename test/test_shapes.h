@@ -1,30 +1,197 @@
 // SPDX-License-Identifier: GPL-3.0-or-later
 // Copyright (c) 2026 The FlowRep developers.
-#ifndef FLOWREP_TEST_FLOWLINE_TEST_SHAPES_H
-#define FLOWREP_TEST_FLOWLINE_TEST_SHAPES_H
+#ifndef FLOWREP_TEST_TEST_SHAPES_H
+#define FLOWREP_TEST_TEST_SHAPES_H
 
-// Test meshes for the flowline extraction whose ground truth (which vertex
-// sequences are the clean loops / rulings) the tests must know exactly: a
-// perturbed torus that records what each perturbation did, a capped cylinder
-// with polar caps, and a helical grid on a cylinder band.
+// The test-only meshes of the tests and benchmarks, and helpers to name their
+// vertices and vertex paths. Shapes that have a public builder come from
+// generate_shapes.h (quad grid, cylinder patch, torus); what stays here has no
+// public counterpart:
+//  - flowrep_test (network tests): a lat/long unit sphere with a pole fan
+//    and a given number of parallels (the public spheroid picks its rows from
+//    the arc length and starts its sectors at -45 degrees);
+//  - flowline_test (flowline extraction): a perturbed torus that records what
+//    each perturbation did, a capped cylinder with polar (fan) caps (the public
+//    one has square-patch caps), helical grids on a cylinder band and a torus;
+//  - trim_test (trim curves): open bent sheets (extrusions of a polyline).
 
+#include <CGAL/FlowRep/Curve_network.h>
 #include <CGAL/FlowRep/Mesh_context.h>
 #include <CGAL/FlowRep/generate_shapes.h>
 
 #include <array>
 #include <cmath>
 #include <cstddef>
+#include <cstdint>
 #include <map>
 #include <random>
 #include <set>
+#include <stdexcept>
 #include <utility>
 #include <vector>
 
-namespace flowline_test {
+namespace flowrep_test {
 
 namespace FR = CGAL::FlowRep;
 using Mesh = FR::shapes::Mesh;
 using Point = FR::shapes::Kernel::Point_3;
+using V = Mesh::Vertex_index;
+using Curve = FR::Network_curve<Mesh>;
+
+const double pi = std::acos(-1.0);
+
+/// A `make_quad_grid` grid of (nx+1) x (ny+1) vertices in the plane z = 0; vertex (i, j) has index i + j (nx+1).
+struct Grid
+{
+  Mesh mesh;
+  FR::shapes::Quad_grid_parameters param;
+  int nx = 0, ny = 0;
+  V at(int i, int j) const { return FR::shapes::quad_grid_vertex(param, i, j); }
+};
+
+inline Grid make_grid(int nx, int ny, double h = 1.0)
+{
+  Grid g;
+  g.nx = g.param.x_cells = nx;
+  g.ny = g.param.y_cells = ny;
+  g.param.spacing = h;
+  g.mesh = FR::shapes::make_quad_grid(g.param);
+  return g;
+}
+
+/*
+  A `make_cylinder_patch` open cylinder patch of radius rho: vertex (i, j) at
+  angle phi = theta i / nphi, height z = height j / nz, index i + j (nphi+1);
+  outward normals.
+*/
+struct Cylinder_patch
+{
+  Mesh mesh;
+  FR::shapes::Cylinder_patch_parameters param;
+  int nphi = 0, nz = 0;
+  double theta = 0, rho = 1, height = 1; // theta in radians
+  V at(int i, int j) const { return FR::shapes::cylinder_patch_vertex(param, i, j); }
+};
+
+/// `height` <= 0: square-ish faces (height = nz rho theta / nphi).
+inline Cylinder_patch make_cylinder_patch(int nphi, int nz, double theta_deg, double rho = 1.0, double height = -1)
+{
+  Cylinder_patch c;
+  c.nphi = c.param.segments = nphi;
+  c.nz = c.param.rows = nz;
+  c.param.angle = theta_deg;
+  c.rho = c.param.radius = rho;
+  c.param.height = height > 0 ? height : 0.0;
+  c.theta = theta_deg * pi / 180.0;
+  c.height = height > 0 ? height : nz * rho * c.theta / nphi;
+  c.mesh = FR::shapes::make_cylinder_patch(c.param);
+  return c;
+}
+/*
+  Unit sphere gridded by meridians and parallels: vertex 0 = north pole,
+  ring j (1..nlat-1, colatitude pi j / nlat) has nlong vertices, then the south pole.
+*/
+struct Sphere
+{
+  Mesh mesh;
+  int nlong = 0, nlat = 0;
+  V north() const { return V(0); }
+  V south() const { return V(std::uint32_t(1 + (nlat - 1) * nlong)); }
+  V at(int l, int j) const // ring j in [1, nlat-1], longitude l (mod nlong)
+  {
+    if(j == 0)
+      return north();
+    if(j == nlat)
+      return south();
+    l = ((l % nlong) + nlong) % nlong;
+    return V(std::uint32_t(1 + (j - 1) * nlong + l));
+  }
+};
+
+inline Sphere make_sphere(int nlong, int nlat)
+{
+  Sphere s;
+  s.nlong = nlong;
+  s.nlat = nlat;
+  s.mesh.add_vertex(Point(0, 0, 1));
+  for(int j = 1; j < nlat; ++j) {
+    const double th = pi * j / nlat;
+    for(int l = 0; l < nlong; ++l) {
+      const double ph = 2 * pi * l / nlong;
+      s.mesh.add_vertex(Point(std::sin(th) * std::cos(ph), std::sin(th) * std::sin(ph), std::cos(th)));
+    }
+  }
+  s.mesh.add_vertex(Point(0, 0, -1));
+  for(int l = 0; l < nlong; ++l) {
+    s.mesh.add_face(s.north(), s.at(l, 1), s.at(l + 1, 1));
+    for(int j = 1; j + 1 < nlat; ++j)
+      s.mesh.add_face(s.at(l, j), s.at(l, j + 1), s.at(l + 1, j + 1), s.at(l + 1, j));
+    s.mesh.add_face(s.at(l, nlat - 1), s.south(), s.at(l + 1, nlat - 1));
+  }
+  return s;
+}
+
+/// Torus vertex (i, j) of `make_torus` (index j + i * parallels, both wrapped).
+inline V torus_at(const FR::shapes::Torus_parameters& tp, int i, int j) { return FR::shapes::torus_vertex(tp, i, j); }
+
+/// Closed meridian loop (constant i) of the torus.
+inline Curve torus_meridian(const FR::shapes::Torus_parameters& tp, int i, FR::Curve_kind k = FR::Curve_kind::FLOWLINE)
+{
+  Curve c;
+  c.kind = k;
+  c.closed = true;
+  c.strand = 0;
+  for(int j = 0; j < tp.parallels; ++j)
+    c.vertices.push_back(torus_at(tp, i, j));
+  return c;
+}
+
+/// Closed parallel loop (constant j) of the torus.
+inline Curve torus_parallel(const FR::shapes::Torus_parameters& tp, int j, FR::Curve_kind k = FR::Curve_kind::FLOWLINE)
+{
+  Curve c;
+  c.kind = k;
+  c.closed = true;
+  c.strand = 1;
+  for(int i = 0; i < tp.meridians; ++i)
+    c.vertices.push_back(torus_at(tp, i, j));
+  return c;
+}
+
+inline Curve make_curve(std::vector<V> vs, FR::Curve_kind k = FR::Curve_kind::FLOWLINE, bool closed = false,
+                        std::size_t strand = std::size_t(-1))
+{
+  Curve c;
+  c.kind = k;
+  c.vertices = std::move(vs);
+  c.closed = closed;
+  c.strand = strand;
+  return c;
+}
+
+/// Grid vertices from (i0, j0) to (i1, j1), both included, along a row (j0 == j1) or a column (i0 == i1).
+inline std::vector<V> grid_path(const Grid& g, int i0, int j0, int i1, int j1)
+{
+  const int di = i1 > i0 ? 1 : (i1 < i0 ? -1 : 0), dj = j1 > j0 ? 1 : (j1 < j0 ? -1 : 0);
+  std::vector<V> r{g.at(i0, j0)};
+  for(int i = i0, j = j0; i != i1 || j != j1;)
+    r.push_back(g.at(i += di, j += dj));
+  return r;
+}
+
+/// Grid row j from i0 to i1 (inclusive, either direction).
+inline std::vector<V> grid_row(const Grid& g, int j, int i0, int i1) { return grid_path(g, i0, j, i1, j); }
+
+/// Grid column i from j0 to j1 (inclusive, either direction).
+inline std::vector<V> grid_col(const Grid& g, int i, int j0, int j1) { return grid_path(g, i, j0, i, j1); }
+
+} // namespace flowrep_test
+
+namespace flowline_test {
+
+namespace FR = CGAL::FlowRep;
+using flowrep_test::Mesh;
+using flowrep_test::Point;
 using VI = Mesh::Vertex_index;
 
 inline std::size_t id(VI v) { return std::size_t(v); }
@@ -84,7 +251,7 @@ inline Perturbed_torus make_perturbed_torus(int n, int m, double jitter, double 
   tp.meridians = n;
   tp.parallels = m;
   const Mesh clean = FR::shapes::make_torus(tp);
-  auto at = [&](int i, int j) { return std::size_t(((j % m + m) % m) + ((i % n + n) % n) * m); };
+  auto at = [&](int i, int j) { return id(FR::shapes::torus_vertex(tp, i, j)); };
   for(int i = 0; i < n; ++i) {
     std::vector<std::size_t> loop;
     for(int j = 0; j < m; ++j)
@@ -310,4 +477,77 @@ inline Mesh make_helical_torus(int around, int rows, double R, double r)
 
 } // namespace flowline_test
 
-#endif // FLOWREP_TEST_FLOWLINE_TEST_SHAPES_H
+// Bent sheets built inside the trim-curve tests: open L-shaped sheets whose 90°
+// turn is a true crease, a bevel over two edge rows (45° each: right at the
+// dihedral threshold) or a rounding over more rows. generate_shapes.h has the
+// closed counterparts; these add the open-boundary T-junctions.
+namespace trim_test {
+
+using flowrep_test::Mesh;
+using flowrep_test::Point;
+using Vector = CGAL::FlowRep::shapes::Kernel::Vector_3;
+
+struct Polygon_soup
+{
+  std::vector<Point> points;
+  std::vector<std::vector<std::size_t>> faces;
+};
+
+inline Mesh to_mesh(const Polygon_soup& s)
+{
+  Mesh m;
+  std::vector<Mesh::Vertex_index> vid;
+  for(const Point& p : s.points)
+    vid.push_back(m.add_vertex(p));
+  for(const auto& f : s.faces) {
+    std::vector<Mesh::Vertex_index> r;
+    for(std::size_t i : f)
+      r.push_back(vid[i]);
+    if(m.add_face(r) == Mesh::null_face())
+      throw std::runtime_error("to_mesh: add_face failed");
+  }
+  return m;
+}
+
+// A sheet: the (y, z) profile extruded along x over [0, W] with nx segments.
+inline Polygon_soup sheet(const std::vector<std::array<double, 2>>& profile, double W, int nx)
+{
+  Polygon_soup s;
+  const std::size_t m = profile.size();
+  for(int i = 0; i <= nx; ++i)
+    for(const auto& p : profile)
+      s.points.push_back(Point(W * i / nx, p[0], p[1]));
+  for(int i = 0; i < nx; ++i)
+    for(std::size_t k = 0; k + 1 < m; ++k) {
+      const std::size_t a = std::size_t(i) * m + k;
+      s.faces.push_back({a, a + m, a + m + 1, a + 1});
+    }
+  return s;
+}
+
+// An L-shaped sheet turning by 90 degrees: flat for `flat` rows, then the turn
+// spread evenly over `kinks` edge rows (1: a true crease; 2: a crease beveled
+// over two edge rows, 45 degrees each; 4 and more: a rounding), then flat
+// again. Edge length 1/`res`.
+inline Polygon_soup bent_sheet(int kinks, int flat = 10, int nx = 24, double res = 10)
+{
+  const double pi = std::acos(-1.0);
+  const double h = 1.0 / res;
+  std::vector<std::array<double, 2>> pr{{{0, 0}}};
+  double dir = 0; // angle of the profile direction from +y towards +z
+  auto step = [&]() { pr.push_back({{pr.back()[0] + h * std::cos(dir), pr.back()[1] + h * std::sin(dir)}}); };
+  for(int k = 0; k < flat; ++k)
+    step();
+  for(int k = 0; k < kinks; ++k) {
+    dir += 0.5 * pi / kinks;
+    if(k + 1 < kinks)
+      step();
+  }
+  for(int k = 0; k < flat; ++k)
+    step();
+  return sheet(pr, nx * h, nx);
+}
+
+} // namespace trim_test
+
+#endif // FLOWREP_TEST_TEST_SHAPES_H
