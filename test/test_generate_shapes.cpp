@@ -270,6 +270,83 @@ TEST(Shapes, InvalidParametersThrow)
   EXPECT_THROW(S::make_vase(vp), std::invalid_argument);
 }
 
+namespace {
+
+// Normal of a planar face from its first two edges.
+Vector_3 face_normal(const Mesh& m, Mesh::Face_index f)
+{
+  const auto h = m.halfedge(f);
+  const Point_3 &a = m.point(m.source(h)), &b = m.point(m.target(h)), &c = m.point(m.target(m.next(h)));
+  const Vector_3 n = CGAL::cross_product(b - a, c - b);
+  return n / std::sqrt(n.squared_length());
+}
+
+// A valid all-quad disk (one border loop) of `nv` vertices and `nq` quads.
+void expect_open_quad_disk(const Mesh& m, std::size_t nv, std::size_t nq)
+{
+  ASSERT_TRUE(CGAL::is_valid_polygon_mesh(m));
+  const Stats st = stats(m);
+  EXPECT_EQ(st.vertices, nv);
+  EXPECT_EQ(st.quads, nq);
+  EXPECT_EQ(st.triangles + st.other, 0u);
+  EXPECT_EQ(st.border_loops, 1u);
+}
+
+} // namespace
+
+TEST(Shapes, QuadGridAndCylinderPatchIndexingAndGeometry)
+{
+  S::Quad_grid_parameters gp;
+  gp.x_cells = 5;
+  gp.y_cells = 3;
+  gp.spacing = 0.5;
+  const Mesh g = S::make_quad_grid(gp);
+  expect_open_quad_disk(g, 24, 15);
+  EXPECT_EQ(std::size_t(S::quad_grid_vertex(gp, 4, 2)), 4u + 2u * 6u);
+  EXPECT_EQ(g.point(S::quad_grid_vertex(gp, 4, 2)), Point_3(2.0, 1.0, 0));
+  for(auto f : g.faces()) // normal +z
+    EXPECT_GT(face_normal(g, f).z(), 0.999);
+
+  S::Cylinder_patch_parameters cp;
+  cp.segments = 6;
+  cp.rows = 2;
+  cp.angle = 90;
+  cp.radius = 2.0;
+  const Mesh c = S::make_cylinder_patch(cp);
+  expect_open_quad_disk(c, 21, 12);
+  // Default height: square faces, rows · ρθ / segments = 2 · 2 (π/2) / 6.
+  const Point_3 top = c.point(S::cylinder_patch_vertex(cp, 6, 2));
+  EXPECT_NEAR(top.x(), 0.0, 1e-12);
+  EXPECT_NEAR(top.y(), 2.0, 1e-12);
+  EXPECT_NEAR(top.z(), 2 * 2.0 * (pi / 2) / 6, 1e-12);
+  for(auto v : c.vertices())
+    EXPECT_NEAR(std::hypot(c.point(v).x(), c.point(v).y()), 2.0, 1e-12);
+  for(auto f : c.faces()) { // outward: the normal points away from the axis
+    const Vector_3 n = face_normal(c, f);
+    const Point_3 p = c.point(c.target(c.halfedge(f)));
+    EXPECT_GT(n.x() * p.x() + n.y() * p.y(), 0);
+  }
+  cp.height = 3.0;
+  EXPECT_DOUBLE_EQ(S::make_cylinder_patch(cp).point(S::cylinder_patch_vertex(cp, 0, 2)).z(), 3.0);
+
+  S::Torus_parameters tp;
+  tp.meridians = 8;
+  tp.parallels = 5;
+  const Mesh t = S::make_torus(tp);
+  EXPECT_EQ(std::size_t(S::torus_vertex(tp, 3, 2)), 2u + 3u * 5u);
+  EXPECT_EQ(S::torus_vertex(tp, -1, 7), S::torus_vertex(tp, 7, 2)); // wraps both ways
+  const Point_3 q = t.point(S::torus_vertex(tp, 2, 0)); // u = π/2, v = 0
+  EXPECT_NEAR(q.y(), tp.major_radius + tp.minor_radius, 1e-12);
+
+  gp.x_cells = 0;
+  EXPECT_THROW(S::make_quad_grid(gp), std::invalid_argument);
+  cp.angle = 360;
+  EXPECT_THROW(S::make_cylinder_patch(cp), std::invalid_argument);
+  cp.angle = 90;
+  cp.height = -1;
+  EXPECT_THROW(S::make_cylinder_patch(cp), std::invalid_argument);
+}
+
 TEST_P(Shape, CountsTopologyAndValidity)
 {
   const Expected& ex = GetParam();

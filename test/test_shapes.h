@@ -134,28 +134,28 @@ inline Sphere make_sphere(int nlong, int nlat)
 /// Torus vertex (i, j) of `make_torus` (index j + i * parallels, both wrapped).
 inline V torus_at(const FR::shapes::Torus_parameters& tp, int i, int j) { return FR::shapes::torus_vertex(tp, i, j); }
 
-/// Closed meridian loop (constant i) of the torus.
-inline Curve torus_meridian(const FR::shapes::Torus_parameters& tp, int i, FR::Curve_kind k = FR::Curve_kind::FLOWLINE)
+/// Closed loop of the torus: a meridian (strand 0, constant i = `index`) or a parallel (strand 1, constant j = `index`).
+inline Curve torus_loop(const FR::shapes::Torus_parameters& tp, bool meridian, int index, FR::Curve_kind k)
 {
   Curve c;
   c.kind = k;
   c.closed = true;
-  c.strand = 0;
-  for(int j = 0; j < tp.parallels; ++j)
-    c.vertices.push_back(torus_at(tp, i, j));
+  c.strand = meridian ? 0 : 1;
+  for(int t = 0; t < (meridian ? tp.parallels : tp.meridians); ++t)
+    c.vertices.push_back(meridian ? torus_at(tp, index, t) : torus_at(tp, t, index));
   return c;
+}
+
+/// Closed meridian loop (constant i) of the torus.
+inline Curve torus_meridian(const FR::shapes::Torus_parameters& tp, int i, FR::Curve_kind k = FR::Curve_kind::FLOWLINE)
+{
+  return torus_loop(tp, true, i, k);
 }
 
 /// Closed parallel loop (constant j) of the torus.
 inline Curve torus_parallel(const FR::shapes::Torus_parameters& tp, int j, FR::Curve_kind k = FR::Curve_kind::FLOWLINE)
 {
-  Curve c;
-  c.kind = k;
-  c.closed = true;
-  c.strand = 1;
-  for(int i = 0; i < tp.meridians; ++i)
-    c.vertices.push_back(torus_at(tp, i, j));
-  return c;
+  return torus_loop(tp, false, j, k);
 }
 
 inline Curve make_curve(std::vector<V> vs, FR::Curve_kind k = FR::Curve_kind::FLOWLINE, bool closed = false,

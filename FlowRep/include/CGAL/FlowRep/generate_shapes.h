@@ -99,6 +99,32 @@ inline Mesh make_torus(const Torus_parameters& p = Torus_parameters())
   return mesh;
 }
 
+namespace internal {
+
+// Index of vertex (i, j) of an open (nu+1) x (nv+1) vertex grid, row by row.
+inline Mesh::Vertex_index open_grid_vertex(int nu, int i, int j)
+{
+  return Mesh::Vertex_index(std::uint32_t(i + j * (nu + 1)));
+}
+
+// An open grid of nu x nv quads: vertex (i, j) at point(i, j), index
+// open_grid_vertex(nu, i, j); faces (i,j) (i+1,j) (i+1,j+1) (i,j+1), row by row.
+template <class PointOf>
+Mesh open_grid(int nu, int nv, PointOf point)
+{
+  Mesh mesh;
+  for(int j = 0; j <= nv; ++j)
+    for(int i = 0; i <= nu; ++i)
+      mesh.add_vertex(point(i, j));
+  auto at = [nu](int i, int j) { return open_grid_vertex(nu, i, j); };
+  for(int j = 0; j < nv; ++j)
+    for(int i = 0; i < nu; ++i)
+      mesh.add_face(at(i, j), at(i + 1, j), at(i + 1, j + 1), at(i, j + 1));
+  return mesh;
+}
+
+} // namespace internal
+
 /// \ingroup PkgFlowRepRef
 /// Parameters of `make_quad_grid()`.
 struct Quad_grid_parameters
@@ -115,7 +141,7 @@ struct Quad_grid_parameters
 */
 inline Mesh::Vertex_index quad_grid_vertex(const Quad_grid_parameters& p, int i, int j)
 {
-  return Mesh::Vertex_index(std::uint32_t(i + j * (p.x_cells + 1)));
+  return internal::open_grid_vertex(p.x_cells, i, j);
 }
 
 /*!
@@ -129,15 +155,8 @@ inline Mesh make_quad_grid(const Quad_grid_parameters& p = Quad_grid_parameters(
 {
   if(p.x_cells < 1 || p.y_cells < 1 || !(p.spacing > 0))
     throw std::invalid_argument("make_quad_grid: need x_cells, y_cells >= 1 and spacing > 0");
-  Mesh mesh;
-  for(int j = 0; j <= p.y_cells; ++j)
-    for(int i = 0; i <= p.x_cells; ++i)
-      mesh.add_vertex(Kernel::Point_3(i * p.spacing, j * p.spacing, 0));
-  auto at = [&](int i, int j) { return quad_grid_vertex(p, i, j); };
-  for(int j = 0; j < p.y_cells; ++j)
-    for(int i = 0; i < p.x_cells; ++i)
-      mesh.add_face(at(i, j), at(i + 1, j), at(i + 1, j + 1), at(i, j + 1));
-  return mesh;
+  return internal::open_grid(p.x_cells, p.y_cells,
+                             [&](int i, int j) { return Kernel::Point_3(i * p.spacing, j * p.spacing, 0); });
 }
 
 /// \ingroup PkgFlowRepRef
@@ -158,7 +177,7 @@ struct Cylinder_patch_parameters
 */
 inline Mesh::Vertex_index cylinder_patch_vertex(const Cylinder_patch_parameters& p, int i, int j)
 {
-  return Mesh::Vertex_index(std::uint32_t(i + j * (p.segments + 1)));
+  return internal::open_grid_vertex(p.segments, i, j);
 }
 
 /*!
@@ -179,17 +198,10 @@ inline Mesh make_cylinder_patch(const Cylinder_patch_parameters& p = Cylinder_pa
                                 "height >= 0");
   const double theta = p.angle * std::acos(-1.0) / 180.0;
   const double height = p.height > 0 ? p.height : p.rows * p.radius * theta / p.segments;
-  Mesh mesh;
-  for(int j = 0; j <= p.rows; ++j)
-    for(int i = 0; i <= p.segments; ++i) {
-      const double phi = theta * i / p.segments;
-      mesh.add_vertex(Kernel::Point_3(p.radius * std::cos(phi), p.radius * std::sin(phi), height * j / p.rows));
-    }
-  auto at = [&](int i, int j) { return cylinder_patch_vertex(p, i, j); };
-  for(int j = 0; j < p.rows; ++j)
-    for(int i = 0; i < p.segments; ++i)
-      mesh.add_face(at(i, j), at(i + 1, j), at(i + 1, j + 1), at(i, j + 1));
-  return mesh;
+  return internal::open_grid(p.segments, p.rows, [&](int i, int j) {
+    const double phi = theta * i / p.segments;
+    return Kernel::Point_3(p.radius * std::cos(phi), p.radius * std::sin(phi), height * j / p.rows);
+  });
 }
 
 /// \ingroup PkgFlowRepRef
