@@ -13,6 +13,7 @@
 #include <cstddef>
 #include <cstdio>
 #include <cstdlib>
+#include <map>
 #include <set>
 #include <vector>
 
@@ -239,4 +240,268 @@ TEST(NetworkOptimizer, NoCandidatesLeavesTheTorusUncoveredAndSaysSo)
   ASSERT_EQ(rep.regions_above_threshold.size(), 1u);
   EXPECT_EQ(rep.regions_above_threshold[0].reason, "no flowline left to add");
   EXPECT_EQ(rep.regions_above_threshold[0].faces, ctx.number_of_faces());
+}
+
+// ------------------------------------------------------------------------------
+// §7.2.2 composites, §7.2.3 parallel pairs, swaps and iteration caps, driven by
+// hand-made candidate flowlines on the small torus (meridians: strand 0).
+
+namespace {
+
+/// Meridians closed (strand 0); every parallel as two open halves (strand 1) that
+/// meet at meridians 0 and M/2 with opposite tangents.
+std::vector<Test_flowline> torus_with_split_parallels(const FR::shapes::Torus_parameters& tp)
+{
+  std::vector<Test_flowline> out;
+  for(const auto& f : torus_flowlines(tp))
+    if(f.strand == 0)
+      out.push_back(f);
+  const int half = tp.meridians / 2;
+  for(int j = 0; j < tp.parallels; ++j)
+    for(int k = 0; k < 2; ++k) {
+      Test_flowline f;
+      f.strand = 1;
+      f.closed = false;
+      for(int i = k * half; i <= (k + 1) * half; ++i)
+        f.vertices.push_back(vertex_descriptor(std::size_t(j + (i % tp.meridians) * tp.parallels)));
+      out.push_back(f);
+    }
+  return out;
+}
+
+template <class Opt>
+std::vector<std::size_t> open_flowlines(const Opt& opt)
+{
+  std::vector<std::size_t> out;
+  for(std::size_t w : opt.state().flowline_ids())
+    if(!opt.state().curve(w).closed)
+      out.push_back(w);
+  return out;
+}
+
+} // namespace
+
+TEST(NetworkOptimizer, CompositesOfSplitParallels)
+{
+  const auto tp = small_torus();
+  const Mesh mesh = FR::shapes::make_torus(tp);
+  const Context ctx(mesh);
+  Network net(ctx);
+  const auto fl = torus_with_split_parallels(tp);
+  FR::Network_optimizer_options op;
+  FR::Network_optimizer<Mesh> opt(ctx, net, fl, op);
+  opt.initialize(std::vector<No_trim>());
+  opt.refine();
+  const std::vector<std::size_t> halves = open_flowlines(opt);
+  ASSERT_EQ(halves.size(), std::size_t(2 * tp.parallels)); // every half spans the meridian strips
+
+  std::map<std::size_t, double> alone;
+  for(std::size_t w : halves)
+    alone[w] = opt.cost({w});
+  const auto chains = opt.build_composites();
+  // the two halves of every parallel form one closed composite
+  ASSERT_EQ(chains.size(), std::size_t(tp.parallels));
+  for(const auto& ch : chains) {
+    ASSERT_EQ(ch.size(), 2u);
+    const auto& a = opt.state().curve(ch[0]).vertices;
+    const auto& b = opt.state().curve(ch[1]).vertices;
+    EXPECT_TRUE((a.front() == b.front() && a.back() == b.back()) || (a.front() == b.back() && a.back() == b.front()));
+    // interior ends get endiness 0: both ends of each half lose their 60 (DESIGN §3.10)
+    for(std::size_t w : ch)
+      EXPECT_NEAR(opt.cost({w}), alone[w] - 120.0, 1e-9);
+    // the composite is a closed loop: no endiness at all
+    EXPECT_LT(opt.cost(ch), alone[ch[0]] + alone[ch[1]] - 239.0);
+  }
+
+  opt.simplify();
+  const auto& rep = opt.report();
+  EXPECT_EQ(rep.composites, std::size_t(tp.parallels));
+  EXPECT_GT(rep.removals, 0u);
+  EXPECT_LT(max_error_from_network(net, torus_flowlines(tp)), op.d_max);
+  // composites were removed whole: no parallel is left as a lone half
+  std::map<std::size_t, int> halves_per_parallel;
+  for(std::size_t w : open_flowlines(opt))
+    ++halves_per_parallel[std::size_t(opt.state().curve(w).vertices.front()) % std::size_t(tp.parallels)];
+  for(const auto& kv : halves_per_parallel)
+    EXPECT_EQ(kv.second, 2) << "parallel " << kv.first;
+  for(const auto& j : net.junctions()) {
+    EXPECT_NE(j.type, FR::Junction_type::DANGLING);
+    EXPECT_NE(j.type, FR::Junction_type::VALENCE2);
+  }
+  if(std::getenv("FLOWREP_DEBUG"))
+    std::printf("composites: removals %zu rejected %zu flowlines %zu open %zu\n", rep.removals,
+                rep.rejected_removals, opt.state().number_of_flowlines(), open_flowlines(opt).size());
+}
+
+namespace {
+
+Test_flowline meridian(const FR::shapes::Torus_parameters& tp, int i)
+{
+  return torus_flowlines(tp)[std::size_t(i)];
+}
+Test_flowline parallel(const FR::shapes::Torus_parameters& tp, int j)
+{
+  return torus_flowlines(tp)[std::size_t(tp.meridians + j)];
+}
+
+/// A 20-degree torus network (as `TorusAtTwentyDegrees` finds it) plus meridian 4,
+/// one edge beside meridian 3: a close parallel pair the simplification never made.
+std::vector<Test_flowline> torus_with_close_pair(const FR::shapes::Torus_parameters& tp)
+{
+  std::vector<Test_flowline> fl;
+  for(int i : {3, 4, 17, 20, 34})
+    fl.push_back(meridian(tp, i));
+  for(int j : {2, 6, 12})
+    fl.push_back(parallel(tp, j));
+  return fl;
+}
+
+bool has_meridian(const Network& net, const FR::shapes::Torus_parameters& tp, int i)
+{
+  const Test_flowline m = meridian(tp, i);
+  for(std::size_t id : net.curve_ids())
+    if(net.curve(id).vertices.size() == m.vertices.size() &&
+       std::set<vertex_descriptor>(net.curve(id).vertices.begin(), net.curve(id).vertices.end()) ==
+           std::set<vertex_descriptor>(m.vertices.begin(), m.vertices.end()))
+      return true;
+  return false;
+}
+
+} // namespace
+
+TEST(NetworkOptimizer, ParallelPairCleanupRemovesOneOfACloseParallelPair)
+{
+  const auto tp = small_torus();
+  const Mesh mesh = FR::shapes::make_torus(tp);
+  const Context ctx(mesh);
+  Network net(ctx);
+  const auto fl = torus_flowlines(tp);
+  FR::Network_optimizer_options op;
+  op.max_queue_pops_per_flowline = 1; // stop the simplification early: close pairs are left
+  FR::Network_optimizer<Mesh> opt(ctx, net, fl, op);
+  opt.initialize(std::vector<No_trim>());
+  opt.refine();
+  opt.simplify();
+  const std::size_t before = count_flowlines(net);
+  opt.clean_up_parallel_pairs();
+  const auto& rep = opt.report();
+  if(std::getenv("FLOWREP_DEBUG"))
+    std::printf("parallel: before %zu removals %zu kept %zu faces %zu\n", before, rep.parallel_removals,
+                rep.parallel_pairs_kept, rep.parallel_cleanup_faces.size());
+  EXPECT_GE(rep.parallel_removals, 1u);
+  EXPECT_EQ(count_flowlines(net), before - rep.parallel_removals);
+  ASSERT_FALSE(rep.parallel_cleanup_faces.empty());
+  opt.shorten_final();
+  // the merged regions: listed, and d_c < 1.2 d_max, from the network itself
+  EXPECT_LT(max_error_from_network(net, fl), 1.2 * op.d_max);
+  std::set<std::size_t> merged;
+  for(std::size_t f : rep.parallel_cleanup_faces)
+    merged.insert(opt.state().region_of_face_index(f));
+  for(std::size_t r : merged)
+    EXPECT_LT(opt.region_error(r), 1.2 * op.d_max);
+  for(const auto& n : rep.regions_above_threshold) {
+    EXPECT_EQ(n.reason, "parallel-pair clean-up");
+    EXPECT_TRUE(merged.count(opt.state().region_of_face_index(n.representative_face)));
+    EXPECT_LT(n.error, 1.2 * op.d_max);
+  }
+  const auto* ph = rep.phase(FR::Optimizer_phase::PARALLEL_PAIR_CLEANUP);
+  ASSERT_NE(ph, nullptr);
+  EXPECT_FALSE(ph->hit_cap);
+}
+
+TEST(NetworkOptimizer, ParallelPairWithAnUnfixableEndIsKept)
+{
+  const auto tp = small_torus();
+  const Mesh mesh = FR::shapes::make_torus(tp);
+  const Context ctx(mesh);
+  // The optimizer's probes are the 8 loops only, so its d_c of the big regions is
+  // coarse: d_max 90 keeps them all covered and leaves meridians 3 / 4 the only
+  // close pair. Without the stub the clean-up removes one of them; with a fixed
+  // (trim-like) stub from meridian 3 to meridian 4 along parallel 9, removing
+  // either would leave the stub's end dangling, which no shortening can fix.
+  const auto fl = torus_with_close_pair(tp);
+  FR::Network_optimizer_options op;
+  op.d_max = 90;
+  for(bool with_stub : {false, true}) {
+    Network net(ctx);
+    if(with_stub) {
+      FR::Network_curve<Mesh> stub;
+      stub.kind = FR::Curve_kind::TRIM;
+      stub.closed = false;
+      stub.vertices = {vertex_descriptor(std::size_t(9 + 3 * tp.parallels)),
+                       vertex_descriptor(std::size_t(9 + 4 * tp.parallels))};
+      net.add_curve(stub);
+    }
+    FR::Network_optimizer<Mesh> opt(ctx, net, fl, op);
+    opt.initialize(std::vector<No_trim>());
+    opt.refine(); // nothing splits a torus: every loop goes in (DESIGN §3.11)
+    ASSERT_EQ(count_flowlines(net), fl.size());
+    ASSERT_TRUE(opt.report().refinement_complete);
+    opt.clean_up_parallel_pairs();
+    const auto& rep = opt.report();
+    EXPECT_EQ(rep.parallel_removals, with_stub ? 0u : 1u) << "stub " << with_stub;
+    EXPECT_EQ(rep.parallel_pairs_kept, with_stub ? 1u : 0u) << "stub " << with_stub;
+    EXPECT_EQ(has_meridian(net, tp, 3) && has_meridian(net, tp, 4), with_stub);
+    EXPECT_TRUE(has_meridian(net, tp, 3) || has_meridian(net, tp, 4));
+    EXPECT_EQ(rep.parallel_cleanup_faces.empty(), with_stub);
+  }
+}
+
+TEST(NetworkOptimizer, EveryCapIsReportedWhenHit)
+{
+  const auto tp = small_torus();
+  const Mesh mesh = FR::shapes::make_torus(tp);
+  const Context ctx(mesh);
+  const auto fl = torus_flowlines(tp);
+  auto flag = [](const FR::Network_optimizer_report& r, FR::Optimizer_phase p) {
+    const auto* s = r.phase(p);
+    return s != nullptr && s->hit_cap;
+  };
+  { // defaults: no cap reached
+    Network net(ctx);
+    const auto rep = optimize_torus(20.0, net, fl);
+    EXPECT_FALSE(rep.hit_cap());
+  }
+  { // one queue pop per item: the queue is left non-empty
+    Network net(ctx);
+    FR::Network_optimizer_options op;
+    op.max_queue_pops_per_flowline = 1;
+    FR::Network_optimizer<Mesh> opt(ctx, net, fl, op);
+    const auto& rep = opt.run(std::vector<No_trim>());
+    EXPECT_TRUE(flag(rep, FR::Optimizer_phase::SIMPLIFICATION));
+    EXPECT_TRUE(rep.hit_cap());
+    EXPECT_LT(max_error_from_network(net, fl), 20.0); // stopping early keeps the constraint
+  }
+  { // refinement: one round cannot cover a torus from meridians and parallels alone? it can;
+    // zero rounds cannot
+    Network net(ctx);
+    FR::Network_optimizer_options op;
+    op.max_refinement_rounds = 0;
+    FR::Network_optimizer<Mesh> opt(ctx, net, fl, op);
+    const auto& rep = opt.run(std::vector<No_trim>());
+    EXPECT_TRUE(flag(rep, FR::Optimizer_phase::REFINEMENT));
+    EXPECT_FALSE(rep.refinement_complete);
+  }
+  { // parallel-pair clean-up with no round allowed, on the close pair that it removes otherwise
+    Network net(ctx);
+    FR::Network_optimizer_options op;
+    op.max_parallel_cleanup_rounds_per_flowline = 0;
+    const auto pair = torus_with_close_pair(tp);
+    FR::Network_optimizer<Mesh> opt(ctx, net, pair, op);
+    opt.initialize(std::vector<No_trim>());
+    opt.refine();
+    opt.clean_up_parallel_pairs();
+    EXPECT_TRUE(flag(opt.report(), FR::Optimizer_phase::PARALLEL_PAIR_CLEANUP));
+    EXPECT_EQ(opt.report().parallel_removals, 0u);
+  }
+  { // local optimisation with no pass allowed
+    Network net(ctx);
+    FR::Network_optimizer_options op;
+    op.max_local_optimization_passes = 0;
+    FR::Network_optimizer<Mesh> opt(ctx, net, fl, op);
+    const auto& rep = opt.run(std::vector<No_trim>());
+    EXPECT_TRUE(flag(rep, FR::Optimizer_phase::LOCAL_OPTIMIZATION));
+    EXPECT_EQ(rep.swaps, 0u);
+    EXPECT_FALSE(flag(rep, FR::Optimizer_phase::FINAL_SHORTENING));
+  }
 }

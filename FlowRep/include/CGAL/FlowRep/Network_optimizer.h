@@ -197,6 +197,21 @@ public:
     end_phase(Optimizer_phase::SIMPLIFICATION, t0);
   }
 
+  /*!
+    §7.2.2: (re)builds the composite flowlines of the current network (chains of
+    open flowlines meeting at shared ends with tangents more than
+    `composite_min_angle` apart; their interior ends get endiness 0) and returns
+    them as chains of working ids (`state().flowline_ids()`). `simplify()` does
+    this itself (and again after every removal); this is for step-by-step use.
+    Returns nothing when `use_composites` is off.
+  */
+  std::vector<std::vector<std::size_t>> build_composites()
+  {
+    m_state.set_composites_enabled(options().use_composites);
+    m_state.build_composites();
+    return m_state.composites();
+  }
+
   /// §7.2.3: strand-neighbour swaps while E_N drops.
   void optimize_locally()
   {
@@ -275,6 +290,10 @@ private:
     s.trim_curves = m_state.number_of_trims();
     s.regions = m_state.number_of_regions();
     s.max_region_error = m_state.max_region_error();
+    s.hit_cap = m_hit_cap;
+    if(p == Optimizer_phase::REFINEMENT) // refine() reports its cap through the report fields
+      s.hit_cap = !m_report.refinement_complete && m_report.refinement_rounds >= options().max_refinement_rounds;
+    m_hit_cap = false;
     if(options().compute_energy)
       s.energy = energy();
     m_report.phases.push_back(s);
@@ -407,48 +426,86 @@ private:
       for(std::size_t j : fresh)
         push(j);
     }
+    m_hit_cap = !queue.empty(); // stopped by max_pops, not by an empty queue
   }
 
   // ------------------------------------------------------------ §7.2.3 swaps
+  /// Cost of working id `w` in the committed network, cached until a committed
+  /// edit may change it (see `run_local_optimization()`).
+  double cached_cost(std::size_t w, std::map<std::size_t, double>& cache)
+  {
+    auto it = cache.find(w);
+    if(it != cache.end())
+      return it->second;
+    const double c = cost({w});
+    cache.emplace(w, c);
+    return c;
+  }
+
+  // Eq. 4.1: a swap is kept when E_N = Σ_f cost(f) of the whole network drops. Only
+  // flowlines bounding a region the swap touches (or edited by it) can change cost
+  // (p_f depends on the curve and its ends, d_f on the two regions beside it), so
+  // E_N(after) − E_N(before) is the sum over that set S, evaluated in both networks.
   void run_local_optimization()
   {
     const double tol = options().energy_tolerance;
-    for(std::size_t pass = 0; pass < options().max_local_optimization_passes; ++pass) {
-      std::size_t swaps = 0;
+    const std::size_t max_passes = options().max_local_optimization_passes;
+    std::map<std::size_t, double> cache; // costs in the committed network
+    std::size_t pass = 0, swaps = 0;
+    for(; pass < max_passes; ++pass) {
+      swaps = 0;
       for(std::size_t w : m_state.flowline_ids()) {
         if(!m_state.is_alive_flowline(w))
           continue;
         for(std::size_t cand : m_state.strand_neighbours(w)) {
           if(!m_state.is_alive_flowline(w))
             break;
-          const double before = cost({w});
           std::size_t added = 0;
           if(!m_state.begin_swap(w, cand, &added))
             continue; // the swapped network violates d_max or leaves bad ends
-          const double after = cost({added});
-          if(after < before - tol) {
-            m_state.commit();
-            ++swaps;
-            w = added;
-          } else {
-            m_state.rollback();
-          }
+          const std::vector<std::size_t> affected = m_state.flowlines_affected_by_open_edits();
+          double after = 0;
+          for(std::size_t a : affected)
+            if(m_state.is_alive_flowline(a))
+              after += cost({a});
+          m_state.rollback();
+          double before = 0;
+          for(std::size_t a : affected)
+            if(m_state.is_alive_flowline(a))
+              before += cached_cost(a, cache);
+          if(!(after < before - tol))
+            continue;
+          // accepted: redo the (deterministic) swap and keep it
+          if(!m_state.begin_swap(w, cand, &added))
+            continue;
+          for(std::size_t a : m_state.flowlines_affected_by_open_edits())
+            cache.erase(a);
+          for(std::size_t a : affected)
+            cache.erase(a);
+          m_state.commit();
+          ++swaps;
+          w = added;
         }
       }
       m_report.swaps += swaps;
       if(swaps == 0)
         break;
     }
+    // the last allowed pass still swapped: E_N might have dropped further
+    m_hit_cap = pass == max_passes && (max_passes == 0 || swaps > 0);
   }
 
   // ------------------------------------------------------------ §7.2.3 pairs
   void run_parallel_cleanup()
   {
     const double tol = options().parallel_pair_tolerance;
+    const std::size_t max_rounds =
+        options().max_parallel_cleanup_rounds_per_flowline * (m_state.number_of_flowlines() + 1);
     bool changed = true;
-    std::size_t guard = 0;
-    while(changed && guard++ < 4 * (m_state.number_of_flowlines() + 1)) {
+    std::size_t round = 0;
+    for(; changed && round < max_rounds; ++round) {
       changed = false;
+      std::size_t kept = 0;
       for(const auto& pr : m_state.parallel_pairs()) {
         if(!m_state.is_alive_flowline(pr.first) || !m_state.is_alive_flowline(pr.second))
           continue;
@@ -475,8 +532,13 @@ private:
             break;
           }
         }
+        ++kept;
       }
+      if(!changed)
+        m_report.parallel_pairs_kept = kept;
     }
+    // the last allowed round still removed a flowline: more pairs may be left
+    m_hit_cap = changed && round == max_rounds;
   }
 
   void fill_region_notes()
@@ -497,6 +559,7 @@ private:
   State m_state;
   OptimizerTraits m_traits;
   Network_optimizer_report m_report;
+  bool m_hit_cap = false; // the running phase stopped at its iteration cap
 };
 
 } // namespace FlowRep

@@ -58,6 +58,14 @@ struct Optimizer_phase_statistics
   double max_region_error = 0;    ///< max d_c over all regions, degrees
   double energy = 0;              ///< E_N = Σ cost(f) over the network flowlines (Eq. 4.1), degrees; 0 unless `compute_energy`
   double seconds = 0;             ///< wall-clock time of the phase
+  /// `true` if the phase stopped at its iteration cap with work possibly left undone:
+  /// refinement after `max_refinement_rounds` with regions still uncovered; simplification
+  /// with the priority queue non-empty after `(items + 1) × max_queue_pops_per_flowline`
+  /// pops; local optimisation when its last allowed pass (`max_local_optimization_passes`)
+  /// still swapped; parallel-pair clean-up when its last allowed round
+  /// (`max_parallel_cleanup_rounds_per_flowline × (flowlines + 1)`) still removed a
+  /// flowline. Always `false` for the initialization and the final shortening (one pass each).
+  bool hit_cap = false;
 };
 
 /*!
@@ -94,12 +102,15 @@ struct Network_optimizer_options
   /// Arc length over which end tangents are averaged. Mean edge lengths; default 5 (§6.2.1).
   double tangent_length = 5.0;
   /// Bound on priority-queue pops per flowline in the simplification (stale
-  /// re-evaluations included); guarantees termination. Default 16.
+  /// re-evaluations included); guarantees termination. `Optimizer_phase_statistics::hit_cap`
+  /// says when the queue was not empty at the cap. Default 16 (values below 1 count as 1).
   std::size_t max_queue_pops_per_flowline = 16;
 
   /// Run the local optimisation (§7.2.3). Default `true`.
   bool local_optimization = true;
-  /// Full passes of local optimisation at most; a pass that swaps nothing ends it. Default 8.
+  /// Full passes of local optimisation at most; a pass that swaps nothing ends it.
+  /// `Optimizer_phase_statistics::hit_cap` says when the last allowed pass still swapped
+  /// (or the cap is 0). Default 8.
   std::size_t max_local_optimization_passes = 8;
   /// A swap must lower E_N by more than this (degrees) to be accepted. Default 1e-6.
   double energy_tolerance = 1e-6;
@@ -113,6 +124,11 @@ struct Network_optimizer_options
   /// A flowline of such a pair is removed when max d_c of the affected regions
   /// grows by less than this fraction. Default 0.2 (20 %, §7.2.3).
   double parallel_pair_tolerance = 0.2;
+  /// Rounds of the parallel-pair clean-up at most, per network flowline (+ 1) at
+  /// its start: each round removes at most one flowline and rescans the pairs;
+  /// `Optimizer_phase_statistics::hit_cap` says when the last allowed round still
+  /// removed one. 0 skips the clean-up (and sets `hit_cap`). Default 4.
+  std::size_t max_parallel_cleanup_rounds_per_flowline = 4;
 
   /// Run the final shortening pass (§7.2.3). Default `true`.
   bool final_shortening = true;
@@ -154,12 +170,29 @@ struct Network_optimizer_report
   std::size_t rejected_removals = 0;              ///< removal attempts undone because they violated d_max
   std::size_t swaps = 0;                          ///< accepted local-optimisation swaps
   std::size_t parallel_removals = 0;              ///< flowlines removed by the parallel-pair clean-up
+  std::size_t parallel_pairs_kept = 0;            ///< close parallel pairs seen and left (neither removal allowed), last round
   std::size_t final_shortenings = 0;              ///< ends moved by the final shortening
   /// Regions of the final network with d_c >= d_max, each with its reason.
   std::vector<Optimizer_region_note> regions_above_threshold;
   /// Representative faces of the regions the parallel-pair clean-up merged (they may reach
   /// (1 + tolerance) · d_max); map them with `Curve_network::region_of()`.
   std::vector<std::size_t> parallel_cleanup_faces;
+  /// `true` if any phase stopped at its iteration cap (`Optimizer_phase_statistics::hit_cap`).
+  bool hit_cap() const
+  {
+    for(const Optimizer_phase_statistics& s : phases)
+      if(s.hit_cap)
+        return true;
+    return false;
+  }
+  /// The statistics of phase `p`, or `nullptr` if it did not run.
+  const Optimizer_phase_statistics* phase(Optimizer_phase p) const
+  {
+    for(const Optimizer_phase_statistics& s : phases)
+      if(s.phase == p)
+        return &s;
+    return nullptr;
+  }
 };
 
 } // namespace FlowRep

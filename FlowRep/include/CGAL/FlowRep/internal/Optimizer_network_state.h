@@ -603,6 +603,25 @@ public:
     return true;
   }
 
+  /// Working ids of the optimizable flowlines whose cost the edits of the open
+  /// transaction(s) may change: those bounding a touched region (in the current
+  /// network) and those edited (added, removed, re-pathed). A flowline bounding a
+  /// touched region before the edits and still alive bounds one after them too
+  /// (its faces stay connected to a face beside a changed edge), so the set is
+  /// complete for both networks (Eq. 4.1 delta of a swap, §7.2.3).
+  std::vector<std::size_t> flowlines_affected_by_open_edits() const
+  {
+    const std::size_t mk = m_open.empty() ? m_log.size() : m_open.front();
+    std::set<std::size_t> ws;
+    for(std::size_t w : curves_bounding(affected_regions(mk)))
+      if(w < m_info.size() && !m_info[w].fixed)
+        ws.insert(w);
+    for(std::size_t i = mk; i < m_log.size(); ++i)
+      if(!m_info[m_log[i].w].fixed)
+        ws.insert(m_log[i].w);
+    return std::vector<std::size_t>(ws.begin(), ws.end());
+  }
+
   // ------------------------------------------------------------ parallel pairs
   std::vector<std::pair<std::size_t, std::size_t>> parallel_pairs() const
   {
@@ -646,33 +665,35 @@ public:
     return out;
   }
 
-  /// Error before / after removing `w` (with end fixing), without keeping the removal.
+  /// Error before / after removing `w` (with end fixing), without keeping the
+  /// removal. False if the removal leaves an end that shortening cannot fix
+  /// (`open_cleanup_removal()`).
   bool evaluate_removal(std::size_t w, double* before, double* after)
   {
     *before = max_error_of(regions_beside(w));
-    begin();
-    const std::size_t mk = m_open.back();
-    erase_curve(w);
-    const bool ok = fix_bad_ends(mk);
+    const std::size_t mk = mark();
+    const bool ok = open_cleanup_removal(w);
     *after = ok ? max_error_of(affected_regions(mk)) : 0;
     rollback();
     return ok;
   }
 
-  /// Removes `w` if the max error of the touched regions stays below `factor` × before.
+  /// Removes `w` if the max error of the touched regions stays below `factor` × before
+  /// (or below d_max) and no unfixable end is left.
   bool remove_relaxed(std::size_t w, double factor, std::vector<std::size_t>* faces_out)
   {
     const double before = max_error_of(regions_beside(w));
-    begin();
-    const std::size_t mk = m_open.back();
-    erase_curve(w);
-    if(!fix_bad_ends(mk)) {
+    const std::size_t mk = mark();
+    if(!open_cleanup_removal(w)) {
       rollback();
       return false;
     }
     const std::vector<std::size_t> regions = affected_regions(mk);
     const double after = max_error_of(regions);
-    if(!(after < factor * before) && !(after < m_options.d_max)) {
+    // below d_max, or a rise by less than `factor` that stays below factor × d_max
+    // (regions already at d_max before, e.g. left uncovered, must not grow further)
+    const bool ok = after < m_options.d_max || (after < factor * before && after < factor * m_options.d_max);
+    if(!ok) {
       rollback();
       return false;
     }
@@ -898,6 +919,37 @@ private:
     return false;
   }
 
+  /// §7.2.3 parallel-pair clean-up: opens a transaction removing `w` with end
+  /// fixing (commit() or rollback() it). False if that leaves a valence 1 / 2 end
+  /// that shortening cannot fix: a bad end left after fixing, an end of a fixed
+  /// curve (trim) that the removal turns into a valence 1 / 2 joint, or a flowline
+  /// that the fixing would delete whole (no intersection left to shorten it back
+  /// to: the clean-up removes one flowline of a pair, never a cascade).
+  bool open_cleanup_removal(std::size_t w)
+  {
+    begin();
+    const std::size_t mk = m_open.back();
+    std::vector<std::pair<vertex_descriptor, std::size_t>> valence;
+    for(vertex_descriptor v : curve(w).vertices)
+      valence.push_back({v, m_net.network_valence(v)});
+    erase_curve(w);
+    const std::size_t deleted = m_deleted_by_shortening;
+    if(!fix_bad_ends(mk) || m_deleted_by_shortening != deleted)
+      return false;
+    for(const auto& vv : valence) {
+      const std::size_t now = m_net.network_valence(vv.first);
+      if(now == 0 || now >= 3 || vv.second <= 2)
+        continue;
+      for(const auto& vi : m_net.visits(vv.first)) {
+        const auto& c = m_net.curve(vi.curve);
+        if(m_info[m_working_of_net[vi.curve]].fixed && !c.closed &&
+           (vi.position == 0 || vi.position + 1 == c.vertices.size()))
+          return false; // a trim end now at a valence 1 / 2 joint
+      }
+    }
+    return true;
+  }
+
   /// §7.2.1: after edits since `mk`, shorten every flowline end at a valence 1 or 2
   /// joint back to its nearest network intersection (joining two compatible ends
   /// at a valence-2 joint into one curve instead). False if a bad end remains.
@@ -970,6 +1022,7 @@ private:
       }
     }
     erase_curve(w);
+    ++m_deleted_by_shortening;
     return true;
   }
 
@@ -1293,6 +1346,7 @@ private:
   std::vector<face_descriptor> m_faces;
   std::vector<Chain> m_chains;
   bool m_composites_enabled = false;
+  std::size_t m_deleted_by_shortening = 0; // flowlines shorten_to_intersection() deleted whole
   Measures m_measures;
 };
 
