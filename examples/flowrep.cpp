@@ -16,6 +16,7 @@
 
 #include <CGAL/FlowRep/IO/input_summary_json.h>
 #include <CGAL/FlowRep/IO/mesh_summary.h>
+#include <CGAL/FlowRep/IO/network_summary_json.h>
 #include <CGAL/FlowRep/IO/read_mesh.h>
 #include <CGAL/FlowRep/IO/write_flowlines.h>
 #include <CGAL/FlowRep/IO/write_network_outputs.h>
@@ -218,7 +219,7 @@ int main(int argc, char** argv)
     options.optimizer.progress = [](const FR::Optimizer_phase_statistics& s) {
       std::cerr << "flowrep:        " << FR::phase_name(s.phase) << ": " << s.flowlines << " flowlines, " << s.regions
                 << " regions, max d_c " << std::setprecision(4) << s.max_region_error << " deg, E_N " << s.energy
-                << "\n";
+                << (s.hit_cap ? " (stopped at its iteration cap)" : "") << "\n";
     };
 
   std::vector<std::pair<std::string, double>> timings{{"read", read_s}};
@@ -268,10 +269,7 @@ int main(int argc, char** argv)
   info.summary.errors_evaluated = true;
   info.has_summary = true;
   const auto& report = result.optimizer_report();
-  info.extra = {{"optimizer",
-                 {{"dense_flowlines", report.dense_flowlines},
-                  {"refinement_complete", report.refinement_complete},
-                  {"regions_above_dmax", report.regions_above_threshold.size()}}}};
+  info.extra = {{"optimizer", FR::optimizer_report_to_json(report)}};
   if(cl.evaluate) {
     // DESIGN §7: fair everything but the network (and its one-ring) and measure the distance.
     const auto t0 = std::chrono::steady_clock::now();

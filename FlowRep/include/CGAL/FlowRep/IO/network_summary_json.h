@@ -9,6 +9,7 @@
 /// `network.json` (DESIGN §6). The only FlowRep header that needs nlohmann-json.
 
 #include <CGAL/FlowRep/Curve_network.h>
+#include <CGAL/FlowRep/Network_optimizer_options.h>
 
 #include <nlohmann/json.hpp>
 
@@ -63,6 +64,36 @@ inline nlohmann::json regions_to_json(const Network_summary& s)
   for(const Region_summary& r : s.regions)
     a.push_back(r);
   return a;
+}
+
+/*!
+  \ingroup PkgFlowRepRef
+  The `optimizer` object of `network.json` (\ref json_schema): what
+  `Network_optimizer` did, without timings or E_N (so the file stays identical
+  across runs and `--verbose`): `dense_flowlines`, `refinement_complete`,
+  `regions_above_dmax`, `refinement_rounds`, `composites`, `removals`, `swaps`,
+  `parallel_removals`, `final_shortenings`, `hit_cap` (any phase stopped at its
+  iteration cap) and `phases`, one `{phase, flowlines, regions, hit_cap}` per phase run.
+*/
+inline nlohmann::ordered_json optimizer_report_to_json(const Network_optimizer_report& r)
+{
+  nlohmann::ordered_json phases = nlohmann::ordered_json::array();
+  for(const Optimizer_phase_statistics& s : r.phases)
+    phases.push_back({{"phase", phase_name(s.phase)},
+                      {"flowlines", s.flowlines},
+                      {"regions", s.regions},
+                      {"hit_cap", s.hit_cap}});
+  return {{"dense_flowlines", r.dense_flowlines},
+          {"refinement_complete", r.refinement_complete},
+          {"regions_above_dmax", r.regions_above_threshold.size()},
+          {"refinement_rounds", r.refinement_rounds},
+          {"composites", r.composites},
+          {"removals", r.removals},
+          {"swaps", r.swaps},
+          {"parallel_removals", r.parallel_removals},
+          {"final_shortenings", r.final_shortenings},
+          {"hit_cap", r.hit_cap()},
+          {"phases", phases}};
 }
 
 } // namespace FlowRep
