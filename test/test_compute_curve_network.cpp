@@ -6,6 +6,7 @@
 #include <CGAL/FlowRep/compute_curve_network.h>
 #include <CGAL/FlowRep/descriptiveness.h>
 #include <CGAL/FlowRep/generate_shapes.h>
+#include <CGAL/FlowRep/IO/network_summary_json.h>
 
 #include <CGAL/Polyhedron_3.h>
 #include <CGAL/Polyhedron_items_with_id_3.h>
@@ -323,4 +324,71 @@ TEST(ComputeCurveNetwork, RejectsAnEmptyMesh)
   const Mesh empty;
   Result res;
   EXPECT_THROW(FR::compute_curve_network(empty, res), std::invalid_argument);
+}
+
+// §7.2.3 / Eq. 4.1: a swap is kept only when E_N of the whole network drops, so E_N
+// (recomputed from scratch over every flowline after each phase) does not rise over
+// the local optimisation; and the swaps really happen on some generated shapes.
+TEST(ComputeCurveNetwork, SwapsNeverRaiseTheNetworkEnergy)
+{
+  std::size_t shapes_with_swaps = 0;
+  for(const char* name : {"spheroid", "vase", "hyperboloid_band", "torus"}) {
+    const auto shape = FR::shapes::make_shape(name, 0.5);
+    FR::Curve_network_options op;
+    op.optimizer.compute_energy = true;
+    Result res;
+    FR::compute_curve_network(shape.mesh, res, op);
+    const auto& rep = res.optimizer_report();
+    const auto* simp = rep.phase(FR::Optimizer_phase::SIMPLIFICATION);
+    const auto* local = rep.phase(FR::Optimizer_phase::LOCAL_OPTIMIZATION);
+    ASSERT_NE(simp, nullptr);
+    ASSERT_NE(local, nullptr);
+    if(debug())
+      std::printf("%s: swaps %zu E_N %.3f -> %.3f\n", name, rep.swaps, simp->energy, local->energy);
+    EXPECT_LE(local->energy, simp->energy + 1e-6) << name;
+    if(rep.swaps > 0) {
+      ++shapes_with_swaps;
+      EXPECT_LT(local->energy, simp->energy) << name;
+    } else {
+      EXPECT_NEAR(local->energy, simp->energy, 1e-9) << name;
+    }
+    EXPECT_LT(max_error_from_network(res), op.d_max * 1.2) << name;
+  }
+  EXPECT_GE(shapes_with_swaps, 1u);
+}
+
+// Issue 10 part 5: a cap reached inside the one-call API shows up in the report and
+// in the `optimizer` object flowrep writes to network.json, and the network still
+// meets the constraint; with the default caps nothing is flagged.
+TEST(ComputeCurveNetwork, OptimizerCapIsReportedAndWrittenToJson)
+{
+  const auto shape = FR::shapes::make_shape("spheroid", 0.5);
+  auto phase_flag_in_json = [](const nlohmann::ordered_json& j, FR::Optimizer_phase p) {
+    for(const auto& e : j.at("phases"))
+      if(e.at("phase").get<std::string>() == FR::phase_name(p))
+        return e.at("hit_cap").get<bool>();
+    return false;
+  };
+  for(bool capped : {false, true}) {
+    FR::Curve_network_options op;
+    if(capped)
+      op.optimizer.max_queue_pops_per_flowline = 1;
+    Result res;
+    FR::compute_curve_network(shape.mesh, res, op);
+    const auto& rep = res.optimizer_report();
+    const auto* simp = rep.phase(FR::Optimizer_phase::SIMPLIFICATION);
+    ASSERT_NE(simp, nullptr);
+    const auto j = FR::optimizer_report_to_json(rep);
+    EXPECT_EQ(simp->hit_cap, capped);
+    EXPECT_EQ(rep.hit_cap(), capped);
+    EXPECT_EQ(j.at("hit_cap").get<bool>(), capped);
+    EXPECT_EQ(phase_flag_in_json(j, FR::Optimizer_phase::SIMPLIFICATION), capped);
+    EXPECT_EQ(j.at("phases").size(), rep.phases.size());
+    EXPECT_EQ(j.at("dense_flowlines").get<std::size_t>(), rep.dense_flowlines);
+    EXPECT_EQ(j.at("removals").get<std::size_t>(), rep.removals);
+    EXPECT_FALSE(j.contains("seconds"));
+    for(const auto& e : j.at("phases"))
+      EXPECT_FALSE(e.contains("seconds") || e.contains("energy") || e.contains("max_region_error"));
+    EXPECT_LT(max_error_from_network(res), op.d_max * (1.0 + op.optimizer.parallel_pair_tolerance));
+  }
 }

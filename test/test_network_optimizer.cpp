@@ -7,6 +7,7 @@
 #include <CGAL/FlowRep/Network_optimizer.h>
 #include <CGAL/FlowRep/descriptiveness.h>
 #include <CGAL/FlowRep/generate_shapes.h>
+#include <CGAL/FlowRep/IO/network_summary_json.h>
 
 #include <gtest/gtest.h>
 
@@ -15,6 +16,7 @@
 #include <cstdlib>
 #include <map>
 #include <set>
+#include <string>
 #include <vector>
 
 namespace FR = CGAL::FlowRep;
@@ -453,14 +455,27 @@ TEST(NetworkOptimizer, EveryCapIsReportedWhenHit)
   const Mesh mesh = FR::shapes::make_torus(tp);
   const Context ctx(mesh);
   const auto fl = torus_flowlines(tp);
+  // The flag of phase p in the report, checked to be the one network.json gets
+  // (`optimizer.phases[].hit_cap`, and `optimizer.hit_cap` for any phase).
   auto flag = [](const FR::Network_optimizer_report& r, FR::Optimizer_phase p) {
     const auto* s = r.phase(p);
-    return s != nullptr && s->hit_cap;
+    const bool in_report = s != nullptr && s->hit_cap;
+    const auto j = FR::optimizer_report_to_json(r);
+    EXPECT_EQ(j.at("hit_cap").get<bool>(), r.hit_cap());
+    bool in_json = false;
+    for(const auto& e : j.at("phases"))
+      if(e.at("phase").get<std::string>() == FR::phase_name(p))
+        in_json = in_json || e.at("hit_cap").get<bool>();
+    EXPECT_EQ(in_json, in_report) << FR::phase_name(p);
+    return in_report;
   };
   { // defaults: no cap reached
     Network net(ctx);
     const auto rep = optimize_torus(20.0, net, fl);
     EXPECT_FALSE(rep.hit_cap());
+    EXPECT_FALSE(FR::optimizer_report_to_json(rep).at("hit_cap").get<bool>());
+    for(const auto& s : rep.phases)
+      EXPECT_FALSE(flag(rep, s.phase)) << FR::phase_name(s.phase);
   }
   { // one queue pop per item: the queue is left non-empty
     Network net(ctx);
@@ -504,4 +519,40 @@ TEST(NetworkOptimizer, EveryCapIsReportedWhenHit)
     EXPECT_EQ(rep.swaps, 0u);
     EXPECT_FALSE(flag(rep, FR::Optimizer_phase::FINAL_SHORTENING));
   }
+}
+
+// The refinement flag means "stopped with regions left uncovered", not "used all
+// its rounds": with exactly the rounds a full refinement needs it stays down, with
+// one round fewer it goes up, and either way the network.json object says the same.
+TEST(NetworkOptimizer, RefinementCapIsReportedOnlyWhenItStopsTheRefinement)
+{
+  const auto tp = small_torus();
+  const Mesh mesh = FR::shapes::make_torus(tp);
+  const Context ctx(mesh);
+  const auto fl = torus_flowlines(tp);
+  auto refine = [&](std::size_t rounds) {
+    Network net(ctx);
+    FR::Network_optimizer_options op;
+    op.d_max = 20;
+    op.max_refinement_rounds = rounds;
+    FR::Network_optimizer<Mesh> opt(ctx, net, fl, op);
+    opt.initialize(std::vector<No_trim>());
+    opt.refine();
+    return opt.report();
+  };
+  const auto full = refine(FR::Network_optimizer_options().max_refinement_rounds);
+  ASSERT_TRUE(full.refinement_complete);
+  ASSERT_GE(full.refinement_rounds, 1u);
+  const auto exact = refine(full.refinement_rounds);
+  const auto* s = exact.phase(FR::Optimizer_phase::REFINEMENT);
+  ASSERT_NE(s, nullptr);
+  EXPECT_TRUE(exact.refinement_complete);
+  EXPECT_FALSE(s->hit_cap);
+  EXPECT_FALSE(FR::optimizer_report_to_json(exact).at("hit_cap").get<bool>());
+  const auto short_by_one = refine(full.refinement_rounds - 1);
+  s = short_by_one.phase(FR::Optimizer_phase::REFINEMENT);
+  ASSERT_NE(s, nullptr);
+  EXPECT_FALSE(short_by_one.refinement_complete);
+  EXPECT_TRUE(s->hit_cap);
+  EXPECT_TRUE(FR::optimizer_report_to_json(short_by_one).at("hit_cap").get<bool>());
 }
