@@ -271,6 +271,26 @@ std::vector<Test_flowline> torus_with_split_parallels(const FR::shapes::Torus_pa
   return out;
 }
 
+/// The small torus and its context (not copyable: the context refers to the mesh).
+struct Small_torus
+{
+  FR::shapes::Torus_parameters tp = small_torus();
+  Mesh mesh = FR::shapes::make_torus(tp);
+  Context ctx{mesh};
+  Small_torus() = default;
+  Small_torus(const Small_torus&) = delete;
+  Small_torus& operator=(const Small_torus&) = delete;
+};
+
+/// Initialisation without trim curves, then the refinement (the dense network).
+template <class Opt>
+const FR::Network_optimizer_report& initialize_and_refine(Opt& opt)
+{
+  opt.initialize(std::vector<No_trim>());
+  opt.refine();
+  return opt.report();
+}
+
 template <class Opt>
 std::vector<std::size_t> open_flowlines(const Opt& opt)
 {
@@ -285,15 +305,14 @@ std::vector<std::size_t> open_flowlines(const Opt& opt)
 
 TEST(NetworkOptimizer, CompositesOfSplitParallels)
 {
-  const auto tp = small_torus();
-  const Mesh mesh = FR::shapes::make_torus(tp);
-  const Context ctx(mesh);
+  const Small_torus torus;
+  const auto& tp = torus.tp;
+  const Context& ctx = torus.ctx;
   Network net(ctx);
   const auto fl = torus_with_split_parallels(tp);
   FR::Network_optimizer_options op;
   FR::Network_optimizer<Mesh> opt(ctx, net, fl, op);
-  opt.initialize(std::vector<No_trim>());
-  opt.refine();
+  initialize_and_refine(opt);
   const std::vector<std::size_t> halves = open_flowlines(opt);
   ASSERT_EQ(halves.size(), std::size_t(2 * tp.parallels)); // every half spans the meridian strips
 
@@ -373,16 +392,15 @@ bool has_meridian(const Network& net, const FR::shapes::Torus_parameters& tp, in
 
 TEST(NetworkOptimizer, ParallelPairCleanupRemovesOneOfACloseParallelPair)
 {
-  const auto tp = small_torus();
-  const Mesh mesh = FR::shapes::make_torus(tp);
-  const Context ctx(mesh);
+  const Small_torus torus;
+  const auto& tp = torus.tp;
+  const Context& ctx = torus.ctx;
   Network net(ctx);
   const auto fl = torus_flowlines(tp);
   FR::Network_optimizer_options op;
   op.max_queue_pops_per_flowline = 1; // stop the simplification early: close pairs are left
   FR::Network_optimizer<Mesh> opt(ctx, net, fl, op);
-  opt.initialize(std::vector<No_trim>());
-  opt.refine();
+  initialize_and_refine(opt);
   opt.simplify();
   const std::size_t before = count_flowlines(net);
   opt.clean_up_parallel_pairs();
@@ -413,9 +431,9 @@ TEST(NetworkOptimizer, ParallelPairCleanupRemovesOneOfACloseParallelPair)
 
 TEST(NetworkOptimizer, ParallelPairWithAnUnfixableEndIsKept)
 {
-  const auto tp = small_torus();
-  const Mesh mesh = FR::shapes::make_torus(tp);
-  const Context ctx(mesh);
+  const Small_torus torus;
+  const auto& tp = torus.tp;
+  const Context& ctx = torus.ctx;
   // The optimizer's probes are the 8 loops only, so its d_c of the big regions is
   // coarse: d_max 90 keeps them all covered and leaves meridians 3 / 4 the only
   // close pair. Without the stub the clean-up removes one of them; with a fixed
@@ -435,8 +453,7 @@ TEST(NetworkOptimizer, ParallelPairWithAnUnfixableEndIsKept)
       net.add_curve(stub);
     }
     FR::Network_optimizer<Mesh> opt(ctx, net, fl, op);
-    opt.initialize(std::vector<No_trim>());
-    opt.refine(); // nothing splits a torus: every loop goes in (DESIGN §3.11)
+    initialize_and_refine(opt); // nothing splits a torus: every loop goes in (DESIGN §3.11)
     ASSERT_EQ(count_flowlines(net), fl.size());
     ASSERT_TRUE(opt.report().refinement_complete);
     opt.clean_up_parallel_pairs();
@@ -451,9 +468,9 @@ TEST(NetworkOptimizer, ParallelPairWithAnUnfixableEndIsKept)
 
 TEST(NetworkOptimizer, EveryCapIsReportedWhenHit)
 {
-  const auto tp = small_torus();
-  const Mesh mesh = FR::shapes::make_torus(tp);
-  const Context ctx(mesh);
+  const Small_torus torus;
+  const auto& tp = torus.tp;
+  const Context& ctx = torus.ctx;
   const auto fl = torus_flowlines(tp);
   // The flag of phase p in the report, checked to be the one network.json gets
   // (`optimizer.phases[].hit_cap`, and `optimizer.hit_cap` for any phase).
@@ -503,8 +520,7 @@ TEST(NetworkOptimizer, EveryCapIsReportedWhenHit)
     op.max_parallel_cleanup_rounds_per_flowline = 0;
     const auto pair = torus_with_close_pair(tp);
     FR::Network_optimizer<Mesh> opt(ctx, net, pair, op);
-    opt.initialize(std::vector<No_trim>());
-    opt.refine();
+    initialize_and_refine(opt);
     opt.clean_up_parallel_pairs();
     EXPECT_TRUE(flag(opt.report(), FR::Optimizer_phase::PARALLEL_PAIR_CLEANUP));
     EXPECT_EQ(opt.report().parallel_removals, 0u);
@@ -526,9 +542,9 @@ TEST(NetworkOptimizer, EveryCapIsReportedWhenHit)
 // one round fewer it goes up, and either way the network.json object says the same.
 TEST(NetworkOptimizer, RefinementCapIsReportedOnlyWhenItStopsTheRefinement)
 {
-  const auto tp = small_torus();
-  const Mesh mesh = FR::shapes::make_torus(tp);
-  const Context ctx(mesh);
+  const Small_torus torus;
+  const auto& tp = torus.tp;
+  const Context& ctx = torus.ctx;
   const auto fl = torus_flowlines(tp);
   auto refine = [&](std::size_t rounds) {
     Network net(ctx);
@@ -536,9 +552,7 @@ TEST(NetworkOptimizer, RefinementCapIsReportedOnlyWhenItStopsTheRefinement)
     op.d_max = 20;
     op.max_refinement_rounds = rounds;
     FR::Network_optimizer<Mesh> opt(ctx, net, fl, op);
-    opt.initialize(std::vector<No_trim>());
-    opt.refine();
-    return opt.report();
+    return initialize_and_refine(opt);
   };
   const auto full = refine(FR::Network_optimizer_options().max_refinement_rounds);
   ASSERT_TRUE(full.refinement_complete);
