@@ -21,6 +21,7 @@
 #include <cstdlib>
 #include <map>
 #include <string>
+#include <utility>
 #include <vector>
 
 namespace FR = CGAL::FlowRep;
@@ -332,8 +333,10 @@ TEST(ComputeCurveNetwork, RejectsAnEmptyMesh)
 TEST(ComputeCurveNetwork, SwapsNeverRaiseTheNetworkEnergy)
 {
   std::size_t shapes_with_swaps = 0;
-  for(const char* name : {"spheroid", "vase", "hyperboloid_band", "torus"}) {
-    const auto shape = FR::shapes::make_shape(name, 0.5);
+  const std::pair<const char*, double> shapes[] = {
+      {"spheroid", 0.5}, {"vase", 0.5}, {"hyperboloid_band", 0.5}, {"torus", 0.75}}; // 0.5 is too coarse for the torus
+  for(const auto& [name, scale] : shapes) {
+    const auto shape = FR::shapes::make_shape(name, scale);
     FR::Curve_network_options op;
     op.optimizer.compute_energy = true;
     Result res;
