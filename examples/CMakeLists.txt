@@ -43,3 +43,15 @@ if(FLOWREP_BUILD_TESTS)   # every generated shape gets a reconstruction error (i
   set_tests_properties(example_evaluate_shapes PROPERTIES LABELS example TIMEOUT 120
     FAIL_REGULAR_EXPRESSION "n/a|error")
 endif()
+
+# Peers side by side (issue 9 part 2): FlowRep, CGAL VSA with FlowRep's region count, ridges-only.
+flowrep_add_example(compare_networks compare_networks.cpp)
+target_link_libraries(compare_networks PRIVATE CLI11::CLI11 nlohmann_json::nlohmann_json)
+if(FLOWREP_BUILD_TESTS)   # one row per method on a bundled mesh; VSA gets FlowRep's region count
+  add_test(NAME example_compare_networks
+           COMMAND compare_networks ${PROJECT_SOURCE_DIR}/data/capped_cylinder.obj
+                   --json ${CMAKE_CURRENT_BINARY_DIR}/compare_networks_capped_cylinder.json)
+  set_tests_properties(example_compare_networks PROPERTIES LABELS example TIMEOUT 60
+    PASS_REGULAR_EXPRESSION "\\| capped_cylinder.obj \\| flowrep \\| [1-9][0-9]* \\|[^\n]*\n\\| capped_cylinder.obj \\| vsa \\| [1-9][^\n]*\n\\| capped_cylinder.obj \\| ridges \\| [0-9][^\n]*\n.*check capped_cylinder.obj: vsa proxies ([1-9][0-9]*) for flowrep regions [1-9][0-9]*: ok"
+    FAIL_REGULAR_EXPRESSION "MISMATCH|failed:")
+endif()
