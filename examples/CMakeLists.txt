@@ -47,11 +47,11 @@ endif()
 # Peers side by side (issue 9 part 2): FlowRep, CGAL VSA with FlowRep's region count, ridges-only.
 flowrep_add_example(compare_networks compare_networks.cpp)
 target_link_libraries(compare_networks PRIVATE CLI11::CLI11 nlohmann_json::nlohmann_json)
-if(FLOWREP_BUILD_TESTS)   # one row per method on a bundled mesh; VSA gets FlowRep's region count
+if(FLOWREP_BUILD_TESTS)   # JSON rows of all methods, finite errors, VSA at FlowRep's region count, bad usage
   add_test(NAME example_compare_networks
-           COMMAND compare_networks ${PROJECT_SOURCE_DIR}/data/capped_cylinder.obj
-                   --json ${CMAKE_CURRENT_BINARY_DIR}/compare_networks_capped_cylinder.json)
-  set_tests_properties(example_compare_networks PROPERTIES LABELS example TIMEOUT 60
-    PASS_REGULAR_EXPRESSION "\\| capped_cylinder.obj \\| flowrep \\| [1-9][0-9]* \\|[^\n]*\n\\| capped_cylinder.obj \\| vsa \\| [1-9][^\n]*\n\\| capped_cylinder.obj \\| ridges \\| [0-9][^\n]*\n.*check capped_cylinder.obj: vsa proxies ([1-9][0-9]*) for flowrep regions [1-9][0-9]*: ok"
-    FAIL_REGULAR_EXPRESSION "MISMATCH|failed:")
+           COMMAND ${CMAKE_COMMAND} -DCOMPARE=$<TARGET_FILE:compare_networks>
+                   -DMESH=${PROJECT_SOURCE_DIR}/data/capped_cylinder.obj -DTARGET_FACES=2000
+                   -DWORK_DIR=${CMAKE_CURRENT_BINARY_DIR}/compare_networks_test
+                   -P ${PROJECT_SOURCE_DIR}/test/compare_networks_test.cmake)
+  set_tests_properties(example_compare_networks PROPERTIES LABELS example TIMEOUT 300)
 endif()

@@ -10,7 +10,8 @@
 // Choices: doc/design_decisions.md "Peer comparison".
 //
 // Usage: compare_networks MESH [--markdown FILE] [--json FILE]
-//        compare_networks --shapes [--scale S] [--markdown FILE] [--json FILE]
+//        compare_networks --shapes [--scale S | --faces N] [--markdown FILE] [--json FILE]
+// --faces N picks, per shape, the resolution scale whose mesh has about N faces.
 
 #include <CGAL/FlowRep/Curve_network.h>
 #include <CGAL/FlowRep/IO/read_mesh.h>
@@ -33,9 +34,11 @@
 #include <CLI/CLI.hpp>
 #include <nlohmann/json.hpp>
 
+#include <algorithm>
 #include <chrono>
 #include <cmath>
 #include <cstdio>
+#include <ctime>
 #include <cstdlib>
 #include <exception>
 #include <fstream>
@@ -54,8 +57,6 @@ using Graph = FR::internal::Edge_graph<Mesh>;
 
 namespace {
 
-using Clock = std::chrono::steady_clock;
-double seconds_since(Clock::time_point t0) { return std::chrono::duration<double>(Clock::now() - t0).count(); }
 
 // One method's network and its measures.
 struct Method_result
@@ -69,8 +70,21 @@ struct Method_result
   std::size_t proxies = 0;     // vsa: proxies asked for (= FlowRep's regions)
   double length = 0;           // total length of the network edges, model units
   double length_regularized = 0; // flowrep: total length of the regularized polylines
-  double seconds = 0;          // the method's run time (evaluation excluded)
+  double seconds = 0;          // the method's wall time (evaluation excluded)
+  double cpu_seconds = 0;      // the method's CPU time (std::clock, this process; single-threaded)
   FR::Network_evaluation evaluation;
+};
+
+// Wall and CPU time of one method (the CPU time does not depend on the machine's load).
+struct Stopwatch
+{
+  std::chrono::steady_clock::time_point wall = std::chrono::steady_clock::now();
+  std::clock_t cpu = std::clock();
+  void stop(Method_result& m) const
+  {
+    m.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - wall).count();
+    m.cpu_seconds = double(std::clock() - cpu) / CLOCKS_PER_SEC;
+  }
 };
 
 // Network edges as a `source` mask of the edge graph (any value but no_trim = on the network).
@@ -129,7 +143,7 @@ struct Origin_visitor : PMP::Triangulate_faces::Default_visitor<Mesh>
 void run_vsa(const Context& ctx, const Graph& g, std::size_t proxies, Network& net, Method_result& m)
 {
   const Mesh& pm = ctx.mesh();
-  const auto t0 = Clock::now();
+  const Stopwatch watch;
   Mesh tm;
   for(std::size_t i = 0; i < ctx.number_of_vertices(); ++i)
     tm.add_vertex(); // vertex i of the copy = vertex of index i
@@ -191,7 +205,7 @@ void run_vsa(const Context& ctx, const Graph& g, std::size_t proxies, Network& n
       mask[e] = 0;
   }
   add_chains(g, mask, net);
-  m.seconds = seconds_since(t0);
+  watch.stop(m);
   m.proxies = proxies;
   m.ran = true;
 }
@@ -201,7 +215,7 @@ void run_vsa(const Context& ctx, const Graph& g, std::size_t proxies, Network& n
 // boundaries: detect_trim_curves without dihedral creases.
 void run_ridges(const Context& ctx, double strength_threshold, Network& net, Method_result& m)
 {
-  const auto t0 = Clock::now();
+  const Stopwatch watch;
   FR::Trim_curve_options options;
   options.creases = false;
   options.ridge_strength_threshold = strength_threshold;
@@ -212,13 +226,14 @@ void run_ridges(const Context& ctx, double strength_threshold, Network& net, Met
     curve.vertices = t.vertices;
     net.add_curve(curve);
   }
-  m.seconds = seconds_since(t0);
+  watch.stop(m);
   m.ran = true;
 }
 
 struct Mesh_comparison
 {
   std::string name;
+  double scale = 0;            // resolution scale of a generated shape (0: a mesh file)
   std::size_t faces = 0;
   double bbox_diagonal = 0;
   std::vector<Method_result> methods;
@@ -240,10 +255,10 @@ Mesh_comparison compare(const std::string& name, const Mesh& mesh)
   fr.method = "flowrep";
   FR::Curve_network_result<Mesh> result;
   try {
-    const auto t0 = Clock::now();
+    const Stopwatch watch;
     FR::compute_curve_network(mesh, result);
     const auto reg = FR::regularize_network(result.network());
-    fr.seconds = seconds_since(t0);
+    watch.stop(fr);
     for(std::size_t id : result.network().curve_ids()) {
       if(!reg.has_curve(id))
         continue;
@@ -297,14 +312,14 @@ std::string percent(const FR::Reconstruction_result& r, bool rms)
 
 void write_markdown(std::ostream& os, const std::vector<Mesh_comparison>& all)
 {
-  os << "| mesh | method | regions | curves | segments | length / diag | fixed % | positions RMS % | max % | "
-        "+normals RMS % | max % | time s |\n";
-  os << "|---|---|---|---|---|---|---|---|---|---|---|---|\n";
+  os << "| mesh | faces | method | regions | curves | segments | length / diag | fixed % | positions RMS % | max % | "
+        "+normals RMS % | max % | wall s | CPU s |\n";
+  os << "|---|---:|---|---:|---:|---:|---:|---:|---:|---:|---:|---:|---:|---:|\n";
   std::vector<std::string> notes;
   for(const Mesh_comparison& c : all)
     for(const Method_result& m : c.methods) {
       if(!m.ran) {
-        os << "| " << c.name << " | " << m.method << " | failed: " << m.message << " ||||||||||\n";
+        os << "| " << c.name << " | " << c.faces << " | " << m.method << " | failed: " << m.message << " |||||||||||\n";
         continue;
       }
       // Share of the vertices the positions variant keeps fixed (network + border).
@@ -314,12 +329,12 @@ void write_markdown(std::ostream& os, const std::vector<Mesh_comparison>& all)
       if(p.success && nv > 0)
         std::snprintf(fixed, sizeof fixed, "%.1f", 100.0 * double(p.fixed_vertices) / double(nv));
       char buf[512];
-      std::snprintf(buf, sizeof buf, "| %s | %s | %zu | %zu | %zu | %.2f | %s | %s | %s | %s | %s | %.2f |\n",
-                    c.name.c_str(), m.method.c_str(), m.regions, m.curves, m.segments,
+      std::snprintf(buf, sizeof buf, "| %s | %zu | %s | %zu | %zu | %zu | %.2f | %s | %s | %s | %s | %s | %.2f | %.2f |\n",
+                    c.name.c_str(), c.faces, m.method.c_str(), m.regions, m.curves, m.segments,
                     c.bbox_diagonal > 0 ? m.length / c.bbox_diagonal : 0.0, fixed,
                     percent(m.evaluation.positions, true).c_str(), percent(m.evaluation.positions, false).c_str(),
                     percent(m.evaluation.positions_and_normals, true).c_str(),
-                    percent(m.evaluation.positions_and_normals, false).c_str(), m.seconds);
+                    percent(m.evaluation.positions_and_normals, false).c_str(), m.seconds, m.cpu_seconds);
       os << buf;
       for(const FR::Reconstruction_result* r : {&m.evaluation.positions, &m.evaluation.positions_and_normals})
         if(!r->success)
@@ -359,14 +374,38 @@ nlohmann::ordered_json to_json(const std::vector<Mesh_comparison>& all)
         if(m.method == "vsa")
           j["proxies"] = m.proxies;
         j["seconds"] = m.seconds;
+        j["cpu_seconds"] = m.cpu_seconds;
         j["reconstruction"] = {{"positions", to_json(m.evaluation.positions)},
                                {"positions_and_normals", to_json(m.evaluation.positions_and_normals)}};
       }
       methods.push_back(j);
     }
-    meshes.push_back({{"mesh", c.name}, {"faces", c.faces}, {"bbox_diagonal", c.bbox_diagonal}, {"methods", methods}});
+    nlohmann::ordered_json j = {{"mesh", c.name}};
+    if(c.scale > 0)
+      j["scale"] = c.scale;
+    j.update({{"faces", c.faces}, {"bbox_diagonal", c.bbox_diagonal}, {"methods", methods}});
+    meshes.push_back(j);
   }
   return {{"compare_networks", meshes}};
+}
+
+// The resolution scale (3 decimals, within make_shape's [0.25, 8]) whose shape
+// `name` has the face count closest to `target`; faces grow ~ scale² (the same
+// search as test/benchmark/run_pipeline_suite.py, so both use the same meshes).
+double scale_for_faces(const std::string& name, double target)
+{
+  auto faces_at = [&](double s) { return double(FR::shapes::make_shape(name, s).mesh.number_of_faces()); };
+  double s = 1.0, n = faces_at(s);
+  double best_scale = s, best_gap = std::abs(n - target);
+  for(int i = 0; i < 3 && best_gap >= 0.03 * target; ++i) {
+    s = std::round(std::clamp(s * std::sqrt(target / n), 0.25, 8.0) * 1000.0) / 1000.0;
+    n = faces_at(s);
+    if(std::abs(n - target) < best_gap) {
+      best_gap = std::abs(n - target);
+      best_scale = s;
+    }
+  }
+  return best_scale;
 }
 
 } // namespace
@@ -377,9 +416,14 @@ int main(int argc, char** argv)
   std::string input, markdown_file, json_file;
   bool all_shapes = false;
   double scale = 1.0;
+  std::size_t target_faces = 0;
   app.add_option("mesh", input, "input mesh (OBJ, OFF, PLY)");
   app.add_flag("--shapes", all_shapes, "run on the 8 generated shapes (generate_shapes.h) instead");
-  app.add_option("--scale", scale, "resolution scale of the generated shapes (0.25 .. 8)")->capture_default_str();
+  auto* scale_option =
+      app.add_option("--scale", scale, "resolution scale of the generated shapes (0.25 .. 8)")->capture_default_str();
+  app.add_option("--faces", target_faces, "with --shapes: per shape, the scale giving about N faces")
+      ->check(CLI::PositiveNumber)
+      ->excludes(scale_option);
   app.add_option("--markdown", markdown_file, "write the Markdown table to FILE (default: stdout)");
   app.add_option("--json", json_file, "write the results as JSON to FILE");
   CLI11_PARSE(app, argc, argv);
@@ -392,8 +436,9 @@ int main(int argc, char** argv)
   try {
     if(all_shapes) {
       for(const std::string& name : FR::shapes::shape_names()) {
-        const FR::shapes::Generated_shape s = FR::shapes::make_shape(name, scale);
-        all.push_back(compare(name, s.mesh));
+        const double s = target_faces > 0 ? scale_for_faces(name, double(target_faces)) : scale;
+        all.push_back(compare(name, FR::shapes::make_shape(name, s).mesh));
+        all.back().scale = s;
       }
     } else {
       Mesh mesh;
@@ -429,13 +474,5 @@ int main(int argc, char** argv)
       return 3;
     }
   }
-  // The proxy count check of the ctest (VSA gets FlowRep's region count).
-  std::cout << std::flush;
-  for(const Mesh_comparison& c : all)
-    for(const Method_result& m : c.methods)
-      if(m.method == "vsa" && m.ran)
-        std::cerr << "check " << c.name << ": vsa proxies " << m.proxies << " for flowrep regions "
-                  << c.methods.front().regions << ": " << (m.proxies == c.methods.front().regions ? "ok" : "MISMATCH")
-                  << "\n";
   return 0;
 }
