@@ -390,8 +390,8 @@ nlohmann::ordered_json to_json(const std::vector<Mesh_comparison>& all)
 }
 
 // The resolution scale (3 decimals, within make_shape's [0.25, 8]) whose shape
-// `name` has the face count closest to `target`; faces grow ~ scale² (the same
-// search as test/benchmark/run_pipeline_suite.py, so both use the same meshes).
+// `name` has the face count closest to `target`; faces grow ~ scale² (a search
+// like test/benchmark/run_pipeline_suite.py's; at 8K both reach the same face counts).
 double scale_for_faces(const std::string& name, double target)
 {
   auto faces_at = [&](double s) { return double(FR::shapes::make_shape(name, s).mesh.number_of_faces()); };
