@@ -43,3 +43,15 @@ if(FLOWREP_BUILD_TESTS)   # every generated shape gets a reconstruction error (i
   set_tests_properties(example_evaluate_shapes PROPERTIES LABELS example TIMEOUT 120
     FAIL_REGULAR_EXPRESSION "n/a|error")
 endif()
+
+# Peers side by side (issue 9 part 2): FlowRep, CGAL VSA with FlowRep's region count, ridges-only.
+flowrep_add_example(compare_networks compare_networks.cpp)
+target_link_libraries(compare_networks PRIVATE CLI11::CLI11 nlohmann_json::nlohmann_json)
+if(FLOWREP_BUILD_TESTS)   # JSON rows of all methods, finite errors, VSA at FlowRep's region count, bad usage
+  add_test(NAME example_compare_networks
+           COMMAND ${CMAKE_COMMAND} -DCOMPARE=$<TARGET_FILE:compare_networks>
+                   -DMESH=${PROJECT_SOURCE_DIR}/data/capped_cylinder.obj -DTARGET_FACES=2000
+                   -DWORK_DIR=${CMAKE_CURRENT_BINARY_DIR}/compare_networks_test
+                   -P ${PROJECT_SOURCE_DIR}/test/compare_networks_test.cmake)
+  set_tests_properties(example_compare_networks PROPERTIES LABELS example TIMEOUT 300)
+endif()
