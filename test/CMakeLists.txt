@@ -72,6 +72,17 @@ if(TARGET flowrep)
                    -DWORK_DIR=${CMAKE_CURRENT_BINARY_DIR}/flowrep_determinism
                    -P ${CMAKE_CURRENT_SOURCE_DIR}/flowrep_determinism_test.cmake)
   set_tests_properties(flowrep_determinism PROPERTIES LABELS determinism TIMEOUT 600)
+  # The pipeline suite script (test/benchmark/run_pipeline_suite.py) in its smoke-test mode:
+  # one ~2K-face shape and one perturbed variant, tables into a scratch file; --strict fails
+  # on any failed run or an empty table.
+  find_package(Python3 COMPONENTS Interpreter)
+  if(Python3_Interpreter_FOUND AND TARGET make_shapes)
+    add_test(NAME pipeline_suite_tiny
+             COMMAND ${Python3_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/benchmark/run_pipeline_suite.py --tiny --strict
+                     --flowrep $<TARGET_FILE:flowrep> --make-shapes $<TARGET_FILE:make_shapes>
+                     --doc ${CMAKE_CURRENT_BINARY_DIR}/pipeline_suite_tiny.md)
+    set_tests_properties(pipeline_suite_tiny PROPERTIES LABELS benchmark TIMEOUT 120)
+  endif()
 endif()
 
 # find_package(FlowRep) from a separate project (test/consumer/): install the package
