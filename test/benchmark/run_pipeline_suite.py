@@ -40,6 +40,7 @@ import platform
 import re
 import resource
 import shutil
+import signal
 import subprocess
 import sys
 import tempfile
@@ -87,8 +88,11 @@ class Run:
         self.stderr = ""
 
 
-def run_process(cmd, timeout_s, memory_limit_gb, log=None):
-    """Runs cmd in its own process, polls wait4() for its own rusage (peak RSS of this child only)."""
+def run_process(cmd, timeout_s, memory_limit_gb, log=None, cpu_limit_s=None):
+    """Runs cmd in its own process, polls wait4() for its own rusage (peak RSS of this child only).
+
+    timeout_s bounds the wall time; cpu_limit_s (RLIMIT_CPU) the CPU time, which does not depend
+    on how many other jobs share the machine."""
     out = tempfile.TemporaryFile()
     err = tempfile.TemporaryFile()
 
@@ -96,6 +100,9 @@ def run_process(cmd, timeout_s, memory_limit_gb, log=None):
         if memory_limit_gb > 0:   # never swap the shared machine to death
             lim = int(memory_limit_gb * (1 << 30))
             resource.setrlimit(resource.RLIMIT_AS, (lim, lim))
+        if cpu_limit_s:
+            c = int(math.ceil(cpu_limit_s))
+            resource.setrlimit(resource.RLIMIT_CPU, (c, c + 5))
 
     start = time.monotonic()
     proc = subprocess.Popen(cmd, stdout=out, stderr=err, preexec_fn=limit)
@@ -109,7 +116,7 @@ def run_process(cmd, timeout_s, memory_limit_gb, log=None):
         if time.monotonic() - start > timeout_s:
             proc.kill()
             pid, status, usage = os.wait4(proc.pid, 0)
-            r.status = "timeout"
+            r.status = "wall timeout"
             break
         time.sleep(0.02)
     proc.returncode = os.waitstatus_to_exitcode(status) if hasattr(os, "waitstatus_to_exitcode") else status >> 8
@@ -121,6 +128,9 @@ def run_process(cmd, timeout_s, memory_limit_gb, log=None):
     err.seek(0)
     r.stdout = out.read().decode("utf-8", "replace")
     r.stderr = err.read().decode("utf-8", "replace")
+    if r.status == "ok" and r.returncode in (-signal.SIGXCPU, -signal.SIGKILL) and cpu_limit_s and \
+            r.cpu_s >= cpu_limit_s - 1:
+        r.status = "CPU timeout"
     if r.status == "ok" and r.returncode != 0:
         oom = "bad_alloc" in r.stderr or "memory" in r.stderr.lower()
         r.status = ("out of memory (limit %g GB)" % memory_limit_gb) if oom else "failed (exit %d)" % r.returncode
@@ -181,7 +191,11 @@ class Suite:
         if evaluate:
             cmd.append("--evaluate")
         self.log("flowrep %s%s" % (label, " --evaluate" if evaluate else ""))
-        r = run_process(cmd, timeout or self.args.timeout, self.args.memory_limit_gb, self.log)
+        if timeout:   # an explicit wall limit (the 1M-face run)
+            r = run_process(cmd, timeout, self.args.memory_limit_gb, self.log)
+        else:         # CPU limit, and a generous wall limit for a loaded machine
+            r = run_process(cmd, self.args.wall_factor * self.args.timeout, self.args.memory_limit_gb, self.log,
+                            cpu_limit_s=self.args.timeout)
         r.json = None
         if r.status == "ok":
             try:
@@ -344,7 +358,7 @@ def pipeline_markdown(rows, machine):
                  fmt_int(row["faces"]) if row["faces"] else "—",
                  r.status,
                  fmt_s(t.get("total", r.wall_s if r.status == "timeout" else None)) if j else
-                 (">%s" % fmt_s(r.wall_s) if r.status == "timeout" else "—"),
+                 (">%s" % fmt_s(r.wall_s) if "timeout" in r.status else "—"),
                  fmt_s(r.cpu_s), "%.0f" % r.maxrss_mb]
         cells += [fmt_s(t.get(s)) if j else "—" for s in stages]
         if j:
@@ -611,7 +625,9 @@ def main():
     ap.add_argument("--no-robustness", action="store_true", help="skip the robustness table")
     ap.add_argument("--million", action="store_true", help="also run the ~1M-face torus (its own block)")
     ap.add_argument("--million-timeout", type=float, default=600)
-    ap.add_argument("--timeout", type=float, default=300, help="seconds per flowrep run (default 300)")
+    ap.add_argument("--timeout", type=float, default=300,
+                    help="CPU seconds per flowrep run (default 300); the wall limit is --wall-factor times that")
+    ap.add_argument("--wall-factor", type=float, default=4, help="wall limit / CPU limit per run (default 4)")
     ap.add_argument("--memory-limit-gb", type=float, default=8, help="address-space limit per run (0: none)")
     ap.add_argument("--keep", action="store_true", help="keep the meshes and flowrep outputs in --work-dir")
     ap.add_argument("--strict", action="store_true", help="exit 1 if any run failed")
