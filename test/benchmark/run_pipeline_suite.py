@@ -670,6 +670,18 @@ def main():
     load_before = uptime_load()
     blocks = []
     rows, rrows = [], []
+
+    def write_block(name, lines):   # each block as soon as it is ready: a later stop loses nothing
+        blocks.append((name, lines))
+        text = ""
+        if os.path.exists(args.doc):
+            with open(args.doc) as f:
+                text = f.read()
+        with open(args.doc, "w") as f:
+            f.write(replace_block(text, name, lines))
+        if not args.quiet:
+            print("\n".join(lines), flush=True)
+
     try:
         if not args.no_pipeline:
             if args.tiny:
@@ -681,31 +693,20 @@ def main():
             else:
                 rows = pipeline_suite(suite, shapes, targets, real)
             load_mid = uptime_load()
-            blocks.append(("pipeline_suite", pipeline_markdown(rows, machine_lines(args, load_before, load_mid,
-                                                                                   command))))
+            write_block("pipeline_suite", pipeline_markdown(rows, machine_lines(args, load_before, load_mid, command)))
         if not args.no_robustness:
             lb = uptime_load()
             rrows = robustness(suite, shapes, robust_target, variants)
-            blocks.append(("robustness", robustness_markdown(rrows, machine_lines(args, lb, uptime_load(), command),
-                                                             variants)))
+            write_block("robustness", robustness_markdown(rrows, machine_lines(args, lb, uptime_load(), command),
+                                                          variants))
         if args.million:
             lb = uptime_load()
             lines, _ = million(suite, args.million_timeout)
-            blocks.append(("million_faces", machine_lines(args, lb, uptime_load(), command) + [""] + lines))
+            write_block("million_faces", machine_lines(args, lb, uptime_load(), command) + [""] + lines)
     finally:
         if temp and not args.keep:
             shutil.rmtree(temp, ignore_errors=True)
 
-    text = ""
-    if os.path.exists(args.doc):
-        with open(args.doc) as f:
-            text = f.read()
-    for name, lines in blocks:
-        text = replace_block(text, name, lines)
-        if not args.quiet:
-            print("\n".join(lines))
-    with open(args.doc, "w") as f:
-        f.write(text)
     suite.log("wrote %s (%s) in %.0f s" % (args.doc, ", ".join(n for n, _ in blocks), time.monotonic() - t0))
     if args.strict and not args.no_pipeline and not any(r["run"].json for r in rows):
         suite.failures.append("the pipeline table has no successful row")
