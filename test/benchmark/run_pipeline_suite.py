@@ -260,6 +260,24 @@ def fmt_exp(e):
     return "—" if e is None else "%.2f" % e
 
 
+def source_commit(root):
+    """The source tree's commit (short hash and commit date), "+ uncommitted changes" when files
+    other than the rewritten doc differ from it; "unknown" outside a git checkout."""
+    def git(*a):
+        return subprocess.run(["git", "-C", root] + list(a), stdout=subprocess.PIPE, stderr=subprocess.DEVNULL,
+                              universal_newlines=True)
+    try:
+        head = git("log", "-1", "--format=%h %cd", "--date=format:%Y-%m-%d", "--abbrev=10")
+        if head.returncode != 0 or not head.stdout.strip():
+            return "unknown (not a git checkout)"
+        sha, date = head.stdout.split()
+        dirty = [line for line in git("status", "--porcelain", "--untracked-files=no").stdout.splitlines()
+                 if not line[3:].startswith("doc/")]
+        return "`%s` (%s)%s" % (sha, date, " + uncommitted changes" if dirty else "")
+    except (OSError, ValueError):
+        return "unknown (no git)"
+
+
 def machine_lines(args, load_before, load_after, command):
     model = "unknown"
     try:
@@ -281,7 +299,8 @@ def machine_lines(args, load_before, load_after, command):
             os.cpu_count() or 0, model, mem, platform.system(), platform.release(), platform.python_version()),
         "- Load (`uptime`): before the run: %s; after: %s. The machine is shared, so wall times include "
         "waiting for a core; the CPU column is less sensitive to that." % (load_before, load_after),
-        "- Generated %s UTC; command:" % datetime.datetime.utcnow().strftime("%Y-%m-%d %H:%M"),
+        "- Code: source tree at commit %s. Generated %s UTC; command:" % (
+            args.commit, datetime.datetime.utcnow().strftime("%Y-%m-%d %H:%M")),
         "  ```",
         "  " + command,
         "  ```",
@@ -661,6 +680,7 @@ def main():
         temp = tempfile.mkdtemp(prefix="flowrep_suite_")
         args.work_dir = temp
     os.makedirs(args.work_dir, exist_ok=True)
+    args.commit = source_commit(root)
     suite = Suite(args)
     def rel(a):   # paths inside the source tree as the reader's clone would have them
         return os.path.relpath(a, root) if os.path.isabs(a) and a.startswith(root + os.sep) else a
