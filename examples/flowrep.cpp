@@ -7,7 +7,8 @@
 // curve geometry, and writes OUTDIR/network.obj, network.json, regions.ply and network.svg
 // (plus one SVG per --view).
 //
-// Exit codes: 0 ok, 1 bad input (the mesh was rejected, or has more faces than --max-faces),
+// Exit codes: 0 ok, 1 bad input (the mesh was rejected: unreadable, invalid, non-manifold,
+//             non-orientable, without quads, or with more faces than --max-faces),
 //             2 bad usage (command line),
 //             3 the output could not be written.
 
@@ -53,7 +54,9 @@ struct Command_line
   std::string input;
   std::string outdir;
   double dmax_deg = 20.0;  // DESIGN §4
-  std::size_t max_faces = 2000000;  // face budget (doc/reliability.md): refuse bigger meshes
+  std::size_t max_faces = 500000;  // face budget (doc/reliability.md): refuse bigger meshes
+  bool repair_non_manifold = false;
+  bool allow_triangles = false;
   bool quiet = false;
   bool verbose = false;
   bool realign = false;
@@ -110,7 +113,7 @@ int main(int argc, char** argv)
           },
           "DEG in (0, 90]"));
   app.add_option("--max-faces", cl.max_faces,
-                 "refuse meshes with more faces than N (exit 1; default 2000000)")
+                 "refuse meshes with more faces than N (exit 1; default 500000)")
       ->check(CLI::Validator(
           [](std::string& s) {
             const bool digits = !s.empty() && s.find_first_not_of("0123456789") == std::string::npos;
@@ -119,6 +122,10 @@ int main(int argc, char** argv)
           },
           ""))
       ->type_name("N");
+  app.add_flag("--repair-non-manifold", cl.repair_non_manifold,
+               "cut non-manifold edges and vertices, and non-orientable surfaces, apart instead of rejecting the mesh");
+  app.add_flag("--allow-triangles", cl.allow_triangles,
+               "process a mesh without any quad (FlowRep needs a quad-dominant, curvature-aligned mesh)");
   auto* quiet = app.add_flag("-q,--quiet", cl.quiet, "print errors only");
   app.add_flag("-v,--verbose", cl.verbose, "print more details (per-stage diagnostics)")->excludes(quiet);
   app.add_flag("--realign", cl.realign, "re-align the mesh to curvature before extraction (thesis §9.4.1)");
@@ -146,17 +153,31 @@ int main(int argc, char** argv)
   }
 
   Mesh mesh;
-  const FR::Mesh_read_result r = FR::read_mesh(cl.input, mesh);
+  FR::Mesh_read_options read_options;
+  read_options.split_non_manifold = cl.repair_non_manifold;
+  read_options.require_quads = !cl.allow_triangles;
+  read_options.max_faces = cl.max_faces;  // checked right after parsing, before anything is built
+  const FR::Mesh_read_result r = FR::read_mesh(cl.input, mesh, read_options);
   const double read_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
-  if(!r.ok())
+  if(r.status == FR::Mesh_read_status::TOO_MANY_FACES)
   {
-    std::cerr << "flowrep: error: " << FR::to_string(r.status) << ": " << r.message << "\n";
+    // doc/reliability.md, "The face budget": the pipeline's time grows faster than linearly.
+    std::cerr << "flowrep: error: out of budget: the mesh has " << r.file_faces << " faces, more than --max-faces "
+              << cl.max_faces << "; raise --max-faces to process it anyway (the run time grows faster than "
+              << "linearly: about 1 minute at 128K faces, an estimated 10 at 500K)\n";
     return EXIT_BAD_INPUT;
   }
-  if(static_cast<std::size_t>(num_faces(mesh)) > cl.max_faces)
+  if(!r.ok())
   {
-    std::cerr << "flowrep: error: out of budget: the mesh has " << num_faces(mesh) << " faces, more than --max-faces "
-              << cl.max_faces << "; raise --max-faces to process it anyway\n";
+    std::cerr << "flowrep: error: " << FR::to_string(r.status) << ": " << r.message;
+    const bool splittable = r.status == FR::Mesh_read_status::NON_ORIENTABLE ||
+                            (r.status == FR::Mesh_read_status::NON_MANIFOLD &&
+                             r.non_manifold_edges + r.non_manifold_vertices > 0);
+    if(splittable)
+      std::cerr << "; --repair-non-manifold cuts the surface apart there instead";
+    if(r.status == FR::Mesh_read_status::NO_QUADS)
+      std::cerr << "; --allow-triangles processes it anyway";
+    std::cerr << "\n";
     return EXIT_BAD_INPUT;
   }
   if(!cl.quiet)
@@ -257,7 +278,10 @@ int main(int argc, char** argv)
   info.input = FR::input_summary_json(cl.input, summary, r, repaired_name);
   info.input_path = cl.input;
   info.dmax_deg = cl.dmax_deg;
-  info.options = {{"realign", cl.realign}, {"regularize", cl.regularize}}; // --threads does not change the result
+  info.options = {{"realign", cl.realign},
+                  {"regularize", cl.regularize},
+                  {"repair_non_manifold", cl.repair_non_manifold},
+                  {"allow_triangles", cl.allow_triangles}}; // --threads does not change the result
   info.file_vertex_index = r.file_vertex_index;
   info.summary = FR::summarize_network_topology(result.network());
   for(FR::Region_summary& rs : info.summary.regions)

@@ -175,6 +175,31 @@ TEST(CurveNetworkRegions, SlitAndShorteningOnGrid)
   EXPECT_THROW(net.remove_curve(id), std::out_of_range);
 }
 
+// Regression (doc/reliability.md, "Iteration caps"): the turn around a vertex to the next
+// boundary halfedge was capped at (boundary halfedges + 64) steps, so a slit ending at a pole
+// of valence 200 on a closed sphere (2 boundary halfedges) ran out of steps and carried on
+// with a halfedge off the boundary. The turn is now bounded by a full turn around the vertex.
+TEST(CurveNetworkRegions, SlitAtHighValenceVertexGivesOneLoopOfTwoHalfedges)
+{
+  const Sphere sphere = make_sphere(200, 4);
+  const Context ctx(sphere.mesh);
+  Network net(ctx);
+  ASSERT_EQ(degree(sphere.north(), sphere.mesh), 200u);
+  net.add_curve(make_curve({sphere.north(), sphere.at(0, 1)}));
+  ASSERT_EQ(net.number_of_regions(), 1u);
+  const auto loops = net.boundary_loops(net.region_ids()[0]);
+  ASSERT_EQ(loops.size(), 1u);
+  ASSERT_EQ(loops[0].size(), 2u);  // the two sides of the one-edge slit
+  EXPECT_EQ(opposite(loops[0][0], sphere.mesh), loops[0][1]);
+  for(auto h : loops[0])
+    EXPECT_TRUE(net.is_boundary_halfedge(h));
+  // A slit of two edges through the pole: still one loop, now of 4 halfedges.
+  net.add_curve(make_curve({sphere.at(100, 1), sphere.north()}));
+  const auto loops2 = net.boundary_loops(net.region_ids()[0]);
+  ASSERT_EQ(loops2.size(), 1u);
+  EXPECT_EQ(loops2[0].size(), 4u);
+}
+
 TEST(CurveNetworkRegions, RandomOperationsMatchFromScratch)
 {
   FR::shapes::Torus_parameters tp;

@@ -386,6 +386,12 @@ public:
     (see `is_boundary_halfedge()`), each in the order of the halfedges' face
     orientation; the region lies to the left of every loop. Empty for a region
     without boundary (e.g. a whole closed surface).
+
+    From each boundary halfedge the next one is found by turning around its
+    target inside the region; a full turn around the vertex bounds the search.
+    \throws std::logic_error when a full turn finds no boundary halfedge, or the
+    next boundary halfedge is not one of the region's (the region labels are
+    inconsistent with the mesh: a bug, never seen on a valid network).
   */
   std::vector<std::vector<halfedge_descriptor>> boundary_loops(std::size_t r) const
   {
@@ -397,7 +403,11 @@ public:
     std::sort(hs.begin(), hs.end());
     std::vector<char> used(hs.size(), 0);
     auto slot = [&](halfedge_descriptor h) {
-      return std::size_t(std::lower_bound(hs.begin(), hs.end(), h) - hs.begin());
+      const auto it = std::lower_bound(hs.begin(), hs.end(), h);
+      if(it == hs.end() || *it != h)
+        throw std::logic_error("Curve_network::boundary_loops(): region " + std::to_string(r) +
+                               ": the next boundary halfedge is not on the region's boundary");
+      return std::size_t(it - hs.begin());
     };
     std::vector<std::vector<halfedge_descriptor>> loops;
     for(face_descriptor f : m_regions[r].faces)
@@ -409,11 +419,18 @@ public:
         while(!used[slot(h)]) {
           used[slot(h)] = 1;
           loop.push_back(h);
-          // Next boundary halfedge: turn around target(h) inside the region's fan.
-          halfedge_descriptor n = next(h, m_mesh);
-          std::size_t guard = 0;
-          while(!is_boundary_halfedge(n) && guard++ < hs.size() + 64)
+          // Next boundary halfedge: turn around target(h) inside the region's fan. The
+          // turn visits each halfedge out of target(h) at most once (its degree bounds
+          // it, not the number of boundary halfedges: a slit ending at a vertex of
+          // valence 200 needs up to 199 steps).
+          const halfedge_descriptor first = next(h, m_mesh);
+          halfedge_descriptor n = first;
+          while(!is_boundary_halfedge(n)) {
             n = next(opposite(n, m_mesh), m_mesh);
+            if(n == first)
+              throw std::logic_error("Curve_network::boundary_loops(): region " + std::to_string(r) +
+                                     ": a full turn around a vertex found no boundary halfedge");
+          }
           h = n;
         }
         loops.push_back(std::move(loop));

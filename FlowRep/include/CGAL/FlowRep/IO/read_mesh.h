@@ -58,7 +58,10 @@ enum class Mesh_read_status
   EMPTY_MESH,              ///< the file holds no face
   NON_FINITE_COORDINATES,  ///< a vertex coordinate is NaN or infinite
   DEGENERATE_FACE,         ///< a face has < 3 vertices, repeats a vertex, has two vertices at one position, has zero area, or is too large or small to measure in double precision
-  NON_MANIFOLD             ///< not a manifold, consistently oriented mesh, and repair was disabled or failed
+  NON_MANIFOLD,            ///< a non-manifold edge or vertex (and `split_non_manifold` is off), or not a polygon mesh even after repair, or `repair` is off and the faces are not a consistently oriented manifold mesh
+  NON_ORIENTABLE,          ///< the surface is non-orientable (e.g. a Möbius strip), and `split_non_manifold` is off
+  NO_QUADS,                ///< no face has 4 vertices, and `require_quads` is on
+  TOO_MANY_FACES           ///< the file has more faces than `Mesh_read_options::max_faces`
 };
 
 /// \ingroup PkgFlowRepRef
@@ -76,6 +79,9 @@ inline const char* to_string(Mesh_read_status status)
     case Mesh_read_status::NON_FINITE_COORDINATES: return "NON_FINITE_COORDINATES";
     case Mesh_read_status::DEGENERATE_FACE: return "DEGENERATE_FACE";
     case Mesh_read_status::NON_MANIFOLD: return "NON_MANIFOLD";
+    case Mesh_read_status::NON_ORIENTABLE: return "NON_ORIENTABLE";
+    case Mesh_read_status::NO_QUADS: return "NO_QUADS";
+    case Mesh_read_status::TOO_MANY_FACES: return "TOO_MANY_FACES";
   }
   return "UNKNOWN";
 }
@@ -84,12 +90,12 @@ inline const char* to_string(Mesh_read_status status)
 /// Something `read_mesh()` noticed or changed while still returning a usable mesh.
 enum class Mesh_read_warning_code
 {
-  NO_QUADS,                   ///< no face has 4 vertices: FlowRep expects a quad-dominant mesh, and continues
+  NO_QUADS,                   ///< no face has 4 vertices and `require_quads` is off: FlowRep expects a quad-dominant mesh, and continues
   ISOLATED_VERTICES_REMOVED,  ///< vertices used by no face were dropped (vertex ids shift)
   DUPLICATE_VERTICES_MERGED,  ///< distinct vertices at exactly the same position were merged (repair)
   DUPLICATE_FACES_REMOVED,    ///< faces on the same vertex set were kept once (repair)
   ORIENTATION_REPAIRED,       ///< some faces were reversed to orient the mesh consistently (repair)
-  NON_MANIFOLD_SPLIT          ///< vertices were duplicated to cut non-manifold edges / vertices apart (repair)
+  NON_MANIFOLD_SPLIT          ///< vertices were duplicated to cut non-manifold edges / vertices apart, or a non-orientable surface open (repair, only with `split_non_manifold`)
 };
 
 /// \ingroup PkgFlowRepRef
@@ -127,11 +133,24 @@ struct Mesh_read_options
   /// Type `bool`, default `true`. Merge distinct vertices with bit-identical coordinates
   /// (welds seams of files written face by face). Only with `repair`.
   bool merge_duplicate_vertices = true;
-  /// Type `bool`, default `true`. Accept the repair `orient_polygon_soup()` makes at a
-  /// non-manifold edge or vertex (or a non-orientable strip): it duplicates the vertices
-  /// there, so the surface is cut open along them. When `false`, such a file is rejected
-  /// with `Mesh_read_status::NON_MANIFOLD`, naming the first offending edge or vertex.
-  bool split_non_manifold = true;
+  /// Type `bool`, default `false`. Accept the repair `orient_polygon_soup()` makes at a
+  /// non-manifold edge or vertex, or on a non-orientable surface (a Möbius strip): it
+  /// duplicates the vertices there, so the surface is cut open along them (warning
+  /// `NON_MANIFOLD_SPLIT`). When `false` (the default), such a file is rejected with
+  /// `Mesh_read_status::NON_MANIFOLD` (naming the first non-manifold edge or vertex by its
+  /// file vertex indices and lines, with the counts) or `Mesh_read_status::NON_ORIENTABLE`
+  /// (naming an edge where the orientation conflicts). Only with `repair`.
+  bool split_non_manifold = false;
+  /// Type `bool`, default `true`. Reject a mesh in which no face has 4 vertices with
+  /// `Mesh_read_status::NO_QUADS`: FlowRep reads its curves off the edges of a
+  /// quad-dominant, curvature-aligned mesh, and on an all-triangle mesh it has no
+  /// flowlines to find. When `false`, such a mesh is read with the warning `NO_QUADS`
+  /// (`compute_curve_network()` itself accepts any valid mesh).
+  bool require_quads = true;
+  /// Type `std::size_t`, faces, default `0` (no limit). When positive, a file with more
+  /// faces is rejected with `Mesh_read_status::TOO_MANY_FACES` right after it is parsed,
+  /// before the mesh is validated, repaired or built.
+  std::size_t max_faces = 0;
   /// Type `double`, unitless, default `1e-12`. A face is degenerate (zero area) when the norm
   /// of its vector area is at most this fraction of the square of its longest edge.
   double degenerate_area_tolerance = 1e-12;
@@ -238,6 +257,90 @@ inline std::string face_label(std::size_t f, const std::vector<std::size_t>& fac
   if(f < face_lines.size())
     s += " (line " + std::to_string(face_lines[f]) + ")";
   return s;
+}
+
+// "vertex 3 (line 5)" or "vertex 3".
+inline std::string vertex_label(std::size_t v, const std::vector<std::size_t>& point_lines)
+{
+  std::string s = "vertex " + std::to_string(v);
+  if(v < point_lines.size())
+    s += " (line " + std::to_string(point_lines[v]) + ")";
+  return s;
+}
+
+// Orientability of the soup (§ "Mesh input" in doc/design_decisions.md): faces sharing a
+// manifold edge (exactly two face sides) must traverse it in opposite directions. Propagates
+// a flip bit per face over such edges (a parity 2-colouring, as orient_polygon_soup() does)
+// and returns the number of edges where the bits conflict; `first` receives one of them.
+// Edges with one or more than two face sides are not used (they are boundary or non-manifold).
+inline std::size_t count_orientation_conflicts(const std::vector<std::vector<std::size_t> >& faces,
+                                               std::pair<std::size_t, std::size_t>& first)
+{
+  // (min, max, face, forward) per face side, sorted so that the sides of an edge are adjacent.
+  struct Side { std::size_t a, b, face; bool forward; };
+  std::vector<Side> sides;
+  for(std::size_t f = 0; f < faces.size(); ++f)
+    for(std::size_t k = 0; k < faces[f].size(); ++k)
+    {
+      const std::size_t i = faces[f][k], j = faces[f][(k + 1) % faces[f].size()];
+      sides.push_back(Side{(std::min)(i, j), (std::max)(i, j), f, i < j});
+    }
+  std::sort(sides.begin(), sides.end(), [](const Side& x, const Side& y) {
+    return x.a != y.a ? x.a < y.a : x.b != y.b ? x.b < y.b : x.face < y.face;
+  });
+  // Adjacency over manifold edges: (face, other face, same direction?) in both directions.
+  std::vector<std::vector<std::pair<std::size_t, bool> > > adjacent(faces.size());
+  std::vector<std::pair<std::size_t, std::size_t> > edge_of;  // parallel to the pairs pushed
+  std::vector<std::vector<std::size_t> > edge_index(faces.size());
+  for(std::size_t s = 0; s < sides.size();)
+  {
+    std::size_t e = s;
+    while(e < sides.size() && sides[e].a == sides[s].a && sides[e].b == sides[s].b)
+      ++e;
+    if(e - s == 2 && sides[s].face != sides[s + 1].face)
+    {
+      const bool same = sides[s].forward == sides[s + 1].forward;  // must then flip one face
+      adjacent[sides[s].face].emplace_back(sides[s + 1].face, same);
+      adjacent[sides[s + 1].face].emplace_back(sides[s].face, same);
+      edge_index[sides[s].face].push_back(edge_of.size());
+      edge_index[sides[s + 1].face].push_back(edge_of.size());
+      edge_of.emplace_back(sides[s].a, sides[s].b);
+    }
+    s = e;
+  }
+  std::vector<signed char> flip(faces.size(), -1);
+  std::vector<char> conflict(edge_of.size(), 0);
+  std::size_t conflicts = 0;
+  std::vector<std::size_t> stack;
+  for(std::size_t f0 = 0; f0 < faces.size(); ++f0)
+  {
+    if(flip[f0] >= 0)
+      continue;
+    flip[f0] = 0;
+    stack.push_back(f0);
+    while(!stack.empty())
+    {
+      const std::size_t f = stack.back();
+      stack.pop_back();
+      for(std::size_t k = 0; k < adjacent[f].size(); ++k)
+      {
+        const std::size_t g = adjacent[f][k].first;
+        const signed char want = static_cast<signed char>(flip[f] ^ (adjacent[f][k].second ? 1 : 0));
+        if(flip[g] < 0)
+        {
+          flip[g] = want;
+          stack.push_back(g);
+        }
+        else if(flip[g] != want && !conflict[edge_index[f][k]])
+        {
+          conflict[edge_index[f][k]] = 1;
+          if(conflicts++ == 0)
+            first = edge_of[edge_index[f][k]];
+        }
+      }
+    }
+  }
+  return conflicts;
 }
 
 // Checks finiteness, index ranges and face degeneracy (everything but topology).
@@ -447,7 +550,8 @@ bool has_duplicate_points(const std::vector<Point>& points)
 // Repair path: merge duplicates, orient, split non-manifold simplices (CGAL PMP).
 template <typename Point>
 bool repair_soup(std::vector<Point>& points, std::vector<std::vector<std::size_t> >& faces, bool merge_points,
-                 const Mesh_read_options& options, const std::string& path, Mesh_read_result& r)
+                 const std::vector<std::size_t>& point_lines, const Mesh_read_options& options,
+                 const std::string& path, Mesh_read_result& r)
 {
   namespace PMP = CGAL::Polygon_mesh_processing;
   // Position -> first (lowest) file vertex there, to trace every repaired vertex back to the file.
@@ -467,6 +571,10 @@ bool repair_soup(std::vector<Point>& points, std::vector<std::vector<std::size_t
     warn(r, Mesh_read_warning_code::DUPLICATE_FACES_REMOVED,
          std::to_string(r.removed_duplicate_faces) + " duplicate faces were removed");
 
+  std::pair<std::size_t, std::size_t> conflict_edge(0, 0);
+  const std::size_t orientation_conflicts =
+      options.split_non_manifold ? 0 : count_orientation_conflicts(faces, conflict_edge);
+
   Orientation_record record;
   const std::vector<Point> points_before_split = points;
   PMP::orient_polygon_soup(points, faces, CGAL::parameters::visitor(Recording_orientation_visitor(&record)));
@@ -476,28 +584,52 @@ bool repair_soup(std::vector<Point>& points, std::vector<std::vector<std::size_t
   r.split_vertices = record.duplicated;
 
   auto file_id = [&](std::size_t soup_id) {
-    return std::to_string(file_vertex_at.at(to_double_array(points_before_split[soup_id])));
+    return file_vertex_at.at(to_double_array(points_before_split[soup_id]));
+  };
+  auto line_of = [&](std::size_t file_vertex) -> std::size_t {
+    return file_vertex < point_lines.size() ? point_lines[file_vertex] : 0;
+  };
+  // "vertices 0 and 1 (lines 1 and 2)" or "vertices 0 and 1".
+  auto edge_label = [&](std::size_t i, std::size_t j) {
+    std::size_t a = file_id(i), b = file_id(j);
+    if(a > b)
+      std::swap(a, b);
+    std::string s = "vertices " + std::to_string(a) + " and " + std::to_string(b);
+    if(line_of(a) > 0 && line_of(b) > 0)
+      s += " (lines " + std::to_string(line_of(a)) + " and " + std::to_string(line_of(b)) + ")";
+    return s;
   };
   if(record.duplicated > 0 && !options.split_non_manifold)
   {
-    std::string what;
+    const std::string counts = "; " + std::to_string(r.non_manifold_edges) + " non-manifold edges and " +
+                               std::to_string(r.non_manifold_vertices) + " non-manifold vertices in all";
     if(!record.non_manifold_edges.empty())
     {
       const auto& e = record.non_manifold_edges.front();
-      what = "the edge between vertices " + file_id(e[0]) + " and " + file_id(e[1]) + " has " +
-             std::to_string(e[2]) + " faces";
+      set_error(r, path, Mesh_read_status::NON_MANIFOLD,
+                "non-manifold: the edge between " + edge_label(e[0], e[1]) + " has " + std::to_string(e[2]) +
+                " faces" + counts, line_of((std::min)(file_id(e[0]), file_id(e[1]))));
+    }
+    else if(orientation_conflicts > 0)
+    {
+      // The non-manifold vertices orient_polygon_soup() reports then come from cutting the
+      // surface open: not named.
+      set_error(r, path, Mesh_read_status::NON_ORIENTABLE,
+                "non-orientable: the faces cannot be oriented consistently (a Moebius strip or a "
+                "surface containing one); orienting them conflicts at the edge between " +
+                edge_label(conflict_edge.first, conflict_edge.second) + " (" + std::to_string(orientation_conflicts) +
+                " conflicting edges)", line_of((std::min)(file_id(conflict_edge.first), file_id(conflict_edge.second))));
     }
     else if(!record.non_manifold_vertices.empty())
     {
       const auto& v = record.non_manifold_vertices.front();
-      what = "vertex " + file_id(v.first) + " joins " + std::to_string(v.second) +
-             " separate fans of faces";
+      set_error(r, path, Mesh_read_status::NON_MANIFOLD,
+                "non-manifold: " + vertex_label(file_id(v.first), point_lines) + " joins " +
+                std::to_string(v.second) + " separate fans of faces" + counts, line_of(file_id(v.first)));
     }
     else
-      what = "the faces cannot be oriented consistently (non-orientable surface)";
-    set_error(r, path, Mesh_read_status::NON_MANIFOLD,
-              "non-manifold: " + what + " (" + std::to_string(r.non_manifold_edges) + " non-manifold edges, " +
-              std::to_string(r.non_manifold_vertices) + " non-manifold vertices); splitting is disabled");
+      set_error(r, path, Mesh_read_status::NON_MANIFOLD,
+                "non-manifold: orienting the faces had to cut the surface apart" + counts);
     return false;
   }
   if(!PMP::is_polygon_soup_a_polygon_mesh(faces))
@@ -528,14 +660,17 @@ bool repair_soup(std::vector<Point>& points, std::vector<std::vector<std::size_t
 /// `mesh`, keeping quads and n-gons as they are.
 ///
 /// Steps: the file is read as a polygon soup (own strict parser for ASCII OBJ and OFF, giving
-/// line numbers, and for binary OFF; CGAL's reader for PLY); coordinates, face indices and face
+/// line numbers, and for binary OFF; CGAL's reader for PLY); a file with more than
+/// `options.max_faces` faces is rejected (`TOO_MANY_FACES`); coordinates, face indices and face
 /// shapes are validated; vertices used by no face are dropped. If the soup is a valid polygon
 /// mesh (`is_polygon_soup_a_polygon_mesh()`) and has no duplicate vertices, the mesh is built
-/// directly. Otherwise, if `options.repair`, duplicate vertices and faces are merged,
-/// `orient_polygon_soup()` orients the faces and cuts non-manifold edges and vertices apart
-/// (subject to `options.split_non_manifold`), and the result is checked again; if it still is
-/// no polygon mesh, the file is rejected. What was changed is in the result (`repaired`,
-/// `vertex_ids_match_file`, `file_vertex_index`, `warnings`).
+/// directly. Otherwise, if `options.repair`, duplicate vertices and faces are merged and
+/// `orient_polygon_soup()` orients the faces; a non-manifold edge or vertex (`NON_MANIFOLD`) or a
+/// non-orientable surface (`NON_ORIENTABLE`) is rejected, unless `options.split_non_manifold`
+/// accepts the cuts that make it a manifold oriented mesh; the result is checked again, and if
+/// it still is no polygon mesh, the file is rejected. Last, a mesh without any quad is rejected
+/// (`NO_QUADS`) unless `options.require_quads` is off. What was changed is in the result
+/// (`repaired`, `vertex_ids_match_file`, `file_vertex_index`, `warnings`).
 ///
 /// \tparam PolygonMesh a model of `MutableFaceGraph`, default constructible and move
 ///         assignable, with an internal `vertex_point` property, e.g.
@@ -588,6 +723,10 @@ Mesh_read_result read_mesh(const std::string& path, PolygonMesh& mesh,
   }
   r.file_vertices = points.size();
   r.file_faces = faces.size();
+  if(options.max_faces > 0 && faces.size() > options.max_faces)
+    return internal::set_error(r, path, Mesh_read_status::TOO_MANY_FACES,
+                               "the file has " + std::to_string(faces.size()) + " faces, more than the budget of " +
+                               std::to_string(options.max_faces) + " faces");
   if(!internal::validate_soup(points, faces, point_lines, face_lines, options, path, r))
     return r;
 
@@ -601,9 +740,18 @@ Mesh_read_result read_mesh(const std::string& path, PolygonMesh& mesh,
       return internal::set_error(r, path, Mesh_read_status::NON_MANIFOLD,
                                  "non-manifold: the faces do not form a manifold, consistently oriented polygon "
                                  "mesh, and repair is disabled");
-    if(!internal::repair_soup(points, faces, merge, options, path, r))
+    if(!internal::repair_soup(points, faces, merge, point_lines, options, path, r))
       return r;
   }
+
+  std::size_t quads = 0;
+  for(const std::vector<std::size_t>& face : faces)
+    quads += face.size() == 4 ? 1 : 0;
+  const std::string no_quads = "the mesh has no quads (" + std::to_string(faces.size()) + " faces, none with 4 vertices)";
+  if(quads == 0 && options.require_quads)
+    return internal::set_error(r, path, Mesh_read_status::NO_QUADS,
+                               no_quads + ": FlowRep needs a quad-dominant mesh whose edges follow the principal "
+                               "curvature directions (a curvature-aligned quad mesh)");
 
   PolygonMesh built;
   PMP::polygon_soup_to_polygon_mesh(points, faces, built);
@@ -615,13 +763,8 @@ Mesh_read_result read_mesh(const std::string& path, PolygonMesh& mesh,
   for(std::size_t i = 0; r.vertex_ids_match_file && i < r.file_vertex_index.size(); ++i)
     r.vertex_ids_match_file = r.file_vertex_index[i] == i;
 
-  std::size_t quads = 0;
-  for(const std::vector<std::size_t>& face : faces)
-    quads += face.size() == 4 ? 1 : 0;
   if(quads == 0)
-    internal::warn(r, Mesh_read_warning_code::NO_QUADS,
-                   "the mesh has no quads (" + std::to_string(faces.size()) +
-                   " faces): FlowRep expects a quad-dominant mesh; continuing");
+    internal::warn(r, Mesh_read_warning_code::NO_QUADS, no_quads + ": FlowRep expects a quad-dominant mesh; continuing");
   return r;
 }
 
