@@ -12,6 +12,8 @@
 #include <map>
 #include <random>
 #include <set>
+#include <stdexcept>
+#include <string>
 
 using namespace flowrep_test;
 using Context = FR::Mesh_context<Mesh>;
@@ -198,6 +200,36 @@ TEST(CurveNetworkRegions, SlitAtHighValenceVertexGivesOneLoopOfTwoHalfedges)
   const auto loops2 = net.boundary_loops(net.region_ids()[0]);
   ASSERT_EQ(loops2.size(), 1u);
   EXPECT_EQ(loops2[0].size(), 4u);
+}
+
+// The guard of the boundary walk (doc/reliability.md, "Iteration caps"): the turn around a
+// vertex visits each halfedge out of it once, then raises an error naming the caller instead
+// of walking on with a halfedge off the boundary. A predicate that accepts no halfedge stands
+// for region labels inconsistent with the mesh, which the network itself never produces.
+TEST(CurveNetworkRegions, BoundaryWalkStopsAfterOneTurnWithAnError)
+{
+  const Sphere sphere = make_sphere(12, 4);
+  const Mesh& m = sphere.mesh;
+  const auto into_pole = halfedge(sphere.north(), m);
+  ASSERT_EQ(target(into_pole, m), sphere.north());
+  std::set<Mesh::Halfedge_index> seen;
+  auto none = [&](Mesh::Halfedge_index n) {
+    EXPECT_EQ(source(n, m), sphere.north());
+    EXPECT_TRUE(seen.insert(n).second) << "a halfedge was visited twice";
+    return false;
+  };
+  try {
+    FR::internal::next_boundary_halfedge(into_pole, m, none, "the test walk");
+    ADD_FAILURE() << "no error after a full turn";
+  } catch(const std::logic_error& e) {
+    EXPECT_EQ(std::string(e.what()), "the test walk: a full turn around a vertex found no boundary halfedge");
+  }
+  EXPECT_EQ(seen.size(), degree(sphere.north(), m));  // exactly one full turn
+  // With one boundary halfedge out of the pole, the walk ends there, wherever it starts.
+  const auto wanted = CGAL::halfedge(sphere.north(), sphere.at(5, 1), m).first;
+  auto only_wanted = [&](Mesh::Halfedge_index n) { return n == wanted; };
+  for(auto h : CGAL::halfedges_around_target(into_pole, m))
+    EXPECT_EQ(FR::internal::next_boundary_halfedge(h, m, only_wanted, "walk"), wanted);
 }
 
 TEST(CurveNetworkRegions, RandomOperationsMatchFromScratch)

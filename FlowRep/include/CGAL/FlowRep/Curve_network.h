@@ -24,6 +24,29 @@
 
 namespace CGAL {
 namespace FlowRep {
+namespace internal {
+
+// The walk of `Curve_network::boundary_loops()` from boundary halfedge `h` to the next one:
+// turn around target(h) from next(h), crossing the edges of halfedges that are not boundary
+// (`is_boundary(n)` false). Each halfedge out of target(h) is visited at most once, so a full
+// turn (back at next(h)) means the boundary is inconsistent with the mesh: that throws
+// std::logic_error naming `what`, instead of walking on with a halfedge off the boundary.
+template <typename Graph, typename IsBoundary>
+typename boost::graph_traits<Graph>::halfedge_descriptor
+next_boundary_halfedge(typename boost::graph_traits<Graph>::halfedge_descriptor h, const Graph& g,
+                       const IsBoundary& is_boundary, const std::string& what)
+{
+  const auto first = next(h, g);
+  auto n = first;
+  while(!is_boundary(n)) {
+    n = next(opposite(n, g), g);
+    if(n == first)
+      throw std::logic_error(what + ": a full turn around a vertex found no boundary halfedge");
+  }
+  return n;
+}
+
+} // namespace internal
 
 /// \ingroup PkgFlowRepRef
 /// The two kinds of network curves (DESIGN §1).
@@ -419,19 +442,12 @@ public:
         while(!used[slot(h)]) {
           used[slot(h)] = 1;
           loop.push_back(h);
-          // Next boundary halfedge: turn around target(h) inside the region's fan. The
-          // turn visits each halfedge out of target(h) at most once (its degree bounds
-          // it, not the number of boundary halfedges: a slit ending at a vertex of
-          // valence 200 needs up to 199 steps).
-          const halfedge_descriptor first = next(h, m_mesh);
-          halfedge_descriptor n = first;
-          while(!is_boundary_halfedge(n)) {
-            n = next(opposite(n, m_mesh), m_mesh);
-            if(n == first)
-              throw std::logic_error("Curve_network::boundary_loops(): region " + std::to_string(r) +
-                                     ": a full turn around a vertex found no boundary halfedge");
-          }
-          h = n;
+          // Next boundary halfedge: turn around target(h) inside the region's fan, at most
+          // once around (its degree bounds the turn, not the number of boundary halfedges:
+          // a slit ending at a vertex of valence 200 needs up to 199 steps).
+          h = internal::next_boundary_halfedge(
+              h, m_mesh, [this](halfedge_descriptor n) { return is_boundary_halfedge(n); },
+              "Curve_network::boundary_loops(): region " + std::to_string(r));
         }
         loops.push_back(std::move(loop));
       }
