@@ -85,6 +85,14 @@ protected:
   fs::path m_dir;
 };
 
+// Reading a one-triangle file to test the parser: the quad requirement is not the point.
+FR::Mesh_read_options triangles_ok()
+{
+  FR::Mesh_read_options o;
+  o.require_quads = false;
+  return o;
+}
+
 // Face i as a list of vertex indices.
 std::vector<std::vector<std::size_t> > face_lists(const Mesh& m)
 {
@@ -239,10 +247,10 @@ TEST_F(IO_test, OffSyntaxVariants)
   ASSERT_TRUE(r.ok()) << r.message;
   EXPECT_EQ(num_faces(m), 1u);
   EXPECT_EQ(CGAL::degree(*m.faces().begin(), m), 4u);
-  r = read("b.off", "NOFF\n3 1 3\n0 0 0 0 0 1\n1 0 0 0 0 1\n0 1 0 0 0 1\n3 0 1 2\n", m);
+  r = read("b.off", "NOFF\n3 1 3\n0 0 0 0 0 1\n1 0 0 0 0 1\n0 1 0 0 0 1\n3 0 1 2\n", m, triangles_ok());
   ASSERT_TRUE(r.ok()) << r.message;
   EXPECT_EQ(m.point(Mesh::Vertex_index(1)), Point(1, 0, 0));
-  r = read("c.off", "4OFF\n3 1 0\n0 0 0 2\n2 0 0 2\n0 2 0 2\n3 0 1 2\n", m);
+  r = read("c.off", "4OFF\n3 1 0\n0 0 0 2\n2 0 0 2\n0 2 0 2\n3 0 1 2\n", m, triangles_ok());
   ASSERT_TRUE(r.ok()) << r.message;
   EXPECT_EQ(m.point(Mesh::Vertex_index(1)), Point(1, 0, 0));
 }
@@ -429,10 +437,40 @@ TEST_F(IO_test, DegenerateFaceZeroArea)
 const char* fin_obj = "v 0 0 0\nv 1 0 0\nv 0.5 1 0\nv 0.5 -1 0\nv 0.5 0 1\n"
                       "f 1 2 3\nf 2 1 4\nf 1 2 5\n";
 
-TEST_F(IO_test, NonManifoldEdgeIsSplitByDefault)
+// The opt-ins of the repairs that change the surface (the fixtures are all-triangle).
+FR::Mesh_read_options splitting_options()
+{
+  FR::Mesh_read_options o;
+  o.split_non_manifold = true;
+  o.require_quads = false;
+  return o;
+}
+
+TEST_F(IO_test, NonManifoldEdgeIsRejectedByDefault)
 {
   Mesh m;
   const FR::Mesh_read_result r = read("fin.obj", fin_obj, m);
+  EXPECT_EQ(r.status, Status::NON_MANIFOLD);
+  EXPECT_THAT(r.message, HasSubstr("fin.obj: non-manifold: the edge between vertices 0 and 1 (lines 1 and 2) has 3 "
+                                   "faces; 1 non-manifold edges and 2 non-manifold vertices in all"));
+  EXPECT_EQ(r.line, 1u);
+  EXPECT_EQ(r.non_manifold_edges, 1u);
+  EXPECT_EQ(r.non_manifold_vertices, 2u);
+  EXPECT_STREQ(FR::to_string(r.status), "NON_MANIFOLD");
+  // PLY has no lines: the message names the file vertices only.
+  const FR::Mesh_read_result ply =
+      read("fin.ply", "ply\nformat ascii 1.0\nelement vertex 5\nproperty float x\nproperty float y\n"
+                      "property float z\nelement face 3\nproperty list uchar int vertex_indices\nend_header\n"
+                      "0 0 0\n1 0 0\n0.5 1 0\n0.5 -1 0\n0.5 0 1\n3 0 1 2\n3 1 0 3\n3 0 1 4\n", m);
+  EXPECT_EQ(ply.status, Status::NON_MANIFOLD);
+  EXPECT_THAT(ply.message, HasSubstr("fin.ply: non-manifold: the edge between vertices 0 and 1 has 3 faces"));
+  EXPECT_EQ(ply.line, 0u);
+}
+
+TEST_F(IO_test, NonManifoldEdgeIsSplitOnOptIn)
+{
+  Mesh m;
+  const FR::Mesh_read_result r = read("fin.obj", fin_obj, m, splitting_options());
   ASSERT_TRUE(r.ok()) << r.message;
   EXPECT_TRUE(r.repaired);
   EXPECT_FALSE(r.vertex_ids_match_file);
@@ -458,18 +496,6 @@ TEST_F(IO_test, NonManifoldEdgeIsSplitByDefault)
     }
 }
 
-TEST_F(IO_test, NonManifoldEdgeRejectedWhenSplittingIsOff)
-{
-  Mesh m;
-  FR::Mesh_read_options o;
-  o.split_non_manifold = false;
-  const FR::Mesh_read_result r = read("fin.obj", fin_obj, m, o);
-  EXPECT_EQ(r.status, Status::NON_MANIFOLD);
-  EXPECT_THAT(r.message, HasSubstr("fin.obj: non-manifold: the edge between vertices 0 and 1 has 3 faces"));
-  EXPECT_THAT(r.message, HasSubstr("splitting is disabled"));
-  EXPECT_STREQ(FR::to_string(r.status), "NON_MANIFOLD");
-}
-
 // Two cones (open square pyramids) whose apexes are the same file vertex 0.
 const char* bowtie_obj =
     "v 0 0 0\n"
@@ -478,10 +504,20 @@ const char* bowtie_obj =
     "f 1 2 3\nf 1 3 4\nf 1 4 5\nf 1 5 2\n"
     "f 1 6 7\nf 1 7 8\nf 1 8 9\nf 1 9 6\n";
 
-TEST_F(IO_test, NonManifoldVertexIsSplitByDefault)
+TEST_F(IO_test, NonManifoldVertexIsRejectedByDefault)
 {
   Mesh m;
   const FR::Mesh_read_result r = read("bowtie.obj", bowtie_obj, m);
+  EXPECT_EQ(r.status, Status::NON_MANIFOLD);
+  EXPECT_THAT(r.message, HasSubstr("bowtie.obj: non-manifold: vertex 0 (line 1) joins 2 separate fans of faces; "
+                                   "0 non-manifold edges and 1 non-manifold vertices in all"));
+  EXPECT_EQ(r.line, 1u);
+}
+
+TEST_F(IO_test, NonManifoldVertexIsSplitOnOptIn)
+{
+  Mesh m;
+  const FR::Mesh_read_result r = read("bowtie.obj", bowtie_obj, m, splitting_options());
   ASSERT_TRUE(r.ok()) << r.message;
   EXPECT_TRUE(r.repaired);
   EXPECT_FALSE(r.vertex_ids_match_file);
@@ -495,14 +531,41 @@ TEST_F(IO_test, NonManifoldVertexIsSplitByDefault)
   EXPECT_EQ(FR::summarize_mesh(m).boundary_loops, 2u);
 }
 
-TEST_F(IO_test, NonManifoldVertexRejectedWhenSplittingIsOff)
+// A Moebius strip of 6 quads (the bad-input matrix's row `non_orientable`): the last quad
+// joins the first one with a half twist.
+const char* moebius_obj =
+    "v 1.3 0 0\nv 0.6299 1.091 0.15\nv -0.575 0.9959 0.2598\nv -1 0 0.3\nv -0.425 -0.7361 0.2598\n"
+    "v 0.3701 -0.641 0.15\nv 0.7 0 0\nv 0.3701 0.641 -0.15\nv -0.425 0.7361 -0.2598\nv -1 0 -0.3\n"
+    "v -0.575 -0.9959 -0.2598\nv 0.6299 -1.091 -0.15\n"
+    "f 1 2 8 7\nf 2 3 9 8\nf 3 4 10 9\nf 4 5 11 10\nf 5 6 12 11\nf 6 7 1 12\n";
+
+TEST_F(IO_test, NonOrientableSurfaceIsRejectedByDefault)
+{
+  Mesh m;
+  const FR::Mesh_read_result r = read("moebius.obj", moebius_obj, m);
+  EXPECT_EQ(r.status, Status::NON_ORIENTABLE);
+  EXPECT_THAT(r.message, HasSubstr("moebius.obj: non-orientable: the faces cannot be oriented consistently"));
+  EXPECT_THAT(r.message, HasSubstr("(1 conflicting edges)"));
+  EXPECT_THAT(r.message, ::testing::MatchesRegex(".*conflicts at the edge between vertices [0-9]+ and [0-9]+ "
+                                                 "\\(lines [0-9]+ and [0-9]+\\).*"));
+  EXPECT_GE(r.line, 1u);
+  EXPECT_LE(r.line, 12u);
+  EXPECT_STREQ(FR::to_string(r.status), "NON_ORIENTABLE");
+}
+
+TEST_F(IO_test, NonOrientableSurfaceIsCutOpenOnOptIn)
 {
   Mesh m;
   FR::Mesh_read_options o;
-  o.split_non_manifold = false;
-  const FR::Mesh_read_result r = read("bowtie.obj", bowtie_obj, m, o);
-  EXPECT_EQ(r.status, Status::NON_MANIFOLD);
-  EXPECT_THAT(r.message, HasSubstr("non-manifold: vertex 0 joins 2 separate fans of faces"));
+  o.split_non_manifold = true;
+  const FR::Mesh_read_result r = read("moebius.obj", moebius_obj, m, o);
+  ASSERT_TRUE(r.ok()) << r.message;
+  EXPECT_TRUE(r.repaired);
+  EXPECT_TRUE(r.has_warning(Warning::NON_MANIFOLD_SPLIT));
+  EXPECT_GT(r.split_vertices, 0u);
+  EXPECT_EQ(num_faces(m), 6u);
+  EXPECT_EQ(num_vertices(m), 12u + r.split_vertices);
+  EXPECT_EQ(FR::summarize_mesh(m).boundary_loops, 1u);  // cut open across the strip: a disk
 }
 
 TEST_F(IO_test, InconsistentOrientationIsRepaired)
@@ -535,17 +598,54 @@ TEST_F(IO_test, InconsistentOrientationRejectedWithoutRepair)
   EXPECT_THAT(r.message, HasSubstr("consistently oriented polygon mesh, and repair is disabled"));
 }
 
-TEST_F(IO_test, AllTrianglesGiveNoQuadsWarning)
+TEST_F(IO_test, AllTrianglesAreRejectedByDefault)
 {
   Mesh m;
-  const FR::Mesh_read_result r = read("tris.obj", "v 0 0 0\nv 1 0 0\nv 1 1 0\nv 0 1 0\nf 1 2 3\nf 1 3 4\n", m);
+  const std::string tris = "v 0 0 0\nv 1 0 0\nv 1 1 0\nv 0 1 0\nf 1 2 3\nf 1 3 4\n";
+  const FR::Mesh_read_result r = read("tris.obj", tris, m);
+  EXPECT_EQ(r.status, Status::NO_QUADS);
+  EXPECT_THAT(r.message, HasSubstr("tris.obj: the mesh has no quads (2 faces, none with 4 vertices): FlowRep needs a "
+                                   "quad-dominant mesh whose edges follow the principal curvature directions"));
+  EXPECT_STREQ(FR::to_string(r.status), "NO_QUADS");
+  // A pentagon is no quad either; one quad among triangles is enough.
+  EXPECT_EQ(read("penta.obj", "v 0 0 0\nv 1 0 0\nv 1.5 1 0\nv 0.5 1.5 0\nv -0.5 1 0\nf 1 2 3 4 5\n", m).status,
+            Status::NO_QUADS);
+  const FR::Mesh_read_result one = read("one_quad.obj", tris + "v 2 0 0\nv 2 1 0\nf 2 5 6 3\n", m);
+  EXPECT_TRUE(one.ok()) << one.message;
+  EXPECT_FALSE(one.has_warning(Warning::NO_QUADS));
+}
+
+TEST_F(IO_test, AllTrianglesGiveNoQuadsWarningOnOptIn)
+{
+  Mesh m;
+  FR::Mesh_read_options o;
+  o.require_quads = false;
+  const FR::Mesh_read_result r = read("tris.obj", "v 0 0 0\nv 1 0 0\nv 1 1 0\nv 0 1 0\nf 1 2 3\nf 1 3 4\n", m, o);
   ASSERT_TRUE(r.ok()) << r.message;
   ASSERT_EQ(r.warnings.size(), 1u);
   EXPECT_EQ(r.warnings[0].code, Warning::NO_QUADS);
   EXPECT_EQ(r.warnings[0].message,
-            "the mesh has no quads (2 faces): FlowRep expects a quad-dominant mesh; continuing");
+            "the mesh has no quads (2 faces, none with 4 vertices): FlowRep expects a quad-dominant mesh; continuing");
   EXPECT_FALSE(r.repaired);
   EXPECT_EQ(num_faces(m), 2u);
+}
+
+TEST_F(IO_test, FaceBudgetRejectsBeforeValidation)
+{
+  Mesh m;
+  FR::Mesh_read_options o;
+  o.max_faces = 2;
+  // Three faces, the third degenerate: the budget is checked first, right after parsing.
+  const std::string three = std::string(tetra_like_quads) + "f 1 2 5 4\nf 2 3 6 5\nf 1 1 1\n";
+  const FR::Mesh_read_result r = read("three.obj", three, m, o);
+  EXPECT_EQ(r.status, Status::TOO_MANY_FACES);
+  EXPECT_THAT(r.message, HasSubstr("three.obj: the file has 3 faces, more than the budget of 2 faces"));
+  EXPECT_EQ(r.file_faces, 3u);
+  EXPECT_STREQ(FR::to_string(r.status), "TOO_MANY_FACES");
+  o.max_faces = 3;
+  EXPECT_EQ(read("three.obj", three, m, o).status, Status::DEGENERATE_FACE);
+  o.max_faces = 2;
+  EXPECT_TRUE(read("two.obj", std::string(tetra_like_quads) + "f 1 2 5 4\nf 2 3 6 5\n", m, o).ok());
 }
 
 TEST_F(IO_test, IsolatedVerticesAreRemovedAndTraced)
@@ -623,7 +723,7 @@ TEST_F(IO_test, SummaryAndInputJson)
   EXPECT_EQ(j.at("repaired"), false);
   EXPECT_FALSE(j.contains("repair"));
 
-  const FR::Mesh_read_result rr = read("fin.obj", fin_obj, m);
+  const FR::Mesh_read_result rr = read("fin.obj", fin_obj, m, splitting_options());
   ASSERT_TRUE(rr.ok());
   const nlohmann::ordered_json jr = FR::input_summary_json("fin.obj", FR::summarize_mesh(m), rr, "repaired_mesh.obj");
   EXPECT_EQ(jr.at("repaired"), true);
@@ -728,7 +828,7 @@ TEST_F(IO_test, FuzzBinaryOffHugeFaceCountIsRejectedWithoutAllocating)
   r = read("negative_counts.off", "OFF BINARY\n" + be32(0xfffffffe) + be32(1) + be32(0), m);
   EXPECT_EQ(r.status, Status::PARSE_ERROR);
   EXPECT_THAT(r.message, HasSubstr("negative vertex or face count"));
-  r = read("ok.off", s + be32(3) + be32(0) + be32(1) + be32(2) + be32(0), m);
+  r = read("ok.off", s + be32(3) + be32(0) + be32(1) + be32(2) + be32(0), m, triangles_ok());
   EXPECT_TRUE(r.ok()) << r.message;
   EXPECT_EQ(num_faces(m), 1u);
 
@@ -764,7 +864,7 @@ TEST_F(IO_test, PlyCountsMustFitInTheFile)
                              "property float z\nelement face 1\nproperty list uchar int vertex_indices\nend_header\n";
   const std::string vertices = "0 0 0\n1 0 0\n0 1 0\n";
   Mesh m;
-  FR::Mesh_read_result r = read("ok.ply", header + vertices + "3 0 1 2\n", m);
+  FR::Mesh_read_result r = read("ok.ply", header + vertices + "3 0 1 2\n", m, triangles_ok());
   ASSERT_TRUE(r.ok()) << r.message;
   r = read("long_list.ply", header + vertices + "4000000000 0 1 2\n", m);
   EXPECT_EQ(r.status, Status::PARSE_ERROR);
@@ -798,7 +898,7 @@ TEST_F(IO_test, PlyCountsMustFitInTheFile)
   EXPECT_THAT(r.message, HasSubstr("a list of 4294967280 items does not fit in the rest of the file"));
   const std::uint32_t three = 3;
   r = read("binary_ok.ply", bin + std::string(reinterpret_cast<const char*>(&three), 4) +
-                                std::string(reinterpret_cast<const char*>(ids), sizeof ids), m);
+                                std::string(reinterpret_cast<const char*>(ids), sizeof ids), m, triangles_ok());
   EXPECT_TRUE(r.ok()) << r.message;
 }
 
@@ -814,9 +914,9 @@ TEST_F(IO_test, FaceTooLargeOrSmallForDoublePrecision)
   r = read("tiny.obj", "v 0 0 0\nv 1e-200 0 0\nv 0 1e-200 0\nf 1 2 3\n", m);
   EXPECT_EQ(r.status, Status::DEGENERATE_FACE);
   EXPECT_THAT(r.message, HasSubstr("lengths underflow to 0"));
-  r = read("big.obj", "v 0 0 0\nv 1e150 0 0\nv 0 1e150 0\nf 1 2 3\n", m);  // still fine
+  r = read("big.obj", "v 0 0 0\nv 1e150 0 0\nv 1e150 1e150 0\nv 0 1e150 0\nf 1 2 3 4\n", m);  // still fine
   EXPECT_TRUE(r.ok()) << r.message;
-  r = read("small.obj", "v 0 0 0\nv 1e-150 0 0\nv 0 1e-150 0\nf 1 2 3\n", m);
+  r = read("small.obj", "v 0 0 0\nv 1e-150 0 0\nv 1e-150 1e-150 0\nv 0 1e-150 0\nf 1 2 3 4\n", m);
   EXPECT_TRUE(r.ok()) << r.message;
   r = read("flat.obj", "v 0 0 0\nv 1e200 0 0\nv 2e200 0 0\nf 1 2 3\n", m);  // overflow wins over zero area
   EXPECT_EQ(r.status, Status::DEGENERATE_FACE);

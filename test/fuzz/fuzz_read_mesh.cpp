@@ -75,19 +75,18 @@ extern "C" int LLVMFuzzerInitialize(int*, char***)
   return 0;
 }
 
-extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size)
+namespace {
+
+// Reads the scratch file with `options` and checks the invariants; returns the status.
+FR::Mesh_read_status read_and_check(const FR::Mesh_read_options& options)
 {
-  {
-    std::ofstream out(scratch_path(), std::ios::binary | std::ios::trunc);
-    out.write(reinterpret_cast<const char*>(data), static_cast<std::streamsize>(size));
-  }
   Mesh mesh;
-  const FR::Mesh_read_result r = FR::read_mesh(scratch_path(), mesh);
+  const FR::Mesh_read_result r = FR::read_mesh(scratch_path(), mesh, options);
   if(!r.ok())
   {
     check(!r.message.empty(), "a rejection has a message", r);
     check(num_vertices(mesh) == 0 && num_faces(mesh) == 0, "a rejected file leaves an empty mesh", r);
-    return 0;
+    return r.status;
   }
   check(r.message.empty(), "success has no error message", r);
   check(num_faces(mesh) > 0, "an accepted mesh has a face", r);
@@ -120,5 +119,28 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
   check(s.boundary_edges <= s.edges && s.irregular_vertices <= s.vertices, "summary bounds", r);
   check(std::isfinite(s.mean_edge_length) && s.mean_edge_length > 0, "the mean edge length is finite and positive", r);
   check(std::isfinite(s.bbox_diagonal) && s.bbox_diagonal > 0, "the bbox diagonal is finite and positive", r);
+  return r.status;
+}
+
+} // namespace
+
+extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size)
+{
+  {
+    std::ofstream out(scratch_path(), std::ios::binary | std::ios::trunc);
+    out.write(reinterpret_cast<const char*>(data), static_cast<std::streamsize>(size));
+  }
+  // The default options (non-manifold, non-orientable and quad-less meshes rejected), then,
+  // for the files rejected only for those reasons, the opt-ins that cut them apart and accept
+  // triangles, so that the repair paths are fuzzed too.
+  const FR::Mesh_read_status status = read_and_check(FR::Mesh_read_options());
+  if(status == FR::Mesh_read_status::NON_MANIFOLD || status == FR::Mesh_read_status::NON_ORIENTABLE ||
+     status == FR::Mesh_read_status::NO_QUADS)
+  {
+    FR::Mesh_read_options permissive;
+    permissive.split_non_manifold = true;
+    permissive.require_quads = false;
+    read_and_check(permissive);
+  }
   return 0;
 }

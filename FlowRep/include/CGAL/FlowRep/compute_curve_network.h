@@ -432,6 +432,12 @@ private:
   optimized network with every region's d_c below `options.d_max` (regions that
   could not be described are listed in `result.optimizer_report()`).
 
+  It accepts any valid polygon mesh, including one without quads: the
+  quad-dominant, manifold, orientable input FlowRep needs is checked by
+  `read_mesh()` (`Mesh_read_options::require_quads`, `split_non_manifold`), not
+  here. On an all-triangle mesh the result is a network of trim curves and
+  edge paths that follow no curvature lines.
+
   \tparam OptimizerTraits a model of `NetworkOptimizerTraits` (default:
           `Descriptive_network_traits`, cost p_f + d_f); give it explicitly,
           e.g. `compute_curve_network<Projectivity_only_traits>(mesh, result)`.
