@@ -113,7 +113,8 @@ int main(int argc, char** argv)
           },
           "DEG in (0, 90]"));
   app.add_option("--max-faces", cl.max_faces,
-                 "refuse meshes with more faces than N (exit 1; default 500000)")
+                 "refuse meshes with more faces than N (exit 1; default 500000: the run time grows faster than "
+                 "linearly, about 1 min at 128K faces and an estimated 10 min at 500K)")
       ->check(CLI::Validator(
           [](std::string& s) {
             const bool digits = !s.empty() && s.find_first_not_of("0123456789") == std::string::npos;
@@ -164,7 +165,7 @@ int main(int argc, char** argv)
     // doc/reliability.md, "The face budget": the pipeline's time grows faster than linearly.
     std::cerr << "flowrep: error: out of budget: the mesh has " << r.file_faces << " faces, more than --max-faces "
               << cl.max_faces << "; raise --max-faces to process it anyway (the run time grows faster than "
-              << "linearly: about 1 minute at 128K faces, an estimated 10 at 500K)\n";
+              << "linearly: about 1 minute at 128K faces, an estimated 10 minutes at 500K)\n";
     return EXIT_BAD_INPUT;
   }
   if(!r.ok())

@@ -66,6 +66,13 @@ if(TARGET flowrep)
                    -DWORK_DIR=${CMAKE_CURRENT_BINARY_DIR}/flowrep_bad_input
                    -P ${CMAKE_CURRENT_SOURCE_DIR}/flowrep_bad_input_test.cmake)
   set_tests_properties(flowrep_bad_input PROPERTIES LABELS sanitize TIMEOUT 300)
+  # Its 1M-face row (a generated 36 MB grid, refused by the default --max-faces): not labelled
+  # `sanitize`, since the parse is many times slower under ASan.
+  add_test(NAME flowrep_face_budget
+           COMMAND ${CMAKE_COMMAND} -DFLOWREP=$<TARGET_FILE:flowrep>
+                   -DWORK_DIR=${CMAKE_CURRENT_BINARY_DIR}/flowrep_face_budget
+                   -P ${CMAKE_CURRENT_SOURCE_DIR}/flowrep_face_budget_test.cmake)
+  set_tests_properties(flowrep_face_budget PROPERTIES LABELS budget TIMEOUT 120)
   # Determinism: identical network.json (timings excluded) across runs and --threads.
   add_test(NAME flowrep_determinism
            COMMAND ${CMAKE_COMMAND} -DFLOWREP=$<TARGET_FILE:flowrep> -DDATA_DIR=${PROJECT_SOURCE_DIR}/data

@@ -2,62 +2,10 @@
 # The bad-input matrix of doc/reliability.md: every row runs the flowrep program on one bad
 # (or awkward) input and checks its exit code and a substring of what it prints. Keep the
 # rows in the same order as the table in doc/reliability.md.
+# The 1M-face row is flowrep_face_budget_test.cmake (its own ctest). Helpers: flowrep_rows.cmake.
 # Usage: cmake -DFLOWREP=<path to flowrep> -DWORK_DIR=<scratch dir> -P flowrep_bad_input_test.cmake
-cmake_minimum_required(VERSION 3.19)  # string(JSON)
-if(NOT FLOWREP OR NOT WORK_DIR)
-  message(FATAL_ERROR "pass -DFLOWREP=... -DWORK_DIR=...")
-endif()
-file(REMOVE_RECURSE "${WORK_DIR}")
-file(MAKE_DIRECTORY "${WORK_DIR}")
-
-set(failures "")
-set(rows 0)
-
-# row(<name> <exit code> <stream: OUT|ERR> <expected substring> <flowrep args>...):
-# runs flowrep in WORK_DIR with output to out_<name>/ and checks exit code and message.
-# A failed row is recorded and the next one still runs; the script fails at the end.
-function(row name expected stream substring)
-  math(EXPR n "${rows} + 1")
-  set(rows ${n} PARENT_SCOPE)
-  execute_process(COMMAND "${FLOWREP}" ${ARGN} -o "out_${name}" WORKING_DIRECTORY "${WORK_DIR}"
-                  RESULT_VARIABLE rc OUTPUT_VARIABLE out ERROR_VARIABLE err TIMEOUT 60)
-  set(text "${err}")
-  if(stream STREQUAL "OUT")
-    set(text "${out}")
-  endif()
-  string(FIND "${text}" "${substring}" pos)
-  if(NOT rc STREQUAL "${expected}" OR pos EQUAL -1)
-    string(REPLACE ";" " " args "${ARGN}")
-    set(failures "${failures}\n[${name}] flowrep ${args}: exit ${rc} (expected ${expected}), std${stream} should contain '${substring}'\nstdout:\n${out}\nstderr:\n${err}" PARENT_SCOPE)
-    return()
-  endif()
-  # A rejected input writes nothing; an accepted one writes network.json.
-  if(expected STREQUAL "0" AND NOT EXISTS "${WORK_DIR}/out_${name}/network.json")
-    set(failures "${failures}\n[${name}] exit 0 but out_${name}/network.json missing" PARENT_SCOPE)
-  elseif(NOT expected STREQUAL "0" AND EXISTS "${WORK_DIR}/out_${name}/network.json")
-    set(failures "${failures}\n[${name}] exit ${rc} but out_${name}/network.json was written" PARENT_SCOPE)
-  endif()
-  set(OUT_${name} "${out}" PARENT_SCOPE)
-  set(ERR_${name} "${err}" PARENT_SCOPE)
-endfunction()
-
-# json_equal(<name> <expected> <json path>...): a value of out_<name>/network.json.
-function(json_equal name expected)
-  set(file "${WORK_DIR}/out_${name}/network.json")
-  if(NOT EXISTS "${file}")
-    return()  # already reported by row()
-  endif()
-  file(READ "${file}" json)
-  string(JSON value ERROR_VARIABLE error GET "${json}" ${ARGN})
-  if(error OR NOT value STREQUAL "${expected}")
-    set(failures "${failures}\n[${name}] network.json ${ARGN} = '${value}' (${error}), expected '${expected}'"
-        PARENT_SCOPE)
-  endif()
-endfunction()
-
-macro(write name content)
-  file(WRITE "${WORK_DIR}/${name}" "${content}")
-endmacro()
+cmake_minimum_required(VERSION 3.19)
+include("${CMAKE_CURRENT_LIST_DIR}/flowrep_rows.cmake")  # row(), json_equal(), write()
 
 set(quad "v 0 0 0\nv 1 0 0\nv 1 1 0\nv 0 1 0\n")
 set(cube_v "v 0 0 0\nv 1 0 0\nv 1 1 0\nv 0 1 0\nv 0 0 1\nv 1 0 1\nv 1 1 1\nv 0 1 1\n")
@@ -117,40 +65,65 @@ write(seam.obj "${quad}v 1 0 0\nv 2 0 0\nv 2 1 0\nv 1 1 0\nf 1 2 3 4\nf 5 6 7 8\
 row(duplicated_vertices 0 ERR "2 vertices at the position of another vertex were merged into it" seam.obj)
 json_equal(duplicated_vertices 6 input vertices)
 json_equal(duplicated_vertices ON input repaired)
-# Non-manifold edge: three triangles on one edge (a fin).
-write(fin.obj "v 0 0 0\nv 1 0 0\nv 0.5 1 0\nv 0.5 -1 0\nv 0.5 0 1\nf 1 2 3\nf 2 1 4\nf 1 2 5\n")
-row(non_manifold_edge 0 ERR "1 non-manifold edges and 2 non-manifold vertices were cut apart by adding 4 vertex copies" fin.obj)
-json_equal(non_manifold_edge repaired_mesh.obj input repaired_mesh)
-# Non-manifold vertex: two quads touching at one corner (a bowtie).
-write(bowtie.obj "${quad}v 2 1 0\nv 2 2 0\nv 1 2 0\nf 1 2 3 4\nf 3 5 6 7\n")
-row(non_manifold_vertex 0 ERR "0 non-manifold edges and 1 non-manifold vertices were cut apart by adding 1 vertex copies" bowtie.obj)
-json_equal(non_manifold_vertex 8 input vertices)
 # Inconsistent orientation: a cube with one face reversed.
 write(flipped.obj "${cube_v}f 1 4 3 2\nf 5 6 7 8\nf 1 2 6 5\nf 2 3 7 6\nf 3 4 8 7\nf 4 8 5 1\n")
 row(inconsistent_orientation 0 ERR "1 faces were reversed to orient the mesh consistently" flipped.obj)
 json_equal(inconsistent_orientation 0 input boundary_loops)
-# Non-orientable: a Moebius strip of 6 quads is cut open to orient it.
-string(CONCAT moebius "v 1.3 0 0\nv 0.6299 1.091 0.15\nv -0.575 0.9959 0.2598\nv -1 0 0.3\nv -0.425 -0.7361 0.2598\n"
-      "v 0.3701 -0.641 0.15\nv 0.7 0 0\nv 0.3701 0.641 -0.15\nv -0.425 0.7361 -0.2598\nv -1 0 -0.3\n"
-      "v -0.575 -0.9959 -0.2598\nv 0.6299 -1.091 -0.15\n"
-      "f 1 2 8 7\nf 2 3 9 8\nf 3 4 10 9\nf 4 5 11 10\nf 5 6 12 11\nf 6 7 1 12\n")
-write(moebius.obj "${moebius}")
-row(non_orientable 0 ERR "were cut apart" moebius.obj)
 # Isolated vertices: dropped, vertex ids then refer to repaired_mesh.obj.
 write(isolated.obj "v 9 9 9\n${quad}v 5 5 5\nf 2 3 4 5\n")
 row(isolated_vertices 0 ERR "2 vertices used by no face were removed" isolated.obj)
 json_equal(isolated_vertices 4 input vertices)
 json_equal(isolated_vertices OFF input vertex_ids_match_file)
 
-# ---------------------------------------------------------------- valid but unusual (exit 0)
+# ---------------------------------------------------------------- rejected unless --repair-non-manifold
+set(cut_hint "; --repair-non-manifold cuts the surface apart there instead")
+# Non-manifold edge: three triangles on one edge (a fin).
+write(fin.obj "v 0 0 0\nv 1 0 0\nv 0.5 1 0\nv 0.5 -1 0\nv 0.5 0 1\nf 1 2 3\nf 2 1 4\nf 1 2 5\n")
+row(non_manifold_edge 1 ERR "NON_MANIFOLD: fin.obj: non-manifold: the edge between vertices 0 and 1 (lines 1 and 2) has 3 faces; 1 non-manifold edges and 2 non-manifold vertices in all${cut_hint}" fin.obj)
+row(non_manifold_edge_repaired 0 ERR "1 non-manifold edges and 2 non-manifold vertices were cut apart by adding 4 vertex copies" fin.obj --repair-non-manifold --allow-triangles)
+json_equal(non_manifold_edge_repaired repaired_mesh.obj input repaired_mesh)
+json_equal(non_manifold_edge_repaired ON options repair_non_manifold)
+# Non-manifold vertex: two quads touching at one corner (a bowtie).
+write(bowtie.obj "${quad}v 2 1 0\nv 2 2 0\nv 1 2 0\nf 1 2 3 4\nf 3 5 6 7\n")
+row(non_manifold_vertex 1 ERR "NON_MANIFOLD: bowtie.obj: non-manifold: vertex 2 (line 3) joins 2 separate fans of faces; 0 non-manifold edges and 1 non-manifold vertices in all${cut_hint}" bowtie.obj)
+row(non_manifold_vertex_repaired 0 ERR "0 non-manifold edges and 1 non-manifold vertices were cut apart by adding 1 vertex copies" bowtie.obj --repair-non-manifold)
+json_equal(non_manifold_vertex_repaired 8 input vertices)
+# Non-orientable: a Moebius strip of 6 quads; with the opt-in it is cut open to orient it.
+string(CONCAT moebius "v 1.3 0 0\nv 0.6299 1.091 0.15\nv -0.575 0.9959 0.2598\nv -1 0 0.3\nv -0.425 -0.7361 0.2598\n"
+      "v 0.3701 -0.641 0.15\nv 0.7 0 0\nv 0.3701 0.641 -0.15\nv -0.425 0.7361 -0.2598\nv -1 0 -0.3\n"
+      "v -0.575 -0.9959 -0.2598\nv 0.6299 -1.091 -0.15\n"
+      "f 1 2 8 7\nf 2 3 9 8\nf 3 4 10 9\nf 4 5 11 10\nf 5 6 12 11\nf 6 7 1 12\n")
+write(moebius.obj "${moebius}")
+row(non_orientable 1 ERR "NON_ORIENTABLE: moebius.obj: non-orientable: the faces cannot be oriented consistently (a Moebius strip or a surface containing one); orienting them conflicts at the edge between vertices" moebius.obj)
+string(FIND "${ERR_non_orientable}" "(1 conflicting edges)${cut_hint}" pos)
+if(pos EQUAL -1)
+  set(failures "${failures}\n[non_orientable] no '(1 conflicting edges)${cut_hint}' in:\n${ERR_non_orientable}")
+endif()
+row(non_orientable_repaired 0 ERR "were cut apart" moebius.obj --repair-non-manifold)
+
+# ---------------------------------------------------------------- no quads: rejected unless --allow-triangles
+set(quad_hint "FlowRep needs a quad-dominant mesh whose edges follow the principal curvature directions (a curvature-aligned quad mesh); --allow-triangles processes it anyway")
 write(triangle.obj "v 0 0 0\nv 1 0 0\nv 0 1 0\nf 1 2 3\n")
-row(single_triangle 0 ERR "the mesh has no quads (1 faces)" triangle.obj)
-json_equal(single_triangle 1 input faces)
-json_equal(single_triangle 1 input boundary_loops)
+row(single_triangle 1 ERR "NO_QUADS: triangle.obj: the mesh has no quads (1 faces, none with 4 vertices): ${quad_hint}" triangle.obj)
+row(single_triangle_allowed 0 ERR "the mesh has no quads (1 faces, none with 4 vertices): FlowRep expects a quad-dominant mesh; continuing" triangle.obj --allow-triangles)
+json_equal(single_triangle_allowed 1 input faces)
+json_equal(single_triangle_allowed 1 input boundary_loops)
+json_equal(single_triangle_allowed ON options allow_triangles)
 write(tetrahedron.off "OFF\n4 4 0\n0 0 0\n1 0 0\n0 1 0\n0 0 1\n3 0 2 1\n3 0 1 3\n3 1 2 3\n3 0 3 2\n")
-row(no_quads 0 ERR "the mesh has no quads (4 faces): FlowRep expects a quad-dominant mesh; continuing" tetrahedron.off)
-json_equal(no_quads 4 input faces_by_degree 3)
-json_equal(no_quads 0 input boundary_loops)
+row(no_quads 1 ERR "NO_QUADS: tetrahedron.off: the mesh has no quads (4 faces, none with 4 vertices): ${quad_hint}" tetrahedron.off)
+row(no_quads_allowed 0 ERR "the mesh has no quads (4 faces, none with 4 vertices): FlowRep expects a quad-dominant mesh; continuing" tetrahedron.off --allow-triangles)
+json_equal(no_quads_allowed 4 input faces_by_degree 3)
+json_equal(no_quads_allowed 0 input boundary_loops)
+# A closed all-triangle mesh with no quad grid at all (an icosahedron): rejected; with
+# --allow-triangles a network whose every region meets d_max or is reported (never a silent
+# wrong network).
+write(icosahedron.obj "v -1 1.618034 0\nv 1 1.618034 0\nv -1 -1.618034 0\nv 1 -1.618034 0\nv 0 -1 1.618034\nv 0 1 1.618034\nv 0 -1 -1.618034\nv 0 1 -1.618034\nv 1.618034 0 -1\nv 1.618034 0 1\nv -1.618034 0 -1\nv -1.618034 0 1\nf 1 12 6\nf 1 6 2\nf 1 2 8\nf 1 8 11\nf 1 11 12\nf 2 6 10\nf 6 12 5\nf 12 11 3\nf 11 8 7\nf 8 2 9\nf 4 10 5\nf 4 5 3\nf 4 3 7\nf 4 7 9\nf 4 9 10\nf 5 10 6\nf 3 5 12\nf 7 3 11\nf 9 7 8\nf 10 9 2\n")
+row(icosahedron 1 ERR "NO_QUADS: icosahedron.obj: the mesh has no quads (20 faces, none with 4 vertices): ${quad_hint}" icosahedron.obj)
+row(icosahedron_allowed 0 ERR "the mesh has no quads (20 faces, none with 4 vertices)" icosahedron.obj --allow-triangles)
+json_equal(icosahedron_allowed 0 optimizer regions_above_dmax)
+json_equal(icosahedron_allowed ON optimizer refinement_complete)
+
+# ---------------------------------------------------------------- valid but unusual (exit 0)
 write(single_quad.obj "${quad}f 1 2 3 4\n")
 row(single_quad 0 OUT "4-gons 1" single_quad.obj)
 # Several connected components: a closed cube and a separate open quad; each is read whole.
@@ -164,12 +137,6 @@ json_equal(components OFF input repaired)
 json_equal(components 13 summary trim_curves)
 json_equal(components 1 summary closed_trim_curves)
 json_equal(components 7 summary regions)
-# A closed all-triangle mesh with no quad grid at all (an icosahedron): a warning, then a
-# network whose every region meets d_max or is reported (never a silent wrong network).
-write(icosahedron.obj "v -1 1.618034 0\nv 1 1.618034 0\nv -1 -1.618034 0\nv 1 -1.618034 0\nv 0 -1 1.618034\nv 0 1 1.618034\nv 0 -1 -1.618034\nv 0 1 -1.618034\nv 1.618034 0 -1\nv 1.618034 0 1\nv -1.618034 0 -1\nv -1.618034 0 1\nf 1 12 6\nf 1 6 2\nf 1 2 8\nf 1 8 11\nf 1 11 12\nf 2 6 10\nf 6 12 5\nf 12 11 3\nf 11 8 7\nf 8 2 9\nf 4 10 5\nf 4 5 3\nf 4 3 7\nf 4 7 9\nf 4 9 10\nf 5 10 6\nf 3 5 12\nf 7 3 11\nf 9 7 8\nf 10 9 2\n")
-row(icosahedron 0 ERR "the mesh has no quads (20 faces)" icosahedron.obj)
-json_equal(icosahedron 0 optimizer regions_above_dmax)
-json_equal(icosahedron ON optimizer refinement_complete)
 
 # ---------------------------------------------------------------- budget (--max-faces)
 write(cube.obj "${cube_v}${cube_f}")
@@ -177,6 +144,7 @@ row(over_budget 1 ERR "out of budget: the mesh has 6 faces, more than --max-face
 row(within_budget 0 OUT "faces              6" cube.obj --max-faces 6)
 row(budget_zero 2 ERR "--max-faces" cube.obj --max-faces 0)
 row(budget_not_a_number 2 ERR "--max-faces" cube.obj --max-faces many)
+# The 1M-face row is flowrep_face_budget_test.cmake (its own ctest, not run under the sanitizers).
 
 # ---------------------------------------------------------------- output that cannot be written
 write(a_file "")
@@ -188,7 +156,4 @@ if(NOT rc EQUAL 3 OR pos EQUAL -1)
   set(failures "${failures}\n[output_not_writable] exit ${rc} (expected 3), stderr:\n${err}")
 endif()
 
-if(failures)
-  message(FATAL_ERROR "bad-input matrix: failures${failures}")
-endif()
-message(STATUS "bad-input matrix: all ${rows} rows passed")
+flowrep_rows_finish("bad-input matrix")

@@ -112,10 +112,21 @@ if(NOT OUT_default STREQUAL "")
   message(FATAL_ERROR "[default] --quiet printed:\n${OUT_default}")
 endif()
 
-# 0: a repaired mesh (a fin: 3 faces on an edge) is written beside network.json
+# 1: a non-manifold mesh (a fin: 3 faces on an edge) is rejected by default, naming the opt-in
 file(WRITE "${WORK_DIR}/fin.obj"
   "v 0 0 0\nv 1 0 0\nv 0.5 1 0\nv 0.5 -1 0\nv 0.5 0 1\nf 1 2 3\nf 2 1 4\nf 1 2 5\n")
-run(0 repaired fin.obj -o fin_out)
+run(1 non_manifold fin.obj -o fin_rejected)
+expect_contains(non_manifold "${ERR_non_manifold}" "flowrep: error: NON_MANIFOLD: fin.obj: non-manifold: the edge")
+expect_contains(non_manifold "${ERR_non_manifold}" "--repair-non-manifold")
+if(EXISTS "${WORK_DIR}/fin_rejected")
+  message(FATAL_ERROR "[non_manifold] no output may be written for a rejected mesh")
+endif()
+# 1: all triangles (the fin is) is the next objection once the cut is allowed
+run(1 fin_no_quads fin.obj -o fin_rejected --repair-non-manifold)
+expect_contains(fin_no_quads "${ERR_fin_no_quads}" "NO_QUADS")
+expect_contains(fin_no_quads "${ERR_fin_no_quads}" "--allow-triangles")
+# 0: with both opt-ins the repaired mesh is written beside network.json
+run(0 repaired fin.obj -o fin_out --repair-non-manifold --allow-triangles)
 expect_contains(repaired "${ERR_repaired}" "non-manifold edges")
 expect_contains(repaired "${ERR_repaired}" "no quads")
 file(READ "${WORK_DIR}/fin_out/network.json" json)
@@ -147,6 +158,9 @@ run(2 quiet_verbose strip.obj --quiet --verbose)
 run(0 help --help)
 expect_contains(help "${OUT_help}" "--dmax")
 expect_contains(help "${OUT_help}" "Exit codes")
+expect_contains(help "${OUT_help}" "--repair-non-manifold")
+expect_contains(help "${OUT_help}" "--allow-triangles")
+expect_contains(help "${OUT_help}" "default 500000")
 run(0 version --version)
 expect_contains(version "${OUT_version}" "flowrep 0.1.0")
 

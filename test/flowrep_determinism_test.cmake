@@ -1,7 +1,7 @@
 # SPDX-License-Identifier: GPL-3.0-or-later
 # Determinism (doc/reliability.md): the same input gives a byte-identical network.json,
-# timings excluded, across runs and, once flowrep has a --threads option, across
-# --threads 1 and 2. Two shapes from data/.
+# timings excluded, across runs and across --threads 1 and 2 (the whole pipeline, stages
+# 0-11). Two shapes from data/.
 # Usage: cmake -DFLOWREP=<flowrep> -DDATA_DIR=<data/> -DWORK_DIR=<scratch> -P flowrep_determinism_test.cmake
 cmake_minimum_required(VERSION 3.19)  # string(JSON)
 if(NOT FLOWREP OR NOT DATA_DIR OR NOT WORK_DIR)
@@ -14,11 +14,11 @@ execute_process(COMMAND "${FLOWREP}" --help OUTPUT_VARIABLE help RESULT_VARIABLE
 if(NOT rc EQUAL 0)
   message(FATAL_ERROR "flowrep --help failed (${rc})")
 endif()
-set(variants "run1;run2")
 string(FIND "${help}" "--threads" has_threads)
-if(NOT has_threads EQUAL -1)
-  list(APPEND variants "threads1;threads2")
+if(has_threads EQUAL -1)
+  message(FATAL_ERROR "flowrep --help lists no --threads option")
 endif()
+set(variants "run1;run2;threads1;threads2")
 
 # network.json of one run with "timings_s" removed (wherever it is at the top level).
 function(run_flowrep mesh variant out_var)
@@ -59,10 +59,14 @@ foreach(mesh oloid1024_quad.obj capped_cylinder.obj)
     endif()
     math(EXPR checked "${checked} + 1")
   endforeach()
-  # The comparison must not be vacuous: the input summary is there.
+  # The comparison must not be vacuous: the input summary and a network are there.
   string(JSON faces ERROR_VARIABLE error GET "${reference}" input faces)
   if(error OR faces LESS 1)
     message(FATAL_ERROR "[${mesh}] network.json has no input face count (${error})")
+  endif()
+  string(JSON regions ERROR_VARIABLE error GET "${reference}" summary regions)
+  if(error OR regions LESS 1)
+    message(FATAL_ERROR "[${mesh}] network.json has no regions (${error})")
   endif()
 endforeach()
 message(STATUS "determinism: ${checked} runs, identical network.json per mesh (variants: ${variants})")
