@@ -1,7 +1,8 @@
 # SPDX-License-Identifier: GPL-3.0-or-later
-# Helpers of the bad-input matrix scripts (flowrep_bad_input_test.cmake,
-# flowrep_face_budget_test.cmake): include() this after FLOWREP and WORK_DIR are set; it
-# empties WORK_DIR. Each script ends with flowrep_rows_finish().
+# Helpers of the scripts that run flowrep (flowrep_bad_input_test.cmake,
+# flowrep_face_budget_test.cmake, flowrep_cli_test.cmake): include() this after FLOWREP and
+# WORK_DIR are set; it checks them and empties WORK_DIR. A script that uses row() ends with
+# flowrep_rows_finish().
 cmake_minimum_required(VERSION 3.19)  # string(JSON)
 if(NOT FLOWREP OR NOT WORK_DIR)
   message(FATAL_ERROR "pass -DFLOWREP=... -DWORK_DIR=...")
