@@ -72,7 +72,7 @@ row(one_million_faces 1 ERR
 string(TIMESTAMP t1 "%s")
 math(EXPR seconds "${t1} - ${t0}")
 message(STATUS "face budget: the 1M-face mesh was refused in ${seconds} s wall "
-               "(limits: ${MAX_SECONDS} s, ${MAX_MEMORY_MB} MB)")
+               "(limits: ${MAX_SECONDS} s CPU, ${MAX_MEMORY_MB} MB address space)")
 if(NOT PRLIMIT AND seconds GREATER MAX_SECONDS)
   set(failures "${failures}\n[one_million_faces] took ${seconds} s to refuse (limit ${MAX_SECONDS} s)")
 endif()
