@@ -2,11 +2,7 @@
 # End-to-end test of the flowrep program (exit codes and network.json).
 # Usage: cmake -DFLOWREP=<path to flowrep> -DWORK_DIR=<scratch dir> -P flowrep_cli_test.cmake
 cmake_minimum_required(VERSION 3.19)  # string(JSON)
-if(NOT FLOWREP OR NOT WORK_DIR)
-  message(FATAL_ERROR "pass -DFLOWREP=... -DWORK_DIR=...")
-endif()
-file(REMOVE_RECURSE "${WORK_DIR}")
-file(MAKE_DIRECTORY "${WORK_DIR}")
+include("${CMAKE_CURRENT_LIST_DIR}/flowrep_rows.cmake")  # checks FLOWREP, WORK_DIR; empties WORK_DIR
 
 # run(<expected exit code> <name> args...): runs flowrep in WORK_DIR, keeps stdout/stderr in
 # OUT_<name> / ERR_<name>.
@@ -136,10 +132,21 @@ if(NOT OUT_default STREQUAL "")
   message(FATAL_ERROR "[default] --quiet printed:\n${OUT_default}")
 endif()
 
-# 0: a repaired mesh (a fin: 3 faces on an edge) is written beside network.json
+# 1: a non-manifold mesh (a fin: 3 faces on an edge) is rejected by default, naming the opt-in
 file(WRITE "${WORK_DIR}/fin.obj"
   "v 0 0 0\nv 1 0 0\nv 0.5 1 0\nv 0.5 -1 0\nv 0.5 0 1\nf 1 2 3\nf 2 1 4\nf 1 2 5\n")
-run(0 repaired fin.obj -o fin_out)
+run(1 non_manifold fin.obj -o fin_rejected)
+expect_contains(non_manifold "${ERR_non_manifold}" "flowrep: error: NON_MANIFOLD: fin.obj: non-manifold: the edge")
+expect_contains(non_manifold "${ERR_non_manifold}" "--repair-non-manifold")
+if(EXISTS "${WORK_DIR}/fin_rejected")
+  message(FATAL_ERROR "[non_manifold] no output may be written for a rejected mesh")
+endif()
+# 1: all triangles (the fin is) is the next objection once the cut is allowed
+run(1 fin_no_quads fin.obj -o fin_rejected --repair-non-manifold)
+expect_contains(fin_no_quads "${ERR_fin_no_quads}" "NO_QUADS")
+expect_contains(fin_no_quads "${ERR_fin_no_quads}" "--allow-triangles")
+# 0: with both opt-ins the repaired mesh is written beside network.json
+run(0 repaired fin.obj -o fin_out --repair-non-manifold --allow-triangles)
 expect_contains(repaired "${ERR_repaired}" "non-manifold edges")
 expect_contains(repaired "${ERR_repaired}" "no quads")
 file(READ "${WORK_DIR}/fin_out/network.json" json)
@@ -171,6 +178,9 @@ run(2 quiet_verbose strip.obj --quiet --verbose)
 run(0 help --help)
 expect_contains(help "${OUT_help}" "--dmax")
 expect_contains(help "${OUT_help}" "Exit codes")
+expect_contains(help "${OUT_help}" "--repair-non-manifold")
+expect_contains(help "${OUT_help}" "--allow-triangles")
+expect_contains(help "${OUT_help}" "default 500000")
 run(0 version --version)
 expect_contains(version "${OUT_version}" "flowrep 0.1.0")
 

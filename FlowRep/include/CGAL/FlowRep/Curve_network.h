@@ -24,6 +24,29 @@
 
 namespace CGAL {
 namespace FlowRep {
+namespace internal {
+
+// The walk of `Curve_network::boundary_loops()` from boundary halfedge `h` to the next one:
+// turn around target(h) from next(h), crossing the edges of halfedges that are not boundary
+// (`is_boundary(n)` false). Each halfedge out of target(h) is visited at most once, so a full
+// turn (back at next(h)) means the boundary is inconsistent with the mesh: that throws
+// std::logic_error naming `what`, instead of walking on with a halfedge off the boundary.
+template <typename Graph, typename IsBoundary>
+typename boost::graph_traits<Graph>::halfedge_descriptor
+next_boundary_halfedge(typename boost::graph_traits<Graph>::halfedge_descriptor h, const Graph& g,
+                       const IsBoundary& is_boundary, const std::string& what)
+{
+  const auto first = next(h, g);
+  auto n = first;
+  while(!is_boundary(n)) {
+    n = next(opposite(n, g), g);
+    if(n == first)
+      throw std::logic_error(what + ": a full turn around a vertex found no boundary halfedge");
+  }
+  return n;
+}
+
+} // namespace internal
 
 /// \ingroup PkgFlowRepRef
 /// The two kinds of network curves (DESIGN §1).
@@ -386,6 +409,12 @@ public:
     (see `is_boundary_halfedge()`), each in the order of the halfedges' face
     orientation; the region lies to the left of every loop. Empty for a region
     without boundary (e.g. a whole closed surface).
+
+    From each boundary halfedge the next one is found by turning around its
+    target inside the region; a full turn around the vertex bounds the search.
+    \throws std::logic_error when a full turn finds no boundary halfedge, or the
+    next boundary halfedge is not one of the region's (the region labels are
+    inconsistent with the mesh: a bug, never seen on a valid network).
   */
   std::vector<std::vector<halfedge_descriptor>> boundary_loops(std::size_t r) const
   {
@@ -397,7 +426,11 @@ public:
     std::sort(hs.begin(), hs.end());
     std::vector<char> used(hs.size(), 0);
     auto slot = [&](halfedge_descriptor h) {
-      return std::size_t(std::lower_bound(hs.begin(), hs.end(), h) - hs.begin());
+      const auto it = std::lower_bound(hs.begin(), hs.end(), h);
+      if(it == hs.end() || *it != h)
+        throw std::logic_error("Curve_network::boundary_loops(): region " + std::to_string(r) +
+                               ": the next boundary halfedge is not on the region's boundary");
+      return std::size_t(it - hs.begin());
     };
     std::vector<std::vector<halfedge_descriptor>> loops;
     for(face_descriptor f : m_regions[r].faces)
@@ -409,12 +442,12 @@ public:
         while(!used[slot(h)]) {
           used[slot(h)] = 1;
           loop.push_back(h);
-          // Next boundary halfedge: turn around target(h) inside the region's fan.
-          halfedge_descriptor n = next(h, m_mesh);
-          std::size_t guard = 0;
-          while(!is_boundary_halfedge(n) && guard++ < hs.size() + 64)
-            n = next(opposite(n, m_mesh), m_mesh);
-          h = n;
+          // Next boundary halfedge: turn around target(h) inside the region's fan, at most
+          // once around (its degree bounds the turn, not the number of boundary halfedges:
+          // a slit ending at a vertex of valence 200 needs up to 199 steps).
+          h = internal::next_boundary_halfedge(
+              h, m_mesh, [this](halfedge_descriptor n) { return is_boundary_halfedge(n); },
+              "Curve_network::boundary_loops(): region " + std::to_string(r));
         }
         loops.push_back(std::move(loop));
       }
