@@ -43,3 +43,43 @@ if(FLOWREP_BUILD_TESTS)   # every generated shape gets a reconstruction error (i
   set_tests_properties(example_evaluate_shapes PROPERTIES LABELS example TIMEOUT 120
     FAIL_REGULAR_EXPRESSION "n/a|error")
 endif()
+
+# Step by step with Curve_network_extractor: prints each stage and checks the invariants
+# between them (issue 11); `--figures DIR` also draws the manual's pipeline figures (doc/).
+flowrep_add_example(step_by_step_example step_by_step_example.cpp)
+if(FLOWREP_BUILD_TESTS)
+  add_test(NAME example_step_by_step COMMAND step_by_step_example ${PROJECT_SOURCE_DIR}/data/vase.obj
+           --figures ${CMAKE_CURRENT_BINARY_DIR})
+  set_tests_properties(example_step_by_step PROPERTIES LABELS example TIMEOUT 120
+    PASS_REGULAR_EXPRESSION "PASS: every stage invariant holds" FAIL_REGULAR_EXPRESSION "FAILED")
+endif()
+
+# A custom NetworkOptimizerTraits model (length-penalising cost): differs from the default, meets d_max.
+flowrep_add_example(custom_traits_example custom_traits_example.cpp)
+if(FLOWREP_BUILD_TESTS)
+  add_test(NAME example_custom_traits COMMAND custom_traits_example ${PROJECT_SOURCE_DIR}/data/vase.obj)
+  set_tests_properties(example_custom_traits PROPERTIES LABELS example TIMEOUT 120
+    PASS_REGULAR_EXPRESSION "PASS: custom traits network differs and meets d_max" FAIL_REGULAR_EXPRESSION "FAILED")
+endif()
+
+# Trim curves only (stage 1), written as OBJ polylines: the sharp rims of the capped
+# cylinder (dihedral creases) and of the beveled one (ridges), two loops each.
+flowrep_add_example(trim_curves_example trim_curves_example.cpp)
+if(FLOWREP_BUILD_TESTS)
+  foreach(shape capped_cylinder beveled_crease)
+    add_test(NAME example_trim_curves_${shape}
+             COMMAND trim_curves_example ${PROJECT_SOURCE_DIR}/data/${shape}.obj --expect 2
+                     -o ${CMAKE_CURRENT_BINARY_DIR}/trims_${shape}.obj)
+    set_tests_properties(example_trim_curves_${shape} PROPERTIES LABELS example TIMEOUT 120
+      PASS_REGULAR_EXPRESSION "PASS: 2 trim curves" FAIL_REGULAR_EXPRESSION "FAILED")
+  endforeach()
+endif()
+
+# Using a computed network: walking curves / junctions / regions, drawing, reconstruction.
+flowrep_add_example(using_network_example using_network_example.cpp)
+if(FLOWREP_BUILD_TESTS)
+  add_test(NAME example_using_network COMMAND using_network_example ${PROJECT_SOURCE_DIR}/data/vase.obj
+           ${CMAKE_CURRENT_BINARY_DIR}/using_network_out)
+  set_tests_properties(example_using_network PROPERTIES LABELS example TIMEOUT 120
+    PASS_REGULAR_EXPRESSION "PASS: network walked, drawn and reconstructed" FAIL_REGULAR_EXPRESSION "FAILED")
+endif()
