@@ -485,6 +485,8 @@ std::vector<Svg_path> parse_paths(const std::string& svg)
     std::string tok;
     while(ds >> tok) {
       const char cmd = tok[0];
+      if(cmd == 'Z')
+        continue; // closes a filled face of the regions group
       double x = std::stod(tok.substr(1)), y;
       ds >> y;
       if(cmd == 'M')
@@ -640,6 +642,55 @@ TEST(NetworkSvg, WellFormedDeterministicAndOnThePage)
   EXPECT_EQ(FR::internal::format_fixed(-0.001, 2), "0.00");
   EXPECT_EQ(FR::internal::format_fixed(-12.345, 2), "-12.35");
   EXPECT_EQ(FR::internal::format_fixed(3.0, 0), "3");
+}
+
+// With fill_regions, the faces seen from the viewpoint are painted in their
+// region's colour (the colours of regions.ply), under the curves; the bottom cap
+// of the cylinder, seen from above, is back-facing and not painted.
+TEST(NetworkSvg, FillRegionsPaintsTheVisibleRegionsInTheirColours)
+{
+  Cylinder_case c;
+  FR::Svg_options o;
+  o.view.azimuth_deg = 30;
+  o.view.elevation_deg = 20;
+  EXPECT_EQ(FR::render_network_svg(*c.net, o).find("<g id=\"regions\""), std::string::npos); // off by default
+  o.fill_regions = true;
+  const std::string svg = FR::render_network_svg(*c.net, o);
+  std::string why;
+  EXPECT_TRUE(well_formed(svg, why)) << why;
+  const std::size_t group = svg.find("<g id=\"regions\"");
+  ASSERT_NE(group, std::string::npos);
+  EXPECT_LT(group, svg.find("<g id=\"silhouette\"")); // under the curves
+  std::set<std::string> fills;
+  const std::size_t group_end = svg.find("</g>", group);
+  for(std::size_t pos = svg.find("fill=\"#", group); pos < group_end; pos = svg.find("fill=\"#", pos + 1))
+    fills.insert(svg.substr(pos + 6, 7));
+  // Expected: the colours of the regions having a face that looks towards the viewer.
+  const auto e = FR::svg_projection(*c.net, o).eye_direction();
+  const std::vector<std::size_t> rids = c.net->region_ids();
+  ASSERT_EQ(rids.size(), 4u); // two caps, two halves of the side
+  std::set<std::string> seen, hidden;
+  for(std::size_t k = 0; k < rids.size(); ++k) {
+    bool front = false;
+    for(auto f : c.net->faces_of_region(rids[k])) {
+      const auto n = c.ctx->face_normal(f);
+      front = front || n.x() * e[0] + n.y() * e[1] + n.z() * e[2] > 0;
+    }
+    (front ? seen : hidden).insert(FR::internal::region_colour_hex(k));
+  }
+  EXPECT_EQ(fills, seen);
+  EXPECT_EQ(hidden.size(), 1u); // the bottom cap
+  // The regions group has at least one closed face outline per painted region.
+  const std::string regions = svg.substr(group, group_end - group);
+  EXPECT_GE(std::count(regions.begin(), regions.end(), 'Z'), std::ptrdiff_t(seen.size()));
+  // The hex colour is the regions.ply colour.
+  for(std::size_t k = 0; k < 5; ++k) {
+    const auto rgb = FR::internal::region_colour(k);
+    const std::string hex = FR::internal::region_colour_hex(k);
+    ASSERT_EQ(hex.size(), 7u);
+    for(int i = 0; i < 3; ++i)
+      EXPECT_EQ(std::stoi(hex.substr(1 + 2 * i, 2), nullptr, 16), int(rgb[i])) << hex;
+  }
 }
 
 TEST(NetworkSvg, ParseView)

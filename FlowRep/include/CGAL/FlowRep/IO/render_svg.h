@@ -19,6 +19,7 @@
 
 #include <CGAL/FlowRep/Curve_network.h>
 #include <CGAL/FlowRep/internal/network_polylines.h>
+#include <CGAL/FlowRep/internal/region_colour.h>
 #include <CGAL/FlowRep/version.h>
 
 #include <CGAL/AABB_traits.h>
@@ -77,6 +78,9 @@ struct Svg_options
   double silhouette_width = 0.8;             ///< Type `double`, default 0.8: silhouette stroke width
   std::string silhouette_color = "#c4c4c4";  ///< Type `std::string`, default `#c4c4c4`: silhouette colour
   std::string background = "#ffffff";       ///< Type `std::string`, default white; empty: transparent
+  /// Type `bool`, default `false`: fill every region (cycle) with its colour, the colour it has
+  /// in `regions.ply` (write_regions_ply()), under the curves.
+  bool fill_regions = false;
   int decimals = 2;                          ///< Type `int`, default 2 (0 to 6): decimals of the coordinates
 };
 
@@ -353,6 +357,63 @@ inline const char* strand_color(std::size_t strand)
   return strand == std::size_t(-1) ? nullptr : palette[strand % 8];
 }
 
+/// "#rrggbb" of the k-th region colour.
+inline std::string region_colour_hex(std::size_t k)
+{
+  static const char* digits = "0123456789abcdef";
+  std::string s = "#";
+  for(unsigned char c : region_colour(k)) {
+    s += digits[c >> 4];
+    s += digits[c & 15];
+  }
+  return s;
+}
+
+/// The `g id="regions"` group: the front-facing faces filled with their region's colour,
+/// painted back to front (painter's algorithm on the face centroids); consecutive faces
+/// of one region share a `path`.
+template <class Network>
+void write_svg_regions(std::ostream& os, const Network& network, const Svg_projection& proj, int dec)
+{
+  const auto& ctx = network.context();
+  const auto& mesh = network.mesh();
+  const auto& e = proj.eye_direction();
+  const std::vector<std::size_t> rids = network.region_ids();
+  struct Face_item
+  {
+    double depth;
+    std::size_t rank;
+    std::vector<std::array<double, 2>> corners;
+  };
+  std::vector<Face_item> items;
+  for(auto f : faces(mesh)) {
+    const auto n = ctx.face_normal(f);
+    const std::size_t r = network.region_of(f);
+    if(CGAL::to_double(n.x()) * e[0] + CGAL::to_double(n.y()) * e[1] + CGAL::to_double(n.z()) * e[2] <= 0 ||
+       !network.has_region(r))
+      continue;
+    Face_item it{0.0, std::size_t(std::lower_bound(rids.begin(), rids.end(), r) - rids.begin()), {}};
+    for(auto v : CGAL::vertices_around_face(halfedge(f, mesh), mesh)) {
+      const auto p = to_array(ctx.point(v));
+      it.depth += p[0] * e[0] + p[1] * e[1] + p[2] * e[2];
+      it.corners.push_back(proj.to_page(p));
+    }
+    it.depth /= double((std::max)(std::size_t(1), it.corners.size()));
+    items.push_back(std::move(it));
+  }
+  std::stable_sort(items.begin(), items.end(), [](const Face_item& a, const Face_item& b) { return a.depth < b.depth; });
+  os << "<g id=\"regions\" stroke-width=\"0.6\" stroke-linejoin=\"round\">\n";
+  for(std::size_t i = 0; i < items.size();) {
+    const std::size_t rank = items[i].rank;
+    std::string d;
+    for(; i < items.size() && items[i].rank == rank; ++i)
+      d += (d.empty() ? "" : " ") + svg_path_data({items[i].corners}, dec) + " Z";
+    const std::string c = region_colour_hex(rank);
+    os << "<path fill=\"" << c << "\" stroke=\"" << c << "\" d=\"" << d << "\"/>\n";
+  }
+  os << "</g>\n";
+}
+
 } // namespace internal
 
 /*!
@@ -374,7 +435,9 @@ Svg_projection svg_projection(const Curve_network<PolygonMesh, VPM, GT>& network
   Draws `network` as an SVG document (a string) following `options`.
 
   Structure (stable, so that tools and tests can read it): a background
-  `rect` (unless `background` is empty), then the groups `g id="silhouette"`
+  `rect` (unless `background` is empty), then, with `fill_regions`, the group
+  `g id="regions"` (`path` elements filled with the region colours, no `id`),
+  then the groups `g id="silhouette"`
   (one `path`; mesh edges between a front- and a back-facing face, and mesh
   boundary edges; visibility-tested like the curves), `g id="flowlines"` and
   `g id="trims"` (trims drawn last, on top), each curve one `path` with
@@ -412,6 +475,8 @@ std::string render_network_svg(const Curve_network<PolygonMesh, VPM, GT>& networ
   if(!options.background.empty())
     os << "<rect x=\"0\" y=\"0\" width=\"" << W << "\" height=\"" << H << "\" fill=\""
        << internal::xml_escape(options.background) << "\"/>\n";
+  if(options.fill_regions)
+    internal::write_svg_regions(os, network, proj, dec);
 
   if(options.silhouette) {
     const auto& e = proj.eye_direction();

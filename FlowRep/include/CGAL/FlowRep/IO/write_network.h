@@ -24,6 +24,7 @@
 #include <CGAL/FlowRep/IO/network_summary_json.h>
 #include <CGAL/FlowRep/version.h>
 #include <CGAL/FlowRep/internal/network_polylines.h>
+#include <CGAL/FlowRep/internal/region_colour.h>
 
 #include <CGAL/boost/graph/iterator.h>
 
@@ -102,30 +103,6 @@ inline void prepare_stream(std::ostream& os)
 {
   os.imbue(std::locale::classic());
   os.precision(17);
-}
-
-/// A deterministic, well-spread colour for the k-th region (golden-ratio hue sequence).
-inline std::array<unsigned char, 3> region_colour(std::size_t k)
-{
-  const double golden = 0.6180339887498949;
-  double hue = std::fmod(0.11 + double(k % 1000003) * golden, 1.0);
-  const double s = (k / 3) % 2 == 0 ? 0.55 : 0.40;
-  const double v = (k / 2) % 2 == 0 ? 0.95 : 0.80;
-  const double h6 = hue * 6.0;
-  const int sector = int(h6) % 6;
-  const double f = h6 - std::floor(h6);
-  const double p = v * (1 - s), q = v * (1 - s * f), t = v * (1 - s * (1 - f));
-  double r = v, g = t, b = p;
-  switch(sector) {
-    case 0: r = v; g = t; b = p; break;
-    case 1: r = q; g = v; b = p; break;
-    case 2: r = p; g = v; b = t; break;
-    case 3: r = p; g = q; b = v; break;
-    case 4: r = t; g = p; b = v; break;
-    default: r = v; g = p; b = q; break;
-  }
-  auto byte = [](double x) { return static_cast<unsigned char>(std::lround(std::clamp(x, 0.0, 1.0) * 255.0)); };
-  return {{byte(r), byte(g), byte(b)}};
 }
 
 } // namespace internal
