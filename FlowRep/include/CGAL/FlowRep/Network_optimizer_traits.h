@@ -14,51 +14,14 @@
 namespace CGAL {
 namespace FlowRep {
 
-/*!
-  \ingroup PkgFlowRepConcepts
-  \cgalConcept
-
-  The concept `NetworkOptimizerTraits` supplies the flowline cost that
-  `Network_optimizer` minimises (the summand of the network energy
-  E_N = Σ_f cost(f), thesis Eq. 4.1), and may veto individual removals.
-
-  The optimizer never hands the traits its internal state. It passes a
-  *flowline measures* object `m` (of the optimizer's type
-  `Network_optimizer::Flowline_measures`) describing one network flowline, or
-  one composite flowline (§7.2.2), in the current network. `m` offers:
-
-  | expression              | value                                                                  |
-  |-------------------------|------------------------------------------------------------------------|
-  | `m.projectivity()`      | p_f, Eq. 5.5 (planarity + d_max/G_m · geodesicity + endiness), degrees   |
-  | `m.dominance()`         | d_f = 360 − D(f), Eq. 5.6, degrees (computed lazily: costs a tentative removal) |
-  | `m.dominance_error()`   | D(f), the largest restricted d_c of the regions removing f creates, degrees |
-  | `m.length()`            | length of the flowline, in mesh units                                   |
-  | `m.number_of_vertices()`| number of vertices of its edge path                                     |
-  | `m.is_closed()`         | `true` for a closed loop                                                |
-  | `m.is_composite()`      | `true` for a composite flowline of several network curves               |
-  | `m.d_max()`             | the descriptiveness threshold d_max, degrees                            |
-
-  Requirements:
-  - `double cost(const FlowlineMeasures& m) const` — the cost of the flowline.
-    The optimizer removes the flowline of *largest* cost first (§7.2.1) and
-    accepts a local swap (§7.2.3) when the cost sum decreases. Any real value
-    is allowed; only its order matters for the simplification.
-  - optional: `bool allow_removal(const FlowlineMeasures& m) const` — return
-    `false` to keep a flowline that the descriptiveness constraint would allow
-    to be removed. When absent, every removal is allowed.
-
-  Only the measures a model actually calls are computed, so a traits class
-  that ignores dominance never pays for the tentative removals it needs.
-
-  \cgalHasModel `CGAL::FlowRep::Descriptive_network_traits` (the default, p_f + d_f)
-  \cgalHasModel `CGAL::FlowRep::Projectivity_only_traits` (p_f, thesis Fig. 9.2b)
-  \cgalHasModel `CGAL::FlowRep::Dominance_only_traits` (d_f, thesis Fig. 9.2c)
-*/
+// The concept NetworkOptimizerTraits (the requirements on a model, the measures it
+// may read) is documented on its own page: doc/Concepts/NetworkOptimizerTraits.h.
 
 /*!
   \ingroup PkgFlowRepRef
   The thesis' network cost: cost(f) = p_f + d_f (Eq. 4.1, 5.5, 5.6).
   The default model of `NetworkOptimizerTraits`.
+  \cgalModels{NetworkOptimizerTraits}
 */
 struct Descriptive_network_traits
 {
@@ -74,6 +37,7 @@ struct Descriptive_network_traits
   \ingroup PkgFlowRepRef
   Ablation model (thesis Fig. 9.2b): cost(f) = p_f only. Networks satisfy the
   same d_c constraint but prefer planar, geodesic, well-connected flowlines.
+  \cgalModels{NetworkOptimizerTraits}
 */
 struct Projectivity_only_traits
 {
@@ -90,6 +54,7 @@ struct Projectivity_only_traits
   Ablation model (thesis Fig. 9.2c): cost(f) = d_f only. Networks satisfy the
   same d_c constraint but keep the flowlines whose removal would hurt the
   description most, whatever their shape.
+  \cgalModels{NetworkOptimizerTraits}
 */
 struct Dominance_only_traits
 {
