@@ -20,6 +20,17 @@ if(FLOWREP_BUILD_TESTS)   # the README one-call example: a network on the bundle
     PASS_REGULAR_EXPRESSION "^[1-9][0-9]* curves, [1-9][0-9]* regions, max d_c [0-9.e+-]+ deg < d_max 20")
 endif()
 
+flowrep_add_example(readme_example readme_example.cpp)
+if(FLOWREP_BUILD_TESTS)   # README's 10-line example: runs on the bundled torus, and README shows this very file
+  add_test(NAME example_readme COMMAND readme_example ${PROJECT_SOURCE_DIR}/data/torus.obj)
+  set_tests_properties(example_readme PROPERTIES LABELS example TIMEOUT 120) # exit code 0: max d_c < d_max
+  add_test(NAME readme_example_in_sync
+           COMMAND ${CMAKE_COMMAND} -DREADME=${PROJECT_SOURCE_DIR}/README.md
+                   -DEXAMPLE=${CMAKE_CURRENT_SOURCE_DIR}/readme_example.cpp
+                   -P ${PROJECT_SOURCE_DIR}/cmake/check_readme_example.cmake)
+  set_tests_properties(readme_example_in_sync PROPERTIES LABELS example)
+endif()
+
 # The command-line program (DESIGN §6): CLI11 for the options, nlohmann/json for network.json.
 find_package(CLI11 REQUIRED)
 find_package(nlohmann_json 3 REQUIRED)
