@@ -16,6 +16,7 @@
 //   stage3_dense.svg      the dense network after the refinement
 //   stage4_simplified.svg the network after the simplification
 //   stage5_final.svg      the final network, regularized (§4.5)
+//   stage6_regions.svg    the final network's regions (cycles), each in its colour
 //
 // Usage: step_by_step_example [MESH] [--figures DIR]    (default MESH: data/vase.obj)
 #include <CGAL/Exact_predicates_inexact_constructions_kernel.h>
@@ -26,6 +27,7 @@
 #include <CGAL/FlowRep/regularize_network.h>
 
 #include <cstdio>
+#include <fstream>
 #include <iostream>
 #include <string>
 #include <vector>
@@ -66,23 +68,35 @@ void print_phase(const FR::Optimizer_phase_statistics& s)
               FR::phase_name(s.phase), s.flowlines, s.trim_curves, s.regions, s.max_region_error, s.seconds);
 }
 
-// Draws `net` into DIR/name when figures are asked for.
-template <class Polylines = std::vector<std::vector<Mesh::Point>>>
-void figure(const std::string& dir, const std::string& name, const Network& net, bool by_strand = false,
-            const Polylines& polylines = Polylines())
+// The look of the manual's figures: 480 x 480, the default 3/4 view.
+FR::Svg_options figure_style(bool by_strand = false, bool regions = false)
 {
-  if(dir.empty())
-    return;
   FR::Svg_options svg;
   svg.width = svg.height = 480;
   svg.color_flowlines_by_strand = by_strand;
+  svg.fill_regions = regions;
+  return svg;
+}
+
+// Draws `net` into DIR/name when figures are asked for, and checks that the
+// drawing shows curves (and the filled regions when asked for).
+template <class Polylines = std::vector<std::vector<Mesh::Point>>>
+void figure(const std::string& dir, const std::string& name, const Network& net,
+            const FR::Svg_options& svg = figure_style(), const Polylines& polylines = Polylines())
+{
+  if(dir.empty())
+    return;
+  const std::string text = FR::render_network_svg(net, svg, polylines);
+  check(net.number_of_curves() == 0 || text.find("<path id=\"") != std::string::npos,
+        name + " draws the network's curves");
+  if(svg.fill_regions)
+    check(text.find("<g id=\"regions\"") != std::string::npos && text.find(" Z\"") != std::string::npos,
+          name + " fills the regions");
   const std::string path = dir + "/" + name;
-  if(!FR::write_network_svg(path, net, svg, polylines)) {
-    std::cerr << "cannot write " << path << '\n';
-    ++failures;
-  }
-  else
-    std::cout << "  figure: " << path << '\n';
+  std::ofstream out(path, std::ios::binary);
+  out << text;
+  out.close();
+  check(bool(out), "wrote " + path);
 }
 
 } // namespace
@@ -149,7 +163,7 @@ int main(int argc, char** argv)
       c.strand = f.strand;
       candidates.add_curve(c);
     }
-    figure(figures, "stage2_flowlines.svg", candidates, true);
+    figure(figures, "stage2_flowlines.svg", candidates, figure_style(true));
   }
 
   // Stage 8: refinement, the dense descriptive network (§7.1).
@@ -194,9 +208,13 @@ int main(int argc, char** argv)
   check(result.max_region_error() < d_max, "final max d_c < d_max");
   check(result.region_errors().size() == result.network().number_of_regions(), "one d_c per final region");
 
-  // Stage 10: the regularized curve geometry, drawn as the last figure.
-  if(!figures.empty())
-    figure(figures, "stage5_final.svg", result.network(), false, FR::regularize_network(result.network()).polylines());
+  // Stage 10: the regularized curve geometry, drawn as the last two figures: the
+  // curves, then the regions (cycles) they bound, each filled with its colour.
+  if(!figures.empty()) {
+    const auto polylines = FR::regularize_network(result.network()).polylines();
+    figure(figures, "stage5_final.svg", result.network(), figure_style(), polylines);
+    figure(figures, "stage6_regions.svg", result.network(), figure_style(false, true), polylines);
+  }
 
   std::cout << (failures == 0 ? "PASS: every stage invariant holds\n" : "FAIL\n");
   return failures == 0 ? 0 : 1;
