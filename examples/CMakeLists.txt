@@ -20,6 +20,17 @@ if(FLOWREP_BUILD_TESTS)   # the README one-call example: a network on the bundle
     PASS_REGULAR_EXPRESSION "^[1-9][0-9]* curves, [1-9][0-9]* regions, max d_c [0-9.e+-]+ deg < d_max 20")
 endif()
 
+flowrep_add_example(readme_example readme_example.cpp)
+if(FLOWREP_BUILD_TESTS)   # README's 10-line example: runs on the bundled torus, and README shows this very file
+  add_test(NAME example_readme COMMAND readme_example ${PROJECT_SOURCE_DIR}/data/torus.obj)
+  set_tests_properties(example_readme PROPERTIES LABELS example TIMEOUT 120) # exit code 0: max d_c < d_max
+  add_test(NAME readme_example_in_sync
+           COMMAND ${CMAKE_COMMAND} -DREADME=${PROJECT_SOURCE_DIR}/README.md
+                   -DEXAMPLE=${CMAKE_CURRENT_SOURCE_DIR}/readme_example.cpp
+                   -P ${PROJECT_SOURCE_DIR}/cmake/check_readme_example.cmake)
+  set_tests_properties(readme_example_in_sync PROPERTIES LABELS example)
+endif()
+
 # The command-line program (DESIGN §6): CLI11 for the options, nlohmann/json for network.json.
 find_package(CLI11 REQUIRED)
 find_package(nlohmann_json 3 REQUIRED)
@@ -54,4 +65,44 @@ if(FLOWREP_BUILD_TESTS)   # JSON rows of all methods, finite errors, VSA at Flow
                    -DWORK_DIR=${CMAKE_CURRENT_BINARY_DIR}/compare_networks_test
                    -P ${PROJECT_SOURCE_DIR}/test/compare_networks_test.cmake)
   set_tests_properties(example_compare_networks PROPERTIES LABELS example TIMEOUT 300)
+endif()
+
+# Step by step with Curve_network_extractor: prints each stage and checks the invariants
+# between them (issue 11); `--figures DIR` also draws the manual's pipeline figures (doc/).
+flowrep_add_example(step_by_step_example step_by_step_example.cpp)
+if(FLOWREP_BUILD_TESTS)
+  add_test(NAME example_step_by_step COMMAND step_by_step_example ${PROJECT_SOURCE_DIR}/data/vase.obj
+           --figures ${CMAKE_CURRENT_BINARY_DIR})
+  set_tests_properties(example_step_by_step PROPERTIES LABELS example TIMEOUT 120
+    PASS_REGULAR_EXPRESSION "PASS: every stage invariant holds" FAIL_REGULAR_EXPRESSION "FAILED")
+endif()
+
+# A custom NetworkOptimizerTraits model (length-penalising cost): differs from the default, meets d_max.
+flowrep_add_example(custom_traits_example custom_traits_example.cpp)
+if(FLOWREP_BUILD_TESTS)
+  add_test(NAME example_custom_traits COMMAND custom_traits_example ${PROJECT_SOURCE_DIR}/data/vase.obj)
+  set_tests_properties(example_custom_traits PROPERTIES LABELS example TIMEOUT 120
+    PASS_REGULAR_EXPRESSION "PASS: custom traits network differs and meets d_max" FAIL_REGULAR_EXPRESSION "FAILED")
+endif()
+
+# Trim curves only (stage 1), written as OBJ polylines: the sharp rims of the capped
+# cylinder (dihedral creases) and of the beveled one (ridges), two loops each.
+flowrep_add_example(trim_curves_example trim_curves_example.cpp)
+if(FLOWREP_BUILD_TESTS)
+  foreach(shape capped_cylinder beveled_crease)
+    add_test(NAME example_trim_curves_${shape}
+             COMMAND trim_curves_example ${PROJECT_SOURCE_DIR}/data/${shape}.obj --expect 2
+                     -o ${CMAKE_CURRENT_BINARY_DIR}/trims_${shape}.obj)
+    set_tests_properties(example_trim_curves_${shape} PROPERTIES LABELS example TIMEOUT 120
+      PASS_REGULAR_EXPRESSION "PASS: 2 trim curves" FAIL_REGULAR_EXPRESSION "FAILED")
+  endforeach()
+endif()
+
+# Using a computed network: walking curves / junctions / regions, drawing, reconstruction.
+flowrep_add_example(using_network_example using_network_example.cpp)
+if(FLOWREP_BUILD_TESTS)
+  add_test(NAME example_using_network COMMAND using_network_example ${PROJECT_SOURCE_DIR}/data/vase.obj
+           ${CMAKE_CURRENT_BINARY_DIR}/using_network_out)
+  set_tests_properties(example_using_network PROPERTIES LABELS example TIMEOUT 120
+    PASS_REGULAR_EXPRESSION "PASS: network walked, drawn and reconstructed" FAIL_REGULAR_EXPRESSION "FAILED")
 endif()
