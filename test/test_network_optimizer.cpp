@@ -95,10 +95,12 @@ std::size_t count_flowlines(const Network& net)
 
 template <class Traits = FR::Descriptive_network_traits>
 FR::Network_optimizer_report optimize_torus(double dmax, Network& net, const std::vector<Test_flowline>& fl,
-                                            std::set<std::vector<std::size_t>>* signature = nullptr)
+                                            std::set<std::vector<std::size_t>>* signature = nullptr,
+                                            bool coarse_to_fine = true)
 {
   FR::Network_optimizer_options op;
   op.d_max = dmax;
+  op.coarse_to_fine_fallback = coarse_to_fine;
   FR::Network_optimizer<Mesh, Traits> opt(net.context(), net, fl, op);
   const auto rep = opt.run(std::vector<No_trim>());
   if(signature)
@@ -139,8 +141,10 @@ TEST(NetworkOptimizer, TorusAtTwentyDegrees)
   const auto fl = torus_flowlines(tp);
   const auto rep = optimize_torus(20.0, net, fl);
 
-  // the dense network: everything (no single loop splits a torus, DESIGN §3.11)
-  EXPECT_EQ(rep.dense_flowlines, fl.size());
+  // no single loop splits a torus (DESIGN §3.11): the coarse-to-fine fallback
+  // adds only part of the crossing loops, yet covers every region
+  EXPECT_LT(rep.dense_flowlines, fl.size());
+  EXPECT_GE(rep.dense_flowlines, 4u);
   EXPECT_TRUE(rep.refinement_complete);
   // every region below d_max, from the network itself
   EXPECT_LT(max_error_from_network(net, fl), 20.0);
@@ -161,8 +165,24 @@ TEST(NetworkOptimizer, TorusAtTwentyDegrees)
   // phases reported in order
   ASSERT_EQ(rep.phases.size(), 6u);
   EXPECT_EQ(rep.phases[1].phase, FR::Optimizer_phase::REFINEMENT);
-  EXPECT_EQ(rep.phases[1].flowlines, fl.size());
+  EXPECT_EQ(rep.phases[1].flowlines, rep.dense_flowlines);
   EXPECT_EQ(rep.phases.back().flowlines, n);
+}
+
+TEST(NetworkOptimizer, TorusWithoutCoarseToFineAddsEveryCrossingLoop)
+{
+  const auto tp = small_torus();
+  const Mesh mesh = FR::shapes::make_torus(tp);
+  const Context ctx(mesh);
+  Network net(ctx);
+  const auto fl = torus_flowlines(tp);
+  const auto rep = optimize_torus(20.0, net, fl, nullptr, false);
+  EXPECT_EQ(rep.dense_flowlines, fl.size()); // DESIGN §3.11, all at once
+  EXPECT_TRUE(rep.refinement_complete);
+  EXPECT_LT(max_error_from_network(net, fl), 20.0);
+  const std::size_t n = count_flowlines(net);
+  EXPECT_LE(n, 16u);
+  EXPECT_LE(2 * n, rep.dense_flowlines);
 }
 
 TEST(NetworkOptimizer, ResolutionControlOnTorus)

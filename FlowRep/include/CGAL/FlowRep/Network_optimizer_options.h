@@ -83,6 +83,14 @@ struct Network_optimizer_options
   /// flowline, so the refinement always terminates; this only bounds the time. Default 64.
   std::size_t max_refinement_rounds = 64;
 
+  /// DESIGN §3.11 fallback (no candidate splits an uncovered region, e.g. a
+  /// whole torus): add the crossing flowlines coarse to fine, in farthest-point
+  /// order per strand (1, 2, 4, … per strand), until every region made from
+  /// the old one is covered, then one finer level; instead of every crossing
+  /// flowline at once (doc/design_decisions.md, "Network optimizer").
+  /// Default `true`; `false` adds them all.
+  bool coarse_to_fine_fallback = true;
+
   /// Run the simplification (§7.2.1, §7.2.2). Default `true`.
   bool simplify = true;
   /// Form composite flowlines before simplifying (§7.2.2). Default `true`.

@@ -69,6 +69,9 @@ public:
   {
     for(face_descriptor f : faces(m_mesh))
       m_faces[ctx.index(f)] = f;
+    m_vertices.resize(ctx.number_of_vertices());
+    for(vertex_descriptor v : vertices(m_mesh))
+      m_vertices[ctx.index(v)] = v;
     // curves already in the network are kept fixed (treated like trims)
     for(std::size_t id : m_net.curve_ids())
       register_existing(id);
@@ -268,8 +271,10 @@ public:
   std::size_t refine_once(const std::vector<std::size_t>& uncovered)
   {
     std::map<std::size_t, std::pair<std::size_t, std::size_t>> additions; // candidate -> section
+    std::vector<Fallback_region> fallback;
     for(std::size_t r : uncovered) {
       set_mask(r, 1);
+      find_sphere_region(r);
       std::vector<std::size_t> cands = candidates_in_mask(r);
       std::vector<std::pair<std::size_t, std::pair<std::size_t, std::size_t>>> splitters, crossers;
       for(std::size_t c : cands) {
@@ -279,6 +284,12 @@ public:
         (s.splits ? splitters : crossers).push_back({c, {s.first, s.last}});
       }
       // DESIGN §3.11: no splitter -> everything that crosses or cuts a handle
+      // (coarse to fine, after the ordinary additions, see add_coarse_to_fine())
+      if(splitters.empty() && !crossers.empty() && m_options.coarse_to_fine_fallback) {
+        fallback.push_back(Fallback_region{m_net.faces_of_region(r), std::move(crossers)});
+        set_mask(r, 0);
+        continue;
+      }
       const auto& chosen = splitters.empty() ? crossers : splitters;
       for(const auto& cs : chosen) {
         auto it = additions.find(cs.first);
@@ -292,33 +303,13 @@ public:
       set_mask(r, 0);
     }
     std::vector<std::size_t> added;
-    for(const auto& a : additions) {
-      const std::size_t c = a.first;
-      m_candidate_tried[c] = 1;
-      const Candidate& cand = m_candidates[c];
-      Network_curve<PolygonMesh> nc;
-      nc.kind = Curve_kind::FLOWLINE;
-      nc.vertices = cand.vertices;
-      nc.closed = cand.closed;
-      nc.strand = cand.strand < 0 ? std::size_t(-1) : std::size_t(cand.strand);
-      Info info;
-      info.candidate = c;
-      info.begin = 0;
-      info.end = cand.vertices.size() - 1;
-      info.keep_first = a.second.first;
-      info.keep_last = a.second.second;
-      added.push_back(add_curve(nc, info));
-    }
-    // §7.1.3: shorten the excess ends; repeat while anything moves (only shrinks)
-    for(int pass = 0; pass < 8; ++pass) {
-      bool moved = false;
-      for(std::size_t w : added)
-        if(m_info[w].alive && !curve(w).closed)
-          moved = shorten_refined(w) || moved;
-      if(!moved)
-        break;
-    }
-    return added.size();
+    for(const auto& a : additions)
+      added.push_back(add_refined(a.first, a.second));
+    shorten_all_refined(added);
+    std::size_t count = added.size();
+    for(const Fallback_region& fr : fallback)
+      count += add_coarse_to_fine(fr);
+    return count;
   }
 
   // ------------------------------------------------------------ simplification
@@ -753,6 +744,11 @@ private:
     std::vector<bool> reversed;
     bool closed = false;
   };
+  struct Fallback_region
+  {
+    std::vector<face_descriptor> faces; // the region's faces when it was found uncovered
+    std::vector<std::pair<std::size_t, std::pair<std::size_t, std::size_t>>> crossers; // candidate, section
+  };
   struct Span
   {
     bool crosses = false; // has a boundary-to-boundary run (or a closed run) in the region
@@ -1035,6 +1031,39 @@ private:
     return std::vector<std::size_t>(cs.begin(), cs.end());
   }
 
+  /// Whether the masked region `r` is a closed sphere: no border, no network
+  /// edge on any of its faces, Euler characteristic V - E + F = 2. A simple
+  /// closed loop inside it then splits it (Jordan curve theorem), so
+  /// span_in_mask() needs no flood fill for it. Sets `m_sphere_region`.
+  void find_sphere_region(std::size_t r)
+  {
+    m_sphere_region = npos;
+    const auto& fs = m_net.faces_of_region(r);
+    if(fs.empty())
+      return;
+    std::size_t halfedges = 0, nverts = 0;
+    for(face_descriptor f : fs)
+      for(halfedge_descriptor h : CGAL::halfedges_around_face(halfedge(f, m_mesh), m_mesh)) {
+        if(is_border(opposite(h, m_mesh), m_mesh) || m_net.is_network_edge(edge(h, m_mesh)) ||
+           !in_mask(face(opposite(h, m_mesh), m_mesh)))
+          return;
+        ++halfedges;
+      }
+    ++m_stamp;
+    if(m_vertex_stamp.size() != m_ctx.number_of_vertices())
+      m_vertex_stamp.assign(m_ctx.number_of_vertices(), 0);
+    for(face_descriptor f : fs)
+      for(halfedge_descriptor h : CGAL::halfedges_around_face(halfedge(f, m_mesh), m_mesh)) {
+        std::size_t& st = m_vertex_stamp[m_ctx.index(target(h, m_mesh))];
+        if(st != m_stamp) {
+          st = m_stamp;
+          ++nverts;
+        }
+      }
+    if(long(nverts) - long(halfedges / 2) + long(fs.size()) == 2)
+      m_sphere_region = r;
+  }
+
   /// Runs of candidate `c` inside the masked region `r` and whether they split it.
   Span span_in_mask(std::size_t c, std::size_t r)
   {
@@ -1064,6 +1093,10 @@ private:
       s.crosses = true;
       s.first = 0;
       s.last = n - 1;
+      if(m_sphere_region == r && is_simple(cd.vertices)) {
+        s.splits = true;
+        return s;
+      }
       for(std::size_t i = 0; i < ne; ++i)
         blocked.push_back(es[i]);
     } else {
@@ -1100,6 +1133,187 @@ private:
     }
     s.splits = splits_region(r, blocked);
     return s;
+  }
+
+  /// Adds candidate `c` whole, its spanning section [first, last] protected (§7.1.3).
+  std::size_t add_refined(std::size_t c, std::pair<std::size_t, std::size_t> section)
+  {
+    m_candidate_tried[c] = 1;
+    const Candidate& cand = m_candidates[c];
+    Network_curve<PolygonMesh> nc;
+    nc.kind = Curve_kind::FLOWLINE;
+    nc.vertices = cand.vertices;
+    nc.closed = cand.closed;
+    nc.strand = cand.strand < 0 ? std::size_t(-1) : std::size_t(cand.strand);
+    Info info;
+    info.candidate = c;
+    info.begin = 0;
+    info.end = cand.vertices.size() - 1;
+    info.keep_first = section.first;
+    info.keep_last = section.second;
+    return add_curve(nc, info);
+  }
+
+  /// §7.1.3: shortens the excess ends of `added`; repeats while anything moves (only shrinks).
+  void shorten_all_refined(const std::vector<std::size_t>& added)
+  {
+    for(int pass = 0; pass < 8; ++pass) {
+      bool moved = false;
+      for(std::size_t w : added)
+        if(m_info[w].alive && !curve(w).closed)
+          moved = shorten_refined(w) || moved;
+      if(!moved)
+        break;
+    }
+  }
+
+  /// `true` if every current region holding a face of `faces` has d_c < d_max.
+  bool faces_covered(const std::vector<face_descriptor>& faces)
+  {
+    std::set<std::size_t> rs;
+    for(face_descriptor f : faces)
+      rs.insert(m_net.region_of(f));
+    rs.erase(Network::null_region);
+    for(std::size_t r : rs)
+      if(!(region_error(r) < m_options.d_max))
+        return false;
+    return true;
+  }
+
+  /// Farthest-point order of the crossers of one strand: each next one is the
+  /// crosser farthest (in edge hops over the mesh) from those before it; ties
+  /// go to the lower candidate index. Returns indices into `cs`.
+  std::vector<std::size_t> farthest_point_order(const std::vector<std::size_t>& cs)
+  {
+    const std::size_t nv = m_ctx.number_of_vertices();
+    const std::size_t inf = std::numeric_limits<std::size_t>::max();
+    if(m_hop.size() != nv)
+      m_hop.assign(nv, inf);
+    // vertex -> crossers through it (CSR)
+    std::vector<std::pair<std::size_t, std::size_t>> vc;
+    for(std::size_t k = 0; k < cs.size(); ++k)
+      for(vertex_descriptor v : m_candidates[cs[k]].vertices)
+        vc.emplace_back(m_ctx.index(v), k);
+    std::sort(vc.begin(), vc.end());
+    std::vector<std::size_t> cand_dist(cs.size(), inf), order;
+    std::vector<char> taken(cs.size(), 0);
+    std::vector<std::size_t> touched, frontier, next_frontier;
+    auto crossers_at = [&](std::size_t vi) {
+      auto lo = std::lower_bound(vc.begin(), vc.end(), std::make_pair(vi, std::size_t(0)));
+      auto hi = lo;
+      while(hi != vc.end() && hi->first == vi)
+        ++hi;
+      return std::make_pair(lo, hi);
+    };
+    std::size_t pick = 0; // lowest candidate index first
+    for(std::size_t k = 1; k < cs.size(); ++k)
+      if(cs[k] < cs[pick])
+        pick = k;
+    while(order.size() < cs.size()) {
+      order.push_back(pick);
+      taken[pick] = 1;
+      // pruned BFS from the picked crosser: hop distances only decrease
+      frontier.clear();
+      for(vertex_descriptor v : m_candidates[cs[pick]].vertices) {
+        const std::size_t vi = m_ctx.index(v);
+        if(m_hop[vi] != 0) {
+          if(m_hop[vi] == inf)
+            touched.push_back(vi);
+          m_hop[vi] = 0;
+          frontier.push_back(vi);
+        }
+      }
+      for(std::size_t d = 0; !frontier.empty(); ++d) {
+        next_frontier.clear();
+        for(std::size_t vi : frontier) {
+          const auto range = crossers_at(vi);
+          for(auto it = range.first; it != range.second; ++it)
+            cand_dist[it->second] = (std::min)(cand_dist[it->second], d);
+          for(halfedge_descriptor h : CGAL::halfedges_around_target(m_vertices[vi], m_mesh)) {
+            const std::size_t u = m_ctx.index(source(h, m_mesh));
+            if(m_hop[u] <= d + 1)
+              continue;
+            if(m_hop[u] == inf)
+              touched.push_back(u);
+            m_hop[u] = d + 1;
+            next_frontier.push_back(u);
+          }
+        }
+        frontier.swap(next_frontier);
+      }
+      std::size_t best = npos;
+      for(std::size_t k = 0; k < cs.size(); ++k)
+        if(!taken[k] && (best == npos || cand_dist[k] > cand_dist[best] ||
+                         (cand_dist[k] == cand_dist[best] && cs[k] < cs[best])))
+          best = k;
+      if(best == npos)
+        break;
+      pick = best;
+    }
+    for(std::size_t vi : touched)
+      m_hop[vi] = inf;
+    return order;
+  }
+
+  /// DESIGN §3.11 fallback, coarse to fine: the crossers of a region no candidate
+  /// splits are added level by level, level k holding the first 2^k of each
+  /// strand in farthest-point order, until every region made from the old one
+  /// is covered; then one more level, so that the simplification still has a
+  /// choice. At the last level every crosser is in, as without this rule.
+  std::size_t add_coarse_to_fine(const Fallback_region& fr)
+  {
+    std::map<int, std::vector<std::size_t>> by_strand; // strand -> indices into fr.crossers
+    for(std::size_t k = 0; k < fr.crossers.size(); ++k)
+      by_strand[m_candidates[fr.crossers[k].first].strand].push_back(k);
+    std::vector<std::pair<std::size_t, std::size_t>> ranked; // (level, crosser index)
+    std::size_t top = 0;
+    for(const auto& kv : by_strand) {
+      std::vector<std::size_t> cs;
+      for(std::size_t k : kv.second)
+        cs.push_back(fr.crossers[k].first);
+      const std::vector<std::size_t> order = farthest_point_order(cs);
+      for(std::size_t rank = 0; rank < order.size(); ++rank) {
+        std::size_t level = 0;
+        while((std::size_t(1) << level) <= rank)
+          ++level;
+        ranked.emplace_back(level, kv.second[order[rank]]);
+        top = (std::max)(top, level);
+      }
+    }
+    std::sort(ranked.begin(), ranked.end());
+    std::size_t count = 0, pos = 0;
+    int extra = -1; // levels still to add once covered
+    for(std::size_t level = 0; level <= top && extra != 0; ++level) {
+      std::vector<std::size_t> added;
+      for(; pos < ranked.size() && ranked[pos].first == level; ++pos) {
+        const auto& cs = fr.crossers[ranked[pos].second];
+        if(m_candidate_tried[cs.first] || m_candidate_curve[cs.first] != npos)
+          continue;
+        added.push_back(add_refined(cs.first, cs.second));
+      }
+      shorten_all_refined(added);
+      count += added.size();
+      if(extra > 0)
+        --extra;
+      else if(extra < 0 && faces_covered(fr.faces))
+        extra = 1;
+    }
+    return count;
+  }
+
+  /// `true` if no vertex repeats in `p`.
+  bool is_simple(const Path& p)
+  {
+    ++m_stamp;
+    if(m_vertex_stamp.size() != m_ctx.number_of_vertices())
+      m_vertex_stamp.assign(m_ctx.number_of_vertices(), 0);
+    for(vertex_descriptor v : p) {
+      std::size_t& st = m_vertex_stamp[m_ctx.index(v)];
+      if(st == m_stamp)
+        return false;
+      st = m_stamp;
+    }
+    return true;
   }
 
   /// Whether blocking `extra` edges disconnects the masked region `r`.
@@ -1290,7 +1504,11 @@ private:
   std::vector<std::size_t> m_face_stamp;
   std::vector<std::size_t> m_edge_stamp;
   std::size_t m_stamp = 0;
+  std::vector<std::size_t> m_vertex_stamp;
+  std::size_t m_sphere_region = npos; // find_sphere_region(): the masked region is a closed sphere
+  std::vector<std::size_t> m_hop; // farthest_point_order() scratch, all max when idle
   std::vector<face_descriptor> m_faces;
+  std::vector<vertex_descriptor> m_vertices;
   std::vector<Chain> m_chains;
   bool m_composites_enabled = false;
   Measures m_measures;

@@ -17,7 +17,6 @@
 #include <cstddef>
 #include <cstdint>
 #include <map>
-#include <unordered_map>
 #include <unordered_set>
 #include <utility>
 #include <vector>
@@ -61,8 +60,11 @@ public:
   Crossing_test(const Context& ctx, const std::vector<vertex_descriptor>& path, bool closed)
       : m_pm(ctx.mesh()), m_path(path), m_closed(closed)
   {
+    // (vertex index, position), sorted: one allocation instead of a hash map of vectors
+    m_pos.reserve(path.size());
     for(std::size_t i = 0; i < path.size(); ++i)
-      m_pos[ctx.index(path[i])].push_back(i);
+      m_pos.emplace_back(ctx.index(path[i]), i);
+    std::sort(m_pos.begin(), m_pos.end());
   }
 
   /*
@@ -73,11 +75,11 @@ public:
   template <class Context>
   bool crosses_at(const Context& ctx, vertex_descriptor v, vertex_descriptor a, vertex_descriptor b) const
   {
-    auto it = m_pos.find(ctx.index(v));
-    if(it == m_pos.end())
-      return false;
+    const std::size_t vi = ctx.index(v);
+    auto it = std::lower_bound(m_pos.begin(), m_pos.end(), std::make_pair(vi, std::size_t(0)));
     const std::size_t n = m_path.size();
-    for(std::size_t i : it->second) {
+    for(; it != m_pos.end() && it->first == vi; ++it) {
+      const std::size_t i = it->second;
       if(!m_closed && (i == 0 || i + 1 == n))
         continue;
       const vertex_descriptor fa = m_path[i == 0 ? n - 1 : i - 1];
@@ -92,7 +94,7 @@ private:
   const PolygonMesh& m_pm;
   std::vector<vertex_descriptor> m_path;
   bool m_closed;
-  std::unordered_map<std::size_t, std::vector<std::size_t>> m_pos;
+  std::vector<std::pair<std::size_t, std::size_t>> m_pos; // (vertex index, position in m_path), sorted
 };
 
 /// Mean of the normals of the faces around `v` that `view` contains (§5.1: "that belong to the region").
