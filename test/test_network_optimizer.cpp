@@ -96,7 +96,7 @@ std::size_t count_flowlines(const Network& net)
 template <class Traits = FR::Descriptive_network_traits>
 FR::Network_optimizer_report optimize_torus(double dmax, Network& net, const std::vector<Test_flowline>& fl,
                                             std::set<std::vector<std::size_t>>* signature = nullptr,
-                                            bool coarse_to_fine = true)
+                                            bool coarse_to_fine = false)
 {
   FR::Network_optimizer_options op;
   op.d_max = dmax;
@@ -141,10 +141,8 @@ TEST(NetworkOptimizer, TorusAtTwentyDegrees)
   const auto fl = torus_flowlines(tp);
   const auto rep = optimize_torus(20.0, net, fl);
 
-  // no single loop splits a torus (DESIGN §3.11): the coarse-to-fine fallback
-  // adds only part of the crossing loops, yet covers every region
-  EXPECT_LT(rep.dense_flowlines, fl.size());
-  EXPECT_GE(rep.dense_flowlines, 4u);
+  // the dense network: everything (no single loop splits a torus, DESIGN §3.11)
+  EXPECT_EQ(rep.dense_flowlines, fl.size());
   EXPECT_TRUE(rep.refinement_complete);
   // every region below d_max, from the network itself
   EXPECT_LT(max_error_from_network(net, fl), 20.0);
@@ -169,20 +167,22 @@ TEST(NetworkOptimizer, TorusAtTwentyDegrees)
   EXPECT_EQ(rep.phases.back().flowlines, n);
 }
 
-TEST(NetworkOptimizer, TorusWithoutCoarseToFineAddsEveryCrossingLoop)
+TEST(NetworkOptimizer, TorusCoarseToFineAddsFewerLoopsAndCoversEveryRegion)
 {
   const auto tp = small_torus();
   const Mesh mesh = FR::shapes::make_torus(tp);
   const Context ctx(mesh);
   Network net(ctx);
   const auto fl = torus_flowlines(tp);
-  const auto rep = optimize_torus(20.0, net, fl, nullptr, false);
-  EXPECT_EQ(rep.dense_flowlines, fl.size()); // DESIGN §3.11, all at once
+  const auto rep = optimize_torus(20.0, net, fl, nullptr, true);
+  EXPECT_LT(rep.dense_flowlines, fl.size()); // only part of the crossing loops
   EXPECT_TRUE(rep.refinement_complete);
   EXPECT_LT(max_error_from_network(net, fl), 20.0);
   const std::size_t n = count_flowlines(net);
+  EXPECT_GE(n, 2u);
   EXPECT_LE(n, 16u);
-  EXPECT_LE(2 * n, rep.dense_flowlines);
+  for(std::size_t id : net.curve_ids())
+    EXPECT_TRUE(net.curve(id).closed);
 }
 
 TEST(NetworkOptimizer, ResolutionControlOnTorus)

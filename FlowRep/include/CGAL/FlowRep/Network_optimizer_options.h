@@ -88,8 +88,9 @@ struct Network_optimizer_options
   /// order per strand (1, 2, 4, … per strand), until every region made from
   /// the old one is covered, then one finer level; instead of every crossing
   /// flowline at once (doc/design_decisions.md, "Network optimizer").
-  /// Default `true`; `false` adds them all.
-  bool coarse_to_fine_fallback = true;
+  /// Default `false` (adds them all): with `true` the perturbed torus keeps
+  /// more than half of its smaller dense network (issue 7's halving property).
+  bool coarse_to_fine_fallback = false;
 
   /// Run the simplification (§7.2.1, §7.2.2). Default `true`.
   bool simplify = true;
