@@ -98,10 +98,12 @@ std::size_t count_flowlines(const Network& net)
 
 template <class Traits = FR::Descriptive_network_traits>
 FR::Network_optimizer_report optimize_torus(double dmax, Network& net, const std::vector<Test_flowline>& fl,
-                                            std::set<std::vector<std::size_t>>* signature = nullptr)
+                                            std::set<std::vector<std::size_t>>* signature = nullptr,
+                                            bool coarse_to_fine = false)
 {
   FR::Network_optimizer_options op;
   op.d_max = dmax;
+  op.coarse_to_fine_fallback = coarse_to_fine;
   FR::Network_optimizer<Mesh, Traits> opt(net.context(), net, fl, op);
   const auto rep = opt.run(std::vector<No_trim>());
   if(signature)
@@ -164,8 +166,26 @@ TEST(NetworkOptimizer, TorusAtTwentyDegrees)
   // phases reported in order
   ASSERT_EQ(rep.phases.size(), 6u);
   EXPECT_EQ(rep.phases[1].phase, FR::Optimizer_phase::REFINEMENT);
-  EXPECT_EQ(rep.phases[1].flowlines, fl.size());
+  EXPECT_EQ(rep.phases[1].flowlines, rep.dense_flowlines);
   EXPECT_EQ(rep.phases.back().flowlines, n);
+}
+
+TEST(NetworkOptimizer, TorusCoarseToFineAddsFewerLoopsAndCoversEveryRegion)
+{
+  const auto tp = small_torus();
+  const Mesh mesh = FR::shapes::make_torus(tp);
+  const Context ctx(mesh);
+  Network net(ctx);
+  const auto fl = torus_flowlines(tp);
+  const auto rep = optimize_torus(20.0, net, fl, nullptr, true);
+  EXPECT_LT(rep.dense_flowlines, fl.size()); // only part of the crossing loops
+  EXPECT_TRUE(rep.refinement_complete);
+  EXPECT_LT(max_error_from_network(net, fl), 20.0);
+  const std::size_t n = count_flowlines(net);
+  EXPECT_GE(n, 2u);
+  EXPECT_LE(n, 16u);
+  for(std::size_t id : net.curve_ids())
+    EXPECT_TRUE(net.curve(id).closed);
 }
 
 TEST(NetworkOptimizer, ResolutionControlOnTorus)
