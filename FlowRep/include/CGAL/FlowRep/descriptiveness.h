@@ -108,6 +108,9 @@ public:
     for(std::size_t i = 0; i < nv; ++i)
       m_offset[i + 1] += m_offset[i];
     m_occ.resize(m_offset[nv]);
+    m_first.assign(1, 0);
+    for(const auto& path : m_paths)
+      m_first.push_back(m_first.back() + path.size());
     std::vector<std::size_t> fill(m_offset.begin(), m_offset.end() - 1);
     for(std::size_t p = 0; p < m_paths.size(); ++p)
       for(std::size_t i = 0; i < m_paths[p].size(); ++i)
@@ -159,6 +162,11 @@ public:
     return Occurrence_range{base + m_offset[vertex_index], base + m_offset[vertex_index + 1]};
   }
 
+  /// Number of (probe, position) pairs over all probes.
+  std::size_t number_of_occurrences() const { return m_first.back(); }
+  /// A number in [0, `number_of_occurrences()`) unique to position `position` of probe `p`.
+  std::size_t occurrence_id(std::size_t p, std::size_t position) const { return m_first[p] + position; }
+
 private:
   std::vector<std::vector<vertex_descriptor>> m_paths;
   std::vector<char> m_closed;
@@ -166,6 +174,7 @@ private:
   std::vector<std::vector<double>> m_arc;
   std::vector<std::size_t> m_offset;
   std::vector<std::pair<std::size_t, std::size_t>> m_occ;
+  std::vector<std::size_t> m_first; // occurrence_id of position 0 of each probe, then the total
 };
 
 namespace internal {

@@ -352,8 +352,9 @@ public:
         erase_curve(w);
       }
     double d = 0;
+    const typename Measures::Removed_flowlines prepared(m_ctx, removed);
     for(std::size_t r : affected_regions(mk))
-      d = (std::max)(d, m_measures.restricted_region_error(r, removed));
+      d = (std::max)(d, m_measures.restricted_region_error(r, prepared));
     rollback();
     return d;
   }

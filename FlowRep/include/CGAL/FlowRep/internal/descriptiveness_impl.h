@@ -16,8 +16,7 @@
 #include <algorithm>
 #include <cstddef>
 #include <cstdint>
-#include <map>
-#include <unordered_set>
+#include <cmath>
 #include <utility>
 #include <vector>
 
@@ -90,6 +89,11 @@ public:
     return false;
   }
 
+  /// The vertices of f, in order.
+  const std::vector<vertex_descriptor>& path() const { return m_path; }
+  /// `true` if f is a closed loop.
+  bool closed() const { return m_closed; }
+
 private:
   const PolygonMesh& m_pm;
   std::vector<vertex_descriptor> m_path;
@@ -151,10 +155,65 @@ double planarity_fallback(const Context& ctx, const View& view, bool area_weight
 }
 
 /*
+  Scratch memory of the engine, reused between calls on one thread so that an
+  evaluation costs time proportional to its region, not to the mesh: per mesh
+  vertex a stamp and an interior slot, per probe occurrence (Flowline_probes
+  numbering) a stamp for "already in a run". A stamp equal to `stamp` is valid
+  for the current call only.
+*/
+template <class Vertex>
+struct Dc_workspace
+{
+  static constexpr std::uint32_t no_slot = std::uint32_t(-1);
+  std::uint32_t stamp = 0;
+  std::vector<std::uint32_t> vertex_stamp, vertex_slot, occurrence_stamp;
+  std::vector<std::pair<std::size_t, Vertex>> interior; // (vertex index, vertex), sorted by index
+  std::vector<Vec3> normal;                             // region-restricted normal per slot, lazily
+  std::vector<char> has_normal, predicted;
+  std::vector<std::pair<std::size_t, double>> errors; // (strand key, Eq. 5.2 error) per prediction
+
+  void begin(std::size_t vertices, std::size_t occurrences)
+  {
+    if(vertex_stamp.size() < vertices) {
+      vertex_stamp.resize(vertices, 0);
+      vertex_slot.resize(vertices, no_slot);
+    }
+    if(occurrence_stamp.size() < occurrences)
+      occurrence_stamp.resize(occurrences, 0);
+    if(++stamp == 0) { // wrapped: forget every old mark
+      std::fill(vertex_stamp.begin(), vertex_stamp.end(), 0);
+      std::fill(occurrence_stamp.begin(), occurrence_stamp.end(), 0);
+      stamp = 1;
+    }
+    interior.clear();
+    errors.clear();
+  }
+
+  std::uint32_t slot(std::size_t vi) const { return vertex_stamp[vi] == stamp ? vertex_slot[vi] : no_slot; }
+};
+
+/// The p-th percentile of the sorted range [first, last) (`percentile()` without the sort).
+template <class It>
+double percentile_of_sorted(It first, It last, double p)
+{
+  const std::size_t n = std::size_t(last - first);
+  const double pos = std::clamp(p, 0.0, 100.0) / 100.0 * double(n - 1);
+  const std::size_t lo = static_cast<std::size_t>(std::floor(pos));
+  const std::size_t hi = (std::min)(lo + 1, n - 1);
+  const double t = pos - double(lo);
+  return first[std::ptrdiff_t(lo)].second * (1 - t) + first[std::ptrdiff_t(hi)].second * t;
+}
+
+/*
   The engine. `Probes` is a `Flowline_probes`; `Options` a
   `Descriptiveness_options`; `restriction` (may be null) limits predictions to
   runs that cross the given flowline (§5.2.2): then no planarity fallback is
   applied (the caller decides from `predictions == 0`).
+
+  A run that crosses f passes through a vertex of f (at one of its positions
+  s-1 .. t+1, DESIGN §3.6), so the restricted variant only walks the runs
+  through or next to the vertices of f; the ordinary one walks every run
+  through the interior. Both give each run the same predictions.
 */
 template <class Network, class Probes, class Options, class Restriction>
 Dc_raw compute_descriptiveness_impl(const Network& net,
@@ -164,133 +223,166 @@ Dc_raw compute_descriptiveness_impl(const Network& net,
                                     const Restriction* restriction)
 {
   using vertex_descriptor = typename Network::vertex_descriptor;
+  using Workspace = Dc_workspace<vertex_descriptor>;
   const auto& ctx = net.context();
   const auto& pm = net.mesh();
   Dc_raw out;
+  static thread_local Workspace ws;
+  ws.begin(ctx.number_of_vertices(), probes.number_of_occurrences());
 
   // 1. The region's vertices, split into boundary (network or mesh border) and interior.
-  std::vector<std::pair<std::size_t, vertex_descriptor>> verts;
   view.for_each_face([&](auto f) {
     for(auto h : CGAL::halfedges_around_face(halfedge(f, pm), pm)) {
       const vertex_descriptor v = target(h, pm);
-      verts.emplace_back(ctx.index(v), v);
+      const std::size_t vi = ctx.index(v);
+      if(ws.vertex_stamp[vi] == ws.stamp)
+        continue;
+      ws.vertex_stamp[vi] = ws.stamp;
+      ws.vertex_slot[vi] = Workspace::no_slot;
+      if(view.on_network(v) || ctx.is_border(v))
+        ++out.boundary_vertices;
+      else
+        ws.interior.emplace_back(vi, v);
     }
   });
-  std::sort(verts.begin(), verts.end(), [](const auto& a, const auto& b) { return a.first < b.first; });
-  verts.erase(std::unique(verts.begin(), verts.end(), [](const auto& a, const auto& b) { return a.first == b.first; }),
-              verts.end());
-  std::vector<std::size_t> interior;           // sorted vertex indices
-  std::vector<vertex_descriptor> interior_desc; // same order
-  for(const auto& iv : verts) {
-    if(view.on_network(iv.second) || ctx.is_border(iv.second))
-      ++out.boundary_vertices;
-    else {
-      interior.push_back(iv.first);
-      interior_desc.push_back(iv.second);
-    }
-  }
-  out.interior_vertices = interior.size();
+  std::sort(ws.interior.begin(), ws.interior.end(),
+            [](const auto& a, const auto& b) { return a.first < b.first; });
+  for(std::size_t i = 0; i < ws.interior.size(); ++i)
+    ws.vertex_slot[ws.interior[i].first] = std::uint32_t(i);
+  out.interior_vertices = ws.interior.size();
   if(out.boundary_vertices == 0) { // DESIGN §3.8: a whole closed surface is uncovered
     out.has_boundary = false;
     out.error_deg = opt.no_boundary_error_deg;
     return out;
   }
-  auto interior_slot = [&](std::size_t vi) -> std::size_t {
-    auto it = std::lower_bound(interior.begin(), interior.end(), vi);
-    return (it != interior.end() && *it == vi) ? std::size_t(it - interior.begin()) : std::size_t(-1);
+  ws.predicted.assign(ws.interior.size(), 0);
+  ws.has_normal.assign(ws.interior.size(), 0);
+  ws.normal.resize(ws.interior.size());
+  auto interior_normal = [&](std::size_t sl) -> const Vec3& {
+    if(!ws.has_normal[sl]) {
+      ws.normal[sl] = region_vertex_normal(ctx, view, ws.interior[sl].second, opt.area_weighted_normals);
+      ws.has_normal[sl] = 1;
+    }
+    return ws.normal[sl];
   };
-  std::vector<char> predicted(interior.size(), 0);
-  std::vector<Vec3> interior_normal(interior.size());
-  for(std::size_t i = 0; i < interior.size(); ++i)
-    interior_normal[i] = region_vertex_normal(ctx, view, interior_desc[i], opt.area_weighted_normals);
 
   // 2. Every maximal run of a probe flowline through interior vertices that goes
   //    from boundary to boundary predicts its vertices' normals (Eq. 5.1, DESIGN §3.7).
-  std::map<std::size_t, std::vector<double>> per_strand;
-  std::unordered_set<std::uint64_t> seen; // (probe, position) already in a run
-  auto key = [](std::size_t p, std::size_t i) { return (std::uint64_t(p) << 32) ^ std::uint64_t(i); };
-
-  for(std::size_t slot = 0; slot < interior.size(); ++slot) {
-    for(const auto& occ : probes.occurrences(interior[slot])) {
-      const std::size_t p = occ.first;
-      if(seen.count(key(p, occ.second)))
-        continue;
-      const auto& path = probes.path(p);
-      const bool closed = probes.closed(p);
-      const long long n = (long long)path.size();
-      auto at = [&](long long k) { return path[std::size_t(((k % n) + n) % n)]; };
-      auto is_int = [&](long long k) { return interior_slot(ctx.index(at(k))) != std::size_t(-1); };
-      long long s = (long long)occ.second, t = s;
-      bool whole_loop = false;
-      while(true) {
-        if(!closed && s == 0)
-          break;
-        if(closed && t - (s - 1) >= n) {
-          whole_loop = true;
-          break;
-        }
-        if(!is_int(s - 1))
-          break;
-        --s;
+  auto walk_run = [&](std::size_t p, std::size_t pos) {
+    if(ws.occurrence_stamp[probes.occurrence_id(p, pos)] == ws.stamp)
+      return; // already in a run
+    const auto& path = probes.path(p);
+    const bool closed = probes.closed(p);
+    const long long n = (long long)path.size();
+    auto wrap = [&](long long k) { return std::size_t(((k % n) + n) % n); };
+    auto at = [&](long long k) { return path[wrap(k)]; };
+    auto is_int = [&](long long k) { return ws.slot(ctx.index(at(k))) != Workspace::no_slot; };
+    long long s = (long long)pos, t = s;
+    bool whole_loop = false;
+    while(true) {
+      if(!closed && s == 0)
+        break;
+      if(closed && t - (s - 1) >= n) {
+        whole_loop = true;
+        break;
       }
-      while(!whole_loop) {
-        if(!closed && t + 1 == n)
-          break;
-        if(closed && (t + 1) - s >= n) {
-          whole_loop = true;
-          break;
-        }
-        if(!is_int(t + 1))
-          break;
-        ++t;
-      }
-      for(long long k = s; k <= t; ++k)
-        seen.insert(key(p, std::size_t(((k % n) + n) % n)));
-      if(whole_loop || (!closed && (s == 0 || t + 1 == n)))
-        continue; // the run does not reach the boundary at both ends
-      const vertex_descriptor b1 = at(s - 1), b2 = at(t + 1);
-      if(restriction != nullptr) {
-        bool crosses = false;
-        for(long long k = s - 1; k <= t + 1 && !crosses; ++k) {
-          if(!closed && (k == 0 || k + 1 == n))
-            continue; // the probe must pass through the crossing vertex
-          crosses = restriction->crosses_at(ctx, at(k), at(k - 1), at(k + 1));
-        }
-        if(!crosses)
-          continue;
-      }
-      ++out.runs;
-      const Vec3 n1 = region_vertex_normal(ctx, view, b1, opt.area_weighted_normals);
-      const Vec3 n2 = region_vertex_normal(ctx, view, b2, opt.area_weighted_normals);
-      const double a0 = probes.arc(p, s - 1), a1 = probes.arc(p, t + 1);
-      std::vector<double>& bucket = per_strand[probes.strand_key(p)];
-      for(long long k = s; k <= t; ++k) {
-        const std::size_t sl = interior_slot(ctx.index(at(k)));
-        const double d1 = probes.arc(p, k) - a0, d2 = a1 - probes.arc(p, k);
-        // Eq. 5.1 with the weights of true linear interpolation (DESIGN §3.7).
-        const Vec3 np = (n1 * d2 + n2 * d1).normalized();
-        const Vec3& nt = interior_normal[sl];
-        const double err = (np.is_null() || nt.is_null()) ? 180.0 : angle_deg(np, nt); // Eq. 5.2
-        bucket.push_back(err);
-        predicted[sl] = 1;
-        ++out.predictions;
-      }
+      if(!is_int(s - 1))
+        break;
+      --s;
     }
+    while(!whole_loop) {
+      if(!closed && t + 1 == n)
+        break;
+      if(closed && (t + 1) - s >= n) {
+        whole_loop = true;
+        break;
+      }
+      if(!is_int(t + 1))
+        break;
+      ++t;
+    }
+    for(long long k = s; k <= t; ++k)
+      ws.occurrence_stamp[probes.occurrence_id(p, wrap(k))] = ws.stamp;
+    if(whole_loop || (!closed && (s == 0 || t + 1 == n)))
+      return; // the run does not reach the boundary at both ends
+    if(closed) { // count positions from the run's first vertex in index order (the full walk's
+      long long first = s; // start), so that arc lengths round alike whatever the seed
+      for(long long k = s + 1; k <= t; ++k) {
+        const std::size_t a = ctx.index(at(k)), b = ctx.index(at(first));
+        if(a < b || (a == b && wrap(k) < wrap(first)))
+          first = k;
+      }
+      const long long shift = first - (long long)wrap(first);
+      s -= shift;
+      t -= shift;
+    }
+    const vertex_descriptor b1 = at(s - 1), b2 = at(t + 1);
+    if(restriction != nullptr) {
+      bool crosses = false;
+      for(long long k = s - 1; k <= t + 1 && !crosses; ++k) {
+        if(!closed && (k == 0 || k + 1 == n))
+          continue; // the probe must pass through the crossing vertex
+        crosses = restriction->crosses_at(ctx, at(k), at(k - 1), at(k + 1));
+      }
+      if(!crosses)
+        return;
+    }
+    ++out.runs;
+    const Vec3 n1 = region_vertex_normal(ctx, view, b1, opt.area_weighted_normals);
+    const Vec3 n2 = region_vertex_normal(ctx, view, b2, opt.area_weighted_normals);
+    const double a0 = probes.arc(p, s - 1), a1 = probes.arc(p, t + 1);
+    const std::size_t strand = probes.strand_key(p);
+    for(long long k = s; k <= t; ++k) {
+      const std::size_t sl = ws.slot(ctx.index(at(k)));
+      const double d1 = probes.arc(p, k) - a0, d2 = a1 - probes.arc(p, k);
+      // Eq. 5.1 with the weights of true linear interpolation (DESIGN §3.7).
+      const Vec3 np = (n1 * d2 + n2 * d1).normalized();
+      const Vec3& nt = interior_normal(sl);
+      const double err = (np.is_null() || nt.is_null()) ? 180.0 : angle_deg(np, nt); // Eq. 5.2
+      ws.errors.emplace_back(strand, err);
+      ws.predicted[sl] = 1;
+      ++out.predictions;
+    }
+  };
+  // (seeding from f pays when f is shorter than the region is large)
+  if(restriction == nullptr || restriction->path().size() >= ws.interior.size()) {
+    for(const auto& iv : ws.interior)
+      for(const auto& occ : probes.occurrences(iv.first))
+        walk_run(occ.first, occ.second);
+  } else {
+    // seeds: the probe positions at a vertex of f and their two neighbours
+    for(const vertex_descriptor u : restriction->path())
+      for(const auto& occ : probes.occurrences(ctx.index(u))) {
+        const std::size_t p = occ.first, i = occ.second, n = probes.path(p).size();
+        const bool closed = probes.closed(p);
+        for(int d = -1; d <= 1; ++d) {
+          if(!closed && ((d < 0 && i == 0) || (d > 0 && i + 1 == n)))
+            continue;
+          const std::size_t k = (i + n + std::size_t(d + 1) - 1) % n; // i + d, wrapped
+          if(ws.slot(ctx.index(probes.path(p)[k])) != Workspace::no_slot)
+            walk_run(p, k);
+        }
+      }
   }
-  for(char c : predicted)
+  for(char c : ws.predicted)
     out.predicted_vertices += c ? 1 : 0;
 
   // 3. 90th percentile per strand, maximum over strands (§5.1).
-  for(auto& kv : per_strand) {
-    const double q = percentile(kv.second, opt.percentile);
-    out.strand_errors.emplace_back(kv.first, q);
+  std::sort(ws.errors.begin(), ws.errors.end());
+  for(auto first = ws.errors.begin(); first != ws.errors.end();) {
+    auto last = first;
+    while(last != ws.errors.end() && last->first == first->first)
+      ++last;
+    const double q = percentile_of_sorted(first, last, opt.percentile);
+    out.strand_errors.emplace_back(first->first, q);
     out.error_deg = (std::max)(out.error_deg, q);
+    first = last;
   }
 
   // 4. Planarity fallback when too many interior vertices got no prediction (§5.1).
-  if(restriction == nullptr && !interior.empty()) {
-    const std::size_t unpredicted = interior.size() - out.predicted_vertices;
-    if(double(unpredicted) / double(interior.size()) > opt.fallback_unpredicted_fraction) {
+  if(restriction == nullptr && !ws.interior.empty()) {
+    const std::size_t unpredicted = ws.interior.size() - out.predicted_vertices;
+    if(double(unpredicted) / double(ws.interior.size()) > opt.fallback_unpredicted_fraction) {
       out.used_fallback = true;
       out.fallback_error_deg = planarity_fallback(ctx, view, opt.area_weighted_normals);
       out.error_deg = out.fallback_error_deg;

@@ -92,30 +92,49 @@ public:
     return d;
   }
 
+  /// The flowlines one dominance test removes (§5.2.2), prepared once for all
+  /// the regions their removal merges: paths, a hash of each, a crossing test each.
+  class Removed_flowlines
+  {
+  public:
+    Removed_flowlines(const Context& ctx, const std::vector<Network_curve<PolygonMesh>>& removed)
+    {
+      for(const Network_curve<PolygonMesh>& f : removed) {
+        std::uint64_t ph = f.closed ? 0x51ed27u : 0x2545f4u;
+        for(vertex_descriptor v : f.vertices)
+          ph = mix(ph ^ std::uint64_t(ctx.index(v)));
+        m_hash.push_back(ph);
+        m_tests.emplace_back(ctx, f.vertices, f.closed);
+      }
+    }
+    bool empty() const { return m_tests.empty(); }
+
+  private:
+    friend class Optimizer_measures;
+    std::vector<std::uint64_t> m_hash;
+    std::vector<Crossing_test<PolygonMesh>> m_tests;
+  };
+
   /// Restricted d_c of region `r` for the removed flowlines `removed` (§5.2.2):
   /// the maximum over them; falls back to the region's d_c when no flowline
   /// crossing them gives a prediction (DESIGN §3.8).
-  double restricted_region_error(std::size_t r, const std::vector<Network_curve<PolygonMesh>>& removed)
+  double restricted_region_error(std::size_t r, const Removed_flowlines& removed)
   {
     ensure_probes();
     // cached by the region's content and the removed paths: a flowline's dominance
     // is re-evaluated after every change next to it, but most of its merged
     // regions are the same as last time
     std::uint64_t key = content_key(r);
-    for(const Network_curve<PolygonMesh>& f : removed) {
-      std::uint64_t ph = f.closed ? 0x51ed27u : 0x2545f4u;
-      for(vertex_descriptor v : f.vertices)
-        ph = mix(ph ^ std::uint64_t(m_ctx.index(v)));
+    for(std::uint64_t ph : removed.m_hash)
       key = mix(key + ph);
-    }
     auto it = m_restricted.find(key);
     if(it != m_restricted.end())
       return it->second;
     double d = 0;
     bool any = false;
-    for(const Network_curve<PolygonMesh>& f : removed) {
-      const Descriptiveness_result res =
-          restricted_cycle_descriptiveness(m_net, r, *m_probes, f, descriptiveness_options());
+    const Region_view<Network> view(m_net, {r});
+    for(const Crossing_test<PolygonMesh>& crossing : removed.m_tests) {
+      const Dc_raw res = compute_descriptiveness_impl(m_net, view, *m_probes, descriptiveness_options(), &crossing);
       if(res.predictions > 0) {
         any = true;
         d = (std::max)(d, res.error_deg);
