@@ -184,6 +184,7 @@ TEST(NetworkOptimizer, TorusCoarseToFineAddsFewerLoopsAndCoversEveryRegion)
   const std::size_t n = count_flowlines(net);
   EXPECT_GE(n, 2u);
   EXPECT_LE(n, 16u);
+  EXPECT_LE(2 * n, rep.dense_flowlines); // the extra levels leave the simplification a choice
   for(std::size_t id : net.curve_ids())
     EXPECT_TRUE(net.curve(id).closed);
 }
@@ -331,6 +332,7 @@ TEST(NetworkOptimizer, CompositesOfSplitParallels)
   Network net(ctx);
   const auto fl = torus_with_split_parallels(tp);
   FR::Network_optimizer_options op;
+  op.coarse_to_fine_fallback = false; // the dense network holds every half
   FR::Network_optimizer<Mesh> opt(ctx, net, fl, op);
   initialize_and_refine(opt);
   const std::vector<std::size_t> halves = open_flowlines(opt);
@@ -589,4 +591,67 @@ TEST(NetworkOptimizer, RefinementCapIsReportedOnlyWhenItStopsTheRefinement)
   EXPECT_FALSE(short_by_one.refinement_complete);
   EXPECT_TRUE(s->hit_cap);
   EXPECT_TRUE(FR::optimizer_report_to_json(short_by_one).at("hit_cap").get<bool>());
+}
+
+// The simplification and the swaps evaluate D(f) of a single flowline by a
+// virtual merge (Region_view, no network edit); it must equal the value from
+// removing the flowline tentatively, and must not touch the network.
+TEST(NetworkOptimizer, VirtualDominanceMatchesTentativeRemoval)
+{
+  const Small_torus torus;
+  const auto fl = torus_flowlines(torus.tp);
+  Network net(torus.ctx);
+  FR::Network_optimizer_options op;
+  op.coarse_to_fine_fallback = false; // every loop: one region per face
+  FR::internal::Optimizer_network_state<Mesh, CGAL::Default, CGAL::Default> st(torus.ctx, net, op);
+  for(const auto& f : fl)
+    st.add_candidate(f.vertices, f.closed, int(f.strand));
+  st.finish_candidates();
+  for(std::vector<std::size_t> u = st.uncovered_regions(); !u.empty() && st.refine_once(u) > 0;
+      u = st.uncovered_regions()) {
+  }
+  ASSERT_EQ(st.number_of_flowlines(), fl.size());
+  auto compare_all = [&](const char* when) {
+    std::size_t positive = 0;
+    for(std::size_t w : st.flowline_ids()) {
+      const std::size_t ops = net.operation_count(), regions = net.number_of_regions();
+      const double virtual_d = st.dominance_error({w});
+      EXPECT_EQ(net.operation_count(), ops) << when;
+      EXPECT_EQ(net.number_of_regions(), regions) << when;
+      EXPECT_NEAR(virtual_d, st.removal_dominance_error({w}), 1e-9) << when << " flowline " << w;
+      positive += virtual_d > 0 ? 1 : 0;
+    }
+    EXPECT_GT(positive, 0u) << when; // not trivially zero
+  };
+  compare_all("dense");
+  // coarser regions: drop every other loop of each strand
+  std::size_t k = 0;
+  for(std::size_t w : st.flowline_ids())
+    if(k++ % 2 == 0)
+      st.try_remove({w}, nullptr);
+  ASSERT_LT(st.number_of_flowlines(), fl.size());
+  compare_all("after removals");
+}
+
+// E_N is computed only for the report (flowrep --verbose): it must not change
+// the network, not even its curve ids.
+TEST(NetworkOptimizer, ComputingTheEnergyDoesNotChangeTheNetwork)
+{
+  const Small_torus torus;
+  const auto fl = torus_flowlines(torus.tp);
+  std::vector<std::vector<std::pair<std::size_t, std::vector<vertex_descriptor>>>> runs;
+  for(bool energy : {false, true}) {
+    Network net(torus.ctx);
+    FR::Network_optimizer_options op;
+    op.compute_energy = energy;
+    FR::Network_optimizer<Mesh> opt(torus.ctx, net, fl, op);
+    const auto rep = opt.run(std::vector<No_trim>());
+    EXPECT_EQ(rep.phases.back().energy > 0, energy);
+    std::vector<std::pair<std::size_t, std::vector<vertex_descriptor>>> curves;
+    for(std::size_t id : net.curve_ids())
+      curves.emplace_back(id, net.curve(id).vertices);
+    runs.push_back(curves);
+  }
+  ASSERT_FALSE(runs[0].empty());
+  EXPECT_EQ(runs[0], runs[1]);
 }

@@ -94,11 +94,16 @@ struct Network_optimizer_options
   /// DESIGN §3.11 fallback (no candidate splits an uncovered region, e.g. a
   /// whole torus): add the crossing flowlines coarse to fine, in farthest-point
   /// order per strand (1, 2, 4, … per strand), until every region made from
-  /// the old one is covered, then one finer level; instead of every crossing
-  /// flowline at once (doc/design_decisions.md, "Network optimizer").
-  /// Default `false` (adds them all): with `true` the perturbed torus keeps
-  /// more than half of its smaller dense network (issue 7's halving property).
-  bool coarse_to_fine_fallback = false;
+  /// the old one is covered, then `coarse_to_fine_extra_levels` finer levels;
+  /// instead of every crossing flowline at once (doc/design_decisions.md,
+  /// "Network optimizer"). Default `true`; `false` adds them all (the dense
+  /// network of a 30K-face torus then has one region per face).
+  bool coarse_to_fine_fallback = true;
+  /// Finer levels the coarse-to-fine fallback adds once every region is
+  /// covered, so that the simplification still has a choice (each level doubles
+  /// the flowlines per strand). Default 2 (with 1 the perturbed torus keeps more
+  /// than half of its dense network).
+  std::size_t coarse_to_fine_extra_levels = 3;
 
   /// Run the simplification (§7.2.1, §7.2.2). Default `true`.
   bool simplify = true;

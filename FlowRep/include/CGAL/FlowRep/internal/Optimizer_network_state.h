@@ -340,8 +340,18 @@ public:
     return true;
   }
 
-  /// D(f) of §5.2.2 for the union of `members`: removes them tentatively.
+  /// D(f) of §5.2.2 for the union of `members`: a single flowline by a virtual
+  /// merge (`single_dominance_error()`), a composite by removing it tentatively.
   double dominance_error(const std::vector<std::size_t>& members)
+  {
+    if(members.size() == 1 && m_info[members[0]].alive)
+      return single_dominance_error(members[0]);
+    return removal_dominance_error(members);
+  }
+
+  /// D(f) of §5.2.2 for the union of `members` by removing them tentatively
+  /// (and rolling back): the reference `single_dominance_error()` must match.
+  double removal_dominance_error(const std::vector<std::size_t>& members)
   {
     begin();
     const std::size_t mk = m_open.back();
@@ -356,6 +366,66 @@ public:
     for(std::size_t r : affected_regions(mk))
       d = (std::max)(d, m_measures.restricted_region_error(r, prepared));
     rollback();
+    return d;
+  }
+
+  /// D(f) of §5.2.2 for flowline `w` without editing the network: the regions
+  /// beside its edges, merged across the edges no other curve uses, each seen
+  /// through a `Region_view`. The same regions, values and cache entries as
+  /// removing `w` and evaluating `affected_regions()`, minus the two floods of
+  /// the removal and its rollback (and the network stays untouched, so that
+  /// evaluating costs never changes region or curve ids).
+  double single_dominance_error(std::size_t w)
+  {
+    const Network_curve<PolygonMesh>& c = curve(w);
+    const std::size_t id = m_info[w].net;
+    std::map<std::size_t, std::size_t> parent; // union-find over the regions beside c
+    auto find = [&](std::size_t r) {
+      while(parent[r] != r)
+        r = parent[r] = parent[parent[r]];
+      return r;
+    };
+    std::vector<std::array<std::size_t, 3>> freed; // (edge index, a region beside it, faces beside it)
+    const std::size_t n = c.vertices.size();
+    for(std::size_t i = 0; i + 1 < n + (c.closed ? 1 : 0); ++i) {
+      const auto hb = halfedge(c.vertices[i], c.vertices[(i + 1) % n], m_mesh);
+      if(!hb.second)
+        continue;
+      const std::size_t a = m_net.region_of(face(hb.first, m_mesh));
+      const std::size_t b = m_net.region_of(face(opposite(hb.first, m_mesh), m_mesh));
+      for(std::size_t r : {a, b})
+        if(r != Network::null_region && !parent.count(r))
+          parent[r] = r;
+      const edge_descriptor e = edge(hb.first, m_mesh);
+      const auto& users = m_net.curves_on_edge(e);
+      if(!std::all_of(users.begin(), users.end(), [id](std::size_t u) { return u == id; }))
+        continue; // still a network edge after the removal
+      freed.push_back({m_ctx.index(e), a != Network::null_region ? a : b,
+                       std::size_t(a != Network::null_region) + std::size_t(b != Network::null_region)});
+      if(a != Network::null_region && b != Network::null_region)
+        parent[find(a)] = find(b);
+    }
+    std::sort(freed.begin(), freed.end());
+    freed.erase(std::unique(freed.begin(), freed.end(),
+                            [](const auto& x, const auto& y) { return x[0] == y[0]; }),
+                freed.end());
+    std::vector<std::size_t> all_freed;
+    for(const auto& fe : freed)
+      all_freed.push_back(fe[0]);
+    std::map<std::size_t, std::vector<std::size_t>> groups; // root -> regions
+    for(const auto& kv : parent)
+      groups[find(kv.first)].push_back(kv.first);
+    const typename Measures::Removed_flowlines prepared(m_ctx, std::vector<Network_curve<PolygonMesh>>{c});
+    double d = 0;
+    for(const auto& g : groups) {
+      std::vector<std::size_t> edges, sides; // freed edges in this group, faces of the group beside each
+      for(const auto& fe : freed)
+        if(fe[1] != Network::null_region && find(fe[1]) == g.first) {
+          edges.push_back(fe[0]);
+          sides.push_back(fe[2]);
+        }
+      d = (std::max)(d, m_measures.merged_restricted_error(g.second, edges, sides, all_freed, prepared));
+    }
     return d;
   }
 
@@ -1336,7 +1406,7 @@ private:
     }
     std::sort(ranked.begin(), ranked.end());
     std::size_t count = 0, pos = 0;
-    int extra = -1; // levels still to add once covered
+    long extra = -1; // levels still to add once covered
     for(std::size_t level = 0; level <= top && extra != 0; ++level) {
       std::vector<std::size_t> added;
       for(; pos < ranked.size() && ranked[pos].first == level; ++pos) {
@@ -1350,7 +1420,7 @@ private:
       if(extra > 0)
         --extra;
       else if(extra < 0 && faces_covered(fr.faces))
-        extra = 1;
+        extra = long(m_options.coarse_to_fine_extra_levels);
     }
     return count;
   }

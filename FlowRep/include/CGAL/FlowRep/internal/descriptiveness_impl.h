@@ -167,10 +167,24 @@ struct Dc_workspace
   static constexpr std::uint32_t no_slot = std::uint32_t(-1);
   std::uint32_t stamp = 0;
   std::vector<std::uint32_t> vertex_stamp, vertex_slot, occurrence_stamp;
-  std::vector<std::pair<std::size_t, Vertex>> interior; // (vertex index, vertex), sorted by index
+  std::vector<std::pair<std::size_t, Vertex>> interior; // (vertex index, vertex), in face order
   std::vector<Vec3> normal;                             // region-restricted normal per slot, lazily
   std::vector<char> has_normal, predicted;
-  std::vector<std::pair<std::size_t, double>> errors; // (strand key, Eq. 5.2 error) per prediction
+  std::vector<std::pair<std::size_t, std::vector<double>>> strands; // (strand key, Eq. 5.2 errors)
+  std::size_t used_strands = 0;
+
+  /// The error list of strand `key` (cleared at `begin()`, capacity kept).
+  std::vector<double>& bucket(std::size_t key)
+  {
+    for(std::size_t i = 0; i < used_strands; ++i)
+      if(strands[i].first == key)
+        return strands[i].second;
+    if(used_strands == strands.size())
+      strands.emplace_back();
+    strands[used_strands].first = key;
+    strands[used_strands].second.clear();
+    return strands[used_strands++].second;
+  }
 
   void begin(std::size_t vertices, std::size_t occurrences)
   {
@@ -186,22 +200,26 @@ struct Dc_workspace
       stamp = 1;
     }
     interior.clear();
-    errors.clear();
+    used_strands = 0;
   }
 
   std::uint32_t slot(std::size_t vi) const { return vertex_stamp[vi] == stamp ? vertex_slot[vi] : no_slot; }
 };
 
-/// The p-th percentile of the sorted range [first, last) (`percentile()` without the sort).
-template <class It>
-double percentile_of_sorted(It first, It last, double p)
+/// `percentile()` of `values` by selection instead of a full sort (same order
+/// statistics, so the same value bit for bit). Reorders `values`.
+inline double percentile_by_selection(std::vector<double>& values, double p)
 {
-  const std::size_t n = std::size_t(last - first);
+  if(values.empty())
+    return 0;
+  const std::size_t n = values.size();
   const double pos = std::clamp(p, 0.0, 100.0) / 100.0 * double(n - 1);
   const std::size_t lo = static_cast<std::size_t>(std::floor(pos));
-  const std::size_t hi = (std::min)(lo + 1, n - 1);
   const double t = pos - double(lo);
-  return first[std::ptrdiff_t(lo)].second * (1 - t) + first[std::ptrdiff_t(hi)].second * t;
+  std::nth_element(values.begin(), values.begin() + std::ptrdiff_t(lo), values.end());
+  const double vlo = values[lo];
+  const double vhi = lo + 1 < n ? *std::min_element(values.begin() + std::ptrdiff_t(lo) + 1, values.end()) : vlo;
+  return vlo * (1 - t) + vhi * t;
 }
 
 /*
@@ -213,7 +231,9 @@ double percentile_of_sorted(It first, It last, double p)
   A run that crosses f passes through a vertex of f (at one of its positions
   s-1 .. t+1, DESIGN §3.6), so the restricted variant only walks the runs
   through or next to the vertices of f; the ordinary one walks every run
-  through the interior. Both give each run the same predictions.
+  through the interior. Runs are found in any order: a closed probe's run is
+  counted from its vertex of smallest index, so each run gives the same
+  predictions, bit for bit, however it was found.
 */
 template <class Network, class Probes, class Options, class Restriction>
 Dc_raw compute_descriptiveness_impl(const Network& net,
@@ -245,8 +265,6 @@ Dc_raw compute_descriptiveness_impl(const Network& net,
         ws.interior.emplace_back(vi, v);
     }
   });
-  std::sort(ws.interior.begin(), ws.interior.end(),
-            [](const auto& a, const auto& b) { return a.first < b.first; });
   for(std::size_t i = 0; i < ws.interior.size(); ++i)
     ws.vertex_slot[ws.interior[i].first] = std::uint32_t(i);
   out.interior_vertices = ws.interior.size();
@@ -331,7 +349,7 @@ Dc_raw compute_descriptiveness_impl(const Network& net,
     const Vec3 n1 = region_vertex_normal(ctx, view, b1, opt.area_weighted_normals);
     const Vec3 n2 = region_vertex_normal(ctx, view, b2, opt.area_weighted_normals);
     const double a0 = probes.arc(p, s - 1), a1 = probes.arc(p, t + 1);
-    const std::size_t strand = probes.strand_key(p);
+    std::vector<double>& errors = ws.bucket(probes.strand_key(p));
     for(long long k = s; k <= t; ++k) {
       const std::size_t sl = ws.slot(ctx.index(at(k)));
       const double d1 = probes.arc(p, k) - a0, d2 = a1 - probes.arc(p, k);
@@ -339,7 +357,7 @@ Dc_raw compute_descriptiveness_impl(const Network& net,
       const Vec3 np = (n1 * d2 + n2 * d1).normalized();
       const Vec3& nt = interior_normal(sl);
       const double err = (np.is_null() || nt.is_null()) ? 180.0 : angle_deg(np, nt); // Eq. 5.2
-      ws.errors.emplace_back(strand, err);
+      errors.push_back(err);
       ws.predicted[sl] = 1;
       ++out.predictions;
     }
@@ -368,15 +386,12 @@ Dc_raw compute_descriptiveness_impl(const Network& net,
     out.predicted_vertices += c ? 1 : 0;
 
   // 3. 90th percentile per strand, maximum over strands (§5.1).
-  std::sort(ws.errors.begin(), ws.errors.end());
-  for(auto first = ws.errors.begin(); first != ws.errors.end();) {
-    auto last = first;
-    while(last != ws.errors.end() && last->first == first->first)
-      ++last;
-    const double q = percentile_of_sorted(first, last, opt.percentile);
-    out.strand_errors.emplace_back(first->first, q);
+  std::sort(ws.strands.begin(), ws.strands.begin() + std::ptrdiff_t(ws.used_strands),
+            [](const auto& a, const auto& b) { return a.first < b.first; });
+  for(std::size_t i = 0; i < ws.used_strands; ++i) {
+    const double q = percentile_by_selection(ws.strands[i].second, opt.percentile);
+    out.strand_errors.emplace_back(ws.strands[i].first, q);
     out.error_deg = (std::max)(out.error_deg, q);
-    first = last;
   }
 
   // 4. Planarity fallback when too many interior vertices got no prediction (§5.1).

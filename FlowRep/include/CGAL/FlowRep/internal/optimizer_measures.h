@@ -72,23 +72,26 @@ public:
     auto it = m_by_stamp.find(sk);
     if(it != m_by_stamp.end())
       return it->second;
-    const std::uint64_t ck = content_key(r);
-    auto jt = m_by_content.find(ck);
-    double d;
-    if(jt != m_by_content.end())
-      d = jt->second;
-    else {
-      const Descriptiveness_result res =
-          compute_cycle_descriptiveness(m_net, r, *m_probes, descriptiveness_options());
-      d = res.error_deg;
-      // A region without interior vertex (a strip one face wide) gets no
-      // prediction at all and would count as perfectly described: judge it by
-      // the planarity fallback of §5.1 instead (doc/design_decisions.md).
-      if(res.has_boundary && res.interior_vertices == 0 && m_options.strip_regions_use_fallback)
-        d = (std::max)(d, planarity_error(r));
-      m_by_content.emplace(ck, d);
-    }
+    const double d = view_error(Region_view<Network>(m_net, {r}), content_key(r));
     m_by_stamp.emplace(sk, d);
+    return d;
+  }
+
+  /// d_c of the region seen through `view` (§5.1), whose `content_key()` is `ck`; cached by content.
+  double view_error(const Region_view<Network>& view, std::uint64_t ck)
+  {
+    auto jt = m_by_content.find(ck);
+    if(jt != m_by_content.end())
+      return jt->second;
+    const Dc_raw res = compute_descriptiveness_impl(m_net, view, *m_probes, descriptiveness_options(),
+                                                    static_cast<const Crossing_test<PolygonMesh>*>(nullptr));
+    double d = res.error_deg;
+    // A region without interior vertex (a strip one face wide) gets no
+    // prediction at all and would count as perfectly described: judge it by
+    // the planarity fallback of §5.1 instead (doc/design_decisions.md).
+    if(res.has_boundary && res.interior_vertices == 0 && m_options.strip_regions_use_fallback)
+      d = (std::max)(d, planarity_error(view));
+    m_by_content.emplace(ck, d);
     return d;
   }
 
@@ -145,21 +148,53 @@ public:
     return out;
   }
 
+  /// `restricted_region_error()` of the region that removing the flowline of
+  /// `removed` (one flowline) would make from `group` (current region ids)
+  /// merged across `freed` (sorted edge indices; `sides` as in
+  /// `merged_content_key()`), evaluated without editing the network
+  /// (a `Region_view`); same value and same cache entry as after the removal.
+  double merged_restricted_error(const std::vector<std::size_t>& group,
+                                 const std::vector<std::size_t>& freed,
+                                 const std::vector<std::size_t>& sides,
+                                 const std::vector<std::size_t>& all_freed,
+                                 const Removed_flowlines& removed)
+  {
+    ensure_probes();
+    const std::uint64_t ck = merged_content_key(group, freed, sides);
+    std::uint64_t key = ck;
+    for(std::uint64_t ph : removed.m_hash)
+      key = mix(key + ph);
+    auto it = m_restricted.find(key);
+    if(it != m_restricted.end())
+      return it->second;
+    const Region_view<Network> view(m_net, group, all_freed);
+    double d = 0;
+    bool any = false;
+    for(const Crossing_test<PolygonMesh>& crossing : removed.m_tests) {
+      const Dc_raw res = compute_descriptiveness_impl(m_net, view, *m_probes, descriptiveness_options(), &crossing);
+      if(res.predictions > 0) {
+        any = true;
+        d = (std::max)(d, res.error_deg);
+      }
+    }
+    const double out = any ? d : view_error(view, ck);
+    m_restricted.emplace(key, out);
+    return out;
+  }
+
   /// §5.1 fallback: the largest angle between a face normal of region `r` and their mean, degrees.
-  double planarity_error(std::size_t r) const
+  double planarity_error(const Region_view<Network>& view) const
   {
     Vec3 mean;
-    const auto& fs = m_net.faces_of_region(r);
-    for(face_descriptor f : fs)
-      mean += Vec3::from(m_ctx.face_normal(f));
+    view.for_each_face([&](face_descriptor f) { mean += Vec3::from(m_ctx.face_normal(f)); });
     if(mean.is_null())
       return 180.0;
     double m = 0;
-    for(face_descriptor f : fs) {
+    view.for_each_face([&](face_descriptor f) {
       const Vec3 n = Vec3::from(m_ctx.face_normal(f));
       if(!n.is_null())
         m = (std::max)(m, angle_deg(n, mean));
-    }
+    });
     return m;
   }
 
@@ -200,18 +235,55 @@ private:
     return x ^ (x >> 31);
   }
 
-  /// Order-independent hash of the region's faces and of the network edges on them.
-  std::uint64_t content_key(std::size_t r) const
+  /// The sums behind `content_key()`: of the faces, of the network edges on
+  /// them (once per face side), and the face count. Additive over regions.
+  struct Content_sums
   {
-    std::uint64_t h = 0, e = 0;
+    std::uint64_t faces = 0, edges = 0, count = 0;
+  };
+
+  static std::uint64_t edge_term(std::size_t edge_index) { return mix(edge_index * 7919u + 13u); }
+  static std::uint64_t finish(const Content_sums& c) { return mix(c.faces ^ mix(c.edges + c.count)); }
+
+  /// `Content_sums` of region `r`, cached by (id, stamp).
+  const Content_sums& content_sums(std::size_t r)
+  {
+    const std::pair<std::size_t, std::size_t> sk(r, m_net.region_stamp(r));
+    auto it = m_sums.find(sk);
+    if(it != m_sums.end())
+      return it->second;
+    Content_sums c;
     const auto& fs = m_net.faces_of_region(r);
     for(face_descriptor f : fs) {
-      h += mix(m_ctx.index(f));
+      c.faces += mix(m_ctx.index(f));
       for(halfedge_descriptor hd : CGAL::halfedges_around_face(halfedge(f, m_ctx.mesh()), m_ctx.mesh()))
         if(m_net.is_network_edge(edge(hd, m_ctx.mesh())))
-          e += mix(m_ctx.index(edge(hd, m_ctx.mesh())) * 7919u + 13u);
+          c.edges += edge_term(m_ctx.index(edge(hd, m_ctx.mesh())));
     }
-    return mix(h ^ mix(e + fs.size()));
+    c.count = fs.size();
+    return m_sums.emplace(sk, c).first->second;
+  }
+
+  /// Order-independent hash of the region's faces and of the network edges on them.
+  std::uint64_t content_key(std::size_t r) { return finish(content_sums(r)); }
+
+  /// `content_key()` of the region that merging `group` across the edges
+  /// `freed` (no longer network edges; `sides[i]` faces of `group` beside
+  /// `freed[i]`) would make: equal to the key of that region once it exists.
+  std::uint64_t merged_content_key(const std::vector<std::size_t>& group,
+                                   const std::vector<std::size_t>& freed,
+                                   const std::vector<std::size_t>& sides)
+  {
+    Content_sums c;
+    for(std::size_t r : group) {
+      const Content_sums& cr = content_sums(r);
+      c.faces += cr.faces;
+      c.edges += cr.edges;
+      c.count += cr.count;
+    }
+    for(std::size_t i = 0; i < freed.size(); ++i)
+      c.edges -= sides[i] * edge_term(freed[i]);
+    return finish(c);
   }
 
   const Context& m_ctx;
@@ -221,6 +293,7 @@ private:
   std::map<std::pair<std::size_t, std::size_t>, double> m_by_stamp;
   std::unordered_map<std::uint64_t, double> m_by_content;
   std::unordered_map<std::uint64_t, double> m_restricted;
+  std::map<std::pair<std::size_t, std::size_t>, Content_sums> m_sums;
 };
 
 } // namespace internal
