@@ -406,26 +406,25 @@ public:
         parent[find(a)] = find(b);
     }
     std::sort(freed.begin(), freed.end());
-    freed.erase(std::unique(freed.begin(), freed.end(),
-                            [](const auto& x, const auto& y) { return x[0] == y[0]; }),
+    freed.erase(std::unique(freed.begin(), freed.end(), [](const auto& x, const auto& y) { return x[0] == y[0]; }),
                 freed.end());
-    std::vector<std::size_t> all_freed;
-    for(const auto& fe : freed)
-      all_freed.push_back(fe[0]);
-    std::map<std::size_t, std::vector<std::size_t>> groups; // root -> regions
+    // per merged region: its old regions, the freed edges inside it and the faces beside each
+    struct Group
+    {
+      std::vector<std::size_t> regions, edges, sides;
+    };
+    std::map<std::size_t, Group> groups; // by union-find root
     for(const auto& kv : parent)
-      groups[find(kv.first)].push_back(kv.first);
+      groups[find(kv.first)].regions.push_back(kv.first);
+    for(const auto& fe : freed) {
+      Group& g = groups[find(fe[1])];
+      g.edges.push_back(fe[0]);
+      g.sides.push_back(fe[2]);
+    }
     const typename Measures::Removed_flowlines prepared(m_ctx, std::vector<Network_curve<PolygonMesh>>{c});
     double d = 0;
-    for(const auto& g : groups) {
-      std::vector<std::size_t> edges, sides; // freed edges in this group, faces of the group beside each
-      for(const auto& fe : freed)
-        if(fe[1] != Network::null_region && find(fe[1]) == g.first) {
-          edges.push_back(fe[0]);
-          sides.push_back(fe[2]);
-        }
-      d = (std::max)(d, m_measures.merged_restricted_error(g.second, edges, sides, all_freed, prepared));
-    }
+    for(const auto& g : groups)
+      d = (std::max)(d, m_measures.merged_restricted_error(g.second.regions, g.second.edges, g.second.sides, prepared));
     return d;
   }
 

@@ -150,13 +150,14 @@ public:
 
   /// `restricted_region_error()` of the region that removing the flowline of
   /// `removed` (one flowline) would make from `group` (current region ids)
-  /// merged across `freed` (sorted edge indices; `sides` as in
-  /// `merged_content_key()`), evaluated without editing the network
-  /// (a `Region_view`); same value and same cache entry as after the removal.
+  /// merged across `freed` (the freed edges on its faces, sorted; `sides` as in
+  /// `merged_content_key()`), evaluated without editing the network (a
+  /// `Region_view`); same value and same cache entry as after the removal.
+  /// (Freed edges of other merged regions need not be excluded: a vertex of
+  /// this region at one of them lies on a kept curve that separates the two.)
   double merged_restricted_error(const std::vector<std::size_t>& group,
                                  const std::vector<std::size_t>& freed,
                                  const std::vector<std::size_t>& sides,
-                                 const std::vector<std::size_t>& all_freed,
                                  const Removed_flowlines& removed)
   {
     ensure_probes();
@@ -167,7 +168,7 @@ public:
     auto it = m_restricted.find(key);
     if(it != m_restricted.end())
       return it->second;
-    const Region_view<Network> view(m_net, group, all_freed);
+    const Region_view<Network> view(m_net, group, freed);
     double d = 0;
     bool any = false;
     for(const Crossing_test<PolygonMesh>& crossing : removed.m_tests) {
