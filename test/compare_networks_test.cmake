@@ -6,11 +6,8 @@
 # Usage: cmake -DCOMPARE=<compare_networks> -DMESH=<mesh file> -DWORK_DIR=<scratch dir>
 #              -P compare_networks_test.cmake
 cmake_minimum_required(VERSION 3.19)  # string(JSON)
-if(NOT COMPARE OR NOT MESH OR NOT WORK_DIR)
-  message(FATAL_ERROR "pass -DCOMPARE=... -DMESH=... -DWORK_DIR=...")
-endif()
-file(REMOVE_RECURSE "${WORK_DIR}")
-file(MAKE_DIRECTORY "${WORK_DIR}")
+include("${CMAKE_CURRENT_LIST_DIR}/flowrep_rows.cmake")
+flowrep_script_arguments(COMPARE MESH WORK_DIR)
 
 # run(<expected exit code> <name> args...): keeps stdout / stderr in OUT_<name> / ERR_<name>.
 function(run expected name)

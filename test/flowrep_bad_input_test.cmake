@@ -6,6 +6,7 @@
 # Usage: cmake -DFLOWREP=<path to flowrep> -DWORK_DIR=<scratch dir> -P flowrep_bad_input_test.cmake
 cmake_minimum_required(VERSION 3.19)
 include("${CMAKE_CURRENT_LIST_DIR}/flowrep_rows.cmake")  # row(), json_equal(), write()
+flowrep_script_arguments(FLOWREP WORK_DIR)
 
 set(quad "v 0 0 0\nv 1 0 0\nv 1 1 0\nv 0 1 0\n")
 set(cube_v "v 0 0 0\nv 1 0 0\nv 1 1 0\nv 0 1 0\nv 0 0 1\nv 1 0 1\nv 1 1 1\nv 0 1 1\n")

@@ -2,7 +2,8 @@
 # End-to-end test of the flowrep program (exit codes and network.json).
 # Usage: cmake -DFLOWREP=<path to flowrep> -DWORK_DIR=<scratch dir> -P flowrep_cli_test.cmake
 cmake_minimum_required(VERSION 3.19)  # string(JSON)
-include("${CMAKE_CURRENT_LIST_DIR}/flowrep_rows.cmake")  # checks FLOWREP, WORK_DIR; empties WORK_DIR
+include("${CMAKE_CURRENT_LIST_DIR}/flowrep_rows.cmake")
+flowrep_script_arguments(FLOWREP WORK_DIR)
 
 # run(<expected exit code> <name> args...): runs flowrep in WORK_DIR, keeps stdout/stderr in
 # OUT_<name> / ERR_<name>.

@@ -4,11 +4,8 @@
 # 0-11). Two shapes from data/.
 # Usage: cmake -DFLOWREP=<flowrep> -DDATA_DIR=<data/> -DWORK_DIR=<scratch> -P flowrep_determinism_test.cmake
 cmake_minimum_required(VERSION 3.19)  # string(JSON)
-if(NOT FLOWREP OR NOT DATA_DIR OR NOT WORK_DIR)
-  message(FATAL_ERROR "pass -DFLOWREP=... -DDATA_DIR=... -DWORK_DIR=...")
-endif()
-file(REMOVE_RECURSE "${WORK_DIR}")
-file(MAKE_DIRECTORY "${WORK_DIR}")
+include("${CMAKE_CURRENT_LIST_DIR}/flowrep_rows.cmake")
+flowrep_script_arguments(FLOWREP DATA_DIR WORK_DIR)
 
 execute_process(COMMAND "${FLOWREP}" --help OUTPUT_VARIABLE help RESULT_VARIABLE rc)
 if(NOT rc EQUAL 0)

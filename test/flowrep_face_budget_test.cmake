@@ -10,6 +10,7 @@
 #              [-DMAX_SECONDS=20] [-DMAX_MEMORY_MB=1024] -P flowrep_face_budget_test.cmake
 cmake_minimum_required(VERSION 3.19)
 include("${CMAKE_CURRENT_LIST_DIR}/flowrep_rows.cmake")  # row()
+flowrep_script_arguments(FLOWREP WORK_DIR)
 if(NOT MAX_SECONDS)
   set(MAX_SECONDS 20)
 endif()

@@ -1,14 +1,28 @@
 # SPDX-License-Identifier: GPL-3.0-or-later
-# Helpers of the scripts that run flowrep (flowrep_bad_input_test.cmake,
-# flowrep_face_budget_test.cmake, flowrep_cli_test.cmake): include() this after FLOWREP and
-# WORK_DIR are set; it checks them and empties WORK_DIR. A script that uses row() ends with
+# Helpers of the cmake -P test scripts: flowrep_script_arguments() for all of them, and row(),
+# json_equal(), write() and flowrep_rows_finish() for the scripts that run flowrep row by row
+# (flowrep_bad_input_test.cmake, flowrep_face_budget_test.cmake, flowrep_cli_test.cmake).
+# include() this, then call flowrep_script_arguments(). A script that uses row() ends with
 # flowrep_rows_finish().
 cmake_minimum_required(VERSION 3.19)  # string(JSON)
-if(NOT FLOWREP OR NOT WORK_DIR)
-  message(FATAL_ERROR "pass -DFLOWREP=... -DWORK_DIR=...")
-endif()
-file(REMOVE_RECURSE "${WORK_DIR}")
-file(MAKE_DIRECTORY "${WORK_DIR}")
+
+# flowrep_script_arguments(<variable>...): fails unless every -D<variable>=... is given (one
+# of them WORK_DIR), then empties WORK_DIR.
+function(flowrep_script_arguments)
+  set(usage "pass")
+  set(missing FALSE)
+  foreach(variable ${ARGN})
+    string(APPEND usage " -D${variable}=...")
+    if(NOT ${variable})
+      set(missing TRUE)
+    endif()
+  endforeach()
+  if(missing)
+    message(FATAL_ERROR "${usage}")
+  endif()
+  file(REMOVE_RECURSE "${WORK_DIR}")
+  file(MAKE_DIRECTORY "${WORK_DIR}")
+endfunction()
 
 set(failures "")
 set(rows 0)
