@@ -570,18 +570,7 @@ public:
       return false;
     }
     erase_curve(w);
-    Network_curve<PolygonMesh> nc;
-    nc.kind = Curve_kind::FLOWLINE;
-    nc.vertices = cd.vertices;
-    nc.closed = cd.closed;
-    nc.strand = cd.strand < 0 ? std::size_t(-1) : std::size_t(cd.strand);
-    Info info;
-    info.candidate = cand;
-    info.begin = 0;
-    info.end = cd.vertices.size() - 1;
-    info.keep_first = lo;
-    info.keep_last = hi;
-    const std::size_t nw = add_curve(nc, info);
+    const std::size_t nw = add_candidate(cand, {lo, hi}); // a swap does not mark `cand` tried
     if(!cd.closed)
       for(int pass = 0; pass < 4 && shorten_refined(nw); ++pass) {
       }
@@ -1188,10 +1177,11 @@ private:
     return s;
   }
 
-  /// Adds candidate `c` whole, its spanning section [first, last] protected (§7.1.3).
-  std::size_t add_refined(std::size_t c, std::pair<std::size_t, std::size_t> section)
+  /// Adds candidate `c` whole as a flowline, its spanning section [first, last]
+  /// protected (§7.1.3); its working id. Shared by refinement and the swap of the
+  /// local optimisation (§7.2.3); does not mark `c` tried.
+  std::size_t add_candidate(std::size_t c, std::pair<std::size_t, std::size_t> section)
   {
-    m_candidate_tried[c] = 1;
     const Candidate& cand = m_candidates[c];
     Network_curve<PolygonMesh> nc;
     nc.kind = Curve_kind::FLOWLINE;
@@ -1205,6 +1195,14 @@ private:
     info.keep_first = section.first;
     info.keep_last = section.second;
     return add_curve(nc, info);
+  }
+
+  /// Adds candidate `c` whole, its spanning section [first, last] protected (§7.1.3),
+  /// and marks it tried.
+  std::size_t add_refined(std::size_t c, std::pair<std::size_t, std::size_t> section)
+  {
+    m_candidate_tried[c] = 1;
+    return add_candidate(c, section);
   }
 
   /// §7.1.3: shortens the excess ends of `added`; repeats while anything moves (only shrinks).
