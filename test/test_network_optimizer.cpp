@@ -135,13 +135,20 @@ struct Longest_first_traits
 
 } // namespace
 
-TEST(NetworkOptimizer, TorusAtTwentyDegrees)
+/// Every test starts from the small torus, its context and its principal-curvature loops
+/// (a fixture: the context refers to the mesh, so it is never copied).
+class NetworkOptimizer : public ::testing::Test
 {
-  const auto tp = small_torus();
+protected:
+  const FR::shapes::Torus_parameters tp = small_torus();
   const Mesh mesh = FR::shapes::make_torus(tp);
-  const Context ctx(mesh);
+  const Context ctx{mesh};
+  const std::vector<Test_flowline> fl = torus_flowlines(tp);
+};
+
+TEST_F(NetworkOptimizer, TorusAtTwentyDegrees)
+{
   Network net(ctx);
-  const auto fl = torus_flowlines(tp);
   const auto rep = optimize_torus(20.0, net, fl);
 
   // the dense network: everything (no single loop splits a torus, DESIGN §3.11)
@@ -170,13 +177,9 @@ TEST(NetworkOptimizer, TorusAtTwentyDegrees)
   EXPECT_EQ(rep.phases.back().flowlines, n);
 }
 
-TEST(NetworkOptimizer, TorusCoarseToFineAddsFewerLoopsAndCoversEveryRegion)
+TEST_F(NetworkOptimizer, TorusCoarseToFineAddsFewerLoopsAndCoversEveryRegion)
 {
-  const auto tp = small_torus();
-  const Mesh mesh = FR::shapes::make_torus(tp);
-  const Context ctx(mesh);
   Network net(ctx);
-  const auto fl = torus_flowlines(tp);
   const auto rep = optimize_torus(20.0, net, fl, nullptr, true);
   EXPECT_LT(rep.dense_flowlines, fl.size()); // only part of the crossing loops
   EXPECT_TRUE(rep.refinement_complete);
@@ -188,12 +191,8 @@ TEST(NetworkOptimizer, TorusCoarseToFineAddsFewerLoopsAndCoversEveryRegion)
     EXPECT_TRUE(net.curve(id).closed);
 }
 
-TEST(NetworkOptimizer, ResolutionControlOnTorus)
+TEST_F(NetworkOptimizer, ResolutionControlOnTorus)
 {
-  const auto tp = small_torus();
-  const Mesh mesh = FR::shapes::make_torus(tp);
-  const Context ctx(mesh);
-  const auto fl = torus_flowlines(tp);
   std::size_t counts[3];
   const double dmax[3] = {10.0, 20.0, 30.0};
   for(int k = 0; k < 3; ++k) {
@@ -219,12 +218,8 @@ TEST(NetworkOptimizer, ResolutionControlOnTorus)
   EXPECT_LE(counts[1], counts[0]);
 }
 
-TEST(NetworkOptimizer, AblationTraitsDifferAndKeepTheConstraint)
+TEST_F(NetworkOptimizer, AblationTraitsDifferAndKeepTheConstraint)
 {
-  const auto tp = small_torus();
-  const Mesh mesh = FR::shapes::make_torus(tp);
-  const Context ctx(mesh);
-  const auto fl = torus_flowlines(tp);
   std::set<std::vector<std::size_t>> a, b, c;
   Network na(ctx), nb(ctx), nc(ctx);
   optimize_torus<FR::Descriptive_network_traits>(20.0, na, fl, &a);
@@ -237,24 +232,17 @@ TEST(NetworkOptimizer, AblationTraitsDifferAndKeepTheConstraint)
   EXPECT_NE(b, c);
 }
 
-TEST(NetworkOptimizer, UserWrittenTraits)
+TEST_F(NetworkOptimizer, UserWrittenTraits)
 {
-  const auto tp = small_torus();
-  const Mesh mesh = FR::shapes::make_torus(tp);
-  const Context ctx(mesh);
   Network net(ctx);
-  const auto fl = torus_flowlines(tp);
   const auto rep = optimize_torus<Longest_first_traits>(20.0, net, fl);
   EXPECT_LT(max_error_from_network(net, fl), 20.0);
   EXPECT_GT(rep.removals, 0u);
   EXPECT_LT(count_flowlines(net), fl.size());
 }
 
-TEST(NetworkOptimizer, NoCandidatesLeavesTheTorusUncoveredAndSaysSo)
+TEST_F(NetworkOptimizer, NoCandidatesLeavesTheTorusUncoveredAndSaysSo)
 {
-  const auto tp = small_torus();
-  const Mesh mesh = FR::shapes::make_torus(tp);
-  const Context ctx(mesh);
   Network net(ctx);
   const std::vector<Test_flowline> none;
   const auto rep = optimize_torus(20.0, net, none);
@@ -291,17 +279,6 @@ std::vector<Test_flowline> torus_with_split_parallels(const FR::shapes::Torus_pa
   return out;
 }
 
-/// The small torus and its context (not copyable: the context refers to the mesh).
-struct Small_torus
-{
-  FR::shapes::Torus_parameters tp = small_torus();
-  Mesh mesh = FR::shapes::make_torus(tp);
-  Context ctx{mesh};
-  Small_torus() = default;
-  Small_torus(const Small_torus&) = delete;
-  Small_torus& operator=(const Small_torus&) = delete;
-};
-
 /// Initialisation without trim curves, then the refinement (the dense network).
 template <class Opt>
 const FR::Network_optimizer_report& initialize_and_refine(Opt& opt)
@@ -323,15 +300,12 @@ std::vector<std::size_t> open_flowlines(const Opt& opt)
 
 } // namespace
 
-TEST(NetworkOptimizer, CompositesOfSplitParallels)
+TEST_F(NetworkOptimizer, CompositesOfSplitParallels)
 {
-  const Small_torus torus;
-  const auto& tp = torus.tp;
-  const Context& ctx = torus.ctx;
   Network net(ctx);
-  const auto fl = torus_with_split_parallels(tp);
+  const auto split = torus_with_split_parallels(tp);
   FR::Network_optimizer_options op;
-  FR::Network_optimizer<Mesh> opt(ctx, net, fl, op);
+  FR::Network_optimizer<Mesh> opt(ctx, net, split, op);
   initialize_and_refine(opt);
   const std::vector<std::size_t> halves = open_flowlines(opt);
   ASSERT_EQ(halves.size(), std::size_t(2 * tp.parallels)); // every half spans the meridian strips
@@ -358,7 +332,7 @@ TEST(NetworkOptimizer, CompositesOfSplitParallels)
   const auto& rep = opt.report();
   EXPECT_EQ(rep.composites, std::size_t(tp.parallels));
   EXPECT_GT(rep.removals, 0u);
-  EXPECT_LT(max_error_from_network(net, torus_flowlines(tp)), op.d_max);
+  EXPECT_LT(max_error_from_network(net, fl), op.d_max);
   // composites were removed whole: no parallel is left as a lone half
   std::map<std::size_t, int> halves_per_parallel;
   for(std::size_t w : open_flowlines(opt))
@@ -410,13 +384,9 @@ bool has_meridian(const Network& net, const FR::shapes::Torus_parameters& tp, in
 
 } // namespace
 
-TEST(NetworkOptimizer, ParallelPairCleanupRemovesOneOfACloseParallelPair)
+TEST_F(NetworkOptimizer, ParallelPairCleanupRemovesOneOfACloseParallelPair)
 {
-  const Small_torus torus;
-  const auto& tp = torus.tp;
-  const Context& ctx = torus.ctx;
   Network net(ctx);
-  const auto fl = torus_flowlines(tp);
   FR::Network_optimizer_options op;
   op.max_queue_pops_per_flowline = 1; // stop the simplification early: close pairs are left
   FR::Network_optimizer<Mesh> opt(ctx, net, fl, op);
@@ -449,17 +419,14 @@ TEST(NetworkOptimizer, ParallelPairCleanupRemovesOneOfACloseParallelPair)
   EXPECT_FALSE(ph->hit_cap);
 }
 
-TEST(NetworkOptimizer, ParallelPairWithAnUnfixableEndIsKept)
+TEST_F(NetworkOptimizer, ParallelPairWithAnUnfixableEndIsKept)
 {
-  const Small_torus torus;
-  const auto& tp = torus.tp;
-  const Context& ctx = torus.ctx;
   // The optimizer's probes are the 8 loops only, so its d_c of the big regions is
   // coarse: d_max 90 keeps them all covered and leaves meridians 3 / 4 the only
   // close pair. Without the stub the clean-up removes one of them; with a fixed
   // (trim-like) stub from meridian 3 to meridian 4 along parallel 9, removing
   // either would leave the stub's end dangling, which no shortening can fix.
-  const auto fl = torus_with_close_pair(tp);
+  const auto close_pair = torus_with_close_pair(tp);
   FR::Network_optimizer_options op;
   op.d_max = 90;
   for(bool with_stub : {false, true}) {
@@ -472,9 +439,9 @@ TEST(NetworkOptimizer, ParallelPairWithAnUnfixableEndIsKept)
                        vertex_descriptor(std::size_t(9 + 4 * tp.parallels))};
       net.add_curve(stub);
     }
-    FR::Network_optimizer<Mesh> opt(ctx, net, fl, op);
+    FR::Network_optimizer<Mesh> opt(ctx, net, close_pair, op);
     initialize_and_refine(opt); // nothing splits a torus: every loop goes in (DESIGN §3.11)
-    ASSERT_EQ(count_flowlines(net), fl.size());
+    ASSERT_EQ(count_flowlines(net), close_pair.size());
     ASSERT_TRUE(opt.report().refinement_complete);
     opt.clean_up_parallel_pairs();
     const auto& rep = opt.report();
@@ -486,12 +453,8 @@ TEST(NetworkOptimizer, ParallelPairWithAnUnfixableEndIsKept)
   }
 }
 
-TEST(NetworkOptimizer, EveryCapIsReportedWhenHit)
+TEST_F(NetworkOptimizer, EveryCapIsReportedWhenHit)
 {
-  const Small_torus torus;
-  const auto& tp = torus.tp;
-  const Context& ctx = torus.ctx;
-  const auto fl = torus_flowlines(tp);
   // The flag of phase p in the report, checked to be the one network.json gets
   // (`optimizer.phases[].hit_cap`, and `optimizer.hit_cap` for any phase).
   auto flag = [](const FR::Network_optimizer_report& r, FR::Optimizer_phase p) {
@@ -560,12 +523,8 @@ TEST(NetworkOptimizer, EveryCapIsReportedWhenHit)
 // The refinement flag means "stopped with regions left uncovered", not "used all
 // its rounds": with exactly the rounds a full refinement needs it stays down, with
 // one round fewer it goes up, and either way the network.json object says the same.
-TEST(NetworkOptimizer, RefinementCapIsReportedOnlyWhenItStopsTheRefinement)
+TEST_F(NetworkOptimizer, RefinementCapIsReportedOnlyWhenItStopsTheRefinement)
 {
-  const Small_torus torus;
-  const auto& tp = torus.tp;
-  const Context& ctx = torus.ctx;
-  const auto fl = torus_flowlines(tp);
   auto refine = [&](std::size_t rounds) {
     Network net(ctx);
     FR::Network_optimizer_options op;
