@@ -82,6 +82,19 @@ protected:
     return r;
   }
 
+  // Reads `content` written as `name` (as read(), into a scratch mesh) and checks that it
+  // is rejected with `status` and a message holding `message`; the result, for more checks.
+  FR::Mesh_read_result rejected(const std::string& name, const std::string& content, Status status,
+                                const std::string& message,
+                                const FR::Mesh_read_options& options = FR::Mesh_read_options()) const
+  {
+    Mesh mesh;
+    const FR::Mesh_read_result r = read(name, content, mesh, options);
+    EXPECT_EQ(r.status, status) << name;
+    EXPECT_THAT(r.message, HasSubstr(message)) << name;
+    return r;
+  }
+
   fs::path m_dir;
 };
 
@@ -277,106 +290,77 @@ TEST_F(IO_test, UnreadableFile)
 
 TEST_F(IO_test, UnknownFormat)
 {
-  Mesh m;
-  FR::Mesh_read_result r = read("mesh.stl", "solid x\nendsolid x\n", m);
-  EXPECT_EQ(r.status, Status::UNKNOWN_FORMAT);
-  EXPECT_THAT(r.message, HasSubstr("unknown format '.stl' (supported: .obj, .off, .ply)"));
-  r = read("mesh", cube_obj(false), m);
-  EXPECT_EQ(r.status, Status::UNKNOWN_FORMAT);
-  EXPECT_THAT(r.message, HasSubstr("no file extension"));
+  rejected("mesh.stl", "solid x\nendsolid x\n", Status::UNKNOWN_FORMAT,
+           "unknown format '.stl' (supported: .obj, .off, .ply)");
+  rejected("mesh", cube_obj(false), Status::UNKNOWN_FORMAT, "no file extension");
 }
 
 TEST_F(IO_test, GarbageContent)
 {
-  Mesh m;
   std::string garbage = "\x7f" "ELF\x02\x01\x01";
   garbage += std::string("\0\0\0\x13\x37 binary junk\n\xff\xfe", 19);
-  FR::Mesh_read_result r = read("garbage.obj", garbage, m);
-  EXPECT_EQ(r.status, Status::PARSE_ERROR);
+  FR::Mesh_read_result r = rejected("garbage.obj", garbage, Status::PARSE_ERROR, "line 1: unknown OBJ statement '?ELF");
   EXPECT_EQ(r.line, 1u);
-  EXPECT_THAT(r.message, HasSubstr("line 1: unknown OBJ statement '?ELF"));
-  r = read("garbage.off", garbage, m);
-  EXPECT_EQ(r.status, Status::PARSE_ERROR);
+  r = rejected("garbage.off", garbage, Status::PARSE_ERROR, "line 1: expected an OFF header");
   EXPECT_EQ(r.line, 1u);
-  EXPECT_THAT(r.message, HasSubstr("line 1: expected an OFF header"));
-  r = read("garbage.ply", garbage, m);
-  EXPECT_EQ(r.status, Status::PARSE_ERROR);
+  r = rejected("garbage.ply", garbage, Status::PARSE_ERROR, "not a valid PLY polygon file");
   EXPECT_EQ(r.line, 0u);
-  EXPECT_THAT(r.message, HasSubstr("not a valid PLY polygon file"));
 }
 
 TEST_F(IO_test, MalformedObjLineHasLineNumber)
 {
-  Mesh m;
-  FR::Mesh_read_result r = read("bad_face.obj", std::string(tetra_like_quads) + "f 1 2 5 4\nf 2 3 x 5\n", m);
-  EXPECT_EQ(r.status, Status::PARSE_ERROR);
+  FR::Mesh_read_result r = rejected("bad_face.obj", std::string(tetra_like_quads) + "f 1 2 5 4\nf 2 3 x 5\n",
+                                    Status::PARSE_ERROR, "bad_face.obj: line 8: face index 'x' is not an integer");
   EXPECT_EQ(r.line, 8u);
-  EXPECT_THAT(r.message, HasSubstr("bad_face.obj: line 8: face index 'x' is not an integer"));
-  r = read("bad_vertex.obj", "v 0 0 0\n# c\nv 1 0\nv 0 1 0\nf 1 2 3\n", m);
-  EXPECT_EQ(r.status, Status::PARSE_ERROR);
+  r = rejected("bad_vertex.obj", "v 0 0 0\n# c\nv 1 0\nv 0 1 0\nf 1 2 3\n", Status::PARSE_ERROR,
+               "line 3: vertex needs 3 coordinates, found 2");
   EXPECT_EQ(r.line, 3u);
-  EXPECT_THAT(r.message, HasSubstr("line 3: vertex needs 3 coordinates, found 2"));
-  r = read("bad_number.obj", "v 0 0 0\nv 1 0 zero\n", m);
-  EXPECT_EQ(r.status, Status::PARSE_ERROR);
-  EXPECT_THAT(r.message, HasSubstr("line 2: vertex coordinate 'zero' is not a number"));
+  rejected("bad_number.obj", "v 0 0 0\nv 1 0 zero\n", Status::PARSE_ERROR,
+           "line 2: vertex coordinate 'zero' is not a number");
 }
 
 TEST_F(IO_test, FaceIndexOutOfRange)
 {
-  Mesh m;
   // CGAL 5.5.1's own OBJ reader accepts this index (one past the end).
-  FR::Mesh_read_result r = read("range.obj", "v 0 0 0\nv 1 0 0\nv 0 1 0\n\nf 1 2 4\n", m);
-  EXPECT_EQ(r.status, Status::PARSE_ERROR);
+  FR::Mesh_read_result r = rejected("range.obj", "v 0 0 0\nv 1 0 0\nv 0 1 0\n\nf 1 2 4\n", Status::PARSE_ERROR,
+                                    "line 5: face index 4 exceeds the vertex count 3");
   EXPECT_EQ(r.line, 5u);
-  EXPECT_THAT(r.message, HasSubstr("line 5: face index 4 exceeds the vertex count 3"));
-  r = read("zero.obj", "v 0 0 0\nv 1 0 0\nv 0 1 0\nf 0 1 2\n", m);
-  EXPECT_EQ(r.status, Status::PARSE_ERROR);
-  EXPECT_THAT(r.message, HasSubstr("line 4: face index 0 (OBJ indices start at 1)"));
-  r = read("range.off", "OFF\n3 1 0\n0 0 0\n1 0 0\n0 1 0\n3 0 1 3\n", m);
-  EXPECT_EQ(r.status, Status::PARSE_ERROR);
+  rejected("zero.obj", "v 0 0 0\nv 1 0 0\nv 0 1 0\nf 0 1 2\n", Status::PARSE_ERROR,
+           "line 4: face index 0 (OBJ indices start at 1)");
+  r = rejected("range.off", "OFF\n3 1 0\n0 0 0\n1 0 0\n0 1 0\n3 0 1 3\n", Status::PARSE_ERROR,
+               "line 6: face index 3 is outside [0, 3)");
   EXPECT_EQ(r.line, 6u);
-  EXPECT_THAT(r.message, HasSubstr("line 6: face index 3 is outside [0, 3)"));
-  r = read("range.ply",
+  rejected("range.ply",
            "ply\nformat ascii 1.0\nelement vertex 3\nproperty double x\nproperty double y\n"
            "property double z\nelement face 1\nproperty list uchar int vertex_indices\nend_header\n"
            "0 0 0\n1 0 0\n0 1 0\n3 0 1 9\n",
-           m);
-  EXPECT_EQ(r.status, Status::PARSE_ERROR);
-  EXPECT_THAT(r.message, HasSubstr("face 0 references vertex 9 but there are only 3 vertices"));
+           Status::PARSE_ERROR, "face 0 references vertex 9 but there are only 3 vertices");
 }
 
 TEST_F(IO_test, TruncatedOff)
 {
-  Mesh m;
-  FR::Mesh_read_result r = read("short.off", "OFF\n3 1 0\n0 0 0\n1 0 0\n", m);
-  EXPECT_EQ(r.status, Status::PARSE_ERROR);
-  EXPECT_THAT(r.message, HasSubstr("line 4: unexpected end of file after 2 of 3 vertices"));
-  r = read("short_face.off", "OFF\n3 1 0\n0 0 0\n1 0 0\n0 1 0\n4 0 1 2\n", m);
-  EXPECT_EQ(r.status, Status::PARSE_ERROR);
+  rejected("short.off", "OFF\n3 1 0\n0 0 0\n1 0 0\n", Status::PARSE_ERROR,
+           "line 4: unexpected end of file after 2 of 3 vertices");
+  FR::Mesh_read_result r = rejected("short_face.off", "OFF\n3 1 0\n0 0 0\n1 0 0\n0 1 0\n4 0 1 2\n", Status::PARSE_ERROR,
+                                    "line 6: face announces 4 vertices but lists 3");
   EXPECT_EQ(r.line, 6u);
-  EXPECT_THAT(r.message, HasSubstr("line 6: face announces 4 vertices but lists 3"));
 }
 
 TEST_F(IO_test, EmptyMesh)
 {
   Mesh m;
-  FR::Mesh_read_result r = read("points.obj", "v 0 0 0\nv 1 0 0\nv 0 1 0\n", m);
-  EXPECT_EQ(r.status, Status::EMPTY_MESH);
-  EXPECT_THAT(r.message, HasSubstr("points.obj: the file has no faces (3 vertices)"));
-  r = read("empty.obj", "", m);
-  EXPECT_EQ(r.status, Status::EMPTY_MESH);
-  EXPECT_THAT(r.message, HasSubstr("the file has no faces (0 vertices)"));
-  r = read("empty.off", "OFF\n0 0 0\n", m);
+  rejected("points.obj", "v 0 0 0\nv 1 0 0\nv 0 1 0\n", Status::EMPTY_MESH,
+           "points.obj: the file has no faces (3 vertices)");
+  rejected("empty.obj", "", Status::EMPTY_MESH, "the file has no faces (0 vertices)");
+  FR::Mesh_read_result r = read("empty.off", "OFF\n0 0 0\n", m);
   EXPECT_EQ(r.status, Status::EMPTY_MESH);
 }
 
 TEST_F(IO_test, NanCoordinate)
 {
-  Mesh m;
-  FR::Mesh_read_result r = read("nan.obj", "v 0 0 0\nv 1 nan 0\nv 0 1 0\nf 1 2 3\n", m);
-  EXPECT_EQ(r.status, Status::NON_FINITE_COORDINATES);
+  FR::Mesh_read_result r = rejected("nan.obj", "v 0 0 0\nv 1 nan 0\nv 0 1 0\nf 1 2 3\n", Status::NON_FINITE_COORDINATES,
+                                    "line 2: vertex 1 has a non-finite coordinate 'nan'");
   EXPECT_EQ(r.line, 2u);
-  EXPECT_THAT(r.message, HasSubstr("line 2: vertex 1 has a non-finite coordinate 'nan'"));
   EXPECT_STREQ(FR::to_string(r.status), "NON_FINITE_COORDINATES");
 
   // Binary PLY: the check runs on the soup CGAL read.
@@ -389,46 +373,36 @@ TEST_F(IO_test, NanCoordinate)
   const std::int32_t ids[3] = {0, 1, 2};
   ply.append(reinterpret_cast<const char*>(&n), 1);
   ply.append(reinterpret_cast<const char*>(ids), sizeof ids);
-  r = read("nan.ply", ply, m);
-  EXPECT_EQ(r.status, Status::NON_FINITE_COORDINATES);
-  EXPECT_THAT(r.message, HasSubstr("nan.ply: vertex 1 has a non-finite coordinate"));
+  rejected("nan.ply", ply, Status::NON_FINITE_COORDINATES, "nan.ply: vertex 1 has a non-finite coordinate");
 }
 
 TEST_F(IO_test, InfCoordinate)
 {
-  Mesh m;
-  FR::Mesh_read_result r = read("inf.off", "OFF\n3 1 0\n0 0 0\n1 0 0\n0 1 -inf\n3 0 1 2\n", m);
-  EXPECT_EQ(r.status, Status::NON_FINITE_COORDINATES);
+  FR::Mesh_read_result r =
+      rejected("inf.off", "OFF\n3 1 0\n0 0 0\n1 0 0\n0 1 -inf\n3 0 1 2\n", Status::NON_FINITE_COORDINATES,
+               "line 5: vertex 2 has a non-finite coordinate '-inf'");
   EXPECT_EQ(r.line, 5u);
-  EXPECT_THAT(r.message, HasSubstr("line 5: vertex 2 has a non-finite coordinate '-inf'"));
-  r = read("overflow.obj", "v 0 0 0\nv 1e999 0 0\nv 0 1 0\nf 1 2 3\n", m);
-  EXPECT_EQ(r.status, Status::NON_FINITE_COORDINATES);
-  EXPECT_THAT(r.message, HasSubstr("line 2: vertex 1 has a non-finite coordinate '1e999'"));
+  rejected("overflow.obj", "v 0 0 0\nv 1e999 0 0\nv 0 1 0\nf 1 2 3\n", Status::NON_FINITE_COORDINATES,
+           "line 2: vertex 1 has a non-finite coordinate '1e999'");
 }
 
 TEST_F(IO_test, DegenerateFaceRepeatedVertex)
 {
-  Mesh m;
-  const FR::Mesh_read_result r = read("repeat.obj", std::string(tetra_like_quads) + "f 1 2 5 4\nf 2 3 3 5\n", m);
-  EXPECT_EQ(r.status, Status::DEGENERATE_FACE);
+  const FR::Mesh_read_result r = rejected("repeat.obj", std::string(tetra_like_quads) + "f 1 2 5 4\nf 2 3 3 5\n",
+                                          Status::DEGENERATE_FACE, "repeat.obj: face 1 (line 8) uses vertex 2 twice");
   EXPECT_EQ(r.line, 8u);
-  EXPECT_THAT(r.message, HasSubstr("repeat.obj: face 1 (line 8) uses vertex 2 twice"));
   EXPECT_STREQ(FR::to_string(r.status), "DEGENERATE_FACE");
 }
 
 TEST_F(IO_test, DegenerateFaceZeroArea)
 {
-  Mesh m;
-  FR::Mesh_read_result r = read("flat.obj", "v 0 0 0\nv 1 1 1\nv 2 2 2\nv 0 1 0\nf 1 2 4\nf 2 3 4\nf 1 2 3\n", m);
-  EXPECT_EQ(r.status, Status::DEGENERATE_FACE);
+  FR::Mesh_read_result r = rejected("flat.obj", "v 0 0 0\nv 1 1 1\nv 2 2 2\nv 0 1 0\nf 1 2 4\nf 2 3 4\nf 1 2 3\n",
+                                    Status::DEGENERATE_FACE, "face 2 (line 7) has zero area");
   EXPECT_EQ(r.line, 7u);
-  EXPECT_THAT(r.message, HasSubstr("face 2 (line 7) has zero area"));
-  r = read("pinched.obj", "v 0 0 0\nv 1 0 0\nv 1 0 0\nv 0 1 0\nf 1 2 3 4\n", m);
-  EXPECT_EQ(r.status, Status::DEGENERATE_FACE);
-  EXPECT_THAT(r.message, HasSubstr("face 0 (line 5) has vertices 1 and 2 at the same position"));
-  r = read("two.obj", "v 0 0 0\nv 1 0 0\nv 0 1 0\nf 1 2 3\nf 1 2\n", m);
-  EXPECT_EQ(r.status, Status::DEGENERATE_FACE);
-  EXPECT_THAT(r.message, HasSubstr("face 1 (line 5) has only 2 vertices"));
+  rejected("pinched.obj", "v 0 0 0\nv 1 0 0\nv 1 0 0\nv 0 1 0\nf 1 2 3 4\n", Status::DEGENERATE_FACE,
+           "face 0 (line 5) has vertices 1 and 2 at the same position");
+  rejected("two.obj", "v 0 0 0\nv 1 0 0\nv 0 1 0\nf 1 2 3\nf 1 2\n", Status::DEGENERATE_FACE,
+           "face 1 (line 5) has only 2 vertices");
 }
 
 // Three triangles on the edge (0, 1): a fin. orient_polygon_soup() (CGAL 5.5.1) marks the
@@ -449,10 +423,10 @@ FR::Mesh_read_options splitting_options()
 TEST_F(IO_test, NonManifoldEdgeIsRejectedByDefault)
 {
   Mesh m;
-  const FR::Mesh_read_result r = read("fin.obj", fin_obj, m);
-  EXPECT_EQ(r.status, Status::NON_MANIFOLD);
-  EXPECT_THAT(r.message, HasSubstr("fin.obj: non-manifold: the edge between vertices 0 and 1 (lines 1 and 2) has 3 "
-                                   "faces; 1 non-manifold edges and 2 non-manifold vertices in all"));
+  const FR::Mesh_read_result r =
+      rejected("fin.obj", fin_obj, Status::NON_MANIFOLD,
+               "fin.obj: non-manifold: the edge between vertices 0 and 1 (lines 1 and 2) has 3 "
+               "faces; 1 non-manifold edges and 2 non-manifold vertices in all");
   EXPECT_EQ(r.line, 1u);
   EXPECT_EQ(r.non_manifold_edges, 1u);
   EXPECT_EQ(r.non_manifold_vertices, 2u);
@@ -506,11 +480,9 @@ const char* bowtie_obj =
 
 TEST_F(IO_test, NonManifoldVertexIsRejectedByDefault)
 {
-  Mesh m;
-  const FR::Mesh_read_result r = read("bowtie.obj", bowtie_obj, m);
-  EXPECT_EQ(r.status, Status::NON_MANIFOLD);
-  EXPECT_THAT(r.message, HasSubstr("bowtie.obj: non-manifold: vertex 0 (line 1) joins 2 separate fans of faces; "
-                                   "0 non-manifold edges and 1 non-manifold vertices in all"));
+  const FR::Mesh_read_result r = rejected("bowtie.obj", bowtie_obj, Status::NON_MANIFOLD,
+                                          "bowtie.obj: non-manifold: vertex 0 (line 1) joins 2 separate fans of faces; "
+                                          "0 non-manifold edges and 1 non-manifold vertices in all");
   EXPECT_EQ(r.line, 1u);
 }
 
@@ -541,10 +513,8 @@ const char* moebius_obj =
 
 TEST_F(IO_test, NonOrientableSurfaceIsRejectedByDefault)
 {
-  Mesh m;
-  const FR::Mesh_read_result r = read("moebius.obj", moebius_obj, m);
-  EXPECT_EQ(r.status, Status::NON_ORIENTABLE);
-  EXPECT_THAT(r.message, HasSubstr("moebius.obj: non-orientable: the faces cannot be oriented consistently"));
+  const FR::Mesh_read_result r = rejected("moebius.obj", moebius_obj, Status::NON_ORIENTABLE,
+                                          "moebius.obj: non-orientable: the faces cannot be oriented consistently");
   EXPECT_THAT(r.message, HasSubstr("(1 conflicting edges)"));
   EXPECT_THAT(r.message, ::testing::MatchesRegex(".*conflicts at the edge between vertices [0-9]+ and [0-9]+ "
                                                  "\\(lines [0-9]+ and [0-9]+\\).*"));
@@ -590,22 +560,20 @@ TEST_F(IO_test, InconsistentOrientationIsRepaired)
 
 TEST_F(IO_test, InconsistentOrientationRejectedWithoutRepair)
 {
-  Mesh m;
   FR::Mesh_read_options o;
   o.repair = false;
-  const FR::Mesh_read_result r = read("flipped_cube.obj", cube_obj(true), m, o);
-  EXPECT_EQ(r.status, Status::NON_MANIFOLD);
-  EXPECT_THAT(r.message, HasSubstr("consistently oriented polygon mesh, and repair is disabled"));
+  rejected("flipped_cube.obj", cube_obj(true), Status::NON_MANIFOLD,
+           "consistently oriented polygon mesh, and repair is disabled", o);
 }
 
 TEST_F(IO_test, AllTrianglesAreRejectedByDefault)
 {
   Mesh m;
   const std::string tris = "v 0 0 0\nv 1 0 0\nv 1 1 0\nv 0 1 0\nf 1 2 3\nf 1 3 4\n";
-  const FR::Mesh_read_result r = read("tris.obj", tris, m);
-  EXPECT_EQ(r.status, Status::NO_QUADS);
-  EXPECT_THAT(r.message, HasSubstr("tris.obj: the mesh has no quads (2 faces, none with 4 vertices): FlowRep needs a "
-                                   "quad-dominant mesh whose edges follow the principal curvature directions"));
+  const FR::Mesh_read_result r =
+      rejected("tris.obj", tris, Status::NO_QUADS,
+               "tris.obj: the mesh has no quads (2 faces, none with 4 vertices): FlowRep needs a "
+               "quad-dominant mesh whose edges follow the principal curvature directions");
   EXPECT_STREQ(FR::to_string(r.status), "NO_QUADS");
   // A pentagon is no quad either; one quad among triangles is enough.
   EXPECT_EQ(read("penta.obj", "v 0 0 0\nv 1 0 0\nv 1.5 1 0\nv 0.5 1.5 0\nv -0.5 1 0\nf 1 2 3 4 5\n", m).status,
@@ -637,9 +605,8 @@ TEST_F(IO_test, FaceBudgetRejectsBeforeValidation)
   o.max_faces = 2;
   // Three faces, the third degenerate: the budget is checked first, right after parsing.
   const std::string three = std::string(tetra_like_quads) + "f 1 2 5 4\nf 2 3 6 5\nf 1 1 1\n";
-  const FR::Mesh_read_result r = read("three.obj", three, m, o);
-  EXPECT_EQ(r.status, Status::TOO_MANY_FACES);
-  EXPECT_THAT(r.message, HasSubstr("three.obj: the file has 3 faces, more than the budget of 2 faces"));
+  const FR::Mesh_read_result r = rejected("three.obj", three, Status::TOO_MANY_FACES,
+                                          "three.obj: the file has 3 faces, more than the budget of 2 faces", o);
   EXPECT_EQ(r.file_faces, 3u);
   EXPECT_STREQ(FR::to_string(r.status), "TOO_MANY_FACES");
   o.max_faces = 3;
@@ -804,56 +771,43 @@ TEST_F(IO_test, BinaryOffCubeWithFaceColours)
 // before reading them (libFuzzer: out-of-memory).
 TEST_F(IO_test, FuzzBinaryOffHugeFaceCountIsRejectedWithoutAllocating)
 {
-  Mesh m;
-  FR::Mesh_read_result r =
-      read("huge_face.off", read_file(FLOWREP_TEST_DIR "/fuzz/regressions/off_binary_huge_face_count.off"), m);
-  EXPECT_EQ(r.status, Status::PARSE_ERROR);
-  EXPECT_THAT(r.message, HasSubstr("binary OFF: face 0 index 67108864 is outside [0, 4)"));
+  rejected("huge_face.off", read_file(FLOWREP_TEST_DIR "/fuzz/regressions/off_binary_huge_face_count.off"),
+           Status::PARSE_ERROR, "binary OFF: face 0 index 67108864 is outside [0, 4)");
 
   std::string s = "OFF BINARY\n" + be32(3) + be32(1) + be32(0);
   for(float c : {0.f, 0.f, 0.f, 1.f, 0.f, 0.f, 0.f, 1.f, 0.f})
     s += be_float(c);
-  r = read("max_face.off", s + be32(0x7fffffff) + be32(0) + be32(1), m);
-  EXPECT_EQ(r.status, Status::PARSE_ERROR);
-  EXPECT_THAT(r.message, HasSubstr("file ends inside face 0"));
-  r = read("negative_face.off", s + be32(0xffffffff), m);
-  EXPECT_EQ(r.status, Status::PARSE_ERROR);
-  EXPECT_THAT(r.message, HasSubstr("face 0 has a negative vertex count"));
-  r = read("bad_index.off", s + be32(3) + be32(0) + be32(1) + be32(3) + be32(0), m);
-  EXPECT_EQ(r.status, Status::PARSE_ERROR);
-  EXPECT_THAT(r.message, HasSubstr("face 0 index 3 is outside [0, 3)"));
-  r = read("no_colour_count.off", s + be32(3) + be32(0) + be32(1) + be32(2), m);
-  EXPECT_EQ(r.status, Status::PARSE_ERROR);
-  EXPECT_THAT(r.message, HasSubstr("lacks a colour count"));
-  r = read("negative_counts.off", "OFF BINARY\n" + be32(0xfffffffe) + be32(1) + be32(0), m);
-  EXPECT_EQ(r.status, Status::PARSE_ERROR);
-  EXPECT_THAT(r.message, HasSubstr("negative vertex or face count"));
-  r = read("ok.off", s + be32(3) + be32(0) + be32(1) + be32(2) + be32(0), m, triangles_ok());
+  rejected("max_face.off", s + be32(0x7fffffff) + be32(0) + be32(1), Status::PARSE_ERROR, "file ends inside face 0");
+  rejected("negative_face.off", s + be32(0xffffffff), Status::PARSE_ERROR, "face 0 has a negative vertex count");
+  rejected("bad_index.off", s + be32(3) + be32(0) + be32(1) + be32(3) + be32(0), Status::PARSE_ERROR,
+           "face 0 index 3 is outside [0, 3)");
+  rejected("no_colour_count.off", s + be32(3) + be32(0) + be32(1) + be32(2), Status::PARSE_ERROR,
+           "lacks a colour count");
+  rejected("negative_counts.off", "OFF BINARY\n" + be32(0xfffffffe) + be32(1) + be32(0), Status::PARSE_ERROR,
+           "negative vertex or face count");
+  Mesh m;
+  const FR::Mesh_read_result r = read("ok.off", s + be32(3) + be32(0) + be32(1) + be32(2) + be32(0), m, triangles_ok());
   EXPECT_TRUE(r.ok()) << r.message;
   EXPECT_EQ(num_faces(m), 1u);
 
   std::string nan = "OFF BINARY\n" + be32(3) + be32(1) + be32(0);
   for(float c : {0.f, 0.f, 0.f, 1.f, std::numeric_limits<float>::quiet_NaN(), 0.f, 0.f, 1.f, 0.f})
     nan += be_float(c);
-  r = read("nan.off", nan + be32(3) + be32(0) + be32(1) + be32(2) + be32(0), m);
-  EXPECT_EQ(r.status, Status::NON_FINITE_COORDINATES);
-  EXPECT_THAT(r.message, HasSubstr("vertex 1 has a non-finite coordinate"));
+  rejected("nan.off", nan + be32(3) + be32(0) + be32(1) + be32(2) + be32(0), Status::NON_FINITE_COORDINATES,
+           "vertex 1 has a non-finite coordinate");
 }
 
 // fuzz_read_ply: a 'property' line before any 'element' made CGAL's PLY_reader call
 // back() on an empty vector (undefined behaviour; abort under _GLIBCXX_ASSERTIONS).
 TEST_F(IO_test, FuzzPlyPropertyBeforeElementIsRejected)
 {
-  Mesh m;
-  FR::Mesh_read_result r =
-      read("fuzz.ply", read_file(FLOWREP_TEST_DIR "/fuzz/regressions/ply_property_before_element.ply"), m);
   // The mutated 'element' line (which CGAL skips as unknown) is rejected first.
-  EXPECT_EQ(r.status, Status::PARSE_ERROR);
+  const FR::Mesh_read_result r =
+      rejected("fuzz.ply", read_file(FLOWREP_TEST_DIR "/fuzz/regressions/ply_property_before_element.ply"),
+               Status::PARSE_ERROR, "line 4: unknown header keyword 'elemint8vertex'");
   EXPECT_EQ(r.line, 4u);
-  EXPECT_THAT(r.message, HasSubstr("line 4: unknown header keyword 'elemint8vertex'"));
-  r = read("first.ply", "ply\nformat ascii 1.0\nproperty float x\nend_header\n", m);
-  EXPECT_EQ(r.status, Status::PARSE_ERROR);
-  EXPECT_THAT(r.message, HasSubstr("line 3: 'property' before any 'element'"));
+  rejected("first.ply", "ply\nformat ascii 1.0\nproperty float x\nend_header\n", Status::PARSE_ERROR,
+           "line 3: 'property' before any 'element'");
 }
 
 // List counts and element counts are checked against the bytes that follow, before CGAL
@@ -866,24 +820,17 @@ TEST_F(IO_test, PlyCountsMustFitInTheFile)
   Mesh m;
   FR::Mesh_read_result r = read("ok.ply", header + vertices + "3 0 1 2\n", m, triangles_ok());
   ASSERT_TRUE(r.ok()) << r.message;
-  r = read("long_list.ply", header + vertices + "4000000000 0 1 2\n", m);
-  EXPECT_EQ(r.status, Status::PARSE_ERROR);
-  EXPECT_THAT(r.message, HasSubstr("element 'face' entry 0: a list of 4000000000 items does not fit"));
-  r = read("negative_list.ply", header + vertices + "-3 0 1 2\n", m);
-  EXPECT_EQ(r.status, Status::PARSE_ERROR);
-  EXPECT_THAT(r.message, HasSubstr("list count '-3' is not a non-negative integer"));
-  r = read("short.ply", header + "0 0 0\n1 0 0\n", m);
-  EXPECT_EQ(r.status, Status::PARSE_ERROR);
-  EXPECT_THAT(r.message, HasSubstr("the file ends at element 'vertex' entry 2 (the header announces 3)"));
-  r = read("empty_element.ply", "ply\nformat ascii 1.0\nelement junk 100000000000000000\n" + header.substr(21), m);
-  EXPECT_EQ(r.status, Status::PARSE_ERROR);
-  EXPECT_THAT(r.message, HasSubstr("element 'junk' has 100000000000000000 entries but no properties"));
-  r = read("no_end.ply", "ply\nformat ascii 1.0\nelement vertex 3\n", m);
-  EXPECT_EQ(r.status, Status::PARSE_ERROR);
-  EXPECT_THAT(r.message, HasSubstr("no 'end_header'"));
-  r = read("bad_type.ply", "ply\nformat ascii 1.0\nelement vertex 3\nproperty quad x\nend_header\n", m);
-  EXPECT_EQ(r.status, Status::PARSE_ERROR);
-  EXPECT_THAT(r.message, HasSubstr("line 4: unknown property type 'quad'"));
+  rejected("long_list.ply", header + vertices + "4000000000 0 1 2\n", Status::PARSE_ERROR,
+           "element 'face' entry 0: a list of 4000000000 items does not fit");
+  rejected("negative_list.ply", header + vertices + "-3 0 1 2\n", Status::PARSE_ERROR,
+           "list count '-3' is not a non-negative integer");
+  rejected("short.ply", header + "0 0 0\n1 0 0\n", Status::PARSE_ERROR,
+           "the file ends at element 'vertex' entry 2 (the header announces 3)");
+  rejected("empty_element.ply", "ply\nformat ascii 1.0\nelement junk 100000000000000000\n" + header.substr(21),
+           Status::PARSE_ERROR, "element 'junk' has 100000000000000000 entries but no properties");
+  rejected("no_end.ply", "ply\nformat ascii 1.0\nelement vertex 3\n", Status::PARSE_ERROR, "no 'end_header'");
+  rejected("bad_type.ply", "ply\nformat ascii 1.0\nelement vertex 3\nproperty quad x\nend_header\n",
+           Status::PARSE_ERROR, "line 4: unknown property type 'quad'");
 
   // Binary: a uint list count of 2^32 - 16.
   std::string bin = "ply\nformat binary_little_endian 1.0\nelement vertex 3\nproperty float x\nproperty float y\n"
@@ -892,10 +839,10 @@ TEST_F(IO_test, PlyCountsMustFitInTheFile)
   bin.append(reinterpret_cast<const char*>(coords), sizeof coords);
   const std::uint32_t n = 0xfffffff0u;
   const std::int32_t ids[3] = {0, 1, 2};
-  r = read("huge_list.ply", bin + std::string(reinterpret_cast<const char*>(&n), 4) +
-                                std::string(reinterpret_cast<const char*>(ids), sizeof ids), m);
-  EXPECT_EQ(r.status, Status::PARSE_ERROR);
-  EXPECT_THAT(r.message, HasSubstr("a list of 4294967280 items does not fit in the rest of the file"));
+  rejected("huge_list.ply",
+           bin + std::string(reinterpret_cast<const char*>(&n), 4) +
+               std::string(reinterpret_cast<const char*>(ids), sizeof ids),
+           Status::PARSE_ERROR, "a list of 4294967280 items does not fit in the rest of the file");
   const std::uint32_t three = 3;
   r = read("binary_ok.ply", bin + std::string(reinterpret_cast<const char*>(&three), 4) +
                                 std::string(reinterpret_cast<const char*>(ids), sizeof ids), m, triangles_ok());
@@ -907,14 +854,13 @@ TEST_F(IO_test, PlyCountsMustFitInTheFile)
 TEST_F(IO_test, FaceTooLargeOrSmallForDoublePrecision)
 {
   Mesh m;
-  FR::Mesh_read_result r = read("huge.obj", "v 0 0 0\nv 1e200 0 0\nv 0 1e200 0\nf 1 2 3\n", m);
-  EXPECT_EQ(r.status, Status::DEGENERATE_FACE);
-  EXPECT_THAT(r.message, HasSubstr("face 0 (line 4) cannot be measured in double precision (its squared edge "
-                                   "lengths overflow"));
-  r = read("tiny.obj", "v 0 0 0\nv 1e-200 0 0\nv 0 1e-200 0\nf 1 2 3\n", m);
-  EXPECT_EQ(r.status, Status::DEGENERATE_FACE);
-  EXPECT_THAT(r.message, HasSubstr("lengths underflow to 0"));
-  r = read("big.obj", "v 0 0 0\nv 1e150 0 0\nv 1e150 1e150 0\nv 0 1e150 0\nf 1 2 3 4\n", m);  // still fine
+  rejected("huge.obj", "v 0 0 0\nv 1e200 0 0\nv 0 1e200 0\nf 1 2 3\n", Status::DEGENERATE_FACE,
+           "face 0 (line 4) cannot be measured in double precision (its squared edge "
+           "lengths overflow");
+  rejected("tiny.obj", "v 0 0 0\nv 1e-200 0 0\nv 0 1e-200 0\nf 1 2 3\n", Status::DEGENERATE_FACE,
+           "lengths underflow to 0");
+  FR::Mesh_read_result r =
+      read("big.obj", "v 0 0 0\nv 1e150 0 0\nv 1e150 1e150 0\nv 0 1e150 0\nf 1 2 3 4\n", m); // still fine
   EXPECT_TRUE(r.ok()) << r.message;
   r = read("small.obj", "v 0 0 0\nv 1e-150 0 0\nv 1e-150 1e-150 0\nv 0 1e-150 0\nf 1 2 3 4\n", m);
   EXPECT_TRUE(r.ok()) << r.message;
