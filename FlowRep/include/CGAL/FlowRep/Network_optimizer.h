@@ -41,8 +41,9 @@ namespace FlowRep {
   1. `initialize()`: the network holds the trim curves; every region gets its d_c (§7.1.1).
   2. `refine()`: for every uncovered region (d_c >= d_max) all candidate
      flowlines that span it are added, shortened (§7.1.2, §7.1.3); when no
-     candidate splits a region (a whole torus), every candidate that crosses it
-     from boundary to boundary or cuts a handle is added (DESIGN §3.11).
+     candidate splits a region (a whole torus), the candidates that cross it
+     from boundary to boundary or cut a handle are added, coarse to fine
+     (`Network_optimizer_options::coarse_to_fine_fallback`, DESIGN §3.11).
      Repeats until every region is covered or nothing can be added.
   3. `simplify()`: composite flowlines (§7.2.2) and a max-priority queue on the
      traits cost; the highest-cost flowline whose removal (plus the shortening of
