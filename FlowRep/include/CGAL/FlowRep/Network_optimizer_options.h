@@ -101,8 +101,9 @@ struct Network_optimizer_options
   bool coarse_to_fine_fallback = true;
   /// Finer levels the coarse-to-fine fallback adds once every region is
   /// covered, so that the simplification still has a choice (each level doubles
-  /// the flowlines per strand). Default 2 (with 1 the perturbed torus keeps more
-  /// than half of its dense network).
+  /// the flowlines per strand). Default 3 (with 1 the perturbed torus keeps more
+  /// than half of its dense network, with 2 its curve count strays from the
+  /// clean torus' by more than 20 %; doc/design_decisions.md).
   std::size_t coarse_to_fine_extra_levels = 3;
 
   /// Run the simplification (§7.2.1, §7.2.2). Default `true`.

@@ -110,7 +110,6 @@ public:
         m_tests.emplace_back(ctx, f.vertices, f.closed);
       }
     }
-    bool empty() const { return m_tests.empty(); }
 
   private:
     friend class Optimizer_measures;
@@ -123,29 +122,7 @@ public:
   /// crossing them gives a prediction (DESIGN §3.8).
   double restricted_region_error(std::size_t r, const Removed_flowlines& removed)
   {
-    ensure_probes();
-    // cached by the region's content and the removed paths: a flowline's dominance
-    // is re-evaluated after every change next to it, but most of its merged
-    // regions are the same as last time
-    std::uint64_t key = content_key(r);
-    for(std::uint64_t ph : removed.m_hash)
-      key = mix(key + ph);
-    auto it = m_restricted.find(key);
-    if(it != m_restricted.end())
-      return it->second;
-    double d = 0;
-    bool any = false;
-    const Region_view<Network> view(m_net, {r});
-    for(const Crossing_test<PolygonMesh>& crossing : removed.m_tests) {
-      const Dc_raw res = compute_descriptiveness_impl(m_net, view, *m_probes, descriptiveness_options(), &crossing);
-      if(res.predictions > 0) {
-        any = true;
-        d = (std::max)(d, res.error_deg);
-      }
-    }
-    const double out = any ? d : region_error(r);
-    m_restricted.emplace(key, out);
-    return out;
+    return restricted_view_error(Region_view<Network>(m_net, {r}), content_key(r), removed);
   }
 
   /// `restricted_region_error()` of the region that removing the flowline of
@@ -160,27 +137,8 @@ public:
                                  const std::vector<std::size_t>& sides,
                                  const Removed_flowlines& removed)
   {
-    ensure_probes();
-    const std::uint64_t ck = merged_content_key(group, freed, sides);
-    std::uint64_t key = ck;
-    for(std::uint64_t ph : removed.m_hash)
-      key = mix(key + ph);
-    auto it = m_restricted.find(key);
-    if(it != m_restricted.end())
-      return it->second;
-    const Region_view<Network> view(m_net, group, freed);
-    double d = 0;
-    bool any = false;
-    for(const Crossing_test<PolygonMesh>& crossing : removed.m_tests) {
-      const Dc_raw res = compute_descriptiveness_impl(m_net, view, *m_probes, descriptiveness_options(), &crossing);
-      if(res.predictions > 0) {
-        any = true;
-        d = (std::max)(d, res.error_deg);
-      }
-    }
-    const double out = any ? d : view_error(view, ck);
-    m_restricted.emplace(key, out);
-    return out;
+    return restricted_view_error(Region_view<Network>(m_net, group, freed), merged_content_key(group, freed, sides),
+                                 removed);
   }
 
   /// §5.1 fallback: the largest angle between a face normal of region `r` and their mean, degrees.
@@ -199,16 +157,6 @@ public:
     return m;
   }
 
-  /// D(f) of network curve `net_id` (§5.2.2) by a virtual merge (`flowline_dominance()`
-  /// of flowline_costs.h: one crossing test for all the regions it merges).
-  double dominance_error(std::size_t net_id)
-  {
-    ensure_probes();
-    Dominance_options o;
-    o.descriptiveness = descriptiveness_options();
-    return flowline_dominance(m_net, net_id, *m_probes, o).dominance_deg;
-  }
-
   /// P(f) + (d_max / G_m) · G(f) of a vertex path (Eq. 5.3–5.5 without endiness,
   /// computed by `planarity_and_geodesicity()` of flowline_costs.h).
   double path_projectivity(const Path& p, bool closed) const
@@ -224,6 +172,35 @@ private:
   {
     if(!m_probes)
       m_probes = std::make_unique<Flowline_probes<PolygonMesh>>(m_ctx, std::vector<Network_curve<PolygonMesh>>());
+  }
+
+  /// The restricted d_c (§5.2.2) of the region seen through `view`, whose
+  /// `content_key()` is `ck`: the maximum over the removed flowlines, the
+  /// region's d_c when none gives a prediction (DESIGN §3.8). Cached by the
+  /// region's content and the removed paths: a flowline's dominance is
+  /// re-evaluated after every change next to it, but most of its merged regions
+  /// are the same as last time.
+  double restricted_view_error(const Region_view<Network>& view, std::uint64_t ck, const Removed_flowlines& removed)
+  {
+    ensure_probes();
+    std::uint64_t key = ck;
+    for(std::uint64_t ph : removed.m_hash)
+      key = mix(key + ph);
+    auto it = m_restricted.find(key);
+    if(it != m_restricted.end())
+      return it->second;
+    double d = 0;
+    bool any = false;
+    for(const Crossing_test<PolygonMesh>& crossing : removed.m_tests) {
+      const Dc_raw res = compute_descriptiveness_impl(m_net, view, *m_probes, descriptiveness_options(), &crossing);
+      if(res.predictions > 0) {
+        any = true;
+        d = (std::max)(d, res.error_deg);
+      }
+    }
+    const double out = any ? d : view_error(view, ck);
+    m_restricted.emplace(key, out);
+    return out;
   }
 
   Descriptiveness_options descriptiveness_options() const { return Descriptiveness_options(); }
