@@ -413,6 +413,95 @@ TEST(Dominance, MiddleRulingOfThreeOnAHalfCylinder)
   EXPECT_GT(dom_fb.dominance_deg, 10.0); // the planarity fallback of a 90° strip
 }
 
+// The optimizer's restricted d_c classifies only the vertices the crossing runs
+// reach (Dc_vertex_scope::RUNS_ONLY); it must give the predictions and the
+// error of the whole-region classification bit for bit, for every flowline of
+// a network and every region and merged region (closed loops on a torus with
+// a bump, open rulings on a half cylinder). Interior vertices' precomputed
+// normals equal their region-restricted normals.
+TEST(Dominance, OnDemandVerticesMatchWholeRegion)
+{
+  using FR::internal::Dc_vertex_scope;
+  auto compare_all = [](const Network& net, const Probes& pr, std::size_t* compared) {
+    const FR::Descriptiveness_options opt;
+    for(std::size_t id : net.curve_ids()) {
+      const auto& c = net.curve(id);
+      if(c.kind != Curve_kind::FLOWLINE)
+        continue;
+      const FR::internal::Crossing_test<Mesh> crossing(net.context(), c.vertices, c.closed);
+      std::vector<FR::internal::Region_view<Network>> views;
+      for(std::size_t r : net.region_ids())
+        views.emplace_back(net, std::vector<std::size_t>{r});
+      std::vector<std::size_t> freed;
+      std::vector<std::vector<std::size_t>> groups;
+      FR::internal::regions_merged_by_removal(net, id, freed, groups);
+      for(const auto& g : groups)
+        views.emplace_back(net, g, freed);
+      for(const auto& view : views) {
+        const auto a = FR::internal::compute_descriptiveness_impl(net, view, pr, opt, &crossing,
+                                                                  Dc_vertex_scope::WHOLE_REGION);
+        const auto b = FR::internal::compute_descriptiveness_impl(net, view, pr, opt, &crossing,
+                                                                  Dc_vertex_scope::RUNS_ONLY);
+        EXPECT_EQ(a.error_deg, b.error_deg);
+        EXPECT_EQ(a.predictions, b.predictions);
+        EXPECT_EQ(a.runs, b.runs);
+        EXPECT_EQ(a.predicted_vertices, b.predicted_vertices);
+        EXPECT_EQ(a.strand_errors, b.strand_errors);
+        *compared += a.predictions > 0 ? 1 : 0;
+      }
+    }
+    for(std::size_t r : net.region_ids()) { // interior vertices: precomputed normal = region-restricted one
+      const FR::internal::Region_view<Network> view(net, {r});
+      view.for_each_face([&](auto f) {
+        for(auto v : CGAL::vertices_around_face(halfedge(f, net.mesh()), net.mesh()))
+          if(!view.on_network(v) && !net.context().is_border(v))
+            for(bool aw : {false, true}) {
+              const auto n = FR::internal::region_vertex_normal(net.context(), view, v, aw);
+              const auto& m = pr.vertex_normal(net.context().index(v), aw);
+              ASSERT_TRUE(n.x == m.x && n.y == m.y && n.z == m.z);
+            }
+      });
+    }
+  };
+
+  FR::shapes::Torus_parameters tp;
+  tp.meridians = 48;
+  tp.parallels = 24;
+  Mesh torus = FR::shapes::make_torus(tp);
+  for(auto v : vertices(torus)) { // a bump, so that predictions err
+    auto p = torus.point(v);
+    const double bump = 0.1 * std::exp(-4 * ((p.x() - 1) * (p.x() - 1) + p.y() * p.y()));
+    torus.point(v) = Point(p.x() * (1 + bump), p.y() * (1 + bump), p.z() * (1 + bump));
+  }
+  const Context tctx(torus);
+  Network tnet(tctx);
+  for(int i : {0, 13, 30})
+    tnet.add_curve(torus_meridian(tp, i));
+  for(int j : {0, 9})
+    tnet.add_curve(torus_parallel(tp, j));
+  std::vector<Curve> tprobes;
+  for(int i = 0; i < tp.meridians; ++i)
+    tprobes.push_back(torus_meridian(tp, i));
+  for(int j = 0; j < tp.parallels; ++j)
+    tprobes.push_back(torus_parallel(tp, j));
+  const Probes tpr(tctx, tprobes);
+  std::size_t compared = 0;
+  compare_all(tnet, tpr, &compared);
+  EXPECT_GE(compared, 10u);
+
+  const Cylinder_patch c = make_cylinder_patch(72, 12, 180.0);
+  const Context cctx(c.mesh);
+  Network cnet(cctx);
+  add_border_trims(cnet, c);
+  for(int i : {18, 36, 54})
+    cnet.add_curve(cyl_ruling(c, i));
+  cnet.add_curve(cyl_arc(c, 6, 10, 60)); // an arc with dangling ends
+  const Probes cpr(cctx, all_cylinder_probes(c));
+  std::size_t ccompared = 0;
+  compare_all(cnet, cpr, &ccompared);
+  EXPECT_GE(ccompared, 6u);
+}
+
 TEST(NetworkSummary, RegionErrorsAndMaximum)
 {
   const Cylinder_patch c = make_cylinder_patch(36, 6, 90.0);

@@ -115,6 +115,12 @@ public:
     for(std::size_t p = 0; p < m_paths.size(); ++p)
       for(std::size_t i = 0; i < m_paths[p].size(); ++i)
         m_occ[fill[ctx.index(m_paths[p][i])]++] = std::make_pair(p, i);
+    // vertex normals over all faces, plain and area-weighted (§5.1)
+    for(int w = 0; w < 2; ++w)
+      m_normal[w].resize(nv);
+    for(vertex_descriptor v : vertices(ctx.mesh()))
+      for(int w = 0; w < 2; ++w)
+        m_normal[w][ctx.index(v)] = internal::mean_face_normal(ctx, v, w == 1, [](const auto&) { return true; });
   }
 
   /// Number of probe flowlines.
@@ -137,8 +143,11 @@ public:
     if(!closed(p))
       return a[std::size_t(k)];
     const long long n = (long long)m_paths[p].size();
-    long long turns = k >= 0 ? k / n : -((-k + n - 1) / n);
-    const long long r = k - turns * n;
+    long long turns = 0, r = k; // k = turns · n + r, 0 <= r < n (k is within a few turns of [0, n))
+    for(; r < 0; r += n)
+      --turns;
+    for(; r >= n; r -= n)
+      ++turns;
     return a[std::size_t(r)] + double(turns) * a.back();
   }
 
@@ -162,6 +171,14 @@ public:
     return Occurrence_range{base + m_offset[vertex_index], base + m_offset[vertex_index + 1]};
   }
 
+  /// Normal of the vertex of index `vertex_index`: the normalized mean of the
+  /// normals of all its faces, weighted by face area if `area_weighted`. The
+  /// region-restricted normal of §5.1 of any vertex interior to a region.
+  const internal::Vec3& vertex_normal(std::size_t vertex_index, bool area_weighted) const
+  {
+    return m_normal[area_weighted ? 1 : 0][vertex_index];
+  }
+
   /// Number of (probe, position) pairs over all probes.
   std::size_t number_of_occurrences() const { return m_first.back(); }
   /// A number in [0, `number_of_occurrences()`) unique to position `position` of probe `p`.
@@ -175,6 +192,7 @@ private:
   std::vector<std::size_t> m_offset;
   std::vector<std::pair<std::size_t, std::size_t>> m_occ;
   std::vector<std::size_t> m_first; // occurrence_id of position 0 of each probe, then the total
+  std::vector<internal::Vec3> m_normal[2]; // by vertex index: plain, area-weighted
 };
 
 namespace internal {

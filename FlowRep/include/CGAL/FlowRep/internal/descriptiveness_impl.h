@@ -101,9 +101,9 @@ private:
   std::vector<std::pair<std::size_t, std::size_t>> m_pos; // (vertex index, position in m_path), sorted
 };
 
-/// Mean of the normals of the faces around `v` that `view` contains (§5.1: "that belong to the region").
-template <class Context, class View, class Vertex>
-Vec3 region_vertex_normal(const Context& ctx, const View& view, Vertex v, bool area_weighted)
+/// Mean of the normals of the faces around `v` for which `keep(f)` holds, normalized.
+template <class Context, class Vertex, class Keep>
+Vec3 mean_face_normal(const Context& ctx, Vertex v, bool area_weighted, const Keep& keep)
 {
   Vec3 s;
   const auto& pm = ctx.mesh();
@@ -111,12 +111,19 @@ Vec3 region_vertex_normal(const Context& ctx, const View& view, Vertex v, bool a
     if(CGAL::is_border(h, pm))
       continue;
     const auto f = face(h, pm);
-    if(!view.contains(f))
+    if(!keep(f))
       continue;
     const Vec3 n = Vec3::from(ctx.face_normal(f));
     s += area_weighted ? n * CGAL::to_double(ctx.face_area(f)) : n;
   }
   return s.normalized();
+}
+
+/// Mean of the normals of the faces around `v` that `view` contains (§5.1: "that belong to the region").
+template <class Context, class View, class Vertex>
+Vec3 region_vertex_normal(const Context& ctx, const View& view, Vertex v, bool area_weighted)
+{
+  return mean_face_normal(ctx, v, area_weighted, [&view](auto f) { return view.contains(f); });
 }
 
 /// Everything the engine reports; the public `Descriptiveness_result` copies it.
@@ -166,10 +173,9 @@ struct Dc_workspace
 {
   static constexpr std::uint32_t no_slot = std::uint32_t(-1);
   std::uint32_t stamp = 0;
-  std::vector<std::uint32_t> vertex_stamp, vertex_slot, occurrence_stamp;
-  std::vector<std::pair<std::size_t, Vertex>> interior; // (vertex index, vertex), in face order
-  std::vector<Vec3> normal;                             // region-restricted normal per slot, lazily
-  std::vector<char> has_normal, predicted;
+  std::vector<std::uint32_t> vertex_stamp, vertex_slot, occurrence_stamp, on_f_stamp;
+  std::vector<std::pair<std::size_t, Vertex>> interior; // (vertex index, vertex)
+  std::vector<char> predicted;                          // per interior slot
   std::vector<std::pair<std::size_t, std::vector<double>>> strands; // (strand key, Eq. 5.2 errors)
   std::size_t used_strands = 0;
 
@@ -191,15 +197,18 @@ struct Dc_workspace
     if(vertex_stamp.size() < vertices) {
       vertex_stamp.resize(vertices, 0);
       vertex_slot.resize(vertices, no_slot);
+      on_f_stamp.resize(vertices, 0);
     }
     if(occurrence_stamp.size() < occurrences)
       occurrence_stamp.resize(occurrences, 0);
     if(++stamp == 0) { // wrapped: forget every old mark
       std::fill(vertex_stamp.begin(), vertex_stamp.end(), 0);
       std::fill(occurrence_stamp.begin(), occurrence_stamp.end(), 0);
+      std::fill(on_f_stamp.begin(), on_f_stamp.end(), 0);
       stamp = 1;
     }
     interior.clear();
+    predicted.clear();
     used_strands = 0;
   }
 
@@ -222,6 +231,28 @@ inline double percentile_by_selection(std::vector<double>& values, double p)
   return vlo * (1 - t) + vhi * t;
 }
 
+/// Which vertices of the region the engine classifies (`compute_descriptiveness_impl()`).
+enum class Dc_vertex_scope
+{
+  /// All of them first: the result counts interior, boundary and predicted vertices.
+  WHOLE_REGION,
+  /// With a restriction only: just those the runs crossing f reach, on demand;
+  /// the result's vertex counts are then not filled in (0) and `has_boundary`
+  /// stays `true` (a region without boundary gives no prediction instead).
+  /// Same error and predictions, in time proportional to the runs.
+  RUNS_ONLY
+};
+
+/// Position `k` of a path of `n` vertices taken modulo `n` (`k` within a few turns of [0, n)).
+inline std::size_t wrap_position(long long k, long long n)
+{
+  while(k < 0)
+    k += n;
+  while(k >= n)
+    k -= n;
+  return std::size_t(k);
+}
+
 /*
   The engine. `Probes` is a `Flowline_probes`; `Options` a
   `Descriptiveness_options`; `restriction` (may be null) limits predictions to
@@ -234,13 +265,18 @@ inline double percentile_by_selection(std::vector<double>& values, double p)
   through the interior. Runs are found in any order: a closed probe's run is
   counted from its vertex of smallest index, so each run gives the same
   predictions, bit for bit, however it was found.
+
+  An interior vertex has all its faces in the region (none of its edges is a
+  network edge), so its region-restricted normal is its normal over all faces,
+  which `probes` precomputes.
 */
 template <class Network, class Probes, class Options, class Restriction>
 Dc_raw compute_descriptiveness_impl(const Network& net,
                                     const Region_view<Network>& view,
                                     const Probes& probes,
                                     const Options& opt,
-                                    const Restriction* restriction)
+                                    const Restriction* restriction,
+                                    Dc_vertex_scope scope = Dc_vertex_scope::WHOLE_REGION)
 {
   using vertex_descriptor = typename Network::vertex_descriptor;
   using Workspace = Dc_workspace<vertex_descriptor>;
@@ -249,40 +285,51 @@ Dc_raw compute_descriptiveness_impl(const Network& net,
   Dc_raw out;
   static thread_local Workspace ws;
   ws.begin(ctx.number_of_vertices(), probes.number_of_occurrences());
+  const bool on_demand = restriction != nullptr && scope == Dc_vertex_scope::RUNS_ONLY;
 
-  // 1. The region's vertices, split into boundary (network or mesh border) and interior.
-  view.for_each_face([&](auto f) {
-    for(auto h : CGAL::halfedges_around_face(halfedge(f, pm), pm)) {
-      const vertex_descriptor v = target(h, pm);
-      const std::size_t vi = ctx.index(v);
-      if(ws.vertex_stamp[vi] == ws.stamp)
-        continue;
-      ws.vertex_stamp[vi] = ws.stamp;
-      ws.vertex_slot[vi] = Workspace::no_slot;
-      if(view.on_network(v) || ctx.is_border(v))
-        ++out.boundary_vertices;
-      else
-        ws.interior.emplace_back(vi, v);
-    }
-  });
-  for(std::size_t i = 0; i < ws.interior.size(); ++i)
-    ws.vertex_slot[ws.interior[i].first] = std::uint32_t(i);
-  out.interior_vertices = ws.interior.size();
-  if(out.boundary_vertices == 0) { // DESIGN §3.8: a whole closed surface is uncovered
-    out.has_boundary = false;
-    out.error_deg = opt.no_boundary_error_deg;
-    return out;
-  }
-  ws.predicted.assign(ws.interior.size(), 0);
-  ws.has_normal.assign(ws.interior.size(), 0);
-  ws.normal.resize(ws.interior.size());
-  auto interior_normal = [&](std::size_t sl) -> const Vec3& {
-    if(!ws.has_normal[sl]) {
-      ws.normal[sl] = region_vertex_normal(ctx, view, ws.interior[sl].second, opt.area_weighted_normals);
-      ws.has_normal[sl] = 1;
-    }
-    return ws.normal[sl];
+  auto add_interior = [&](std::size_t vi, vertex_descriptor v) {
+    ws.vertex_slot[vi] = std::uint32_t(ws.interior.size());
+    ws.interior.emplace_back(vi, v);
+    ws.predicted.push_back(0);
   };
+  // 1. The region's vertices, split into boundary (network or mesh border) and interior.
+  if(!on_demand) {
+    view.for_each_face([&](auto f) {
+      for(auto h : CGAL::halfedges_around_face(halfedge(f, pm), pm)) {
+        const vertex_descriptor v = target(h, pm);
+        const std::size_t vi = ctx.index(v);
+        if(ws.vertex_stamp[vi] == ws.stamp)
+          continue;
+        ws.vertex_stamp[vi] = ws.stamp;
+        ws.vertex_slot[vi] = Workspace::no_slot;
+        if(view.on_network(v) || ctx.is_border(v))
+          ++out.boundary_vertices;
+        else
+          add_interior(vi, v);
+      }
+    });
+    out.interior_vertices = ws.interior.size();
+    if(out.boundary_vertices == 0) { // DESIGN §3.8: a whole closed surface is uncovered
+      out.has_boundary = false;
+      out.error_deg = opt.no_boundary_error_deg;
+      return out;
+    }
+  }
+  // Interior slot of vertex `v` (index `vi`), `no_slot` if not interior. On
+  // demand: a vertex on no kept network edge and not on the border is interior
+  // iff its faces are in the view, and then all of them are.
+  auto slot_of = [&](vertex_descriptor v, std::size_t vi) -> std::uint32_t {
+    if(ws.vertex_stamp[vi] == ws.stamp || !on_demand)
+      return ws.slot(vi);
+    ws.vertex_stamp[vi] = ws.stamp;
+    ws.vertex_slot[vi] = Workspace::no_slot;
+    if(!ctx.is_border(v) && !view.on_network(v) && view.contains(face(halfedge(v, pm), pm)))
+      add_interior(vi, v);
+    return ws.vertex_slot[vi];
+  };
+  if(restriction != nullptr)
+    for(const vertex_descriptor u : restriction->path())
+      ws.on_f_stamp[ctx.index(u)] = ws.stamp;
 
   // 2. Every maximal run of a probe flowline through interior vertices that goes
   //    from boundary to boundary predicts its vertices' normals (Eq. 5.1, DESIGN §3.7).
@@ -292,9 +339,12 @@ Dc_raw compute_descriptiveness_impl(const Network& net,
     const auto& path = probes.path(p);
     const bool closed = probes.closed(p);
     const long long n = (long long)path.size();
-    auto wrap = [&](long long k) { return std::size_t(((k % n) + n) % n); };
+    auto wrap = [n](long long k) { return wrap_position(k, n); };
     auto at = [&](long long k) { return path[wrap(k)]; };
-    auto is_int = [&](long long k) { return ws.slot(ctx.index(at(k))) != Workspace::no_slot; };
+    auto is_int = [&](long long k) {
+      const vertex_descriptor v = at(k);
+      return slot_of(v, ctx.index(v)) != Workspace::no_slot;
+    };
     long long s = (long long)pos, t = s;
     bool whole_loop = false;
     while(true) {
@@ -340,7 +390,10 @@ Dc_raw compute_descriptiveness_impl(const Network& net,
       for(long long k = s - 1; k <= t + 1 && !crosses; ++k) {
         if(!closed && (k == 0 || k + 1 == n))
           continue; // the probe must pass through the crossing vertex
-        crosses = restriction->crosses_at(ctx, at(k), at(k - 1), at(k + 1));
+        const vertex_descriptor v = at(k);
+        if(ws.on_f_stamp[ctx.index(v)] != ws.stamp)
+          continue; // f does not pass through v
+        crosses = restriction->crosses_at(ctx, v, at(k - 1), at(k + 1));
       }
       if(!crosses)
         return;
@@ -351,21 +404,22 @@ Dc_raw compute_descriptiveness_impl(const Network& net,
     const double a0 = probes.arc(p, s - 1), a1 = probes.arc(p, t + 1);
     std::vector<double>& errors = ws.bucket(probes.strand_key(p));
     for(long long k = s; k <= t; ++k) {
-      const std::size_t sl = ws.slot(ctx.index(at(k)));
+      const vertex_descriptor v = at(k);
+      const std::size_t vi = ctx.index(v);
       const double d1 = probes.arc(p, k) - a0, d2 = a1 - probes.arc(p, k);
       // Eq. 5.1 with the weights of true linear interpolation (DESIGN §3.7).
       const Vec3 np = (n1 * d2 + n2 * d1).normalized();
-      const Vec3& nt = interior_normal(sl);
+      const Vec3& nt = probes.vertex_normal(vi, opt.area_weighted_normals);
       const double err = (np.is_null() || nt.is_null()) ? 180.0 : angle_deg(np, nt); // Eq. 5.2
       errors.push_back(err);
-      ws.predicted[sl] = 1;
+      ws.predicted[ws.slot(vi)] = 1;
       ++out.predictions;
     }
   };
   // (seeding from f pays when f is shorter than the region is large)
-  if(restriction == nullptr || restriction->path().size() >= ws.interior.size()) {
-    for(const auto& iv : ws.interior)
-      for(const auto& occ : probes.occurrences(iv.first))
+  if(restriction == nullptr || (!on_demand && restriction->path().size() >= ws.interior.size())) {
+    for(std::size_t i = 0; i < ws.interior.size(); ++i)
+      for(const auto& occ : probes.occurrences(ws.interior[i].first))
         walk_run(occ.first, occ.second);
   } else {
     // seeds: the probe positions at a vertex of f and their two neighbours
@@ -377,7 +431,8 @@ Dc_raw compute_descriptiveness_impl(const Network& net,
           if(!closed && ((d < 0 && i == 0) || (d > 0 && i + 1 == n)))
             continue;
           const std::size_t k = (i + n + std::size_t(d + 1) - 1) % n; // i + d, wrapped
-          if(ws.slot(ctx.index(probes.path(p)[k])) != Workspace::no_slot)
+          const vertex_descriptor w = probes.path(p)[k];
+          if(slot_of(w, ctx.index(w)) != Workspace::no_slot)
             walk_run(p, k);
         }
       }

@@ -192,7 +192,8 @@ private:
     double d = 0;
     bool any = false;
     for(const Crossing_test<PolygonMesh>& crossing : removed.m_tests) {
-      const Dc_raw res = compute_descriptiveness_impl(m_net, view, *m_probes, descriptiveness_options(), &crossing);
+      const Dc_raw res = compute_descriptiveness_impl(m_net, view, *m_probes, descriptiveness_options(), &crossing,
+                                                      Dc_vertex_scope::RUNS_ONLY);
       if(res.predictions > 0) {
         any = true;
         d = (std::max)(d, res.error_deg);
