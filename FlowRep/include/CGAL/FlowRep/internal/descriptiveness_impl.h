@@ -14,6 +14,7 @@
 #include <CGAL/boost/graph/iterator.h>
 
 #include <algorithm>
+#include <array>
 #include <cstddef>
 #include <cstdint>
 #include <cmath>
@@ -61,8 +62,11 @@ public:
   {
     // (vertex index, position), sorted: one allocation instead of a hash map of vectors
     m_pos.reserve(path.size());
-    for(std::size_t i = 0; i < path.size(); ++i)
-      m_pos.emplace_back(ctx.index(path[i]), i);
+    for(std::size_t i = 0; i < path.size(); ++i) {
+      const std::size_t vi = ctx.index(path[i]);
+      m_pos.emplace_back(vi, i);
+      m_filter[(vi / 64) % filter_words] |= std::uint64_t(1) << (vi % 64);
+    }
     std::sort(m_pos.begin(), m_pos.end());
   }
 
@@ -75,6 +79,8 @@ public:
   bool crosses_at(const Context& ctx, vertex_descriptor v, vertex_descriptor a, vertex_descriptor b) const
   {
     const std::size_t vi = ctx.index(v);
+    if((m_filter[(vi / 64) % filter_words] & (std::uint64_t(1) << (vi % 64))) == 0)
+      return false; // f does not pass through v
     auto it = std::lower_bound(m_pos.begin(), m_pos.end(), std::make_pair(vi, std::size_t(0)));
     const std::size_t n = m_path.size();
     for(; it != m_pos.end() && it->first == vi; ++it) {
@@ -99,6 +105,8 @@ private:
   std::vector<vertex_descriptor> m_path;
   bool m_closed;
   std::vector<std::pair<std::size_t, std::size_t>> m_pos; // (vertex index, position in m_path), sorted
+  static constexpr std::size_t filter_words = 64;
+  std::array<std::uint64_t, filter_words> m_filter{}; // bit (vertex index mod 4096) set for the vertices of f
 };
 
 /// Mean of the normals of the faces around `v` for which `keep(f)` holds, normalized.
@@ -173,7 +181,7 @@ struct Dc_workspace
 {
   static constexpr std::uint32_t no_slot = std::uint32_t(-1);
   std::uint32_t stamp = 0;
-  std::vector<std::uint32_t> vertex_stamp, vertex_slot, occurrence_stamp, on_f_stamp;
+  std::vector<std::uint32_t> vertex_stamp, vertex_slot, occurrence_stamp;
   std::vector<std::pair<std::size_t, Vertex>> interior; // (vertex index, vertex)
   std::vector<char> predicted;                          // per interior slot
   std::vector<std::pair<std::size_t, std::vector<double>>> strands; // (strand key, Eq. 5.2 errors)
@@ -197,14 +205,12 @@ struct Dc_workspace
     if(vertex_stamp.size() < vertices) {
       vertex_stamp.resize(vertices, 0);
       vertex_slot.resize(vertices, no_slot);
-      on_f_stamp.resize(vertices, 0);
     }
     if(occurrence_stamp.size() < occurrences)
       occurrence_stamp.resize(occurrences, 0);
     if(++stamp == 0) { // wrapped: forget every old mark
       std::fill(vertex_stamp.begin(), vertex_stamp.end(), 0);
       std::fill(occurrence_stamp.begin(), occurrence_stamp.end(), 0);
-      std::fill(on_f_stamp.begin(), on_f_stamp.end(), 0);
       stamp = 1;
     }
     interior.clear();
@@ -236,10 +242,11 @@ enum class Dc_vertex_scope
 {
   /// All of them first: the result counts interior, boundary and predicted vertices.
   WHOLE_REGION,
-  /// With a restriction only: just those the runs crossing f reach, on demand;
-  /// the result's vertex counts are then not filled in (0) and `has_boundary`
-  /// stays `true` (a region without boundary gives no prediction instead).
-  /// Same error and predictions, in time proportional to the runs.
+  /// With a restriction only, and when the region has more faces than f has
+  /// vertices: just those the runs crossing f reach, on demand; the result's
+  /// vertex counts are then not filled in (0) and `has_boundary` stays `true`
+  /// (a region without boundary gives no prediction instead). Same error and
+  /// predictions, in time proportional to the runs.
   RUNS_ONLY
 };
 
@@ -285,7 +292,9 @@ Dc_raw compute_descriptiveness_impl(const Network& net,
   Dc_raw out;
   static thread_local Workspace ws;
   ws.begin(ctx.number_of_vertices(), probes.number_of_occurrences());
-  const bool on_demand = restriction != nullptr && scope == Dc_vertex_scope::RUNS_ONLY;
+  // (on demand only when the region is larger than f: seeding from f then pays)
+  const bool on_demand = restriction != nullptr && scope == Dc_vertex_scope::RUNS_ONLY &&
+                         view.number_of_faces() > restriction->path().size();
 
   auto add_interior = [&](std::size_t vi, vertex_descriptor v) {
     ws.vertex_slot[vi] = std::uint32_t(ws.interior.size());
@@ -327,9 +336,6 @@ Dc_raw compute_descriptiveness_impl(const Network& net,
       add_interior(vi, v);
     return ws.vertex_slot[vi];
   };
-  if(restriction != nullptr)
-    for(const vertex_descriptor u : restriction->path())
-      ws.on_f_stamp[ctx.index(u)] = ws.stamp;
 
   // 2. Every maximal run of a probe flowline through interior vertices that goes
   //    from boundary to boundary predicts its vertices' normals (Eq. 5.1, DESIGN §3.7).
@@ -390,10 +396,7 @@ Dc_raw compute_descriptiveness_impl(const Network& net,
       for(long long k = s - 1; k <= t + 1 && !crosses; ++k) {
         if(!closed && (k == 0 || k + 1 == n))
           continue; // the probe must pass through the crossing vertex
-        const vertex_descriptor v = at(k);
-        if(ws.on_f_stamp[ctx.index(v)] != ws.stamp)
-          continue; // f does not pass through v
-        crosses = restriction->crosses_at(ctx, v, at(k - 1), at(k + 1));
+        crosses = restriction->crosses_at(ctx, at(k), at(k - 1), at(k + 1));
       }
       if(!crosses)
         return;
