@@ -9,6 +9,8 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstdint>
+#include <vector>
 
 namespace FR = CGAL::FlowRep;
 using FR::shapes::Mesh;
@@ -66,6 +68,48 @@ TEST(PrincipalCurvatures, SolversAgree)
     EXPECT_NEAR(a.b0(v), b.b0(v), 1e-7);
     EXPECT_NEAR(a.b3(v), b.b3(v), 1e-7);
     EXPECT_NEAR(std::abs(a.d1(v) * b.d1(v)), 1.0, 1e-9);
+  }
+}
+
+// internal::Jet_fitter fills the least-squares matrix by running products
+// instead of std::pow; on scattered patches of a quartic height field, in a
+// tilted frame, it returns CGAL::Monge_via_jet_fitting's Monge form up to
+// rounding: same origin, directions, curvatures and 3rd/4th-order coefficients.
+TEST(PrincipalCurvatures, JetFitterMatchesCgalFitter)
+{
+  using SC = CGAL::Simple_cartesian<double>;
+  using Solver = FR::internal::Eigen_cod_solver;
+  CGAL::Monge_via_jet_fitting<SC, SC, Solver> cgal_fitter;
+  FR::internal::Jet_fitter<Solver> fitter;
+  std::uint64_t state = 12345;
+  auto uniform = [&state]() { // xorshift, in [-1, 1)
+    state ^= state << 13;
+    state ^= state >> 7;
+    state ^= state << 17;
+    return double(state >> 11) / double(1ull << 52) - 1.0;
+  };
+  const SC::Vector_3 ex(0.8, 0.6, 0), ey(-0.36, 0.48, 0.8), ez(0.48, -0.64, 0.6); // orthonormal
+  for(int patch = 0; patch < 50; ++patch) {
+    const double c[5] = {uniform(), uniform(), uniform(), 0.3 * uniform(), 0.3 * uniform()};
+    const double scale = 0.05 + 0.5 * (uniform() + 1);
+    std::vector<SC::Point_3> pts;
+    for(int i = 0; i < 40; ++i) {
+      const double x = scale * uniform(), y = scale * uniform();
+      const double z = c[0] * x * x + c[1] * x * y + c[2] * y * y + c[3] * x * x * x * y + c[4] * y * y * y * y;
+      pts.push_back(SC::Point_3(1, 2, 3) + x * ex + y * ey + z * ez);
+    }
+    const auto a = cgal_fitter(pts.begin(), pts.end(), 4, 4);
+    const auto b = fitter(pts.begin(), pts.end(), 4, 4);
+    ASSERT_EQ(a.coefficients().size(), b.coefficients().size());
+    ASSERT_EQ(b.coefficients().size(), 11u);
+    for(std::size_t k = 0; k < 11; ++k)
+      EXPECT_NEAR(a.coefficients()[k], b.coefficients()[k], 1e-8 * (1 + std::abs(a.coefficients()[k])))
+          << "patch " << patch << " coefficient " << k;
+    EXPECT_LT(CGAL::squared_distance(a.origin(), b.origin()), 1e-20);
+    EXPECT_NEAR(a.maximal_principal_direction() * b.maximal_principal_direction(), 1.0, 1e-9);
+    EXPECT_NEAR(a.normal_direction() * b.normal_direction(), 1.0, 1e-9);
+    EXPECT_NEAR(cgal_fitter.condition_number(), fitter.condition_number(),
+                1e-6 * cgal_fitter.condition_number());
   }
 }
 

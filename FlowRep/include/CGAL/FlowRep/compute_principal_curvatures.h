@@ -237,6 +237,93 @@ struct Eigen_cod_solver
   }
 };
 
+// `CGAL::Monge_via_jet_fitting` with one step done differently: the
+// least-squares matrix of the fit (entries x^(k-i) y^i / ((k-i)! i! h^k), h the
+// preconditioning) is filled from running products of x, y and h, where CGAL's
+// `fill_matrix()` calls `std::pow(double, int)`, a libm `pow`, three times per
+// entry (15% of the whole pipeline's CPU time at 30K faces, doc/benchmarks.md).
+// The other steps (PCA, solve, Monge basis and coefficients) are CGAL's own,
+// called in CGAL's order through the protected interface.
+template <class SvdTraits>
+class Jet_fitter : public CGAL::Monge_via_jet_fitting<CGAL::Simple_cartesian<double>,
+                                                      CGAL::Simple_cartesian<double>, SvdTraits>
+{
+  using Base = CGAL::Monge_via_jet_fitting<CGAL::Simple_cartesian<double>, CGAL::Simple_cartesian<double>,
+                                           SvdTraits>;
+  using typename Base::Aff_transformation;
+  using typename Base::FT;
+  using typename Base::LAMatrix;
+  using typename Base::LAVector;
+  using typename Base::Point_3;
+
+public:
+  using typename Base::Monge_form;
+
+  /// Same contract as `CGAL::Monge_via_jet_fitting::operator()`.
+  template <class InputIterator>
+  Monge_form operator()(InputIterator begin, InputIterator end, std::size_t d, std::size_t dprime)
+  {
+    CGAL_precondition(d >= 1 && dprime >= 1 && dprime <= 4 && dprime <= d);
+    this->deg = static_cast<int>(d);
+    this->deg_monge = static_cast<int>(dprime);
+    this->nb_d_jet_coeff = static_cast<int>((d + 1) * (d + 2) / 2);
+    this->nb_input_pts = static_cast<int>(end - begin);
+    CGAL_precondition(this->nb_input_pts >= this->nb_d_jet_coeff);
+    Monge_form monge_form;
+    monge_form.set_up(dprime);
+    LAMatrix M(this->nb_input_pts, this->nb_d_jet_coeff);
+    LAVector Z(this->nb_input_pts);
+    this->compute_PCA(begin, end);
+    fill_matrix(begin, end, d, M, Z);
+    this->solve_linear_system(M, Z);
+    this->compute_Monge_basis(Z.vector(), monge_form);
+    if(dprime >= 3)
+      this->compute_Monge_coefficients(Z.vector(), dprime, monge_form);
+    return monge_form;
+  }
+
+private:
+  // CGAL's fill_matrix(): origin at the first point, coordinates in the PCA
+  // basis, preconditioning h = mean of |x| + |y| over 2; then the same entries.
+  template <class InputIterator>
+  void fill_matrix(InputIterator begin, InputIterator end, std::size_t d, LAMatrix& M, LAVector& Z)
+  {
+    const Point_3 p0 = this->D2L_converter(*begin);
+    this->translate_p0 = Aff_transformation(CGAL::TRANSLATION, Point_3(0., 0., 0.) - p0);
+    const Aff_transformation to_fitting = this->change_world2fitting * this->translate_p0;
+    m_points.clear();
+    for(InputIterator it = begin; it != end; ++it)
+      m_points.push_back(to_fitting(this->D2L_converter(*it)));
+    FT h = 0.;
+    for(const Point_3& p : m_points)
+      h += CGAL::abs(p.x()) + CGAL::abs(p.y());
+    h /= 2 * this->nb_input_pts;
+    this->preconditionning = h;
+    m_xp.assign(d + 1, 1.);
+    m_yp.assign(d + 1, 1.);
+    m_hp.assign(d + 1, 1.);
+    for(std::size_t k = 1; k <= d; ++k)
+      m_hp[k] = m_hp[k - 1] * h;
+    for(std::size_t row = 0; row < m_points.size(); ++row) {
+      const Point_3& p = m_points[row];
+      Z.set(row, p.z());
+      for(std::size_t k = 1; k <= d; ++k) {
+        m_xp[k] = m_xp[k - 1] * p.x();
+        m_yp[k] = m_yp[k - 1] * p.y();
+      }
+      for(std::size_t k = 0; k <= d; ++k)
+        for(std::size_t i = 0; i <= k; ++i)
+          M.set(row, k * (k + 1) / 2 + i,
+                m_xp[k - i] * m_yp[i] /
+                    (CGAL::fact(static_cast<unsigned int>(i)) * CGAL::fact(static_cast<unsigned int>(k - i)) *
+                     m_hp[k]));
+    }
+  }
+
+  std::vector<Point_3> m_points; // scratch, reused between fits
+  std::vector<FT> m_xp, m_yp, m_hp;
+};
+
 // Fits the jets of the vertices handed out by `next` (shared counter) and
 // stores them in `out`. Everything a fit reads is in plain vectors.
 template <class SvdTraits, class Result>
@@ -246,7 +333,7 @@ void fit_jets_worker(const std::vector<CGAL::Simple_cartesian<double>::Point_3>&
                      std::size_t min_neighbours, std::atomic<std::size_t>& next, Result& out)
 {
   using SC = CGAL::Simple_cartesian<double>;
-  using Monge_via_jet_fitting = CGAL::Monge_via_jet_fitting<SC, SC, SvdTraits>;
+  using Fitter = Jet_fitter<SvdTraits>;
   using FT = typename Result::FT;
   using Vector_3 = typename Result::Vector_3;
   const std::size_t nv = points.size();
@@ -256,7 +343,7 @@ void fit_jets_worker(const std::vector<CGAL::Simple_cartesian<double>::Point_3>&
   Ring_collector collector(adj);
   std::vector<std::size_t> ring;
   std::vector<SC::Point_3> fit_points;
-  Monge_via_jet_fitting fitter;
+  Fitter fitter;
   auto to_vector = [](const SC::Vector_3& v) { return Vector_3(FT(v.x()), FT(v.y()), FT(v.z())); };
 
   for(;;) {
@@ -271,7 +358,7 @@ void fit_jets_worker(const std::vector<CGAL::Simple_cartesian<double>::Point_3>&
       fit_points.clear();
       for(std::size_t j : ring) // the first point is the origin of the fit
         fit_points.push_back(points[j]);
-      typename Monge_via_jet_fitting::Monge_form monge =
+      typename Fitter::Monge_form monge =
           fitter(fit_points.begin(), fit_points.end(), opt.jet_degree, opt.monge_degree);
       if(normals[i] != CGAL::NULL_VECTOR)
         monge.comply_wrt_given_normal(normals[i]);
