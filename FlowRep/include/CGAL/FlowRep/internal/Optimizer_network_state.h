@@ -14,6 +14,7 @@
 #include <CGAL/FlowRep/Network_optimizer_options.h>
 #include <CGAL/FlowRep/internal/optimizer_measures.h>
 
+#include <CGAL/assertions.h>
 #include <CGAL/boost/graph/helpers.h>
 #include <CGAL/boost/graph/iterator.h>
 
@@ -274,7 +275,7 @@ public:
     std::vector<Fallback_region> fallback;
     for(std::size_t r : uncovered) {
       set_mask(r, 1);
-      find_sphere_region(r);
+      classify_region_topology(r);
       std::vector<std::size_t> cands = candidates_in_mask(r);
       std::vector<std::pair<std::size_t, std::pair<std::size_t, std::size_t>>> splitters, crossers;
       for(std::size_t c : cands) {
@@ -1127,6 +1128,7 @@ private:
   {
     for(face_descriptor f : m_net.faces_of_region(r))
       m_face_mask[m_ctx.index(f)] = value;
+    m_topology_region = npos; // classify_region_topology() again for the new mask
   }
 
   bool in_mask(face_descriptor f) const { return f != GT::null_face() && m_face_mask[m_ctx.index(f)] != 0; }
@@ -1143,37 +1145,62 @@ private:
     return std::vector<std::size_t>(cs.begin(), cs.end());
   }
 
-  /// Whether the masked region `r` is a closed sphere: no border, no network
-  /// edge on any of its faces, Euler characteristic V - E + F = 2. A simple
-  /// closed loop inside it then splits it (Jordan curve theorem), so
-  /// span_in_mask() needs no flood fill for it. Sets `m_sphere_region`.
-  void find_sphere_region(std::size_t r)
+  /// The topology of the masked region `r` when it is simple enough for
+  /// span_in_mask() to decide "splits" without a flood fill: the surface S of
+  /// its faces glued across the edges that are neither network nor mesh-border
+  /// edges (cut open along the network, so a vertex where the network pinches
+  /// the region counts once per fan of faces around it) has Euler
+  /// characteristic χ = V - E + F = 2 - 2g - b. χ = 2: a closed sphere, where a
+  /// simple closed loop splits (Jordan curve theorem); χ = 1: a disk, where a
+  /// simple path of interior edges from boundary to boundary splits as well.
+  /// Sets `m_region_topology`.
+  void classify_region_topology(std::size_t r)
   {
-    m_sphere_region = npos;
+    m_topology_region = r;
+    m_region_topology = Region_topology::OTHER;
     const auto& fs = m_net.faces_of_region(r);
     if(fs.empty())
       return;
-    std::size_t halfedges = 0, nverts = 0;
-    for(face_descriptor f : fs)
-      for(halfedge_descriptor h : CGAL::halfedges_around_face(halfedge(f, m_mesh), m_mesh)) {
-        if(is_border(opposite(h, m_mesh), m_mesh) || m_net.is_network_edge(edge(h, m_mesh)) ||
-           !in_mask(face(opposite(h, m_mesh), m_mesh)))
-          return;
-        ++halfedges;
-      }
+    auto glued = [&](halfedge_descriptor h) { // faces on both sides of h belong to S and meet there
+      return !m_net.is_network_edge(edge(h, m_mesh)) && in_mask(face(opposite(h, m_mesh), m_mesh));
+    };
+    // E: an edge inside S once, a boundary side of S once per side; V: per
+    // vertex, one per corner that starts a fan (its incoming edge not glued),
+    // or 1 if its faces close up around it
+    long glued_sides = 0, cut_sides = 0, fan_starts = 0, closed_vertices = 0;
     ++m_stamp;
     if(m_vertex_stamp.size() != m_ctx.number_of_vertices())
       m_vertex_stamp.assign(m_ctx.number_of_vertices(), 0);
     for(face_descriptor f : fs)
       for(halfedge_descriptor h : CGAL::halfedges_around_face(halfedge(f, m_mesh), m_mesh)) {
+        if(glued(h))
+          ++glued_sides;
+        else {
+          ++cut_sides;
+          ++fan_starts; // the corner of f at target(h) starts a fan
+        }
         std::size_t& st = m_vertex_stamp[m_ctx.index(target(h, m_mesh))];
         if(st != m_stamp) {
           st = m_stamp;
-          ++nverts;
+          closed_vertices += is_closed_fan(target(h, m_mesh)) ? 1 : 0;
         }
       }
-    if(long(nverts) - long(halfedges / 2) + long(fs.size()) == 2)
-      m_sphere_region = r;
+    const long chi = (fan_starts + closed_vertices) - (glued_sides / 2 + cut_sides) + long(fs.size());
+    if(chi == 2)
+      m_region_topology = Region_topology::SPHERE;
+    else if(chi == 1)
+      m_region_topology = Region_topology::DISK;
+  }
+
+  /// `true` if every face around `v` is masked and every edge around it glued:
+  /// `v` is an interior vertex of S, one fan without a start.
+  bool is_closed_fan(vertex_descriptor v) const
+  {
+    for(halfedge_descriptor h : CGAL::halfedges_around_target(v, m_mesh))
+      if(is_border(h, m_mesh) || !in_mask(face(h, m_mesh)) || m_net.is_network_edge(edge(h, m_mesh)) ||
+         !in_mask(face(opposite(h, m_mesh), m_mesh)))
+        return false;
+    return true;
   }
 
   /// Runs of candidate `c` inside the masked region `r` and whether they split it.
@@ -1205,12 +1232,13 @@ private:
       s.crosses = true;
       s.first = 0;
       s.last = n - 1;
-      if(m_sphere_region == r && is_simple(cd.vertices)) {
-        s.splits = true;
-        return s;
-      }
       for(std::size_t i = 0; i < ne; ++i)
         blocked.push_back(es[i]);
+      if(has_simple_topology(r) && is_simple(cd.vertices)) {
+        s.splits = true; // a simple closed loop in a sphere or a disk
+        CGAL_assertion(splits_region(r, blocked));
+        return s;
+      }
     } else {
       // maximal runs [a, b] of inside edges (open indexing; a closed candidate's
       // run through the seam is split there, which only narrows the hull)
@@ -1241,6 +1269,11 @@ private:
       if(cd.closed) { // closed candidates are added whole
         s.first = 0;
         s.last = n - 1;
+      }
+      if(m_topology_region == r && m_region_topology == Region_topology::DISK && is_simple(cd.vertices)) {
+        s.splits = true; // a simple path from boundary to boundary through a disk
+        CGAL_assertion(splits_region(r, blocked));
+        return s;
       }
     }
     s.splits = splits_region(r, blocked);
@@ -1626,7 +1659,18 @@ private:
   std::vector<std::size_t> m_edge_stamp;
   std::size_t m_stamp = 0;
   std::vector<std::size_t> m_vertex_stamp;
-  std::size_t m_sphere_region = npos; // find_sphere_region(): the masked region is a closed sphere
+  enum class Region_topology
+  {
+    SPHERE,
+    DISK,
+    OTHER
+  };
+  std::size_t m_topology_region = npos; // classify_region_topology(): the region classified last
+  Region_topology m_region_topology = Region_topology::OTHER;
+  bool has_simple_topology(std::size_t r) const
+  {
+    return m_topology_region == r && m_region_topology != Region_topology::OTHER;
+  }
   std::vector<std::size_t> m_hop; // farthest_point_order() scratch, all max when idle
   std::vector<face_descriptor> m_faces;
   std::vector<vertex_descriptor> m_vertices;
