@@ -133,7 +133,7 @@ int main(int argc, char** argv)
   app.add_flag("--realign", cl.realign, "re-align the mesh to curvature before extraction (thesis §9.4.1)");
   app.add_flag("!--no-regularize", cl.regularize, "keep the raw edge-path geometry (skip §4.5 regularization)");
   app.add_option("--view", cl.views, "extra SVG view AZIMUTH,ELEVATION in degrees (repeatable)")->type_name("AZ,EL");
-  app.add_option("--threads", cl.threads, "worker threads for the curvature fits (default 2; results do not depend on it)")
+  app.add_option("--threads", cl.threads, "worker threads for the curvature fits and the optimizer's d_c evaluations (default 2; results do not depend on it)")
       ->check(CLI::Range(1u, 256u));
   app.add_flag("--dump-trims", cl.dump_trims, "also write trims.obj (the trim curves of stage 1)");
   app.add_flag("--evaluate", cl.evaluate,
@@ -227,6 +227,7 @@ int main(int argc, char** argv)
   FR::Curve_network_options options;
   options.d_max = cl.dmax_deg;
   options.trim_curves.curvature.threads = cl.threads;
+  options.optimizer.threads = cl.threads;
   options.optimizer.compute_energy = cl.verbose;
   const auto pipeline_start = std::chrono::steady_clock::now();
   options.progress = [&](const FR::Pipeline_progress& p) {

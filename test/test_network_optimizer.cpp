@@ -610,3 +610,65 @@ TEST_F(NetworkOptimizer, ComputingTheEnergyDoesNotChangeTheNetwork)
   ASSERT_FALSE(runs[0].empty());
   EXPECT_EQ(runs[0], runs[1]);
 }
+
+// Network_optimizer_options::threads only decides how many d_c are computed at
+// once ahead of the costs and d_max checks: the same network, the same phase
+// statistics, for 1, 2 and 3 threads; and with 2 or more something was
+// really computed ahead.
+TEST_F(NetworkOptimizer, ThreadsDoNotChangeTheNetwork)
+{
+  std::vector<std::vector<std::pair<std::size_t, std::vector<vertex_descriptor>>>> runs;
+  std::vector<std::vector<double>> stats;
+  for(unsigned threads : {1u, 2u, 3u}) {
+    Network net(ctx);
+    FR::Network_optimizer_options op;
+    op.threads = threads;
+    FR::Network_optimizer<Mesh> opt(ctx, net, fl, op);
+    const auto rep = opt.run(std::vector<No_trim>());
+    if(threads == 1)
+      EXPECT_EQ(opt.state().prefetched_evaluations(), 0u);
+    else
+      EXPECT_GT(opt.state().prefetched_evaluations(), 0u);
+    std::vector<std::pair<std::size_t, std::vector<vertex_descriptor>>> curves;
+    for(std::size_t id : net.curve_ids())
+      curves.emplace_back(id, net.curve(id).vertices);
+    runs.push_back(curves);
+    std::vector<double> s{double(rep.removals), double(rep.swaps), double(rep.dense_flowlines)};
+    for(const auto& ph : rep.phases) {
+      s.push_back(double(ph.flowlines));
+      s.push_back(double(ph.regions));
+      s.push_back(ph.max_region_error);
+    }
+    stats.push_back(s);
+  }
+  ASSERT_FALSE(runs[0].empty());
+  EXPECT_EQ(runs[0], runs[1]);
+  EXPECT_EQ(runs[0], runs[2]);
+  EXPECT_EQ(stats[0], stats[1]);
+  EXPECT_EQ(stats[0], stats[2]);
+}
+
+// On the whole torus (a closed region of genus 1) refinement decides "splits"
+// by Z/2 homology: a small square loop (the border of 2 x 2 quads) splits it,
+// no meridian or parallel does. With the square among the candidates it is the
+// only splitter, so the first round adds it alone; without it, no candidate
+// splits and the first round falls back to the coarse-to-fine loops.
+TEST_F(NetworkOptimizer, ContractibleLoopSplitsTheTorus)
+{
+  Test_flowline square;
+  for(auto ij : std::vector<std::pair<int, int>>{{0, 0}, {1, 0}, {2, 0}, {2, 1}, {2, 2}, {1, 2}, {0, 2}, {0, 1}})
+    square.vertices.push_back(FR::shapes::torus_vertex(tp, ij.first, ij.second));
+  square.strand = 0;
+  std::vector<Test_flowline> with_square = fl;
+  with_square.push_back(square);
+  FR::Network_optimizer_options op;
+  op.max_refinement_rounds = 1;
+  std::size_t dense[2] = {0, 0};
+  for(int k = 0; k < 2; ++k) {
+    Network net(ctx);
+    FR::Network_optimizer<Mesh> opt(ctx, net, k == 0 ? with_square : fl, op);
+    dense[k] = opt.run(std::vector<No_trim>()).dense_flowlines;
+  }
+  EXPECT_EQ(dense[0], 1u);
+  EXPECT_GT(dense[1], 2u);
+}

@@ -374,9 +374,19 @@ private:
       return fresh;
     };
 
+    // costs are computed ahead, several at a time (Network_optimizer_options::threads)
+    auto prefetch = [&](const std::vector<std::size_t>& item_ids) {
+      std::vector<std::size_t> ws;
+      for(std::size_t j : item_ids)
+        if(!items[j].dead && items[j].stale && !items[j].queued && items[j].members.size() == 1)
+          ws.push_back(items[j].members[0]);
+      m_state.prefetch_costs(ws, {}, m_state.thread_count());
+    };
     if(options().use_composites)
       m_state.set_composites_enabled(true);
-    for(std::size_t i : rebuild_composites())
+    const std::vector<std::size_t> initial = rebuild_composites();
+    prefetch(initial);
+    for(std::size_t i : initial)
       push(i);
     m_report.composites = m_state.composites().size();
 
@@ -411,6 +421,7 @@ private:
       const std::vector<std::size_t> fresh = rebuild_composites();
       // neighbours' costs (and merged regions' d_c, cached by content) change
       std::set<std::size_t> touched(neighbours.begin(), neighbours.end());
+      std::vector<std::size_t> to_push;
       for(std::size_t j = 0; j < items.size(); ++j) {
         Item& o = items[j];
         if(o.dead)
@@ -421,10 +432,12 @@ private:
         if(hit) {
           o.stale = true;
           if(!o.queued)
-            push(j);
+            to_push.push_back(j);
         }
       }
-      for(std::size_t j : fresh)
+      to_push.insert(to_push.end(), fresh.begin(), fresh.end());
+      prefetch(to_push);
+      for(std::size_t j : to_push)
         push(j);
     }
     m_hit_cap = !queue.empty(); // stopped by max_pops, not by an empty queue
@@ -465,6 +478,7 @@ private:
           if(!m_state.begin_swap(w, cand, &added))
             continue; // the swapped network violates d_max or leaves bad ends
           const std::vector<std::size_t> affected = m_state.flowlines_affected_by_open_edits();
+          m_state.prefetch_costs(affected, {}, m_state.thread_count());
           double after = 0;
           for(std::size_t a : affected)
             if(m_state.is_alive_flowline(a))

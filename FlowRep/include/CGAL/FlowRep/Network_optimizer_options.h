@@ -130,6 +130,14 @@ struct Network_optimizer_options
   /// A swap must lower E_N by more than this (degrees) to be accepted. Default 1e-6.
   double energy_tolerance = 1e-6;
 
+  /// Threads that compute, ahead of the costs and d_max checks of the
+  /// simplification and the local optimisation, the d_c of the regions and
+  /// merged regions they will ask for; 0 means `std::thread::hardware_concurrency()`.
+  /// The result does not depend on it (every such d_c is a deterministic
+  /// function of the network). Default 1 (no extra thread; `flowrep --threads`
+  /// sets it).
+  unsigned threads = 1;
+
   /// Run the parallel-pair clean-up (§7.2.3). Default `true`.
   bool parallel_pair_cleanup = true;
   /// Two network flowlines are a close parallel pair when at least half of the

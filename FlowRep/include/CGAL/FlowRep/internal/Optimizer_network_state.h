@@ -26,6 +26,8 @@
 #include <cstdint>
 #include <limits>
 #include <map>
+#include <memory>
+#include <thread>
 #include <set>
 #include <unordered_map>
 #include <utility>
@@ -168,6 +170,7 @@ public:
   std::vector<std::size_t> uncovered_regions()
   {
     std::vector<std::size_t> out;
+    prefetch_costs({}, m_net.region_ids(), thread_count());
     for(std::size_t r : m_net.region_ids())
       if(!(region_error(r) < m_options.d_max))
         out.push_back(r);
@@ -259,6 +262,22 @@ public:
     return std::vector<std::size_t>(rs.begin(), rs.end());
   }
 
+  /// `max_error_of()`, the uncached d_c computed on `Network_optimizer_options::threads` threads first.
+  double max_error_prefetched(const std::vector<std::size_t>& regions)
+  {
+    prefetch_costs({}, regions, thread_count());
+    return max_error_of(regions);
+  }
+
+  /// `Network_optimizer_options::threads`, 0 resolved to the hardware's.
+  unsigned thread_count() const
+  {
+    if(m_options.threads > 0)
+      return m_options.threads;
+    const unsigned hw = std::thread::hardware_concurrency();
+    return hw > 0 ? hw : 2u;
+  }
+
   double max_error_of(const std::vector<std::size_t>& regions)
   {
     double m = 0;
@@ -328,7 +347,7 @@ public:
       return false;
     }
     const std::vector<std::size_t> regions = affected_regions(mk);
-    if(!(max_error_of(regions) < m_options.d_max)) {
+    if(!(max_error_prefetched(regions) < m_options.d_max)) {
       rollback();
       return false;
     }
@@ -345,6 +364,7 @@ public:
   /// merge (`single_dominance_error()`), a composite by removing it tentatively.
   double dominance_error(const std::vector<std::size_t>& members)
   {
+    ++m_dominance_requests;
     if(members.size() == 1 && m_info[members[0]].alive)
       return single_dominance_error(members[0]);
     return removal_dominance_error(members);
@@ -378,6 +398,48 @@ public:
   /// evaluating costs never changes region or curve ids).
   double single_dominance_error(std::size_t w)
   {
+    const typename Measures::Removed_flowlines prepared(m_ctx, std::vector<Network_curve<PolygonMesh>>{curve(w)});
+    double d = 0;
+    for(const Merged_group& g : merged_groups(w))
+      d = (std::max)(d, m_measures.merged_restricted_error(g.regions, g.edges, g.sides, prepared));
+    return d;
+  }
+
+  /// Computes ahead, on `threads` threads, what `single_dominance_error()` of
+  /// the alive flowlines `ws` and `region_error()` of `regions` will ask the
+  /// measures for (only what is not cached): the same values, sooner.
+  /// Flowline dominance is only computed ahead once the traits have asked for
+  /// one (`Projectivity_only_traits` never do).
+  void prefetch_costs(const std::vector<std::size_t>& ws, const std::vector<std::size_t>& regions, unsigned threads)
+  {
+    if(threads < 2)
+      return;
+    std::vector<typename Measures::Merged_request> requests;
+    for(std::size_t w : ws) {
+      if(m_dominance_requests == 0 || w >= m_info.size() || !m_info[w].alive)
+        continue;
+      auto removed = std::make_shared<const typename Measures::Removed_flowlines>(
+          m_ctx, std::vector<Network_curve<PolygonMesh>>{curve(w)});
+      for(Merged_group& g : merged_groups(w))
+        requests.push_back({std::move(g.regions), std::move(g.edges), std::move(g.sides), removed});
+    }
+    m_measures.prefetch(requests, regions, threads);
+  }
+
+  /// Number of d_c that `prefetch_costs()` computed ahead so far.
+  std::size_t prefetched_evaluations() const { return m_measures.prefetched(); }
+
+  /// A region that removing one flowline would make: its current regions, the
+  /// freed edges inside it and the number of its faces beside each.
+  struct Merged_group
+  {
+    std::vector<std::size_t> regions, edges, sides;
+  };
+
+  /// The regions beside flowline `w` grouped as removing it would merge them
+  /// (across the edges no other curve uses), computed without editing the network.
+  std::vector<Merged_group> merged_groups(std::size_t w) const
+  {
     const Network_curve<PolygonMesh>& c = curve(w);
     const std::size_t id = m_info[w].net;
     std::map<std::size_t, std::size_t> parent; // union-find over the regions beside c
@@ -409,24 +471,19 @@ public:
     std::sort(freed.begin(), freed.end());
     freed.erase(std::unique(freed.begin(), freed.end(), [](const auto& x, const auto& y) { return x[0] == y[0]; }),
                 freed.end());
-    // per merged region: its old regions, the freed edges inside it and the faces beside each
-    struct Group
-    {
-      std::vector<std::size_t> regions, edges, sides;
-    };
-    std::map<std::size_t, Group> groups; // by union-find root
+    std::map<std::size_t, Merged_group> groups; // by union-find root
     for(const auto& kv : parent)
       groups[find(kv.first)].regions.push_back(kv.first);
     for(const auto& fe : freed) {
-      Group& g = groups[find(fe[1])];
+      Merged_group& g = groups[find(fe[1])];
       g.edges.push_back(fe[0]);
       g.sides.push_back(fe[2]);
     }
-    const typename Measures::Removed_flowlines prepared(m_ctx, std::vector<Network_curve<PolygonMesh>>{c});
-    double d = 0;
-    for(const auto& g : groups)
-      d = (std::max)(d, m_measures.merged_restricted_error(g.second.regions, g.second.edges, g.second.sides, prepared));
-    return d;
+    std::vector<Merged_group> out;
+    out.reserve(groups.size());
+    for(auto& g : groups)
+      out.push_back(std::move(g.second));
+    return out;
   }
 
   double projectivity(const std::vector<std::size_t>& members)
@@ -645,8 +702,7 @@ public:
     if(!cd.closed)
       for(int pass = 0; pass < 4 && shorten_refined(nw); ++pass) {
       }
-    if(!fix_bad_ends(mk) || !m_info[nw].alive ||
-       !(max_error_of(affected_regions(mk)) < m_options.d_max)) {
+    if(!fix_bad_ends(mk) || !m_info[nw].alive || !(max_error_prefetched(affected_regions(mk)) < m_options.d_max)) {
       rollback();
       return false;
     }
@@ -1190,6 +1246,99 @@ private:
       m_region_topology = Region_topology::SPHERE;
     else if(chi == 1)
       m_region_topology = Region_topology::DISK;
+    else if(cut_sides == 0 && chi <= 0 && 2 - chi <= 64 && build_homology_test(r, std::size_t(2 - chi)))
+      m_region_topology = Region_topology::CLOSED; // genus (2 - chi) / 2 >= 1, no boundary
+  }
+
+  /*
+    Z/2 homology of the closed masked region `r` (no boundary, genus g >= 1,
+    `generators` = 2g expected; false if the decomposition finds otherwise) by
+    a tree-cotree decomposition: a spanning tree C of the dual graph, a spanning
+    tree T of the edges not in C; the 2g edges in neither each close one dual
+    cycle (the edge and the path between its two faces in C). A simple closed
+    loop L splits the region iff L = ∂X for a set of faces X, iff L crosses
+    every one of these dual cycles an even number of times (the conditions on
+    the edges of C hold by construction, those on T follow from the vertex
+    stars). Edge i of `m_homology_mask` has bit k set when it is on dual cycle k.
+  */
+  bool build_homology_test(std::size_t r, std::size_t generators)
+  {
+    m_homology_mask.clear();
+    const auto& fs = m_net.faces_of_region(r);
+    const std::size_t nf = m_ctx.number_of_faces(), ne = m_ctx.number_of_edges(), nv = m_ctx.number_of_vertices();
+    // C: breadth-first over the faces; parent halfedge (in the child face) and depth
+    std::vector<halfedge_descriptor> up(nf, GT::null_halfedge());
+    std::vector<std::size_t> depth(nf, npos);
+    std::vector<char> in_cotree(ne, 0);
+    std::vector<face_descriptor> queue(1, fs.front());
+    depth[m_ctx.index(fs.front())] = 0;
+    for(std::size_t q = 0; q < queue.size(); ++q)
+      for(halfedge_descriptor h : CGAL::halfedges_around_face(halfedge(queue[q], m_mesh), m_mesh)) {
+        const face_descriptor o = face(opposite(h, m_mesh), m_mesh);
+        if(depth[m_ctx.index(o)] != npos)
+          continue;
+        depth[m_ctx.index(o)] = depth[m_ctx.index(queue[q])] + 1;
+        up[m_ctx.index(o)] = opposite(h, m_mesh);
+        in_cotree[m_ctx.index(edge(h, m_mesh))] = 1;
+        queue.push_back(o);
+      }
+    if(queue.size() != fs.size())
+      return false;
+    // T: breadth-first over the vertices through edges not in C
+    std::vector<char> seen(nv, 0), in_tree(ne, 0);
+    std::vector<vertex_descriptor> vq(1, target(halfedge(fs.front(), m_mesh), m_mesh));
+    seen[m_ctx.index(vq.front())] = 1;
+    for(std::size_t q = 0; q < vq.size(); ++q)
+      for(halfedge_descriptor h : CGAL::halfedges_around_target(vq[q], m_mesh)) {
+        const std::size_t e = m_ctx.index(edge(h, m_mesh));
+        const vertex_descriptor u = source(h, m_mesh);
+        if(in_cotree[e] || seen[m_ctx.index(u)])
+          continue;
+        seen[m_ctx.index(u)] = 1;
+        in_tree[e] = 1;
+        vq.push_back(u);
+      }
+    // the leftover edges (each met from both its faces) and their dual cycles
+    std::vector<char> left_over(ne, 0);
+    std::size_t k = 0;
+    for(face_descriptor f : fs)
+      for(halfedge_descriptor h : CGAL::halfedges_around_face(halfedge(f, m_mesh), m_mesh)) {
+        const std::size_t e = m_ctx.index(edge(h, m_mesh));
+        if(in_cotree[e] || in_tree[e] || left_over[e])
+          continue;
+        left_over[e] = 1;
+        if(k == 64)
+          return false;
+        const std::uint64_t bit = std::uint64_t(1) << k++;
+        m_homology_mask[e] ^= bit;
+        face_descriptor a = face(h, m_mesh), b = face(opposite(h, m_mesh), m_mesh);
+        auto climb = [&](face_descriptor& x) {
+          const halfedge_descriptor p = up[m_ctx.index(x)];
+          m_homology_mask[m_ctx.index(edge(p, m_mesh))] ^= bit;
+          x = face(opposite(p, m_mesh), m_mesh);
+        };
+        while(depth[m_ctx.index(a)] > depth[m_ctx.index(b)])
+          climb(a);
+        while(depth[m_ctx.index(b)] > depth[m_ctx.index(a)])
+          climb(b);
+        while(a != b) {
+          climb(a);
+          climb(b);
+        }
+      }
+    return k == generators; // 2g = 2 - chi
+  }
+
+  /// For a simple closed loop in a CLOSED region: does it split it? (see build_homology_test())
+  bool closed_loop_splits(const std::vector<edge_descriptor>& loop) const
+  {
+    std::uint64_t parity = 0;
+    for(edge_descriptor e : loop) {
+      auto it = m_homology_mask.find(m_ctx.index(e));
+      if(it != m_homology_mask.end())
+        parity ^= it->second;
+    }
+    return parity == 0;
   }
 
   /// `true` if every face around `v` is masked and every edge around it glued:
@@ -1237,6 +1386,11 @@ private:
       if(has_simple_topology(r) && is_simple(cd.vertices)) {
         s.splits = true; // a simple closed loop in a sphere or a disk
         CGAL_assertion(splits_region(r, blocked));
+        return s;
+      }
+      if(m_topology_region == r && m_region_topology == Region_topology::CLOSED && is_simple(cd.vertices)) {
+        s.splits = closed_loop_splits(blocked); // on a closed surface of genus >= 1: by Z/2 homology
+        CGAL_assertion(s.splits == splits_region(r, blocked));
         return s;
       }
     } else {
@@ -1663,13 +1817,17 @@ private:
   {
     SPHERE,
     DISK,
+    CLOSED, // no boundary, genus >= 1: m_homology_mask is set
     OTHER
   };
+  std::unordered_map<std::size_t, std::uint64_t> m_homology_mask; // edge index -> dual cycles through it
+  std::size_t m_dominance_requests = 0; // dominance_error() calls so far (prefetch_costs())
   std::size_t m_topology_region = npos; // classify_region_topology(): the region classified last
   Region_topology m_region_topology = Region_topology::OTHER;
   bool has_simple_topology(std::size_t r) const
   {
-    return m_topology_region == r && m_region_topology != Region_topology::OTHER;
+    return m_topology_region == r &&
+           (m_region_topology == Region_topology::SPHERE || m_region_topology == Region_topology::DISK);
   }
   std::vector<std::size_t> m_hop; // farthest_point_order() scratch, all max when idle
   std::vector<face_descriptor> m_faces;

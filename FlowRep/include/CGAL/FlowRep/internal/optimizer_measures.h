@@ -15,6 +15,7 @@
 #include <CGAL/FlowRep/descriptiveness.h>
 #include <CGAL/FlowRep/flowline_costs.h>
 #include <CGAL/FlowRep/internal/network_geometry.h>
+#include <CGAL/FlowRep/internal/parallel_for.h>
 
 #include <algorithm>
 #include <cmath>
@@ -23,6 +24,7 @@
 #include <map>
 #include <memory>
 #include <unordered_map>
+#include <unordered_set>
 #include <utility>
 #include <vector>
 
@@ -83,14 +85,7 @@ public:
     auto jt = m_by_content.find(ck);
     if(jt != m_by_content.end())
       return jt->second;
-    const Dc_raw res = compute_descriptiveness_impl(m_net, view, *m_probes, descriptiveness_options(),
-                                                    static_cast<const Crossing_test<PolygonMesh>*>(nullptr));
-    double d = res.error_deg;
-    // A region without interior vertex (a strip one face wide) gets no
-    // prediction at all and would count as perfectly described: judge it by
-    // the planarity fallback of §5.1 instead (doc/design_decisions.md).
-    if(res.has_boundary && res.interior_vertices == 0 && m_options.strip_regions_use_fallback)
-      d = (std::max)(d, planarity_error(view));
+    const double d = compute_view_error(view);
     m_by_content.emplace(ck, d);
     return d;
   }
@@ -141,6 +136,76 @@ public:
                                  removed);
   }
 
+  /// One merged region whose `merged_restricted_error()` is asked for (arguments as there).
+  struct Merged_request
+  {
+    std::vector<std::size_t> group, freed, sides;
+    std::shared_ptr<const Removed_flowlines> removed;
+  };
+
+  /// Computes the `merged_restricted_error()` of the `requests` that are not
+  /// cached yet and the `region_error()` of the `regions` not cached yet, on up
+  /// to `threads` threads, and caches them: the calls that follow return the
+  /// same values as computed one at a time, without computing.
+  void prefetch(const std::vector<Merged_request>& requests, const std::vector<std::size_t>& regions,
+                unsigned threads)
+  {
+    ensure_probes();
+    struct Job
+    {
+      Region_view<Network> view;
+      std::uint64_t ck = 0, key = 0;
+      const Removed_flowlines* removed = nullptr; // null: an ordinary d_c
+      std::size_t region = Network::null_region;
+      double value = 0, plain = 0;
+      bool restricted_found = false;
+    };
+    std::vector<Job> jobs;
+    std::unordered_set<std::uint64_t> queued;
+    for(std::size_t r : regions) {
+      if(m_by_stamp.count({r, m_net.region_stamp(r)}))
+        continue;
+      const std::uint64_t ck = content_key(r);
+      if(m_by_content.count(ck) || !queued.insert(ck).second)
+        continue;
+      jobs.push_back(Job{Region_view<Network>(m_net, {r}), ck, 0, nullptr, r});
+    }
+    for(const Merged_request& q : requests) {
+      const std::uint64_t ck = merged_content_key(q.group, q.freed, q.sides);
+      const std::uint64_t key = restricted_key(ck, *q.removed);
+      if(m_restricted.count(key) || !queued.insert(key ^ 0x5bd1e995u).second)
+        continue;
+      jobs.push_back(Job{Region_view<Network>(m_net, q.group, q.freed), ck, key, q.removed.get()});
+    }
+    if(jobs.size() < 2 || threads < 2) // not worth a thread
+      return;
+    m_prefetched += jobs.size();
+    parallel_for(jobs.size(), threads, [&](std::size_t i) {
+      Job& j = jobs[i];
+      if(j.removed == nullptr) {
+        j.value = compute_view_error(j.view);
+        return;
+      }
+      j.restricted_found = compute_restricted(j.view, *j.removed, &j.value);
+      if(!j.restricted_found && !m_by_content.count(j.ck)) // read only: no thread inserts before the join
+        j.plain = compute_view_error(j.view);
+    });
+    for(Job& j : jobs) {
+      if(j.removed == nullptr) {
+        m_by_content.emplace(j.ck, j.value);
+        continue;
+      }
+      if(!j.restricted_found) {
+        auto it = m_by_content.find(j.ck);
+        j.value = it != m_by_content.end() ? it->second : m_by_content.emplace(j.ck, j.plain).first->second;
+      }
+      m_restricted.emplace(j.key, j.value);
+    }
+  }
+
+  /// Number of d_c computed by `prefetch()` so far.
+  std::size_t prefetched() const { return m_prefetched; }
+
   /// §5.1 fallback: the largest angle between a face normal of region `r` and their mean, degrees.
   double planarity_error(const Region_view<Network>& view) const
   {
@@ -183,25 +248,55 @@ private:
   double restricted_view_error(const Region_view<Network>& view, std::uint64_t ck, const Removed_flowlines& removed)
   {
     ensure_probes();
-    std::uint64_t key = ck;
-    for(std::uint64_t ph : removed.m_hash)
-      key = mix(key + ph);
+    const std::uint64_t key = restricted_key(ck, removed);
     auto it = m_restricted.find(key);
     if(it != m_restricted.end())
       return it->second;
     double d = 0;
+    const double out = compute_restricted(view, removed, &d) ? d : view_error(view, ck);
+    m_restricted.emplace(key, out);
+    return out;
+  }
+
+  static std::uint64_t restricted_key(std::uint64_t ck, const Removed_flowlines& removed)
+  {
+    std::uint64_t key = ck;
+    for(std::uint64_t ph : removed.m_hash)
+      key = mix(key + ph);
+    return key;
+  }
+
+  // The uncached computations; they only read, so several threads may run them
+  // at once (the d_c engine has per-thread scratch memory).
+
+  /// d_c of the region seen through `view`, with the strip rule.
+  double compute_view_error(const Region_view<Network>& view) const
+  {
+    const Dc_raw res = compute_descriptiveness_impl(m_net, view, *m_probes, descriptiveness_options(),
+                                                    static_cast<const Crossing_test<PolygonMesh>*>(nullptr));
+    double d = res.error_deg;
+    // A region without interior vertex (a strip one face wide) gets no
+    // prediction at all and would count as perfectly described: judge it by
+    // the planarity fallback of §5.1 instead (doc/design_decisions.md).
+    if(res.has_boundary && res.interior_vertices == 0 && m_options.strip_regions_use_fallback)
+      d = (std::max)(d, planarity_error(view));
+    return d;
+  }
+
+  /// The maximum restricted d_c over the flowlines of `removed` in `*d`; false
+  /// if no run crossing them gives a prediction (then the caller falls back).
+  bool compute_restricted(const Region_view<Network>& view, const Removed_flowlines& removed, double* d) const
+  {
     bool any = false;
     for(const Crossing_test<PolygonMesh>& crossing : removed.m_tests) {
       const Dc_raw res = compute_descriptiveness_impl(m_net, view, *m_probes, descriptiveness_options(), &crossing,
                                                       Dc_vertex_scope::RUNS_ONLY);
       if(res.predictions > 0) {
         any = true;
-        d = (std::max)(d, res.error_deg);
+        *d = (std::max)(*d, res.error_deg);
       }
     }
-    const double out = any ? d : view_error(view, ck);
-    m_restricted.emplace(key, out);
-    return out;
+    return any;
   }
 
   Descriptiveness_options descriptiveness_options() const { return Descriptiveness_options(); }
@@ -273,6 +368,7 @@ private:
   std::unordered_map<std::uint64_t, double> m_by_content;
   std::unordered_map<std::uint64_t, double> m_restricted;
   std::map<std::pair<std::size_t, std::size_t>, Content_sums> m_sums;
+  std::size_t m_prefetched = 0;
 };
 
 } // namespace internal
