@@ -442,14 +442,15 @@ public:
   {
     const Network_curve<PolygonMesh>& c = curve(w);
     const std::size_t id = m_info[w].net;
-    std::map<std::size_t, std::size_t> parent; // union-find over the regions beside c
-    auto find = [&](std::size_t r) {
-      while(parent[r] != r)
-        r = parent[r] = parent[parent[r]];
-      return r;
-    };
-    std::vector<std::array<std::size_t, 3>> freed; // (edge index, a region beside it, faces beside it)
     const std::size_t n = c.vertices.size();
+    // per edge of c: the regions beside it, and whether only c uses it
+    struct Side
+    {
+      std::size_t a, b, edge;
+      bool freed;
+    };
+    std::vector<Side> sides;
+    std::vector<std::size_t> regions; // the regions beside c, sorted: union-find over their positions
     for(std::size_t i = 0; i + 1 < n + (c.closed ? 1 : 0); ++i) {
       const auto hb = halfedge(c.vertices[i], c.vertices[(i + 1) % n], m_mesh);
       if(!hb.second)
@@ -457,32 +458,54 @@ public:
       const std::size_t a = m_net.region_of(face(hb.first, m_mesh));
       const std::size_t b = m_net.region_of(face(opposite(hb.first, m_mesh), m_mesh));
       for(std::size_t r : {a, b})
-        if(r != Network::null_region && !parent.count(r))
-          parent[r] = r;
+        if(r != Network::null_region)
+          regions.push_back(r);
       const edge_descriptor e = edge(hb.first, m_mesh);
       const auto& users = m_net.curves_on_edge(e);
-      if(!std::all_of(users.begin(), users.end(), [id](std::size_t u) { return u == id; }))
-        continue; // still a network edge after the removal
-      freed.push_back({m_ctx.index(e), a != Network::null_region ? a : b,
-                       std::size_t(a != Network::null_region) + std::size_t(b != Network::null_region)});
-      if(a != Network::null_region && b != Network::null_region)
-        parent[find(a)] = find(b);
+      const bool freed = std::all_of(users.begin(), users.end(), [id](std::size_t u) { return u == id; });
+      sides.push_back({a, b, m_ctx.index(e), freed}); // not freed: still a network edge after the removal
+    }
+    std::sort(regions.begin(), regions.end());
+    regions.erase(std::unique(regions.begin(), regions.end()), regions.end());
+    auto pos = [&](std::size_t r) {
+      return std::size_t(std::lower_bound(regions.begin(), regions.end(), r) - regions.begin());
+    };
+    std::vector<std::size_t> parent(regions.size());
+    for(std::size_t i = 0; i < parent.size(); ++i)
+      parent[i] = i;
+    auto find = [&](std::size_t x) {
+      while(parent[x] != x)
+        x = parent[x] = parent[parent[x]];
+      return x;
+    };
+    std::vector<std::array<std::size_t, 3>> freed; // (edge index, position of a region beside it, faces beside it)
+    for(const Side& sd : sides) {
+      if(!sd.freed)
+        continue;
+      freed.push_back({sd.edge, pos(sd.a != Network::null_region ? sd.a : sd.b),
+                       std::size_t(sd.a != Network::null_region) + std::size_t(sd.b != Network::null_region)});
+      if(sd.a != Network::null_region && sd.b != Network::null_region)
+        parent[find(pos(sd.a))] = find(pos(sd.b));
     }
     std::sort(freed.begin(), freed.end());
     freed.erase(std::unique(freed.begin(), freed.end(), [](const auto& x, const auto& y) { return x[0] == y[0]; }),
                 freed.end());
-    std::map<std::size_t, Merged_group> groups; // by union-find root
-    for(const auto& kv : parent)
-      groups[find(kv.first)].regions.push_back(kv.first);
+    // one group per union-find root, in the order of their smallest region
+    std::vector<std::size_t> group_of(regions.size(), npos);
+    std::vector<Merged_group> out;
+    for(std::size_t i = 0; i < regions.size(); ++i) {
+      const std::size_t root = find(i);
+      if(group_of[root] == npos) {
+        group_of[root] = out.size();
+        out.emplace_back();
+      }
+      out[group_of[root]].regions.push_back(regions[i]);
+    }
     for(const auto& fe : freed) {
-      Merged_group& g = groups[find(fe[1])];
+      Merged_group& g = out[group_of[find(fe[1])]];
       g.edges.push_back(fe[0]);
       g.sides.push_back(fe[2]);
     }
-    std::vector<Merged_group> out;
-    out.reserve(groups.size());
-    for(auto& g : groups)
-      out.push_back(std::move(g.second));
     return out;
   }
 

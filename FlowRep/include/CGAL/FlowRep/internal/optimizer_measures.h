@@ -364,10 +364,17 @@ private:
   const Network& m_net;
   const Network_optimizer_options& m_options;
   std::unique_ptr<Flowline_probes<PolygonMesh>> m_probes;
-  std::map<std::pair<std::size_t, std::size_t>, double> m_by_stamp;
+  struct Id_stamp_hash
+  {
+    std::size_t operator()(const std::pair<std::size_t, std::size_t>& k) const
+    {
+      return std::size_t(mix(std::uint64_t(k.first) * 0x9e3779b97f4a7c15ULL + std::uint64_t(k.second)));
+    }
+  };
+  std::unordered_map<std::pair<std::size_t, std::size_t>, double, Id_stamp_hash> m_by_stamp; // (region, stamp)
   std::unordered_map<std::uint64_t, double> m_by_content;
   std::unordered_map<std::uint64_t, double> m_restricted;
-  std::map<std::pair<std::size_t, std::size_t>, Content_sums> m_sums;
+  std::unordered_map<std::pair<std::size_t, std::size_t>, Content_sums, Id_stamp_hash> m_sums; // (region, stamp)
   std::size_t m_prefetched = 0;
 };
 
