@@ -12,6 +12,7 @@
 #include <map>
 #include <random>
 #include <set>
+#include <sstream>
 #include <stdexcept>
 #include <string>
 
@@ -232,9 +233,10 @@ TEST(CurveNetworkRegions, BoundaryWalkStopsAfterOneTurnWithAnError)
     EXPECT_EQ(FR::internal::next_boundary_halfedge(h, m, only_wanted, "walk"), wanted);
 }
 
-TEST(CurveNetworkRegions, RandomOperationsMatchFromScratch)
+namespace {
+/// A perturbed 16 x 8 torus (with triangles and singular vertices) for random edits.
+Mesh perturbed_torus(FR::shapes::Torus_parameters& tp)
 {
-  FR::shapes::Torus_parameters tp;
   tp.meridians = 16;
   tp.parallels = 8;
   Mesh mesh = FR::shapes::make_torus(tp);
@@ -243,15 +245,24 @@ TEST(CurveNetworkRegions, RandomOperationsMatchFromScratch)
   pert.jitter = 0.2;
   pert.triangle_fraction = 0.15;
   pert.singular_pairs = 2;
-  ASSERT_EQ(FR::shapes::perturb_mesh(mesh, pert), 2);
-  const Context ctx(mesh);
-  ASSERT_GT(ctx.number_of_faces(), 128u); // the splits added triangles
-  Network net(ctx);
-  std::mt19937 rng(20260u);
-  auto uniform = [&](std::size_t n) { return std::size_t(rng() % n); };
-  std::vector<V> all(mesh.vertices().begin(), mesh.vertices().end());
+  EXPECT_EQ(FR::shapes::perturb_mesh(mesh, pert), 2);
+  return mesh;
+}
 
-  auto random_walk = [&]() {
+/// Random network operations: open walks, grid loops, removals, path edits.
+struct Random_edits
+{
+  enum Kind { NONE, ADD, REJECTED, REMOVE, EDIT };
+
+  Random_edits(const Mesh& m, const FR::shapes::Torus_parameters& t, Network& n, unsigned seed)
+      : mesh(m), tp(t), net(n), rng(seed), all(m.vertices().begin(), m.vertices().end())
+  {
+  }
+
+  std::size_t uniform(std::size_t n) { return std::size_t(rng() % n); }
+
+  std::vector<V> random_walk()
+  {
     std::vector<V> path{all[uniform(all.size())]};
     const std::size_t len = 2 + uniform(12);
     while(path.size() < len) {
@@ -266,50 +277,79 @@ TEST(CurveNetworkRegions, RandomOperationsMatchFromScratch)
       path.push_back(nbs[uniform(nbs.size())]);
     }
     return path;
-  };
+  }
 
-  std::size_t adds = 0, removes = 0, edits = 0, rejected = 0, splits_seen = 0, merges_seen = 0;
-  for(int op = 0; op < 1000; ++op) {
+  Kind apply()
+  {
     const std::vector<std::size_t> ids = net.curve_ids();
     const std::size_t kind = uniform(100);
-    const std::size_t before = net.number_of_regions();
     if(ids.empty() || kind < 40) {
       auto p = random_walk();
       if(p.size() < 2)
-        continue;
+        return NONE;
       net.add_curve(make_curve(p, uniform(2) ? Curve_kind::TRIM : Curve_kind::FLOWLINE));
-      ++adds;
-    } else if(kind < 50) {
+      return ADD;
+    }
+    if(kind < 50) {
       // Grid loops; an edge rotation may have broken one: then it is rejected.
       try {
         net.add_curve(uniform(2) ? torus_meridian(tp, int(uniform(16))) : torus_parallel(tp, int(uniform(8))));
-        ++adds;
+        return ADD;
       } catch(const std::invalid_argument&) {
-        ++rejected;
+        return REJECTED;
       }
-    } else if(kind < 80) {
+    }
+    if(kind < 80) {
       net.remove_curve(ids[uniform(ids.size())]);
-      ++removes;
+      return REMOVE;
+    }
+    const std::size_t id = ids[uniform(ids.size())];
+    std::vector<V> p = net.curve(id).vertices;
+    if(net.curve(id).closed) {
+      // Open the loop: drop its closing edge.
+      net.set_curve_vertices(id, p, false);
+    } else if(p.size() > 3 && uniform(3) != 0) {
+      // Shorten at a random end.
+      const std::size_t drop = 1 + uniform(std::min<std::size_t>(2, p.size() - 3));
+      if(uniform(2))
+        p.erase(p.begin(), p.begin() + std::ptrdiff_t(drop));
+      else
+        p.resize(p.size() - drop);
+      net.set_curve_vertices(id, p);
     } else {
-      const std::size_t id = ids[uniform(ids.size())];
-      std::vector<V> p = net.curve(id).vertices;
-      if(net.curve(id).closed) {
-        // Open the loop: drop its closing edge.
-        net.set_curve_vertices(id, p, false);
-      } else if(p.size() > 3 && uniform(3) != 0) {
-        // Shorten at a random end.
-        const std::size_t drop = 1 + uniform(std::min<std::size_t>(2, p.size() - 3));
-        if(uniform(2))
-          p.erase(p.begin(), p.begin() + std::ptrdiff_t(drop));
-        else
-          p.resize(p.size() - drop);
-        net.set_curve_vertices(id, p);
-      } else {
-        auto q = random_walk();
-        if(q.size() >= 2)
-          net.set_curve_vertices(id, q);
-      }
-      ++edits;
+      auto q = random_walk();
+      if(q.size() >= 2)
+        net.set_curve_vertices(id, q);
+    }
+    return EDIT;
+  }
+
+  const Mesh& mesh;
+  const FR::shapes::Torus_parameters& tp;
+  Network& net;
+  std::mt19937 rng;
+  std::vector<V> all;
+};
+} // namespace
+
+TEST(CurveNetworkRegions, RandomOperationsMatchFromScratch)
+{
+  FR::shapes::Torus_parameters tp;
+  Mesh mesh = perturbed_torus(tp);
+  const Context ctx(mesh);
+  ASSERT_GT(ctx.number_of_faces(), 128u); // the splits added triangles
+  Network net(ctx);
+  Random_edits edits_of(mesh, tp, net, 20260u);
+
+  std::size_t adds = 0, removes = 0, edits = 0, rejected = 0, splits_seen = 0, merges_seen = 0;
+  for(int op = 0; op < 1000; ++op) {
+    const std::size_t before = net.number_of_regions();
+    switch(edits_of.apply()) {
+    case Random_edits::NONE: continue;
+    case Random_edits::ADD: ++adds; break;
+    case Random_edits::REJECTED: ++rejected; break;
+    case Random_edits::REMOVE: ++removes; break;
+    case Random_edits::EDIT: ++edits; break;
     }
     const std::size_t after = net.number_of_regions();
     splits_seen += after > before;
@@ -332,6 +372,114 @@ TEST(CurveNetworkRegions, RandomOperationsMatchFromScratch)
   const auto sets = region_sets(net);
   net.recompute_regions();
   EXPECT_EQ(region_sets(net), sets);
+}
+
+namespace {
+/// Everything observable about a network, ids, face order and stamps included
+/// (the order of the curves passing through an edge or a vertex aside).
+std::string full_state(const Network& net)
+{
+  const Context& ctx = net.context();
+  const Mesh& m = ctx.mesh();
+  std::ostringstream os;
+  os << "curves " << net.number_of_curves() << ':';
+  for(std::size_t id : net.curve_ids()) {
+    const auto& c = net.curve(id);
+    os << ' ' << id << '/' << int(c.kind) << '/' << c.closed << '/' << c.strand << '[';
+    for(V v : c.vertices)
+      os << ctx.index(v) << ',';
+    os << "] edges[";
+    for(auto e : net.curve_edges(id))
+      os << ctx.index(e) << ',';
+    os << ']';
+  }
+  os << "\nedges:";
+  for(auto e : edges(m)) {
+    std::vector<std::size_t> users = net.curves_on_edge(e);
+    std::sort(users.begin(), users.end());
+    for(std::size_t u : users)
+      os << ' ' << ctx.index(e) << ':' << u;
+  }
+  os << "\nvertices:";
+  for(V v : vertices(m)) {
+    std::vector<std::pair<std::size_t, std::size_t>> vis;
+    for(const auto& x : net.visits(v))
+      vis.emplace_back(x.curve, x.position);
+    std::sort(vis.begin(), vis.end());
+    os << ' ' << net.network_valence(v);
+    for(const auto& x : vis)
+      os << '(' << x.first << ',' << x.second << ')';
+  }
+  os << "\nregions " << net.number_of_regions() << ':';
+  for(std::size_t r : net.region_ids()) {
+    os << ' ' << r << '@' << net.region_stamp(r) << '[';
+    for(auto f : net.faces_of_region(r))
+      os << ctx.index(f) << ',';
+    os << ']';
+  }
+  os << "\nfaces:";
+  for(auto f : faces(m))
+    os << ' ' << net.region_of(f);
+  return os.str();
+}
+} // namespace
+
+TEST(CurveNetworkUndo, UndoRestoresTheExactState)
+{
+  FR::shapes::Torus_parameters tp;
+  Mesh mesh = perturbed_torus(tp);
+  const Context ctx(mesh);
+  Network net(ctx);
+  Random_edits edits_of(mesh, tp, net, 777u);
+  for(int i = 0; i < 30; ++i)
+    edits_of.apply();
+  std::size_t undone = 0, kept = 0, nested = 0, region_changes = 0;
+  for(int round = 0; round < 300; ++round) {
+    const std::string s0 = full_state(net);
+    const std::size_t regions0 = net.number_of_regions();
+    const std::size_t p0 = net.begin_undo();
+    EXPECT_TRUE(net.is_recording_undo());
+    for(std::size_t k = 1 + edits_of.uniform(4); k > 0; --k)
+      edits_of.apply();
+    if(edits_of.uniform(2) == 0) { // a nested tentative edit, undone
+      const std::string s1 = full_state(net);
+      const std::size_t p1 = net.begin_undo();
+      for(std::size_t k = 1 + edits_of.uniform(3); k > 0; --k)
+        edits_of.apply();
+      net.undo_to(p1);
+      ASSERT_EQ(full_state(net), s1) << "round " << round;
+      ++nested;
+    }
+    region_changes += net.number_of_regions() != regions0;
+    if(edits_of.uniform(3) != 0) {
+      net.undo_to(p0);
+      ASSERT_EQ(full_state(net), s0) << "round " << round;
+      for(std::size_t r : net.changed_regions())
+        ASSERT_TRUE(net.has_region(r));
+      for(std::size_t r : net.removed_regions())
+        ASSERT_FALSE(net.has_region(r));
+      ++undone;
+    } else {
+      ++kept;
+    }
+    net.end_undo();
+    EXPECT_FALSE(net.is_recording_undo());
+    ASSERT_EQ(net.canonical_region_labels(), net.region_labels_from_scratch()) << "round " << round;
+  }
+  expect_consistent(net);
+  EXPECT_GT(undone, 150u);
+  EXPECT_GT(kept, 50u);
+  EXPECT_GT(nested, 100u);
+  EXPECT_GT(region_changes, 50u); // the undone edits did split and merge regions
+  // ids stay unique: new curves and regions never take an id an undo gave back
+  const std::size_t p = net.begin_undo();
+  const std::size_t id = net.add_curve(make_curve(edits_of.random_walk()));
+  const std::vector<std::size_t> ids = net.curve_ids();
+  net.undo_to(p);
+  EXPECT_FALSE(net.has_curve(id));
+  EXPECT_GT(net.add_curve(make_curve(edits_of.random_walk())), id);
+  EXPECT_EQ(ids.back(), id);
+  EXPECT_THROW(net.undo_to(net.begin_undo() + 1), std::out_of_range);
 }
 
 // ---------------------------------------------------------------- junctions

@@ -144,6 +144,12 @@ struct Network_curve
 
   Curve ids are stable (never reused) and returned by `add_curve()`.
 
+  Tentative edits: operations made between `begin_undo()` and `end_undo()`
+  are recorded and `undo_to()` reverts them exactly, restoring the curve ids,
+  region ids, face lists and region stamps they had (a cache keyed by
+  `(r, region_stamp(r))` stays valid), in time proportional to the faces that
+  changed region, with no flood fill.
+
   The network keeps a reference to the `Mesh_context` (and through it to the
   mesh): both must outlive it and must not change while it is in use. Const
   member functions (and the measures of `descriptiveness.h` and
@@ -234,6 +240,7 @@ public:
     begin_operation();
     const std::size_t id = m_curves.size();
     m_curves.push_back(Record{true, c, {}});
+    record(Undo_record{Undo_record::CURVE_ADDED, id});
     std::vector<edge_descriptor> added;
     attach(id, std::move(edges), added);
     apply_added_edges(added);
@@ -249,6 +256,8 @@ public:
   {
     check_id(id);
     begin_operation();
+    if(m_recording)
+      record(Undo_record{Undo_record::CURVE_REMOVED, id, 0, m_curves[id].curve, m_curves[id].edges});
     std::vector<edge_descriptor> freed;
     detach(id, freed);
     m_curves[id].alive = false;
@@ -275,35 +284,10 @@ public:
     check_id(id);
     std::vector<edge_descriptor> edges = path_edges(path, closed);
     begin_operation();
-    // Remember the old network status of every edge we touch.
-    std::vector<edge_descriptor> touched = m_curves[id].edges;
-    touched.insert(touched.end(), edges.begin(), edges.end());
-    std::vector<std::pair<edge_descriptor, bool>> before;
-    for(edge_descriptor e : touched)
-      before.emplace_back(e, is_network_edge(e));
-    std::vector<edge_descriptor> dummy;
-    detach(id, dummy);
-    m_curves[id].curve.vertices = std::move(path);
-    m_curves[id].curve.closed = closed;
-    attach(id, std::move(edges), dummy);
+    if(m_recording)
+      record(Undo_record{Undo_record::CURVE_PATH, id, 0, m_curves[id].curve, m_curves[id].edges});
     std::vector<edge_descriptor> freed, added;
-    std::set<std::size_t> done;
-    for(const auto& eb : before) {
-      const std::size_t ei = m_ctx.index(eb.first);
-      if(!done.insert(ei).second)
-        continue;
-      const bool now = is_network_edge(eb.first);
-      if(eb.second && !now) {
-        freed.push_back(eb.first);
-      } else if(!eb.second && now) {
-        added.push_back(eb.first);
-      }
-    }
-    // Vertex valences follow the edge statuses.
-    for(edge_descriptor e : freed)
-      update_valence(e, -1);
-    for(edge_descriptor e : added)
-      update_valence(e, +1);
+    relink(id, std::move(path), closed, std::move(edges), freed, added);
     merge_across(freed); // merge first, then split what the new edges cut
     split_at(added);
     finish_operation();
@@ -457,9 +441,11 @@ public:
   /*!
     Rebuilds all regions from scratch by flood fill (new ids; for testing and
     as a reset). Counts as an operation: every new region is "changed".
+    Ends the undo record (`end_undo()`).
   */
   void recompute_regions()
   {
+    end_undo();
     begin_operation();
     for(std::size_t r : m_alive_regions) {
       m_regions[r].alive = false;
@@ -525,6 +511,52 @@ public:
         label[m_ctx.index(f)] = m;
     }
     return label;
+  }
+  /// @}
+
+  /// \name Undo
+  /// @{
+
+  /*!
+    Starts recording the operations that follow for `undo_to()` (if no record
+    is open yet) and returns the current position in the record. Nested
+    tentative edits take one position each.
+  */
+  std::size_t begin_undo()
+  {
+    m_recording = true;
+    return m_undo.size();
+  }
+
+  /// `true` between `begin_undo()` and `end_undo()`.
+  bool is_recording_undo() const { return m_recording; }
+
+  /*!
+    Reverts the operations recorded since `position` (a value returned by
+    `begin_undo()` since the record was opened), latest first: curves,
+    junctions and regions are exactly as they were then, with the same ids,
+    face lists and stamps. Counts as one operation: `changed_regions()` are
+    the regions it brought back or changed, `removed_regions()` those it took
+    away. Recording continues.
+    \throws std::out_of_range if `position` is beyond the record.
+  */
+  void undo_to(std::size_t position)
+  {
+    if(position > m_undo.size())
+      throw std::out_of_range("Curve_network::undo_to: position beyond the undo record");
+    begin_operation();
+    while(m_undo.size() > position) {
+      revert(m_undo.back());
+      m_undo.pop_back();
+    }
+    finish_operation();
+  }
+
+  /// Stops recording and forgets the record: the operations become permanent.
+  void end_undo()
+  {
+    m_recording = false;
+    m_undo.clear();
   }
   /// @}
 
@@ -708,6 +740,95 @@ private:
     std::vector<face_descriptor> faces;
     std::size_t stamp = 0;
   };
+  /// One step of an operation, as `undo_to()` reverts it.
+  struct Undo_record
+  {
+    enum Kind
+    {
+      CURVE_ADDED,    // id
+      CURVE_REMOVED,  // id, curve and edges before
+      CURVE_PATH,     // id, curve and edges before
+      REGION_STAMP,   // id, old stamp in `value`
+      REGION_CREATED, // id
+      REGION_SPLIT,   // id, its faces before in `faces`, the regions split off in `ids`
+      REGION_MERGED   // id (the survivor), merged region in `value`, faces before in `size`
+    } kind;
+    std::size_t id = 0;
+    std::size_t value = 0;
+    Curve curve = Curve();
+    std::vector<edge_descriptor> edges = {};
+    std::vector<face_descriptor> faces = {};
+    std::vector<std::size_t> ids = {};
+    std::size_t size = 0;
+  };
+
+  void record(Undo_record r)
+  {
+    if(m_recording)
+      m_undo.push_back(std::move(r));
+  }
+
+  void revert(Undo_record& u)
+  {
+    switch(u.kind) {
+    case Undo_record::CURVE_ADDED: {
+      std::vector<edge_descriptor> freed;
+      detach(u.id, freed);
+      for(edge_descriptor e : freed)
+        update_valence(e, -1);
+      m_curves[u.id].alive = false;
+      m_curves[u.id].curve.vertices.clear();
+      break;
+    }
+    case Undo_record::CURVE_REMOVED: {
+      m_curves[u.id].alive = true;
+      m_curves[u.id].curve = std::move(u.curve);
+      std::vector<edge_descriptor> added;
+      attach(u.id, std::move(u.edges), added);
+      for(edge_descriptor e : added)
+        update_valence(e, +1);
+      break;
+    }
+    case Undo_record::CURVE_PATH: {
+      std::vector<edge_descriptor> freed, added;
+      relink(u.id, std::move(u.curve.vertices), u.curve.closed, std::move(u.edges), freed, added);
+      break;
+    }
+    case Undo_record::REGION_STAMP:
+      m_regions[u.id].stamp = u.value;
+      m_changed_set.insert(u.id);
+      break;
+    case Undo_record::REGION_CREATED:
+      m_regions[u.id].alive = false;
+      m_regions[u.id].faces.clear();
+      m_regions[u.id].faces.shrink_to_fit();
+      m_alive_regions.erase(u.id);
+      m_changed_set.erase(u.id);
+      m_removed.push_back(u.id);
+      break;
+    case Undo_record::REGION_SPLIT:
+      for(std::size_t nr : u.ids)
+        for(face_descriptor f : m_regions[nr].faces)
+          m_face_region[m_ctx.index(f)] = u.id;
+      m_regions[u.id].faces = std::move(u.faces);
+      m_changed_set.insert(u.id);
+      break;
+    case Undo_record::REGION_MERGED: {
+      std::vector<face_descriptor>& big = m_regions[u.id].faces;
+      Region_record& small = m_regions[u.value];
+      small.faces.assign(big.begin() + std::ptrdiff_t(u.size), big.end());
+      big.resize(u.size);
+      for(face_descriptor f : small.faces)
+        m_face_region[m_ctx.index(f)] = u.value;
+      small.alive = true;
+      m_alive_regions.insert(u.value);
+      m_changed_set.insert(u.value);
+      m_changed_set.insert(u.id);
+      m_removed.erase(std::remove(m_removed.begin(), m_removed.end(), u.value), m_removed.end());
+      break;
+    }
+    }
+  }
 
   Curve_kind kind(std::size_t id) const { return m_curves[id].curve.kind; }
 
@@ -774,6 +895,42 @@ private:
     --m_number_of_curves;
   }
 
+  /// Gives curve `id` the path `path` (edges `edges`) and updates the edge
+  /// lists, visits and valences; `freed` / `added`: the edges that stopped /
+  /// started being network edges (the regions are left to the caller).
+  void relink(std::size_t id, std::vector<vertex_descriptor> path, bool closed, std::vector<edge_descriptor> edges,
+              std::vector<edge_descriptor>& freed, std::vector<edge_descriptor>& added)
+  {
+    // Remember the old network status of every edge we touch.
+    std::vector<edge_descriptor> touched = m_curves[id].edges;
+    touched.insert(touched.end(), edges.begin(), edges.end());
+    std::vector<std::pair<edge_descriptor, bool>> before;
+    for(edge_descriptor e : touched)
+      before.emplace_back(e, is_network_edge(e));
+    std::vector<edge_descriptor> dummy;
+    detach(id, dummy);
+    m_curves[id].curve.vertices = std::move(path);
+    m_curves[id].curve.closed = closed;
+    attach(id, std::move(edges), dummy);
+    std::set<std::size_t> done;
+    for(const auto& eb : before) {
+      const std::size_t ei = m_ctx.index(eb.first);
+      if(!done.insert(ei).second)
+        continue;
+      const bool now = is_network_edge(eb.first);
+      if(eb.second && !now) {
+        freed.push_back(eb.first);
+      } else if(!eb.second && now) {
+        added.push_back(eb.first);
+      }
+    }
+    // Vertex valences follow the edge statuses.
+    for(edge_descriptor e : freed)
+      update_valence(e, -1);
+    for(edge_descriptor e : added)
+      update_valence(e, +1);
+  }
+
   void update_valence(edge_descriptor e, int delta)
   {
     const halfedge_descriptor h = halfedge(e, m_mesh);
@@ -820,6 +977,8 @@ private:
   {
     if(r == null_region)
       return;
+    if(m_recording && m_regions[r].stamp != m_operation)
+      record(Undo_record{Undo_record::REGION_STAMP, r, m_regions[r].stamp});
     m_regions[r].stamp = m_operation;
     m_changed_set.insert(r);
   }
@@ -828,6 +987,7 @@ private:
   {
     const std::size_t r = m_regions.size();
     m_regions.push_back(Region_record{true, {}, m_operation});
+    record(Undo_record{Undo_record::REGION_CREATED, r});
     m_alive_regions.insert(r);
     m_changed_set.insert(r);
     return r;
@@ -870,6 +1030,11 @@ private:
       if(m_regions[a].faces.size() < m_regions[b].faces.size() ||
          (m_regions[a].faces.size() == m_regions[b].faces.size() && b < a))
         std::swap(big, small);
+      if(m_recording) {
+        Undo_record u{Undo_record::REGION_MERGED, big, small};
+        u.size = m_regions[big].faces.size();
+        m_undo.push_back(std::move(u));
+      }
       for(face_descriptor f : m_regions[small].faces) {
         m_face_region[m_ctx.index(f)] = big;
         m_regions[big].faces.push_back(f);
@@ -926,13 +1091,21 @@ private:
     for(std::size_t i = 1; i < comps.size(); ++i)
       if(comps[i].size() > comps[keep].size())
         keep = i;
+    std::vector<std::size_t> split_off;
     for(std::size_t i = 0; i < comps.size(); ++i) {
       if(i == keep)
         continue;
       const std::size_t nr = new_region();
+      split_off.push_back(nr);
       for(face_descriptor f : comps[i])
         m_face_region[m_ctx.index(f)] = nr;
       m_regions[nr].faces = std::move(comps[i]);
+    }
+    if(m_recording) {
+      Undo_record u{Undo_record::REGION_SPLIT, r};
+      u.faces = std::move(m_regions[r].faces);
+      u.ids = std::move(split_off);
+      m_undo.push_back(std::move(u));
     }
     m_regions[r].faces = std::move(comps[keep]);
   }
@@ -954,6 +1127,8 @@ private:
   std::vector<std::size_t> m_changed;
   std::vector<std::size_t> m_removed;
   std::size_t m_operation = 0;
+  bool m_recording = false;         // begin_undo() .. end_undo()
+  std::vector<Undo_record> m_undo;  // the record, oldest first
 };
 
 /*!
