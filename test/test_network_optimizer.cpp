@@ -8,15 +8,21 @@
 #include <CGAL/FlowRep/descriptiveness.h>
 #include <CGAL/FlowRep/generate_shapes.h>
 #include <CGAL/FlowRep/IO/network_summary_json.h>
+#include <CGAL/FlowRep/internal/worker_pool.h>
 
 #include <gtest/gtest.h>
 
+#include <atomic>
+#include <chrono>
 #include <cstddef>
 #include <cstdio>
 #include <cstdlib>
 #include <map>
+#include <mutex>
 #include <set>
+#include <stdexcept>
 #include <string>
+#include <thread>
 #include <vector>
 
 namespace FR = CGAL::FlowRep;
@@ -671,4 +677,42 @@ TEST_F(NetworkOptimizer, ContractibleLoopSplitsTheTorus)
   }
   EXPECT_EQ(dense[0], 1u);
   EXPECT_GT(dense[1], 2u);
+}
+
+// The optimizer's worker pool: every index runs exactly once in every call,
+// the workers really take part, an exception reaches the caller, and the pool
+// keeps working after it.
+TEST(WorkerPool, EveryIndexOnceOnSeveralThreadsAndExceptionsReachTheCaller)
+{
+  FR::internal::Worker_pool pool(3);
+  EXPECT_EQ(pool.size(), 3u);
+  for(std::size_t call = 0; call < 300; ++call) {
+    const std::size_t n = call % 41;
+    std::vector<std::atomic<int>> runs(n);
+    pool.parallel_for(n, [&](std::size_t i) { runs[i].fetch_add(1); });
+    for(std::size_t i = 0; i < n; ++i)
+      ASSERT_EQ(runs[i].load(), 1) << "call " << call << ", index " << i;
+  }
+  std::mutex m;
+  std::set<std::thread::id> seen;
+  pool.parallel_for(60, [&](std::size_t) {
+    std::this_thread::sleep_for(std::chrono::milliseconds(2)); // long enough for every worker to wake up
+    std::lock_guard<std::mutex> lock(m);
+    seen.insert(std::this_thread::get_id());
+  });
+  EXPECT_GE(seen.size(), 2u);
+  EXPECT_TRUE(seen.count(std::this_thread::get_id())); // the caller works too
+  EXPECT_THROW(pool.parallel_for(100,
+                                 [](std::size_t i) {
+                                   if(i == 37)
+                                     throw std::runtime_error("index 37");
+                                 }),
+               std::runtime_error);
+  std::atomic<std::size_t> sum(0);
+  pool.parallel_for(100, [&](std::size_t i) { sum.fetch_add(i); });
+  EXPECT_EQ(sum.load(), 4950u);
+  FR::internal::Worker_pool single(1); // no worker: the caller runs everything
+  std::set<std::thread::id> alone;
+  single.parallel_for(10, [&](std::size_t) { alone.insert(std::this_thread::get_id()); });
+  EXPECT_EQ(alone, std::set<std::thread::id>{std::this_thread::get_id()});
 }

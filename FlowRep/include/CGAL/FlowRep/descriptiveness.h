@@ -115,12 +115,24 @@ public:
     for(std::size_t p = 0; p < m_paths.size(); ++p)
       for(std::size_t i = 0; i < m_paths[p].size(); ++i)
         m_occ[fill[ctx.index(m_paths[p][i])]++] = std::make_pair(p, i);
-    // vertex normals over all faces, plain and area-weighted (§5.1)
+    // vertex normals over all faces, plain and area-weighted (§5.1), in one
+    // pass over the stars (the sums of internal::mean_face_normal())
     for(int w = 0; w < 2; ++w)
       m_normal[w].resize(nv);
-    for(vertex_descriptor v : vertices(ctx.mesh()))
-      for(int w = 0; w < 2; ++w)
-        m_normal[w][ctx.index(v)] = internal::mean_face_normal(ctx, v, w == 1, [](const auto&) { return true; });
+    const auto& pm = ctx.mesh();
+    for(vertex_descriptor v : vertices(pm)) {
+      internal::Vec3 plain, weighted;
+      for(auto h : CGAL::halfedges_around_target(v, pm)) {
+        if(CGAL::is_border(h, pm))
+          continue;
+        const auto f = face(h, pm);
+        const internal::Vec3 n = internal::Vec3::from(ctx.face_normal(f));
+        plain += n;
+        weighted += n * CGAL::to_double(ctx.face_area(f));
+      }
+      m_normal[0][ctx.index(v)] = plain.normalized();
+      m_normal[1][ctx.index(v)] = weighted.normalized();
+    }
   }
 
   /// Number of probe flowlines.
@@ -143,12 +155,9 @@ public:
     if(!closed(p))
       return a[std::size_t(k)];
     const long long n = (long long)m_paths[p].size();
-    long long turns = 0, r = k; // k = turns · n + r, 0 <= r < n (k is within a few turns of [0, n))
-    for(; r < 0; r += n)
-      --turns;
-    for(; r >= n; r -= n)
-      ++turns;
-    return a[std::size_t(r)] + double(turns) * a.back();
+    long long turns = 0;
+    const std::size_t r = internal::wrap_position(k, n, &turns); // k = turns · n + r
+    return a[r] + double(turns) * a.back();
   }
 
   /// A range of (probe, position) pairs.

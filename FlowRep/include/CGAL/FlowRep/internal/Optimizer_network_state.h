@@ -206,23 +206,33 @@ public:
   // ------------------------------------------------------------ transactions
   std::size_t mark() const { return m_log.size(); }
 
-  void rollback_to(std::size_t mk)
+  /// Reverts the edits logged since `mk`: the network by `Curve_network::undo_to(net_mk)`
+  /// (exactly, with the same curve and region ids, no flood fill), the working curves from the log.
+  void rollback_to(std::size_t mk, std::size_t net_mk)
   {
+    m_net.undo_to(net_mk);
     while(m_log.size() > mk) {
-      Op op = m_log.back();
+      const Op op = std::move(m_log.back());
       m_log.pop_back();
-      m_logging_suspended = true;
-      switch(op.type) {
-      case Op::ADD: erase_curve(op.w); break;
-      case Op::REMOVE: restore_curve(op.w, op.curve); break;
-      case Op::SET: set_path(op.w, op.curve.vertices, op.curve.closed); break;
-      }
       Info& info = m_info[op.w];
+      switch(op.type) {
+      case Op::ADD: // the curve is gone again
+        info.alive = false;
+        if(info.candidate != npos && m_candidate_curve[info.candidate] == op.w)
+          m_candidate_curve[info.candidate] = npos;
+        break;
+      case Op::REMOVE: // back, with its old network id
+        CGAL_assertion(m_net.has_curve(info.net) && m_working_of_net[info.net] == op.w);
+        info.alive = true;
+        if(info.candidate != npos)
+          m_candidate_curve[info.candidate] = op.w;
+        break;
+      case Op::SET: break;
+      }
       info.begin = op.info.begin;
       info.end = op.info.end;
       info.keep_first = op.info.keep_first;
       info.keep_last = op.info.keep_last;
-      m_logging_suspended = false;
     }
   }
 
@@ -231,20 +241,30 @@ public:
     if(m_open.empty())
       return;
     m_open.pop_back();
-    if(m_open.empty())
+    m_net_open.pop_back();
+    if(m_open.empty()) {
       m_log.clear();
+      m_net.end_undo();
+    }
   }
   void rollback()
   {
     if(m_open.empty())
       return;
-    const std::size_t mk = m_open.back();
+    const std::size_t mk = m_open.back(), net_mk = m_net_open.back();
     m_open.pop_back();
-    rollback_to(mk);
-    if(m_open.empty())
+    m_net_open.pop_back();
+    rollback_to(mk, net_mk);
+    if(m_open.empty()) {
       m_log.clear();
+      m_net.end_undo();
+    }
   }
-  void begin() { m_open.push_back(mark()); }
+  void begin()
+  {
+    m_open.push_back(mark());
+    m_net_open.push_back(m_net.begin_undo());
+  }
 
   /// Regions touched by the edits since `mk` (faces beside changed edges).
   std::vector<std::size_t> affected_regions(std::size_t mk) const
@@ -398,10 +418,10 @@ public:
   /// evaluating costs never changes region or curve ids).
   double single_dominance_error(std::size_t w)
   {
-    const typename Measures::Removed_flowlines prepared(m_ctx, std::vector<Network_curve<PolygonMesh>>{curve(w)});
+    const Prepared_removal& p = prepared_removal(w);
     double d = 0;
-    for(const Merged_group& g : merged_groups(w))
-      d = (std::max)(d, m_measures.merged_restricted_error(g.regions, g.edges, g.sides, prepared));
+    for(const Merged_group& g : p.groups)
+      d = (std::max)(d, m_measures.merged_restricted_error(g.regions, g.edges, g.sides, *p.removed));
     return d;
   }
 
@@ -418,10 +438,9 @@ public:
     for(std::size_t w : ws) {
       if(m_dominance_requests == 0 || w >= m_info.size() || !m_info[w].alive)
         continue;
-      auto removed = std::make_shared<const typename Measures::Removed_flowlines>(
-          m_ctx, std::vector<Network_curve<PolygonMesh>>{curve(w)});
-      for(Merged_group& g : merged_groups(w))
-        requests.push_back({std::move(g.regions), std::move(g.edges), std::move(g.sides), removed});
+      const Prepared_removal& p = prepared_removal(w);
+      for(const Merged_group& g : p.groups)
+        requests.push_back({g.regions, g.edges, g.sides, p.removed});
     }
     m_measures.prefetch(requests, regions, threads);
   }
@@ -435,6 +454,33 @@ public:
   {
     std::vector<std::size_t> regions, edges, sides;
   };
+
+  /// What `single_dominance_error(w)` needs: `merged_groups(w)` and the
+  /// prepared crossing tests of `w`.
+  struct Prepared_removal
+  {
+    std::vector<Merged_group> groups;
+    std::shared_ptr<const typename Measures::Removed_flowlines> removed;
+  };
+
+  /// `Prepared_removal` of alive flowline `w`, computed once per network state
+  /// (the cache is dropped when the network changes): `prefetch_costs()` and
+  /// the `single_dominance_error()` that follows share it.
+  const Prepared_removal& prepared_removal(std::size_t w)
+  {
+    if(m_prepared_operation != m_net.operation_count()) {
+      m_prepared.clear();
+      m_prepared_operation = m_net.operation_count();
+    }
+    auto it = m_prepared.find(w);
+    if(it != m_prepared.end())
+      return it->second;
+    Prepared_removal p;
+    p.groups = merged_groups(w);
+    p.removed = std::make_shared<const typename Measures::Removed_flowlines>(
+        m_ctx, std::vector<Network_curve<PolygonMesh>>{curve(w)});
+    return m_prepared.emplace(w, std::move(p)).first->second;
+  }
 
   /// The regions beside flowline `w` grouped as removing it would merge them
   /// (across the edges no other curve uses), computed without editing the network.
@@ -958,16 +1004,6 @@ private:
     log(Op{Op::REMOVE, w, std::move(old), info});
   }
 
-  void restore_curve(std::size_t w, const Network_curve<PolygonMesh>& c)
-  {
-    Info& info = m_info[w];
-    info.net = m_net.add_curve(c);
-    info.alive = true;
-    set_working(info.net, w);
-    if(info.candidate != npos)
-      m_candidate_curve[info.candidate] = w;
-  }
-
   void set_path(std::size_t w, const Path& p, bool closed)
   {
     Info& info = m_info[w];
@@ -990,7 +1026,7 @@ private:
 
   void log(Op op)
   {
-    if(!m_logging_suspended && !m_open.empty())
+    if(!m_open.empty())
       m_log.push_back(std::move(op));
   }
 
@@ -1406,12 +1442,13 @@ private:
       s.last = n - 1;
       for(std::size_t i = 0; i < ne; ++i)
         blocked.push_back(es[i]);
-      if(has_simple_topology(r) && is_simple(cd.vertices)) {
+      const Region_topology topology = topology_of(r);
+      if((topology == Region_topology::SPHERE || topology == Region_topology::DISK) && is_simple(cd.vertices)) {
         s.splits = true; // a simple closed loop in a sphere or a disk
         CGAL_assertion(splits_region(r, blocked));
         return s;
       }
-      if(m_topology_region == r && m_region_topology == Region_topology::CLOSED && is_simple(cd.vertices)) {
+      if(topology == Region_topology::CLOSED && is_simple(cd.vertices)) {
         s.splits = closed_loop_splits(blocked); // on a closed surface of genus >= 1: by Z/2 homology
         CGAL_assertion(s.splits == splits_region(r, blocked));
         return s;
@@ -1447,7 +1484,7 @@ private:
         s.first = 0;
         s.last = n - 1;
       }
-      if(m_topology_region == r && m_region_topology == Region_topology::DISK && is_simple(cd.vertices)) {
+      if(topology_of(r) == Region_topology::DISK && is_simple(cd.vertices)) {
         s.splits = true; // a simple path from boundary to boundary through a disk
         CGAL_assertion(splits_region(r, blocked));
         return s;
@@ -1829,8 +1866,8 @@ private:
   std::vector<Info> m_info;
   std::vector<std::size_t> m_working_of_net;
   std::vector<Op> m_log;
-  std::vector<std::size_t> m_open;
-  bool m_logging_suspended = false;
+  std::vector<std::size_t> m_open;     // log position of each open transaction
+  std::vector<std::size_t> m_net_open; // and its Curve_network::begin_undo() position
   std::vector<char> m_face_mask;
   std::vector<std::size_t> m_face_stamp;
   std::vector<std::size_t> m_edge_stamp;
@@ -1845,12 +1882,14 @@ private:
   };
   std::unordered_map<std::size_t, std::uint64_t> m_homology_mask; // edge index -> dual cycles through it
   std::size_t m_dominance_requests = 0; // dominance_error() calls so far (prefetch_costs())
+  std::unordered_map<std::size_t, Prepared_removal> m_prepared; // prepared_removal(), by working id
+  std::size_t m_prepared_operation = npos;                      // the network operation count it is valid for
   std::size_t m_topology_region = npos; // classify_region_topology(): the region classified last
   Region_topology m_region_topology = Region_topology::OTHER;
-  bool has_simple_topology(std::size_t r) const
+  /// What `classify_region_topology()` found for `r`; OTHER if `r` was not the region classified last.
+  Region_topology topology_of(std::size_t r) const
   {
-    return m_topology_region == r &&
-           (m_region_topology == Region_topology::SPHERE || m_region_topology == Region_topology::DISK);
+    return m_topology_region == r ? m_region_topology : Region_topology::OTHER;
   }
   std::vector<std::size_t> m_hop; // farthest_point_order() scratch, all max when idle
   std::vector<face_descriptor> m_faces;

@@ -250,13 +250,18 @@ enum class Dc_vertex_scope
   RUNS_ONLY
 };
 
-/// Position `k` of a path of `n` vertices taken modulo `n` (`k` within a few turns of [0, n)).
-inline std::size_t wrap_position(long long k, long long n)
+/// Position `k` of a path of `n` vertices taken modulo `n` (`k` within a few
+/// turns of [0, n), so a loop beats a division); `*turns` (if given) receives
+/// the number of whole turns taken off (k = turns · n + result).
+inline std::size_t wrap_position(long long k, long long n, long long* turns = nullptr)
 {
-  while(k < 0)
-    k += n;
-  while(k >= n)
-    k -= n;
+  long long t = 0;
+  for(; k < 0; k += n)
+    --t;
+  for(; k >= n; k -= n)
+    ++t;
+  if(turns != nullptr)
+    *turns = t;
   return std::size_t(k);
 }
 

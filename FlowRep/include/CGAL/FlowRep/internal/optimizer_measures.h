@@ -15,7 +15,7 @@
 #include <CGAL/FlowRep/descriptiveness.h>
 #include <CGAL/FlowRep/flowline_costs.h>
 #include <CGAL/FlowRep/internal/network_geometry.h>
-#include <CGAL/FlowRep/internal/parallel_for.h>
+#include <CGAL/FlowRep/internal/worker_pool.h>
 
 #include <algorithm>
 #include <cmath>
@@ -156,31 +156,34 @@ public:
       Region_view<Network> view;
       std::uint64_t ck = 0, key = 0;
       const Removed_flowlines* removed = nullptr; // null: an ordinary d_c
-      std::size_t region = Network::null_region;
       double value = 0, plain = 0;
       bool restricted_found = false;
     };
     std::vector<Job> jobs;
-    std::unordered_set<std::uint64_t> queued;
+    std::unordered_set<std::uint64_t> queued_plain, queued_restricted; // content keys, restricted keys
     for(std::size_t r : regions) {
       if(m_by_stamp.count({r, m_net.region_stamp(r)}))
         continue;
       const std::uint64_t ck = content_key(r);
-      if(m_by_content.count(ck) || !queued.insert(ck).second)
+      if(m_by_content.count(ck) || !queued_plain.insert(ck).second)
         continue;
-      jobs.push_back(Job{Region_view<Network>(m_net, {r}), ck, 0, nullptr, r});
+      jobs.push_back(Job{Region_view<Network>(m_net, {r}), ck, 0, nullptr});
     }
     for(const Merged_request& q : requests) {
       const std::uint64_t ck = merged_content_key(q.group, q.freed, q.sides);
       const std::uint64_t key = restricted_key(ck, *q.removed);
-      if(m_restricted.count(key) || !queued.insert(key ^ 0x5bd1e995u).second)
+      if(m_restricted.count(key) || !queued_restricted.insert(key).second)
         continue;
       jobs.push_back(Job{Region_view<Network>(m_net, q.group, q.freed), ck, key, q.removed.get()});
     }
     if(jobs.size() < 2 || threads < 2) // not worth a thread
       return;
     m_prefetched += jobs.size();
-    parallel_for(jobs.size(), threads, [&](std::size_t i) {
+    if(!m_pool || m_pool_threads != threads) {
+      m_pool = std::make_unique<Worker_pool>(threads);
+      m_pool_threads = threads;
+    }
+    m_pool->parallel_for(jobs.size(), [&](std::size_t i) {
       Job& j = jobs[i];
       if(j.removed == nullptr) {
         j.value = compute_view_error(j.view);
@@ -376,6 +379,8 @@ private:
   std::unordered_map<std::uint64_t, double> m_restricted;
   std::unordered_map<std::pair<std::size_t, std::size_t>, Content_sums, Id_stamp_hash> m_sums; // (region, stamp)
   std::size_t m_prefetched = 0;
+  std::unique_ptr<Worker_pool> m_pool; // prefetch()'s threads, started on its first parallel call
+  unsigned m_pool_threads = 0;         // the thread count m_pool was asked for
 };
 
 } // namespace internal
