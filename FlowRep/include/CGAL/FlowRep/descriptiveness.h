@@ -115,21 +115,16 @@ public:
     for(std::size_t p = 0; p < m_paths.size(); ++p)
       for(std::size_t i = 0; i < m_paths[p].size(); ++i)
         m_occ[fill[ctx.index(m_paths[p][i])]++] = std::make_pair(p, i);
-    // vertex normals over all faces, plain and area-weighted (§5.1), in one
-    // pass over the stars (the sums of internal::mean_face_normal())
+    // vertex normals over all faces, plain and area-weighted (§5.1): the two
+    // sums of internal::mean_face_normal() in one pass over the stars
     for(int w = 0; w < 2; ++w)
       m_normal[w].resize(nv);
-    const auto& pm = ctx.mesh();
-    for(vertex_descriptor v : vertices(pm)) {
+    for(vertex_descriptor v : vertices(ctx.mesh())) {
       internal::Vec3 plain, weighted;
-      for(auto h : CGAL::halfedges_around_target(v, pm)) {
-        if(CGAL::is_border(h, pm))
-          continue;
-        const auto f = face(h, pm);
-        const internal::Vec3 n = internal::Vec3::from(ctx.face_normal(f));
+      internal::for_each_face_normal(ctx, v, [](const auto&) { return true; }, [&](const internal::Vec3& n, auto f) {
         plain += n;
         weighted += n * CGAL::to_double(ctx.face_area(f));
-      }
+      });
       m_normal[0][ctx.index(v)] = plain.normalized();
       m_normal[1][ctx.index(v)] = weighted.normalized();
     }

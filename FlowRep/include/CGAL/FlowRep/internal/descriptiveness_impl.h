@@ -109,21 +109,28 @@ private:
   std::array<std::uint64_t, filter_words> m_filter{}; // bit (vertex index mod 4096) set for the vertices of f
 };
 
-/// Mean of the normals of the faces around `v` for which `keep(f)` holds, normalized.
-template <class Context, class Vertex, class Keep>
-Vec3 mean_face_normal(const Context& ctx, Vertex v, bool area_weighted, const Keep& keep)
+/// Calls `fn(n, f)` with the normal `n` of every face `f` around `v` for which `keep(f)` holds.
+template <class Context, class Vertex, class Keep, class Fn>
+void for_each_face_normal(const Context& ctx, Vertex v, const Keep& keep, const Fn& fn)
 {
-  Vec3 s;
   const auto& pm = ctx.mesh();
   for(auto h : CGAL::halfedges_around_target(v, pm)) {
     if(CGAL::is_border(h, pm))
       continue;
     const auto f = face(h, pm);
-    if(!keep(f))
-      continue;
-    const Vec3 n = Vec3::from(ctx.face_normal(f));
-    s += area_weighted ? n * CGAL::to_double(ctx.face_area(f)) : n;
+    if(keep(f))
+      fn(Vec3::from(ctx.face_normal(f)), f);
   }
+}
+
+/// Mean of the normals of the faces around `v` for which `keep(f)` holds, normalized.
+template <class Context, class Vertex, class Keep>
+Vec3 mean_face_normal(const Context& ctx, Vertex v, bool area_weighted, const Keep& keep)
+{
+  Vec3 s;
+  for_each_face_normal(ctx, v, keep, [&](const Vec3& n, auto f) {
+    s += area_weighted ? n * CGAL::to_double(ctx.face_area(f)) : n;
+  });
   return s.normalized();
 }
 
