@@ -560,7 +560,9 @@ TEST_F(NetworkOptimizer, RefinementCapIsReportedOnlyWhenItStopsTheRefinement)
 
 // The simplification and the swaps evaluate D(f) of a single flowline by a
 // virtual merge (Region_view, no network edit); it must equal the value from
-// removing the flowline tentatively, and must not touch the network.
+// removing the flowline tentatively, and must not touch the network. The
+// removals below also check (CGAL assertions, sanitizer build) that the
+// content sums a removal gives its merged regions equal their faces' sums.
 TEST_F(NetworkOptimizer, VirtualDominanceMatchesTentativeRemoval)
 {
   Network net(ctx);
@@ -582,6 +584,8 @@ TEST_F(NetworkOptimizer, VirtualDominanceMatchesTentativeRemoval)
       EXPECT_EQ(net.operation_count(), ops) << when;
       EXPECT_EQ(net.number_of_regions(), regions) << when;
       EXPECT_NEAR(virtual_d, st.removal_dominance_error({w}), 1e-9) << when << " flowline " << w;
+      // that tentative removal was rolled back: what was prepared for w before it holds again
+      EXPECT_EQ(st.dominance_error({w}), virtual_d) << when << " flowline " << w << " after a rollback";
       positive += virtual_d > 0 ? 1 : 0;
     }
     EXPECT_GT(positive, 0u) << when; // not trivially zero

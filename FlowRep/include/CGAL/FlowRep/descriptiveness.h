@@ -128,6 +128,13 @@ public:
       m_normal[0][ctx.index(v)] = plain.normalized();
       m_normal[1][ctx.index(v)] = weighted.normalized();
     }
+    // the same normals in probe order, so that a run reads them one after the other
+    for(int w = 0; w < 2; ++w) {
+      m_position_normal[w].reserve(m_first.back());
+      for(const auto& path : m_paths)
+        for(vertex_descriptor v : path)
+          m_position_normal[w].push_back(m_normal[w][ctx.index(v)]);
+    }
   }
 
   /// Number of probe flowlines.
@@ -183,6 +190,13 @@ public:
     return m_normal[area_weighted ? 1 : 0][vertex_index];
   }
 
+  /// `vertex_normal()` of the vertex at position `position` of probe `p`
+  /// (stored in probe order: a walk along a probe reads consecutive normals).
+  const internal::Vec3& position_normal(std::size_t p, std::size_t position, bool area_weighted) const
+  {
+    return m_position_normal[area_weighted ? 1 : 0][m_first[p] + position];
+  }
+
   /// Number of (probe, position) pairs over all probes.
   std::size_t number_of_occurrences() const { return m_first.back(); }
   /// A number in [0, `number_of_occurrences()`) unique to position `position` of probe `p`.
@@ -197,6 +211,7 @@ private:
   std::vector<std::pair<std::size_t, std::size_t>> m_occ;
   std::vector<std::size_t> m_first; // occurrence_id of position 0 of each probe, then the total
   std::vector<internal::Vec3> m_normal[2]; // by vertex index: plain, area-weighted
+  std::vector<internal::Vec3> m_position_normal[2]; // by occurrence id: plain, area-weighted
 };
 
 namespace internal {

@@ -245,6 +245,7 @@ public:
     if(m_open.empty()) {
       m_log.clear();
       m_net.end_undo();
+      m_saved_prepared.clear();
     }
   }
   void rollback()
@@ -258,10 +259,22 @@ public:
     if(m_open.empty()) {
       m_log.clear();
       m_net.end_undo();
+      // the network is exactly as at begin(): what was prepared for it holds again
+      if(m_saved_prepared_valid) {
+        m_prepared = std::move(m_saved_prepared);
+        m_prepared_operation = m_net.operation_count();
+      }
+      m_saved_prepared.clear();
     }
   }
   void begin()
   {
+    if(m_open.empty()) { // keep prepared_removal()'s cache for a rollback
+      m_saved_prepared_valid = m_prepared_operation == m_net.operation_count();
+      m_saved_prepared = std::move(m_prepared);
+      m_prepared.clear();
+      m_prepared_operation = npos;
+    }
     m_open.push_back(mark());
     m_net_open.push_back(m_net.begin_undo());
   }
@@ -357,6 +370,7 @@ public:
   /// region stays below d_max. Fills `neighbours` with working ids whose cost may change.
   bool try_remove(const std::vector<std::size_t>& members, std::vector<std::size_t>* neighbours)
   {
+    const std::vector<Merged_content> merged = merged_contents(members);
     begin();
     const std::size_t mk = m_open.back();
     for(std::size_t w : members)
@@ -366,6 +380,9 @@ public:
       rollback();
       return false;
     }
+    if(m_log.size() == mk + 1) // the removal alone: its new regions are the merged groups
+      for(const Merged_content& mc : merged)
+        m_measures.set_content_sums(m_net.region_of(mc.face), mc.sums);
     const std::vector<std::size_t> regions = affected_regions(mk);
     if(!(max_error_prefetched(regions) < m_options.d_max)) {
       rollback();
@@ -482,6 +499,28 @@ public:
     return m_prepared.emplace(w, std::move(p)).first->second;
   }
 
+  /// A region that removing one flowline would make: one of its faces, and the
+  /// content sums it will have (`Optimizer_measures::merged_content_sums()`).
+  struct Merged_content
+  {
+    face_descriptor face;
+    typename Measures::Content_sums sums;
+  };
+
+  /// `Merged_content` of every region that removing `members` would make, taken
+  /// before the removal; empty unless `members` is one alive flowline.
+  std::vector<Merged_content> merged_contents(const std::vector<std::size_t>& members)
+  {
+    std::vector<Merged_content> out;
+    if(members.size() != 1 || !m_info[members[0]].alive)
+      return out;
+    for(const Merged_group& g : prepared_removal(members[0]).groups)
+      if(!m_net.faces_of_region(g.regions.front()).empty())
+        out.push_back({m_net.faces_of_region(g.regions.front()).front(),
+                       m_measures.merged_content_sums(g.regions, g.edges, g.sides)});
+    return out;
+  }
+
   /// The regions beside flowline `w` grouped as removing it would merge them
   /// (across the edges no other curve uses), computed without editing the network.
   std::vector<Merged_group> merged_groups(std::size_t w) const
@@ -497,6 +536,8 @@ public:
     };
     std::vector<Side> sides;
     std::vector<std::size_t> regions; // the regions beside c, sorted: union-find over their positions
+    sides.reserve(n);
+    regions.reserve(2 * n);
     for(std::size_t i = 0; i + 1 < n + (c.closed ? 1 : 0); ++i) {
       const auto hb = halfedge(c.vertices[i], c.vertices[(i + 1) % n], m_mesh);
       if(!hb.second)
@@ -525,6 +566,7 @@ public:
       return x;
     };
     std::vector<std::array<std::size_t, 3>> freed; // (edge index, position of a region beside it, faces beside it)
+    freed.reserve(sides.size());
     for(const Side& sd : sides) {
       if(!sd.freed)
         continue;
@@ -537,16 +579,27 @@ public:
     freed.erase(std::unique(freed.begin(), freed.end(), [](const auto& x, const auto& y) { return x[0] == y[0]; }),
                 freed.end());
     // one group per union-find root, in the order of their smallest region
-    std::vector<std::size_t> group_of(regions.size(), npos);
-    std::vector<Merged_group> out;
+    // (sizes counted first: one allocation per list, there may be hundreds of groups)
+    std::vector<std::size_t> group_of(regions.size(), npos), region_count, freed_count;
     for(std::size_t i = 0; i < regions.size(); ++i) {
       const std::size_t root = find(i);
       if(group_of[root] == npos) {
-        group_of[root] = out.size();
-        out.emplace_back();
+        group_of[root] = region_count.size();
+        region_count.push_back(0);
+        freed_count.push_back(0);
       }
-      out[group_of[root]].regions.push_back(regions[i]);
+      ++region_count[group_of[root]];
     }
+    for(const auto& fe : freed)
+      ++freed_count[group_of[find(fe[1])]];
+    std::vector<Merged_group> out(region_count.size());
+    for(std::size_t g = 0; g < out.size(); ++g) {
+      out[g].regions.reserve(region_count[g]);
+      out[g].edges.reserve(freed_count[g]);
+      out[g].sides.reserve(freed_count[g]);
+    }
+    for(std::size_t i = 0; i < regions.size(); ++i)
+      out[group_of[find(i)]].regions.push_back(regions[i]);
     for(const auto& fe : freed) {
       Merged_group& g = out[group_of[find(fe[1])]];
       g.edges.push_back(fe[0]);
@@ -1884,6 +1937,8 @@ private:
   std::size_t m_dominance_requests = 0; // dominance_error() calls so far (prefetch_costs())
   std::unordered_map<std::size_t, Prepared_removal> m_prepared; // prepared_removal(), by working id
   std::size_t m_prepared_operation = npos;                      // the network operation count it is valid for
+  std::unordered_map<std::size_t, Prepared_removal> m_saved_prepared; // m_prepared at the outermost begin()
+  bool m_saved_prepared_valid = false; // m_saved_prepared was valid for the network at that begin()
   std::size_t m_topology_region = npos; // classify_region_topology(): the region classified last
   Region_topology m_region_topology = Region_topology::OTHER;
   /// What `classify_region_topology()` found for `r`; OTHER if `r` was not the region classified last.

@@ -187,8 +187,15 @@ template <class Vertex>
 struct Dc_workspace
 {
   static constexpr std::uint32_t no_slot = std::uint32_t(-1);
+  /// Per mesh vertex: the call that last classified it and its interior slot
+  /// (side by side: one cache line for both).
+  struct Mark
+  {
+    std::uint32_t stamp = 0, slot = no_slot;
+  };
   std::uint32_t stamp = 0;
-  std::vector<std::uint32_t> vertex_stamp, vertex_slot, occurrence_stamp;
+  std::vector<Mark> vertex;
+  std::vector<std::uint32_t> occurrence_stamp;
   std::vector<std::pair<std::size_t, Vertex>> interior; // (vertex index, vertex)
   std::vector<char> predicted;                          // per interior slot
   std::vector<std::pair<std::size_t, std::vector<double>>> strands; // (strand key, Eq. 5.2 errors)
@@ -209,14 +216,12 @@ struct Dc_workspace
 
   void begin(std::size_t vertices, std::size_t occurrences)
   {
-    if(vertex_stamp.size() < vertices) {
-      vertex_stamp.resize(vertices, 0);
-      vertex_slot.resize(vertices, no_slot);
-    }
+    if(vertex.size() < vertices)
+      vertex.resize(vertices);
     if(occurrence_stamp.size() < occurrences)
       occurrence_stamp.resize(occurrences, 0);
     if(++stamp == 0) { // wrapped: forget every old mark
-      std::fill(vertex_stamp.begin(), vertex_stamp.end(), 0);
+      std::fill(vertex.begin(), vertex.end(), Mark());
       std::fill(occurrence_stamp.begin(), occurrence_stamp.end(), 0);
       stamp = 1;
     }
@@ -225,7 +230,9 @@ struct Dc_workspace
     used_strands = 0;
   }
 
-  std::uint32_t slot(std::size_t vi) const { return vertex_stamp[vi] == stamp ? vertex_slot[vi] : no_slot; }
+  std::uint32_t slot(std::size_t vi) const { return vertex[vi].stamp == stamp ? vertex[vi].slot : no_slot; }
+  /// Marks vertex `vi` as classified by this call, not interior (yet).
+  void mark(std::size_t vi) { vertex[vi] = Mark{stamp, no_slot}; }
 };
 
 /// `percentile()` of `values` by selection instead of a full sort (same order
@@ -309,7 +316,7 @@ Dc_raw compute_descriptiveness_impl(const Network& net,
                          view.number_of_faces() > restriction->path().size();
 
   auto add_interior = [&](std::size_t vi, vertex_descriptor v) {
-    ws.vertex_slot[vi] = std::uint32_t(ws.interior.size());
+    ws.vertex[vi].slot = std::uint32_t(ws.interior.size());
     ws.interior.emplace_back(vi, v);
     ws.predicted.push_back(0);
   };
@@ -319,10 +326,9 @@ Dc_raw compute_descriptiveness_impl(const Network& net,
       for(auto h : CGAL::halfedges_around_face(halfedge(f, pm), pm)) {
         const vertex_descriptor v = target(h, pm);
         const std::size_t vi = ctx.index(v);
-        if(ws.vertex_stamp[vi] == ws.stamp)
+        if(ws.vertex[vi].stamp == ws.stamp)
           continue;
-        ws.vertex_stamp[vi] = ws.stamp;
-        ws.vertex_slot[vi] = Workspace::no_slot;
+        ws.mark(vi);
         if(view.on_network(v) || ctx.is_border(v))
           ++out.boundary_vertices;
         else
@@ -340,13 +346,12 @@ Dc_raw compute_descriptiveness_impl(const Network& net,
   // demand: a vertex on no kept network edge and not on the border is interior
   // iff its faces are in the view, and then all of them are.
   auto slot_of = [&](vertex_descriptor v, std::size_t vi) -> std::uint32_t {
-    if(ws.vertex_stamp[vi] == ws.stamp || !on_demand)
+    if(ws.vertex[vi].stamp == ws.stamp || !on_demand)
       return ws.slot(vi);
-    ws.vertex_stamp[vi] = ws.stamp;
-    ws.vertex_slot[vi] = Workspace::no_slot;
+    ws.mark(vi);
     if(!ctx.is_border(v) && !view.on_network(v) && view.contains(face(halfedge(v, pm), pm)))
       add_interior(vi, v);
-    return ws.vertex_slot[vi];
+    return ws.vertex[vi].slot;
   };
 
   // 2. Every maximal run of a probe flowline through interior vertices that goes
@@ -419,12 +424,12 @@ Dc_raw compute_descriptiveness_impl(const Network& net,
     const double a0 = probes.arc(p, s - 1), a1 = probes.arc(p, t + 1);
     std::vector<double>& errors = ws.bucket(probes.strand_key(p));
     for(long long k = s; k <= t; ++k) {
-      const vertex_descriptor v = at(k);
-      const std::size_t vi = ctx.index(v);
-      const double d1 = probes.arc(p, k) - a0, d2 = a1 - probes.arc(p, k);
+      const std::size_t i = wrap(k);
+      const std::size_t vi = ctx.index(path[i]);
+      const double ak = probes.arc(p, k), d1 = ak - a0, d2 = a1 - ak;
       // Eq. 5.1 with the weights of true linear interpolation (DESIGN §3.7).
       const Vec3 np = (n1 * d2 + n2 * d1).normalized();
-      const Vec3& nt = probes.vertex_normal(vi, opt.area_weighted_normals);
+      const Vec3& nt = probes.position_normal(p, i, opt.area_weighted_normals);
       const double err = (np.is_null() || nt.is_null()) ? 180.0 : angle_deg(np, nt); // Eq. 5.2
       errors.push_back(err);
       ws.predicted[ws.slot(vi)] = 1;

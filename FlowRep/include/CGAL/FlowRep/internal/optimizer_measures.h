@@ -17,6 +17,8 @@
 #include <CGAL/FlowRep/internal/network_geometry.h>
 #include <CGAL/FlowRep/internal/worker_pool.h>
 
+#include <CGAL/assertions.h>
+
 #include <algorithm>
 #include <cmath>
 #include <cstddef>
@@ -206,6 +208,45 @@ public:
     }
   }
 
+  /// The sums behind `content_key()`: of the faces, of the network edges on
+  /// them (once per face side), and the face count. Additive over regions.
+  struct Content_sums
+  {
+    std::uint64_t faces = 0, edges = 0, count = 0;
+    bool operator==(const Content_sums& o) const { return faces == o.faces && edges == o.edges && count == o.count; }
+  };
+
+  /// `Content_sums` of the region that merging `group` across `freed` would
+  /// make (arguments as in `merged_restricted_error()`), from the cached sums
+  /// of the regions of `group`.
+  Content_sums merged_content_sums(const std::vector<std::size_t>& group,
+                                   const std::vector<std::size_t>& freed,
+                                   const std::vector<std::size_t>& sides)
+  {
+    Content_sums c;
+    for(std::size_t r : group) {
+      const Content_sums& cr = content_sums(r);
+      c.faces += cr.faces;
+      c.edges += cr.edges;
+      c.count += cr.count;
+    }
+    for(std::size_t i = 0; i < freed.size(); ++i)
+      c.edges -= sides[i] * edge_term(freed[i]);
+    return c;
+  }
+
+  /// Records `c` as the sums of region `r` at its current stamp: the region a
+  /// removal has just made from a merged group, whose `merged_content_sums()`
+  /// were taken before the removal. `region_error(r)` then finds the region's
+  /// d_c by content without summing over its faces.
+  void set_content_sums(std::size_t r, const Content_sums& c)
+  {
+    const std::pair<std::size_t, std::size_t> sk(r, m_net.region_stamp(r));
+    CGAL_assertion_code(m_sums.erase(sk);)
+    CGAL_assertion(content_sums(r) == c); // the sums taken from the faces agree
+    m_sums[sk] = c;
+  }
+
   /// Number of d_c computed by `prefetch()` so far.
   std::size_t prefetched() const { return m_prefetched; }
 
@@ -226,13 +267,24 @@ public:
   }
 
   /// P(f) + (d_max / G_m) · G(f) of a vertex path (Eq. 5.3–5.5 without endiness,
-  /// computed by `planarity_and_geodesicity()` of flowline_costs.h).
-  double path_projectivity(const Path& p, bool closed) const
+  /// computed by `planarity_and_geodesicity()` of flowline_costs.h). Cached by
+  /// the path: the costs of a flowline's neighbours are re-evaluated after every
+  /// edit next to them, and most of those paths have not changed.
+  double path_projectivity(const Path& p, bool closed)
   {
+    std::uint64_t key = closed ? 0x6a09e667u : 0xbb67ae85u;
+    for(vertex_descriptor v : p)
+      key = mix(key ^ std::uint64_t(m_ctx.index(v)));
+    key = mix(key + p.size());
+    auto it = m_projectivity.find(key);
+    if(it != m_projectivity.end())
+      return it->second;
     Projectivity_options po;
     po.dmax_deg = m_options.d_max;
     const Planarity_geodesicity pg = planarity_and_geodesicity(m_ctx, p, closed, po);
-    return pg.planarity_deg + po.dmax_deg / po.geodesicity_cap_deg * pg.geodesicity_deg; // Eq. 5.5
+    const double value = pg.planarity_deg + po.dmax_deg / po.geodesicity_cap_deg * pg.geodesicity_deg; // Eq. 5.5
+    m_projectivity.emplace(key, value);
+    return value;
   }
 
 private:
@@ -312,13 +364,6 @@ private:
     return x ^ (x >> 31);
   }
 
-  /// The sums behind `content_key()`: of the faces, of the network edges on
-  /// them (once per face side), and the face count. Additive over regions.
-  struct Content_sums
-  {
-    std::uint64_t faces = 0, edges = 0, count = 0;
-  };
-
   static std::uint64_t edge_term(std::size_t edge_index) { return mix(edge_index * 7919u + 13u); }
   static std::uint64_t finish(const Content_sums& c) { return mix(c.faces ^ mix(c.edges + c.count)); }
 
@@ -351,16 +396,7 @@ private:
                                    const std::vector<std::size_t>& freed,
                                    const std::vector<std::size_t>& sides)
   {
-    Content_sums c;
-    for(std::size_t r : group) {
-      const Content_sums& cr = content_sums(r);
-      c.faces += cr.faces;
-      c.edges += cr.edges;
-      c.count += cr.count;
-    }
-    for(std::size_t i = 0; i < freed.size(); ++i)
-      c.edges -= sides[i] * edge_term(freed[i]);
-    return finish(c);
+    return finish(merged_content_sums(group, freed, sides));
   }
 
   const Context& m_ctx;
@@ -377,6 +413,7 @@ private:
   std::unordered_map<std::pair<std::size_t, std::size_t>, double, Id_stamp_hash> m_by_stamp; // (region, stamp)
   std::unordered_map<std::uint64_t, double> m_by_content;
   std::unordered_map<std::uint64_t, double> m_restricted;
+  std::unordered_map<std::uint64_t, double> m_projectivity; // path hash -> path_projectivity()
   std::unordered_map<std::pair<std::size_t, std::size_t>, Content_sums, Id_stamp_hash> m_sums; // (region, stamp)
   std::size_t m_prefetched = 0;
   std::unique_ptr<Worker_pool> m_pool; // prefetch()'s threads, started on its first parallel call
