@@ -90,6 +90,15 @@ if(TARGET flowrep)
                      --doc ${CMAKE_CURRENT_BINARY_DIR}/pipeline_suite_tiny.md)
     set_tests_properties(pipeline_suite_tiny PROPERTIES LABELS benchmark TIMEOUT 120)
   endif()
+  # The before/after script of doc/benchmarks.md (test/benchmark/compare_builds.py): flowrep
+  # against itself on a bundled mesh, alternately; fails if a run fails or the networks differ.
+  if(Python3_Interpreter_FOUND)
+    add_test(NAME compare_builds_smoke
+             COMMAND ${Python3_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/benchmark/compare_builds.py
+                     --mesh ${PROJECT_SOURCE_DIR}/data/oloid1024_quad.obj --reps 1
+                     a=$<TARGET_FILE:flowrep> b=$<TARGET_FILE:flowrep>)
+    set_tests_properties(compare_builds_smoke PROPERTIES LABELS benchmark TIMEOUT 120)
+  endif()
 endif()
 
 # find_package(FlowRep) from a separate project (test/consumer/): install the package
