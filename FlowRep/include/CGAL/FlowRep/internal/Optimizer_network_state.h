@@ -260,18 +260,16 @@ public:
       m_log.clear();
       m_net.end_undo();
       // the network is exactly as at begin(): what was prepared for it holds again
-      if(m_saved_prepared_valid) {
-        m_prepared = std::move(m_saved_prepared);
-        m_prepared_operation = m_net.operation_count();
-      }
+      m_prepared = std::move(m_saved_prepared);
       m_saved_prepared.clear();
+      m_prepared_operation = m_net.operation_count();
     }
   }
   void begin()
   {
-    if(m_open.empty()) { // keep prepared_removal()'s cache for a rollback
-      m_saved_prepared_valid = m_prepared_operation == m_net.operation_count();
-      m_saved_prepared = std::move(m_prepared);
+    if(m_open.empty()) { // keep prepared_removal()'s cache for a rollback (an empty one if stale)
+      if(m_prepared_operation == m_net.operation_count())
+        m_saved_prepared = std::move(m_prepared);
       m_prepared.clear();
       m_prepared_operation = npos;
     }
@@ -1937,8 +1935,7 @@ private:
   std::size_t m_dominance_requests = 0; // dominance_error() calls so far (prefetch_costs())
   std::unordered_map<std::size_t, Prepared_removal> m_prepared; // prepared_removal(), by working id
   std::size_t m_prepared_operation = npos;                      // the network operation count it is valid for
-  std::unordered_map<std::size_t, Prepared_removal> m_saved_prepared; // m_prepared at the outermost begin()
-  bool m_saved_prepared_valid = false; // m_saved_prepared was valid for the network at that begin()
+  std::unordered_map<std::size_t, Prepared_removal> m_saved_prepared; // m_prepared at the outermost begin(), if valid
   std::size_t m_topology_region = npos; // classify_region_topology(): the region classified last
   Region_topology m_region_topology = Region_topology::OTHER;
   /// What `classify_region_topology()` found for `r`; OTHER if `r` was not the region classified last.
