@@ -32,6 +32,7 @@
 
 #include <algorithm>
 #include <array>
+#include <charconv>
 #include <cmath>
 #include <cstddef>
 #include <cstdint>
@@ -103,6 +104,23 @@ inline void prepare_stream(std::ostream& os)
 {
   os.imbue(std::locale::classic());
   os.precision(17);
+}
+
+/// Appends `x` to `out` as `prepare_stream()`'s stream writes it (`%.17g`): the
+/// same text, without the stream's per-number formatting cost.
+inline void append_number(std::string& out, double x)
+{
+  char buf[32];
+  const auto r = std::to_chars(buf, buf + sizeof buf, x, std::chars_format::general, 17);
+  out.append(buf, r.ptr);
+}
+
+/// Appends the integer `i` to `out` in decimal.
+inline void append_number(std::string& out, long long i)
+{
+  char buf[24];
+  const auto r = std::to_chars(buf, buf + sizeof buf, i);
+  out.append(buf, r.ptr);
 }
 
 } // namespace internal
@@ -481,23 +499,47 @@ bool write_regions_ply(std::ostream& os, const Curve_network<PolygonMesh, VPM, G
      << "property list " << (max_degree > 255 ? "int" : "uchar") << " int vertex_indices\n"
      << "property int region\nproperty uchar red\nproperty uchar green\nproperty uchar blue\n"
      << "end_header\n";
+  // Lines are formatted into `line` and written in blocks of about 64 KB.
+  std::string line;
+  auto flush_if_full = [&](bool last) {
+    if(last || line.size() > (std::size_t(1) << 16)) {
+      os.write(line.data(), std::streamsize(line.size()));
+      line.clear();
+    }
+  };
   for(auto v : vertices(mesh)) {
     const auto& p = ctx.point(v);
-    os << CGAL::to_double(p.x()) << ' ' << CGAL::to_double(p.y()) << ' ' << CGAL::to_double(p.z()) << '\n';
+    internal::append_number(line, CGAL::to_double(p.x()));
+    line += ' ';
+    internal::append_number(line, CGAL::to_double(p.y()));
+    line += ' ';
+    internal::append_number(line, CGAL::to_double(p.z()));
+    line += '\n';
+    flush_if_full(false);
   }
+  std::vector<std::size_t> ids;
   for(auto f : faces(mesh)) {
-    std::vector<std::size_t> ids;
+    ids.clear();
     for(auto v : CGAL::vertices_around_face(halfedge(f, mesh), mesh))
       ids.push_back(order[ctx.index(v)]);
-    os << ids.size();
-    for(std::size_t i : ids)
-      os << ' ' << i;
+    internal::append_number(line, (long long)(ids.size()));
+    for(std::size_t i : ids) {
+      line += ' ';
+      internal::append_number(line, (long long)(i));
+    }
     const std::size_t r = network.region_of(f);
     const std::size_t rank = std::size_t(std::lower_bound(rids.begin(), rids.end(), r) - rids.begin());
     const auto col = internal::region_colour(rank);
-    os << ' ' << (r == Curve_network<PolygonMesh, VPM, GT>::null_region ? -1 : (long long)(r)) << ' ' << int(col[0])
-       << ' ' << int(col[1]) << ' ' << int(col[2]) << '\n';
+    line += ' ';
+    internal::append_number(line, r == Curve_network<PolygonMesh, VPM, GT>::null_region ? -1 : (long long)(r));
+    for(int c = 0; c < 3; ++c) {
+      line += ' ';
+      internal::append_number(line, (long long)(col[c]));
+    }
+    line += '\n';
+    flush_if_full(false);
   }
+  flush_if_full(true);
   return bool(os);
 }
 

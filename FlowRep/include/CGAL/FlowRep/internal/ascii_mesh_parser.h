@@ -13,6 +13,7 @@
 /// before reading it (a 100-byte file asked for 4.7 GB under the fuzzer,
 /// doc/reliability.md) and skips the per-face colour count of the format.
 
+#include <algorithm>
 #include <array>
 #include <cmath>
 #include <cerrno>
@@ -47,25 +48,33 @@ struct Ascii_soup
   std::string message;         // empty when OK
 };
 
-inline std::vector<std::string> split_tokens(const std::string& line)
+// The characters `std::istream >> std::string` skips in the classic locale.
+inline bool is_token_space(char c)
 {
-  std::vector<std::string> tokens;
-  std::istringstream iss(line);
-  std::string t;
-  while(iss >> t)
-    tokens.push_back(t);
-  return tokens;
+  return c == ' ' || c == '\t' || c == '\n' || c == '\v' || c == '\f' || c == '\r';
 }
 
-// Strips a trailing '\r' (Windows line ends) and everything from '#' on.
-inline std::string strip_comment(std::string line)
+// Splits `line` up to its first '#' (a comment) at whitespace into `tokens`, reusing the
+// strings already there: one line after another, the parse allocates next to nothing.
+inline void split_tokens(const std::string& line, std::vector<std::string>& tokens)
 {
-  if(!line.empty() && line.back() == '\r')
-    line.pop_back();
-  const std::size_t hash = line.find('#');
-  if(hash != std::string::npos)
-    line.erase(hash);
-  return line;
+  const std::size_t end = (std::min)(line.find('#'), line.size());
+  std::size_t n = 0;
+  for(std::size_t i = 0;;)
+  {
+    while(i < end && is_token_space(line[i]))
+      ++i;
+    if(i == end)
+      break;
+    std::size_t j = i;
+    while(j < end && !is_token_space(line[j]))
+      ++j;
+    if(n == tokens.size())
+      tokens.emplace_back();
+    tokens[n++].assign(line, i, j - i);
+    i = j;
+  }
+  tokens.resize(n);
 }
 
 // Whole-token conversion; accepts "nan"/"inf" (reported separately as non-finite).
@@ -86,15 +95,20 @@ inline bool parse_double(const std::string& token, double& value)
   return true;
 }
 
-inline bool parse_long(const std::string& token, long long& value)
+// The first `size` characters of `begin` as a whole integer; `begin[size]` must not be a digit.
+inline bool parse_long(const char* begin, std::size_t size, long long& value)
 {
-  if(token.empty())
+  if(size == 0)
     return false;
-  const char* begin = token.c_str();
   char* end = nullptr;
   errno = 0;
   value = std::strtoll(begin, &end, 10);
-  return end == begin + token.size() && errno == 0;
+  return end == begin + size && errno == 0;
+}
+
+inline bool parse_long(const std::string& token, long long& value)
+{
+  return parse_long(token.c_str(), token.size(), value);
 }
 
 inline bool fail(Ascii_soup& soup, Ascii_parse_status status, std::size_t line, const std::string& what)
@@ -157,10 +171,11 @@ inline Ascii_soup parse_obj(std::istream& in)
   std::string raw;
   std::size_t line = 0;
   std::vector<std::pair<std::size_t, long long> > forward_refs; // (face, 1-based index) to check at the end
+  std::vector<std::string> tokens;
   while(std::getline(in, raw))
   {
     ++line;
-    const std::vector<std::string> tokens = split_tokens(strip_comment(raw));
+    split_tokens(raw, tokens);
     if(tokens.empty())
       continue;
     const std::string& s = tokens[0];
@@ -175,9 +190,9 @@ inline Ascii_soup parse_obj(std::istream& in)
       for(std::size_t k = 1; k < tokens.size(); ++k)
       {
         const std::string& t = tokens[k];
-        const std::string index_part = t.substr(0, t.find('/'));
+        const std::size_t index_size = (std::min)(t.find('/'), t.size());
         long long i = 0;
-        if(!parse_long(index_part, i))
+        if(!parse_long(t.c_str(), index_size, i))
         {
           fail(soup, Ascii_parse_status::PARSE_ERROR, line, "face index '" + t + "' is not an integer");
           return soup;
@@ -193,7 +208,7 @@ inline Ascii_soup parse_obj(std::istream& in)
           if(resolved < 0)
           {
             fail(soup, Ascii_parse_status::PARSE_ERROR, line,
-                 "relative face index " + index_part + " points before the first vertex");
+                 "relative face index " + t.substr(0, index_size) + " points before the first vertex");
             return soup;
           }
           face.push_back(static_cast<std::size_t>(resolved));
@@ -204,7 +219,7 @@ inline Ascii_soup parse_obj(std::istream& in)
           forward_refs.emplace_back(soup.faces.size(), i);
         }
       }
-      soup.faces.push_back(face);
+      soup.faces.push_back(std::move(face));
       soup.face_lines.push_back(line);
     }
     else if(is_ignored_obj_statement(s))
@@ -388,7 +403,7 @@ inline Ascii_soup parse_off(std::istream& in)
     while(std::getline(in, raw))
     {
       ++line;
-      tokens = split_tokens(strip_comment(raw));
+      split_tokens(raw, tokens);
       if(!tokens.empty())
         return true;
     }
@@ -482,7 +497,7 @@ inline Ascii_soup parse_off(std::istream& in)
       }
       face.push_back(static_cast<std::size_t>(id));
     }
-    soup.faces.push_back(face);
+    soup.faces.push_back(std::move(face));
     soup.face_lines.push_back(line);
   }
   return soup;
