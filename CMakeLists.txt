@@ -24,6 +24,7 @@ list(APPEND CMAKE_MODULE_PATH "${CMAKE_CURRENT_SOURCE_DIR}/cmake")
 include(FlowRepDependencies)   # CGAL, Eigen3 (+ CGAL_Eigen3_support), Boost.Graph, Threads
 include(GNUInstallDirs)
 include(FlowRepWarnings)       # flowrep_set_warnings(target)
+include(FlowRepOptimization)   # flowrep_use_quick_optimization(target): -O2 for tests and examples
 
 # ---------------------------------------------------------------- the package
 add_library(FlowRep INTERFACE)

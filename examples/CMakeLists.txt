@@ -1,9 +1,13 @@
 # SPDX-License-Identifier: GPL-3.0-or-later
-# flowrep_add_example(<name> <sources>...): an example program linked to FlowRep.
+# flowrep_add_example(<name> <sources>...): an example program linked to FlowRep,
+# compiled with -O2 in Release builds (cmake/FlowRepOptimization.cmake) except `flowrep`.
 function(flowrep_add_example name)
   add_executable(${name} ${ARGN})
   target_link_libraries(${name} PRIVATE FlowRep::FlowRep)
   flowrep_set_warnings(${name})
+  if(NOT name STREQUAL "flowrep")
+    flowrep_use_quick_optimization(${name})
+  endif()
 endfunction()
 
 flowrep_add_example(mesh_context_example mesh_context_example.cpp)

@@ -23,6 +23,7 @@ function(flowrep_add_test name)
     FLOWREP_TEST_DIR="${CMAKE_CURRENT_SOURCE_DIR}"
     FLOWREP_BINARY_DIR="${PROJECT_BINARY_DIR}")
   flowrep_set_warnings(${name})
+  flowrep_use_quick_optimization(${name}) # -O2 in Release (cmake/FlowRepOptimization.cmake)
   if(FLOWREP_SANITIZE)   # default ASAN_OPTIONS / UBSAN_OPTIONS, compiled in
     target_sources(${name} PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/sanitizer_options.cpp)
   endif()
