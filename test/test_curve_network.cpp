@@ -178,6 +178,42 @@ TEST(CurveNetworkRegions, SlitAndShorteningOnGrid)
   EXPECT_THROW(net.remove_curve(id), std::out_of_range);
 }
 
+// One curve that cuts its region into three parts (along row 4, down to the border
+// and up again): the split floods from both sides of the new edges at once and stops
+// when one flood is left; the largest part keeps the region's id and the order of its
+// face list, the two others get new ids, and undoing the insertion restores the list.
+TEST(CurveNetworkRegions, OneCurveSplitsARegionIntoThreeAndTheLargestKeepsItsId)
+{
+  const Grid g = make_grid(8, 8);
+  const Context ctx(g.mesh);
+  Network net(ctx);
+  const std::size_t whole = net.region_ids()[0];
+  const std::vector<Mesh::Face_index> faces_before = net.faces_of_region(whole);
+  std::vector<V> p = grid_row(g, 4, 0, 3);
+  for(const std::vector<V>& piece : {grid_col(g, 3, 4, 0), grid_row(g, 0, 3, 4), grid_col(g, 4, 0, 4),
+                                     grid_row(g, 4, 4, 8)})
+    p.insert(p.end(), piece.begin() + 1, piece.end());
+  const std::size_t mark = net.begin_undo();
+  net.add_curve(make_curve(p));
+  ASSERT_EQ(net.number_of_regions(), 3u);
+  // below the curve left of column 3 (3 x 4 faces), right of column 4 (4 x 4), the rest
+  EXPECT_EQ(region_sizes(net), (std::multiset<std::size_t>{12, 16, 36}));
+  ASSERT_TRUE(net.has_region(whole));
+  EXPECT_EQ(net.faces_of_region(whole).size(), 36u);
+  std::vector<Mesh::Face_index> kept;
+  for(auto f : faces_before)
+    if(net.region_of(f) == whole)
+      kept.push_back(f);
+  EXPECT_EQ(net.faces_of_region(whole), kept); // in the order it had
+  for(std::size_t r : net.region_ids())
+    EXPECT_TRUE(r == whole || r > whole);
+  expect_consistent(net);
+  net.undo_to(mark);
+  net.end_undo();
+  ASSERT_EQ(net.number_of_regions(), 1u);
+  EXPECT_EQ(net.faces_of_region(whole), faces_before);
+}
+
 // Regression (doc/reliability.md, "Iteration caps"): the turn around a vertex to the next
 // boundary halfedge was capped at (boundary halfedges + 64) steps, so a slit ending at a pole
 // of valence 200 on a closed sphere (2 boundary halfedges) ran out of steps and carried on

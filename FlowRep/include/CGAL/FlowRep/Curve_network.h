@@ -16,6 +16,7 @@
 
 #include <algorithm>
 #include <cstddef>
+#include <map>
 #include <set>
 #include <stdexcept>
 #include <string>
@@ -1049,44 +1050,129 @@ private:
     }
   }
 
-  /// Insertion: flood fill of each region holding a new network edge, split into components.
+  /// Insertion: each region holding a new network edge is split into its
+  /// components (`split_region()`), seeded by the faces beside its new edges.
   void split_at(const std::vector<edge_descriptor>& added)
   {
-    std::set<std::size_t> affected;
+    std::map<std::size_t, std::vector<face_descriptor>> seeds; // region -> faces beside new edges
     for(edge_descriptor e : added) {
       const halfedge_descriptor h = halfedge(e, m_mesh);
       for(halfedge_descriptor g : {h, opposite(h, m_mesh)}) {
-        const std::size_t r = region_of(face(g, m_mesh));
+        const face_descriptor f = face(g, m_mesh);
+        const std::size_t r = region_of(f);
         if(r != null_region)
-          affected.insert(r);
+          seeds[r].push_back(f);
       }
     }
-    for(std::size_t r : affected) {
-      mark_changed(r);
-      split_region(r);
+    for(auto& rs : seeds) {
+      mark_changed(rs.first);
+      split_region(rs.first, rs.second);
     }
   }
 
-  void split_region(std::size_t r)
+  /*
+    Splits region `r` (connected before the new edges; each of its components
+    now holds a face of `seeds`) into its components: a breadth-first flood from
+    every seed at once, the floods united where they meet, until at most one is
+    still growing. A flood that ran out is a whole component; the faces no
+    finished flood reached form the last one. The floods advance a layer at a
+    time, so the work is bounded by about twice the smaller sides, not by the
+    region (a flowline beside another cuts a strip off a large region). The
+    components, ordered by their first face in the region's face list, keep that
+    list's order; the largest keeps the id `r` (the first of equal ones).
+  */
+  void split_region(std::size_t r, const std::vector<face_descriptor>& seeds)
   {
-    ++m_mark;
+    // Flood k marks its faces `base + k`: every older mark is below `base`.
+    const std::size_t base = m_mark + 1;
+    std::vector<std::size_t>& parent = m_flood_parent;   // union-find over the floods
+    std::vector<std::size_t>& pending = m_flood_pending; // queued faces, per root
+    std::vector<std::size_t>& reached = m_flood_reached; // marked faces, per root
+    std::vector<std::pair<face_descriptor, std::size_t>>& queue = m_flood_queue; // (face, flood)
+    parent.clear();
+    pending.clear();
+    reached.clear();
+    queue.clear();
+    for(face_descriptor s : seeds) {
+      std::size_t& mk = m_face_mark[m_ctx.index(s)];
+      if(mk >= base)
+        continue;
+      mk = base + parent.size();
+      queue.emplace_back(s, parent.size());
+      parent.push_back(parent.size());
+      pending.push_back(1);
+      reached.push_back(1);
+    }
+    m_mark = base + parent.size();
+    auto find = [&](std::size_t k) {
+      while(parent[k] != k)
+        k = parent[k] = parent[parent[k]];
+      return k;
+    };
+    std::size_t growing = parent.size(); // roots with queued faces
+    for(std::size_t head = 0; head < queue.size() && growing > 1; ++head) {
+      const face_descriptor g = queue[head].first;
+      const std::size_t a = find(queue[head].second);
+      for(halfedge_descriptor h : CGAL::halfedges_around_face(halfedge(g, m_mesh), m_mesh)) {
+        if(is_network_edge(edge(h, m_mesh)))
+          continue;
+        const face_descriptor o = face(opposite(h, m_mesh), m_mesh);
+        if(o == GT::null_face() || m_face_region[m_ctx.index(o)] != r)
+          continue;
+        std::size_t& mk = m_face_mark[m_ctx.index(o)];
+        if(mk < base) {
+          mk = base + a;
+          queue.emplace_back(o, a);
+          ++pending[a];
+          ++reached[a];
+        } else if(mk != base + a) {
+          const std::size_t b = find(mk - base);
+          if(b != a) { // two floods of one component meet (b is still growing)
+            parent[b] = a;
+            pending[a] += pending[b];
+            reached[a] += reached[b];
+            --growing;
+          }
+        }
+      }
+      if(--pending[a] == 0)
+        --growing; // flood a ran out: a whole component
+    }
+    // The roots: finished ones, and at most one still growing (the rest of the faces).
+    const std::size_t none = std::size_t(-1);
+    std::size_t rest = none, components = 0;
+    for(std::size_t k = 0; k < parent.size(); ++k)
+      if(parent[k] == k) {
+        ++components;
+        if(pending[k] > 0)
+          rest = k;
+      }
+    if(components <= 1)
+      return; // still one region
+    std::size_t rest_size = m_regions[r].faces.size();
+    for(std::size_t k = 0; k < parent.size(); ++k)
+      if(parent[k] == k && k != rest)
+        rest_size -= reached[k];
+    if(rest != none)
+      reached[rest] = rest_size; // with the faces no flood reached
+    // The components in the order of their first face in the list.
+    std::vector<std::size_t> comp_of_root(parent.size(), none);
+    for(std::size_t k = 0; k < parent.size(); ++k)
+      parent[k] = find(k);
     std::vector<std::vector<face_descriptor>> comps;
     for(face_descriptor f : m_regions[r].faces) {
-      if(m_face_mark[m_ctx.index(f)] == m_mark)
-        continue;
-      comps.emplace_back();
-      auto& comp = comps.back();
-      flood(f,
-            [&](face_descriptor g) {
-              return m_face_mark[m_ctx.index(g)] != m_mark && m_face_region[m_ctx.index(g)] == r;
-            },
-            [&](face_descriptor g) {
-              m_face_mark[m_ctx.index(g)] = m_mark;
-              comp.push_back(g);
-            });
+      const std::size_t mk = m_face_mark[m_ctx.index(f)];
+      const std::size_t root = mk >= base ? parent[mk - base] : rest;
+      CGAL_assertion(root != none); // all floods finished: every face was reached
+      std::size_t& c = comp_of_root[root];
+      if(c == none) {
+        c = comps.size();
+        comps.emplace_back();
+        comps.back().reserve(reached[root]);
+      }
+      comps[c].push_back(f);
     }
-    if(comps.size() <= 1)
-      return;
+    CGAL_assertion(comps.size() == components);
     std::size_t keep = 0;
     for(std::size_t i = 1; i < comps.size(); ++i)
       if(comps[i].size() > comps[keep].size())
@@ -1120,6 +1206,9 @@ private:
   std::vector<std::size_t> m_face_region;
   std::vector<std::size_t> m_face_mark;
   std::size_t m_mark = 0;
+  // split_region()'s floods (kept to reuse their storage)
+  std::vector<std::size_t> m_flood_parent, m_flood_pending, m_flood_reached;
+  std::vector<std::pair<face_descriptor, std::size_t>> m_flood_queue;
   std::vector<face_descriptor> m_faces_by_index;
   std::vector<Region_record> m_regions;
   std::set<std::size_t> m_alive_regions;

@@ -156,15 +156,30 @@ struct Dc_raw
   std::vector<std::pair<std::size_t, double>> strand_errors;
 };
 
+/// Sum of the face normals of the view (times the face areas if `area_weighted`),
+/// added in increasing face index order: the same bits however the view's face
+/// lists are ordered (they follow the history of splits and merges).
+template <class Context, class View>
+Vec3 summed_face_normals(const Context& ctx, const View& view, bool area_weighted)
+{
+  using face_descriptor = typename Context::face_descriptor;
+  static thread_local std::vector<std::pair<std::size_t, face_descriptor>> order;
+  order.clear();
+  view.for_each_face([&](face_descriptor f) { order.emplace_back(ctx.index(f), f); });
+  std::sort(order.begin(), order.end(), [](const auto& a, const auto& b) { return a.first < b.first; });
+  Vec3 sum;
+  for(const auto& kf : order) {
+    const Vec3 n = Vec3::from(ctx.face_normal(kf.second));
+    sum += area_weighted ? n * CGAL::to_double(ctx.face_area(kf.second)) : n;
+  }
+  return sum;
+}
+
 /// Max angle between a face normal and the region's mean face normal (§5.1 fallback).
 template <class Context, class View>
 double planarity_fallback(const Context& ctx, const View& view, bool area_weighted)
 {
-  Vec3 mean;
-  view.for_each_face([&](auto f) {
-    const Vec3 n = Vec3::from(ctx.face_normal(f));
-    mean += area_weighted ? n * CGAL::to_double(ctx.face_area(f)) : n;
-  });
+  const Vec3 mean = summed_face_normals(ctx, view, area_weighted);
   if(mean.norm() <= 1e-12 * double((std::max)(std::size_t(1), view.number_of_faces())))
     return 180.0; // no meaningful mean normal (e.g. a sphere with a pin hole)
   double worst = 0;

@@ -253,8 +253,7 @@ public:
   /// §5.1 fallback: the largest angle between a face normal of region `r` and their mean, degrees.
   double planarity_error(const Region_view<Network>& view) const
   {
-    Vec3 mean;
-    view.for_each_face([&](face_descriptor f) { mean += Vec3::from(m_ctx.face_normal(f)); });
+    const Vec3 mean = summed_face_normals(m_ctx, view, false);
     if(mean.is_null())
       return 180.0;
     double m = 0;
