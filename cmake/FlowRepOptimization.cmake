@@ -2,7 +2,7 @@
 # Optimization level of the test executables and of the example programs other
 # than `flowrep` in Release builds. Every one of them instantiates CGAL-heavy
 # templates, most the whole pipeline; with GCC 12, -O2 compiles such a
-# translation unit about a quarter faster than CMake's Release -O3
+# translation unit 15-26 % faster than CMake's Release -O3
 # (one_call_example.cpp: 175 s -> 129 s) and runs it within a few percent
 # (doc/design_decisions.md, "Build time"). `flowrep` itself and the benchmarks
 # keep the build type's flags. Set FLOWREP_QUICK_OPTIMIZATION to an empty string
