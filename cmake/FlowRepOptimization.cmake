@@ -4,7 +4,7 @@
 # templates, most the whole pipeline; with GCC 12, -O2 compiles such a
 # translation unit 15-26 % faster than CMake's Release -O3
 # (one_call_example.cpp: 175 s -> 129 s) and runs it within a few percent
-# (doc/design_decisions.md, "Build time"). `flowrep` itself and the benchmarks
+# (doc/design_decisions.md, "Package layout and build"). `flowrep` itself and the benchmarks
 # keep the build type's flags. Set FLOWREP_QUICK_OPTIMIZATION to an empty string
 # to build everything with them.
 set(FLOWREP_QUICK_OPTIMIZATION "-O2" CACHE STRING
