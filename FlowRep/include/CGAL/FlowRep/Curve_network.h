@@ -486,15 +486,12 @@ public:
       while(!stack.empty()) {
         const face_descriptor g = stack.back();
         stack.pop_back();
-        for(halfedge_descriptor h : CGAL::halfedges_around_face(halfedge(g, m_mesh), m_mesh)) {
-          if(is_network_edge(edge(h, m_mesh)))
-            continue;
-          const face_descriptor o = face(opposite(h, m_mesh), m_mesh);
-          if(o == GT::null_face() || label[m_ctx.index(o)] != null_region)
-            continue;
-          label[m_ctx.index(o)] = i;
-          stack.push_back(o);
-        }
+        for_each_face_across(g, [&](face_descriptor o) {
+          if(label[m_ctx.index(o)] == null_region) {
+            label[m_ctx.index(o)] = i;
+            stack.push_back(o);
+          }
+        });
       }
     }
     return label;
@@ -994,6 +991,20 @@ private:
     return r;
   }
 
+  /// Calls `fn(o)` for each face `o` beside face `g` across an edge that is
+  /// neither a network edge nor on the mesh border.
+  template <class Fn>
+  void for_each_face_across(face_descriptor g, Fn fn) const
+  {
+    for(halfedge_descriptor h : CGAL::halfedges_around_face(halfedge(g, m_mesh), m_mesh)) {
+      if(is_network_edge(edge(h, m_mesh)))
+        continue;
+      const face_descriptor o = face(opposite(h, m_mesh), m_mesh);
+      if(o != GT::null_face())
+        fn(o);
+    }
+  }
+
   /// Depth-first flood fill from `seed` across non-network edges, visiting faces accepted by `accept`.
   template <class Accept, class Visit_face>
   void flood(face_descriptor seed, Accept accept, Visit_face visit)
@@ -1003,15 +1014,12 @@ private:
     while(!stack.empty()) {
       const face_descriptor g = stack.back();
       stack.pop_back();
-      for(halfedge_descriptor h : CGAL::halfedges_around_face(halfedge(g, m_mesh), m_mesh)) {
-        if(is_network_edge(edge(h, m_mesh)))
-          continue;
-        const face_descriptor o = face(opposite(h, m_mesh), m_mesh);
-        if(o == GT::null_face() || !accept(o))
-          continue;
-        visit(o);
-        stack.push_back(o);
-      }
+      for_each_face_across(g, [&](face_descriptor o) {
+        if(accept(o)) {
+          visit(o);
+          stack.push_back(o);
+        }
+      });
     }
   }
 
@@ -1111,14 +1119,10 @@ private:
     };
     std::size_t growing = parent.size(); // roots with queued faces
     for(std::size_t head = 0; head < queue.size() && growing > 1; ++head) {
-      const face_descriptor g = queue[head].first;
       const std::size_t a = find(queue[head].second);
-      for(halfedge_descriptor h : CGAL::halfedges_around_face(halfedge(g, m_mesh), m_mesh)) {
-        if(is_network_edge(edge(h, m_mesh)))
-          continue;
-        const face_descriptor o = face(opposite(h, m_mesh), m_mesh);
-        if(o == GT::null_face() || m_face_region[m_ctx.index(o)] != r)
-          continue;
+      for_each_face_across(queue[head].first, [&](face_descriptor o) { // (queue grows inside: no reference into it)
+        if(m_face_region[m_ctx.index(o)] != r)
+          return;
         std::size_t& mk = m_face_mark[m_ctx.index(o)];
         if(mk < base) {
           mk = base + a;
@@ -1134,7 +1138,7 @@ private:
             --growing;
           }
         }
-      }
+      });
       if(--pending[a] == 0)
         --growing; // flood a ran out: a whole component
     }
