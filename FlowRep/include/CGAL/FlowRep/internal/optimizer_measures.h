@@ -100,10 +100,7 @@ public:
     Removed_flowlines(const Context& ctx, const std::vector<Network_curve<PolygonMesh>>& removed)
     {
       for(const Network_curve<PolygonMesh>& f : removed) {
-        std::uint64_t ph = f.closed ? 0x51ed27u : 0x2545f4u;
-        for(vertex_descriptor v : f.vertices)
-          ph = mix(ph ^ std::uint64_t(ctx.index(v)));
-        m_hash.push_back(ph);
+        m_hash.push_back(path_key(ctx, f.vertices, f.closed));
         m_tests.emplace_back(ctx, f.vertices, f.closed);
       }
     }
@@ -271,10 +268,7 @@ public:
   /// edit next to them, and most of those paths have not changed.
   double path_projectivity(const Path& p, bool closed)
   {
-    std::uint64_t key = closed ? 0x6a09e667u : 0xbb67ae85u;
-    for(vertex_descriptor v : p)
-      key = mix(key ^ std::uint64_t(m_ctx.index(v)));
-    key = mix(key + p.size());
+    const std::uint64_t key = path_key(m_ctx, p, closed);
     auto it = m_projectivity.find(key);
     if(it != m_projectivity.end())
       return it->second;
@@ -361,6 +355,15 @@ private:
     x = (x ^ (x >> 30)) * 0xbf58476d1ce4e5b9ULL;
     x = (x ^ (x >> 27)) * 0x94d049bb133111ebULL;
     return x ^ (x >> 31);
+  }
+
+  /// Hash of a vertex path and its closedness (the key of the caches by path).
+  static std::uint64_t path_key(const Context& ctx, const Path& p, bool closed)
+  {
+    std::uint64_t key = closed ? 0x51ed27u : 0x2545f4u;
+    for(vertex_descriptor v : p)
+      key = mix(key ^ std::uint64_t(ctx.index(v)));
+    return key;
   }
 
   static std::uint64_t edge_term(std::size_t edge_index) { return mix(edge_index * 7919u + 13u); }
