@@ -13,6 +13,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <random>
 #include <vector>
 
 using namespace flowrep_test;
@@ -84,6 +85,98 @@ std::size_t only_region(const Network& net)
 } // namespace
 
 // ---------------------------------------------------------------- d_c
+
+// The engine selects the 90th percentile of each strand by a pseudo-angle and takes
+// arc tangents only near the selected ranks: the result must be the percentile of the
+// angle_deg() values bit for bit, on sets full of ties, near-ties (normals one ulp
+// apart), zero angles, antiparallel normals and null normals, for every p.
+TEST(CycleDescriptiveness, PercentileOfAnglesEqualsThePercentileOfTheArcTangents)
+{
+  using FR::internal::Angle_sample;
+  using FR::internal::Vec3;
+  std::mt19937 rng(7);
+  std::uniform_real_distribution<double> u(-1, 1);
+  auto random_unit = [&] { return Vec3(u(rng), u(rng), u(rng)).normalized(); };
+  auto nudged = [&](Vec3 v) { // a few ulps away in each coordinate
+    for(double* c : {&v.x, &v.y, &v.z})
+      for(int k = int(rng() % 4); k > 0; --k)
+        *c = std::nextafter(*c, rng() % 2 ? 2.0 : -2.0);
+    return v;
+  };
+  std::vector<double> scratch;
+  std::size_t exact_ties = 0, near_ties = 0;
+  for(int trial = 0; trial < 400; ++trial) {
+    const std::size_t n = 1 + std::size_t(trial % 9 == 0 ? rng() % 3 : rng() % 200);
+    std::vector<std::pair<Vec3, Vec3>> pairs;
+    for(std::size_t i = 0; i < n; ++i) {
+      const unsigned what = rng() % 10;
+      if(what < 3 || pairs.empty()) { // a fresh pair
+        pairs.emplace_back(random_unit(), random_unit());
+      } else if(what < 5) { // the same pair again
+        pairs.push_back(pairs[rng() % pairs.size()]);
+        ++exact_ties;
+      } else if(what < 7) { // a near-tie
+        const auto& q = pairs[rng() % pairs.size()];
+        pairs.emplace_back(q.first, nudged(q.second));
+        ++near_ties;
+      } else if(what == 7) { // no angle, or 180 degrees
+        const Vec3 a = random_unit();
+        pairs.emplace_back(a, rng() % 2 ? a : a * -1.0);
+      } else if(what == 8) { // a null normal: 180 degrees
+        pairs.emplace_back(random_unit(), Vec3());
+      } else { // a tiny angle
+        const Vec3 a = random_unit();
+        pairs.emplace_back(a, (a + Vec3(u(rng), u(rng), u(rng)) * 1e-12).normalized());
+      }
+    }
+    std::vector<double> degrees;
+    std::vector<Angle_sample> samples;
+    for(const auto& pr : pairs) {
+      degrees.push_back(pr.second.is_null() ? 180.0 : FR::internal::angle_deg(pr.first, pr.second));
+      samples.push_back(Angle_sample::between(pr.first, pr.second));
+      ASSERT_EQ(samples.back().degrees(), degrees.back());
+    }
+    for(double p : {0.0, 10.0, 50.0, 90.0, 97.5, 100.0}) {
+      std::vector<double> d = degrees;
+      std::vector<Angle_sample> s = samples;
+      const double expected = FR::internal::percentile(d, p);
+      EXPECT_EQ(FR::internal::percentile_of_angles(s, p, scratch), expected) << "trial " << trial << ", p " << p;
+    }
+  }
+  EXPECT_GT(exact_ties, 1000u);
+  EXPECT_GT(near_ties, 1000u);
+}
+
+// Keys and arc tangents round differently: some pairs of normals a few ulps apart order
+// one way by key and the other way in degrees. Next to the selected rank, such a pair
+// decides the percentile, so the samples within the margin must be taken in degrees.
+TEST(CycleDescriptiveness, PercentileOfAnglesResolvesKeysThatOrderDegreesTheOtherWay)
+{
+  using FR::internal::Angle_sample;
+  using FR::internal::Vec3;
+  std::mt19937 rng(11);
+  std::uniform_real_distribution<double> u(-1, 1);
+  std::vector<double> scratch;
+  std::size_t inversions = 0;
+  for(int t = 0; t < 200000 && inversions < 50; ++t) {
+    const Vec3 a = Vec3(u(rng), u(rng), u(rng)).normalized(), b = Vec3(u(rng), u(rng), u(rng)).normalized();
+    Vec3 c = b;
+    for(double* x : {&c.x, &c.y, &c.z})
+      for(int k = int(rng() % 3); k > 0; --k)
+        *x = std::nextafter(*x, rng() % 2 ? 2.0 : -2.0);
+    Angle_sample p = Angle_sample::between(a, b), q = Angle_sample::between(a, c);
+    if(p.key > q.key)
+      std::swap(p, q);
+    if(!(p.key < q.key && p.degrees() > q.degrees()))
+      continue; // not inverted
+    ++inversions;
+    std::vector<Angle_sample> low = {p, p, q}; // by key the minimum is p's, in degrees q's
+    EXPECT_EQ(FR::internal::percentile_of_angles(low, 0, scratch), q.degrees());
+    std::vector<Angle_sample> high = {p, q, q}; // by key the maximum is q's, in degrees p's
+    EXPECT_EQ(FR::internal::percentile_of_angles(high, 100, scratch), p.degrees());
+  }
+  EXPECT_GT(inversions, 10u); // about 1 in 200 near-ties here (glibc's atan2)
+}
 
 TEST(CycleDescriptiveness, PlanarPatchIsZero)
 {

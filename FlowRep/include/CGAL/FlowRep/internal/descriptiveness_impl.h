@@ -192,6 +192,92 @@ double planarity_fallback(const Context& ctx, const View& view, bool area_weight
 }
 
 /*
+  One Eq. 5.2 error before its arc tangent. The error is the angle between the
+  predicted normal np and the true normal nt, atan2(|np x nt|, np . nt) in
+  degrees (`angle_deg()`); the engine keeps y = |np x nt| and x = np . nt and a
+  pseudo-angle `key` that grows with the true angle, y / (x + y) on [0, 90°] and
+  2 - y / (y - x) on (90°, 180°] (0 for no angle; 2 for 180° and for a null
+  normal, whose error is 180 and whose y is -1). `percentile_of_angles()`
+  selects by the key and takes the arc tangent of the few samples near the
+  selected ones only: the same value, bit for bit, as the percentile of the
+  `angle_deg()` values. (The arc tangents were a fifth of the local
+  optimisation's instructions.)
+*/
+struct Angle_sample
+{
+  double key = 0, y = 0, x = 0;
+
+  static Angle_sample between(const Vec3& np, const Vec3& nt)
+  {
+    Angle_sample s;
+    if(np.is_null() || nt.is_null()) {
+      s.key = 2;
+      s.y = -1;
+      return s;
+    }
+    s.y = np.cross(nt).norm(); // as angle_deg(np, nt) computes them
+    s.x = np.dot(nt);
+    if(s.y == 0)
+      s.key = std::signbit(s.x) ? 2 : 0; // atan2(+0, -0 or x < 0) = 180°, atan2(+0, +0 or x > 0) = 0
+    else if(s.x >= 0)
+      s.key = s.y / (s.x + s.y);
+    else
+      s.key = 2 - s.y / (s.y - s.x);
+    return s;
+  }
+
+  /// The error in degrees, as `angle_deg(np, nt)` (180 for a null normal).
+  double degrees() const { return y < 0 ? 180.0 : rad_to_deg(std::atan2(y, x)); }
+};
+
+/*
+  `percentile()` of the `degrees()` of `samples` (the same order statistics,
+  bit for bit), by selection instead of a full sort, and with arc tangents only
+  for the samples whose key lies within a margin of the keys at the two
+  selected ranks. Reorders `samples`; `scratch` is reused memory.
+
+  Why the same: the key and the arc tangent are both computed from the same y
+  and x, each to a few ulps of its exact value, and both grow with the exact
+  angle; so two keys further apart than the margin (1e-9 relative, far above
+  those ulps) order their degrees the same way. Let K_lo, K_hi be the keys at
+  ranks lo and lo + 1 in key order. A sample with key below K_lo - margin is
+  below every sample keyed K_lo or more (n - lo of them), so its rank is below
+  lo; let `below` count them. A sample with key above K_hi + margin is above
+  all samples keyed K_hi or less, and there are at least lo + 2 of those, so
+  its rank is above lo + 1. Ranks lo and lo + 1 are therefore ranks lo - below
+  and lo - below + 1 among the samples in between, whose degrees are computed.
+*/
+inline double percentile_of_angles(std::vector<Angle_sample>& samples, double p, std::vector<double>& scratch)
+{
+  if(samples.empty())
+    return 0;
+  const std::size_t n = samples.size();
+  const double pos = std::clamp(p, 0.0, 100.0) / 100.0 * double(n - 1);
+  const std::size_t lo = static_cast<std::size_t>(std::floor(pos));
+  const double t = pos - double(lo);
+  const auto by_key = [](const Angle_sample& a, const Angle_sample& b) { return a.key < b.key; };
+  std::nth_element(samples.begin(), samples.begin() + std::ptrdiff_t(lo), samples.end(), by_key);
+  const double k_lo = samples[lo].key;
+  const double k_hi =
+      lo + 1 < n ? std::min_element(samples.begin() + std::ptrdiff_t(lo) + 1, samples.end(), by_key)->key : k_lo;
+  const auto margin = [](double k) { return 1e-9 * k + 1e-290; };
+  const double lo_cut = k_lo - margin(k_lo), hi_cut = k_hi + margin(k_hi);
+  std::size_t below = 0;
+  scratch.clear();
+  for(const Angle_sample& s : samples) {
+    if(s.key < lo_cut)
+      ++below;
+    else if(s.key <= hi_cut)
+      scratch.push_back(s.degrees());
+  }
+  const std::size_t r = lo - below; // lo >= below, and ranks r, r + 1 are in scratch (above)
+  std::nth_element(scratch.begin(), scratch.begin() + std::ptrdiff_t(r), scratch.end());
+  const double vlo = scratch[r];
+  const double vhi = lo + 1 < n ? *std::min_element(scratch.begin() + std::ptrdiff_t(r) + 1, scratch.end()) : vlo;
+  return vlo * (1 - t) + vhi * t;
+}
+
+/*
   Scratch memory of the engine, reused between calls on one thread so that an
   evaluation costs time proportional to its region, not to the mesh: per mesh
   vertex a stamp and an interior slot, per probe occurrence (Flowline_probes
@@ -213,11 +299,12 @@ struct Dc_workspace
   std::vector<std::uint32_t> occurrence_stamp;
   std::vector<std::pair<std::size_t, Vertex>> interior; // (vertex index, vertex)
   std::vector<char> predicted;                          // per interior slot
-  std::vector<std::pair<std::size_t, std::vector<double>>> strands; // (strand key, Eq. 5.2 errors)
+  std::vector<std::pair<std::size_t, std::vector<Angle_sample>>> strands; // (strand key, Eq. 5.2 errors)
   std::size_t used_strands = 0;
+  std::vector<double> percentile_scratch; // of percentile_of_angles()
 
   /// The error list of strand `key` (cleared at `begin()`, capacity kept).
-  std::vector<double>& bucket(std::size_t key)
+  std::vector<Angle_sample>& bucket(std::size_t key)
   {
     for(std::size_t i = 0; i < used_strands; ++i)
       if(strands[i].first == key)
@@ -249,22 +336,6 @@ struct Dc_workspace
   /// Marks vertex `vi` as classified by this call, not interior (yet).
   void mark(std::size_t vi) { vertex[vi] = Mark{stamp, no_slot}; }
 };
-
-/// `percentile()` of `values` by selection instead of a full sort (same order
-/// statistics, so the same value bit for bit). Reorders `values`.
-inline double percentile_by_selection(std::vector<double>& values, double p)
-{
-  if(values.empty())
-    return 0;
-  const std::size_t n = values.size();
-  const double pos = std::clamp(p, 0.0, 100.0) / 100.0 * double(n - 1);
-  const std::size_t lo = static_cast<std::size_t>(std::floor(pos));
-  const double t = pos - double(lo);
-  std::nth_element(values.begin(), values.begin() + std::ptrdiff_t(lo), values.end());
-  const double vlo = values[lo];
-  const double vhi = lo + 1 < n ? *std::min_element(values.begin() + std::ptrdiff_t(lo) + 1, values.end()) : vlo;
-  return vlo * (1 - t) + vhi * t;
-}
 
 /// Which vertices of the region the engine classifies (`compute_descriptiveness_impl()`).
 enum class Dc_vertex_scope
@@ -437,7 +508,7 @@ Dc_raw compute_descriptiveness_impl(const Network& net,
     const Vec3 n1 = region_vertex_normal(ctx, view, b1, opt.area_weighted_normals);
     const Vec3 n2 = region_vertex_normal(ctx, view, b2, opt.area_weighted_normals);
     const double a0 = probes.arc(p, s - 1), a1 = probes.arc(p, t + 1);
-    std::vector<double>& errors = ws.bucket(probes.strand_key(p));
+    std::vector<Angle_sample>& errors = ws.bucket(probes.strand_key(p));
     for(long long k = s; k <= t; ++k) {
       const std::size_t i = wrap(k);
       const std::size_t vi = ctx.index(path[i]);
@@ -445,8 +516,7 @@ Dc_raw compute_descriptiveness_impl(const Network& net,
       // Eq. 5.1 with the weights of true linear interpolation (DESIGN §3.7).
       const Vec3 np = (n1 * d2 + n2 * d1).normalized();
       const Vec3& nt = probes.position_normal(p, i, opt.area_weighted_normals);
-      const double err = (np.is_null() || nt.is_null()) ? 180.0 : angle_deg(np, nt); // Eq. 5.2
-      errors.push_back(err);
+      errors.push_back(Angle_sample::between(np, nt)); // Eq. 5.2 (180° for a null normal)
       ws.predicted[ws.slot(vi)] = 1;
       ++out.predictions;
     }
@@ -479,7 +549,7 @@ Dc_raw compute_descriptiveness_impl(const Network& net,
   std::sort(ws.strands.begin(), ws.strands.begin() + std::ptrdiff_t(ws.used_strands),
             [](const auto& a, const auto& b) { return a.first < b.first; });
   for(std::size_t i = 0; i < ws.used_strands; ++i) {
-    const double q = percentile_by_selection(ws.strands[i].second, opt.percentile);
+    const double q = percentile_of_angles(ws.strands[i].second, opt.percentile, ws.percentile_scratch);
     out.strand_errors.emplace_back(ws.strands[i].first, q);
     out.error_deg = (std::max)(out.error_deg, q);
   }
