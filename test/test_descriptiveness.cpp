@@ -541,6 +541,15 @@ TEST(Dominance, OnDemandVerticesMatchWholeRegion)
         EXPECT_EQ(a.predicted_vertices, b.predicted_vertices);
         EXPECT_EQ(a.strand_errors, b.strand_errors);
         *compared += a.predictions > 0 ? 1 : 0;
+        // the run ends' normals: the stars stored in the probes give the circulator's bits
+        view.for_each_face([&](auto f) {
+          for(auto v : CGAL::vertices_around_face(halfedge(f, net.mesh()), net.mesh()))
+            for(bool aw : {false, true}) {
+              const auto n = FR::internal::region_vertex_normal(net.context(), view, v, aw);
+              const auto m = pr.region_vertex_normal(net.context(), view, net.context().index(v), aw);
+              ASSERT_TRUE(n.x == m.x && n.y == m.y && n.z == m.z);
+            }
+        });
       }
     }
     for(std::size_t r : net.region_ids()) { // interior vertices: precomputed normal = region-restricted one

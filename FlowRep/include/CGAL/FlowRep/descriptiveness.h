@@ -77,6 +77,8 @@ public:
   using Curve = Network_curve<PolygonMesh>;
   /// Vertex of the mesh.
   using vertex_descriptor = typename boost::graph_traits<PolygonMesh>::vertex_descriptor;
+  /// Face of the mesh.
+  using face_descriptor = typename boost::graph_traits<PolygonMesh>::face_descriptor;
 
   /// Indexes `flowlines` (a range of `Network_curve<PolygonMesh>`) on the mesh of `ctx` (a `Mesh_context`).
   template <class Context, class CurveRange>
@@ -116,14 +118,24 @@ public:
       for(std::size_t i = 0; i < m_paths[p].size(); ++i)
         m_occ[fill[ctx.index(m_paths[p][i])]++] = std::make_pair(p, i);
     // vertex normals over all faces, plain and area-weighted (§5.1): the two
-    // sums of internal::mean_face_normal() in one pass over the stars
+    // sums of internal::mean_face_normal() in one pass over the stars, which
+    // are kept (the faces around each vertex, in the order of the circulator)
     for(int w = 0; w < 2; ++w)
       m_normal[w].resize(nv);
+    const auto all = [](const auto&) { return true; };
+    m_star_first.assign(nv + 1, 0);
+    for(vertex_descriptor v : vertices(ctx.mesh()))
+      internal::for_each_face_normal(ctx, v, all, [&](const internal::Vec3&, auto) { ++m_star_first[ctx.index(v) + 1]; });
+    for(std::size_t i = 0; i < nv; ++i)
+      m_star_first[i + 1] += m_star_first[i];
+    m_star_face.resize(m_star_first[nv]);
     for(vertex_descriptor v : vertices(ctx.mesh())) {
       internal::Vec3 plain, weighted;
-      internal::for_each_face_normal(ctx, v, [](const auto&) { return true; }, [&](const internal::Vec3& n, auto f) {
+      std::size_t k = m_star_first[ctx.index(v)];
+      internal::for_each_face_normal(ctx, v, all, [&](const internal::Vec3& n, face_descriptor f) {
         plain += n;
         weighted += n * CGAL::to_double(ctx.face_area(f));
+        m_star_face[k++] = f;
       });
       m_normal[0][ctx.index(v)] = plain.normalized();
       m_normal[1][ctx.index(v)] = weighted.normalized();
@@ -190,6 +202,26 @@ public:
     return m_normal[area_weighted ? 1 : 0][vertex_index];
   }
 
+  /// The normal of the vertex of index `vertex_index` restricted to the faces
+  /// that `view` contains (§5.1: "that belong to the region"), normalized:
+  /// `internal::region_vertex_normal()` bit for bit, with the faces around the
+  /// vertex read from the stars stored here instead of a circulator. `ctx` is
+  /// the context the probes were built on.
+  template <class Context, class View>
+  internal::Vec3 region_vertex_normal(const Context& ctx, const View& view, std::size_t vertex_index,
+                                      bool area_weighted) const
+  {
+    internal::Vec3 s;
+    for(std::size_t k = m_star_first[vertex_index]; k < m_star_first[vertex_index + 1]; ++k) {
+      const face_descriptor f = m_star_face[k];
+      if(view.contains(f)) {
+        const internal::Vec3 n = internal::Vec3::from(ctx.face_normal(f));
+        s += area_weighted ? n * CGAL::to_double(ctx.face_area(f)) : n;
+      }
+    }
+    return s.normalized();
+  }
+
   /// `vertex_normal()` of the vertex at position `position` of probe `p`
   /// (stored in probe order: a walk along a probe reads consecutive normals).
   const internal::Vec3& position_normal(std::size_t p, std::size_t position, bool area_weighted) const
@@ -212,6 +244,8 @@ private:
   std::vector<std::size_t> m_first; // occurrence_id of position 0 of each probe, then the total
   std::vector<internal::Vec3> m_normal[2]; // by vertex index: plain, area-weighted
   std::vector<internal::Vec3> m_position_normal[2]; // by occurrence id: plain, area-weighted
+  std::vector<std::size_t> m_star_first;            // CSR by vertex index into m_star_face
+  std::vector<face_descriptor> m_star_face;         // the faces around each vertex
 };
 
 namespace internal {

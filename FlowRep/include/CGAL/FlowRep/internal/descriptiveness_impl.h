@@ -505,8 +505,8 @@ Dc_raw compute_descriptiveness_impl(const Network& net,
         return;
     }
     ++out.runs;
-    const Vec3 n1 = region_vertex_normal(ctx, view, b1, opt.area_weighted_normals);
-    const Vec3 n2 = region_vertex_normal(ctx, view, b2, opt.area_weighted_normals);
+    const Vec3 n1 = probes.region_vertex_normal(ctx, view, ctx.index(b1), opt.area_weighted_normals);
+    const Vec3 n2 = probes.region_vertex_normal(ctx, view, ctx.index(b2), opt.area_weighted_normals);
     const double a0 = probes.arc(p, s - 1), a1 = probes.arc(p, t + 1);
     std::vector<Angle_sample>& errors = ws.bucket(probes.strand_key(p));
     for(long long k = s; k <= t; ++k) {
