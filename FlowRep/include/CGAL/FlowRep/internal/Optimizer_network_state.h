@@ -536,15 +536,19 @@ public:
     std::vector<std::size_t> regions; // the regions beside c, sorted: union-find over their positions
     sides.reserve(n);
     regions.reserve(2 * n);
+    std::size_t last_a = Network::null_region, last_b = Network::null_region; // a run of edges shares its regions
     for(std::size_t i = 0; i + 1 < n + (c.closed ? 1 : 0); ++i) {
       const auto hb = halfedge(c.vertices[i], c.vertices[(i + 1) % n], m_mesh);
       if(!hb.second)
         continue;
       const std::size_t a = m_net.region_of(face(hb.first, m_mesh));
       const std::size_t b = m_net.region_of(face(opposite(hb.first, m_mesh), m_mesh));
-      for(std::size_t r : {a, b})
-        if(r != Network::null_region)
-          regions.push_back(r);
+      if(a != Network::null_region && a != last_a)
+        regions.push_back(a);
+      if(b != Network::null_region && b != last_b)
+        regions.push_back(b);
+      last_a = a;
+      last_b = b;
       const edge_descriptor e = edge(hb.first, m_mesh);
       const auto& users = m_net.curves_on_edge(e);
       const bool freed = std::all_of(users.begin(), users.end(), [id](std::size_t u) { return u == id; });
