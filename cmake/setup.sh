@@ -31,7 +31,7 @@ packages=(cmake make g++ libcgal-dev libeigen3-dev libboost-graph-dev libgtest-d
           libgmock-dev libbenchmark-dev nlohmann-json3-dev libcli11-dev doxygen ccache
           clang libclang-rt-14-dev)   # clang + libFuzzer: the fuzz step (cmake/fuzz.sh)
 
-# "== <what> took N s": CI must stay well under 20 minutes on 2 cores (README).
+# "== <what> took N s": what each step costs (CI aims at 20 minutes on 2 cores; doc/reliability.md).
 since() { echo "== $1 took $((SECONDS - $2)) s"; }
 
 install_missing_packages() {
