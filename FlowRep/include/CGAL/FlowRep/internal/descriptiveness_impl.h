@@ -135,6 +135,8 @@ Vec3 mean_face_normal(const Context& ctx, Vertex v, bool area_weighted, const Ke
 }
 
 /// Mean of the normals of the faces around `v` that `view` contains (§5.1: "that belong to the region").
+/// The definition; the engine reads the same bits from `Flowline_probes::region_vertex_normal()`,
+/// which walks stored stars instead of a circulator (the dominance test compares the two).
 template <class Context, class View, class Vertex>
 Vec3 region_vertex_normal(const Context& ctx, const View& view, Vertex v, bool area_weighted)
 {
