@@ -76,6 +76,15 @@ double percentile_linear(std::vector<double> v, double p)
   return v[lo] + (v[hi] - v[lo]) * (pos - double(lo));
 }
 
+/// `v` moved by fewer than `steps` ulps (random count and direction) in each coordinate.
+FR::internal::Vec3 ulps_away(FR::internal::Vec3 v, unsigned steps, std::mt19937& rng)
+{
+  for(double* c : {&v.x, &v.y, &v.z})
+    for(int k = int(rng() % steps); k > 0; --k)
+      *c = std::nextafter(*c, rng() % 2 ? 2.0 : -2.0);
+  return v;
+}
+
 std::size_t only_region(const Network& net)
 {
   EXPECT_EQ(net.number_of_regions(), 1u);
@@ -97,12 +106,6 @@ TEST(CycleDescriptiveness, PercentileOfAnglesEqualsThePercentileOfTheArcTangents
   std::mt19937 rng(7);
   std::uniform_real_distribution<double> u(-1, 1);
   auto random_unit = [&] { return Vec3(u(rng), u(rng), u(rng)).normalized(); };
-  auto nudged = [&](Vec3 v) { // a few ulps away in each coordinate
-    for(double* c : {&v.x, &v.y, &v.z})
-      for(int k = int(rng() % 4); k > 0; --k)
-        *c = std::nextafter(*c, rng() % 2 ? 2.0 : -2.0);
-    return v;
-  };
   std::vector<double> scratch;
   std::size_t exact_ties = 0, near_ties = 0;
   for(int trial = 0; trial < 400; ++trial) {
@@ -117,7 +120,7 @@ TEST(CycleDescriptiveness, PercentileOfAnglesEqualsThePercentileOfTheArcTangents
         ++exact_ties;
       } else if(what < 7) { // a near-tie
         const auto& q = pairs[rng() % pairs.size()];
-        pairs.emplace_back(q.first, nudged(q.second));
+        pairs.emplace_back(q.first, ulps_away(q.second, 4, rng));
         ++near_ties;
       } else if(what == 7) { // no angle, or 180 degrees
         const Vec3 a = random_unit();
@@ -160,10 +163,7 @@ TEST(CycleDescriptiveness, PercentileOfAnglesResolvesKeysThatOrderDegreesTheOthe
   std::size_t inversions = 0;
   for(int t = 0; t < 200000 && inversions < 50; ++t) {
     const Vec3 a = Vec3(u(rng), u(rng), u(rng)).normalized(), b = Vec3(u(rng), u(rng), u(rng)).normalized();
-    Vec3 c = b;
-    for(double* x : {&c.x, &c.y, &c.z})
-      for(int k = int(rng() % 3); k > 0; --k)
-        *x = std::nextafter(*x, rng() % 2 ? 2.0 : -2.0);
+    const Vec3 c = ulps_away(b, 3, rng);
     Angle_sample p = Angle_sample::between(a, b), q = Angle_sample::between(a, c);
     if(p.key > q.key)
       std::swap(p, q);
