@@ -9,6 +9,7 @@
 #include <CGAL/FlowRep/Mesh_context.h>
 #include <CGAL/FlowRep/realign_to_curvature.h>
 #include <CGAL/FlowRep/regularize_network.h>
+#include <CGAL/FlowRep/internal/surface_projection.h>
 
 #include <CGAL/AABB_face_graph_triangle_primitive.h>
 #include <CGAL/AABB_traits.h>
@@ -166,6 +167,49 @@ TEST(Regularize, CurvesStayOnTheSurfaceOfAJitteredTorus)
   std::cout << "[regularize] sweeps " << reg.iterations << (reg.converged ? " (converged)" : "")
             << ", planar " << reg.planar_curves << ", rejected planar " << reg.rejected_planar
             << ", max distance to mesh " << worst_mesh / diag << " diag, to torus " << worst_true / diag << " diag\n";
+}
+
+// The smoothing starts each projection from the node's previous hit instead of
+// the tree's own hint (internal::Surface_projector::closest(p, near, triangle)):
+// the result must be the one of the tree's own search, from a near
+// hint and from one on the far side of a non-convex (jittered torus) surface,
+// and a query at the hint itself must keep the hint's triangle.
+TEST(Regularize, ProjectionFromAnEarlierHitFindsTheClosestPoint)
+{
+  const Torus_setup t(0.2);
+  const Mesh& m = t.shape.mesh;
+  // (its own fan triangulation is the reference: Mesh_distance splits quads differently)
+  const FR::internal::Surface_projector<K> surface(m, get(CGAL::vertex_point, m));
+  const Context ctx(m);
+  const double h = CGAL::to_double(ctx.mean_edge_length());
+  std::mt19937 rng(11);
+  std::uniform_real_distribution<double> off(-2.0 * h, 2.0 * h);
+  std::vector<Point> pts;
+  for(auto v : vertices(m))
+    pts.push_back(m.point(v));
+  const auto moved = [&](const Point& p) { return Point(p.x() + off(rng), p.y() + off(rng), p.z() + off(rng)); };
+  std::size_t kept_triangle = 0;
+  for(std::size_t i = 0; i < pts.size(); i += 7) {
+    const Point p = moved(pts[i]);
+    const auto plain = surface.closest(p);
+    const auto near = surface.closest(moved(p));                // an earlier hit close by
+    const auto far = surface.closest(pts[(i + pts.size() / 2) % pts.size()]); // across the hole
+    for(const auto& hint : {near, far}) {
+      const auto hit = surface.closest(p, hint.point, hint.triangle);
+      const double d = std::sqrt(CGAL::squared_distance(p, hit.point));
+      ASSERT_NEAR(d, std::sqrt(CGAL::squared_distance(p, plain.point)), 1e-12 * (1 + d)) << "query " << i;
+      EXPECT_NEAR(std::sqrt(CGAL::squared_distance(hit.point, plain.point)), 0.0, 1e-9 * h);
+      // a tie (closest point on an edge or a vertex) may pick the other triangle, but
+      // the interpolated normal there depends on the shared corners only
+      EXPECT_NEAR(std::sqrt((hit.normal - plain.normal).squared_length()), 0.0, 1e-9);
+    }
+    // a point already on the surface: nothing is strictly closer than the hint
+    const auto same = surface.closest(near.point, near.point, near.triangle);
+    EXPECT_EQ(same.triangle, near.triangle);
+    EXPECT_EQ(same.face_normal, near.face_normal);
+    kept_triangle += same.triangle == near.triangle ? 1 : 0;
+  }
+  EXPECT_GT(kept_triangle, 100u);
 }
 
 TEST(Regularize, CrossingsBecomeMoreOrthogonalOnAPerturbedTorus)

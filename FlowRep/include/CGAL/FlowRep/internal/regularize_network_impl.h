@@ -132,6 +132,7 @@ class Network_regularizer
     std::array<std::size_t, 2> slot{{none, none}}; // INTERIOR: slot in nb[s]'s ring if nb[s] is a CROSSING
     std::array<std::size_t, 4> ring{{none, none, none, none}}; // CROSSING: neighbours in cyclic order
     std::size_t uses = 0; // number of curve visits (> 1: shared)
+    std::size_t triangle = none; // surface triangle of pos once move() projected it (its next search starts there)
   };
 
 public:
@@ -436,9 +437,10 @@ private:
     const double lo = len(off);
     if(lo > lim)
       p = n.original + off * (lim / lo);
-    const auto hit = m_surface.closest(p);
+    const auto hit = n.triangle == none ? m_surface.closest(p) : m_surface.closest(p, n.pos, n.triangle);
     n.pos = hit.point;
     n.normal = hit.normal;
+    n.triangle = hit.triangle;
     return len(n.pos - old);
   }
 

@@ -89,9 +89,35 @@ public:
   bool empty() const { return m_triangles.empty(); }
 
   /// Closest point of the surface with its triangle and normals (precondition: `!empty()`).
-  Hit closest(const Point_3& p) const
+  Hit closest(const Point_3& p) const { return make_hit(m_tree.closest_point_and_primitive(p)); }
+
+  /// `closest(p)`, with the search started from `near`, a point of triangle
+  /// `near_triangle` (e.g. an earlier hit of a point that has moved a little):
+  /// instead of the tree's own hint (a nearest-neighbour search among sample
+  /// points), the traversal starts with the sphere through `near`. The same
+  /// closest point; where several triangles share it (an edge or a vertex) the
+  /// triangle reported may be another of them, and the interpolated normal then
+  /// differs by rounding only (doc/design_decisions.md, "Projection hints").
+  Hit closest(const Point_3& p, const Point_3& near, std::size_t near_triangle) const
   {
-    const auto pp = m_tree.closest_point_and_primitive(p);
+    return make_hit(m_tree.closest_point_and_primitive(
+        p, typename Tree::Point_and_primitive_id(near, m_triangles.begin() + std::ptrdiff_t(near_triangle))));
+  }
+
+  Point_3 project(const Point_3& p) const { return m_tree.closest_point(p); }
+
+  double distance(const Point_3& p) const { return std::sqrt(CGAL::to_double(m_tree.squared_distance(p))); }
+
+  static Vector_3 unit(const Vector_3& v)
+  {
+    const double l = std::sqrt(CGAL::to_double(v.squared_length()));
+    return l > 0 ? v / l : Vector_3(0, 0, 0);
+  }
+
+private:
+  template <class PointAndPrimitive>
+  Hit make_hit(const PointAndPrimitive& pp) const
+  {
     Hit hit;
     hit.point = pp.first;
     hit.triangle = static_cast<std::size_t>(pp.second - m_triangles.begin());
@@ -115,17 +141,6 @@ public:
     return hit;
   }
 
-  Point_3 project(const Point_3& p) const { return m_tree.closest_point(p); }
-
-  double distance(const Point_3& p) const { return std::sqrt(CGAL::to_double(m_tree.squared_distance(p))); }
-
-  static Vector_3 unit(const Vector_3& v)
-  {
-    const double l = std::sqrt(CGAL::to_double(v.squared_length()));
-    return l > 0 ? v / l : Vector_3(0, 0, 0);
-  }
-
-private:
   using Iterator = typename std::vector<Triangle_3>::const_iterator;
   using Primitive = CGAL::AABB_triangle_primitive<GeomTraits, Iterator>;
   using Tree = CGAL::AABB_tree<CGAL::AABB_traits<GeomTraits, Primitive>>;
