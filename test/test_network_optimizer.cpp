@@ -286,6 +286,19 @@ std::vector<Test_flowline> torus_with_split_parallels(const FR::shapes::Torus_pa
   return out;
 }
 
+/// The candidates `fls` given to optimizer state `st`, then refinement rounds
+/// until every region is covered or nothing more can be added.
+template <class State>
+void refine_state(State& st, const std::vector<Test_flowline>& fls)
+{
+  for(const auto& f : fls)
+    st.add_candidate(f.vertices, f.closed, int(f.strand));
+  st.finish_candidates();
+  for(std::vector<std::size_t> u = st.uncovered_regions(); !u.empty() && st.refine_once(u) > 0;
+      u = st.uncovered_regions()) {
+  }
+}
+
 /// Initialisation without trim curves, then the refinement (the dense network).
 template <class Opt>
 const FR::Network_optimizer_report& initialize_and_refine(Opt& opt)
@@ -569,12 +582,7 @@ TEST_F(NetworkOptimizer, VirtualDominanceMatchesTentativeRemoval)
   FR::Network_optimizer_options op;
   op.coarse_to_fine_fallback = false; // every loop: one region per face
   FR::internal::Optimizer_network_state<Mesh, CGAL::Default, CGAL::Default> st(ctx, net, op);
-  for(const auto& f : fl)
-    st.add_candidate(f.vertices, f.closed, int(f.strand));
-  st.finish_candidates();
-  for(std::vector<std::size_t> u = st.uncovered_regions(); !u.empty() && st.refine_once(u) > 0;
-      u = st.uncovered_regions()) {
-  }
+  refine_state(st, fl);
   ASSERT_EQ(st.number_of_flowlines(), fl.size());
   auto compare_all = [&](const char* when) {
     std::size_t positive = 0;
@@ -598,6 +606,45 @@ TEST_F(NetworkOptimizer, VirtualDominanceMatchesTentativeRemoval)
       st.try_remove({w}, nullptr);
   ASSERT_LT(st.number_of_flowlines(), fl.size());
   compare_all("after removals");
+}
+
+// A removal whose d_c is already known to fail d_max is rejected without an
+// edit when removal_fixes_no_end() says the edit would fix no end; that
+// prediction must be what the edit does. Split parallels give both answers: a
+// half can go alone, a meridian through the joints of the halves leaves two
+// ends meeting there, which fix_bad_ends() joins.
+TEST_F(NetworkOptimizer, RemovalFixesNoEndPredictsTheEdit)
+{
+  const auto split = torus_with_split_parallels(tp);
+  FR::Network_optimizer_options op;
+  op.coarse_to_fine_fallback = false;
+  // (the dense network's regions are a face or two wide: no single removal fails
+  // d_max here, so a failed try_remove() is an end that could not be fixed)
+  std::size_t flowlines = 0, alone = 0, fixing = 0;
+  for(std::size_t k = 0;; ++k) {
+    Network net(ctx);
+    FR::internal::Optimizer_network_state<Mesh, CGAL::Default, CGAL::Default> st(ctx, net, op);
+    refine_state(st, split);
+    const std::vector<std::size_t> ids = st.flowline_ids();
+    flowlines = ids.size();
+    if(k == ids.size())
+      break;
+    const std::size_t w = ids[k];
+    const bool predicted = st.removal_fixes_no_end(w);
+    std::map<std::size_t, std::vector<vertex_descriptor>> others;
+    for(std::size_t o : ids)
+      if(o != w)
+        others[o] = st.curve(o).vertices;
+    const bool removed = st.try_remove({w}, nullptr);
+    bool untouched = removed;
+    for(const auto& [o, path] : others)
+      untouched = untouched && st.is_alive_flowline(o) && st.curve(o).vertices == path;
+    EXPECT_EQ(predicted, untouched) << "flowline " << w;
+    (predicted ? alone : fixing) += 1;
+  }
+  EXPECT_EQ(alone + fixing, flowlines);
+  EXPECT_GT(alone, 0u);
+  EXPECT_GT(fixing, 0u);
 }
 
 // E_N is computed only for the report (flowrep --verbose): it must not change

@@ -17,6 +17,7 @@
 #include <CGAL/assertions.h>
 #include <CGAL/boost/graph/helpers.h>
 #include <CGAL/boost/graph/iterator.h>
+#include <CGAL/use.h>
 
 #include <algorithm>
 #include <array>
@@ -221,8 +222,11 @@ public:
         if(info.candidate != npos && m_candidate_curve[info.candidate] == op.w)
           m_candidate_curve[info.candidate] = npos;
         break;
-      case Op::REMOVE: // back, with its old network id
-        CGAL_assertion(m_net.has_curve(info.net) && m_working_of_net[info.net] == op.w);
+      case Op::REMOVE: // back, with its old network id (unless this transaction added it: gone again)
+        CGAL_assertion(m_net.has_curve(info.net)
+                           ? m_working_of_net[info.net] == op.w
+                           : std::any_of(m_log.begin() + std::ptrdiff_t(mk), m_log.end(),
+                                         [&op](const Op& o) { return o.type == Op::ADD && o.w == op.w; }));
         info.alive = true;
         if(info.candidate != npos)
           m_candidate_curve[info.candidate] = op.w;
@@ -369,30 +373,20 @@ public:
   bool try_remove(const std::vector<std::size_t>& members, std::vector<std::size_t>* neighbours)
   {
     const std::vector<Merged_content> merged = merged_contents(members);
-    begin();
-    const std::size_t mk = m_open.back();
-    for(std::size_t w : members)
-      if(m_info[w].alive)
-        erase_curve(w);
-    if(!fix_bad_ends(mk)) {
-      rollback();
+    // A removal that fixes no end makes exactly the merged groups: if the d_c of
+    // one of them is known (cached by content) to reach d_max, the edit below
+    // would read that value and roll back. Same answer without the edit.
+    if(known_to_exceed(merged) && removal_fixes_no_end(members.front())) {
+      CGAL_assertion_code(const bool predicted = true;)
+      CGAL_assertion_code(const bool removed = remove_and_check(members, merged, neighbours, &predicted);)
+      CGAL_assertion(!removed);
       return false;
     }
-    if(m_log.size() == mk + 1) // the removal alone: its new regions are the merged groups
-      for(const Merged_content& mc : merged)
-        m_measures.set_content_sums(m_net.region_of(mc.face), mc.sums);
-    const std::vector<std::size_t> regions = affected_regions(mk);
-    if(!(max_error_prefetched(regions) < m_options.d_max)) {
-      rollback();
-      return false;
-    }
-    if(neighbours != nullptr) {
-      *neighbours = curves_bounding(regions);
-      for(std::size_t i = mk; i < m_log.size(); ++i)
-        neighbours->push_back(m_log[i].w);
-    }
-    commit();
-    return true;
+    // (debug builds check the prediction on every removal of one flowline)
+    const bool* predicted = nullptr;
+    CGAL_assertion_code(const bool prediction = !merged.empty() && removal_fixes_no_end(members.front());)
+    CGAL_assertion_code(if(!merged.empty()) predicted = &prediction;)
+    return remove_and_check(members, merged, neighbours, predicted);
   }
 
   /// D(f) of §5.2.2 for the union of `members`: a single flowline by a virtual
@@ -517,6 +511,77 @@ public:
         out.push_back({m_net.faces_of_region(g.regions.front()).front(),
                        m_measures.merged_content_sums(g.regions, g.edges, g.sides)});
     return out;
+  }
+
+  /// `true` if the d_c cached for one of the regions of `merged` is not below d_max.
+  bool known_to_exceed(const std::vector<Merged_content>& merged) const
+  {
+    for(const Merged_content& mc : merged) {
+      const double* d = m_measures.cached_error(mc.sums);
+      if(d != nullptr && !(*d < m_options.d_max))
+        return true;
+    }
+    return false;
+  }
+
+  /// `true` if erasing alive flowline `w` leaves nothing for `fix_bad_ends()` to
+  /// do: no vertex of `w` where the network valence becomes 1 or 2 and an open
+  /// flowline that is not fixed ends (its first pass, evaluated before the edit).
+  bool removal_fixes_no_end(std::size_t w) const
+  {
+    const std::size_t net = m_info[w].net;
+    for(vertex_descriptor v : curve(w).vertices) {
+      std::size_t valence = 0; // network edges at v that another curve keeps
+      for(halfedge_descriptor h : CGAL::halfedges_around_target(v, m_mesh)) {
+        const std::vector<std::size_t>& on = m_net.curves_on_edge(edge(h, m_mesh));
+        valence += std::any_of(on.begin(), on.end(), [net](std::size_t id) { return id != net; }) ? 1 : 0;
+      }
+      if(valence == 0 || valence >= 3)
+        continue;
+      for(const auto& vi : m_net.visits(v)) {
+        const auto& c = m_net.curve(vi.curve);
+        if(vi.curve == net || c.closed || m_info[m_working_of_net[vi.curve]].fixed)
+          continue;
+        if(vi.position == 0 || vi.position + 1 == c.vertices.size())
+          return false;
+      }
+    }
+    return true;
+  }
+
+  /// `try_remove()` by editing: removes, fixes the ends, checks d_max, commits
+  /// or rolls back. `fixes_no_end` (may be null): what `removal_fixes_no_end()`
+  /// predicted for this removal, checked against the edit.
+  bool remove_and_check(const std::vector<std::size_t>& members, const std::vector<Merged_content>& merged,
+                        std::vector<std::size_t>* neighbours, const bool* fixes_no_end)
+  {
+    CGAL_USE(fixes_no_end);
+    begin();
+    const std::size_t mk = m_open.back();
+    for(std::size_t w : members)
+      if(m_info[w].alive)
+        erase_curve(w);
+    if(!fix_bad_ends(mk)) {
+      CGAL_assertion(fixes_no_end == nullptr || !*fixes_no_end);
+      rollback();
+      return false;
+    }
+    CGAL_assertion(fixes_no_end == nullptr || *fixes_no_end == (m_log.size() == mk + 1));
+    if(m_log.size() == mk + 1) // the removal alone: its new regions are the merged groups
+      for(const Merged_content& mc : merged)
+        m_measures.set_content_sums(m_net.region_of(mc.face), mc.sums);
+    const std::vector<std::size_t> regions = affected_regions(mk);
+    if(!(max_error_prefetched(regions) < m_options.d_max)) {
+      rollback();
+      return false;
+    }
+    if(neighbours != nullptr) {
+      *neighbours = curves_bounding(regions);
+      for(std::size_t i = mk; i < m_log.size(); ++i)
+        neighbours->push_back(m_log[i].w);
+    }
+    commit();
+    return true;
   }
 
   /// The regions beside flowline `w` grouped as removing it would merge them

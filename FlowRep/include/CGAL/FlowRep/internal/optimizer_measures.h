@@ -244,6 +244,14 @@ public:
     m_sums[sk] = c;
   }
 
+  /// The d_c cached for the region whose `Content_sums` are `c` (e.g. the
+  /// `merged_content_sums()` of a removal not made yet), or null.
+  const double* cached_error(const Content_sums& c) const
+  {
+    const auto it = m_by_content.find(finish(c));
+    return it == m_by_content.end() ? nullptr : &it->second;
+  }
+
   /// Number of d_c computed by `prefetch()` so far.
   std::size_t prefetched() const { return m_prefetched; }
 
