@@ -188,8 +188,8 @@ TEST(Regularize, ProjectionFromAnEarlierHitFindsTheClosestPoint)
   for(auto v : vertices(m))
     pts.push_back(m.point(v));
   const auto moved = [&](const Point& p) { return Point(p.x() + off(rng), p.y() + off(rng), p.z() + off(rng)); };
-  std::size_t kept_triangle = 0;
-  for(std::size_t i = 0; i < pts.size(); i += 7) {
+  std::size_t queries = 0;
+  for(std::size_t i = 0; i < pts.size(); i += 7, ++queries) {
     const Point p = moved(pts[i]);
     const auto plain = surface.closest(p);
     const auto near = surface.closest(moved(p));                // an earlier hit close by
@@ -207,9 +207,8 @@ TEST(Regularize, ProjectionFromAnEarlierHitFindsTheClosestPoint)
     const auto same = surface.closest(near.point, near.point, near.triangle);
     EXPECT_EQ(same.triangle, near.triangle);
     EXPECT_EQ(same.face_normal, near.face_normal);
-    kept_triangle += same.triangle == near.triangle ? 1 : 0;
   }
-  EXPECT_GT(kept_triangle, 100u);
+  EXPECT_GT(queries, 100u);
 }
 
 TEST(Regularize, CrossingsBecomeMoreOrthogonalOnAPerturbedTorus)
