@@ -538,15 +538,28 @@ public:
       }
       if(valence == 0 || valence >= 3)
         continue;
-      for(const auto& vi : m_net.visits(v)) {
-        const auto& c = m_net.curve(vi.curve);
-        if(vi.curve == net || c.closed || m_info[m_working_of_net[vi.curve]].fixed)
-          continue;
-        if(vi.position == 0 || vi.position + 1 == c.vertices.size())
-          return false;
-      }
+      if(!flowline_ends_at(v, net).empty())
+        return false;
     }
     return true;
+  }
+
+  /// The ends at `v` of open flowlines that are not fixed (working id, 0 = first
+  /// vertex, 1 = last), ignoring network curve `skip`: what `fix_bad_ends()` fixes.
+  std::vector<std::pair<std::size_t, int>> flowline_ends_at(vertex_descriptor v, std::size_t skip = npos) const
+  {
+    std::vector<std::pair<std::size_t, int>> ends;
+    for(const auto& vi : m_net.visits(v)) {
+      const std::size_t w = m_working_of_net[vi.curve];
+      const auto& c = m_net.curve(vi.curve);
+      if(vi.curve == skip || c.closed || m_info[w].fixed)
+        continue;
+      if(vi.position == 0)
+        ends.push_back({w, 0});
+      if(vi.position + 1 == c.vertices.size())
+        ends.push_back({w, 1});
+    }
+    return ends;
   }
 
   /// `try_remove()` by editing: removes, fixes the ends, checks d_max, commits
@@ -1266,18 +1279,7 @@ private:
         const std::size_t val = m_net.network_valence(v);
         if(val == 0 || val >= 3)
           continue;
-        // flowline ends at v
-        std::vector<std::pair<std::size_t, int>> ends;
-        for(const auto& vi : m_net.visits(v)) {
-          const std::size_t w = m_working_of_net[vi.curve];
-          const auto& c = m_net.curve(vi.curve);
-          if(c.closed || m_info[w].fixed)
-            continue;
-          if(vi.position == 0)
-            ends.push_back({w, 0});
-          if(vi.position + 1 == c.vertices.size())
-            ends.push_back({w, 1});
-        }
+        const std::vector<std::pair<std::size_t, int>> ends = flowline_ends_at(v);
         if(ends.empty())
           continue; // only trims here: not ours to fix
         if(val == 2 && ends.size() == 2 && try_join(ends[0], ends[1])) {
