@@ -211,6 +211,46 @@ TEST(Regularize, ProjectionFromAnEarlierHitFindsTheClosestPoint)
   EXPECT_GT(queries, 100u);
 }
 
+// The regularizer starts every projection from a hint, so that the tree never
+// builds its own kd-tree hint: a node starts at its mesh vertex with
+// triangle_at_vertex(), a triangle with that vertex as a corner. From there a
+// query at the vertex returns the vertex itself, and one at a moved point the
+// closest point of the tree's own search; a vertex on no face has no triangle.
+TEST(Regularize, EveryMeshVertexHasATriangleToStartItsProjectionFrom)
+{
+  const Torus_setup t(0.2);
+  Mesh m = t.shape.mesh;
+  const auto lonely = m.add_vertex(Point(10, 10, 10)); // on no face
+  const FR::internal::Surface_projector<K> surface(m, get(CGAL::vertex_point, m));
+  const double h = CGAL::to_double(Context(t.shape.mesh).mean_edge_length());
+  std::mt19937 rng(5);
+  std::uniform_real_distribution<double> off(-h, h);
+  std::size_t checked = 0;
+  for(auto v : vertices(m)) {
+    const std::size_t tri = surface.triangle_at_vertex(std::size_t(v.idx())); // Surface_mesh: the index map
+    if(v == lonely) {
+      EXPECT_EQ(tri, surface.none);
+      continue;
+    }
+    ASSERT_NE(tri, surface.none) << "vertex " << v.idx();
+    const Point& p = m.point(v);
+    const auto at = surface.closest(p, p, tri);
+    EXPECT_EQ(at.point, p); // nothing is closer than the vertex itself
+    EXPECT_EQ(at.triangle, tri);
+    EXPECT_LT(std::sqrt((at.normal - surface.closest(p).normal).squared_length()), 1e-12);
+    if(v.idx() % 5 == 0) {
+      const Point q(p.x() + off(rng), p.y() + off(rng), p.z() + off(rng));
+      const double d = surface.distance(q);
+      EXPECT_NEAR(surface.distance(q, p, tri), d, 1e-12 * (1 + d));
+      EXPECT_NEAR(std::sqrt(CGAL::squared_distance(surface.closest(q, p, tri).point, surface.closest(q).point)), 0.0,
+                  1e-9 * h);
+    }
+    ++checked;
+  }
+  EXPECT_EQ(checked, num_vertices(m) - 1);
+  EXPECT_EQ(surface.triangle_at_vertex(num_vertices(m) + 3), surface.none);
+}
+
 TEST(Regularize, CrossingsBecomeMoreOrthogonalOnAPerturbedTorus)
 {
   Torus_setup t(0.3, 11);

@@ -132,7 +132,7 @@ class Network_regularizer
     std::array<std::size_t, 2> slot{{none, none}}; // INTERIOR: slot in nb[s]'s ring if nb[s] is a CROSSING
     std::array<std::size_t, 4> ring{{none, none, none, none}}; // CROSSING: neighbours in cyclic order
     std::size_t uses = 0; // number of curve visits (> 1: shared)
-    std::size_t triangle = none; // surface triangle of pos once move() projected it (its next search starts there)
+    std::size_t triangle = none; // a surface triangle through pos (the next search starts there), none: unknown
   };
 
 public:
@@ -149,8 +149,11 @@ public:
     if(m_opt.smooth && !m_surface.empty())
       smooth(res);
     std::vector<Point_3> smoothed(m_nodes.size());
-    for(std::size_t i = 0; i < m_nodes.size(); ++i)
+    std::vector<std::size_t> smoothed_triangle(m_nodes.size());
+    for(std::size_t i = 0; i < m_nodes.size(); ++i) {
       smoothed[i] = m_nodes[i].pos;
+      smoothed_triangle[i] = m_nodes[i].triangle;
+    }
 
     // Decide near-linear / near-planar on the smoothed geometry (§4.5).
     const std::size_t max_id = ids.empty() ? 0 : ids.back() + 1;
@@ -192,7 +195,7 @@ public:
       }
     }
     if(m_opt.make_planar)
-      planarize(ids, planar, planes, smoothed, res);
+      planarize(ids, planar, planes, smoothed, smoothed_triangle, res);
     if(m_opt.straighten)
       straighten(ids, linear, res);
 
@@ -252,6 +255,7 @@ private:
           n.v = v;
           n.original = n.pos = m_ctx.point(v);
           n.normal = m_ctx.vertex_normal(v);
+          n.triangle = m_surface.triangle_at_vertex(m_ctx.index(v)); // pos is its corner
           m_nodes.push_back(n);
         }
         ++m_nodes[ni].uses;
@@ -437,7 +441,7 @@ private:
     const double lo = len(off);
     if(lo > lim)
       p = n.original + off * (lim / lo);
-    const auto hit = n.triangle == none ? m_surface.closest(p) : m_surface.closest(p, n.pos, n.triangle);
+    const auto hit = closest(p, n.pos, n.triangle);
     n.pos = hit.point;
     n.normal = hit.normal;
     n.triangle = hit.triangle;
@@ -448,8 +452,9 @@ private:
   {
     for(Node& n : m_nodes)
       if(n.role != FIXED) {
-        const auto hit = m_surface.closest(n.pos);
+        const auto hit = closest(n.pos, n.pos, n.triangle);
         n.normal = hit.normal;
+        n.triangle = hit.triangle;
       }
     for(unsigned int it = 0; it < m_opt.max_iterations; ++it) {
       std::vector<Point_3> start(m_nodes.size());
@@ -476,13 +481,27 @@ private:
       res.converged = true;
   }
 
-  // Gauss–Newton onto the intersection of the surface with the planes (rows n·x = d).
-  Point_3 onto_planes(Point_3 p, const std::vector<Eigen::Vector4d>& planes) const
+  // The closest surface point to p, searched from `near` in `triangle` (none: no hint).
+  typename Projector::Hit closest(const Point_3& p, const Point_3& near, std::size_t triangle) const
+  {
+    return triangle == none ? m_surface.closest(p) : m_surface.closest(p, near, triangle);
+  }
+
+  double distance_to_surface(const Point_3& p, const Point_3& near, std::size_t triangle) const
+  {
+    return triangle == none ? m_surface.distance(p) : m_surface.distance(p, near, triangle);
+  }
+
+  // Gauss–Newton onto the intersection of the surface with the planes (rows n·x = d),
+  // from p, a surface point in `triangle`; each projection starts from the last hit.
+  typename Projector::Hit onto_planes(Point_3 p, std::size_t triangle, const std::vector<Eigen::Vector4d>& planes) const
   {
     const double tol = m_opt.planarity_tolerance * m_h * 0.1;
+    Point_3 near = p;
     for(unsigned int it = 0; it < m_opt.projection_iterations; ++it) {
-      const auto hit = m_surface.closest(p);
-      p = hit.point;
+      const auto hit = closest(p, near, triangle);
+      p = near = hit.point;
+      triangle = hit.triangle;
       const Eigen::Vector3d x = eig(p), n = eig(hit.face_normal);
       double worst = 0;
       Eigen::VectorXd r(planes.size());
@@ -506,11 +525,12 @@ private:
         step *= m_h / step.norm();
       p = Point_3(x[0] + step[0], x[1] + step[1], x[2] + step[2]);
     }
-    return m_surface.closest(p).point;
+    return closest(p, near, triangle);
   }
 
   void planarize(const std::vector<std::size_t>& ids, std::vector<char>& planar,
-                 const std::vector<Eigen::Vector4d>& planes, const std::vector<Point_3>& smoothed, Result& res)
+                 const std::vector<Eigen::Vector4d>& planes, const std::vector<Point_3>& smoothed,
+                 const std::vector<std::size_t>& smoothed_triangle, Result& res)
   {
     for(std::size_t round = 0; round <= ids.size(); ++round) {
       // Planes through each node.
@@ -527,9 +547,14 @@ private:
           }
         }
       for(std::size_t i = 0; i < m_nodes.size(); ++i) {
-        m_nodes[i].pos = smoothed[i];
-        if(m_nodes[i].role != FIXED && !node_planes[i].empty())
-          m_nodes[i].pos = onto_planes(smoothed[i], node_planes[i]);
+        Node& n = m_nodes[i];
+        n.pos = smoothed[i];
+        n.triangle = smoothed_triangle[i];
+        if(n.role != FIXED && !node_planes[i].empty()) {
+          const auto hit = onto_planes(smoothed[i], smoothed_triangle[i], node_planes[i]);
+          n.pos = hit.point;
+          n.triangle = hit.triangle;
+        }
       }
       // Verify: every point on its plane, on the surface, not walked away.
       bool rejected = false;
@@ -543,7 +568,7 @@ private:
           const Eigen::Vector3d x = eig(n.pos);
           ok = ok && std::abs(planes[id].head<3>().dot(x) - planes[id][3]) <= tol &&
                len(n.pos - smoothed[node_id(v)]) <= m_opt.planarity_threshold * m_h + tol &&
-               (n.role == FIXED || m_surface.distance(n.pos) <= tol);
+               (n.role == FIXED || distance_to_surface(n.pos, n.pos, n.triangle) <= tol);
         }
         if(!ok) {
           planar[id] = 0;
@@ -581,7 +606,8 @@ private:
         for(std::size_t i = i0 + 1; i < i1; ++i) {
           const double t = span > 0 ? (s[i] - s[i0]) / span : 0.0;
           out[i] = cur[i0] + t * (cur[i1] - cur[i0]);
-          ok = ok && m_surface.distance(out[i]) <= m_opt.linearity_threshold * m_h;
+          const Node& n = node_of(c.vertices[i]); // out[i] replaces its point
+          ok = ok && distance_to_surface(out[i], n.pos, n.triangle) <= m_opt.linearity_threshold * m_h;
         }
       }
       if(!ok)

@@ -9,6 +9,11 @@
 // realign_to_curvature.h (§9.4.1) to keep moved positions on the *input*
 // surface: the copy is taken at construction, so later edits of the mesh
 // do not change the target surface.
+//
+// The tree's own search hint (a kd-tree of one sample point per triangle) is
+// built on the first query that comes without a hint; the regularizer gives
+// every query one (a mesh vertex and one of its triangles, or an earlier
+// hit), so it never pays for that kd-tree.
 
 #include <CGAL/AABB_traits.h>
 #include <CGAL/AABB_tree.h>
@@ -72,6 +77,10 @@ public:
         m_corners.push_back({get(vim, vs[0]), get(vim, vs[i]), get(vim, vs[i + 1])});
       }
     }
+    m_triangle_at_vertex.assign(vn.size(), none);
+    for(std::size_t t = m_corners.size(); t-- > 0;) // the first triangle of each vertex
+      for(std::size_t c : m_corners[t])
+        m_triangle_at_vertex[c] = t;
     m_vertex_normals.reserve(vn.size());
     for(const Vector_3& n : vn)
       m_vertex_normals.push_back(unit(n));
@@ -79,9 +88,10 @@ public:
     for(const Triangle_3& t : m_triangles)
       m_face_normals.push_back(unit(CGAL::cross_product(t[1] - t[0], t[2] - t[0])));
     m_tree.insert(m_triangles.begin(), m_triangles.end());
-    if(!m_triangles.empty())
-      m_tree.accelerate_distance_queries();
   }
+
+  /// No triangle (`triangle_at_vertex()` of a vertex on no face).
+  static constexpr std::size_t none = std::size_t(-1);
 
   Surface_projector(const Surface_projector&) = delete;
   Surface_projector& operator=(const Surface_projector&) = delete;
@@ -104,9 +114,23 @@ public:
         p, typename Tree::Point_and_primitive_id(near, m_triangles.begin() + std::ptrdiff_t(near_triangle))));
   }
 
+  /// A triangle with the mesh vertex of index `vertex` as a corner (the index of
+  /// `CGAL::get_initialized_vertex_index_map()` of the mesh, as in
+  /// `Mesh_context::index()`), or `none`: with the vertex's point, a hint.
+  std::size_t triangle_at_vertex(std::size_t vertex) const
+  {
+    return vertex < m_triangle_at_vertex.size() ? m_triangle_at_vertex[vertex] : none;
+  }
+
   Point_3 project(const Point_3& p) const { return m_tree.closest_point(p); }
 
   double distance(const Point_3& p) const { return std::sqrt(CGAL::to_double(m_tree.squared_distance(p))); }
+
+  /// `distance(p)`, the search started from `near`, a point of triangle `near_triangle`.
+  double distance(const Point_3& p, const Point_3& near, std::size_t near_triangle) const
+  {
+    return std::sqrt(CGAL::to_double(CGAL::squared_distance(p, closest(p, near, near_triangle).point)));
+  }
 
   static Vector_3 unit(const Vector_3& v)
   {
@@ -149,6 +173,7 @@ private:
   std::vector<std::array<std::size_t, 3>> m_corners;
   std::vector<Vector_3> m_face_normals;
   std::vector<Vector_3> m_vertex_normals;
+  std::vector<std::size_t> m_triangle_at_vertex; // by vertex index; none on no face
   Tree m_tree;
 };
 
