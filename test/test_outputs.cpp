@@ -601,6 +601,41 @@ bool well_formed(const std::string& s, std::string& why)
   return true;
 }
 
+// The hidden-line test starts each closest-point search from a hint (a mesh
+// vertex, then the previous foot) instead of the tree's own kd-tree search:
+// the same answers as a search without a hint, on points along the torus
+// curves and off the surface, seen from a view where the tube hides parts of
+// them; each answer leaves the hint at the point's foot on the surface.
+TEST(NetworkSvg, VisibilityFromAHintIsTheVisibilityWithoutOne)
+{
+  Torus_case t;
+  FR::Svg_options o;
+  o.view.elevation_deg = 10; // low: the near side of the tube hides much of the far side
+  const FR::Svg_projection proj = FR::svg_projection(*t.net, o);
+  const double h = CGAL::to_double(t.ctx->mean_edge_length());
+  const FR::internal::Visibility_tester<Context> tester(*t.ctx, proj.eye_direction(), o.visibility_offset * h, true);
+  std::size_t hidden = 0, shown = 0;
+  for(std::size_t id : t.net->curve_ids()) {
+    const auto& c = t.net->curve(id);
+    auto chained = tester.hint_at(c.vertices.front());
+    ASSERT_TRUE(chained.valid);
+    for(std::size_t i = 0; i + 1 < c.vertices.size(); ++i) {
+      const auto a = FR::internal::to_array(t.ctx->point(c.vertices[i]));
+      const auto b = FR::internal::to_array(t.ctx->point(c.vertices[i + 1]));
+      for(double s : {0.0, 0.3, 0.5, 0.8}) { // chords lie off the surface
+        const std::array<double, 3> p = {a[0] + s * (b[0] - a[0]), a[1] + s * (b[1] - a[1]), a[2] + s * (b[2] - a[2])};
+        typename FR::internal::Visibility_tester<Context>::Hint none;
+        const bool reference = tester.visible(p, none);
+        ASSERT_EQ(tester.visible(p, chained), reference) << "curve " << id << " point " << i << " + " << s;
+        EXPECT_LT(std::abs(std::sqrt(CGAL::squared_distance(chained.point, none.point))), 1e-9 * h);
+        (reference ? shown : hidden) += 1;
+      }
+    }
+  }
+  EXPECT_GT(hidden, 20u); // both answers occur
+  EXPECT_GT(shown, 20u);
+}
+
 TEST(NetworkSvg, WellFormedDeterministicAndOnThePage)
 {
   Torus_case t;

@@ -196,6 +196,11 @@ inline std::string format_fixed(double x, int decimals)
 }
 
 /// Hidden-line test against the mesh: AABB tree of its fan-triangulated faces.
+/// A point is visible when the ray towards the eye from just above its foot
+/// (its closest surface point) hits nothing. The closest-point search starts
+/// from a `Hint` (a mesh vertex, then the previous foot: the points of one
+/// curve come in order); the tree's own kd-tree hint is built only for a
+/// query without one.
 template <class Context>
 class Visibility_tester
 {
@@ -205,46 +210,86 @@ class Visibility_tester
   using Iterator = typename std::vector<Triangle>::const_iterator;
   using Primitive = CGAL::AABB_triangle_primitive<K, Iterator>;
   using Tree = CGAL::AABB_tree<CGAL::AABB_traits<K, Primitive>>;
+  using Point_and_primitive_id = typename Tree::Point_and_primitive_id;
 
 public:
+  /// Where a closest-point search starts: a point of a triangle of the tree.
+  struct Hint
+  {
+    Point point;
+    Iterator triangle;
+    bool valid = false;
+  };
+
   Visibility_tester(const Context& ctx, const std::array<double, 3>& eye, double offset, bool enabled)
-      : m_eye(eye[0], eye[1], eye[2]), m_offset(offset), m_enabled(enabled)
+      : m_ctx(ctx), m_eye(eye[0], eye[1], eye[2]), m_offset(offset), m_enabled(enabled)
   {
     if(!enabled)
       return;
     const auto& mesh = ctx.mesh();
+    std::vector<std::size_t> first_triangle(ctx.number_of_vertices(), none);
     for(auto f : faces(mesh)) {
       std::vector<Point> ps;
+      std::vector<std::size_t> vs;
       for(auto v : CGAL::vertices_around_face(halfedge(f, mesh), mesh)) {
         const auto p = to_array(ctx.point(v));
         ps.emplace_back(p[0], p[1], p[2]);
+        vs.push_back(ctx.index(v));
       }
       for(std::size_t i = 1; i + 1 < ps.size(); ++i) {
         Triangle t(ps[0], ps[i], ps[i + 1]);
-        if(!t.is_degenerate())
-          m_triangles.push_back(t);
+        if(t.is_degenerate())
+          continue;
+        for(std::size_t c : {vs[0], vs[i], vs[i + 1]})
+          if(first_triangle[c] == none)
+            first_triangle[c] = m_triangles.size();
+        m_triangles.push_back(t);
       }
     }
+    m_triangle_at_vertex = std::move(first_triangle);
     m_tree.insert(m_triangles.begin(), m_triangles.end());
     m_tree.build();
-    m_tree.accelerate_distance_queries();
     m_enabled = !m_triangles.empty();
   }
 
-  bool visible(const std::array<double, 3>& p) const
+  /// A hint at mesh vertex `v` (invalid if `v` is on no triangle).
+  Hint hint_at(typename Context::vertex_descriptor v) const
+  {
+    Hint h;
+    const std::size_t i = m_ctx.index(v);
+    if(!m_enabled || i >= m_triangle_at_vertex.size() || m_triangle_at_vertex[i] == none)
+      return h;
+    const auto p = to_array(m_ctx.point(v));
+    h.point = Point(p[0], p[1], p[2]);
+    h.triangle = m_triangles.begin() + std::ptrdiff_t(m_triangle_at_vertex[i]);
+    h.valid = true;
+    return h;
+  }
+
+  /// Whether `p` is visible; the search starts from `hint`, which becomes p's foot.
+  bool visible(const std::array<double, 3>& p, Hint& hint) const
   {
     if(!m_enabled)
       return true;
-    const Point foot = m_tree.closest_point(Point(p[0], p[1], p[2]));
-    const Point start = foot + m_offset * m_eye;
+    const Point q(p[0], p[1], p[2]);
+    const Point_and_primitive_id pp = hint.valid
+                                          ? m_tree.closest_point_and_primitive(q, Point_and_primitive_id(hint.point, hint.triangle))
+                                          : m_tree.closest_point_and_primitive(q);
+    hint.point = pp.first;
+    hint.triangle = pp.second;
+    hint.valid = true;
+    const Point start = pp.first + m_offset * m_eye;
     return !m_tree.do_intersect(typename K::Ray_3(start, m_eye));
   }
 
 private:
+  static constexpr std::size_t none = std::size_t(-1);
+  const Context& m_ctx;
   typename K::Vector_3 m_eye;
   double m_offset;
   bool m_enabled;
   std::vector<Triangle> m_triangles;
+  std::vector<std::size_t> m_triangle_at_vertex; // by vertex index: its first non-degenerate triangle
   Tree m_tree;
 };
 
@@ -261,22 +306,30 @@ public:
   {
   }
 
+  /// Starts the closest-point searches of the next segments at mesh vertex `v`
+  /// (a vertex near them: that of the first polyline point).
+  template <class Vertex>
+  void start_near(Vertex v)
+  {
+    m_hint = m_tester.hint_at(v);
+  }
+
   /// Adds the visible part of segment ab.
   void add_segment(const P3& a, const P3& b)
   {
     const double len = std::sqrt(sq(b[0] - a[0]) + sq(b[1] - a[1]) + sq(b[2] - a[2]));
     const std::size_t n = (std::max)(std::size_t(1), std::size_t(std::ceil(len / m_spacing - 1e-9)));
-    bool vprev = m_tester.visible(a);
+    bool vprev = m_tester.visible(a, m_hint);
     for(std::size_t k = 0; k < n; ++k) {
       const double t0 = double(k) / double(n), t1 = double(k + 1) / double(n);
-      const bool vnext = m_tester.visible(lerp(a, b, t1));
+      const bool vnext = m_tester.visible(lerp(a, b, t1), m_hint);
       if(vprev && vnext) {
         add_piece(lerp(a, b, t0), lerp(a, b, t1));
       } else if(vprev != vnext) {
         double lo = t0, hi = t1; // visibility at lo is vprev, at hi is vnext
         for(int i = 0; i < m_bisections; ++i) {
           const double mid = 0.5 * (lo + hi);
-          (m_tester.visible(lerp(a, b, mid)) == vprev ? lo : hi) = mid;
+          (m_tester.visible(lerp(a, b, mid), m_hint) == vprev ? lo : hi) = mid;
         }
         if(vprev)
           add_piece(lerp(a, b, t0), lerp(a, b, lo));
@@ -315,6 +368,7 @@ private:
 
   const Svg_projection& m_proj;
   const Tester& m_tester;
+  typename Tester::Hint m_hint; // where the next closest-point search starts
   double m_spacing;
   int m_bisections;
   bool m_open = false;
@@ -492,6 +546,7 @@ std::string render_network_svg(const Curve_network<PolygonMesh, VPM, GT>& networ
                           f2 == boost::graph_traits<PolygonMesh>::null_face();
       if(!border && front(f1) == front(f2))
         continue;
+      b.start_near(source(hd, mesh));
       b.add_segment(internal::to_array(ctx.point(source(hd, mesh))), internal::to_array(ctx.point(target(hd, mesh))));
     }
     os << "<g id=\"silhouette\" fill=\"none\" stroke=\"" << internal::xml_escape(options.silhouette_color)
@@ -514,6 +569,8 @@ std::string render_network_svg(const Curve_network<PolygonMesh, VPM, GT>& networ
         continue;
       const std::vector<Point> pts = internal::curve_polyline(network, id, polylines);
       Builder b(proj, tester, spacing, options.transition_bisections);
+      if(!c.vertices.empty())
+        b.start_near(c.vertices.front());
       const std::size_t n = pts.size();
       const std::size_t ne = n < 2 ? 0 : (c.closed ? n : n - 1);
       for(std::size_t i = 0; i < ne; ++i)
