@@ -79,33 +79,28 @@ private:
   struct Pair_node { Cc_node a, b, v; }; // v is on the boundary of clusters a < b
 
   // The (a, b, v) triples of the pairs of adjacent clusters of which one
-  // changed in the previous iteration, sorted by (a, b, v), without repeats:
-  // bucketed by a (counting sort), then sorted by (b, v) within each bucket
-  // (buckets are small: far cheaper than one big sort).
+  // changed in the previous iteration, sorted by (a, b, v), without repeats.
+  // Listed by v (each node for each of its cut arcs), then two stable counting
+  // sorts, by b and then by a: linear in the number of cut arcs.
   std::vector<Pair_node> boundary_triples() const
   {
     const std::size_t k = m_members.size();
-    std::vector<std::size_t> bucket(k + 1, 0);
-    const auto for_each_cut_arc = [&](auto f) {
-      for(Cc_node v = 0; v < m_g.number_of_nodes; ++v)
-        for(std::size_t i = m_g.offset[v]; i < m_g.offset[v + 1]; ++i) {
-          const Cc_node x = m_g.neighbor[i];
-          const Cc_node lv = m_label[v], lx = m_label[x];
-          if(x < v || lv == lx || !(m_changed[lv] || m_changed[lx])) continue;
-          f(v, x, (std::min)(lv, lx), (std::max)(lv, lx));
-        }
+    std::vector<Pair_node> by_v;
+    for(Cc_node v = 0; v < m_g.number_of_nodes; ++v)
+      for(std::size_t i = m_g.offset[v]; i < m_g.offset[v + 1]; ++i) {
+        const Cc_node lv = m_label[v], lx = m_label[m_g.neighbor[i]];
+        if(lv == lx || !(m_changed[lv] || m_changed[lx])) continue;
+        by_v.push_back({(std::min)(lv, lx), (std::max)(lv, lx), v});
+      }
+    std::vector<Pair_node> by_b(by_v.size()), boundary(by_v.size());
+    const auto counting_sort = [k](const std::vector<Pair_node>& in, std::vector<Pair_node>& out, auto key) {
+      std::vector<std::size_t> start(k + 1, 0);
+      for(const Pair_node& p : in) ++start[std::size_t(key(p)) + 1];
+      for(std::size_t c = 0; c < k; ++c) start[c + 1] += start[c];
+      for(const Pair_node& p : in) out[start[std::size_t(key(p))]++] = p;
     };
-    for_each_cut_arc([&](Cc_node, Cc_node, Cc_node a, Cc_node) { bucket[std::size_t(a) + 1] += 2; });
-    for(std::size_t c = 0; c < k; ++c) bucket[c + 1] += bucket[c];
-    std::vector<Pair_node> boundary(bucket[k]);
-    std::vector<std::size_t> fill(bucket.begin(), bucket.end() - 1);
-    for_each_cut_arc([&](Cc_node v, Cc_node x, Cc_node a, Cc_node b) {
-      boundary[fill[a]++] = {a, b, v};
-      boundary[fill[a]++] = {a, b, x};
-    });
-    for(std::size_t c = 0; c < k; ++c)
-      std::sort(boundary.begin() + std::ptrdiff_t(bucket[c]), boundary.begin() + std::ptrdiff_t(bucket[c + 1]),
-                [](const Pair_node& p, const Pair_node& q) { return p.b != q.b ? p.b < q.b : p.v < q.v; });
+    counting_sort(by_v, by_b, [](const Pair_node& p) { return p.b; });
+    counting_sort(by_b, boundary, [](const Pair_node& p) { return p.a; });
     boundary.erase(std::unique(boundary.begin(), boundary.end(),
                                [](const Pair_node& p, const Pair_node& q) {
                                  return p.a == q.a && p.b == q.b && p.v == q.v;
