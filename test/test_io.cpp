@@ -25,6 +25,7 @@
 #include <filesystem>
 #include <fstream>
 #include <iterator>
+#include <random>
 #include <limits>
 #include <string>
 #include <vector>
@@ -866,4 +867,71 @@ TEST_F(IO_test, FaceTooLargeOrSmallForDoublePrecision)
   EXPECT_TRUE(r.ok()) << r.message;
   r = read("flat.obj", "v 0 0 0\nv 1e200 0 0\nv 2e200 0 0\nf 1 2 3\n", m);  // overflow wins over zero area
   EXPECT_EQ(r.status, Status::DEGENERATE_FACE);
+}
+
+// internal::is_polygon_mesh_soup() replaces CGAL's is_polygon_soup_a_polygon_mesh()
+// in read_mesh() (linear instead of a std::set of all oriented edges): the same
+// answer on the cases named in CGAL's definition, on a generated mesh and its
+// broken variants, and on thousands of random small soups where both answers occur.
+TEST(SoupTopology, SameAnswerAsCgal)
+{
+  namespace PMP = CGAL::Polygon_mesh_processing;
+  using Soup = std::vector<std::vector<std::size_t>>;
+  std::size_t yes = 0, no = 0;
+  auto same = [&](const Soup& s, const char* what) {
+    const bool cgal = PMP::is_polygon_soup_a_polygon_mesh(s);
+    EXPECT_EQ(FR::internal::is_polygon_mesh_soup(s), cgal) << what;
+    (cgal ? yes : no) += 1;
+    return cgal;
+  };
+  // the cases of the definition
+  EXPECT_TRUE(same({}, "empty"));
+  EXPECT_TRUE(same({{0, 1, 2}}, "one triangle"));
+  EXPECT_FALSE(same({{0, 1}}, "two vertices"));
+  EXPECT_FALSE(same({{0, 1, 0, 2}}, "a vertex twice, not adjacent"));
+  EXPECT_FALSE(same({{0, 1, 2, 3, 4, 5, 6, 7, 8, 3}}, "a vertex twice in a long polygon"));
+  EXPECT_FALSE(same({{0, 0, 1}}, "a vertex twice, adjacent"));
+  EXPECT_TRUE(same({{0, 1, 2}, {0, 2, 3}}, "two triangles, opposite orientations on the shared edge"));
+  EXPECT_FALSE(same({{0, 1, 2}, {0, 1, 3}}, "the same oriented edge twice"));
+  EXPECT_FALSE(same({{0, 1, 2}, {1, 0, 3}, {0, 1, 4}}, "an edge in three faces"));
+  EXPECT_FALSE(same({{0, 1, 2}, {0, 3, 4}}, "a bow tie: two fans at vertex 0"));
+  EXPECT_TRUE(same({{0, 1, 2}, {0, 2, 3}, {0, 3, 4}, {0, 4, 1}}, "a closed fan"));
+  EXPECT_FALSE(same({{0, 1, 2}, {0, 2, 3}, {0, 3, 1}, {0, 4, 5}, {0, 5, 6}, {0, 6, 4}}, "two closed fans at 0"));
+  EXPECT_TRUE(same({{5, 6, 7}}, "vertices 0-4 in no polygon"));
+  // a real mesh (every vertex a closed fan) and broken copies of it
+  const Mesh torus = FR::shapes::make_torus(FR::shapes::Torus_parameters());
+  Soup soup;
+  for(auto f : faces(torus)) {
+    soup.emplace_back();
+    for(auto v : CGAL::vertices_around_face(halfedge(f, torus), torus))
+      soup.back().push_back(std::size_t(v.idx()));
+  }
+  EXPECT_TRUE(same(soup, "torus"));
+  Soup flipped = soup;
+  std::reverse(flipped[10].begin(), flipped[10].end());
+  EXPECT_FALSE(same(flipped, "torus with one face reversed"));
+  Soup opened = soup;
+  opened.erase(opened.begin() + 3);
+  EXPECT_TRUE(same(opened, "torus with a hole"));
+  Soup pinched = opened;
+  pinched.erase(pinched.begin() + 40); // another hole sharing no edge but, maybe, a vertex
+  same(pinched, "torus with two holes");
+  Soup doubled = soup;
+  doubled.push_back(soup[7]);
+  EXPECT_FALSE(same(doubled, "torus with a face twice"));
+  // random soups of triangles and quads over a few vertices
+  std::mt19937 rng(3);
+  for(int trial = 0; trial < 4000; ++trial) {
+    const std::size_t nv = 4 + rng() % 6, nf = 1 + rng() % 6;
+    Soup s;
+    for(std::size_t f = 0; f < nf; ++f) {
+      std::vector<std::size_t> p(3 + rng() % 2);
+      for(std::size_t& v : p)
+        v = rng() % nv;
+      s.push_back(p);
+    }
+    same(s, "random soup");
+  }
+  EXPECT_GT(yes, 100u);
+  EXPECT_GT(no, 100u);
 }

@@ -15,6 +15,7 @@
 
 #include <CGAL/FlowRep/internal/ascii_mesh_parser.h>
 #include <CGAL/FlowRep/internal/ply_prescan.h>
+#include <CGAL/FlowRep/internal/soup_topology.h>
 
 #include <CGAL/IO/OFF.h>
 #include <CGAL/IO/PLY.h>
@@ -632,7 +633,7 @@ bool repair_soup(std::vector<Point>& points, std::vector<std::vector<std::size_t
                 "non-manifold: orienting the faces had to cut the surface apart" + counts);
     return false;
   }
-  if(!PMP::is_polygon_soup_a_polygon_mesh(faces))
+  if(!internal::is_polygon_mesh_soup(faces))
   {
     set_error(r, path, Mesh_read_status::NON_MANIFOLD,
               "non-manifold: the faces do not form a manifold polygon mesh even after repair");
@@ -663,7 +664,7 @@ bool repair_soup(std::vector<Point>& points, std::vector<std::vector<std::size_t
 /// line numbers, and for binary OFF; CGAL's reader for PLY); a file with more than
 /// `options.max_faces` faces is rejected (`TOO_MANY_FACES`); coordinates, face indices and face
 /// shapes are validated; vertices used by no face are dropped. If the soup is a valid polygon
-/// mesh (`is_polygon_soup_a_polygon_mesh()`) and has no duplicate vertices, the mesh is built
+/// mesh (the test of `is_polygon_soup_a_polygon_mesh()`) and has no duplicate vertices, the mesh is built
 /// directly. Otherwise, if `options.repair`, duplicate vertices and faces are merged and
 /// `orient_polygon_soup()` orients the faces; a non-manifold edge or vertex (`NON_MANIFOLD`) or a
 /// non-orientable surface (`NON_ORIENTABLE`) is rejected, unless `options.split_non_manifold`
@@ -734,7 +735,7 @@ Mesh_read_result read_mesh(const std::string& path, PolygonMesh& mesh,
 
   namespace PMP = CGAL::Polygon_mesh_processing;
   const bool merge = options.repair && options.merge_duplicate_vertices && internal::has_duplicate_points(points);
-  if(merge || !PMP::is_polygon_soup_a_polygon_mesh(faces))
+  if(merge || !internal::is_polygon_mesh_soup(faces))
   {
     if(!options.repair)
       return internal::set_error(r, path, Mesh_read_status::NON_MANIFOLD,
