@@ -5,8 +5,9 @@
 
 // is_polygon_mesh_soup(): the answer of
 // CGAL::Polygon_mesh_processing::is_polygon_soup_a_polygon_mesh() (same
-// definition, checked against it in test_io), in linear time and a few
-// flat arrays instead of a std::set of all oriented edges and one per vertex.
+// definition, checked against it in test_io) with a few flat arrays and one
+// small sort per vertex (the corners around it), instead of a std::set of all
+// oriented edges and a std::map of edge lists per vertex.
 
 #include <algorithm>
 #include <cstddef>
