@@ -608,6 +608,75 @@ TEST_F(NetworkOptimizer, VirtualDominanceMatchesTentativeRemoval)
   compare_all("after removals");
 }
 
+// Local optimisation sums a swap's change of E_N (Eq. 4.1) over
+// flowlines_affected_by_open_edits() only, and keeps the "after" costs of that
+// set as the committed ones (§7.2.3): every flowline whose p_f or D(f) the swap
+// changes must be in it. Checked for every swap the state can make, on a
+// network whose regions are a few faces (the set comes from the touched
+// regions' faces) and on one of four big regions with fewer network edges than
+// faces (it comes from the curves' edges). d_max = 90°: no swap is refused.
+TEST_F(NetworkOptimizer, SwapsChangeOnlyTheCostsOfTheAffectedFlowlines)
+{
+  FR::Network_optimizer_options op;
+  op.coarse_to_fine_fallback = false; // every loop: one region per face
+  op.d_max = 90;
+  auto check_swaps = [&](auto keep, const char* when) {
+    Network net(ctx);
+    FR::internal::Optimizer_network_state<Mesh, CGAL::Default, CGAL::Default> st(ctx, net, op);
+    refine_state(st, fl);
+    for(std::size_t w : st.flowline_ids()) {
+      if(!keep(fl[st.candidate_of(w)])) {
+        EXPECT_TRUE(st.try_remove({w}, nullptr)) << when;
+      }
+    }
+    std::size_t edges = 0, smallest = fl.size() * 1000;
+    for(std::size_t id : net.curve_ids())
+      edges += net.curve_edges(id).size();
+    for(std::size_t r : net.region_ids())
+      smallest = (std::min)(smallest, net.faces_of_region(r).size());
+    auto measures = [&](std::size_t a) { return std::make_pair(st.projectivity({a}), st.dominance_error({a})); };
+    std::size_t swaps = 0, neighbours_changed = 0;
+    for(std::size_t w : st.flowline_ids())
+      for(std::size_t cand : st.strand_neighbours(w)) {
+        std::map<std::size_t, std::pair<double, double>> before;
+        for(std::size_t a : st.flowline_ids())
+          before[a] = measures(a);
+        std::size_t added = 0;
+        if(!st.begin_swap(w, cand, &added))
+          continue;
+        ++swaps;
+        const std::vector<std::size_t> list = st.flowlines_affected_by_open_edits();
+        const std::set<std::size_t> affected(list.begin(), list.end());
+        EXPECT_EQ(affected.size(), list.size()) << when;
+        EXPECT_TRUE(affected.count(w) && affected.count(added)) << when;
+        for(std::size_t a : st.flowline_ids()) {
+          const auto it = before.find(a);
+          if(it != before.end() && it->second == measures(a))
+            continue;
+          EXPECT_TRUE(affected.count(a)) << when << ": swapping " << w << " for candidate " << cand
+                                         << " changes the cost of " << a;
+          neighbours_changed += a != added ? 1 : 0;
+        }
+        st.rollback();
+      }
+    EXPECT_GT(swaps, 0u) << when;
+    EXPECT_GT(neighbours_changed, 0u) << when; // not only the swapped pair
+    return std::make_pair(edges, smallest);
+  };
+  // the index of a meridian (strand 0) or parallel among its strand (torus_flowlines())
+  auto index = [&](const Test_flowline& f) {
+    return std::size_t(f.vertices[0]) / (f.strand == 0 ? std::size_t(tp.parallels) : 1);
+  };
+  // every other loop of each strand: regions of 2 x 2 faces, far more network edges
+  const auto fine = check_swaps([&](const Test_flowline& f) { return index(f) % 2 == 1; }, "fine network");
+  EXPECT_GT(fine.first, 16 * fine.second);
+  // two meridians and two parallels: four regions of 192 faces, 128 network edges
+  const auto coarse = check_swaps([&](const Test_flowline& f) {
+    return index(f) % std::size_t(f.strand == 0 ? tp.meridians / 2 : tp.parallels / 2) == 1;
+  }, "coarse network");
+  EXPECT_LT(coarse.first, coarse.second);
+}
+
 // A removal whose d_c is already known to fail d_max is rejected without an
 // edit when removal_fixes_no_end() says the edit would fix no end; that
 // prediction must be what the edit does. Split parallels give both answers: a

@@ -11,7 +11,9 @@ reports per column the minimum over the runs (the least disturbed one): wall
 and CPU seconds of the whole process and the stage times of `network.json`
 (`timings_s`). It also checks that every binary wrote the same network
 (`network.json` without its timings and paths), since a speed change that
-changes the output is a different kind of change.
+changes the output is a different kind of change; a network that differs only
+in its curve and region ids (the same curves and regions, reached by other
+edits) is reported as such and counts as the same.
 
 With `--callgrind` each binary is run once under `valgrind --tool=callgrind`
 and the instruction count of the whole run is reported instead: exact and
@@ -61,6 +63,18 @@ def network_of(path):
         return d
     with open(path) as f:
         return strip(json.load(f))
+
+
+def without_ids(net):
+    """`net` with the curve and region ids left out and both lists sorted: the
+    same network built by a different sequence of edits numbers them differently
+    (ids are never reused)."""
+    def key(x):
+        return json.dumps(x, sort_keys=True)
+    out = dict(net)
+    for k in ("curves", "regions"):
+        out[k] = sorted(({f: v for f, v in x.items() if f != "id"} for x in net.get(k, [])), key=key)
+    return out
 
 
 def timed_run(binary, mesh, threads, out_dir):
@@ -150,8 +164,10 @@ def main():
         for label, _ in binaries[1:]:
             if first in nets and label in nets:
                 same = nets[first] == nets[label]
-                print("network of %s: %s that of %s" % (label, "the same as" if same else "DIFFERENT from", first))
-                status |= not same
+                renumbered = not same and without_ids(nets[first]) == without_ids(nets[label])
+                print("network of %s: %s that of %s" % (label, "the same as" if same else
+                      "the same but for the curve and region ids as" if renumbered else "DIFFERENT from", first))
+                status |= not (same or renumbered)
     print("mesh %s, --threads %d, %s" % (args.mesh, args.threads,
                                           "callgrind, one run each" if args.callgrind
                                           else "min of %d alternate runs per column" % args.reps))

@@ -444,27 +444,32 @@ private:
   }
 
   // ------------------------------------------------------------ §7.2.3 swaps
-  /// Cost of working id `w` in the committed network, cached until a committed
-  /// edit may change it (see `run_local_optimization()`).
-  double cached_cost(std::size_t w, std::map<std::size_t, double>& cache)
+  /// The cost of every flowline of the current network, by working id (computed
+  /// ahead on the state's threads): what `run_local_optimization()` starts from.
+  std::map<std::size_t, double> costs_of_all_flowlines()
   {
-    auto it = cache.find(w);
-    if(it != cache.end())
-      return it->second;
-    const double c = cost({w});
-    cache.emplace(w, c);
-    return c;
+    const std::vector<std::size_t> ids = m_state.flowline_ids();
+    m_state.prefetch_costs(ids, {}, m_state.thread_count());
+    std::map<std::size_t, double> costs;
+    for(std::size_t w : ids)
+      costs.emplace(w, cost({w}));
+    return costs;
   }
 
   // Eq. 4.1: a swap is kept when E_N = Σ_f cost(f) of the whole network drops. Only
   // flowlines bounding a region the swap touches (or edited by it) can change cost
   // (p_f depends on the curve and its ends, d_f on the two regions beside it), so
   // E_N(after) − E_N(before) is the sum over that set S, evaluated in both networks.
+  // `committed` holds the cost of every flowline of the committed network, so the
+  // "before" side needs no rollback, and an accepted swap is committed as it stands
+  // (its "after" costs become the committed ones of S).
   void run_local_optimization()
   {
     const double tol = options().energy_tolerance;
     const std::size_t max_passes = options().max_local_optimization_passes;
-    std::map<std::size_t, double> cache; // costs in the committed network
+    std::map<std::size_t, double> committed;
+    if(max_passes > 0)
+      committed = costs_of_all_flowlines();
     std::size_t pass = 0, swaps = 0;
     for(; pass < max_passes; ++pass) {
       swaps = 0;
@@ -479,24 +484,25 @@ private:
             continue; // the swapped network violates d_max or leaves bad ends
           const std::vector<std::size_t> affected = m_state.flowlines_affected_by_open_edits();
           m_state.prefetch_costs(affected, {}, m_state.thread_count());
-          double after = 0;
+          std::vector<std::pair<std::size_t, double>> after_costs;
+          double after = 0, before = 0;
           for(std::size_t a : affected)
-            if(m_state.is_alive_flowline(a))
-              after += cost({a});
-          m_state.rollback();
-          double before = 0;
-          for(std::size_t a : affected)
-            if(m_state.is_alive_flowline(a))
-              before += cached_cost(a, cache);
-          if(!(after < before - tol))
+            if(m_state.is_alive_flowline(a)) {
+              after_costs.emplace_back(a, cost({a}));
+              after += after_costs.back().second;
+            }
+          for(std::size_t a : affected) { // the members of S alive before the swap
+            const auto it = committed.find(a);
+            if(it != committed.end())
+              before += it->second;
+          }
+          if(!(after < before - tol)) {
+            m_state.rollback();
             continue;
-          // accepted: redo the (deterministic) swap and keep it
-          if(!m_state.begin_swap(w, cand, &added))
-            continue;
-          for(std::size_t a : m_state.flowlines_affected_by_open_edits())
-            cache.erase(a);
+          }
           for(std::size_t a : affected)
-            cache.erase(a);
+            committed.erase(a);
+          committed.insert(after_costs.begin(), after_costs.end());
           m_state.commit();
           ++swaps;
           w = added;

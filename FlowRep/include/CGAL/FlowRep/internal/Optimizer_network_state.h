@@ -1861,14 +1861,37 @@ private:
     return std::vector<std::size_t>(rs.begin(), rs.end());
   }
 
+  /// Working ids of the curves with an edge on a face of `regions`, increasing:
+  /// found from the regions' faces, or from the curves' edges when the network
+  /// has fewer edges than the regions have faces (the same set: an edge is on
+  /// a face of a region iff one of its two faces is in the region).
   std::vector<std::size_t> curves_bounding(const std::vector<std::size_t>& regions) const
   {
-    std::set<std::size_t> ws;
+    std::size_t faces = 0, edges = 0;
     for(std::size_t r : regions)
-      for(face_descriptor f : m_net.faces_of_region(r))
-        for(halfedge_descriptor h : CGAL::halfedges_around_face(halfedge(f, m_mesh), m_mesh))
-          for(std::size_t id : m_net.curves_on_edge(edge(h, m_mesh)))
+      faces += m_net.faces_of_region(r).size();
+    const std::vector<std::size_t> ids = m_net.curve_ids();
+    for(std::size_t id : ids)
+      edges += m_net.curve_edges(id).size();
+    std::set<std::size_t> ws;
+    if(edges < faces) {
+      auto in_regions = [&](face_descriptor f) {
+        const std::size_t r = m_net.region_of(f);
+        return r != Network::null_region && std::find(regions.begin(), regions.end(), r) != regions.end();
+      };
+      for(std::size_t id : ids)
+        for(edge_descriptor e : m_net.curve_edges(id))
+          if(in_regions(face(halfedge(e, m_mesh), m_mesh)) || in_regions(face(opposite(halfedge(e, m_mesh), m_mesh), m_mesh))) {
             ws.insert(m_working_of_net[id]);
+            break;
+          }
+    } else {
+      for(std::size_t r : regions)
+        for(face_descriptor f : m_net.faces_of_region(r))
+          for(halfedge_descriptor h : CGAL::halfedges_around_face(halfedge(f, m_mesh), m_mesh))
+            for(std::size_t id : m_net.curves_on_edge(edge(h, m_mesh)))
+              ws.insert(m_working_of_net[id]);
+    }
     return std::vector<std::size_t>(ws.begin(), ws.end());
   }
 
