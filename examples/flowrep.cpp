@@ -114,8 +114,8 @@ int main(int argc, char** argv)
           },
           "DEG in (0, 90]"));
   app.add_option("--max-faces", cl.max_faces,
-                 "refuse meshes with more faces than N (exit 1; default 500000: the run time grows faster than "
-                 "linearly, about 1 min at 128K faces and an estimated 10 min at 500K)")
+                 "refuse meshes with more faces than N (exit 1; default 500000: time and memory grow with the "
+                 "faces, about 25 s and 1.2 GB at 500K faces and 70 s and 2.3 GB at 1M on a torus)")
       ->check(CLI::Validator(
           [](std::string& s) {
             const bool digits = !s.empty() && s.find_first_not_of("0123456789") == std::string::npos;
@@ -165,8 +165,8 @@ int main(int argc, char** argv)
   {
     // doc/reliability.md, "The face budget": the pipeline's time grows faster than linearly.
     std::cerr << "flowrep: error: out of budget: the mesh has " << r.file_faces << " faces, more than --max-faces "
-              << cl.max_faces << "; raise --max-faces to process it anyway (the run time grows faster than "
-              << "linearly: about 1 minute at 128K faces, an estimated 10 minutes at 500K)\n";
+              << cl.max_faces << "; raise --max-faces to process it anyway (time and memory grow with the faces: "
+              << "about 25 s and 1.2 GB at 500K faces, 70 s and 2.3 GB at 1M on a torus)\n";
     return EXIT_BAD_INPUT;
   }
   if(!r.ok())
