@@ -613,7 +613,7 @@ TEST_F(NetworkOptimizer, VirtualDominanceMatchesTentativeRemoval)
 // set as the committed ones (§7.2.3): every flowline whose p_f or D(f) the swap
 // changes must be in it. Checked for every swap the state can make, on a
 // network whose regions are a few faces (the set comes from the touched
-// regions' faces) and on one of four big regions with fewer network edges than
+// regions' faces) and on one with four big regions and fewer network edges than
 // faces (it comes from the curves' edges). d_max = 90°: no swap is refused.
 TEST_F(NetworkOptimizer, SwapsChangeOnlyTheCostsOfTheAffectedFlowlines)
 {
