@@ -18,6 +18,7 @@
 #include <cstdio>
 #include <cstdlib>
 #include <map>
+#include <memory>
 #include <mutex>
 #include <set>
 #include <stdexcept>
@@ -606,6 +607,70 @@ TEST_F(NetworkOptimizer, VirtualDominanceMatchesTentativeRemoval)
       st.try_remove({w}, nullptr);
   ASSERT_LT(st.number_of_flowlines(), fl.size());
   compare_all("after removals");
+}
+
+// Optimizer_measures keeps the d_c and the content sums of a region by (id,
+// stamp), in a table by id (the stamp seen last) in front of a map of every
+// (id, stamp): an edit that keeps a region's id gives it a new stamp, an undo
+// gives the old one back. Either way the cached values must be those of the
+// region as it is, i.e. what measures with empty caches compute.
+TEST_F(NetworkOptimizer, RegionCachesFollowStampsThroughEditsAndUndo)
+{
+  using Measures = FR::internal::Optimizer_measures<Mesh, CGAL::Default, CGAL::Default>;
+  FR::Network_optimizer_options op;
+  Network net(ctx);
+  auto loop = [&](std::size_t i) {
+    FR::Network_curve<Mesh> c;
+    c.kind = FR::Curve_kind::FLOWLINE;
+    c.vertices = fl[i].vertices;
+    c.closed = true;
+    c.strand = fl[i].strand;
+    return c;
+  };
+  const std::size_t m = std::size_t(tp.meridians), p = std::size_t(tp.parallels);
+  for(std::size_t i : {std::size_t(0), m / 2, m, m + p / 2}) // two meridians, two parallels
+    net.add_curve(loop(i));
+  auto make_measures = [&] {
+    auto ms = std::make_unique<Measures>(ctx, net, op);
+    std::vector<std::vector<vertex_descriptor>> paths;
+    std::vector<bool> closed;
+    std::vector<int> strands;
+    for(const auto& f : fl) {
+      paths.push_back(f.vertices);
+      closed.push_back(f.closed);
+      strands.push_back(int(f.strand));
+    }
+    ms->set_probes(paths, closed, strands);
+    return ms;
+  };
+  using Sums = Measures::Content_sums;
+  auto sums = [&](Measures& ms, std::size_t r) { return ms.merged_content_sums({r}, {}, {}); };
+  const auto cached = make_measures();
+  std::map<std::size_t, std::pair<double, Sums>> before; // region id -> (d_c, sums)
+  for(std::size_t r : net.region_ids())
+    before[r] = {cached->region_error(r), sums(*cached, r)};
+  ASSERT_EQ(before.size(), 4u);
+
+  const std::size_t mark = net.begin_undo();
+  net.add_curve(loop(m / 4)); // splits the regions between meridians 0 and m/2
+  const auto fresh = make_measures();
+  std::size_t kept_ids_changed = 0;
+  for(std::size_t r : net.region_ids()) {
+    const double d = cached->region_error(r);
+    EXPECT_EQ(d, fresh->region_error(r)) << "region " << r << " after the edit";
+    EXPECT_TRUE(sums(*cached, r) == sums(*fresh, r)) << "region " << r << " after the edit";
+    const auto it = before.find(r);
+    kept_ids_changed += it != before.end() && !(it->second.second == sums(*fresh, r)) ? 1 : 0;
+  }
+  EXPECT_GT(kept_ids_changed, 0u); // some region kept its id and changed: the stamps are what tells
+  net.undo_to(mark);
+  net.end_undo();
+  ASSERT_EQ(net.number_of_regions(), before.size());
+  for(std::size_t r : net.region_ids()) {
+    ASSERT_TRUE(before.count(r)) << "region " << r;
+    EXPECT_EQ(cached->region_error(r), before[r].first) << "region " << r << " after the undo";
+    EXPECT_TRUE(sums(*cached, r) == before[r].second) << "region " << r << " after the undo";
+  }
 }
 
 // Local optimisation sums a swap's change of E_N (Eq. 4.1) over

@@ -443,13 +443,15 @@ public:
   {
     if(threads < 2)
       return;
+    // (the requests point into m_prepared's entries: an unordered_map keeps them
+    // in place while prepared_removal() adds more, and nothing edits the network here)
     std::vector<typename Measures::Merged_request> requests;
     for(std::size_t w : ws) {
       if(m_dominance_requests == 0 || w >= m_info.size() || !m_info[w].alive)
         continue;
       const Prepared_removal& p = prepared_removal(w);
       for(const Merged_group& g : p.groups)
-        requests.push_back({g.regions, g.edges, g.sides, p.removed});
+        requests.push_back({&g.regions, &g.edges, &g.sides, p.removed.get()});
     }
     m_measures.prefetch(requests, regions, threads);
   }

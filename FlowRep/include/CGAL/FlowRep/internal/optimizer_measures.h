@@ -25,6 +25,7 @@
 #include <cstdint>
 #include <map>
 #include <memory>
+#include <optional>
 #include <unordered_map>
 #include <unordered_set>
 #include <utility>
@@ -64,6 +65,7 @@ public:
     }
     m_probes = std::make_unique<Flowline_probes<PolygonMesh>>(m_ctx, curves);
     m_by_stamp.clear();
+    m_error_of_id.clear();
     m_by_content.clear();
     m_restricted.clear();
   }
@@ -72,12 +74,12 @@ public:
   double region_error(std::size_t r)
   {
     ensure_probes();
-    const std::pair<std::size_t, std::size_t> sk(r, m_net.region_stamp(r));
-    auto it = m_by_stamp.find(sk);
-    if(it != m_by_stamp.end())
-      return it->second;
+    const std::size_t stamp = m_net.region_stamp(r);
+    if(const std::optional<double> cached = error_by_stamp(r, stamp))
+      return *cached;
     const double d = view_error(Region_view<Network>(m_net, {r}), content_key(r));
-    m_by_stamp.emplace(sk, d);
+    m_by_stamp.emplace(std::make_pair(r, stamp), d);
+    remember(m_error_of_id, r, Stamped<double>{stamp, d});
     return d;
   }
 
@@ -116,7 +118,7 @@ public:
   /// crossing them gives a prediction (DESIGN §3.8).
   double restricted_region_error(std::size_t r, const Removed_flowlines& removed)
   {
-    return restricted_view_error(Region_view<Network>(m_net, {r}), content_key(r), removed);
+    return restricted_view_error([&] { return Region_view<Network>(m_net, {r}); }, content_key(r), removed);
   }
 
   /// `restricted_region_error()` of the region that removing the flowline of
@@ -131,15 +133,18 @@ public:
                                  const std::vector<std::size_t>& sides,
                                  const Removed_flowlines& removed)
   {
-    return restricted_view_error(Region_view<Network>(m_net, group, freed), merged_content_key(group, freed, sides),
-                                 removed);
+    return restricted_view_error([&] { return Region_view<Network>(m_net, group, freed); },
+                                 merged_content_key(group, freed, sides), removed);
   }
 
-  /// One merged region whose `merged_restricted_error()` is asked for (arguments as there).
+  /// One merged region whose `merged_restricted_error()` is asked for
+  /// (arguments as there; the lists are the caller's and outlive the request).
   struct Merged_request
   {
-    std::vector<std::size_t> group, freed, sides;
-    std::shared_ptr<const Removed_flowlines> removed;
+    const std::vector<std::size_t>* group;
+    const std::vector<std::size_t>* freed;
+    const std::vector<std::size_t>* sides;
+    const Removed_flowlines* removed;
   };
 
   /// Computes the `merged_restricted_error()` of the `requests` that are not
@@ -161,7 +166,7 @@ public:
     std::vector<Job> jobs;
     std::unordered_set<std::uint64_t> queued_plain, queued_restricted; // content keys, restricted keys
     for(std::size_t r : regions) {
-      if(m_by_stamp.count({r, m_net.region_stamp(r)}))
+      if(error_by_stamp(r, m_net.region_stamp(r)))
         continue;
       const std::uint64_t ck = content_key(r);
       if(m_by_content.count(ck) || !queued_plain.insert(ck).second)
@@ -169,11 +174,11 @@ public:
       jobs.push_back(Job{Region_view<Network>(m_net, {r}), ck, 0, nullptr});
     }
     for(const Merged_request& q : requests) {
-      const std::uint64_t ck = merged_content_key(q.group, q.freed, q.sides);
+      const std::uint64_t ck = merged_content_key(*q.group, *q.freed, *q.sides);
       const std::uint64_t key = restricted_key(ck, *q.removed);
       if(m_restricted.count(key) || !queued_restricted.insert(key).second)
         continue;
-      jobs.push_back(Job{Region_view<Network>(m_net, q.group, q.freed), ck, key, q.removed.get()});
+      jobs.push_back(Job{Region_view<Network>(m_net, *q.group, *q.freed), ck, key, q.removed});
     }
     if(jobs.size() < 2 || threads < 2) // not worth a thread
       return;
@@ -222,7 +227,7 @@ public:
   {
     Content_sums c;
     for(std::size_t r : group) {
-      const Content_sums& cr = content_sums(r);
+      const Content_sums cr = content_sums(r);
       c.faces += cr.faces;
       c.edges += cr.edges;
       c.count += cr.count;
@@ -240,8 +245,10 @@ public:
   {
     const std::pair<std::size_t, std::size_t> sk(r, m_net.region_stamp(r));
     CGAL_assertion_code(m_sums.erase(sk);)
+    CGAL_assertion_code(if(r < m_sums_of_id.size()) m_sums_of_id[r] = Stamped<Content_sums>();)
     CGAL_assertion(content_sums(r) == c); // the sums taken from the faces agree
     m_sums[sk] = c;
+    remember(m_sums_of_id, r, Stamped<Content_sums>{sk.second, c});
   }
 
   /// The d_c cached for the region whose `Content_sums` are `c` (e.g. the
@@ -295,19 +302,21 @@ private:
       m_probes = std::make_unique<Flowline_probes<PolygonMesh>>(m_ctx, std::vector<Network_curve<PolygonMesh>>());
   }
 
-  /// The restricted d_c (§5.2.2) of the region seen through `view`, whose
-  /// `content_key()` is `ck`: the maximum over the removed flowlines, the
-  /// region's d_c when none gives a prediction (DESIGN §3.8). Cached by the
-  /// region's content and the removed paths: a flowline's dominance is
-  /// re-evaluated after every change next to it, but most of its merged regions
-  /// are the same as last time.
-  double restricted_view_error(const Region_view<Network>& view, std::uint64_t ck, const Removed_flowlines& removed)
+  /// The restricted d_c (§5.2.2) of the region seen through `make_view()` (a
+  /// `Region_view`, made on a cache miss only), whose `content_key()` is `ck`:
+  /// the maximum over the removed flowlines, the region's d_c when none gives
+  /// a prediction (DESIGN §3.8). Cached by the region's content and the removed
+  /// paths: a flowline's dominance is re-evaluated after every change next to
+  /// it, but most of its merged regions are the same as last time.
+  template <class MakeView>
+  double restricted_view_error(const MakeView& make_view, std::uint64_t ck, const Removed_flowlines& removed)
   {
     ensure_probes();
     const std::uint64_t key = restricted_key(ck, removed);
     auto it = m_restricted.find(key);
     if(it != m_restricted.end())
       return it->second;
+    const Region_view<Network> view = make_view();
     double d = 0;
     const double out = compute_restricted(view, removed, &d) ? d : view_error(view, ck);
     m_restricted.emplace(key, out);
@@ -377,13 +386,19 @@ private:
   static std::uint64_t edge_term(std::size_t edge_index) { return mix(edge_index * 7919u + 13u); }
   static std::uint64_t finish(const Content_sums& c) { return mix(c.faces ^ mix(c.edges + c.count)); }
 
-  /// `Content_sums` of region `r`, cached by (id, stamp).
-  const Content_sums& content_sums(std::size_t r)
+  /// `Content_sums` of region `r`, cached by (id, stamp): the by-id table
+  /// first (one array access), then the map of every (id, stamp) seen.
+  Content_sums content_sums(std::size_t r)
   {
-    const std::pair<std::size_t, std::size_t> sk(r, m_net.region_stamp(r));
+    const std::size_t stamp = m_net.region_stamp(r);
+    if(r < m_sums_of_id.size() && m_sums_of_id[r].stamp == stamp)
+      return m_sums_of_id[r].value;
+    const std::pair<std::size_t, std::size_t> sk(r, stamp);
     auto it = m_sums.find(sk);
-    if(it != m_sums.end())
+    if(it != m_sums.end()) {
+      remember(m_sums_of_id, r, Stamped<Content_sums>{stamp, it->second});
       return it->second;
+    }
     Content_sums c;
     const auto& fs = m_net.faces_of_region(r);
     for(face_descriptor f : fs) {
@@ -393,7 +408,43 @@ private:
           c.edges += edge_term(m_ctx.index(edge(hd, m_ctx.mesh())));
     }
     c.count = fs.size();
-    return m_sums.emplace(sk, c).first->second;
+    m_sums.emplace(sk, c);
+    remember(m_sums_of_id, r, Stamped<Content_sums>{stamp, c});
+    return c;
+  }
+
+  /*
+    A value cached for a region id at one stamp, the last one looked up or
+    computed: the by-id tables in front of the maps by (id, stamp). A lookup in
+    a map of a few hundred thousand entries misses the caches; the stamp of
+    an id seldom goes back (only by an undo), so the table almost always answers.
+  */
+  template <class T>
+  struct Stamped
+  {
+    std::size_t stamp = std::size_t(-1); // no stamp: Curve_network stamps count operations
+    T value{};
+  };
+
+  template <class T>
+  static void remember(std::vector<Stamped<T>>& table, std::size_t r, const Stamped<T>& s)
+  {
+    if(r >= table.size())
+      table.resize(r + 1); // (geometric growth of the capacity)
+    table[r] = s;
+  }
+
+  /// The d_c cached for region `r` at `stamp` (its current one), if any: the
+  /// by-id table first, then the map of every (id, stamp) seen.
+  std::optional<double> error_by_stamp(std::size_t r, std::size_t stamp)
+  {
+    if(r < m_error_of_id.size() && m_error_of_id[r].stamp == stamp)
+      return m_error_of_id[r].value;
+    auto it = m_by_stamp.find(std::make_pair(r, stamp));
+    if(it == m_by_stamp.end())
+      return std::nullopt;
+    remember(m_error_of_id, r, Stamped<double>{stamp, it->second});
+    return it->second;
   }
 
   /// Order-independent hash of the region's faces and of the network edges on them.
@@ -425,6 +476,8 @@ private:
   std::unordered_map<std::uint64_t, double> m_restricted;
   std::unordered_map<std::uint64_t, double> m_projectivity; // path hash -> path_projectivity()
   std::unordered_map<std::pair<std::size_t, std::size_t>, Content_sums, Id_stamp_hash> m_sums; // (region, stamp)
+  std::vector<Stamped<Content_sums>> m_sums_of_id; // by region id: m_sums' entry at the stamp seen last
+  std::vector<Stamped<double>> m_error_of_id;       // by region id: m_by_stamp's entry at the stamp seen last
   std::size_t m_prefetched = 0;
   std::unique_ptr<Worker_pool> m_pool; // prefetch()'s threads, started on its first parallel call
   unsigned m_pool_threads = 0;         // the thread count m_pool was asked for
