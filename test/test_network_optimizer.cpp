@@ -644,7 +644,10 @@ TEST_F(NetworkOptimizer, RegionCachesFollowStampsThroughEditsAndUndo)
     return ms;
   };
   using Sums = Measures::Content_sums;
-  auto sums = [&](Measures& ms, std::size_t r) { return ms.merged_content_sums({r}, {}, {}); };
+  auto sums = [&](Measures& ms, std::size_t r) {
+    const std::vector<std::size_t> one{r};
+    return ms.merged_content_sums(Measures::all_of(one), {}, {});
+  };
   const auto cached = make_measures();
   std::map<std::size_t, std::pair<double, Sums>> before; // region id -> (d_c, sums)
   for(std::size_t r : net.region_ids())

@@ -429,8 +429,9 @@ public:
   {
     const Prepared_removal& p = prepared_removal(w);
     double d = 0;
-    for(const Merged_group& g : p.groups)
-      d = (std::max)(d, m_measures.merged_restricted_error(g.regions, g.edges, g.sides, *p.removed));
+    for(std::size_t g = 0; g < p.groups.size(); ++g)
+      d = (std::max)(d, m_measures.merged_restricted_error(p.groups.regions(g), p.groups.edges(g),
+                                                           p.groups.sides(g), *p.removed));
     return d;
   }
 
@@ -450,8 +451,8 @@ public:
       if(m_dominance_requests == 0 || w >= m_info.size() || !m_info[w].alive)
         continue;
       const Prepared_removal& p = prepared_removal(w);
-      for(const Merged_group& g : p.groups)
-        requests.push_back({&g.regions, &g.edges, &g.sides, p.removed.get()});
+      for(std::size_t g = 0; g < p.groups.size(); ++g)
+        requests.push_back({p.groups.regions(g), p.groups.edges(g), p.groups.sides(g), p.removed.get()});
     }
     m_measures.prefetch(requests, regions, threads);
   }
@@ -459,18 +460,37 @@ public:
   /// Number of d_c that `prefetch_costs()` computed ahead so far.
   std::size_t prefetched_evaluations() const { return m_measures.prefetched(); }
 
-  /// A region that removing one flowline would make: its current regions, the
-  /// freed edges inside it and the number of its faces beside each.
-  struct Merged_group
+  /*
+    The regions that removing one flowline would make (`merged_groups()`),
+    stored flat (a flowline of the dense network has hundreds of them): group
+    g's current regions, the freed edges inside it and the number of its
+    faces beside each.
+  */
+  class Merged_groups
   {
-    std::vector<std::size_t> regions, edges, sides;
+  public:
+    using Range = typename Measures::Index_range;
+
+    std::size_t size() const { return m_region_begin.size() - 1; }
+    Range regions(std::size_t g) const { return part(m_regions, m_region_begin, g); }
+    Range edges(std::size_t g) const { return part(m_edges, m_edge_begin, g); }
+    Range sides(std::size_t g) const { return part(m_sides, m_edge_begin, g); }
+
+  private:
+    friend class Optimizer_network_state;
+    static Range part(const std::vector<std::size_t>& v, const std::vector<std::size_t>& begin, std::size_t g)
+    {
+      return Range(v.data() + begin[g], v.data() + begin[g + 1]);
+    }
+    std::vector<std::size_t> m_regions, m_edges, m_sides;
+    std::vector<std::size_t> m_region_begin{0}, m_edge_begin{0}; // group g: [begin[g], begin[g + 1])
   };
 
   /// What `single_dominance_error(w)` needs: `merged_groups(w)` and the
   /// prepared crossing tests of `w`.
   struct Prepared_removal
   {
-    std::vector<Merged_group> groups;
+    Merged_groups groups;
     std::shared_ptr<const typename Measures::Removed_flowlines> removed;
   };
 
@@ -508,10 +528,11 @@ public:
     std::vector<Merged_content> out;
     if(members.size() != 1 || !m_info[members[0]].alive)
       return out;
-    for(const Merged_group& g : prepared_removal(members[0]).groups)
-      if(!m_net.faces_of_region(g.regions.front()).empty())
-        out.push_back({m_net.faces_of_region(g.regions.front()).front(),
-                       m_measures.merged_content_sums(g.regions, g.edges, g.sides)});
+    const Merged_groups& groups = prepared_removal(members[0]).groups;
+    for(std::size_t g = 0; g < groups.size(); ++g)
+      if(!m_net.faces_of_region(groups.regions(g).front()).empty())
+        out.push_back({m_net.faces_of_region(groups.regions(g).front()).front(),
+                       m_measures.merged_content_sums(groups.regions(g), groups.edges(g), groups.sides(g))});
     return out;
   }
 
@@ -601,7 +622,7 @@ public:
 
   /// The regions beside flowline `w` grouped as removing it would merge them
   /// (across the edges no other curve uses), computed without editing the network.
-  std::vector<Merged_group> merged_groups(std::size_t w) const
+  Merged_groups merged_groups(std::size_t w) const
   {
     const Network_curve<PolygonMesh>& c = curve(w);
     const std::size_t id = m_info[w].net;
@@ -661,7 +682,7 @@ public:
     freed.erase(std::unique(freed.begin(), freed.end(), [](const auto& x, const auto& y) { return x[0] == y[0]; }),
                 freed.end());
     // one group per union-find root, in the order of their smallest region
-    // (sizes counted first: one allocation per list, there may be hundreds of groups)
+    // (sizes counted first, then filled in place: one allocation per list)
     std::vector<std::size_t> group_of(regions.size(), npos), region_count, freed_count;
     for(std::size_t i = 0; i < regions.size(); ++i) {
       const std::size_t root = find(i);
@@ -674,18 +695,25 @@ public:
     }
     for(const auto& fe : freed)
       ++freed_count[group_of[find(fe[1])]];
-    std::vector<Merged_group> out(region_count.size());
-    for(std::size_t g = 0; g < out.size(); ++g) {
-      out[g].regions.reserve(region_count[g]);
-      out[g].edges.reserve(freed_count[g]);
-      out[g].sides.reserve(freed_count[g]);
+    Merged_groups out;
+    const std::size_t groups = region_count.size();
+    out.m_region_begin.resize(groups + 1, 0);
+    out.m_edge_begin.resize(groups + 1, 0);
+    for(std::size_t g = 0; g < groups; ++g) {
+      out.m_region_begin[g + 1] = out.m_region_begin[g] + region_count[g];
+      out.m_edge_begin[g + 1] = out.m_edge_begin[g] + freed_count[g];
     }
+    out.m_regions.resize(regions.size());
+    out.m_edges.resize(freed.size());
+    out.m_sides.resize(freed.size());
+    std::vector<std::size_t> next_region(out.m_region_begin.begin(), out.m_region_begin.end() - 1);
+    std::vector<std::size_t> next_edge(out.m_edge_begin.begin(), out.m_edge_begin.end() - 1);
     for(std::size_t i = 0; i < regions.size(); ++i)
-      out[group_of[find(i)]].regions.push_back(regions[i]);
+      out.m_regions[next_region[group_of[find(i)]]++] = regions[i];
     for(const auto& fe : freed) {
-      Merged_group& g = out[group_of[find(fe[1])]];
-      g.edges.push_back(fe[0]);
-      g.sides.push_back(fe[2]);
+      const std::size_t k = next_edge[group_of[find(fe[1])]]++;
+      out.m_edges[k] = fe[0];
+      out.m_sides[k] = fe[2];
     }
     return out;
   }

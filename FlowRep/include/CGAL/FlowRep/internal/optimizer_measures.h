@@ -19,6 +19,8 @@
 
 #include <CGAL/assertions.h>
 
+#include <boost/range/iterator_range.hpp>
+
 #include <algorithm>
 #include <cmath>
 #include <cstddef>
@@ -47,6 +49,11 @@ public:
   using halfedge_descriptor = typename GT::halfedge_descriptor;
   using face_descriptor = typename GT::face_descriptor;
   using Path = std::vector<vertex_descriptor>;
+  /// A list of indices (region ids, edge indices, counts) in the caller's storage.
+  using Index_range = boost::iterator_range<const std::size_t*>;
+
+  /// `Index_range` of all of `v`.
+  static Index_range all_of(const std::vector<std::size_t>& v) { return Index_range(v.data(), v.data() + v.size()); }
 
   Optimizer_measures(const Context& ctx, const Network& net, const Network_optimizer_options& options)
       : m_ctx(ctx), m_net(net), m_options(options)
@@ -128,22 +135,18 @@ public:
   /// `Region_view`); same value and same cache entry as after the removal.
   /// (Freed edges of other merged regions need not be excluded: a vertex of
   /// this region at one of them lies on a kept curve that separates the two.)
-  double merged_restricted_error(const std::vector<std::size_t>& group,
-                                 const std::vector<std::size_t>& freed,
-                                 const std::vector<std::size_t>& sides,
+  double merged_restricted_error(Index_range group, Index_range freed, Index_range sides,
                                  const Removed_flowlines& removed)
   {
-    return restricted_view_error([&] { return Region_view<Network>(m_net, group, freed); },
-                                 merged_content_key(group, freed, sides), removed);
+    return restricted_view_error([&] { return merged_view(group, freed); }, merged_content_key(group, freed, sides),
+                                 removed);
   }
 
   /// One merged region whose `merged_restricted_error()` is asked for
   /// (arguments as there; the lists are the caller's and outlive the request).
   struct Merged_request
   {
-    const std::vector<std::size_t>* group;
-    const std::vector<std::size_t>* freed;
-    const std::vector<std::size_t>* sides;
+    Index_range group, freed, sides;
     const Removed_flowlines* removed;
   };
 
@@ -174,11 +177,11 @@ public:
       jobs.push_back(Job{Region_view<Network>(m_net, {r}), ck, 0, nullptr});
     }
     for(const Merged_request& q : requests) {
-      const std::uint64_t ck = merged_content_key(*q.group, *q.freed, *q.sides);
+      const std::uint64_t ck = merged_content_key(q.group, q.freed, q.sides);
       const std::uint64_t key = restricted_key(ck, *q.removed);
       if(m_restricted.count(key) || !queued_restricted.insert(key).second)
         continue;
-      jobs.push_back(Job{Region_view<Network>(m_net, *q.group, *q.freed), ck, key, q.removed});
+      jobs.push_back(Job{merged_view(q.group, q.freed), ck, key, q.removed});
     }
     if(jobs.size() < 2 || threads < 2) // not worth a thread
       return;
@@ -221,9 +224,7 @@ public:
   /// `Content_sums` of the region that merging `group` across `freed` would
   /// make (arguments as in `merged_restricted_error()`), from the cached sums
   /// of the regions of `group`.
-  Content_sums merged_content_sums(const std::vector<std::size_t>& group,
-                                   const std::vector<std::size_t>& freed,
-                                   const std::vector<std::size_t>& sides)
+  Content_sums merged_content_sums(Index_range group, Index_range freed, Index_range sides)
   {
     Content_sums c;
     for(std::size_t r : group) {
@@ -366,6 +367,13 @@ private:
 
   Descriptiveness_options descriptiveness_options() const { return Descriptiveness_options(); }
 
+  /// The `Region_view` of `group` merged across `freed` (it copies both lists).
+  Region_view<Network> merged_view(Index_range group, Index_range freed) const
+  {
+    return Region_view<Network>(m_net, std::vector<std::size_t>(group.begin(), group.end()),
+                                std::vector<std::size_t>(freed.begin(), freed.end()));
+  }
+
   static std::uint64_t mix(std::uint64_t x)
   {
     x += 0x9e3779b97f4a7c15ULL;
@@ -453,9 +461,7 @@ private:
   /// `content_key()` of the region that merging `group` across the edges
   /// `freed` (no longer network edges; `sides[i]` faces of `group` beside
   /// `freed[i]`) would make: equal to the key of that region once it exists.
-  std::uint64_t merged_content_key(const std::vector<std::size_t>& group,
-                                   const std::vector<std::size_t>& freed,
-                                   const std::vector<std::size_t>& sides)
+  std::uint64_t merged_content_key(Index_range group, Index_range freed, Index_range sides)
   {
     return finish(merged_content_sums(group, freed, sides));
   }
