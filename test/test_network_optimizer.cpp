@@ -646,7 +646,7 @@ TEST_F(NetworkOptimizer, RegionCachesFollowStampsThroughEditsAndUndo)
   using Sums = Measures::Content_sums;
   auto sums = [&](Measures& ms, std::size_t r) {
     const std::vector<std::size_t> one{r};
-    return ms.merged_content_sums(Measures::all_of(one), {}, {});
+    return ms.merged_content_sums(Measures::index_range(one), {}, {});
   };
   const auto cached = make_measures();
   std::map<std::size_t, std::pair<double, Sums>> before; // region id -> (d_c, sums)

@@ -52,8 +52,8 @@ public:
   /// A list of indices (region ids, edge indices, counts) in the caller's storage.
   using Index_range = boost::iterator_range<const std::size_t*>;
 
-  /// `Index_range` of all of `v`.
-  static Index_range all_of(const std::vector<std::size_t>& v) { return Index_range(v.data(), v.data() + v.size()); }
+  /// `Index_range` of the whole of `v`.
+  static Index_range index_range(const std::vector<std::size_t>& v) { return Index_range(v.data(), v.data() + v.size()); }
 
   Optimizer_measures(const Context& ctx, const Network& net, const Network_optimizer_options& options)
       : m_ctx(ctx), m_net(net), m_options(options)
@@ -82,11 +82,10 @@ public:
   {
     ensure_probes();
     const std::size_t stamp = m_net.region_stamp(r);
-    if(const std::optional<double> cached = error_by_stamp(r, stamp))
+    if(const std::optional<double> cached = find_by_stamp(m_error_of_id, m_by_stamp, r, stamp))
       return *cached;
     const double d = view_error(Region_view<Network>(m_net, {r}), content_key(r));
-    m_by_stamp.emplace(std::make_pair(r, stamp), d);
-    remember(m_error_of_id, r, Stamped<double>{stamp, d});
+    store_by_stamp(m_error_of_id, m_by_stamp, r, stamp, d);
     return d;
   }
 
@@ -169,7 +168,7 @@ public:
     std::vector<Job> jobs;
     std::unordered_set<std::uint64_t> queued_plain, queued_restricted; // content keys, restricted keys
     for(std::size_t r : regions) {
-      if(error_by_stamp(r, m_net.region_stamp(r)))
+      if(find_by_stamp(m_error_of_id, m_by_stamp, r, m_net.region_stamp(r)))
         continue;
       const std::uint64_t ck = content_key(r);
       if(m_by_content.count(ck) || !queued_plain.insert(ck).second)
@@ -248,8 +247,7 @@ public:
     CGAL_assertion_code(m_sums.erase(sk);)
     CGAL_assertion_code(if(r < m_sums_of_id.size()) m_sums_of_id[r] = Stamped<Content_sums>();)
     CGAL_assertion(content_sums(r) == c); // the sums taken from the faces agree
-    m_sums[sk] = c;
-    remember(m_sums_of_id, r, Stamped<Content_sums>{sk.second, c});
+    store_by_stamp(m_sums_of_id, m_sums, r, sk.second, c);
   }
 
   /// The d_c cached for the region whose `Content_sums` are `c` (e.g. the
@@ -399,14 +397,8 @@ private:
   Content_sums content_sums(std::size_t r)
   {
     const std::size_t stamp = m_net.region_stamp(r);
-    if(r < m_sums_of_id.size() && m_sums_of_id[r].stamp == stamp)
-      return m_sums_of_id[r].value;
-    const std::pair<std::size_t, std::size_t> sk(r, stamp);
-    auto it = m_sums.find(sk);
-    if(it != m_sums.end()) {
-      remember(m_sums_of_id, r, Stamped<Content_sums>{stamp, it->second});
-      return it->second;
-    }
+    if(const std::optional<Content_sums> cached = find_by_stamp(m_sums_of_id, m_sums, r, stamp))
+      return *cached;
     Content_sums c;
     const auto& fs = m_net.faces_of_region(r);
     for(face_descriptor f : fs) {
@@ -416,8 +408,7 @@ private:
           c.edges += edge_term(m_ctx.index(edge(hd, m_ctx.mesh())));
     }
     c.count = fs.size();
-    m_sums.emplace(sk, c);
-    remember(m_sums_of_id, r, Stamped<Content_sums>{stamp, c});
+    store_by_stamp(m_sums_of_id, m_sums, r, stamp, c);
     return c;
   }
 
@@ -442,17 +433,28 @@ private:
     table[r] = s;
   }
 
-  /// The d_c cached for region `r` at `stamp` (its current one), if any: the
-  /// by-id table first, then the map of every (id, stamp) seen.
-  std::optional<double> error_by_stamp(std::size_t r, std::size_t stamp)
+  /// The value cached for region `r` at `stamp` (its current one), if any:
+  /// the by-id `table` first, then `map`, the map of every (id, stamp) seen.
+  template <class T, class Map>
+  static std::optional<T> find_by_stamp(std::vector<Stamped<T>>& table, const Map& map, std::size_t r,
+                                        std::size_t stamp)
   {
-    if(r < m_error_of_id.size() && m_error_of_id[r].stamp == stamp)
-      return m_error_of_id[r].value;
-    auto it = m_by_stamp.find(std::make_pair(r, stamp));
-    if(it == m_by_stamp.end())
+    if(r < table.size() && table[r].stamp == stamp)
+      return table[r].value;
+    const auto it = map.find(std::make_pair(r, stamp));
+    if(it == map.end())
       return std::nullopt;
-    remember(m_error_of_id, r, Stamped<double>{stamp, it->second});
+    remember(table, r, Stamped<T>{stamp, it->second});
     return it->second;
+  }
+
+  /// Caches `value` for region `r` at `stamp` in `map` and in the by-id `table`.
+  template <class T, class Map>
+  static void store_by_stamp(std::vector<Stamped<T>>& table, Map& map, std::size_t r, std::size_t stamp,
+                             const T& value)
+  {
+    map[std::make_pair(r, stamp)] = value;
+    remember(table, r, Stamped<T>{stamp, value});
   }
 
   /// Order-independent hash of the region's faces and of the network edges on them.
