@@ -3,7 +3,8 @@ cmake_minimum_required(VERSION 3.16)
 project(FlowRep VERSION 0.1.0 LANGUAGES CXX
         DESCRIPTION "Descriptive curve networks from curvature-aligned quad meshes (Gori et al. 2017)")
 
-# A Debug build runs jet fitting ~20x slower: default to Release (DESIGN §8).
+# A Debug build runs jet fitting ~20x slower: default to Release
+# (doc/design_decisions.md, "Package layout and build").
 if(NOT CMAKE_BUILD_TYPE AND NOT CMAKE_CONFIGURATION_TYPES)
   set(CMAKE_BUILD_TYPE Release CACHE STRING "Build type" FORCE)
 endif()

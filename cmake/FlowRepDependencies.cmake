@@ -20,8 +20,9 @@ endif()
 
 _flowrep_find_dependency(CGAL)
 _flowrep_find_dependency(Eigen3 3.3 NO_MODULE)
-# Must come after Eigen3, or CGAL::Eigen3_support silently does not exist (DESIGN §8).
-# CGAL's config put its module directory on CMAKE_MODULE_PATH.
+# Must come after Eigen3, or CGAL::Eigen3_support silently does not exist
+# (doc/design_decisions.md, "Package layout and build"). CGAL's config put its module
+# directory on CMAKE_MODULE_PATH.
 include(CGAL_Eigen3_support)
 if(NOT TARGET CGAL::Eigen3_support)
   if(DEFINED CMAKE_FIND_PACKAGE_NAME)

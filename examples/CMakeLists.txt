@@ -35,7 +35,8 @@ if(FLOWREP_BUILD_TESTS)   # README's 10-line example: runs on the bundled torus,
   set_tests_properties(readme_example_in_sync PROPERTIES LABELS example)
 endif()
 
-# The command-line program (DESIGN §6): CLI11 for the options, nlohmann/json for network.json.
+# The command-line program (doc/manual.md): CLI11 for the options, nlohmann/json for
+# network.json.
 find_package(CLI11 REQUIRED)
 find_package(nlohmann_json 3 REQUIRED)
 flowrep_add_example(flowrep flowrep.cpp)
@@ -53,13 +54,13 @@ if(FLOWREP_BUILD_TESTS)
     PASS_REGULAR_EXPRESSION "wrote .*network.json")
 endif()
 flowrep_add_example(evaluate_shapes evaluate_shapes.cpp)
-if(FLOWREP_BUILD_TESTS)   # every generated shape gets a reconstruction error (issue 9)
+if(FLOWREP_BUILD_TESTS)   # every generated shape gets a reconstruction error
   add_test(NAME example_evaluate_shapes COMMAND evaluate_shapes 0.75)
   set_tests_properties(example_evaluate_shapes PROPERTIES LABELS example TIMEOUT 120
     FAIL_REGULAR_EXPRESSION "n/a|error")
 endif()
 
-# Peers side by side (issue 9 part 2): FlowRep, CGAL VSA with FlowRep's region count, ridges-only.
+# Peers side by side: FlowRep, CGAL VSA with FlowRep's region count, ridges-only.
 flowrep_add_example(compare_networks compare_networks.cpp)
 target_link_libraries(compare_networks PRIVATE CLI11::CLI11 nlohmann_json::nlohmann_json)
 if(FLOWREP_BUILD_TESTS)   # JSON rows of all methods, finite errors, VSA at FlowRep's region count, bad usage
@@ -72,7 +73,7 @@ if(FLOWREP_BUILD_TESTS)   # JSON rows of all methods, finite errors, VSA at Flow
 endif()
 
 # Step by step with Curve_network_extractor: prints each stage and checks the invariants
-# between them (issue 11); `--figures DIR` also draws the manual's pipeline figures (doc/).
+# between them; `--figures DIR` also draws the manual's pipeline figures (doc/).
 flowrep_add_example(step_by_step_example step_by_step_example.cpp)
 if(FLOWREP_BUILD_TESTS)
   add_test(NAME example_step_by_step COMMAND step_by_step_example ${PROJECT_SOURCE_DIR}/data/vase.obj

@@ -1,8 +1,8 @@
 // SPDX-License-Identifier: GPL-3.0-or-later
 // Copyright (c) 2026 The FlowRep developers.
 // Runs the whole pipeline on every generated shape and reports the
-// reconstruction error of its network (evaluate_network.h, DESIGN §7) as a
-// Markdown table. Usage: evaluate_shapes [resolution_scale]
+// reconstruction error of its network (evaluate_network.h, doc/design_decisions.md,
+// "Evaluation") as a Markdown table. Usage: evaluate_shapes [resolution_scale]
 
 #include <CGAL/FlowRep/compute_curve_network.h>
 #include <CGAL/FlowRep/evaluate_network.h>

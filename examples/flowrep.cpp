@@ -1,7 +1,7 @@
 // SPDX-License-Identifier: GPL-3.0-or-later
 // Copyright (c) 2026 The FlowRep developers.
 //
-// flowrep: the command-line program (DESIGN §6), a thin layer over the API. It reads and
+// flowrep: the command-line program (doc/manual.md), a thin layer over the API. It reads and
 // validates the input mesh, runs the whole pipeline (compute_curve_network: trim curves,
 // strands and flowlines, refinement, simplification, local optimisation), regularizes the
 // curve geometry, and writes OUTDIR/network.obj, network.json, regions.ply and network.svg
@@ -54,7 +54,7 @@ struct Command_line
 {
   std::string input;
   std::string outdir;
-  double dmax_deg = 20.0;  // DESIGN §4
+  double dmax_deg = 20.0;  // thesis §4.1
   std::size_t max_faces = 500000;  // face budget (doc/reliability.md): refuse bigger meshes
   bool repair_non_manifold = false;
   bool allow_triangles = false;
@@ -204,7 +204,7 @@ int main(int argc, char** argv)
   std::string repaired_name;
   if(r.repaired)
   {
-    // DESIGN §6: vertex ids in network.json refer to this mesh, not to the input file.
+    // doc/json_schema.md: vertex ids in network.json refer to this mesh, not to the input file.
     repaired_name = "repaired_mesh.obj";
     if(!FR::write_mesh((outdir / repaired_name).string(), mesh))
     {
@@ -247,7 +247,8 @@ int main(int argc, char** argv)
 
   std::vector<std::pair<std::string, double>> timings{{"read", read_s}};
   if(cl.realign) {
-    // §9.4.1: trim vertices stay fixed, so the trim curves come first (DESIGN §3.12).
+    // §9.4.1: trim vertices stay fixed, so the trim curves come first (doc/design_decisions.md,
+    // "Regularization and re-alignment").
     const auto t0 = std::chrono::steady_clock::now();
     std::vector<Mesh::Vertex_index> fixed;
     for(const auto& t : FR::detect_trim_curves(mesh, options.trim_curves))
@@ -297,7 +298,8 @@ int main(int argc, char** argv)
   const auto& report = result.optimizer_report();
   info.extra = {{"optimizer", FR::optimizer_report_to_json(report)}};
   if(cl.evaluate) {
-    // DESIGN §7: fair everything but the network (and its one-ring) and measure the distance.
+    // doc/design_decisions.md, "Evaluation": fair everything but the network (and its one-ring)
+    // and measure the distance.
     const auto t0 = std::chrono::steady_clock::now();
     const FR::Network_evaluation ev = FR::evaluate_network(result.network());
     nlohmann::ordered_json rec = nlohmann::ordered_json::object();

@@ -1,10 +1,10 @@
 // SPDX-License-Identifier: GPL-3.0-or-later
 // Copyright (c) 2026 The FlowRep developers.
 //
-// The output files of a FlowRep run (DESIGN §6) for a hand-made network on a
-// generated torus: every 8th meridian and every 4th parallel as flowlines.
-// Writes OUTDIR (default out/torus_network) /network.obj, network.json,
-// regions.ply, network.svg and a top and a side view.
+// The output files of a FlowRep run (doc/design_decisions.md, "Outputs") for a
+// hand-made network on a generated torus: every 8th meridian and every 4th
+// parallel as flowlines. Writes OUTDIR (default out/torus_network) /network.obj,
+// network.json, regions.ply, network.svg and a top and a side view.
 #include <CGAL/FlowRep/Curve_network.h>
 #include <CGAL/FlowRep/IO/write_network_outputs.h>
 #include <CGAL/FlowRep/Mesh_context.h>

@@ -52,7 +52,8 @@ int main(int argc, char** argv)
   const FR::Mesh_read_result read = FR::read_mesh(mesh_path, mesh);
   if(!read.ok()) { std::cerr << read.message << '\n'; return 2; }
 
-  // The defaults (DESIGN §3.13): creases above 45°, ridges of strength >= 0.6 / h.
+  // The defaults (doc/design_decisions.md, "Trim curves"): creases above 45°,
+  // ridges of strength >= 0.6 / h.
   const FR::Mesh_context<Mesh> context(mesh);
   FR::Trim_curve_options options;
   FR::Trim_curve_statistics stats; // optional: what each step found

@@ -1,6 +1,7 @@
 # SPDX-License-Identifier: GPL-3.0-or-later
-# Each CGAL-heavy translation unit costs ~50 s and 2.5 GB to compile (DESIGN §8):
-# keep the number of test executables small and group related tests.
+# Each CGAL-heavy translation unit costs ~50 s and 2.5 GB to compile
+# (doc/design_decisions.md, "Package layout and build"): keep the number of test
+# executables small and group related tests.
 find_package(GTest REQUIRED)
 include(GoogleTest)
 

@@ -1,7 +1,7 @@
 // SPDX-License-Identifier: GPL-3.0-or-later
 // The whole pipeline (compute_curve_network, Curve_network_extractor) on the
 // generated shapes: the d_c constraint checked from the network itself, junction
-// hygiene, the shape-specific expectations of issue 7, resolution control,
+// hygiene, the shape-specific expectations, resolution control,
 // simplification ratio, and genericity (Polyhedron_3, custom vertex point map).
 #include <CGAL/FlowRep/compute_curve_network.h>
 #include <CGAL/FlowRep/descriptiveness.h>

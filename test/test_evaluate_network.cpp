@@ -1,6 +1,7 @@
 // SPDX-License-Identifier: GPL-3.0-or-later
 // Copyright (c) 2026 The FlowRep developers.
-// evaluate_network.h: reconstruction from the network (thesis §8.4, DESIGN §7).
+// evaluate_network.h: reconstruction from the network (thesis §8.4,
+// doc/design_decisions.md, "Evaluation").
 
 #include <CGAL/FlowRep/evaluate_network.h>
 

@@ -1,5 +1,5 @@
 // SPDX-License-Identifier: GPL-3.0-or-later
-// Flowline extraction (thesis chapter 6): the "Done when" list of issue 5.
+// Flowline extraction (thesis chapter 6): strands, flowlines, spirals, loops.
 #include <CGAL/FlowRep/extract_flowlines.h>
 #include <CGAL/FlowRep/IO/write_flowlines.h>
 #include <CGAL/FlowRep/Mesh_context.h>
@@ -184,7 +184,7 @@ INSTANTIATE_TEST_SUITE_P(Grids, CleanTorus,
 
 namespace {
 
-// Share of the clean loops recovered by single flowlines (issue 5): a
+// Share of the clean loops recovered by single flowlines: a
 // flowline recovers a loop if >= 95 % of its edges lie on the loop's edges
 // or their replacements (the two halves of a grid edge split by an inserted
 // vertex) and it covers >= 95 % of the loop's edges.
@@ -565,7 +565,8 @@ TEST(ExtractFlowlines, PropertyMapTrimsAndWrongMaskSize)
   for(std::size_t i = 0; i < a.reliable_flowlines.size(); ++i)
     EXPECT_EQ(ids(a.reliable_flowlines[i]), ids(b.reliable_flowlines[i])); // deterministic, same input
   // The meridians now start and end at the trim loop (they may cross it:
-  // DESIGN §3.2), the 7 other parallels stay closed loops.
+  // doc/design_decisions.md, "Flowline extraction"), the 7 other parallels stay
+  // closed loops.
   std::size_t closed_parallels = 0;
   for(const Line& f : a.reliable_flowlines)
     if(f.closed && f.number_of_edges() == std::size_t(tp.meridians))

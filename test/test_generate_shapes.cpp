@@ -1,6 +1,7 @@
 // SPDX-License-Identifier: GPL-3.0-or-later
 // The shape generator (generate_shapes.h): topology, counts, orientation,
-// curvature alignment, smoothness bounds (DESIGN §5) and the perturbations.
+// curvature alignment, smoothness bounds (doc/design_decisions.md, "Test
+// shapes") and the perturbations.
 #include <CGAL/FlowRep/generate_shapes.h>
 
 #include <CGAL/boost/graph/helpers.h>
@@ -399,9 +400,10 @@ TEST_P(Shape, CurvatureAligned)
   EXPECT_GT(double(a.measured), 0.2 * double(a.edges)) << ex.name;
 }
 
-// DESIGN §5: curvature radius >= 3 mean edge lengths on every smooth part and
-// roundings over >= 4 edge rows, at every resolution; measured on the mesh
-// (dihedral angle across each smooth edge / distance of the face centroids).
+// doc/design_decisions.md, "Test shapes": curvature radius >= 3 mean edge
+// lengths on every smooth part and roundings over >= 4 edge rows, at every
+// resolution; measured on the mesh (dihedral angle across each smooth edge /
+// distance of the face centroids).
 TEST_P(Shape, SmoothPartsAreSmoothAtEveryResolution)
 {
   const Expected& ex = GetParam();

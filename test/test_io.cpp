@@ -2,8 +2,8 @@
 // Copyright (c) 2026 The FlowRep developers.
 //
 // Tests of IO/read_mesh.h (reader, validation, repair policy, writer), IO/mesh_summary.h
-// and IO/input_summary_json.h. Every bad-input cause of issue 2 has its own test, with
-// its status and message checked.
+// and IO/input_summary_json.h. Every bad-input cause the reader knows has its own test,
+// with its status and message checked.
 
 #include <CGAL/FlowRep/IO/input_summary_json.h>
 #include <CGAL/FlowRep/IO/mesh_summary.h>

@@ -158,7 +158,8 @@ TEST_F(NetworkOptimizer, TorusAtTwentyDegrees)
   Network net(ctx);
   const auto rep = optimize_torus(20.0, net, fl);
 
-  // the dense network: everything (no single loop splits a torus, DESIGN §3.11)
+  // the dense network: everything (no single loop splits a torus,
+  // doc/design_decisions.md, "Network optimizer")
   EXPECT_EQ(rep.dense_flowlines, fl.size());
   EXPECT_TRUE(rep.refinement_complete);
   // every region below d_max, from the network itself
@@ -343,7 +344,8 @@ TEST_F(NetworkOptimizer, CompositesOfSplitParallels)
     const auto& a = opt.state().curve(ch[0]).vertices;
     const auto& b = opt.state().curve(ch[1]).vertices;
     EXPECT_TRUE((a.front() == b.front() && a.back() == b.back()) || (a.front() == b.back() && a.back() == b.front()));
-    // interior ends get endiness 0: both ends of each half lose their 60 (DESIGN §3.10)
+    // interior ends get endiness 0: both ends of each half lose their 60
+    // (doc/design_decisions.md, "Network model and measures")
     for(std::size_t w : ch)
       EXPECT_NEAR(opt.cost({w}), alone[w] - 120.0, 1e-9);
     // the composite is a closed loop: no endiness at all
@@ -462,7 +464,9 @@ TEST_F(NetworkOptimizer, ParallelPairWithAnUnfixableEndIsKept)
       net.add_curve(stub);
     }
     FR::Network_optimizer<Mesh> opt(ctx, net, close_pair, op);
-    initialize_and_refine(opt); // nothing splits a torus: every loop goes in (DESIGN §3.11)
+    // Nothing splits a torus: every loop goes in (doc/design_decisions.md,
+    // "Network optimizer").
+    initialize_and_refine(opt);
     ASSERT_EQ(count_flowlines(net), close_pair.size());
     ASSERT_TRUE(opt.report().refinement_complete);
     opt.clean_up_parallel_pairs();

@@ -274,7 +274,7 @@ Mesh perturbed(const trim_test::Polygon_soup& soup)
 
 } // namespace
 
-// ------------------------------------------------- the generated shapes (DESIGN §5)
+// -------------- the generated shapes (doc/design_decisions.md, "Test shapes")
 
 namespace {
 
@@ -296,7 +296,8 @@ const Expected expected[] = {
 };
 
 // 0: clean; 1: 5 % tangential jitter + 10 % of the quads split into triangles
-// (the "Done when" variant of issue 3); 2: the same plus 6 singular pairs.
+// (the perturbed variant trim detection must pass); 2: the same plus 6 singular
+// pairs.
 S::Perturbation variant_perturbation(int variant)
 {
   S::Perturbation p;

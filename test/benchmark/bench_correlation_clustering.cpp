@@ -46,7 +46,7 @@ Vec normalized(const Vec& a)
 }
 
 // Angle in degrees, in [0, 90], between the unsigned directions d1, d2 projected
-// to the plane of normal n (DESIGN §3.2).
+// to the plane of normal n (doc/design_decisions.md, "Flowline extraction").
 double unsigned_angle(const Vec& d1, const Vec& d2, const Vec& n)
 {
   const Vec p1 = normalized(d1 - dot(d1, n) * n), p2 = normalized(d2 - dot(d2, n) * n);

@@ -2,7 +2,7 @@
 # SPDX-License-Identifier: GPL-3.0-or-later
 # Copyright (c) 2026 The FlowRep developers.
 """Compare two or more `flowrep` binaries on one mesh (doc/benchmarks.md,
-"Optimizer speed (issue 7)").
+"Optimizer speed").
 
 The host this project is measured on is shared and its speed drifts by up to
 2-3x within minutes, so single runs of two builds are not comparable. This

@@ -1,7 +1,7 @@
 #!/usr/bin/env python3
 # SPDX-License-Identifier: GPL-3.0-or-later
 # Copyright (c) 2026 The FlowRep developers.
-"""The pipeline benchmark suite and the robustness table (issue 9, parts 3 and 4).
+"""The pipeline benchmark suite and the robustness table.
 
 Runs the `flowrep` program, each run in its own process, and rewrites the
 generated blocks of doc/benchmarks.md:
@@ -540,7 +540,7 @@ def robustness_markdown(rows, machine, variants):
     L.append("Each variant's numbers are followed by its difference from the clean shape's (in parentheses, "
              "left out when 0); junction columns as in `network.json` `summary.junctions` "
              "(doc/json_schema.md); reconstruction: RMS distance in % of the bounding-box diagonal, both "
-             "variants of `flowrep --evaluate` (DESIGN §7).")
+             "variants of `flowrep --evaluate` (doc/design_decisions.md, \"Evaluation\").")
     L.append("")
     if summary:
         L.append("Per variant, over the shapes:")

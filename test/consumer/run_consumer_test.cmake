@@ -1,5 +1,5 @@
 # SPDX-License-Identifier: GPL-3.0-or-later
-# Proof that find_package(FlowRep) works from a separate project (issue 2).
+# Proof that find_package(FlowRep) works from a separate project.
 # Two ctest steps share one fixture (see test/CMakeLists.txt):
 #   cmake -DSTEP=install  -DBUILD_DIR=<FlowRep build> -DPREFIX=<dir> -P run_consumer_test.cmake
 #   cmake -DSTEP=consumer -DPREFIX=<dir> -DSOURCE_DIR=<test/consumer> -DWORK_DIR=<dir>

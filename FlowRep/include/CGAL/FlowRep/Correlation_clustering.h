@@ -6,8 +6,9 @@
 /// \file Correlation_clustering.h
 /// \ingroup PkgFlowRepRef
 /// A generic correlation-clustering solver on Boost.Graph: greedy additive
-/// edge contraction followed by Kernighan–Lin with joins (thesis §6, DESIGN §3.1).
-/// Depends on Boost.Graph and the standard library only.
+/// edge contraction followed by Kernighan–Lin with joins (thesis §6,
+/// doc/design_decisions.md, "Correlation clustering"). Depends on Boost.Graph and
+/// the standard library only.
 
 #include <CGAL/FlowRep/internal/Correlation_clustering_gaec.h>
 #include <CGAL/FlowRep/internal/Correlation_clustering_graph.h>
@@ -93,9 +94,10 @@ inline Correlation_clustering_result make_correlation_clustering_result(
 /// Correlation clustering: finds a partition of the nodes of `g` that
 /// (approximately) maximises Σ_e c_e Y_e, where c_e is the weight of arc e and
 /// Y_e = 1 if both ends of e are in the same cluster, 0 otherwise (thesis §6;
-/// the problem is NP-hard; this is the heuristic pair fixed by DESIGN §3.1 for
-/// the thesis' "method of [30]": GAEC and KLj as in Keuper et al., "Efficient
-/// decomposition of image and mesh graphs by lifted multicuts", ICCV 2015).
+/// the problem is NP-hard; this is the heuristic pair fixed by
+/// doc/design_decisions.md, "Correlation clustering" for the thesis' "method of
+/// [30]": GAEC and KLj as in Keuper et al., "Efficient decomposition of image and
+/// mesh graphs by lifted multicuts", ICCV 2015).
 ///
 /// 1. **GAEC** (greedy additive edge contraction): repeatedly contracts the
 ///    heaviest positive arc of the cluster graph, the cluster with fewer

@@ -5,7 +5,7 @@
 
 /// \file Curve_network.h
 /// \ingroup PkgFlowRepRef
-/// The network model of stage 6 (thesis §4.1, DESIGN §2): curves on mesh
+/// The network model of stage 6 (thesis §4.1): curves on mesh
 /// edges, junctions, and the regions (cycles) they bound, kept up to date
 /// incrementally under insertion, removal and shortening of curves.
 
@@ -50,7 +50,7 @@ next_boundary_halfedge(typename boost::graph_traits<Graph>::halfedge_descriptor 
 } // namespace internal
 
 /// \ingroup PkgFlowRepRef
-/// The two kinds of network curves (DESIGN §1).
+/// The two kinds of network curves (thesis §4.1).
 enum class Curve_kind
 {
   TRIM,    ///< open boundary or sharp feature
@@ -59,8 +59,8 @@ enum class Curve_kind
 
 /*!
   \ingroup PkgFlowRepRef
-  Junction types (thesis §3.3, §5.2.1, §7.1.3; DESIGN §6). The classification
-  rules are those of `Curve_network::junction_at()`.
+  Junction types (thesis §3.3, §5.2.1, §7.1.3; doc/json_schema.md). The
+  classification rules are those of `Curve_network::junction_at()`.
 */
 enum class Junction_type
 {
@@ -78,9 +78,9 @@ enum class Junction_type
 constexpr std::size_t number_of_junction_types = 7;
 
 /// \ingroup PkgFlowRepRef
-/// The `network.json` key of a junction type (DESIGN §6): `x_crossings`,
-/// `x_flowline_trim`, `t_flowline_trim`, `t_flowline_flowline`, `valence2`,
-/// `dangling`, `other`.
+/// The `network.json` key of a junction type (doc/json_schema.md):
+/// `x_crossings`, `x_flowline_trim`, `t_flowline_trim`, `t_flowline_flowline`,
+/// `valence2`, `dangling`, `other`.
 inline const char* to_string(Junction_type t)
 {
   switch(t) {
@@ -590,9 +590,10 @@ public:
     - valence 3, one through visit and one flowline end: `T_FLOWLINE_TRIM` if the
       through curve is a trim curve, `T_FLOWLINE_FLOWLINE` if it is a flowline;
     - valence 4, the four edges form two *lines* that interleave in the cyclic
-      order around `v` (DESIGN §3.6), a line being a through visit or two ends of
-      curves of the same kind on opposite edges: `X_CROSSING` for two flowline
-      lines, `X_FLOWLINE_TRIM` for a flowline line and a trim line;
+      order around `v` (doc/design_decisions.md, "Network model and measures"),
+      a line being a through visit or two ends of curves of the same kind on
+      opposite edges: `X_CROSSING` for two flowline lines, `X_FLOWLINE_TRIM` for
+      a flowline line and a trim line;
     - everything else (valence >= 5, trim-only T or X junctions, three ends at
       valence 3, touching curves, curves sharing edges, ...): `OTHER`.
   */
@@ -715,7 +716,8 @@ public:
     return js;
   }
 
-  /// `true` if a trim curve passes through `v` (a through visit of a trim curve, DESIGN §3.10).
+  /// `true` if a trim curve passes through `v` (a through visit of a trim
+  /// curve, doc/design_decisions.md, "Network model and measures").
   bool trim_passes_through(vertex_descriptor v) const
   {
     for(const Visit& vi : visits(v))
@@ -1227,7 +1229,7 @@ private:
 /*!
   \ingroup PkgFlowRepRef
   Junction counts by type, named like the `summary.junctions` object of
-  `network.json` (DESIGN §6).
+  `network.json` (doc/json_schema.md).
 */
 struct Junction_counts
 {
@@ -1277,10 +1279,11 @@ struct Region_summary
 
 /*!
   \ingroup PkgFlowRepRef
-  Plain-struct summary of a network for `network.json` (DESIGN §6): curve
-  counts by kind, closed loops, junction counts by type, valence histogram,
-  and the per-region and maximum d_c. Filled by `summarize_network_topology()`
-  (no d_c) or `summarize_network()` (in `descriptiveness.h`).
+  Plain-struct summary of a network for `network.json` (doc/json_schema.md):
+  curve counts by kind, closed loops, junction counts by type, valence
+  histogram, and the per-region and maximum d_c. Filled by
+  `summarize_network_topology()` (no d_c) or `summarize_network()` (in
+  `descriptiveness.h`).
 */
 struct Network_summary
 {

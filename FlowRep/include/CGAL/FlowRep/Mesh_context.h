@@ -5,7 +5,8 @@
 
 /// \file Mesh_context.h
 /// \ingroup PkgFlowRepRef
-/// Per-mesh data that every stage of the pipeline reads (stage 0 of DESIGN §2).
+/// Per-mesh data that every stage of the pipeline reads (stage 0 of the
+/// pipeline, doc/manual.md).
 
 #include <CGAL/Default.h>
 #include <CGAL/Kernel_traits.h>

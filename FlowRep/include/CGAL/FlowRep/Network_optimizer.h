@@ -5,7 +5,7 @@
 
 /// \file Network_optimizer.h
 /// \ingroup PkgFlowRepRef
-/// Stages 8–9 of the pipeline (DESIGN §2): the dense descriptive network by
+/// Stages 8–9 of the pipeline (doc/manual.md): the dense descriptive network by
 /// refinement and shortening (thesis §7.1), then composite flowlines, greedy
 /// simplification, local optimisation, the parallel-pair clean-up and the final
 /// shortening (§7.2, Algorithm 2).
@@ -43,8 +43,9 @@ namespace FlowRep {
      flowlines that span it are added, shortened (§7.1.2, §7.1.3); when no
      candidate splits a region (a whole torus), the candidates that cross it
      from boundary to boundary or cut a handle are added, coarse to fine
-     (`Network_optimizer_options::coarse_to_fine_fallback`, DESIGN §3.11).
-     Repeats until every region is covered or nothing can be added.
+     (`Network_optimizer_options::coarse_to_fine_fallback`,
+     doc/design_decisions.md, "Network optimizer"). Repeats until every region is
+     covered or nothing can be added.
   3. `simplify()`: composite flowlines (§7.2.2) and a max-priority queue on the
      traits cost; the highest-cost flowline whose removal (plus the shortening of
      the ends it leaves dangling or at valence 2) keeps every region below d_max
@@ -62,7 +63,8 @@ namespace FlowRep {
 
   The network is edited through the `Curve_network` given to the constructor;
   the optimizer keeps the candidate flowlines (also the probes of d_c,
-  DESIGN §3.8) and its own bookkeeping of which curve came from which candidate.
+  doc/design_decisions.md, "Network model and measures") and its own bookkeeping
+  of which curve came from which candidate.
 
   \tparam PolygonMesh a model of `FaceListGraph`.
   \tparam OptimizerTraits a model of `NetworkOptimizerTraits`;
@@ -271,8 +273,9 @@ public:
     return m_traits.cost(m);
   }
 
-  /// d_c of region `r` of the current network, degrees (§5.1, DESIGN §3.8, with
-  /// the strip rule of `Network_optimizer_options::strip_regions_use_fallback`).
+  /// d_c of region `r` of the current network, degrees (§5.1,
+  /// doc/design_decisions.md, "Network model and measures", with the strip rule
+  /// of `Network_optimizer_options::strip_regions_use_fallback`).
   double region_error(std::size_t r) { return m_state.region_error(r); }
 
   /// The optimizer's state, for tests and tools (read-only).

@@ -47,7 +47,7 @@ inline const char* phase_name(Optimizer_phase p)
 
 /*!
   \ingroup PkgFlowRepRef
-  State of the network after one phase (the `--verbose` diagnostics of issue 7).
+  State of the network after one phase (the diagnostics of `flowrep --verbose`).
 */
 struct Optimizer_phase_statistics
 {
@@ -91,11 +91,11 @@ struct Network_optimizer_options
   /// flowline, so the refinement always terminates; this only bounds the time. Default 64.
   std::size_t max_refinement_rounds = 64;
 
-  /// DESIGN §3.11 fallback (no candidate splits an uncovered region, e.g. a
-  /// whole torus): add the crossing flowlines coarse to fine, in farthest-point
-  /// order per strand (1, 2, 4, … per strand), until every region made from
-  /// the old one is covered, then `coarse_to_fine_extra_levels` finer levels;
-  /// instead of every crossing flowline at once (doc/design_decisions.md,
+  /// Fallback of the refinement when no candidate splits an uncovered region
+  /// (e.g. a whole torus): add the crossing flowlines coarse to fine, in
+  /// farthest-point order per strand (1, 2, 4, … per strand), until every region
+  /// made from the old one is covered, then `coarse_to_fine_extra_levels` finer
+  /// levels; instead of every crossing flowline at once (doc/design_decisions.md,
   /// "Network optimizer"). Default `true`; `false` adds them all (the dense
   /// network of a 30K-face torus then has one region per face).
   bool coarse_to_fine_fallback = true;
@@ -179,8 +179,8 @@ struct Optimizer_region_note
 
 /*!
   \ingroup PkgFlowRepRef
-  What `Network_optimizer` did: per-phase statistics and the diagnostics of
-  issue 7.
+  What `Network_optimizer` did: per-phase statistics and the diagnostics
+  of `flowrep --verbose`.
 */
 struct Network_optimizer_report
 {

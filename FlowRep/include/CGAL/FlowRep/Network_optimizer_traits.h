@@ -5,8 +5,8 @@
 
 /// \file Network_optimizer_traits.h
 /// \ingroup PkgFlowRepRef
-/// The `NetworkOptimizerTraits` concept and its three shipped models (DESIGN §2,
-/// thesis Eq. 4.1, Fig. 9.2).
+/// The `NetworkOptimizerTraits` concept and its three shipped models (thesis
+/// Eq. 4.1, Fig. 9.2).
 
 #include <type_traits>
 #include <utility>

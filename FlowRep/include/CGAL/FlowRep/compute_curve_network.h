@@ -6,7 +6,7 @@
 /// \file compute_curve_network.h
 /// \ingroup PkgFlowRepRef
 /// The one-call API of FlowRep (`compute_curve_network()`, stages 0–9 of
-/// DESIGN §2) and the step-by-step `Curve_network_extractor`.
+/// the pipeline, doc/manual.md) and the step-by-step `Curve_network_extractor`.
 
 #include <CGAL/FlowRep/Curve_network.h>
 #include <CGAL/FlowRep/Mesh_context.h>
@@ -34,7 +34,8 @@ namespace FlowRep {
 
 /*!
   \ingroup PkgFlowRepRef
-  The stages of `Curve_network_extractor`, in order (DESIGN §2 numbering in brackets).
+  The stages of `Curve_network_extractor`, in order (the numbers of doc/manual.md
+  in brackets).
 */
 enum class Pipeline_stage
 {
@@ -51,9 +52,10 @@ enum class Pipeline_stage
 };
 
 /// \ingroup PkgFlowRepRef
-/// The `timings_s` key of a stage in `network.json` (DESIGN §6): `context`,
-/// `trim_curves`, `flowlines`, `network_init`, `refinement`, `simplification`,
-/// `local_optimization`, `parallel_pair_cleanup`, `final_shortening`.
+/// The `timings_s` key of a stage in `network.json` (doc/json_schema.md):
+/// `context`, `trim_curves`, `flowlines`, `network_init`, `refinement`,
+/// `simplification`, `local_optimization`, `parallel_pair_cleanup`,
+/// `final_shortening`.
 inline const char* stage_name(Pipeline_stage s)
 {
   switch(s) {
@@ -88,7 +90,7 @@ struct Pipeline_progress
 /*!
   \ingroup PkgFlowRepRef
   Per-stage wall-clock times in seconds, in stage order, with the `timings_s`
-  keys of DESIGN §6 (see `stage_name()`).
+  keys of doc/json_schema.md (see `stage_name()`).
 */
 struct Pipeline_timings
 {
@@ -130,7 +132,7 @@ struct Curve_network_options
 /*!
   \ingroup PkgFlowRepRef
   One region of the final network with its descriptiveness (the `regions`
-  entries of `network.json`, DESIGN §6).
+  entries of `network.json`, doc/json_schema.md).
 */
 struct Region_error
 {
@@ -427,10 +429,10 @@ private:
 /*!
   \ingroup PkgFlowRepRef
 
-  Computes the descriptive curve network of `mesh` (stages 0–9 of DESIGN §2;
-  thesis chapters 5–7): trim curves, strands and reliable flowlines, then the
-  optimized network with every region's d_c below `options.d_max` (regions that
-  could not be described are listed in `result.optimizer_report()`).
+  Computes the descriptive curve network of `mesh` (stages 0–9 of the pipeline in
+  doc/manual.md; thesis chapters 5–7): trim curves, strands and reliable flowlines,
+  then the optimized network with every region's d_c below `options.d_max` (regions
+  that could not be described are listed in `result.optimizer_report()`).
 
   It accepts any valid polygon mesh, including one without quads: the
   quad-dominant, manifold, orientable input FlowRep needs is checked by

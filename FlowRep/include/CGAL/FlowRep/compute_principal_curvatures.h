@@ -6,7 +6,7 @@
 /// \file compute_principal_curvatures.h
 /// \ingroup PkgFlowRepRef
 /// Per-vertex principal curvatures and directions by jet fitting (stage 1 of
-/// DESIGN §2, thesis §7.1.1), with the third- and fourth-order coefficients
+/// thesis §7.1.1), with the third- and fourth-order coefficients
 /// that `CGAL::Ridge_approximation` needs.
 
 #include <CGAL/FlowRep/Mesh_context.h>
@@ -402,7 +402,8 @@ inline unsigned resolve_thread_count(unsigned requested)
   `options.min_neighbours` neighbours — 15 for degree 4 — are gathered; on a
   regular quad grid that is two rings, 24 neighbours, three at the border),
   extracts the Monge form of degree `options.monge_degree` and orients it by
-  the vertex normal of `ctx` (thesis §7.1.1; DESIGN §3.13).
+  the vertex normal of `ctx` (thesis §7.1.1; doc/design_decisions.md, "Trim
+  curves").
 
   The fits run on `options.threads` threads; the result is identical for every
   thread count.

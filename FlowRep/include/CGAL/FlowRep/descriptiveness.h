@@ -5,8 +5,9 @@
 
 /// \file descriptiveness.h
 /// \ingroup PkgFlowRepRef
-/// Cycle descriptiveness d_c (thesis §5.1, DESIGN §3.7-3.8) of the regions of
-/// a `Curve_network`, and its restricted variant used for dominance (§5.2.2).
+/// Cycle descriptiveness d_c (thesis §5.1; doc/design_decisions.md, "Network
+/// model and measures") of the regions of a `Curve_network`, and its restricted
+/// variant used for dominance (§5.2.2).
 
 #include <CGAL/FlowRep/Curve_network.h>
 #include <CGAL/FlowRep/internal/descriptiveness_impl.h>
@@ -34,7 +35,8 @@ struct Descriptiveness_options
   /// "more than a third"). Unitless; default 1/3.
   double fallback_unpredicted_fraction = 1.0 / 3.0;
   /// d_c of a region without any boundary vertex (a whole closed surface,
-  /// DESIGN §3.8). Unit: degrees; default 180.
+  /// doc/design_decisions.md, "Network model and measures"). Unit: degrees;
+  /// default 180.
   double no_boundary_error_deg = 180.0;
   /// Weigh face normals by face area in the region-restricted vertex normals and
   /// in the fallback's mean normal. The thesis takes a plain mean. Default `false`.
@@ -63,11 +65,12 @@ struct Descriptiveness_result
 /*!
   \ingroup PkgFlowRepRef
 
-  The probe flowlines of d_c (DESIGN §3.8): all reliable flowlines, in the
-  network or not, as vertex paths with strand ids, indexed by vertex so that a
-  region finds the probes through its interior in time proportional to its
-  size. Build it once per set of reliable flowlines and reuse it for every
-  region. Keeps copies of the paths; independent of any `Curve_network`.
+  The probe flowlines of d_c (doc/design_decisions.md, "Network model and
+  measures"): all reliable flowlines, in the network or not, as vertex paths with
+  strand ids, indexed by vertex so that a region finds the probes through its
+  interior in time proportional to its size. Build it once per set of reliable
+  flowlines and reuse it for every region. Keeps copies of the paths; independent
+  of any `Curve_network`.
 */
 template <class PolygonMesh>
 class Flowline_probes
@@ -270,12 +273,13 @@ inline Descriptiveness_result to_result(const Dc_raw& r)
 /*!
   \ingroup PkgFlowRepRef
   Cycle descriptiveness of region `region` of `network` with all details
-  (§5.1, DESIGN §3.7-3.8):
+  (§5.1; doc/design_decisions.md, "Network model and measures"):
   - every maximal run of a probe flowline through the region's interior
     vertices that starts and ends at boundary vertices predicts the normal of
     each of its vertices by arc-length linear interpolation of the
     region-restricted normals n1, n2 at its two ends:
-    n_p ∝ (d2·n1 + d1·n2)/(d1 + d2) (Eq. 5.1 with the weights of DESIGN §3.7);
+    n_p ∝ (d2·n1 + d1·n2)/(d1 + d2) (Eq. 5.1 with the weights of
+    doc/design_decisions.md, "Network model and measures");
   - the error at a vertex is the angle between n_p and the region-restricted
     vertex normal (mean of the normals of its faces in the region, Eq. 5.2);
   - d_c is the maximum over strands of the per-strand 90th percentile;
@@ -330,11 +334,12 @@ double cycle_descriptiveness(const Curve_network<PolygonMesh, VPM, GT>& network,
 /*!
   \ingroup PkgFlowRepRef
   The restricted d_c of §5.2.2: like `compute_cycle_descriptiveness()`, but
-  only the runs that cross flowline `f` (DESIGN §3.6: at a vertex of the run or
-  at one of its two boundary ends, both pass through and their edges
-  interleave) give predictions, and no planarity fallback is applied. When
-  `predictions == 0` in the result, no crossing flowline gave a prediction
-  and the caller falls back (DESIGN §3.8). `f` need not be in the network.
+  only the runs that cross flowline `f` (doc/design_decisions.md, "Network model
+  and measures": at a vertex of the run or at one of its two boundary ends, both
+  pass through and their edges interleave) give predictions, and no planarity
+  fallback is applied. When `predictions == 0` in the result, no crossing flowline
+  gave a prediction and the caller falls back (doc/design_decisions.md, "Network
+  model and measures"). `f` need not be in the network.
 */
 template <class PolygonMesh, class VPM, class GT>
 Descriptiveness_result restricted_cycle_descriptiveness(const Curve_network<PolygonMesh, VPM, GT>& network,

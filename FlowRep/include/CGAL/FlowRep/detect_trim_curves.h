@@ -5,8 +5,8 @@
 
 /// \file detect_trim_curves.h
 /// \ingroup PkgFlowRepRef
-/// Trim curves: open boundaries and sharp features (stage 1 of DESIGN §2,
-/// thesis §7.1.1, decisions in DESIGN §3.13).
+/// Trim curves: open boundaries and sharp features (stage 1 of the pipeline,
+/// thesis §7.1.1, decisions in doc/design_decisions.md, "Trim curves").
 
 #include <CGAL/FlowRep/Mesh_context.h>
 #include <CGAL/FlowRep/compute_principal_curvatures.h>
@@ -69,7 +69,7 @@ struct Trim_curve
   \ingroup PkgFlowRepRef
   Options of `detect_trim_curves()`. Lengths are in units of the mean edge
   length `h` of the mesh; angles in degrees. The defaults are the values of
-  DESIGN §3.13.
+  doc/design_decisions.md, "Trim curves".
 */
 struct Trim_curve_options
 {
@@ -179,8 +179,9 @@ void mark_creases(const Context& ctx, const Graph& g, const Trim_curve_options& 
 }
 
 // Crest lines of Ridges_3 on a triangulated copy, the strong ones snapped to
-// mesh edge paths and merged with the creases (DESIGN §3.13: one feature seen
-// twice must become one curve, before corners are found).
+// mesh edge paths and merged with the creases (doc/design_decisions.md, "Trim
+// curves": one feature seen twice must become one curve, before corners are
+// found).
 template <class Context, class Graph, class Curvatures>
 void add_ridges(const Context& ctx, const Graph& g, const Curvatures& curvatures, const Trim_curve_options& options,
                 std::vector<signed char>& source, Trim_curve_statistics& stats)
@@ -285,7 +286,8 @@ std::vector<Trim_curve<PolygonMesh>> make_trim_curves(const PolygonMesh& pm, con
 /*!
   \ingroup PkgFlowRepRef
 
-  Detects the trim curves of a polygon mesh (thesis §7.1.1, DESIGN §3.13):
+  Detects the trim curves of a polygon mesh (thesis §7.1.1,
+  doc/design_decisions.md, "Trim curves"):
 
   1. *boundary* edges;
   2. *creases*: edges whose two face normals make an angle above

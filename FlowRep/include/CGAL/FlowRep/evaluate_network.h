@@ -5,10 +5,11 @@
 
 /// \file evaluate_network.h
 /// \ingroup PkgFlowRepRef
-/// Reconstruction of the surface from a curve network (thesis §8.4, DESIGN §7):
-/// keep the network's vertices (and the border) fixed, fair every other vertex
-/// with `Polygon_mesh_processing::fair`, and measure how far the reconstruction
-/// is from the input surface in percent of the bounding-box diagonal.
+/// Reconstruction of the surface from a curve network (thesis §8.4,
+/// doc/design_decisions.md, "Evaluation"): keep the network's vertices (and the
+/// border) fixed, fair every other vertex with `Polygon_mesh_processing::fair`,
+/// and measure how far the reconstruction is from the input surface in percent
+/// of the bounding-box diagonal.
 
 #include <CGAL/FlowRep/Curve_network.h>
 
@@ -60,8 +61,8 @@ struct Reconstruction_options
   /// Which vertices stay fixed. Default: `Reconstruction_variant::POSITIONS`
   /// (ignored by `evaluate_network()`, which runs both variants).
   Reconstruction_variant variant = Reconstruction_variant::POSITIONS;
-  /// Keep the border vertices (open boundaries) fixed as well, as DESIGN §7
-  /// asks. Default: `true`.
+  /// Keep the border vertices (open boundaries) fixed as well, as
+  /// doc/design_decisions.md, "Evaluation" asks. Default: `true`.
   bool fix_border = true;
   /// Continuity of the faired surface, passed to `Polygon_mesh_processing::fair`
   /// as `fairing_continuity`: 0 (harmonic, C0), 1 (biharmonic, C1) or 2
@@ -138,8 +139,8 @@ bool triangulated_copy(const Network& net, Reconstruction_mesh<Point_3>& tm, std
 
 /*!
   \ingroup PkgFlowRepRef
-  Reconstructs the surface from `net` (thesis §8.4, DESIGN §7) and measures its
-  distance to the input.
+  Reconstructs the surface from `net` (thesis §8.4, doc/design_decisions.md,
+  "Evaluation") and measures its distance to the input.
 
   A triangulated copy of the mesh is made; the vertices chosen by
   `options.variant` (and the border vertices if `options.fix_border`) keep
@@ -189,7 +190,7 @@ reconstruct_from_network(const Network& net, const Reconstruction_options& optio
       return r;
     const Tri input = tm; // the reference surface
 
-    // The fixed set (DESIGN §7).
+    // The fixed set (doc/design_decisions.md, "Evaluation").
     std::vector<char> fixed(nv, 0);
     for(std::size_t id : net.curve_ids())
       for(auto v : net.curve(id).vertices)

@@ -5,7 +5,7 @@
 
 /// \file extract_flowlines.h
 /// \ingroup PkgFlowRepRef
-/// Stages 2–5 of the pipeline (DESIGN §2): initial strands, initial
+/// Stages 2–5 of the pipeline (doc/manual.md): initial strands, initial
 /// (conservative) flowlines, reliable strands and reliable flowlines
 /// (thesis chapter 6, Algorithm 1).
 
@@ -58,8 +58,9 @@ struct Flowline
 
 /*!
   \ingroup PkgFlowRepRef
-  Parameters of `extract_flowlines()`. Angles are in degrees (DESIGN §3.2);
-  defaults are the thesis values (DESIGN §4).
+  Parameters of `extract_flowlines()`. Angles are in degrees
+  (doc/design_decisions.md, "Flowline extraction"); defaults are the thesis
+  values (§6.1.1, §6.2.1).
 */
 struct Flowline_extraction_options
 {
@@ -96,22 +97,25 @@ struct Flowline_extraction_options
   /// vertex, measured in the vertex's tangent plane. Initial flowlines end
   /// where their strand turns more; reliable flowlines join initial ones only
   /// through turns up to this angle, except at trim vertices (where they may
-  /// cross a sharp feature, DESIGN §3.2). Default 45°.
+  /// cross a sharp feature, doc/design_decisions.md, "Flowline extraction").
+  /// Default 45°.
   double max_turn_angle = 45;
   /// Largest angle, in degrees, between the averaged end tangents of two
   /// initial flowlines that a reliable flowline joins. Default 45° (the
   /// positive branch of Eq. 6.1).
   double max_join_angle = 45;
-  /// Split spirals where they complete a turn (DESIGN §3.5). Default `true`.
+  /// Split spirals where they complete a turn (doc/design_decisions.md,
+  /// "Flowline extraction"). Default `true`.
   bool split_spirals = true;
   /// Number of split phases tried per spiral; the most projectable wins. Default 8.
   std::size_t spiral_phase_candidates = 8;
   /// Longest chain of opposite quad edges followed when looking for the
-  /// earlier edge a spiral has come back to (DESIGN §3.5), in edges: spirals
-  /// whose turns lie further apart than this are not split. Default 64.
+  /// earlier edge a spiral has come back to (doc/design_decisions.md, "Flowline
+  /// extraction"), in edges: spirals whose turns lie further apart than this are
+  /// not split. Default 64.
   std::size_t spiral_chain_limit = 64;
-  /// Treat border edges as trim edges (boundary loops are trim curves, DESIGN
-  /// §3.13) even if the trim map does not say so. Default `true`.
+  /// Treat border edges as trim edges (boundary loops are trim
+  /// curves, §7.1.1) even if the trim map does not say so. Default `true`.
   bool border_edges_are_trim = true;
   /// @}
 
@@ -235,14 +239,16 @@ inline double mean_edges(const std::vector<Edge_path>& paths)
 /*!
   \ingroup PkgFlowRepRef
   Extracts the flowlines of a curvature-aligned quad-dominant mesh (thesis
-  chapter 6, Algorithm 1, with DESIGN §3 items 2–6):
+  chapter 6, Algorithm 1, with the choices of doc/design_decisions.md, "Flowline
+  extraction"):
 
   1. G1: one node per non-trim edge; arcs between edges sharing a vertex
      (Eq. 6.1) and between opposite edges of quads (Eq. 6.2).
   2. Initial strands: correlation clustering of G1.
   3. Initial flowlines: each strand's edges, cut at irregular vertices, trim
-     vertices and wherever the strand does not continue straight (DESIGN
-     §3.4); spirals are cut where they complete a turn (DESIGN §3.5).
+     vertices and wherever the strand does not continue straight (§6.1.2);
+     spirals are cut where they complete a turn (doc/design_decisions.md,
+     "Flowline extraction").
   4. G2: one node per initial flowline; arcs for shared ends (Eq. 6.1 on end
      tangents with σ1 = `sigma1_flowline`), crossings (`crossing_weight`) and
      opposite edges (Eq. 6.3).
@@ -253,8 +259,9 @@ inline double mean_edges(const std::vector<Edge_path>& paths)
      agree; spirals are cut again.
 
   Trim edges take no part in flowlines; reliable flowlines may pass through
-  trim vertices (DESIGN §3.2). Every non-trim edge lies in exactly one
-  initial and exactly one reliable flowline. The result is deterministic.
+  trim vertices (doc/design_decisions.md, "Flowline extraction"). Every non-trim
+  edge lies in exactly one initial and exactly one reliable flowline. The result
+  is deterministic.
 
   \tparam Context `Mesh_context<PolygonMesh, ...>` or any type with the same
           `vertex_descriptor` type and accessors (`mesh()`, `point(v)`,
@@ -335,7 +342,8 @@ extract_flowlines(const Context& ctx, const TrimEdgeMap& is_trim_edge,
   t0 = Clock::now();
   st.time_initial_clustering = seconds(t1, t0);
 
-  // 3. Initial flowlines (§6.1.2, DESIGN §3.4, §3.5).
+  // 3. Initial flowlines (§6.1.2; doc/design_decisions.md, "Flowline
+  //    extraction").
   std::vector<Edge_path> initial = fl::trace_strand_paths(d, initial_label, options.max_turn_angle);
   initial = fl::split_spirals(d, std::move(initial), initial_label, options, score, st.initial_spiral_splits);
   t1 = Clock::now();

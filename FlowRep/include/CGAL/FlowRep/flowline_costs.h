@@ -24,8 +24,8 @@ namespace FlowRep {
 
 /*!
   \ingroup PkgFlowRepRef
-  Settings of the flowline projectivity p_f (§5.2.1, DESIGN §3.9-3.10, §4).
-  All angles in degrees.
+  Settings of the flowline projectivity p_f (§5.2.1; doc/design_decisions.md,
+  "Network model and measures"). All angles in degrees.
 */
 struct Projectivity_options
 {
@@ -42,7 +42,8 @@ struct Projectivity_options
   double other_endiness = 60.0;
   /// A vertex triplet (a, b, c) whose middle vertex lies closer to the chord ac
   /// than tan(tolerance) × min(|ab|, |bc|) is (nearly) collinear and defines no
-  /// plane (DESIGN §3.9). Unit: degrees; default 1.
+  /// plane (doc/design_decisions.md, "Network model and measures"). Unit:
+  /// degrees; default 1.
   double collinearity_tolerance_deg = 1.0;
 };
 
@@ -64,15 +65,16 @@ struct Planarity_geodesicity
   Windows v_i .. v_{i+2k}: every start i of an open path with at least 2k+1
   vertices, every vertex of a closed one (k reduced to (n-1)/2 if needed); an
   open path with fewer vertices uses one window from its first vertex with the
-  largest k that fits; fewer than 3 vertices give P = G = 0 (DESIGN §3.9).
-  In a window, plane j passes through v_i, v_{i+j}, v_{i+2k} (j in [1, 2k-1]);
-  nearly collinear triplets define no plane and are skipped. P_i is the mean
-  angle between the side planes' normals and the central plane's normal
-  (mean over the valid side planes: the 1/(k-1) of Eq. 5.3 is a typo for
-  1/(2k-2), DESIGN §3.9); G_i = min(angle between the surface normal at
-  v_{i+k} and the central plane, G_m). A window whose central plane is
-  undefined (a straight stretch) contributes P_i = G_i = 0. P(f) and G(f)
-  are the means over all windows (Eqs. 5.3, 5.4).
+  largest k that fits; fewer than 3 vertices give P = G = 0
+  (doc/design_decisions.md, "Network model and measures"). In a window, plane j
+  passes through v_i, v_{i+j}, v_{i+2k} (j in [1, 2k-1]); nearly collinear
+  triplets define no plane and are skipped. P_i is the mean angle between the
+  side planes' normals and the central plane's normal (mean over the valid side
+  planes: the 1/(k-1) of Eq. 5.3 is a typo for 1/(2k-2), doc/design_decisions.md,
+  "Network model and measures"); G_i = min(angle between the surface normal at
+  v_{i+k} and the central plane, G_m). A window whose central plane is undefined
+  (a straight stretch) contributes P_i = G_i = 0. P(f) and G(f) are the means
+  over all windows (Eqs. 5.3, 5.4).
 */
 template <class Context>
 Planarity_geodesicity planarity_and_geodesicity(const Context& ctx,
@@ -146,9 +148,9 @@ Planarity_geodesicity planarity_and_geodesicity(const Context& ctx,
 
 /*!
   \ingroup PkgFlowRepRef
-  Endiness of an open flowline end at a junction of type `t` (§5.2.1, DESIGN
-  §3.10): `trim_t_endiness` (30) at a flowline-trim T-junction,
-  `other_endiness` (60) otherwise.
+  Endiness of an open flowline end at a junction of type `t` (§5.2.1;
+  doc/design_decisions.md, "Network model and measures"): `trim_t_endiness` (30)
+  at a flowline-trim T-junction, `other_endiness` (60) otherwise.
 */
 inline double endiness_of_junction(Junction_type t, const Projectivity_options& options = Projectivity_options())
 {
@@ -166,11 +168,11 @@ struct Composite_ends
 /*!
   \ingroup PkgFlowRepRef
   Endiness E of end `end` (0: first vertex, 1: last vertex) of curve `id` of
-  `network` (DESIGN §3.10): 0 for a closed curve; otherwise `trim_t_endiness`
-  (30) when a trim curve passes through the end vertex (the end terminates on
-  a trim curve: a `T_FLOWLINE_TRIM` junction in the plain case) and
-  `other_endiness` (60) for every other end. Ends interior to a composite
-  flowline are the caller's business (`Composite_ends`).
+  `network` (doc/design_decisions.md, "Network model and measures"): 0 for a
+  closed curve; otherwise `trim_t_endiness` (30) when a trim curve passes through
+  the end vertex (the end terminates on a trim curve: a `T_FLOWLINE_TRIM`
+  junction in the plain case) and `other_endiness` (60) for every other end. Ends
+  interior to a composite flowline are the caller's business (`Composite_ends`).
 */
 template <class PolygonMesh, class VPM, class GT>
 double end_endiness(const Curve_network<PolygonMesh, VPM, GT>& network,
@@ -267,9 +269,10 @@ struct Dominance_result
   of the edges used by no other curve, merged across them), evaluates in each
   the restricted d_c (`restricted_cycle_descriptiveness()`: predictions only
   along probe runs crossing the curve), or, when no crossing run gives a
-  prediction there, the merged region's ordinary d_c (DESIGN §3.8).
-  D(f) = the maximum; d_f = 360 - D(f) (Eq. 5.6). A curve all of whose
-  edges are shared with other curves creates no region: D(f) = 0.
+  prediction there, the merged region's ordinary d_c (doc/design_decisions.md,
+  "Network model and measures"). D(f) = the maximum; d_f = 360 - D(f) (Eq. 5.6).
+  A curve all of whose edges are shared with other curves creates no region: D(f)
+  = 0.
 */
 template <class PolygonMesh, class VPM, class GT>
 Dominance_result flowline_dominance(const Curve_network<PolygonMesh, VPM, GT>& network,
@@ -288,7 +291,9 @@ Dominance_result flowline_dominance(const Curve_network<PolygonMesh, VPM, GT>& n
   for(const auto& g : groups) {
     const internal::Region_view<Net> view(network, g, freed);
     internal::Dc_raw r = internal::compute_descriptiveness_impl(network, view, probes, options.descriptiveness, &crossing);
-    if(r.predictions == 0) { // DESIGN §3.8: fall back to the merged region's ordinary d_c
+    // Fall back to the merged region's ordinary d_c (doc/design_decisions.md,
+    // "Network model and measures").
+    if(r.predictions == 0) {
       r = internal::compute_descriptiveness_impl(network, view, probes, options.descriptiveness,
                                                  static_cast<const internal::Crossing_test<PolygonMesh>*>(nullptr));
       ++out.fallback_regions;

@@ -5,8 +5,9 @@
 
 /// \file generate_shapes.h
 /// \ingroup PkgFlowRepRef
-/// Curvature-aligned quad meshes with known structure (DESIGN §5), used by the
-/// tests, the benchmarks and `examples/make_shapes.cpp`.
+/// Curvature-aligned quad meshes with known structure (doc/design_decisions.md,
+/// "Test shapes"), used by the tests, the benchmarks and
+/// `examples/make_shapes.cpp`.
 ///
 /// Every shape has an analytic description (`Generated_shape`): the closest
 /// point on the exact surface, the principal directions where they are
@@ -1270,8 +1271,8 @@ inline std::vector<std::string> shape_names()
   keeps its rounding rows even and ≥ 4), then applies `perturbation`.
   \throws std::invalid_argument for an unknown name, a scale outside
   [0.25, 8], or a scale so coarse that a smooth part's curvature radius
-  would drop below 3 mean edge lengths (DESIGN §5; all shapes are fine from
-  0.75 up); and as `perturb()`.
+  would drop below 3 mean edge lengths (doc/design_decisions.md, "Test shapes";
+  all shapes are fine from 0.75 up); and as `perturb()`.
 */
 inline Generated_shape make_shape(const std::string& name, double resolution_scale = 1.0,
                                   const Perturbation& perturbation = Perturbation())

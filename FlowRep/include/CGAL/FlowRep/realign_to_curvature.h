@@ -5,8 +5,9 @@
 
 /// \file realign_to_curvature.h
 /// \ingroup PkgFlowRepRef
-/// Stage 1b (thesis §9.4.1, DESIGN §3.12): optional curvature re-alignment of
-/// the mesh vertices, so that face angles approach 90° or 180°.
+/// Stage 1b (thesis §9.4.1, doc/design_decisions.md, "Regularization and
+/// re-alignment"): optional curvature re-alignment of the mesh vertices, so that
+/// face angles approach 90° or 180°.
 
 #include <CGAL/FlowRep/internal/surface_projection.h>
 
@@ -35,8 +36,9 @@ namespace FlowRep {
 */
 struct Realignment_options
 {
-  /// Step λ scaling ω (Eq. 9.2) per face and iteration (DESIGN §3.12).
-  /// Dimensionless, default 0.1, useful range (0, 0.5].
+  /// Step λ scaling ω (Eq. 9.2) per face and iteration (doc/design_decisions.md,
+  /// "Regularization and re-alignment"). Dimensionless, default 0.1, useful
+  /// range (0, 0.5].
   double step = 0.1;
   /// Maximum number of sweeps over the vertices. Default 100.
   unsigned int max_iterations = 100;
@@ -89,13 +91,14 @@ double corner_angle(const Point_3& a, const Point_3& b, const Point_3& c)
 
   Curvature re-alignment (thesis §9.4.1). For each movable vertex v and each
   incident face f (with `face_degree` vertices), α is the angle of f at v and
-  ω = α − 90° if α < 135°, else α − 180° (Eq. 9.1), in radians (DESIGN §3.12);
-  v moves by λ ω (v − center(f)) (Eq. 9.2; center = vertex centroid of f),
-  the faces of v being processed one after the other (Gauss–Seidel). After all
-  faces of v, v is projected to the closest point of the *input* surface
-  (AABB tree on a triangulated copy taken before the first move). Vertices of
-  valence > `max_valence`, the vertices in `fixed_vertices` (trim vertices)
-  and, by default, border vertices never move.
+  ω = α − 90° if α < 135°, else α − 180° (Eq. 9.1), in radians
+  (doc/design_decisions.md, "Regularization and re-alignment"); v moves by
+  λ ω (v − center(f)) (Eq. 9.2; center = vertex centroid of f), the faces of v being
+  processed one after the other (Gauss–Seidel). After all faces of v, v is
+  projected to the closest point of the *input* surface (AABB tree on a
+  triangulated copy taken before the first move). Vertices of valence >
+  `max_valence`, the vertices in `fixed_vertices` (trim vertices) and, by
+  default, border vertices never move.
 
   Positions are written through `vpm`, so anything computed from them before
   (a `Mesh_context`, curvatures) must be recomputed afterwards.

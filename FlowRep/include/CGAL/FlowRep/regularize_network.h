@@ -5,10 +5,11 @@
 
 /// \file regularize_network.h
 /// \ingroup PkgFlowRepRef
-/// Stage 10 (thesis §4.5, DESIGN §3.14): regularization of the curve
-/// geometry. Every curve gets a polyline on the input surface, smoothed,
-/// with orthogonal crossings; near-planar curves become planar and near-linear
-/// ones straight. The edge-path network itself is not changed.
+/// Stage 10 (thesis §4.5, doc/design_decisions.md, "Regularization and
+/// re-alignment"): regularization of the curve geometry. Every curve gets a
+/// polyline on the input surface, smoothed, with orthogonal crossings;
+/// near-planar curves become planar and near-linear ones straight. The
+/// edge-path network itself is not changed.
 
 #include <CGAL/FlowRep/Curve_network.h>
 #include <CGAL/FlowRep/internal/regularize_network_impl.h>
@@ -125,7 +126,8 @@ struct Regularized_network
 /*!
   \ingroup PkgFlowRepRef
 
-  Regularizes the geometry of `network` (thesis §4.5, DESIGN §3.14).
+  Regularizes the geometry of `network` (thesis §4.5, doc/design_decisions.md,
+  "Regularization and re-alignment").
 
   The points of the polylines are the network's mesh vertices; a mesh vertex
   used by several curves is one point shared by all of them, so the network
@@ -163,12 +165,13 @@ struct Regularized_network
   3. *Planarization* of the near-planar curves: each point is moved onto
      plane ∩ surface by Gauss–Newton steps in the tangent plane of the
      closest surface triangle, each followed by a projection to the surface,
-     so points stay *on* the surface (DESIGN §3.14; unlike a projection onto
-     the plane); a point shared by two planar curves goes to the intersection
-     of both planes with the surface. A curve whose points do not all reach
-     its plane within `planarity_tolerance` × h, or move more than
-     `planarity_threshold` × h (e.g. a plane tangent to the surface), is
-     rejected and left smoothed, and the others are solved again.
+     so points stay *on* the surface (doc/design_decisions.md, "Regularization
+     and re-alignment"; unlike a projection onto the plane); a point shared by
+     two planar curves goes to the intersection of both planes with the surface.
+     A curve whose points do not all reach its plane within
+     `planarity_tolerance` × h, or move more than `planarity_threshold` × h
+     (e.g. a plane tangent to the surface), is rejected and left smoothed, and
+     the others are solved again.
   4. *Straightening* of the near-linear curves, after planarization so that
      shared points have their final positions: the curve becomes the straight
      segments between its *anchors* (its ends and the points it shares with

@@ -15,7 +15,8 @@ namespace FlowRep {
 inline constexpr const char* version_string = "0.1.0";
 
 /// \ingroup PkgFlowRepRef
-/// The version of the `network.json` schema written by the `flowrep` tool (DESIGN §6).
+/// The version of the `network.json` schema written by the `flowrep` tool
+/// (doc/json_schema.md).
 inline constexpr int json_schema_version = 1;
 
 } // namespace FlowRep

@@ -5,7 +5,7 @@
 
 /// \file input_summary_json.h
 /// \ingroup PkgFlowRepRef
-/// The `input` object of `network.json` (DESIGN §6). Needs nlohmann/json
+/// The `input` object of `network.json` (doc/json_schema.md). Needs nlohmann/json
 /// (Debian: nlohmann-json3-dev; CMake target `nlohmann_json::nlohmann_json`).
 
 #include <CGAL/FlowRep/IO/mesh_summary.h>

@@ -6,7 +6,7 @@
 /// \file mesh_summary.h
 /// \ingroup PkgFlowRepRef
 /// Counts that describe an input mesh (printed by `flowrep` and written to the
-/// `input` object of `network.json`, DESIGN §6).
+/// `input` object of `network.json`, doc/json_schema.md).
 
 #include <CGAL/FlowRep/Mesh_context.h>
 

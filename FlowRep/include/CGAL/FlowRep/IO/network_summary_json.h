@@ -6,7 +6,8 @@
 /// \file network_summary_json.h
 /// \ingroup PkgFlowRepRef
 /// nlohmann::json conversions of `Network_summary` with the key names of
-/// `network.json` (DESIGN §6). The only FlowRep header that needs nlohmann-json.
+/// `network.json` (doc/json_schema.md). The only FlowRep header that needs
+/// nlohmann-json.
 
 #include <CGAL/FlowRep/Curve_network.h>
 #include <CGAL/FlowRep/Network_optimizer_options.h>
@@ -57,7 +58,7 @@ inline void to_json(nlohmann::json& j, const Network_summary& s)
 }
 
 /// \ingroup PkgFlowRepRef
-/// The top-level `regions` array of `network.json` (DESIGN §6).
+/// The top-level `regions` array of `network.json` (doc/json_schema.md).
 inline nlohmann::json regions_to_json(const Network_summary& s)
 {
   nlohmann::json a = nlohmann::json::array();

@@ -5,7 +5,7 @@
 
 /// \file read_mesh.h
 /// \ingroup PkgFlowRepRef
-/// Reading and validating the input polygon mesh (pipeline stage 0, DESIGN §2), and writing
+/// Reading and validating the input polygon mesh (pipeline stage 0), and writing
 /// a mesh losslessly.
 ///
 /// Error reporting: `read_mesh()` never throws for bad input and never crashes; it returns a
@@ -172,8 +172,8 @@ struct Mesh_read_result
   /// `true` when the mesh differs from the file's faces in file vertex order: isolated
   /// vertices removed, vertices merged or split, faces removed or reversed.
   bool repaired = false;
-  /// `true` when mesh vertex i is file vertex i for every i (DESIGN §6). Reversing faces
-  /// keeps it `true`; removing, merging or splitting vertices makes it `false`.
+  /// `true` when mesh vertex i is file vertex i for every i (doc/json_schema.md). Reversing
+  /// faces keeps it `true`; removing, merging or splitting vertices makes it `false`.
   bool vertex_ids_match_file = true;
   /// For every mesh vertex, in `vertices(mesh)` order, the 0-based index of the file vertex
   /// it comes from (after merging: the first file vertex at that position; after splitting:

@@ -5,9 +5,9 @@
 
 /// \file render_svg.h
 /// \ingroup PkgFlowRepRef
-/// Line drawings of a curve network (pipeline stage 11, DESIGN §6): the
-/// network seen from a general viewpoint with its hidden parts removed, the
-/// way the thesis shows its results (Figs. 1.1, 8.1).
+/// Line drawings of a curve network (pipeline stage 11; doc/design_decisions.md,
+/// "Outputs"): the network seen from a general viewpoint with its hidden parts
+/// removed, the way the thesis shows its results (Figs. 1.1, 8.1).
 ///
 /// The view is an orthographic projection along the direction given by an
 /// azimuth and an elevation (z is up). Visibility: each curve segment is cut

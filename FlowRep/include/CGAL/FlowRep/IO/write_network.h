@@ -5,10 +5,11 @@
 
 /// \file write_network.h
 /// \ingroup PkgFlowRepRef
-/// The files a user gets from a FlowRep run (pipeline stage 11, DESIGN §6):
-/// `network.obj` (the curves as polylines), `network.json` (the report other
-/// tools read; schema in doc/json_schema.md) with its reader, and
-/// `regions.ply` (the input mesh with a region id and colour per face).
+/// The files a user gets from a FlowRep run (pipeline stage 11;
+/// doc/design_decisions.md, "Outputs"): `network.obj` (the curves as polylines),
+/// `network.json` (the report other tools read; schema in doc/json_schema.md) with
+/// its reader, and `regions.ply` (the input mesh with a region id and colour per
+/// face).
 ///
 /// Polylines: every writer takes an optional `std::vector<std::vector<Point_3>>`
 /// indexed by *curve id* (the regularized geometry of stage 10). An entry that
@@ -52,8 +53,8 @@ namespace FlowRep {
 
 /*!
   \ingroup PkgFlowRepRef
-  What `network.json` says besides the network itself (DESIGN §6): the input
-  summary, the options, the per-stage timings, the vertex numbering of the
+  What `network.json` says besides the network itself (doc/json_schema.md): the
+  input summary, the options, the per-stage timings, the vertex numbering of the
   input file, and optionally the region errors.
 */
 struct Network_json_info
@@ -63,7 +64,8 @@ struct Network_json_info
   nlohmann::ordered_json input = nlohmann::ordered_json::object();
   /// Type `std::string`, default empty. The input file, for `input.path` when `input` has none.
   std::string input_path;
-  /// Type `double`, degrees, default 20 (DESIGN §4). Written as `options.dmax_deg`.
+  /// Type `double`, degrees, default 20 (thesis §4.1). Written as
+  /// `options.dmax_deg`.
   double dmax_deg = 20.0;
   /// More options to record: copied into `options` after `dmax_deg`.
   nlohmann::ordered_json options = nlohmann::ordered_json::object();
@@ -170,7 +172,7 @@ bool write_network_obj(std::ostream& os, const Curve_network<PolygonMesh, VPM, G
 
 /*!
   \ingroup PkgFlowRepRef
-  The `network.json` document of `network` (DESIGN §6, doc/json_schema.md):
+  The `network.json` document of `network` (doc/json_schema.md):
   `schema_version`, `flowrep_version`, `input`, `options`, `curves`, `regions`,
   `summary`, `timings_s`, then the keys of `info.extra`.
   Each curve: `id`, `kind`, `closed`, `strand` (only for flowlines with a strand),

@@ -6,8 +6,8 @@
 /// \file write_network_outputs.h
 /// \ingroup PkgFlowRepRef
 /// One call that writes every output file of a FlowRep run into a directory
-/// (DESIGN §6): `network.obj`, `network.json`, `regions.ply`, `network.svg`
-/// and one SVG per extra view.
+/// (doc/design_decisions.md, "Outputs"): `network.obj`, `network.json`, `regions.ply`,
+/// `network.svg` and one SVG per extra view.
 
 #include <CGAL/FlowRep/IO/render_svg.h>
 #include <CGAL/FlowRep/IO/write_network.h>

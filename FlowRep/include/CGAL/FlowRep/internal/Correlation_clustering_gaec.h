@@ -5,7 +5,8 @@
 
 /// \file internal/Correlation_clustering_gaec.h
 /// Greedy additive edge contraction (GAEC) for correlation clustering
-/// (DESIGN §3.1; Keuper et al., ICCV 2015). Not part of the API.
+/// (doc/design_decisions.md, "Correlation clustering"; Keuper et al., ICCV
+/// 2015). Not part of the API.
 
 #include <CGAL/FlowRep/internal/Correlation_clustering_graph.h>
 

@@ -4,8 +4,9 @@
 #define CGAL_FLOWREP_INTERNAL_CORRELATION_CLUSTERING_KERNIGHAN_LIN_H
 
 /// \file internal/Correlation_clustering_kernighan_lin.h
-/// Kernighan–Lin with joins (KLj) refinement of a clustering (DESIGN §3.1;
-/// Keuper et al., ICCV 2015). Not part of the API.
+/// Kernighan–Lin with joins (KLj) refinement of a clustering
+/// (doc/design_decisions.md, "Correlation clustering"; Keuper et al., ICCV
+/// 2015). Not part of the API.
 
 #include <CGAL/FlowRep/internal/Correlation_clustering_graph.h>
 

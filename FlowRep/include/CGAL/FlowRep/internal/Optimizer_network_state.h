@@ -338,8 +338,9 @@ public:
           continue;
         (s.splits ? splitters : crossers).push_back({c, {s.first, s.last}});
       }
-      // DESIGN §3.11: no splitter -> everything that crosses or cuts a handle
-      // (coarse to fine, after the ordinary additions, see add_coarse_to_fine())
+      // doc/design_decisions.md, "Network optimizer": no splitter -> everything
+      // that crosses or cuts a handle (coarse to fine, after the ordinary
+      // additions, see add_coarse_to_fine())
       if(splitters.empty() && !crossers.empty() && m_options.coarse_to_fine_fallback) {
         fallback.push_back(Fallback_region{m_net.faces_of_region(r), std::move(crossers)});
         set_mask(r, 0);
@@ -1775,11 +1776,12 @@ private:
     return order;
   }
 
-  /// DESIGN §3.11 fallback, coarse to fine: the crossers of a region no candidate
-  /// splits are added level by level, level k holding the first 2^k of each
-  /// strand in farthest-point order, until every region made from the old one
-  /// is covered; then one more level, so that the simplification still has a
-  /// choice. At the last level every crosser is in, as without this rule.
+  /// Coarse-to-fine fallback (doc/design_decisions.md, "Network optimizer"): the
+  /// crossers of a region no candidate splits are added level by level, level k
+  /// holding the first 2^k of each strand in farthest-point order, until every
+  /// region made from the old one is covered; then one more level, so that the
+  /// simplification still has a choice. At the last level every crosser is in, as
+  /// without this rule.
   std::size_t add_coarse_to_fine(const Fallback_region& fr)
   {
     std::map<int, std::vector<std::size_t>> by_strand; // strand -> indices into fr.crossers
@@ -1973,7 +1975,8 @@ private:
     return p;
   }
 
-  /// DESIGN §3.10: 30 at a flowline–trim T, 60 for other open ends, 0 inside a composite.
+  /// doc/design_decisions.md, "Network model and measures": 30 at a flowline–trim
+  /// T, 60 for other open ends, 0 inside a composite.
   double endiness(std::size_t w, int side, bool outer_of_composite) const
   {
     if(!outer_of_composite && m_info[w].interior_end[side])

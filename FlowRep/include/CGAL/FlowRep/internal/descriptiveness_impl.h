@@ -5,7 +5,8 @@
 
 /// \file descriptiveness_impl.h
 /// The cycle-descriptiveness engine behind `descriptiveness.h` (§5.1,
-/// DESIGN §3.7-3.8). Not part of the public API.
+/// doc/design_decisions.md, "Network model and measures"). Not part of the
+/// public API.
 
 #include <CGAL/FlowRep/internal/network_geometry.h>
 #include <CGAL/FlowRep/internal/region_view.h>
@@ -26,7 +27,8 @@ namespace FlowRep {
 namespace internal {
 
 /// `true` if the unordered pairs {a1, b1} and {a2, b2} of neighbours of `v`
-/// interleave in the cyclic order of the edges around `v` (DESIGN §3.6).
+/// interleave in the cyclic order of the edges around `v`
+/// (doc/design_decisions.md, "Network model and measures").
 template <class PolygonMesh, class Vertex>
 bool interleave_around(const PolygonMesh& pm, Vertex v, Vertex a1, Vertex b1, Vertex a2, Vertex b2)
 {
@@ -374,11 +376,11 @@ inline std::size_t wrap_position(long long k, long long n, long long* turns = nu
   applied (the caller decides from `predictions == 0`).
 
   A run that crosses f passes through a vertex of f (at one of its positions
-  s-1 .. t+1, DESIGN §3.6), so the restricted variant only walks the runs
-  through or next to the vertices of f; the ordinary one walks every run
-  through the interior. Runs are found in any order: a closed probe's run is
-  counted from its vertex of smallest index, so each run gives the same
-  predictions, bit for bit, however it was found.
+  s-1 .. t+1, doc/design_decisions.md, "Network model and measures"), so the
+  restricted variant only walks the runs through or next to the vertices of f;
+  the ordinary one walks every run through the interior. Runs are found in any
+  order: a closed probe's run is counted from its vertex of smallest index, so
+  each run gives the same predictions, bit for bit, however it was found.
 
   An interior vertex has all its faces in the region (none of its edges is a
   network edge), so its region-restricted normal is its normal over all faces,
@@ -424,7 +426,9 @@ Dc_raw compute_descriptiveness_impl(const Network& net,
       }
     });
     out.interior_vertices = ws.interior.size();
-    if(out.boundary_vertices == 0) { // DESIGN §3.8: a whole closed surface is uncovered
+    // A whole closed surface is uncovered (§7.1.1; doc/design_decisions.md,
+    // "Network model and measures").
+    if(out.boundary_vertices == 0) {
       out.has_boundary = false;
       out.error_deg = opt.no_boundary_error_deg;
       return out;
@@ -443,7 +447,8 @@ Dc_raw compute_descriptiveness_impl(const Network& net,
   };
 
   // 2. Every maximal run of a probe flowline through interior vertices that goes
-  //    from boundary to boundary predicts its vertices' normals (Eq. 5.1, DESIGN §3.7).
+  //    from boundary to boundary predicts its vertices' normals (Eq. 5.1,
+  //    doc/design_decisions.md, "Network model and measures").
   auto walk_run = [&](std::size_t p, std::size_t pos) {
     if(ws.occurrence_stamp[probes.occurrence_id(p, pos)] == ws.stamp)
       return; // already in a run
@@ -515,7 +520,8 @@ Dc_raw compute_descriptiveness_impl(const Network& net,
       const std::size_t i = wrap(k);
       const std::size_t vi = ctx.index(path[i]);
       const double ak = probes.arc(p, k), d1 = ak - a0, d2 = a1 - ak;
-      // Eq. 5.1 with the weights of true linear interpolation (DESIGN §3.7).
+      // Eq. 5.1 with the weights of true linear interpolation
+      // (doc/design_decisions.md, "Network model and measures").
       const Vec3 np = (n1 * d2 + n2 * d1).normalized();
       const Vec3& nt = probes.position_normal(p, i, opt.area_weighted_normals);
       errors.push_back(Angle_sample::between(np, nt)); // Eq. 5.2 (180° for a null normal)

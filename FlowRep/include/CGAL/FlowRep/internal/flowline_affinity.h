@@ -24,7 +24,7 @@ namespace FlowRep {
 namespace internal {
 namespace flowlines { // names of the flowline extraction, apart from other stages' helpers
 
-/// Bundled arc property of the affinity graphs (DESIGN §2, "Boost.Graph").
+/// Bundled arc property of the affinity graphs (thesis §6.1.1, §6.2.1).
 struct Affinity_arc
 {
   double weight = 0;
@@ -133,10 +133,12 @@ Affinity_graph build_edge_graph(const MeshData& d, const Affinity_weights& w, st
   - Shared end vertices: Eq. 6.1 with σ1 = sigma1_flowline on the unsigned
     angle between the end tangents (chords over tangent_window · h, projected
     to the tangent plane); summed over both ends when two ends are shared.
-  - Crossing flowlines (DESIGN §3.6): crossing_weight, once per pair.
+  - Crossing flowlines (doc/design_decisions.md, "Network model and measures"):
+    crossing_weight, once per pair.
   - Opposite edges in common quads: Eq. 6.3, (2/l) Σ exp(-(α/σ3)²), with l the
     edge count of the shorter flowline and the sum over its edges that have
-    an opposite edge in the other one (the best such opposite edge; DESIGN §3.5).
+    an opposite edge in the other one (the best such opposite edge;
+    doc/design_decisions.md, "Flowline extraction").
 */
 template <class MeshData>
 Affinity_graph build_flowline_graph(const MeshData& d, const std::vector<Edge_path>& paths, const Affinity_weights& w)

@@ -67,8 +67,9 @@ inline Vec3 project_to_plane(const Vec3& d, const Vec3& n)
   return norm(p) > 1e-9 * norm(d) ? p : d;
 }
 
-/// Unsigned angle between two lines (DESIGN §3.2), in [0°, 90°], after
-/// projecting both directions to the plane with unit normal `n`.
+/// Unsigned angle between two lines (doc/design_decisions.md, "Flowline
+/// extraction"), in [0°, 90°], after projecting both directions to the plane with
+/// unit normal `n`.
 inline double unsigned_angle_in_plane_deg(const Vec3& a, const Vec3& b, const Vec3& n)
 {
   const double t = angle_deg(project_to_plane(a, n), project_to_plane(b, n));
@@ -124,12 +125,12 @@ struct Flowline_mesh_data
   std::vector<char> vertex_is_border;
   // Edges around each vertex in cyclic order (CSR: around[around_offset[v] .. around_offset[v+1])).
   std::vector<std::size_t> around_offset, around;
-  // Quad-opposite edge pairs (DESIGN §3.3) with the unsigned angle between them
-  // in the quad's plane (for Eqs. 6.2 and 6.3). `same` says whether the
-  // canonical directions (source -> target) of a and b correspond across the
-  // quad: walking a along its direction corresponds to walking b along its
-  // own (true) or against it (false). Spiral detection transports
-  // orientations with it.
+  // Quad-opposite edge pairs (doc/design_decisions.md, "Flowline extraction")
+  // with the unsigned angle between them in the quad's plane (for Eqs. 6.2 and
+  // 6.3). `same` says whether the canonical directions (source -> target) of a
+  // and b correspond across the quad: walking a along its direction corresponds
+  // to walking b along its own (true) or against it (false). Spiral detection
+  // transports orientations with it.
   struct Opposite_pair { std::size_t a, b; double angle; bool same; };
   std::vector<Opposite_pair> opposite_pairs;
   double h = 0; // mean edge length
@@ -220,7 +221,8 @@ auto make_flowline_mesh_data(const Context& ctx, const TrimEdgeMap& trim, bool b
   for(std::size_t v = 0; v < d.nv; ++v)
     d.around.insert(d.around.end(), tmp[v].begin(), tmp[v].end());
 
-  // Opposite edges of quads (DESIGN §3.3: quads only), angle in the quad's plane.
+  // Opposite edges of quads (doc/design_decisions.md, "Flowline extraction":
+  // quads only), angle in the quad's plane.
   for(auto f : faces(pm)) {
     const auto h0 = halfedge(f, pm);
     const auto h1 = next(h0, pm), h2 = next(h1, pm), h3 = next(h2, pm);

@@ -5,9 +5,10 @@
 
 /// \file internal/flowline_paths.h
 /// Edge paths on the flattened mesh: tracing the initial (conservative)
-/// flowlines of a strand labelling (thesis §6.1.2, DESIGN §3.4), splitting
-/// spirals (DESIGN §3.5), end tangents and crossings (DESIGN §3.6) for the
-/// flowline affinity graph. Not part of the API.
+/// flowlines of a strand labelling (thesis §6.1.2, doc/design_decisions.md,
+/// "Flowline extraction"), splitting spirals (doc/design_decisions.md, "Flowline
+/// extraction"), end tangents and crossings (doc/design_decisions.md, "Network
+/// model and measures") for the flowline affinity graph. Not part of the API.
 
 #include <CGAL/FlowRep/internal/flowline_mesh_data.h>
 #include <algorithm>
@@ -43,10 +44,11 @@ inline std::pair<const std::size_t*, const std::size_t*> edges_around(const Mesh
 
 /*
   Whether a strand continues straight through vertex v along edges a and b
-  (DESIGN §3.4): v is regular and not a trim vertex, the two edges are opposite
-  in the cyclic order (interior valence 4: two positions apart; border
-  valence 3: the two border edges), and they turn by at most `max_turn` degrees
-  in the tangent plane (which keeps every flowline free of sharp turns).
+  (doc/design_decisions.md, "Flowline extraction"): v is regular and not a trim
+  vertex, the two edges are opposite in the cyclic order (interior valence 4: two
+  positions apart; border valence 3: the two border edges), and they turn by at
+  most `max_turn` degrees in the tangent plane (which keeps every flowline free
+  of sharp turns).
 */
 template <class MeshData>
 bool continues_straight(const MeshData& d, std::size_t v, std::size_t a, std::size_t b, double max_turn)
@@ -138,7 +140,8 @@ std::vector<Edge_path> trace_strand_paths(const MeshData& d, const std::vector<s
 }
 
 /*
-  Spiral detection and splitting (DESIGN §3.5, §6.2.2).
+  Spiral detection and splitting (doc/design_decisions.md, "Flowline extraction",
+  §6.2.2).
 
   Opposite edges of quads with the same label form chains across the strand
   (each edge has at most two quads, so the chains are paths or cycles).
@@ -360,9 +363,10 @@ inline std::pair<std::size_t, std::size_t> edges_at(const Edge_path& p, std::siz
 }
 
 /*
-  Pairs (f, g), f < g, of paths that cross (DESIGN §3.6): both pass through a
-  vertex v as interior vertices and their edges interleave in the cyclic order
-  around v. Each pair is listed once, sorted.
+  Pairs (f, g), f < g, of paths that cross (doc/design_decisions.md, "Network
+  model and measures"): both pass through a vertex v as interior vertices and
+  their edges interleave in the cyclic order around v. Each pair is listed once,
+  sorted.
 */
 template <class MeshData>
 std::vector<std::pair<std::size_t, std::size_t>> crossing_pairs(const MeshData& d, const std::vector<Edge_path>& paths)

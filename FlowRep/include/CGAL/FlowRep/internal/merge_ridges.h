@@ -5,7 +5,8 @@
 
 /// \file merge_ridges.h
 /// Adds snapped ridge paths to the trim edges found by the dihedral test, so
-/// that one feature found by both becomes one trim curve (DESIGN §3.13).
+/// that one feature found by both becomes one trim curve (doc/design_decisions.md,
+/// "Trim curves").
 
 #include <CGAL/FlowRep/internal/trim_edge_graph.h>
 #include <CGAL/FlowRep/internal/vertex_rings.h>

@@ -121,7 +121,8 @@ public:
 
   /// Restricted d_c of region `r` for the removed flowlines `removed` (§5.2.2):
   /// the maximum over them; falls back to the region's d_c when no flowline
-  /// crossing them gives a prediction (DESIGN §3.8).
+  /// crossing them gives a prediction (doc/design_decisions.md, "Network model and
+  /// measures").
   double restricted_region_error(std::size_t r, const Removed_flowlines& removed)
   {
     return restricted_view_error([&] { return Region_view<Network>(m_net, {r}); }, content_key(r), removed);
@@ -304,9 +305,10 @@ private:
   /// The restricted d_c (§5.2.2) of the region seen through `make_view()` (a
   /// `Region_view`, made on a cache miss only), whose `content_key()` is `ck`:
   /// the maximum over the removed flowlines, the region's d_c when none gives
-  /// a prediction (DESIGN §3.8). Cached by the region's content and the removed
-  /// paths: a flowline's dominance is re-evaluated after every change next to
-  /// it, but most of its merged regions are the same as last time.
+  /// a prediction (doc/design_decisions.md, "Network model and measures"). Cached
+  /// by the region's content and the removed paths: a flowline's dominance is
+  /// re-evaluated after every change next to it, but most of its merged regions
+  /// are the same as last time.
   template <class MakeView>
   double restricted_view_error(const MakeView& make_view, std::uint64_t ck, const Removed_flowlines& removed)
   {

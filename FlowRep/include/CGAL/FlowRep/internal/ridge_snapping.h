@@ -6,7 +6,7 @@
 /// \file ridge_snapping.h
 /// Crest lines of `CGAL::Ridge_approximation` on a triangulated copy of a
 /// polygon mesh, and their snapping to paths of the mesh's own edges
-/// (§7.1.1, DESIGN §3.13 (b)).
+/// (§7.1.1, doc/design_decisions.md, "Trim curves").
 
 #include <CGAL/FlowRep/internal/trim_edge_graph.h>
 #include <CGAL/FlowRep/internal/vertex_rings.h>
@@ -45,7 +45,8 @@ struct Ridge_polyline
   double length = 0;
   bool closed = false;
   bool max_ridge = true;                     // MAX_CREST_RIDGE (else MIN_CREST_RIDGE)
-  /// strength / length x mean edge length: the mean |k| in units of 1/h (DESIGN §3.13).
+  /// strength / length x mean edge length: the mean |k| in units of 1/h
+  /// (doc/design_decisions.md, "Trim curves").
   double measure(double h) const { return length > 0 ? strength / length * h : 0; }
 };
 
@@ -186,7 +187,8 @@ bool crest_lines(CGAL::Surface_mesh<CGAL::Epick::Point_3>& tm, const Curvatures&
   using Ridge_approximation = CGAL::Ridge_approximation<TM, Scalar_map, Vector_map>;
   using Ridge_line = CGAL::Ridge_line<TM>;
 
-  // Ridges_3 returns new-ed lines: own them at once (DESIGN §8).
+  // Ridges_3 returns new-ed lines: own them at once (doc/design_decisions.md,
+  // "Trim curves").
   std::vector<std::unique_ptr<Ridge_line>> lines;
   {
     Ridge_approximation ridges(tm, k1, k2, b0, b3, d1, d2, P1, P2); // keeps references to the maps
@@ -254,10 +256,10 @@ inline double squared_distance_to_segment(const std::array<double, 3>& p, const 
 
 /// Snaps ridge polylines to paths of mesh edges: Dijkstra on the edge graph
 /// restricted to a corridor of face rings around the crossed edges, with cost
-/// edge length x (1 + distance to the polyline / h) (DESIGN §3.13 (b)), between
-/// waypoints (the nearest mesh vertices of polyline points spaced about
-/// `waypoint_spacing` apart along the line) so that the path follows the line's
-/// order and cannot short-cut between nearby parts of it.
+/// edge length x (1 + distance to the polyline / h) (doc/design_decisions.md,
+/// "Trim curves"), between waypoints (the nearest mesh vertices of polyline points
+/// spaced about `waypoint_spacing` apart along the line) so that the path follows
+/// the line's order and cannot short-cut between nearby parts of it.
 template <class Graph>
 class Ridge_snapper
 {

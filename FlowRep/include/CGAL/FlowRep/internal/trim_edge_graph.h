@@ -5,8 +5,9 @@
 
 /// \file trim_edge_graph.h
 /// The edge graph of a polygon mesh in index form, and the combinatorial part of
-/// trim-curve detection (§7.1.1, DESIGN §3.13 (c)): chaining a set of trim edges
-/// into curves split at corners, dropping spurs, closing one-edge gaps.
+/// trim-curve detection (§7.1.1, doc/design_decisions.md, "Trim curves"):
+/// chaining a set of trim edges into curves split at corners, dropping spurs,
+/// closing one-edge gaps.
 
 #include <CGAL/boost/graph/helpers.h>
 #include <CGAL/boost/graph/iterator.h>
@@ -140,8 +141,9 @@ std::vector<std::size_t> trim_degrees(const Graph& g, const std::vector<signed c
 
 /// Chains the trim edges (`source[e] != no_trim`) into maximal paths whose
 /// interior vertices have exactly two trim edges; corners are the vertices with
-/// another number of trim edges (DESIGN §3.13 (c)). A path that returns to its
-/// start is closed. Deterministic: corners and edges are visited by index.
+/// another number of trim edges (doc/design_decisions.md, "Trim curves"). A path
+/// that returns to its start is closed. Deterministic: corners and edges are
+/// visited by index.
 template <class Graph>
 std::vector<Edge_chain> chain_trim_edges(const Graph& g, const std::vector<signed char>& source)
 {

@@ -7,7 +7,8 @@
 /// Face-based vertex neighbourhoods (k-rings) on a polygon mesh, stored as a
 /// compressed adjacency so that many threads can collect rings without touching
 /// the mesh. CGAL's Ridges_3 example has a k-ring collector, but it is not
-/// installed with the library (DESIGN §8), hence this one.
+/// installed with the library (doc/design_decisions.md, "Trim curves"), hence this
+/// one.
 
 #include <CGAL/boost/graph/helpers.h>
 #include <CGAL/boost/graph/iterator.h>
