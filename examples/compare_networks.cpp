@@ -1,6 +1,6 @@
 // SPDX-License-Identifier: GPL-3.0-or-later
 // Copyright (c) 2026 The FlowRep developers.
-// Peers on the same mesh, side by side (doc/benchmarks.md,
+// Peers on the same mesh, side by side (doc/evaluation.md,
 // "Peers: VSA and ridges-only"): FlowRep's curve network, the region
 // boundaries of CGAL's Variational Shape Approximation with as many proxies as
 // FlowRep has regions, and a ridges-only network (Ridges_3 crest lines snapped

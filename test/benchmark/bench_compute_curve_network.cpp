@@ -1,7 +1,7 @@
 // SPDX-License-Identifier: GPL-3.0-or-later
 // The whole pipeline (compute_curve_network, stages 0-9) on generated shapes
 // of growing size, with the per-stage times as counters.
-// Numbers: doc/benchmarks.md, section "Pipeline (compute_curve_network)".
+// Numbers: doc/benchmarks.md, "Pipeline suite" (the same stages through flowrep).
 #include <CGAL/FlowRep/compute_curve_network.h>
 #include <CGAL/FlowRep/generate_shapes.h>
 
