@@ -3,12 +3,13 @@ cmake_minimum_required(VERSION 3.16)
 project(FlowRep VERSION 0.1.0 LANGUAGES CXX
         DESCRIPTION "Descriptive curve networks from curvature-aligned quad meshes (Gori et al. 2017)")
 
-# A Debug build runs jet fitting ~20x slower: default to Release (DESIGN §8).
+# A Debug build runs jet fitting ~20x slower: default to Release.
 if(NOT CMAKE_BUILD_TYPE AND NOT CMAKE_CONFIGURATION_TYPES)
   set(CMAKE_BUILD_TYPE Release CACHE STRING "Build type" FORCE)
 endif()
 
-option(FLOWREP_BUILD_EXAMPLES   "Build the example programs and the flowrep tool" ON)
+option(FLOWREP_BUILD_TOOLS      "Build the flowrep tool and the programs of tools/" ON)
+option(FLOWREP_BUILD_EXAMPLES   "Build the example programs of examples/"          ON)
 option(FLOWREP_BUILD_TESTS      "Build the GoogleTest suite"                      ON)
 option(FLOWREP_BUILD_DOC        "Build the Doxygen HTML reference"                OFF)
 option(FLOWREP_BUILD_BENCHMARKS "Build the Google Benchmark programs"             OFF)
@@ -21,7 +22,7 @@ if(CCACHE_PROGRAM AND NOT CMAKE_CXX_COMPILER_LAUNCHER)
 endif()
 
 list(APPEND CMAKE_MODULE_PATH "${CMAKE_CURRENT_SOURCE_DIR}/cmake")
-include(FlowRepDependencies)   # CGAL, Eigen3 (+ CGAL_Eigen3_support), Boost.Graph, Threads
+include(FlowRepDependencies)   # CGAL, Eigen3 (+ CGAL_Eigen3_support), Boost.Graph, nlohmann_json, Threads
 include(GNUInstallDirs)
 include(FlowRepWarnings)       # flowrep_set_warnings(target)
 include(FlowRepOptimization)   # flowrep_use_quick_optimization(target): -O2 for tests and examples
@@ -32,12 +33,13 @@ add_library(FlowRep::FlowRep ALIAS FlowRep)
 target_include_directories(FlowRep INTERFACE
   $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/FlowRep/include>
   $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}>)
-target_link_libraries(FlowRep INTERFACE CGAL::CGAL CGAL::Eigen3_support Boost::graph Threads::Threads)
+target_link_libraries(FlowRep INTERFACE CGAL::CGAL CGAL::Eigen3_support Boost::graph
+                      nlohmann_json::nlohmann_json Threads::Threads)
 target_compile_features(FlowRep INTERFACE cxx_std_17)
 set_target_properties(FlowRep PROPERTIES EXPORT_NAME FlowRep)
 
 # Sanitizers (doc/reliability.md): e.g. -DFLOWREP_SANITIZE=address,undefined.
-# Build-tree only: the flags reach our tests and examples, never the installed package.
+# Build-tree only: the flags reach our tests, tools and examples, never the installed package.
 if(FLOWREP_SANITIZE)
   if(NOT CMAKE_CXX_COMPILER_ID MATCHES "GNU|Clang")
     message(FATAL_ERROR "FLOWREP_SANITIZE needs GCC or Clang (have ${CMAKE_CXX_COMPILER_ID})")
@@ -59,7 +61,14 @@ include(FlowRepInstall)
 
 # ---------------------------------------------------------------- consumers
 if(FLOWREP_BUILD_TESTS)
-  enable_testing()   # before examples/: they register smoke tests of their own
+  enable_testing()   # before tools/ and examples/: they register smoke tests of their own
+endif()
+# FlowRep::shapes, the test shapes of the tests, benchmarks and tools (not installed).
+if(FLOWREP_BUILD_TESTS OR FLOWREP_BUILD_TOOLS OR FLOWREP_BUILD_BENCHMARKS)
+  add_subdirectory(shapes)
+endif()
+if(FLOWREP_BUILD_TOOLS)
+  add_subdirectory(tools)
 endif()
 if(FLOWREP_BUILD_EXAMPLES)
   add_subdirectory(examples)

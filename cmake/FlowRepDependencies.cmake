@@ -33,5 +33,7 @@ if(NOT TARGET CGAL::Eigen3_support)
   message(FATAL_ERROR "FlowRep: CGAL::Eigen3_support is missing (is libeigen3-dev installed?)")
 endif()
 _flowrep_find_dependency(Boost 1.66 COMPONENTS graph)
+# The JSON writer and reader of network.json (IO/write_network.h, IO/network_summary_json.h).
+_flowrep_find_dependency(nlohmann_json 3)
 set(THREADS_PREFER_PTHREAD_FLAG ON)
 _flowrep_find_dependency(Threads)

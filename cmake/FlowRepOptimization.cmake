@@ -8,7 +8,7 @@
 # keep the build type's flags. Set FLOWREP_QUICK_OPTIMIZATION to an empty string
 # to build everything with them.
 set(FLOWREP_QUICK_OPTIMIZATION "-O2" CACHE STRING
-    "Optimization flag of the tests and examples (not flowrep) in Release builds; empty: -O3 as the rest")
+    "Optimization flag of the tests, tools and examples (not flowrep) in Release builds; empty: -O3 as the rest")
 
 # flowrep_use_quick_optimization(<target>)
 function(flowrep_use_quick_optimization target)

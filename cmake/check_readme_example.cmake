@@ -1,7 +1,7 @@
 # SPDX-License-Identifier: GPL-3.0-or-later
-# cmake -DREADME=README.md -DEXAMPLE=examples/readme_example.cpp -P check_readme_example.cmake
+# cmake -DREADME=README.md -DEXAMPLE=examples/one_call_example.cpp -P check_readme_example.cmake
 # Fails unless README's first ```cpp block is EXAMPLE from its first #include on,
-# so that the README shows the program the ctest example_readme runs.
+# so that the README shows the program the ctest example_one_call runs.
 file(READ "${README}" readme)
 file(READ "${EXAMPLE}" example)
 string(FIND "${readme}" "```cpp\n" start)

@@ -38,7 +38,7 @@ echo "== configuring $build ($cxx, libFuzzer + ASan + UBSan, -O1 -g)"
 # Debug at -O1: CGAL assertions stay on (a failed one is a crash the fuzzer keeps).
 cmake -S "$root" -B "$build" -DCMAKE_CXX_COMPILER="$cxx" -DCMAKE_BUILD_TYPE=Debug \
       -DCMAKE_CXX_FLAGS_DEBUG="-g -O1" -DFLOWREP_SANITIZE=address,undefined \
-      -DFLOWREP_BUILD_FUZZERS=ON -DFLOWREP_BUILD_TESTS=OFF -DFLOWREP_BUILD_EXAMPLES=OFF \
+      -DFLOWREP_BUILD_FUZZERS=ON -DFLOWREP_BUILD_TESTS=OFF -DFLOWREP_BUILD_TOOLS=OFF -DFLOWREP_BUILD_EXAMPLES=OFF \
       -DFLOWREP_BUILD_DOC=OFF -DCGAL_DO_NOT_WARN_ABOUT_CMAKE_BUILD_TYPE=TRUE >/dev/null
 t0=$SECONDS
 cmake --build "$build" -j "$jobs" --target "${targets[@]}"

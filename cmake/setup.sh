@@ -1,9 +1,10 @@
 #!/usr/bin/env bash
 # SPDX-License-Identifier: GPL-3.0-or-later
 # The two set-up commands of README.md, on a fresh Debian 12 machine:
-#   bash cmake/setup.sh run       install what is missing, build (Release), run flowrep
-#                                 on every bundled mesh in data/, writing out/<mesh name>/
-#   bash cmake/setup.sh test      install what is missing, build (Release), run all tests
+#   bash cmake/setup.sh run       install what is missing, build (Release) the flowrep
+#                                 program only, run it on every bundled mesh in data/,
+#                                 writing out/<mesh name>/
+#   bash cmake/setup.sh test      install what is missing, build everything (Release), run all tests
 #                                 (ctest), then build the sanitizer tree and run the tests
 #                                 labelled `sanitize` under ASan+UBSan (doc/reliability.md),
 #                                 then a short fuzz run of the mesh readers (cmake/fuzz.sh)
@@ -51,13 +52,16 @@ install_missing_packages() {
   apt-get install -y -qq "${missing[@]}" >/dev/null
 }
 
+# build_release [TARGET...]: configure the Release tree (everything, the reference
+# included) and build the given targets, or all of them.
 build_release() {
-  echo "== configuring and building in $build (Release, $jobs jobs)"
+  echo "== configuring and building in $build (Release, $jobs jobs${1:+, target $*})"
   cmake -S "$root" -B "$build" -DCMAKE_BUILD_TYPE=Release -DFLOWREP_BUILD_DOC=ON \
         -DFLOWREP_SANITIZE= ${CMAKE_ARGS:-} >/dev/null
-  local t0=$SECONDS
-  cmake --build "$build" -j "$jobs"
-  since "Release build" $t0
+  local t0=$SECONDS targets=()
+  [ $# -gt 0 ] && targets=(--target "$@")
+  cmake --build "$build" -j "$jobs" "${targets[@]}"
+  since "Release build${1:+ of $*}" $t0
 }
 
 # ASan + UBSan, Debug at -O1 (CGAL assertions on, still fast enough); only the test
@@ -65,7 +69,8 @@ build_release() {
 sanitize_tests() {
   echo "== sanitizer tree $asan_build (address,undefined; Debug -O1, $jobs jobs)"
   cmake -S "$root" -B "$asan_build" -DCMAKE_BUILD_TYPE=Debug -DCMAKE_CXX_FLAGS_DEBUG="-g -O1" \
-        -DFLOWREP_SANITIZE=address,undefined -DFLOWREP_BUILD_EXAMPLES=OFF -DFLOWREP_BUILD_DOC=OFF \
+        -DFLOWREP_SANITIZE=address,undefined -DFLOWREP_BUILD_TOOLS=OFF -DFLOWREP_BUILD_EXAMPLES=OFF \
+        -DFLOWREP_BUILD_DOC=OFF \
         -DCGAL_DO_NOT_WARN_ABOUT_CMAKE_BUILD_TYPE=TRUE ${CMAKE_ARGS:-} >/dev/null
   local t0=$SECONDS
   cmake --build "$asan_build" -j "$jobs" --target flowrep_sanitize_tests
@@ -91,13 +96,13 @@ run_on_bundled_meshes() {
   for mesh in "$root"/data/*.obj "$root"/data/*.off "$root"/data/*.ply; do
     name="$(basename "${mesh%.*}")"
     echo "== flowrep $mesh -> $out/$name/"
-    "$build/examples/flowrep" "$mesh" -o "$out/$name" || status=1
+    "$build/tools/flowrep" "$mesh" -o "$out/$name" || status=1
   done
   return $status
 }
 
 case "$mode" in
-  run)  install_missing_packages; build_release; run_on_bundled_meshes ;;
+  run)  install_missing_packages; build_release flowrep; run_on_bundled_meshes ;;
   test) install_missing_packages; build_release
         echo "== running the test suite"
         t0=$SECONDS

@@ -1,7 +1,7 @@
 // SPDX-License-Identifier: GPL-3.0-or-later
 // The per-mesh data of FlowRep's stage 0 on a generated quad torus.
 #include <CGAL/FlowRep/Mesh_context.h>
-#include <CGAL/FlowRep/generate_shapes.h>
+#include <flowrep_shapes/generate_shapes.h>
 
 #include <iostream>
 

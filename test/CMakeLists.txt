@@ -16,7 +16,7 @@ add_custom_target(flowrep_sanitize_tests)
 function(flowrep_add_test name)
   cmake_parse_arguments(PARSE_ARGV 1 arg "SANITIZE" "" "")
   add_executable(${name} ${arg_UNPARSED_ARGUMENTS})
-  target_link_libraries(${name} PRIVATE FlowRep::FlowRep GTest::gtest GTest::gtest_main)
+  target_link_libraries(${name} PRIVATE FlowRep::FlowRep FlowRep::shapes GTest::gtest GTest::gtest_main)
   target_include_directories(${name} PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
   target_compile_definitions(${name} PRIVATE
     FLOWREP_DATA_DIR="${PROJECT_SOURCE_DIR}/data"

@@ -1,5 +1,5 @@
 # SPDX-License-Identifier: GPL-3.0-or-later
-# End-to-end test of examples/compare_networks (issue 9 part 2): its JSON holds
+# End-to-end test of tools/compare_networks: its JSON holds
 # FlowRep, VSA and the ridges-only network for every mesh, VSA got and kept
 # FlowRep's region count, the reconstruction errors are finite, and bad usage
 # exits non-zero.

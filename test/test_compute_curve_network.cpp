@@ -5,7 +5,7 @@
 // simplification ratio, and genericity (Polyhedron_3, custom vertex point map).
 #include <CGAL/FlowRep/compute_curve_network.h>
 #include <CGAL/FlowRep/descriptiveness.h>
-#include <CGAL/FlowRep/generate_shapes.h>
+#include <flowrep_shapes/generate_shapes.h>
 #include <CGAL/FlowRep/IO/network_summary_json.h>
 
 #include <CGAL/Polyhedron_3.h>

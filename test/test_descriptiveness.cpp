@@ -1,7 +1,7 @@
 // SPDX-License-Identifier: GPL-3.0-or-later
 // Cycle descriptiveness d_c, projectivity p_f and dominance d_f on shapes
 // whose answers are known analytically.
-#include "test_shapes.h"
+#include <flowrep_shapes/test_shapes.h>
 
 #include <CGAL/FlowRep/Curve_network.h>
 #include <CGAL/FlowRep/Mesh_context.h>
@@ -208,7 +208,7 @@ TEST(CycleDescriptiveness, CylinderPatchMatchesAnalyticNlerpError)
     const int nphi = int(theta / 0.25); // 0.25 degree per face column: the region-restricted
                                         // boundary normals lean 0.125° inwards
     const int nz = 8;
-    const Cylinder_patch c = make_cylinder_patch(nphi, nz, theta, 1.0, 0.5);
+    const Cylinder_patch c = make_indexed_cylinder_patch(nphi, nz, theta, 1.0, 0.5);
     const Context ctx(c.mesh);
     Network net(ctx);
     add_border_trims(net, c);
@@ -243,7 +243,7 @@ TEST(CycleDescriptiveness, CylinderPatchMatchesAnalyticNlerpError)
 TEST(CycleDescriptiveness, FallbackFiresExactlyAboveOneThird)
 {
   // 45° patch, 10 x 6 faces: 9 interior rulings with 5 interior vertices each.
-  const Cylinder_patch c = make_cylinder_patch(10, 6, 45.0);
+  const Cylinder_patch c = make_indexed_cylinder_patch(10, 6, 45.0);
   const Context ctx(c.mesh);
   Network net(ctx);
   add_border_trims(net, c);
@@ -295,7 +295,7 @@ TEST(CycleDescriptiveness, ClosedSurfaceWithoutBoundaryIsUncovered)
 
 TEST(CycleDescriptiveness, RunsMustReachTheBoundaryAtBothEnds)
 {
-  const Cylinder_patch c = make_cylinder_patch(10, 6, 45.0);
+  const Cylinder_patch c = make_indexed_cylinder_patch(10, 6, 45.0);
   const Context ctx(c.mesh);
   Network net(ctx);
   add_border_trims(net, c);
@@ -333,7 +333,7 @@ TEST(Projectivity, PlanarAndStraightCurves)
   const auto st = FR::planarity_and_geodesicity(ctx, stairs, false);
   EXPECT_NEAR(st.planarity_deg, 0.0, 1e-9);
   // A helix on a cylinder is not planar.
-  const Cylinder_patch c = make_cylinder_patch(40, 40, 360.0 - 9.0, 1.0, 2.0);
+  const Cylinder_patch c = make_indexed_cylinder_patch(40, 40, 360.0 - 9.0, 1.0, 2.0);
   const Context cctx(c.mesh);
   std::vector<V> helix;
   for(int k = 0; k <= 39; ++k)
@@ -440,7 +440,7 @@ TEST(Projectivity, EndinessPerJunctionType)
 TEST(Dominance, MiddleRulingOfThreeOnAHalfCylinder)
 {
   // Half cylinder (180°), 72 x 12 faces; rulings at 45°, 90°, 135°; one arc at mid height.
-  const Cylinder_patch c = make_cylinder_patch(72, 12, 180.0);
+  const Cylinder_patch c = make_indexed_cylinder_patch(72, 12, 180.0);
   const Context ctx(c.mesh);
   Network net(ctx);
   add_border_trims(net, c);
@@ -591,7 +591,7 @@ TEST(Dominance, OnDemandVerticesMatchWholeRegion)
   compare_all(tnet, tpr, &compared);
   EXPECT_GE(compared, 10u);
 
-  const Cylinder_patch c = make_cylinder_patch(72, 12, 180.0);
+  const Cylinder_patch c = make_indexed_cylinder_patch(72, 12, 180.0);
   const Context cctx(c.mesh);
   Network cnet(cctx);
   add_border_trims(cnet, c);
@@ -606,7 +606,7 @@ TEST(Dominance, OnDemandVerticesMatchWholeRegion)
 
 TEST(NetworkSummary, RegionErrorsAndMaximum)
 {
-  const Cylinder_patch c = make_cylinder_patch(36, 6, 90.0);
+  const Cylinder_patch c = make_indexed_cylinder_patch(36, 6, 90.0);
   const Context ctx(c.mesh);
   Network net(ctx);
   add_border_trims(net, c);

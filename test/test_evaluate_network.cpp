@@ -4,7 +4,7 @@
 
 #include <CGAL/FlowRep/evaluate_network.h>
 
-#include "test_shapes.h"
+#include <flowrep_shapes/test_shapes.h>
 
 #include <gtest/gtest.h>
 

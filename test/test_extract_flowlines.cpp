@@ -3,9 +3,9 @@
 #include <CGAL/FlowRep/extract_flowlines.h>
 #include <CGAL/FlowRep/IO/write_flowlines.h>
 #include <CGAL/FlowRep/Mesh_context.h>
-#include <CGAL/FlowRep/generate_shapes.h>
+#include <flowrep_shapes/generate_shapes.h>
 
-#include "test_shapes.h"
+#include <flowrep_shapes/test_shapes.h>
 
 #include <CGAL/Polyhedron_3.h>
 #include <CGAL/Polyhedron_items_with_id_3.h>
@@ -375,7 +375,7 @@ void check_capped_cylinder(const Mesh& mesh, const std::vector<bool>& trim,
 
 TEST(CappedCylinder, PolarCapsRulingsSpanRimToRimAndHorizontalLoopsClose)
 {
-  const Capped_cylinder c = make_capped_cylinder(32, 12, 6, 1.0, 2.0);
+  const Fan_capped_cylinder c = make_fan_capped_cylinder(32, 12, 6, 1.0, 2.0);
   const std::vector<bool> trim = sharp_edges(c.mesh, 45);
   ASSERT_EQ(std::count(trim.begin(), trim.end(), true), 64); // the two rims
   check_capped_cylinder(c.mesh, trim, c.rulings, c.side_loops);

@@ -1,7 +1,7 @@
 // SPDX-License-Identifier: GPL-3.0-or-later
 // The shape generator (generate_shapes.h): topology, counts, orientation,
 // curvature alignment, smoothness bounds (DESIGN §5) and the perturbations.
-#include <CGAL/FlowRep/generate_shapes.h>
+#include <flowrep_shapes/generate_shapes.h>
 
 #include <CGAL/boost/graph/helpers.h>
 

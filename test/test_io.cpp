@@ -8,7 +8,7 @@
 #include <CGAL/FlowRep/IO/input_summary_json.h>
 #include <CGAL/FlowRep/IO/mesh_summary.h>
 #include <CGAL/FlowRep/IO/read_mesh.h>
-#include <CGAL/FlowRep/generate_shapes.h>
+#include <flowrep_shapes/generate_shapes.h>
 
 #include <CGAL/Exact_predicates_inexact_constructions_kernel.h>
 #include <CGAL/Polyhedron_3.h>

@@ -6,7 +6,7 @@
 #include <CGAL/FlowRep/Mesh_context.h>
 #include <CGAL/FlowRep/Network_optimizer.h>
 #include <CGAL/FlowRep/descriptiveness.h>
-#include <CGAL/FlowRep/generate_shapes.h>
+#include <flowrep_shapes/generate_shapes.h>
 #include <CGAL/FlowRep/IO/network_summary_json.h>
 #include <CGAL/FlowRep/internal/worker_pool.h>
 

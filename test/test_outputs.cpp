@@ -5,14 +5,14 @@
 // IO/write_network_outputs.h): JSON round trip and schema, OBJ objects, PLY
 // region labels, SVG hidden-line removal, well-formedness and determinism.
 
-#include "test_shapes.h"
+#include <flowrep_shapes/test_shapes.h>
 
 #include <CGAL/FlowRep/Curve_network.h>
 #include <CGAL/FlowRep/IO/render_svg.h>
 #include <CGAL/FlowRep/IO/write_network.h>
 #include <CGAL/FlowRep/IO/write_network_outputs.h>
 #include <CGAL/FlowRep/Mesh_context.h>
-#include <CGAL/FlowRep/generate_shapes.h>
+#include <flowrep_shapes/generate_shapes.h>
 
 #include <gtest/gtest.h>
 #include <nlohmann/json.hpp>

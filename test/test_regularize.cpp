@@ -3,7 +3,7 @@
 // (§9.4.1): curves stay on the surface, crossings become orthogonal, parallel
 // loops become planar, topology is unchanged; re-alignment straightens face
 // angles of a jittered torus without leaving the surface.
-#include "test_shapes.h"
+#include <flowrep_shapes/test_shapes.h>
 
 #include <CGAL/FlowRep/Curve_network.h>
 #include <CGAL/FlowRep/Mesh_context.h>

@@ -1,9 +1,9 @@
 // SPDX-License-Identifier: GPL-3.0-or-later
 // Principal curvatures (jet fitting) and trim curves on shapes with known answers.
 #include <CGAL/FlowRep/compute_principal_curvatures.h>
-#include <CGAL/FlowRep/generate_shapes.h>
+#include <flowrep_shapes/generate_shapes.h>
 
-#include "test_shapes.h"
+#include <flowrep_shapes/test_shapes.h>
 
 #include <gtest/gtest.h>
 

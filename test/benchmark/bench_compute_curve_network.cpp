@@ -3,7 +3,7 @@
 // of growing size, with the per-stage times as counters.
 // Numbers: doc/benchmarks.md, section "Pipeline (compute_curve_network)".
 #include <CGAL/FlowRep/compute_curve_network.h>
-#include <CGAL/FlowRep/generate_shapes.h>
+#include <flowrep_shapes/generate_shapes.h>
 
 #include <benchmark/benchmark.h>
 

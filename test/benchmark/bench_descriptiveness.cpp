@@ -3,7 +3,7 @@
 // regions of a dense network on a 30K-face mesh, dominance of all its
 // flowlines, and the incremental region update of one removal + insertion.
 // Numbers: doc/benchmarks.md, section "Network measures".
-#include "test_shapes.h"
+#include <flowrep_shapes/test_shapes.h>
 
 #include <CGAL/FlowRep/Curve_network.h>
 #include <CGAL/FlowRep/Mesh_context.h>

@@ -1,7 +1,7 @@
 // SPDX-License-Identifier: GPL-3.0-or-later
 // Regularization (§4.5) and curvature re-alignment (§9.4.1) on jittered tori.
 // Numbers: doc/benchmarks.md, section "Regularization and re-alignment".
-#include "test_shapes.h"
+#include <flowrep_shapes/test_shapes.h>
 
 #include <CGAL/FlowRep/realign_to_curvature.h>
 #include <CGAL/FlowRep/regularize_network.h>

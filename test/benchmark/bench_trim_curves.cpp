@@ -4,7 +4,7 @@
 // quad meshes. The CPU column is the CPU time of the whole process (all threads).
 #include <CGAL/FlowRep/compute_principal_curvatures.h>
 #include <CGAL/FlowRep/detect_trim_curves.h>
-#include <CGAL/FlowRep/generate_shapes.h>
+#include <flowrep_shapes/generate_shapes.h>
 
 
 #include <benchmark/benchmark.h>

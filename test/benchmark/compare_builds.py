@@ -20,7 +20,7 @@ and the instruction count of the whole run is reported instead: exact and
 independent of the machine's load, but ~50x slower (use ~8K-face meshes).
 
   python3 test/benchmark/compare_builds.py --mesh M.obj --reps 3 --threads 2 \\
-      before=/path/to/old/flowrep after=build/examples/flowrep
+      before=/path/to/old/flowrep after=build/tools/flowrep
 
 Exit status: 0, or 1 if a run failed or the networks differ.
 """

@@ -23,8 +23,8 @@ generated blocks of doc/benchmarks.md:
 Only Python's standard library is used. Typical use (the CMake target
 `benchmark_suite` does this, with FLOWREP_BUILD_BENCHMARKS=ON):
 
-  python3 test/benchmark/run_pipeline_suite.py --flowrep build/examples/flowrep \
-      --make-shapes build/examples/make_shapes [--quick] [--shapes torus,vase]
+  python3 test/benchmark/run_pipeline_suite.py --flowrep build/tools/flowrep \
+      --make-shapes build/tools/make_shapes [--quick] [--shapes torus,vase]
 
 Exit status: 0 when every run succeeded; with --strict, 1 when a run failed or
 timed out (the tables are written in any case, failed runs marked as such);

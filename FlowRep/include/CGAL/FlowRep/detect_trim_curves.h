@@ -25,6 +25,7 @@
 #include <cmath>
 #include <cstddef>
 #include <stdexcept>
+#include <utility>
 #include <vector>
 
 namespace CGAL {
@@ -431,6 +432,58 @@ std::vector<bool> trim_edge_mask(const PolygonMesh& pm, const std::vector<Trim_c
     for(auto h : c.halfedges)
       mask[get(eim, edge(h, pm))] = true;
   return mask;
+}
+
+/*!
+  \ingroup PkgFlowRepRef
+  A chain of mesh edges found by `chain_mesh_edges()`: a path between two
+  corners, or a loop.
+*/
+template <class PolygonMesh>
+struct Mesh_edge_chain
+{
+  /// The vertices in order; a closed chain does not repeat its first vertex.
+  std::vector<typename boost::graph_traits<PolygonMesh>::vertex_descriptor> vertices;
+  /// `halfedges[i]`: from `vertices[i]` to `vertices[i + 1]` (mod n if closed).
+  std::vector<typename boost::graph_traits<PolygonMesh>::halfedge_descriptor> halfedges;
+  /// Whether the chain is a loop.
+  bool closed = false;
+};
+
+/*!
+  \ingroup PkgFlowRepRef
+  Chains the edges `e` of the mesh of `ctx` for which `is_chain_edge(e)` holds
+  into maximal paths whose interior vertices have exactly two chained edges:
+  paths between corners (vertices with another number of chained edges), and
+  loops without a corner. This is the rule by which trim edges become trim
+  curves (§7.1.1), without the spur and gap rules of `detect_trim_curves()`; it
+  turns any edge set (region boundaries, a peer method's feature lines) into
+  curves. Deterministic: corners and edges are visited in index order.
+  \tparam EdgePredicate callable as `bool(edge_descriptor)`.
+*/
+template <class PolygonMesh, class VertexPointMap, class GeomTraits, class EdgePredicate>
+std::vector<Mesh_edge_chain<PolygonMesh>>
+chain_mesh_edges(const Mesh_context<PolygonMesh, VertexPointMap, GeomTraits>& ctx, EdgePredicate is_chain_edge)
+{
+  const PolygonMesh& pm = ctx.mesh();
+  using Graph = internal::Edge_graph<PolygonMesh>;
+  const Graph g = Graph::build(pm, ctx);
+  std::vector<signed char> mask(g.number_of_edges(), internal::no_trim);
+  for(std::size_t e = 0; e < g.number_of_edges(); ++e)
+    if(is_chain_edge(edge(g.he[e], pm)))
+      mask[e] = 0;
+  std::vector<Mesh_edge_chain<PolygonMesh>> chains;
+  for(const internal::Edge_chain& c : internal::chain_trim_edges(g, mask)) {
+    Mesh_edge_chain<PolygonMesh> out;
+    out.closed = c.closed;
+    for(std::size_t i = 0; i < c.vertices.size(); ++i) {
+      out.vertices.push_back(g.vertex[c.vertices[i]]);
+      if(i < c.edges.size())
+        out.halfedges.push_back(g.halfedge_from(c.edges[i], c.vertices[i], pm));
+    }
+    chains.push_back(std::move(out));
+  }
+  return chains;
 }
 
 } // namespace FlowRep

@@ -10,7 +10,7 @@
 // Without --name, every shape is written. A clean shape is written as
 // OUTDIR/<name>.obj, a perturbed one as OUTDIR/<name>_perturbed_seed<N>.obj.
 
-#include <CGAL/FlowRep/generate_shapes.h>
+#include <flowrep_shapes/generate_shapes.h>
 
 #include <CGAL/boost/graph/IO/polygon_mesh_io.h>
 

@@ -6,7 +6,7 @@
 
 #include <CGAL/FlowRep/compute_curve_network.h>
 #include <CGAL/FlowRep/evaluate_network.h>
-#include <CGAL/FlowRep/generate_shapes.h>
+#include <flowrep_shapes/generate_shapes.h>
 
 #include <cstdio>
 #include <cstdlib>

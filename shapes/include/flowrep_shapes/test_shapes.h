@@ -1,23 +1,26 @@
 // SPDX-License-Identifier: GPL-3.0-or-later
 // Copyright (c) 2026 The FlowRep developers.
-#ifndef FLOWREP_TEST_TEST_SHAPES_H
-#define FLOWREP_TEST_TEST_SHAPES_H
+#ifndef FLOWREP_SHAPES_TEST_SHAPES_H
+#define FLOWREP_SHAPES_TEST_SHAPES_H
 
-// The test-only meshes of the tests and benchmarks, and helpers to name their
-// vertices and vertex paths. Shapes that have a public builder come from
-// generate_shapes.h (quad grid, cylinder patch, torus); what stays here has no
-// public counterpart:
-//  - flowrep_test (network tests): a lat/long unit sphere with a pole fan
-//    and a given number of parallels (the public spheroid picks its rows from
-//    the arc length and starts its sectors at -45 degrees);
+// The small meshes of the tests and benchmarks that the shape generator
+// (generate_shapes.h, same target `FlowRep::shapes`) does not build, and helpers
+// to name their vertices and vertex paths. Shapes the generator builds come from
+// there (quad grid, cylinder patch, torus); every builder name is unique across
+// the two headers:
+//  - flowrep_test (network tests): indexed wrappers of the generator's quad grid
+//    and cylinder patch (`make_grid`, `make_indexed_cylinder_patch`), a lat/long unit sphere
+//    with a pole fan and a given number of parallels (the generator's spheroid
+//    picks its rows from the arc length and starts its sectors at -45 degrees);
 //  - flowline_test (flowline extraction): a perturbed torus that records what
-//    each perturbation did, a capped cylinder with polar (fan) caps (the public
-//    one has square-patch caps), helical grids on a cylinder band and a torus;
+//    each perturbation did, a capped cylinder with polar (fan) caps
+//    (`make_fan_capped_cylinder`; the generator's has square-patch caps),
+//    helical grids on a cylinder band and a torus;
 //  - trim_test (trim curves): open bent sheets (extrusions of a polyline).
 
 #include <CGAL/FlowRep/Curve_network.h>
 #include <CGAL/FlowRep/Mesh_context.h>
-#include <CGAL/FlowRep/generate_shapes.h>
+#include <flowrep_shapes/generate_shapes.h>
 
 #include <array>
 #include <cmath>
@@ -60,7 +63,7 @@ inline Grid make_grid(int nx, int ny, double h = 1.0)
 }
 
 /*
-  A `make_cylinder_patch` open cylinder patch of radius rho: vertex (i, j) at
+  A `make_indexed_cylinder_patch` open cylinder patch of radius rho: vertex (i, j) at
   angle phi = theta i / nphi, height z = height j / nz, index i + j (nphi+1);
   outward normals.
 */
@@ -74,7 +77,7 @@ struct Cylinder_patch
 };
 
 /// `height` <= 0: square-ish faces (height = nz rho theta / nphi).
-inline Cylinder_patch make_cylinder_patch(int nphi, int nz, double theta_deg, double rho = 1.0, double height = -1)
+inline Cylinder_patch make_indexed_cylinder_patch(int nphi, int nz, double theta_deg, double rho = 1.0, double height = -1)
 {
   Cylinder_patch c;
   c.nphi = c.param.segments = nphi;
@@ -358,15 +361,15 @@ inline Perturbed_torus make_perturbed_torus(int n, int m, double jitter, double 
   rims are sharp 90° creases. `rulings[i]` is the bottom-to-top vertex
   sequence of ruling i, `side_loops[k]` the k-th interior horizontal loop.
 */
-struct Capped_cylinder
+struct Fan_capped_cylinder
 {
   Mesh mesh;
   std::vector<std::vector<std::size_t>> rulings, side_loops;
 };
 
-inline Capped_cylinder make_capped_cylinder(int around, int rows, int rings, double R, double H)
+inline Fan_capped_cylinder make_fan_capped_cylinder(int around, int rows, int rings, double R, double H)
 {
-  Capped_cylinder c;
+  Fan_capped_cylinder c;
   const double two_pi = 2 * std::acos(-1.0);
   // side vertices (i, k), k = 0..rows
   std::vector<std::vector<std::size_t>> side(std::size_t(around), std::vector<std::size_t>(std::size_t(rows + 1)));
@@ -550,4 +553,4 @@ inline Polygon_soup bent_sheet(int kinks, int flat = 10, int nx = 24, double res
 
 } // namespace trim_test
 
-#endif // FLOWREP_TEST_TEST_SHAPES_H
+#endif // FLOWREP_SHAPES_TEST_SHAPES_H

@@ -1,6 +1,6 @@
 // SPDX-License-Identifier: GPL-3.0-or-later
 // Copyright (c) 2026 The FlowRep developers.
-// Peers on the same mesh, side by side (issue 9 part 2, doc/benchmarks.md
+// Peers on the same mesh, side by side (doc/benchmarks.md
 // "Peers: VSA and ridges-only"): FlowRep's curve network, the region
 // boundaries of CGAL's Variational Shape Approximation with as many proxies as
 // FlowRep has regions, and a ridges-only network (Ridges_3 crest lines snapped
@@ -20,8 +20,7 @@
 #include <CGAL/FlowRep/compute_principal_curvatures.h>
 #include <CGAL/FlowRep/detect_trim_curves.h>
 #include <CGAL/FlowRep/evaluate_network.h>
-#include <CGAL/FlowRep/generate_shapes.h>
-#include <CGAL/FlowRep/internal/trim_edge_graph.h>
+#include <flowrep_shapes/generate_shapes.h>
 #include <CGAL/FlowRep/regularize_network.h>
 
 #include <CGAL/Exact_predicates_inexact_constructions_kernel.h>
@@ -53,7 +52,6 @@ namespace PMP = CGAL::Polygon_mesh_processing;
 using Mesh = CGAL::Surface_mesh<CGAL::Epick::Point_3>;
 using Context = FR::Mesh_context<Mesh>;
 using Network = FR::Curve_network<Mesh>;
-using Graph = FR::internal::Edge_graph<Mesh>;
 
 namespace {
 
@@ -87,38 +85,30 @@ struct Stopwatch
   }
 };
 
-// Network edges as a `source` mask of the edge graph (any value but no_trim = on the network).
-std::vector<signed char> network_edge_mask(const Graph& g, const Network& net)
-{
-  std::vector<signed char> mask(g.number_of_edges(), FR::internal::no_trim);
-  for(std::size_t e = 0; e < g.number_of_edges(); ++e)
-    if(net.is_network_edge(edge(g.he[e], net.mesh())))
-      mask[e] = 0;
-  return mask;
-}
-
 // Fills curves, segments, regions and length from the network.
-void measure(const Graph& g, const Network& net, Method_result& m)
+void measure(const Context& ctx, const Network& net, Method_result& m)
 {
-  const std::vector<signed char> mask = network_edge_mask(g, net);
+  const Mesh& pm = ctx.mesh();
+  auto on_network = [&net](Mesh::Edge_index e) { return net.is_network_edge(e); };
   m.curves = net.number_of_curves();
-  m.segments = FR::internal::chain_trim_edges(g, mask).size();
+  m.segments = FR::chain_mesh_edges(ctx, on_network).size();
   m.regions = net.number_of_regions();
   m.length = 0;
-  for(std::size_t e = 0; e < g.number_of_edges(); ++e)
-    if(mask[e] != FR::internal::no_trim)
-      m.length += std::sqrt(g.squared_distance(g.eu[e], g.ev[e]));
+  for(Mesh::Edge_index e : edges(pm))
+    if(on_network(e))
+      m.length += std::sqrt(CGAL::squared_distance(pm.point(source(halfedge(e, pm), pm)),
+                                                   pm.point(target(halfedge(e, pm), pm))));
 }
 
-// Adds one curve per chain of the masked edges (split where the mask's degree is not 2).
-void add_chains(const Graph& g, const std::vector<signed char>& mask, Network& net)
+// Adds one curve per chain of the edges `is_chain_edge` selects (split where their degree is not 2).
+template <class EdgePredicate>
+void add_chains(const Context& ctx, EdgePredicate is_chain_edge, Network& net)
 {
-  for(const FR::internal::Edge_chain& c : FR::internal::chain_trim_edges(g, mask)) {
+  for(const FR::Mesh_edge_chain<Mesh>& c : FR::chain_mesh_edges(ctx, is_chain_edge)) {
     Network::Curve curve;
     curve.kind = FR::Curve_kind::TRIM;
     curve.closed = c.closed;
-    for(std::size_t v : c.vertices)
-      curve.vertices.push_back(g.vertex[v]);
+    curve.vertices = c.vertices;
     net.add_curve(curve);
   }
 }
@@ -140,7 +130,7 @@ struct Origin_visitor : PMP::Triangulate_faces::Default_visitor<Mesh>
 // (a) VSA on a triangulated copy; each polygon takes the proxy covering most of
 // its area; the network is the set of edges between polygons of different
 // proxies, plus the border, chained at junctions.
-void run_vsa(const Context& ctx, const Graph& g, std::size_t proxies, Network& net, Method_result& m)
+void run_vsa(const Context& ctx, std::size_t proxies, Network& net, Method_result& m)
 {
   const Mesh& pm = ctx.mesh();
   const Stopwatch watch;
@@ -197,14 +187,11 @@ void run_vsa(const Context& ctx, const Graph& g, std::size_t proxies, Network& n
         label[f] = s.first;
       }
   }
-  std::vector<signed char> mask(g.number_of_edges(), FR::internal::no_trim);
-  for(std::size_t e = 0; e < g.number_of_edges(); ++e) {
-    const auto h = g.he[e];
+  add_chains(ctx, [&](Mesh::Edge_index e) {
+    const auto h = halfedge(e, pm);
     const auto f1 = face(h, pm), f2 = face(opposite(h, pm), pm);
-    if(f1 == Mesh::null_face() || f2 == Mesh::null_face() || label[ctx.index(f1)] != label[ctx.index(f2)])
-      mask[e] = 0;
-  }
-  add_chains(g, mask, net);
+    return f1 == Mesh::null_face() || f2 == Mesh::null_face() || label[ctx.index(f1)] != label[ctx.index(f2)];
+  }, net);
   watch.stop(m);
   m.proxies = proxies;
   m.ran = true;
@@ -248,7 +235,6 @@ Mesh_comparison compare(const std::string& name, const Mesh& mesh)
   out.bbox_diagonal = std::sqrt(CGAL::square(bb.xmax() - bb.xmin()) + CGAL::square(bb.ymax() - bb.ymin()) +
                                 CGAL::square(bb.zmax() - bb.zmin()));
   const Context ctx(mesh);
-  const Graph g = Graph::build(mesh, ctx);
 
   // (0) FlowRep: default options, then regularization as the flowrep tool does it.
   Method_result fr;
@@ -268,7 +254,7 @@ Mesh_comparison compare(const std::string& name, const Mesh& mesh)
       if(result.network().curve(id).closed && p.size() > 2 && p.front() != p.back())
         fr.length_regularized += std::sqrt(CGAL::squared_distance(p.back(), p.front()));
     }
-    measure(g, result.network(), fr);
+    measure(ctx, result.network(), fr);
     fr.evaluation = FR::evaluate_network(result.network());
     fr.ran = true;
   } catch(const std::exception& e) {
@@ -282,7 +268,7 @@ Mesh_comparison compare(const std::string& name, const Mesh& mesh)
     try {
       Network net(ctx);
       run(net, m);
-      measure(g, net, m);
+      measure(ctx, net, m);
       m.evaluation = FR::evaluate_network(net);
     } catch(const std::exception& e) {
       m.ran = false;
@@ -294,7 +280,7 @@ Mesh_comparison compare(const std::string& name, const Mesh& mesh)
   peer("vsa", [&](Network& net, Method_result& m) {
     if(!fr.ran)
       throw std::runtime_error("no FlowRep region count");
-    run_vsa(ctx, g, proxies, net, m);
+    run_vsa(ctx, proxies, net, m);
   });
   peer("ridges", [&](Network& net, Method_result& m) { run_ridges(ctx, FR::Trim_curve_options().ridge_strength_threshold, net, m); });
   peer("ridges_all", [&](Network& net, Method_result& m) { run_ridges(ctx, 0.0, net, m); });

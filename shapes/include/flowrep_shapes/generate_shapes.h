@@ -1,19 +1,19 @@
 // SPDX-License-Identifier: GPL-3.0-or-later
 // Copyright (c) 2026 The FlowRep developers.
-#ifndef CGAL_FLOWREP_GENERATE_SHAPES_H
-#define CGAL_FLOWREP_GENERATE_SHAPES_H
+#ifndef FLOWREP_SHAPES_GENERATE_SHAPES_H
+#define FLOWREP_SHAPES_GENERATE_SHAPES_H
 
-/// \file generate_shapes.h
-/// \ingroup PkgFlowRepRef
-/// Curvature-aligned quad meshes with known structure (DESIGN §5), used by the
-/// tests, the benchmarks and `examples/make_shapes.cpp`.
-///
-/// Every shape has an analytic description (`Generated_shape`): the closest
-/// point on the exact surface, the principal directions where they are
-/// defined, and the ground-truth feature label of every edge (the edge
-/// property `"e:flowrep_feature"`, see `Edge_feature`). `make_shape()` is the
-/// registry by name; `perturb()` turns a clean shape into the variants that
-/// mimic real quad meshers.
+// Curvature-aligned quad meshes with known structure (doc/design_decisions.md,
+// "Test shapes"), used by the tests, the benchmarks and the tools
+// (`tools/make_shapes.cpp`). Test support (CMake target `FlowRep::shapes`), not
+// part of the installed package.
+//
+// Every shape has an analytic description (`Generated_shape`): the closest
+// point on the exact surface, the principal directions where they are
+// defined, and the ground-truth feature label of every edge (the edge
+// property `"e:flowrep_feature"`, see `Edge_feature`). `make_shape()` is the
+// registry by name; `perturb()` turns a clean shape into the variants that
+// mimic real quad meshers.
 
 #include <CGAL/Exact_predicates_inexact_constructions_kernel.h>
 #include <CGAL/Surface_mesh.h>
@@ -21,7 +21,8 @@
 #include <CGAL/boost/graph/helpers.h>
 #include <CGAL/boost/graph/iterator.h>
 
-#include <CGAL/FlowRep/internal/shape_profile.h>
+#include <CGAL/FlowRep/Mesh_context.h>
+#include <flowrep_shapes/shape_profile.h>
 
 #include <algorithm>
 #include <array>
@@ -38,14 +39,11 @@ namespace CGAL {
 namespace FlowRep {
 namespace shapes {
 
-/// \ingroup PkgFlowRepRef
 /// The kernel of the generated meshes.
 using Kernel = CGAL::Exact_predicates_inexact_constructions_kernel;
-/// \ingroup PkgFlowRepRef
 /// The mesh type of the generated meshes.
 using Mesh = CGAL::Surface_mesh<Kernel::Point_3>;
 
-/// \ingroup PkgFlowRepRef
 /// Parameters of `make_torus()`.
 struct Torus_parameters
 {
@@ -125,7 +123,6 @@ Mesh open_grid(int nu, int nv, PointOf point)
 
 } // namespace internal
 
-/// \ingroup PkgFlowRepRef
 /// Parameters of `make_quad_grid()`.
 struct Quad_grid_parameters
 {
@@ -159,7 +156,6 @@ inline Mesh make_quad_grid(const Quad_grid_parameters& p = Quad_grid_parameters(
                              [&](int i, int j) { return Kernel::Point_3(i * p.spacing, j * p.spacing, 0); });
 }
 
-/// \ingroup PkgFlowRepRef
 /// Parameters of `make_cylinder_patch()`.
 struct Cylinder_patch_parameters
 {
@@ -204,10 +200,8 @@ inline Mesh make_cylinder_patch(const Cylinder_patch_parameters& p = Cylinder_pa
   });
 }
 
-/// \ingroup PkgFlowRepRef
 /// A point of the generated meshes.
 using Point_3 = Kernel::Point_3;
-/// \ingroup PkgFlowRepRef
 /// A vector of the generated meshes.
 using Vector_3 = Kernel::Vector_3;
 
@@ -227,11 +221,9 @@ enum class Edge_feature : unsigned char {
   BEVEL_SIDE = 4  ///< an edge on the first or last line of a beveled crease
 };
 
-/// \ingroup PkgFlowRepRef
 /// The edge property map of `Edge_feature` labels.
 using Edge_feature_map = Mesh::Property_map<Mesh::Edge_index, Edge_feature>;
 
-/// \ingroup PkgFlowRepRef
 /// The edge feature labels of `mesh` (property `"e:flowrep_feature"`); added
 /// with every edge `SMOOTH` if the mesh has none yet.
 inline Edge_feature_map edge_feature_map(Mesh& mesh)
@@ -278,7 +270,6 @@ struct Generated_shape
   std::function<Principal_directions(const Point_3&)> principal_directions;
 };
 
-/// \ingroup PkgFlowRepRef
 /// Parameters of `make_capped_cylinder()`.
 struct Capped_cylinder_parameters
 {
@@ -287,7 +278,6 @@ struct Capped_cylinder_parameters
   double height = 2.0;  ///< H; the side has round(H / (2πR / sectors)) rows of quads
 };
 
-/// \ingroup PkgFlowRepRef
 /// Parameters of `make_beveled_cylinder()`.
 struct Beveled_cylinder_parameters
 {
@@ -296,7 +286,6 @@ struct Beveled_cylinder_parameters
   double height = 2.0;  ///< H (total, bevels included)
 };
 
-/// \ingroup PkgFlowRepRef
 /// Parameters of `make_vase()` (all lengths in model units, angle in degrees).
 struct Vase_parameters
 {
@@ -310,7 +299,6 @@ struct Vase_parameters
   double height = 2.2;               ///< z of the open top boundary
 };
 
-/// \ingroup PkgFlowRepRef
 /// Parameters of `make_spheroid()`: x² / a² + y² / a² + z² / c² = 1.
 struct Spheroid_parameters
 {
@@ -319,7 +307,6 @@ struct Spheroid_parameters
   double polar_radius = 0.75;      ///< c
 };
 
-/// \ingroup PkgFlowRepRef
 /// Parameters of `make_rounded_box()`: the Minkowski sum of an axis-aligned
 /// box and a ball of radius `radius`, centred at the origin.
 struct Rounded_box_parameters
@@ -331,7 +318,6 @@ struct Rounded_box_parameters
   double radius = 0.5;      ///< fillet / corner radius; less than every half extent
 };
 
-/// \ingroup PkgFlowRepRef
 /// Parameters of `make_cylinder_band()`.
 struct Cylinder_band_parameters
 {
@@ -340,7 +326,6 @@ struct Cylinder_band_parameters
   double height = 1.5;  ///< H, from z = -H/2 to H/2
 };
 
-/// \ingroup PkgFlowRepRef
 /// Parameters of `make_hyperboloid_band()`: x² / a² + y² / a² − z² / c² = 1,
 /// −h ≤ z ≤ h.
 struct Hyperboloid_band_parameters
@@ -353,15 +338,13 @@ struct Hyperboloid_band_parameters
 
 namespace internal {
 
-inline double mean_edge_length(const Mesh& mesh)
+// The mean edge length h, as the pipeline measures it. Mesh_context indexes the
+// elements densely: a mesh with removed elements is garbage-collected first.
+inline double mean_edge_length(Mesh& mesh)
 {
-  double sum = 0;
-  std::size_t n = 0;
-  for(auto e : mesh.edges()) {
-    sum += std::sqrt(CGAL::squared_distance(mesh.point(mesh.vertex(e, 0)), mesh.point(mesh.vertex(e, 1))));
-    ++n;
-  }
-  return n ? sum / double(n) : 0.0;
+  if(mesh.has_garbage())
+    mesh.collect_garbage();
+  return Mesh_context<Mesh>(mesh).mean_edge_length();
 }
 
 inline Edge_feature to_feature(Ring_kind k)
@@ -1254,7 +1237,6 @@ inline void perturb(Generated_shape& shape, const Perturbation& perturbation)
                                 std::to_string(perturbation.singular_pairs) + " singular pairs in " + shape.name);
 }
 
-/// \ingroup PkgFlowRepRef
 /// The names known to `make_shape()`, in a fixed order.
 inline std::vector<std::string> shape_names()
 {
@@ -1331,4 +1313,4 @@ inline Generated_shape make_shape(const std::string& name, double resolution_sca
 } // namespace FlowRep
 } // namespace CGAL
 
-#endif // CGAL_FLOWREP_GENERATE_SHAPES_H
+#endif // FLOWREP_SHAPES_GENERATE_SHAPES_H

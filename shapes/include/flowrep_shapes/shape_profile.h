@@ -1,13 +1,12 @@
 // SPDX-License-Identifier: GPL-3.0-or-later
 // Copyright (c) 2026 The FlowRep developers.
-#ifndef CGAL_FLOWREP_INTERNAL_SHAPE_PROFILE_H
-#define CGAL_FLOWREP_INTERNAL_SHAPE_PROFILE_H
+#ifndef FLOWREP_SHAPES_SHAPE_PROFILE_H
+#define FLOWREP_SHAPES_SHAPE_PROFILE_H
 
-/// \file shape_profile.h
-/// Profile curves of surfaces of revolution about the z axis, used by the
-/// shape generator (`generate_shapes.h`): a chain of line segments, circular
-/// arcs and general parametric curves in the (r, z) half plane. Pure 2D
-/// geometry; the mesh is built in `generate_shapes.h`.
+// Profile curves of surfaces of revolution about the z axis, used by the
+// shape generator (`generate_shapes.h`): a chain of line segments, circular
+// arcs and general parametric curves in the (r, z) half plane. Pure 2D
+// geometry; the mesh is built in `generate_shapes.h`.
 
 #include <algorithm>
 #include <array>
@@ -346,4 +345,4 @@ public:
 } // namespace FlowRep
 } // namespace CGAL
 
-#endif // CGAL_FLOWREP_INTERNAL_SHAPE_PROFILE_H
+#endif // FLOWREP_SHAPES_SHAPE_PROFILE_H
