@@ -2,7 +2,7 @@
 // The shape generator (generate_shapes.h): topology, counts, orientation,
 // curvature alignment, smoothness bounds (doc/design_decisions.md, "Test
 // shapes") and the perturbations.
-#include <CGAL/FlowRep/generate_shapes.h>
+#include <flowrep_shapes/generate_shapes.h>
 
 #include <CGAL/boost/graph/helpers.h>
 
