@@ -10,6 +10,9 @@
 /// incrementally under insertion, removal and shortening of curves.
 
 #include <CGAL/FlowRep/Mesh_context.h>
+#include <CGAL/FlowRep/internal/junction_classification.h>
+#include <CGAL/FlowRep/internal/network_region_labels.h>
+#include <CGAL/FlowRep/internal/network_undo_log.h>
 
 #include <CGAL/boost/graph/helpers.h>
 #include <CGAL/boost/graph/iterator.h>
@@ -207,12 +210,8 @@ public:
         m_edge_curves(ctx.number_of_edges()),
         m_vertex_valence(ctx.number_of_vertices(), 0),
         m_vertex_visits(ctx.number_of_vertices()),
-        m_face_region(ctx.number_of_faces(), null_region),
-        m_face_mark(ctx.number_of_faces(), 0),
-        m_faces_by_index(ctx.number_of_faces())
+        m_labels(ctx)
   {
-    for(face_descriptor f : faces(m_mesh))
-      m_faces_by_index[ctx.index(f)] = f;
     recompute_regions();
   }
 
@@ -238,14 +237,14 @@ public:
   std::size_t add_curve(const Curve& c)
   {
     std::vector<edge_descriptor> edges = path_edges(c.vertices, c.closed);
-    begin_operation();
+    m_labels.begin_operation();
     const std::size_t id = m_curves.size();
     m_curves.push_back(Record{true, c, {}});
-    record(Undo_record{Undo_record::CURVE_ADDED, id});
+    m_undo.record(Undo_record{Undo_record::CURVE_ADDED, id});
     std::vector<edge_descriptor> added;
     attach(id, std::move(edges), added);
     apply_added_edges(added);
-    finish_operation();
+    m_labels.finish_operation();
     return id;
   }
 
@@ -256,15 +255,15 @@ public:
   void remove_curve(std::size_t id)
   {
     check_id(id);
-    begin_operation();
-    if(m_recording)
-      record(Undo_record{Undo_record::CURVE_REMOVED, id, 0, m_curves[id].curve, m_curves[id].edges});
+    m_labels.begin_operation();
+    if(m_undo.is_recording())
+      m_undo.record(Undo_record{Undo_record::CURVE_REMOVED, id, 0, m_curves[id].curve, m_curves[id].edges});
     std::vector<edge_descriptor> freed;
     detach(id, freed);
     m_curves[id].alive = false;
     m_curves[id].curve.vertices.clear();
     apply_removed_edges(freed);
-    finish_operation();
+    m_labels.finish_operation();
   }
 
   /*!
@@ -284,14 +283,14 @@ public:
   {
     check_id(id);
     std::vector<edge_descriptor> edges = path_edges(path, closed);
-    begin_operation();
-    if(m_recording)
-      record(Undo_record{Undo_record::CURVE_PATH, id, 0, m_curves[id].curve, m_curves[id].edges});
+    m_labels.begin_operation();
+    if(m_undo.is_recording())
+      m_undo.record(Undo_record{Undo_record::CURVE_PATH, id, 0, m_curves[id].curve, m_curves[id].edges});
     std::vector<edge_descriptor> freed, added;
     relink(id, std::move(path), closed, std::move(edges), freed, added);
-    merge_across(freed); // merge first, then split what the new edges cut
-    split_at(added);
-    finish_operation();
+    m_labels.merge_across(freed, m_undo); // merge first, then split what the new edges cut
+    m_labels.split_at(added, m_edge_curves, m_undo);
+    m_labels.finish_operation();
   }
 
   /// `true` if `id` is a live curve.
@@ -340,38 +339,36 @@ public:
   /// @{
 
   /// Number of regions.
-  std::size_t number_of_regions() const { return m_alive_regions.size(); }
+  std::size_t number_of_regions() const { return m_labels.number_of_regions(); }
 
   /// Ids of the regions, increasing.
-  std::vector<std::size_t> region_ids() const { return std::vector<std::size_t>(m_alive_regions.begin(), m_alive_regions.end()); }
+  std::vector<std::size_t> region_ids() const { return m_labels.region_ids(); }
 
   /// `true` if `r` is the id of a current region.
-  bool has_region(std::size_t r) const { return r < m_regions.size() && m_regions[r].alive; }
+  bool has_region(std::size_t r) const { return m_labels.has_region(r); }
 
   /// The region of face `f`.
-  std::size_t region_of(face_descriptor f) const
-  {
-    return f == GT::null_face() ? null_region : m_face_region[m_ctx.index(f)];
-  }
+  std::size_t region_of(face_descriptor f) const { return m_labels.region_of(f); }
 
   /// The faces of region `r` (no particular order).
-  const std::vector<face_descriptor>& faces_of_region(std::size_t r) const { return m_regions[r].faces; }
+  const std::vector<face_descriptor>& faces_of_region(std::size_t r) const { return m_labels.faces_of_region(r); }
 
   /*!
     Value of the operation counter when region `r`'s face set or boundary
     last changed (or when it was created). A cache of per-region measures keyed
     by `(r, region_stamp(r))` is always valid.
   */
-  std::size_t region_stamp(std::size_t r) const { return m_regions[r].stamp; }
+  std::size_t region_stamp(std::size_t r) const { return m_labels.region_stamp(r); }
 
   /// Number of mutating operations so far (`add_curve`, `remove_curve`, `set_curve_vertices`, `recompute_regions`).
-  std::size_t operation_count() const { return m_operation; }
+  std::size_t operation_count() const { return m_labels.operation_count(); }
 
   /// Regions created or modified by the last operation (increasing ids): their d_c must be recomputed.
-  const std::vector<std::size_t>& changed_regions() const { return m_changed; }
+  const std::vector<std::size_t>& changed_regions() const { return m_labels.changed_regions(); }
 
   /// Region ids that ceased to exist in the last operation (increasing).
-  const std::vector<std::size_t>& removed_regions() const { return m_removed; }
+  const std::vector<std::size_t>& removed_regions() const { return m_labels.removed_regions(); }
+
 
   /*!
     `true` if halfedge `h` bounds region `region_of(face(h))`: its face is in a
@@ -404,7 +401,7 @@ public:
   std::vector<std::vector<halfedge_descriptor>> boundary_loops(std::size_t r) const
   {
     std::vector<halfedge_descriptor> hs;
-    for(face_descriptor f : m_regions[r].faces)
+    for(face_descriptor f : faces_of_region(r))
       for(halfedge_descriptor h : CGAL::halfedges_around_face(halfedge(f, m_mesh), m_mesh))
         if(is_boundary_halfedge(h))
           hs.push_back(h);
@@ -418,7 +415,7 @@ public:
       return std::size_t(it - hs.begin());
     };
     std::vector<std::vector<halfedge_descriptor>> loops;
-    for(face_descriptor f : m_regions[r].faces)
+    for(face_descriptor f : faces_of_region(r))
       for(halfedge_descriptor h0 : CGAL::halfedges_around_face(halfedge(f, m_mesh), m_mesh)) {
         if(!is_boundary_halfedge(h0) || used[slot(h0)])
           continue;
@@ -447,25 +444,7 @@ public:
   void recompute_regions()
   {
     end_undo();
-    begin_operation();
-    for(std::size_t r : m_alive_regions) {
-      m_regions[r].alive = false;
-      m_regions[r].faces.clear();
-      m_removed.push_back(r);
-    }
-    m_alive_regions.clear();
-    std::fill(m_face_region.begin(), m_face_region.end(), null_region);
-    for(face_descriptor f : faces(m_mesh)) {
-      if(m_face_region[m_ctx.index(f)] != null_region)
-        continue;
-      const std::size_t r = new_region();
-      flood(f, [&](face_descriptor g) { return m_face_region[m_ctx.index(g)] == null_region; },
-            [&](face_descriptor g) {
-              m_face_region[m_ctx.index(g)] = r;
-              m_regions[r].faces.push_back(g);
-            });
-    }
-    finish_operation();
+    m_labels.recompute_regions(m_edge_curves, m_undo);
   }
 
   /*!
@@ -473,43 +452,10 @@ public:
     face index, the smallest face index of its region. Compare with
     `canonical_region_labels()` to check the incremental maintenance.
   */
-  std::vector<std::size_t> region_labels_from_scratch() const
-  {
-    const std::size_t nf = m_ctx.number_of_faces();
-    std::vector<std::size_t> label(nf, null_region);
-    std::vector<face_descriptor> stack;
-    for(std::size_t i = 0; i < nf; ++i) {
-      if(label[i] != null_region)
-        continue;
-      label[i] = i;
-      stack.assign(1, m_faces_by_index[i]);
-      while(!stack.empty()) {
-        const face_descriptor g = stack.back();
-        stack.pop_back();
-        for_each_face_across(g, [&](face_descriptor o) {
-          if(label[m_ctx.index(o)] == null_region) {
-            label[m_ctx.index(o)] = i;
-            stack.push_back(o);
-          }
-        });
-      }
-    }
-    return label;
-  }
+  std::vector<std::size_t> region_labels_from_scratch() const { return m_labels.region_labels_from_scratch(m_edge_curves); }
 
   /// The current (incremental) regions in the canonical form of `region_labels_from_scratch()`.
-  std::vector<std::size_t> canonical_region_labels() const
-  {
-    std::vector<std::size_t> label(m_ctx.number_of_faces(), null_region);
-    for(std::size_t r : m_alive_regions) {
-      std::size_t m = null_region;
-      for(face_descriptor f : m_regions[r].faces)
-        m = (std::min)(m, m_ctx.index(f));
-      for(face_descriptor f : m_regions[r].faces)
-        label[m_ctx.index(f)] = m;
-    }
-    return label;
-  }
+  std::vector<std::size_t> canonical_region_labels() const { return m_labels.canonical_region_labels(); }
   /// @}
 
   /// \name Undo
@@ -520,14 +466,10 @@ public:
     is open yet) and returns the current position in the record. Nested
     tentative edits take one position each.
   */
-  std::size_t begin_undo()
-  {
-    m_recording = true;
-    return m_undo.size();
-  }
+  std::size_t begin_undo() { return m_undo.begin(); }
 
   /// `true` between `begin_undo()` and `end_undo()`.
-  bool is_recording_undo() const { return m_recording; }
+  bool is_recording_undo() const { return m_undo.is_recording(); }
 
   /*!
     Reverts the operations recorded since `position` (a value returned by
@@ -542,20 +484,16 @@ public:
   {
     if(position > m_undo.size())
       throw std::out_of_range("Curve_network::undo_to: position beyond the undo record");
-    begin_operation();
+    m_labels.begin_operation();
     while(m_undo.size() > position) {
       revert(m_undo.back());
       m_undo.pop_back();
     }
-    finish_operation();
+    m_labels.finish_operation();
   }
 
   /// Stops recording and forgets the record: the operations become permanent.
-  void end_undo()
-  {
-    m_recording = false;
-    m_undo.clear();
-  }
+  void end_undo() { m_undo.end(); }
   /// @}
 
   /// \name Junctions
@@ -599,111 +537,7 @@ public:
   */
   Junction junction_at(vertex_descriptor v) const
   {
-    Junction j;
-    j.vertex = v;
-    j.valence = network_valence(v);
-    j.type = Junction_type::OTHER;
-    if(!is_junction(v))
-      return j;
-    if(j.valence == 1) {
-      j.type = Junction_type::DANGLING;
-      return j;
-    }
-    if(j.valence == 2) {
-      j.type = Junction_type::VALENCE2;
-      return j;
-    }
-    if(j.valence != 3 && j.valence != 4)
-      return j;
-
-    // Incidences: (neighbour vertex, curve, through-pair id or -1 for an end).
-    struct Inc
-    {
-      vertex_descriptor nb;
-      std::size_t curve;
-      int line;
-    };
-    std::vector<Inc> incs;
-    int lines = 0;
-    for(const Visit& vi : visits(v)) {
-      const Curve& c = m_curves[vi.curve].curve;
-      const std::size_t n = c.vertices.size();
-      const bool end_first = !c.closed && vi.position == 0;
-      const bool end_last = !c.closed && vi.position + 1 == n;
-      if(!end_first && !end_last) {
-        const std::size_t prev = vi.position == 0 ? n - 1 : vi.position - 1;
-        const std::size_t nxt = vi.position + 1 == n ? 0 : vi.position + 1;
-        incs.push_back(Inc{c.vertices[prev], vi.curve, lines});
-        incs.push_back(Inc{c.vertices[nxt], vi.curve, lines});
-        ++lines;
-      } else {
-        if(n < 2)
-          continue;
-        if(end_first)
-          incs.push_back(Inc{c.vertices[1], vi.curve, -1});
-        if(end_last)
-          incs.push_back(Inc{c.vertices[n - 2], vi.curve, -1});
-      }
-    }
-    if(incs.size() != j.valence)
-      return j; // shared edges: OTHER
-    {
-      std::vector<vertex_descriptor> nbs;
-      for(const Inc& i : incs)
-        nbs.push_back(i.nb);
-      std::sort(nbs.begin(), nbs.end());
-      if(std::adjacent_find(nbs.begin(), nbs.end()) != nbs.end())
-        return j; // two incidences on the same edge: OTHER
-    }
-    if(j.valence == 3) {
-      if(lines != 1)
-        return j;
-      const Inc* end = nullptr;
-      const Inc* thru = nullptr;
-      for(const Inc& i : incs)
-        (i.line < 0 ? end : thru) = &i;
-      if(end == nullptr || thru == nullptr || kind(end->curve) != Curve_kind::FLOWLINE)
-        return j;
-      j.type = kind(thru->curve) == Curve_kind::TRIM ? Junction_type::T_FLOWLINE_TRIM
-                                                      : Junction_type::T_FLOWLINE_FLOWLINE;
-      return j;
-    }
-    // valence 4: cyclic positions of the four network neighbours.
-    std::vector<vertex_descriptor> ring;
-    for(halfedge_descriptor h : CGAL::halfedges_around_target(v, m_mesh))
-      ring.push_back(source(h, m_mesh));
-    auto pos = [&](vertex_descriptor u) {
-      std::size_t p = 0;
-      for(vertex_descriptor w : ring) {
-        if(w == u)
-          return p;
-        bool net = false;
-        for(const Inc& i : incs)
-          net = net || i.nb == w;
-        if(net)
-          ++p;
-      }
-      return p;
-    };
-    int slot[4] = {-1, -1, -1, -1};
-    for(std::size_t k = 0; k < incs.size(); ++k)
-      slot[pos(incs[k].nb) % 4] = int(k);
-    // Lines connect opposite slots (0,2) and (1,3).
-    Curve_kind line_kind[2];
-    for(int a = 0; a < 2; ++a) {
-      const Inc& p = incs[std::size_t(slot[a])];
-      const Inc& q = incs[std::size_t(slot[a + 2])];
-      const bool through_line = p.line >= 0 && p.line == q.line;
-      const bool end_line = p.line < 0 && q.line < 0 && kind(p.curve) == kind(q.curve);
-      if(!through_line && !end_line)
-        return j;
-      line_kind[a] = kind(p.curve);
-    }
-    if(line_kind[0] == Curve_kind::FLOWLINE && line_kind[1] == Curve_kind::FLOWLINE)
-      j.type = Junction_type::X_CROSSING;
-    else if(line_kind[0] != line_kind[1])
-      j.type = Junction_type::X_FLOWLINE_TRIM;
-    return j;
+    return internal::classify_junction(*this, v);
   }
 
   /// All junctions, in the order of the mesh's vertex range.
@@ -734,39 +568,8 @@ private:
     Curve curve;
     std::vector<edge_descriptor> edges;
   };
-  struct Region_record
-  {
-    bool alive = false;
-    std::vector<face_descriptor> faces;
-    std::size_t stamp = 0;
-  };
-  /// One step of an operation, as `undo_to()` reverts it.
-  struct Undo_record
-  {
-    enum Kind
-    {
-      CURVE_ADDED,    // id
-      CURVE_REMOVED,  // id, curve and edges before
-      CURVE_PATH,     // id, curve and edges before
-      REGION_STAMP,   // id, old stamp in `value`
-      REGION_CREATED, // id
-      REGION_SPLIT,   // id, its faces before in `faces`, the regions split off in `ids`
-      REGION_MERGED   // id (the survivor), merged region in `value`, faces before in `size`
-    } kind;
-    std::size_t id = 0;
-    std::size_t value = 0;
-    Curve curve = Curve();
-    std::vector<edge_descriptor> edges = {};
-    std::vector<face_descriptor> faces = {};
-    std::vector<std::size_t> ids = {};
-    std::size_t size = 0;
-  };
-
-  void record(Undo_record r)
-  {
-    if(m_recording)
-      m_undo.push_back(std::move(r));
-  }
+  using Labels = internal::Network_region_labels<PolygonMesh, Context, Curve>;
+  using Undo_record = typename Labels::Undo_record;
 
   void revert(Undo_record& u)
   {
@@ -794,41 +597,12 @@ private:
       relink(u.id, std::move(u.curve.vertices), u.curve.closed, std::move(u.edges), freed, added);
       break;
     }
-    case Undo_record::REGION_STAMP:
-      m_regions[u.id].stamp = u.value;
-      m_changed_set.insert(u.id);
+    default: // a region step
+      m_labels.revert(u);
       break;
-    case Undo_record::REGION_CREATED:
-      m_regions[u.id].alive = false;
-      m_regions[u.id].faces.clear();
-      m_regions[u.id].faces.shrink_to_fit();
-      m_alive_regions.erase(u.id);
-      m_changed_set.erase(u.id);
-      m_removed.push_back(u.id);
-      break;
-    case Undo_record::REGION_SPLIT:
-      for(std::size_t nr : u.ids)
-        for(face_descriptor f : m_regions[nr].faces)
-          m_face_region[m_ctx.index(f)] = u.id;
-      m_regions[u.id].faces = std::move(u.faces);
-      m_changed_set.insert(u.id);
-      break;
-    case Undo_record::REGION_MERGED: {
-      std::vector<face_descriptor>& big = m_regions[u.id].faces;
-      Region_record& small = m_regions[u.value];
-      small.faces.assign(big.begin() + std::ptrdiff_t(u.size), big.end());
-      big.resize(u.size);
-      for(face_descriptor f : small.faces)
-        m_face_region[m_ctx.index(f)] = u.value;
-      small.alive = true;
-      m_alive_regions.insert(u.value);
-      m_changed_set.insert(u.value);
-      m_changed_set.insert(u.id);
-      m_removed.erase(std::remove(m_removed.begin(), m_removed.end(), u.value), m_removed.end());
-      break;
-    }
     }
   }
+
 
   Curve_kind kind(std::size_t id) const { return m_curves[id].curve.kind; }
 
@@ -944,262 +718,14 @@ private:
   {
     for(edge_descriptor e : added)
       update_valence(e, +1);
-    split_at(added);
+    m_labels.split_at(added, m_edge_curves, m_undo);
   }
 
   void apply_removed_edges(const std::vector<edge_descriptor>& freed)
   {
     for(edge_descriptor e : freed)
       update_valence(e, -1);
-    merge_across(freed);
-  }
-
-  void begin_operation()
-  {
-    ++m_operation;
-    m_changed.clear();
-    m_removed.clear();
-  }
-
-  void finish_operation()
-  {
-    std::vector<std::size_t> ch;
-    for(std::size_t r : m_changed_set)
-      if(m_regions[r].alive)
-        ch.push_back(r);
-    m_changed = std::move(ch);
-    m_changed_set.clear();
-    std::sort(m_removed.begin(), m_removed.end());
-    m_removed.erase(std::unique(m_removed.begin(), m_removed.end()), m_removed.end());
-  }
-
-  void mark_changed(std::size_t r)
-  {
-    if(r == null_region)
-      return;
-    if(m_recording && m_regions[r].stamp != m_operation)
-      record(Undo_record{Undo_record::REGION_STAMP, r, m_regions[r].stamp});
-    m_regions[r].stamp = m_operation;
-    m_changed_set.insert(r);
-  }
-
-  std::size_t new_region()
-  {
-    const std::size_t r = m_regions.size();
-    m_regions.push_back(Region_record{true, {}, m_operation});
-    record(Undo_record{Undo_record::REGION_CREATED, r});
-    m_alive_regions.insert(r);
-    m_changed_set.insert(r);
-    return r;
-  }
-
-  /// Calls `fn(o)` for each face `o` beside face `g` across an edge that is
-  /// neither a network edge nor on the mesh border.
-  template <class Fn>
-  void for_each_face_across(face_descriptor g, Fn fn) const
-  {
-    for(halfedge_descriptor h : CGAL::halfedges_around_face(halfedge(g, m_mesh), m_mesh)) {
-      if(is_network_edge(edge(h, m_mesh)))
-        continue;
-      const face_descriptor o = face(opposite(h, m_mesh), m_mesh);
-      if(o != GT::null_face())
-        fn(o);
-    }
-  }
-
-  /// Depth-first flood fill from `seed` across non-network edges, visiting faces accepted by `accept`.
-  template <class Accept, class Visit_face>
-  void flood(face_descriptor seed, Accept accept, Visit_face visit)
-  {
-    std::vector<face_descriptor> stack(1, seed);
-    visit(seed);
-    while(!stack.empty()) {
-      const face_descriptor g = stack.back();
-      stack.pop_back();
-      for_each_face_across(g, [&](face_descriptor o) {
-        if(accept(o)) {
-          visit(o);
-          stack.push_back(o);
-        }
-      });
-    }
-  }
-
-  /// Removal: union by size of the regions on both sides of each freed edge (§4.1).
-  void merge_across(const std::vector<edge_descriptor>& freed)
-  {
-    for(edge_descriptor e : freed) {
-      const halfedge_descriptor h = halfedge(e, m_mesh);
-      const std::size_t a = region_of(face(h, m_mesh));
-      const std::size_t b = region_of(face(opposite(h, m_mesh), m_mesh));
-      if(a == null_region || b == null_region || a == b) {
-        mark_changed(a);
-        mark_changed(b);
-        continue;
-      }
-      std::size_t big = a, small = b;
-      if(m_regions[a].faces.size() < m_regions[b].faces.size() ||
-         (m_regions[a].faces.size() == m_regions[b].faces.size() && b < a))
-        std::swap(big, small);
-      if(m_recording) {
-        Undo_record u{Undo_record::REGION_MERGED, big, small};
-        u.size = m_regions[big].faces.size();
-        m_undo.push_back(std::move(u));
-      }
-      for(face_descriptor f : m_regions[small].faces) {
-        m_face_region[m_ctx.index(f)] = big;
-        m_regions[big].faces.push_back(f);
-      }
-      m_regions[small].faces.clear();
-      m_regions[small].faces.shrink_to_fit();
-      m_regions[small].alive = false;
-      m_alive_regions.erase(small);
-      m_changed_set.erase(small);
-      m_removed.push_back(small);
-      mark_changed(big);
-    }
-  }
-
-  /// Insertion: each region holding a new network edge is split into its
-  /// components (`split_region()`), seeded by the faces beside its new edges.
-  void split_at(const std::vector<edge_descriptor>& added)
-  {
-    std::map<std::size_t, std::vector<face_descriptor>> seeds; // region -> faces beside new edges
-    for(edge_descriptor e : added) {
-      const halfedge_descriptor h = halfedge(e, m_mesh);
-      for(halfedge_descriptor g : {h, opposite(h, m_mesh)}) {
-        const face_descriptor f = face(g, m_mesh);
-        const std::size_t r = region_of(f);
-        if(r != null_region)
-          seeds[r].push_back(f);
-      }
-    }
-    for(auto& rs : seeds) {
-      mark_changed(rs.first);
-      split_region(rs.first, rs.second);
-    }
-  }
-
-  /*
-    Splits region `r` (connected before the new edges; each of its components
-    now holds a face of `seeds`) into its components: a breadth-first flood from
-    every seed at once, the floods united where they meet, until at most one is
-    still growing. A flood that ran out is a whole component; the faces no
-    finished flood reached form the last one. The floods advance a layer at a
-    time, so the work is bounded by about twice the smaller sides, not by the
-    region (a flowline beside another cuts a strip off a large region). The
-    components, ordered by their first face in the region's face list, keep that
-    list's order; the largest keeps the id `r` (the first of equal ones).
-  */
-  void split_region(std::size_t r, const std::vector<face_descriptor>& seeds)
-  {
-    // Flood k marks its faces `base + k`: every older mark is below `base`.
-    const std::size_t base = m_mark + 1;
-    std::vector<std::size_t>& parent = m_flood_parent;   // union-find over the floods
-    std::vector<std::size_t>& pending = m_flood_pending; // queued faces, per root
-    std::vector<std::size_t>& reached = m_flood_reached; // marked faces, per root
-    std::vector<std::pair<face_descriptor, std::size_t>>& queue = m_flood_queue; // (face, flood)
-    parent.clear();
-    pending.clear();
-    reached.clear();
-    queue.clear();
-    for(face_descriptor s : seeds) {
-      std::size_t& mk = m_face_mark[m_ctx.index(s)];
-      if(mk >= base)
-        continue;
-      mk = base + parent.size();
-      queue.emplace_back(s, parent.size());
-      parent.push_back(parent.size());
-      pending.push_back(1);
-      reached.push_back(1);
-    }
-    m_mark = base + parent.size();
-    auto find = [&](std::size_t k) {
-      while(parent[k] != k)
-        k = parent[k] = parent[parent[k]];
-      return k;
-    };
-    std::size_t growing = parent.size(); // roots with queued faces
-    for(std::size_t head = 0; head < queue.size() && growing > 1; ++head) {
-      const std::size_t a = find(queue[head].second);
-      for_each_face_across(queue[head].first, [&](face_descriptor o) { // (queue grows inside: no reference into it)
-        if(m_face_region[m_ctx.index(o)] != r)
-          return;
-        std::size_t& mk = m_face_mark[m_ctx.index(o)];
-        if(mk < base) {
-          mk = base + a;
-          queue.emplace_back(o, a);
-          ++pending[a];
-          ++reached[a];
-        } else if(mk != base + a) {
-          const std::size_t b = find(mk - base);
-          if(b != a) { // two floods of one component meet (b is still growing)
-            parent[b] = a;
-            pending[a] += pending[b];
-            reached[a] += reached[b];
-            --growing;
-          }
-        }
-      });
-      if(--pending[a] == 0)
-        --growing; // flood a ran out: a whole component
-    }
-    // The roots: finished ones, and at most one still growing (the rest of the faces).
-    const std::size_t none = std::size_t(-1);
-    std::size_t rest = none, components = 0;
-    for(std::size_t k = 0; k < parent.size(); ++k)
-      if(parent[k] == k) {
-        ++components;
-        if(pending[k] > 0)
-          rest = k;
-      }
-    if(components <= 1)
-      return; // still one region
-    std::size_t rest_size = m_regions[r].faces.size();
-    for(std::size_t k = 0; k < parent.size(); ++k)
-      if(parent[k] == k && k != rest)
-        rest_size -= reached[k];
-    if(rest != none)
-      reached[rest] = rest_size; // with the faces no flood reached
-    // The components in the order of their first face in the list.
-    std::vector<std::size_t> comp_of_root(parent.size(), none);
-    for(std::size_t k = 0; k < parent.size(); ++k)
-      parent[k] = find(k);
-    std::vector<std::vector<face_descriptor>> comps;
-    for(face_descriptor f : m_regions[r].faces) {
-      const std::size_t mk = m_face_mark[m_ctx.index(f)];
-      const std::size_t root = mk >= base ? parent[mk - base] : rest;
-      CGAL_assertion(root != none); // all floods finished: every face was reached
-      std::size_t& c = comp_of_root[root];
-      if(c == none) {
-        c = comps.size();
-        comps.emplace_back();
-        comps.back().reserve(reached[root]);
-      }
-      comps[c].push_back(f);
-    }
-    CGAL_assertion(comps.size() == components);
-    std::size_t keep = 0;
-    for(std::size_t i = 1; i < comps.size(); ++i)
-      if(comps[i].size() > comps[keep].size())
-        keep = i;
-    std::vector<std::size_t> split_off;
-    for(std::size_t i = 0; i < comps.size(); ++i) {
-      if(i == keep)
-        continue;
-      const std::size_t nr = new_region();
-      split_off.push_back(nr);
-      for(face_descriptor f : comps[i])
-        m_face_region[m_ctx.index(f)] = nr;
-      m_regions[nr].faces = std::move(comps[i]);
-    }
-    if(m_recording) {
-      Undo_record u{Undo_record::REGION_SPLIT, r};
-      u.faces = std::move(m_regions[r].faces);
-      u.ids = std::move(split_off);
-      m_undo.push_back(std::move(u));
-    }
-    m_regions[r].faces = std::move(comps[keep]);
+    m_labels.merge_across(freed, m_undo);
   }
 
   const Context& m_ctx;
@@ -1209,21 +735,8 @@ private:
   std::vector<std::vector<std::size_t>> m_edge_curves;
   std::vector<std::size_t> m_vertex_valence;
   std::vector<std::vector<Visit>> m_vertex_visits;
-  std::vector<std::size_t> m_face_region;
-  std::vector<std::size_t> m_face_mark;
-  std::size_t m_mark = 0;
-  // split_region()'s floods (kept to reuse their storage)
-  std::vector<std::size_t> m_flood_parent, m_flood_pending, m_flood_reached;
-  std::vector<std::pair<face_descriptor, std::size_t>> m_flood_queue;
-  std::vector<face_descriptor> m_faces_by_index;
-  std::vector<Region_record> m_regions;
-  std::set<std::size_t> m_alive_regions;
-  std::set<std::size_t> m_changed_set;
-  std::vector<std::size_t> m_changed;
-  std::vector<std::size_t> m_removed;
-  std::size_t m_operation = 0;
-  bool m_recording = false;         // begin_undo() .. end_undo()
-  std::vector<Undo_record> m_undo;  // the record, oldest first
+  Labels m_labels;
+  internal::Network_undo_log<Curve, edge_descriptor, face_descriptor> m_undo;
 };
 
 /*!
