@@ -315,82 +315,100 @@ private:
     bool dead = false;
   };
 
-  void run_simplification()
+  /// The simplification's max-priority queue (§7.2.1) and the items it ranks.
+  struct Simplification_queue
   {
     std::vector<Item> items;
-    std::map<std::vector<std::size_t>, std::size_t> item_of;
-    using Entry = std::pair<double, std::size_t>;
-    std::priority_queue<Entry> queue; // max cost first (§7.2.1)
+    std::map<std::vector<std::size_t>, std::size_t> item_of; // sorted members -> index in `items`
+    std::priority_queue<std::pair<double, std::size_t>> queue; // (cost, item): max cost first
+  };
 
-    auto ensure_item = [&](std::vector<std::size_t> members) {
-      std::vector<std::size_t> key = members;
-      std::sort(key.begin(), key.end());
-      auto it = item_of.find(key);
-      if(it != item_of.end())
-        return it->second;
-      Item item;
-      item.members = std::move(members);
-      items.push_back(item);
-      item_of.emplace(key, items.size() - 1);
-      return items.size() - 1;
-    };
-    auto push = [&](std::size_t i) {
-      Item& it = items[i];
-      if(it.dead || it.queued)
-        return;
-      if(it.stale) {
-        it.cost = cost(it.members);
-        it.stale = false;
-      }
-      it.queued = true;
-      queue.push(Entry(it.cost, i));
-    };
-    auto rebuild_composites = [&]() {
-      for(Item& it : items)
-        if(!it.dead)
-          for(std::size_t w : it.members)
-            if(!m_state.is_alive_flowline(w)) {
-              it.dead = true;
-              break;
-            }
-      m_state.build_composites();
-      // only items created now are "fresh": rejected ones come back through stale marking
-      std::vector<std::size_t> fresh;
-      const std::size_t before = items.size();
-      for(std::size_t w : m_state.flowline_ids())
-        ensure_item({w});
-      if(options().use_composites)
-        for(const std::vector<std::size_t>& chain : m_state.composites())
-          ensure_item(chain);
-      for(std::size_t j = before; j < items.size(); ++j)
-        fresh.push_back(j);
-      // composites that no longer exist are dead
-      std::set<std::vector<std::size_t>> current;
-      for(const std::vector<std::size_t>& chain : m_state.composites()) {
-        std::vector<std::size_t> k = chain;
-        std::sort(k.begin(), k.end());
-        current.insert(k);
-      }
-      for(auto& kv : item_of)
-        if(kv.first.size() > 1 && !current.count(kv.first))
-          items[kv.second].dead = true;
-      return fresh;
-    };
+  /// The index of the item of `members` in `q.items`, made if new.
+  std::size_t ensure_item(Simplification_queue& q, std::vector<std::size_t> members)
+  {
+    std::vector<std::size_t> key = members;
+    std::sort(key.begin(), key.end());
+    auto it = q.item_of.find(key);
+    if(it != q.item_of.end())
+      return it->second;
+    Item item;
+    item.members = std::move(members);
+    q.items.push_back(item);
+    q.item_of.emplace(key, q.items.size() - 1);
+    return q.items.size() - 1;
+  }
 
-    // costs are computed ahead, several at a time (Network_optimizer_options::threads)
-    auto prefetch = [&](const std::vector<std::size_t>& item_ids) {
-      std::vector<std::size_t> ws;
-      for(std::size_t j : item_ids)
-        if(!items[j].dead && items[j].stale && !items[j].queued && items[j].members.size() == 1)
-          ws.push_back(items[j].members[0]);
-      m_state.prefetch_costs(ws, {}, m_state.thread_count());
-    };
+  /// Queues item `i` (re-evaluating its cost if stale), unless it is dead or already queued.
+  void push_item(Simplification_queue& q, std::size_t i)
+  {
+    Item& it = q.items[i];
+    if(it.dead || it.queued)
+      return;
+    if(it.stale) {
+      it.cost = cost(it.members);
+      it.stale = false;
+    }
+    it.queued = true;
+    q.queue.push(std::make_pair(it.cost, i));
+  }
+
+  /// After a removal (or at the start): kills the items with a removed member,
+  /// rebuilds the composites (§7.2.2), makes the items of the new flowlines and
+  /// composites, kills the composites that no longer exist; returns the new
+  /// items (rejected ones come back through stale marking, not here).
+  std::vector<std::size_t> refresh_items(Simplification_queue& q)
+  {
+    for(Item& it : q.items)
+      if(!it.dead)
+        for(std::size_t w : it.members)
+          if(!m_state.is_alive_flowline(w)) {
+            it.dead = true;
+            break;
+          }
+    m_state.build_composites();
+    std::vector<std::size_t> fresh;
+    const std::size_t before = q.items.size();
+    for(std::size_t w : m_state.flowline_ids())
+      ensure_item(q, {w});
+    if(options().use_composites)
+      for(const std::vector<std::size_t>& chain : m_state.composites())
+        ensure_item(q, chain);
+    for(std::size_t j = before; j < q.items.size(); ++j)
+      fresh.push_back(j);
+    std::set<std::vector<std::size_t>> current;
+    for(const std::vector<std::size_t>& chain : m_state.composites()) {
+      std::vector<std::size_t> k = chain;
+      std::sort(k.begin(), k.end());
+      current.insert(k);
+    }
+    for(auto& kv : q.item_of)
+      if(kv.first.size() > 1 && !current.count(kv.first))
+        q.items[kv.second].dead = true;
+    return fresh;
+  }
+
+  /// Computes ahead, several at a time (`Network_optimizer_options::threads`),
+  /// the costs that pushing the single-flowline items `item_ids` will ask for.
+  void prefetch_items(const Simplification_queue& q, const std::vector<std::size_t>& item_ids)
+  {
+    std::vector<std::size_t> ws;
+    for(std::size_t j : item_ids)
+      if(!q.items[j].dead && q.items[j].stale && !q.items[j].queued && q.items[j].members.size() == 1)
+        ws.push_back(q.items[j].members[0]);
+    m_state.prefetch_costs(ws, {}, m_state.thread_count());
+  }
+
+  void run_simplification()
+  {
+    Simplification_queue q;
+    std::vector<Item>& items = q.items;
+    auto& queue = q.queue;
     if(options().use_composites)
       m_state.set_composites_enabled(true);
-    const std::vector<std::size_t> initial = rebuild_composites();
-    prefetch(initial);
+    const std::vector<std::size_t> initial = refresh_items(q);
+    prefetch_items(q, initial);
     for(std::size_t i : initial)
-      push(i);
+      push_item(q, i);
     m_report.composites = m_state.composites().size();
 
     const std::size_t max_pops =
@@ -405,7 +423,7 @@ private:
       if(it.dead)
         continue;
       if(it.stale) { // lazy update: re-evaluate and put back
-        push(i);
+        push_item(q, i);
         continue;
       }
       // §7.2.1: remove if every region stays below d_max (and the traits agree)
@@ -421,7 +439,7 @@ private:
       }
       ++m_report.removals;
       it.dead = true;
-      const std::vector<std::size_t> fresh = rebuild_composites();
+      const std::vector<std::size_t> fresh = refresh_items(q);
       // neighbours' costs (and merged regions' d_c, cached by content) change
       std::set<std::size_t> touched(neighbours.begin(), neighbours.end());
       std::vector<std::size_t> to_push;
@@ -439,9 +457,9 @@ private:
         }
       }
       to_push.insert(to_push.end(), fresh.begin(), fresh.end());
-      prefetch(to_push);
+      prefetch_items(q, to_push);
       for(std::size_t j : to_push)
-        push(j);
+        push_item(q, j);
     }
     m_hit_cap = !queue.empty(); // stopped by max_pops, not by an empty queue
   }
