@@ -132,11 +132,12 @@ struct Network_optimizer_options
 
   /// Threads that compute, ahead of the costs and d_max checks of the
   /// simplification and the local optimisation, the d_c of the regions and
-  /// merged regions they will ask for; 0 means `std::thread::hardware_concurrency()`.
-  /// The result does not depend on it (every such d_c is a deterministic
-  /// function of the network). Default 1 (no extra thread; `flowrep --threads`
-  /// sets it).
-  unsigned threads = 1;
+  /// merged regions they will ask for; 0 means all cores
+  /// (`std::thread::hardware_concurrency()`), as for every parallel stage of the
+  /// package (`Principal_curvature_options::threads`). The result does not
+  /// depend on it (every such d_c is a deterministic function of the network).
+  /// Default 0 (`flowrep --threads` sets it).
+  unsigned threads = 0;
 
   /// Run the parallel-pair clean-up (§7.2.3). Default `true`.
   bool parallel_pair_cleanup = true;

@@ -11,6 +11,7 @@
 
 #include <CGAL/FlowRep/Mesh_context.h>
 #include <CGAL/FlowRep/internal/vertex_rings.h>
+#include <CGAL/FlowRep/internal/worker_pool.h>
 
 #include <CGAL/Eigen_matrix.h>
 #include <CGAL/Eigen_svd.h>
@@ -28,10 +29,8 @@
 #include <atomic>
 #include <cmath>
 #include <cstddef>
-#include <exception>
 #include <limits>
 #include <stdexcept>
-#include <thread>
 #include <vector>
 
 namespace CGAL {
@@ -72,10 +71,10 @@ struct Principal_curvature_options
   /// Type `std::size_t`, default 8: rings stop growing here even if
   /// `min_neighbours` is not reached (the vertex is then invalid if the fit is impossible).
   std::size_t max_rings = 8;
-  /// Type `unsigned`, default 0: number of worker threads for the per-vertex
-  /// fits; 0 means `std::thread::hardware_concurrency()` (2 if that is
-  /// unknown). The result does not depend on it: every vertex's fit is
-  /// independent and deterministic.
+  /// Type `unsigned`, default 0: number of threads for the per-vertex fits; 0
+  /// means all cores (`std::thread::hardware_concurrency()`, 2 if that is
+  /// unknown), as for every parallel stage of the package. The result does not
+  /// depend on it: every vertex's fit is independent and deterministic.
   unsigned threads = 0;
   /// Type `Jet_fitting_solver`, default `COMPLETE_ORTHOGONAL_DECOMPOSITION`:
   /// the least-squares solver of the fit.
@@ -383,14 +382,6 @@ void fit_jets_worker(const std::vector<CGAL::Simple_cartesian<double>::Point_3>&
   }
 }
 
-inline unsigned resolve_thread_count(unsigned requested)
-{
-  if(requested > 0)
-    return requested;
-  const unsigned hw = std::thread::hardware_concurrency();
-  return hw > 0 ? hw : 2u;
-}
-
 } // namespace internal
 
 /*!
@@ -455,23 +446,17 @@ compute_principal_curvatures(const Mesh_context<PolygonMesh, VertexPointMap, Geo
     work();
     return result;
   }
-  std::vector<std::exception_ptr> errors(n_threads);
-  std::vector<std::thread> workers;
-  workers.reserve(n_threads);
-  for(unsigned t = 0; t < n_threads; ++t)
-    workers.emplace_back([&, t]() {
-      try {
-        work();
-      } catch(...) {
-        errors[t] = std::current_exception();
-        next.store(nv); // stop the others early
-      }
-    });
-  for(std::thread& w : workers)
-    w.join();
-  for(const std::exception_ptr& e : errors)
-    if(e)
-      std::rethrow_exception(e);
+  // every thread of the pool takes vertices from `next` until none is left; the
+  // first exception is rethrown here
+  internal::Worker_pool pool(n_threads);
+  pool.parallel_for(pool.size(), [&](std::size_t) {
+    try {
+      work();
+    } catch(...) {
+      next.store(nv); // stop the others early
+      throw;
+    }
+  });
   return result;
 }
 

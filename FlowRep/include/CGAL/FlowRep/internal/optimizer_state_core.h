@@ -14,6 +14,7 @@
 #include <CGAL/FlowRep/Mesh_context.h>
 #include <CGAL/FlowRep/Network_optimizer_options.h>
 #include <CGAL/FlowRep/internal/optimizer_measures.h>
+#include <CGAL/FlowRep/internal/worker_pool.h>
 
 #include <CGAL/assertions.h>
 #include <CGAL/boost/graph/helpers.h>
@@ -24,7 +25,6 @@
 #include <cmath>
 #include <cstddef>
 #include <set>
-#include <thread>
 #include <utility>
 #include <vector>
 
@@ -190,13 +190,7 @@ public:
   }
 
   /// `Network_optimizer_options::threads`, 0 resolved to the hardware's.
-  unsigned thread_count() const
-  {
-    if(m_options.threads > 0)
-      return m_options.threads;
-    const unsigned hw = std::thread::hardware_concurrency();
-    return hw > 0 ? hw : 2u;
-  }
+  unsigned thread_count() const { return resolve_thread_count(m_options.threads); }
 
   double max_error_of(const std::vector<std::size_t>& regions)
   {

@@ -23,6 +23,16 @@ namespace CGAL {
 namespace FlowRep {
 namespace internal {
 
+/// The thread count of every parallel stage: `requested`, or all cores for 0
+/// (`std::thread::hardware_concurrency()`, 2 if that is unknown).
+inline unsigned resolve_thread_count(unsigned requested)
+{
+  if(requested > 0)
+    return requested;
+  const unsigned hw = std::thread::hardware_concurrency();
+  return hw > 0 ? hw : 2u;
+}
+
 /*
   `threads - 1` worker threads plus the calling one. `parallel_for(n, fn)`
   calls fn(0) ... fn(n-1), each index exactly once, in no particular order,
