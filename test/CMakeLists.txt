@@ -96,7 +96,7 @@ if(TARGET flowrep)
   if(Python3_Interpreter_FOUND)
     add_test(NAME compare_builds_smoke
              COMMAND ${Python3_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/benchmark/compare_builds.py
-                     --mesh ${PROJECT_SOURCE_DIR}/data/oloid1024_quad.obj --reps 1
+                     --mesh ${PROJECT_SOURCE_DIR}/data/real/oloid1024_quad.obj --reps 1
                      a=$<TARGET_FILE:flowrep> b=$<TARGET_FILE:flowrep>)
     set_tests_properties(compare_builds_smoke PROPERTIES LABELS benchmark TIMEOUT 120)
   endif()

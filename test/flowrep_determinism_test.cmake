@@ -1,7 +1,7 @@
 # SPDX-License-Identifier: GPL-3.0-or-later
 # Determinism (doc/reliability.md): the same input gives a byte-identical network.json,
 # timings excluded, across runs and across --threads 1 and 2 (the whole pipeline, stages
-# 0-11). Two shapes from data/.
+# 0-11). Two meshes from data/ (a real one and a generated one).
 # Usage: cmake -DFLOWREP=<flowrep> -DDATA_DIR=<data/> -DWORK_DIR=<scratch> -P flowrep_determinism_test.cmake
 cmake_minimum_required(VERSION 3.19)  # string(JSON)
 include("${CMAKE_CURRENT_LIST_DIR}/flowrep_rows.cmake")
@@ -19,7 +19,9 @@ set(variants "run1;run2;threads1;threads2")
 
 # network.json of one run with "timings_s" removed (wherever it is at the top level).
 function(run_flowrep mesh variant out_var)
-  set(args "${DATA_DIR}/${mesh}" -q -o "${WORK_DIR}/${mesh}_${variant}")
+  get_filename_component(name "${mesh}" NAME)
+  set(out "${WORK_DIR}/${name}_${variant}")
+  set(args "${DATA_DIR}/${mesh}" -q -o "${out}")
   if(variant STREQUAL "threads1")
     list(APPEND args --threads 1)
   elseif(variant STREQUAL "threads2")
@@ -29,7 +31,7 @@ function(run_flowrep mesh variant out_var)
   if(NOT rc EQUAL 0)
     message(FATAL_ERROR "[${mesh} ${variant}] flowrep exit ${rc}:\n${err}")
   endif()
-  file(READ "${WORK_DIR}/${mesh}_${variant}/network.json" json)
+  file(READ "${out}/network.json" json)
   string(JSON json ERROR_VARIABLE error REMOVE "${json}" timings_s)
   if(error)
     message(FATAL_ERROR "[${mesh} ${variant}] network.json: ${error}")
@@ -38,7 +40,7 @@ function(run_flowrep mesh variant out_var)
 endfunction()
 
 set(checked 0)
-foreach(mesh oloid1024_quad.obj capped_cylinder.obj)
+foreach(mesh real/oloid1024_quad.obj capped_cylinder.obj)
   if(NOT EXISTS "${DATA_DIR}/${mesh}")
     message(FATAL_ERROR "missing ${DATA_DIR}/${mesh}")
   endif()

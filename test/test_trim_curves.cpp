@@ -406,7 +406,7 @@ TEST(TrimCurves, RealMeshes)
 {
   for(const char* file : {"spot_quadrangulated.obj", "oloid1024_quad.obj"}) {
     Mesh mesh;
-    const auto r = FR::read_mesh(std::string(FLOWREP_DATA_DIR) + "/" + file, mesh);
+    const auto r = FR::read_mesh(std::string(FLOWREP_DATA_DIR) + "/real/" + file, mesh);
     ASSERT_TRUE(r.ok()) << r.message;
     std::printf("%s: %zu V %zu F\n", file, std::size_t(num_vertices(mesh)), std::size_t(num_faces(mesh)));
     const Curves curves = run(mesh);

@@ -50,7 +50,7 @@ SHAPES = ["torus", "capped_cylinder", "vase", "spheroid", "rounded_box",
           "cylinder_band", "hyperboloid_band", "beveled_crease"]
 # Shapes that are not surfaces of revolution about z: make_shapes refuses --helix.
 NO_HELIX = {"rounded_box"}
-REAL_MESHES = ["oloid1024_quad.obj", "spot_quadrangulated.obj"]
+REAL_MESHES = ["real/oloid1024_quad.obj", "real/spot_quadrangulated.obj"]
 TARGETS = {"8K": 8000, "32K": 32000, "128K": 128000}
 # The perturbed variants of the robustness table (make_shapes options, seed 1).
 VARIANTS = [
@@ -335,9 +335,9 @@ def pipeline_suite(suite, shapes, targets, real_meshes):
         if not os.path.exists(path):
             suite.failures.append("%s: not found" % path)
             continue
-        r = suite.flowrep(path, os.path.splitext(mesh)[0])
+        r = suite.flowrep(path, os.path.splitext(os.path.basename(mesh))[0])
         faces = r.json["input"]["faces"] if r.json else None
-        rows.append({"name": mesh, "target": "data/", "scale": None, "faces": faces, "run": r})
+        rows.append({"name": mesh, "target": "data/real/", "scale": None, "faces": faces, "run": r})
     return rows
 
 
