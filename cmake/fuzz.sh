@@ -11,7 +11,7 @@
 #   CXX (default clang++), BUILD_ONLY=1 (build, do not run), FUZZ_RUNS=N (instead of a
 #   time limit: N inputs per target from a fresh copy of the seeds with -seed=1, so every
 #   run tries the same inputs; what cmake/setup.sh test uses), FUZZ_SEED (default 1).
-# Corpus: the seeds in test/fuzz/corpus/<format>/ plus the meshes of data/ up to 64 KB are
+# Corpus: the seeds in test/fuzz/corpus/<format>/ plus the meshes of data/ and data/real/ up to 64 KB are
 # copied into $FUZZ_BUILD_DIR/corpus/<format>/, which keeps what the fuzzer finds across
 # runs. A crash, leak, timeout or out-of-memory input lands in
 # $FUZZ_BUILD_DIR/artifacts/<target>/ and makes the script exit 1; reproduce it with
@@ -65,7 +65,7 @@ for target in "${targets[@]}"; do
   mkdir -p "$corpus" "$artifacts"
   cp -n "$root/test/fuzz/corpus/$format/"* "$corpus/" 2>/dev/null || true
   shopt -s nullglob
-  for mesh in "$root"/data/*."$format"; do
+  for mesh in "$root"/data/*."$format" "$root"/data/real/*."$format"; do
     [ "$(stat -c %s "$mesh")" -le 65536 ] && cp -n "$mesh" "$corpus/"
   done
   shopt -u nullglob

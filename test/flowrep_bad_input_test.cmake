@@ -56,7 +56,7 @@ row(zero_area 1 ERR "DEGENERATE_FACE: zero_area.obj: face 0 (line 4) has zero ar
 write(repeated.obj "${quad}f 1 2 2 3\n")
 row(repeated_vertex 1 ERR "DEGENERATE_FACE: repeated.obj: face 0 (line 5) uses vertex 1 twice" repeated.obj)
 write(coincident.obj "${quad}v 1 0 0\nf 1 2 5 3\n")
-row(coincident_vertices 1 ERR "face 0 (line 6) has vertices 1 and 4 at the same position" coincident.obj)
+row(coincident_vertices 1 ERR "face 0 (line 6) has vertices 1 and 4 at the same position; 1 faces are degenerate through coincident vertices, and merging them would change 1 of 1 faces (100 %), more than the 1 % the reader repairs" coincident.obj)
 write(two_gon.obj "${quad}f 1 2\n")
 row(two_vertex_face 1 ERR "DEGENERATE_FACE: two_gon.obj: face 0 (line 5) has only 2 vertices" two_gon.obj)
 
@@ -75,6 +75,43 @@ write(isolated.obj "v 9 9 9\n${quad}v 5 5 5\nf 2 3 4 5\n")
 row(isolated_vertices 0 ERR "2 vertices used by no face were removed" isolated.obj)
 json_equal(isolated_vertices 4 input vertices)
 json_equal(isolated_vertices OFF input vertex_ids_match_file)
+
+# Coincident vertices as a remesher written with 6 digits leaves them: a 20 x 20 quad grid
+# whose quad (10, 10) collapsed (its corner B exactly onto A, C 1e-5 from D). The weld
+# removes that quad and its neighbours across AB and CD become triangles: 3 of 400 faces
+# changed, under the 1 % the reader repairs. The vertex ids then index repaired_mesh.obj.
+set(grid "")
+foreach(j RANGE 20)
+  foreach(i RANGE 20)
+    if(i EQUAL 11 AND j EQUAL 10)
+      string(APPEND grid "v 10 10 0\n")
+    elseif(i EQUAL 11 AND j EQUAL 11)
+      string(APPEND grid "v 10.00001 11 0\n")
+    else()
+      string(APPEND grid "v ${i} ${j} 0\n")
+    endif()
+  endforeach()
+endforeach()
+foreach(j RANGE 19)
+  foreach(i RANGE 19)
+    math(EXPR a "${j} * 21 + ${i} + 1")
+    math(EXPR b "${a} + 1")
+    math(EXPR c "${a} + 22")
+    math(EXPR d "${a} + 21")
+    string(APPEND grid "f ${a} ${b} ${c} ${d}\n")
+  endforeach()
+endforeach()
+write(welded.obj "${grid}")
+row(coincident_vertices_welded 0 ERR "2 coincident vertices (closer than 0.0001 mean edge lengths) of 1 degenerate faces were merged: 1 faces that collapsed were removed, 2 faces lost a vertex" welded.obj)
+json_equal(coincident_vertices_welded 399 input faces)
+json_equal(coincident_vertices_welded 439 input vertices)
+json_equal(coincident_vertices_welded ON input repaired)
+json_equal(coincident_vertices_welded repaired_mesh.obj input repaired_mesh)
+json_equal(coincident_vertices_welded 2 input repair welded_vertices)
+json_equal(coincident_vertices_welded 1 input repair removed_collapsed_faces)
+# A multi-line OFF face (libigl and MeshLab read them): the quad wrapped over two lines.
+write(wrapped.off "OFF\n4 1 0\n0 0 0\n1 0 0\n1 1 0\n0 1 0\n4 0 1\n2 3\n")
+row(off_face_over_two_lines 0 OUT "4-gons 1" wrapped.off)
 
 # ---------------------------------------------------------------- rejected unless --repair-non-manifold
 set(cut_hint "; --repair-non-manifold cuts the surface apart there instead")

@@ -19,6 +19,8 @@
 #include <gtest/gtest.h>
 
 #include <algorithm>
+#include <array>
+#include <cstdio>
 #include <cmath>
 #include <cstdint>
 #include <cstring>
@@ -867,6 +869,160 @@ TEST_F(IO_test, FaceTooLargeOrSmallForDoublePrecision)
   EXPECT_TRUE(r.ok()) << r.message;
   r = read("flat.obj", "v 0 0 0\nv 1e200 0 0\nv 2e200 0 0\nf 1 2 3\n", m);  // overflow wins over zero area
   EXPECT_EQ(r.status, Status::DEGENERATE_FACE);
+}
+
+// ------------------------------------------------------------------ input as real tools write it
+
+TEST_F(IO_test, OffFacesSpanningSeveralLines)
+{
+  Mesh m;
+  // A quad and a triangle, each face wrapped over lines (with a comment and a blank line in
+  // between), the last with a face colour after its last index: libigl and MeshLab read it.
+  const FR::Mesh_read_result r = read(
+      "wrapped.off", "OFF\n5 2 0\n0 0 0\n1 0 0\n1 1 0\n0 1 0\n2 0.5 0\n4 0 1\n2 3\n3 1 # wrapped\n\n4\n2 255 0 0\n", m);
+  ASSERT_TRUE(r.ok()) << r.message;
+  EXPECT_EQ(face_lists(m), (std::vector<std::vector<std::size_t> >{{0, 1, 2, 3}, {1, 4, 2}}));
+  EXPECT_FALSE(r.repaired);
+  // A face still short at the end of the file names the line where it starts.
+  const FR::Mesh_read_result bad = rejected("cut.off", "OFF\n4 1 0\n0 0 0\n1 0 0\n1 1 0\n0 1 0\n4 0 1\n2\n",
+                                            Status::PARSE_ERROR, "line 7: face announces 4 vertices but lists 3");
+  EXPECT_EQ(bad.line, 7u);
+}
+
+namespace {
+
+// A torus of nu x nv quads (R = 0.1, r = 0.04) written as OBJ with 6 significant digits, as
+// Blender's exporter writes; `collapse` quads (spread over the torus) are made degenerate as
+// QuadriFlow leaves them: of quad (A, B, C, D), B is put onto A exactly and C 5e-7 from D
+// (visible in 6 digits, but under the weld tolerance, 1e-4 of the mean edge length 0.014).
+std::string quadriflow_like_torus(int nu, int nv, int collapse)
+{
+  const double pi = std::acos(-1.0);
+  std::vector<std::array<double, 3> > p;
+  for(int i = 0; i < nu; ++i)
+    for(int j = 0; j < nv; ++j)
+    {
+      const double u = 2 * pi * i / nu, v = 2 * pi * j / nv;
+      p.push_back({{(0.1 + 0.04 * std::cos(v)) * std::cos(u), (0.1 + 0.04 * std::cos(v)) * std::sin(u),
+                    0.04 * std::sin(v)}});
+    }
+  auto id = [&](int i, int j) { return ((i + nu) % nu) * nv + (j + nv) % nv; };
+  std::vector<std::array<int, 4> > quads;
+  for(int i = 0; i < nu; ++i)
+    for(int j = 0; j < nv; ++j)
+      quads.push_back({{id(i, j), id(i + 1, j), id(i + 1, j + 1), id(i, j + 1)}});
+  for(int k = 0; k < collapse; ++k)
+  {
+    const std::array<int, 4>& q = quads[std::size_t((k * 7919) % (nu * nv))];
+    p[q[1]] = p[q[0]];
+    p[q[2]] = p[q[3]];
+    p[q[2]][0] += 5e-7;
+  }
+  std::string s = "# QuadriFlow-like\n";
+  char buf[128];
+  for(const auto& x : p)
+  {
+    std::snprintf(buf, sizeof buf, "v %.6g %.6g %.6g\n", x[0], x[1], x[2]);
+    s += buf;
+  }
+  for(const auto& q : quads)
+  {
+    std::snprintf(buf, sizeof buf, "f %d %d %d %d\n", q[0] + 1, q[1] + 1, q[2] + 1, q[3] + 1);
+    s += buf;
+  }
+  return s;
+}
+
+} // namespace
+
+TEST_F(IO_test, CoincidentVerticesOfQuadriflowOutputAreWelded)
+{
+  Mesh m;
+  const std::string obj = quadriflow_like_torus(48, 16, 2);  // 768 quads, 2 collapsed: 6 changed < 1 %
+  FR::Mesh_read_result r = read("qf.obj", obj, m);
+  ASSERT_TRUE(r.ok()) << r.message;
+  ASSERT_TRUE(r.has_warning(Warning::COINCIDENT_VERTICES_WELDED));
+  // Each collapsed quad: B into A and C into D; the quad is removed, and its neighbours
+  // across AB and CD become triangles. The other faces at B and C only change vertex ids.
+  EXPECT_EQ(r.welded_vertices, 4u);
+  EXPECT_EQ(r.removed_collapsed_faces, 2u);
+  EXPECT_EQ(r.welded_faces, 4u);
+  EXPECT_EQ(r.removed_isolated_vertices, 0u) << "welded vertices are not reported as isolated";
+  EXPECT_FALSE(r.has_warning(Warning::ISOLATED_VERTICES_REMOVED));
+  EXPECT_TRUE(r.repaired);
+  EXPECT_FALSE(r.vertex_ids_match_file);
+  EXPECT_EQ(num_faces(m), 766u);
+  EXPECT_EQ(num_vertices(m), 764u);
+  const FR::Mesh_summary s = FR::summarize_mesh(m);
+  EXPECT_EQ(s.boundary_edges, 0u) << "the weld closes the surface again";
+  EXPECT_EQ(s.faces_of_degree(3), 4u);
+  EXPECT_EQ(long(s.vertices) - long(s.edges) + long(s.faces), 0) << "still a torus";
+  for(const FR::Mesh_read_warning& w : r.warnings)
+    if(w.code == Warning::COINCIDENT_VERTICES_WELDED)
+      EXPECT_EQ(w.message, "4 coincident vertices (closer than 0.0001 mean edge lengths) of 2 degenerate faces "
+                           "were merged: 2 faces that collapsed were removed, 4 faces lost a vertex");
+  // Every mesh vertex traces to a file vertex that was kept (the lower of each pair).
+  std::vector<std::size_t> sorted = r.file_vertex_index;
+  std::sort(sorted.begin(), sorted.end());
+  EXPECT_EQ(std::adjacent_find(sorted.begin(), sorted.end()), sorted.end());
+
+  // Without the weld, the same file is rejected at its first degenerate face.
+  FR::Mesh_read_options off;
+  off.weld_tolerance = 0;
+  rejected("qf.obj", obj, Status::DEGENERATE_FACE, "at the same position", off);
+}
+
+TEST_F(IO_test, CoincidentVerticesBeyondOnePercentAreRefused)
+{
+  // 20 collapsed quads of 768: 60 faces would change (7.8 %).
+  const std::string obj = quadriflow_like_torus(48, 16, 20);
+  const FR::Mesh_read_result r = rejected("qf20.obj", obj, Status::DEGENERATE_FACE,
+                                          "at the same position; 20 faces are degenerate through coincident "
+                                          "vertices, and merging them would change 60 of 768 faces (7.81 %), "
+                                          "more than the 1 % the reader repairs");
+  EXPECT_GT(r.line, 1u);
+  FR::Mesh_read_options loose;
+  loose.max_weld_changed_fraction = 0.1;
+  Mesh m;
+  const FR::Mesh_read_result ok = read("qf20.obj", obj, m, loose);
+  ASSERT_TRUE(ok.ok()) << ok.message;
+  EXPECT_EQ(ok.removed_collapsed_faces, 20u);
+  EXPECT_EQ(num_faces(m), 748u);
+}
+
+TEST_F(IO_test, ShortEdgesOfProperFacesAreNotWelded)
+{
+  // A quad whose edge (0, 1) is 1e-9 of the mean edge length long is still a proper
+  // polygon (a triangle in shape): nothing is welded. The same quad with its other edge
+  // collapsed too has zero area: welded away (but alone it is 100 % of the file: refused).
+  Mesh m;
+  const FR::Mesh_read_result r = read("short.obj", "v 0 0 0\nv 1e-9 0 0\nv 1 1 0\nv 0 1 0\nf 1 2 3 4\n", m);
+  ASSERT_TRUE(r.ok()) << r.message;
+  EXPECT_FALSE(r.repaired);
+  EXPECT_EQ(num_vertices(m), 4u);
+  rejected("fold.obj", "v 0 0 0\nv 1e-9 0 0\nv 1e-9 1 0\nv 0 1 0\nf 1 2 3 4\n", Status::DEGENERATE_FACE,
+           "face 0 (line 5) collapses when its vertices closer than");
+}
+
+// The real meshes of the corpus read as their tools wrote them: Crane's meshes untouched
+// (the oloid's tips have edges of 1e-6 of the mean length in proper faces), QuadriFlow's
+// written at full precision also.
+TEST_F(IO_test, RealCorpusMeshesRead)
+{
+  struct Expected { const char* file; std::size_t vertices, faces; };
+  for(const Expected& e : {Expected{"spot_quadrangulated.obj", 2930, 2928}, Expected{"oloid1024_quad.obj", 1026, 1024},
+                           Expected{"oloid4096_quad.obj", 4098, 4096}, Expected{"spot_quadriflow.obj", 4466, 4464},
+                           Expected{"oloid_quadriflow.obj", 4096, 8090}})
+  {
+    Mesh m;
+    const FR::Mesh_read_result r = FR::read_mesh(std::string(FLOWREP_DATA_DIR) + "/real/" + e.file, m);
+    ASSERT_TRUE(r.ok()) << r.message;
+    EXPECT_FALSE(r.has_warning(Warning::COINCIDENT_VERTICES_WELDED)) << e.file;
+    EXPECT_EQ(r.file_faces, e.faces) << e.file;
+    EXPECT_EQ(num_faces(m) + r.removed_duplicate_faces, e.faces) << e.file;
+    EXPECT_EQ(num_vertices(m) + r.removed_isolated_vertices + r.merged_vertices, e.vertices) << e.file;
+    EXPECT_TRUE(CGAL::is_valid_polygon_mesh(m)) << e.file;
+  }
 }
 
 // internal::is_polygon_mesh_soup() replaces CGAL's is_polygon_soup_a_polygon_mesh()

@@ -16,6 +16,7 @@
 #include <CGAL/FlowRep/internal/ascii_mesh_parser.h>
 #include <CGAL/FlowRep/internal/ply_prescan.h>
 #include <CGAL/FlowRep/internal/soup_topology.h>
+#include <CGAL/FlowRep/internal/soup_weld.h>
 
 #include <CGAL/IO/OFF.h>
 #include <CGAL/IO/PLY.h>
@@ -58,7 +59,7 @@ enum class Mesh_read_status
   PARSE_ERROR,             ///< malformed content, or a face index that names no vertex
   EMPTY_MESH,              ///< the file holds no face
   NON_FINITE_COORDINATES,  ///< a vertex coordinate is NaN or infinite
-  DEGENERATE_FACE,         ///< a face has < 3 vertices, repeats a vertex, has two vertices at one position, has zero area, or is too large or small to measure in double precision
+  DEGENERATE_FACE,         ///< a face has < 3 vertices, repeats a vertex, has two vertices at one position, has zero area, or is too large or small to measure in double precision (coincident vertices are first welded, see `Mesh_read_options::weld_tolerance`; this is the error when that repair is off or would change too many faces)
   NON_MANIFOLD,            ///< a non-manifold edge or vertex (and `split_non_manifold` is off), or not a polygon mesh even after repair, or `repair` is off and the faces are not a consistently oriented manifold mesh
   NON_ORIENTABLE,          ///< the surface is non-orientable (e.g. a Möbius strip), and `split_non_manifold` is off
   NO_QUADS,                ///< no face has 4 vertices, and `require_quads` is on
@@ -96,6 +97,7 @@ enum class Mesh_read_warning_code
   DUPLICATE_VERTICES_MERGED,  ///< distinct vertices at exactly the same position were merged (repair)
   DUPLICATE_FACES_REMOVED,    ///< faces on the same vertex set were kept once (repair)
   ORIENTATION_REPAIRED,       ///< some faces were reversed to orient the mesh consistently (repair)
+  COINCIDENT_VERTICES_WELDED, ///< coincident vertices of degenerate faces were merged, the faces that collapsed removed (repair, `Mesh_read_options::weld_tolerance`)
   NON_MANIFOLD_SPLIT          ///< vertices were duplicated to cut non-manifold edges / vertices apart, or a non-orientable surface open (repair, only with `split_non_manifold`)
 };
 
@@ -110,6 +112,7 @@ inline const char* to_string(Mesh_read_warning_code code)
     case Mesh_read_warning_code::DUPLICATE_VERTICES_MERGED: return "DUPLICATE_VERTICES_MERGED";
     case Mesh_read_warning_code::DUPLICATE_FACES_REMOVED: return "DUPLICATE_FACES_REMOVED";
     case Mesh_read_warning_code::ORIENTATION_REPAIRED: return "ORIENTATION_REPAIRED";
+    case Mesh_read_warning_code::COINCIDENT_VERTICES_WELDED: return "COINCIDENT_VERTICES_WELDED";
     case Mesh_read_warning_code::NON_MANIFOLD_SPLIT: return "NON_MANIFOLD_SPLIT";
   }
   return "UNKNOWN";
@@ -134,6 +137,20 @@ struct Mesh_read_options
   /// Type `bool`, default `true`. Merge distinct vertices with bit-identical coordinates
   /// (welds seams of files written face by face). Only with `repair`.
   bool merge_duplicate_vertices = true;
+  /// Type `double`, in mean edge lengths, default `1e-4`. Two vertices of one face closer
+  /// than this many mean edge lengths of the file coincide. Where coincident vertices make a
+  /// face degenerate (two at exactly one position, or the face collapses when they are
+  /// merged: remeshers written with 6 significant digits leave such faces), they are merged,
+  /// the faces that collapse are removed, and the warning `COINCIDENT_VERTICES_WELDED` gives
+  /// the counts (doc/design_decisions.md, "Coincident vertices"). A face with a short edge
+  /// that stays a proper polygon is left alone. `0` turns this off (such faces are then
+  /// rejected with `DEGENERATE_FACE`). Only with `repair`.
+  double weld_tolerance = 1e-4;
+  /// Type `double`, fraction of the file's faces, default `0.01`. When welding coincident
+  /// vertices would remove faces or take vertices from more than this share of the faces,
+  /// nothing is welded and the file is rejected with `DEGENERATE_FACE`, naming the first
+  /// degenerate face and the share: so much damage is no longer a writer's rounding.
+  double max_weld_changed_fraction = 0.01;
   /// Type `bool`, default `false`. Accept the repair `orient_polygon_soup()` makes at a
   /// non-manifold edge or vertex, or on a non-orientable surface (a Möbius strip): it
   /// duplicates the vertices there, so the surface is cut open along them (warning
@@ -182,6 +199,9 @@ struct Mesh_read_result
 
   std::size_t removed_isolated_vertices = 0;  ///< vertices used by no face, dropped
   std::size_t merged_vertices = 0;            ///< vertices removed by merging duplicates
+  std::size_t welded_vertices = 0;            ///< coincident vertices merged into another (`weld_tolerance`)
+  std::size_t removed_collapsed_faces = 0;    ///< faces removed because welding collapsed them
+  std::size_t welded_faces = 0;               ///< faces kept with fewer vertices after welding
   std::size_t removed_duplicate_faces = 0;    ///< duplicate faces removed
   std::size_t reversed_faces = 0;             ///< faces whose orientation was reversed
   std::size_t non_manifold_edges = 0;         ///< non-manifold edges found by the orientation step
@@ -245,12 +265,6 @@ struct Recording_orientation_visitor : public CGAL::Polygon_mesh_processing::Def
   void polygon_orientation_reversed(std::size_t) { ++record->reversed; }
 };
 
-template <typename Point>
-std::array<double, 3> to_double_array(const Point& p)
-{
-  return {{CGAL::to_double(p.x()), CGAL::to_double(p.y()), CGAL::to_double(p.z())}};
-}
-
 // "face 12 (line 40)" or "face 12".
 inline std::string face_label(std::size_t f, const std::vector<std::size_t>& face_lines)
 {
@@ -267,81 +281,6 @@ inline std::string vertex_label(std::size_t v, const std::vector<std::size_t>& p
   if(v < point_lines.size())
     s += " (line " + std::to_string(point_lines[v]) + ")";
   return s;
-}
-
-// Orientability of the soup (§ "Mesh input" in doc/design_decisions.md): faces sharing a
-// manifold edge (exactly two face sides) must traverse it in opposite directions. Propagates
-// a flip bit per face over such edges (a parity 2-colouring, as orient_polygon_soup() does)
-// and returns the number of edges where the bits conflict; `first` receives one of them.
-// Edges with one or more than two face sides are not used (they are boundary or non-manifold).
-inline std::size_t count_orientation_conflicts(const std::vector<std::vector<std::size_t> >& faces,
-                                               std::pair<std::size_t, std::size_t>& first)
-{
-  // (min, max, face, forward) per face side, sorted so that the sides of an edge are adjacent.
-  struct Side { std::size_t a, b, face; bool forward; };
-  std::vector<Side> sides;
-  for(std::size_t f = 0; f < faces.size(); ++f)
-    for(std::size_t k = 0; k < faces[f].size(); ++k)
-    {
-      const std::size_t i = faces[f][k], j = faces[f][(k + 1) % faces[f].size()];
-      sides.push_back(Side{(std::min)(i, j), (std::max)(i, j), f, i < j});
-    }
-  std::sort(sides.begin(), sides.end(), [](const Side& x, const Side& y) {
-    return x.a != y.a ? x.a < y.a : x.b != y.b ? x.b < y.b : x.face < y.face;
-  });
-  // Adjacency over manifold edges: (face, other face, same direction?) in both directions.
-  std::vector<std::vector<std::pair<std::size_t, bool> > > adjacent(faces.size());
-  std::vector<std::pair<std::size_t, std::size_t> > edge_of;  // parallel to the pairs pushed
-  std::vector<std::vector<std::size_t> > edge_index(faces.size());
-  for(std::size_t s = 0; s < sides.size();)
-  {
-    std::size_t e = s;
-    while(e < sides.size() && sides[e].a == sides[s].a && sides[e].b == sides[s].b)
-      ++e;
-    if(e - s == 2 && sides[s].face != sides[s + 1].face)
-    {
-      const bool same = sides[s].forward == sides[s + 1].forward;  // must then flip one face
-      adjacent[sides[s].face].emplace_back(sides[s + 1].face, same);
-      adjacent[sides[s + 1].face].emplace_back(sides[s].face, same);
-      edge_index[sides[s].face].push_back(edge_of.size());
-      edge_index[sides[s + 1].face].push_back(edge_of.size());
-      edge_of.emplace_back(sides[s].a, sides[s].b);
-    }
-    s = e;
-  }
-  std::vector<signed char> flip(faces.size(), -1);
-  std::vector<char> conflict(edge_of.size(), 0);
-  std::size_t conflicts = 0;
-  std::vector<std::size_t> stack;
-  for(std::size_t f0 = 0; f0 < faces.size(); ++f0)
-  {
-    if(flip[f0] >= 0)
-      continue;
-    flip[f0] = 0;
-    stack.push_back(f0);
-    while(!stack.empty())
-    {
-      const std::size_t f = stack.back();
-      stack.pop_back();
-      for(std::size_t k = 0; k < adjacent[f].size(); ++k)
-      {
-        const std::size_t g = adjacent[f][k].first;
-        const signed char want = static_cast<signed char>(flip[f] ^ (adjacent[f][k].second ? 1 : 0));
-        if(flip[g] < 0)
-        {
-          flip[g] = want;
-          stack.push_back(g);
-        }
-        else if(flip[g] != want && !conflict[edge_index[f][k]])
-        {
-          conflict[edge_index[f][k]] = 1;
-          if(conflicts++ == 0)
-            first = edge_of[edge_index[f][k]];
-        }
-      }
-    }
-  }
-  return conflicts;
 }
 
 // Checks finiteness, index ranges and face degeneracy (everything but topology).
@@ -405,29 +344,9 @@ bool validate_soup(const std::vector<Point>& points, const std::vector<std::vect
           return false;
         }
       }
-    // Vector area (sum of p_i x p_{i+1}, relative to p_0) against the longest edge squared.
-    const std::array<double, 3> p0 = to_double_array(points[face[0]]);
-    std::array<double, 3> area{{0, 0, 0}};
-    double longest2 = 0;
-    for(std::size_t k = 0; k < face.size(); ++k)
-    {
-      const std::array<double, 3> a = to_double_array(points[face[k]]);
-      const std::array<double, 3> b = to_double_array(points[face[(k + 1) % face.size()]]);
-      const double ax = a[0] - p0[0], ay = a[1] - p0[1], az = a[2] - p0[2];
-      const double bx = b[0] - p0[0], by = b[1] - p0[1], bz = b[2] - p0[2];
-      area[0] += ay * bz - az * by;
-      area[1] += az * bx - ax * bz;
-      area[2] += ax * by - ay * bx;
-      const double ex = b[0] - a[0], ey = b[1] - a[1], ez = b[2] - a[2];
-      longest2 = (std::max)(longest2, ex * ex + ey * ey + ez * ez);
-    }
-    // |area| scaled by its largest component, so that squaring neither overflows (edges beyond
-    // ~1e77) nor underflows (edges below ~1e-81) before the squared edge lengths do.
-    const double amax = (std::max)({std::abs(area[0]), std::abs(area[1]), std::abs(area[2])});
-    const double area_norm =
-        amax == 0 ? 0.0
-                  : 0.5 * amax * std::sqrt(CGAL::square(area[0] / amax) + CGAL::square(area[1] / amax) +
-                                           CGAL::square(area[2] / amax));
+    // Vector area against the longest edge squared (internal/soup_weld.h).
+    const Face_measure measure = measure_face(points, face);
+    const double area_norm = measure.area_norm, longest2 = measure.longest2;
     // The vertices are distinct, so a squared edge length of 0 or infinity is an underflow or
     // overflow of double precision, not a zero-area face: say so.
     if(!std::isfinite(area_norm) || !std::isfinite(longest2) || longest2 == 0)
@@ -526,15 +445,55 @@ void remove_isolated_vertices(std::vector<Point>& points, std::vector<std::vecto
       kept.push_back(points[i]);
       r.file_vertex_index.push_back(i);
     }
-  r.removed_isolated_vertices = points.size() - kept.size();
-  if(r.removed_isolated_vertices == 0)
+  // The vertices welded into another one are unused now, but were not isolated in the file.
+  r.removed_isolated_vertices = points.size() - kept.size() - r.welded_vertices;
+  if(kept.size() == points.size())
     return;
   for(auto& face : faces)
     for(std::size_t& v : face)
       v = new_index[v];
   points.swap(kept);
-  warn(r, Mesh_read_warning_code::ISOLATED_VERTICES_REMOVED,
-       std::to_string(r.removed_isolated_vertices) + " vertices used by no face were removed");
+  if(r.removed_isolated_vertices > 0)
+    warn(r, Mesh_read_warning_code::ISOLATED_VERTICES_REMOVED,
+         std::to_string(r.removed_isolated_vertices) + " vertices used by no face were removed");
+}
+
+// Welds the coincident vertices of degenerate faces (internal/soup_weld.h); false (with r
+// set to DEGENERATE_FACE) when that would change more than the allowed share of the faces.
+template <typename Point>
+bool weld_soup(const std::vector<Point>& points, std::vector<std::vector<std::size_t> >& faces,
+               std::vector<std::size_t>& face_lines, const Mesh_read_options& options, const std::string& path,
+               Mesh_read_result& r)
+{
+  if(!options.repair || !(options.weld_tolerance > 0))
+    return true;
+  const std::size_t file_faces = faces.size();
+  const std::vector<std::size_t> lines_before = face_lines;
+  const Weld_report weld = weld_coincident_vertices(points, faces, face_lines, options.weld_tolerance,
+                                                    options.max_weld_changed_fraction,
+                                                    options.degenerate_area_tolerance);
+  const auto percent = [](double x) { return short_number(100.0 * x) + " %"; };
+  if(weld.refused)
+  {
+    set_error(r, path, Mesh_read_status::DEGENERATE_FACE,
+              face_label(weld.first_defect, lines_before) + " " + weld.first_defect_reason + "; " +
+              std::to_string(weld.defect_faces) + " faces are degenerate through coincident vertices, and merging "
+              "them would change " + std::to_string(weld.changed_faces()) + " of " + std::to_string(file_faces) +
+              " faces (" + percent(double(weld.changed_faces()) / double(file_faces)) + "), more than the " +
+              percent(options.max_weld_changed_fraction) + " the reader repairs",
+              weld.first_defect < lines_before.size() ? lines_before[weld.first_defect] : 0);
+    return false;
+  }
+  r.welded_vertices = weld.welded_vertices;
+  r.removed_collapsed_faces = weld.removed_faces;
+  r.welded_faces = weld.reduced_faces;
+  if(weld.defect_faces > 0)
+    warn(r, Mesh_read_warning_code::COINCIDENT_VERTICES_WELDED,
+         std::to_string(weld.welded_vertices) + " coincident vertices (closer than " +
+         short_number(options.weld_tolerance) + " mean edge lengths) of " + std::to_string(weld.defect_faces) +
+         " degenerate faces were merged: " + std::to_string(weld.removed_faces) + " faces that collapsed were removed, " +
+         std::to_string(weld.reduced_faces) + " faces lost a vertex");
+  return true;
 }
 
 template <typename Point>
@@ -662,8 +621,11 @@ bool repair_soup(std::vector<Point>& points, std::vector<std::vector<std::size_t
 ///
 /// Steps: the file is read as a polygon soup (own strict parser for ASCII OBJ and OFF, giving
 /// line numbers, and for binary OFF; CGAL's reader for PLY); a file with more than
-/// `options.max_faces` faces is rejected (`TOO_MANY_FACES`); coordinates, face indices and face
-/// shapes are validated; vertices used by no face are dropped. If the soup is a valid polygon
+/// `options.max_faces` faces is rejected (`TOO_MANY_FACES`); with `options.repair`, the
+/// coincident vertices of degenerate faces are welded and the faces that collapse removed
+/// (`options.weld_tolerance`), unless that changes more than `options.max_weld_changed_fraction`
+/// of the faces (`DEGENERATE_FACE`); coordinates, face indices and face shapes are validated;
+/// vertices used by no face are dropped. If the soup is a valid polygon
 /// mesh (the test of `is_polygon_soup_a_polygon_mesh()`) and has no duplicate vertices, the mesh is built
 /// directly. Otherwise, if `options.repair`, duplicate vertices and faces are merged and
 /// `orient_polygon_soup()` orients the faces; a non-manifold edge or vertex (`NON_MANIFOLD`) or a
@@ -728,14 +690,16 @@ Mesh_read_result read_mesh(const std::string& path, PolygonMesh& mesh,
     return internal::set_error(r, path, Mesh_read_status::TOO_MANY_FACES,
                                "the file has " + std::to_string(faces.size()) + " faces, more than the budget of " +
                                std::to_string(options.max_faces) + " faces");
-  if(!internal::validate_soup(points, faces, point_lines, face_lines, options, path, r))
+  if(!internal::weld_soup(points, faces, face_lines, options, path, r) ||
+     !internal::validate_soup(points, faces, point_lines, face_lines, options, path, r))
     return r;
 
   internal::remove_isolated_vertices(points, faces, r);
 
   namespace PMP = CGAL::Polygon_mesh_processing;
   const bool merge = options.repair && options.merge_duplicate_vertices && internal::has_duplicate_points(points);
-  if(merge || !internal::is_polygon_mesh_soup(faces))
+  const bool welded = r.welded_vertices > 0 || r.removed_collapsed_faces > 0;
+  if(merge || welded || !internal::is_polygon_mesh_soup(faces))
   {
     if(!options.repair)
       return internal::set_error(r, path, Mesh_read_status::NON_MANIFOLD,
@@ -759,7 +723,7 @@ Mesh_read_result read_mesh(const std::string& path, PolygonMesh& mesh,
   mesh = std::move(built);
 
   r.repaired = r.removed_isolated_vertices > 0 || r.merged_vertices > 0 || r.removed_duplicate_faces > 0 ||
-               r.reversed_faces > 0 || r.split_vertices > 0;
+               r.reversed_faces > 0 || r.split_vertices > 0 || welded;
   r.vertex_ids_match_file = r.file_vertex_index.size() == r.file_vertices;
   for(std::size_t i = 0; r.vertex_ids_match_file && i < r.file_vertex_index.size(); ++i)
     r.vertex_ids_match_file = r.file_vertex_index[i] == i;

@@ -389,7 +389,9 @@ inline void parse_binary_off(std::istream& in, bool textures, bool colours, bool
 }
 
 /// Parses an ASCII OFF stream (header `[ST][C][N][4]OFF`, counts, one vertex per line,
-/// one face per line `k i_1 ... i_k [colour]`); a `BINARY` header hands the rest to
+/// faces `k i_1 ... i_k [colour]`, one per line or one spanning several lines: the
+/// colour of a face can then only follow its last index on the same line); a `BINARY`
+/// header hands the rest to
 /// `parse_binary_off()`.
 inline Ascii_soup parse_off(std::istream& in)
 {
@@ -474,11 +476,21 @@ inline Ascii_soup parse_off(std::istream& in)
       fail(soup, Ascii_parse_status::PARSE_ERROR, line, "face size '" + tokens[0] + "' is not a count");
       return soup;
     }
+    // A face may span several lines (libigl's and MeshLab's readers accept that, and some
+    // writers wrap long faces): the indices are read on across line ends until k are there.
+    const std::size_t face_line = line;
     if(static_cast<long long>(tokens.size()) - 1 < k)
     {
-      fail(soup, Ascii_parse_status::PARSE_ERROR, line, "face announces " + std::to_string(k) +
-           " vertices but lists " + std::to_string(tokens.size() - 1));
-      return soup;
+      std::vector<std::string> face_tokens(tokens);
+      while(static_cast<long long>(face_tokens.size()) - 1 < k && next_line())
+        face_tokens.insert(face_tokens.end(), tokens.begin(), tokens.end());
+      if(static_cast<long long>(face_tokens.size()) - 1 < k)
+      {
+        fail(soup, Ascii_parse_status::PARSE_ERROR, face_line, "face announces " + std::to_string(k) +
+             " vertices but lists " + std::to_string(face_tokens.size() - 1) + " before the end of the file");
+        return soup;
+      }
+      tokens.swap(face_tokens);
     }
     std::vector<std::size_t> face;
     for(long long j = 1; j <= k; ++j)
@@ -498,7 +510,7 @@ inline Ascii_soup parse_off(std::istream& in)
       face.push_back(static_cast<std::size_t>(id));
     }
     soup.faces.push_back(std::move(face));
-    soup.face_lines.push_back(line);
+    soup.face_lines.push_back(face_line);
   }
   return soup;
 }

@@ -112,6 +112,81 @@ inline bool is_polygon_mesh_soup(const std::vector<std::vector<std::size_t>>& po
   return true;
 }
 
+// Orientability of the soup (§ "Mesh input" in doc/design_decisions.md): faces sharing a
+// manifold edge (exactly two face sides) must traverse it in opposite directions. Propagates
+// a flip bit per face over such edges (a parity 2-colouring, as orient_polygon_soup() does)
+// and returns the number of edges where the bits conflict; `first` receives one of them.
+// Edges with one or more than two face sides are not used (they are boundary or non-manifold).
+inline std::size_t count_orientation_conflicts(const std::vector<std::vector<std::size_t> >& faces,
+                                               std::pair<std::size_t, std::size_t>& first)
+{
+  // (min, max, face, forward) per face side, sorted so that the sides of an edge are adjacent.
+  struct Side { std::size_t a, b, face; bool forward; };
+  std::vector<Side> sides;
+  for(std::size_t f = 0; f < faces.size(); ++f)
+    for(std::size_t k = 0; k < faces[f].size(); ++k)
+    {
+      const std::size_t i = faces[f][k], j = faces[f][(k + 1) % faces[f].size()];
+      sides.push_back(Side{(std::min)(i, j), (std::max)(i, j), f, i < j});
+    }
+  std::sort(sides.begin(), sides.end(), [](const Side& x, const Side& y) {
+    return x.a != y.a ? x.a < y.a : x.b != y.b ? x.b < y.b : x.face < y.face;
+  });
+  // Adjacency over manifold edges: (face, other face, same direction?) in both directions.
+  std::vector<std::vector<std::pair<std::size_t, bool> > > adjacent(faces.size());
+  std::vector<std::pair<std::size_t, std::size_t> > edge_of;  // parallel to the pairs pushed
+  std::vector<std::vector<std::size_t> > edge_index(faces.size());
+  for(std::size_t s = 0; s < sides.size();)
+  {
+    std::size_t e = s;
+    while(e < sides.size() && sides[e].a == sides[s].a && sides[e].b == sides[s].b)
+      ++e;
+    if(e - s == 2 && sides[s].face != sides[s + 1].face)
+    {
+      const bool same = sides[s].forward == sides[s + 1].forward;  // must then flip one face
+      adjacent[sides[s].face].emplace_back(sides[s + 1].face, same);
+      adjacent[sides[s + 1].face].emplace_back(sides[s].face, same);
+      edge_index[sides[s].face].push_back(edge_of.size());
+      edge_index[sides[s + 1].face].push_back(edge_of.size());
+      edge_of.emplace_back(sides[s].a, sides[s].b);
+    }
+    s = e;
+  }
+  std::vector<signed char> flip(faces.size(), -1);
+  std::vector<char> conflict(edge_of.size(), 0);
+  std::size_t conflicts = 0;
+  std::vector<std::size_t> stack;
+  for(std::size_t f0 = 0; f0 < faces.size(); ++f0)
+  {
+    if(flip[f0] >= 0)
+      continue;
+    flip[f0] = 0;
+    stack.push_back(f0);
+    while(!stack.empty())
+    {
+      const std::size_t f = stack.back();
+      stack.pop_back();
+      for(std::size_t k = 0; k < adjacent[f].size(); ++k)
+      {
+        const std::size_t g = adjacent[f][k].first;
+        const signed char want = static_cast<signed char>(flip[f] ^ (adjacent[f][k].second ? 1 : 0));
+        if(flip[g] < 0)
+        {
+          flip[g] = want;
+          stack.push_back(g);
+        }
+        else if(flip[g] != want && !conflict[edge_index[f][k]])
+        {
+          conflict[edge_index[f][k]] = 1;
+          if(conflicts++ == 0)
+            first = edge_of[edge_index[f][k]];
+        }
+      }
+    }
+  }
+  return conflicts;
+}
+
 } // namespace internal
 } // namespace FlowRep
 } // namespace CGAL
