@@ -124,3 +124,5 @@ set_tests_properties(find_package_consumer PROPERTIES
 if(FLOWREP_BUILD_BENCHMARKS)
   add_subdirectory(benchmark)
 endif()
+
+add_subdirectory(corpus)   # the real-mesh corpus of data/real/: corpus_tool and the corpus ctests

@@ -1,0 +1,349 @@
+#!/usr/bin/env python3
+# SPDX-License-Identifier: GPL-3.0-or-later
+"""Runs flowrep on every mesh of the real-mesh corpus (data/real/) and judges each
+network.json on its own, without trusting the numbers flowrep reports.
+
+From the curves' vertex ids it rebuilds the network: every curve must be a path of
+mesh edges, every boundary edge must lie on a curve, and the regions (faces connected
+across edges off the network) must be the regions network.json lists. It then counts
+trims, curves, regions, regions with d_c >= d_max (d_c as reported per region),
+fragments (open flowlines of fewer than 5 edges, and open trims of fewer than 5 edges
+that do not link two junctions), dangling flowline ends (an end of an open flowline
+on no other curve), valence-2 joints (a curve end where exactly two network edges
+meet) and the time.
+
+The expectations per mesh are the table CORPUS below (see doc/manual.md, "Real
+meshes"). Each one is marked holding (met by today's pipeline) or pending (not yet):
+  --expectations holding   checks the consistency and the holding expectations (ctest `corpus`)
+  --expectations all       checks all of them (ctest `corpus_expectations_pending`, disabled
+                           until the pipeline meets them: then move them to holding)
+  --expectations none      only the consistency checks
+Exit 0 when every checked expectation holds, 1 otherwise, 2 on bad usage.
+
+  check_corpus.py --flowrep build/examples/flowrep [--vsa build/test/corpus/corpus_tool]
+                  [--markdown FILE] [--only NAME ...] [--work DIR]
+
+--vsa adds the time of CGAL VSA with 50 proxies on the same mesh, measured right after
+flowrep in the same run (the doc/benchmarks.md table "Real-mesh corpus").
+"""
+import argparse
+import json
+import math
+import os
+import subprocess
+import sys
+import tempfile
+import time
+from collections import defaultdict
+
+ROOT = os.path.dirname(os.path.dirname(os.path.dirname(os.path.abspath(__file__))))
+REAL = os.path.join(ROOT, "data", "real")
+
+CRANE = "K. Crane (CC0)"
+QF_CRANE = "QuadriFlow (Blender 3.4.1) of Crane's mesh"
+QF = "QuadriFlow (Blender 3.4.1)"
+DEC = "Blender 3.4.1 decimate 0.5"
+VOX = "Blender 3.4.1 voxel remesh"
+ISO = "CGAL isotropic_remeshing"
+
+# Expected trims of the generated shapes (data/<shape>.obj): boundary loops are trims too.
+SHAPE_TRIMS = {"torus": 0, "spheroid": 0, "vase": 2, "rounded_box": 0, "capped_cylinder": 2,
+               "beveled_crease": 2, "cylinder_band": 2, "hyperboloid_band": 2}
+CLOSED_SHAPES = ["torus", "spheroid", "rounded_box", "capped_cylinder", "beveled_crease"]
+
+
+def corpus():
+    """The corpus: (file, made by, aligned, expectations). An expectation is
+    (key, op, value, pending): pending ones are not met by today's pipeline."""
+    rows = []
+
+    def add(name, made_by, aligned, trims, pending):
+        exp = [("trims", "==", trims, "trims" in pending),
+               ("fragments", "==", 0, "fragments" in pending)]
+        if aligned:
+            exp += [("regions_above_dmax", "==", 0, "regions_above_dmax" in pending),
+                    ("dangling_flowline_ends", "==", 0, "dangling_flowline_ends" in pending)]
+        rows.append({"name": name, "file": name + ".obj", "made_by": made_by, "aligned": aligned,
+                     "expect": exp})
+
+    everything = {"trims", "fragments", "regions_above_dmax", "dangling_flowline_ends"}
+    add("spot_quadrangulated", CRANE, True, 0, everything)
+    add("oloid1024_quad", CRANE, True, 2, {"trims", "fragments"})
+    add("oloid4096_quad", CRANE, True, 2, {"trims", "fragments"})
+    add("spot_quadriflow", QF_CRANE, False, 0, everything)
+    add("oloid_quadriflow", QF_CRANE, False, 2, everything)
+    for shape, trims in SHAPE_TRIMS.items():
+        add(shape + "_quadriflow", QF, False, trims, everything)
+        add(shape + "_decimated", DEC, False, trims, everything)
+        if shape in CLOSED_SHAPES:
+            add(shape + "_voxel", VOX, False, trims, everything)
+        add(shape + "_isotropic", ISO, False, trims, everything)
+    return rows
+
+
+# ------------------------------------------------------------------ mesh and network
+
+def load_mesh(path):
+    """Vertices and faces (0-based) of an OBJ or OFF file."""
+    V, F = [], []
+    if path.lower().endswith(".off"):
+        with open(path) as f:
+            toks = [t for line in f for t in line.split("#")[0].split()]
+        nv, nf = int(toks[1]), int(toks[2])
+        p = 4
+        for _ in range(nv):
+            V.append(tuple(map(float, toks[p:p + 3])))
+            p += 3
+        for _ in range(nf):
+            k = int(toks[p])
+            F.append(tuple(int(t) for t in toks[p + 1:p + 1 + k]))
+            p += 1 + k
+        return V, F
+    with open(path) as f:
+        for line in f:
+            s = line.split()
+            if not s:
+                continue
+            if s[0] == "v":
+                V.append(tuple(map(float, s[1:4])))
+            elif s[0] == "f":
+                F.append(tuple(int(t.split("/")[0]) - 1 for t in s[1:]))
+    return V, F
+
+
+class DSU:
+    def __init__(self, n):
+        self.p = list(range(n))
+
+    def find(self, x):
+        while self.p[x] != x:
+            self.p[x] = self.p[self.p[x]]
+            x = self.p[x]
+        return x
+
+    def union(self, a, b):
+        a, b = self.find(a), self.find(b)
+        if a != b:
+            self.p[max(a, b)] = min(a, b)
+
+
+def judge(mesh_path, net_path):
+    """The measured numbers of one network.json, and the consistency problems found."""
+    J = json.load(open(net_path))
+    inp = J.get("input") or {}
+    out_dir = os.path.dirname(os.path.abspath(net_path))
+    ids = "vertices"
+    for key in ("remeshed_mesh", "repaired_mesh"):  # the mesh the curves index, when not the file
+        if inp.get(key):
+            mesh_path = os.path.join(out_dir, inp[key])
+            if key == "repaired_mesh":
+                ids = "mesh_vertices"
+            break
+    V, F = load_mesh(mesh_path)
+    edge_faces = defaultdict(list)
+    for fi, f in enumerate(F):
+        for k in range(len(f)):
+            a, b = f[k], f[(k + 1) % len(f)]
+            edge_faces[(min(a, b), max(a, b))].append(fi)
+    problems = []
+    curves = J.get("curves", [])
+    net_edges = set()
+    ends = defaultdict(int)  # vertex -> number of open-curve ends there
+    for c in curves:
+        vs = c.get(ids) or c["vertices"]
+        if len(vs) < 2:
+            problems.append("curve %s has fewer than 2 vertices" % c.get("id"))
+            continue
+        pairs = list(zip(vs, vs[1:])) + ([(vs[-1], vs[0])] if c.get("closed") else [])
+        for a, b in pairs:
+            e = (min(a, b), max(a, b))
+            if e not in edge_faces:
+                problems.append("curve %s uses %s, not a mesh edge" % (c.get("id"), e))
+                break
+            net_edges.add(e)
+        if not c.get("closed"):
+            ends[vs[0]] += 1
+            ends[vs[-1]] += 1
+    boundary = [e for e, fs in edge_faces.items() if len(fs) == 1]
+    missing = sum(1 for e in boundary if e not in net_edges)
+    if missing:
+        problems.append("%d boundary edges are on no curve" % missing)
+    dsu = DSU(len(F))
+    for e, fs in edge_faces.items():
+        if e not in net_edges and len(fs) == 2:
+            dsu.union(fs[0], fs[1])
+    regions = len({dsu.find(i) for i in range(len(F))})
+    reported = J.get("regions", [])
+    if len(reported) != regions:
+        problems.append("regions: %d recomputed from the curves, %d reported" % (regions, len(reported)))
+    degree = defaultdict(int)
+    for a, b in net_edges:
+        degree[a] += 1
+        degree[b] += 1
+
+    def is_fragment(c):
+        vs = c.get(ids) or c["vertices"]
+        if c.get("closed") or len(vs) - 1 >= 5:
+            return False
+        if c.get("kind") == "flowline":
+            return True
+        return degree.get(vs[0], 0) < 3 or degree.get(vs[-1], 0) < 3  # a short trim not linking two junctions
+
+    dangling_flowline = 0
+    for c in curves:
+        vs = c.get(ids) or c["vertices"]
+        if c.get("kind") == "flowline" and not c.get("closed") and len(vs) > 1:
+            dangling_flowline += sum(1 for v in (vs[0], vs[-1]) if degree.get(v) == 1)
+    dmax = float((J.get("options") or {}).get("dmax_deg", 20.0))
+    errors = [r.get("error_deg", 0.0) for r in reported]
+    timings = J.get("timings_s") or {}
+    return {
+        "faces": len(F),
+        "curves": len(curves),
+        "trims": sum(1 for c in curves if c.get("kind") == "trim"),
+        "flowlines": sum(1 for c in curves if c.get("kind") == "flowline"),
+        "regions": regions,
+        "regions_above_dmax": sum(1 for e in errors if e >= dmax),
+        "max_dc": max(errors, default=0.0),
+        "fragments": sum(1 for c in curves if is_fragment(c)),
+        "dangling_flowline_ends": dangling_flowline,
+        "valence2_joints": sum(1 for v, d in degree.items() if d == 2 and ends[v] > 0),
+        "flowrep_total_s": timings.get("total"),
+        "repaired": bool(inp.get("repaired")),
+    }, problems
+
+
+# ------------------------------------------------------------------ running
+
+def run_flowrep(flowrep, mesh_path, out_dir, triangles):
+    args = [flowrep, mesh_path, "-q", "-o", out_dir]
+    if triangles:
+        args.append("--allow-triangles")
+    t0 = time.monotonic()
+    p = subprocess.run(args, stdout=subprocess.PIPE, stderr=subprocess.PIPE, universal_newlines=True)
+    return p.returncode, time.monotonic() - t0, p.stderr.strip()
+
+
+def run_vsa(tool, mesh_path):
+    p = subprocess.run([tool, "vsa", mesh_path, "50"], stdout=subprocess.PIPE, stderr=subprocess.PIPE,
+                       universal_newlines=True)
+    for line in p.stdout.splitlines():
+        s = line.split()
+        if len(s) >= 2 and s[0] == "vsa_seconds":
+            return float(s[1])
+    return None
+
+
+def all_triangles(path):
+    _, F = load_mesh(path)
+    return all(len(f) != 4 for f in F)
+
+
+def holds(value, op, target):
+    return {"==": value == target, "<=": value <= target, ">=": value >= target}[op]
+
+
+def fmt(x, digits=2):
+    if x is None:
+        return "n/a"
+    if isinstance(x, float):
+        return "%.*f" % (digits, x)
+    return str(x)
+
+
+def markdown(results, with_vsa):
+    head = ["mesh", "made by", "faces", "trims (expected / found)", "curves", "regions", "regions ≥ d_max",
+            "max d_c", "fragments", "dangling flowline ends", "valence-2 joints", "FlowRep s"]
+    if with_vsa:
+        head += ["VSA (50 proxies) s", "FlowRep / VSA"]
+    lines = ["| " + " | ".join(head) + " |", "|" + "---|" * len(head)]
+    for r in results:
+        m = r.get("measured")
+        name = "`%s`%s" % (r["file"], "" if not r["aligned"] else " (aligned)")
+        if m is None:
+            lines.append("| %s | %s | — | failed: %s |%s" % (name, r["made_by"], r.get("error", "?"),
+                                                             " |" * (len(head) - 4)))
+            continue
+        exp_trims = next(v for k, op, v, _ in r["expect"] if k == "trims")
+        row = [name, r["made_by"], str(m["faces"]), "%d / %d" % (exp_trims, m["trims"]), str(m["curves"]),
+               str(m["regions"]), str(m["regions_above_dmax"]), "%.1f°" % m["max_dc"], str(m["fragments"]),
+               str(m["dangling_flowline_ends"]), str(m["valence2_joints"]), fmt(m["flowrep_total_s"])]
+        if with_vsa:
+            vsa = r.get("vsa_s")
+            row += [fmt(vsa), fmt(m["flowrep_total_s"] / vsa, 1) + "×" if vsa and m["flowrep_total_s"] else "n/a"]
+        lines.append("| " + " | ".join(row) + " |")
+    return "\n".join(lines) + "\n"
+
+
+def main():
+    ap = argparse.ArgumentParser(description=__doc__.split("\n")[0])
+    ap.add_argument("--flowrep", required=True, help="the flowrep program")
+    ap.add_argument("--vsa", help="corpus_tool: also time CGAL VSA (50 proxies) on every mesh")
+    ap.add_argument("--expectations", choices=["holding", "all", "none"], default="holding")
+    ap.add_argument("--markdown", help="write the table to FILE (default: stdout)")
+    ap.add_argument("--json", help="write the measured numbers to FILE")
+    ap.add_argument("--only", nargs="*", help="only these corpus meshes (names without .obj)")
+    ap.add_argument("--work", help="output directory of the flowrep runs (default: a temporary one)")
+    args = ap.parse_args()
+    if not os.path.isfile(args.flowrep):
+        print("check_corpus: no flowrep program at %s" % args.flowrep, file=sys.stderr)
+        return 2
+    rows = corpus()
+    if args.only:
+        unknown = set(args.only) - {r["name"] for r in rows}
+        if unknown:
+            print("check_corpus: not in the corpus: %s" % ", ".join(sorted(unknown)), file=sys.stderr)
+            return 2
+        rows = [r for r in rows if r["name"] in args.only]
+    work = args.work or tempfile.mkdtemp(prefix="flowrep_corpus_")
+    failures = []
+    for r in rows:
+        path = os.path.join(REAL, r["file"])
+        if not os.path.exists(path):
+            r["error"] = "missing"
+            failures.append("%s: missing from data/real/" % r["file"])
+            continue
+        out = os.path.join(work, r["name"])
+        rc, wall, err = run_flowrep(args.flowrep, path, out, all_triangles(path))
+        if rc != 0:
+            r["error"] = "flowrep exit %d" % rc
+            failures.append("%s: flowrep exit %d: %s" % (r["file"], rc, err[-500:]))
+            continue
+        m, problems = judge(path, os.path.join(out, "network.json"))
+        m["wall_s"] = wall
+        if m["flowrep_total_s"] is None:
+            m["flowrep_total_s"] = wall
+        r["measured"] = m
+        if args.vsa:
+            r["vsa_s"] = run_vsa(args.vsa, path)
+        failures += ["%s: %s" % (r["file"], p) for p in problems]
+        for key, op, target, pending in r["expect"]:
+            if args.expectations == "none" or (pending and args.expectations == "holding"):
+                continue
+            if not holds(m[key], op, target):
+                failures.append("%s: expected %s %s %s, found %s%s" % (r["file"], key, op, target, m[key],
+                                                                        " (pending)" if pending else ""))
+        print("%-28s %6d faces  %3d curves  %2d trims  %4d regions  %3d >= d_max  %3d fragments  "
+              "%3d dangling  %6.2f s" % (r["file"], m["faces"], m["curves"], m["trims"], m["regions"],
+                                        m["regions_above_dmax"], m["fragments"], m["dangling_flowline_ends"],
+                                        m["flowrep_total_s"]), file=sys.stderr)
+    table = markdown(rows, bool(args.vsa))
+    if args.markdown:
+        with open(args.markdown, "w") as f:
+            f.write(table)
+    else:
+        sys.stdout.write(table)
+    if args.json:
+        with open(args.json, "w") as f:
+            json.dump([{k: v for k, v in r.items()} for r in rows], f, indent=1)
+    checked = sum(1 for r in rows for e in r["expect"]
+                  if args.expectations == "all" or (args.expectations == "holding" and not e[3]))
+    for f in failures:
+        print("FAIL " + f, file=sys.stderr)
+    print("%d meshes, %d expectations checked (%s), %d failures" % (len(rows), checked, args.expectations,
+                                                                    len(failures)), file=sys.stderr)
+    return 1 if failures else 0
+
+
+if __name__ == "__main__":
+    sys.exit(main())
