@@ -1,11 +1,11 @@
 // SPDX-License-Identifier: GPL-3.0-or-later
-// Flowline extraction (thesis chapter 6): the "Done when" list of issue 5.
+// Flowline extraction (thesis chapter 6): strands, flowlines, spirals, loops.
 #include <CGAL/FlowRep/extract_flowlines.h>
 #include <CGAL/FlowRep/IO/write_flowlines.h>
 #include <CGAL/FlowRep/Mesh_context.h>
-#include <CGAL/FlowRep/generate_shapes.h>
+#include <flowrep_shapes/generate_shapes.h>
 
-#include "test_shapes.h"
+#include <flowrep_shapes/test_shapes.h>
 
 #include <CGAL/Polyhedron_3.h>
 #include <CGAL/Polyhedron_items_with_id_3.h>
@@ -184,7 +184,7 @@ INSTANTIATE_TEST_SUITE_P(Grids, CleanTorus,
 
 namespace {
 
-// Share of the clean loops recovered by single flowlines (issue 5): a
+// Share of the clean loops recovered by single flowlines: a
 // flowline recovers a loop if >= 95 % of its edges lie on the loop's edges
 // or their replacements (the two halves of a grid edge split by an inserted
 // vertex) and it covers >= 95 % of the loop's edges.
@@ -375,7 +375,7 @@ void check_capped_cylinder(const Mesh& mesh, const std::vector<bool>& trim,
 
 TEST(CappedCylinder, PolarCapsRulingsSpanRimToRimAndHorizontalLoopsClose)
 {
-  const Capped_cylinder c = make_capped_cylinder(32, 12, 6, 1.0, 2.0);
+  const Fan_capped_cylinder c = make_fan_capped_cylinder(32, 12, 6, 1.0, 2.0);
   const std::vector<bool> trim = sharp_edges(c.mesh, 45);
   ASSERT_EQ(std::count(trim.begin(), trim.end(), true), 64); // the two rims
   check_capped_cylinder(c.mesh, trim, c.rulings, c.side_loops);
@@ -565,7 +565,8 @@ TEST(ExtractFlowlines, PropertyMapTrimsAndWrongMaskSize)
   for(std::size_t i = 0; i < a.reliable_flowlines.size(); ++i)
     EXPECT_EQ(ids(a.reliable_flowlines[i]), ids(b.reliable_flowlines[i])); // deterministic, same input
   // The meridians now start and end at the trim loop (they may cross it:
-  // DESIGN §3.2), the 7 other parallels stay closed loops.
+  // doc/design_decisions.md, "Flowline extraction"), the 7 other parallels stay
+  // closed loops.
   std::size_t closed_parallels = 0;
   for(const Line& f : a.reliable_flowlines)
     if(f.closed && f.number_of_edges() == std::size_t(tp.meridians))
