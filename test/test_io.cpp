@@ -23,6 +23,7 @@
 #include <cstdio>
 #include <cmath>
 #include <cstdint>
+#include <cstdlib>
 #include <cstring>
 #include <filesystem>
 #include <fstream>
@@ -892,9 +893,11 @@ TEST_F(IO_test, OffFacesSpanningSeveralLines)
 namespace {
 
 // A torus of nu x nv quads (R = 0.1, r = 0.04) written as OBJ with 6 significant digits, as
-// Blender's exporter writes; `collapse` quads (spread over the torus) are made degenerate as
-// QuadriFlow leaves them: of quad (A, B, C, D), B is put onto A exactly and C 5e-7 from D
-// (visible in 6 digits, but under the weld tolerance, 1e-4 of the mean edge length 0.014).
+// Blender's exporter writes; `collapse` (at most 24) quads, 4 apart around the torus and 5
+// across, are made degenerate as QuadriFlow leaves them: of quad (A, B, C, D), B is put onto
+// A exactly and C 1e-6 from D as written (C with 9 digits: under the weld tolerance, 1e-4
+// of the mean edge length 0.0145). Then the quad (A, A, C, D) collapses, its neighbour
+// across AB has A twice (both are degenerate), and its neighbour across CD becomes a triangle.
 std::string quadriflow_like_torus(int nu, int nv, int collapse)
 {
   const double pi = std::acos(-1.0);
@@ -911,18 +914,25 @@ std::string quadriflow_like_torus(int nu, int nv, int collapse)
   for(int i = 0; i < nu; ++i)
     for(int j = 0; j < nv; ++j)
       quads.push_back({{id(i, j), id(i + 1, j), id(i + 1, j + 1), id(i, j + 1)}});
+  char buf[128];
+  auto as_written = [&](double x) {  // x with 6 significant digits
+    std::snprintf(buf, sizeof buf, "%.6g", x);
+    return std::strtod(buf, nullptr);
+  };
+  std::vector<char> fine(p.size(), 0);
   for(int k = 0; k < collapse; ++k)
   {
-    const std::array<int, 4>& q = quads[std::size_t((k * 7919) % (nu * nv))];
+    const std::array<int, 4>& q = quads[std::size_t(id(4 * (k % 12), 5 * (k / 12)))];
     p[q[1]] = p[q[0]];
-    p[q[2]] = p[q[3]];
-    p[q[2]][0] += 5e-7;
+    for(int c = 0; c < 3; ++c)
+      p[q[2]][c] = as_written(p[q[3]][c]);
+    p[q[2]][0] += 1e-6;
+    fine[std::size_t(q[2])] = 1;
   }
   std::string s = "# QuadriFlow-like\n";
-  char buf[128];
-  for(const auto& x : p)
+  for(std::size_t i = 0; i < p.size(); ++i)
   {
-    std::snprintf(buf, sizeof buf, "v %.6g %.6g %.6g\n", x[0], x[1], x[2]);
+    std::snprintf(buf, sizeof buf, fine[i] ? "v %.9g %.9g %.9g\n" : "v %.6g %.6g %.6g\n", p[i][0], p[i][1], p[i][2]);
     s += buf;
   }
   for(const auto& q : quads)
@@ -959,7 +969,7 @@ TEST_F(IO_test, CoincidentVerticesOfQuadriflowOutputAreWelded)
   EXPECT_EQ(long(s.vertices) - long(s.edges) + long(s.faces), 0) << "still a torus";
   for(const FR::Mesh_read_warning& w : r.warnings)
     if(w.code == Warning::COINCIDENT_VERTICES_WELDED)
-      EXPECT_EQ(w.message, "4 coincident vertices (closer than 0.0001 mean edge lengths) of 2 degenerate faces "
+      EXPECT_EQ(w.message, "4 coincident vertices (closer than 0.0001 mean edge lengths) of 4 degenerate faces "
                            "were merged: 2 faces that collapsed were removed, 4 faces lost a vertex");
   // Every mesh vertex traces to a file vertex that was kept (the lower of each pair).
   std::vector<std::size_t> sorted = r.file_vertex_index;
@@ -977,7 +987,7 @@ TEST_F(IO_test, CoincidentVerticesBeyondOnePercentAreRefused)
   // 20 collapsed quads of 768: 60 faces would change (7.8 %).
   const std::string obj = quadriflow_like_torus(48, 16, 20);
   const FR::Mesh_read_result r = rejected("qf20.obj", obj, Status::DEGENERATE_FACE,
-                                          "at the same position; 20 faces are degenerate through coincident "
+                                          "at the same position; 40 faces are degenerate through coincident "
                                           "vertices, and merging them would change 60 of 768 faces (7.81 %), "
                                           "more than the 1 % the reader repairs");
   EXPECT_GT(r.line, 1u);
@@ -993,20 +1003,26 @@ TEST_F(IO_test, CoincidentVerticesBeyondOnePercentAreRefused)
 TEST_F(IO_test, ShortEdgesOfProperFacesAreNotWelded)
 {
   // A quad whose edge (0, 1) is 1e-9 of the mean edge length long is still a proper
-  // polygon (a triangle in shape): nothing is welded. The same quad with its other edge
-  // collapsed too has zero area: welded away (but alone it is 100 % of the file: refused).
+  // polygon (a triangle in shape): nothing is welded.
   Mesh m;
-  const FR::Mesh_read_result r = read("short.obj", "v 0 0 0\nv 1e-9 0 0\nv 1 1 0\nv 0 1 0\nf 1 2 3 4\n", m);
+  FR::Mesh_read_result r = read("short.obj", "v 0 0 0\nv 1e-9 0 0\nv 1 1 0\nv 0 1 0\nf 1 2 3 4\n", m);
   ASSERT_TRUE(r.ok()) << r.message;
   EXPECT_FALSE(r.repaired);
+  EXPECT_TRUE(r.warnings.empty());
   EXPECT_EQ(num_vertices(m), 4u);
-  rejected("fold.obj", "v 0 0 0\nv 1e-9 0 0\nv 1e-9 1 0\nv 0 1 0\nf 1 2 3 4\n", Status::DEGENERATE_FACE,
-           "face 0 (line 5) collapses when its vertices closer than");
+  // With its opposite edge as short, it collapses when welded, but its area (1e-9) passes the
+  // validation: welding the whole file (100 % of the faces) is not done, it is read as is.
+  r = read("fold.obj", "v 0 0 0\nv 1e-9 0 0\nv 1e-9 1 0\nv 0 1 0\nf 1 2 3 4\n", m);
+  ASSERT_TRUE(r.ok()) << r.message;
+  EXPECT_FALSE(r.repaired);
+  EXPECT_TRUE(r.has_warning(Warning::COINCIDENT_VERTICES_KEPT));
+  EXPECT_EQ(num_faces(m), 1u);
 }
 
 // The real meshes of the corpus read as their tools wrote them: Crane's meshes untouched
 // (the oloid's tips have edges of 1e-6 of the mean length in proper faces), QuadriFlow's
-// written at full precision also.
+// written at full precision also. QuadriFlow's oloid has faces that nearly collapse at the
+// tips (102 of 8090, and welding would change 136: 1.7 %): kept as they are, with a warning.
 TEST_F(IO_test, RealCorpusMeshesRead)
 {
   struct Expected { const char* file; std::size_t vertices, faces; };
@@ -1018,6 +1034,8 @@ TEST_F(IO_test, RealCorpusMeshesRead)
     const FR::Mesh_read_result r = FR::read_mesh(std::string(FLOWREP_DATA_DIR) + "/real/" + e.file, m);
     ASSERT_TRUE(r.ok()) << r.message;
     EXPECT_FALSE(r.has_warning(Warning::COINCIDENT_VERTICES_WELDED)) << e.file;
+    EXPECT_EQ(r.has_warning(Warning::COINCIDENT_VERTICES_KEPT), std::string(e.file) == "oloid_quadriflow.obj")
+        << e.file;
     EXPECT_EQ(r.file_faces, e.faces) << e.file;
     EXPECT_EQ(num_faces(m) + r.removed_duplicate_faces, e.faces) << e.file;
     EXPECT_EQ(num_vertices(m) + r.removed_isolated_vertices + r.merged_vertices, e.vertices) << e.file;

@@ -20,7 +20,7 @@ meshes"). Each one is marked holding (met by today's pipeline) or pending (not y
   --expectations none      only the consistency checks
 Exit 0 when every checked expectation holds, 1 otherwise, 2 on bad usage.
 
-  check_corpus.py --flowrep build/examples/flowrep [--vsa build/test/corpus/corpus_tool]
+  check_corpus.py --flowrep build/tools/flowrep [--vsa build/test/corpus/corpus_tool]
                   [--markdown FILE] [--only NAME ...] [--work DIR]
 
 --vsa adds the time of CGAL VSA with 50 proxies on the same mesh, measured right after
@@ -52,32 +52,50 @@ SHAPE_TRIMS = {"torus": 0, "spheroid": 0, "vase": 2, "rounded_box": 0, "capped_c
 CLOSED_SHAPES = ["torus", "spheroid", "rounded_box", "capped_cylinder", "beveled_crease"]
 
 
+# The expectations that today's pipeline does not meet yet, per mesh. The ctest `corpus`
+# checks every other one; `corpus_expectations_pending` (disabled) checks these too. When a
+# fix makes one hold, delete it here.
+PENDING = {
+    "spot_quadrangulated": {"trims", "fragments", "regions_above_dmax"},
+    "oloid1024_quad": {"trims", "fragments"},
+    "oloid4096_quad": {"trims", "fragments"},
+    "spot_quadriflow": {"trims", "fragments"},
+    "oloid_quadriflow": {"trims", "fragments"},
+    "torus_quadriflow": {"trims"},
+    "torus_voxel": {"fragments"},
+    "spheroid_voxel": {"fragments"},
+    "vase_quadriflow": {"trims", "fragments"},
+    "rounded_box_voxel": {"fragments"},
+    "beveled_crease_quadriflow": {"trims"},
+    "beveled_crease_voxel": {"fragments"},
+}
+
+
 def corpus():
-    """The corpus: (file, made by, aligned, expectations). An expectation is
-    (key, op, value, pending): pending ones are not met by today's pipeline."""
+    """The corpus: file, made by, aligned, and the expectations (key, op, value, pending).
+    Every mesh: its trims (SHAPE_TRIMS for the generated shapes) and no fragments; the
+    curvature-aligned ones also no region with d_c >= d_max and no dangling flowline end."""
     rows = []
 
-    def add(name, made_by, aligned, trims, pending):
-        exp = [("trims", "==", trims, "trims" in pending),
-               ("fragments", "==", 0, "fragments" in pending)]
+    def add(name, made_by, aligned, trims):
+        pending = PENDING.get(name, set())
+        exp = [("trims", "==", trims), ("fragments", "==", 0)]
         if aligned:
-            exp += [("regions_above_dmax", "==", 0, "regions_above_dmax" in pending),
-                    ("dangling_flowline_ends", "==", 0, "dangling_flowline_ends" in pending)]
+            exp += [("regions_above_dmax", "==", 0), ("dangling_flowline_ends", "==", 0)]
         rows.append({"name": name, "file": name + ".obj", "made_by": made_by, "aligned": aligned,
-                     "expect": exp})
+                     "expect": [(k, op, v, k in pending) for k, op, v in exp]})
 
-    everything = {"trims", "fragments", "regions_above_dmax", "dangling_flowline_ends"}
-    add("spot_quadrangulated", CRANE, True, 0, everything)
-    add("oloid1024_quad", CRANE, True, 2, {"trims", "fragments"})
-    add("oloid4096_quad", CRANE, True, 2, {"trims", "fragments"})
-    add("spot_quadriflow", QF_CRANE, False, 0, everything)
-    add("oloid_quadriflow", QF_CRANE, False, 2, everything)
+    add("spot_quadrangulated", CRANE, True, 0)
+    add("oloid1024_quad", CRANE, True, 2)
+    add("oloid4096_quad", CRANE, True, 2)
+    add("spot_quadriflow", QF_CRANE, False, 0)
+    add("oloid_quadriflow", QF_CRANE, False, 2)
     for shape, trims in SHAPE_TRIMS.items():
-        add(shape + "_quadriflow", QF, False, trims, everything)
-        add(shape + "_decimated", DEC, False, trims, everything)
+        add(shape + "_quadriflow", QF, False, trims)
+        add(shape + "_decimated", DEC, False, trims)
         if shape in CLOSED_SHAPES:
-            add(shape + "_voxel", VOX, False, trims, everything)
-        add(shape + "_isotropic", ISO, False, trims, everything)
+            add(shape + "_voxel", VOX, False, trims)
+        add(shape + "_isotropic", ISO, False, trims)
     return rows
 
 
@@ -289,6 +307,10 @@ def main():
         print("check_corpus: no flowrep program at %s" % args.flowrep, file=sys.stderr)
         return 2
     rows = corpus()
+    stray = set(PENDING) - {r["name"] for r in rows}
+    if stray:
+        print("check_corpus: PENDING names meshes not in the corpus: %s" % ", ".join(sorted(stray)), file=sys.stderr)
+        return 2
     if args.only:
         unknown = set(args.only) - {r["name"] for r in rows}
         if unknown:

@@ -98,6 +98,7 @@ enum class Mesh_read_warning_code
   DUPLICATE_FACES_REMOVED,    ///< faces on the same vertex set were kept once (repair)
   ORIENTATION_REPAIRED,       ///< some faces were reversed to orient the mesh consistently (repair)
   COINCIDENT_VERTICES_WELDED, ///< coincident vertices of degenerate faces were merged, the faces that collapsed removed (repair, `Mesh_read_options::weld_tolerance`)
+  COINCIDENT_VERTICES_KEPT,   ///< faces nearly collapse through coincident vertices, but welding them would change more than `Mesh_read_options::max_weld_changed_fraction` of the faces, and none is rejected as it is: kept unchanged
   NON_MANIFOLD_SPLIT          ///< vertices were duplicated to cut non-manifold edges / vertices apart, or a non-orientable surface open (repair, only with `split_non_manifold`)
 };
 
@@ -113,6 +114,7 @@ inline const char* to_string(Mesh_read_warning_code code)
     case Mesh_read_warning_code::DUPLICATE_FACES_REMOVED: return "DUPLICATE_FACES_REMOVED";
     case Mesh_read_warning_code::ORIENTATION_REPAIRED: return "ORIENTATION_REPAIRED";
     case Mesh_read_warning_code::COINCIDENT_VERTICES_WELDED: return "COINCIDENT_VERTICES_WELDED";
+    case Mesh_read_warning_code::COINCIDENT_VERTICES_KEPT: return "COINCIDENT_VERTICES_KEPT";
     case Mesh_read_warning_code::NON_MANIFOLD_SPLIT: return "NON_MANIFOLD_SPLIT";
   }
   return "UNKNOWN";
@@ -458,31 +460,38 @@ void remove_isolated_vertices(std::vector<Point>& points, std::vector<std::vecto
          std::to_string(r.removed_isolated_vertices) + " vertices used by no face were removed");
 }
 
-// Welds the coincident vertices of degenerate faces (internal/soup_weld.h); false (with r
-// set to DEGENERATE_FACE) when that would change more than the allowed share of the faces.
+// Welds the coincident vertices of degenerate faces (internal/soup_weld.h). False when
+// that would change more than the allowed share of the faces and some of them are
+// rejected by the validation as they are: nothing is changed, and `refusal` receives the
+// explanation to append to the validation's message.
 template <typename Point>
 bool weld_soup(const std::vector<Point>& points, std::vector<std::vector<std::size_t> >& faces,
-               std::vector<std::size_t>& face_lines, const Mesh_read_options& options, const std::string& path,
-               Mesh_read_result& r)
+               std::vector<std::size_t>& face_lines, const Mesh_read_options& options, Mesh_read_result& r,
+               std::string& refusal)
 {
   if(!options.repair || !(options.weld_tolerance > 0))
     return true;
   const std::size_t file_faces = faces.size();
-  const std::vector<std::size_t> lines_before = face_lines;
   const Weld_report weld = weld_coincident_vertices(points, faces, face_lines, options.weld_tolerance,
                                                     options.max_weld_changed_fraction,
                                                     options.degenerate_area_tolerance);
   const auto percent = [](double x) { return short_number(100.0 * x) + " %"; };
+  const std::string share = std::to_string(weld.changed_faces()) + " of " + std::to_string(file_faces) + " faces (" +
+                            percent(double(weld.changed_faces()) / double(file_faces)) + "), more than ";
   if(weld.refused)
   {
-    set_error(r, path, Mesh_read_status::DEGENERATE_FACE,
-              face_label(weld.first_defect, lines_before) + " " + weld.first_defect_reason + "; " +
-              std::to_string(weld.defect_faces) + " faces are degenerate through coincident vertices, and merging "
-              "them would change " + std::to_string(weld.changed_faces()) + " of " + std::to_string(file_faces) +
-              " faces (" + percent(double(weld.changed_faces()) / double(file_faces)) + "), more than the " +
-              percent(options.max_weld_changed_fraction) + " the reader repairs",
-              weld.first_defect < lines_before.size() ? lines_before[weld.first_defect] : 0);
+    refusal = "; " + std::to_string(weld.defect_faces) + " faces are degenerate through coincident vertices, and "
+              "merging them would change " + share + "the " + percent(options.max_weld_changed_fraction) +
+              " the reader repairs";
     return false;
+  }
+  if(weld.kept)
+  {
+    warn(r, Mesh_read_warning_code::COINCIDENT_VERTICES_KEPT,
+         std::to_string(weld.defect_faces) + " faces nearly collapse (vertices closer than " +
+         short_number(options.weld_tolerance) + " mean edge lengths) and were kept as they are: welding them "
+         "would change " + share + percent(options.max_weld_changed_fraction));
+    return true;
   }
   r.welded_vertices = weld.welded_vertices;
   r.removed_collapsed_faces = weld.removed_faces;
@@ -690,9 +699,15 @@ Mesh_read_result read_mesh(const std::string& path, PolygonMesh& mesh,
     return internal::set_error(r, path, Mesh_read_status::TOO_MANY_FACES,
                                "the file has " + std::to_string(faces.size()) + " faces, more than the budget of " +
                                std::to_string(options.max_faces) + " faces");
-  if(!internal::weld_soup(points, faces, face_lines, options, path, r) ||
-     !internal::validate_soup(points, faces, point_lines, face_lines, options, path, r))
+  std::string weld_refusal;
+  const bool welded_or_clean = internal::weld_soup(points, faces, face_lines, options, r, weld_refusal);
+  if(!internal::validate_soup(points, faces, point_lines, face_lines, options, path, r))
+  {
+    r.message += weld_refusal;  // why the weld did not repair it, if it tried
     return r;
+  }
+  if(!welded_or_clean)  // cannot happen: the weld refuses only faces the validation rejects
+    return internal::set_error(r, path, Mesh_read_status::DEGENERATE_FACE, "degenerate faces" + weld_refusal);
 
   internal::remove_isolated_vertices(points, faces, r);
 

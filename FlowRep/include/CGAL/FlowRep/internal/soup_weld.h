@@ -18,7 +18,6 @@
 #include <cmath>
 #include <cstddef>
 #include <iomanip>
-#include <limits>
 #include <numeric>
 #include <sstream>
 #include <string>
@@ -64,9 +63,9 @@ Face_measure measure_face(const std::vector<Point>& points, const std::vector<st
   // |area| scaled by its largest component, so that squaring neither overflows (edges beyond
   // ~1e77) nor underflows (edges below ~1e-81) before the squared edge lengths do.
   const double amax = (std::max)({std::abs(area[0]), std::abs(area[1]), std::abs(area[2])});
-  m.area_norm = amax == 0 ? 0.0
-                          : 0.5 * amax * std::sqrt(CGAL::square(area[0] / amax) + CGAL::square(area[1] / amax) +
-                                                   CGAL::square(area[2] / amax));
+  const double x = amax == 0 ? 0.0 : area[0] / amax, y = amax == 0 ? 0.0 : area[1] / amax,
+               z = amax == 0 ? 0.0 : area[2] / amax;
+  m.area_norm = amax == 0 ? 0.0 : 0.5 * amax * std::sqrt(x * x + y * y + z * z);
   return m;
 }
 
@@ -84,13 +83,14 @@ struct Weld_report
 {
   double tolerance = 0;                  ///< the absolute distance below which vertices coincide
   std::size_t defect_faces = 0;          ///< faces with coincident vertices that make them degenerate
-  std::size_t first_defect = std::numeric_limits<std::size_t>::max();  ///< its face index
-  std::string first_defect_reason;       ///< e.g. "has vertices 1 and 4 at the same position"
   std::size_t welded_vertices = 0;       ///< vertices merged into another one
   std::size_t removed_faces = 0;         ///< faces that collapsed and were removed
   std::size_t reduced_faces = 0;         ///< faces kept with fewer vertices
-  bool refused = false;                  ///< the repair would change too many faces: nothing changed
-                                         ///< (the counts say what it would have done)
+  std::size_t rejected_faces = 0;        ///< defect faces the validation rejects as they are (two vertices at
+                                         ///< one position, one vertex twice, or zero area)
+  bool refused = false;                  ///< too many faces would change, and some are rejected: nothing changed
+  bool kept = false;                     ///< too many faces would change, but none is rejected: nothing changed
+                                         ///< (in both cases the counts say what the weld would have done)
 
   std::size_t changed_faces() const { return removed_faces + reduced_faces; }
 };
@@ -158,8 +158,11 @@ std::vector<std::size_t> welded_face(const std::vector<std::size_t>& face, Rep r
 ///
 /// Nothing is changed when no face is a defect, when the soup has an index out of range, a
 /// face of fewer than 3 vertices or a non-finite coordinate (the validation reports those),
-/// or -- then `refused` is set -- when more than `max_changed_fraction` of the faces would be
-/// removed or lose a vertex. `face_lines` (one entry per face, or empty) is kept in step.
+/// or when more than `max_changed_fraction` of the faces would be removed or lose a vertex:
+/// then `refused` is set if some defect face is one the validation rejects as it is (two
+/// vertices at one position, one vertex twice, zero area), and `kept` otherwise (the faces
+/// only nearly collapse, and the file is read as it is). `face_lines` (one entry per face,
+/// or empty) is kept in step.
 template <typename Point>
 Weld_report weld_coincident_vertices(const std::vector<Point>& points, std::vector<std::vector<std::size_t> >& faces,
                                      std::vector<std::size_t>& face_lines, double relative_tolerance,
@@ -177,8 +180,8 @@ Weld_report weld_coincident_vertices(const std::vector<Point>& points, std::vect
   double length_sum = 0;
   std::size_t edges = 0;
   auto distance = [&](std::size_t a, std::size_t b) {
-    return std::sqrt(CGAL::square(c[a][0] - c[b][0]) + CGAL::square(c[a][1] - c[b][1]) +
-                     CGAL::square(c[a][2] - c[b][2]));
+    const double dx = c[a][0] - c[b][0], dy = c[a][1] - c[b][1], dz = c[a][2] - c[b][2];
+    return std::sqrt(dx * dx + dy * dy + dz * dz);
   };
   for(const std::vector<std::size_t>& face : faces)
   {
@@ -204,7 +207,7 @@ Weld_report weld_coincident_vertices(const std::vector<Point>& points, std::vect
   {
     const std::vector<std::size_t>& face = faces[f];
     pairs.clear();
-    std::string exact;  // the validation's message for the first exact coincidence
+    bool exact = false;  // two vertices at one position, or one vertex twice
     for(std::size_t a = 0; a < face.size(); ++a)
       for(std::size_t b = a + 1; b < face.size(); ++b)
       {
@@ -213,11 +216,7 @@ Weld_report weld_coincident_vertices(const std::vector<Point>& points, std::vect
         if(!(d <= report.tolerance))
           continue;
         pairs.emplace_back(face[a], face[b]);
-        if(exact.empty() && same)
-          exact = "uses vertex " + std::to_string(face[a]) + " twice";
-        else if(exact.empty() && d == 0)
-          exact = "has vertices " + std::to_string(face[a]) + " and " + std::to_string(face[b]) +
-                  " at the same position";
+        exact = exact || d == 0;
       }
     if(pairs.empty())
       continue;
@@ -237,15 +236,11 @@ Weld_report weld_coincident_vertices(const std::vector<Point>& points, std::vect
     }
     const std::vector<std::size_t> merged = welded_face(face, local_find);
     const bool collapses = merged.empty() || has_zero_area(points, merged, degenerate_area_tolerance);
-    if(exact.empty() && !collapses)
+    if(!exact && !collapses)
       continue;
-    if(report.defect_faces++ == 0)
-    {
-      report.first_defect = f;
-      report.first_defect_reason =
-          !exact.empty() ? exact : "collapses when its vertices closer than " + short_number(report.tolerance) +
-                                       " are merged";
-    }
+    if(exact || has_zero_area(points, face, degenerate_area_tolerance))
+      ++report.rejected_faces;
+    ++report.defect_faces;
     for(const auto& p : pairs)
       weld_union(parent, p.first, p.second);
   }
@@ -272,7 +267,8 @@ Weld_report weld_coincident_vertices(const std::vector<Point>& points, std::vect
   }
   if(double(report.changed_faces()) > max_changed_fraction * double(faces.size()))
   {
-    report.refused = true;
+    // Faces that only nearly collapse pass the validation as they are: keep the file as it is.
+    (report.rejected_faces > 0 ? report.refused : report.kept) = true;
     return report;
   }
   std::vector<char> used(points.size(), 0);
