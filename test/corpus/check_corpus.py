@@ -68,6 +68,7 @@ PENDING = {
     "rounded_box_voxel": {"fragments"},
     "beveled_crease_quadriflow": {"trims"},
     "beveled_crease_voxel": {"fragments"},
+    "capped_cylinder_isotropic": {"trims", "fragments"},
 }
 
 
