@@ -78,7 +78,8 @@ json_equal(isolated_vertices OFF input vertex_ids_match_file)
 
 # Coincident vertices as a remesher written with 6 digits leaves them: a 20 x 20 quad grid
 # whose quad (10, 10) collapsed (its corner B exactly onto A, C 1e-5 from D). The weld
-# removes that quad and its neighbours across AB and CD become triangles: 3 of 400 faces
+# removes that quad (its neighbour across AB, with A twice, is degenerate too) and its
+# neighbours across AB and CD become triangles: 3 of 400 faces
 # changed, under the 1 % the reader repairs. The vertex ids then index repaired_mesh.obj.
 set(grid "")
 foreach(j RANGE 20)
@@ -102,7 +103,7 @@ foreach(j RANGE 19)
   endforeach()
 endforeach()
 write(welded.obj "${grid}")
-row(coincident_vertices_welded 0 ERR "2 coincident vertices (closer than 0.0001 mean edge lengths) of 1 degenerate faces were merged: 1 faces that collapsed were removed, 2 faces lost a vertex" welded.obj)
+row(coincident_vertices_welded 0 ERR "2 coincident vertices (closer than 0.0001 mean edge lengths) of 2 degenerate faces were merged: 1 faces that collapsed were removed, 2 faces lost a vertex" welded.obj)
 json_equal(coincident_vertices_welded 399 input faces)
 json_equal(coincident_vertices_welded 439 input vertices)
 json_equal(coincident_vertices_welded ON input repaired)
