@@ -97,7 +97,7 @@ if(TARGET flowrep)
   if(Python3_Interpreter_FOUND)
     add_test(NAME compare_builds_smoke
              COMMAND ${Python3_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/benchmark/compare_builds.py
-                     --mesh ${PROJECT_SOURCE_DIR}/data/oloid1024_quad.obj --reps 1
+                     --mesh ${PROJECT_SOURCE_DIR}/data/real/oloid1024_quad.obj --reps 1
                      a=$<TARGET_FILE:flowrep> b=$<TARGET_FILE:flowrep>)
     set_tests_properties(compare_builds_smoke PROPERTIES LABELS benchmark TIMEOUT 120)
   endif()
@@ -125,3 +125,5 @@ set_tests_properties(find_package_consumer PROPERTIES
 if(FLOWREP_BUILD_BENCHMARKS)
   add_subdirectory(benchmark)
 endif()
+
+add_subdirectory(corpus)   # the real-mesh corpus of data/real/: corpus_tool and the corpus ctests
