@@ -124,3 +124,4 @@ set_tests_properties(find_package_consumer PROPERTIES
 if(FLOWREP_BUILD_BENCHMARKS)
   add_subdirectory(benchmark)
 endif()
+flowrep_add_test(test_remesh test_remesh.cpp)

@@ -1,0 +1,356 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
+// Copyright (c) 2026 The FlowRep developers.
+#ifndef CGAL_FLOWREP_INTERNAL_INSTANT_FIELD_EXTRACTION_H
+#define CGAL_FLOWREP_INTERNAL_INSTANT_FIELD_EXTRACTION_H
+
+// Graph-based mesh extraction of Instant Meshes (Jakob et al. 2015, §7): the
+// integer offset between the lattice origins of the two ends of every input
+// edge decides whether they become one output vertex (offset 0: the edge is
+// collapsed), an output edge (offset of length 1) or nothing. The faces are
+// then the face walks of the output graph, with each vertex's neighbours
+// ordered counter-clockwise about its normal.
+
+#include <CGAL/FlowRep/internal/instant_field_solver.h>
+
+#include <algorithm>
+#include <cmath>
+#include <cstddef>
+#include <cstdint>
+#include <map>
+#include <limits>
+#include <numeric>
+#include <set>
+#include <utility>
+#include <vector>
+
+namespace CGAL {
+namespace FlowRep {
+namespace internal {
+
+// The extracted polygon mesh, before projection onto the input surface.
+struct Extracted_mesh
+{
+  std::vector<Vec3> points, normals;
+  std::vector<Field_constraint> constraint; // the strongest constraint among the cluster's input vertices
+  std::vector<std::uint32_t> anchor;        // an input vertex of that constraint (or any member)
+  std::vector<std::vector<std::size_t>> faces;
+};
+
+struct Union_find
+{
+  std::vector<std::uint32_t> parent;
+  explicit Union_find(std::size_t n) : parent(n) { std::iota(parent.begin(), parent.end(), 0u); }
+  std::uint32_t find(std::uint32_t i)
+  {
+    while(parent[i] != i)
+      i = parent[i] = parent[parent[i]];
+    return i;
+  }
+  void unite(std::uint32_t a, std::uint32_t b)
+  {
+    a = find(a);
+    b = find(b);
+    if(a != b)
+      parent[std::max(a, b)] = std::min(a, b); // smallest index is the root: deterministic
+  }
+};
+
+// §7, first step: collapse the zero-offset edges, keep the unit-offset edges.
+// Fills the output vertices (cluster means of the lattice origins) and returns
+// the output edges; `cluster` maps input vertices to output vertices.
+inline std::vector<std::pair<std::uint32_t, std::uint32_t>>
+collapse_lattice_graph(const Field_level& L, double s, Extracted_mesh& out, std::vector<std::uint32_t>& cluster)
+{
+  const std::size_t n = L.size();
+  Union_find uf(n);
+  std::vector<std::pair<std::uint32_t, std::uint32_t>> unit_edges;
+  for(std::uint32_t i = 0; i < n; ++i)
+    for(std::size_t k = L.adj_offset[i]; k < L.adj_offset[i + 1]; ++k) {
+      const std::uint32_t j = L.adj[k];
+      if(j <= i)
+        continue;
+      const auto q = compat_orientation_4(L.Q[i], L.N[i], L.Q[j], L.N[j]);
+      const Position_match m = compat_position_4(L.V[i], L.N[i], q.first, L.O[i], L.V[j], L.N[j], q.second, L.O[j], s);
+      const Eigen::Vector2i diff = m.index0 - m.index1;
+      const int len = std::abs(diff.x()) + std::abs(diff.y());
+      // Offset 0, or lattice origins closer than half a spacing: the same
+      // lattice point (the second test catches the matches that a rotation
+      // mismatch near a singularity gets wrong).
+      if(len == 0 || (L.O[i] - L.O[j]).squaredNorm() < 0.25 * s * s)
+        uf.unite(i, j);
+      else if(len == 1)
+        unit_edges.emplace_back(i, j);
+    }
+
+  // Output vertices numbered by their smallest input vertex.
+  const std::uint32_t none = std::uint32_t(-1);
+  cluster.assign(n, none);
+  std::vector<std::uint32_t> id_of_root(n, none);
+  for(std::uint32_t i = 0; i < n; ++i) {
+    const std::uint32_t r = uf.find(i);
+    if(id_of_root[r] == none) {
+      id_of_root[r] = std::uint32_t(out.points.size());
+      out.points.push_back(Vec3::Zero());
+      out.normals.push_back(Vec3::Zero());
+      out.constraint.push_back(Field_constraint::FREE);
+      out.anchor.push_back(i);
+    }
+    cluster[i] = id_of_root[r];
+  }
+  // Position: mean lattice origin of the most constrained members (a corner
+  // wins, then constraint lines), so that output vertices stay on creases.
+  const std::size_t nc = out.points.size();
+  std::vector<double> count(nc, 0.0);
+  for(std::uint32_t i = 0; i < n; ++i) {
+    const std::uint32_t c = cluster[i];
+    out.normals[c] += L.N[i] * L.A[i];
+    if(L.constraint[i] > out.constraint[c]) {
+      out.constraint[c] = L.constraint[i];
+      out.anchor[c] = i;
+      out.points[c].setZero();
+      count[c] = 0;
+    }
+    if(L.constraint[i] == out.constraint[c]) {
+      out.points[c] += L.constraint[i] == Field_constraint::CORNER ? L.V[i] : L.O[i];
+      count[c] += 1;
+    }
+  }
+  for(std::size_t c = 0; c < nc; ++c) {
+    out.points[c] /= count[c];
+    out.normals[c] = tangent_unit(out.normals[c], Vec3::Zero(), Vec3(0, 0, 1)); // plain normalisation
+  }
+  std::vector<std::pair<std::uint32_t, std::uint32_t>> edges;
+  for(const auto& e : unit_edges) {
+    std::uint32_t a = cluster[e.first], b = cluster[e.second];
+    if(a == b)
+      continue;
+    edges.emplace_back(std::min(a, b), std::max(a, b));
+  }
+  std::sort(edges.begin(), edges.end());
+  edges.erase(std::unique(edges.begin(), edges.end()), edges.end());
+  return edges;
+}
+
+// The output graph with a rotation system: neighbours of each vertex sorted
+// counter-clockwise about its normal.
+struct Rotation_graph
+{
+  std::vector<std::vector<std::uint32_t>> nbrs;
+
+  std::size_t position(std::uint32_t v, std::uint32_t w) const
+  {
+    const auto& r = nbrs[v];
+    return std::size_t(std::find(r.begin(), r.end(), w) - r.begin());
+  }
+  void remove_edge(std::uint32_t a, std::uint32_t b)
+  {
+    nbrs[a].erase(nbrs[a].begin() + std::ptrdiff_t(position(a, b)));
+    nbrs[b].erase(nbrs[b].begin() + std::ptrdiff_t(position(b, a)));
+  }
+};
+
+inline Rotation_graph make_rotation_graph(const Extracted_mesh& m,
+                                          const std::vector<std::pair<std::uint32_t, std::uint32_t>>& edges)
+{
+  Rotation_graph g;
+  g.nbrs.resize(m.points.size());
+  for(const auto& e : edges) {
+    g.nbrs[e.first].push_back(e.second);
+    g.nbrs[e.second].push_back(e.first);
+  }
+  for(std::size_t v = 0; v < g.nbrs.size(); ++v) {
+    const Vec3& n = m.normals[v];
+    const Vec3 x = any_tangent(n), y = n.cross(x);
+    std::vector<std::pair<double, std::uint32_t>> by_angle;
+    for(std::uint32_t w : g.nbrs[v]) {
+      const Vec3 d = m.points[w] - m.points[v];
+      by_angle.emplace_back(std::atan2(y.dot(d), x.dot(d)), w);
+    }
+    std::sort(by_angle.begin(), by_angle.end());
+    for(std::size_t k = 0; k < by_angle.size(); ++k)
+      g.nbrs[v][k] = by_angle[k].second;
+  }
+  return g;
+}
+
+// Removes vertices of degree one, repeatedly (dangling edges bound no face).
+inline void prune_dangling_edges(Rotation_graph& g)
+{
+  std::vector<std::uint32_t> stack;
+  for(std::uint32_t v = 0; v < g.nbrs.size(); ++v)
+    if(g.nbrs[v].size() == 1)
+      stack.push_back(v);
+  while(!stack.empty()) {
+    const std::uint32_t v = stack.back();
+    stack.pop_back();
+    if(g.nbrs[v].size() != 1)
+      continue;
+    const std::uint32_t w = g.nbrs[v][0];
+    g.remove_edge(v, w);
+    if(g.nbrs[w].size() == 1)
+      stack.push_back(w);
+  }
+}
+
+// The face walks of the rotation system: the face left of the directed edge
+// (u, v) continues at v with the neighbour preceding u counter-clockwise.
+// `face_of` receives the face of every directed edge, keyed (u, v).
+inline std::vector<std::vector<std::size_t>>
+face_walks(const Rotation_graph& g, std::map<std::pair<std::uint32_t, std::uint32_t>, std::size_t>& face_of)
+{
+  face_of.clear();
+  std::vector<std::vector<std::size_t>> faces;
+  for(std::uint32_t u0 = 0; u0 < g.nbrs.size(); ++u0)
+    for(std::uint32_t v0 : g.nbrs[u0]) {
+      if(face_of.count({u0, v0}))
+        continue;
+      const std::size_t f = faces.size();
+      faces.emplace_back();
+      std::uint32_t u = u0, v = v0;
+      do {
+        face_of[{u, v}] = f;
+        faces[f].push_back(u);
+        const auto& r = g.nbrs[v];
+        const std::size_t k = g.position(v, u);
+        const std::uint32_t w = r[(k + r.size() - 1) % r.size()];
+        u = v;
+        v = w;
+      } while(!(u == u0 && v == v0));
+    }
+  return faces;
+}
+
+// Bridges (both sides of an edge in the same face) make faces that visit a
+// vertex twice: they are removed, with the dangling edges they leave, and the
+// faces walked again (a few rounds at most).
+inline std::vector<std::vector<std::size_t>> extract_faces(Rotation_graph& g)
+{
+  std::map<std::pair<std::uint32_t, std::uint32_t>, std::size_t> face_of;
+  std::vector<std::vector<std::size_t>> faces;
+  for(int round = 0; round < 8; ++round) {
+    prune_dangling_edges(g);
+    faces = face_walks(g, face_of);
+    std::vector<std::pair<std::uint32_t, std::uint32_t>> bridges;
+    for(const auto& entry : face_of)
+      if(entry.first.first < entry.first.second &&
+         face_of.at({entry.first.second, entry.first.first}) == entry.second)
+        bridges.push_back(entry.first);
+    if(bridges.empty())
+      break;
+    for(const auto& b : bridges)
+      g.remove_edge(b.first, b.second);
+  }
+  return faces;
+}
+
+// Twice the signed area vector of a polygon (Newell).
+inline Vec3 newell_vector(const Extracted_mesh& m, const std::vector<std::size_t>& face)
+{
+  Vec3 a = Vec3::Zero();
+  for(std::size_t k = 0; k < face.size(); ++k)
+    a += m.points[face[k]].cross(m.points[face[(k + 1) % face.size()]]);
+  return a;
+}
+
+inline bool has_repeated_vertex(std::vector<std::size_t> face)
+{
+  std::sort(face.begin(), face.end());
+  return std::adjacent_find(face.begin(), face.end()) != face.end();
+}
+
+// Cuts a quad off `face` along the shortest diagonal (k, k+3) that is not an
+// edge yet, until at most `max_degree` sides remain; falls back to triangles
+// about the centroid when no such diagonal exists.
+inline void split_long_face(std::vector<std::size_t> f, std::size_t max_degree,
+                            std::set<std::pair<std::size_t, std::size_t>>& edges, Extracted_mesh& m)
+{
+  auto key = [](std::size_t a, std::size_t b) { return std::make_pair(std::min(a, b), std::max(a, b)); };
+  while(f.size() > max_degree) {
+    const std::size_t n = f.size();
+    std::size_t best = n;
+    double best_len = std::numeric_limits<double>::infinity();
+    for(std::size_t k = 0; k < n; ++k) {
+      const std::size_t a = f[k], b = f[(k + 3) % n];
+      const double len = (m.points[a] - m.points[b]).squaredNorm();
+      if(len < best_len && !edges.count(key(a, b))) {
+        best_len = len;
+        best = k;
+      }
+    }
+    if(best == n)
+      break;
+    std::vector<std::size_t> quad, rest;
+    for(std::size_t k = 0; k < 4; ++k)
+      quad.push_back(f[(best + k) % n]);
+    for(std::size_t k = 3; k <= n; ++k)
+      rest.push_back(f[(best + k) % n]);
+    edges.insert(key(quad.front(), quad.back()));
+    m.faces.push_back(std::move(quad));
+    f = std::move(rest);
+  }
+  if(f.size() <= max_degree) {
+    m.faces.push_back(std::move(f));
+    return;
+  }
+  Vec3 c = Vec3::Zero(), n = Vec3::Zero();
+  for(std::size_t v : f) {
+    c += m.points[v];
+    n += m.normals[v];
+  }
+  const std::size_t centre = m.points.size();
+  m.points.push_back(c / double(f.size()));
+  m.normals.push_back(tangent_unit(n, Vec3::Zero(), Vec3(0, 0, 1)));
+  m.constraint.push_back(Field_constraint::FREE);
+  m.anchor.push_back(m.anchor[f[0]]);
+  for(std::size_t k = 0; k < f.size(); ++k)
+    m.faces.push_back({f[k], f[(k + 1) % f.size()], centre});
+}
+
+// Keeps the faces of the surface: a face walk that still visits a vertex twice
+// is dropped, and so is one turning clockwise about the normals when it
+// touches a boundary (the walk around a hole of the input). Faces with more
+// than `max_degree` sides are split (split_long_face).
+inline void select_faces(std::vector<std::vector<std::size_t>> walks, const std::vector<char>& on_border,
+                         std::size_t max_degree, Extracted_mesh& m)
+{
+  m.faces.clear();
+  std::set<std::pair<std::size_t, std::size_t>> edges;
+  for(const auto& f : walks)
+    for(std::size_t k = 0; k < f.size(); ++k)
+      edges.insert({std::min(f[k], f[(k + 1) % f.size()]), std::max(f[k], f[(k + 1) % f.size()])});
+  for(auto& f : walks) {
+    if(f.size() < 3 || has_repeated_vertex(f))
+      continue;
+    Vec3 n = Vec3::Zero();
+    bool border = false;
+    for(std::size_t v : f) {
+      n += m.normals[v];
+      border = border || on_border[v];
+    }
+    if(border && newell_vector(m, f).dot(n) < 0)
+      continue;
+    split_long_face(std::move(f), max_degree, edges, m);
+  }
+}
+
+// §7: the whole extraction. `on_border[i]` flags the input vertices on a boundary.
+inline Extracted_mesh extract_lattice_mesh(const Field_level& L, double s, const std::vector<char>& on_border,
+                                           std::size_t max_degree)
+{
+  Extracted_mesh m;
+  std::vector<std::uint32_t> cluster;
+  const auto edges = collapse_lattice_graph(L, s, m, cluster);
+  std::vector<char> cluster_on_border(m.points.size(), 0);
+  for(std::size_t i = 0; i < cluster.size(); ++i)
+    if(on_border[i])
+      cluster_on_border[cluster[i]] = 1;
+  Rotation_graph g = make_rotation_graph(m, edges);
+  select_faces(extract_faces(g), cluster_on_border, max_degree, m);
+  return m;
+}
+
+} // namespace internal
+} // namespace FlowRep
+} // namespace CGAL
+
+#endif // CGAL_FLOWREP_INTERNAL_INSTANT_FIELD_EXTRACTION_H

@@ -1,0 +1,290 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
+// Copyright (c) 2026 The FlowRep developers.
+#ifndef CGAL_FLOWREP_INTERNAL_INSTANT_FIELD_SOLVER_H
+#define CGAL_FLOWREP_INTERNAL_INSTANT_FIELD_SOLVER_H
+
+// The multiresolution hierarchy and the Gauss-Seidel smoothing of the
+// orientation and position fields of Instant Meshes (Jakob et al. 2015, §4-§6),
+// with the curvature pull and the crease / boundary constraints of
+// doc/design_decisions.md "Curvature-aligned remeshing".
+//
+// Every loop runs in vertex order on one thread, so the fields depend only on
+// the input (not on a thread count).
+
+#include <CGAL/FlowRep/internal/instant_field_math.h>
+
+#include <algorithm>
+#include <cstddef>
+#include <cstdint>
+#include <numeric>
+#include <tuple>
+#include <utility>
+#include <vector>
+
+namespace CGAL {
+namespace FlowRep {
+namespace internal {
+
+// How a vertex of the field graph is constrained.
+enum class Field_constraint : unsigned char
+{
+  FREE = 0,
+  LINE = 1,  // on a crease or boundary curve: orientation along it, lattice origin on it
+  CORNER = 2 // end or junction of crease curves: orientation fixed, lattice origin at the vertex
+};
+
+// One level of the hierarchy (§6): a graph on points with normals and areas,
+// the per-vertex constraints, the curvature pull, and the two fields.
+struct Field_level
+{
+  std::vector<Vec3> V, N;
+  std::vector<double> A;
+  std::vector<std::size_t> adj_offset; // CSR adjacency: neighbours of i in adj[adj_offset[i], adj_offset[i+1])
+  std::vector<std::uint32_t> adj;
+  std::vector<Field_constraint> constraint;
+  std::vector<Vec3> constraint_dir; // unit tangent of the constraint curve (LINE, CORNER)
+  std::vector<Vec3> pull_dir;       // principal direction d1 (tangent)
+  std::vector<double> pull_weight;  // anisotropy in [0, 1] times the pull strength
+  std::vector<std::uint32_t> parent; // index in the next coarser level
+  std::vector<Vec3> Q, O;           // orientation field, lattice origins
+
+  std::size_t size() const { return V.size(); }
+  std::size_t degree(std::size_t i) const { return adj_offset[i + 1] - adj_offset[i]; }
+};
+
+// CSR adjacency from a list of undirected edges (i, j), duplicates allowed.
+inline void build_adjacency(std::size_t n, std::vector<std::pair<std::uint32_t, std::uint32_t>>& edges,
+                            Field_level& level)
+{
+  for(auto& e : edges)
+    if(e.first > e.second)
+      std::swap(e.first, e.second);
+  std::sort(edges.begin(), edges.end());
+  edges.erase(std::unique(edges.begin(), edges.end()), edges.end());
+  std::vector<std::size_t> count(n + 1, 0);
+  for(const auto& e : edges) {
+    ++count[e.first + 1];
+    ++count[e.second + 1];
+  }
+  std::partial_sum(count.begin(), count.end(), count.begin());
+  level.adj_offset = count;
+  level.adj.assign(count[n], 0);
+  std::vector<std::size_t> fill(count.begin(), count.end() - 1);
+  for(const auto& e : edges) {
+    level.adj[fill[e.first]++] = e.second;
+    level.adj[fill[e.second]++] = e.first;
+  }
+}
+
+// Combines two 4-directions weighted by wa, wb (result tangent at n).
+inline Vec3 blend_rosy4(const Vec3& a, double wa, const Vec3& b, double wb, const Vec3& nb, const Vec3& n)
+{
+  const auto m = compat_orientation_4(a, n, b, nb);
+  return tangent_unit(m.first * wa + m.second * wb, n, a);
+}
+
+// §6: one coarser level by greedy matching of neighbouring vertices, edges
+// taken by decreasing score (similar normals, similar areas first; ties by
+// index, so the result is deterministic).
+inline Field_level coarsen(Field_level& fine)
+{
+  using Scored = std::tuple<double, std::uint32_t, std::uint32_t>;
+  std::vector<Scored> scored;
+  for(std::uint32_t i = 0; i < fine.size(); ++i)
+    for(std::size_t k = fine.adj_offset[i]; k < fine.adj_offset[i + 1]; ++k) {
+      const std::uint32_t j = fine.adj[k];
+      if(j <= i)
+        continue;
+      const double ratio = fine.A[i] > fine.A[j] ? fine.A[j] / fine.A[i] : fine.A[i] / fine.A[j];
+      scored.emplace_back(-fine.N[i].dot(fine.N[j]) * ratio, i, j);
+    }
+  std::sort(scored.begin(), scored.end());
+  const std::uint32_t none = std::uint32_t(-1);
+  fine.parent.assign(fine.size(), none);
+  Field_level coarse;
+  auto add_coarse = [&](std::uint32_t a, std::uint32_t b) {
+    const std::uint32_t c = std::uint32_t(coarse.V.size());
+    fine.parent[a] = c;
+    double area = fine.A[a];
+    Vec3 v = fine.V[a] * fine.A[a], n = fine.N[a] * fine.A[a];
+    if(b != none) {
+      fine.parent[b] = c;
+      area += fine.A[b];
+      v += fine.V[b] * fine.A[b];
+      n += fine.N[b] * fine.A[b];
+    }
+    const double nn = n.norm();
+    coarse.V.push_back(v / area);
+    coarse.N.push_back(nn > 0 ? Vec3(n / nn) : fine.N[a]);
+    coarse.A.push_back(area);
+  };
+  for(const Scored& s : scored)
+    if(fine.parent[std::get<1>(s)] == none && fine.parent[std::get<2>(s)] == none)
+      add_coarse(std::get<1>(s), std::get<2>(s));
+  for(std::uint32_t i = 0; i < fine.size(); ++i)
+    if(fine.parent[i] == none)
+      add_coarse(i, none);
+
+  const std::size_t nc = coarse.V.size();
+  std::vector<std::pair<std::uint32_t, std::uint32_t>> edges;
+  for(std::uint32_t i = 0; i < fine.size(); ++i)
+    for(std::size_t k = fine.adj_offset[i]; k < fine.adj_offset[i + 1]; ++k)
+      if(fine.parent[i] != fine.parent[fine.adj[k]])
+        edges.emplace_back(fine.parent[i], fine.parent[fine.adj[k]]);
+  build_adjacency(nc, edges, coarse);
+
+  // Constraints and pull, aggregated from the children (first child wins for a constraint).
+  coarse.constraint.assign(nc, Field_constraint::FREE);
+  coarse.constraint_dir.assign(nc, Vec3::Zero());
+  coarse.pull_dir.assign(nc, Vec3::Zero());
+  coarse.pull_weight.assign(nc, 0.0);
+  std::vector<double> pull_sum(nc, 0.0);
+  std::vector<int> children(nc, 0);
+  for(std::uint32_t i = 0; i < fine.size(); ++i) {
+    const std::uint32_t c = fine.parent[i];
+    const Vec3& n = coarse.N[c];
+    if(fine.constraint[i] > coarse.constraint[c]) {
+      coarse.constraint[c] = fine.constraint[i];
+      coarse.constraint_dir[c] = tangent_unit(fine.constraint_dir[i], n, any_tangent(n));
+    }
+    const double w = fine.pull_weight[i];
+    if(children[c] == 0)
+      coarse.pull_dir[c] = tangent_unit(fine.pull_dir[i], n, any_tangent(n));
+    else
+      coarse.pull_dir[c] = blend_rosy4(coarse.pull_dir[c], pull_sum[c] + 1e-12, fine.pull_dir[i], w + 1e-12,
+                                       fine.N[i], n);
+    pull_sum[c] += w;
+    ++children[c];
+  }
+  for(std::size_t c = 0; c < nc; ++c)
+    coarse.pull_weight[c] = pull_sum[c] / children[c];
+  return coarse;
+}
+
+// The hierarchy: levels[0] is the input graph; coarsen until `min_vertices`
+// or until a level shrinks by less than 10 %.
+inline void build_hierarchy(std::vector<Field_level>& levels, std::size_t min_vertices)
+{
+  while(levels.back().size() > min_vertices) {
+    Field_level coarse = coarsen(levels.back());
+    if(coarse.size() > levels.back().size() * 9 / 10) {
+      levels.back().parent.clear();
+      break;
+    }
+    levels.push_back(std::move(coarse));
+  }
+}
+
+// §4: one Gauss-Seidel sweep of the orientation field. The running average of
+// the matched neighbour directions is followed by the curvature pull (the
+// principal direction as an extra neighbour of weight pull_weight x degree);
+// constrained vertices keep their direction.
+inline void smooth_orientations(Field_level& L)
+{
+  for(std::size_t i = 0; i < L.size(); ++i) {
+    const Vec3& n = L.N[i];
+    if(L.constraint[i] != Field_constraint::FREE) {
+      L.Q[i] = L.constraint_dir[i];
+      continue;
+    }
+    Vec3 sum = L.Q[i];
+    double weight_sum = 0;
+    for(std::size_t k = L.adj_offset[i]; k < L.adj_offset[i + 1]; ++k) {
+      const std::uint32_t j = L.adj[k];
+      const auto m = compat_orientation_4(sum, n, L.Q[j], L.N[j]);
+      sum = tangent_unit(m.first * weight_sum + m.second, n, sum);
+      weight_sum += 1.0;
+    }
+    const double pull = L.pull_weight[i] * double(L.degree(i));
+    if(pull > 0) {
+      const auto m = compat_orientation_4(sum, n, L.pull_dir[i], n);
+      sum = tangent_unit(m.first * weight_sum + m.second * pull, n, sum);
+    }
+    L.Q[i] = sum;
+  }
+}
+
+// §5: one Gauss-Seidel sweep of the position field: the running average of the
+// matched lattice points of the neighbours, kept in the tangent plane, then on
+// the constraint line (LINE) or at the vertex (CORNER), then rounded to the
+// lattice point nearest the vertex (position_round_4).
+inline void smooth_positions(Field_level& L, double s)
+{
+  for(std::size_t i = 0; i < L.size(); ++i) {
+    const Vec3 &v = L.V[i], &n = L.N[i], &q = L.Q[i];
+    if(L.constraint[i] == Field_constraint::CORNER) {
+      L.O[i] = v;
+      continue;
+    }
+    Vec3 sum = L.O[i];
+    double weight_sum = 0;
+    for(std::size_t k = L.adj_offset[i]; k < L.adj_offset[i + 1]; ++k) {
+      const std::uint32_t j = L.adj[k];
+      const Position_match m = compat_position_4(v, n, q, sum, L.V[j], L.N[j], L.Q[j], L.O[j], s);
+      sum = (m.point0 * weight_sum + m.point1) / (weight_sum + 1.0);
+      weight_sum += 1.0;
+      sum -= n * n.dot(sum - v);
+    }
+    if(L.constraint[i] == Field_constraint::LINE) {
+      const Vec3& t = L.constraint_dir[i];
+      sum = v + t * t.dot(sum - v);
+    }
+    L.O[i] = position_round_4(sum, q, n, v, s);
+  }
+}
+
+// Initial orientation at the coarsest level: the principal direction where the
+// curvature is anisotropic, the constraint where there is one, else any tangent.
+inline void initialise_orientations(Field_level& L)
+{
+  L.Q.resize(L.size());
+  for(std::size_t i = 0; i < L.size(); ++i) {
+    if(L.constraint[i] != Field_constraint::FREE)
+      L.Q[i] = L.constraint_dir[i];
+    else if(L.pull_weight[i] > 0)
+      L.Q[i] = tangent_unit(L.pull_dir[i], L.N[i], any_tangent(L.N[i]));
+    else
+      L.Q[i] = any_tangent(L.N[i]);
+  }
+}
+
+// §6: the fields are solved on the coarsest level first, then copied to the
+// children (projected into their tangent planes) and smoothed again.
+inline void solve_orientation_field(std::vector<Field_level>& levels, int iterations)
+{
+  initialise_orientations(levels.back());
+  for(std::size_t l = levels.size(); l-- > 0;) {
+    Field_level& L = levels[l];
+    if(l + 1 < levels.size()) {
+      const Field_level& C = levels[l + 1];
+      L.Q.resize(L.size());
+      for(std::size_t i = 0; i < L.size(); ++i)
+        L.Q[i] = tangent_unit(C.Q[L.parent[i]], L.N[i], any_tangent(L.N[i]));
+    }
+    for(int it = 0; it < iterations; ++it)
+      smooth_orientations(L);
+  }
+}
+
+inline void solve_position_field(std::vector<Field_level>& levels, int iterations, double s)
+{
+  for(std::size_t l = levels.size(); l-- > 0;) {
+    Field_level& L = levels[l];
+    L.O.resize(L.size());
+    for(std::size_t i = 0; i < L.size(); ++i) {
+      if(l + 1 < levels.size()) {
+        const Vec3& o = levels[l + 1].O[L.parent[i]];
+        L.O[i] = o - L.N[i] * L.N[i].dot(o - L.V[i]);
+      } else
+        L.O[i] = L.V[i];
+    }
+    for(int it = 0; it < iterations; ++it)
+      smooth_positions(L, s);
+  }
+}
+
+} // namespace internal
+} // namespace FlowRep
+} // namespace CGAL
+
+#endif // CGAL_FLOWREP_INTERNAL_INSTANT_FIELD_SOLVER_H

@@ -1,0 +1,327 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
+// Copyright (c) 2026 The FlowRep developers.
+#ifndef CGAL_FLOWREP_INTERNAL_REMESH_PREPARATION_H
+#define CGAL_FLOWREP_INTERNAL_REMESH_PREPARATION_H
+
+// The CGAL side of remesh_curvature_aligned(): input checks, the working mesh
+// (triangulated, isotropically remeshed with creases and boundaries kept), the
+// finest field level with its constraints and curvature pull, the projection
+// of the extracted vertices onto the input, and the output mesh.
+
+#include <CGAL/FlowRep/Mesh_context.h>
+#include <CGAL/FlowRep/compute_principal_curvatures.h>
+#include <CGAL/FlowRep/internal/instant_field_extraction.h>
+#include <CGAL/FlowRep/internal/instant_field_solver.h>
+
+#include <CGAL/AABB_face_graph_triangle_primitive.h>
+#include <CGAL/AABB_traits.h>
+#include <CGAL/AABB_tree.h>
+#include <CGAL/Exact_predicates_inexact_constructions_kernel.h>
+#include <CGAL/Polygon_mesh_processing/detect_features.h>
+#include <CGAL/Polygon_mesh_processing/orient_polygon_soup.h>
+#include <CGAL/Polygon_mesh_processing/polygon_soup_to_polygon_mesh.h>
+#include <CGAL/Polygon_mesh_processing/remesh.h>
+#include <CGAL/Polygon_mesh_processing/repair.h>
+#include <CGAL/Polygon_mesh_processing/triangulate_faces.h>
+#include <CGAL/Surface_mesh.h>
+#include <CGAL/boost/graph/helpers.h>
+
+#include <cmath>
+#include <cstddef>
+#include <cstdint>
+#include <memory>
+#include <string>
+#include <vector>
+
+namespace CGAL {
+namespace FlowRep {
+namespace internal {
+
+// What the steps of the remesher share.
+struct Remesh_work
+{
+  using Kernel = CGAL::Exact_predicates_inexact_constructions_kernel;
+  using Mesh = CGAL::Surface_mesh<Kernel::Point_3>;
+  using Primitive = CGAL::AABB_face_graph_triangle_primitive<Mesh>;
+  using Tree = CGAL::AABB_tree<CGAL::AABB_traits<Kernel, Primitive>>;
+
+  Mesh input;                  // the input, triangulated: the surface the output is projected onto
+  Mesh mesh;                   // the working mesh the fields live on
+  std::vector<char> is_crease; // by edge index of `mesh`: crease or boundary edge
+  double input_mean_edge = 0;
+  double diagonal = 0;
+  std::unique_ptr<Tree> tree;
+};
+
+inline Vec3 to_vec3(const Remesh_work::Kernel::Point_3& p) { return Vec3(p.x(), p.y(), p.z()); }
+
+// Copies `input` into `work.input` through a polygon soup, which also checks
+// that it is a manifold polygon mesh. Returns 0 on success, 1 if empty, 2 if invalid.
+template <class PolygonMesh, class VPM>
+int copy_and_check_input(const PolygonMesh& input, const VPM& vpm, Remesh_work& work, std::string& why)
+{
+  using Point = Remesh_work::Kernel::Point_3;
+  if(faces(input).empty()) {
+    why = "the input has no face";
+    return 1;
+  }
+  if(!CGAL::is_valid_polygon_mesh(input)) {
+    why = "the input is not a valid polygon mesh";
+    return 2;
+  }
+  const auto vim = CGAL::get_initialized_vertex_index_map(input);
+  std::vector<Point> points(num_vertices(input));
+  for(auto v : vertices(input)) {
+    const auto& p = get(vpm, v);
+    const double x = CGAL::to_double(p.x()), y = CGAL::to_double(p.y()), z = CGAL::to_double(p.z());
+    if(!std::isfinite(x) || !std::isfinite(y) || !std::isfinite(z)) {
+      why = "the input has a vertex with a non-finite coordinate";
+      return 2;
+    }
+    points[get(vim, v)] = Point(x, y, z);
+  }
+  std::vector<std::vector<std::size_t>> polygons;
+  for(auto f : faces(input)) {
+    polygons.emplace_back();
+    for(auto v : CGAL::vertices_around_face(halfedge(f, input), input))
+      polygons.back().push_back(get(vim, v));
+  }
+  if(!CGAL::Polygon_mesh_processing::is_polygon_soup_a_polygon_mesh(polygons)) {
+    why = "the input is not a manifold polygon mesh (non-manifold vertex or edge)";
+    return 2;
+  }
+  CGAL::Polygon_mesh_processing::polygon_soup_to_polygon_mesh(points, polygons, work.input);
+  if(!CGAL::Polygon_mesh_processing::triangulate_faces(work.input)) {
+    why = "a face of the input could not be triangulated";
+    return 2;
+  }
+  double total = 0;
+  for(auto e : edges(work.input))
+    total += std::sqrt(CGAL::squared_distance(work.input.point(source(e, work.input)),
+                                              work.input.point(target(e, work.input))));
+  work.input_mean_edge = total / double(num_edges(work.input));
+  const auto box = CGAL::bbox_3(points.begin(), points.end());
+  work.diagonal = std::sqrt(CGAL::square(box.xmax() - box.xmin()) + CGAL::square(box.ymax() - box.ymin()) +
+                            CGAL::square(box.zmax() - box.zmin()));
+  if(!(work.input_mean_edge > 0)) {
+    why = "the input has only zero-length edges";
+    return 2;
+  }
+  return 0;
+}
+
+// The working mesh: the triangulated input, isotropically remeshed at
+// `working_edge_ratio` x target with creases and boundaries as constraints
+// (split and collapsed along themselves only), and the AABB tree of the input.
+template <class Options>
+bool prepare_working_mesh(Remesh_work& work, double target, const Options& options, std::string& why)
+{
+  namespace PMP = CGAL::Polygon_mesh_processing;
+  using Mesh = Remesh_work::Mesh;
+  if(!(target > 0) || !std::isfinite(target)) {
+    why = "the target edge length must be positive";
+    return false;
+  }
+  work.mesh = work.input;
+  auto crease = work.mesh.add_property_map<Mesh::Edge_index, bool>("e:flowrep_remesh_crease", false).first;
+  if(options.crease_angle_deg < 180)
+    PMP::detect_sharp_edges(work.mesh, options.crease_angle_deg, crease);
+  for(auto e : edges(work.mesh))
+    if(work.mesh.is_border(e))
+      put(crease, e, true);
+  PMP::isotropic_remeshing(faces(work.mesh), target * options.working_edge_ratio, work.mesh,
+                           CGAL::parameters::number_of_iterations(options.cleanup_iterations)
+                               .edge_is_constrained_map(crease)
+                               .protect_constraints(false));
+  work.mesh.collect_garbage();
+  work.is_crease.assign(num_edges(work.mesh), 0);
+  for(auto e : edges(work.mesh))
+    work.is_crease[e.idx()] = get(crease, e) || work.mesh.is_border(e);
+  work.mesh.remove_property_map(crease);
+  if(num_faces(work.mesh) == 0) {
+    why = "the isotropic remeshing left no face";
+    return false;
+  }
+  work.tree = std::make_unique<Remesh_work::Tree>(faces(work.input).first, faces(work.input).second, work.input);
+  work.tree->accelerate_distance_queries();
+  return true;
+}
+
+// Constraint of a working-mesh vertex from its crease edges: two make a line
+// (direction from one crease neighbour to the other), one or more than two a
+// corner (end or junction of crease curves).
+inline void vertex_constraint(const Remesh_work& work, Remesh_work::Mesh::Vertex_index v, const Vec3& n,
+                              Field_constraint& kind, Vec3& dir)
+{
+  const auto& m = work.mesh;
+  std::vector<Vec3> ends;
+  for(auto h : CGAL::halfedges_around_source(v, m))
+    if(work.is_crease[m.edge(h).idx()])
+      ends.push_back(to_vec3(m.point(target(h, m))));
+  kind = Field_constraint::FREE;
+  if(ends.empty())
+    return;
+  const Vec3 p = to_vec3(m.point(v));
+  kind = ends.size() == 2 ? Field_constraint::LINE : Field_constraint::CORNER;
+  dir = tangent_unit(ends.size() == 2 ? Vec3(ends[1] - ends[0]) : Vec3(ends[0] - p), n, any_tangent(n));
+}
+
+// The finest level of the hierarchy: the working mesh's vertices, normals,
+// areas (a third of the incident triangles), edges, constraints, and the
+// curvature pull d1 with weight curvature_pull x anisotropy.
+template <class Options>
+void make_finest_level(const Remesh_work& work, const Options& options, Field_level& L, std::vector<char>& on_border)
+{
+  using Mesh = Remesh_work::Mesh;
+  const Mesh& m = work.mesh;
+  const Mesh_context<Mesh> ctx(m);
+  const auto curvatures = compute_principal_curvatures(ctx, options.curvature);
+  const std::size_t n = num_vertices(m);
+  L.V.resize(n);
+  L.N.resize(n);
+  L.A.assign(n, 0.0);
+  L.constraint.assign(n, Field_constraint::FREE);
+  L.constraint_dir.assign(n, Vec3::Zero());
+  L.pull_dir.assign(n, Vec3::Zero());
+  L.pull_weight.assign(n, 0.0);
+  on_border.assign(n, 0);
+  const double floor_curvature = options.anisotropy_floor / work.diagonal;
+  for(auto v : vertices(m)) {
+    const std::size_t i = v.idx();
+    const auto& nv = ctx.vertex_normal(v);
+    L.V[i] = to_vec3(m.point(v));
+    L.N[i] = tangent_unit(Vec3(nv.x(), nv.y(), nv.z()), Vec3::Zero(), Vec3(0, 0, 1));
+    on_border[i] = m.is_border(v);
+    vertex_constraint(work, v, L.N[i], L.constraint[i], L.constraint_dir[i]);
+    if(!curvatures.is_valid(v))
+      continue;
+    const auto& d1 = curvatures.d1(v);
+    const double k1 = curvatures.k1(v), k2 = curvatures.k2(v);
+    L.pull_dir[i] = tangent_unit(Vec3(d1.x(), d1.y(), d1.z()), L.N[i], any_tangent(L.N[i]));
+    L.pull_weight[i] = options.curvature_pull * std::abs(k1 - k2) / std::max(std::abs(k1) + std::abs(k2), floor_curvature);
+  }
+  for(auto f : faces(m)) {
+    const auto h = halfedge(f, m);
+    const double a = std::sqrt(CGAL::squared_area(m.point(source(h, m)), m.point(target(h, m)),
+                                                  m.point(target(next(h, m), m)))) / 3.0;
+    for(auto v : CGAL::vertices_around_face(h, m))
+      L.A[v.idx()] += a;
+  }
+  std::vector<std::pair<std::uint32_t, std::uint32_t>> edge_list;
+  for(auto e : edges(m))
+    edge_list.emplace_back(std::uint32_t(source(e, m).idx()), std::uint32_t(target(e, m).idx()));
+  build_adjacency(n, edge_list, L);
+}
+
+// Closest point to p on the crease edges around working vertex `anchor`.
+inline Vec3 project_onto_crease(const Remesh_work& work, std::uint32_t anchor, const Vec3& p)
+{
+  const auto& m = work.mesh;
+  const Remesh_work::Mesh::Vertex_index v(anchor);
+  const Vec3 a = to_vec3(m.point(v));
+  Vec3 best = a;
+  double best_d = (p - a).squaredNorm();
+  for(auto h : CGAL::halfedges_around_source(v, m)) {
+    if(!work.is_crease[m.edge(h).idx()])
+      continue;
+    const Vec3 b = to_vec3(m.point(target(h, m)));
+    const double t = std::clamp((p - a).dot(b - a) / std::max((b - a).squaredNorm(), 1e-300), 0.0, 1.0);
+    const Vec3 x = a + t * (b - a);
+    if((p - x).squaredNorm() < best_d) {
+      best_d = (p - x).squaredNorm();
+      best = x;
+    }
+  }
+  return best;
+}
+
+// One extracted vertex onto the input: crease and boundary vertices onto their
+// curve, corners stay, the others to the closest point of the input.
+inline Vec3 project_vertex(const Remesh_work& work, const Field_level& L, const Extracted_mesh& out, std::size_t c,
+                           const Vec3& p)
+{
+  if(out.constraint[c] == Field_constraint::CORNER)
+    return L.V[out.anchor[c]];
+  if(out.constraint[c] == Field_constraint::LINE)
+    return project_onto_crease(work, out.anchor[c], p);
+  return to_vec3(work.tree->closest_point(Remesh_work::Kernel::Point_3(p.x(), p.y(), p.z())));
+}
+
+inline void project_onto_input(const Remesh_work& work, const Field_level& L, Extracted_mesh& out)
+{
+  for(std::size_t c = 0; c < out.points.size(); ++c)
+    out.points[c] = project_vertex(work, L, out, c, out.points[c]);
+}
+
+// Tangential relaxation of the extracted mesh (half-way towards the mean of
+// the neighbours, then projected back): evens out the noise of the cluster
+// means. Vertices on a constraint curve average only their neighbours on a
+// constraint, so they slide along it.
+inline void relax_extracted_mesh(const Remesh_work& work, const Field_level& L, Extracted_mesh& out, int iterations)
+{
+  const std::size_t n = out.points.size();
+  std::vector<std::vector<std::size_t>> nbrs(n);
+  for(const auto& f : out.faces)
+    for(std::size_t k = 0; k < f.size(); ++k) {
+      nbrs[f[k]].push_back(f[(k + 1) % f.size()]);
+      nbrs[f[(k + 1) % f.size()]].push_back(f[k]);
+    }
+  for(auto& r : nbrs) {
+    std::sort(r.begin(), r.end());
+    r.erase(std::unique(r.begin(), r.end()), r.end());
+  }
+  for(int it = 0; it < iterations; ++it) {
+    std::vector<Vec3> next = out.points;
+    for(std::size_t c = 0; c < n; ++c) {
+      if(out.constraint[c] == Field_constraint::CORNER)
+        continue;
+      Vec3 sum = Vec3::Zero();
+      double count = 0;
+      for(std::size_t d : nbrs[c])
+        if(out.constraint[c] == Field_constraint::FREE || out.constraint[d] != Field_constraint::FREE) {
+          sum += out.points[d];
+          count += 1;
+        }
+      if(count > 0)
+        next[c] = project_vertex(work, L, out, c, 0.5 * (out.points[c] + sum / count));
+    }
+    out.points = std::move(next);
+  }
+}
+
+// The output mesh from the extracted faces; vertices that no face uses are
+// dropped. Fails, with a reason, unless the faces make a valid manifold mesh.
+template <class PolygonMesh>
+bool soup_to_mesh(const Extracted_mesh& ex, PolygonMesh& out, std::string& why)
+{
+  namespace PMP = CGAL::Polygon_mesh_processing;
+  using Point = typename boost::property_traits<
+      typename boost::property_map<PolygonMesh, CGAL::vertex_point_t>::type>::value_type;
+  std::vector<Point> points;
+  points.reserve(ex.points.size());
+  for(const Vec3& p : ex.points)
+    points.emplace_back(p.x(), p.y(), p.z());
+  std::vector<std::vector<std::size_t>> polygons = ex.faces;
+  if(polygons.empty()) {
+    why = "the extraction produced no face (is the target edge length too large for the input?)";
+    return false;
+  }
+  PMP::orient_polygon_soup(points, polygons); // splits non-manifold vertices, keeps our orientation otherwise
+  if(!PMP::is_polygon_soup_a_polygon_mesh(polygons)) {
+    why = "the extracted faces do not form a manifold polygon mesh";
+    return false;
+  }
+  PMP::polygon_soup_to_polygon_mesh(points, polygons, out);
+  PMP::remove_isolated_vertices(out);
+  if(!CGAL::is_valid_polygon_mesh(out)) {
+    why = "the extracted mesh is not a valid polygon mesh";
+    return false;
+  }
+  return true;
+}
+
+} // namespace internal
+} // namespace FlowRep
+} // namespace CGAL
+
+#endif // CGAL_FLOWREP_INTERNAL_REMESH_PREPARATION_H

@@ -1,0 +1,276 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
+// Copyright (c) 2026 The FlowRep developers.
+#ifndef CGAL_FLOWREP_REMESH_CURVATURE_ALIGNED_H
+#define CGAL_FLOWREP_REMESH_CURVATURE_ALIGNED_H
+
+/// \file remesh_curvature_aligned.h
+/// \ingroup PkgFlowRepRef
+/// Stage 0 of the pipeline for meshes whose edges do not follow the curvature:
+/// a curvature-aligned quad-dominant remesh after Instant Meshes (Jakob,
+/// Tarini, Panozzo, Sorkine-Hornung, "Instant Field-Aligned Meshes", SIGGRAPH
+/// Asia 2015), with the orientation field pulled towards the principal
+/// directions (doc/design_decisions.md, "Curvature-aligned remeshing").
+
+#include <CGAL/FlowRep/Mesh_context.h>
+#include <CGAL/FlowRep/compute_principal_curvatures.h>
+#include <CGAL/FlowRep/internal/remesh_preparation.h>
+#include <CGAL/FlowRep/internal/instant_field_extraction.h>
+#include <CGAL/FlowRep/internal/instant_field_solver.h>
+
+#include <CGAL/Named_function_parameters.h>
+#include <CGAL/Polygon_mesh_processing/orient_polygon_soup.h>
+#include <CGAL/Polygon_mesh_processing/polygon_soup_to_polygon_mesh.h>
+#include <CGAL/boost/graph/helpers.h>
+#include <CGAL/boost/graph/named_params_helper.h>
+
+#include <algorithm>
+#include <chrono>
+#include <cmath>
+#include <cstddef>
+#include <string>
+#include <utility>
+#include <vector>
+
+namespace CGAL {
+namespace FlowRep {
+
+/*!
+  \ingroup PkgFlowRepRef
+  Options of `remesh_curvature_aligned()`. Lengths are in model units.
+*/
+struct Curvature_aligned_remeshing_options
+{
+  /// Type `double`, default 0: edge length of the output (the lattice spacing
+  /// of the position field); 0 means the mean edge length of the input.
+  double target_edge_length = 0;
+  /// Type `double`, default 0.5: the input is first remeshed isotropically
+  /// (`CGAL::Polygon_mesh_processing::isotropic_remeshing`) at this fraction of
+  /// the target edge length; the fields live on that finer mesh, since the
+  /// extraction needs several input vertices per output vertex.
+  double working_edge_ratio = 0.5;
+  /// Type `unsigned`, default 3: iterations of the isotropic remeshing.
+  unsigned cleanup_iterations = 3;
+  /// Type `double`, default 45: edges whose dihedral angle exceeds this (in
+  /// degrees) are creases (`CGAL::Polygon_mesh_processing::detect_sharp_edges`),
+  /// hard constraints of both fields like the boundaries; 180 disables them.
+  double crease_angle_deg = 45;
+  /// Type `double`, default 1: strength of the pull of the orientation field
+  /// towards the principal direction. At a vertex of anisotropy a (see
+  /// `anisotropy_floor`) the pull weighs `curvature_pull` x a times as much as all
+  /// its neighbours together. 0 gives the plain smooth field of Instant Meshes.
+  double curvature_pull = 1;
+  /// Type `double`, default 1: the anisotropy of a vertex is
+  /// |k1 - k2| / max(|k1| + |k2|, `anisotropy_floor` / D), D the bounding-box
+  /// diagonal, so that it is near 1 on cylinder-like parts, near 0 at umbilics
+  /// and on flat parts (whose fitted curvatures are noise).
+  double anisotropy_floor = 1;
+  /// Type `int`, default 20: Gauss-Seidel sweeps of the orientation field per hierarchy level.
+  int orientation_iterations = 20;
+  /// Type `int`, default 20: Gauss-Seidel sweeps of the position field per hierarchy level.
+  int position_iterations = 20;
+  /// Type `std::size_t`, default 5: extracted faces with more sides are split,
+  /// into quads along their shortest free diagonals where possible.
+  std::size_t max_face_degree = 5;
+  /// Type `int`, default 2: tangential relaxation sweeps of the extracted vertices
+  /// (each moves half-way to the mean of its neighbours and is projected back).
+  int relaxation_iterations = 2;
+  /// The jet fit of the principal directions on the working mesh.
+  Principal_curvature_options curvature;
+};
+
+/// \ingroup PkgFlowRepRef
+/// Outcome of `remesh_curvature_aligned()`.
+enum class Remeshing_status
+{
+  SUCCESS,          ///< the output is a valid polygon mesh
+  EMPTY_INPUT,      ///< the input has no face
+  INVALID_INPUT,    ///< not a valid polygon mesh, non-manifold, or non-finite coordinates
+  EXTRACTION_FAILED ///< the extracted faces do not form a valid polygon mesh (the output is untouched)
+};
+
+/// \ingroup PkgFlowRepRef
+/// What `remesh_curvature_aligned()` did.
+struct Curvature_aligned_remeshing_result
+{
+  Remeshing_status status = Remeshing_status::SUCCESS; ///< see `Remeshing_status`
+  std::string message;                                 ///< why it failed (empty on success)
+  double target_edge_length = 0;                       ///< the lattice spacing used
+  std::size_t working_vertices = 0;                    ///< vertices of the mesh the fields live on
+  std::size_t hierarchy_levels = 0;                    ///< levels of the multiresolution hierarchy
+  std::size_t faces = 0;                               ///< faces of the output
+  std::size_t quads = 0;                               ///< quadrilaterals among them
+  std::size_t triangles = 0;                           ///< triangles among them
+  std::size_t irregular_vertices = 0; ///< interior vertices of valence != 4, border vertices of valence != 3
+  std::size_t border_edges = 0;       ///< boundary edges of the output
+  double seconds = 0;                 ///< wall-clock time of the call
+  double seconds_preparation = 0;     ///< of which: checks, isotropic remeshing, AABB tree
+  double seconds_fields = 0;          ///< of which: curvature, hierarchy, both fields
+  double seconds_extraction = 0;      ///< of which: extraction, projection, output mesh
+  /// Share of quadrilaterals among the faces, in [0, 1].
+  double quad_share() const { return faces == 0 ? 0.0 : double(quads) / double(faces); }
+  /// `true` when `status` is `SUCCESS`.
+  bool ok() const { return status == Remeshing_status::SUCCESS; }
+};
+
+namespace internal {
+
+// Face and vertex counts of the output (Curvature_aligned_remeshing_result).
+template <class Mesh>
+void count_remeshed_elements(const Mesh& m, Curvature_aligned_remeshing_result& r)
+{
+  r.faces = r.quads = r.triangles = r.irregular_vertices = r.border_edges = 0;
+  for(auto e : edges(m))
+    r.border_edges += CGAL::is_border(e, m);
+  for(auto f : faces(m)) {
+    const std::size_t d = CGAL::halfedges_around_face(halfedge(f, m), m).size();
+    ++r.faces;
+    r.quads += d == 4;
+    r.triangles += d == 3;
+  }
+  for(auto v : vertices(m)) {
+    const std::size_t valence = CGAL::degree(v, m);
+    r.irregular_vertices += CGAL::is_border(v, m) ? valence != 3 : valence != 4;
+  }
+}
+
+} // namespace internal
+
+/*!
+  \ingroup PkgFlowRepRef
+
+  Remeshes the manifold polygon mesh `input` into a quad-dominant mesh whose
+  edges follow the principal curvature directions where the curvature is
+  anisotropic, written to `output` (which is cleared first; it is left
+  untouched when the call fails).
+
+  The steps (Jakob et al. 2015; doc/design_decisions.md, "Curvature-aligned remeshing"):
+  -# the input is triangulated and isotropically remeshed at
+     `working_edge_ratio` times the target edge length, creases
+     (`crease_angle_deg`) and boundaries kept;
+  -# principal directions by jet fitting (`compute_principal_curvatures()`);
+  -# a 4-RoSy orientation field, smoothed extrinsically (§4) on a
+     multiresolution hierarchy (§6), pulled towards the principal directions
+     in proportion to the anisotropy, held along creases and boundaries;
+  -# a 4-PoSy position field of spacing `target_edge_length` (§5), whose
+     lattice origins stay on creases and boundaries;
+  -# the graph extraction (§7): edges whose lattice offset is zero are
+     collapsed, unit offsets become edges, and the faces are the face walks of
+     that graph;
+  -# the new vertices are projected onto the input surface (an `AABB_tree`)
+     or onto the crease they belong to.
+
+  The result does not depend on a thread count (only the jet fit is
+  threaded, and it is deterministic).
+
+  \tparam PolygonMesh a model of `MutableFaceGraph` (e.g. `CGAL::Surface_mesh`);
+          `output` is written through its internal vertex point map.
+
+  \cgalNamedParamsBegin
+    \cgalParamNBegin{vertex_point_map}
+      \cgalParamDescription{a property map associating points to the vertices of `input`}
+      \cgalParamDefault{`boost::get(CGAL::vertex_point, input)`}
+    \cgalParamNEnd
+  \cgalNamedParamsEnd
+*/
+template <class PolygonMesh, class NamedParameters = parameters::Default_named_parameters>
+Curvature_aligned_remeshing_result
+remesh_curvature_aligned(const PolygonMesh& input, PolygonMesh& output,
+                         const Curvature_aligned_remeshing_options& options = Curvature_aligned_remeshing_options(),
+                         const NamedParameters& np = parameters::default_values())
+{
+  using VPM = typename CGAL::GetVertexPointMap<PolygonMesh, NamedParameters>::const_type;
+  using parameters::choose_parameter;
+  using parameters::get_parameter;
+  const auto start = std::chrono::steady_clock::now();
+  auto since = [](std::chrono::steady_clock::time_point t) {
+    return std::chrono::duration<double>(std::chrono::steady_clock::now() - t).count();
+  };
+  const VPM vpm = choose_parameter(get_parameter(np, internal_np::vertex_point), get_const_property_map(vertex_point, input));
+
+  Curvature_aligned_remeshing_result result;
+  auto fail = [&](Remeshing_status status, std::string why) {
+    result.status = status;
+    result.message = "remesh_curvature_aligned: " + std::move(why);
+    result.seconds = since(start);
+    return result;
+  };
+
+  internal::Remesh_work work;
+  std::string why;
+  const int input_code = internal::copy_and_check_input(input, vpm, work, why);
+  if(input_code != 0)
+    return fail(input_code == 1 ? Remeshing_status::EMPTY_INPUT : Remeshing_status::INVALID_INPUT, why);
+  result.target_edge_length = options.target_edge_length > 0 ? options.target_edge_length : work.input_mean_edge;
+  if(!internal::prepare_working_mesh(work, result.target_edge_length, options, why))
+    return fail(Remeshing_status::INVALID_INPUT, why);
+  result.working_vertices = num_vertices(work.mesh);
+  result.seconds_preparation = since(start);
+  const auto fields_start = std::chrono::steady_clock::now();
+
+  std::vector<internal::Field_level> levels(1);
+  std::vector<char> on_border;
+  internal::make_finest_level(work, options, levels[0], on_border);
+  internal::build_hierarchy(levels, 64);
+  result.hierarchy_levels = levels.size();
+  internal::solve_orientation_field(levels, options.orientation_iterations);
+  internal::solve_position_field(levels, options.position_iterations, result.target_edge_length);
+
+  result.seconds_fields = since(fields_start);
+  const auto extraction_start = std::chrono::steady_clock::now();
+  internal::Extracted_mesh extracted =
+      internal::extract_lattice_mesh(levels[0], result.target_edge_length, on_border, options.max_face_degree);
+  internal::project_onto_input(work, levels[0], extracted);
+  internal::relax_extracted_mesh(work, levels[0], extracted, options.relaxation_iterations);
+
+  PolygonMesh remeshed;
+  if(!internal::soup_to_mesh(extracted, remeshed, why))
+    return fail(Remeshing_status::EXTRACTION_FAILED, why);
+  output = std::move(remeshed);
+  internal::count_remeshed_elements(output, result);
+  result.seconds_extraction = since(extraction_start);
+  result.seconds = since(start);
+  return result;
+}
+
+/*!
+  \ingroup PkgFlowRepRef
+
+  How far the edges of `pm` are from the principal directions: the mean, over
+  the ends of every edge, of the angle (in degrees, in [0, 45]) between the edge
+  (projected into the tangent plane) and the nearer principal direction,
+  weighted by the anisotropy |k1 - k2| / max(|k1| + |k2|, 1 / D) of that end
+  (D the bounding-box diagonal), with the curvatures of
+  `compute_principal_curvatures(ctx, options)`. About 22.5 for edges unrelated
+  to the curvature, 0 for a mesh gridded by its lines of curvature; 0 when no
+  vertex is anisotropic.
+*/
+template <class PolygonMesh, class VertexPointMap, class GeomTraits>
+double curvature_alignment_deg(const Mesh_context<PolygonMesh, VertexPointMap, GeomTraits>& ctx,
+                               const Principal_curvature_options& options = Principal_curvature_options())
+{
+  const auto curvatures = compute_principal_curvatures(ctx, options);
+  const PolygonMesh& pm = ctx.mesh();
+  const double floor_curvature = 1.0 / CGAL::to_double(ctx.bbox_diagonal());
+  const double to_deg = 180.0 / std::acos(-1.0);
+  double sum = 0, weights = 0;
+  for(auto h : halfedges(pm)) {
+    const auto v = source(h, pm);
+    if(!curvatures.is_valid(v))
+      continue;
+    const double k1 = CGAL::to_double(curvatures.k1(v)), k2 = CGAL::to_double(curvatures.k2(v));
+    const double w = std::abs(k1 - k2) / (std::max)(std::abs(k1) + std::abs(k2), floor_curvature);
+    const auto d = ctx.point(target(h, pm)) - ctx.point(v);
+    const double x = std::abs(CGAL::to_double(d * curvatures.d1(v))), y = std::abs(CGAL::to_double(d * curvatures.d2(v)));
+    if(!(x + y > 0))
+      continue;
+    const double angle = std::atan2(y, x) * to_deg;
+    sum += w * (std::min)(angle, 90.0 - angle);
+    weights += w;
+  }
+  return weights > 0 ? sum / weights : 0.0;
+}
+
+} // namespace FlowRep
+} // namespace CGAL
+
+#endif // CGAL_FLOWREP_REMESH_CURVATURE_ALIGNED_H

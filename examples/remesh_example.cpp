@@ -1,0 +1,103 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
+// Copyright (c) 2026 The FlowRep developers.
+// Curvature-aligned quad-dominant remeshing of a mesh file or of a generated
+// shape made non-aligned (triangulated, then isotropically remeshed):
+//   remesh_example (mesh.obj | shape:NAME[@SCALE]) [out.obj] [key=value ...]
+// keys: target (edge length), ratio (working_edge_ratio), pull (curvature_pull),
+// orientation, position (sweeps per level), relax, max_degree, cleanup, crease (deg).
+// Prints the face counts, the alignment with the principal directions before and
+// after (curvature_alignment_deg), the two-sided Hausdorff distance and the times.
+
+#include <CGAL/FlowRep/generate_shapes.h>
+#include <CGAL/FlowRep/remesh_curvature_aligned.h>
+
+#include <CGAL/Polygon_mesh_processing/distance.h>
+#include <CGAL/Polygon_mesh_processing/remesh.h>
+#include <CGAL/Polygon_mesh_processing/triangulate_faces.h>
+#include <CGAL/boost/graph/IO/polygon_mesh_io.h>
+
+#include <cstdio>
+#include <cstdlib>
+#include <iostream>
+#include <string>
+
+namespace FR = CGAL::FlowRep;
+namespace PMP = CGAL::Polygon_mesh_processing;
+using Mesh = FR::shapes::Mesh;
+
+static bool load_input(const std::string& what, Mesh& mesh)
+{
+  if(what.rfind("shape:", 0) != 0)
+    return CGAL::IO::read_polygon_mesh(what, mesh) && !faces(mesh).empty();
+  std::string name = what.substr(6);
+  double scale = 1.0;
+  const std::size_t at = name.find('@');
+  if(at != std::string::npos) {
+    scale = std::stod(name.substr(at + 1));
+    name = name.substr(0, at);
+  }
+  mesh = FR::shapes::make_shape(name, scale).mesh;
+  const double h = FR::shapes::internal::mean_edge_length(mesh);
+  PMP::triangulate_faces(mesh);
+  PMP::isotropic_remeshing(faces(mesh), h, mesh, CGAL::parameters::number_of_iterations(3));
+  mesh.collect_garbage();
+  return true;
+}
+
+static void set_option(FR::Curvature_aligned_remeshing_options& o, const std::string& key, double value)
+{
+  if(key == "target") o.target_edge_length = value;
+  else if(key == "ratio") o.working_edge_ratio = value;
+  else if(key == "pull") o.curvature_pull = value;
+  else if(key == "orientation") o.orientation_iterations = int(value);
+  else if(key == "position") o.position_iterations = int(value);
+  else if(key == "relax") o.relaxation_iterations = int(value);
+  else if(key == "max_degree") o.max_face_degree = std::size_t(value);
+  else if(key == "cleanup") o.cleanup_iterations = unsigned(value);
+  else if(key == "crease") o.crease_angle_deg = value;
+  else throw std::invalid_argument("unknown option " + key);
+}
+
+int main(int argc, char** argv)
+{
+  if(argc < 2) {
+    std::cerr << "usage: remesh_example (mesh.obj | shape:NAME[@SCALE]) [out.obj] [key=value ...]\n";
+    return 2;
+  }
+  Mesh input;
+  if(!load_input(argv[1], input)) {
+    std::cerr << "cannot read " << argv[1] << "\n";
+    return 2;
+  }
+  std::string out_path;
+  FR::Curvature_aligned_remeshing_options options;
+  for(int i = 2; i < argc; ++i) {
+    const std::string arg = argv[i];
+    const std::size_t eq = arg.find('=');
+    if(eq == std::string::npos)
+      out_path = arg;
+    else
+      set_option(options, arg.substr(0, eq), std::stod(arg.substr(eq + 1)));
+  }
+  Mesh output;
+  const FR::Curvature_aligned_remeshing_result r = FR::remesh_curvature_aligned(input, output, options);
+  if(!r.ok()) {
+    std::cerr << r.message << "\n";
+    return 1;
+  }
+  const FR::Mesh_context<Mesh> in_ctx(input), out_ctx(output);
+  const double hd = std::max(PMP::approximate_Hausdorff_distance<CGAL::Sequential_tag>(input, output),
+                             PMP::approximate_Hausdorff_distance<CGAL::Sequential_tag>(output, input));
+  std::printf("input %zu faces, alignment %.2f deg; output %zu faces, %.1f %% quads, %zu triangles, "
+              "%zu irregular vertices, %zu border edges, alignment %.2f deg, Hausdorff %.3f %% of the diagonal\n"
+              "time %.3f s (preparation %.3f, fields %.3f, extraction %.3f), %zu working vertices, %zu levels\n",
+              std::size_t(num_faces(input)), FR::curvature_alignment_deg(in_ctx), r.faces, 100 * r.quad_share(),
+              r.triangles, r.irregular_vertices, r.border_edges, FR::curvature_alignment_deg(out_ctx),
+              100 * hd / CGAL::to_double(in_ctx.bbox_diagonal()), r.seconds, r.seconds_preparation, r.seconds_fields,
+              r.seconds_extraction, r.working_vertices, r.hierarchy_levels);
+  if(!out_path.empty() && !CGAL::IO::write_polygon_mesh(out_path, output, CGAL::parameters::stream_precision(10))) {
+    std::cerr << "cannot write " << out_path << "\n";
+    return 1;
+  }
+  return 0;
+}

@@ -1,0 +1,144 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
+// Copyright (c) 2026 The FlowRep developers.
+// Tests of remesh_curvature_aligned(): validity, quad share, fidelity
+// (two-sided Hausdorff distance) and alignment with the analytic principal
+// directions on generated shapes made non-aligned (triangulated, then
+// isotropically remeshed), the bundled meshes, and bad inputs.
+
+#include <CGAL/FlowRep/compute_principal_curvatures.h>
+#include <CGAL/FlowRep/generate_shapes.h>
+#include <CGAL/FlowRep/remesh_curvature_aligned.h>
+
+#include <CGAL/boost/graph/IO/polygon_mesh_io.h>
+#include <CGAL/Polygon_mesh_processing/distance.h>
+#include <CGAL/Polygon_mesh_processing/remesh.h>
+#include <CGAL/Polygon_mesh_processing/triangulate_faces.h>
+
+#include <gtest/gtest.h>
+
+#include <algorithm>
+#include <cmath>
+#include <cstdio>
+#include <string>
+#include <vector>
+
+namespace {
+
+namespace FR = CGAL::FlowRep;
+namespace PMP = CGAL::Polygon_mesh_processing;
+using Mesh = FR::shapes::Mesh;
+using Kernel = FR::shapes::Kernel;
+
+const double pi = std::acos(-1.0);
+
+double mean_edge_length(const Mesh& m)
+{
+  double total = 0;
+  for(auto e : edges(m))
+    total += std::sqrt(CGAL::squared_distance(m.point(source(e, m)), m.point(target(e, m))));
+  return total / double(num_edges(m));
+}
+
+double bbox_diagonal(const Mesh& m)
+{
+  const CGAL::Bbox_3 b = PMP::bbox(m);
+  return std::sqrt(CGAL::square(b.xmax() - b.xmin()) + CGAL::square(b.ymax() - b.ymin()) +
+                   CGAL::square(b.zmax() - b.zmin()));
+}
+
+// Shape (a) of the alignment target: the generated mesh triangulated, then
+// isotropically remeshed at its mean edge length, so that no edge follows a
+// principal direction any more.
+Mesh non_aligned(const FR::shapes::Generated_shape& shape)
+{
+  Mesh m = shape.mesh;
+  PMP::triangulate_faces(m);
+  PMP::isotropic_remeshing(faces(m), mean_edge_length(shape.mesh), m, CGAL::parameters::number_of_iterations(3));
+  m.collect_garbage();
+  return m;
+}
+
+// Two-sided Hausdorff distance, in % of the bounding-box diagonal of `a`.
+double hausdorff_percent(const Mesh& a, const Mesh& b)
+{
+  Mesh ta = a, tb = b;
+  PMP::triangulate_faces(ta);
+  PMP::triangulate_faces(tb);
+  const double d = std::max(PMP::approximate_Hausdorff_distance<CGAL::Sequential_tag>(
+                                ta, tb, CGAL::parameters::number_of_points_per_area_unit(4000)),
+                            PMP::approximate_Hausdorff_distance<CGAL::Sequential_tag>(
+                                tb, ta, CGAL::parameters::number_of_points_per_area_unit(4000)));
+  return 100.0 * d / bbox_diagonal(a);
+}
+
+// Anisotropy-weighted mean angle (degrees, in [0, 45]) between the edges of `m`
+// and the analytic principal directions at their midpoints; the weight of an
+// edge is the mean jet-fitted anisotropy |k1 - k2| / max(|k1| + |k2|, 1/D) of its
+// ends. Edges whose foot point has no principal directions are skipped.
+double analytic_alignment_deg(const Mesh& m, const FR::shapes::Generated_shape& shape)
+{
+  const auto curv = FR::compute_principal_curvatures(m);
+  const double floor_k = 1.0 / bbox_diagonal(m);
+  auto anisotropy = [&](Mesh::Vertex_index v) {
+    const double k1 = curv.k1(v), k2 = curv.k2(v);
+    return curv.is_valid(v) ? std::abs(k1 - k2) / std::max(std::abs(k1) + std::abs(k2), floor_k) : 0.0;
+  };
+  double sum = 0, weights = 0;
+  for(auto e : edges(m)) {
+    const auto a = source(e, m), b = target(e, m);
+    const Kernel::Point_3 mid = CGAL::midpoint(m.point(a), m.point(b));
+    const FR::shapes::Principal_directions pd = shape.principal_directions(mid);
+    if(!pd.defined)
+      continue;
+    const Kernel::Vector_3 d = m.point(b) - m.point(a);
+    const double angle = std::atan2(std::abs(d * pd.d2), std::abs(d * pd.d1)) * 180.0 / pi;
+    const double w = 0.5 * (anisotropy(a) + anisotropy(b));
+    sum += w * std::min(angle, 90.0 - angle);
+    weights += w;
+  }
+  return weights > 0 ? sum / weights : 0.0;
+}
+
+struct Measured
+{
+  FR::Curvature_aligned_remeshing_result result;
+  double hausdorff_percent = 0, alignment_deg = 0, input_alignment_deg = 0;
+};
+
+Measured remesh_and_measure(const FR::shapes::Generated_shape& shape, const Mesh& input, Mesh& output,
+                            const FR::Curvature_aligned_remeshing_options& options = {})
+{
+  Measured r;
+  r.result = FR::remesh_curvature_aligned(input, output, options);
+  if(!r.result.ok())
+    return r;
+  r.hausdorff_percent = hausdorff_percent(input, output);
+  r.alignment_deg = analytic_alignment_deg(output, shape);
+  r.input_alignment_deg = analytic_alignment_deg(input, shape);
+  std::printf("[remesh] %-16s in %6zu faces (align %5.2f deg) -> %6zu faces, quads %5.1f %%, tri %zu, irregular %zu, "
+              "align %5.2f deg, Hausdorff %.3f %%, %.3f s\n",
+              shape.name.c_str(), std::size_t(num_faces(input)), r.input_alignment_deg, r.result.faces,
+              100 * r.result.quad_share(), r.result.triangles, r.result.irregular_vertices, r.alignment_deg,
+              r.hausdorff_percent, r.result.seconds);
+  return r;
+}
+
+class Remesh_shape : public ::testing::TestWithParam<std::string>
+{};
+
+TEST_P(Remesh_shape, ValidQuadDominantCloseAndAligned)
+{
+  const FR::shapes::Generated_shape shape = FR::shapes::make_shape(GetParam());
+  const Mesh input = non_aligned(shape);
+  Mesh output;
+  const Measured m = remesh_and_measure(shape, input, output);
+  ASSERT_TRUE(m.result.ok()) << m.result.message;
+  EXPECT_TRUE(CGAL::is_valid_polygon_mesh(output));
+  EXPECT_GE(m.result.quad_share(), 0.90);
+  EXPECT_LE(m.hausdorff_percent, 0.2);
+  EXPECT_LE(m.alignment_deg, 3.0);
+}
+
+INSTANTIATE_TEST_SUITE_P(Shapes, Remesh_shape, ::testing::ValuesIn(FR::shapes::shape_names()));
+
+} // namespace
