@@ -20,8 +20,9 @@ endif()
 
 _flowrep_find_dependency(CGAL)
 _flowrep_find_dependency(Eigen3 3.3 NO_MODULE)
-# Must come after Eigen3, or CGAL::Eigen3_support silently does not exist (DESIGN §8).
-# CGAL's config put its module directory on CMAKE_MODULE_PATH.
+# Must come after Eigen3, or CGAL::Eigen3_support silently does not exist
+# (doc/design_decisions.md, "Package layout and build"). CGAL's config put its module
+# directory on CMAKE_MODULE_PATH.
 include(CGAL_Eigen3_support)
 if(NOT TARGET CGAL::Eigen3_support)
   if(DEFINED CMAKE_FIND_PACKAGE_NAME)
@@ -33,5 +34,7 @@ if(NOT TARGET CGAL::Eigen3_support)
   message(FATAL_ERROR "FlowRep: CGAL::Eigen3_support is missing (is libeigen3-dev installed?)")
 endif()
 _flowrep_find_dependency(Boost 1.66 COMPONENTS graph)
+# The JSON writer and reader of network.json (IO/write_network.h, IO/network_summary_json.h).
+_flowrep_find_dependency(nlohmann_json 3)
 set(THREADS_PREFER_PTHREAD_FLAG ON)
 _flowrep_find_dependency(Threads)

@@ -1,6 +1,7 @@
 # SPDX-License-Identifier: GPL-3.0-or-later
-# Each CGAL-heavy translation unit costs ~50 s and 2.5 GB to compile (DESIGN §8):
-# keep the number of test executables small and group related tests.
+# Each CGAL-heavy translation unit costs ~50 s and 2.5 GB to compile
+# (doc/design_decisions.md, "Package layout and build"): keep the number of test
+# executables small and group related tests.
 find_package(GTest REQUIRED)
 include(GoogleTest)
 
@@ -16,7 +17,7 @@ add_custom_target(flowrep_sanitize_tests)
 function(flowrep_add_test name)
   cmake_parse_arguments(PARSE_ARGV 1 arg "SANITIZE" "" "")
   add_executable(${name} ${arg_UNPARSED_ARGUMENTS})
-  target_link_libraries(${name} PRIVATE FlowRep::FlowRep GTest::gtest GTest::gtest_main)
+  target_link_libraries(${name} PRIVATE FlowRep::FlowRep FlowRep::shapes GTest::gtest GTest::gtest_main)
   target_include_directories(${name} PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
   target_compile_definitions(${name} PRIVATE
     FLOWREP_DATA_DIR="${PROJECT_SOURCE_DIR}/data"

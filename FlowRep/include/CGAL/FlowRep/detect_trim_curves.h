@@ -5,8 +5,8 @@
 
 /// \file detect_trim_curves.h
 /// \ingroup PkgFlowRepRef
-/// Trim curves: open boundaries and sharp features (stage 1 of DESIGN §2,
-/// thesis §7.1.1, decisions in DESIGN §3.13).
+/// Trim curves: open boundaries and sharp features (stage 1 of the pipeline,
+/// thesis §7.1.1, decisions in doc/design_decisions.md, "Trim curves").
 
 #include <CGAL/FlowRep/Mesh_context.h>
 #include <CGAL/FlowRep/compute_principal_curvatures.h>
@@ -25,6 +25,7 @@
 #include <cmath>
 #include <cstddef>
 #include <stdexcept>
+#include <utility>
 #include <vector>
 
 namespace CGAL {
@@ -69,7 +70,7 @@ struct Trim_curve
   \ingroup PkgFlowRepRef
   Options of `detect_trim_curves()`. Lengths are in units of the mean edge
   length `h` of the mesh; angles in degrees. The defaults are the values of
-  DESIGN §3.13.
+  doc/design_decisions.md, "Trim curves".
 */
 struct Trim_curve_options
 {
@@ -179,8 +180,9 @@ void mark_creases(const Context& ctx, const Graph& g, const Trim_curve_options& 
 }
 
 // Crest lines of Ridges_3 on a triangulated copy, the strong ones snapped to
-// mesh edge paths and merged with the creases (DESIGN §3.13: one feature seen
-// twice must become one curve, before corners are found).
+// mesh edge paths and merged with the creases (doc/design_decisions.md, "Trim
+// curves": one feature seen twice must become one curve, before corners are
+// found).
 template <class Context, class Graph, class Curvatures>
 void add_ridges(const Context& ctx, const Graph& g, const Curvatures& curvatures, const Trim_curve_options& options,
                 std::vector<signed char>& source, Trim_curve_statistics& stats)
@@ -285,7 +287,8 @@ std::vector<Trim_curve<PolygonMesh>> make_trim_curves(const PolygonMesh& pm, con
 /*!
   \ingroup PkgFlowRepRef
 
-  Detects the trim curves of a polygon mesh (thesis §7.1.1, DESIGN §3.13):
+  Detects the trim curves of a polygon mesh (thesis §7.1.1,
+  doc/design_decisions.md, "Trim curves"):
 
   1. *boundary* edges;
   2. *creases*: edges whose two face normals make an angle above
@@ -431,6 +434,58 @@ std::vector<bool> trim_edge_mask(const PolygonMesh& pm, const std::vector<Trim_c
     for(auto h : c.halfedges)
       mask[get(eim, edge(h, pm))] = true;
   return mask;
+}
+
+/*!
+  \ingroup PkgFlowRepRef
+  A chain of mesh edges found by `chain_mesh_edges()`: a path between two
+  corners, or a loop.
+*/
+template <class PolygonMesh>
+struct Mesh_edge_chain
+{
+  /// The vertices in order; a closed chain does not repeat its first vertex.
+  std::vector<typename boost::graph_traits<PolygonMesh>::vertex_descriptor> vertices;
+  /// `halfedges[i]`: from `vertices[i]` to `vertices[i + 1]` (mod n if closed).
+  std::vector<typename boost::graph_traits<PolygonMesh>::halfedge_descriptor> halfedges;
+  /// Whether the chain is a loop.
+  bool closed = false;
+};
+
+/*!
+  \ingroup PkgFlowRepRef
+  Chains the edges `e` of the mesh of `ctx` for which `is_chain_edge(e)` holds
+  into maximal paths whose interior vertices have exactly two chained edges:
+  paths between corners (vertices with another number of chained edges), and
+  loops without a corner. This is the rule by which trim edges become trim
+  curves (§7.1.1), without the spur and gap rules of `detect_trim_curves()`; it
+  turns any edge set (region boundaries, a peer method's feature lines) into
+  curves. Deterministic: corners and edges are visited in index order.
+  \tparam EdgePredicate callable as `bool(edge_descriptor)`.
+*/
+template <class PolygonMesh, class VertexPointMap, class GeomTraits, class EdgePredicate>
+std::vector<Mesh_edge_chain<PolygonMesh>>
+chain_mesh_edges(const Mesh_context<PolygonMesh, VertexPointMap, GeomTraits>& ctx, EdgePredicate is_chain_edge)
+{
+  const PolygonMesh& pm = ctx.mesh();
+  using Graph = internal::Edge_graph<PolygonMesh>;
+  const Graph g = Graph::build(pm, ctx);
+  std::vector<signed char> mask(g.number_of_edges(), internal::no_trim);
+  for(std::size_t e = 0; e < g.number_of_edges(); ++e)
+    if(is_chain_edge(edge(g.he[e], pm)))
+      mask[e] = 0;
+  std::vector<Mesh_edge_chain<PolygonMesh>> chains;
+  for(const internal::Edge_chain& c : internal::chain_trim_edges(g, mask)) {
+    Mesh_edge_chain<PolygonMesh> out;
+    out.closed = c.closed;
+    for(std::size_t i = 0; i < c.vertices.size(); ++i) {
+      out.vertices.push_back(g.vertex[c.vertices[i]]);
+      if(i < c.edges.size())
+        out.halfedges.push_back(g.halfedge_from(c.edges[i], c.vertices[i], pm));
+    }
+    chains.push_back(std::move(out));
+  }
+  return chains;
 }
 
 } // namespace FlowRep
