@@ -69,6 +69,3 @@ if(FLOWREP_BUILD_TESTS)
   set_tests_properties(example_using_network PROPERTIES LABELS example TIMEOUT 120
     PASS_REGULAR_EXPRESSION "PASS: network walked, drawn and reconstructed" FAIL_REGULAR_EXPRESSION "FAILED")
 endif()
-
-# Curvature-aligned quad-dominant remeshing of a mesh or of a non-aligned generated shape.
-flowrep_add_example(remesh_example remesh_example.cpp)

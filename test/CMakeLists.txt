@@ -46,6 +46,7 @@ flowrep_add_test(test_curve_network test_curve_network.cpp test_descriptiveness.
 flowrep_add_test(test_io test_io.cpp SANITIZE)
 flowrep_add_test(test_network_optimizer test_network_optimizer.cpp)
 flowrep_add_test(test_compute_curve_network test_compute_curve_network.cpp)
+flowrep_add_test(test_remesh test_remesh.cpp)
 find_package(nlohmann_json 3 REQUIRED)
 target_link_libraries(test_io PRIVATE GTest::gmock nlohmann_json::nlohmann_json)
 target_link_libraries(test_curve_network PRIVATE nlohmann_json::nlohmann_json)
@@ -125,4 +126,3 @@ set_tests_properties(find_package_consumer PROPERTIES
 if(FLOWREP_BUILD_BENCHMARKS)
   add_subdirectory(benchmark)
 endif()
-flowrep_add_test(test_remesh test_remesh.cpp)

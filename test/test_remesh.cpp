@@ -6,7 +6,7 @@
 // isotropically remeshed), the bundled meshes, and bad inputs.
 
 #include <CGAL/FlowRep/compute_principal_curvatures.h>
-#include <CGAL/FlowRep/generate_shapes.h>
+#include <flowrep_shapes/generate_shapes.h>
 #include <CGAL/FlowRep/remesh_curvature_aligned.h>
 
 #include <CGAL/boost/graph/IO/polygon_mesh_io.h>
@@ -126,6 +126,9 @@ Measured remesh_and_measure(const FR::shapes::Generated_shape& shape, const Mesh
 class Remesh_shape : public ::testing::TestWithParam<std::string>
 {};
 
+// Every generated shape, made non-aligned: a valid mesh, closed where the shape
+// is, quad-dominant, within 0.2 % of the diagonal of the input, and aligned
+// with the analytic principal directions.
 TEST_P(Remesh_shape, ValidQuadDominantCloseAndAligned)
 {
   const FR::shapes::Generated_shape shape = FR::shapes::make_shape(GetParam());
@@ -134,11 +137,108 @@ TEST_P(Remesh_shape, ValidQuadDominantCloseAndAligned)
   const Measured m = remesh_and_measure(shape, input, output);
   ASSERT_TRUE(m.result.ok()) << m.result.message;
   EXPECT_TRUE(CGAL::is_valid_polygon_mesh(output));
+  EXPECT_EQ(m.result.border_edges == 0, shape.closed);
   EXPECT_GE(m.result.quad_share(), 0.90);
   EXPECT_LE(m.hausdorff_percent, 0.2);
   EXPECT_LE(m.alignment_deg, 3.0);
 }
 
 INSTANTIATE_TEST_SUITE_P(Shapes, Remesh_shape, ::testing::ValuesIn(FR::shapes::shape_names()));
+
+// The output does not depend on the thread count of the jet fit.
+TEST(Remesh, SameOutputForAnyThreadCount)
+{
+  const Mesh input = non_aligned(FR::shapes::make_shape("rounded_box", 0.75));
+  FR::Curvature_aligned_remeshing_options one, two;
+  one.curvature.threads = 1;
+  two.curvature.threads = 2;
+  Mesh a, b;
+  ASSERT_TRUE(FR::remesh_curvature_aligned(input, a, one).ok());
+  ASSERT_TRUE(FR::remesh_curvature_aligned(input, b, two).ok());
+  ASSERT_EQ(num_vertices(a), num_vertices(b));
+  ASSERT_EQ(num_faces(a), num_faces(b));
+  for(auto v : vertices(a))
+    ASSERT_EQ(a.point(v), b.point(v));
+  for(auto f : faces(a)) {
+    auto va = CGAL::vertices_around_face(halfedge(f, a), a);
+    auto vb = CGAL::vertices_around_face(halfedge(f, b), b);
+    ASSERT_TRUE(std::equal(va.begin(), va.end(), vb.begin(), vb.end()));
+  }
+}
+
+// The target edge length sets the resolution: twice the length, about a quarter of the faces.
+TEST(Remesh, TargetEdgeLengthSetsTheResolution)
+{
+  const FR::shapes::Generated_shape shape = FR::shapes::make_shape("torus");
+  const Mesh input = non_aligned(shape);
+  Mesh fine, coarse;
+  const auto rf = FR::remesh_curvature_aligned(input, fine);
+  FR::Curvature_aligned_remeshing_options options;
+  options.target_edge_length = 2 * rf.target_edge_length;
+  const auto rc = FR::remesh_curvature_aligned(input, coarse, options);
+  ASSERT_TRUE(rf.ok() && rc.ok());
+  EXPECT_NEAR(rf.target_edge_length, mean_edge_length(input), 1e-12);
+  const double ratio = double(rc.faces) / double(rf.faces);
+  EXPECT_GT(ratio, 0.18);
+  EXPECT_LT(ratio, 0.35);
+  EXPECT_NEAR(mean_edge_length(coarse) / mean_edge_length(fine), 2.0, 0.3);
+}
+
+// A quad mesh (polygon input, triangulated inside) and a real scanned-like mesh.
+TEST(Remesh, BundledMeshes)
+{
+  for(const char* name : {"torus.obj", "spot_quadrangulated.obj"}) {
+    Mesh input, output;
+    ASSERT_TRUE(CGAL::IO::read_polygon_mesh(std::string(FLOWREP_DATA_DIR) + "/" + name, input));
+    const auto r = FR::remesh_curvature_aligned(input, output);
+    ASSERT_TRUE(r.ok()) << name << ": " << r.message;
+    const double hd = hausdorff_percent(input, output);
+    std::printf("[remesh] %-16s in %6zu faces -> %6zu faces, quads %5.1f %%, Hausdorff %.3f %%, %.3f s\n", name,
+                std::size_t(num_faces(input)), r.faces, 100 * r.quad_share(), hd, r.seconds);
+    EXPECT_TRUE(CGAL::is_valid_polygon_mesh(output)) << name;
+    EXPECT_EQ(r.border_edges, 0u) << name;
+    EXPECT_GE(r.quad_share(), 0.80) << name;
+    EXPECT_LE(hd, 0.5) << name;
+  }
+}
+
+// Bad inputs: a clear status and message, and the output left as it was.
+TEST(Remesh, BadInputsFailWithAReason)
+{
+  Mesh sentinel;
+  sentinel.add_vertex(Kernel::Point_3(1, 2, 3));
+  auto expect_failure = [&](const Mesh& input, FR::Remeshing_status status) {
+    Mesh output = sentinel;
+    const auto r = FR::remesh_curvature_aligned(input, output);
+    EXPECT_EQ(r.status, status);
+    EXPECT_FALSE(r.message.empty());
+    EXPECT_EQ(num_vertices(output), 1u);
+    EXPECT_EQ(num_faces(output), 0u);
+  };
+  expect_failure(Mesh(), FR::Remeshing_status::EMPTY_INPUT);
+
+  Mesh nan_mesh = FR::shapes::make_shape("torus", 0.75).mesh;
+  nan_mesh.point(*vertices(nan_mesh).begin()) = Kernel::Point_3(std::nan(""), 0, 0);
+  expect_failure(nan_mesh, FR::Remeshing_status::INVALID_INPUT);
+
+  Mesh pinched; // two triangles sharing only a vertex: a non-manifold vertex
+  const auto o = pinched.add_vertex(Kernel::Point_3(0, 0, 0));
+  const auto a = pinched.add_vertex(Kernel::Point_3(1, 0, 0)), b = pinched.add_vertex(Kernel::Point_3(0, 1, 0));
+  const auto c = pinched.add_vertex(Kernel::Point_3(-1, 0, 0)), d = pinched.add_vertex(Kernel::Point_3(0, -1, 0));
+  pinched.add_face(o, a, b);
+  pinched.add_face(o, c, d);
+  ASSERT_EQ(num_faces(pinched), 2u);
+  expect_failure(pinched, FR::Remeshing_status::INVALID_INPUT);
+
+  FR::Curvature_aligned_remeshing_options huge; // a lattice far coarser than the shape
+  huge.target_edge_length = 100;
+  Mesh output = sentinel;
+  const auto r = FR::remesh_curvature_aligned(FR::shapes::make_shape("torus", 0.75).mesh, output, huge);
+  if(!r.ok()) {
+    EXPECT_EQ(r.status, FR::Remeshing_status::EXTRACTION_FAILED);
+    EXPECT_EQ(num_vertices(output), 1u);
+  } else
+    EXPECT_TRUE(CGAL::is_valid_polygon_mesh(output));
+}
 
 } // namespace

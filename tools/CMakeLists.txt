@@ -43,3 +43,8 @@ if(FLOWREP_BUILD_TESTS)   # JSON rows of all methods, finite errors, VSA at Flow
                    -P ${PROJECT_SOURCE_DIR}/test/compare_networks_test.cmake)
   set_tests_properties(tool_compare_networks PROPERTIES LABELS tool TIMEOUT 300)
 endif()
+
+# Curvature-aligned quad-dominant remeshing of a mesh or of a non-aligned generated shape
+# (doc/benchmarks.md, "Curvature-aligned remeshing").
+flowrep_add_tool(remesh remesh.cpp)
+target_link_libraries(remesh PRIVATE FlowRep::shapes)

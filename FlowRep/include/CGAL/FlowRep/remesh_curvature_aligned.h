@@ -43,11 +43,11 @@ struct Curvature_aligned_remeshing_options
   /// Type `double`, default 0: edge length of the output (the lattice spacing
   /// of the position field); 0 means the mean edge length of the input.
   double target_edge_length = 0;
-  /// Type `double`, default 0.5: the input is first remeshed isotropically
+  /// Type `double`, default 0.8: the input is first remeshed isotropically
   /// (`CGAL::Polygon_mesh_processing::isotropic_remeshing`) at this fraction of
-  /// the target edge length; the fields live on that finer mesh, since the
-  /// extraction needs several input vertices per output vertex.
-  double working_edge_ratio = 0.5;
+  /// the target edge length; the fields live on that mesh (see
+  /// doc/design_decisions.md, "Curvature-aligned remeshing", for the value).
+  double working_edge_ratio = 0.8;
   /// Type `unsigned`, default 3: iterations of the isotropic remeshing.
   unsigned cleanup_iterations = 3;
   /// Type `double`, default 45: edges whose dihedral angle exceeds this (in
@@ -64,10 +64,10 @@ struct Curvature_aligned_remeshing_options
   /// diagonal, so that it is near 1 on cylinder-like parts, near 0 at umbilics
   /// and on flat parts (whose fitted curvatures are noise).
   double anisotropy_floor = 1;
-  /// Type `int`, default 20: Gauss-Seidel sweeps of the orientation field per hierarchy level.
-  int orientation_iterations = 20;
-  /// Type `int`, default 20: Gauss-Seidel sweeps of the position field per hierarchy level.
-  int position_iterations = 20;
+  /// Type `int`, default 10: Gauss-Seidel sweeps of the orientation field per hierarchy level.
+  int orientation_iterations = 10;
+  /// Type `int`, default 10: Gauss-Seidel sweeps of the position field per hierarchy level.
+  int position_iterations = 10;
   /// Type `std::size_t`, default 5: extracted faces with more sides are split,
   /// into quads along their shortest free diagonals where possible.
   std::size_t max_face_degree = 5;

@@ -91,15 +91,15 @@ int copy_and_check_input(const PolygonMesh& input, const VPM& vpm, Remesh_work& 
     return 2;
   }
   CGAL::Polygon_mesh_processing::polygon_soup_to_polygon_mesh(points, polygons, work.input);
-  if(!CGAL::Polygon_mesh_processing::triangulate_faces(work.input)) {
-    why = "a face of the input could not be triangulated";
-    return 2;
-  }
-  double total = 0;
+  double total = 0; // the mean edge length of the input's own edges, before triangulation
   for(auto e : edges(work.input))
     total += std::sqrt(CGAL::squared_distance(work.input.point(source(e, work.input)),
                                               work.input.point(target(e, work.input))));
   work.input_mean_edge = total / double(num_edges(work.input));
+  if(!CGAL::Polygon_mesh_processing::triangulate_faces(work.input)) {
+    why = "a face of the input could not be triangulated";
+    return 2;
+  }
   const auto box = CGAL::bbox_3(points.begin(), points.end());
   work.diagonal = std::sqrt(CGAL::square(box.xmax() - box.xmin()) + CGAL::square(box.ymax() - box.ymin()) +
                             CGAL::square(box.zmax() - box.zmin()));

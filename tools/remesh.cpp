@@ -2,13 +2,13 @@
 // Copyright (c) 2026 The FlowRep developers.
 // Curvature-aligned quad-dominant remeshing of a mesh file or of a generated
 // shape made non-aligned (triangulated, then isotropically remeshed):
-//   remesh_example (mesh.obj | shape:NAME[@SCALE]) [out.obj] [key=value ...]
+//   remesh (mesh.obj | shape:NAME[@SCALE]) [out.obj] [key=value ...]
 // keys: target (edge length), ratio (working_edge_ratio), pull (curvature_pull),
 // orientation, position (sweeps per level), relax, max_degree, cleanup, crease (deg).
 // Prints the face counts, the alignment with the principal directions before and
 // after (curvature_alignment_deg), the two-sided Hausdorff distance and the times.
 
-#include <CGAL/FlowRep/generate_shapes.h>
+#include <flowrep_shapes/generate_shapes.h>
 #include <CGAL/FlowRep/remesh_curvature_aligned.h>
 
 #include <CGAL/Polygon_mesh_processing/distance.h>
@@ -61,7 +61,7 @@ static void set_option(FR::Curvature_aligned_remeshing_options& o, const std::st
 int main(int argc, char** argv)
 {
   if(argc < 2) {
-    std::cerr << "usage: remesh_example (mesh.obj | shape:NAME[@SCALE]) [out.obj] [key=value ...]\n";
+    std::cerr << "usage: remesh (mesh.obj | shape:NAME[@SCALE]) [out.obj] [key=value ...]\n";
     return 2;
   }
   Mesh input;
@@ -86,8 +86,11 @@ int main(int argc, char** argv)
     return 1;
   }
   const FR::Mesh_context<Mesh> in_ctx(input), out_ctx(output);
-  const double hd = std::max(PMP::approximate_Hausdorff_distance<CGAL::Sequential_tag>(input, output),
-                             PMP::approximate_Hausdorff_distance<CGAL::Sequential_tag>(output, input));
+  Mesh tin = input, tout = output; // the distance needs triangles
+  PMP::triangulate_faces(tin);
+  PMP::triangulate_faces(tout);
+  const double hd = std::max(PMP::approximate_Hausdorff_distance<CGAL::Sequential_tag>(tin, tout),
+                             PMP::approximate_Hausdorff_distance<CGAL::Sequential_tag>(tout, tin));
   std::printf("input %zu faces, alignment %.2f deg; output %zu faces, %.1f %% quads, %zu triangles, "
               "%zu irregular vertices, %zu border edges, alignment %.2f deg, Hausdorff %.3f %% of the diagonal\n"
               "time %.3f s (preparation %.3f, fields %.3f, extraction %.3f), %zu working vertices, %zu levels\n",
