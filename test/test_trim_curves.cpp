@@ -1,7 +1,9 @@
 // SPDX-License-Identifier: GPL-3.0-or-later
 // Principal curvatures (jet fitting) and trim curves on shapes with known answers.
+#include <CGAL/FlowRep/Curve_network.h>
 #include <CGAL/FlowRep/compute_principal_curvatures.h>
 #include <CGAL/FlowRep/generate_shapes.h>
+#include <CGAL/FlowRep/regularize_network.h>
 
 #include "test_shapes.h"
 
@@ -227,8 +229,9 @@ void check_well_formed(const Mesh& mesh, const Curves& curves)
   for(const auto& c : curves)
     for(auto h : c.halfedges)
       EXPECT_EQ(++uses[std::size_t(mesh.edge(h))], 1);
-  // Curves are split exactly at corners (trim degree != 2), and no spur
-  // (open curve with a free end) is shorter than the default 3 edges.
+  // Curves are split exactly at corners (trim degree != 2), and no trim with a
+  // free end is shorter than the default 5 edges (only loops and curves
+  // linking two trims may be shorter).
   std::map<std::size_t, int> degree;
   for(const auto& c : curves)
     for(auto h : c.halfedges) {
@@ -240,7 +243,7 @@ void check_well_formed(const Mesh& mesh, const Curves& curves)
       EXPECT_EQ(degree[std::size_t(c.vertices[i])], 2);
     if(!c.closed && c.source != FR::Trim_source::BOUNDARY &&
        (degree[std::size_t(c.vertices.front())] == 1 || degree[std::size_t(c.vertices.back())] == 1)) {
-      EXPECT_GE(c.halfedges.size(), 3u);
+      EXPECT_GE(c.halfedges.size(), 5u);
     }
   }
 }
@@ -252,9 +255,11 @@ Curves run(const Mesh& mesh, FR::Trim_curve_statistics* st = nullptr,
   FR::Trim_curve_statistics local;
   Curves c = FR::detect_trim_curves(ctx, opt, st ? st : &local);
   const FR::Trim_curve_statistics& s = st ? *st : local;
-  std::printf("  boundary %zu crease %zu ridges %zu strong %zu max %.3f snapped %zu dup %zu absorbed %zu gaps %zu spurs %zu -> %zu curves:",
-              s.boundary_edges, s.crease_edges, s.ridge_lines, s.strong_ridge_lines, s.max_ridge_measure,
-              s.snapped_ridge_edges, s.duplicate_ridge_edges, s.absorbed_crease_edges, s.gaps_closed, s.spur_edges_removed, c.size());
+  std::printf("  boundary %zu crease %zu (unsharp %zu) ridges %zu strong %zu max %.3f snapped %zu (unsharp %zu) dup %zu "
+              "absorbed %zu gaps %zu spurs %zu -> %zu curves:",
+              s.boundary_edges, s.crease_edges, s.unsharp_crease_edges, s.ridge_lines, s.strong_ridge_lines,
+              s.max_ridge_measure, s.snapped_ridge_edges, s.unsharp_ridge_edges, s.duplicate_ridge_edges,
+              s.absorbed_crease_edges, s.gaps_closed, s.spur_edges_removed, c.size());
   for(const auto& cc : c)
     std::printf(" %s%s%zu", FR::trim_source_name(cc.source), cc.closed ? "*" : "-", cc.halfedges.size());
   std::printf("\n");
@@ -295,17 +300,23 @@ const Expected expected[] = {
     {"rounded_box", 0, 0},   {"cylinder_band", 0, 2},   {"hyperboloid_band", 0, 2}, {"beveled_crease", 2, 0},
 };
 
-// 0: clean; 1: 5 % tangential jitter + 10 % of the quads split into triangles
-// (the "Done when" variant of issue 3); 2: the same plus 6 singular pairs.
+// 0: clean; 1: 5 % tangential jitter + 10 % of the quads split into triangles;
+// 2: the same plus 6 singular pairs; 3: 10 % jitter; 4: 20 % of the quads
+// split; 5: 10 % jitter and 20 % split (the perturbations under which the
+// trims must not change, doc/design_decisions.md "Trims at the mesh's resolution").
 S::Perturbation variant_perturbation(int variant)
 {
   S::Perturbation p;
-  if(variant >= 1) {
+  if(variant == 1 || variant == 2) {
     p.jitter = 0.05;
     p.triangle_fraction = 0.10;
   }
-  if(variant >= 2)
+  if(variant == 2)
     p.singular_pairs = 6;
+  if(variant == 3 || variant == 5)
+    p.jitter = 0.10;
+  if(variant == 4 || variant == 5)
+    p.triangle_fraction = 0.20;
   return p;
 }
 
@@ -344,19 +355,34 @@ void check_expected(const Expected& ex, int variant, double scale, std::uint32_t
     bevel += f == S::Edge_feature::BEVEL;
   }
   EXPECT_EQ(missed, 0u);
-  if(bevel > 0) {
-    std::vector<char> near_bevel(num_vertices(mesh), 0);
-    for(auto e : edges(mesh))
-      if(feature[e] != S::Edge_feature::SMOOTH)
-        for(auto h : {halfedge(e, mesh), opposite(halfedge(e, mesh), mesh)})
+  // Place: every trim vertex within one face ring of a labelled feature edge
+  // (crease, bevel or border); cover: every bevel edge has a trim vertex
+  // within one face ring.
+  std::vector<char> near_feature(num_vertices(mesh), 0), trim_vertex(num_vertices(mesh), 0);
+  for(auto e : edges(mesh))
+    if(feature[e] != S::Edge_feature::SMOOTH)
+      for(auto h : {halfedge(e, mesh), opposite(halfedge(e, mesh), mesh)})
+        if(!is_border(h, mesh))
           for(auto v : CGAL::vertices_around_face(h, mesh))
-            near_bevel[std::size_t(v)] = 1;
-    std::size_t off = 0;
-    for(const auto& c : curves)
-      for(auto v : c.vertices)
-        off += !near_bevel[std::size_t(v)];
-    EXPECT_EQ(off, 0u) << "trim vertices away from the bevel";
+            near_feature[std::size_t(v)] = 1;
+  std::size_t off = 0;
+  for(const auto& c : curves)
+    for(auto v : c.vertices) {
+      off += !near_feature[std::size_t(v)];
+      trim_vertex[std::size_t(v)] = 1;
+    }
+  EXPECT_EQ(off, 0u) << "trim vertices away from the features";
+  std::size_t uncovered = 0;
+  for(auto e : edges(mesh)) {
+    if(feature[e] != S::Edge_feature::BEVEL)
+      continue;
+    bool seen = false;
+    for(auto h : {halfedge(e, mesh), opposite(halfedge(e, mesh), mesh)})
+      for(auto v : CGAL::vertices_around_face(h, mesh))
+        seen = seen || trim_vertex[std::size_t(v)];
+    uncovered += !seen;
   }
+  EXPECT_EQ(uncovered, 0u) << "bevel edges of " << bevel << " with no trim vertex within one ring";
 }
 
 TEST_P(Generated, ExpectedTrimCurves)
@@ -370,12 +396,15 @@ class Generated_sweep : public ::testing::TestWithParam<Expected>
 
 TEST_P(Generated_sweep, OtherResolutionsAndSeeds)
 {
-  for(double scale : {0.75, 1.5})
+  for(double scale : {0.75, 1.5}) {
+    check_expected(GetParam(), 0, scale, 1);
     for(std::uint32_t seed : {2u, 3u})
-      check_expected(GetParam(), 1, scale, seed);
+      check_expected(GetParam(), 5, scale, seed);
+  }
 }
 
-INSTANTIATE_TEST_SUITE_P(Shapes, Generated, ::testing::Combine(::testing::ValuesIn(expected), ::testing::Values(0, 1, 2)),
+INSTANTIATE_TEST_SUITE_P(Shapes, Generated,
+                         ::testing::Combine(::testing::ValuesIn(expected), ::testing::Values(0, 1, 2, 3, 4, 5)),
                          generated_name);
 INSTANTIATE_TEST_SUITE_P(Shapes, Generated_sweep, ::testing::ValuesIn(expected),
                          [](const ::testing::TestParamInfo<Expected>& info) { return std::string(info.param.name); });
@@ -434,6 +463,68 @@ TEST(TrimCurves, RealMeshes)
     } else {
       EXPECT_LE(sm.total(), 40u); // Spot: ears, horns, hooves are sharp at this resolution
     }
+  }
+}
+
+// A 90° roof crease (z = -|x|) under a quad grid rotated by `degrees` about
+// the z axis: for 0 < degrees < 90 the edges stair-step across the crease.
+Mesh rotated_roof(double degrees, int n = 24)
+{
+  const double a = degrees * pi / 180.0, c = std::cos(a), s = std::sin(a);
+  trim_test::Polygon_soup soup;
+  for(int j = 0; j <= n; ++j)
+    for(int i = 0; i <= n; ++i) {
+      const double u = i - 0.5 * n, v = j - 0.5 * n;
+      const double x = c * u - s * v, y = s * u + c * v;
+      soup.points.push_back(Kernel::Point_3(x, y, -std::abs(x)));
+    }
+  for(int j = 0; j < n; ++j)
+    for(int i = 0; i < n; ++i) {
+      const std::size_t q = std::size_t(j * (n + 1) + i);
+      soup.faces.push_back({q, q + 1, q + std::size_t(n) + 2, q + std::size_t(n) + 1});
+    }
+  return trim_test::to_mesh(soup);
+}
+
+// On a grid whose edges zig-zag across the crease, the crease is still one
+// trim, and its regularized polyline (§4.5) follows the crease line (x = 0,
+// z = 0) within half a mean edge length.
+TEST(TrimCurves, StairSteppedCreaseIsFollowed)
+{
+  for(double degrees : {0.0, 20.0, 30.0, 45.0}) {
+    const Mesh mesh = rotated_roof(degrees);
+    std::printf("roof rotated by %.0f degrees\n", degrees);
+    const Curves curves = run(mesh);
+    const Summary sm = summarize(curves);
+    EXPECT_EQ(sm.boundary, 1u) << degrees;
+    ASSERT_EQ(sm.crease + sm.ridge, 1u) << degrees;
+    const FR::Mesh_context<Mesh> ctx(mesh);
+    FR::Curve_network<Mesh> net(ctx);
+    std::size_t id = 0;
+    for(const auto& c : curves) {
+      FR::Curve_network<Mesh>::Curve nc;
+      nc.kind = FR::Curve_kind::TRIM;
+      nc.vertices = c.vertices;
+      nc.closed = c.closed;
+      const std::size_t k = net.add_curve(nc);
+      if(c.source != FR::Trim_source::BOUNDARY)
+        id = k;
+    }
+    const auto reg = FR::regularize_network(net);
+    const double h = ctx.mean_edge_length();
+    double worst = 0, ymin = 1e9, ymax = -1e9;
+    for(const auto& p : reg.polyline(id)) {
+      worst = (std::max)(worst, std::sqrt(p.x() * p.x() + p.z() * p.z()));
+      ymin = (std::min)(ymin, p.y());
+      ymax = (std::max)(ymax, p.y());
+    }
+    std::printf("  regularized crease: %zu points, worst distance %.3f h, y in [%.1f, %.1f]\n",
+                reg.polyline(id).size(), worst / h, ymin, ymax);
+    EXPECT_LE(worst, 0.5 * h) << degrees;
+    // The crease is covered: from near one border of the sheet to near the other.
+    const double half = 12 / std::max(std::cos(degrees * pi / 180), std::sin(degrees * pi / 180)); // the crease's half length
+    EXPECT_LE(ymin, -half + 3) << degrees;
+    EXPECT_GE(ymax, half - 3) << degrees;
   }
 }
 

@@ -10,6 +10,7 @@
 
 #include <CGAL/FlowRep/Mesh_context.h>
 #include <CGAL/FlowRep/compute_principal_curvatures.h>
+#include <CGAL/FlowRep/internal/crease_sharpness.h>
 #include <CGAL/FlowRep/internal/merge_ridges.h>
 #include <CGAL/FlowRep/internal/ridge_snapping.h>
 #include <CGAL/FlowRep/internal/trim_edge_graph.h>
@@ -24,6 +25,7 @@
 #include <array>
 #include <cmath>
 #include <cstddef>
+#include <memory>
 #include <stdexcept>
 #include <vector>
 
@@ -117,15 +119,38 @@ struct Trim_curve_options
   /// applies along boundaries (a crest line hugging a border comes from the
   /// one-sided jet fit there, it is not a feature of its own). Default `true`.
   bool drop_ridges_near_boundary = true;
+  /// Sharp at the mesh's resolution (doc/design_decisions.md, "Trims at the
+  /// mesh's resolution"): a dihedral crease or a snapped crest line is kept
+  /// only where, across a band of at most two edge rows, the surface normal
+  /// turns by at least `sharp_turn_deg` and the turn per row is at least
+  /// `sharp_contrast` times the largest turn of the row beside the band on
+  /// either side (sampled along straightest walks across the candidate). This
+  /// keeps creases and two-row bevels and rejects roundings over four or more
+  /// rows and smooth features of high curvature (ears, legs, horns). Default `true`.
+  bool sharp_at_resolution = true;
+  /// See `sharp_at_resolution`: the turn of the normal across the band, in degrees. Default 45.
+  double sharp_turn_deg = 45;
+  /// See `sharp_at_resolution`: band turn per row over the largest turn beside
+  /// it. A uniform curvature gives 1, a 90° rounding over four rows 2, a
+  /// crease or a two-row bevel between flat parts gives infinity. Default 3.
+  double sharp_contrast = 3;
+  /// Along a candidate, stretches of at most this many edges that fail the
+  /// test between edges that pass are kept (the test is made along the
+  /// crease, not edge by edge). Default 2.
+  std::size_t sharp_max_gap = 2;
   /// Open chains with a free end and fewer edges than this are spurs and are
-  /// dropped (boundary edges never are); so are chains this short made only of
-  /// snapped ridge edges, whatever their ends. Default 3.
-  std::size_t min_spur_edges = 3;
-  /// One-edge gaps are closed: between two free ends when the pieces are
-  /// collinear, and between a free end and a trim curve straight ahead of it
-  /// (a T-junction missed by one edge). Default `true`.
+  /// dropped (boundary edges never are): no trim is shorter unless it closes a
+  /// loop or links two trims. Chains shorter than 3 edges made only of snapped
+  /// ridge edges are dropped whatever their ends. Default 5.
+  std::size_t min_spur_edges = 5;
+  /// Gaps of at most `gap_max_edges` edges are closed: between two free ends
+  /// when the gap continues both pieces, and between a free end and a trim
+  /// curve straight ahead of it (a T-junction missed by a gap). Default `true`.
   bool close_gaps = true;
-  /// Collinearity of a gap: the maximum turn, in degrees, at each end of the gap edge. Default 30.
+  /// The longest gap closed, in edges. Default 2.
+  std::size_t gap_max_edges = 2;
+  /// Collinearity of a gap: the maximum turn, in degrees, at every vertex of
+  /// the gap path (its ends included). Default 30.
   double gap_max_turn_deg = 30;
   /// Jet fitting (degrees 4 / 4 by default) and its thread count, used by the
   /// overloads that compute the curvatures themselves.
@@ -144,7 +169,9 @@ struct Trim_curve_statistics
   std::size_t snapped_ridge_edges = 0;    ///< distinct edges of the snapped strong lines
   std::size_t duplicate_ridge_edges = 0;  ///< ... dropped as a crease (or boundary) found twice
   std::size_t absorbed_crease_edges = 0;  ///< crease fragments replaced by a ridge path (smeared creases)
-  std::size_t gaps_closed = 0;            ///< one-edge gaps closed
+  std::size_t unsharp_crease_edges = 0;   ///< dihedral crease edges that failed the sharpness test
+  std::size_t unsharp_ridge_edges = 0;    ///< snapped ridge edges that failed it
+  std::size_t gaps_closed = 0;            ///< gaps closed
   std::size_t spur_edges_removed = 0;     ///< edges of dropped spurs
   std::size_t invalid_curvature_vertices = 0; ///< vertices where jet fitting failed
   bool ridges_ok = true;                  ///< false if no safe input for Ridges_3 could be made (no ridges then)
@@ -156,11 +183,66 @@ constexpr signed char boundary_source = static_cast<signed char>(Trim_source::BO
 constexpr signed char crease_source = static_cast<signed char>(Trim_source::CREASE);
 constexpr signed char ridge_source = static_cast<signed char>(Trim_source::RIDGE);
 
-// Edges whose face normals differ by more than the threshold; then crease
-// fragments too short to be anything (a spur with a free end) go at once.
+// Crease fragments shorter than this with a free end go right after the
+// dihedral test, before ridges are merged (noise must not make a fragment
+// "absorb" or "duplicate" anything).
+constexpr std::size_t early_spur_edges = 3;
+
+// The sharpness test of `crease_sharpness.h` set up for a mesh (null when the
+// option is off).
+template <class Graph>
+struct Trim_sharpness
+{
+  Walk_mesh walk;
+  std::vector<Vec3> normal;
+  std::unique_ptr<Sharpness_filter<Graph>> filter;
+
+  template <class Context>
+  Trim_sharpness(const Context& ctx, const Graph& g, const Trim_curve_options& options)
+  {
+    if(!options.sharp_at_resolution || !(options.creases || options.ridges))
+      return;
+    walk = Walk_mesh::build(ctx.mesh(), ctx);
+    normal.resize(g.number_of_vertices());
+    for(std::size_t v = 0; v < g.number_of_vertices(); ++v) {
+      const auto& n = ctx.vertex_normal(g.vertex[v]);
+      normal[v] = {{CGAL::to_double(n.x()), CGAL::to_double(n.y()), CGAL::to_double(n.z())}};
+    }
+    Sharpness_parameters p;
+    p.crease_angle_deg = options.sharp_turn_deg;
+    p.contrast = options.sharp_contrast;
+    filter.reset(new Sharpness_filter<Graph>(g, walk, normal, p, options.sharp_max_gap));
+  }
+};
+
+// Keeps the crease edges that pass the sharpness test along their chains.
+template <class Graph>
+std::size_t keep_sharp_creases(const Graph& g, Sharpness_filter<Graph>& filter, std::vector<signed char>& source)
+{
+  std::vector<signed char> crease_only(source.size(), no_trim);
+  for(std::size_t e = 0; e < source.size(); ++e)
+    if(source[e] == crease_source)
+      crease_only[e] = crease_source;
+  std::vector<unsigned char> keep(source.size(), 0);
+  for(const Edge_chain& c : chain_trim_edges(g, crease_only))
+    for(const std::vector<std::size_t>& run : filter.sharp_runs(c.vertices, c.closed))
+      for(std::size_t k = 1; k < run.size(); ++k)
+        keep[g.edge_between(run[k - 1], run[k])] = 1;
+  std::size_t dropped = 0;
+  for(std::size_t e = 0; e < source.size(); ++e)
+    if(source[e] == crease_source && !keep[e]) {
+      source[e] = no_trim;
+      ++dropped;
+    }
+  return dropped;
+}
+
+// Edges whose face normals differ by more than the threshold, kept where they
+// are sharp at the mesh's resolution; then crease fragments too short to be
+// anything (a spur with a free end) go at once.
 template <class Context, class Graph>
 void mark_creases(const Context& ctx, const Graph& g, const Trim_curve_options& options,
-                  std::vector<signed char>& source, Trim_curve_statistics& stats)
+                  Sharpness_filter<Graph>* sharpness, std::vector<signed char>& source, Trim_curve_statistics& stats)
 {
   const auto& pm = ctx.mesh();
   const double cos_max = std::cos(options.dihedral_angle_deg * std::acos(-1.0) / 180.0);
@@ -174,7 +256,9 @@ void mark_creases(const Context& ctx, const Graph& g, const Trim_curve_options& 
     if(CGAL::to_double(n1 * n2) < cos_max)
       source[e] = crease_source;
   }
-  remove_spurs(g, source, options.min_spur_edges, boundary_source);
+  if(sharpness != nullptr)
+    stats.unsharp_crease_edges = keep_sharp_creases(g, *sharpness, source);
+  remove_spurs(g, source, (std::min)(early_spur_edges, options.min_spur_edges), boundary_source);
   stats.crease_edges = std::size_t(std::count(source.begin(), source.end(), crease_source));
 }
 
@@ -183,7 +267,7 @@ void mark_creases(const Context& ctx, const Graph& g, const Trim_curve_options& 
 // twice must become one curve, before corners are found).
 template <class Context, class Graph, class Curvatures>
 void add_ridges(const Context& ctx, const Graph& g, const Curvatures& curvatures, const Trim_curve_options& options,
-                std::vector<signed char>& source, Trim_curve_statistics& stats)
+                Sharpness_filter<Graph>* sharpness, std::vector<signed char>& source, Trim_curve_statistics& stats)
 {
   const auto& pm = ctx.mesh();
   const std::size_t nv = g.number_of_vertices();
@@ -213,7 +297,21 @@ void add_ridges(const Context& ctx, const Graph& g, const Curvatures& curvatures
     if(m < options.ridge_strength_threshold)
       continue;
     ++stats.strong_ridge_lines;
-    paths.push_back(snapper.snap(r));
+    std::vector<std::size_t> path = snapper.snap(r);
+    if(sharpness == nullptr || path.size() < 2) {
+      paths.push_back(std::move(path));
+      continue;
+    }
+    // A crest is kept only where it is sharp at the mesh's resolution.
+    const bool closed = path.size() > 3 && path.front() == path.back();
+    if(closed)
+      path.pop_back();
+    std::size_t kept = 0;
+    for(std::vector<std::size_t>& run : sharpness->sharp_runs(path, closed)) {
+      kept += run.size() - 1;
+      paths.push_back(std::move(run));
+    }
+    stats.unsharp_ridge_edges += (closed ? path.size() : path.size() - 1) - kept;
   }
   Ridge_merge_parameters mp;
   mp.duplicate_rings = options.duplicate_rings;
@@ -340,22 +438,26 @@ detect_trim_curves(const Mesh_context<PolygonMesh, VertexPointMap, GeomTraits>& 
         ++stats.boundary_edges;
       }
 
-  // 2. Dihedral creases; 3. ridges, snapped to mesh edges and merged with them.
-  if(options.creases)
-    internal::mark_creases(ctx, g, options, source, stats);
+  // 2. Dihedral creases; 3. ridges, snapped to mesh edges and merged with
+  // them; both kept only where sharp at the mesh's resolution.
   if(options.ridges && curvatures.size() != nv)
     throw std::invalid_argument("detect_trim_curves: the curvatures are not those of this mesh");
+  internal::Trim_sharpness<Graph> sharpness(ctx, g, options);
+  if(options.creases)
+    internal::mark_creases(ctx, g, options, sharpness.filter.get(), source, stats);
   if(options.ridges && nv > 0)
-    internal::add_ridges(ctx, g, curvatures, options, source, stats);
+    internal::add_ridges(ctx, g, curvatures, options, sharpness.filter.get(), source, stats);
 
   // 4. Gaps, spurs, chaining. Short ridge fragments go first, so that closing a
   // gap cannot turn one into a connector.
-  stats.spur_edges_removed = internal::remove_spurs(g, source, options.min_spur_edges, boundary, ridge);
+  const std::size_t early = (std::min)(internal::early_spur_edges, options.min_spur_edges);
+  stats.spur_edges_removed = internal::remove_spurs(g, source, early, boundary, ridge, early);
   if(options.close_gaps)
-    stats.gaps_closed = internal::close_gaps(g, source, options.gap_max_turn_deg, [=](signed char a, signed char b) {
+    stats.gaps_closed = internal::close_gaps(g, source, options.gap_max_edges, options.gap_max_turn_deg,
+                                             [=](signed char a, signed char b) {
       return (a == crease && (b == crease || b == boundary)) ? crease : ridge;
     });
-  stats.spur_edges_removed += internal::remove_spurs(g, source, options.min_spur_edges, boundary, ridge);
+  stats.spur_edges_removed += internal::remove_spurs(g, source, options.min_spur_edges, boundary, ridge, early);
 
   if(statistics != nullptr) {
     stats.invalid_curvature_vertices = options.ridges ? curvatures.number_of_invalid_vertices() : 0;

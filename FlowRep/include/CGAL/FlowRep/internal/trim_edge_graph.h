@@ -6,7 +6,7 @@
 /// \file trim_edge_graph.h
 /// The edge graph of a polygon mesh in index form, and the combinatorial part of
 /// trim-curve detection (§7.1.1, DESIGN §3.13 (c)): chaining a set of trim edges
-/// into curves split at corners, dropping spurs, closing one-edge gaps.
+/// into curves split at corners, dropping spurs, closing short gaps.
 
 #include <CGAL/boost/graph/helpers.h>
 #include <CGAL/boost/graph/iterator.h>
@@ -190,25 +190,29 @@ std::vector<Edge_chain> chain_trim_edges(const Graph& g, const std::vector<signe
 }
 
 /// Removes open chains of fewer than `min_edges` edges that have a free end (a
-/// vertex with one trim edge), and chains of fewer than `min_edges` edges made
-/// only of `weak_source` edges (snapped ridges) whatever their ends, repeatedly,
+/// vertex with one trim edge), and chains of fewer than `weak_min_edges`
+/// (default: `min_edges`) edges made only of `weak_source` edges (snapped
+/// ridges) whatever their ends, repeatedly,
 /// since removing a spur can turn a corner into an ordinary vertex. Edges whose
 /// source is `protected_source` (the boundary) are never removed. Returns the
 /// number of removed edges.
 template <class Graph>
 std::size_t remove_spurs(const Graph& g, std::vector<signed char>& source, std::size_t min_edges,
-                         signed char protected_source, signed char weak_source = no_trim)
+                         signed char protected_source, signed char weak_source = no_trim,
+                         std::size_t weak_min_edges = 0)
 {
+  if(weak_min_edges == 0)
+    weak_min_edges = min_edges;
   std::size_t removed = 0;
   for(bool changed = true; changed;) {
     changed = false;
     const std::vector<std::size_t> deg = trim_degrees(g, source);
     for(const Edge_chain& c : chain_trim_edges(g, source)) {
-      if(c.closed || c.edges.size() >= min_edges)
+      if(c.closed || c.edges.size() >= (std::max)(min_edges, weak_min_edges))
         continue;
-      const bool weak = weak_source != no_trim &&
+      const bool weak = weak_source != no_trim && c.edges.size() < weak_min_edges &&
                         std::all_of(c.edges.begin(), c.edges.end(), [&](std::size_t e) { return source[e] == weak_source; });
-      if(!weak && deg[c.vertices.front()] != 1 && deg[c.vertices.back()] != 1)
+      if(!weak && (c.edges.size() >= min_edges || (deg[c.vertices.front()] != 1 && deg[c.vertices.back()] != 1)))
         continue;
       for(std::size_t e : c.edges)
         if(source[e] != protected_source) {
@@ -221,16 +225,17 @@ std::size_t remove_spurs(const Graph& g, std::vector<signed char>& source, std::
   return removed;
 }
 
-/// Closes one-edge gaps. Two free ends (vertices with one trim edge) joined by
-/// a mesh edge get that edge when the three directions (into the first end, the
-/// gap edge, out of the second end) turn by at most `max_turn_deg` each; failing
-/// that, a free end gets the edge that continues it (turn at most
-/// `max_turn_deg`) onto a vertex of another trim curve (a T-junction missed by
-/// one edge). End-to-end gaps win over T gaps, then the straightest; ties by
-/// index. Returns the number of closed gaps. The gap edge takes the source
-/// `gap_source(s1, s2)` of the two pieces.
+/// Closes gaps of at most `max_edges` edges. From a free end (a vertex with
+/// one trim edge), a path of non-trim edges through vertices of no trim edge
+/// reaches either another free end, turning by at most `max_turn_deg` at every
+/// vertex (both ends included), or a vertex of another trim curve, turning by
+/// at most that much at every vertex but the last (a T-junction missed by a
+/// gap). End-to-end gaps win over T gaps, then shorter gaps, then the
+/// straightest; ties by index. Returns the number of closed gaps. The gap edges
+/// take the source `gap_source(s1, s2)` of the two pieces.
 template <class Graph, class GapSource>
-std::size_t close_gaps(const Graph& g, std::vector<signed char>& source, double max_turn_deg, GapSource gap_source)
+std::size_t close_gaps(const Graph& g, std::vector<signed char>& source, std::size_t max_edges, double max_turn_deg,
+                       GapSource gap_source)
 {
   std::vector<std::size_t> deg = trim_degrees(g, source);
   const double cos_max = std::cos(max_turn_deg * std::acos(-1.0) / 180.0);
@@ -257,49 +262,79 @@ std::size_t close_gaps(const Graph& g, std::vector<signed char>& source, double 
         te = it->second;
       }
   };
+  struct Gap
+  {
+    int kind = -1; // 1: end to end, 0: T
+    double score = -2;
+    std::vector<std::size_t> vertices, edges;
+    std::size_t target_edge = Graph::npos; // a trim edge at the far end (names its source)
+  };
+  auto better = [](const Gap& x, const Gap& y) {
+    if(x.kind != y.kind)
+      return x.kind > y.kind;
+    if(x.edges.size() != y.edges.size())
+      return x.edges.size() < y.edges.size();
+    return x.score > y.score;
+  };
   std::size_t closed = 0;
+  std::vector<std::size_t> path_v, path_e;
   for(std::size_t a = 0; a < g.number_of_vertices(); ++a) {
     if(deg[a] != 1)
       continue;
     std::size_t na = 0, ea = 0;
     free_end(a, na, ea);
-    const std::array<double, 3> ta = direction(na, a);
-    double best = -2;
-    int best_kind = -1; // 1: end to end, 0: T
-    std::size_t best_b = Graph::npos, best_e = Graph::npos, best_eb = Graph::npos;
-    for(auto it = g.begin(a); it != g.end(a); ++it) {
-      const std::size_t b = it->first;
-      if(source[it->second] != no_trim || deg[b] == 0)
-        continue;
-      const std::array<double, 3> tab = direction(a, b);
-      double score = dot(ta, tab);
-      int kind = 0;
-      std::size_t eb = Graph::npos;
-      if(deg[b] == 1) {
-        std::size_t nb = 0;
-        free_end(b, nb, eb);
-        score = (std::min)(score, dot(tab, direction(b, nb)));
-        kind = 1;
-      } else {
-        for(auto jt = g.begin(b); jt != g.end(b); ++jt) // any trim edge at b names its source
-          if(source[jt->second] != no_trim)
-            eb = jt->second;
+    Gap best;
+    // Depth-first over the gap paths from a; `in` is the direction arriving at the current vertex.
+    path_v.assign(1, a);
+    path_e.clear();
+    auto extend = [&](auto&& self, const std::array<double, 3>& in, double score) -> void {
+      const std::size_t u = path_v.back();
+      for(auto it = g.begin(u); it != g.end(u); ++it) {
+        const std::size_t w = it->first;
+        if(source[it->second] != no_trim || std::find(path_v.begin(), path_v.end(), w) != path_v.end())
+          continue;
+        const std::array<double, 3> d = direction(u, w);
+        const double s = (std::min)(score, dot(in, d));
+        if(s < cos_max)
+          continue;
+        path_v.push_back(w);
+        path_e.push_back(it->second);
+        if(deg[w] > 0) { // reached a trim vertex: a candidate gap
+          Gap c;
+          c.score = s;
+          c.kind = 0;
+          if(deg[w] == 1) {
+            std::size_t nb = 0;
+            free_end(w, nb, c.target_edge);
+            c.score = (std::min)(s, dot(d, direction(w, nb)));
+            c.kind = 1;
+          } else {
+            for(auto jt = g.begin(w); jt != g.end(w); ++jt) // any trim edge at w names its source
+              if(source[jt->second] != no_trim)
+                c.target_edge = jt->second;
+          }
+          if(c.score >= cos_max) {
+            c.vertices = path_v;
+            c.edges = path_e;
+            if(best.kind < 0 || better(c, best))
+              best = std::move(c);
+          }
+        } else if(path_e.size() < max_edges) {
+          self(self, d, s);
+        }
+        path_v.pop_back();
+        path_e.pop_back();
       }
-      if(score < cos_max)
-        continue;
-      if(kind > best_kind || (kind == best_kind && score > best)) {
-        best_kind = kind;
-        best = score;
-        best_b = b;
-        best_e = it->second;
-        best_eb = eb;
-      }
-    }
-    if(best_b == Graph::npos)
+    };
+    if(max_edges > 0)
+      extend(extend, direction(na, a), 1.0);
+    if(best.kind < 0)
       continue;
-    source[best_e] = gap_source(source[ea], source[best_eb]);
-    ++deg[a];
-    ++deg[best_b];
+    const signed char s = gap_source(source[ea], source[best.target_edge]);
+    for(std::size_t e : best.edges)
+      source[e] = s;
+    for(std::size_t k = 0; k < best.vertices.size(); ++k)
+      deg[best.vertices[k]] += (k == 0 || k + 1 == best.vertices.size()) ? 1 : 2;
     ++closed;
   }
   return closed;

@@ -1,0 +1,492 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
+// Copyright (c) 2026 The FlowRep developers.
+#ifndef CGAL_FLOWREP_INTERNAL_CREASE_SHARPNESS_H
+#define CGAL_FLOWREP_INTERNAL_CREASE_SHARPNESS_H
+
+/// \file crease_sharpness.h
+/// "Sharp at the mesh's resolution" (§7.1.1's "conservative settings designed
+/// to capture only sharp features"; doc/design_decisions.md, "Trims at the
+/// mesh's resolution"): the profile of the surface normal across a candidate
+/// trim, sampled along straightest walks on the surface, and the test that
+/// tells a crease (the normal turns within about two edge rows, the surface
+/// beside it turns much less) from a smooth feature of high curvature.
+
+#include <CGAL/boost/graph/helpers.h>
+#include <CGAL/boost/graph/iterator.h>
+
+#include <algorithm>
+#include <array>
+#include <cmath>
+#include <cstddef>
+#include <limits>
+#include <vector>
+
+namespace CGAL {
+namespace FlowRep {
+namespace internal {
+
+using Vec3 = std::array<double, 3>;
+
+inline Vec3 vsub(const Vec3& a, const Vec3& b) { return {{a[0] - b[0], a[1] - b[1], a[2] - b[2]}}; }
+inline Vec3 vadd(const Vec3& a, const Vec3& b) { return {{a[0] + b[0], a[1] + b[1], a[2] + b[2]}}; }
+inline Vec3 vscale(const Vec3& a, double s) { return {{a[0] * s, a[1] * s, a[2] * s}}; }
+inline double vdot(const Vec3& a, const Vec3& b) { return a[0] * b[0] + a[1] * b[1] + a[2] * b[2]; }
+inline Vec3 vcross(const Vec3& a, const Vec3& b)
+{
+  return {{a[1] * b[2] - a[2] * b[1], a[2] * b[0] - a[0] * b[2], a[0] * b[1] - a[1] * b[0]}};
+}
+inline double vnorm(const Vec3& a) { return std::sqrt(vdot(a, a)); }
+inline Vec3 vunit(const Vec3& a)
+{
+  const double n = vnorm(a);
+  return n > 0 ? vscale(a, 1 / n) : Vec3{{0, 0, 0}};
+}
+/// Angle between two vectors in degrees (0 if one is null).
+inline double angle_deg(const Vec3& a, const Vec3& b)
+{
+  const double na = vnorm(a), nb = vnorm(b);
+  if(!(na > 0) || !(nb > 0))
+    return 0;
+  const double c = (std::max)(-1.0, (std::min)(1.0, vdot(a, b) / (na * nb)));
+  return std::acos(c) * 180.0 / std::acos(-1.0);
+}
+
+/// Faces in index form for walking on the surface: corners in order, unit
+/// normals, and the face across each side (side i joins corners i and i+1).
+struct Walk_mesh
+{
+  static constexpr std::size_t npos = (std::numeric_limits<std::size_t>::max)();
+  std::vector<std::size_t> offsets;   // corners of face f: [offsets[f], offsets[f+1])
+  std::vector<std::size_t> corner;    // vertex index of each corner
+  std::vector<std::size_t> across;    // face across the side starting at each corner, or npos
+  std::vector<Vec3> normal;           // by face
+  std::vector<std::size_t> vf_offsets, vf_corner; // corners around each vertex (indices into `corner`)
+  std::vector<std::size_t> corner_face;           // face of each corner
+
+  std::size_t size(std::size_t f) const { return offsets[f + 1] - offsets[f]; }
+
+  /// `ctx`: a `Mesh_context` of `pm`.
+  template <class PolygonMesh, class Context>
+  static Walk_mesh build(const PolygonMesh& pm, const Context& ctx)
+  {
+    Walk_mesh w;
+    const std::size_t nf = ctx.number_of_faces(), nv = ctx.number_of_vertices();
+    std::vector<typename boost::graph_traits<PolygonMesh>::face_descriptor> by_index(nf);
+    for(auto f : faces(pm))
+      by_index[ctx.index(f)] = f;
+    w.offsets.assign(nf + 1, 0);
+    w.normal.resize(nf);
+    for(std::size_t i = 0; i < nf; ++i) {
+      const auto f = by_index[i];
+      for(auto h : CGAL::halfedges_around_face(halfedge(f, pm), pm)) {
+        w.corner.push_back(ctx.index(source(h, pm)));
+        const auto g = face(opposite(h, pm), pm);
+        w.across.push_back(g == boost::graph_traits<PolygonMesh>::null_face() ? npos : ctx.index(g));
+        w.corner_face.push_back(i);
+      }
+      w.offsets[i + 1] = w.corner.size();
+      const auto& n = ctx.face_normal(f);
+      w.normal[i] = {{CGAL::to_double(n.x()), CGAL::to_double(n.y()), CGAL::to_double(n.z())}};
+    }
+    w.vf_offsets.assign(nv + 1, 0);
+    for(std::size_t c : w.corner)
+      ++w.vf_offsets[c + 1];
+    for(std::size_t v = 0; v < nv; ++v)
+      w.vf_offsets[v + 1] += w.vf_offsets[v];
+    w.vf_corner.resize(w.corner.size());
+    std::vector<std::size_t> fill(w.vf_offsets.begin(), w.vf_offsets.end() - 1);
+    for(std::size_t k = 0; k < w.corner.size(); ++k)
+      w.vf_corner[fill[w.corner[k]]++] = k;
+    return w;
+  }
+};
+
+/// The surface normal integrated over bins of arc length along a walk on the
+/// surface: bin k covers [k, k+1) x the bin width.
+template <std::size_t Bins>
+struct Walk_profile
+{
+  std::array<Vec3, Bins> normal{};   // sum of length x face normal
+  std::array<bool, Bins> valid{};    // the walk reached the end of the bin
+  bool border = false;               // the walk ended at the border of the mesh (else: it failed, or went all the way)
+};
+
+// Where a walk goes on from vertex `v` in `direction`: into the face whose
+// corner sector holds the direction (projected on the face's plane), or, when
+// the direction runs along an edge (no sector holds it strictly, as on a grid
+// line, whose two faces lean apart), along that edge to its other end.
+struct Walk_step
+{
+  std::size_t face = Walk_mesh::npos; // the face ahead, or
+  std::size_t to = Walk_mesh::npos;   // the other end of the edge ahead
+  Vec3 dir{};                         // the direction in that face / along that edge
+  Vec3 normal{};                      // along an edge: the mean normal of its faces
+};
+
+template <class Points>
+Walk_step step_from_vertex(const Walk_mesh& wm, const Points& point, std::size_t v, const Vec3& direction)
+{
+  Walk_step st;
+  double best = -std::numeric_limits<double>::max(), best_edge = -2;
+  for(std::size_t k = wm.vf_offsets[v]; k < wm.vf_offsets[v + 1]; ++k) {
+    const std::size_t c = wm.vf_corner[k], f = wm.corner_face[c], b = wm.offsets[f], n = wm.size(f);
+    const std::size_t i = c - b;
+    const Vec3& nf = wm.normal[f];
+    if(vdot(nf, nf) == 0)
+      continue;
+    const std::size_t next = wm.corner[b + (i + 1) % n];
+    const Vec3 e1 = vunit(vsub(point[next], point[v]));                         // to the next corner
+    const Vec3 e2 = vunit(vsub(point[wm.corner[b + (i + n - 1) % n]], point[v])); // to the previous one
+    const Vec3 d = vunit(vsub(direction, vscale(nf, vdot(direction, nf))));
+    // Inside the sector (counter-clockwise from e1 to e2 about nf): both signed sines > 0.
+    const double score = (std::min)(vdot(vcross(e1, d), nf), vdot(vcross(d, e2), nf));
+    if(score > best) {
+      best = score;
+      st.face = f;
+      st.dir = d;
+    }
+    const double along = vdot(e1, d); // the edge to the next corner, against the direction in this face
+    if(along > best_edge) {
+      best_edge = along;
+      st.to = next;
+      const std::size_t g = wm.across[c];
+      st.normal = (g != Walk_mesh::npos) ? vunit(vadd(nf, wm.normal[g])) : nf;
+    }
+    const std::size_t prev = wm.corner[b + (i + n - 1) % n];
+    const double back = vdot(e2, d);
+    if(back > best_edge) {
+      best_edge = back;
+      st.to = prev;
+      const std::size_t g = wm.across[b + (i + n - 1) % n];
+      st.normal = (g != Walk_mesh::npos) ? vunit(vadd(nf, wm.normal[g])) : nf;
+    }
+  }
+  const double cos_edge = 0.9998; // within about 1 degree of an edge: along it
+  if(st.to != Walk_mesh::npos && (best_edge >= cos_edge || (best <= 1e-3 && best_edge >= 0.94))) {
+    st.face = Walk_mesh::npos;
+    st.dir = vunit(vsub(point[st.to], point[v]));
+  } else {
+    st.to = Walk_mesh::npos;
+  }
+  return st;
+}
+
+/// The surface normal integrated over bins of arc length along a straightest
+/// walk (a polyline that unfolds every face it crosses and goes straight on
+/// through the vertices it meets), from vertex `v` in a tangent direction.
+template <std::size_t Bins, class Points>
+Walk_profile<Bins> walk_normals(const Walk_mesh& wm, const Points& point, std::size_t v, const Vec3& direction,
+                                double bin_width)
+{
+  Walk_profile<Bins> out;
+  const double total = bin_width * double(Bins);
+  double walked = 0;
+  // Adds `normal` over the arc length [walked, walked + length).
+  auto integrate = [&](const Vec3& normal, double length) {
+    const double s0 = walked, s1 = (std::min)(walked + length, total);
+    for(std::size_t k = std::size_t(s0 / bin_width); k < Bins && double(k) * bin_width < s1; ++k) {
+      const double lo = (std::max)(s0, double(k) * bin_width), hi = (std::min)(s1, double(k + 1) * bin_width);
+      if(hi > lo)
+        out.normal[k] = vadd(out.normal[k], vscale(normal, hi - lo));
+      if(s1 >= double(k + 1) * bin_width * (1 - 1e-12))
+        out.valid[k] = true;
+    }
+    walked += length;
+  };
+  Vec3 dir = direction, x = point[v];
+  std::size_t at_vertex = v;           // the walk is at a vertex (npos: on a side)
+  std::size_t face = Walk_mesh::npos;
+  std::size_t entry = Walk_mesh::npos; // local index of the side entered by
+  for(int step = 0; step < 256 && walked < total; ++step) {
+    if(at_vertex != Walk_mesh::npos) {
+      const Walk_step st = step_from_vertex(wm, point, at_vertex, dir);
+      if(st.to != Walk_mesh::npos) { // along an edge
+        integrate(st.normal, vnorm(vsub(point[st.to], point[at_vertex])));
+        dir = st.dir;
+        at_vertex = st.to;
+        x = point[at_vertex];
+        continue;
+      }
+      if(st.face == Walk_mesh::npos || st.face == face) {
+        out.border = wm.vf_offsets[at_vertex + 1] > wm.vf_offsets[at_vertex] && st.face == face;
+        break; // nothing ahead (the border)
+      }
+      face = st.face;
+      dir = st.dir;
+      entry = Walk_mesh::npos;
+    }
+    const std::size_t b = wm.offsets[face], n = wm.size(face);
+    const Vec3& nf = wm.normal[face];
+    const Vec3 side = vunit(vcross(nf, dir)); // the ray is the line side . (p - x) = 0
+    double lambda = std::numeric_limits<double>::max();
+    std::size_t exit = Walk_mesh::npos, exit_vertex = Walk_mesh::npos;
+    Vec3 y{};
+    for(std::size_t i = 0; i < n; ++i) {
+      if(i == entry)
+        continue;
+      const std::size_t ia = wm.corner[b + i], ib = wm.corner[b + (i + 1) % n];
+      if(ia == at_vertex || ib == at_vertex)
+        continue;
+      const Vec3& pa = point[ia];
+      const Vec3& pb = point[ib];
+      const double tol = 1e-6 * vnorm(vsub(pb, pa));
+      const double wa = vdot(side, vsub(pa, x)), wb = vdot(side, vsub(pb, x));
+      std::size_t hit_vertex = Walk_mesh::npos;
+      Vec3 p;
+      if(std::abs(wa) <= tol) { // through a corner
+        hit_vertex = ia;
+        p = pa;
+      } else if(std::abs(wb) <= tol) {
+        hit_vertex = ib;
+        p = pb;
+      } else if((wa > 0) != (wb > 0)) {
+        p = vadd(pa, vscale(vsub(pb, pa), wa / (wa - wb)));
+      } else {
+        continue;
+      }
+      const double l = vdot(dir, vsub(p, x));
+      if(l > 1e-12 * bin_width && l < lambda) {
+        lambda = l;
+        exit = i;
+        exit_vertex = hit_vertex;
+        y = p;
+      }
+    }
+    if(exit == Walk_mesh::npos)
+      break; // the ray leaves no side (a folded face): stop here
+    integrate(nf, lambda);
+    x = y;
+    if(exit_vertex != Walk_mesh::npos) { // on through the vertex
+      at_vertex = exit_vertex;
+      continue;
+    }
+    const std::size_t next = wm.across[b + exit];
+    if(next == Walk_mesh::npos) {
+      out.border = true;
+      break;
+    }
+    if(vdot(wm.normal[next], wm.normal[next]) == 0)
+      break; // a degenerate face: the walk fails
+    // Unfold: keep the angle with the crossed side, rotate into the next face.
+    const std::size_t ia = wm.corner[b + exit], ib = wm.corner[b + (exit + 1) % n];
+    const Vec3 axis = vunit(vsub(point[ib], point[ia]));
+    const Vec3& nn = wm.normal[next];
+    Vec3 out_of = vunit(vcross(nf, axis)); // in the old face's plane, across the side
+    if(vdot(out_of, dir) < 0)
+      out_of = vscale(out_of, -1);
+    Vec3 into = vunit(vcross(nn, axis));   // in the new face's plane, away from the side
+    const std::size_t nb = wm.offsets[next], nsz = wm.size(next);
+    Vec3 centre{{0, 0, 0}};
+    for(std::size_t i = 0; i < nsz; ++i)
+      centre = vadd(centre, point[wm.corner[nb + i]]);
+    centre = vscale(centre, 1.0 / double(nsz));
+    if(vdot(into, vsub(centre, point[ia])) < 0)
+      into = vscale(into, -1);
+    dir = vunit(vadd(vscale(axis, vdot(dir, axis)), vscale(into, vdot(dir, out_of))));
+    entry = Walk_mesh::npos;
+    for(std::size_t i = 0; i < nsz; ++i)
+      if(wm.across[nb + i] == face)
+        entry = i;
+    face = next;
+  }
+  return out;
+}
+
+/// Thresholds of the sharpness test.
+struct Sharpness_parameters
+{
+  double crease_angle_deg = 45; // the normal turns at least this much across the band
+  double contrast = 3;          // band turn per edge row over the largest turn beside the band
+  double bin_width = 1;         // the sampling step across the curve, in local edge lengths
+};
+
+/// What the test saw at one vertex of a candidate curve.
+struct Sharpness
+{
+  bool sharp = false;
+  double turn = 0;     // the turn of the normal across the best band, degrees
+  double contrast = 0; // its turn per row over the largest turn beside it (inf when flat beside)
+};
+
+/*
+  The cross-section at vertex `v` of a candidate curve with tangent `t`:
+  straightest walks in the two directions normal to the curve sample the
+  surface normal in 4 bins of one edge length on each side (L4 ... L1 | R1 ...
+  R4). delta[i] is the turn between neighbouring bins (delta[3]: across the
+  curve). A band of w = 1, 2 or 3 consecutive turns containing the middle one
+  (at most two face rows) is sharp when the normal turns across it by at least
+  the crease angle and its turn per row is at least `contrast` times the
+  largest turn just beside it: a crease or a two-row bevel has flat neighbours,
+  a rounding over four rows or a smooth ear keeps turning beside any band.
+*/
+template <class Points>
+Sharpness cross_section_sharpness(const Walk_mesh& wm, const Points& point, std::size_t v, const Vec3& n,
+                                  const Vec3& t, double h, const Sharpness_parameters& p)
+{
+  Sharpness s;
+  const Vec3 b = vunit(vcross(n, t));
+  if(vdot(b, b) == 0 || !(h > 0))
+    return s;
+  const Walk_profile<4> right = walk_normals<4>(wm, point, v, b, p.bin_width * h);
+  const Walk_profile<4> left = walk_normals<4>(wm, point, v, vscale(b, -1), p.bin_width * h);
+  std::array<Vec3, 8> bin;
+  std::array<bool, 8> ok;
+  for(std::size_t k = 0; k < 4; ++k) {
+    bin[3 - k] = left.normal[k];
+    ok[3 - k] = left.valid[k];
+    bin[4 + k] = right.normal[k];
+    ok[4 + k] = right.valid[k];
+  }
+  // Past the border of the mesh nothing turns; a walk that failed (a folded or
+  // degenerate face) leaves its bins unknown, and no band may rest on them.
+  std::array<bool, 8> known;
+  for(std::size_t k = 0; k < 4; ++k) {
+    known[3 - k] = ok[3 - k] || left.border;
+    known[4 + k] = ok[4 + k] || right.border;
+  }
+  std::array<double, 7> delta;
+  for(std::size_t i = 0; i < 7; ++i)
+    delta[i] = (ok[i] && ok[i + 1]) ? angle_deg(bin[i], bin[i + 1]) : 0.0;
+  double best = -1;
+  for(std::size_t w = 1; w <= 3; ++w)
+    for(std::size_t i = 4 - w; i <= 3; ++i) { // band of turns [i, i + w - 1] containing 3
+      const std::size_t j = i + w - 1;
+      if(!ok[i] || !ok[j + 1] || (i > 0 && !known[i - 1]) || (j + 2 < 8 && !known[j + 2]))
+        continue;
+      const double turn = angle_deg(bin[i], bin[j + 1]);
+      const double beside = (std::max)(i > 0 ? delta[i - 1] : 0.0, j + 1 < 7 ? delta[j + 1] : 0.0);
+      const double per_row = turn / double(w);
+      const double c = beside > 0 ? per_row / beside : std::numeric_limits<double>::infinity();
+      const double score = (std::min)(turn / p.crease_angle_deg, c / p.contrast);
+      if(score > best) {
+        best = score;
+        s.turn = turn;
+        s.contrast = c;
+      }
+    }
+  s.sharp = best >= 1;
+  return s;
+}
+
+/// The sharpness test along vertex paths of a mesh `Edge_graph`: per vertex,
+/// the cross-section of `cross_section_sharpness()` with the path's tangent
+/// over two edges either way and the mean length of its path edges there as
+/// the row width; an edge is sharp when both its ends are, and runs of at most
+/// `max_gap` unsharp edges between sharp ones are bridged (a crease is judged
+/// along its length, not edge by edge).
+template <class Graph>
+class Sharpness_filter
+{
+public:
+  Sharpness_filter(const Graph& g, const Walk_mesh& wm, const std::vector<Vec3>& vertex_normal,
+                   const Sharpness_parameters& p, std::size_t max_gap)
+      : m_g(g), m_wm(wm), m_normal(vertex_normal), m_p(p), m_max_gap(max_gap)
+  {}
+
+  /// The vertex path `path` (consecutive vertices joined by edges; closed when
+  /// `closed`, without repeating its first vertex) cut into its sharp runs:
+  /// vertex paths of at least one edge. A closed path that is sharp all round
+  /// comes back whole, its first vertex repeated at the end.
+  std::vector<std::vector<std::size_t>> sharp_runs(const std::vector<std::size_t>& path, bool closed)
+  {
+    std::vector<std::vector<std::size_t>> runs;
+    const std::size_t nvx = path.size();
+    const std::size_t ne = closed ? nvx : (nvx == 0 ? 0 : nvx - 1);
+    if(ne == 0)
+      return runs;
+    std::vector<unsigned char> vsharp(nvx, 0);
+    for(std::size_t i = 0; i < nvx; ++i)
+      vsharp[i] = vertex_is_sharp(path, closed, i) ? 1 : 0;
+    std::vector<unsigned char> keep(ne, 0);
+    for(std::size_t k = 0; k < ne; ++k)
+      keep[k] = vsharp[k] && vsharp[(k + 1) % nvx];
+    bridge_gaps(keep, closed);
+    if(std::all_of(keep.begin(), keep.end(), [](unsigned char c) { return c != 0; })) {
+      runs.push_back(path);
+      if(closed)
+        runs.back().push_back(path.front());
+      return runs;
+    }
+    // Start after an unkept edge so that a run of a closed path is not cut in two.
+    std::size_t start = 0;
+    if(closed)
+      while(keep[start])
+        ++start;
+    std::vector<std::size_t> run;
+    for(std::size_t s = 0; s < ne; ++s) {
+      const std::size_t k = (start + s) % ne;
+      if(keep[k]) {
+        if(run.empty())
+          run.push_back(path[k]);
+        run.push_back(path[(k + 1) % nvx]);
+      } else if(!run.empty()) {
+        runs.push_back(std::move(run));
+        run.clear();
+      }
+    }
+    if(!run.empty())
+      runs.push_back(std::move(run));
+    return runs;
+  }
+
+  std::size_t vertices_tested() const { return m_tested; }
+
+private:
+  bool vertex_is_sharp(const std::vector<std::size_t>& path, bool closed, std::size_t i)
+  {
+    const std::size_t n = path.size();
+    auto at = [&](long k) {
+      if(closed)
+        return path[std::size_t(((k % long(n)) + long(n)) % long(n))];
+      return path[std::size_t((std::max)(0L, (std::min)(long(n) - 1, k)))];
+    };
+    const std::size_t v = path[i];
+    const Vec3& nv = m_normal[v];
+    Vec3 t = vsub(m_g.point[at(long(i) + 2)], m_g.point[at(long(i) - 2)]);
+    t = vunit(vsub(t, vscale(nv, vdot(t, nv))));
+    // A row is as wide as the candidate's own edges here: the mesh resolves the
+    // surface at that spacing (a mesh of long rulings has short edges along
+    // its creases, and its faces are planar across them).
+    double h = 0;
+    std::size_t count = 0;
+    for(long k : {long(i) - 1, long(i) + 1})
+      if(closed || (k >= 0 && k < long(n))) {
+        h += std::sqrt(m_g.squared_distance(v, at(k)));
+        ++count;
+      }
+    ++m_tested;
+    return count > 0 && h > 0 && cross_section_sharpness(m_wm, m_g.point, v, nv, t, h / double(count), m_p).sharp;
+  }
+
+  void bridge_gaps(std::vector<unsigned char>& keep, bool closed) const
+  {
+    const std::size_t ne = keep.size();
+    std::vector<unsigned char> out = keep;
+    for(std::size_t k = 0; k < ne; ++k) {
+      if(!keep[k] || (!closed && k + 1 == ne) || keep[(k + 1) % ne])
+        continue;
+      // keep[k] and an unkept run after it: bridge it when short and followed by a kept edge.
+      std::size_t len = 0;
+      while(len < ne && !keep[(k + 1 + len) % ne] && (closed || k + 1 + len < ne))
+        ++len;
+      const std::size_t after = k + 1 + len;
+      if(len <= m_max_gap && (closed ? len < ne : after < ne))
+        for(std::size_t j = 1; j <= len; ++j)
+          out[(k + j) % ne] = 1;
+    }
+    keep.swap(out);
+  }
+
+  const Graph& m_g;
+  const Walk_mesh& m_wm;
+  const std::vector<Vec3>& m_normal;
+  Sharpness_parameters m_p;
+  std::size_t m_max_gap;
+  std::size_t m_tested = 0;
+};
+
+} // namespace internal
+} // namespace FlowRep
+} // namespace CGAL
+
+#endif // CGAL_FLOWREP_INTERNAL_CREASE_SHARPNESS_H
