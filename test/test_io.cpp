@@ -2,13 +2,13 @@
 // Copyright (c) 2026 The FlowRep developers.
 //
 // Tests of IO/read_mesh.h (reader, validation, repair policy, writer), IO/mesh_summary.h
-// and IO/input_summary_json.h. Every bad-input cause of issue 2 has its own test, with
-// its status and message checked.
+// and IO/input_summary_json.h. Every bad-input cause the reader knows has its own test,
+// with its status and message checked.
 
 #include <CGAL/FlowRep/IO/input_summary_json.h>
 #include <CGAL/FlowRep/IO/mesh_summary.h>
 #include <CGAL/FlowRep/IO/read_mesh.h>
-#include <CGAL/FlowRep/generate_shapes.h>
+#include <flowrep_shapes/generate_shapes.h>
 
 #include <CGAL/Exact_predicates_inexact_constructions_kernel.h>
 #include <CGAL/Polyhedron_3.h>

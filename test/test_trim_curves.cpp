@@ -2,10 +2,10 @@
 // Principal curvatures (jet fitting) and trim curves on shapes with known answers.
 #include <CGAL/FlowRep/Curve_network.h>
 #include <CGAL/FlowRep/compute_principal_curvatures.h>
-#include <CGAL/FlowRep/generate_shapes.h>
 #include <CGAL/FlowRep/regularize_network.h>
+#include <flowrep_shapes/generate_shapes.h>
 
-#include "test_shapes.h"
+#include <flowrep_shapes/test_shapes.h>
 
 #include <gtest/gtest.h>
 
@@ -279,7 +279,7 @@ Mesh perturbed(const trim_test::Polygon_soup& soup)
 
 } // namespace
 
-// ------------------------------------------------- the generated shapes (DESIGN §5)
+// -------------- the generated shapes (doc/design_decisions.md, "Test shapes")
 
 namespace {
 
@@ -428,9 +428,11 @@ TEST(TrimCurves, BentSheets)
   }
 }
 
-// Real quad meshes (not curvature-aligned): robustness. Spot is smooth and
-// closed; the oloid (convex hull of two circles) is smooth except along its
-// two circular arcs, where the surface has a crease of varying angle.
+// Real quad meshes made by others. Spot is smooth and closed: its ears, horns
+// and muzzle are strongly curved but round at the mesh's resolution, so no
+// trim. The oloid (convex hull of two circles) is smooth except along its two
+// circular arcs, a crease whose angle fades towards the arcs' ends: exactly
+// two trims, one per arc.
 TEST(TrimCurves, RealMeshes)
 {
   for(const char* file : {"spot_quadrangulated.obj", "oloid1024_quad.obj"}) {
@@ -442,11 +444,10 @@ TEST(TrimCurves, RealMeshes)
     const Summary sm = summarize(curves);
     EXPECT_EQ(sm.boundary, 0u);
     if(std::string(file).find("oloid") != std::string::npos) {
-      // The two arcs (creases whose angle fades to 0 at their ends), each in a
-      // few pieces: the mesh is made of slivers (edge lengths 2e-5 to 1.7), so
-      // curvature there is noise; the creases must still be found.
-      EXPECT_GE(sm.crease, 2u);
-      EXPECT_LE(sm.total(), 10u);
+      // The two arcs, one open trim each, although the mesh is made of slivers
+      // (edge lengths 2e-5 to 1.7) whose curvature fits are noise.
+      EXPECT_EQ(sm.crease + sm.ridge, 2u);
+      EXPECT_EQ(sm.closed, 0u);
       const FR::Mesh_context<Mesh> ctx(mesh);
       const auto mask = FR::trim_edge_mask(mesh, curves);
       std::size_t sharp = 0, covered = 0;
@@ -461,7 +462,7 @@ TEST(TrimCurves, RealMeshes)
       EXPECT_GT(sharp, 700u);
       EXPECT_GE(double(covered), 0.95 * double(sharp));
     } else {
-      EXPECT_LE(sm.total(), 40u); // Spot: ears, horns, hooves are sharp at this resolution
+      EXPECT_EQ(sm.total(), 0u);
     }
   }
 }

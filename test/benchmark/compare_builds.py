@@ -2,7 +2,7 @@
 # SPDX-License-Identifier: GPL-3.0-or-later
 # Copyright (c) 2026 The FlowRep developers.
 """Compare two or more `flowrep` binaries on one mesh (doc/benchmarks.md,
-"Optimizer speed (issue 7)").
+"Optimizer speed").
 
 The host this project is measured on is shared and its speed drifts by up to
 2-3x within minutes, so single runs of two builds are not comparable. This
@@ -20,7 +20,7 @@ and the instruction count of the whole run is reported instead: exact and
 independent of the machine's load, but ~50x slower (use ~8K-face meshes).
 
   python3 test/benchmark/compare_builds.py --mesh M.obj --reps 3 --threads 2 \\
-      before=/path/to/old/flowrep after=build/examples/flowrep
+      before=/path/to/old/flowrep after=build/tools/flowrep
 
 Exit status: 0, or 1 if a run failed or the networks differ.
 """
