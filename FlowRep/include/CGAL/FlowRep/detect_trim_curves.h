@@ -386,23 +386,28 @@ std::vector<Trim_curve<PolygonMesh>> make_trim_curves(const PolygonMesh& pm, con
   \ingroup PkgFlowRepRef
 
   Detects the trim curves of a polygon mesh (thesis §7.1.1,
-  doc/design_decisions.md, "Trim curves"):
+  doc/design_decisions.md, "Trim curves" and "Trims at the mesh's resolution"):
 
   1. *boundary* edges;
   2. *creases*: edges whose two face normals make an angle above
-     `options.dihedral_angle_deg`; crease pieces shorter than
-     `options.min_spur_edges` with a free end are dropped at once;
+     `options.dihedral_angle_deg`, kept where they are sharp at the mesh's
+     resolution (`options.sharp_at_resolution`); crease pieces shorter than 3
+     edges with a free end are dropped at once;
   3. *ridges*: `CGAL::Ridge_approximation::compute_crest_ridges()`
      (`Ridge_order_3`, MAX and MIN crest lines) on a triangulated copy of the mesh
      (same vertices), fed with `curvatures`; lines with at least
      `options.min_ridge_points` points and strength / length x h at least
      `options.ridge_strength_threshold` are snapped to paths of the mesh's own
      edges (never a triangulation diagonal) by Dijkstra with cost
-     length x (1 + distance to the line / h); runs of snapped edges along a crease (or boundary), within
-     `options.duplicate_rings` face rings of it, are dropped;
-  4. one-edge gaps between collinear free ends are closed, spurs are dropped,
-     and the union is chained into curves split at corners (vertices with a
-     number of trim edges other than 2).
+     length x (1 + distance to the line / h) and kept only along their sharp
+     stretches (`options.sharp_at_resolution`); runs of snapped edges along a
+     crease (or boundary), within `options.duplicate_rings` face rings of it,
+     are dropped;
+  4. gaps of up to `options.gap_max_edges` edges that continue a free end
+     (onto another free end or a trim) are closed, trims with a free end
+     shorter than `options.min_spur_edges` are dropped, and the union is
+     chained into curves split at corners (vertices with a number of trim
+     edges other than 2).
 
   The result is deterministic (independent of `options.curvature.threads`).
 

@@ -288,6 +288,7 @@ Walk_profile<Bins> walk_normals(const Walk_mesh& wm, const Points& point, std::s
       if(wm.across[nb + i] == face)
         entry = i;
     face = next;
+    at_vertex = Walk_mesh::npos;
   }
   return out;
 }
