@@ -135,6 +135,11 @@ struct Trim_curve_options
   /// it. A uniform curvature gives 1, a 90° rounding over four rows 2, a
   /// crease or a two-row bevel between flat parts gives infinity. Default 3.
   double sharp_contrast = 3;
+  /// See `sharp_at_resolution`: a row of the cross-section is as wide as the
+  /// candidate's edges there, but not narrower than this, in units of `h`
+  /// (faces of tiny edges, as at the ends of a mesh of rulings, have normals
+  /// too noisy to compare one by one). Default 0.25.
+  double sharp_min_row = 0.25;
   /// Along a candidate, stretches of at most this many edges that fail the
   /// test between edges that pass are kept (the test is made along the
   /// crease, not edge by edge). Default 2.
@@ -189,31 +194,43 @@ constexpr signed char ridge_source = static_cast<signed char>(Trim_source::RIDGE
 // "absorb" or "duplicate" anything).
 constexpr std::size_t early_spur_edges = 3;
 
-// The sharpness test of `crease_sharpness.h` set up for a mesh (null when the
-// option is off).
-template <class Graph>
-struct Trim_sharpness
+// The sharpness test of `crease_sharpness.h` for a mesh, set up on first use
+// (a mesh without candidates pays nothing); null when the option is off.
+template <class Context, class Graph>
+class Trim_sharpness
 {
-  Walk_mesh walk;
-  std::vector<Vec3> normal;
-  std::unique_ptr<Sharpness_filter<Graph>> filter;
-
-  template <class Context>
+public:
   Trim_sharpness(const Context& ctx, const Graph& g, const Trim_curve_options& options)
+      : m_ctx(ctx), m_g(g), m_options(options)
+  {}
+
+  Sharpness_filter<Graph>* filter()
   {
-    if(!options.sharp_at_resolution || !(options.creases || options.ridges))
-      return;
-    walk = Walk_mesh::build(ctx.mesh(), ctx);
-    normal.resize(g.number_of_vertices());
-    for(std::size_t v = 0; v < g.number_of_vertices(); ++v) {
-      const auto& n = ctx.vertex_normal(g.vertex[v]);
-      normal[v] = {{CGAL::to_double(n.x()), CGAL::to_double(n.y()), CGAL::to_double(n.z())}};
+    if(!m_options.sharp_at_resolution)
+      return nullptr;
+    if(!m_filter) {
+      m_walk = Walk_mesh::build(m_ctx.mesh(), m_ctx);
+      m_normal.resize(m_g.number_of_vertices());
+      for(std::size_t v = 0; v < m_g.number_of_vertices(); ++v) {
+        const auto& n = m_ctx.vertex_normal(m_g.vertex[v]);
+        m_normal[v] = {{CGAL::to_double(n.x()), CGAL::to_double(n.y()), CGAL::to_double(n.z())}};
+      }
+      Sharpness_parameters p;
+      p.crease_angle_deg = m_options.sharp_turn_deg;
+      p.contrast = m_options.sharp_contrast;
+      p.min_row_width = m_options.sharp_min_row * CGAL::to_double(m_ctx.mean_edge_length());
+      m_filter.reset(new Sharpness_filter<Graph>(m_g, m_walk, m_normal, p, m_options.sharp_max_gap));
     }
-    Sharpness_parameters p;
-    p.crease_angle_deg = options.sharp_turn_deg;
-    p.contrast = options.sharp_contrast;
-    filter.reset(new Sharpness_filter<Graph>(g, walk, normal, p, options.sharp_max_gap));
+    return m_filter.get();
   }
+
+private:
+  const Context& m_ctx;
+  const Graph& m_g;
+  const Trim_curve_options& m_options;
+  Walk_mesh m_walk;
+  std::vector<Vec3> m_normal;
+  std::unique_ptr<Sharpness_filter<Graph>> m_filter;
 };
 
 // Keeps the crease edges that pass the sharpness test along their chains.
@@ -243,7 +260,8 @@ std::size_t keep_sharp_creases(const Graph& g, Sharpness_filter<Graph>& filter, 
 // anything (a spur with a free end) go at once.
 template <class Context, class Graph>
 void mark_creases(const Context& ctx, const Graph& g, const Trim_curve_options& options,
-                  Sharpness_filter<Graph>* sharpness, std::vector<signed char>& source, Trim_curve_statistics& stats)
+                  Trim_sharpness<Context, Graph>& sharpness, std::vector<signed char>& source,
+                  Trim_curve_statistics& stats)
 {
   const auto& pm = ctx.mesh();
   const double cos_max = std::cos(options.dihedral_angle_deg * std::acos(-1.0) / 180.0);
@@ -257,8 +275,8 @@ void mark_creases(const Context& ctx, const Graph& g, const Trim_curve_options& 
     if(CGAL::to_double(n1 * n2) < cos_max)
       source[e] = crease_source;
   }
-  if(sharpness != nullptr)
-    stats.unsharp_crease_edges = keep_sharp_creases(g, *sharpness, source);
+  if(std::find(source.begin(), source.end(), crease_source) != source.end() && sharpness.filter() != nullptr)
+    stats.unsharp_crease_edges = keep_sharp_creases(g, *sharpness.filter(), source);
   remove_spurs(g, source, (std::min)(early_spur_edges, options.min_spur_edges), boundary_source);
   stats.crease_edges = std::size_t(std::count(source.begin(), source.end(), crease_source));
 }
@@ -269,7 +287,8 @@ void mark_creases(const Context& ctx, const Graph& g, const Trim_curve_options& 
 // found).
 template <class Context, class Graph, class Curvatures>
 void add_ridges(const Context& ctx, const Graph& g, const Curvatures& curvatures, const Trim_curve_options& options,
-                Sharpness_filter<Graph>* sharpness, std::vector<signed char>& source, Trim_curve_statistics& stats)
+                Trim_sharpness<Context, Graph>& sharpness_test, std::vector<signed char>& source,
+                Trim_curve_statistics& stats)
 {
   const auto& pm = ctx.mesh();
   const std::size_t nv = g.number_of_vertices();
@@ -300,6 +319,7 @@ void add_ridges(const Context& ctx, const Graph& g, const Curvatures& curvatures
       continue;
     ++stats.strong_ridge_lines;
     std::vector<std::size_t> path = snapper.snap(r);
+    Sharpness_filter<Graph>* sharpness = sharpness_test.filter();
     if(sharpness == nullptr || path.size() < 2) {
       paths.push_back(std::move(path));
       continue;
@@ -450,11 +470,11 @@ detect_trim_curves(const Mesh_context<PolygonMesh, VertexPointMap, GeomTraits>& 
   // them; both kept only where sharp at the mesh's resolution.
   if(options.ridges && curvatures.size() != nv)
     throw std::invalid_argument("detect_trim_curves: the curvatures are not those of this mesh");
-  internal::Trim_sharpness<Graph> sharpness(ctx, g, options);
+  internal::Trim_sharpness<Mesh_context<PolygonMesh, VertexPointMap, GeomTraits>, Graph> sharpness(ctx, g, options);
   if(options.creases)
-    internal::mark_creases(ctx, g, options, sharpness.filter.get(), source, stats);
+    internal::mark_creases(ctx, g, options, sharpness, source, stats);
   if(options.ridges && nv > 0)
-    internal::add_ridges(ctx, g, curvatures, options, sharpness.filter.get(), source, stats);
+    internal::add_ridges(ctx, g, curvatures, options, sharpness, source, stats);
 
   // 4. Gaps, spurs, chaining. Short ridge fragments go first, so that closing a
   // gap cannot turn one into a connector.

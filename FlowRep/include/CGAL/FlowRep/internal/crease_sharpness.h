@@ -76,6 +76,9 @@ struct Walk_mesh
       by_index[ctx.index(f)] = f;
     w.offsets.assign(nf + 1, 0);
     w.normal.resize(nf);
+    w.corner.reserve(4 * nf);
+    w.across.reserve(4 * nf);
+    w.corner_face.reserve(4 * nf);
     for(std::size_t i = 0; i < nf; ++i) {
       const auto f = by_index[i];
       for(auto h : CGAL::halfedges_around_face(halfedge(f, pm), pm)) {
@@ -299,6 +302,7 @@ struct Sharpness_parameters
   double crease_angle_deg = 45; // the normal turns at least this much across the band
   double contrast = 3;          // band turn per edge row over the largest turn beside the band
   double bin_width = 1;         // the sampling step across the curve, in local edge lengths
+  double min_row_width = 0;     // ... but never narrower than this (a length)
 };
 
 /// What the test saw at one vertex of a candidate curve.
@@ -328,8 +332,9 @@ Sharpness cross_section_sharpness(const Walk_mesh& wm, const Points& point, std:
   const Vec3 b = vunit(vcross(n, t));
   if(vdot(b, b) == 0 || !(h > 0))
     return s;
-  const Walk_profile<4> right = walk_normals<4>(wm, point, v, b, p.bin_width * h);
-  const Walk_profile<4> left = walk_normals<4>(wm, point, v, vscale(b, -1), p.bin_width * h);
+  const double row = (std::max)(p.bin_width * h, p.min_row_width);
+  const Walk_profile<4> right = walk_normals<4>(wm, point, v, b, row);
+  const Walk_profile<4> left = walk_normals<4>(wm, point, v, vscale(b, -1), row);
   std::array<Vec3, 8> bin;
   std::array<bool, 8> ok;
   for(std::size_t k = 0; k < 4; ++k) {
