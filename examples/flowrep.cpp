@@ -34,11 +34,13 @@
 #include <nlohmann/json.hpp>
 
 #include <chrono>
+#include <cmath>
 #include <cstdlib>
 #include <filesystem>
 #include <fstream>
 #include <iomanip>
 #include <iostream>
+#include <map>
 #include <string>
 #include <utility>
 #include <vector>
@@ -295,7 +297,9 @@ int main(int argc, char** argv)
   info.summary.errors_evaluated = true;
   info.has_summary = true;
   const auto& report = result.optimizer_report();
-  info.extra = {{"optimizer", FR::optimizer_report_to_json(report)}};
+  info.extra = {{"optimizer", FR::optimizer_report_to_json(report)},
+                {"regions_above_dmax", FR::regions_above_dmax_to_json(report, result.network())}};
+  info.min_flowline_edges = options.optimizer.min_flowline_edges;
   if(cl.evaluate) {
     // DESIGN §7: fair everything but the network (and its one-ring) and measure the distance.
     const auto t0 = std::chrono::steady_clock::now();
@@ -348,6 +352,22 @@ int main(int argc, char** argv)
   }
 
   total_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+  if(!cl.quiet && !report.regions_above_threshold.empty()) {
+    // Eq. 4.1 not met: one warning, grouped by reason (the regions: regions_above_dmax in network.json)
+    std::map<std::string, std::vector<std::string>> by_reason;
+    for(const auto& row : info.extra["regions_above_dmax"])
+      by_reason[row["reason"].get<std::string>()].push_back(
+          std::to_string(row["id"].get<std::size_t>()) + " (" + std::to_string(row["faces"].get<std::size_t>()) +
+          " faces, " + std::to_string(int(std::lround(row["d_c_deg"].get<double>()))) + " deg)");
+    std::cerr << "flowrep: warning: " << report.regions_above_threshold.size() << " region(s) keep d_c >= d_max "
+              << cl.dmax_deg << " deg";
+    for(const auto& [reason, rows] : by_reason) {
+      std::cerr << "; " << reason << ":";
+      for(const std::string& r : rows)
+        std::cerr << " " << r;
+    }
+    std::cerr << " (regions_above_dmax in network.json)\n";
+  }
   if(!cl.quiet) {
     const FR::Network_summary& ns = info.summary;
     std::cout << "network: " << ns.curves << " curves (" << ns.trim_curves << " trim, " << ns.flowlines
@@ -357,9 +377,6 @@ int main(int argc, char** argv)
               << " X flowline-trim, " << ns.junctions.t_flowline_trim << " T flowline-trim, "
               << ns.junctions.t_flowline_flowline << " T flowline-flowline, " << ns.junctions.valence2
               << " valence-2, " << ns.junctions.dangling << " dangling, " << ns.junctions.other << " other\n";
-    for(const FR::Optimizer_region_note& note : report.regions_above_threshold)
-      std::cout << "note: a region of " << note.faces << " faces has d_c " << note.error << " deg: " << note.reason
-                << "\n";
     for(const std::string& f : written.files)
       std::cout << "wrote " << f << "\n";
     std::cout << "total " << std::setprecision(3) << total_s << " s\n";

@@ -7,6 +7,7 @@
 #include <CGAL/FlowRep/descriptiveness.h>
 #include <CGAL/FlowRep/generate_shapes.h>
 #include <CGAL/FlowRep/IO/network_summary_json.h>
+#include <CGAL/FlowRep/IO/read_mesh.h>
 
 #include <CGAL/Polyhedron_3.h>
 #include <CGAL/Polyhedron_items_with_id_3.h>
@@ -32,8 +33,9 @@ namespace {
 
 bool debug() { return std::getenv("FLOWREP_DEBUG") != nullptr; }
 
-template <class R>
-double max_error_from_network(const R& res)
+// The largest d_c over the regions of `net`, with the result's reliable flowlines as probes.
+template <class R, class Net>
+double max_error_of_network(const R& res, const Net& net)
 {
   using PM = std::decay_t<decltype(res.context().mesh())>;
   std::vector<FR::Network_curve<PM>> probes;
@@ -46,9 +48,15 @@ double max_error_from_network(const R& res)
   }
   const FR::Flowline_probes<PM> pr(res.context(), probes);
   double m = 0;
-  for(std::size_t r : res.network().region_ids())
-    m = (std::max)(m, FR::cycle_descriptiveness(res.network(), r, pr));
+  for(std::size_t r : net.region_ids())
+    m = (std::max)(m, FR::cycle_descriptiveness(net, r, pr));
   return m;
+}
+
+template <class R>
+double max_error_from_network(const R& res)
+{
+  return max_error_of_network(res, res.network());
 }
 
 template <class Net>
@@ -393,5 +401,51 @@ TEST(ComputeCurveNetwork, OptimizerCapIsReportedAndWrittenToJson)
     for(const auto& e : j.at("phases"))
       EXPECT_FALSE(e.contains("seconds") || e.contains("energy") || e.contains("max_region_error"));
     EXPECT_LT(max_error_from_network(res), op.d_max * (1.0 + op.optimizer.parallel_pair_tolerance));
+  }
+}
+
+// Real curvature-aligned quad meshes made by others (data/README.md): the
+// d_max promise of Eq. 4.1 is kept, and the only open flowlines shorter than
+// 5 edges are ones whose removal would break it (design_decisions "No
+// fragments"); no dangling flowline end, no valence-2 joint.
+TEST(ComputeCurveNetwork, RealAlignedMeshesKeepDmaxWithoutFragments)
+{
+  for(const char* name : {"spot_quadrangulated", "oloid1024_quad"}) {
+    Mesh mesh;
+    ASSERT_TRUE(FR::read_mesh(std::string(FLOWREP_DATA_DIR) + "/" + name + ".obj", mesh).ok()) << name;
+    FR::Curve_network_options op;
+    const bool spot = std::string(name) == "spot_quadrangulated";
+    if(spot) { // spot is smooth everywhere: its trim curves are none (no crease, no sharp crest)
+      op.trim_curves.creases = false;
+      op.trim_curves.ridges = false;
+    }
+    Result res;
+    FR::compute_curve_network(mesh, res, op);
+    EXPECT_TRUE(res.optimizer_report().regions_above_threshold.empty()) << name;
+    EXPECT_LT(res.max_region_error(), op.d_max) << name;
+    EXPECT_LT(max_error_from_network(res), op.d_max) << name;
+    const auto jcs = junction_counts(res.network());
+    const auto count = [&](FR::Junction_type t) { return jcs.count(t) ? jcs.at(t) : std::size_t(0); };
+    EXPECT_EQ(count(FR::Junction_type::VALENCE2), 0u) << name;
+    std::size_t flowlines = 0, fragments = 0;
+    for(std::size_t id : res.network().curve_ids()) {
+      const auto& c = res.network().curve(id);
+      if(c.kind != FR::Curve_kind::FLOWLINE)
+        continue;
+      ++flowlines;
+      // no flowline end dangles: each open end meets another curve
+      if(!c.closed)
+        for(auto v : {c.vertices.front(), c.vertices.back()})
+          EXPECT_GE(res.network().network_valence(v), 2u) << name << " flowline " << id;
+      if(c.closed || c.number_of_edges() >= op.optimizer.min_flowline_edges)
+        continue;
+      ++fragments;
+      auto without = res.network();
+      without.remove_curve(id);
+      EXPECT_GE(max_error_of_network(res, without), op.d_max) << name << ": fragment " << id << " is not needed";
+    }
+    EXPECT_GT(flowlines, 0u) << name;
+    if(spot)
+      EXPECT_EQ(fragments, 0u); // spot's flowlines run through its irregular vertices
   }
 }

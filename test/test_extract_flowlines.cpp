@@ -604,6 +604,78 @@ TEST(ExtractFlowlines, WorksOnPolyhedron3)
   EXPECT_EQ(edges_total, ctx.number_of_edges());
 }
 
+namespace {
+
+// A planar fan of `k` quads around vertex 0 (spokes 1..k at radius 1, outer
+// vertices k+1..2k between them at radius 1.4): vertex 0 has valence k.
+Mesh make_quad_fan(int k)
+{
+  Mesh m;
+  std::vector<Mesh::Vertex_index> s, o;
+  const auto c = m.add_vertex(Mesh::Point(0, 0, 0));
+  for(int i = 0; i < k; ++i)
+    s.push_back(m.add_vertex(Mesh::Point(std::cos(2 * pi * i / k), std::sin(2 * pi * i / k), 0)));
+  for(int i = 0; i < k; ++i)
+    o.push_back(m.add_vertex(
+        Mesh::Point(1.4 * std::cos(2 * pi * (i + 0.5) / k), 1.4 * std::sin(2 * pi * (i + 0.5) / k), 0)));
+  for(int i = 0; i < k; ++i)
+    m.add_face(c, s[i], o[i], s[(i + 1) % k]);
+  return m;
+}
+
+// The internal edge path a -> b -> ... of strand `strand`.
+template <class Ctx>
+FR::internal::flowlines::Edge_path spoke_path(const Mesh& m, const Ctx& ctx, std::vector<std::size_t> verts,
+                                              std::size_t strand)
+{
+  FR::internal::flowlines::Edge_path p;
+  p.verts = verts;
+  p.strand = strand;
+  for(std::size_t i = 0; i + 1 < verts.size(); ++i)
+    p.edges.push_back(ctx.index(edge(halfedge(Mesh::Vertex_index(Mesh::size_type(verts[i])),
+                                              Mesh::Vertex_index(Mesh::size_type(verts[i + 1])), m).first, m)));
+  return p;
+}
+
+} // namespace
+
+// Near-miss bridging (reliable_flowlines.h): ends of different strands that
+// continue each other are joined through a regular vertex (opposite edges) and
+// through a valence-5 vertex (a 36° turn); a 90° or 108° turn is not joined.
+TEST(ReliableFlowlines, NearMissesAreBridgedThroughRegularAndIrregularVertices)
+{
+  namespace fl = FR::internal::flowlines;
+  for(int k : {4, 5}) {
+    const Mesh m = make_quad_fan(k);
+    const FR::Mesh_context<Mesh> ctx(m);
+    ASSERT_EQ(ctx.is_regular(Mesh::Vertex_index(0)), k == 4);
+    const auto d = fl::make_flowline_mesh_data(ctx, std::vector<bool>(num_edges(m), false), false);
+    // spokes 1 and 3 continue each other; spoke 2 turns off (90° or 108°)
+    const std::size_t across = 3; // 180° (k = 4) or 144° (k = 5) from spoke 1
+    std::vector<fl::Edge_path> paths{spoke_path(m, ctx, {1, 0}, 7), spoke_path(m, ctx, {0, across}, 8),
+                                     spoke_path(m, ctx, {2, 0}, 9)};
+    const std::vector<fl::Edge_path> out = fl::bridge_near_misses(d, paths, fl::Reliable_extraction_parameters());
+    ASSERT_EQ(out.size(), 2u) << "valence " << k;
+    std::set<std::vector<std::size_t>> got;
+    for(const fl::Edge_path& p : out) {
+      got.insert(p.verts);
+      EXPECT_EQ(p.edges.size() + 1, p.verts.size());
+    }
+    EXPECT_TRUE(got.count({1, 0, across}) || got.count({across, 0, 1})) << "valence " << k;
+    EXPECT_TRUE(got.count({2, 0})) << "valence " << k;
+    // the same ends in one strand are not bridged (the greedy extraction decided them)
+    paths[1].strand = 7;
+    EXPECT_EQ(fl::bridge_near_misses(d, paths, fl::Reliable_extraction_parameters()).size(), 3u);
+  }
+  // a valence-3 vertex turns every pair by 60°: beyond max_turn_angle, nothing joins
+  const Mesh m3 = make_quad_fan(3);
+  const FR::Mesh_context<Mesh> c3(m3);
+  const auto d3 = fl::make_flowline_mesh_data(c3, std::vector<bool>(num_edges(m3), false), false);
+  const std::vector<fl::Edge_path> three{spoke_path(m3, c3, {1, 0}, 1), spoke_path(m3, c3, {0, 2}, 2),
+                                         spoke_path(m3, c3, {0, 3}, 3)};
+  EXPECT_EQ(fl::bridge_near_misses(d3, three, fl::Reliable_extraction_parameters()).size(), 3u);
+}
+
 TEST(ExtractFlowlines, EmptyMeshAndAllTrim)
 {
   const Mesh empty;

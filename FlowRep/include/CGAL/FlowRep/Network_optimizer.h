@@ -15,6 +15,7 @@
 #include <CGAL/FlowRep/Network_optimizer_options.h>
 #include <CGAL/FlowRep/Network_optimizer_traits.h>
 #include <CGAL/FlowRep/internal/Optimizer_network_state.h>
+#include <CGAL/FlowRep/internal/fragment_cleanup.h>
 
 #include <algorithm>
 #include <chrono>
@@ -52,10 +53,12 @@ namespace FlowRep {
   4. `optimize_locally()`: swap a flowline for its left / right neighbour in the
      same strand when that lowers E_N and keeps the constraint (§7.2.3).
   5. `clean_up_parallel_pairs()`: of two network flowlines closer than 2 h,
-     remove the one whose removal raises d_c least, if by less than 20 % (§7.2.3).
+     remove the one whose removal raises d_c least, if by less than 20 % (§7.2.3)
+     and, by default, every region stays below d_max.
   6. `shorten_final()`: move ends from valence 1 / 2 joints to T-junctions, and
      from flowline–flowline T-junctions to flowline–trim ones, when that keeps
-     the constraint (§7.2.3).
+     the constraint (§7.2.3); then remove the open flowlines shorter than
+     `Network_optimizer_options::min_flowline_edges` whose removal keeps it.
 
   `run()` does all six. Every phase terminates (iteration caps in the options);
   regions that stay at or above d_max are listed in the report with the reason.
@@ -237,6 +240,8 @@ public:
     const auto t0 = clock();
     if(options().final_shortening)
       m_report.final_shortenings += m_state.shorten_ends_toward_trims();
+    if(options().min_flowline_edges > 1) // design_decisions "No fragments"
+      m_report.fragment_removals += internal::remove_fragments(m_state, options().min_flowline_edges);
     fill_region_notes();
     end_phase(Optimizer_phase::FINAL_SHORTENING, t0);
   }
@@ -545,7 +550,7 @@ private:
         }
         if(best_increase < tol) {
           std::vector<std::size_t> faces;
-          if(m_state.remove_relaxed(best, (1.0 + tol), &faces)) {
+          if(m_state.remove_relaxed(best, options().parallel_pair_keeps_d_max ? 1.0 : 1.0 + tol, &faces)) {
             ++m_report.parallel_removals;
             m_report.parallel_cleanup_faces.insert(m_report.parallel_cleanup_faces.end(), faces.begin(),
                                                    faces.end());

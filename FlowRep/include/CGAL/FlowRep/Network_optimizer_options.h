@@ -138,6 +138,10 @@ struct Network_optimizer_options
   /// sets it).
   unsigned threads = 1;
 
+  /// After the final shortening, open flowlines with fewer mesh edges than
+  /// this are removed when every region stays below d_max (fragments; see
+  /// doc/design_decisions.md, "No fragments"); 0 or 1 turns it off. Default 5.
+  std::size_t min_flowline_edges = 5;
   /// Run the parallel-pair clean-up (§7.2.3). Default `true`.
   bool parallel_pair_cleanup = true;
   /// Two network flowlines are a close parallel pair when at least half of the
@@ -147,6 +151,11 @@ struct Network_optimizer_options
   /// A flowline of such a pair is removed when max d_c of the affected regions
   /// grows by less than this fraction. Default 0.2 (20 %, §7.2.3).
   double parallel_pair_tolerance = 0.2;
+  /// The parallel-pair clean-up keeps every region it touches below d_max
+  /// (thesis Eq. 4.1) instead of letting it reach (1 + tolerance) · d_max as
+  /// §7.2.3 allows (doc/design_decisions.md, "The d_max promise kept").
+  /// Default `true`.
+  bool parallel_pair_keeps_d_max = true;
   /// Rounds of the parallel-pair clean-up at most, per network flowline (+ 1) at
   /// its start: each round removes at most one flowline and rescans the pairs;
   /// `Optimizer_phase_statistics::hit_cap` says when the last allowed round still
@@ -195,6 +204,7 @@ struct Network_optimizer_report
   std::size_t parallel_removals = 0;              ///< flowlines removed by the parallel-pair clean-up
   std::size_t parallel_pairs_kept = 0;            ///< close parallel pairs seen and left (neither removal allowed), last round
   std::size_t final_shortenings = 0;              ///< ends moved by the final shortening
+  std::size_t fragment_removals = 0;              ///< flowlines shorter than `min_flowline_edges` removed after it
   /// Regions of the final network with d_c >= d_max, each with its reason.
   std::vector<Optimizer_region_note> regions_above_threshold;
   /// Representative faces of the regions the parallel-pair clean-up merged (they may reach

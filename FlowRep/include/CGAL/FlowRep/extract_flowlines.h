@@ -371,6 +371,9 @@ extract_flowlines(const Context& ctx, const TrimEdgeMap& is_trim_edge,
   rp.max_turn_angle = options.max_turn_angle;
   rp.tangent_window = options.tangent_window;
   std::vector<Edge_path> reliable = fl::Flowline_joiner<std::decay_t<decltype(d)>>(d, initial, reliable_of_initial, rp, score).extract();
+  for(const Edge_path& p : reliable) // a bridged flowline keeps one strand (reliable_flowlines.h)
+    for(std::size_t e : p.edges)
+      reliable_label[e] = p.strand;
   reliable = fl::split_spirals(d, std::move(reliable), reliable_label, options, score, st.reliable_spiral_splits);
   t0 = Clock::now();
   st.time_reliable_flowlines = seconds(t1, t0);

@@ -13,6 +13,11 @@
 
 #include <nlohmann/json.hpp>
 
+#include <algorithm>
+#include <cstddef>
+#include <utility>
+#include <vector>
+
 namespace CGAL {
 namespace FlowRep {
 
@@ -72,7 +77,7 @@ inline nlohmann::json regions_to_json(const Network_summary& s)
   `Network_optimizer` did, without timings or E_N (so the file stays identical
   across runs and `--verbose`): `dense_flowlines`, `refinement_complete`,
   `regions_above_dmax`, `refinement_rounds`, `composites`, `removals`, `swaps`,
-  `parallel_removals`, `final_shortenings`, `hit_cap` (any phase stopped at its
+  `parallel_removals`, `final_shortenings`, `fragment_removals`, `hit_cap` (any phase stopped at its
   iteration cap) and `phases`, one `{phase, flowlines, regions, hit_cap}` per phase run.
 */
 inline nlohmann::ordered_json optimizer_report_to_json(const Network_optimizer_report& r)
@@ -92,8 +97,34 @@ inline nlohmann::ordered_json optimizer_report_to_json(const Network_optimizer_r
           {"swaps", r.swaps},
           {"parallel_removals", r.parallel_removals},
           {"final_shortenings", r.final_shortenings},
+          {"fragment_removals", r.fragment_removals},
           {"hit_cap", r.hit_cap()},
           {"phases", phases}};
+}
+
+/*!
+  \ingroup PkgFlowRepRef
+  The `regions_above_dmax` array of `network.json` (\ref json_schema): one
+  `{id, faces, d_c_deg, reason}` per region of the final network whose d_c is
+  not below d_max (`Network_optimizer_report::regions_above_threshold`), with
+  its region id in `network`, by increasing id. Empty when the promise of
+  Eq. 4.1 is kept.
+*/
+template <class Network>
+nlohmann::ordered_json regions_above_dmax_to_json(const Network_optimizer_report& r, const Network& network)
+{
+  std::vector<std::pair<std::size_t, const Optimizer_region_note*>> rows;
+  for(const Optimizer_region_note& n : r.regions_above_threshold)
+    for(auto f : faces(network.mesh()))
+      if(network.context().index(f) == n.representative_face) {
+        rows.emplace_back(network.region_of(f), &n);
+        break;
+      }
+  std::sort(rows.begin(), rows.end(), [](const auto& a, const auto& b) { return a.first < b.first; });
+  nlohmann::ordered_json a = nlohmann::ordered_json::array();
+  for(const auto& [id, n] : rows)
+    a.push_back({{"id", id}, {"faces", n->faces}, {"d_c_deg", n->error}, {"reason", n->reason}});
+  return a;
 }
 
 } // namespace FlowRep

@@ -83,6 +83,11 @@ struct Network_json_info
   bool has_summary = false;
   /// Extra top-level keys (e.g. `reconstruction`), copied after the fixed ones.
   nlohmann::ordered_json extra = nlohmann::ordered_json::object();
+  /// Type `std::size_t`, default 5 (`Network_optimizer_options::min_flowline_edges`).
+  /// Open flowlines with fewer edges get `"required_fragment": true`: the
+  /// optimizer's fragment clean-up keeps them only because removing them would
+  /// leave a region at or above d_max. 0: no curve is marked.
+  std::size_t min_flowline_edges = 5;
 };
 
 namespace internal {
@@ -236,6 +241,8 @@ nlohmann::ordered_json network_to_json(const Curve_network<PolygonMesh, VPM, GT>
     jc["closed"] = c.closed;
     if(c.kind == Curve_kind::FLOWLINE && c.strand != std::size_t(-1))
       jc["strand"] = c.strand;
+    if(c.kind == Curve_kind::FLOWLINE && !c.closed && c.number_of_edges() < info.min_flowline_edges)
+      jc["required_fragment"] = true;
     jc["vertices"] = std::move(vids);
     if(!identity)
       jc["mesh_vertices"] = std::move(mids);

@@ -17,6 +17,7 @@
 #include <queue>
 #include <set>
 #include <tuple>
+#include <utility>
 #include <vector>
 
 namespace CGAL {
@@ -30,6 +31,128 @@ struct Reliable_extraction_parameters
   double max_turn_angle = 45; // degrees between the joined mesh edges (waived at trim vertices)
   double tangent_window = 5;  // in mean edge lengths
 };
+
+/*
+  Near-miss bridging (§6.2.2, design_decisions "Flowlines carried through
+  near-misses"): two open reliable flowlines of different strands whose ends
+  meet at a non-trim vertex are one flowline cut by the strand clustering when
+  their end edges continue each other there: opposite around a regular vertex,
+  or turning by at most `max_turn_angle` with end tangents within
+  `max_join_angle` at an irregular one. Such ends are joined, straightest pair
+  first, each end at most once; a chain that would come back to itself is left
+  open. The joined flowline takes the strand of its longest piece.
+*/
+template <class MeshData>
+std::vector<Edge_path> bridge_near_misses(const MeshData& d, std::vector<Edge_path> paths,
+                                          const Reliable_extraction_parameters& prm)
+{
+  const std::size_t n = paths.size();
+  const double window = prm.tangent_window * d.h;
+  struct End { std::size_t v, path, side, edge; };
+  std::vector<End> ends;
+  for(std::size_t i = 0; i < n; ++i) {
+    const Edge_path& p = paths[i];
+    if(p.closed || p.edges.empty())
+      continue;
+    for(std::size_t s = 0; s < 2; ++s) {
+      const std::size_t v = s == 0 ? p.verts.front() : p.verts.back();
+      if(!d.vertex_is_trim[v])
+        ends.push_back({v, i, s, s == 0 ? p.edges.front() : p.edges.back()});
+    }
+  }
+  std::sort(ends.begin(), ends.end(), [](const End& a, const End& b) {
+    return std::tie(a.v, a.path, a.side) < std::tie(b.v, b.path, b.side);
+  });
+  struct Join { double turn; std::size_t a, b; }; // indices into `ends`
+  std::vector<Join> joins;
+  for(std::size_t i = 0; i < ends.size();) {
+    std::size_t j = i;
+    while(j < ends.size() && ends[j].v == ends[i].v)
+      ++j;
+    for(std::size_t x = i; x < j; ++x)
+      for(std::size_t y = x + 1; y < j; ++y) {
+        const End& a = ends[x];
+        const End& b = ends[y];
+        if(a.path == b.path || paths[a.path].strand == paths[b.path].strand)
+          continue; // same strand: the greedy extraction already chose
+        const std::size_t v = a.v;
+        const double turn = turn_angle_deg(d.direction_from(a.edge, v), d.direction_from(b.edge, v), d.normal[v]);
+        if(turn > prm.max_turn_angle)
+          continue;
+        if(d.vertex_is_regular[v]) {
+          if(!continues_straight(d, v, a.edge, b.edge, prm.max_turn_angle))
+            continue;
+        } else {
+          const Vec3 ta = end_tangent(d, paths[a.path], a.side, window);
+          const Vec3 tb = end_tangent(d, paths[b.path], b.side, window);
+          if(turn_angle_deg(ta, tb, d.normal[v]) > prm.max_join_angle)
+            continue;
+        }
+        joins.push_back({turn, x, y});
+      }
+    i = j;
+  }
+  std::sort(joins.begin(), joins.end(),
+            [](const Join& a, const Join& b) { return std::tie(a.turn, a.a, a.b) < std::tie(b.turn, b.a, b.b); });
+  // partner[2 * path + side]: the (path, side) end joined to it
+  std::vector<std::size_t> partner(2 * n, fl_npos);
+  Union_find chains(n);
+  for(const Join& jn : joins) {
+    const End& a = ends[jn.a];
+    const End& b = ends[jn.b];
+    const std::size_t ka = 2 * a.path + a.side, kb = 2 * b.path + b.side;
+    if(partner[ka] != fl_npos || partner[kb] != fl_npos || chains.find(a.path) == chains.find(b.path))
+      continue;
+    partner[ka] = kb;
+    partner[kb] = ka;
+    chains.unite(a.path, b.path);
+  }
+  std::vector<Edge_path> out;
+  out.reserve(n);
+  std::vector<char> done(n, 0);
+  for(std::size_t i = 0; i < n; ++i) {
+    if(done[i])
+      continue;
+    if(paths[i].closed || (partner[2 * i] == fl_npos && partner[2 * i + 1] == fl_npos)) {
+      done[i] = 1;
+      out.push_back(std::move(paths[i]));
+      continue;
+    }
+    // walk to the chain's free front end, then collect it front to back
+    std::size_t cur = i, entry = 0; // entered through its front (side 0)
+    while(partner[2 * cur + entry] != fl_npos) {
+      const std::size_t k = partner[2 * cur + entry];
+      cur = k / 2;
+      entry = 1 - k % 2;
+    }
+    Edge_path r;
+    std::size_t best = 0, strand = paths[cur].strand;
+    while(true) {
+      done[cur] = 1;
+      const Edge_path& p = paths[cur];
+      const bool fwd = entry == 0;
+      if(fwd) {
+        r.verts.insert(r.verts.end(), p.verts.begin() + (r.verts.empty() ? 0 : 1), p.verts.end());
+        r.edges.insert(r.edges.end(), p.edges.begin(), p.edges.end());
+      } else {
+        r.verts.insert(r.verts.end(), p.verts.rbegin() + (r.verts.empty() ? 0 : 1), p.verts.rend());
+        r.edges.insert(r.edges.end(), p.edges.rbegin(), p.edges.rend());
+      }
+      if(p.edges.size() > best) {
+        best = p.edges.size();
+        strand = p.strand;
+      }
+      const std::size_t k = partner[2 * cur + (1 - entry)];
+      if(k == fl_npos)
+        break;
+      cur = k / 2;
+      entry = k % 2;
+    }
+    r.strand = strand;
+    out.push_back(std::move(r));
+  }
+  return out;
+}
 
 /*
   The join graph of one strand labelling: the ends of the open initial
@@ -63,7 +186,7 @@ public:
       }
     greedy(out, true);  // closed loops first
     greedy(out, false); // then the longest open paths
-    return out;
+    return bridge_near_misses(m_d, std::move(out), m_prm);
   }
 
 private:
