@@ -413,6 +413,7 @@ TEST_F(NetworkOptimizer, ParallelPairCleanupRemovesOneOfACloseParallelPair)
   Network net(ctx);
   FR::Network_optimizer_options op;
   op.max_queue_pops_per_flowline = 1; // stop the simplification early: close pairs are left
+  op.parallel_pair_keeps_d_max = false; // the rule of §7.2.3: up to 20 % above d_max
   FR::Network_optimizer<Mesh> opt(ctx, net, fl, op);
   initialize_and_refine(opt);
   opt.simplify();
@@ -441,6 +442,17 @@ TEST_F(NetworkOptimizer, ParallelPairCleanupRemovesOneOfACloseParallelPair)
   const auto* ph = rep.phase(FR::Optimizer_phase::PARALLEL_PAIR_CLEANUP);
   ASSERT_NE(ph, nullptr);
   EXPECT_FALSE(ph->hit_cap);
+  // by default the clean-up keeps every region below d_max (Eq. 4.1)
+  Network net2(ctx);
+  FR::Network_optimizer_options op2;
+  op2.max_queue_pops_per_flowline = 1;
+  FR::Network_optimizer<Mesh> opt2(ctx, net2, fl, op2);
+  initialize_and_refine(opt2);
+  opt2.simplify();
+  opt2.clean_up_parallel_pairs();
+  opt2.shorten_final();
+  EXPECT_TRUE(opt2.report().regions_above_threshold.empty());
+  EXPECT_LT(max_error_from_network(net2, fl), op2.d_max);
 }
 
 TEST_F(NetworkOptimizer, ParallelPairWithAnUnfixableEndIsKept)
