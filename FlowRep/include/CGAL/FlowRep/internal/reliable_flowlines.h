@@ -37,12 +37,11 @@ struct Reliable_extraction_parameters
   through near-misses, no fragments, the d_max promise kept"): two open
   reliable flowlines of different strands whose ends meet at a non-trim vertex
   are one flowline cut by the strand clustering when their end edges continue
-  each other there (opposite around a regular vertex, or turning by at most
+  each other there: opposite around a regular vertex, or turning by at most
   `max_turn_angle` with end tangents within `max_join_angle` at an irregular
-  one) and one of them is shorter than the tangent window (its end tangent,
-  Eq. 6.1's cue in G2, is not reliable). Such ends are joined, straightest
-  pair first, each end at most once; a chain that would come back to itself is
-  left open. The joined flowline takes the strand of its longest piece.
+  one. Such ends are joined, straightest pair first, each end at most once; a
+  chain that would come back to itself is left open. The joined flowline takes
+  the strand of its longest piece.
 */
 template <class MeshData>
 std::vector<Edge_path> bridge_near_misses(const MeshData& d, std::vector<Edge_path> paths,
@@ -77,8 +76,6 @@ std::vector<Edge_path> bridge_near_misses(const MeshData& d, std::vector<Edge_pa
         const End& b = ends[y];
         if(a.path == b.path || paths[a.path].strand == paths[b.path].strand)
           continue; // same strand: the greedy extraction already chose
-        if(!(double((std::min)(paths[a.path].edges.size(), paths[b.path].edges.size())) < prm.tangent_window))
-          continue; // two long pieces: their strands are the clustering's informed choice
         const std::size_t v = a.v;
         const double turn = turn_angle_deg(d.direction_from(a.edge, v), d.direction_from(b.edge, v), d.normal[v]);
         if(turn > prm.max_turn_angle)
