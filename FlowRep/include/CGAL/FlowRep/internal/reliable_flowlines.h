@@ -32,6 +32,18 @@ struct Reliable_extraction_parameters
   double tangent_window = 5;  // in mean edge lengths
 };
 
+/// Appends path `p` to `r` (forward or reversed), sharing `r`'s last vertex.
+inline void append_piece(Edge_path& r, const Edge_path& p, bool fwd)
+{
+  if(fwd) {
+    r.verts.insert(r.verts.end(), p.verts.begin() + (r.verts.empty() ? 0 : 1), p.verts.end());
+    r.edges.insert(r.edges.end(), p.edges.begin(), p.edges.end());
+  } else {
+    r.verts.insert(r.verts.end(), p.verts.rbegin() + (r.verts.empty() ? 0 : 1), p.verts.rend());
+    r.edges.insert(r.edges.end(), p.edges.rbegin(), p.edges.rend());
+  }
+}
+
 /*
   Near-miss bridging (§6.2.2; doc/design_decisions.md, "Real meshes: flowlines
   through near-misses, no fragments, the d_max promise kept"): two open
@@ -40,8 +52,8 @@ struct Reliable_extraction_parameters
   each other there: opposite around a regular vertex, or turning by at most
   `max_turn_angle` with end tangents within `max_join_angle` at an irregular
   one. Such ends are joined, straightest pair first, each end at most once; a
-  chain that would come back to itself is left open. The joined flowline takes
-  the strand of its longest piece.
+  chain that would come back to itself is left open. The joined flowline
+  takes the strand of its longest piece.
 */
 template <class MeshData>
 std::vector<Edge_path> bridge_near_misses(const MeshData& d, std::vector<Edge_path> paths,
@@ -131,14 +143,7 @@ std::vector<Edge_path> bridge_near_misses(const MeshData& d, std::vector<Edge_pa
     while(true) {
       done[cur] = 1;
       const Edge_path& p = paths[cur];
-      const bool fwd = entry == 0;
-      if(fwd) {
-        r.verts.insert(r.verts.end(), p.verts.begin() + (r.verts.empty() ? 0 : 1), p.verts.end());
-        r.edges.insert(r.edges.end(), p.edges.begin(), p.edges.end());
-      } else {
-        r.verts.insert(r.verts.end(), p.verts.rbegin() + (r.verts.empty() ? 0 : 1), p.verts.rend());
-        r.edges.insert(r.edges.end(), p.edges.rbegin(), p.edges.rend());
-      }
+      append_piece(r, p, entry == 0);
       if(p.edges.size() > best) {
         best = p.edges.size();
         strand = p.strand;
@@ -277,13 +282,7 @@ private:
     r.strand = m_strand[steps.front().first];
     for(const auto& [i, fwd] : steps) {
       const Edge_path& p = m_initial[i];
-      if(fwd) {
-        r.verts.insert(r.verts.end(), p.verts.begin() + (r.verts.empty() ? 0 : 1), p.verts.end());
-        r.edges.insert(r.edges.end(), p.edges.begin(), p.edges.end());
-      } else {
-        r.verts.insert(r.verts.end(), p.verts.rbegin() + (r.verts.empty() ? 0 : 1), p.verts.rend());
-        r.edges.insert(r.edges.end(), p.edges.rbegin(), p.edges.rend());
-      }
+      append_piece(r, p, fwd);
     }
     if(closed && r.verts.size() > 1 && r.verts.front() == r.verts.back())
       r.verts.pop_back(); // closed paths do not repeat their first vertex
