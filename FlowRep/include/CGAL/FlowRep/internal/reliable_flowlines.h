@@ -89,9 +89,10 @@ std::vector<Edge_path> bridge_near_misses(const MeshData& d, std::vector<Edge_pa
         if(a.path == b.path || paths[a.path].strand == paths[b.path].strand)
           continue; // same strand: the greedy extraction already chose
         const std::size_t v = a.v;
-        const double turn = turn_angle_deg(d.direction_from(a.edge, v), d.direction_from(b.edge, v), d.normal[v]);
-        if(turn > prm.max_turn_angle)
-          continue;
+        const Vec3 da = d.direction_from(a.edge, v), db = d.direction_from(b.edge, v);
+        const double turn = turn_angle_deg(da, db, d.normal[v]);
+        if(turn > prm.max_turn_angle || angle_deg(-1.0 * da, db) > prm.max_turn_angle)
+          continue; // a bridge turns by at most max_turn_angle, in the tangent plane and in space
         if(d.vertex_is_regular[v]) {
           if(!continues_straight(d, v, a.edge, b.edge, prm.max_turn_angle))
             continue;
