@@ -92,6 +92,15 @@ if(TARGET flowrep)
                      --doc ${CMAKE_CURRENT_BINARY_DIR}/pipeline_suite_tiny.md)
     set_tests_properties(pipeline_suite_tiny PROPERTIES LABELS benchmark TIMEOUT 120)
   endif()
+  # network.obj and regions.obj (+ regions.mtl) through Blender's own OBJ importers: every
+  # curve segment, every region face and colour. Skipped (exit code 77) without `blender`.
+  if(Python3_Interpreter_FOUND)
+    add_test(NAME blender_import
+             COMMAND ${Python3_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/blender_import_test.py
+                     --flowrep $<TARGET_FILE:flowrep> --mesh ${PROJECT_SOURCE_DIR}/data/vase.obj
+                     --work ${CMAKE_CURRENT_BINARY_DIR}/blender_import)
+    set_tests_properties(blender_import PROPERTIES LABELS viewer TIMEOUT 300 SKIP_RETURN_CODE 77)
+  endif()
   # The before/after script of doc/benchmarks.md (test/benchmark/compare_builds.py): flowrep
   # against itself on a bundled mesh, alternately; fails if a run fails or the networks differ.
   if(Python3_Interpreter_FOUND)

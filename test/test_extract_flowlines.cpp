@@ -634,7 +634,7 @@ TEST(WriteFlowlines, ObjAndPlyDumpsMatchTheFlowlines)
   ASSERT_EQ(lines.size(), 16u);
 
   std::ostringstream obj;
-  ASSERT_TRUE(FR::write_flowlines_OBJ(obj, mesh, lines));
+  ASSERT_TRUE(FR::write_flowlines_obj(obj, mesh, lines));
   std::istringstream in(obj.str());
   std::string tok, line;
   std::size_t nv = 0, nl = 0, objects = 0, l_refs = 0;
@@ -672,7 +672,7 @@ TEST(WriteFlowlines, ObjAndPlyDumpsMatchTheFlowlines)
   EXPECT_EQ(colours.size(), r.statistics.reliable_strands) << "one colour per strand";
 
   std::ostringstream ply;
-  ASSERT_TRUE(FR::write_flowlines_PLY(ply, mesh, lines));
+  ASSERT_TRUE(FR::write_flowlines_ply(ply, mesh, lines));
   const std::string s = ply.str();
   EXPECT_NE(s.find("element vertex " + std::to_string(expect_v) + "\n"), std::string::npos);
   EXPECT_NE(s.find("element edge " + std::to_string(expect_e) + "\n"), std::string::npos);

@@ -2,8 +2,9 @@
 // Copyright (c) 2026 The FlowRep developers.
 //
 // Tests of the output writers (IO/write_network.h, IO/render_svg.h,
-// IO/write_network_outputs.h): JSON round trip and schema, OBJ objects, PLY
-// region labels, SVG hidden-line removal, well-formedness and determinism.
+// IO/write_network_outputs.h): JSON round trip and schema, OBJ objects and segments,
+// PLY and OBJ + MTL region labels, SVG hidden-line removal, well-formedness and
+// determinism.
 
 #include <flowrep_shapes/test_shapes.h>
 
@@ -23,6 +24,7 @@
 #include <cmath>
 #include <filesystem>
 #include <fstream>
+#include <iterator>
 #include <map>
 #include <set>
 #include <sstream>
@@ -343,7 +345,7 @@ TEST(NetworkJson, HasEveryDesignKeyWithTheRightType)
 
 // ---------------------------------------------------------------- OBJ
 
-TEST(NetworkObj, OneObjectPerCurveWithItsVertices)
+TEST(NetworkObj, OneObjectPerCurveWithItsVerticesAndSegments)
 {
   Cylinder_case c;
   const Polylines pl = fake_polylines(*c.net, 2);
@@ -370,10 +372,14 @@ TEST(NetworkObj, OneObjectPerCurveWithItsVertices)
       ASSERT_TRUE(bool(ls >> x >> y >> z));
       ++nv[current];
       ++total;
-    } else if(tag == "l") {
-      std::size_t k;
-      while(ls >> k)
-        lines[current].push_back(k);
+    } else if(tag == "l") { // 2-vertex segments only (Blender 3.4 reads one segment per `l` line)
+      std::size_t a = 0, b = 0, extra = 0;
+      ASSERT_TRUE(bool(ls >> a >> b)) << line;
+      EXPECT_FALSE(bool(ls >> extra)) << "more than 2 vertices: " << line;
+      if(lines[current].empty())
+        lines[current].push_back(a);
+      EXPECT_EQ(lines[current].back(), a) << "segments of " << current << " do not follow each other";
+      lines[current].push_back(b);
     }
   }
   ASSERT_EQ(nv.size(), c.net->number_of_curves());
@@ -457,6 +463,95 @@ TEST(RegionsPly, FaceCountAndRegionIdsMatch)
     distinct.insert(*kv.second.begin());
   }
   EXPECT_EQ(distinct.size(), colours.size()) << "two regions share a colour";
+}
+
+// ---------------------------------------------------------------- regions.obj / regions.mtl
+
+TEST(RegionsObj, SameMeshAsThePlyWithOneMaterialPerRegionInItsColour)
+{
+  Cylinder_case c;
+  std::ostringstream obj, mtl, ply;
+  ASSERT_TRUE(FR::write_regions_obj(obj, *c.net, "r.mtl"));
+  ASSERT_TRUE(FR::write_regions_mtl(mtl, *c.net));
+  ASSERT_TRUE(FR::write_regions_ply(ply, *c.net));
+
+  // regions.ply: the face lines (vertex ids, region, colour) after the vertices.
+  std::istringstream ps(ply.str());
+  std::string line;
+  while(std::getline(ps, line) && line != "end_header") {
+  }
+  for(std::size_t k = 0; k < c.mesh.number_of_vertices(); ++k)
+    ASSERT_TRUE(bool(std::getline(ps, line)));
+  std::vector<std::vector<std::size_t>> ply_faces;
+  std::map<long long, std::array<int, 3>> ply_colour;
+  while(std::getline(ps, line)) {
+    std::istringstream ls(line);
+    std::size_t deg;
+    ls >> deg;
+    std::vector<std::size_t> ids(deg);
+    for(auto& i : ids)
+      ls >> i;
+    long long region;
+    std::array<int, 3> col;
+    ASSERT_TRUE(bool(ls >> region >> col[0] >> col[1] >> col[2]));
+    ply_faces.push_back(ids);
+    ply_colour[region] = col;
+  }
+  ASSERT_EQ(ply_faces.size(), c.mesh.number_of_faces());
+
+  // regions.mtl: newmtl region_<id> + Kd, one per region.
+  std::map<std::string, std::array<double, 3>> kd;
+  std::istringstream ms(mtl.str());
+  std::string current;
+  while(std::getline(ms, line)) {
+    std::istringstream ls(line);
+    std::string tag;
+    ls >> tag;
+    if(tag == "newmtl") {
+      ls >> current;
+      ASSERT_EQ(kd.count(current), 0u) << "duplicate material " << current;
+      kd[current] = {-1, -1, -1};
+    } else if(tag == "Kd") {
+      ASSERT_TRUE(bool(ls >> kd[current][0] >> kd[current][1] >> kd[current][2])) << line;
+    }
+  }
+  ASSERT_EQ(kd.size(), c.net->number_of_regions());
+  for(const auto& [region, col] : ply_colour) {
+    const std::string name = "region_" + std::to_string(region);
+    ASSERT_EQ(kd.count(name), 1u) << name;
+    for(int k = 0; k < 3; ++k)
+      EXPECT_NEAR(kd[name][k], col[std::size_t(k)] / 255.0, 1e-6) << name;
+  }
+
+  // regions.obj: the library, every vertex, then every face in order with its region's material.
+  std::istringstream os(obj.str());
+  std::size_t nv = 0, nf = 0;
+  std::string material, library;
+  while(std::getline(os, line)) {
+    std::istringstream ls(line);
+    std::string tag;
+    ls >> tag;
+    if(tag == "mtllib")
+      ls >> library;
+    else if(tag == "v")
+      ++nv;
+    else if(tag == "usemtl")
+      ls >> material;
+    else if(tag == "f") {
+      ASSERT_LT(nf, ply_faces.size());
+      std::vector<std::size_t> ids;
+      std::size_t i;
+      while(ls >> i)
+        ids.push_back(i - 1); // OBJ counts from 1
+      EXPECT_EQ(ids, ply_faces[nf]) << "face " << nf;
+      const auto f = *std::next(c.mesh.faces().begin(), std::ptrdiff_t(nf));
+      EXPECT_EQ(material, "region_" + std::to_string(c.net->region_of(f))) << "face " << nf;
+      ++nf;
+    }
+  }
+  EXPECT_EQ(library, "r.mtl");
+  EXPECT_EQ(nv, c.mesh.number_of_vertices());
+  EXPECT_EQ(nf, c.mesh.number_of_faces());
 }
 
 // ---------------------------------------------------------------- SVG
@@ -759,9 +854,9 @@ TEST(NetworkOutputs, WritesEveryFileIntoTheDirectory)
   opt.views = {FR::Svg_view{-30, 20}, FR::Svg_view{90.5, 0}};
   const auto r = FR::write_network_outputs(dir.string(), *c.net, info, opt);
   ASSERT_TRUE(r.ok) << r.message;
-  EXPECT_EQ(r.files.size(), 6u);
-  for(const char* f : {"network.obj", "network.json", "regions.ply", "network.svg", "network_az-30_el20.svg",
-                       "network_az90.5_el0.svg"})
+  EXPECT_EQ(r.files.size(), 8u);
+  for(const char* f : {"network.obj", "network.json", "regions.ply", "regions.obj", "regions.mtl", "network.svg",
+                       "network_az-30_el20.svg", "network_az90.5_el0.svg"})
     EXPECT_TRUE(fs::exists(dir / f)) << f;
   // The drawing on disk is the rendered string, byte for byte.
   {

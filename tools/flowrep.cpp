@@ -4,8 +4,8 @@
 // flowrep: the command-line program (doc/manual.md), a thin layer over the API. It reads and
 // validates the input mesh, runs the whole pipeline (compute_curve_network: trim curves,
 // strands and flowlines, refinement, simplification, local optimisation), regularizes the
-// curve geometry, and writes OUTDIR/network.obj, network.json, regions.ply and network.svg
-// (plus one SVG per --view).
+// curve geometry, and writes OUTDIR/network.obj, network.json, regions.ply, regions.obj
+// (+ regions.mtl) and network.svg (plus one SVG per --view).
 //
 // Exit codes: 0 ok, 1 bad input (the mesh was rejected: unreadable, invalid, non-manifold,
 //             non-orientable, without quads, or with more faces than --max-faces),
@@ -343,7 +343,7 @@ int main(int argc, char** argv)
   }
   if(cl.dump_flowlines) {
     std::ofstream os(outdir / "flowlines.obj");
-    if(!os || !FR::write_flowlines_OBJ(os, mesh, result.flowlines().reliable_flowlines, mesh.points())) {
+    if(!os || !FR::write_flowlines_obj(os, mesh, result.flowlines().reliable_flowlines, mesh.points())) {
       std::cerr << "flowrep: error: cannot write " << (outdir / "flowlines.obj").string() << "\n";
       return EXIT_OUTPUT_FAILED;
     }

@@ -1,7 +1,10 @@
 // SPDX-License-Identifier: GPL-3.0-or-later
 // A program built against an installed FlowRep (see CMakeLists.txt here): a unit
-// cube made of six quads, whose mean edge length is exactly 1.
+// cube made of six quads, whose mean edge length is exactly 1, and the network.json
+// of its empty network (IO/write_network.h needs nlohmann-json: FlowRep::FlowRep
+// must bring it in).
 #include <CGAL/FlowRep.h>
+#include <CGAL/FlowRep/IO/write_network.h>
 #include <CGAL/FlowRep/Mesh_context.h>
 
 #include <CGAL/Exact_predicates_inexact_constructions_kernel.h>
@@ -26,8 +29,13 @@ int main()
       return EXIT_FAILURE;
 
   const CGAL::FlowRep::Mesh_context<Mesh> context(mesh);
+  const CGAL::FlowRep::Curve_network<Mesh> network(context);
+  const auto json = CGAL::FlowRep::network_to_json(network, CGAL::FlowRep::Network_json_info());
   std::cout << "FlowRep " << CGAL::FlowRep::version_string << '\n'
             << "faces: " << context.number_of_faces() << '\n'
-            << "mean edge length: " << context.mean_edge_length() << '\n';
-  return std::abs(context.mean_edge_length() - 1.0) < 1e-12 ? EXIT_SUCCESS : EXIT_FAILURE;
+            << "mean edge length: " << context.mean_edge_length() << '\n'
+            << "network.json schema_version: " << json["schema_version"] << '\n';
+  return std::abs(context.mean_edge_length() - 1.0) < 1e-12 && json["schema_version"] == CGAL::FlowRep::json_schema_version
+             ? EXIT_SUCCESS
+             : EXIT_FAILURE;
 }

@@ -64,7 +64,7 @@ inline std::array<unsigned char, 3> strand_colour(std::size_t strand)
   \returns `os.good()` after writing.
 */
 template <class PolygonMesh, class VertexPointMap>
-bool write_flowlines_OBJ(std::ostream& os, const PolygonMesh& pm, const std::vector<Flowline<PolygonMesh>>& flowlines,
+bool write_flowlines_obj(std::ostream& os, const PolygonMesh& pm, const std::vector<Flowline<PolygonMesh>>& flowlines,
                          VertexPointMap vpm)
 {
   (void)pm;
@@ -97,11 +97,11 @@ bool write_flowlines_OBJ(std::ostream& os, const PolygonMesh& pm, const std::vec
 }
 
 /// \ingroup PkgFlowRepRef
-/// `write_flowlines_OBJ()` with the mesh's internal vertex point map.
+/// `write_flowlines_obj()` with the mesh's internal vertex point map.
 template <class PolygonMesh>
-bool write_flowlines_OBJ(std::ostream& os, const PolygonMesh& pm, const std::vector<Flowline<PolygonMesh>>& flowlines)
+bool write_flowlines_obj(std::ostream& os, const PolygonMesh& pm, const std::vector<Flowline<PolygonMesh>>& flowlines)
 {
-  return write_flowlines_OBJ(os, pm, flowlines, get(CGAL::vertex_point, pm));
+  return write_flowlines_obj(os, pm, flowlines, get(CGAL::vertex_point, pm));
 }
 
 /*!
@@ -112,7 +112,7 @@ bool write_flowlines_OBJ(std::ostream& os, const PolygonMesh& pm, const std::vec
   \returns `os.good()` after writing.
 */
 template <class PolygonMesh, class VertexPointMap>
-bool write_flowlines_PLY(std::ostream& os, const PolygonMesh& pm, const std::vector<Flowline<PolygonMesh>>& flowlines,
+bool write_flowlines_ply(std::ostream& os, const PolygonMesh& pm, const std::vector<Flowline<PolygonMesh>>& flowlines,
                          VertexPointMap vpm)
 {
   (void)pm;
@@ -147,11 +147,11 @@ bool write_flowlines_PLY(std::ostream& os, const PolygonMesh& pm, const std::vec
 }
 
 /// \ingroup PkgFlowRepRef
-/// `write_flowlines_PLY()` with the mesh's internal vertex point map.
+/// `write_flowlines_ply()` with the mesh's internal vertex point map.
 template <class PolygonMesh>
-bool write_flowlines_PLY(std::ostream& os, const PolygonMesh& pm, const std::vector<Flowline<PolygonMesh>>& flowlines)
+bool write_flowlines_ply(std::ostream& os, const PolygonMesh& pm, const std::vector<Flowline<PolygonMesh>>& flowlines)
 {
-  return write_flowlines_PLY(os, pm, flowlines, get(CGAL::vertex_point, pm));
+  return write_flowlines_ply(os, pm, flowlines, get(CGAL::vertex_point, pm));
 }
 
 /*!
@@ -175,7 +175,7 @@ bool write_flowlines(const std::string& filename, const PolygonMesh& pm,
   std::ofstream os(filename);
   if(!os)
     return false;
-  return ext == "obj" ? write_flowlines_OBJ(os, pm, flowlines) : write_flowlines_PLY(os, pm, flowlines);
+  return ext == "obj" ? write_flowlines_obj(os, pm, flowlines) : write_flowlines_ply(os, pm, flowlines);
 }
 
 } // namespace FlowRep

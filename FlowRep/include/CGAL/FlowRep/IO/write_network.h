@@ -8,8 +8,9 @@
 /// The files a user gets from a FlowRep run (pipeline stage 11;
 /// doc/design_decisions.md, "Outputs"): `network.obj` (the curves as polylines),
 /// `network.json` (the report other tools read; schema in doc/json_schema.md) with
-/// its reader, and `regions.ply` (the input mesh with a region id and colour per
-/// face).
+/// its reader, `regions.ply` (the input mesh with a region id and colour per
+/// face), and `regions.obj` + `regions.mtl` (the same mesh with one material per
+/// region).
 ///
 /// Polylines: every writer takes an optional `std::vector<std::vector<Point_3>>`
 /// indexed by *curve id* (the regularized geometry of stage 10). An entry that
@@ -125,14 +126,41 @@ inline void append_number(std::string& out, long long i)
   out.append(buf, r.ptr);
 }
 
+/// Appends the coordinates of `p` as `x y z` (`append_number()` each).
+template <class Point>
+void append_point(std::string& out, const Point& p)
+{
+  append_number(out, CGAL::to_double(p.x()));
+  out += ' ';
+  append_number(out, CGAL::to_double(p.y()));
+  out += ' ';
+  append_number(out, CGAL::to_double(p.z()));
+}
+
+/// Lines formatted into `line`, written to `os` in blocks of about 64 KB.
+struct Block_writer
+{
+  std::ostream& os;
+  std::string line;
+  void flush_if_full(bool last = false)
+  {
+    if(last || line.size() > (std::size_t(1) << 16)) {
+      os.write(line.data(), std::streamsize(line.size()));
+      line.clear();
+    }
+  }
+};
+
 } // namespace internal
 
 /*!
   \ingroup PkgFlowRepRef
   Writes the network as OBJ polylines: for every curve, in increasing id order,
   an object `o trim_<id>` or `o flowline_<id>` with its points (`v`) and one
-  `l` line through them (a closed curve's line ends at its first point again).
-  `polylines` as in the file comment of write_network.h.
+  2-vertex `l` line per segment, in order along the curve (a closed curve's
+  last segment returns to its first point). Two-vertex lines, not one `l` line
+  through all the points: Blender's OBJ importer (3.4) keeps only the first
+  segment of a longer line. `polylines` as in the file comment of write_network.h.
   \returns `true` if the stream is still good.
 */
 template <class PolygonMesh, class VPM, class GT, class Point>
@@ -150,13 +178,11 @@ bool write_network_obj(std::ostream& os, const Curve_network<PolygonMesh, VPM, G
     os << "o " << to_string(c.kind) << '_' << id << '\n';
     for(const Point& p : pts)
       os << "v " << CGAL::to_double(p.x()) << ' ' << CGAL::to_double(p.y()) << ' ' << CGAL::to_double(p.z()) << '\n';
-    os << 'l';
-    for(std::size_t i = 0; i < pts.size(); ++i)
-      os << ' ' << base + i;
-    if(c.closed)
-      os << ' ' << base;
-    os << '\n';
-    base += pts.size();
+    const std::size_t n = pts.size();
+    const std::size_t segments = n < 2 ? 0 : (c.closed ? n : n - 1);
+    for(std::size_t i = 0; i < segments; ++i)
+      os << "l " << base + i << ' ' << base + (i + 1) % n << '\n';
+    base += n;
   }
   return bool(os);
 }
@@ -501,23 +527,12 @@ bool write_regions_ply(std::ostream& os, const Curve_network<PolygonMesh, VPM, G
      << "property list " << (max_degree > 255 ? "int" : "uchar") << " int vertex_indices\n"
      << "property int region\nproperty uchar red\nproperty uchar green\nproperty uchar blue\n"
      << "end_header\n";
-  // Lines are formatted into `line` and written in blocks of about 64 KB.
-  std::string line;
-  auto flush_if_full = [&](bool last) {
-    if(last || line.size() > (std::size_t(1) << 16)) {
-      os.write(line.data(), std::streamsize(line.size()));
-      line.clear();
-    }
-  };
+  internal::Block_writer out{os, {}};
+  std::string& line = out.line;
   for(auto v : vertices(mesh)) {
-    const auto& p = ctx.point(v);
-    internal::append_number(line, CGAL::to_double(p.x()));
-    line += ' ';
-    internal::append_number(line, CGAL::to_double(p.y()));
-    line += ' ';
-    internal::append_number(line, CGAL::to_double(p.z()));
+    internal::append_point(line, ctx.point(v));
     line += '\n';
-    flush_if_full(false);
+    out.flush_if_full();
   }
   std::vector<std::size_t> ids;
   for(auto f : faces(mesh)) {
@@ -539,9 +554,114 @@ bool write_regions_ply(std::ostream& os, const Curve_network<PolygonMesh, VPM, G
       internal::append_number(line, (long long)(col[c]));
     }
     line += '\n';
-    flush_if_full(false);
+    out.flush_if_full();
   }
-  flush_if_full(true);
+  out.flush_if_full(true);
+  return bool(os);
+}
+
+namespace internal {
+
+/// The material name of region `r` in `regions.obj` / `regions.mtl`.
+template <class Network>
+std::string region_material(std::size_t r)
+{
+  return r == Network::null_region ? std::string("region_none") : "region_" + std::to_string(r);
+}
+
+/// Appends `x` in [0, 1] with 6 decimals (a colour channel of an MTL file).
+inline void append_channel(std::string& out, double x)
+{
+  char buf[16];
+  const auto r = std::to_chars(buf, buf + sizeof buf, x, std::chars_format::fixed, 6);
+  out.append(buf, r.ptr);
+}
+
+} // namespace internal
+
+/*!
+  \ingroup PkgFlowRepRef
+  Writes `regions.obj`: the mesh as an OBJ file (vertices in `vertices(mesh)`
+  order, faces in `faces(mesh)` order, as in `regions.ply`) that gives every
+  face the material of its region, `usemtl region_<id>` (the `id` of the
+  `regions` array of `network.json`; `region_none` for a face without region),
+  from the material library `mtl_file_name` (`write_regions_mtl()`). For
+  viewers that ignore per-face colours of PLY files (Blender).
+  \returns `true` if the stream is still good.
+*/
+template <class PolygonMesh, class VPM, class GT>
+bool write_regions_obj(std::ostream& os, const Curve_network<PolygonMesh, VPM, GT>& network,
+                       const std::string& mtl_file_name = "regions.mtl")
+{
+  using Network = Curve_network<PolygonMesh, VPM, GT>;
+  internal::prepare_stream(os);
+  const auto& ctx = network.context();
+  const PolygonMesh& mesh = network.mesh();
+  const std::vector<std::size_t> order = internal::vertex_order(network);
+  os << "# FlowRep " << version_string << " regions: " << network.number_of_regions()
+     << " regions, one material each (colours as regions.ply)\n"
+     << "mtllib " << mtl_file_name << "\no regions\n";
+  internal::Block_writer out{os, {}};
+  std::string& line = out.line;
+  for(auto v : vertices(mesh)) {
+    line += "v ";
+    internal::append_point(line, ctx.point(v));
+    line += '\n';
+    out.flush_if_full();
+  }
+  std::size_t current = 0;
+  bool first = true;
+  for(auto f : faces(mesh)) {
+    const std::size_t r = network.region_of(f);
+    if(first || r != current) {
+      line += "usemtl " + internal::region_material<Network>(r) + '\n';
+      current = r;
+      first = false;
+    }
+    line += 'f';
+    for(auto v : CGAL::vertices_around_face(halfedge(f, mesh), mesh)) {
+      line += ' ';
+      internal::append_number(line, (long long)(order[ctx.index(v)] + 1));
+    }
+    line += '\n';
+    out.flush_if_full();
+  }
+  out.flush_if_full(true);
+  return bool(os);
+}
+
+/*!
+  \ingroup PkgFlowRepRef
+  Writes `regions.mtl`, the material library of `write_regions_obj()`: one
+  material `region_<id>` per region in increasing id order (and `region_none`
+  when a face has no region), whose diffuse colour `Kd` is the face colour of
+  that region in `regions.ply`.
+  \returns `true` if the stream is still good.
+*/
+template <class PolygonMesh, class VPM, class GT>
+bool write_regions_mtl(std::ostream& os, const Curve_network<PolygonMesh, VPM, GT>& network)
+{
+  using Network = Curve_network<PolygonMesh, VPM, GT>;
+  internal::prepare_stream(os);
+  const std::vector<std::size_t> rids = network.region_ids();
+  bool unlabelled = false;
+  for(auto f : faces(network.mesh()))
+    unlabelled = unlabelled || network.region_of(f) == Network::null_region;
+  std::string text = "# FlowRep " + std::string(version_string) + " region materials: Kd = the colour of the region in regions.ply\n";
+  auto material = [&text](const std::string& name, std::size_t rank) {
+    const auto col = internal::region_colour(rank);
+    text += "newmtl " + name + "\nKd";
+    for(int c = 0; c < 3; ++c) {
+      text += ' ';
+      internal::append_channel(text, double(col[c]) / 255.0);
+    }
+    text += '\n';
+  };
+  for(std::size_t k = 0; k < rids.size(); ++k)
+    material(internal::region_material<Network>(rids[k]), k);
+  if(unlabelled) // regions.ply: a face without region takes the colour after the last region's
+    material(internal::region_material<Network>(Network::null_region), rids.size());
+  os << text;
   return bool(os);
 }
 

@@ -7,7 +7,7 @@
 /// \ingroup PkgFlowRepRef
 /// One call that writes every output file of a FlowRep run into a directory
 /// (doc/design_decisions.md, "Outputs"): `network.obj`, `network.json`, `regions.ply`,
-/// `network.svg` and one SVG per extra view.
+/// `regions.obj` + `regions.mtl`, `network.svg` and one SVG per extra view.
 
 #include <CGAL/FlowRep/IO/render_svg.h>
 #include <CGAL/FlowRep/IO/write_network.h>
@@ -32,6 +32,7 @@ struct Network_outputs_options
   bool write_obj = true;   ///< Type `bool`, default `true`: `network.obj`
   bool write_json = true;  ///< Type `bool`, default `true`: `network.json`
   bool write_ply = true;   ///< Type `bool`, default `true`: `regions.ply`
+  bool write_regions_obj = true; ///< Type `bool`, default `true`: `regions.obj` and `regions.mtl`
   bool write_svg = true;   ///< Type `bool`, default `true`: `network.svg` and the extra views
   /// Style of the drawings, and the view of `network.svg` (default: the 3/4 view of `Svg_view`).
   Svg_options svg;
@@ -75,6 +76,7 @@ inline std::string svg_view_file_name(const Svg_view& view)
   \ingroup PkgFlowRepRef
   Writes all outputs of a run into `directory` (created if needed):
   `network.obj` (`write_network_obj()`), `regions.ply` (`write_regions_ply()`),
+  `regions.obj` and `regions.mtl` (`write_regions_obj()`, `write_regions_mtl()`),
   `network.svg` (`render_network_svg()` with `options.svg`), one
   `svg_view_file_name(v)` per `v` in `options.views`, and last `network.json`
   (`network_to_json()`), whose `timings_s` gets an entry `outputs` (the time
@@ -126,6 +128,10 @@ Network_outputs_result write_network_outputs(const std::string& directory,
     emit("network.obj", [&](std::ostream& os) { return write_network_obj(os, network, polylines); });
   if(options.write_ply)
     emit("regions.ply", [&](std::ostream& os) { return write_regions_ply(os, network); });
+  if(options.write_regions_obj) {
+    emit("regions.obj", [&](std::ostream& os) { return write_regions_obj(os, network, "regions.mtl"); });
+    emit("regions.mtl", [&](std::ostream& os) { return write_regions_mtl(os, network); });
+  }
   if(options.write_svg) {
     emit("network.svg", [&](std::ostream& os) { return bool(os << render_network_svg(network, options.svg, polylines)); });
     for(const Svg_view& v : options.views) {
