@@ -204,22 +204,22 @@ public:
       : m_ctx(ctx), m_g(g), m_options(options)
   {}
 
-  Sharpness_filter<Graph>* filter()
+  crease::Sharpness_filter<Graph>* filter()
   {
     if(!m_options.sharp_at_resolution)
       return nullptr;
     if(!m_filter) {
-      m_walk = Walk_mesh::build(m_ctx.mesh(), m_ctx);
+      m_walk = crease::Walk_mesh::build(m_ctx.mesh(), m_ctx);
       m_normal.resize(m_g.number_of_vertices());
       for(std::size_t v = 0; v < m_g.number_of_vertices(); ++v) {
         const auto& n = m_ctx.vertex_normal(m_g.vertex[v]);
         m_normal[v] = {{CGAL::to_double(n.x()), CGAL::to_double(n.y()), CGAL::to_double(n.z())}};
       }
-      Sharpness_parameters p;
+      crease::Sharpness_parameters p;
       p.crease_angle_deg = m_options.sharp_turn_deg;
       p.contrast = m_options.sharp_contrast;
       p.min_row_width = m_options.sharp_min_row * CGAL::to_double(m_ctx.mean_edge_length());
-      m_filter.reset(new Sharpness_filter<Graph>(m_g, m_walk, m_normal, p, m_options.sharp_max_gap));
+      m_filter.reset(new crease::Sharpness_filter<Graph>(m_g, m_walk, m_normal, p, m_options.sharp_max_gap));
     }
     return m_filter.get();
   }
@@ -228,14 +228,14 @@ private:
   const Context& m_ctx;
   const Graph& m_g;
   const Trim_curve_options& m_options;
-  Walk_mesh m_walk;
-  std::vector<Vec3> m_normal;
-  std::unique_ptr<Sharpness_filter<Graph>> m_filter;
+  crease::Walk_mesh m_walk;
+  std::vector<crease::Vec3> m_normal;
+  std::unique_ptr<crease::Sharpness_filter<Graph>> m_filter;
 };
 
 // Keeps the crease edges that pass the sharpness test along their chains.
 template <class Graph>
-std::size_t keep_sharp_creases(const Graph& g, Sharpness_filter<Graph>& filter, std::vector<signed char>& source)
+std::size_t keep_sharp_creases(const Graph& g, crease::Sharpness_filter<Graph>& filter, std::vector<signed char>& source)
 {
   std::vector<signed char> crease_only(source.size(), no_trim);
   for(std::size_t e = 0; e < source.size(); ++e)
@@ -319,7 +319,7 @@ void add_ridges(const Context& ctx, const Graph& g, const Curvatures& curvatures
       continue;
     ++stats.strong_ridge_lines;
     std::vector<std::size_t> path = snapper.snap(r);
-    Sharpness_filter<Graph>* sharpness = sharpness_test.filter();
+    crease::Sharpness_filter<Graph>* sharpness = sharpness_test.filter();
     if(sharpness == nullptr || path.size() < 2) {
       paths.push_back(std::move(path));
       continue;

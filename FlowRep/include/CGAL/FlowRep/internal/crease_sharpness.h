@@ -24,6 +24,9 @@
 namespace CGAL {
 namespace FlowRep {
 namespace internal {
+// Own namespace: the vector helpers below would clash with those of other
+// internal headers that a translation unit of the whole pipeline includes.
+namespace crease {
 
 using Vec3 = std::array<double, 3>;
 
@@ -379,7 +382,9 @@ Sharpness cross_section_sharpness(const Walk_mesh& wm, const Points& point, std:
 /// over two edges either way and the mean length of its path edges there as
 /// the row width; an edge is sharp when both its ends are, and runs of at most
 /// `max_gap` unsharp edges between sharp ones are bridged (a crease is judged
-/// along its length, not edge by edge).
+/// along its length, not edge by edge). So are such runs at an end of an open
+/// path that lies on the mesh border: a trim ends at a boundary, and there the
+/// cross-section has only one side to measure.
 template <class Graph>
 class Sharpness_filter
 {
@@ -407,6 +412,10 @@ public:
     for(std::size_t k = 0; k < ne; ++k)
       keep[k] = vsharp[k] && vsharp[(k + 1) % nvx];
     bridge_gaps(keep, closed);
+    if(!closed) {
+      bridge_end_at_border(keep, path.front(), false);
+      bridge_end_at_border(keep, path.back(), true);
+    }
     if(std::all_of(keep.begin(), keep.end(), [](unsigned char c) { return c != 0; })) {
       runs.push_back(path);
       if(closed)
@@ -483,6 +492,30 @@ private:
     keep.swap(out);
   }
 
+  // An unkept run of at most `max_gap` edges at one end of an open path whose
+  // end vertex `v` is on the border, after a kept edge: kept.
+  void bridge_end_at_border(std::vector<unsigned char>& keep, std::size_t v, bool at_back) const
+  {
+    const std::size_t ne = keep.size();
+    if(!on_border(v))
+      return;
+    std::size_t len = 0;
+    while(len < ne && !keep[at_back ? ne - 1 - len : len])
+      ++len;
+    if(len == 0 || len == ne || len > m_max_gap)
+      return;
+    for(std::size_t j = 0; j < len; ++j)
+      keep[at_back ? ne - 1 - j : j] = 1;
+  }
+
+  bool on_border(std::size_t v) const
+  {
+    for(auto it = m_g.begin(v); it != m_g.end(v); ++it)
+      if(m_g.border[it->second])
+        return true;
+    return false;
+  }
+
   const Graph& m_g;
   const Walk_mesh& m_wm;
   const std::vector<Vec3>& m_normal;
@@ -491,6 +524,7 @@ private:
   std::size_t m_tested = 0;
 };
 
+} // namespace crease
 } // namespace internal
 } // namespace FlowRep
 } // namespace CGAL

@@ -30,7 +30,7 @@ namespace internal {
 // The extracted polygon mesh, before projection onto the input surface.
 struct Extracted_mesh
 {
-  std::vector<Vec3> points, normals;
+  std::vector<Eigen_vec3> points, normals;
   std::vector<Field_constraint> constraint; // the strongest constraint among the cluster's input vertices
   std::vector<std::uint32_t> anchor;        // an input vertex of that constraint (or any member)
   std::vector<std::vector<std::size_t>> faces;
@@ -90,8 +90,8 @@ collapse_lattice_graph(const Field_level& L, double s, Extracted_mesh& out, std:
     const std::uint32_t r = uf.find(i);
     if(id_of_root[r] == none) {
       id_of_root[r] = std::uint32_t(out.points.size());
-      out.points.push_back(Vec3::Zero());
-      out.normals.push_back(Vec3::Zero());
+      out.points.push_back(Eigen_vec3::Zero());
+      out.normals.push_back(Eigen_vec3::Zero());
       out.constraint.push_back(Field_constraint::FREE);
       out.anchor.push_back(i);
     }
@@ -117,7 +117,7 @@ collapse_lattice_graph(const Field_level& L, double s, Extracted_mesh& out, std:
   }
   for(std::size_t c = 0; c < nc; ++c) {
     out.points[c] /= count[c];
-    out.normals[c] = tangent_unit(out.normals[c], Vec3::Zero(), Vec3(0, 0, 1)); // plain normalisation
+    out.normals[c] = tangent_unit(out.normals[c], Eigen_vec3::Zero(), Eigen_vec3(0, 0, 1)); // plain normalisation
   }
   std::vector<std::pair<std::uint32_t, std::uint32_t>> edges;
   for(const auto& e : unit_edges) {
@@ -159,11 +159,11 @@ inline Rotation_graph make_rotation_graph(const Extracted_mesh& m,
     g.nbrs[e.second].push_back(e.first);
   }
   for(std::size_t v = 0; v < g.nbrs.size(); ++v) {
-    const Vec3& n = m.normals[v];
-    const Vec3 x = any_tangent(n), y = n.cross(x);
+    const Eigen_vec3& n = m.normals[v];
+    const Eigen_vec3 x = any_tangent(n), y = n.cross(x);
     std::vector<std::pair<double, std::uint32_t>> by_angle;
     for(std::uint32_t w : g.nbrs[v]) {
-      const Vec3 d = m.points[w] - m.points[v];
+      const Eigen_vec3 d = m.points[w] - m.points[v];
       by_angle.emplace_back(std::atan2(y.dot(d), x.dot(d)), w);
     }
     std::sort(by_angle.begin(), by_angle.end());
@@ -244,9 +244,9 @@ inline std::vector<std::vector<std::size_t>> extract_faces(Rotation_graph& g)
 }
 
 // Twice the signed area vector of a polygon (Newell).
-inline Vec3 newell_vector(const Extracted_mesh& m, const std::vector<std::size_t>& face)
+inline Eigen_vec3 newell_vector(const Extracted_mesh& m, const std::vector<std::size_t>& face)
 {
-  Vec3 a = Vec3::Zero();
+  Eigen_vec3 a = Eigen_vec3::Zero();
   for(std::size_t k = 0; k < face.size(); ++k)
     a += m.points[face[k]].cross(m.points[face[(k + 1) % face.size()]]);
   return a;
@@ -292,14 +292,14 @@ inline void split_long_face(std::vector<std::size_t> f, std::size_t max_degree,
     m.faces.push_back(std::move(f));
     return;
   }
-  Vec3 c = Vec3::Zero(), n = Vec3::Zero();
+  Eigen_vec3 c = Eigen_vec3::Zero(), n = Eigen_vec3::Zero();
   for(std::size_t v : f) {
     c += m.points[v];
     n += m.normals[v];
   }
   const std::size_t centre = m.points.size();
   m.points.push_back(c / double(f.size()));
-  m.normals.push_back(tangent_unit(n, Vec3::Zero(), Vec3(0, 0, 1)));
+  m.normals.push_back(tangent_unit(n, Eigen_vec3::Zero(), Eigen_vec3(0, 0, 1)));
   m.constraint.push_back(Field_constraint::FREE);
   m.anchor.push_back(m.anchor[f[0]]);
   for(std::size_t k = 0; k < f.size(); ++k)
@@ -321,7 +321,7 @@ inline void select_faces(std::vector<std::vector<std::size_t>> walks, const std:
   for(auto& f : walks) {
     if(f.size() < 3 || has_repeated_vertex(f))
       continue;
-    Vec3 n = Vec3::Zero();
+    Eigen_vec3 n = Eigen_vec3::Zero();
     bool border = false;
     for(std::size_t v : f) {
       n += m.normals[v];

@@ -28,30 +28,30 @@ namespace CGAL {
 namespace FlowRep {
 namespace internal {
 
-using Vec3 = Eigen::Vector3d;
+using Eigen_vec3 = Eigen::Vector3d;
 
 // Projects v onto the tangent plane of unit normal n and normalises it; keeps
 // `fallback` when the projection vanishes.
-inline Vec3 tangent_unit(const Vec3& v, const Vec3& n, const Vec3& fallback)
+inline Eigen_vec3 tangent_unit(const Eigen_vec3& v, const Eigen_vec3& n, const Eigen_vec3& fallback)
 {
-  Vec3 t = v - n * n.dot(v);
+  Eigen_vec3 t = v - n * n.dot(v);
   const double len = t.norm();
-  return len > 1e-20 ? Vec3(t / len) : fallback;
+  return len > 1e-20 ? Eigen_vec3(t / len) : fallback;
 }
 
 // Any unit tangent vector at normal n (deterministic).
-inline Vec3 any_tangent(const Vec3& n)
+inline Eigen_vec3 any_tangent(const Eigen_vec3& n)
 {
-  const Vec3 axis = std::abs(n.x()) < 0.9 ? Vec3(1, 0, 0) : Vec3(0, 1, 0);
-  return tangent_unit(axis, n, Vec3(0, 0, 1));
+  const Eigen_vec3 axis = std::abs(n.x()) < 0.9 ? Eigen_vec3(1, 0, 0) : Eigen_vec3(0, 1, 0);
+  return tangent_unit(axis, n, Eigen_vec3(0, 0, 1));
 }
 
 // §4, extrinsic 4-RoSy compatibility: the representatives of the two
 // 4-direction fields (q0 about n0, q1 about n1) that are closest.
-inline std::pair<Vec3, Vec3> compat_orientation_4(const Vec3& q0, const Vec3& n0, const Vec3& q1, const Vec3& n1)
+inline std::pair<Eigen_vec3, Eigen_vec3> compat_orientation_4(const Eigen_vec3& q0, const Eigen_vec3& n0, const Eigen_vec3& q1, const Eigen_vec3& n1)
 {
-  const std::array<Vec3, 2> a{{q0, n0.cross(q0)}};
-  const std::array<Vec3, 2> b{{q1, n1.cross(q1)}};
+  const std::array<Eigen_vec3, 2> a{{q0, n0.cross(q0)}};
+  const std::array<Eigen_vec3, 2> b{{q1, n1.cross(q1)}};
   double best = -1;
   int bi = 0, bj = 0;
   for(int i = 0; i < 2; ++i)
@@ -68,7 +68,7 @@ inline std::pair<Vec3, Vec3> compat_orientation_4(const Vec3& q0, const Vec3& n0
 }
 
 // Angle in [0, 45] degrees between two 4-direction fields (after matching).
-inline double rosy4_angle_deg(const Vec3& q0, const Vec3& n0, const Vec3& q1, const Vec3& n1)
+inline double rosy4_angle_deg(const Eigen_vec3& q0, const Eigen_vec3& n0, const Eigen_vec3& q1, const Eigen_vec3& n1)
 {
   const auto m = compat_orientation_4(q0, n0, q1, n1);
   const double c = std::min(1.0, std::abs(m.first.dot(m.second)));
@@ -77,7 +77,7 @@ inline double rosy4_angle_deg(const Vec3& q0, const Vec3& n0, const Vec3& q1, co
 
 // §5: the point closest (in the least-squares sense) to both tangent planes,
 // near the midpoint of the two vertices.
-inline Vec3 middle_point(const Vec3& p0, const Vec3& n0, const Vec3& p1, const Vec3& n1)
+inline Eigen_vec3 middle_point(const Eigen_vec3& p0, const Eigen_vec3& n0, const Eigen_vec3& p1, const Eigen_vec3& n1)
 {
   const double n0p0 = n0.dot(p0), n0p1 = n0.dot(p1), n1p0 = n1.dot(p0), n1p1 = n1.dot(p1), n0n1 = n0.dot(n1);
   const double denom = 1.0 / (1.0 - n0n1 * n0n1 + 1e-4);
@@ -88,22 +88,22 @@ inline Vec3 middle_point(const Vec3& p0, const Vec3& n0, const Vec3& p1, const V
 
 // Integer lattice coordinates of point p in the lattice (origin o, axes q and
 // n x q, spacing s): floor (round = false) or nearest (round = true).
-inline Eigen::Vector2i lattice_index(const Vec3& o, const Vec3& q, const Vec3& n, const Vec3& p, double inv_s,
+inline Eigen::Vector2i lattice_index(const Eigen_vec3& o, const Eigen_vec3& q, const Eigen_vec3& n, const Eigen_vec3& p, double inv_s,
                                      bool round)
 {
-  const Vec3 t = n.cross(q), d = p - o;
+  const Eigen_vec3 t = n.cross(q), d = p - o;
   const double u = q.dot(d) * inv_s, v = t.dot(d) * inv_s;
   return round ? Eigen::Vector2i(int(std::lround(u)), int(std::lround(v)))
                : Eigen::Vector2i(int(std::floor(u)), int(std::floor(v)));
 }
 
-inline Vec3 lattice_point(const Vec3& o, const Vec3& q, const Vec3& n, const Eigen::Vector2i& index, double s)
+inline Eigen_vec3 lattice_point(const Eigen_vec3& o, const Eigen_vec3& q, const Eigen_vec3& n, const Eigen::Vector2i& index, double s)
 {
   return o + q * (index.x() * s) + n.cross(q) * (index.y() * s);
 }
 
 // §5, position_round_4: the lattice point of (o, q, n) nearest p.
-inline Vec3 position_round_4(const Vec3& o, const Vec3& q, const Vec3& n, const Vec3& p, double s)
+inline Eigen_vec3 position_round_4(const Eigen_vec3& o, const Eigen_vec3& q, const Eigen_vec3& n, const Eigen_vec3& p, double s)
 {
   return lattice_point(o, q, n, lattice_index(o, q, n, p, 1.0 / s, true), s);
 }
@@ -116,24 +116,24 @@ inline Vec3 position_round_4(const Vec3& o, const Vec3& q, const Vec3& n, const 
 struct Position_match
 {
   Eigen::Vector2i index0, index1;
-  Vec3 point0, point1;
+  Eigen_vec3 point0, point1;
   double error = 0;
 };
 
-inline Position_match compat_position_4(const Vec3& p0, const Vec3& n0, const Vec3& q0, const Vec3& o0, const Vec3& p1,
-                                        const Vec3& n1, const Vec3& q1, const Vec3& o1, double s)
+inline Position_match compat_position_4(const Eigen_vec3& p0, const Eigen_vec3& n0, const Eigen_vec3& q0, const Eigen_vec3& o0, const Eigen_vec3& p1,
+                                        const Eigen_vec3& n1, const Eigen_vec3& q1, const Eigen_vec3& o1, double s)
 {
   const double inv_s = 1.0 / s;
-  const Vec3 m = middle_point(p0, n0, p1, n1);
-  const Vec3 t0 = n0.cross(q0), t1 = n1.cross(q1);
-  const Vec3 d0 = m - o0, d1 = m - o1;
+  const Eigen_vec3 m = middle_point(p0, n0, p1, n1);
+  const Eigen_vec3 t0 = n0.cross(q0), t1 = n1.cross(q1);
+  const Eigen_vec3 d0 = m - o0, d1 = m - o1;
   const Eigen::Vector2i f0(int(std::floor(q0.dot(d0) * inv_s)), int(std::floor(t0.dot(d0) * inv_s)));
   const Eigen::Vector2i f1(int(std::floor(q1.dot(d1) * inv_s)), int(std::floor(t1.dot(d1) * inv_s)));
-  const Vec3 base0 = o0 + q0 * (f0.x() * s) + t0 * (f0.y() * s);
-  const Vec3 base1 = o1 + q1 * (f1.x() * s) + t1 * (f1.y() * s);
-  const Vec3 qs0 = q0 * s, ts0 = t0 * s, qs1 = q1 * s, ts1 = t1 * s;
-  const std::array<Vec3, 4> x0{{base0, base0 + qs0, base0 + ts0, base0 + qs0 + ts0}};
-  const std::array<Vec3, 4> x1{{base1, base1 + qs1, base1 + ts1, base1 + qs1 + ts1}};
+  const Eigen_vec3 base0 = o0 + q0 * (f0.x() * s) + t0 * (f0.y() * s);
+  const Eigen_vec3 base1 = o1 + q1 * (f1.x() * s) + t1 * (f1.y() * s);
+  const Eigen_vec3 qs0 = q0 * s, ts0 = t0 * s, qs1 = q1 * s, ts1 = t1 * s;
+  const std::array<Eigen_vec3, 4> x0{{base0, base0 + qs0, base0 + ts0, base0 + qs0 + ts0}};
+  const std::array<Eigen_vec3, 4> x1{{base1, base1 + qs1, base1 + ts1, base1 + qs1 + ts1}};
   double best = std::numeric_limits<double>::infinity();
   int ba = 0, bb = 0;
   for(int a = 0; a < 4; ++a)

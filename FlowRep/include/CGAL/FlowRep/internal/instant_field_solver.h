@@ -37,16 +37,16 @@ enum class Field_constraint : unsigned char
 // the per-vertex constraints, the curvature pull, and the two fields.
 struct Field_level
 {
-  std::vector<Vec3> V, N;
+  std::vector<Eigen_vec3> V, N;
   std::vector<double> A;
   std::vector<std::size_t> adj_offset; // CSR adjacency: neighbours of i in adj[adj_offset[i], adj_offset[i+1])
   std::vector<std::uint32_t> adj;
   std::vector<Field_constraint> constraint;
-  std::vector<Vec3> constraint_dir; // unit tangent of the constraint curve (LINE, CORNER)
-  std::vector<Vec3> pull_dir;       // principal direction d1 (tangent)
+  std::vector<Eigen_vec3> constraint_dir; // unit tangent of the constraint curve (LINE, CORNER)
+  std::vector<Eigen_vec3> pull_dir;       // principal direction d1 (tangent)
   std::vector<double> pull_weight;  // anisotropy in [0, 1] times the pull strength
   std::vector<std::uint32_t> parent; // index in the next coarser level
-  std::vector<Vec3> Q, O;           // orientation field, lattice origins
+  std::vector<Eigen_vec3> Q, O;           // orientation field, lattice origins
 
   std::size_t size() const { return V.size(); }
   std::size_t degree(std::size_t i) const { return adj_offset[i + 1] - adj_offset[i]; }
@@ -77,7 +77,7 @@ inline void build_adjacency(std::size_t n, std::vector<std::pair<std::uint32_t, 
 }
 
 // Combines two 4-directions weighted by wa, wb (result tangent at n).
-inline Vec3 blend_rosy4(const Vec3& a, double wa, const Vec3& b, double wb, const Vec3& nb, const Vec3& n)
+inline Eigen_vec3 blend_rosy4(const Eigen_vec3& a, double wa, const Eigen_vec3& b, double wb, const Eigen_vec3& nb, const Eigen_vec3& n)
 {
   const auto m = compat_orientation_4(a, n, b, nb);
   return tangent_unit(m.first * wa + m.second * wb, n, a);
@@ -106,7 +106,7 @@ inline Field_level coarsen(Field_level& fine)
     const std::uint32_t c = std::uint32_t(coarse.V.size());
     fine.parent[a] = c;
     double area = fine.A[a];
-    Vec3 v = fine.V[a] * fine.A[a], n = fine.N[a] * fine.A[a];
+    Eigen_vec3 v = fine.V[a] * fine.A[a], n = fine.N[a] * fine.A[a];
     if(b != none) {
       fine.parent[b] = c;
       area += fine.A[b];
@@ -115,7 +115,7 @@ inline Field_level coarsen(Field_level& fine)
     }
     const double nn = n.norm();
     coarse.V.push_back(v / area);
-    coarse.N.push_back(nn > 0 ? Vec3(n / nn) : fine.N[a]);
+    coarse.N.push_back(nn > 0 ? Eigen_vec3(n / nn) : fine.N[a]);
     coarse.A.push_back(area);
   };
   for(const Scored& s : scored)
@@ -135,14 +135,14 @@ inline Field_level coarsen(Field_level& fine)
 
   // Constraints and pull, aggregated from the children (first child wins for a constraint).
   coarse.constraint.assign(nc, Field_constraint::FREE);
-  coarse.constraint_dir.assign(nc, Vec3::Zero());
-  coarse.pull_dir.assign(nc, Vec3::Zero());
+  coarse.constraint_dir.assign(nc, Eigen_vec3::Zero());
+  coarse.pull_dir.assign(nc, Eigen_vec3::Zero());
   coarse.pull_weight.assign(nc, 0.0);
   std::vector<double> pull_sum(nc, 0.0);
   std::vector<int> children(nc, 0);
   for(std::uint32_t i = 0; i < fine.size(); ++i) {
     const std::uint32_t c = fine.parent[i];
-    const Vec3& n = coarse.N[c];
+    const Eigen_vec3& n = coarse.N[c];
     if(fine.constraint[i] > coarse.constraint[c]) {
       coarse.constraint[c] = fine.constraint[i];
       coarse.constraint_dir[c] = tangent_unit(fine.constraint_dir[i], n, any_tangent(n));
@@ -182,12 +182,12 @@ inline void build_hierarchy(std::vector<Field_level>& levels, std::size_t min_ve
 inline void smooth_orientations(Field_level& L)
 {
   for(std::size_t i = 0; i < L.size(); ++i) {
-    const Vec3& n = L.N[i];
+    const Eigen_vec3& n = L.N[i];
     if(L.constraint[i] != Field_constraint::FREE) {
       L.Q[i] = L.constraint_dir[i];
       continue;
     }
-    Vec3 sum = L.Q[i];
+    Eigen_vec3 sum = L.Q[i];
     double weight_sum = 0;
     for(std::size_t k = L.adj_offset[i]; k < L.adj_offset[i + 1]; ++k) {
       const std::uint32_t j = L.adj[k];
@@ -211,12 +211,12 @@ inline void smooth_orientations(Field_level& L)
 inline void smooth_positions(Field_level& L, double s)
 {
   for(std::size_t i = 0; i < L.size(); ++i) {
-    const Vec3 &v = L.V[i], &n = L.N[i], &q = L.Q[i];
+    const Eigen_vec3 &v = L.V[i], &n = L.N[i], &q = L.Q[i];
     if(L.constraint[i] == Field_constraint::CORNER) {
       L.O[i] = v;
       continue;
     }
-    Vec3 sum = L.O[i];
+    Eigen_vec3 sum = L.O[i];
     double weight_sum = 0;
     for(std::size_t k = L.adj_offset[i]; k < L.adj_offset[i + 1]; ++k) {
       const std::uint32_t j = L.adj[k];
@@ -226,7 +226,7 @@ inline void smooth_positions(Field_level& L, double s)
       sum -= n * n.dot(sum - v);
     }
     if(L.constraint[i] == Field_constraint::LINE) {
-      const Vec3& t = L.constraint_dir[i];
+      const Eigen_vec3& t = L.constraint_dir[i];
       sum = v + t * t.dot(sum - v);
     }
     L.O[i] = position_round_4(sum, q, n, v, s);
@@ -273,7 +273,7 @@ inline void solve_position_field(std::vector<Field_level>& levels, int iteration
     L.O.resize(L.size());
     for(std::size_t i = 0; i < L.size(); ++i) {
       if(l + 1 < levels.size()) {
-        const Vec3& o = levels[l + 1].O[L.parent[i]];
+        const Eigen_vec3& o = levels[l + 1].O[L.parent[i]];
         L.O[i] = o - L.N[i] * L.N[i].dot(o - L.V[i]);
       } else
         L.O[i] = L.V[i];

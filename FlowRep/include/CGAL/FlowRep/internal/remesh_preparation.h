@@ -53,7 +53,7 @@ struct Remesh_work
   std::unique_ptr<Tree> tree;
 };
 
-inline Vec3 to_vec3(const Remesh_work::Kernel::Point_3& p) { return Vec3(p.x(), p.y(), p.z()); }
+inline Eigen_vec3 to_vec3(const Remesh_work::Kernel::Point_3& p) { return Eigen_vec3(p.x(), p.y(), p.z()); }
 
 // Copies `input` into `work.input` through a polygon soup, which also checks
 // that it is a manifold polygon mesh. Returns 0 on success, 1 if empty, 2 if invalid.
@@ -150,20 +150,20 @@ bool prepare_working_mesh(Remesh_work& work, double target, const Options& optio
 // Constraint of a working-mesh vertex from its crease edges: two make a line
 // (direction from one crease neighbour to the other), one or more than two a
 // corner (end or junction of crease curves).
-inline void vertex_constraint(const Remesh_work& work, Remesh_work::Mesh::Vertex_index v, const Vec3& n,
-                              Field_constraint& kind, Vec3& dir)
+inline void vertex_constraint(const Remesh_work& work, Remesh_work::Mesh::Vertex_index v, const Eigen_vec3& n,
+                              Field_constraint& kind, Eigen_vec3& dir)
 {
   const auto& m = work.mesh;
-  std::vector<Vec3> ends;
+  std::vector<Eigen_vec3> ends;
   for(auto h : CGAL::halfedges_around_source(v, m))
     if(work.is_crease[m.edge(h).idx()])
       ends.push_back(to_vec3(m.point(target(h, m))));
   kind = Field_constraint::FREE;
   if(ends.empty())
     return;
-  const Vec3 p = to_vec3(m.point(v));
+  const Eigen_vec3 p = to_vec3(m.point(v));
   kind = ends.size() == 2 ? Field_constraint::LINE : Field_constraint::CORNER;
-  dir = tangent_unit(ends.size() == 2 ? Vec3(ends[1] - ends[0]) : Vec3(ends[0] - p), n, any_tangent(n));
+  dir = tangent_unit(ends.size() == 2 ? Eigen_vec3(ends[1] - ends[0]) : Eigen_vec3(ends[0] - p), n, any_tangent(n));
 }
 
 // The finest level of the hierarchy: the working mesh's vertices, normals,
@@ -181,8 +181,8 @@ void make_finest_level(const Remesh_work& work, const Options& options, Field_le
   L.N.resize(n);
   L.A.assign(n, 0.0);
   L.constraint.assign(n, Field_constraint::FREE);
-  L.constraint_dir.assign(n, Vec3::Zero());
-  L.pull_dir.assign(n, Vec3::Zero());
+  L.constraint_dir.assign(n, Eigen_vec3::Zero());
+  L.pull_dir.assign(n, Eigen_vec3::Zero());
   L.pull_weight.assign(n, 0.0);
   on_border.assign(n, 0);
   const double floor_curvature = options.anisotropy_floor / work.diagonal;
@@ -190,14 +190,14 @@ void make_finest_level(const Remesh_work& work, const Options& options, Field_le
     const std::size_t i = v.idx();
     const auto& nv = ctx.vertex_normal(v);
     L.V[i] = to_vec3(m.point(v));
-    L.N[i] = tangent_unit(Vec3(nv.x(), nv.y(), nv.z()), Vec3::Zero(), Vec3(0, 0, 1));
+    L.N[i] = tangent_unit(Eigen_vec3(nv.x(), nv.y(), nv.z()), Eigen_vec3::Zero(), Eigen_vec3(0, 0, 1));
     on_border[i] = m.is_border(v);
     vertex_constraint(work, v, L.N[i], L.constraint[i], L.constraint_dir[i]);
     if(!curvatures.is_valid(v))
       continue;
     const auto& d1 = curvatures.d1(v);
     const double k1 = curvatures.k1(v), k2 = curvatures.k2(v);
-    L.pull_dir[i] = tangent_unit(Vec3(d1.x(), d1.y(), d1.z()), L.N[i], any_tangent(L.N[i]));
+    L.pull_dir[i] = tangent_unit(Eigen_vec3(d1.x(), d1.y(), d1.z()), L.N[i], any_tangent(L.N[i]));
     L.pull_weight[i] = options.curvature_pull * std::abs(k1 - k2) / std::max(std::abs(k1) + std::abs(k2), floor_curvature);
   }
   for(auto f : faces(m)) {
@@ -214,19 +214,19 @@ void make_finest_level(const Remesh_work& work, const Options& options, Field_le
 }
 
 // Closest point to p on the crease edges around working vertex `anchor`.
-inline Vec3 project_onto_crease(const Remesh_work& work, std::uint32_t anchor, const Vec3& p)
+inline Eigen_vec3 project_onto_crease(const Remesh_work& work, std::uint32_t anchor, const Eigen_vec3& p)
 {
   const auto& m = work.mesh;
   const Remesh_work::Mesh::Vertex_index v(anchor);
-  const Vec3 a = to_vec3(m.point(v));
-  Vec3 best = a;
+  const Eigen_vec3 a = to_vec3(m.point(v));
+  Eigen_vec3 best = a;
   double best_d = (p - a).squaredNorm();
   for(auto h : CGAL::halfedges_around_source(v, m)) {
     if(!work.is_crease[m.edge(h).idx()])
       continue;
-    const Vec3 b = to_vec3(m.point(target(h, m)));
+    const Eigen_vec3 b = to_vec3(m.point(target(h, m)));
     const double t = std::clamp((p - a).dot(b - a) / std::max((b - a).squaredNorm(), 1e-300), 0.0, 1.0);
-    const Vec3 x = a + t * (b - a);
+    const Eigen_vec3 x = a + t * (b - a);
     if((p - x).squaredNorm() < best_d) {
       best_d = (p - x).squaredNorm();
       best = x;
@@ -237,8 +237,8 @@ inline Vec3 project_onto_crease(const Remesh_work& work, std::uint32_t anchor, c
 
 // One extracted vertex onto the input: crease and boundary vertices onto their
 // curve, corners stay, the others to the closest point of the input.
-inline Vec3 project_vertex(const Remesh_work& work, const Field_level& L, const Extracted_mesh& out, std::size_t c,
-                           const Vec3& p)
+inline Eigen_vec3 project_vertex(const Remesh_work& work, const Field_level& L, const Extracted_mesh& out, std::size_t c,
+                           const Eigen_vec3& p)
 {
   if(out.constraint[c] == Field_constraint::CORNER)
     return L.V[out.anchor[c]];
@@ -271,11 +271,11 @@ inline void relax_extracted_mesh(const Remesh_work& work, const Field_level& L, 
     r.erase(std::unique(r.begin(), r.end()), r.end());
   }
   for(int it = 0; it < iterations; ++it) {
-    std::vector<Vec3> next = out.points;
+    std::vector<Eigen_vec3> next = out.points;
     for(std::size_t c = 0; c < n; ++c) {
       if(out.constraint[c] == Field_constraint::CORNER)
         continue;
-      Vec3 sum = Vec3::Zero();
+      Eigen_vec3 sum = Eigen_vec3::Zero();
       double count = 0;
       for(std::size_t d : nbrs[c])
         if(out.constraint[c] == Field_constraint::FREE || out.constraint[d] != Field_constraint::FREE) {
@@ -299,7 +299,7 @@ bool soup_to_mesh(const Extracted_mesh& ex, PolygonMesh& out, std::string& why)
       typename boost::property_map<PolygonMesh, CGAL::vertex_point_t>::type>::value_type;
   std::vector<Point> points;
   points.reserve(ex.points.size());
-  for(const Vec3& p : ex.points)
+  for(const Eigen_vec3& p : ex.points)
     points.emplace_back(p.x(), p.y(), p.z());
   std::vector<std::vector<std::size_t>> polygons = ex.faces;
   if(polygons.empty()) {
