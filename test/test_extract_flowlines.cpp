@@ -677,6 +677,45 @@ TEST(ReliableFlowlines, NearMissesAreBridgedThroughRegularAndIrregularVertices)
   EXPECT_EQ(fl::bridge_near_misses(d3, three, fl::Reliable_extraction_parameters()).size(), 3u);
 }
 
+// A grid loop cut into pieces of different strands (as the reliable strand
+// clustering of a real mesh cuts them) is bridged back into one closed
+// flowline, not into an open one whose two ends meet (reliable_flowlines.h).
+TEST(ReliableFlowlines, BridgedPiecesOfALoopCloseIt)
+{
+  namespace fl = FR::internal::flowlines;
+  FR::shapes::Torus_parameters tp;
+  tp.meridians = 12;
+  tp.parallels = 6;
+  const Mesh mesh = FR::shapes::make_torus(tp);
+  const FR::Mesh_context<Mesh> ctx(mesh);
+  const Result r = FR::extract_flowlines(ctx, std::vector<bool>(ctx.number_of_edges(), false));
+  const Line* loop = nullptr;
+  for(const Line& f : r.reliable_flowlines)
+    if(f.closed && f.number_of_edges() == std::size_t(tp.meridians))
+      loop = &f;
+  ASSERT_NE(loop, nullptr);
+  const std::vector<std::size_t> v = ids(*loop);
+  ASSERT_EQ(v.size(), std::size_t(tp.meridians));
+  const auto d = fl::make_flowline_mesh_data(ctx, std::vector<bool>(num_edges(mesh), false), false);
+  // three open pieces 0..4, 4..8, 8..0 of three strands
+  std::vector<fl::Edge_path> pieces{spoke_path(mesh, ctx, {v[0], v[1], v[2], v[3], v[4]}, 1),
+                                    spoke_path(mesh, ctx, {v[8], v[7], v[6], v[5], v[4]}, 2),
+                                    spoke_path(mesh, ctx, {v[8], v[9], v[10], v[11], v[0]}, 3)};
+  const std::vector<fl::Edge_path> out = fl::bridge_near_misses(d, pieces, fl::Reliable_extraction_parameters());
+  ASSERT_EQ(out.size(), 1u);
+  EXPECT_TRUE(out[0].closed);
+  EXPECT_EQ(out[0].edges.size(), std::size_t(tp.meridians));
+  EXPECT_EQ(out[0].verts.size(), std::size_t(tp.meridians)); // a loop does not repeat its first vertex
+  EXPECT_EQ(std::set<std::size_t>(out[0].verts.begin(), out[0].verts.end()).size(), v.size());
+  EXPECT_EQ(std::set<std::size_t>(out[0].edges.begin(), out[0].edges.end()).size(), v.size());
+  // two pieces of the loop alone stay one open flowline
+  pieces.pop_back();
+  const std::vector<fl::Edge_path> open = fl::bridge_near_misses(d, pieces, fl::Reliable_extraction_parameters());
+  ASSERT_EQ(open.size(), 1u);
+  EXPECT_FALSE(open[0].closed);
+  EXPECT_EQ(open[0].verts.size(), 9u);
+}
+
 TEST(ExtractFlowlines, EmptyMeshAndAllTrim)
 {
   const Mesh empty;

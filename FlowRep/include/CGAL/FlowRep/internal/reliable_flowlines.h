@@ -52,8 +52,9 @@ inline void append_piece(Edge_path& r, const Edge_path& p, bool fwd)
   each other there: opposite around a regular vertex, or turning by at most
   `max_turn_angle` with end tangents within `max_join_angle` at an irregular
   one. Such ends are joined, straightest pair first, each end at most once; a
-  chain that would come back to itself is left open. The joined flowline
-  takes the strand of its longest piece.
+  chain whose two free ends are joined comes back to itself and is a loop
+  (a grid line around a shape cut into pieces of different strands). The
+  joined flowline takes the strand of its longest piece.
 */
 template <class MeshData>
 std::vector<Edge_path> bridge_near_misses(const MeshData& d, std::vector<Edge_path> paths,
@@ -110,16 +111,14 @@ std::vector<Edge_path> bridge_near_misses(const MeshData& d, std::vector<Edge_pa
             [](const Join& a, const Join& b) { return std::tie(a.turn, a.a, a.b) < std::tie(b.turn, b.a, b.b); });
   // partner[2 * path + side]: the (path, side) end joined to it
   std::vector<std::size_t> partner(2 * n, fl_npos);
-  Union_find chains(n);
   for(const Join& jn : joins) {
     const End& a = ends[jn.a];
     const End& b = ends[jn.b];
     const std::size_t ka = 2 * a.path + a.side, kb = 2 * b.path + b.side;
-    if(partner[ka] != fl_npos || partner[kb] != fl_npos || chains.find(a.path) == chains.find(b.path))
-      continue;
+    if(partner[ka] != fl_npos || partner[kb] != fl_npos)
+      continue; // each end at most once; joining the two free ends of one chain closes it
     partner[ka] = kb;
     partner[kb] = ka;
-    chains.unite(a.path, b.path);
   }
   std::vector<Edge_path> out;
   out.reserve(n);
@@ -132,16 +131,21 @@ std::vector<Edge_path> bridge_near_misses(const MeshData& d, std::vector<Edge_pa
       out.push_back(std::move(paths[i]));
       continue;
     }
-    // walk to the chain's free front end, then collect it front to back
+    // walk to the chain's free front end (or once round a loop), then collect it front to back
     std::size_t cur = i, entry = 0; // entered through its front (side 0)
+    bool loop = false;
     while(partner[2 * cur + entry] != fl_npos) {
       const std::size_t k = partner[2 * cur + entry];
       cur = k / 2;
       entry = 1 - k % 2;
+      if(cur == i && entry == 0) {
+        loop = true;
+        break;
+      }
     }
     Edge_path r;
     std::size_t best = 0, strand = paths[cur].strand;
-    while(true) {
+    while(!done[cur]) {
       done[cur] = 1;
       const Edge_path& p = paths[cur];
       append_piece(r, p, entry == 0);
@@ -156,6 +160,9 @@ std::vector<Edge_path> bridge_near_misses(const MeshData& d, std::vector<Edge_pa
       entry = k % 2;
     }
     r.strand = strand;
+    r.closed = loop;
+    if(loop && r.verts.size() > 1 && r.verts.front() == r.verts.back())
+      r.verts.pop_back(); // closed paths do not repeat their first vertex
     out.push_back(std::move(r));
   }
   return out;
