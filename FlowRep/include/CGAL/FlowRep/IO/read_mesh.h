@@ -139,8 +139,8 @@ struct Mesh_read_options
   /// Type `bool`, default `true`. Merge distinct vertices with bit-identical coordinates
   /// (welds seams of files written face by face). Only with `repair`.
   bool merge_duplicate_vertices = true;
-  /// Type `double`, in mean edge lengths, default `1e-4`. Two vertices of one face closer
-  /// than this many mean edge lengths of the file coincide. Where coincident vertices make a
+  /// Type `double`, in median edge lengths, default `1e-4`. Two vertices of one face
+  /// closer than this many median edge lengths of the file, and of the face, coincide. Where coincident vertices make a
   /// face degenerate (two at exactly one position, or the face collapses when they are
   /// merged: remeshers written with 6 significant digits leave such faces), they are merged,
   /// the faces that collapse are removed, and the warning `COINCIDENT_VERTICES_WELDED` gives
@@ -489,7 +489,7 @@ bool weld_soup(const std::vector<Point>& points, std::vector<std::vector<std::si
   {
     warn(r, Mesh_read_warning_code::COINCIDENT_VERTICES_KEPT,
          std::to_string(weld.defect_faces) + " faces nearly collapse (vertices closer than " +
-         short_number(options.weld_tolerance) + " mean edge lengths) and were kept as they are: welding them "
+         short_number(options.weld_tolerance) + " median edge lengths) and were kept as they are: welding them "
          "would change " + share + percent(options.max_weld_changed_fraction));
     return true;
   }
@@ -499,7 +499,7 @@ bool weld_soup(const std::vector<Point>& points, std::vector<std::vector<std::si
   if(weld.defect_faces > 0)
     warn(r, Mesh_read_warning_code::COINCIDENT_VERTICES_WELDED,
          std::to_string(weld.welded_vertices) + " coincident vertices (closer than " +
-         short_number(options.weld_tolerance) + " mean edge lengths) of " + std::to_string(weld.defect_faces) +
+         short_number(options.weld_tolerance) + " median edge lengths) of " + std::to_string(weld.defect_faces) +
          " degenerate faces were merged: " + std::to_string(weld.removed_faces) + " faces that collapsed were removed, " +
          std::to_string(weld.reduced_faces) + " faces lost a vertex");
   return true;

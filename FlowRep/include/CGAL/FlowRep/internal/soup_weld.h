@@ -147,7 +147,8 @@ std::vector<std::size_t> welded_face(const std::vector<std::size_t>& face, Rep r
 /// Welds coincident vertices where they make a face degenerate.
 ///
 /// Two vertices of one face coincide when they are at most `relative_tolerance` times the
-/// mean edge length of the soup apart (or are the same vertex). A face is a defect when it
+/// median edge length of the soup apart, and at most `relative_tolerance` times the median
+/// edge length of that face (or are the same vertex). A face is a defect when it
 /// has two coincident vertices at exactly the same position (or one vertex twice), or when
 /// merging its coincident vertices collapses it (fewer than 3 vertices left, a vertex left
 /// twice, or zero area). Only the coincident pairs of defect faces are merged, each set into
@@ -177,8 +178,7 @@ Weld_report weld_coincident_vertices(const std::vector<Point>& points, std::vect
     if(!std::isfinite(c.back()[0]) || !std::isfinite(c.back()[1]) || !std::isfinite(c.back()[2]))
       return report;
   }
-  double length_sum = 0;
-  std::size_t edges = 0;
+  std::vector<double> lengths;
   auto distance = [&](std::size_t a, std::size_t b) {
     const double dx = c[a][0] - c[b][0], dy = c[a][1] - c[b][1], dz = c[a][2] - c[b][2];
     return std::sqrt(dx * dx + dy * dy + dz * dz);
@@ -191,29 +191,40 @@ Weld_report weld_coincident_vertices(const std::vector<Point>& points, std::vect
       if(v >= points.size())
         return report;
     for(std::size_t k = 0; k < face.size(); ++k)
-      length_sum += distance(face[k], face[(k + 1) % face.size()]);
-    edges += face.size();
+      lengths.push_back(distance(face[k], face[(k + 1) % face.size()]));
   }
-  if(edges == 0 || !std::isfinite(length_sum))
+  if(lengths.empty())
     return report;
-  report.tolerance = relative_tolerance * (length_sum / double(edges));
+  // The median, not the mean: a few huge edges must not make every small face coincident.
+  std::nth_element(lengths.begin(), lengths.begin() + lengths.size() / 2, lengths.end());
+  if(!std::isfinite(lengths[lengths.size() / 2]))
+    return report;
+  report.tolerance = relative_tolerance * lengths[lengths.size() / 2];
 
   // Defect faces, their coincident pairs merged in `parent`.
   std::vector<std::size_t> parent(points.size());
   std::iota(parent.begin(), parent.end(), std::size_t(0));
   std::vector<std::pair<std::size_t, std::size_t> > pairs;
   std::vector<std::size_t> local(points.size());
+  std::vector<double> face_edges;
   for(std::size_t f = 0; f < faces.size(); ++f)
   {
     const std::vector<std::size_t>& face = faces[f];
     pairs.clear();
+    // The face's own scale bounds the tolerance too: in a mesh whose faces differ in size by
+    // many orders of magnitude, the mean edge length says nothing about a small face.
+    face_edges.clear();
+    for(std::size_t k = 0; k < face.size(); ++k)
+      face_edges.push_back(distance(face[k], face[(k + 1) % face.size()]));
+    std::nth_element(face_edges.begin(), face_edges.begin() + face_edges.size() / 2, face_edges.end());
+    const double tolerance = (std::min)(report.tolerance, relative_tolerance * face_edges[face_edges.size() / 2]);
     bool exact = false;  // two vertices at one position, or one vertex twice
     for(std::size_t a = 0; a < face.size(); ++a)
       for(std::size_t b = a + 1; b < face.size(); ++b)
       {
         const bool same = face[a] == face[b];
         const double d = same ? 0.0 : distance(face[a], face[b]);
-        if(!(d <= report.tolerance))
+        if(!(d <= tolerance))
           continue;
         pairs.emplace_back(face[a], face[b]);
         exact = exact || d == 0;
