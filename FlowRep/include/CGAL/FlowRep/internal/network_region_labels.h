@@ -18,6 +18,8 @@
 #include <algorithm>
 #include <cstddef>
 #include <map>
+#include <stdexcept>
+#include <string>
 #include <set>
 #include <utility>
 #include <vector>
@@ -25,6 +27,26 @@
 namespace CGAL {
 namespace FlowRep {
 namespace internal {
+
+// The walk of `Curve_network::boundary_loops()` from boundary halfedge `h` to the next one:
+// turn around target(h) from next(h), crossing the edges of halfedges that are not boundary
+// (`is_boundary(n)` false). Each halfedge out of target(h) is visited at most once, so a full
+// turn (back at next(h)) means the boundary is inconsistent with the mesh: that throws
+// std::logic_error naming `what`, instead of walking on with a halfedge off the boundary.
+template <typename Graph, typename IsBoundary>
+typename boost::graph_traits<Graph>::halfedge_descriptor
+next_boundary_halfedge(typename boost::graph_traits<Graph>::halfedge_descriptor h, const Graph& g,
+                       const IsBoundary& is_boundary, const std::string& what)
+{
+  const auto first = next(h, g);
+  auto n = first;
+  while(!is_boundary(n)) {
+    n = next(opposite(n, g), g);
+    if(n == first)
+      throw std::logic_error(what + ": a full turn around a vertex found no boundary halfedge");
+  }
+  return n;
+}
 
 /*
   The region labelling of a `Curve_network` over `Context` (a `Mesh_context`).
