@@ -412,7 +412,7 @@ TEST(ComputeCurveNetwork, RealAlignedMeshesKeepDmaxWithoutFragments)
 {
   for(const char* name : {"spot_quadrangulated", "oloid1024_quad"}) {
     Mesh mesh;
-    ASSERT_TRUE(FR::read_mesh(std::string(FLOWREP_DATA_DIR) + "/" + name + ".obj", mesh).ok()) << name;
+    ASSERT_TRUE(FR::read_mesh(std::string(FLOWREP_DATA_DIR) + "/real/" + name + ".obj", mesh).ok()) << name;
     FR::Curve_network_options op;
     const bool spot = std::string(name) == "spot_quadrangulated";
     if(spot) { // spot is smooth everywhere: its trim curves are none (no crease, no sharp crest)
