@@ -242,8 +242,16 @@ std::size_t keep_sharp_creases(const Graph& g, crease::Sharpness_filter<Graph>& 
     if(source[e] == crease_source)
       crease_only[e] = crease_source;
   std::vector<unsigned char> keep(source.size(), 0);
+  // Corners: vertices of three or more crease candidates (a box's corners).
+  std::vector<unsigned char> valence(g.number_of_vertices(), 0), corner(g.number_of_vertices(), 0);
+  for(std::size_t e = 0; e < source.size(); ++e)
+    if(crease_only[e] == crease_source)
+      for(std::size_t v : {g.eu[e], g.ev[e]})
+        valence[v] = static_cast<unsigned char>((std::min)(int(valence[v]) + 1, 3));
+  for(std::size_t v = 0; v < valence.size(); ++v)
+    corner[v] = valence[v] >= 3 ? 1 : 0;
   for(const Edge_chain& c : chain_trim_edges(g, crease_only))
-    for(const std::vector<std::size_t>& run : filter.sharp_runs(c.vertices, c.closed))
+    for(const std::vector<std::size_t>& run : filter.sharp_runs(c.vertices, c.closed, &corner))
       for(std::size_t k = 1; k < run.size(); ++k)
         keep[g.edge_between(run[k - 1], run[k])] = 1;
   std::size_t dropped = 0;

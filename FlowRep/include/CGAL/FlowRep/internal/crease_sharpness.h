@@ -325,7 +325,9 @@ struct Sharpness
   (at most two face rows) is sharp when the normal turns across it by at least
   the crease angle and its turn per row is at least `contrast` times the
   largest turn just beside it: a crease or a two-row bevel has flat neighbours,
-  a rounding over four rows or a smooth ear keeps turning beside any band.
+  a rounding over four rows or a smooth ear keeps turning beside any band. A
+  turn beside the band of at least the crease angle is another crease (the
+  next edge of a coarse box), not part of a rounding, and is not counted.
 */
 template <class Points>
 Sharpness cross_section_sharpness(const Walk_mesh& wm, const Points& point, std::size_t v, const Vec3& n,
@@ -363,7 +365,11 @@ Sharpness cross_section_sharpness(const Walk_mesh& wm, const Points& point, std:
       if(!ok[i] || !ok[j + 1] || (i > 0 && !known[i - 1]) || (j + 2 < 8 && !known[j + 2]))
         continue;
       const double turn = angle_deg(bin[i], bin[j + 1]);
-      const double beside = (std::max)(i > 0 ? delta[i - 1] : 0.0, j + 1 < 7 ? delta[j + 1] : 0.0);
+      // A turn beside the band that is itself a crease (a cube of one face per side) is the
+      // next feature, not the band's rounding: it does not count against the contrast.
+      auto rounding = [&](double d) { return d < p.crease_angle_deg ? d : 0.0; };
+      const double beside =
+          (std::max)(i > 0 ? rounding(delta[i - 1]) : 0.0, j + 1 < 7 ? rounding(delta[j + 1]) : 0.0);
       const double per_row = turn / double(w);
       const double c = beside > 0 ? per_row / beside : std::numeric_limits<double>::infinity();
       const double score = (std::min)(turn / p.crease_angle_deg, c / p.contrast);
@@ -395,10 +401,13 @@ public:
   {}
 
   /// The vertex path `path` (consecutive vertices joined by edges; closed when
-  /// `closed`, without repeating its first vertex) cut into its sharp runs:
+  /// `closed`, without repeating its first vertex) cut into its sharp runs
+  /// (a vertex flagged in `corner`, where candidates meet and no cross-section
+  /// is defined, passes: its edges are judged by their other ends):
   /// vertex paths of at least one edge. A closed path that is sharp all round
   /// comes back whole, its first vertex repeated at the end.
-  std::vector<std::vector<std::size_t>> sharp_runs(const std::vector<std::size_t>& path, bool closed)
+  std::vector<std::vector<std::size_t>> sharp_runs(const std::vector<std::size_t>& path, bool closed,
+                                                   const std::vector<unsigned char>* corner = nullptr)
   {
     std::vector<std::vector<std::size_t>> runs;
     const std::size_t nvx = path.size();
@@ -407,7 +416,7 @@ public:
       return runs;
     std::vector<unsigned char> vsharp(nvx, 0);
     for(std::size_t i = 0; i < nvx; ++i)
-      vsharp[i] = vertex_is_sharp(path, closed, i) ? 1 : 0;
+      vsharp[i] = ((corner != nullptr && (*corner)[path[i]]) || vertex_is_sharp(path, closed, i)) ? 1 : 0;
     std::vector<unsigned char> keep(ne, 0);
     for(std::size_t k = 0; k < ne; ++k)
       keep[k] = vsharp[k] && vsharp[(k + 1) % nvx];
