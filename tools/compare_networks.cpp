@@ -199,12 +199,14 @@ void run_vsa(const Context& ctx, std::size_t proxies, Network& net, Method_resul
 
 // (b) Ridges_3 crest lines with the trim-curve thresholds (`strength_threshold`;
 // detect_trim_curves' default is 0.6), snapped to mesh edges, plus the
-// boundaries: detect_trim_curves without dihedral creases.
+// boundaries: detect_trim_curves without dihedral creases, and without the
+// sharpness test of FlowRep's trims (the peer is the crest lines as they are).
 void run_ridges(const Context& ctx, double strength_threshold, Network& net, Method_result& m)
 {
   const Stopwatch watch;
   FR::Trim_curve_options options;
   options.creases = false;
+  options.sharp_at_resolution = false;
   options.ridge_strength_threshold = strength_threshold;
   for(const auto& t : FR::detect_trim_curves(ctx, options)) {
     Network::Curve curve;
