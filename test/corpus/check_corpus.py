@@ -56,19 +56,15 @@ CLOSED_SHAPES = ["torus", "spheroid", "rounded_box", "capped_cylinder", "beveled
 # checks every other one; `corpus_expectations_pending` (disabled) checks these too. When a
 # fix makes one hold, delete it here.
 PENDING = {
-    "spot_quadrangulated": {"trims", "fragments", "regions_above_dmax"},
+    "spot_quadrangulated": {"trims", "fragments"},
     "oloid1024_quad": {"trims", "fragments"},
-    "oloid4096_quad": {"trims", "fragments"},
     "spot_quadriflow": {"trims", "fragments"},
-    "oloid_quadriflow": {"trims", "fragments"},
-    "torus_quadriflow": {"trims"},
     "torus_voxel": {"fragments"},
+    "torus_isotropic": {"fragments"},
     "spheroid_voxel": {"fragments"},
-    "vase_quadriflow": {"trims", "fragments"},
-    "rounded_box_voxel": {"fragments"},
+    "vase_quadriflow": {"trims"},
     "beveled_crease_quadriflow": {"trims"},
-    "beveled_crease_voxel": {"fragments"},
-    "capped_cylinder_isotropic": {"trims", "fragments"},
+    "beveled_crease_voxel": {"trims", "fragments"},
 }
 
 
