@@ -467,8 +467,9 @@ TEST(TrimCurves, RealMeshes)
     } else {
       // 22 trims before the sharpness test; the target (no trim) is in
       // DISABLED_RealMeshTargets: a few crests at the horns and the muzzle
-      // still pass it.
-      EXPECT_LE(sm.total(), 3u);
+      // still pass it (3), and one more since corners of crease candidates
+      // pass (which a box of one face per side needs).
+      EXPECT_LE(sm.total(), 4u);
     }
   }
 }
