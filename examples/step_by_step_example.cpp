@@ -65,7 +65,7 @@ const FR::Optimizer_phase_statistics& last_phase(const Extractor& ex)
 void print_phase(const FR::Optimizer_phase_statistics& s)
 {
   std::printf("%-22s %3zu flowlines, %3zu trim curves, %3zu regions, max d_c %6.2f deg  (%.3f s)\n",
-              FR::phase_name(s.phase), s.flowlines, s.trim_curves, s.regions, s.max_region_error, s.seconds);
+              FR::stage_name(s.phase), s.flowlines, s.trim_curves, s.regions, s.max_region_error, s.seconds);
 }
 
 // The look of the manual's figures: 480 x 480, the default 3/4 view.
@@ -170,7 +170,7 @@ int main(int argc, char** argv)
   ex.refine();
   const FR::Optimizer_phase_statistics dense = last_phase(ex);
   print_phase(dense);
-  check(dense.phase == FR::Optimizer_phase::REFINEMENT && dense.flowlines == ex.optimizer_report().dense_flowlines,
+  check(dense.phase == FR::Pipeline_stage::REFINEMENT && dense.flowlines == ex.optimizer_report().dense_flowlines,
         "the report counts the dense flowlines");
   if(ex.optimizer_report().refinement_complete)
     check(dense.max_region_error < d_max, "after refinement max d_c < d_max");

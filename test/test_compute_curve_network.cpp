@@ -128,7 +128,7 @@ Shape_run run_shape(const Mesh& mesh, double dmax, const std::string& label)
     for(const auto& s : res.timings().stages)
       std::printf("   %s %.3f\n", s.first.c_str(), s.second);
     for(const auto& ph : res.optimizer_report().phases)
-      std::printf("   phase %s: flowlines %zu regions %zu maxerr %.2f E %.1f\n", FR::phase_name(ph.phase), ph.flowlines,
+      std::printf("   phase %s: flowlines %zu regions %zu maxerr %.2f E %.1f\n", FR::stage_name(ph.phase), ph.flowlines,
                   ph.regions, ph.max_region_error, ph.energy);
     for(std::size_t id : res.network().curve_ids()) {
       const auto& c = res.network().curve(id);
@@ -287,12 +287,42 @@ TEST(ComputeCurveNetwork, ProgressCallbackSeesEveryStage)
   const auto shape = FR::shapes::make_shape("torus", 0.75);
   FR::Curve_network_options op;
   std::vector<FR::Pipeline_stage> stages;
-  op.progress = [&](const FR::Pipeline_progress& p) { stages.push_back(p.stage); };
+  std::vector<FR::Optimizer_phase_statistics> phases; // what the one callback hands over
+  op.progress = [&](const FR::Pipeline_progress& p) {
+    stages.push_back(p.stage);
+    if(p.stage >= FR::Pipeline_stage::NETWORK_INIT)
+      phases.push_back(p.network);
+    else
+      EXPECT_EQ(p.network.regions, 0u) << FR::stage_name(p.stage); // no network yet
+  };
   Result res;
   FR::compute_curve_network(shape.mesh, res, op);
   ASSERT_EQ(stages.size(), 9u);
   EXPECT_EQ(stages.front(), FR::Pipeline_stage::CONTEXT);
   EXPECT_EQ(stages.back(), FR::Pipeline_stage::FINAL_SHORTENING);
+  // every optimizer phase reaches the pipeline's callback with its statistics, the
+  // same as the report's, and the phase is the stage that just ended
+  const auto& rep = res.optimizer_report();
+  ASSERT_EQ(phases.size(), 6u);
+  ASSERT_EQ(rep.phases.size(), 6u);
+  for(std::size_t i = 0; i < phases.size(); ++i) {
+    EXPECT_EQ(phases[i].phase, stages[3 + i]);
+    EXPECT_EQ(phases[i].phase, rep.phases[i].phase);
+    EXPECT_EQ(phases[i].flowlines, rep.phases[i].flowlines);
+    EXPECT_EQ(phases[i].trim_curves, rep.phases[i].trim_curves);
+    EXPECT_EQ(phases[i].regions, rep.phases[i].regions);
+    EXPECT_EQ(phases[i].max_region_error, rep.phases[i].max_region_error);
+    EXPECT_EQ(phases[i].hit_cap, rep.phases[i].hit_cap);
+  }
+  EXPECT_GT(phases.back().regions, 0u);
+  EXPECT_EQ(phases.back().flowlines, res.network().number_of_curves() - phases.back().trim_curves);
+  // network.json names the phases as it always has: "initialization" for NETWORK_INIT
+  const std::vector<std::string> names{"initialization", "refinement", "simplification",
+                                       "local_optimization", "parallel_pair_cleanup", "final_shortening"};
+  const auto j = FR::optimizer_report_to_json(rep);
+  ASSERT_EQ(j.at("phases").size(), names.size());
+  for(std::size_t i = 0; i < names.size(); ++i)
+    EXPECT_EQ(j.at("phases")[i].at("phase").get<std::string>(), names[i]);
 }
 
 TEST(ComputeCurveNetwork, GenericOverPolyhedronAndCustomPointMap)
@@ -350,8 +380,8 @@ TEST(ComputeCurveNetwork, SwapsNeverRaiseTheNetworkEnergy)
     Result res;
     FR::compute_curve_network(shape.mesh, res, op);
     const auto& rep = res.optimizer_report();
-    const auto* simp = rep.phase(FR::Optimizer_phase::SIMPLIFICATION);
-    const auto* local = rep.phase(FR::Optimizer_phase::LOCAL_OPTIMIZATION);
+    const auto* simp = rep.phase(FR::Pipeline_stage::SIMPLIFICATION);
+    const auto* local = rep.phase(FR::Pipeline_stage::LOCAL_OPTIMIZATION);
     ASSERT_NE(simp, nullptr);
     ASSERT_NE(local, nullptr);
     if(debug())
@@ -374,9 +404,9 @@ TEST(ComputeCurveNetwork, SwapsNeverRaiseTheNetworkEnergy)
 TEST(ComputeCurveNetwork, OptimizerCapIsReportedAndWrittenToJson)
 {
   const auto shape = FR::shapes::make_shape("spheroid", 0.5);
-  auto phase_flag_in_json = [](const nlohmann::ordered_json& j, FR::Optimizer_phase p) {
+  auto phase_flag_in_json = [](const nlohmann::ordered_json& j, FR::Pipeline_stage p) {
     for(const auto& e : j.at("phases"))
-      if(e.at("phase").get<std::string>() == FR::phase_name(p))
+      if(e.at("phase").get<std::string>() == FR::phase_json_name(p))
         return e.at("hit_cap").get<bool>();
     return false;
   };
@@ -387,13 +417,13 @@ TEST(ComputeCurveNetwork, OptimizerCapIsReportedAndWrittenToJson)
     Result res;
     FR::compute_curve_network(shape.mesh, res, op);
     const auto& rep = res.optimizer_report();
-    const auto* simp = rep.phase(FR::Optimizer_phase::SIMPLIFICATION);
+    const auto* simp = rep.phase(FR::Pipeline_stage::SIMPLIFICATION);
     ASSERT_NE(simp, nullptr);
     const auto j = FR::optimizer_report_to_json(rep);
     EXPECT_EQ(simp->hit_cap, capped);
     EXPECT_EQ(rep.hit_cap(), capped);
     EXPECT_EQ(j.at("hit_cap").get<bool>(), capped);
-    EXPECT_EQ(phase_flag_in_json(j, FR::Optimizer_phase::SIMPLIFICATION), capped);
+    EXPECT_EQ(phase_flag_in_json(j, FR::Pipeline_stage::SIMPLIFICATION), capped);
     EXPECT_EQ(j.at("phases").size(), rep.phases.size());
     EXPECT_EQ(j.at("dense_flowlines").get<std::size_t>(), rep.dense_flowlines);
     EXPECT_EQ(j.at("removals").get<std::size_t>(), rep.removals);

@@ -1,10 +1,10 @@
 // SPDX-License-Identifier: GPL-3.0-or-later
-// Network_optimizer (thesis chapter 7, Algorithm 2) on generated shapes: the
+// internal::Network_optimizer (thesis chapter 7, Algorithm 2) on generated shapes: the
 // d_c constraint checked from the network itself, junction hygiene, resolution
 // control, simplification ratio, ablation traits and a user-written traits class.
 #include <CGAL/FlowRep/Curve_network.h>
 #include <CGAL/FlowRep/Mesh_context.h>
-#include <CGAL/FlowRep/Network_optimizer.h>
+#include <CGAL/FlowRep/internal/Network_optimizer.h>
 #include <CGAL/FlowRep/descriptiveness.h>
 #include <flowrep_shapes/generate_shapes.h>
 #include <CGAL/FlowRep/IO/network_summary_json.h>
@@ -31,6 +31,8 @@ using FR::shapes::Mesh;
 using Context = FR::Mesh_context<Mesh>;
 using Network = FR::Curve_network<Mesh>;
 using vertex_descriptor = Mesh::Vertex_index;
+// the optimizer options plus d_max (in the pipeline: Curve_network_options::d_max)
+using Settings = FR::internal::Optimizer_settings;
 
 namespace {
 
@@ -108,10 +110,10 @@ FR::Network_optimizer_report optimize_torus(double dmax, Network& net, const std
                                             std::set<std::vector<std::size_t>>* signature = nullptr,
                                             bool coarse_to_fine = false)
 {
-  FR::Network_optimizer_options op;
+  Settings op;
   op.d_max = dmax;
   op.coarse_to_fine_fallback = coarse_to_fine;
-  FR::Network_optimizer<Mesh, Traits> opt(net.context(), net, fl, op);
+  FR::internal::Network_optimizer<Mesh, Traits> opt(net.context(), net, fl, op.d_max, op);
   const auto rep = opt.run(std::vector<No_trim>());
   if(signature)
     for(std::size_t id : net.curve_ids()) {
@@ -180,7 +182,7 @@ TEST_F(NetworkOptimizer, TorusAtTwentyDegrees)
   EXPECT_LE(2 * n, rep.dense_flowlines);
   // phases reported in order
   ASSERT_EQ(rep.phases.size(), 6u);
-  EXPECT_EQ(rep.phases[1].phase, FR::Optimizer_phase::REFINEMENT);
+  EXPECT_EQ(rep.phases[1].phase, FR::Pipeline_stage::REFINEMENT);
   EXPECT_EQ(rep.phases[1].flowlines, rep.dense_flowlines);
   EXPECT_EQ(rep.phases.back().flowlines, n);
 }
@@ -326,9 +328,9 @@ TEST_F(NetworkOptimizer, CompositesOfSplitParallels)
 {
   Network net(ctx);
   const auto split = torus_with_split_parallels(tp);
-  FR::Network_optimizer_options op;
+  Settings op;
   op.coarse_to_fine_fallback = false; // the dense network holds every half
-  FR::Network_optimizer<Mesh> opt(ctx, net, split, op);
+  FR::internal::Network_optimizer<Mesh> opt(ctx, net, split, op.d_max, op);
   initialize_and_refine(opt);
   const std::vector<std::size_t> halves = open_flowlines(opt);
   ASSERT_EQ(halves.size(), std::size_t(2 * tp.parallels)); // every half spans the meridian strips
@@ -411,10 +413,10 @@ bool has_meridian(const Network& net, const FR::shapes::Torus_parameters& tp, in
 TEST_F(NetworkOptimizer, ParallelPairCleanupRemovesOneOfACloseParallelPair)
 {
   Network net(ctx);
-  FR::Network_optimizer_options op;
+  Settings op;
   op.max_queue_pops_per_flowline = 1; // stop the simplification early: close pairs are left
   op.parallel_pair_keeps_d_max = false; // the rule of §7.2.3: up to 20 % above d_max
-  FR::Network_optimizer<Mesh> opt(ctx, net, fl, op);
+  FR::internal::Network_optimizer<Mesh> opt(ctx, net, fl, op.d_max, op);
   initialize_and_refine(opt);
   opt.simplify();
   const std::size_t before = count_flowlines(net);
@@ -439,14 +441,14 @@ TEST_F(NetworkOptimizer, ParallelPairCleanupRemovesOneOfACloseParallelPair)
     EXPECT_TRUE(merged.count(opt.state().region_of_face_index(n.representative_face)));
     EXPECT_LT(n.error, 1.2 * op.d_max);
   }
-  const auto* ph = rep.phase(FR::Optimizer_phase::PARALLEL_PAIR_CLEANUP);
+  const auto* ph = rep.phase(FR::Pipeline_stage::PARALLEL_PAIR_CLEANUP);
   ASSERT_NE(ph, nullptr);
   EXPECT_FALSE(ph->hit_cap);
   // by default the clean-up keeps every region below d_max (Eq. 4.1)
   Network net2(ctx);
-  FR::Network_optimizer_options op2;
+  Settings op2;
   op2.max_queue_pops_per_flowline = 1;
-  FR::Network_optimizer<Mesh> opt2(ctx, net2, fl, op2);
+  FR::internal::Network_optimizer<Mesh> opt2(ctx, net2, fl, op2.d_max, op2);
   initialize_and_refine(opt2);
   opt2.simplify();
   opt2.clean_up_parallel_pairs();
@@ -463,7 +465,7 @@ TEST_F(NetworkOptimizer, ParallelPairWithAnUnfixableEndIsKept)
   // (trim-like) stub from meridian 3 to meridian 4 along parallel 9, removing
   // either would leave the stub's end dangling, which no shortening can fix.
   const auto close_pair = torus_with_close_pair(tp);
-  FR::Network_optimizer_options op;
+  Settings op;
   op.d_max = 90;
   for(bool with_stub : {false, true}) {
     Network net(ctx);
@@ -475,7 +477,7 @@ TEST_F(NetworkOptimizer, ParallelPairWithAnUnfixableEndIsKept)
                        vertex_descriptor(std::size_t(9 + 4 * tp.parallels))};
       net.add_curve(stub);
     }
-    FR::Network_optimizer<Mesh> opt(ctx, net, close_pair, op);
+    FR::internal::Network_optimizer<Mesh> opt(ctx, net, close_pair, op.d_max, op);
     // Nothing splits a torus: every loop goes in (doc/design_decisions.md,
     // "Network optimizer").
     initialize_and_refine(opt);
@@ -495,16 +497,16 @@ TEST_F(NetworkOptimizer, EveryCapIsReportedWhenHit)
 {
   // The flag of phase p in the report, checked to be the one network.json gets
   // (`optimizer.phases[].hit_cap`, and `optimizer.hit_cap` for any phase).
-  auto flag = [](const FR::Network_optimizer_report& r, FR::Optimizer_phase p) {
+  auto flag = [](const FR::Network_optimizer_report& r, FR::Pipeline_stage p) {
     const auto* s = r.phase(p);
     const bool in_report = s != nullptr && s->hit_cap;
     const auto j = FR::optimizer_report_to_json(r);
     EXPECT_EQ(j.at("hit_cap").get<bool>(), r.hit_cap());
     bool in_json = false;
     for(const auto& e : j.at("phases"))
-      if(e.at("phase").get<std::string>() == FR::phase_name(p))
+      if(e.at("phase").get<std::string>() == FR::phase_json_name(p))
         in_json = in_json || e.at("hit_cap").get<bool>();
-    EXPECT_EQ(in_json, in_report) << FR::phase_name(p);
+    EXPECT_EQ(in_json, in_report) << FR::stage_name(p);
     return in_report;
   };
   { // defaults: no cap reached
@@ -513,48 +515,48 @@ TEST_F(NetworkOptimizer, EveryCapIsReportedWhenHit)
     EXPECT_FALSE(rep.hit_cap());
     EXPECT_FALSE(FR::optimizer_report_to_json(rep).at("hit_cap").get<bool>());
     for(const auto& s : rep.phases)
-      EXPECT_FALSE(flag(rep, s.phase)) << FR::phase_name(s.phase);
+      EXPECT_FALSE(flag(rep, s.phase)) << FR::stage_name(s.phase);
   }
   { // one queue pop per item: the queue is left non-empty
     Network net(ctx);
-    FR::Network_optimizer_options op;
+    Settings op;
     op.max_queue_pops_per_flowline = 1;
-    FR::Network_optimizer<Mesh> opt(ctx, net, fl, op);
+    FR::internal::Network_optimizer<Mesh> opt(ctx, net, fl, op.d_max, op);
     const auto& rep = opt.run(std::vector<No_trim>());
-    EXPECT_TRUE(flag(rep, FR::Optimizer_phase::SIMPLIFICATION));
+    EXPECT_TRUE(flag(rep, FR::Pipeline_stage::SIMPLIFICATION));
     EXPECT_TRUE(rep.hit_cap());
     EXPECT_LT(max_error_from_network(net, fl), 20.0); // stopping early keeps the constraint
   }
   { // refinement: one round cannot cover a torus from meridians and parallels alone? it can;
     // zero rounds cannot
     Network net(ctx);
-    FR::Network_optimizer_options op;
+    Settings op;
     op.max_refinement_rounds = 0;
-    FR::Network_optimizer<Mesh> opt(ctx, net, fl, op);
+    FR::internal::Network_optimizer<Mesh> opt(ctx, net, fl, op.d_max, op);
     const auto& rep = opt.run(std::vector<No_trim>());
-    EXPECT_TRUE(flag(rep, FR::Optimizer_phase::REFINEMENT));
+    EXPECT_TRUE(flag(rep, FR::Pipeline_stage::REFINEMENT));
     EXPECT_FALSE(rep.refinement_complete);
   }
   { // parallel-pair clean-up with no round allowed, on the close pair that it removes otherwise
     Network net(ctx);
-    FR::Network_optimizer_options op;
+    Settings op;
     op.max_parallel_cleanup_rounds_per_flowline = 0;
     const auto pair = torus_with_close_pair(tp);
-    FR::Network_optimizer<Mesh> opt(ctx, net, pair, op);
+    FR::internal::Network_optimizer<Mesh> opt(ctx, net, pair, op.d_max, op);
     initialize_and_refine(opt);
     opt.clean_up_parallel_pairs();
-    EXPECT_TRUE(flag(opt.report(), FR::Optimizer_phase::PARALLEL_PAIR_CLEANUP));
+    EXPECT_TRUE(flag(opt.report(), FR::Pipeline_stage::PARALLEL_PAIR_CLEANUP));
     EXPECT_EQ(opt.report().parallel_removals, 0u);
   }
   { // local optimisation with no pass allowed
     Network net(ctx);
-    FR::Network_optimizer_options op;
+    Settings op;
     op.max_local_optimization_passes = 0;
-    FR::Network_optimizer<Mesh> opt(ctx, net, fl, op);
+    FR::internal::Network_optimizer<Mesh> opt(ctx, net, fl, op.d_max, op);
     const auto& rep = opt.run(std::vector<No_trim>());
-    EXPECT_TRUE(flag(rep, FR::Optimizer_phase::LOCAL_OPTIMIZATION));
+    EXPECT_TRUE(flag(rep, FR::Pipeline_stage::LOCAL_OPTIMIZATION));
     EXPECT_EQ(rep.swaps, 0u);
-    EXPECT_FALSE(flag(rep, FR::Optimizer_phase::FINAL_SHORTENING));
+    EXPECT_FALSE(flag(rep, FR::Pipeline_stage::FINAL_SHORTENING));
   }
 }
 
@@ -565,23 +567,23 @@ TEST_F(NetworkOptimizer, RefinementCapIsReportedOnlyWhenItStopsTheRefinement)
 {
   auto refine = [&](std::size_t rounds) {
     Network net(ctx);
-    FR::Network_optimizer_options op;
+    Settings op;
     op.d_max = 20;
     op.max_refinement_rounds = rounds;
-    FR::Network_optimizer<Mesh> opt(ctx, net, fl, op);
+    FR::internal::Network_optimizer<Mesh> opt(ctx, net, fl, op.d_max, op);
     return initialize_and_refine(opt);
   };
   const auto full = refine(FR::Network_optimizer_options().max_refinement_rounds);
   ASSERT_TRUE(full.refinement_complete);
   ASSERT_GE(full.refinement_rounds, 1u);
   const auto exact = refine(full.refinement_rounds);
-  const auto* s = exact.phase(FR::Optimizer_phase::REFINEMENT);
+  const auto* s = exact.phase(FR::Pipeline_stage::REFINEMENT);
   ASSERT_NE(s, nullptr);
   EXPECT_TRUE(exact.refinement_complete);
   EXPECT_FALSE(s->hit_cap);
   EXPECT_FALSE(FR::optimizer_report_to_json(exact).at("hit_cap").get<bool>());
   const auto short_by_one = refine(full.refinement_rounds - 1);
-  s = short_by_one.phase(FR::Optimizer_phase::REFINEMENT);
+  s = short_by_one.phase(FR::Pipeline_stage::REFINEMENT);
   ASSERT_NE(s, nullptr);
   EXPECT_FALSE(short_by_one.refinement_complete);
   EXPECT_TRUE(s->hit_cap);
@@ -596,9 +598,9 @@ TEST_F(NetworkOptimizer, RefinementCapIsReportedOnlyWhenItStopsTheRefinement)
 TEST_F(NetworkOptimizer, VirtualDominanceMatchesTentativeRemoval)
 {
   Network net(ctx);
-  FR::Network_optimizer_options op;
+  Settings op;
   op.coarse_to_fine_fallback = false; // every loop: one region per face
-  FR::internal::Optimizer_network_state<Mesh, CGAL::Default, CGAL::Default> st(ctx, net, op);
+  FR::internal::Optimizer_network_state<Mesh, CGAL::Default, CGAL::Default> st(ctx, net, op.d_max, op);
   refine_state(st, fl);
   ASSERT_EQ(st.number_of_flowlines(), fl.size());
   auto compare_all = [&](const char* when) {
@@ -633,7 +635,7 @@ TEST_F(NetworkOptimizer, VirtualDominanceMatchesTentativeRemoval)
 TEST_F(NetworkOptimizer, RegionCachesFollowStampsThroughEditsAndUndo)
 {
   using Measures = FR::internal::Optimizer_measures<Mesh, CGAL::Default, CGAL::Default>;
-  FR::Network_optimizer_options op;
+  Settings op;
   Network net(ctx);
   auto loop = [&](std::size_t i) {
     FR::Network_curve<Mesh> c;
@@ -701,12 +703,12 @@ TEST_F(NetworkOptimizer, RegionCachesFollowStampsThroughEditsAndUndo)
 // faces (it comes from the curves' edges). d_max = 90°: no swap is refused.
 TEST_F(NetworkOptimizer, SwapsChangeOnlyTheCostsOfTheAffectedFlowlines)
 {
-  FR::Network_optimizer_options op;
+  Settings op;
   op.coarse_to_fine_fallback = false; // every loop: one region per face
   op.d_max = 90;
   auto check_swaps = [&](auto keep, const char* when) {
     Network net(ctx);
-    FR::internal::Optimizer_network_state<Mesh, CGAL::Default, CGAL::Default> st(ctx, net, op);
+    FR::internal::Optimizer_network_state<Mesh, CGAL::Default, CGAL::Default> st(ctx, net, op.d_max, op);
     refine_state(st, fl);
     for(std::size_t w : st.flowline_ids()) {
       if(!keep(fl[st.candidate_of(w)])) {
@@ -769,14 +771,14 @@ TEST_F(NetworkOptimizer, SwapsChangeOnlyTheCostsOfTheAffectedFlowlines)
 TEST_F(NetworkOptimizer, RemovalFixesNoEndPredictsTheEdit)
 {
   const auto split = torus_with_split_parallels(tp);
-  FR::Network_optimizer_options op;
+  Settings op;
   op.coarse_to_fine_fallback = false;
   // (the dense network's regions are a face or two wide: no single removal fails
   // d_max here, so a failed try_remove() is an end that could not be fixed)
   std::size_t flowlines = 0, alone = 0, fixing = 0;
   for(std::size_t k = 0;; ++k) {
     Network net(ctx);
-    FR::internal::Optimizer_network_state<Mesh, CGAL::Default, CGAL::Default> st(ctx, net, op);
+    FR::internal::Optimizer_network_state<Mesh, CGAL::Default, CGAL::Default> st(ctx, net, op.d_max, op);
     refine_state(st, split);
     const std::vector<std::size_t> ids = st.flowline_ids();
     flowlines = ids.size();
@@ -807,9 +809,9 @@ TEST_F(NetworkOptimizer, ComputingTheEnergyDoesNotChangeTheNetwork)
   std::vector<std::vector<std::pair<std::size_t, std::vector<vertex_descriptor>>>> runs;
   for(bool energy : {false, true}) {
     Network net(ctx);
-    FR::Network_optimizer_options op;
+    Settings op;
     op.compute_energy = energy;
-    FR::Network_optimizer<Mesh> opt(ctx, net, fl, op);
+    FR::internal::Network_optimizer<Mesh> opt(ctx, net, fl, op.d_max, op);
     const auto rep = opt.run(std::vector<No_trim>());
     EXPECT_EQ(rep.phases.back().energy > 0, energy);
     std::vector<std::pair<std::size_t, std::vector<vertex_descriptor>>> curves;
@@ -831,9 +833,9 @@ TEST_F(NetworkOptimizer, ThreadsDoNotChangeTheNetwork)
   std::vector<std::vector<double>> stats;
   for(unsigned threads : {1u, 2u, 3u}) {
     Network net(ctx);
-    FR::Network_optimizer_options op;
+    Settings op;
     op.threads = threads;
-    FR::Network_optimizer<Mesh> opt(ctx, net, fl, op);
+    FR::internal::Network_optimizer<Mesh> opt(ctx, net, fl, op.d_max, op);
     const auto rep = opt.run(std::vector<No_trim>());
     if(threads == 1)
       EXPECT_EQ(opt.state().prefetched_evaluations(), 0u);
@@ -871,12 +873,12 @@ TEST_F(NetworkOptimizer, ContractibleLoopSplitsTheTorus)
   square.strand = 0;
   std::vector<Test_flowline> with_square = fl;
   with_square.push_back(square);
-  FR::Network_optimizer_options op;
+  Settings op;
   op.max_refinement_rounds = 1;
   std::size_t dense[2] = {0, 0};
   for(int k = 0; k < 2; ++k) {
     Network net(ctx);
-    FR::Network_optimizer<Mesh> opt(ctx, net, k == 0 ? with_square : fl, op);
+    FR::internal::Network_optimizer<Mesh> opt(ctx, net, k == 0 ? with_square : fl, op.d_max, op);
     dense[k] = opt.run(std::vector<No_trim>()).dense_flowlines;
   }
   EXPECT_EQ(dense[0], 1u);

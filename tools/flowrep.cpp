@@ -233,6 +233,12 @@ int main(int argc, char** argv)
   options.optimizer.compute_energy = cl.verbose;
   const auto pipeline_start = std::chrono::steady_clock::now();
   options.progress = [&](const FR::Pipeline_progress& p) {
+    if(cl.verbose && p.stage >= FR::Pipeline_stage::NETWORK_INIT) { // one line per optimizer phase
+      const FR::Optimizer_phase_statistics& s = p.network;
+      std::cerr << "flowrep:        " << FR::phase_json_name(s.phase) << ": " << s.flowlines << " flowlines, "
+                << s.regions << " regions, max d_c " << std::setprecision(4) << s.max_region_error << " deg, E_N "
+                << s.energy << (s.hit_cap ? " (stopped at its iteration cap)" : "") << "\n";
+    }
     const double elapsed = std::chrono::duration<double>(std::chrono::steady_clock::now() - pipeline_start).count();
     if(cl.quiet || (!cl.verbose && elapsed < 1.0))
       return; // progress only for runs longer than a second
@@ -240,12 +246,6 @@ int main(int argc, char** argv)
               << FR::stage_name(p.stage) << " (" << std::fixed << std::setprecision(2) << p.seconds << " s)\n"
               << std::defaultfloat;
   };
-  if(cl.verbose)
-    options.optimizer.progress = [](const FR::Optimizer_phase_statistics& s) {
-      std::cerr << "flowrep:        " << FR::phase_name(s.phase) << ": " << s.flowlines << " flowlines, " << s.regions
-                << " regions, max d_c " << std::setprecision(4) << s.max_region_error << " deg, E_N " << s.energy
-                << (s.hit_cap ? " (stopped at its iteration cap)" : "") << "\n";
-    };
 
   std::vector<std::pair<std::string, double>> timings{{"read", read_s}};
   if(cl.realign) {

@@ -9,16 +9,16 @@
   \headerfile NetworkOptimizerTraits.h CGAL/FlowRep/Network_optimizer_traits.h
   \cgalConcept
 
-  The concept `NetworkOptimizerTraits` supplies the flowline cost that
-  CGAL::FlowRep::Network_optimizer minimises (the summand of the network energy
+  The concept `NetworkOptimizerTraits` supplies the flowline cost that the
+  network optimization (stages 8–9) minimises (the summand of the network energy
   \f$E_N = \sum_{f \in N} \mathrm{cost}(f)\f$, thesis Eq. 4.1), and may veto
   individual removals. It is the `OptimizerTraits` template argument of
-  CGAL::FlowRep::Network_optimizer, CGAL::FlowRep::compute_curve_network() and
+  CGAL::FlowRep::compute_curve_network() and
   CGAL::FlowRep::Curve_network_extractor.
 
   The optimizer never hands the traits its internal state. It passes a
-  <em>flowline measures</em> object `m` (of the optimizer's type
-  CGAL::FlowRep::Network_optimizer::Flowline_measures) describing one network
+  <em>flowline measures</em> object `m` (of an internal type; a model takes it as
+  a template parameter and uses only the expressions below) describing one network
   flowline, or one composite flowline (§7.2.2), in the current network. `m` offers:
 
   | expression              | value                                                                  |
@@ -30,7 +30,7 @@
   | `m.number_of_vertices()`| number of vertices of its edge path                                     |
   | `m.is_closed()`         | `true` for a closed loop                                                |
   | `m.is_composite()`      | `true` for a composite flowline of several network curves               |
-  | `m.d_max()`             | the descriptiveness threshold \f$d_{max}\f$, degrees                    |
+  | `m.d_max()`             | the descriptiveness threshold \f$d_{max}\f$ (`Curve_network_options::d_max`), degrees |
 
   Only the measures a model actually calls are computed, so a traits class
   that ignores dominance never pays for the tentative removals it needs.

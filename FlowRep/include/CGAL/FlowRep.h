@@ -16,8 +16,9 @@
 #include <CGAL/FlowRep/flowline_costs.h>
 #include <CGAL/FlowRep/extract_flowlines.h>
 #include <CGAL/FlowRep/IO/write_flowlines.h>
+#include <CGAL/FlowRep/Network_optimizer_options.h>
 #include <CGAL/FlowRep/Network_optimizer_traits.h>
-#include <CGAL/FlowRep/Network_optimizer.h>
+#include <CGAL/FlowRep/Pipeline_stage.h>
 #include <CGAL/FlowRep/compute_curve_network.h>
 #include <CGAL/FlowRep/realign_to_curvature.h>
 #include <CGAL/FlowRep/regularize_network.h>

@@ -5,10 +5,12 @@
 
 /// \file Network_optimizer_options.h
 /// \ingroup PkgFlowRepRef
-/// Options and report of `Network_optimizer` (stages 8–9, thesis chapter 7).
+/// Options and report of the network optimization (stages 6–9, thesis chapter 7):
+/// `Curve_network_options::optimizer` and `Curve_network_result::optimizer_report()`.
+
+#include <CGAL/FlowRep/Pipeline_stage.h>
 
 #include <cstddef>
-#include <functional>
 #include <string>
 #include <vector>
 
@@ -17,41 +19,15 @@ namespace FlowRep {
 
 /*!
   \ingroup PkgFlowRepRef
-  The phases of `Network_optimizer`, in the order `Network_optimizer::run()`
-  executes them (thesis Algorithm 2).
-*/
-enum class Optimizer_phase
-{
-  INITIALIZATION,        ///< network = trim curves (§7.1.1)
-  REFINEMENT,            ///< dense network: spanning flowlines, shortened (§7.1.2, §7.1.3)
-  SIMPLIFICATION,        ///< composites + greedy removal by a max-priority queue (§7.2.1, §7.2.2)
-  LOCAL_OPTIMIZATION,    ///< strand-neighbour swaps while E_N drops (§7.2.3)
-  PARALLEL_PAIR_CLEANUP, ///< close parallel pairs: remove one if d_c rises < 20 % (§7.2.3)
-  FINAL_SHORTENING       ///< last shortening pass (§7.2.3)
-};
-
-/// \ingroup PkgFlowRepRef
-/// Human-readable name of a phase ("initialization", "refinement", ...).
-inline const char* phase_name(Optimizer_phase p)
-{
-  switch(p) {
-  case Optimizer_phase::INITIALIZATION: return "initialization";
-  case Optimizer_phase::REFINEMENT: return "refinement";
-  case Optimizer_phase::SIMPLIFICATION: return "simplification";
-  case Optimizer_phase::LOCAL_OPTIMIZATION: return "local_optimization";
-  case Optimizer_phase::PARALLEL_PAIR_CLEANUP: return "parallel_pair_cleanup";
-  case Optimizer_phase::FINAL_SHORTENING: return "final_shortening";
-  }
-  return "unknown";
-}
-
-/*!
-  \ingroup PkgFlowRepRef
-  State of the network after one phase (the diagnostics of `flowrep --verbose`).
+  State of the network after one phase of the network optimization (the
+  diagnostics of `flowrep --verbose`); `Pipeline_progress::network` hands it to
+  the progress callback.
 */
 struct Optimizer_phase_statistics
 {
-  Optimizer_phase phase = Optimizer_phase::INITIALIZATION; ///< which phase just ended
+  /// Which phase just ended: `NETWORK_INIT` (the network of the trim curves, §7.1.1)
+  /// to `FINAL_SHORTENING`.
+  Pipeline_stage phase = Pipeline_stage::NETWORK_INIT;
   std::size_t flowlines = 0;      ///< flowline curves in the network
   std::size_t trim_curves = 0;    ///< trim curves in the network
   std::size_t regions = 0;        ///< regions (cycles)
@@ -70,15 +46,13 @@ struct Optimizer_phase_statistics
 
 /*!
   \ingroup PkgFlowRepRef
-  Options of `Network_optimizer`. Angles in degrees, distances in mean edge
-  lengths h (`Mesh_context::mean_edge_length()`).
+  Options of the network optimization, stages 8–9 (`Curve_network_options::optimizer`).
+  Angles in degrees, distances in mean edge lengths h (`Mesh_context::mean_edge_length()`).
+  The descriptiveness threshold d_max is not here: it is `Curve_network_options::d_max`,
+  and the progress callback is `Curve_network_options::progress`.
 */
 struct Network_optimizer_options
 {
-  /// d_max, the descriptiveness threshold: every region must end with d_c < d_max
-  /// (Eq. 4.1). Degrees; default 20 (thesis §9.2; 10–30 useful).
-  double d_max = 20.0;
-
   /// A region without any interior vertex (a strip one face wide) receives no
   /// normal prediction, so its d_c would be 0 whatever its shape; with this
   /// set, its d_c is at least the §5.1 planarity fallback (largest angle between
@@ -170,9 +144,6 @@ struct Network_optimizer_options
   /// flowline when the traits use dominance; not counted in the phase times).
   /// Default `false` (`flowrep --verbose` turns it on).
   bool compute_energy = false;
-
-  /// Called after each phase with its statistics (e.g. for `--verbose`). Default: none.
-  std::function<void(const Optimizer_phase_statistics&)> progress;
 };
 
 /*!
@@ -189,8 +160,8 @@ struct Optimizer_region_note
 
 /*!
   \ingroup PkgFlowRepRef
-  What `Network_optimizer` did: per-phase statistics and the diagnostics
-  of `flowrep --verbose`.
+  What the network optimization did (`Curve_network_result::optimizer_report()`):
+  per-phase statistics and the diagnostics of `flowrep --verbose`.
 */
 struct Network_optimizer_report
 {
@@ -220,7 +191,7 @@ struct Network_optimizer_report
     return false;
   }
   /// The statistics of phase `p`, or `nullptr` if it did not run.
-  const Optimizer_phase_statistics* phase(Optimizer_phase p) const
+  const Optimizer_phase_statistics* phase(Pipeline_stage p) const
   {
     for(const Optimizer_phase_statistics& s : phases)
       if(s.phase == p)

@@ -10,11 +10,12 @@
 
 #include <CGAL/FlowRep/Curve_network.h>
 #include <CGAL/FlowRep/Mesh_context.h>
-#include <CGAL/FlowRep/Network_optimizer.h>
 #include <CGAL/FlowRep/Network_optimizer_options.h>
 #include <CGAL/FlowRep/Network_optimizer_traits.h>
+#include <CGAL/FlowRep/Pipeline_stage.h>
 #include <CGAL/FlowRep/detect_trim_curves.h>
 #include <CGAL/FlowRep/extract_flowlines.h>
+#include <CGAL/FlowRep/internal/Network_optimizer.h>
 
 #include <CGAL/Default.h>
 #include <CGAL/boost/graph/named_params_helper.h>
@@ -34,48 +35,8 @@ namespace FlowRep {
 
 /*!
   \ingroup PkgFlowRepRef
-  The stages of `Curve_network_extractor`, in order (the numbers of doc/manual.md
-  in brackets).
-*/
-enum class Pipeline_stage
-{
-  CONTEXT,               ///< [0] normals, mean edge length, valences (`Mesh_context`)
-  TRIM_CURVES,           ///< [1] boundaries and sharp features (`detect_trim_curves()`)
-  FLOWLINES,             ///< [2–5] strands and reliable flowlines (`extract_flowlines()`)
-  NETWORK_INIT,          ///< [6–7] network of the trim curves, regions and their d_c (§7.1.1)
-  REFINEMENT,            ///< [8] dense descriptive network (§7.1.2–7.1.3)
-  SIMPLIFICATION,        ///< [9] composites + greedy simplification (§7.2.1–7.2.2)
-  LOCAL_OPTIMIZATION,    ///< [9] strand-neighbour swaps (§7.2.3)
-  PARALLEL_PAIR_CLEANUP, ///< [9] close parallel pairs (§7.2.3)
-  FINAL_SHORTENING,      ///< [9] final shortening (§7.2.3)
-  DONE                   ///< everything ran
-};
-
-/// \ingroup PkgFlowRepRef
-/// The `timings_s` key of a stage in `network.json` (doc/json_schema.md):
-/// `context`, `trim_curves`, `flowlines`, `network_init`, `refinement`,
-/// `simplification`, `local_optimization`, `parallel_pair_cleanup`,
-/// `final_shortening`.
-inline const char* stage_name(Pipeline_stage s)
-{
-  switch(s) {
-  case Pipeline_stage::CONTEXT: return "context";
-  case Pipeline_stage::TRIM_CURVES: return "trim_curves";
-  case Pipeline_stage::FLOWLINES: return "flowlines";
-  case Pipeline_stage::NETWORK_INIT: return "network_init";
-  case Pipeline_stage::REFINEMENT: return "refinement";
-  case Pipeline_stage::SIMPLIFICATION: return "simplification";
-  case Pipeline_stage::LOCAL_OPTIMIZATION: return "local_optimization";
-  case Pipeline_stage::PARALLEL_PAIR_CLEANUP: return "parallel_pair_cleanup";
-  case Pipeline_stage::FINAL_SHORTENING: return "final_shortening";
-  case Pipeline_stage::DONE: return "done";
-  }
-  return "unknown";
-}
-
-/*!
-  \ingroup PkgFlowRepRef
-  What the progress callback receives after each stage.
+  What the progress callback (`Curve_network_options::progress`) receives after
+  each stage.
 */
 struct Pipeline_progress
 {
@@ -83,7 +44,9 @@ struct Pipeline_progress
   std::size_t stage_index = 0;                    ///< 0-based position of the stage
   std::size_t number_of_stages = 9;               ///< stages in a full run
   double seconds = 0;                             ///< wall-clock time of the stage
-  /// Network state after the stage (stages NETWORK_INIT and later; else all zero).
+  /// Network state after the stage: for `NETWORK_INIT` and later, the statistics of
+  /// the optimization phase that just ended (`network.phase == stage`, the entry
+  /// `Network_optimizer_report::phases` gets); else all zero.
   Optimizer_phase_statistics network;
 };
 
@@ -116,7 +79,9 @@ struct Pipeline_timings
 struct Curve_network_options
 {
   /// d_max: every region of the result must have d_c < d_max (thesis Eq. 4.1).
-  /// Degrees; default 20 (thesis §9.2: 10–30 useful). Overrides `optimizer.d_max`.
+  /// Degrees; default 20 (thesis §9.2: 10–30 useful). The one home of d_max: every
+  /// stage that needs it (the network optimization, the measures its traits see)
+  /// reads it from here.
   double d_max = 20.0;
   /// Stage 1: trim curves (dihedral 45°, strong ridges, ...; see `Trim_curve_options`).
   Trim_curve_options trim_curves;
@@ -125,7 +90,9 @@ struct Curve_network_options
   /// Stages 8–9: refinement, simplification, local optimisation, parallel pairs
   /// (2 h / 20 %), final shortening; see `Network_optimizer_options`.
   Network_optimizer_options optimizer;
-  /// Called after each stage (e.g. to print `--verbose` diagnostics). Default: none.
+  /// Called after each stage (e.g. to print `--verbose` diagnostics), with the
+  /// network statistics of each optimization phase from `NETWORK_INIT` on. The one
+  /// progress callback of the pipeline. Default: none.
   std::function<void(const Pipeline_progress&)> progress;
 };
 
@@ -234,7 +201,6 @@ public:
   using Result = Curve_network_result<PolygonMesh, VertexPointMap, GeomTraits>; ///< output type
   using Context = typename Result::Context;                                     ///< mesh data
   using Network = typename Result::Network;                                     ///< the network
-  using Optimizer = Network_optimizer<PolygonMesh, OptimizerTraits, VertexPointMap, GeomTraits>; ///< stages 8–9
   using Vertex_point_map = typename Context::Vertex_point_map; ///< positions
   using Geom_traits = typename Context::Geom_traits;            ///< kernel
 
@@ -251,7 +217,6 @@ public:
   {
     if(num_faces(mesh) == 0)
       throw std::invalid_argument("compute_curve_network: the mesh has no face");
-    m_options.optimizer.d_max = m_options.d_max;
     m_result.m_d_max = m_options.d_max;
     const auto t0 = Clock::now();
     m_result.m_context = std::make_unique<Context>(mesh, vpm, gt);
@@ -265,7 +230,7 @@ public:
       : Curve_network_extractor(mesh, options, get(CGAL::vertex_point, mesh))
   {}
 
-  /// The options in use (`optimizer.d_max` already set from `d_max`).
+  /// The options in use.
   const Curve_network_options& options() const { return m_options; }
   /// The next stage `run()` would execute.
   Pipeline_stage next_stage() const { return m_next; }
@@ -325,8 +290,8 @@ public:
     if(m_next <= Pipeline_stage::NETWORK_INIT) {
       const auto t0 = Clock::now();
       m_optimizer = std::make_unique<Optimizer>(context(), *m_result.m_network,
-                                                m_result.m_flowlines.reliable_flowlines, m_options.optimizer,
-                                                m_traits);
+                                                m_result.m_flowlines.reliable_flowlines, m_options.d_max,
+                                                m_options.optimizer, m_traits);
       m_optimizer->initialize(m_result.m_trims);
       finish(Pipeline_stage::NETWORK_INIT, t0);
     }
@@ -364,6 +329,7 @@ public:
 
 private:
   using Clock = std::chrono::steady_clock;
+  using Optimizer = internal::Network_optimizer<PolygonMesh, OptimizerTraits, VertexPointMap, GeomTraits>; // stages 6–9
 
   template <class F>
   void step(Pipeline_stage s, F f)

@@ -72,10 +72,19 @@ inline nlohmann::json regions_to_json(const Network_summary& s)
   return a;
 }
 
+/// \ingroup PkgFlowRepRef
+/// The `phase` of an `optimizer.phases` entry of `network.json` (\ref json_schema):
+/// `stage_name(s)`, except `initialization` for `Pipeline_stage::NETWORK_INIT` (the
+/// name of the optimizer's first phase, §7.1.1, which the file has always used).
+inline const char* phase_json_name(Pipeline_stage s)
+{
+  return s == Pipeline_stage::NETWORK_INIT ? "initialization" : stage_name(s);
+}
+
 /*!
   \ingroup PkgFlowRepRef
   The `optimizer` object of `network.json` (\ref json_schema): what
-  `Network_optimizer` did, without timings or E_N (so the file stays identical
+  the network optimization did, without timings or E_N (so the file stays identical
   across runs and `--verbose`): `dense_flowlines`, `refinement_complete`,
   `regions_above_dmax`, `refinement_rounds`, `composites`, `removals`, `swaps`,
   `parallel_removals`, `final_shortenings`, `fragment_removals`, `hit_cap` (any phase stopped at its
@@ -85,7 +94,7 @@ inline nlohmann::ordered_json optimizer_report_to_json(const Network_optimizer_r
 {
   nlohmann::ordered_json phases = nlohmann::ordered_json::array();
   for(const Optimizer_phase_statistics& s : r.phases)
-    phases.push_back({{"phase", phase_name(s.phase)},
+    phases.push_back({{"phase", phase_json_name(s.phase)},
                       {"flowlines", s.flowlines},
                       {"regions", s.regions},
                       {"hit_cap", s.hit_cap}});

@@ -4,7 +4,7 @@
 #define CGAL_FLOWREP_INTERNAL_OPTIMIZER_MEASURES_H
 
 /// \file internal/optimizer_measures.h
-/// The measures `Network_optimizer` evaluates on a `Curve_network`: d_c of a
+/// The measures `internal::Network_optimizer` evaluates on a `Curve_network`: d_c of a
 /// region (cached), the restricted d_c of dominance (§5.2.2) and the path part
 /// of projectivity (Eq. 5.3–5.5 without endiness). A thin layer over
 /// `descriptiveness.h` and `flowline_costs.h`. Not part of the API.
@@ -37,6 +37,18 @@ namespace CGAL {
 namespace FlowRep {
 namespace internal {
 
+/// What the optimizer's state reads: the options of stages 8–9 and d_max, whose one
+/// home is `Curve_network_options::d_max` (the pipeline hands it over).
+struct Optimizer_settings : Network_optimizer_options
+{
+  double d_max = 20.0; ///< degrees, Eq. 4.1
+
+  Optimizer_settings() = default;
+  Optimizer_settings(double dmax, const Network_optimizer_options& options)
+      : Network_optimizer_options(options), d_max(dmax)
+  {}
+};
+
 template <class PolygonMesh, class VertexPointMap, class GeomTraits>
 class Optimizer_measures
 {
@@ -55,7 +67,7 @@ public:
   /// `Index_range` of the whole of `v`.
   static Index_range index_range(const std::vector<std::size_t>& v) { return Index_range(v.data(), v.data() + v.size()); }
 
-  Optimizer_measures(const Context& ctx, const Network& net, const Network_optimizer_options& options)
+  Optimizer_measures(const Context& ctx, const Network& net, const Optimizer_settings& options)
       : m_ctx(ctx), m_net(net), m_options(options)
   {}
 
@@ -472,7 +484,7 @@ private:
 
   const Context& m_ctx;
   const Network& m_net;
-  const Network_optimizer_options& m_options;
+  const Optimizer_settings& m_options;
   std::unique_ptr<Flowline_probes<PolygonMesh>> m_probes;
   struct Id_stamp_hash
   {

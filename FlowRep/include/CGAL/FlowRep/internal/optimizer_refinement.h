@@ -65,8 +65,8 @@ public:
   using Base::options;
   using Base::region_error;
 
-  Optimizer_refinement(const Context& ctx, Network& network, const Network_optimizer_options& options)
-      : Base(ctx, network, options), m_face_mask(ctx.number_of_faces(), 0), m_face_stamp(ctx.number_of_faces(), 0)
+  Optimizer_refinement(const Context& ctx, Network& network, double d_max, const Network_optimizer_options& options)
+      : Base(ctx, network, d_max, options), m_face_mask(ctx.number_of_faces(), 0), m_face_stamp(ctx.number_of_faces(), 0)
   {}
 
   /// One refinement round (§7.1.2): returns the number of candidates added.

@@ -57,8 +57,8 @@ public:
     int strand = -1;
   };
 
-  Optimizer_state_core(const Context& ctx, Network& network, const Network_optimizer_options& options)
-      : m_ctx(ctx), m_mesh(ctx.mesh()), m_net(network), m_options(options),
+  Optimizer_state_core(const Context& ctx, Network& network, double d_max, const Network_optimizer_options& options)
+      : m_ctx(ctx), m_mesh(ctx.mesh()), m_net(network), m_options(d_max, options),
         m_h(double(ctx.mean_edge_length())),
         m_edge_candidate(ctx.number_of_edges(), npos),
         m_faces(ctx.number_of_faces()),
@@ -74,7 +74,7 @@ public:
       register_existing(id);
   }
 
-  const Network_optimizer_options& options() const { return m_options; }
+  const Optimizer_settings& options() const { return m_options; }
   const Network& network() const { return m_net; }
   const Context& context() const { return m_ctx; }
 
@@ -353,7 +353,7 @@ protected:
   const Context& m_ctx;
   const PolygonMesh& m_mesh;
   Network& m_net;
-  Network_optimizer_options m_options;
+  Optimizer_settings m_options;
   double m_h;
   std::vector<Candidate> m_candidates;
   std::vector<std::size_t> m_edge_candidate;

@@ -1,14 +1,14 @@
 // SPDX-License-Identifier: GPL-3.0-or-later
 // Copyright (c) 2026 The FlowRep developers.
-#ifndef CGAL_FLOWREP_NETWORK_OPTIMIZER_H
-#define CGAL_FLOWREP_NETWORK_OPTIMIZER_H
+#ifndef CGAL_FLOWREP_INTERNAL_NETWORK_OPTIMIZER_H
+#define CGAL_FLOWREP_INTERNAL_NETWORK_OPTIMIZER_H
 
-/// \file Network_optimizer.h
-/// \ingroup PkgFlowRepRef
-/// Stages 8–9 of the pipeline (doc/manual.md): the dense descriptive network by
+/// \file internal/Network_optimizer.h
+/// Stages 6–9 of the pipeline (doc/manual.md): the dense descriptive network by
 /// refinement and shortening (thesis §7.1), then composite flowlines, greedy
 /// simplification, local optimisation, the parallel-pair clean-up and the final
-/// shortening (§7.2, Algorithm 2).
+/// shortening (§7.2, Algorithm 2). Not part of the API: `Curve_network_extractor`
+/// runs these phases step by step.
 
 #include <CGAL/FlowRep/Curve_network.h>
 #include <CGAL/FlowRep/Mesh_context.h>
@@ -30,10 +30,9 @@
 
 namespace CGAL {
 namespace FlowRep {
+namespace internal {
 
 /*!
-  \ingroup PkgFlowRepRef
-
   Computes a compact descriptive curve network (thesis Eq. 4.1: minimise
   E_N = Σ_f cost(f) subject to max_c d_c < d_max) from the trim curves and the
   reliable flowlines of a mesh, by the mixed top-down / bottom-up strategy of
@@ -61,7 +60,9 @@ namespace FlowRep {
      the constraint (§7.2.3); then remove the open flowlines shorter than
      `Network_optimizer_options::min_flowline_edges` whose removal keeps it.
 
-  `run()` does all six. Every phase terminates (iteration caps in the options);
+  `run()` does all six; `Curve_network_extractor` calls them one per
+  `Pipeline_stage`, with `Curve_network_options::d_max` and
+  `Curve_network_options::optimizer`. Every phase terminates (iteration caps in the options);
   regions that stay at or above d_max are listed in the report with the reason.
 
   The network is edited through the `Curve_network` given to the constructor;
@@ -80,7 +81,7 @@ template <class PolygonMesh,
           class GeomTraits = CGAL::Default>
 class Network_optimizer
 {
-  using State = internal::Optimizer_network_state<PolygonMesh, VertexPointMap, GeomTraits>;
+  using State = Optimizer_network_state<PolygonMesh, VertexPointMap, GeomTraits>;
 
 public:
   /// \name Types
@@ -93,7 +94,8 @@ public:
 
   /*!
     What a `NetworkOptimizerTraits` model sees of one network flowline (or of a
-    composite flowline): its measures, computed lazily. See the concept page.
+    composite flowline): its measures, computed lazily. The concept page lists
+    the expressions a model may use; the type itself is not part of the API.
   */
   class Flowline_measures
   {
@@ -139,16 +141,18 @@ public:
     caller wants kept fixed (they are treated like trim curves); it is edited in
     place by the phases. `candidates` are the reliable flowlines (a range of
     objects with members `vertices`, `closed` and `strand`, e.g.
-    `Flowline<PolygonMesh>`); they are copied.
+    `Flowline<PolygonMesh>`); they are copied. `d_max` (degrees, Eq. 4.1) is
+    `Curve_network_options::d_max`.
     \pre `ctx` and `network` outlive the optimizer.
   */
   template <class FlowlineRange>
   Network_optimizer(const Context& ctx,
                     Network& network,
                     const FlowlineRange& candidates,
+                    double d_max,
                     const Network_optimizer_options& options = Network_optimizer_options(),
                     const OptimizerTraits& traits = OptimizerTraits())
-      : m_state(ctx, network, options), m_traits(traits)
+      : m_state(ctx, network, d_max, options), m_traits(traits)
   {
     for(const auto& f : candidates)
       m_state.add_candidate(f.vertices, f.closed, int(f.strand));
@@ -157,6 +161,8 @@ public:
 
   /// The options.
   const Network_optimizer_options& options() const { return m_state.options(); }
+  /// d_max, degrees.
+  double d_max() const { return m_state.options().d_max; }
   /// The network being optimized.
   const Network& network() const { return m_state.network(); }
   /// What happened so far.
@@ -172,7 +178,7 @@ public:
     const auto t0 = clock();
     for(const auto& t : trims)
       m_state.add_trim(Vertex_path(t.vertices.begin(), t.vertices.end()), bool(t.closed));
-    end_phase(Optimizer_phase::INITIALIZATION, t0);
+    end_phase(Pipeline_stage::NETWORK_INIT, t0);
   }
 
   /// §7.1.2–7.1.3: builds the dense descriptive network. Always terminates.
@@ -191,7 +197,7 @@ public:
     m_report.refinement_rounds = round;
     m_report.refinement_complete = m_state.uncovered_regions().empty();
     m_report.dense_flowlines = m_state.number_of_flowlines();
-    end_phase(Optimizer_phase::REFINEMENT, t0);
+    end_phase(Pipeline_stage::REFINEMENT, t0);
   }
 
   /// §7.2.1–7.2.2: composites and greedy simplification by a max-priority queue.
@@ -200,7 +206,7 @@ public:
     const auto t0 = clock();
     if(options().simplify)
       run_simplification();
-    end_phase(Optimizer_phase::SIMPLIFICATION, t0);
+    end_phase(Pipeline_stage::SIMPLIFICATION, t0);
   }
 
   /*!
@@ -224,7 +230,7 @@ public:
     const auto t0 = clock();
     if(options().local_optimization)
       run_local_optimization();
-    end_phase(Optimizer_phase::LOCAL_OPTIMIZATION, t0);
+    end_phase(Pipeline_stage::LOCAL_OPTIMIZATION, t0);
   }
 
   /// §7.2.3: the parallel-pair clean-up.
@@ -233,7 +239,7 @@ public:
     const auto t0 = clock();
     if(options().parallel_pair_cleanup)
       run_parallel_cleanup();
-    end_phase(Optimizer_phase::PARALLEL_PAIR_CLEANUP, t0);
+    end_phase(Pipeline_stage::PARALLEL_PAIR_CLEANUP, t0);
   }
 
   /// §7.2.3: the final shortening pass; then fills the report's region notes.
@@ -243,9 +249,9 @@ public:
     if(options().final_shortening)
       m_report.final_shortenings += m_state.shorten_ends_toward_trims();
     if(options().min_flowline_edges > 1) // design_decisions "No fragments"
-      m_report.fragment_removals += internal::remove_fragments(m_state, options().min_flowline_edges);
+      m_report.fragment_removals += remove_fragments(m_state, options().min_flowline_edges);
     fill_region_notes();
-    end_phase(Optimizer_phase::FINAL_SHORTENING, t0);
+    end_phase(Pipeline_stage::FINAL_SHORTENING, t0);
   }
 
   /// Runs all phases (thesis Algorithm 2) and returns the report.
@@ -290,7 +296,7 @@ private:
   using Clock = std::chrono::steady_clock;
   static Clock::time_point clock() { return Clock::now(); }
 
-  void end_phase(Optimizer_phase p, Clock::time_point t0)
+  void end_phase(Pipeline_stage p, Clock::time_point t0)
   {
     Optimizer_phase_statistics s;
     s.seconds = std::chrono::duration<double>(clock() - t0).count(); // the diagnostics below are not timed
@@ -300,14 +306,12 @@ private:
     s.regions = m_state.number_of_regions();
     s.max_region_error = m_state.max_region_error();
     s.hit_cap = m_hit_cap;
-    if(p == Optimizer_phase::REFINEMENT) // refine() reports its cap through the report fields
+    if(p == Pipeline_stage::REFINEMENT) // refine() reports its cap through the report fields
       s.hit_cap = !m_report.refinement_complete && m_report.refinement_rounds >= options().max_refinement_rounds;
     m_hit_cap = false;
     if(options().compute_energy)
       s.energy = energy();
-    m_report.phases.push_back(s);
-    if(options().progress)
-      options().progress(s);
+    m_report.phases.push_back(s); // Curve_network_extractor hands it to Curve_network_options::progress
   }
 
   // ------------------------------------------------------------ §7.2.1–7.2.2
@@ -433,7 +437,7 @@ private:
       }
       // §7.2.1: remove if every region stays below d_max (and the traits agree)
       Flowline_measures m(m_state, it.members);
-      if(!internal::traits_allow_removal(m_traits, m)) {
+      if(!traits_allow_removal(m_traits, m)) {
         ++m_report.rejected_removals;
         continue;
       }
@@ -594,7 +598,7 @@ private:
     std::set<std::size_t> parallel_regions;
     for(std::size_t f : m_report.parallel_cleanup_faces)
       parallel_regions.insert(m_state.region_of_face_index(f));
-    for(const auto& note : m_state.regions_above(options().d_max)) {
+    for(const auto& note : m_state.regions_above(d_max())) {
       Optimizer_region_note n = note;
       n.reason = parallel_regions.count(m_state.region_of_face_index(n.representative_face))
                      ? "parallel-pair clean-up"
@@ -609,7 +613,8 @@ private:
   bool m_hit_cap = false; // the running phase stopped at its iteration cap
 };
 
+} // namespace internal
 } // namespace FlowRep
 } // namespace CGAL
 
-#endif // CGAL_FLOWREP_NETWORK_OPTIMIZER_H
+#endif // CGAL_FLOWREP_INTERNAL_NETWORK_OPTIMIZER_H
