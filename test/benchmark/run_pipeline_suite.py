@@ -4,7 +4,7 @@
 """The pipeline benchmark suite and the robustness table.
 
 Runs the `flowrep` program, each run in its own process, and rewrites the
-generated blocks of doc/benchmarks.md:
+generated blocks of doc/benchmarks.md (the robustness block: doc/evaluation.md):
 
   <!-- BEGIN pipeline_suite -->  ... <!-- END pipeline_suite -->
       per-stage wall times (network.json `timings_s`), CPU time and peak RSS
@@ -631,8 +631,10 @@ def main():
     ap.add_argument("--flowrep", required=True, help="the flowrep program")
     ap.add_argument("--make-shapes", required=True, help="the make_shapes program")
     ap.add_argument("--data-dir", default=os.path.join(root, "data"))
-    ap.add_argument("--doc", default=os.path.join(root, "doc", "benchmarks.md"),
-                    help="Markdown file whose marker blocks are rewritten (created if absent)")
+    ap.add_argument("--doc", help="Markdown file whose marker blocks are rewritten (created if absent; "
+                    "default doc/benchmarks.md, and doc/evaluation.md for the robustness block)")
+    ap.add_argument("--robustness-doc", help="Markdown file of the robustness block (default: --doc if "
+                    "given, else doc/evaluation.md: it measures the networks, not the speed)")
     ap.add_argument("--work-dir", help="scratch directory (default: a temporary one, removed afterwards)")
     ap.add_argument("--quick", action="store_true", help="8K and 32K faces only")
     ap.add_argument("--tiny", action="store_true",
@@ -652,6 +654,10 @@ def main():
     ap.add_argument("--strict", action="store_true", help="exit 1 if any run failed")
     ap.add_argument("--quiet", action="store_true", help="no progress on stderr")
     args = ap.parse_args()
+    if args.robustness_doc is None:
+        args.robustness_doc = args.doc or os.path.join(root, "doc", "evaluation.md")
+    if args.doc is None:
+        args.doc = os.path.join(root, "doc", "benchmarks.md")
 
     shapes = SHAPES
     if args.shapes:
@@ -693,11 +699,12 @@ def main():
 
     def write_block(name, lines):   # each block as soon as it is ready: a later stop loses nothing
         blocks.append((name, lines))
+        doc = args.robustness_doc if name == "robustness" else args.doc
         text = ""
-        if os.path.exists(args.doc):
-            with open(args.doc) as f:
+        if os.path.exists(doc):
+            with open(doc) as f:
                 text = f.read()
-        with open(args.doc, "w") as f:
+        with open(doc, "w") as f:
             f.write(replace_block(text, name, lines))
         if not args.quiet:
             print("\n".join(lines), flush=True)
@@ -727,7 +734,8 @@ def main():
         if temp and not args.keep:
             shutil.rmtree(temp, ignore_errors=True)
 
-    suite.log("wrote %s (%s) in %.0f s" % (args.doc, ", ".join(n for n, _ in blocks), time.monotonic() - t0))
+    suite.log("wrote %s in %.0f s" % (", ".join("%s (%s)" % (args.robustness_doc if n == "robustness" else args.doc, n)
+                                                for n, _ in blocks), time.monotonic() - t0))
     if args.strict and not args.no_pipeline and not any(r["run"].json for r in rows):
         suite.failures.append("the pipeline table has no successful row")
     if args.strict and not args.no_robustness and not any(r["run"] and r["run"].json for r in rrows):
