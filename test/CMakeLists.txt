@@ -130,7 +130,7 @@ add_test(NAME find_package_consumer
 set_tests_properties(find_package_install PROPERTIES
   FIXTURES_SETUP flowrep_installed LABELS find_package TIMEOUT 60)
 set_tests_properties(find_package_consumer PROPERTIES
-  FIXTURES_REQUIRED flowrep_installed LABELS find_package TIMEOUT 300)
+  FIXTURES_REQUIRED flowrep_installed LABELS find_package TIMEOUT 900)   # one CGAL translation unit, compiled while other tests run
 
 if(FLOWREP_BUILD_BENCHMARKS)
   add_subdirectory(benchmark)
