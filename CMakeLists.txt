@@ -31,8 +31,10 @@ include(FlowRepOptimization)   # flowrep_use_quick_optimization(target): -O2 for
 # ---------------------------------------------------------------- the package
 add_library(FlowRep INTERFACE)
 add_library(FlowRep::FlowRep ALIAS FlowRep)
+include(FlowRepViewerAssets)   # <CGAL/FlowRep/IO/internal/viewer_assets.h>, generated
 target_include_directories(FlowRep INTERFACE
   $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/FlowRep/include>
+  $<BUILD_INTERFACE:${FLOWREP_GENERATED_INCLUDE_DIR}>
   $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}>)
 target_link_libraries(FlowRep INTERFACE CGAL::CGAL CGAL::Eigen3_support Boost::graph
                       nlohmann_json::nlohmann_json Threads::Threads)

@@ -102,6 +102,23 @@ if(TARGET flowrep)
                      --work ${CMAKE_CURRENT_BINARY_DIR}/blender_import)
     set_tests_properties(blender_import PROPERTIES LABELS viewer TIMEOUT 300 SKIP_RETURN_CODE 77)
   endif()
+  # network.html in headless Chromium (software WebGL) on two bundled meshes: the title names
+  # the level of #dmax= and its curve count, the screenshot has shading and curve pixels, no
+  # JavaScript error; a damaged copy of the page must fail. Skipped (exit code 77) without
+  # `chromium`. viewer_browser_corrupt runs it on damaged pages: it must fail (WILL_FAIL).
+  if(Python3_Interpreter_FOUND)
+    set(_viewer_browser_args ${Python3_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/viewer_browser_test.py
+                             --flowrep $<TARGET_FILE:flowrep> --data ${PROJECT_SOURCE_DIR}/data)
+    add_test(NAME viewer_browser
+             COMMAND ${_viewer_browser_args} --work ${CMAKE_CURRENT_BINARY_DIR}/viewer_browser
+                     --meshes vase spheroid --screenshot-copy ${CMAKE_CURRENT_BINARY_DIR}/viewer_vase.png)
+    set_tests_properties(viewer_browser PROPERTIES LABELS browser TIMEOUT 600 SKIP_RETURN_CODE 77)
+    add_test(NAME viewer_browser_corrupt
+             COMMAND ${_viewer_browser_args} --work ${CMAKE_CURRENT_BINARY_DIR}/viewer_browser_corrupt
+                     --meshes vase --corrupt)
+    set_tests_properties(viewer_browser_corrupt PROPERTIES LABELS browser TIMEOUT 300 SKIP_RETURN_CODE 77
+                         WILL_FAIL TRUE)
+  endif()
   # The before/after script of doc/benchmarks.md (test/benchmark/compare_builds.py): flowrep
   # against itself on a bundled mesh, alternately; fails if a run fails or the networks differ.
   if(Python3_Interpreter_FOUND)

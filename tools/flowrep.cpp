@@ -5,7 +5,7 @@
 // validates the input mesh, runs the whole pipeline (compute_curve_network: trim curves,
 // strands and flowlines, refinement, simplification, local optimisation), regularizes the
 // curve geometry, and writes OUTDIR/network.obj, network.json, regions.ply, regions.obj
-// (+ regions.mtl) and network.svg (plus one SVG per --view).
+// (+ regions.mtl), network.svg (plus one SVG per --view) and network.html (unless --no-html).
 //
 // Exit codes: 0 ok, 1 bad input (the mesh was rejected: unreadable, invalid, non-manifold,
 //             non-orientable, without quads, or with more faces than --max-faces),
@@ -67,6 +67,8 @@ struct Command_line
   bool dump_trims = false;
   bool dump_flowlines = false;
   bool evaluate = false;
+  bool html = true;
+  std::size_t html_face_budget = 300000;  // network.html: above it, feature edges instead of the mesh
   unsigned threads = 2;
   std::vector<std::string> views;
 };
@@ -140,6 +142,11 @@ int main(int argc, char** argv)
   app.add_flag("--dump-trims", cl.dump_trims, "also write trims.obj (the trim curves of stage 1)");
   app.add_flag("--evaluate", cl.evaluate,
                "reconstruct the surface from the network (thesis §8.4) and add the errors to network.json");
+  app.add_flag("!--no-html", cl.html, "do not write network.html (the interactive viewer)");
+  app.add_option("--html-face-budget", cl.html_face_budget,
+                 "network.html draws the mesh's boundary and feature edges instead of the shaded mesh above N faces "
+                 "(default 300000)")
+      ->type_name("N");
   app.add_flag("--dump-flowlines", cl.dump_flowlines, "also write flowlines.obj (reliable flowlines coloured by strand)");
 
   try
@@ -334,6 +341,8 @@ int main(int argc, char** argv)
 
   FR::Network_outputs_options out;
   out.views = views;
+  out.write_html = cl.html;
+  out.html.face_budget = cl.html_face_budget;
   const FR::Network_outputs_result written =
       cl.regularize ? FR::write_network_outputs(outdir.string(), result.network(), info, out, polylines)
                     : FR::write_network_outputs(outdir.string(), result.network(), info, out);

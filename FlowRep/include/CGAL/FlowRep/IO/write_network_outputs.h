@@ -7,9 +7,10 @@
 /// \ingroup PkgFlowRepRef
 /// One call that writes every output file of a FlowRep run into a directory
 /// (doc/design_decisions.md, "Outputs"): `network.obj`, `network.json`, `regions.ply`,
-/// `regions.obj` + `regions.mtl`, `network.svg` and one SVG per extra view.
+/// `regions.obj` + `regions.mtl`, `network.svg`, one SVG per extra view and `network.html`.
 
 #include <CGAL/FlowRep/IO/render_svg.h>
+#include <CGAL/FlowRep/IO/write_network_html.h>
 #include <CGAL/FlowRep/IO/write_network.h>
 
 #include <algorithm>
@@ -34,6 +35,12 @@ struct Network_outputs_options
   bool write_ply = true;   ///< Type `bool`, default `true`: `regions.ply`
   bool write_regions_obj = true; ///< Type `bool`, default `true`: `regions.obj` and `regions.mtl`
   bool write_svg = true;   ///< Type `bool`, default `true`: `network.svg` and the extra views
+  bool write_html = true;  ///< Type `bool`, default `true`: `network.html`, the interactive viewer
+  /// Options of `network.html` (its `title` defaults to the input file name).
+  Network_html_options html;
+  /// The d_max levels of `network.html`; empty: one level, the network at `info.dmax_deg` with
+  /// the region errors of `info.summary` (`network_html_level()`).
+  std::vector<Network_html_level> html_levels;
   /// Style of the drawings, and the view of `network.svg` (default: the 3/4 view of `Svg_view`).
   Svg_options svg;
   /// Extra views, each drawn with the style of `svg` into `network_az<A>_el<E>.svg`
@@ -78,7 +85,8 @@ inline std::string svg_view_file_name(const Svg_view& view)
   `network.obj` (`write_network_obj()`), `regions.ply` (`write_regions_ply()`),
   `regions.obj` and `regions.mtl` (`write_regions_obj()`, `write_regions_mtl()`),
   `network.svg` (`render_network_svg()` with `options.svg`), one
-  `svg_view_file_name(v)` per `v` in `options.views`, and last `network.json`
+  `svg_view_file_name(v)` per `v` in `options.views`, `network.html`
+  (`write_network_html()` with `options.html` and `options.html_levels`), and last `network.json`
   (`network_to_json()`), whose `timings_s` gets an entry `outputs` (the time
   spent writing the other files; added to `total` too when `info` gives one).
   `polylines` as in write_network.h (indexed by curve id; empty entries fall
@@ -139,6 +147,16 @@ Network_outputs_result write_network_outputs(const std::string& directory,
       o.view = v;
       emit(svg_view_file_name(v), [&](std::ostream& os) { return bool(os << render_network_svg(network, o, polylines)); });
     }
+  }
+  if(options.write_html) {
+    std::vector<Network_html_level> levels = options.html_levels;
+    if(levels.empty())
+      levels.push_back(network_html_level(network, info.dmax_deg,
+                                          info.has_summary ? info.summary : summarize_network_topology(network)));
+    Network_html_options html = options.html;
+    if(html.title.empty())
+      html.title = fs::path(info.input_path).filename().string();
+    emit("network.html", [&](std::ostream& os) { return write_network_html(os, network, levels, html, polylines); });
   }
   if(options.write_json) {
     Network_json_info with_time = info;
