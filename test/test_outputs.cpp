@@ -2,15 +2,16 @@
 // Copyright (c) 2026 The FlowRep developers.
 //
 // Tests of the output writers (IO/write_network.h, IO/render_svg.h,
-// IO/write_network_outputs.h): JSON round trip and schema, OBJ objects and segments,
-// PLY and OBJ + MTL region labels, SVG hidden-line removal, well-formedness and
-// determinism.
+// IO/write_network_outputs.h, IO/write_network_html.h): JSON round trip and schema, OBJ
+// objects and segments, PLY and OBJ + MTL region labels, SVG hidden-line removal,
+// well-formedness and determinism, and the data embedded in network.html.
 
 #include <flowrep_shapes/test_shapes.h>
 
 #include <CGAL/FlowRep/Curve_network.h>
 #include <CGAL/FlowRep/IO/render_svg.h>
 #include <CGAL/FlowRep/IO/write_network.h>
+#include <CGAL/FlowRep/IO/write_network_html.h>
 #include <CGAL/FlowRep/IO/write_network_outputs.h>
 #include <CGAL/FlowRep/Mesh_context.h>
 #include <flowrep_shapes/generate_shapes.h>
@@ -20,6 +21,9 @@
 
 #include <algorithm>
 #include <array>
+#include <cstdint>
+#include <cstring>
+#include <stdexcept>
 #include <memory>
 #include <cmath>
 #include <filesystem>
@@ -854,9 +858,9 @@ TEST(NetworkOutputs, WritesEveryFileIntoTheDirectory)
   opt.views = {FR::Svg_view{-30, 20}, FR::Svg_view{90.5, 0}};
   const auto r = FR::write_network_outputs(dir.string(), *c.net, info, opt);
   ASSERT_TRUE(r.ok) << r.message;
-  EXPECT_EQ(r.files.size(), 8u);
+  EXPECT_EQ(r.files.size(), 9u);
   for(const char* f : {"network.obj", "network.json", "regions.ply", "regions.obj", "regions.mtl", "network.svg",
-                       "network_az-30_el20.svg", "network_az90.5_el0.svg"})
+                       "network_az-30_el20.svg", "network_az90.5_el0.svg", "network.html"})
     EXPECT_TRUE(fs::exists(dir / f)) << f;
   // The drawing on disk is the rendered string, byte for byte.
   {
@@ -883,6 +887,181 @@ TEST(NetworkOutputs, WritesEveryFileIntoTheDirectory)
   const auto bad = FR::write_network_outputs((dir / "network.obj" / "sub").string(), *c.net, info, opt);
   EXPECT_FALSE(bad.ok);
   EXPECT_FALSE(bad.message.empty());
+}
+
+// ---------------------------------------------------------------- HTML viewer
+
+/// The bytes of a base64 text (the alphabet of write_network_html.h); throws on a bad digit.
+std::string from_base64(const std::string& text)
+{
+  const std::string digits = "ABCDEFGHIJKLMNOPQRSTUVWXYZabcdefghijklmnopqrstuvwxyz0123456789+/";
+  std::string out;
+  std::uint32_t acc = 0;
+  int bits = 0;
+  for(char ch : text) {
+    if(ch == '=')
+      break;
+    const std::size_t d = digits.find(ch);
+    if(d == std::string::npos)
+      throw std::runtime_error("bad base64 digit");
+    acc = (acc << 6) | std::uint32_t(d);
+    bits += 6;
+    if(bits >= 8) {
+      bits -= 8;
+      out += char((acc >> bits) & 0xff);
+    }
+  }
+  return out;
+}
+
+/// The values of an embedded typed array, after checking its size and checksum.
+template <class T>
+std::vector<T> typed_array(const nlohmann::json& a)
+{
+  const std::string bytes = from_base64(a["base64"].get<std::string>());
+  EXPECT_EQ(bytes.size(), 4 * a["count"].get<std::size_t>());
+  EXPECT_EQ(FR::internal::fnv1a(bytes), a["fnv1a"].get<std::uint32_t>());
+  std::vector<T> v(bytes.size() / 4);
+  std::memcpy(v.data(), bytes.data(), 4 * v.size());  // little-endian host, as the page's typed arrays
+  return v;
+}
+
+/// The text of `<script ... id="<id>">` in `page`.
+std::string script_text(const std::string& page, const std::string& id)
+{
+  const std::size_t open = page.find("id=\"" + id + "\">");
+  if(open == std::string::npos)
+    return std::string();
+  const std::size_t begin = open + id.size() + 6;
+  return page.substr(begin, page.find("</script>", begin) - begin);
+}
+
+std::string html_page(const Network& net, const std::vector<FR::Network_html_level>& levels,
+                      const FR::Network_html_options& opt)
+{
+  std::ostringstream os;
+  EXPECT_TRUE(FR::write_network_html(os, net, levels, opt));
+  return os.str();
+}
+
+TEST(NetworkHtml, EmbedsTheMeshTheCurvesAndEveryLevel)
+{
+  Cylinder_case c;
+  const Network& net = *c.net;
+  // Two levels: the network, and a coarser one with the two rims only and one region.
+  FR::Network_summary summary = FR::summarize_network_topology(net);
+  for(FR::Region_summary& r : summary.regions)
+    r.error_deg = 3.0 + double(r.id);
+  FR::Network_html_level coarse;
+  coarse.dmax_deg = 30;
+  coarse.curves = {c.top_rim, c.bottom_rim};
+  coarse.face_region.assign(c.ctx->number_of_faces(), 7);
+  coarse.regions = {FR::Region_summary{7, c.ctx->number_of_faces(), 12.5, false}};
+  FR::Network_html_options opt;
+  opt.title = "cylinder <test>";
+  opt.importance_deg.assign(net.curve_ids().back() + 1, std::nan(""));
+  opt.importance_deg[c.top_rim] = 30;
+  const std::string page = html_page(net, {FR::network_html_level(net, 20, summary), coarse}, opt);
+
+  const nlohmann::json j = nlohmann::json::parse(script_text(page, "flowrep-data"));
+  EXPECT_EQ(j["title"], "cylinder <test>");  // written as \u003c: nothing ends the script early
+  EXPECT_EQ(script_text(page, "flowrep-data").find('<'), std::string::npos);
+  EXPECT_FALSE(j["mesh_omitted"].get<bool>());
+  // The mesh: every vertex, every face fanned into (degree - 2) triangles.
+  const auto positions = typed_array<float>(j["positions"]);
+  ASSERT_EQ(positions.size(), 3 * c.ctx->number_of_vertices());
+  for(V v : c.mesh.vertices())
+    EXPECT_FLOAT_EQ(positions[3 * c.ctx->index(v) + 2], float(c.mesh.point(v).z()));
+  const auto triangles = typed_array<std::uint32_t>(j["triangles"]);
+  const auto triangle_face = typed_array<std::uint32_t>(j["triangle_face"]);
+  std::size_t expected_triangles = 0;
+  for(auto f : c.mesh.faces())
+    expected_triangles += c.mesh.degree(f) - 2;
+  EXPECT_EQ(triangles.size(), 3 * expected_triangles);
+  ASSERT_EQ(triangle_face.size(), expected_triangles);
+  EXPECT_TRUE(std::is_sorted(triangle_face.begin(), triangle_face.end()));
+  EXPECT_EQ(triangle_face.back(), c.ctx->number_of_faces() - 1);
+  EXPECT_LT(*std::max_element(triangles.begin(), triangles.end()), c.ctx->number_of_vertices());
+
+  // The curves: each with its kind, length and points; importance only where known.
+  const auto points = typed_array<float>(j["curve_points"]);
+  ASSERT_EQ(j["curves"].size(), net.number_of_curves());
+  for(const auto& jc : j["curves"]) {
+    const auto& curve = net.curve(jc["id"].get<std::size_t>());
+    EXPECT_EQ(jc["kind"], FR::to_string(curve.kind));
+    EXPECT_EQ(jc["closed"].get<bool>(), curve.closed);
+    EXPECT_EQ(jc.contains("importance_deg"), jc["id"] == c.top_rim);
+    ASSERT_EQ(jc["count"].get<std::size_t>(), curve.vertices.size());
+    const std::size_t first = jc["first"].get<std::size_t>();
+    double length = 0;
+    for(std::size_t k = 0; k < curve.vertices.size(); ++k) {
+      const Point& p = c.mesh.point(curve.vertices[k]);
+      EXPECT_FLOAT_EQ(points[3 * (first + k)], float(p.x()));
+      if(k > 0 || curve.closed)
+        length += std::sqrt(CGAL::squared_distance(p, c.mesh.point(curve.vertices[(k + curve.vertices.size() - 1) %
+                                                                                  curve.vertices.size()])));
+    }
+    EXPECT_NEAR(jc["length"].get<double>(), length, 1e-9);
+  }
+  // The levels: visible curves, the region of each face, the d_c of each region.
+  ASSERT_EQ(j["levels"].size(), 2u);
+  const auto& fine = j["levels"][0];
+  EXPECT_EQ(fine["curves"].get<std::vector<std::size_t>>(), net.curve_ids());
+  const auto fine_regions = typed_array<std::int32_t>(fine["face_region"]);
+  std::size_t k = 0;
+  for(auto f : c.mesh.faces())
+    EXPECT_EQ(fine_regions[k++], std::int32_t(net.region_of(f)));
+  ASSERT_EQ(fine["regions"].size(), net.number_of_regions());
+  for(const auto& r : fine["regions"])
+    EXPECT_DOUBLE_EQ(r["d_c_deg"].get<double>(), 3.0 + r["id"].get<double>());
+  const auto& coarse_j = j["levels"][1];
+  EXPECT_EQ(coarse_j["curves"].get<std::vector<std::size_t>>(),
+            (std::vector<std::size_t>{(std::min)(c.top_rim, c.bottom_rim), (std::max)(c.top_rim, c.bottom_rim)}));
+  const auto coarse_regions = typed_array<std::int32_t>(coarse_j["face_region"]);
+  EXPECT_EQ(std::count(coarse_regions.begin(), coarse_regions.end(), 7), std::ptrdiff_t(c.ctx->number_of_faces()));
+  EXPECT_DOUBLE_EQ(coarse_j["max_d_c_deg"].get<double>(), 12.5);
+
+  // three.js, its OrbitControls and the viewer, embedded whole.
+  std::size_t three = 0;
+  for(const char* const* chunk = FR::internal::three_js_chunks; *chunk; ++chunk)
+    three += std::strlen(*chunk);
+  EXPECT_GT(three, 100000u);
+  EXPECT_EQ(script_text(page, "flowrep-three").size(), three);
+  EXPECT_NE(script_text(page, "flowrep-orbit-controls").find("class OrbitControls"), std::string::npos);
+  EXPECT_NE(page.find("document.title = 'flowrep '"), std::string::npos);
+  // Deterministic.
+  EXPECT_EQ(page, html_page(net, {FR::network_html_level(net, 20, summary), coarse}, opt));
+}
+
+TEST(NetworkHtml, AboveTheFaceBudgetTheMeshGivesWayToItsFeatureEdges)
+{
+  Cylinder_case c;
+  FR::Network_html_options opt;
+  opt.face_budget = c.ctx->number_of_faces() - 1;
+  const auto level = FR::network_html_level(*c.net, 20, FR::summarize_network_topology(*c.net));
+  const nlohmann::json j = nlohmann::json::parse(script_text(html_page(*c.net, {level}, opt), "flowrep-data"));
+  EXPECT_TRUE(j["mesh_omitted"].get<bool>());
+  EXPECT_EQ(j["positions"]["count"], 0);
+  EXPECT_EQ(j["levels"][0]["face_region"]["count"], 0);
+  // The closed capped cylinder: its only edges sharper than 40 degrees are the two rims.
+  EXPECT_EQ(j["feature_edges_count"].get<std::size_t>(), c.bottom.size() + c.top.size());
+  EXPECT_EQ(typed_array<float>(j["feature_edges"]).size(), 6 * (c.bottom.size() + c.top.size()));
+  opt.face_budget = c.ctx->number_of_faces();  // at the budget: the mesh is kept
+  const nlohmann::json k = nlohmann::json::parse(script_text(html_page(*c.net, {level}, opt), "flowrep-data"));
+  EXPECT_FALSE(k["mesh_omitted"].get<bool>());
+}
+
+TEST(NetworkHtml, BadLevelsAreRefused)
+{
+  Cylinder_case c;
+  std::ostringstream os;
+  EXPECT_THROW(FR::write_network_html(os, *c.net, {}), std::invalid_argument);
+  FR::Network_html_level level;
+  level.curves = {999};
+  EXPECT_THROW(FR::write_network_html(os, *c.net, {level}), std::invalid_argument);
+  level.curves = c.net->curve_ids();
+  level.face_region = {0, 1};
+  EXPECT_THROW(FR::write_network_html(os, *c.net, {level}), std::invalid_argument);
 }
 
 } // namespace
