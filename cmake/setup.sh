@@ -7,7 +7,8 @@
 #   bash cmake/setup.sh test      install what is missing, build everything (Release), run all tests
 #                                 (ctest), then build the sanitizer tree and run the tests
 #                                 labelled `sanitize` under ASan+UBSan (doc/reliability.md),
-#                                 then a short fuzz run of the mesh readers (cmake/fuzz.sh)
+#                                 then a short fuzz run of the mesh readers (cmake/fuzz.sh);
+#                                 `test` also installs chromium (the browser test of network.html)
 # and two more:
 #   bash cmake/setup.sh sanitize  only the sanitizer part of `test`
 #   bash cmake/setup.sh fuzz      only the fuzz part of `test`
@@ -31,13 +32,16 @@ export CCACHE_BASEDIR="${CCACHE_BASEDIR:-$root}"
 packages=(cmake make g++ libcgal-dev libeigen3-dev libboost-graph-dev libgtest-dev
           libgmock-dev libbenchmark-dev nlohmann-json3-dev libcli11-dev doxygen ccache
           clang libclang-rt-14-dev)   # clang + libFuzzer: the fuzz step (cmake/fuzz.sh)
+# Only for `test`: headless Chromium runs network.html (the ctest viewer_browser, label browser).
+test_packages=(chromium)
 
 # "== <what> took N s": what each step costs (CI aims at 20 minutes on 2 cores; doc/reliability.md).
 since() { echo "== $1 took $((SECONDS - $2)) s"; }
 
+# install_missing_packages [EXTRA_PACKAGE...]: the packages above and the extra ones.
 install_missing_packages() {
   local missing=() p
-  for p in "${packages[@]}"; do
+  for p in "${packages[@]}" "$@"; do
     dpkg-query -W -f='${Status}' "$p" 2>/dev/null | grep -q "install ok installed" || missing+=("$p")
   done
   [ ${#missing[@]} -eq 0 ] && return 0
@@ -103,7 +107,7 @@ run_on_bundled_meshes() {
 
 case "$mode" in
   run)  install_missing_packages; build_release flowrep; run_on_bundled_meshes ;;
-  test) install_missing_packages; build_release
+  test) install_missing_packages "${test_packages[@]}"; build_release
         echo "== running the test suite"
         t0=$SECONDS
         ctest --test-dir "$build" --output-on-failure -j "$jobs"
