@@ -13,6 +13,9 @@ OUTDIR/network.html from file:// with Chromium's --dump-dom and checks that
     value (the level with the largest d_max not above it: the same level today) and for a
     value below every level (the page shows the finest level);
   * no JavaScript error is logged (console captured with --enable-logging=stderr);
+  * with #...&probe=1 the page hovers the middle of a curve and clicks the middle of the
+    view: the tooltip names a curve of network.json with its kind, and the clicked region's
+    d_c is the one network.json gives that region;
 and with --screenshot that the picture shows both the shaded mesh (many grey levels) and
 the curves (pixels of the flowline colour and of the dark trims when there are trims).
 Last, it damages one base64 character of a copy of the page and checks that the same
@@ -114,11 +117,15 @@ def read_png(path):
     return w, h, [[tuple(r[x * bpp:x * bpp + 3]) for x in range(w)] for r in rows]
 
 
+PANEL_ROWS = 240  # the page's panel (dark text) is above this row of the 900 x 700 screenshot
+
+
 def analyse_png(path):
-    """Counts: distinct grey levels of the shading, flowline-coloured pixels, dark pixels."""
+    """Counts below the panel: distinct grey levels of the shading, flowline-coloured pixels,
+    dark (trim) pixels."""
     _, _, rows = read_png(path)
     greys, flowline, dark = set(), 0, 0
-    for row in rows:
+    for row in rows[PANEL_ROWS:]:
         for r, g, b in row:
             if max(r, g, b) - min(r, g, b) <= 6 and 40 < r < 250:
                 greys.add(r)
@@ -129,11 +136,30 @@ def analyse_png(path):
     return len(greys), flowline, dark
 
 
-def check_page(browser, html, expectations, failures, tag):
-    """expectations: list of (hash value, expected title); appends to failures."""
+def check_probe(dom, net, failures, tag):
+    """The hover and click of #...&probe=1 against network.json."""
+    m = re.search(r'<pre id="flowrep-probe"[^>]*>(.*?)</pre>', dom, re.S)
+    if not m:
+        failures.append(tag + ": no probe output")
+        return
+    text = m.group(1)
+    print("  %s probe: %s" % (tag, text.replace("\n", " | ")))
+    kinds = {c["id"]: c["kind"] for c in net["curves"]}
+    h = re.search(r"hover curve (\d+) \((\w+)", text)
+    if not h or kinds.get(int(h.group(1))) != h.group(2):
+        failures.append("%s: the hover shows no curve of network.json with its kind: %r" % (tag, text))
+    dc = {r["id"]: r["error_deg"] for r in net["regions"]}
+    c = re.search(r"click region (\d+): d_c ([0-9.]+)", text)
+    if not c or int(c.group(1)) not in dc or abs(float(c.group(2)) - dc[int(c.group(1))]) > 0.005 + 1e-9:
+        failures.append("%s: the click shows no region of network.json with its d_c: %r" % (tag, text))
+
+
+def check_page(browser, html, expectations, failures, tag, net):
+    """expectations: list of (hash value, expected title); the first also probes; appends to failures."""
     ok = True
-    for d, expected in expectations:
-        dom, console = chromium(browser, "file://" + os.path.abspath(html) + "#dmax=" + d, ["--dump-dom"])
+    for k, (d, expected) in enumerate(expectations):
+        dom, console = chromium(browser, "file://" + os.path.abspath(html) + "#dmax=" + d + ("&probe=1" if k == 0 else ""),
+                                ["--dump-dom"])
         title = title_of(dom)
         errors = [l for l in console if "Uncaught" in l or "Error" in l]
         print("  %s #dmax=%s: title %r (expected %r), %d console line(s)" % (tag, d, title, expected, len(console)))
@@ -145,6 +171,8 @@ def check_page(browser, html, expectations, failures, tag):
         if errors:
             failures.append("%s #dmax=%s: JavaScript error logged: %s" % (tag, d, errors[0][-300:]))
             ok = False
+        if k == 0:
+            check_probe(dom, net, failures, tag)
     return ok
 
 
@@ -199,7 +227,7 @@ def main():
             corrupt(html, html)
         # One level today: a larger d shows it too, and so does a d below every level (the finest).
         check_page(browser, html, [(fmt(dmax), expected), (fmt(dmax + 25), expected), (fmt(dmax / 4), expected)],
-                   failures, name)
+                   failures, name, net)
 
         png = os.path.join(out, "viewer.png")
         if os.path.exists(png):
@@ -224,7 +252,7 @@ def main():
             bad = os.path.join(out, "network_damaged.html")
             corrupt(html, bad)
             caught = []
-            check_page(browser, bad, [(fmt(dmax), expected)], caught, name + " (damaged)")
+            check_page(browser, bad, [(fmt(dmax), expected)], caught, name + " (damaged)", net)
             if not caught:
                 failures.append(name + ": the damaged page passed the checks")
             else:

@@ -404,11 +404,20 @@ bool write_network_html(std::ostream& os, const Curve_network<PolygonMesh, VPM, 
      << "<script type=\"application/json\" id=\"flowrep-data\">" << safe << "</script>\n"
      << "<!-- three.js " << internal::three_js_version
      << " (https://threejs.org), MIT licence, Copyright 2010-2024 three.js authors -->\n"
-     << "<script type=\"text/plain\" id=\"flowrep-three\">";
-  internal::write_chunks(os, internal::three_js_chunks);
-  os << "</script>\n<script type=\"text/plain\" id=\"flowrep-orbit-controls\">";
-  internal::write_chunks(os, internal::orbit_controls_js_chunks);
-  os << "</script>\n<script type=\"module\">\n";
+     ;
+  // The modules, as text: the page imports each from a blob: URL (network_viewer.js).
+  const std::pair<const char*, const char* const*> modules[] = {
+      {"three", internal::three_js_chunks},
+      {"orbit-controls", internal::orbit_controls_js_chunks},
+      {"line-segments-geometry", internal::line_segments_geometry_js_chunks},
+      {"line-material", internal::line_material_js_chunks},
+      {"line-segments2", internal::line_segments2_js_chunks}};
+  for(const auto& m : modules) {
+    os << "<script type=\"text/plain\" id=\"flowrep-" << m.first << "\">";
+    internal::write_chunks(os, m.second);
+    os << "</script>\n";
+  }
+  os << "<script type=\"module\">\n";
   internal::write_chunks(os, internal::network_viewer_js_chunks);
   os << "</script>\n</body>\n</html>\n";
   return bool(os);

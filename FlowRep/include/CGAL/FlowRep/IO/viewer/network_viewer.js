@@ -3,10 +3,12 @@
 //
 // The code of network.html (write_network_html.h; doc/manual.md, "The interactive viewer"),
 // embedded by cmake/FlowRepViewerAssets.cmake. It reads the JSON block #flowrep-data (base64
-// typed arrays, each with its FNV-1a checksum), loads the embedded three.js and OrbitControls
-// as modules from blob: URLs (so the page works from file:// without network access), and
+// typed arrays, each with its FNV-1a checksum), loads the embedded three.js, OrbitControls and
+// the wide-line classes as modules from blob: URLs, their imports rewritten to those URLs (so
+// the page works from file:// without network access), and
 // draws the shaded mesh, the curves of the selected d_max level, and the region colours.
-// The URL may name a level, #dmax=<d>, and turn the region colours on, #dmax=<d>&regions=1.
+// The URL may name a level, #dmax=<d>, and turn the region colours on, #dmax=<d>&regions=1
+// (&probe=1: the browser test's hover and click, see probe()).
 // Once drawn, document.title is "flowrep <d_max>\u00b0 <n> curves"; on any error it starts with
 // "flowrep error:" and the error is logged with console.error.
 
@@ -42,6 +44,17 @@ function decode(name, a) {
 
 function moduleUrl(source) {
   return URL.createObjectURL(new Blob([source], { type: 'text/javascript' }));
+}
+
+// Imports the embedded module #flowrep-<id>, its import specifiers replaced by the blob: URLs
+// of `urls` (specifier -> URL); returns [its URL, the module].
+async function loadModule(id, urls) {
+  const source = el('flowrep-' + id).textContent.replace(/from\s*'([^']+)'/g, (match, spec) => {
+    if (!(spec in urls)) throw new Error(id + ': unresolved import ' + spec);
+    return "from '" + urls[spec] + "'";
+  });
+  const url = moduleUrl(source);
+  return [url, await import(url)];
 }
 
 const style = `
@@ -88,10 +101,12 @@ function levelForDmax(levels, d) {
 async function main() {
   const data = JSON.parse(el('flowrep-data').textContent);
   buildPage(data);
-  const threeUrl = moduleUrl(el('flowrep-three').textContent);
-  const THREE = await import(threeUrl);
-  const controlsSource = el('flowrep-orbit-controls').textContent.replace("from 'three'", "from '" + threeUrl + "'");
-  const { OrbitControls } = await import(moduleUrl(controlsSource));
+  const [threeUrl, THREE] = await loadModule('three', {});
+  const { OrbitControls } = (await loadModule('orbit-controls', { three: threeUrl }))[1];
+  const [geometryUrl, { LineSegmentsGeometry }] = await loadModule('line-segments-geometry', { three: threeUrl });
+  const [materialUrl, { LineMaterial }] = await loadModule('line-material', { three: threeUrl });
+  const { LineSegments2 } = (await loadModule('line-segments2', { three: threeUrl,
+    '../lines/LineSegmentsGeometry.js': geometryUrl, '../lines/LineMaterial.js': materialUrl }))[1];
 
   // Levels, finest (smallest d_max) first.
   const levels = data.levels.map((l, i) => ({ ...l, index: i }));
@@ -155,16 +170,24 @@ async function main() {
     el('flowrep-regions').disabled = true;
   }
 
-  // The curves: one line object each, trims dark, flowlines coloured (the colours of network.svg).
+  // The curves: one wide line each (pixels), trims dark, flowlines coloured.
   const points = decode('curve_points', data.curve_points);
   const kindColour = { trim: 0x1a1a1a, flowline: 0x2f6fd0 };
+  const kindWidth = { trim: 3.0, flowline: 2.2 };
   const curveObjects = [];
   for (const c of data.curves) {
-    if (c.first + c.count > points.length / 3) throw new Error('curve ' + c.id + ': polyline out of range');
-    const g = new THREE.BufferGeometry();
-    g.setAttribute('position', new THREE.BufferAttribute(points.slice(3 * c.first, 3 * (c.first + c.count)), 3));
-    const material = new THREE.LineBasicMaterial({ color: kindColour[c.kind] ?? 0x808080 });
-    const line = c.closed ? new THREE.LineLoop(g, material) : new THREE.Line(g, material);
+    if (c.first + c.count > points.length / 3 || c.count < 2) throw new Error('curve ' + c.id + ': bad polyline');
+    const n = c.closed ? c.count : c.count - 1;
+    const segments = new Float32Array(6 * n);
+    for (let i = 0; i < n; ++i) {
+      const a = c.first + i, b = c.first + ((i + 1) % c.count);
+      segments.set(points.subarray(3 * a, 3 * a + 3), 6 * i);
+      segments.set(points.subarray(3 * b, 3 * b + 3), 6 * i + 3);
+    }
+    const g = new LineSegmentsGeometry();
+    g.setPositions(segments);
+    const material = new LineMaterial({ color: kindColour[c.kind] ?? 0x808080, linewidth: kindWidth[c.kind] ?? 2 });
+    const line = new LineSegments2(g, material);
     line.userData.curve = c;
     line.userData.colour = material.color.getHex();
     curveObjects.push(line);
@@ -232,6 +255,7 @@ async function main() {
   function resize() {
     const w = window.innerWidth, h = window.innerHeight;
     renderer.setSize(w, h, false);
+    for (const o of curveObjects) o.material.resolution.set(w, h);
     camera.aspect = w / Math.max(1, h);
     camera.updateProjectionMatrix();
     render();
@@ -239,7 +263,7 @@ async function main() {
 
   // Hover: the nearest visible curve under the pointer; click (without drag): the region's d_c.
   const raycaster = new THREE.Raycaster();
-  raycaster.params.Line.threshold = radius * 0.01;
+  raycaster.params.Line2 = { threshold: 4 }; // pixels beyond the line's width
   const pointer = new THREE.Vector2();
   const tip = el('flowrep-tip');
   let hovered = null, down = null;
@@ -249,8 +273,8 @@ async function main() {
     raycaster.setFromCamera(pointer, camera);
     return raycaster.intersectObjects(objects, false);
   }
-  canvas.addEventListener('pointermove', (event) => {
-    const hits = pick(event, curveObjects.filter((o) => o.visible));
+  function hoverAt(x, y) {
+    const hits = pick({ clientX: x, clientY: y }, curveObjects.filter((o) => o.visible));
     const hit = hits.length ? hits[0].object : null;
     if (hit !== hovered) {
       if (hovered) hovered.material.color.setHex(hovered.userData.colour);
@@ -262,25 +286,52 @@ async function main() {
       const c = hit.userData.curve;
       tip.textContent = 'curve ' + c.id + ' (' + c.kind + (c.closed ? ', closed' : '') + ')\nlength ' + fmt(c.length, 4) +
         '\nimportance ' + (c.importance_deg !== undefined ? fmt(c.importance_deg, 2) + '\u00b0' : 'unknown');
-      tip.style.left = event.clientX + 14 + 'px';
-      tip.style.top = event.clientY + 10 + 'px';
+      tip.style.left = x + 14 + 'px';
+      tip.style.top = y + 10 + 'px';
       tip.style.display = 'block';
     } else {
       tip.style.display = 'none';
     }
-  });
-  canvas.addEventListener('pointerdown', (event) => { down = [event.clientX, event.clientY]; });
-  canvas.addEventListener('pointerup', (event) => {
-    if (!down || Math.hypot(event.clientX - down[0], event.clientY - down[1]) > 4 || !meshObject) return;
-    const hits = pick(event, [meshObject]);
+  }
+  function clickAt(x, y) {
     const status = el('flowrep-status');
+    const hits = meshObject ? pick({ clientX: x, clientY: y }, [meshObject]) : [];
     if (!hits.length) { status.textContent = ''; return; }
     const face = triangleFace[hits[0].faceIndex];
     const l = levels[level];
     const region = l.regionById.get(l.faceRegion[face]);
     status.textContent = region ? 'region ' + region.id + ': d_c ' + fmt(region.d_c_deg, 2) + '\u00b0 (d_max ' +
       fmt(l.dmax_deg) + '\u00b0), ' + region.faces + ' faces' : 'face ' + face + ': no region';
+  }
+  canvas.addEventListener('pointermove', (event) => hoverAt(event.clientX, event.clientY));
+  canvas.addEventListener('pointerdown', (event) => { down = [event.clientX, event.clientY]; });
+  canvas.addEventListener('pointerup', (event) => {
+    if (down && Math.hypot(event.clientX - down[0], event.clientY - down[1]) <= 4) clickAt(event.clientX, event.clientY);
   });
+
+  // For the browser test, "#...&probe=1": hover the middle of the first visible curve and click
+  // the middle of the view, and write what the page shows into #flowrep-probe.
+  function probe() {
+    const r = canvas.getBoundingClientRect();
+    const out = [];
+    const o = curveObjects.find((x) => x.visible);
+    if (o) {
+      const seg = o.geometry.attributes.instanceStart.data.array;
+      const i = 6 * Math.floor(seg.length / 12);
+      const p = new THREE.Vector3((seg[i] + seg[i + 3]) / 2, (seg[i + 1] + seg[i + 4]) / 2, (seg[i + 2] + seg[i + 5]) / 2);
+      p.project(camera);
+      hoverAt(r.left + ((p.x + 1) / 2) * r.width, r.top + ((1 - p.y) / 2) * r.height);
+      out.push('hover ' + (tip.style.display === 'block' ? tip.textContent.split('\n')[0] : 'nothing') +
+        ' (probed curve ' + o.userData.curve.id + ')');
+    }
+    clickAt(r.left + r.width / 2, r.top + r.height / 2);
+    out.push('click ' + el('flowrep-status').textContent);
+    const pre = document.createElement('pre');
+    pre.id = 'flowrep-probe';
+    pre.style.display = 'none';
+    pre.textContent = out.join('\n');
+    document.body.appendChild(pre);
+  }
   controls.addEventListener('change', render);
   slider.addEventListener('input', () => showLevel(Number(slider.value)));
   regionToggle.addEventListener('change', () => { applyColours(); render(); });
@@ -289,6 +340,7 @@ async function main() {
 
   resize();
   showLevel(fromHash());
+  if (/probe=1/.test(window.location.hash)) probe();
 }
 
 main().catch((e) => fail(e && e.message ? e.message : String(e)));
