@@ -31,6 +31,7 @@ import json
 import os
 import re
 import shutil
+import signal
 import struct
 import subprocess
 import sys
@@ -49,16 +50,28 @@ def find_chromium(explicit):
     return None
 
 
-def chromium(browser, url, extra, timeout=120):
-    """Runs headless Chromium on url; returns (stdout, console lines of stderr)."""
+def chromium(browser, url, extra, timeout=90, attempts=3):
+    """Runs headless Chromium on url; returns (stdout, console lines of stderr). A run that hangs
+    (seen now and then on a loaded machine) is killed with its whole process group and retried;
+    after `attempts` hangs the result is empty (and the checks fail)."""
     cmd = [browser, "--headless=new", "--no-sandbox", "--disable-gpu", "--enable-unsafe-swiftshader",
            "--use-angle=swiftshader", "--run-all-compositor-stages-before-draw", "--virtual-time-budget=20000",
            "--window-size=900,700", "--hide-scrollbars", "--enable-logging=stderr", "--v=0",
            "--no-first-run", "--disable-extensions", "--disable-background-networking"] + extra + [url]
-    p = subprocess.run(cmd, stdout=subprocess.PIPE, stderr=subprocess.PIPE, timeout=timeout)
-    err = p.stderr.decode("utf-8", "replace")
+    for attempt in range(attempts):
+        p = subprocess.Popen(cmd, stdout=subprocess.PIPE, stderr=subprocess.PIPE, start_new_session=True)
+        try:
+            out, err = p.communicate(timeout=timeout)
+            break
+        except subprocess.TimeoutExpired:
+            os.killpg(p.pid, signal.SIGKILL)
+            p.communicate()
+            print("  chromium hung on %s (attempt %d of %d): killed" % (url, attempt + 1, attempts))
+    else:
+        return "", []
+    err = err.decode("utf-8", "replace")
     console = [l for l in err.splitlines() if "CONSOLE" in l]
-    return p.stdout.decode("utf-8", "replace"), console
+    return out.decode("utf-8", "replace"), console
 
 
 def title_of(dom):
