@@ -2,9 +2,11 @@
 // A program built against an installed FlowRep (see CMakeLists.txt here): a unit
 // cube made of six quads, whose mean edge length is exactly 1, and the network.json
 // of its empty network (IO/write_network.h needs nlohmann-json: FlowRep::FlowRep
-// must bring it in).
+// must bring it in), and its network.html (IO/write_network_html.h includes the header
+// generated at build time: it must be installed too).
 #include <CGAL/FlowRep.h>
 #include <CGAL/FlowRep/IO/write_network.h>
+#include <CGAL/FlowRep/IO/write_network_html.h>
 #include <CGAL/FlowRep/Mesh_context.h>
 
 #include <CGAL/Exact_predicates_inexact_constructions_kernel.h>
@@ -13,6 +15,7 @@
 #include <cmath>
 #include <cstdlib>
 #include <iostream>
+#include <sstream>
 
 int main()
 {
@@ -31,11 +34,17 @@ int main()
   const CGAL::FlowRep::Mesh_context<Mesh> context(mesh);
   const CGAL::FlowRep::Curve_network<Mesh> network(context);
   const auto json = CGAL::FlowRep::network_to_json(network, CGAL::FlowRep::Network_json_info());
+  std::ostringstream html;
+  CGAL::FlowRep::write_network_html(
+      html, network, {CGAL::FlowRep::network_html_level(network, 20, CGAL::FlowRep::summarize_network_topology(network))});
+  const bool page = html.str().find("id=\"flowrep-three\">") != std::string::npos && html.str().size() > 700000;
   std::cout << "FlowRep " << CGAL::FlowRep::version_string << '\n'
+            << "network.html: " << html.str().size() << " bytes\n"
             << "faces: " << context.number_of_faces() << '\n'
             << "mean edge length: " << context.mean_edge_length() << '\n'
             << "network.json schema_version: " << json["schema_version"] << '\n';
-  return std::abs(context.mean_edge_length() - 1.0) < 1e-12 && json["schema_version"] == CGAL::FlowRep::json_schema_version
+  return page && std::abs(context.mean_edge_length() - 1.0) < 1e-12 &&
+                 json["schema_version"] == CGAL::FlowRep::json_schema_version
              ? EXIT_SUCCESS
              : EXIT_FAILURE;
 }
