@@ -9,8 +9,9 @@ include(GNUInstallDirs)
 include(CMakePackageConfigHelpers)
 
 set(FLOWREP_INSTALL_COMPONENT FlowRep_Development)
+# IO/viewer/ holds the JavaScript that cmake/FlowRepViewerAssets.cmake embeds: not installed.
 install(DIRECTORY ${PROJECT_SOURCE_DIR}/FlowRep/include/ DESTINATION ${CMAKE_INSTALL_INCLUDEDIR}
-        COMPONENT ${FLOWREP_INSTALL_COMPONENT} FILES_MATCHING PATTERN "*.h")
+        COMPONENT ${FLOWREP_INSTALL_COMPONENT} FILES_MATCHING PATTERN "*.h" PATTERN "viewer" EXCLUDE)
 # The generated header of cmake/FlowRepViewerAssets.cmake (the JavaScript of network.html).
 install(DIRECTORY ${FLOWREP_GENERATED_INCLUDE_DIR}/ DESTINATION ${CMAKE_INSTALL_INCLUDEDIR}
         COMPONENT ${FLOWREP_INSTALL_COMPONENT} FILES_MATCHING PATTERN "*.h")
