@@ -20,6 +20,7 @@
 #include <limits>
 #include <numeric>
 #include <set>
+#include <tuple>
 #include <utility>
 #include <vector>
 
@@ -55,15 +56,23 @@ struct Union_find
   }
 };
 
-// §7, first step: collapse the zero-offset edges, keep the unit-offset edges.
-// Fills the output vertices (cluster means of the lattice origins) and returns
-// the output edges; `cluster` maps input vertices to output vertices.
-inline std::vector<std::pair<std::uint32_t, std::uint32_t>>
-collapse_lattice_graph(const Field_level& L, double s, Extracted_mesh& out, std::vector<std::uint32_t>& cluster)
+// §7, first step: classify the input edges by the integer offset between the
+// lattice points of their ends. Offset 0 (or lattice origins closer than half
+// a spacing: the same lattice point, which catches the matches that a rotation
+// mismatch near a singularity gets wrong) is a collapse candidate with its
+// matching error; an axis offset of length 1 is an output edge; diagonal and
+// longer offsets are ignored.
+struct Classified_edges
+{
+  std::vector<std::tuple<double, std::uint32_t, std::uint32_t>> collapse; // (error, i, j)
+  std::vector<std::vector<std::uint32_t>> unit;                           // unit-offset neighbours of each vertex
+};
+
+inline Classified_edges classify_lattice_edges(const Field_level& L, double s)
 {
   const std::size_t n = L.size();
-  Union_find uf(n);
-  std::vector<std::pair<std::uint32_t, std::uint32_t>> unit_edges;
+  Classified_edges c;
+  c.unit.resize(n);
   for(std::uint32_t i = 0; i < n; ++i)
     for(std::size_t k = L.adj_offset[i]; k < L.adj_offset[i + 1]; ++k) {
       const std::uint32_t j = L.adj[k];
@@ -71,16 +80,63 @@ collapse_lattice_graph(const Field_level& L, double s, Extracted_mesh& out, std:
         continue;
       const auto q = compat_orientation_4(L.Q[i], L.N[i], L.Q[j], L.N[j]);
       const Position_match m = compat_position_4(L.V[i], L.N[i], q.first, L.O[i], L.V[j], L.N[j], q.second, L.O[j], s);
-      const Eigen::Vector2i diff = m.index0 - m.index1;
-      const int len = std::abs(diff.x()) + std::abs(diff.y());
-      // Offset 0, or lattice origins closer than half a spacing: the same
-      // lattice point (the second test catches the matches that a rotation
-      // mismatch near a singularity gets wrong).
-      if(len == 0 || (L.O[i] - L.O[j]).squaredNorm() < 0.25 * s * s)
-        uf.unite(i, j);
-      else if(len == 1)
-        unit_edges.emplace_back(i, j);
+      const Eigen::Vector2i diff = (m.index0 - m.index1).cwiseAbs();
+      const double close = (L.O[i] - L.O[j]).squaredNorm();
+      if(diff.sum() == 0 || close < 0.25 * s * s)
+        c.collapse.emplace_back(diff.sum() == 0 ? m.error : close, i, j);
+      else if(diff.sum() == 1) {
+        c.unit[i].push_back(j);
+        c.unit[j].push_back(i);
+      }
     }
+  std::sort(c.collapse.begin(), c.collapse.end()); // by error, ties by index: deterministic
+  return c;
+}
+
+// §7, second step: the collapse candidates are merged in order of increasing
+// error, except when the two clusters are already joined by an output edge
+// (merging them would fold an edge onto a point). Returns the root of every
+// input vertex; `unit` ends up holding, at each root, the roots it is joined to.
+inline Union_find collapse_clusters(std::size_t n, Classified_edges& c)
+{
+  Union_find uf(n);
+  std::vector<std::uint32_t> merged;
+  for(const auto& e : c.collapse) {
+    const std::uint32_t a = uf.find(std::get<1>(e)), b = uf.find(std::get<2>(e));
+    if(a == b)
+      continue;
+    bool joined = false;
+    for(std::uint32_t k : c.unit[a])
+      joined = joined || uf.find(k) == b;
+    if(joined)
+      continue;
+    merged.clear();
+    for(std::uint32_t k : c.unit[a])
+      merged.push_back(uf.find(k));
+    for(std::uint32_t k : c.unit[b])
+      merged.push_back(uf.find(k));
+    uf.unite(a, b);
+    const std::uint32_t r = uf.find(a);
+    std::sort(merged.begin(), merged.end());
+    merged.erase(std::unique(merged.begin(), merged.end()), merged.end());
+    c.unit[a].clear();
+    c.unit[b].clear();
+    c.unit[r] = merged;
+  }
+  return uf;
+}
+
+// §7: the output vertices are the clusters, the output edges the unit-offset
+// edges between clusters. Fills the output vertices (weighted means of the
+// lattice origins, each weighted by exp(-9 |o - v|^2 / s^2) as in Instant
+// Meshes, so that origins far from their vertex count less) and returns the
+// output edges; `cluster` maps input vertices to output vertices.
+inline std::vector<std::pair<std::uint32_t, std::uint32_t>>
+collapse_lattice_graph(const Field_level& L, double s, Extracted_mesh& out, std::vector<std::uint32_t>& cluster)
+{
+  const std::size_t n = L.size();
+  Classified_edges classified = classify_lattice_edges(L, s);
+  Union_find uf = collapse_clusters(n, classified);
 
   // Output vertices numbered by their smallest input vertex.
   const std::uint32_t none = std::uint32_t(-1);
@@ -100,7 +156,8 @@ collapse_lattice_graph(const Field_level& L, double s, Extracted_mesh& out, std:
   // Position: mean lattice origin of the most constrained members (a corner
   // wins, then constraint lines), so that output vertices stay on creases.
   const std::size_t nc = out.points.size();
-  std::vector<double> count(nc, 0.0);
+  std::vector<double> weight(nc, 0.0);
+  const double falloff = 9.0 / (s * s);
   for(std::uint32_t i = 0; i < n; ++i) {
     const std::uint32_t c = cluster[i];
     out.normals[c] += L.N[i] * L.A[i];
@@ -108,27 +165,199 @@ collapse_lattice_graph(const Field_level& L, double s, Extracted_mesh& out, std:
       out.constraint[c] = L.constraint[i];
       out.anchor[c] = i;
       out.points[c].setZero();
-      count[c] = 0;
+      weight[c] = 0;
     }
     if(L.constraint[i] == out.constraint[c]) {
-      out.points[c] += L.constraint[i] == Field_constraint::CORNER ? L.V[i] : L.O[i];
-      count[c] += 1;
+      const Eigen_vec3& p = L.constraint[i] == Field_constraint::CORNER ? L.V[i] : L.O[i];
+      const double w = std::exp(-(L.O[i] - L.V[i]).squaredNorm() * falloff) + 1e-12;
+      out.points[c] += w * p;
+      weight[c] += w;
     }
   }
   for(std::size_t c = 0; c < nc; ++c) {
-    out.points[c] /= count[c];
+    out.points[c] /= weight[c];
     out.normals[c] = tangent_unit(out.normals[c], Eigen_vec3::Zero(), Eigen_vec3(0, 0, 1)); // plain normalisation
   }
   std::vector<std::pair<std::uint32_t, std::uint32_t>> edges;
-  for(const auto& e : unit_edges) {
-    std::uint32_t a = cluster[e.first], b = cluster[e.second];
-    if(a == b)
-      continue;
-    edges.emplace_back(std::min(a, b), std::max(a, b));
-  }
+  for(std::uint32_t r = 0; r < n; ++r)
+    for(std::uint32_t k : classified.unit[r]) {
+      const std::uint32_t a = cluster[r], b = cluster[k];
+      if(a != b)
+        edges.emplace_back(std::min(a, b), std::max(a, b));
+    }
   std::sort(edges.begin(), edges.end());
   edges.erase(std::unique(edges.begin(), edges.end()), edges.end());
   return edges;
+}
+
+// The output graph as adjacency lists, for the clean-up of §7.
+struct Lattice_graph
+{
+  std::vector<std::vector<std::uint32_t>> nbrs;
+  std::vector<std::uint32_t> merged_into; // the vertex each vertex was merged into (itself if none)
+
+  bool has_edge(std::uint32_t a, std::uint32_t b) const
+  {
+    return std::find(nbrs[a].begin(), nbrs[a].end(), b) != nbrs[a].end();
+  }
+  void add_edge(std::uint32_t a, std::uint32_t b)
+  {
+    if(a != b && !has_edge(a, b)) {
+      nbrs[a].push_back(b);
+      nbrs[b].push_back(a);
+    }
+  }
+  void remove_edge(std::uint32_t a, std::uint32_t b)
+  {
+    nbrs[a].erase(std::remove(nbrs[a].begin(), nbrs[a].end(), b), nbrs[a].end());
+    nbrs[b].erase(std::remove(nbrs[b].begin(), nbrs[b].end(), a), nbrs[b].end());
+  }
+  // Moves every edge of `from` to `to` and isolates `from`.
+  void merge_into(std::uint32_t to, std::uint32_t from)
+  {
+    merged_into[from] = to;
+    const std::vector<std::uint32_t> old = nbrs[from];
+    for(std::uint32_t w : old) {
+      remove_edge(from, w);
+      add_edge(to, w);
+    }
+  }
+  std::size_t common_neighbours(std::uint32_t a, std::uint32_t b) const
+  {
+    std::size_t count = 0;
+    for(std::uint32_t k : nbrs[a])
+      count += k != b && has_edge(b, k);
+    return count;
+  }
+};
+
+// Height of i over the segment (j, k) when (j, k) is the longest side of the
+// triangle (i, j, k), else infinity.
+inline double height_over_longest_side(const Eigen_vec3& pi, const Eigen_vec3& pj, const Eigen_vec3& pk)
+{
+  const double a = (pj - pk).norm(), b = (pi - pj).norm(), c = (pi - pk).norm();
+  if(!(a > std::max(b, c)))
+    return std::numeric_limits<double>::infinity();
+  const double h = 0.5 * (a + b + c);
+  return 2 * std::sqrt(std::max(0.0, h * (h - a) * (h - b) * (h - c))) / a;
+}
+
+// Merges output vertex `from` into `to` (mean position and normal; the stronger
+// constraint wins, and a corner keeps its place).
+inline void merge_output_vertices(Extracted_mesh& m, Lattice_graph& g, std::uint32_t to, std::uint32_t from)
+{
+  if(m.constraint[from] > m.constraint[to]) {
+    m.constraint[to] = m.constraint[from];
+    m.anchor[to] = m.anchor[from];
+    m.points[to] = m.points[from];
+  } else if(m.constraint[from] == m.constraint[to] && m.constraint[to] != Field_constraint::CORNER)
+    m.points[to] = 0.5 * (m.points[to] + m.points[from]);
+  m.normals[to] = tangent_unit(m.normals[to] + m.normals[from], Eigen_vec3::Zero(), m.normals[to]);
+  g.merge_into(to, from);
+}
+
+// Snapping (Instant Meshes, extraction step 5): a vertex i lying within 0.3 s
+// of an edge (j, k) of a triangle (i, j, k) is a T-junction left by the
+// collapse. If i is that close to j or k the two are merged; else i moves to
+// the middle of (j, k), which is replaced by (i, k). Returns whether anything changed.
+inline bool snap_t_junctions(Extracted_mesh& m, Lattice_graph& g, double s)
+{
+  const double threshold = 0.3 * s;
+  using Candidate = std::tuple<double, std::uint32_t, std::uint32_t, std::uint32_t>;
+  std::vector<Candidate> candidates;
+  for(std::uint32_t i = 0; i < g.nbrs.size(); ++i)
+    for(std::uint32_t j : g.nbrs[i])
+      for(std::uint32_t k : g.nbrs[j])
+        if(k != i) {
+          const double h = height_over_longest_side(m.points[i], m.points[j], m.points[k]);
+          if(h < threshold)
+            candidates.emplace_back(h, i, j, k);
+        }
+  std::sort(candidates.begin(), candidates.end());
+  bool changed = false;
+  for(const Candidate& c : candidates) {
+    const std::uint32_t i = std::get<1>(c), j = std::get<2>(c), k = std::get<3>(c);
+    if(!g.has_edge(i, j) || !g.has_edge(j, k) ||
+       height_over_longest_side(m.points[i], m.points[j], m.points[k]) != std::get<0>(c))
+      continue;
+    const double dij = (m.points[i] - m.points[j]).norm(), dik = (m.points[i] - m.points[k]).norm();
+    if(dij < threshold || dik < threshold)
+      merge_output_vertices(m, g, i, dij < threshold ? j : k);
+    else {
+      if(m.constraint[i] == Field_constraint::CORNER)
+        continue;
+      const bool on_line = m.constraint[j] != Field_constraint::FREE && m.constraint[k] != Field_constraint::FREE;
+      m.points[i] = 0.5 * (m.points[j] + m.points[k]);
+      m.normals[i] = tangent_unit(m.normals[j] + m.normals[k], Eigen_vec3::Zero(), m.normals[i]);
+      if(on_line && m.constraint[i] == Field_constraint::FREE) {
+        m.constraint[i] = Field_constraint::LINE;
+        m.anchor[i] = m.constraint[j] == Field_constraint::LINE ? m.anchor[j] : m.anchor[k];
+      }
+      g.remove_edge(j, k);
+      g.add_edge(i, k);
+    }
+    changed = true;
+  }
+  return changed;
+}
+
+// Removing unnecessary edges (Instant Meshes, extraction step 5): an edge with
+// a triangle on each side is the diagonal of a quad split in two; those whose
+// length is closest to the diagonal expected from the triangles' other sides
+// go first, and an edge is removed only while it still has two triangles.
+inline bool remove_quad_diagonals(const Extracted_mesh& m, Lattice_graph& g)
+{
+  std::vector<std::tuple<double, std::uint32_t, std::uint32_t>> candidates;
+  for(std::uint32_t i = 0; i < g.nbrs.size(); ++i)
+    for(std::uint32_t j : g.nbrs[i]) {
+      if(j < i || g.common_neighbours(i, j) != 2)
+        continue;
+      double length = 0;
+      for(std::uint32_t k : g.nbrs[i])
+        if(k != j && g.has_edge(j, k))
+          length += (m.points[k] - m.points[i]).norm() + (m.points[k] - m.points[j]).norm();
+      const double expected = length / 4 * std::sqrt(2.0), diagonal = (m.points[i] - m.points[j]).norm();
+      candidates.emplace_back(std::abs(diagonal - expected) / std::max(std::min(diagonal, expected), 1e-300), i, j);
+    }
+  std::sort(candidates.begin(), candidates.end());
+  bool changed = false;
+  for(const auto& c : candidates)
+    if(g.common_neighbours(std::get<1>(c), std::get<2>(c)) == 2) {
+      g.remove_edge(std::get<1>(c), std::get<2>(c));
+      changed = true;
+    }
+  return changed;
+}
+
+// The whole clean-up of the extracted graph, until nothing changes (a few rounds).
+// `cluster` (input vertex -> output vertex) follows the merges.
+inline std::vector<std::pair<std::uint32_t, std::uint32_t>>
+clean_lattice_graph(Extracted_mesh& m, const std::vector<std::pair<std::uint32_t, std::uint32_t>>& edges, double s,
+                    std::vector<std::uint32_t>& cluster)
+{
+  Lattice_graph g;
+  g.nbrs.resize(m.points.size());
+  g.merged_into.resize(m.points.size());
+  std::iota(g.merged_into.begin(), g.merged_into.end(), 0u);
+  for(const auto& e : edges)
+    g.add_edge(e.first, e.second);
+  for(int round = 0; round < 16; ++round) {
+    bool changed = false;
+    for(int inner = 0; inner < 16 && snap_t_junctions(m, g, s); ++inner)
+      changed = true;
+    changed = remove_quad_diagonals(m, g) || changed;
+    if(!changed)
+      break;
+  }
+  for(std::uint32_t& c : cluster)
+    while(g.merged_into[c] != c)
+      c = g.merged_into[c];
+  std::vector<std::pair<std::uint32_t, std::uint32_t>> out;
+  for(std::uint32_t a = 0; a < g.nbrs.size(); ++a)
+    for(std::uint32_t b : g.nbrs[a])
+      if(a < b)
+        out.emplace_back(a, b);
+  return out;
 }
 
 // The output graph with a rotation system: neighbours of each vertex sorted
@@ -339,7 +568,8 @@ inline Extracted_mesh extract_lattice_mesh(const Field_level& L, double s, const
 {
   Extracted_mesh m;
   std::vector<std::uint32_t> cluster;
-  const auto edges = collapse_lattice_graph(L, s, m, cluster);
+  const auto raw_edges = collapse_lattice_graph(L, s, m, cluster);
+  const auto edges = clean_lattice_graph(m, raw_edges, s, cluster);
   std::vector<char> cluster_on_border(m.points.size(), 0);
   for(std::size_t i = 0; i < cluster.size(); ++i)
     if(on_border[i])
