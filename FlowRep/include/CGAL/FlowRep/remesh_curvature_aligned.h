@@ -50,10 +50,10 @@ struct Curvature_aligned_remeshing_options
   double working_edge_ratio = 0.8;
   /// Type `unsigned`, default 3: iterations of the isotropic remeshing.
   unsigned cleanup_iterations = 3;
-  /// Type `double`, default 45: edges whose dihedral angle exceeds this (in
+  /// Type `double`, default 40: edges whose dihedral angle exceeds this (in
   /// degrees) are creases (`CGAL::Polygon_mesh_processing::detect_sharp_edges`),
   /// hard constraints of both fields like the boundaries; 180 disables them.
-  double crease_angle_deg = 45;
+  double crease_angle_deg = 40;
   /// Type `double`, default 1: strength of the pull of the orientation field
   /// towards the principal direction. At a vertex of anisotropy a (see
   /// `anisotropy_floor`) the pull weighs `curvature_pull` x a times as much as all
@@ -74,8 +74,23 @@ struct Curvature_aligned_remeshing_options
   /// Type `int`, default 2: tangential relaxation sweeps of the extracted vertices
   /// (each moves half-way to the mean of its neighbours and is projected back).
   int relaxation_iterations = 2;
-  /// The jet fit of the principal directions on the working mesh.
-  Principal_curvature_options curvature;
+  /// Type `unsigned`, default 0: threads of the field sweeps and of the
+  /// projection onto the input; 0 means all cores. The output does not depend on it.
+  unsigned threads = 0;
+  /// The jet fit of the principal directions on the working mesh; default a
+  /// cubic jet (`jet_degree` = `monge_degree` = 3) over at least two rings
+  /// (`min_rings` = 2): smoother directions than the quartic one-ring fit, at
+  /// less cost (doc/design_decisions.md, "Curvature-aligned remeshing: extraction clean-up and defaults").
+  Principal_curvature_options curvature = default_curvature();
+
+  /// The default of `curvature`.
+  static Principal_curvature_options default_curvature()
+  {
+    Principal_curvature_options o;
+    o.jet_degree = o.monge_degree = 3;
+    o.min_rings = 2;
+    return o;
+  }
 };
 
 /// \ingroup PkgFlowRepRef
@@ -159,8 +174,9 @@ void count_remeshed_elements(const Mesh& m, Curvature_aligned_remeshing_result& 
   -# the new vertices are projected onto the input surface (an `AABB_tree`)
      or onto the crease they belong to.
 
-  The result does not depend on a thread count (only the jet fit is
-  threaded, and it is deterministic).
+  The result does not depend on a thread count (`threads`,
+  `curvature.threads`): the jet fits are independent, the field sweeps are
+  Gauss-Seidel by colour classes, and the projections are independent.
 
   \tparam PolygonMesh a model of `MutableFaceGraph` (e.g. `CGAL::Surface_mesh`);
           `output` is written through its internal vertex point map.
@@ -212,15 +228,16 @@ remesh_curvature_aligned(const PolygonMesh& input, PolygonMesh& output,
   internal::make_finest_level(work, options, levels[0], on_border);
   internal::build_hierarchy(levels, 64);
   result.hierarchy_levels = levels.size();
-  internal::solve_orientation_field(levels, options.orientation_iterations);
-  internal::solve_position_field(levels, options.position_iterations, result.target_edge_length);
+  internal::Worker_pool pool(internal::resolve_thread_count(options.threads));
+  internal::solve_orientation_field(levels, options.orientation_iterations, pool);
+  internal::solve_position_field(levels, options.position_iterations, result.target_edge_length, pool);
 
   result.seconds_fields = since(fields_start);
   const auto extraction_start = std::chrono::steady_clock::now();
   internal::Extracted_mesh extracted =
       internal::extract_lattice_mesh(levels[0], result.target_edge_length, on_border, options.max_face_degree);
-  internal::project_onto_input(work, levels[0], extracted);
-  internal::relax_extracted_mesh(work, levels[0], extracted, options.relaxation_iterations);
+  internal::project_onto_input(work, levels[0], extracted, pool);
+  internal::relax_extracted_mesh(work, levels[0], extracted, options.relaxation_iterations, pool);
 
   PolygonMesh remeshed;
   if(!internal::soup_to_mesh(extracted, remeshed, why))

@@ -8,10 +8,13 @@
 // with the curvature pull and the crease / boundary constraints of
 // doc/design_decisions.md "Curvature-aligned remeshing".
 //
-// Every loop runs in vertex order on one thread, so the fields depend only on
-// the input (not on a thread count).
+// The sweeps are Gauss-Seidel by colour classes (a greedy colouring in vertex
+// order, so no two neighbours share a class): the vertices of one class are
+// updated in parallel, and since none reads another's value the fields do not
+// depend on the thread count.
 
 #include <CGAL/FlowRep/internal/instant_field_math.h>
+#include <CGAL/FlowRep/internal/worker_pool.h>
 
 #include <algorithm>
 #include <cstddef>
@@ -47,6 +50,8 @@ struct Field_level
   std::vector<double> pull_weight;  // anisotropy in [0, 1] times the pull strength
   std::vector<std::uint32_t> parent; // index in the next coarser level
   std::vector<Eigen_vec3> Q, O;           // orientation field, lattice origins
+  std::vector<std::uint32_t> colour_order;  // vertices grouped by colour class
+  std::vector<std::size_t> colour_offset;   // class c is colour_order[colour_offset[c], colour_offset[c+1])
 
   std::size_t size() const { return V.size(); }
   std::size_t degree(std::size_t i) const { return adj_offset[i + 1] - adj_offset[i]; }
@@ -175,62 +180,105 @@ inline void build_hierarchy(std::vector<Field_level>& levels, std::size_t min_ve
   }
 }
 
-// §4: one Gauss-Seidel sweep of the orientation field. The running average of
-// the matched neighbour directions is followed by the curvature pull (the
-// principal direction as an extra neighbour of weight pull_weight x degree);
-// constrained vertices keep their direction.
-inline void smooth_orientations(Field_level& L)
+// The colour classes of a level: greedy colouring in vertex order.
+inline void colour_level(Field_level& L)
 {
+  const std::uint32_t none = std::uint32_t(-1);
+  std::vector<std::uint32_t> colour(L.size(), none);
+  std::vector<char> used;
+  std::uint32_t classes = 0;
   for(std::size_t i = 0; i < L.size(); ++i) {
-    const Eigen_vec3& n = L.N[i];
-    if(L.constraint[i] != Field_constraint::FREE) {
-      L.Q[i] = L.constraint_dir[i];
-      continue;
-    }
-    Eigen_vec3 sum = L.Q[i];
-    double weight_sum = 0;
-    for(std::size_t k = L.adj_offset[i]; k < L.adj_offset[i + 1]; ++k) {
-      const std::uint32_t j = L.adj[k];
-      const auto m = compat_orientation_4(sum, n, L.Q[j], L.N[j]);
-      sum = tangent_unit(m.first * weight_sum + m.second, n, sum);
-      weight_sum += 1.0;
-    }
-    const double pull = L.pull_weight[i] * double(L.degree(i));
-    if(pull > 0) {
-      const auto m = compat_orientation_4(sum, n, L.pull_dir[i], n);
-      sum = tangent_unit(m.first * weight_sum + m.second * pull, n, sum);
-    }
-    L.Q[i] = sum;
+    used.assign(used.size(), 0);
+    for(std::size_t k = L.adj_offset[i]; k < L.adj_offset[i + 1]; ++k)
+      if(colour[L.adj[k]] != none) {
+        if(colour[L.adj[k]] >= used.size())
+          used.resize(colour[L.adj[k]] + 1, 0);
+        used[colour[L.adj[k]]] = 1;
+      }
+    std::uint32_t c = 0;
+    while(c < used.size() && used[c])
+      ++c;
+    colour[i] = c;
+    classes = std::max(classes, c + 1);
+  }
+  L.colour_offset.assign(classes + 1, 0);
+  for(std::uint32_t c : colour)
+    ++L.colour_offset[c + 1];
+  std::partial_sum(L.colour_offset.begin(), L.colour_offset.end(), L.colour_offset.begin());
+  L.colour_order.assign(L.size(), 0);
+  std::vector<std::size_t> fill(L.colour_offset.begin(), L.colour_offset.end() - 1);
+  for(std::uint32_t i = 0; i < L.size(); ++i)
+    L.colour_order[fill[colour[i]]++] = i;
+}
+
+// One Gauss-Seidel sweep: `update(i)` on every vertex, class after class, the
+// vertices of a class in parallel chunks.
+template <class Update>
+void colour_sweep(const Field_level& L, Worker_pool& pool, const Update& update)
+{
+  const std::size_t chunk = 256;
+  for(std::size_t c = 0; c + 1 < L.colour_offset.size(); ++c) {
+    const std::size_t begin = L.colour_offset[c], end = L.colour_offset[c + 1];
+    pool.parallel_for((end - begin + chunk - 1) / chunk, [&](std::size_t k) {
+      const std::size_t stop = std::min(end, begin + (k + 1) * chunk);
+      for(std::size_t r = begin + k * chunk; r < stop; ++r)
+        update(L.colour_order[r]);
+    });
   }
 }
 
-// §5: one Gauss-Seidel sweep of the position field: the running average of the
-// matched lattice points of the neighbours, kept in the tangent plane, then on
-// the constraint line (LINE) or at the vertex (CORNER), then rounded to the
-// lattice point nearest the vertex (position_round_4).
-inline void smooth_positions(Field_level& L, double s)
+// §4: the orientation update of one vertex. The running average of the
+// matched neighbour directions is followed by the curvature pull (the
+// principal direction as an extra neighbour of weight pull_weight x degree);
+// constrained vertices keep their direction.
+inline void smooth_orientation_at(Field_level& L, std::size_t i)
 {
-  for(std::size_t i = 0; i < L.size(); ++i) {
-    const Eigen_vec3 &v = L.V[i], &n = L.N[i], &q = L.Q[i];
-    if(L.constraint[i] == Field_constraint::CORNER) {
-      L.O[i] = v;
-      continue;
-    }
-    Eigen_vec3 sum = L.O[i];
-    double weight_sum = 0;
-    for(std::size_t k = L.adj_offset[i]; k < L.adj_offset[i + 1]; ++k) {
-      const std::uint32_t j = L.adj[k];
-      const Position_match m = compat_position_4(v, n, q, sum, L.V[j], L.N[j], L.Q[j], L.O[j], s);
-      sum = (m.point0 * weight_sum + m.point1) / (weight_sum + 1.0);
-      weight_sum += 1.0;
-      sum -= n * n.dot(sum - v);
-    }
-    if(L.constraint[i] == Field_constraint::LINE) {
-      const Eigen_vec3& t = L.constraint_dir[i];
-      sum = v + t * t.dot(sum - v);
-    }
-    L.O[i] = position_round_4(sum, q, n, v, s);
+  const Eigen_vec3& n = L.N[i];
+  if(L.constraint[i] != Field_constraint::FREE) {
+    L.Q[i] = L.constraint_dir[i];
+    return;
   }
+  Eigen_vec3 sum = L.Q[i];
+  double weight_sum = 0;
+  for(std::size_t k = L.adj_offset[i]; k < L.adj_offset[i + 1]; ++k) {
+    const std::uint32_t j = L.adj[k];
+    const auto m = compat_orientation_4(sum, n, L.Q[j], L.N[j]);
+    sum = tangent_unit(m.first * weight_sum + m.second, n, sum);
+    weight_sum += 1.0;
+  }
+  const double pull = L.pull_weight[i] * double(L.degree(i));
+  if(pull > 0) {
+    const auto m = compat_orientation_4(sum, n, L.pull_dir[i], n);
+    sum = tangent_unit(m.first * weight_sum + m.second * pull, n, sum);
+  }
+  L.Q[i] = sum;
+}
+
+// §5: the position update of one vertex: the running average of the matched
+// lattice points of the neighbours, kept in the tangent plane, then on the
+// constraint line (LINE) or at the vertex (CORNER), then rounded to the
+// lattice point nearest the vertex (position_round_4).
+inline void smooth_position_at(Field_level& L, std::size_t i, double s)
+{
+  const Eigen_vec3 &v = L.V[i], &n = L.N[i], &q = L.Q[i];
+  if(L.constraint[i] == Field_constraint::CORNER) {
+    L.O[i] = v;
+    return;
+  }
+  Eigen_vec3 sum = L.O[i];
+  double weight_sum = 0;
+  for(std::size_t k = L.adj_offset[i]; k < L.adj_offset[i + 1]; ++k) {
+    const std::uint32_t j = L.adj[k];
+    const Position_match m = compat_position_4(v, n, q, sum, L.V[j], L.N[j], L.Q[j], L.O[j], s);
+    sum = (m.point0 * weight_sum + m.point1) / (weight_sum + 1.0);
+    weight_sum += 1.0;
+    sum -= n * n.dot(sum - v);
+  }
+  if(L.constraint[i] == Field_constraint::LINE) {
+    const Eigen_vec3& t = L.constraint_dir[i];
+    sum = v + t * t.dot(sum - v);
+  }
+  L.O[i] = position_round_4(sum, q, n, v, s);
 }
 
 // Initial orientation at the coarsest level: the principal direction where the
@@ -250,7 +298,7 @@ inline void initialise_orientations(Field_level& L)
 
 // §6: the fields are solved on the coarsest level first, then copied to the
 // children (projected into their tangent planes) and smoothed again.
-inline void solve_orientation_field(std::vector<Field_level>& levels, int iterations)
+inline void solve_orientation_field(std::vector<Field_level>& levels, int iterations, Worker_pool& pool)
 {
   initialise_orientations(levels.back());
   for(std::size_t l = levels.size(); l-- > 0;) {
@@ -261,12 +309,14 @@ inline void solve_orientation_field(std::vector<Field_level>& levels, int iterat
       for(std::size_t i = 0; i < L.size(); ++i)
         L.Q[i] = tangent_unit(C.Q[L.parent[i]], L.N[i], any_tangent(L.N[i]));
     }
+    if(L.colour_offset.empty())
+      colour_level(L);
     for(int it = 0; it < iterations; ++it)
-      smooth_orientations(L);
+      colour_sweep(L, pool, [&L](std::size_t i) { smooth_orientation_at(L, i); });
   }
 }
 
-inline void solve_position_field(std::vector<Field_level>& levels, int iterations, double s)
+inline void solve_position_field(std::vector<Field_level>& levels, int iterations, double s, Worker_pool& pool)
 {
   for(std::size_t l = levels.size(); l-- > 0;) {
     Field_level& L = levels[l];
@@ -278,8 +328,10 @@ inline void solve_position_field(std::vector<Field_level>& levels, int iteration
       } else
         L.O[i] = L.V[i];
     }
+    if(L.colour_offset.empty())
+      colour_level(L);
     for(int it = 0; it < iterations; ++it)
-      smooth_positions(L, s);
+      colour_sweep(L, pool, [&L, s](std::size_t i) { smooth_position_at(L, i, s); });
   }
 }
 

@@ -143,7 +143,8 @@ bool prepare_working_mesh(Remesh_work& work, double target, const Options& optio
     return false;
   }
   work.tree = std::make_unique<Remesh_work::Tree>(faces(work.input).first, faces(work.input).second, work.input);
-  work.tree->accelerate_distance_queries();
+  work.tree->build();
+  work.tree->accelerate_distance_queries(); // built now: the parallel projections only read the tree
   return true;
 }
 
@@ -247,17 +248,28 @@ inline Eigen_vec3 project_vertex(const Remesh_work& work, const Field_level& L, 
   return to_vec3(work.tree->closest_point(Remesh_work::Kernel::Point_3(p.x(), p.y(), p.z())));
 }
 
-inline void project_onto_input(const Remesh_work& work, const Field_level& L, Extracted_mesh& out)
+// `fn(c)` for c in [0, n), in parallel chunks (each c independent).
+template <class Fn>
+void parallel_chunks(Worker_pool& pool, std::size_t n, const Fn& fn)
 {
-  for(std::size_t c = 0; c < out.points.size(); ++c)
-    out.points[c] = project_vertex(work, L, out, c, out.points[c]);
+  const std::size_t chunk = 256;
+  pool.parallel_for((n + chunk - 1) / chunk, [&](std::size_t k) {
+    for(std::size_t c = k * chunk; c < std::min(n, (k + 1) * chunk); ++c)
+      fn(c);
+  });
+}
+
+inline void project_onto_input(const Remesh_work& work, const Field_level& L, Extracted_mesh& out, Worker_pool& pool)
+{
+  parallel_chunks(pool, out.points.size(), [&](std::size_t c) { out.points[c] = project_vertex(work, L, out, c, out.points[c]); });
 }
 
 // Tangential relaxation of the extracted mesh (half-way towards the mean of
 // the neighbours, then projected back): evens out the noise of the cluster
 // means. Vertices on a constraint curve average only their neighbours on a
 // constraint, so they slide along it.
-inline void relax_extracted_mesh(const Remesh_work& work, const Field_level& L, Extracted_mesh& out, int iterations)
+inline void relax_extracted_mesh(const Remesh_work& work, const Field_level& L, Extracted_mesh& out, int iterations,
+                                 Worker_pool& pool)
 {
   const std::size_t n = out.points.size();
   std::vector<std::vector<std::size_t>> nbrs(n);
@@ -272,9 +284,9 @@ inline void relax_extracted_mesh(const Remesh_work& work, const Field_level& L, 
   }
   for(int it = 0; it < iterations; ++it) {
     std::vector<Eigen_vec3> next = out.points;
-    for(std::size_t c = 0; c < n; ++c) {
+    parallel_chunks(pool, n, [&](std::size_t c) {
       if(out.constraint[c] == Field_constraint::CORNER)
-        continue;
+        return;
       Eigen_vec3 sum = Eigen_vec3::Zero();
       double count = 0;
       for(std::size_t d : nbrs[c])
@@ -284,7 +296,7 @@ inline void relax_extracted_mesh(const Remesh_work& work, const Field_level& L, 
         }
       if(count > 0)
         next[c] = project_vertex(work, L, out, c, 0.5 * (out.points[c] + sum / count));
-    }
+    });
     out.points = std::move(next);
   }
 }
