@@ -10,6 +10,7 @@
 #include <CGAL/FlowRep/remesh_curvature_aligned.h>
 
 #include <CGAL/boost/graph/IO/polygon_mesh_io.h>
+#include <CGAL/Polygon_mesh_processing/detect_features.h>
 #include <CGAL/Polygon_mesh_processing/distance.h>
 #include <CGAL/Polygon_mesh_processing/remesh.h>
 #include <CGAL/Polygon_mesh_processing/triangulate_faces.h>
@@ -19,6 +20,8 @@
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
+#include <limits>
+#include <utility>
 #include <string>
 #include <vector>
 
@@ -48,14 +51,31 @@ double bbox_diagonal(const Mesh& m)
 
 // Shape (a) of the alignment target: the generated mesh triangulated, then
 // isotropically remeshed at its mean edge length, so that no edge follows a
-// principal direction any more.
+// principal direction any more. As for the corpus' isotropic meshes
+// (data/real/README.md), creases above 40 degrees and the border are kept as
+// constrained polylines: the input keeps its sharp creases, as a CAD export does.
 Mesh non_aligned(const FR::shapes::Generated_shape& shape)
 {
   Mesh m = shape.mesh;
   PMP::triangulate_faces(m);
-  PMP::isotropic_remeshing(faces(m), mean_edge_length(shape.mesh), m, CGAL::parameters::number_of_iterations(3));
+  auto sharp = m.add_property_map<Mesh::Edge_index, bool>("e:sharp", false).first;
+  PMP::detect_sharp_edges(m, 40.0, sharp);
+  for(auto e : edges(m))
+    if(m.is_border(e))
+      sharp[e] = true;
+  PMP::isotropic_remeshing(faces(m), mean_edge_length(shape.mesh), m,
+                           CGAL::parameters::number_of_iterations(3).edge_is_constrained_map(sharp));
+  m.remove_property_map(sharp);
   m.collect_garbage();
   return m;
+}
+
+double quad_share(const Mesh& m)
+{
+  std::size_t quads = 0;
+  for(auto f : faces(m))
+    quads += CGAL::halfedges_around_face(halfedge(f, m), m).size() == 4;
+  return double(quads) / double(std::max<std::size_t>(1, num_faces(m)));
 }
 
 // Two-sided Hausdorff distance, in % of the bounding-box diagonal of `a`.
@@ -99,10 +119,44 @@ double analytic_alignment_deg(const Mesh& m, const FR::shapes::Generated_shape& 
   return weights > 0 ? sum / weights : 0.0;
 }
 
+// The crease edges of `m` (dihedral angle above 40 degrees, as for non_aligned()).
+std::vector<std::pair<Kernel::Point_3, Kernel::Point_3>> crease_segments(const Mesh& m)
+{
+  Mesh copy = m;
+  auto sharp = copy.add_property_map<Mesh::Edge_index, bool>("e:sharp", false).first;
+  PMP::detect_sharp_edges(copy, 40.0, sharp);
+  std::vector<std::pair<Kernel::Point_3, Kernel::Point_3>> segments;
+  for(auto e : edges(copy))
+    if(sharp[e])
+      segments.emplace_back(copy.point(source(e, copy)), copy.point(target(e, copy)));
+  return segments;
+}
+
+// Crease fidelity: the largest distance from a sample of an input crease edge
+// (its ends and three inner points) to the nearest crease edge of the output,
+// over the mean edge length of the output; -1 when the input has no crease.
+double crease_fidelity(const Mesh& input, const Mesh& output)
+{
+  const auto in = crease_segments(input), out = crease_segments(output);
+  if(in.empty())
+    return -1;
+  double worst = 0;
+  for(const auto& seg : in)
+    for(int k = 0; k <= 4; ++k) {
+      const Kernel::Point_3 p = seg.first + (seg.second - seg.first) * (k / 4.0);
+      double best = std::numeric_limits<double>::infinity();
+      for(const auto& o : out)
+        best = std::min(best, CGAL::squared_distance(p, Kernel::Segment_3(o.first, o.second)));
+      worst = std::max(worst, best);
+    }
+  return std::sqrt(worst) / mean_edge_length(output);
+}
+
 struct Measured
 {
   FR::Curvature_aligned_remeshing_result result;
   double hausdorff_percent = 0, alignment_deg = 0, input_alignment_deg = 0;
+  double crease_fidelity = -1; // in output mean edge lengths, -1 without creases
 };
 
 Measured remesh_and_measure(const FR::shapes::Generated_shape& shape, const Mesh& input, Mesh& output,
@@ -115,11 +169,12 @@ Measured remesh_and_measure(const FR::shapes::Generated_shape& shape, const Mesh
   r.hausdorff_percent = hausdorff_percent(input, output);
   r.alignment_deg = analytic_alignment_deg(output, shape);
   r.input_alignment_deg = analytic_alignment_deg(input, shape);
+  r.crease_fidelity = crease_fidelity(input, output);
   std::printf("[remesh] %-16s in %6zu faces (align %5.2f deg) -> %6zu faces, quads %5.1f %%, tri %zu, irregular %zu, "
-              "align %5.2f deg, Hausdorff %.3f %%, %.3f s\n",
+              "align %5.2f deg, Hausdorff %.3f %%, crease %.3f h, %.3f s\n",
               shape.name.c_str(), std::size_t(num_faces(input)), r.input_alignment_deg, r.result.faces,
               100 * r.result.quad_share(), r.result.triangles, r.result.irregular_vertices, r.alignment_deg,
-              r.hausdorff_percent, r.result.seconds);
+              r.hausdorff_percent, r.crease_fidelity, r.result.seconds);
   return r;
 }
 
@@ -142,28 +197,37 @@ void expect_remeshing_targets(const std::string& name)
   EXPECT_GE(m.result.quad_share(), 0.95);
   EXPECT_LE(m.hausdorff_percent, 0.2);
   EXPECT_LE(m.alignment_deg, 3.0);
+  EXPECT_LE(m.crease_fidelity, 0.25); // -1 without creases
 }
 
-// The generated shapes that meet every target today, made non-aligned.
+// The generated shapes that meet every target today, made non-aligned (and,
+// where the input has creases, the crease fidelity: every crease sample within
+// a quarter of the mean edge length of a crease edge of the output).
 TEST_P(Remesh_shape, MeetsTheTargets) { expect_remeshing_targets(GetParam()); }
 
 INSTANTIATE_TEST_SUITE_P(Shapes, Remesh_shape,
-                         ::testing::Values("rounded_box", "cylinder_band", "hyperboloid_band"));
+                         ::testing::Values("rounded_box", "cylinder_band", "hyperboloid_band", "torus",
+                                           "capped_cylinder", "vase"));
 
-// The shapes that do not meet them yet (quad share or alignment on the torus,
-// the capped cylinder and the spheroid; fidelity at the creases and rims of the
-// capped cylinder, the vase and the beveled crease): the same targets, to
-// enable when the remesher reaches them.
+// The shapes that do not meet them yet: the spheroid (alignment, 3.5 degrees:
+// its anisotropy is small everywhere, so its jet-fitted directions are noisy
+// and the pull weak) and the beveled crease (Hausdorff distance, 0.26 %: the
+// 22.5 degree side rings of its two-row bevel are below the crease angle and
+// narrower than an output edge, so output faces cut across them). The same
+// targets, to enable when the remesher reaches them.
 class Remesh_shape_pending : public Remesh_shape
 {};
 
 TEST_P(Remesh_shape_pending, DISABLED_MeetsTheTargets) { expect_remeshing_targets(GetParam()); }
 
 INSTANTIATE_TEST_SUITE_P(Shapes, Remesh_shape_pending,
-                         ::testing::Values("torus", "capped_cylinder", "vase", "spheroid", "beveled_crease"));
+                         ::testing::Values("spheroid", "beveled_crease"));
 
 // Every generated shape, made non-aligned, gives a valid quad-dominant mesh,
-// closed where the shape is, and better aligned than its input.
+// closed where the shape is, and better aligned than its input. QuadriFlow's
+// quads of the same shape (data/real/NAME_quadriflow.obj) are measured beside
+// it for doc/benchmarks.md (QuadriFlow's smooth field is better aligned than
+// ours on the developable bands, worse on the torus and the spheroid).
 TEST(Remesh, EveryShapeGivesAValidQuadDominantMeshBetterAligned)
 {
   for(const std::string& name : FR::shapes::shape_names()) {
@@ -176,16 +240,23 @@ TEST(Remesh, EveryShapeGivesAValidQuadDominantMeshBetterAligned)
     EXPECT_EQ(m.result.border_edges == 0, shape.closed) << name;
     EXPECT_GT(m.result.quad_share(), 0.5) << name; // quad-dominant
     EXPECT_LT(m.alignment_deg, m.input_alignment_deg) << name;
+    Mesh quadriflow;
+    if(!CGAL::IO::read_polygon_mesh(std::string(FLOWREP_DATA_DIR) + "/real/" + name + "_quadriflow.obj", quadriflow))
+      continue; // not every generated shape has one
+    const double qf = analytic_alignment_deg(quadriflow, shape);
+    std::printf("[remesh] %-16s QuadriFlow %zu faces, quads %5.1f %%, align %5.2f deg (ours %5.2f deg)\n",
+                name.c_str(), std::size_t(num_faces(quadriflow)), 100 * quad_share(quadriflow), qf, m.alignment_deg);
   }
 }
 
-// The output does not depend on the thread count of the jet fit.
+// The output does not depend on the thread count (of the jet fit, and of the
+// field sweeps and projections): the same points, bit for bit, and the same faces.
 TEST(Remesh, SameOutputForAnyThreadCount)
 {
   const Mesh input = non_aligned(FR::shapes::make_shape("rounded_box", 0.75));
   FR::Curvature_aligned_remeshing_options one, two;
-  one.curvature.threads = 1;
-  two.curvature.threads = 2;
+  one.curvature.threads = one.threads = 1;
+  two.curvature.threads = two.threads = 2;
   Mesh a, b;
   ASSERT_TRUE(FR::remesh_curvature_aligned(input, a, one).ok());
   ASSERT_TRUE(FR::remesh_curvature_aligned(input, b, two).ok());

@@ -1,16 +1,19 @@
 // SPDX-License-Identifier: GPL-3.0-or-later
 // Copyright (c) 2026 The FlowRep developers.
 // Curvature-aligned quad-dominant remeshing of a mesh file or of a generated
-// shape made non-aligned (triangulated, then isotropically remeshed):
-//   remesh (mesh.obj | shape:NAME[@SCALE]) [out.obj] [key=value ...]
+// shape made non-aligned (triangulated, then isotropically remeshed, creases kept):
+//   remesh (mesh.obj | shape:NAME[@SCALE]) [out.obj] [in=input.obj] [key=value ...]
+// in=PATH writes the input as remeshed (the non-aligned shape) to PATH.
 // keys: target (edge length), ratio (working_edge_ratio), pull (curvature_pull),
-// orientation, position (sweeps per level), relax, max_degree, cleanup, crease (deg).
+// orientation, position (sweeps per level), relax, max_degree, cleanup, crease (deg),
+// jet (degree of the curvature fit), rings, neighbours (its neighbourhood), threads (0 = all cores).
 // Prints the face counts, the alignment with the principal directions before and
 // after (curvature_alignment_deg), the two-sided Hausdorff distance and the times.
 
 #include <flowrep_shapes/generate_shapes.h>
 #include <CGAL/FlowRep/remesh_curvature_aligned.h>
 
+#include <CGAL/Polygon_mesh_processing/detect_features.h>
 #include <CGAL/Polygon_mesh_processing/distance.h>
 #include <CGAL/Polygon_mesh_processing/remesh.h>
 #include <CGAL/Polygon_mesh_processing/triangulate_faces.h>
@@ -39,7 +42,15 @@ static bool load_input(const std::string& what, Mesh& mesh)
   mesh = FR::shapes::make_shape(name, scale).mesh;
   const double h = FR::shapes::internal::mean_edge_length(mesh);
   PMP::triangulate_faces(mesh);
-  PMP::isotropic_remeshing(faces(mesh), h, mesh, CGAL::parameters::number_of_iterations(3));
+  // as the corpus' isotropic meshes (data/real/README.md): creases above 40 degrees and the border kept
+  auto sharp = mesh.add_property_map<Mesh::Edge_index, bool>("e:sharp", false).first;
+  PMP::detect_sharp_edges(mesh, 40.0, sharp);
+  for(auto e : edges(mesh))
+    if(mesh.is_border(e))
+      sharp[e] = true;
+  PMP::isotropic_remeshing(faces(mesh), h, mesh,
+                           CGAL::parameters::number_of_iterations(3).edge_is_constrained_map(sharp));
+  mesh.remove_property_map(sharp);
   mesh.collect_garbage();
   return true;
 }
@@ -55,13 +66,17 @@ static void set_option(FR::Curvature_aligned_remeshing_options& o, const std::st
   else if(key == "max_degree") o.max_face_degree = std::size_t(value);
   else if(key == "cleanup") o.cleanup_iterations = unsigned(value);
   else if(key == "crease") o.crease_angle_deg = value;
+  else if(key == "jet") o.curvature.jet_degree = o.curvature.monge_degree = std::size_t(value);
+  else if(key == "rings") o.curvature.min_rings = std::size_t(value);
+  else if(key == "neighbours") o.curvature.min_neighbours = std::size_t(value);
+  else if(key == "threads") o.threads = o.curvature.threads = unsigned(value);
   else throw std::invalid_argument("unknown option " + key);
 }
 
 int main(int argc, char** argv)
 {
   if(argc < 2) {
-    std::cerr << "usage: remesh (mesh.obj | shape:NAME[@SCALE]) [out.obj] [key=value ...]\n";
+    std::cerr << "usage: remesh (mesh.obj | shape:NAME[@SCALE]) [out.obj] [in=input.obj] [key=value ...]\n";
     return 2;
   }
   Mesh input;
@@ -69,15 +84,21 @@ int main(int argc, char** argv)
     std::cerr << "cannot read " << argv[1] << "\n";
     return 2;
   }
-  std::string out_path;
+  std::string out_path, in_path;
   FR::Curvature_aligned_remeshing_options options;
   for(int i = 2; i < argc; ++i) {
     const std::string arg = argv[i];
     const std::size_t eq = arg.find('=');
     if(eq == std::string::npos)
       out_path = arg;
+    else if(arg.substr(0, eq) == "in")
+      in_path = arg.substr(eq + 1);
     else
       set_option(options, arg.substr(0, eq), std::stod(arg.substr(eq + 1)));
+  }
+  if(!in_path.empty() && !CGAL::IO::write_polygon_mesh(in_path, input, CGAL::parameters::stream_precision(17))) {
+    std::cerr << "cannot write " << in_path << "\n";
+    return 1;
   }
   Mesh output;
   const FR::Curvature_aligned_remeshing_result r = FR::remesh_curvature_aligned(input, output, options);
