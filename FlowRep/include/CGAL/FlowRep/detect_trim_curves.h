@@ -155,6 +155,10 @@ struct Trim_curve_options
   bool close_gaps = true;
   /// The longest gap closed, in edges. Default 2.
   std::size_t gap_max_edges = 2;
+  /// Gaps are counted in edges of the trim they continue: no gap edge is
+  /// longer than this times the trim edge at the free end (the oloid's long
+  /// rulings between the short edges of its creases are no gap). Default 3.
+  double gap_max_edge_ratio = 3;
   /// Collinearity of a gap: the maximum turn, in degrees, at every vertex of
   /// the gap path (its ends included). Default 30.
   double gap_max_turn_deg = 30;
@@ -492,7 +496,7 @@ detect_trim_curves(const Mesh_context<PolygonMesh, VertexPointMap, GeomTraits>& 
     stats.gaps_closed = internal::close_gaps(g, source, options.gap_max_edges, options.gap_max_turn_deg,
                                              [=](signed char a, signed char b) {
       return (a == crease && (b == crease || b == boundary)) ? crease : ridge;
-    });
+    }, options.gap_max_edge_ratio);
   stats.spur_edges_removed += internal::remove_spurs(g, source, options.min_spur_edges, boundary, ridge, early);
 
   if(statistics != nullptr) {

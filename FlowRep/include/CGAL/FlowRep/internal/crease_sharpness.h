@@ -325,9 +325,9 @@ struct Sharpness
   (at most two face rows) is sharp when the normal turns across it by at least
   the crease angle and its turn per row is at least `contrast` times the
   largest turn just beside it: a crease or a two-row bevel has flat neighbours,
-  a rounding over four rows or a smooth ear keeps turning beside any band. A
-  turn beside the band of at least the crease angle is another crease (the
-  next edge of a coarse box), not part of a rounding, and is not counted.
+  a rounding over four rows or a smooth ear keeps turning beside any band, and
+  so does a protrusion thinner than a few rows (its other side is the next
+  turn).
 */
 template <class Points>
 Sharpness cross_section_sharpness(const Walk_mesh& wm, const Points& point, std::size_t v, const Vec3& n,
@@ -365,11 +365,10 @@ Sharpness cross_section_sharpness(const Walk_mesh& wm, const Points& point, std:
       if(!ok[i] || !ok[j + 1] || (i > 0 && !known[i - 1]) || (j + 2 < 8 && !known[j + 2]))
         continue;
       const double turn = angle_deg(bin[i], bin[j + 1]);
-      // A turn beside the band that is itself a crease (a cube of one face per side) is the
-      // next feature, not the band's rounding: it does not count against the contrast.
-      auto rounding = [&](double d) { return d < p.crease_angle_deg ? d : 0.0; };
-      const double beside =
-          (std::max)(i > 0 ? rounding(delta[i - 1]) : 0.0, j + 1 < 7 ? rounding(delta[j + 1]) : 0.0);
+      // Every turn beside the band counts, however large: a thin protrusion (spot's tail)
+      // turns as much beside its crest as across it. (A box of one face per side needs no
+      // exception: its vertices are corners, see Sharpness_filter::sharp_runs().)
+      const double beside = (std::max)(i > 0 ? delta[i - 1] : 0.0, j + 1 < 7 ? delta[j + 1] : 0.0);
       const double per_row = turn / double(w);
       const double c = beside > 0 ? per_row / beside : std::numeric_limits<double>::infinity();
       const double score = (std::min)(turn / p.crease_angle_deg, c / p.contrast);

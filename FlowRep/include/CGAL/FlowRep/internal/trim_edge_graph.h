@@ -233,11 +233,14 @@ std::size_t remove_spurs(const Graph& g, std::vector<signed char>& source, std::
 /// vertex (both ends included), or a vertex of another trim curve, turning by
 /// at most that much at every vertex but the last (a T-junction missed by a
 /// gap). End-to-end gaps win over T gaps, then shorter gaps, then the
-/// straightest; ties by index. Returns the number of closed gaps. The gap edges
-/// take the source `gap_source(s1, s2)` of the two pieces.
+/// straightest; ties by index. A gap is counted in edges of the trim it
+/// continues: no gap edge is longer than `max_edge_ratio` times the trim edge
+/// at the free end (on a mesh of long rulings between short crease edges, one
+/// ruling is not a gap of one edge). Returns the number of closed gaps. The
+/// gap edges take the source `gap_source(s1, s2)` of the two pieces.
 template <class Graph, class GapSource>
 std::size_t close_gaps(const Graph& g, std::vector<signed char>& source, std::size_t max_edges, double max_turn_deg,
-                       GapSource gap_source)
+                       GapSource gap_source, double max_edge_ratio = 3)
 {
   std::vector<std::size_t> deg = trim_degrees(g, source);
   const double cos_max = std::cos(max_turn_deg * std::acos(-1.0) / 180.0);
@@ -293,7 +296,8 @@ std::size_t close_gaps(const Graph& g, std::vector<signed char>& source, std::si
       const std::size_t u = path_v.back();
       for(auto it = g.begin(u); it != g.end(u); ++it) {
         const std::size_t w = it->first;
-        if(source[it->second] != no_trim || std::find(path_v.begin(), path_v.end(), w) != path_v.end())
+        if(source[it->second] != no_trim || std::find(path_v.begin(), path_v.end(), w) != path_v.end() ||
+           g.length[it->second] > max_edge_ratio * g.length[ea])
           continue;
         const std::array<double, 3> d = direction(u, w);
         const double s = (std::min)(score, dot(in, d));
