@@ -179,6 +179,7 @@ TEST(PrincipalCurvatures, ThreadCountInvariance)
 #include <CGAL/FlowRep/IO/read_mesh.h>
 #include <CGAL/FlowRep/IO/write_trim_curves_obj.h>
 
+#include <CGAL/Polygon_mesh_processing/orientation.h>
 #include <CGAL/boost/graph/Euler_operations.h>
 
 #include <map>
@@ -403,18 +404,31 @@ TEST_P(Generated_sweep, OtherResolutionsAndSeeds)
   }
 }
 
+// The perturbation tests above cover every shape of the generator.
+TEST(TrimCurves, EveryGeneratedShapeHasItsExpectedTrims)
+{
+  for(const std::string& name : S::shape_names())
+    EXPECT_TRUE(std::any_of(std::begin(expected), std::end(expected),
+                            [&](const Expected& e) { return name == e.name; }))
+        << name << " has no expected trims";
+}
+
 INSTANTIATE_TEST_SUITE_P(Shapes, Generated,
                          ::testing::Combine(::testing::ValuesIn(expected), ::testing::Values(0, 1, 2, 3, 4, 5)),
                          generated_name);
 INSTANTIATE_TEST_SUITE_P(Shapes, Generated_sweep, ::testing::ValuesIn(expected),
                          [](const ::testing::TestParamInfo<Expected>& info) { return std::string(info.param.name); });
 
+// A sheet bent by `bend` kinks: the same trims whichever side its normals face
+// (variants 2, 3: reversed; the crease is convex one way, concave the other).
 TEST(TrimCurves, BentSheets)
 {
   for(int bend : {1, 2, 4, 5}) {
-    for(int variant = 0; variant < 2; ++variant) {
+    for(int variant = 0; variant < 4; ++variant) {
       const auto soup = trim_test::bent_sheet(bend);
-      const Mesh mesh = variant == 0 ? trim_test::to_mesh(soup) : perturbed(soup);
+      Mesh mesh = variant % 2 == 0 ? trim_test::to_mesh(soup) : perturbed(soup);
+      if(variant >= 2)
+        CGAL::Polygon_mesh_processing::reverse_face_orientations(mesh);
       std::printf("bend %d variant %d\n", bend, variant);
       const Summary s = summarize(run(mesh));
       if(bend <= 2) {  // a crease, or one beveled over two rows: sharp
@@ -444,13 +458,23 @@ TEST(TrimCurves, RealMeshes)
     const Summary sm = summarize(curves);
     EXPECT_EQ(sm.boundary, 0u);
     if(std::string(file).find("oloid") != std::string::npos) {
-      // The two arcs, open, although the mesh is made of slivers (edge lengths
-      // 2e-5 to 1.7) whose curvature fits are noise. Today each arc may come
-      // in two pieces (the target, one trim per arc, is in
-      // DISABLED_RealMeshTargets).
-      EXPECT_GE(sm.crease + sm.ridge, 2u);
-      EXPECT_LE(sm.total(), 4u);
+      // The two arcs, one open trim each, although the mesh is made of slivers
+      // (edge lengths 2e-5 to 1.7) whose curvature fits are noise, and a
+      // single ruling joins the ends of the two arcs (no gap: 500 times as
+      // long as the crease edges there).
+      EXPECT_EQ(sm.crease + sm.ridge, 2u);
+      EXPECT_EQ(sm.total(), 2u);
       EXPECT_EQ(sm.closed, 0u);
+      // Each trim stays on one arc: the circles lie in the planes z = 0 and x = 0.
+      for(const auto& c : curves) {
+        std::size_t in_z0 = 0, in_x0 = 0;
+        for(auto v : c.vertices) {
+          in_z0 += std::abs(mesh.point(v).z()) < 1e-6;
+          in_x0 += std::abs(mesh.point(v).x()) < 1e-6;
+        }
+        EXPECT_TRUE(in_z0 == c.vertices.size() || in_x0 == c.vertices.size())
+            << in_z0 << " and " << in_x0 << " of " << c.vertices.size() << " vertices on the two arcs";
+      }
       const FR::Mesh_context<Mesh> ctx(mesh);
       const auto mask = FR::trim_edge_mask(mesh, curves);
       std::size_t sharp = 0, covered = 0;
@@ -466,25 +490,22 @@ TEST(TrimCurves, RealMeshes)
       EXPECT_GE(double(covered), 0.95 * double(sharp));
     } else {
       // 22 trims before the sharpness test; the target (no trim) is in
-      // DISABLED_RealMeshTargets: a few crests at the horns and the muzzle
-      // still pass it (3), and one more since corners of crease candidates
-      // pass (which a box of one face per side needs).
-      EXPECT_LE(sm.total(), 4u);
+      // DISABLED_SpotHasNoTrim: three concave crests (the neck, the base of
+      // each horn) still pass it (doc/design_decisions.md, "Trims at the
+      // mesh's resolution").
+      EXPECT_LE(sm.total(), 3u);
     }
   }
 }
 
-// The targets on the real meshes, not met yet (see doc/design_decisions.md,
-// "Trims at the mesh's resolution"): spot has no trim, the oloid one per arc.
-TEST(TrimCurves, DISABLED_RealMeshTargets)
+// The target on spot, not met yet (see doc/design_decisions.md, "Trims at the
+// mesh's resolution"): no trim.
+TEST(TrimCurves, DISABLED_SpotHasNoTrim)
 {
-  for(const char* file : {"spot_quadrangulated.obj", "oloid1024_quad.obj"}) {
-    Mesh mesh;
-    const auto r = FR::read_mesh(std::string(FLOWREP_DATA_DIR) + "/" + file, mesh);
-    ASSERT_TRUE(r.ok()) << r.message;
-    const Summary sm = summarize(run(mesh));
-    EXPECT_EQ(sm.total(), std::string(file).find("oloid") != std::string::npos ? 2u : 0u) << file;
-  }
+  Mesh mesh;
+  const auto r = FR::read_mesh(std::string(FLOWREP_DATA_DIR) + "/real/spot_quadrangulated.obj", mesh);
+  ASSERT_TRUE(r.ok()) << r.message;
+  EXPECT_EQ(summarize(run(mesh)).total(), 0u);
 }
 
 // A 90° roof crease (z = -|x|) under a quad grid rotated by `degrees` about
