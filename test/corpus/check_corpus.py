@@ -56,8 +56,7 @@ CLOSED_SHAPES = ["torus", "spheroid", "rounded_box", "capped_cylinder", "beveled
 # checks every other one; `corpus_expectations_pending` (disabled) checks these too. When a
 # fix makes one hold, delete it here.
 PENDING = {
-    "spot_quadrangulated": {"trims", "fragments", "regions_above_dmax"},
-    "oloid1024_quad": {"trims", "fragments"},
+    "spot_quadrangulated": {"trims", "fragments"},
     "spot_quadriflow": {"trims", "fragments"},
     "torus_voxel": {"fragments"},
     "torus_isotropic": {"fragments"},
