@@ -48,6 +48,7 @@ protected:
   using Base::m_net;
   using Base::m_options;
   using Base::m_vertices;
+  using Base::set_path;
   using Base::shorten_refined;
 
 public:
@@ -107,7 +108,7 @@ public:
     }
     std::vector<std::size_t> added;
     for(const auto& a : additions)
-      added.push_back(add_refined(a.first, a.second));
+      added.push_back(m_candidate_tried[a.first] ? regrow_refined(a.first, a.second) : add_refined(a.first, a.second));
     shorten_all_refined(added);
     std::size_t count = added.size();
     for(const Fallback_region& fr : fallback)
@@ -143,10 +144,40 @@ protected:
     for(face_descriptor f : m_net.faces_of_region(r))
       for(halfedge_descriptor h : CGAL::halfedges_around_face(halfedge(f, m_mesh), m_mesh)) {
         const std::size_t c = m_edge_candidate[m_ctx.index(edge(h, m_mesh))];
-        if(c != npos && !m_candidate_tried[c])
+        if(c != npos && (!m_candidate_tried[c] || regrowable(c)))
           cs.insert(c);
       }
     return std::vector<std::size_t>(cs.begin(), cs.end());
+  }
+
+  /// A tried candidate whose flowline is still in the network, open, and
+  /// shorter than the candidate: §7.1.3 cut an end that spanned no uncovered
+  /// region then, and an uncovered region may need it now (a region that later
+  /// additions made a strip, doc/design_decisions.md, "Refinement regrows
+  /// shortened ends").
+  bool regrowable(std::size_t c) const
+  {
+    const std::size_t w = m_candidate_curve[c];
+    if(w == npos || !m_info[w].alive || m_candidates[c].closed)
+      return false;
+    return m_info[w].begin > 0 || m_info[w].end + 1 < m_candidates[c].vertices.size();
+  }
+
+  /// Regrows the flowline of tried candidate `c` (`regrowable()`) over its
+  /// spanning section [first, last] in the candidate's vertices, which is then
+  /// protected as well (§7.1.3); its working id.
+  std::size_t regrow_refined(std::size_t c, std::pair<std::size_t, std::size_t> section)
+  {
+    const std::size_t w = m_candidate_curve[c];
+    const std::size_t b = (std::min)(m_info[w].begin, section.first);
+    const std::size_t e = (std::max)(m_info[w].end, section.second);
+    const Path& cv = m_candidates[c].vertices;
+    m_info[w].keep_first = (std::min)(m_info[w].keep_first, section.first);
+    m_info[w].keep_last = (std::max)(m_info[w].keep_last, section.second);
+    set_path(w, Path(cv.begin() + std::ptrdiff_t(b), cv.begin() + std::ptrdiff_t(e) + 1), false);
+    m_info[w].begin = b;
+    m_info[w].end = e;
+    return w;
   }
 
   /// The topology of the masked region `r` when it is simple enough for
