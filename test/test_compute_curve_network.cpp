@@ -17,6 +17,7 @@
 
 #include <gtest/gtest.h>
 
+#include <array>
 #include <cmath>
 #include <cstdio>
 #include <cstdlib>
@@ -33,7 +34,36 @@ namespace {
 
 bool debug() { return std::getenv("FLOWREP_DEBUG") != nullptr; }
 
-// The largest d_c over the regions of `net`, with the result's reliable flowlines as probes.
+// §5.1 planarity fallback of region `r`: the largest angle between a face normal
+// and the mean of the region's unit face normals, degrees.
+template <class R, class Net>
+double strip_planarity(const R& res, const Net& net, std::size_t r)
+{
+  double mx = 0, my = 0, mz = 0;
+  std::vector<std::array<double, 3>> ns;
+  for(auto f : net.faces_of_region(r)) {
+    const auto n = res.context().face_normal(f);
+    const double l = std::sqrt(CGAL::to_double(n.squared_length()));
+    if(l == 0)
+      continue;
+    ns.push_back({CGAL::to_double(n.x()) / l, CGAL::to_double(n.y()) / l, CGAL::to_double(n.z()) / l});
+    mx += ns.back()[0];
+    my += ns.back()[1];
+    mz += ns.back()[2];
+  }
+  const double ml = std::sqrt(mx * mx + my * my + mz * mz);
+  if(ml == 0)
+    return 180.0;
+  double worst = 0;
+  for(const auto& n : ns) {
+    const double c = (std::max)(-1.0, (std::min)(1.0, (n[0] * mx + n[1] * my + n[2] * mz) / ml));
+    worst = (std::max)(worst, std::acos(c) * 180.0 / 3.14159265358979323846);
+  }
+  return worst;
+}
+
+// The largest d_c over the regions of `net` as the pipeline measures it (with the
+// strip rule), with the result's reliable flowlines as probes.
 template <class R, class Net>
 double max_error_of_network(const R& res, const Net& net)
 {
@@ -48,8 +78,14 @@ double max_error_of_network(const R& res, const Net& net)
   }
   const FR::Flowline_probes<PM> pr(res.context(), probes);
   double m = 0;
-  for(std::size_t r : net.region_ids())
-    m = (std::max)(m, FR::cycle_descriptiveness(net, r, pr));
+  for(std::size_t r : net.region_ids()) {
+    const FR::Descriptiveness_result d = FR::compute_cycle_descriptiveness(net, r, pr);
+    m = (std::max)(m, d.error_deg);
+    // the pipeline's strip rule (Network_optimizer_options::strip_regions_use_fallback):
+    // a region without interior vertex is judged by the planarity fallback of §5.1
+    if(d.has_boundary && d.interior_vertices == 0)
+      m = (std::max)(m, strip_planarity(res, net, r));
+  }
   return m;
 }
 
@@ -408,8 +444,11 @@ TEST(ComputeCurveNetwork, OptimizerCapIsReportedAndWrittenToJson)
 // d_max promise of Eq. 4.1 is kept, and the only open flowlines shorter than
 // 5 edges are ones whose removal would break it (design_decisions "No
 // fragments"); no dangling flowline end, no valence-2 joint.
-// Disabled: the target is not met yet (spot with its trims off: 4 valence-2
-// joints, and short flowlines whose removal keeps every region below d_max).
+// Disabled: the target is not met yet. Spot with its trims off keeps every
+// region below d_max but has 4 valence-2 joints, each where two short marked
+// flowlines (3-4 edges) meet end to end; removing either one alone keeps d_max
+// here (8 fragments "not needed"), while the clean-up's removal, which also
+// shortens the end it leaves, does not. oloid1024 passes.
 TEST(ComputeCurveNetwork, DISABLED_RealAlignedMeshesKeepDmaxWithoutFragments)
 {
   for(const char* name : {"spot_quadrangulated", "oloid1024_quad"}) {
