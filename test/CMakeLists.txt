@@ -82,6 +82,13 @@ if(TARGET flowrep)
                    -DWORK_DIR=${CMAKE_CURRENT_BINARY_DIR}/flowrep_determinism
                    -P ${CMAKE_CURRENT_SOURCE_DIR}/flowrep_determinism_test.cmake)
   set_tests_properties(flowrep_determinism PROPERTIES LABELS determinism TIMEOUT 600)
+  # The remesh step (--remesh): triangles remeshed by default, the other paths, alignment_deg,
+  # a failed remesh, determinism of remeshed_mesh.obj. Not `sanitize` (not run under ASan).
+  add_test(NAME flowrep_remesh
+           COMMAND ${CMAKE_COMMAND} -DFLOWREP=$<TARGET_FILE:flowrep> -DDATA_DIR=${PROJECT_SOURCE_DIR}/data
+                   -DWORK_DIR=${CMAKE_CURRENT_BINARY_DIR}/flowrep_remesh
+                   -P ${CMAKE_CURRENT_SOURCE_DIR}/flowrep_remesh_test.cmake)
+  set_tests_properties(flowrep_remesh PROPERTIES LABELS remesh TIMEOUT 300)
   # The pipeline suite script (test/benchmark/run_pipeline_suite.py) in its smoke-test mode:
   # one ~2K-face shape and one perturbed variant, tables into a scratch file; --strict fails
   # on any failed run or an empty table.

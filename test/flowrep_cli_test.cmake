@@ -143,7 +143,7 @@ if(EXISTS "${WORK_DIR}/fin_rejected")
   message(FATAL_ERROR "[non_manifold] no output may be written for a rejected mesh")
 endif()
 # 1: all triangles (the fin is) is the next objection once the cut is allowed
-run(1 fin_no_quads fin.obj -o fin_rejected --repair-non-manifold)
+run(1 fin_no_quads fin.obj -o fin_rejected --repair-non-manifold --remesh never)
 expect_contains(fin_no_quads "${ERR_fin_no_quads}" "NO_QUADS")
 expect_contains(fin_no_quads "${ERR_fin_no_quads}" "--allow-triangles")
 # 0: with both opt-ins the repaired mesh is written beside network.json

@@ -5,10 +5,13 @@
 // validates the input mesh, runs the whole pipeline (compute_curve_network: trim curves,
 // strands and flowlines, refinement, simplification, local optimisation), regularizes the
 // curve geometry, and writes OUTDIR/network.obj, network.json, regions.ply, regions.obj
-// (+ regions.mtl) and network.svg (plus one SVG per --view).
+// (+ regions.mtl) and network.svg (plus one SVG per --view). A mesh with too few quads or
+// whose edges do not follow the curvature is first remeshed (--remesh, prepare_input.h;
+// OUTDIR/remeshed_mesh.obj).
 //
 // Exit codes: 0 ok, 1 bad input (the mesh was rejected: unreadable, invalid, non-manifold,
-//             non-orientable, without quads, or with more faces than --max-faces),
+//             non-orientable, without quads under --remesh never, or with more faces than
+//             --max-faces; or its remesh failed),
 //             2 bad usage (command line),
 //             3 the output could not be written.
 
@@ -26,6 +29,7 @@
 #include <CGAL/FlowRep/compute_curve_network.h>
 #include <CGAL/FlowRep/detect_trim_curves.h>
 #include <CGAL/FlowRep/evaluate_network.h>
+#include <CGAL/FlowRep/prepare_input.h>
 #include <CGAL/FlowRep/realign_to_curvature.h>
 #include <CGAL/FlowRep/regularize_network.h>
 #include <CGAL/FlowRep/version.h>
@@ -33,6 +37,7 @@
 #include <CLI/CLI.hpp>
 #include <nlohmann/json.hpp>
 
+#include <algorithm>
 #include <chrono>
 #include <cmath>
 #include <cstdlib>
@@ -60,6 +65,8 @@ struct Command_line
   std::size_t max_faces = 500000;  // face budget (doc/reliability.md): refuse bigger meshes
   bool repair_non_manifold = false;
   bool allow_triangles = false;
+  std::string remesh = "auto";
+  double max_alignment_deg = FR::Input_preparation_options().max_alignment_deg;
   bool quiet = false;
   bool verbose = false;
   bool realign = false;
@@ -128,8 +135,21 @@ int main(int argc, char** argv)
       ->type_name("N");
   app.add_flag("--repair-non-manifold", cl.repair_non_manifold,
                "cut non-manifold edges and vertices, and non-orientable surfaces, apart instead of rejecting the mesh");
+  auto* remesh = app.add_option("--remesh", cl.remesh,
+                                "remesh the input into a curvature-aligned quad-dominant mesh first: auto (default: "
+                                "when fewer than half its faces are quads or its edges are more than --max-alignment "
+                                "off the principal directions), always, or never")
+                     ->check(CLI::IsMember({"auto", "always", "never"}))
+                     ->type_name("WHEN");
+  app.add_option("--max-alignment", cl.max_alignment_deg,
+                 "with --remesh auto: remesh when the edges are more than DEG off the principal directions "
+                 "(input.alignment_deg; default 17.5)")
+      ->check(CLI::Range(0.0, 45.0))
+      ->type_name("DEG");
   app.add_flag("--allow-triangles", cl.allow_triangles,
-               "process a mesh without any quad (FlowRep needs a quad-dominant, curvature-aligned mesh)");
+               "process the mesh as it is, even without any quad (no remesh; FlowRep needs a quad-dominant, "
+               "curvature-aligned mesh)")
+      ->excludes(remesh);
   auto* quiet = app.add_flag("-q,--quiet", cl.quiet, "print errors only");
   app.add_flag("-v,--verbose", cl.verbose, "print more details (per-stage diagnostics)")->excludes(quiet);
   app.add_flag("--realign", cl.realign, "re-align the mesh to curvature before extraction (thesis §9.4.1)");
@@ -159,9 +179,9 @@ int main(int argc, char** argv)
   Mesh mesh;
   FR::Mesh_read_options read_options;
   read_options.split_non_manifold = cl.repair_non_manifold;
-  read_options.require_quads = !cl.allow_triangles;
+  read_options.require_quads = cl.remesh == "never" && !cl.allow_triangles;
   read_options.max_faces = cl.max_faces;  // checked right after parsing, before anything is built
-  const FR::Mesh_read_result r = FR::read_mesh(cl.input, mesh, read_options);
+  FR::Mesh_read_result r = FR::read_mesh(cl.input, mesh, read_options);
   const double read_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
   if(r.status == FR::Mesh_read_status::TOO_MANY_FACES)
   {
@@ -180,18 +200,52 @@ int main(int argc, char** argv)
     if(splittable)
       std::cerr << "; --repair-non-manifold cuts the surface apart there instead";
     if(r.status == FR::Mesh_read_status::NO_QUADS)
-      std::cerr << "; --allow-triangles processes it anyway";
+      std::cerr << "; without --remesh never it is remeshed, --allow-triangles processes it as it is";
     std::cerr << "\n";
     return EXIT_BAD_INPUT;
   }
-  if(!cl.quiet)
-    for(const FR::Mesh_read_warning& w : r.warnings)
-      std::cerr << "flowrep: warning: " << w.message << "\n";
 
   const FR::Mesh_context<Mesh> context(mesh);
   const FR::Mesh_summary summary = FR::summarize_mesh(context);
   if(!cl.quiet)
     print_summary(std::cout, cl.input, summary, r, cl.verbose);
+
+  // ------------------------------------------------------------- remesh (prepare_input.h)
+  FR::Input_preparation_options prep_options;
+  prep_options.remesh = cl.allow_triangles || cl.remesh == "never" ? FR::Remesh_policy::NEVER
+                        : cl.remesh == "always"                   ? FR::Remesh_policy::ALWAYS
+                                                                  : FR::Remesh_policy::AUTO;
+  prep_options.max_alignment_deg = cl.max_alignment_deg;
+  prep_options.curvature.threads = cl.threads;
+  prep_options.remeshing.curvature.threads = cl.threads;
+  Mesh remeshed;
+  const FR::Input_preparation_result prep = FR::prepare_input(mesh, remeshed, prep_options);
+  if(!prep.ok()) {
+    std::cerr << "flowrep: error: REMESH_FAILED: " << cl.input << ": " << prep.reason << ", but "
+              << prep.message << "\n";
+    return EXIT_BAD_INPUT;
+  }
+  if(prep.remeshed) // the missing quads are what the remesh is for
+    r.warnings.erase(std::remove_if(r.warnings.begin(), r.warnings.end(),
+                                    [](const FR::Mesh_read_warning& w) {
+                                      return w.code == FR::Mesh_read_warning_code::NO_QUADS;
+                                    }),
+                     r.warnings.end());
+  if(!cl.quiet)
+    for(const FR::Mesh_read_warning& w : r.warnings)
+      std::cerr << "flowrep: warning: " << w.message << "\n";
+  if(!cl.quiet) {
+    std::cout << "  alignment          " << std::setprecision(3) << prep.alignment_deg
+              << " deg off the principal directions\n";
+    if(prep.remeshed)
+      std::cout << "remeshed (" << prep.reason << "): " << prep.remeshing.faces << " faces, " << std::setprecision(3)
+                << 100 * prep.remeshing.quad_share() << " % quads, " << prep.remeshing.irregular_vertices
+                << " irregular vertices, alignment " << prep.alignment_deg_after << " deg, "
+                << prep.hausdorff_percent_diag << " % of the diagonal from the input, " << prep.seconds << " s\n";
+    else if(cl.verbose)
+      std::cout << "  not remeshed       " << prep.reason << "\n";
+  }
+  const Mesh& work = prep.remeshed ? remeshed : mesh; // the mesh the pipeline runs on
 
   namespace fs = std::filesystem;
   const fs::path outdir = cl.outdir.empty() ? fs::path("out") / fs::path(cl.input).stem() : fs::path(cl.outdir);
@@ -204,6 +258,12 @@ int main(int argc, char** argv)
   }
 
   std::string repaired_name;
+  const std::string remeshed_name = prep.remeshed ? "remeshed_mesh.obj" : "";
+  if(prep.remeshed && !FR::write_mesh((outdir / remeshed_name).string(), remeshed))
+  {
+    std::cerr << "flowrep: error: cannot write " << (outdir / remeshed_name).string() << "\n";
+    return EXIT_OUTPUT_FAILED;
+  }
   if(r.repaired)
   {
     // doc/json_schema.md: vertex ids in network.json refer to this mesh, not to the input file.
@@ -248,14 +308,17 @@ int main(int argc, char** argv)
     };
 
   std::vector<std::pair<std::string, double>> timings{{"read", read_s}};
+  if(prep.remeshed)
+    timings.emplace_back("remesh", prep.seconds);
   if(cl.realign) {
     // §9.4.1: trim vertices stay fixed, so the trim curves come first (doc/design_decisions.md,
     // "Regularization and re-alignment").
     const auto t0 = std::chrono::steady_clock::now();
     std::vector<Mesh::Vertex_index> fixed;
-    for(const auto& t : FR::detect_trim_curves(mesh, options.trim_curves))
+    Mesh& moved = prep.remeshed ? remeshed : mesh;
+    for(const auto& t : FR::detect_trim_curves(moved, options.trim_curves))
       fixed.insert(fixed.end(), t.vertices.begin(), t.vertices.end());
-    const FR::Realignment_result rr = FR::realign_to_curvature(mesh, fixed);
+    const FR::Realignment_result rr = FR::realign_to_curvature(moved, fixed);
     timings.emplace_back("realign", std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count());
     if(cl.verbose)
       std::cerr << "flowrep: re-alignment: " << rr.iterations << " sweeps, " << rr.movable_vertices
@@ -264,7 +327,7 @@ int main(int argc, char** argv)
 
   FR::Curve_network_result<Mesh> result;
   try {
-    FR::compute_curve_network(mesh, result, options);
+    FR::compute_curve_network(work, result, options);
   } catch(const std::exception& e) {
     std::cerr << "flowrep: error: the pipeline failed: " << e.what() << "\n";
     return EXIT_BAD_INPUT;
@@ -276,19 +339,35 @@ int main(int argc, char** argv)
   if(cl.regularize) {
     const auto t0 = std::chrono::steady_clock::now();
     polylines = FR::regularize_network(result.network()).polylines();
+    if(prep.remeshed) // regularized on the remeshed surface; the curves belong on the input
+      FR::project_onto_surface(mesh, polylines);
     timings.emplace_back("regularize", std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count());
   }
 
   // ------------------------------------------------------------- outputs
   FR::Network_json_info info;
   info.input = FR::input_summary_json(cl.input, summary, r, repaired_name);
+  info.input["alignment_deg"] = prep.alignment_deg;
+  if(prep.remeshed) {
+    // doc/json_schema.md: the curves' vertex ids refer to remeshed_mesh.obj (no time here:
+    // it is timings_s.remesh, so that network.json without timings_s is reproducible)
+    info.input["vertex_ids_match_file"] = false;
+    info.input["remeshed_mesh"] = remeshed_name;
+    info.input["remesh"] = {{"faces", prep.remeshing.faces},
+                            {"quad_share", prep.remeshing.quad_share()},
+                            {"irregular_vertices", prep.remeshing.irregular_vertices},
+                            {"alignment_deg_before", prep.alignment_deg},
+                            {"alignment_deg_after", prep.alignment_deg_after},
+                            {"hausdorff_percent_diag", prep.hausdorff_percent_diag}};
+  }
   info.input_path = cl.input;
   info.dmax_deg = cl.dmax_deg;
   info.options = {{"realign", cl.realign},
                   {"regularize", cl.regularize},
                   {"repair_non_manifold", cl.repair_non_manifold},
                   {"allow_triangles", cl.allow_triangles}}; // --threads does not change the result
-  info.file_vertex_index = r.file_vertex_index;
+  if(!prep.remeshed)
+    info.file_vertex_index = r.file_vertex_index;
   info.summary = FR::summarize_network_topology(result.network());
   for(FR::Region_summary& rs : info.summary.regions)
     for(const FR::Region_error& re : result.region_errors())
@@ -341,13 +420,13 @@ int main(int argc, char** argv)
     std::cerr << "flowrep: error: " << written.message << "\n";
     return EXIT_OUTPUT_FAILED;
   }
-  if(cl.dump_trims && !FR::write_trim_curves_obj((outdir / "trims.obj").string(), mesh, result.trim_curves())) {
+  if(cl.dump_trims && !FR::write_trim_curves_obj((outdir / "trims.obj").string(), work, result.trim_curves())) {
     std::cerr << "flowrep: error: cannot write " << (outdir / "trims.obj").string() << "\n";
     return EXIT_OUTPUT_FAILED;
   }
   if(cl.dump_flowlines) {
     std::ofstream os(outdir / "flowlines.obj");
-    if(!os || !FR::write_flowlines_obj(os, mesh, result.flowlines().reliable_flowlines, mesh.points())) {
+    if(!os || !FR::write_flowlines_obj(os, work, result.flowlines().reliable_flowlines, work.points())) {
       std::cerr << "flowrep: error: cannot write " << (outdir / "flowlines.obj").string() << "\n";
       return EXIT_OUTPUT_FAILED;
     }

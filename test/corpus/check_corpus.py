@@ -225,15 +225,16 @@ def judge(mesh_path, net_path):
         "valence2_joints": sum(1 for v, d in degree.items() if d == 2 and ends[v] > 0),
         "flowrep_total_s": timings.get("total"),
         "repaired": bool(inp.get("repaired")),
+        "remeshed": bool(inp.get("remeshed_mesh")),
+        "alignment_deg": inp.get("alignment_deg"),
     }, problems
 
 
 # ------------------------------------------------------------------ running
 
-def run_flowrep(flowrep, mesh_path, out_dir, triangles):
+def run_flowrep(flowrep, mesh_path, out_dir):
+    # flowrep's defaults: triangle meshes and non-aligned quads are remeshed (--remesh auto)
     args = [flowrep, mesh_path, "-q", "-o", out_dir]
-    if triangles:
-        args.append("--allow-triangles")
     t0 = time.monotonic()
     p = subprocess.run(args, stdout=subprocess.PIPE, stderr=subprocess.PIPE, universal_newlines=True)
     return p.returncode, time.monotonic() - t0, p.stderr.strip()
@@ -247,11 +248,6 @@ def run_vsa(tool, mesh_path):
         if len(s) >= 2 and s[0] == "vsa_seconds":
             return float(s[1])
     return None
-
-
-def all_triangles(path):
-    _, F = load_mesh(path)
-    return all(len(f) != 4 for f in F)
 
 
 def holds(value, op, target):
@@ -323,7 +319,7 @@ def main():
             failures.append("%s: missing from data/real/" % r["file"])
             continue
         out = os.path.join(work, r["name"])
-        rc, wall, err = run_flowrep(args.flowrep, path, out, all_triangles(path))
+        rc, wall, err = run_flowrep(args.flowrep, path, out)
         if rc != 0:
             r["error"] = "flowrep exit %d" % rc
             failures.append("%s: flowrep exit %d: %s" % (r["file"], rc, err[-500:]))

@@ -1,0 +1,256 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
+// Copyright (c) 2026 The FlowRep developers.
+#ifndef CGAL_FLOWREP_PREPARE_INPUT_H
+#define CGAL_FLOWREP_PREPARE_INPUT_H
+
+/// \file prepare_input.h
+/// \ingroup PkgFlowRepRef
+/// Before stage 1: decides whether a mesh is fit for FlowRep as it is (a
+/// curvature-aligned, quad-dominant mesh, thesis §3.1) or must first be remeshed
+/// with `remesh_curvature_aligned()`, and does it (doc/design_decisions.md,
+/// "When the input is remeshed"). `project_onto_surface()` brings curves
+/// computed on the remeshed mesh back onto the input surface.
+
+#include <CGAL/FlowRep/Mesh_context.h>
+#include <CGAL/FlowRep/compute_principal_curvatures.h>
+#include <CGAL/FlowRep/internal/surface_projection.h>
+#include <CGAL/FlowRep/remesh_curvature_aligned.h>
+
+#include <CGAL/boost/graph/helpers.h>
+
+#include <algorithm>
+#include <chrono>
+#include <cmath>
+#include <cstddef>
+#include <cstdio>
+#include <string>
+#include <vector>
+
+namespace CGAL {
+namespace FlowRep {
+
+/// \ingroup PkgFlowRepRef
+/// When `prepare_input()` remeshes (`flowrep --remesh`).
+enum class Remesh_policy
+{
+  AUTO,   ///< when the mesh has too few quads or its edges do not follow the curvature (the default)
+  ALWAYS, ///< every mesh
+  NEVER   ///< no mesh: the input is used as it is
+};
+
+/// \ingroup PkgFlowRepRef
+/// The command-line spelling of `p`: `auto`, `always` or `never`.
+inline const char* to_string(Remesh_policy p)
+{
+  switch(p) {
+  case Remesh_policy::AUTO: return "auto";
+  case Remesh_policy::ALWAYS: return "always";
+  case Remesh_policy::NEVER: return "never";
+  }
+  return "unknown";
+}
+
+/*!
+  \ingroup PkgFlowRepRef
+  Options of `prepare_input()`.
+*/
+struct Input_preparation_options
+{
+  /// Type `Remesh_policy`, default `AUTO`.
+  Remesh_policy remesh = Remesh_policy::AUTO;
+  /// Type `double`, default 0.5: `AUTO` remeshes a mesh whose share of
+  /// quadrilaterals among its faces is below this.
+  double min_quad_share = 0.5;
+  /// Type `double`, degrees, default 17.5: `AUTO` remeshes a mesh whose
+  /// `curvature_alignment_deg()` exceeds this. The generated curvature-aligned
+  /// meshes measure below 2.5, Crane's quad meshes of spot and the oloid 14.6 to 17;
+  /// quad meshes from cross-field remeshers range from 0.5 (where their field happens
+  /// to follow the curvature) to 19 (doc/benchmarks.md, "Input alignment";
+  /// doc/design_decisions.md, "When the input is remeshed").
+  double max_alignment_deg = 17.5;
+  /// Type `double`, % of the bounding-box diagonal, default 2: a remeshed mesh
+  /// farther than this from the input (`hausdorff_percent_diag`) is refused as a
+  /// failed remesh, e.g. a tetrahedron collapsed by a lattice spacing as long as its edges.
+  double max_hausdorff_percent = 2.0;
+  /// The jet fit of the alignment measure (the same as stage 1's by default).
+  Principal_curvature_options curvature;
+  /// The remesher's options (target edge length, crease angle, ...).
+  Curvature_aligned_remeshing_options remeshing;
+};
+
+/// \ingroup PkgFlowRepRef
+/// What `prepare_input()` measured and did.
+struct Input_preparation_result
+{
+  bool remeshed = false;     ///< `true` when the output mesh is the one to use
+  std::string reason;        ///< why it was (or was not) remeshed, one sentence
+  double quad_share = 0;     ///< share of quadrilaterals among the input's faces, in [0, 1]
+  double alignment_deg = 0;  ///< `curvature_alignment_deg()` of the input
+  /// The remesher's report (`status`, counts, times); meaningful when it ran.
+  Curvature_aligned_remeshing_result remeshing;
+  double alignment_deg_after = 0; ///< `curvature_alignment_deg()` of the remeshed mesh
+  /// Two-sided distance between the input and the remeshed surfaces, in % of the
+  /// input's bounding-box diagonal: the largest distance of a sample (every vertex and
+  /// face centroid) of either mesh to the other surface.
+  double hausdorff_percent_diag = 0;
+  double seconds = 0; ///< wall-clock time of the call (measure and remesh)
+  /// Why the remesh failed (the remesher's message, or the distance to the input
+  /// above `max_hausdorff_percent`); empty on success.
+  std::string message;
+  /// `false` when the remesh failed; `remeshed` is then left untouched.
+  bool ok() const { return message.empty(); }
+};
+
+namespace internal {
+
+template <class PolygonMesh>
+double quad_share(const PolygonMesh& pm)
+{
+  std::size_t quads = 0, all = 0;
+  for(auto f : faces(pm)) {
+    ++all;
+    quads += CGAL::halfedges_around_face(halfedge(f, pm), pm).size() == 4;
+  }
+  return all == 0 ? 0.0 : double(quads) / double(all);
+}
+
+// Largest distance of the vertices and face centroids of `from` to the surface of `to`.
+template <class PolygonMesh, class VPM, class GT>
+double max_sample_distance(const Mesh_context<PolygonMesh, VPM, GT>& from,
+                           const Surface_projector<typename Mesh_context<PolygonMesh, VPM, GT>::Geom_traits>& to)
+{
+  using Point = typename Mesh_context<PolygonMesh, VPM, GT>::Point_3;
+  const PolygonMesh& pm = from.mesh();
+  double d = 0;
+  for(auto v : vertices(pm))
+    d = (std::max)(d, to.distance(from.point(v)));
+  for(auto f : faces(pm)) {
+    double x = 0, y = 0, z = 0;
+    std::size_t n = 0;
+    for(auto h : CGAL::halfedges_around_face(halfedge(f, pm), pm)) {
+      const Point& p = from.point(target(h, pm));
+      x += CGAL::to_double(p.x());
+      y += CGAL::to_double(p.y());
+      z += CGAL::to_double(p.z());
+      ++n;
+    }
+    d = (std::max)(d, to.distance(Point(x / double(n), y / double(n), z / double(n))));
+  }
+  return d;
+}
+
+} // namespace internal
+
+/*!
+  \ingroup PkgFlowRepRef
+
+  Makes `input` fit for FlowRep: measures its share of quads and how far its
+  edges are from the principal directions (`curvature_alignment_deg()`), and,
+  as `options.remesh` says, remeshes it into `remeshed` with
+  `remesh_curvature_aligned()` (`AUTO`: when the quad share is below
+  `min_quad_share` or the alignment above `max_alignment_deg`).
+
+  The pipeline then runs on `result.remeshed ? remeshed : input`. `remeshed` is
+  written only when the remesher ran and succeeded; on a failure
+  (`!result.ok()`, the reason in `result.message`: the remesher failed, or its
+  mesh is farther than `max_hausdorff_percent` from the input) it is left as it
+  was: never a partial mesh.
+
+  \code
+  Mesh input, remeshed;              // input read with read_mesh()
+  auto prep = prepare_input(input, remeshed);
+  if(!prep.ok()) { std::cerr << prep.message; return 1; }
+  const Mesh& mesh = prep.remeshed ? remeshed : input;
+  Curve_network_result<Mesh> result;
+  compute_curve_network(mesh, result);
+  // curves on `mesh`; project_onto_surface(input, polylines) puts them on the input
+  \endcode
+
+  \tparam PolygonMesh a model of `MutableFaceGraph` (e.g. `CGAL::Surface_mesh`)
+          with its internal vertex point map.
+*/
+template <class PolygonMesh>
+Input_preparation_result prepare_input(const PolygonMesh& input, PolygonMesh& remeshed,
+                                       const Input_preparation_options& options = Input_preparation_options())
+{
+  const auto start = std::chrono::steady_clock::now();
+  Input_preparation_result r;
+  const Mesh_context<PolygonMesh> ctx(input);
+  r.quad_share = internal::quad_share(input);
+  r.alignment_deg = curvature_alignment_deg(ctx, options.curvature);
+  char buffer[160];
+  switch(options.remesh) {
+  case Remesh_policy::NEVER:
+    r.reason = "--remesh never";
+    break;
+  case Remesh_policy::ALWAYS:
+    r.remeshed = true;
+    r.reason = "--remesh always";
+    break;
+  case Remesh_policy::AUTO:
+    if(r.quad_share < options.min_quad_share) {
+      r.remeshed = true;
+      std::snprintf(buffer, sizeof buffer, "%.1f %% quads, fewer than %.0f %%", 100 * r.quad_share,
+                    100 * options.min_quad_share);
+    } else if(r.alignment_deg > options.max_alignment_deg) {
+      r.remeshed = true;
+      std::snprintf(buffer, sizeof buffer, "edges %.2f deg off the principal directions, more than %.2f deg",
+                    r.alignment_deg, options.max_alignment_deg);
+    } else {
+      std::snprintf(buffer, sizeof buffer, "%.1f %% quads, edges %.2f deg off the principal directions (at most %.2f)",
+                    100 * r.quad_share, r.alignment_deg, options.max_alignment_deg);
+    }
+    r.reason = buffer;
+    break;
+  }
+  if(r.remeshed) {
+    PolygonMesh out;
+    r.remeshing = remesh_curvature_aligned(input, out, options.remeshing);
+    if(!r.remeshing.ok())
+      r.message = r.remeshing.message;
+    else {
+      const Mesh_context<PolygonMesh> out_ctx(out);
+      r.alignment_deg_after = curvature_alignment_deg(out_ctx, options.curvature);
+      using GT = typename Mesh_context<PolygonMesh>::Geom_traits;
+      const internal::Surface_projector<GT> on_input(input, get(CGAL::vertex_point, input));
+      const internal::Surface_projector<GT> on_output(out, get(CGAL::vertex_point, out));
+      const double d = (std::max)(internal::max_sample_distance(ctx, on_output),
+                                  internal::max_sample_distance(out_ctx, on_input));
+      r.hausdorff_percent_diag = 100 * d / CGAL::to_double(ctx.bbox_diagonal());
+      if(!(r.hausdorff_percent_diag <= options.max_hausdorff_percent)) {
+        std::snprintf(buffer, sizeof buffer,
+                      "the remeshed surface is %.3g %% of the diagonal from the input, more than %.3g %% (%zu faces; "
+                      "the input may be too coarse for the target edge length %.3g)",
+                      r.hausdorff_percent_diag, options.max_hausdorff_percent, r.remeshing.faces,
+                      r.remeshing.target_edge_length);
+        r.message = buffer;
+      } else
+        remeshed = std::move(out);
+    }
+  }
+  r.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+  return r;
+}
+
+/*!
+  \ingroup PkgFlowRepRef
+  Moves every point of `polylines` to the closest point of the surface of
+  `surface` (an `AABB_tree` on its faces, fanned into triangles): curves
+  computed on the remeshed mesh of `prepare_input()` then lie on the input.
+*/
+template <class PolygonMesh, class Point>
+void project_onto_surface(const PolygonMesh& surface, std::vector<std::vector<Point>>& polylines)
+{
+  using GT = typename Mesh_context<PolygonMesh>::Geom_traits;
+  const internal::Surface_projector<GT> projector(surface, get(CGAL::vertex_point, surface));
+  if(projector.empty())
+    return;
+  for(std::vector<Point>& line : polylines)
+    for(Point& p : line)
+      p = projector.project(p);
+}
+
+} // namespace FlowRep
+} // namespace CGAL
+
+#endif // CGAL_FLOWREP_PREPARE_INPUT_H
