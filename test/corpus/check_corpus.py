@@ -60,7 +60,6 @@ PENDING = {
     "oloid1024_quad": {"trims", "fragments"},
     "spot_quadriflow": {"trims", "fragments"},
     "torus_voxel": {"fragments"},
-    "torus_isotropic": {"fragments"},
     "spheroid_voxel": {"fragments"},
     "vase_quadriflow": {"trims"},
     "beveled_crease_quadriflow": {"trims"},
