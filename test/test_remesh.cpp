@@ -8,6 +8,10 @@
 #include <CGAL/FlowRep/compute_principal_curvatures.h>
 #include <flowrep_shapes/generate_shapes.h>
 #include <CGAL/FlowRep/remesh_curvature_aligned.h>
+#include <CGAL/FlowRep/compute_curve_network.h>
+#include <CGAL/FlowRep/prepare_input.h>
+#include <CGAL/FlowRep/regularize_network.h>
+#include <CGAL/FlowRep/internal/surface_projection.h>
 
 #include <CGAL/boost/graph/IO/polygon_mesh_io.h>
 #include <CGAL/Polygon_mesh_processing/distance.h>
@@ -275,6 +279,101 @@ TEST(Remesh, BadInputsFailWithAReason)
     EXPECT_EQ(num_vertices(output), 1u);
   } else
     EXPECT_TRUE(CGAL::is_valid_polygon_mesh(output));
+}
+
+// prepare_input() (the remesh step of the pipeline): the generator's aligned
+// quads are kept under AUTO, their non-aligned triangles are remeshed, NEVER and
+// ALWAYS do what they say, and a failed remesh leaves the output untouched.
+TEST(Prepare_input, RemeshesWhatIsNotAlignedQuads)
+{
+  const FR::shapes::Generated_shape shape = FR::shapes::make_shape("torus");
+  Mesh remeshed;
+  const FR::Input_preparation_result kept = FR::prepare_input(shape.mesh, remeshed);
+  ASSERT_TRUE(kept.ok()) << kept.message;
+  EXPECT_FALSE(kept.remeshed) << kept.reason;
+  EXPECT_EQ(kept.quad_share, 1.0);
+  EXPECT_LT(kept.alignment_deg, 3.0);
+  EXPECT_TRUE(remeshed.is_empty());
+
+  const Mesh triangles = non_aligned(shape);
+  const FR::Input_preparation_result done = FR::prepare_input(triangles, remeshed);
+  ASSERT_TRUE(done.ok()) << done.message;
+  EXPECT_TRUE(done.remeshed);
+  EXPECT_EQ(done.quad_share, 0.0);
+  EXPECT_GT(done.alignment_deg, 15.0);
+  EXPECT_LT(done.alignment_deg_after, 0.5 * done.alignment_deg);
+  EXPECT_GT(done.remeshing.quad_share(), 0.85);
+  EXPECT_EQ(std::size_t(num_faces(remeshed)), done.remeshing.faces);
+  EXPECT_GT(done.hausdorff_percent_diag, 0.0);
+  EXPECT_LT(done.hausdorff_percent_diag, 1.0);
+
+  FR::Input_preparation_options never, always;
+  never.remesh = FR::Remesh_policy::NEVER;
+  always.remesh = FR::Remesh_policy::ALWAYS;
+  Mesh untouched;
+  EXPECT_FALSE(FR::prepare_input(triangles, untouched, never).remeshed);
+  EXPECT_TRUE(untouched.is_empty());
+  const FR::Input_preparation_result forced = FR::prepare_input(shape.mesh, untouched, always);
+  ASSERT_TRUE(forced.ok()) << forced.message;
+  EXPECT_TRUE(forced.remeshed);
+  EXPECT_FALSE(untouched.is_empty());
+
+  // A tetrahedron with the lattice as long as its edges: the remesh is refused
+  // (too far from the input) and the output keeps what it held.
+  Mesh tetrahedron;
+  const auto a = tetrahedron.add_vertex({0, 0, 0}), b = tetrahedron.add_vertex({1, 0, 0}),
+             c = tetrahedron.add_vertex({0, 1, 0}), d = tetrahedron.add_vertex({0, 0, 1});
+  tetrahedron.add_face(a, c, b);
+  tetrahedron.add_face(a, b, d);
+  tetrahedron.add_face(b, c, d);
+  tetrahedron.add_face(a, d, c);
+  const std::size_t before = num_faces(untouched);
+  const FR::Input_preparation_result failed = FR::prepare_input(tetrahedron, untouched);
+  EXPECT_TRUE(failed.remeshed);
+  EXPECT_FALSE(failed.ok());
+  EXPECT_NE(failed.message.find("from the input"), std::string::npos) << failed.message;
+  EXPECT_EQ(std::size_t(num_faces(untouched)), before);
+}
+
+// The whole chain on remeshed triangles: the network of the remeshed torus has
+// flowlines and every region below d_max (11 curves where the aligned torus has
+// 8: the invariance target is the remesher's, doc/benchmarks.md), and its
+// regularized polylines, computed on the remeshed surface, lie on the input
+// surface once projected; before the projection they are measurably off it.
+TEST(Prepare_input, PolylinesLieOnTheInputSurface)
+{
+  const FR::shapes::Generated_shape shape = FR::shapes::make_shape("torus");
+  const Mesh input = non_aligned(shape);
+  Mesh remeshed;
+  const FR::Input_preparation_result prep = FR::prepare_input(input, remeshed);
+  ASSERT_TRUE(prep.ok() && prep.remeshed) << prep.message;
+  FR::Curve_network_result<Mesh> result;
+  FR::compute_curve_network(remeshed, result);
+  const std::size_t flowlines = result.network().number_of_curves();
+  EXPECT_GE(flowlines, 4u); // a torus needs at least two loops each way
+  EXPECT_TRUE(result.optimizer_report().regions_above_threshold.empty());
+  EXPECT_LT(result.max_region_error(), result.d_max());
+  std::vector<std::vector<Kernel::Point_3>> polylines = FR::regularize_network(result.network()).polylines();
+  const FR::internal::Surface_projector<Kernel> on_input(input, get(CGAL::vertex_point, input));
+  auto farthest = [&] {
+    double d = 0;
+    std::size_t points = 0;
+    for(const auto& line : polylines)
+      for(const auto& p : line) {
+        d = std::max(d, on_input.distance(p));
+        ++points;
+      }
+    EXPECT_GT(points, 100u);
+    return d;
+  };
+  const double diagonal = bbox_diagonal(input);
+  const double before = farthest();
+  FR::project_onto_surface(input, polylines);
+  const double after = farthest();
+  std::printf("[prepare_input] %zu curves; polylines from the input surface: %.2e of the diagonal before the "
+              "projection, %.2e after\n", flowlines, before / diagonal, after / diagonal);
+  EXPECT_GT(before, 1e-5 * diagonal);
+  EXPECT_LT(after, 1e-9 * diagonal);
 }
 
 } // namespace
