@@ -22,6 +22,7 @@
 #include <CGAL/Polygon_mesh_processing/polygon_soup_to_polygon_mesh.h>
 #include <CGAL/Polygon_mesh_processing/remesh.h>
 #include <CGAL/Polygon_mesh_processing/repair.h>
+#include <CGAL/Polygon_mesh_processing/repair_polygon_soup.h>
 #include <CGAL/Polygon_mesh_processing/triangulate_faces.h>
 #include <CGAL/Surface_mesh.h>
 #include <CGAL/boost/graph/helpers.h>
@@ -323,8 +324,10 @@ bool soup_to_mesh(const Extracted_mesh& ex, PolygonMesh& out, std::string& why)
     why = "the extracted faces do not form a manifold polygon mesh";
     return false;
   }
+  // Unused points leave the soup before the mesh is built, so that the mesh's
+  // vertex indices are contiguous (a Surface_mesh keeps removed vertices as garbage).
+  PMP::remove_isolated_points_in_polygon_soup(points, polygons);
   PMP::polygon_soup_to_polygon_mesh(points, polygons, out);
-  PMP::remove_isolated_vertices(out);
   if(!CGAL::is_valid_polygon_mesh(out)) {
     why = "the extracted mesh is not a valid polygon mesh";
     return false;
