@@ -109,14 +109,27 @@ json_equal(triangles_raw 3072 input faces_by_degree 3)
 row(allow_and_remesh 2 ERR "excludes" "${triangles}" --allow-triangles --remesh always)
 row(bad_policy 2 ERR "--remesh" "${triangles}" --remesh sometimes)
 
-# A tiny input the lattice cannot cover: the remesh fails, says why, writes nothing.
+# A tiny input the lattice cannot cover: the remesh fails and says why. Under --remesh
+# always that is an error and nothing is written; under auto (the default) the mesh is
+# processed as it is, with the reason as a warning and in network.json input.remesh_failed.
 write(triangle.obj "v 0 0 0\nv 1 0 0\nv 0 1 0\nf 1 2 3\n")
-row(single_triangle 1 ERR "REMESH_FAILED: triangle.obj: 0.0 % quads, fewer than 50 %, but remesh_curvature_aligned:" triangle.obj)
 write(tetrahedron.off "OFF\n4 4 0\n0 0 0\n1 0 0\n0 1 0\n0 0 1\n3 0 2 1\n3 0 1 3\n3 1 2 3\n3 0 3 2\n")
-row(tetrahedron 1 ERR "REMESH_FAILED: tetrahedron.off: 0.0 % quads, fewer than 50 %, but the remeshed surface is" tetrahedron.off)
-foreach(name single_triangle tetrahedron)
+row(single_triangle_always 1 ERR "error: REMESH_FAILED: triangle.obj: --remesh always, but remesh_curvature_aligned:" triangle.obj --remesh always)
+row(tetrahedron_always 1 ERR "error: REMESH_FAILED: tetrahedron.off: --remesh always, but the remeshed surface is" tetrahedron.off --remesh always)
+foreach(name single_triangle_always tetrahedron_always)
   if(EXISTS "${WORK_DIR}/out_${name}")
     set(failures "${failures}\n[${name}] a failed remesh created out_${name}")
+  endif()
+endforeach()
+row(single_triangle 0 ERR "warning: REMESH_FAILED: triangle.obj: 0.0 % quads, fewer than 50 %, but remesh_curvature_aligned:" triangle.obj)
+row(tetrahedron 0 ERR "continuing with the mesh as it is" tetrahedron.off)
+foreach(name single_triangle tetrahedron)
+  json_get(why ${name} input remesh_failed)
+  if(why STREQUAL "")
+    set(failures "${failures}\n[${name}] network.json has no input.remesh_failed")
+  endif()
+  if(EXISTS "${WORK_DIR}/out_${name}/remeshed_mesh.obj")
+    set(failures "${failures}\n[${name}] a failed remesh wrote remeshed_mesh.obj")
   endif()
 endforeach()
 # Bad inputs keep their errors (the remesh comes after the checks).

@@ -226,11 +226,20 @@ int main(int argc, char** argv)
   prep_options.curvature.threads = cl.threads;
   prep_options.remeshing.curvature.threads = cl.threads;
   Mesh remeshed;
-  const FR::Input_preparation_result prep = FR::prepare_input(mesh, remeshed, prep_options);
+  FR::Input_preparation_result prep = FR::prepare_input(mesh, remeshed, prep_options);
   if(!prep.ok()) {
-    std::cerr << "flowrep: error: REMESH_FAILED: " << cl.input << ": " << prep.reason << ", but "
-              << prep.message << "\n";
-    return EXIT_BAD_INPUT;
+    if(prep_options.remesh == FR::Remesh_policy::ALWAYS) {
+      std::cerr << "flowrep: error: REMESH_FAILED: " << cl.input << ": " << prep.reason << ", but "
+                << prep.message << "\n";
+      return EXIT_BAD_INPUT;
+    }
+    // --remesh auto: the user did not ask for the remesh, so its failure is no reason to
+    // refuse the mesh; the pipeline runs on it as it is, and says so (network.json
+    // input.remesh_failed; doc/design_decisions.md, "When the input is remeshed").
+    if(!cl.quiet)
+      std::cerr << "flowrep: warning: REMESH_FAILED: " << cl.input << ": " << prep.reason << ", but "
+                << prep.message << "; continuing with the mesh as it is (--remesh always makes this an error)\n";
+    prep.remeshed = false;
   }
   if(prep.remeshed) // the missing quads are what the remesh is for
     r.warnings.erase(std::remove_if(r.warnings.begin(), r.warnings.end(),
@@ -355,6 +364,8 @@ int main(int argc, char** argv)
   FR::Network_json_info info;
   info.input = FR::input_summary_json(cl.input, summary, r, repaired_name);
   info.input["alignment_deg"] = prep.alignment_deg;
+  if(!prep.ok())
+    info.input["remesh_failed"] = prep.message;
   if(prep.remeshed) {
     // doc/json_schema.md: the curves' vertex ids refer to remeshed_mesh.obj (no time here:
     // it is timings_s.remesh, so that network.json without timings_s is reproducible)

@@ -261,7 +261,7 @@ def fmt(x, digits=2):
 
 
 def markdown(results, with_vsa):
-    head = ["mesh", "made by", "faces", "trims (expected / found)", "curves", "regions", "regions ≥ d_max",
+    head = ["mesh", "made by", "input alignment", "remeshed", "faces", "trims (expected / found)", "curves", "regions", "regions ≥ d_max",
             "max d_c", "fragments", "dangling flowline ends", "valence-2 joints", "FlowRep s"]
     if with_vsa:
         head += ["VSA (50 proxies) s", "FlowRep / VSA"]
@@ -270,11 +270,13 @@ def markdown(results, with_vsa):
         m = r.get("measured")
         name = "`%s`%s" % (r["file"], "" if not r["aligned"] else " (aligned)")
         if m is None:
-            lines.append("| %s | %s | — | failed: %s |%s" % (name, r["made_by"], r.get("error", "?"),
-                                                             " |" * (len(head) - 4)))
+            lines.append("| %s | %s | — | — | — | failed: %s |%s" % (name, r["made_by"], r.get("error", "?"),
+                                                                     " |" * (len(head) - 6)))
             continue
         exp_trims = next(v for k, op, v, _ in r["expect"] if k == "trims")
-        row = [name, r["made_by"], str(m["faces"]), "%d / %d" % (exp_trims, m["trims"]), str(m["curves"]),
+        align = m.get("alignment_deg")
+        row = [name, r["made_by"], "%.1f°" % align if align is not None else "—", "yes" if m.get("remeshed") else "no",
+               str(m["faces"]), "%d / %d" % (exp_trims, m["trims"]), str(m["curves"]),
                str(m["regions"]), str(m["regions_above_dmax"]), "%.1f°" % m["max_dc"], str(m["fragments"]),
                str(m["dangling_flowline_ends"]), str(m["valence2_joints"]), fmt(m["flowrep_total_s"])]
         if with_vsa:
