@@ -67,7 +67,7 @@ struct Input_preparation_options
   /// `curvature_alignment_deg()` exceeds this. The generated curvature-aligned
   /// meshes measure below 2.5, Crane's quad meshes of spot and the oloid 14.6 to 17;
   /// quad meshes from cross-field remeshers range from 0.5 (where their field happens
-  /// to follow the curvature) to 19 (doc/benchmarks.md, "Input alignment";
+  /// to follow the curvature) to 19 (doc/evaluation.md, "Input alignment";
   /// doc/design_decisions.md, "When the input is remeshed").
   double max_alignment_deg = 17.5;
   /// Type `double`, % of the bounding-box diagonal, default 2: a remeshed mesh

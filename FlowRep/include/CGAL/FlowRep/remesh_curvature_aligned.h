@@ -41,7 +41,11 @@ namespace FlowRep {
 struct Curvature_aligned_remeshing_options
 {
   /// Type `double`, default 0: edge length of the output (the lattice spacing
-  /// of the position field); 0 means the mean edge length of the input.
+  /// of the position field); 0 means the mean edge length of the input, or, on
+  /// a mesh of slivers (where the edge length of a regular face of the input's
+  /// mean face area is below half the mean edge length), that shorter length,
+  /// so that the output keeps about the input's number of faces
+  /// (doc/design_decisions.md, "Curvature-aligned remeshing").
   double target_edge_length = 0;
   /// Type `double`, default 0.8: the input is first remeshed isotropically
   /// (`CGAL::Polygon_mesh_processing::isotropic_remeshing`) at this fraction of
@@ -148,6 +152,16 @@ void count_remeshed_elements(const Mesh& m, Curvature_aligned_remeshing_result& 
   }
 }
 
+// The default lattice spacing: the input's mean edge length, unless its faces are
+// slivers (a strip mesh whose long edges would give a handful of faces), then the
+// edge length of a regular face of its mean face area (doc/design_decisions.md,
+// "Curvature-aligned remeshing").
+inline double default_target_edge_length(const Remesh_work& work)
+{
+  return work.input_face_edge > 0 && work.input_face_edge < 0.5 * work.input_mean_edge ? work.input_face_edge
+                                                                                     : work.input_mean_edge;
+}
+
 } // namespace internal
 
 /*!
@@ -216,7 +230,7 @@ remesh_curvature_aligned(const PolygonMesh& input, PolygonMesh& output,
   const int input_code = internal::copy_and_check_input(input, vpm, work, why);
   if(input_code != 0)
     return fail(input_code == 1 ? Remeshing_status::EMPTY_INPUT : Remeshing_status::INVALID_INPUT, why);
-  result.target_edge_length = options.target_edge_length > 0 ? options.target_edge_length : work.input_mean_edge;
+  result.target_edge_length = options.target_edge_length > 0 ? options.target_edge_length : default_target_edge_length(work);
   if(!internal::prepare_working_mesh(work, result.target_edge_length, options, why))
     return fail(Remeshing_status::INVALID_INPUT, why);
   result.working_vertices = num_vertices(work.mesh);

@@ -18,6 +18,7 @@
 #include <CGAL/AABB_tree.h>
 #include <CGAL/Exact_predicates_inexact_constructions_kernel.h>
 #include <CGAL/Polygon_mesh_processing/detect_features.h>
+#include <CGAL/Polygon_mesh_processing/measure.h>
 #include <CGAL/Polygon_mesh_processing/orient_polygon_soup.h>
 #include <CGAL/Polygon_mesh_processing/polygon_soup_to_polygon_mesh.h>
 #include <CGAL/Polygon_mesh_processing/remesh.h>
@@ -50,6 +51,10 @@ struct Remesh_work
   Mesh mesh;                   // the working mesh the fields live on
   std::vector<char> is_crease; // by edge index of `mesh`: crease or boundary edge
   double input_mean_edge = 0;
+  // The edge length of a regular face of the input's mean area (faces weighted by
+  // their degree): sqrt(total area / sum over faces of the area of a regular face
+  // of unit edge and the same degree).
+  double input_face_edge = 0;
   double diagonal = 0;
   std::unique_ptr<Tree> tree;
 };
@@ -97,10 +102,16 @@ int copy_and_check_input(const PolygonMesh& input, const VPM& vpm, Remesh_work& 
     total += std::sqrt(CGAL::squared_distance(work.input.point(source(e, work.input)),
                                               work.input.point(target(e, work.input))));
   work.input_mean_edge = total / double(num_edges(work.input));
+  double unit_area = 0; // sum of the areas of regular faces of unit edge, one per input face
+  for(const auto& polygon : polygons) {
+    const double n = double(polygon.size());
+    unit_area += n / (4 * std::tan(CGAL_PI / n));
+  }
   if(!CGAL::Polygon_mesh_processing::triangulate_faces(work.input)) {
     why = "a face of the input could not be triangulated";
     return 2;
   }
+  work.input_face_edge = std::sqrt(CGAL::to_double(CGAL::Polygon_mesh_processing::area(work.input)) / unit_area);
   const auto box = CGAL::bbox_3(points.begin(), points.end());
   work.diagonal = std::sqrt(CGAL::square(box.xmax() - box.xmin()) + CGAL::square(box.ymax() - box.ymin()) +
                             CGAL::square(box.zmax() - box.zmin()));
