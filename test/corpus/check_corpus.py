@@ -24,7 +24,7 @@ Exit 0 when every checked expectation holds, 1 otherwise, 2 on bad usage.
                   [--markdown FILE] [--only NAME ...] [--work DIR]
 
 --vsa adds the time of CGAL VSA with 50 proxies on the same mesh, measured right after
-flowrep in the same run (the doc/benchmarks.md table "Real-mesh corpus").
+flowrep in the same run (the doc/evaluation.md table "Real-mesh corpus").
 """
 import argparse
 import json
@@ -56,13 +56,11 @@ CLOSED_SHAPES = ["torus", "spheroid", "rounded_box", "capped_cylinder", "beveled
 # checks every other one; `corpus_expectations_pending` (disabled) checks these too. When a
 # fix makes one hold, delete it here.
 PENDING = {
-    "spot_quadrangulated": {"trims", "fragments"},
-    "spot_quadriflow": {"trims", "fragments"},
-    "torus_voxel": {"fragments"},
-    "spheroid_voxel": {"fragments"},
+    "spot_quadrangulated": {"trims"},
+    "spot_quadriflow": {"trims"},
     "vase_quadriflow": {"trims"},
     "beveled_crease_quadriflow": {"trims"},
-    "beveled_crease_voxel": {"trims", "fragments"},
+    "beveled_crease_voxel": {"trims"},
 }
 
 
