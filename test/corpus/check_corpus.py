@@ -56,23 +56,25 @@ CLOSED_SHAPES = ["torus", "spheroid", "rounded_box", "capped_cylinder", "beveled
 # checks every other one; `corpus_expectations_pending` (disabled) checks these too. When a
 # fix makes one hold, delete it here.
 PENDING = {
-    "spot_quadrangulated": {"trims"},
-    "spot_quadriflow": {"trims"},
+    "spot_quadrangulated": {"trims", "valence2_joints"},
+    "spot_quadriflow": {"trims", "valence2_joints"},
     "vase_quadriflow": {"trims"},
-    "beveled_crease_quadriflow": {"trims"},
-    "beveled_crease_voxel": {"trims"},
+    "rounded_box_voxel": {"valence2_joints"},
+    "beveled_crease_quadriflow": {"trims", "valence2_joints"},
+    "beveled_crease_voxel": {"trims", "valence2_joints"},
 }
 
 
 def corpus():
     """The corpus: file, made by, aligned, and the expectations (key, op, value, pending).
-    Every mesh: its trims (SHAPE_TRIMS for the generated shapes) and no fragments; the
-    curvature-aligned ones also no region with d_c >= d_max and no dangling flowline end."""
+    Every mesh: its trims (SHAPE_TRIMS for the generated shapes), no fragments and no
+    valence-2 joint (two curve ends meeting with nothing else there); the curvature-aligned
+    ones also no region with d_c >= d_max and no dangling flowline end."""
     rows = []
 
     def add(name, made_by, aligned, trims):
         pending = PENDING.get(name, set())
-        exp = [("trims", "==", trims), ("fragments", "==", 0)]
+        exp = [("trims", "==", trims), ("fragments", "==", 0), ("valence2_joints", "==", 0)]
         if aligned:
             exp += [("regions_above_dmax", "==", 0), ("dangling_flowline_ends", "==", 0)]
         rows.append({"name": name, "file": name + ".obj", "made_by": made_by, "aligned": aligned,
