@@ -155,19 +155,12 @@ Affinity_graph build_flowline_graph(const MeshData& d, const std::vector<Edge_pa
     ends.push_back({paths[i].verts.back(), i, end_tangent(d, paths[i], 1, window)});
   }
   std::stable_sort(ends.begin(), ends.end(), [](const End& a, const End& b) { return a.v < b.v; });
-  for(std::size_t i = 0; i < ends.size();) {
-    std::size_t j = i;
-    while(j < ends.size() && ends[j].v == ends[i].v)
-      ++j;
-    for(std::size_t x = i; x < j; ++x)
-      for(std::size_t y = x + 1; y < j; ++y) {
-        if(ends[x].path == ends[y].path)
-          continue;
-        const double alpha = unsigned_angle_in_plane_deg(ends[x].t, ends[y].t, d.normal[ends[x].v]);
-        arcs.add(ends[x].path, ends[y].path, shared_vertex_weight(alpha, w.sigma1_flowline, w.sigma2, w.w_n));
-      }
-    i = j;
-  }
+  for_each_pair_of_ends_at_a_vertex(ends, [&](std::size_t x, std::size_t y) {
+    if(ends[x].path == ends[y].path)
+      return;
+    const double alpha = unsigned_angle_in_plane_deg(ends[x].t, ends[y].t, d.normal[ends[x].v]);
+    arcs.add(ends[x].path, ends[y].path, shared_vertex_weight(alpha, w.sigma1_flowline, w.sigma2, w.w_n));
+  });
   // Crossings.
   for(const auto& [f, g] : crossing_pairs(d, paths))
     arcs.add(f, g, w.crossing_weight);

@@ -411,6 +411,23 @@ std::vector<std::pair<std::size_t, std::size_t>> crossing_pairs(const MeshData& 
 }
 
 } // namespace flowlines
+// Calls f(x, y) for every pair x < y of indices into `ends` (sorted by their vertex
+// `v`) of two path ends at the same vertex: the candidate joints of the near-miss
+// bridging and the shared-end arcs of the flowline affinity graph (thesis §6.1.2).
+template <class End, class F>
+void for_each_pair_of_ends_at_a_vertex(const std::vector<End>& ends, F f)
+{
+  for(std::size_t i = 0; i < ends.size();) {
+    std::size_t j = i;
+    while(j < ends.size() && ends[j].v == ends[i].v)
+      ++j;
+    for(std::size_t x = i; x < j; ++x)
+      for(std::size_t y = x + 1; y < j; ++y)
+        f(x, y);
+    i = j;
+  }
+}
+
 } // namespace internal
 } // namespace FlowRep
 } // namespace CGAL

@@ -79,34 +79,27 @@ std::vector<Edge_path> bridge_near_misses(const MeshData& d, std::vector<Edge_pa
   });
   struct Join { double turn; std::size_t a, b; }; // indices into `ends`
   std::vector<Join> joins;
-  for(std::size_t i = 0; i < ends.size();) {
-    std::size_t j = i;
-    while(j < ends.size() && ends[j].v == ends[i].v)
-      ++j;
-    for(std::size_t x = i; x < j; ++x)
-      for(std::size_t y = x + 1; y < j; ++y) {
-        const End& a = ends[x];
-        const End& b = ends[y];
-        if(a.path == b.path || paths[a.path].strand == paths[b.path].strand)
-          continue; // same strand: the greedy extraction already chose
-        const std::size_t v = a.v;
-        const Vec3 da = d.direction_from(a.edge, v), db = d.direction_from(b.edge, v);
-        const double turn = turn_angle_deg(da, db, d.normal[v]);
-        if(turn > prm.max_turn_angle || angle_deg(-1.0 * da, db) > prm.max_turn_angle)
-          continue; // a bridge turns by at most max_turn_angle, in the tangent plane and in space
-        if(d.vertex_is_regular[v]) {
-          if(!continues_straight(d, v, a.edge, b.edge, prm.max_turn_angle))
-            continue;
-        } else {
-          const Vec3 ta = end_tangent(d, paths[a.path], a.side, window);
-          const Vec3 tb = end_tangent(d, paths[b.path], b.side, window);
-          if(turn_angle_deg(ta, tb, d.normal[v]) > prm.max_join_angle)
-            continue;
-        }
-        joins.push_back({turn, x, y});
-      }
-    i = j;
-  }
+  for_each_pair_of_ends_at_a_vertex(ends, [&](std::size_t x, std::size_t y) {
+    const End& a = ends[x];
+    const End& b = ends[y];
+    if(a.path == b.path || paths[a.path].strand == paths[b.path].strand)
+      return; // same strand: the greedy extraction already chose
+    const std::size_t v = a.v;
+    const Vec3 da = d.direction_from(a.edge, v), db = d.direction_from(b.edge, v);
+    const double turn = turn_angle_deg(da, db, d.normal[v]);
+    if(turn > prm.max_turn_angle || angle_deg(-1.0 * da, db) > prm.max_turn_angle)
+      return; // a bridge turns by at most max_turn_angle, in the tangent plane and in space
+    if(d.vertex_is_regular[v]) {
+      if(!continues_straight(d, v, a.edge, b.edge, prm.max_turn_angle))
+        return;
+    } else {
+      const Vec3 ta = end_tangent(d, paths[a.path], a.side, window);
+      const Vec3 tb = end_tangent(d, paths[b.path], b.side, window);
+      if(turn_angle_deg(ta, tb, d.normal[v]) > prm.max_join_angle)
+        return;
+    }
+    joins.push_back({turn, x, y});
+  });
   std::sort(joins.begin(), joins.end(),
             [](const Join& a, const Join& b) { return std::tie(a.turn, a.a, a.b) < std::tie(b.turn, b.a, b.b); });
   // partner[2 * path + side]: the (path, side) end joined to it
