@@ -24,7 +24,6 @@
 #include <cmath>
 #include <cstddef>
 #include <cstdio>
-#include <map>
 #include <string>
 #include <vector>
 
@@ -141,32 +140,6 @@ double max_sample_distance(const Mesh_context<PolygonMesh, VPM, GT>& from,
   return d;
 }
 
-// `pm` rebuilt with its vertices and faces numbered in the order of vertices(pm) and
-// faces(pm): a `Surface_mesh` may keep removed elements (garbage) whose indices the
-// later stages, which index arrays by vertex and face index, must not see.
-template <class PolygonMesh>
-PolygonMesh compact_copy(const PolygonMesh& pm)
-{
-  using Vertex = typename boost::graph_traits<PolygonMesh>::vertex_descriptor;
-  using Point = typename boost::property_traits<
-      typename boost::property_map<PolygonMesh, CGAL::vertex_point_t>::const_type>::value_type;
-  std::vector<Point> points;
-  std::map<Vertex, std::size_t> index;
-  for(Vertex v : vertices(pm)) {
-    index.emplace(v, points.size());
-    points.push_back(get(CGAL::vertex_point, pm, v));
-  }
-  std::vector<std::vector<std::size_t>> polygons;
-  for(auto f : faces(pm)) {
-    polygons.emplace_back();
-    for(Vertex v : CGAL::vertices_around_face(halfedge(f, pm), pm))
-      polygons.back().push_back(index.at(v));
-  }
-  PolygonMesh out;
-  CGAL::Polygon_mesh_processing::polygon_soup_to_polygon_mesh(points, polygons, out);
-  return out;
-}
-
 } // namespace internal
 
 /*!
@@ -232,12 +205,11 @@ Input_preparation_result prepare_input(const PolygonMesh& input, PolygonMesh& re
     break;
   }
   if(r.remeshed) {
-    PolygonMesh raw;
-    r.remeshing = remesh_curvature_aligned(input, raw, options.remeshing);
+    PolygonMesh out;
+    r.remeshing = remesh_curvature_aligned(input, out, options.remeshing);
     if(!r.remeshing.ok())
       r.message = r.remeshing.message;
     else {
-      const PolygonMesh out = internal::compact_copy(raw);
       const Mesh_context<PolygonMesh> out_ctx(out);
       r.alignment_deg_after = curvature_alignment_deg(out_ctx, options.curvature);
       using GT = typename Mesh_context<PolygonMesh>::Geom_traits;
