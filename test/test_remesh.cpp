@@ -14,6 +14,7 @@
 #include <CGAL/FlowRep/internal/surface_projection.h>
 
 #include <CGAL/boost/graph/IO/polygon_mesh_io.h>
+#include <CGAL/Polygon_mesh_processing/border.h>
 #include <CGAL/Polygon_mesh_processing/detect_features.h>
 #include <CGAL/Polygon_mesh_processing/distance.h>
 #include <CGAL/Polygon_mesh_processing/remesh.h>
@@ -24,6 +25,7 @@
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
+#include <iterator>
 #include <limits>
 #include <utility>
 #include <string>
@@ -311,6 +313,31 @@ TEST(Remesh, BundledMeshes)
       EXPECT_LE(hd, 0.2) << name;
     }
   }
+}
+
+// An open mesh whose hole ends a tube (the vase's mouth, on Blender's decimated
+// triangles): the vertex normals around the mouth point away from its axis and
+// cancel, so only the input's border halfedges tell the walk around the hole from
+// a face; the output keeps one open boundary of about the mouth's length (2 pi r
+// over the lattice spacing) and stays close to the input (a cap over the mouth
+// would be about r, 13 % of the diagonal, away).
+TEST(Remesh, HoleAtTheEndOfATubeStaysOpen)
+{
+  Mesh input, output;
+  ASSERT_TRUE(CGAL::IO::read_polygon_mesh(std::string(FLOWREP_DATA_DIR) + "/real/vase_decimated.obj", input));
+  const auto r = FR::remesh_curvature_aligned(input, output);
+  ASSERT_TRUE(r.ok()) << r.message;
+  double mouth = 0; // the input's boundary length
+  for(auto h : halfedges(input))
+    if(input.is_border(h))
+      mouth += std::sqrt(CGAL::squared_distance(input.point(source(h, input)), input.point(target(h, input))));
+  const double expected_edges = mouth / r.target_edge_length;
+  EXPECT_GT(double(r.border_edges), 0.7 * expected_edges);
+  EXPECT_LT(double(r.border_edges), 1.3 * expected_edges);
+  std::vector<Mesh::Halfedge_index> loops;
+  CGAL::Polygon_mesh_processing::extract_boundary_cycles(output, std::back_inserter(loops));
+  EXPECT_EQ(loops.size(), 1u);
+  EXPECT_LT(hausdorff_percent(input, output), 1.0);
 }
 
 // Bad inputs: a clear status and message, and the output left as it was.

@@ -152,6 +152,25 @@ void count_remeshed_elements(const Mesh& m, Curvature_aligned_remeshing_result& 
   }
 }
 
+// For every vertex of the working mesh: the sum of the unit directions of its
+// border halfedges (zero off the boundary), which tells the extraction the walk
+// around a hole from a face beside it (select_faces()).
+inline std::vector<Eigen_vec3> border_directions(const Remesh_work::Mesh& m)
+{
+  std::vector<Eigen_vec3> dir(num_vertices(m), Eigen_vec3::Zero());
+  for(auto h : halfedges(m)) {
+    if(!m.is_border(h))
+      continue;
+    const Eigen_vec3 d = to_vec3(m.point(target(h, m))) - to_vec3(m.point(source(h, m)));
+    const double len = d.norm();
+    if(!(len > 0))
+      continue;
+    dir[source(h, m).idx()] += d / len;
+    dir[target(h, m).idx()] += d / len;
+  }
+  return dir;
+}
+
 // The default lattice spacing: the input's mean edge length, unless its faces are
 // slivers (a strip mesh whose long edges would give a handful of faces), then the
 // edge length of a regular face of its mean face area (doc/design_decisions.md,
@@ -240,6 +259,7 @@ remesh_curvature_aligned(const PolygonMesh& input, PolygonMesh& output,
   std::vector<internal::Field_level> levels(1);
   std::vector<char> on_border;
   internal::make_finest_level(work, options, levels[0], on_border);
+  const std::vector<internal::Eigen_vec3> border_dir = internal::border_directions(work.mesh);
   internal::build_hierarchy(levels, 64);
   result.hierarchy_levels = levels.size();
   internal::Worker_pool pool(internal::resolve_thread_count(options.threads));
@@ -249,7 +269,8 @@ remesh_curvature_aligned(const PolygonMesh& input, PolygonMesh& output,
   result.seconds_fields = since(fields_start);
   const auto extraction_start = std::chrono::steady_clock::now();
   internal::Extracted_mesh extracted =
-      internal::extract_lattice_mesh(levels[0], result.target_edge_length, on_border, options.max_face_degree);
+      internal::extract_lattice_mesh(levels[0], result.target_edge_length, on_border, border_dir,
+                                     options.max_face_degree);
   internal::project_onto_input(work, levels[0], extracted, pool);
   internal::relax_extracted_mesh(work, levels[0], extracted, options.relaxation_iterations, pool);
 

@@ -535,12 +535,32 @@ inline void split_long_face(std::vector<std::size_t> f, std::size_t max_degree,
     m.faces.push_back({f[k], f[(k + 1) % f.size()], centre});
 }
 
+// Which side of the input's boundary walk `f` runs on: the sum, over its edges
+// between two boundary clusters, of the edge times the direction of the input's
+// border halfedges there (`border_dir`). Positive: `f` runs the way the border
+// halfedges do, i.e. it is the walk around a hole; negative: a face beside the
+// boundary (consistently oriented faces run their boundary edges the other way);
+// 0: no boundary edge, no answer.
+inline double border_agreement(const Extracted_mesh& m, const std::vector<std::size_t>& f,
+                               const std::vector<Eigen_vec3>& border_dir)
+{
+  double s = 0;
+  for(std::size_t k = 0; k < f.size(); ++k) {
+    const std::size_t a = f[k], b = f[(k + 1) % f.size()];
+    s += (m.points[b] - m.points[a]).dot(border_dir[a] + border_dir[b]);
+  }
+  return s;
+}
+
 // Keeps the faces of the surface: a face walk that still visits a vertex twice
-// is dropped, and so is one turning clockwise about the normals when it
-// touches a boundary (the walk around a hole of the input). Faces with more
-// than `max_degree` sides are split (split_long_face).
+// is dropped, and so is the walk around a hole of the input: one that runs
+// along the boundary the way the input's border halfedges do
+// (border_agreement() > 0; doc/design_decisions.md, "Holes of the input in the
+// extraction"), or, with no boundary edge to tell, one turning clockwise about
+// the normals while touching a boundary. Faces with more than `max_degree`
+// sides are split (split_long_face).
 inline void select_faces(std::vector<std::vector<std::size_t>> walks, const std::vector<char>& on_border,
-                         std::size_t max_degree, Extracted_mesh& m)
+                         const std::vector<Eigen_vec3>& border_dir, std::size_t max_degree, Extracted_mesh& m)
 {
   m.faces.clear();
   std::set<std::pair<std::size_t, std::size_t>> edges;
@@ -556,26 +576,33 @@ inline void select_faces(std::vector<std::vector<std::size_t>> walks, const std:
       n += m.normals[v];
       border = border || on_border[v];
     }
-    if(border && newell_vector(m, f).dot(n) < 0)
-      continue;
+    if(border) {
+      const double side = border_agreement(m, f, border_dir);
+      if(side > 0 || (side == 0 && newell_vector(m, f).dot(n) < 0))
+        continue;
+    }
     split_long_face(std::move(f), max_degree, edges, m);
   }
 }
 
-// §7: the whole extraction. `on_border[i]` flags the input vertices on a boundary.
+// §7: the whole extraction. `on_border[i]` flags the input vertices on a boundary,
+// `border_dir[i]` is the sum of the unit directions of their border halfedges.
 inline Extracted_mesh extract_lattice_mesh(const Field_level& L, double s, const std::vector<char>& on_border,
-                                           std::size_t max_degree)
+                                           const std::vector<Eigen_vec3>& border_dir, std::size_t max_degree)
 {
   Extracted_mesh m;
   std::vector<std::uint32_t> cluster;
   const auto raw_edges = collapse_lattice_graph(L, s, m, cluster);
   const auto edges = clean_lattice_graph(m, raw_edges, s, cluster);
   std::vector<char> cluster_on_border(m.points.size(), 0);
+  std::vector<Eigen_vec3> cluster_border_dir(m.points.size(), Eigen_vec3::Zero());
   for(std::size_t i = 0; i < cluster.size(); ++i)
-    if(on_border[i])
+    if(on_border[i]) {
       cluster_on_border[cluster[i]] = 1;
+      cluster_border_dir[cluster[i]] += border_dir[i];
+    }
   Rotation_graph g = make_rotation_graph(m, edges);
-  select_faces(extract_faces(g), cluster_on_border, max_degree, m);
+  select_faces(extract_faces(g), cluster_on_border, cluster_border_dir, max_degree, m);
   return m;
 }
 
