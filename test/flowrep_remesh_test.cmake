@@ -3,7 +3,8 @@
 # remeshed"): triangles are remeshed by default and give a network on remeshed_mesh.obj;
 # --remesh never keeps the NO_QUADS error, --allow-triangles the raw path; input.alignment_deg
 # tells aligned quads from QuadriFlow quads; a failed remesh says why and writes nothing;
-# the remeshed run is deterministic across --threads 1 and 2.
+# the remeshed run is deterministic across --threads 1 and 2; a mesh kept as it is whose network
+# breaks the d_max promise is remeshed and run again.
 # Usage: cmake -DFLOWREP=<flowrep> -DDATA_DIR=<data/> -DWORK_DIR=<scratch> -P flowrep_remesh_test.cmake
 cmake_minimum_required(VERSION 3.19)  # string(JSON)
 include("${CMAKE_CURRENT_LIST_DIR}/flowrep_rows.cmake")  # row(), json_equal(), write()
@@ -156,6 +157,35 @@ expect_range(quadriflow_alignment "${quadriflow_deg}" 7 45)
 expect_range(quadriflow_after "${quadriflow_after}" -1 7)
 # The threshold decides: a threshold below the measure remeshes under auto.
 row(threshold 0 OUT "off the principal directions, more than 5.00 deg" "${DATA_DIR}/real/torus_quadriflow.obj" --max-alignment 5)
+
+# ---------------------------------------------------------------- auto, after the network
+# QuadriFlow's torus passes the measures (100 % quads, 10.2 deg): kept as it is, its network has
+# no flowline and one region of 180 deg (--remesh never shows it), so auto remeshes it and runs
+# again (prepare_input.h, remesh_after_network()): the network of the aligned torus, 8 closed
+# flowlines, every region below d_max. Crane's oloid (17.0 deg, aligned) stays as it is.
+set(quadriflow_torus "${DATA_DIR}/real/torus_quadriflow.obj")
+row(quadriflow_never 0 OUT "network: 0 curves" "${quadriflow_torus}" --remesh never)
+json_get(never_above quadriflow_never optimizer regions_above_dmax)
+expect_range(quadriflow_never_above "${never_above}" 0 1000)
+row(quadriflow_auto 0 ERR "note: the network of the mesh as it is left 1 region(s) with d_c >= d_max" "${quadriflow_torus}")
+json_equal(quadriflow_auto remeshed_mesh.obj input remeshed_mesh)
+json_equal(quadriflow_auto 1 input remesh regions_above_dmax_before)
+json_equal(quadriflow_auto 0 optimizer regions_above_dmax)
+json_get(auto_reason quadriflow_auto input remesh reason)
+string(FIND "${auto_reason}" "the network of the mesh as it is left 1 region(s)" pos)
+if(pos EQUAL -1)
+  set(failures "${failures}\n[quadriflow_auto] input.remesh.reason is '${auto_reason}'")
+endif()
+json_get(auto_flowlines quadriflow_auto summary flowlines)
+expect_range(quadriflow_auto_flowlines "${auto_flowlines}" 6 10)
+if(NOT EXISTS "${WORK_DIR}/out_quadriflow_auto/remeshed_mesh.obj")
+  set(failures "${failures}\n[quadriflow_auto] remeshed_mesh.obj was not written")
+endif()
+row(oloid 0 OUT "network:" "${DATA_DIR}/real/oloid1024_quad.obj")
+if(EXISTS "${WORK_DIR}/out_oloid/remeshed_mesh.obj" OR ERR_oloid MATCHES "note: the network")
+  set(failures "${failures}\n[oloid] Crane's aligned oloid was remeshed")
+endif()
+json_equal(oloid 0 optimizer regions_above_dmax)
 
 # ---------------------------------------------------------------- determinism across --threads
 foreach(t 1 2)

@@ -7,7 +7,8 @@
 // curve geometry, and writes OUTDIR/network.obj, network.json, regions.ply, regions.obj
 // (+ regions.mtl), network.svg (plus one SVG per --view) and network.html (unless --no-html).
 // A mesh with too few quads or whose edges do not follow the curvature is first remeshed
-// (--remesh, prepare_input.h; OUTDIR/remeshed_mesh.obj).
+// (--remesh, prepare_input.h; OUTDIR/remeshed_mesh.obj); under --remesh auto a mesh kept as it
+// is whose network leaves a region with d_c >= d_max is remeshed and run again.
 //
 // Exit codes: 0 ok, 1 bad input (the mesh was rejected: unreadable, invalid, non-manifold,
 //             non-orientable, without quads under --remesh never, or with more faces than
@@ -140,7 +141,8 @@ int main(int argc, char** argv)
   auto* remesh = app.add_option("--remesh", cl.remesh,
                                 "remesh the input into a curvature-aligned quad-dominant mesh first: auto (default: "
                                 "when fewer than half its faces are quads or its edges are more than --max-alignment "
-                                "off the principal directions), always, or never")
+                                "off the principal directions, or, after the fact, when the network of the mesh as it "
+                                "is leaves a region with d_c >= d_max), always, or never")
                      ->check(CLI::IsMember({"auto", "always", "never"}))
                      ->type_name("WHEN");
   app.add_option("--max-alignment", cl.max_alignment_deg,
@@ -250,18 +252,20 @@ int main(int argc, char** argv)
   if(!cl.quiet)
     for(const FR::Mesh_read_warning& w : r.warnings)
       std::cerr << "flowrep: warning: " << w.message << "\n";
+  auto print_remesh = [&](const FR::Input_preparation_result& p) {
+    if(p.remeshed)
+      std::cout << "remeshed (" << p.reason << "): " << p.remeshing.faces << " faces, " << std::setprecision(3)
+                << 100 * p.remeshing.quad_share() << " % quads, " << p.remeshing.irregular_vertices
+                << " irregular vertices, alignment " << p.alignment_deg_after << " deg, " << p.hausdorff_percent_diag
+                << " % of the diagonal from the input, " << p.seconds << " s\n";
+    else if(cl.verbose)
+      std::cout << "  not remeshed       " << p.reason << "\n";
+  };
   if(!cl.quiet) {
     std::cout << "  alignment          " << std::setprecision(3) << prep.alignment_deg
               << " deg off the principal directions\n";
-    if(prep.remeshed)
-      std::cout << "remeshed (" << prep.reason << "): " << prep.remeshing.faces << " faces, " << std::setprecision(3)
-                << 100 * prep.remeshing.quad_share() << " % quads, " << prep.remeshing.irregular_vertices
-                << " irregular vertices, alignment " << prep.alignment_deg_after << " deg, "
-                << prep.hausdorff_percent_diag << " % of the diagonal from the input, " << prep.seconds << " s\n";
-    else if(cl.verbose)
-      std::cout << "  not remeshed       " << prep.reason << "\n";
+    print_remesh(prep);
   }
-  const Mesh& work = prep.remeshed ? remeshed : mesh; // the mesh the pipeline runs on
 
   namespace fs = std::filesystem;
   const fs::path outdir = cl.outdir.empty() ? fs::path("out") / fs::path(cl.input).stem() : fs::path(cl.outdir);
@@ -274,12 +278,6 @@ int main(int argc, char** argv)
   }
 
   std::string repaired_name;
-  const std::string remeshed_name = prep.remeshed ? "remeshed_mesh.obj" : "";
-  if(prep.remeshed && !FR::write_mesh((outdir / remeshed_name).string(), remeshed))
-  {
-    std::cerr << "flowrep: error: cannot write " << (outdir / remeshed_name).string() << "\n";
-    return EXIT_OUTPUT_FAILED;
-  }
   if(r.repaired)
   {
     // doc/json_schema.md: vertex ids in network.json refer to this mesh, not to the input file.
@@ -324,30 +322,76 @@ int main(int argc, char** argv)
   };
 
   std::vector<std::pair<std::string, double>> timings{{"read", read_s}};
-  if(prep.remeshed)
-    timings.emplace_back("remesh", prep.seconds);
-  if(cl.realign) {
-    // §9.4.1: trim vertices stay fixed, so the trim curves come first (doc/design_decisions.md,
-    // "Regularization and re-alignment").
-    const auto t0 = std::chrono::steady_clock::now();
-    std::vector<Mesh::Vertex_index> fixed;
-    Mesh& moved = prep.remeshed ? remeshed : mesh;
-    for(const auto& t : FR::detect_trim_curves(moved, options.trim_curves))
-      fixed.insert(fixed.end(), t.vertices.begin(), t.vertices.end());
-    const FR::Realignment_result rr = FR::realign_to_curvature(moved, fixed);
-    timings.emplace_back("realign", std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count());
-    if(cl.verbose)
-      std::cerr << "flowrep: re-alignment: " << rr.iterations << " sweeps, " << rr.movable_vertices
-                << " movable vertices, max displacement " << rr.max_total_displacement << "\n";
-  }
+  // Realigns (if asked) and runs the pipeline on `m`; false (with the message) if it threw.
+  auto run_pipeline = [&](Mesh& m, FR::Curve_network_result<Mesh>& res) {
+    if(cl.realign) {
+      // §9.4.1: trim vertices stay fixed, so the trim curves come first (doc/design_decisions.md,
+      // "Regularization and re-alignment").
+      const auto t0 = std::chrono::steady_clock::now();
+      std::vector<Mesh::Vertex_index> fixed;
+      for(const auto& t : FR::detect_trim_curves(m, options.trim_curves))
+        fixed.insert(fixed.end(), t.vertices.begin(), t.vertices.end());
+      const FR::Realignment_result rr = FR::realign_to_curvature(m, fixed);
+      timings.emplace_back("realign", std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count());
+      if(cl.verbose)
+        std::cerr << "flowrep: re-alignment: " << rr.iterations << " sweeps, " << rr.movable_vertices
+                  << " movable vertices, max displacement " << rr.max_total_displacement << "\n";
+    }
+    try {
+      FR::compute_curve_network(m, res, options);
+    } catch(const std::exception& e) {
+      std::cerr << "flowrep: error: the pipeline failed: " << e.what() << "\n";
+      return false;
+    }
+    return true;
+  };
 
   FR::Curve_network_result<Mesh> result;
-  try {
-    FR::compute_curve_network(work, result, options);
-  } catch(const std::exception& e) {
-    std::cerr << "flowrep: error: the pipeline failed: " << e.what() << "\n";
+  if(!run_pipeline(prep.remeshed ? remeshed : mesh, result))
     return EXIT_BAD_INPUT;
+  // --remesh auto, second criterion (prepare_input.h, remesh_after_network()): the mesh was kept
+  // as it is and its network breaks the d_max promise, so it is remeshed and run again; the
+  // remeshed network is kept unless it leaves more regions at or above d_max.
+  std::string remesh_not_kept;
+  const std::size_t raw_above = result.optimizer_report().regions_above_threshold.size();
+  const FR::Input_preparation_result second = FR::remesh_after_network(mesh, remeshed, prep, raw_above, prep_options);
+  if(second.remeshed && !second.ok()) {
+    if(!cl.quiet)
+      std::cerr << "flowrep: warning: REMESH_FAILED: " << cl.input << ": " << second.reason << ", but "
+                << second.message << "; keeping the network of the mesh as it is\n";
+    prep.message = second.message; // network.json input.remesh_failed
+  } else if(second.remeshed) {
+    if(!cl.quiet)
+      std::cerr << "flowrep: note: the network of the mesh as it is left " << raw_above
+                << " region(s) with d_c >= d_max; remeshing it and computing the network again (--remesh never "
+                   "keeps the first)\n";
+    timings.emplace_back("network_as_is", result.timings().total);
+    FR::Curve_network_result<Mesh> again;
+    if(!run_pipeline(remeshed, again))
+      return EXIT_BAD_INPUT;
+    const std::size_t remeshed_above = again.optimizer_report().regions_above_threshold.size();
+    if(remeshed_above <= raw_above) {
+      result = std::move(again);
+      prep = second;
+      if(!cl.quiet)
+        print_remesh(prep);
+    } else {
+      remesh_not_kept = "the network of the remeshed mesh left " + std::to_string(remeshed_above) +
+                        " region(s) with d_c >= d_max, more than the " + std::to_string(raw_above) +
+                        " of the mesh as it is";
+      if(!cl.quiet)
+        std::cerr << "flowrep: note: " << remesh_not_kept << "; keeping the latter\n";
+    }
   }
+  const Mesh& work = prep.remeshed ? remeshed : mesh; // the mesh the network lies on
+  const std::string remeshed_name = prep.remeshed ? "remeshed_mesh.obj" : "";
+  if(prep.remeshed && !FR::write_mesh((outdir / remeshed_name).string(), remeshed))
+  {
+    std::cerr << "flowrep: error: cannot write " << (outdir / remeshed_name).string() << "\n";
+    return EXIT_OUTPUT_FAILED;
+  }
+  if(prep.remeshed)
+    timings.emplace_back("remesh", prep.seconds);
   for(const auto& st : result.timings().stages)
     timings.push_back(st);
 
@@ -366,12 +410,16 @@ int main(int argc, char** argv)
   info.input["alignment_deg"] = prep.alignment_deg;
   if(!prep.ok())
     info.input["remesh_failed"] = prep.message;
+  if(!remesh_not_kept.empty())
+    info.input["remesh_not_kept"] = remesh_not_kept;
   if(prep.remeshed) {
     // doc/json_schema.md: the curves' vertex ids refer to remeshed_mesh.obj (no time here:
     // it is timings_s.remesh, so that network.json without timings_s is reproducible)
     info.input["vertex_ids_match_file"] = false;
     info.input["remeshed_mesh"] = remeshed_name;
-    info.input["remesh"] = {{"faces", prep.remeshing.faces},
+    info.input["remesh"] = {{"reason", prep.reason},
+                            {"regions_above_dmax_before", prep.regions_above_dmax_before},
+                            {"faces", prep.remeshing.faces},
                             {"quad_share", prep.remeshing.quad_share()},
                             {"irregular_vertices", prep.remeshing.irregular_vertices},
                             {"alignment_deg_before", prep.alignment_deg},

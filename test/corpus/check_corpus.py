@@ -59,9 +59,8 @@ PENDING = {
     "spot_quadrangulated": {"trims", "valence2_joints"},
     "spot_quadriflow": {"trims", "valence2_joints"},
     "vase_quadriflow": {"trims"},
-    "rounded_box_voxel": {"valence2_joints"},
-    "beveled_crease_quadriflow": {"trims", "valence2_joints"},
-    "beveled_crease_voxel": {"trims", "valence2_joints"},
+    "beveled_crease_quadriflow": {"trims"},
+    "beveled_crease_voxel": {"trims"},
 }
 
 

@@ -8,7 +8,9 @@
 /// Before stage 1: decides whether a mesh is fit for FlowRep as it is (a
 /// curvature-aligned, quad-dominant mesh, thesis §3.1) or must first be remeshed
 /// with `remesh_curvature_aligned()`, and does it (doc/design_decisions.md,
-/// "When the input is remeshed"). `project_onto_surface()` brings curves
+/// "When the input is remeshed"); `remesh_after_network()` remeshes a mesh kept
+/// as it is whose network broke the d_max promise (doc/design_decisions.md,
+/// "Remeshing after the network"). `project_onto_surface()` brings curves
 /// computed on the remeshed mesh back onto the input surface.
 
 #include <CGAL/FlowRep/Mesh_context.h>
@@ -25,6 +27,7 @@
 #include <cstddef>
 #include <cstdio>
 #include <string>
+#include <utility>
 #include <vector>
 
 namespace CGAL {
@@ -73,6 +76,11 @@ struct Input_preparation_options
   /// farther than this from the input (`hausdorff_percent_diag`) is refused as a
   /// failed remesh, e.g. a tetrahedron collapsed by a lattice spacing as long as its edges.
   double max_hausdorff_percent = 2.0;
+  /// Type `bool`, default `true`: under `AUTO`, a mesh kept as it is whose
+  /// network then breaks the d_max promise (a region with d_c >= d_max, Eq. 4.1)
+  /// is remeshed and its network computed again (`remesh_after_network()`;
+  /// doc/design_decisions.md, "Remeshing after the network").
+  bool remesh_when_network_fails = true;
   /// The jet fit of the alignment measure (the same as stage 1's by default).
   Principal_curvature_options curvature;
   /// The remesher's options (target edge length, crease angle, ...).
@@ -95,6 +103,9 @@ struct Input_preparation_result
   /// face centroid) of either mesh to the other surface.
   double hausdorff_percent_diag = 0;
   double seconds = 0; ///< wall-clock time of the call (measure and remesh)
+  /// Regions with d_c >= d_max in the network of the mesh as it is, when
+  /// `remesh_after_network()` remeshed because of them; 0 otherwise.
+  std::size_t regions_above_dmax_before = 0;
   /// Why the remesh failed (the remesher's message, or the distance to the input
   /// above `max_hausdorff_percent`); empty on success.
   std::string message;
@@ -138,6 +149,41 @@ double max_sample_distance(const Mesh_context<PolygonMesh, VPM, GT>& from,
     d = (std::max)(d, to.distance(Point(x / double(n), y / double(n), z / double(n))));
   }
   return d;
+}
+
+// Remeshes `ctx`'s mesh into `remeshed` and measures the result into `r`
+// (alignment after, two-sided distance); sets `r.message` and leaves `remeshed`
+// as it was when the remesher fails or its surface is farther than
+// `max_hausdorff_percent` from the input.
+template <class PolygonMesh>
+void remesh_and_check(const Mesh_context<PolygonMesh>& ctx, PolygonMesh& remeshed,
+                      const Input_preparation_options& options, Input_preparation_result& r)
+{
+  const PolygonMesh& input = ctx.mesh();
+  PolygonMesh out;
+  r.remeshing = remesh_curvature_aligned(input, out, options.remeshing);
+  if(!r.remeshing.ok()) {
+    r.message = r.remeshing.message;
+    return;
+  }
+  const Mesh_context<PolygonMesh> out_ctx(out);
+  r.alignment_deg_after = curvature_alignment_deg(out_ctx, options.curvature);
+  using GT = typename Mesh_context<PolygonMesh>::Geom_traits;
+  const Surface_projector<GT> on_input(input, get(CGAL::vertex_point, input));
+  const Surface_projector<GT> on_output(out, get(CGAL::vertex_point, out));
+  const double d = (std::max)(max_sample_distance(ctx, on_output), max_sample_distance(out_ctx, on_input));
+  r.hausdorff_percent_diag = 100 * d / CGAL::to_double(ctx.bbox_diagonal());
+  if(!(r.hausdorff_percent_diag <= options.max_hausdorff_percent)) {
+    char buffer[256];
+    std::snprintf(buffer, sizeof buffer,
+                  "the remeshed surface is %.3g %% of the diagonal from the input, more than %.3g %% (%zu faces; "
+                  "the input may be too coarse for the target edge length %.3g)",
+                  r.hausdorff_percent_diag, options.max_hausdorff_percent, r.remeshing.faces,
+                  r.remeshing.target_edge_length);
+    r.message = buffer;
+    return;
+  }
+  remeshed = std::move(out);
 }
 
 } // namespace internal
@@ -204,32 +250,51 @@ Input_preparation_result prepare_input(const PolygonMesh& input, PolygonMesh& re
     r.reason = buffer;
     break;
   }
-  if(r.remeshed) {
-    PolygonMesh out;
-    r.remeshing = remesh_curvature_aligned(input, out, options.remeshing);
-    if(!r.remeshing.ok())
-      r.message = r.remeshing.message;
-    else {
-      const Mesh_context<PolygonMesh> out_ctx(out);
-      r.alignment_deg_after = curvature_alignment_deg(out_ctx, options.curvature);
-      using GT = typename Mesh_context<PolygonMesh>::Geom_traits;
-      const internal::Surface_projector<GT> on_input(input, get(CGAL::vertex_point, input));
-      const internal::Surface_projector<GT> on_output(out, get(CGAL::vertex_point, out));
-      const double d = (std::max)(internal::max_sample_distance(ctx, on_output),
-                                  internal::max_sample_distance(out_ctx, on_input));
-      r.hausdorff_percent_diag = 100 * d / CGAL::to_double(ctx.bbox_diagonal());
-      if(!(r.hausdorff_percent_diag <= options.max_hausdorff_percent)) {
-        std::snprintf(buffer, sizeof buffer,
-                      "the remeshed surface is %.3g %% of the diagonal from the input, more than %.3g %% (%zu faces; "
-                      "the input may be too coarse for the target edge length %.3g)",
-                      r.hausdorff_percent_diag, options.max_hausdorff_percent, r.remeshing.faces,
-                      r.remeshing.target_edge_length);
-        r.message = buffer;
-      } else
-        remeshed = out;
-    }
-  }
+  if(r.remeshed)
+    internal::remesh_and_check(ctx, remeshed, options, r);
   r.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+  return r;
+}
+
+/*!
+  \ingroup PkgFlowRepRef
+
+  The second, result-based criterion of `AUTO` (doc/design_decisions.md,
+  "Remeshing after the network"): `prepare` is what `prepare_input()` returned
+  for `input`, and `regions_above_dmax` the number of regions whose d_c stayed
+  at or above d_max (Eq. 4.1) in the network computed on `input` as it is. When
+  the policy is `AUTO`, `remesh_when_network_fails` is set, `input` was kept
+  (`!prepare.remeshed`, `prepare.ok()`) and that number is not 0, the mesh is
+  remeshed into `remeshed` as `prepare_input()` would, with `reason` saying why,
+  and the network is to be computed again on `remeshed`. Otherwise `prepare` is
+  returned as it is (`remeshed` false) and nothing is done.
+
+  The measures of `prepare_input()` (quad share, alignment) cannot tell a quad
+  mesh whose cross field only nearly follows the curvature from one that follows
+  it: QuadriFlow's torus measures 10 degrees, its rounded box 2 degrees, Crane's
+  spot 15; their networks can: the first two have no flowline at all.
+*/
+template <class PolygonMesh>
+Input_preparation_result remesh_after_network(const PolygonMesh& input, PolygonMesh& remeshed,
+                                              const Input_preparation_result& prepare,
+                                              std::size_t regions_above_dmax,
+                                              const Input_preparation_options& options = Input_preparation_options())
+{
+  Input_preparation_result r = prepare;
+  if(options.remesh != Remesh_policy::AUTO || !options.remesh_when_network_fails || prepare.remeshed ||
+     !prepare.ok() || regions_above_dmax == 0)
+    return r;
+  const auto start = std::chrono::steady_clock::now();
+  r.remeshed = true;
+  r.regions_above_dmax_before = regions_above_dmax;
+  char buffer[200];
+  std::snprintf(buffer, sizeof buffer,
+                "the network of the mesh as it is left %zu region(s) with d_c >= d_max (%s)", regions_above_dmax,
+                prepare.reason.c_str());
+  r.reason = buffer;
+  const Mesh_context<PolygonMesh> ctx(input);
+  internal::remesh_and_check(ctx, remeshed, options, r);
+  r.seconds = prepare.seconds + std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
   return r;
 }
 
