@@ -433,6 +433,61 @@ TEST(Prepare_input, RemeshesWhatIsNotAlignedQuads)
   EXPECT_EQ(std::size_t(num_faces(untouched)), before);
 }
 
+// The second criterion of AUTO (remesh_after_network()): QuadriFlow's quads of the
+// generated torus pass the measures (all quads, 10 degrees off the principal
+// directions, under the 17.5 threshold) and are kept, but their network has no
+// flowline and one region of d_c >= d_max: every straight grid line of that mesh
+// runs into one of its 20 irregular vertices, so no reliable flowline closes and,
+// without trims, none can cross a region. Remeshed, the network meets the promise
+// with the aligned torus' 8 closed flowlines (within the invariance target's +-1).
+// Crane's aligned oloid (17 degrees) is kept, its network meets the promise, and
+// the second criterion leaves it alone; so does NEVER.
+TEST(Prepare_input, RemeshesAfterTheNetworkBreaksTheDmaxPromise)
+{
+  auto network = [](const Mesh& m, FR::Curve_network_result<Mesh>& result) {
+    FR::compute_curve_network(m, result);
+    return result.optimizer_report().regions_above_threshold.size();
+  };
+  Mesh quadriflow;
+  ASSERT_TRUE(CGAL::IO::read_polygon_mesh(std::string(FLOWREP_DATA_DIR) + "/real/torus_quadriflow.obj", quadriflow));
+  Mesh remeshed;
+  const FR::Input_preparation_result kept = FR::prepare_input(quadriflow, remeshed);
+  ASSERT_TRUE(kept.ok()) << kept.message;
+  EXPECT_FALSE(kept.remeshed) << kept.reason;
+  FR::Curve_network_result<Mesh> raw;
+  const std::size_t raw_above = network(quadriflow, raw);
+  EXPECT_GE(raw_above, 1u);
+  EXPECT_EQ(raw.network().number_of_curves(), 0u);
+
+  FR::Input_preparation_options never;
+  never.remesh = FR::Remesh_policy::NEVER;
+  EXPECT_FALSE(FR::remesh_after_network(quadriflow, remeshed, kept, raw_above, never).remeshed);
+  EXPECT_TRUE(remeshed.is_empty());
+
+  const FR::Input_preparation_result again = FR::remesh_after_network(quadriflow, remeshed, kept, raw_above);
+  ASSERT_TRUE(again.ok()) << again.message;
+  ASSERT_TRUE(again.remeshed);
+  EXPECT_EQ(again.regions_above_dmax_before, raw_above);
+  EXPECT_NE(again.reason.find("d_c >= d_max"), std::string::npos) << again.reason;
+  EXPECT_EQ(std::size_t(num_faces(remeshed)), again.remeshing.faces);
+  EXPECT_LT(again.alignment_deg_after, again.alignment_deg);
+  FR::Curve_network_result<Mesh> fixed;
+  EXPECT_EQ(network(remeshed, fixed), 0u);
+  EXPECT_GE(fixed.network().number_of_curves(), 7u);
+  EXPECT_LE(fixed.network().number_of_curves(), 9u);
+
+  Mesh oloid, untouched;
+  ASSERT_TRUE(CGAL::IO::read_polygon_mesh(std::string(FLOWREP_DATA_DIR) + "/real/oloid1024_quad.obj", oloid));
+  const FR::Input_preparation_result aligned = FR::prepare_input(oloid, untouched);
+  ASSERT_TRUE(aligned.ok()) << aligned.message;
+  EXPECT_FALSE(aligned.remeshed) << aligned.reason;
+  FR::Curve_network_result<Mesh> oloid_network;
+  const std::size_t oloid_above = network(oloid, oloid_network);
+  EXPECT_EQ(oloid_above, 0u);
+  EXPECT_FALSE(FR::remesh_after_network(oloid, untouched, aligned, oloid_above).remeshed);
+  EXPECT_TRUE(untouched.is_empty());
+}
+
 // The whole chain on remeshed triangles: the network of the remeshed torus has
 // flowlines and every region below d_max (11 curves where the aligned torus has
 // 8: the invariance target is the remesher's, doc/benchmarks.md), and its
