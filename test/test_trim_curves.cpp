@@ -584,6 +584,46 @@ TEST(TrimCurves, DISABLED_StairSteppedCreaseIsFollowed)
     check_roof_crease(degrees);
 }
 
+// The pieces of a crease that stair-steps across the grid are joined through
+// zig-zag gaps that keep to its corridor (doc/design_decisions.md,
+// "Stair-stepped creases"). On the roof under a grid rotated by 30°, the
+// straight gaps alone leave three pieces and a border loop that no trim
+// reaches; with the corridor gaps it is one trim from border to border, which
+// splits the border loop in two, and away from the border its vertices stay
+// within the zig-zag's amplitude of the crease line (the edge path nearest to
+// it: about 0.75 h).
+TEST(TrimCurves, StairSteppedRoofPiecesAreJoined)
+{
+  const double degrees = 30;
+  const Mesh mesh = rotated_roof(degrees);
+  const Curves curves = run(mesh);
+  const Summary sm = summarize(curves);
+  EXPECT_EQ(sm.boundary, 2u);
+  ASSERT_EQ(sm.crease + sm.ridge, 1u);
+  const double h = FR::Mesh_context<Mesh>(mesh).mean_edge_length();
+  const double a = degrees * pi / 180, c = std::cos(a), s = std::sin(a);
+  std::size_t inner = 0;
+  for(const auto& t : curves) {
+    if(t.source == FR::Trim_source::BOUNDARY)
+      continue;
+    for(auto v : t.vertices) {
+      const auto& p = mesh.point(v);
+      const double u = c * p.x() + s * p.y(), w = -s * p.x() + c * p.y(); // grid coordinates
+      if(12 - (std::max)(std::abs(u), std::abs(w)) < 2 * h)
+        continue; // near the border of the sheet
+      ++inner;
+      EXPECT_LE(std::hypot(p.x(), p.z()), 0.9 * h) << "vertex at y = " << p.y();
+    }
+  }
+  EXPECT_GE(inner, 15u); // a good part of the crease (37 vertices) is checked
+  FR::Trim_curve_options straight;
+  straight.gap_corridor_span = 0;
+  std::printf("straight gaps only\n");
+  const Summary st = summarize(run(mesh, nullptr, straight));
+  EXPECT_GT(st.crease + st.ridge, 1u);
+  EXPECT_EQ(st.boundary, 1u);
+}
+
 TEST(TrimCurves, ThreadCountInvariance)
 {
   S::Perturbation pert = variant_perturbation(1);

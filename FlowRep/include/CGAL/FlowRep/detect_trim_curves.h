@@ -162,6 +162,14 @@ struct Trim_curve_options
   /// Collinearity of a gap: the maximum turn, in degrees, at every vertex of
   /// the gap path (its ends included). Default 30.
   double gap_max_turn_deg = 30;
+  /// Stair-stepped creases (doc/design_decisions.md, "Stair-stepped creases"):
+  /// a gap may also zig-zag as long as it keeps to the corridor of the trim it
+  /// continues, whose direction is taken over this many of its edges. 0: gaps
+  /// are straight. Default 4.
+  std::size_t gap_corridor_span = 4;
+  /// See `gap_corridor_span`: the half-width of the corridor, in mean edge
+  /// lengths of the trim's last `gap_corridor_span` edges. Default 0.75.
+  double gap_corridor_width = 0.75;
   /// Jet fitting (degrees 4 / 4 by default) and its thread count, used by the
   /// overloads that compute the curvatures themselves.
   Principal_curvature_options curvature;
@@ -436,7 +444,9 @@ std::vector<Trim_curve<PolygonMesh>> make_trim_curves(const PolygonMesh& pm, con
      crease (or boundary), within `options.duplicate_rings` face rings of it,
      are dropped;
   4. gaps of up to `options.gap_max_edges` edges that continue a free end
-     (onto another free end or a trim) are closed, trims with a free end
+     (onto another free end or a trim) are closed, straight or, where the
+     trim stair-steps across a crease, zig-zagging within its corridor
+     (`options.gap_corridor_span`), trims with a free end
      shorter than `options.min_spur_edges` are dropped, and the union is
      chained into curves split at corners (vertices with a number of trim
      edges other than 2).
@@ -496,7 +506,7 @@ detect_trim_curves(const Mesh_context<PolygonMesh, VertexPointMap, GeomTraits>& 
     stats.gaps_closed = internal::close_gaps(g, source, options.gap_max_edges, options.gap_max_turn_deg,
                                              [=](signed char a, signed char b) {
       return (a == crease && (b == crease || b == boundary)) ? crease : ridge;
-    }, options.gap_max_edge_ratio);
+    }, options.gap_max_edge_ratio, options.gap_corridor_span, options.gap_corridor_width);
   stats.spur_edges_removed += internal::remove_spurs(g, source, options.min_spur_edges, boundary, ridge, early);
 
   if(statistics != nullptr) {

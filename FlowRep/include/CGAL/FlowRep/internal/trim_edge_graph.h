@@ -227,6 +227,66 @@ std::size_t remove_spurs(const Graph& g, std::vector<signed char>& source, std::
   return removed;
 }
 
+/// Where a trim runs at its free end: the line through the centroid of its
+/// last `span` + 1 vertices (fewer if the chain ends or meets a corner first),
+/// along the unit vector from the mean of the two oldest of them to the mean
+/// of the two newest, and the mean length of their edges. On a chain that
+/// stair-steps across a crease two consecutive vertices lie on either side of
+/// it, so the zig-zag averages out.
+struct Trim_end_line
+{
+  std::array<double, 3> origin{{0, 0, 0}}, tangent{{0, 0, 0}};
+  double mean_length = 0;
+};
+
+template <class Graph>
+Trim_end_line trim_end_line(const Graph& g, const std::vector<signed char>& source,
+                            const std::vector<std::size_t>& deg, std::size_t a, std::size_t span)
+{
+  std::vector<std::size_t> chain(1, a);
+  std::size_t cur = a, prev_edge = Graph::npos;
+  double length = 0;
+  while(chain.size() <= span) {
+    std::size_t next = Graph::npos, e_next = Graph::npos;
+    for(auto it = g.begin(cur); it != g.end(cur); ++it)
+      if(source[it->second] != no_trim && it->second != prev_edge) {
+        next = it->first;
+        e_next = it->second;
+      }
+    if(next == Graph::npos || next == a)
+      break;
+    length += g.length[e_next];
+    chain.push_back(next);
+    cur = next;
+    prev_edge = e_next;
+    if(deg[cur] != 2)
+      break;
+  }
+  Trim_end_line line;
+  const std::size_t n = chain.size();
+  if(n < 2)
+    return line;
+  line.mean_length = length / double(n - 1);
+  const std::size_t pair = n >= 4 ? 2 : 1; // vertices averaged at each end
+  double norm = 0;
+  for(int c = 0; c < 3; ++c) {
+    double newer = 0, older = 0, all = 0;
+    for(std::size_t k = 0; k < pair; ++k) {
+      newer += g.point[chain[k]][c];
+      older += g.point[chain[n - 1 - k]][c];
+    }
+    for(std::size_t v : chain)
+      all += g.point[v][c];
+    line.origin[c] = all / double(n);
+    line.tangent[c] = (newer - older) / double(pair);
+    norm += line.tangent[c] * line.tangent[c];
+  }
+  norm = std::sqrt(norm);
+  for(int c = 0; c < 3; ++c)
+    line.tangent[c] = norm > 0 ? line.tangent[c] / norm : 0;
+  return line;
+}
+
 /// Closes gaps of at most `max_edges` edges. From a free end (a vertex with
 /// one trim edge), a path of non-trim edges through vertices of no trim edge
 /// reaches either another free end, turning by at most `max_turn_deg` at every
@@ -238,9 +298,23 @@ std::size_t remove_spurs(const Graph& g, std::vector<signed char>& source, std::
 /// at the free end (on a mesh of long rulings between short crease edges, one
 /// ruling is not a gap of one edge). Returns the number of closed gaps. The
 /// gap edges take the source `gap_source(s1, s2)` of the two pieces.
+///
+/// A trim that stair-steps across a crease (mesh edges oblique to it) turns
+/// by up to 90° at every vertex, and so does the gap that continues it. So a
+/// gap is also closed when it stays in the trim's corridor
+/// (doc/design_decisions.md, "Stair-stepped creases"): with the line of
+/// `trim_end_line()` over `corridor_span` edges and its direction `t`, every
+/// gap vertex lies ahead of the previous one (by at least a quarter of the
+/// step along `t`) and within `corridor_width` times the trim's mean edge
+/// length of that line, and the gap advances along `t` by at most
+/// `max_edges` + 1/2 of those edges (so it may have up to twice as many
+/// edges as a straight one); end to end, the far piece runs towards the
+/// free end (its own tangent within `max_turn_deg` of `-t`) and the free end
+/// lies within its corridor. `corridor_span` 0: no corridor gaps.
 template <class Graph, class GapSource>
 std::size_t close_gaps(const Graph& g, std::vector<signed char>& source, std::size_t max_edges, double max_turn_deg,
-                       GapSource gap_source, double max_edge_ratio = 3)
+                       GapSource gap_source, double max_edge_ratio = 3, std::size_t corridor_span = 0,
+                       double corridor_width = 0.75)
 {
   std::vector<std::size_t> deg = trim_degrees(g, source);
   const double cos_max = std::cos(max_turn_deg * std::acos(-1.0) / 180.0);
@@ -283,16 +357,43 @@ std::size_t close_gaps(const Graph& g, std::vector<signed char>& source, std::si
   };
   std::size_t closed = 0;
   std::vector<std::size_t> path_v, path_e;
+  // Distance of `w` from `line`, and its abscissa along the line from the free end `a`.
+  auto offset = [&](const Trim_end_line& line, std::size_t a, std::size_t w, double& along) {
+    std::array<double, 3> d, da;
+    for(int c = 0; c < 3; ++c) {
+      d[c] = g.point[w][c] - line.origin[c];
+      da[c] = g.point[w][c] - g.point[a][c];
+    }
+    const double x = dot(d, line.tangent);
+    along = dot(da, line.tangent);
+    return std::sqrt((std::max)(0.0, dot(d, d) - x * x));
+  };
   for(std::size_t a = 0; a < g.number_of_vertices(); ++a) {
     if(deg[a] != 1)
       continue;
     std::size_t na = 0, ea = 0;
     free_end(a, na, ea);
+    const Trim_end_line la = corridor_span > 0 ? trim_end_line(g, source, deg, a, corridor_span) : Trim_end_line();
+    double width_a = la.mean_length;
+    // A zig-zag gap is measured along the crease: it advances by at most
+    // `max_edges` + 1/2 of the trim's edges (in at most twice as many edges).
+    const double corridor_reach = (double(max_edges) + 0.5) * width_a;
+    width_a *= corridor_width;
+    // Whether a gap ending at the free end `b` continues the corridor of `a` end to end.
+    auto corridor_meets = [&](std::size_t b) {
+      double along = 0;
+      const Trim_end_line lb = trim_end_line(g, source, deg, b, corridor_span);
+      return -dot(la.tangent, lb.tangent) >= cos_max && offset(lb, b, a, along) <= corridor_width * lb.mean_length &&
+             along > 0;
+    };
     Gap best;
-    // Depth-first over the gap paths from a; `in` is the direction arriving at the current vertex.
+    // Depth-first over the gap paths from a; `in` is the direction arriving at
+    // the current vertex, `score` the smallest cosine of a turn so far (-2 once
+    // the path has turned too much), `in_corridor` whether it keeps to a's corridor.
     path_v.assign(1, a);
     path_e.clear();
-    auto extend = [&](auto&& self, const std::array<double, 3>& in, double score) -> void {
+    auto extend = [&](auto&& self, const std::array<double, 3>& in, double score, bool in_corridor,
+                      double last_along) -> void {
       const std::size_t u = path_v.back();
       for(auto it = g.begin(u); it != g.end(u); ++it) {
         const std::size_t w = it->first;
@@ -300,8 +401,13 @@ std::size_t close_gaps(const Graph& g, std::vector<signed char>& source, std::si
            g.length[it->second] > max_edge_ratio * g.length[ea])
           continue;
         const std::array<double, 3> d = direction(u, w);
-        const double s = (std::min)(score, dot(in, d));
+        double s = (std::min)(score, dot(in, d));
         if(s < cos_max)
+          s = -2;
+        double along = 0;
+        const bool corridor = in_corridor && offset(la, a, w, along) <= width_a &&
+                              along - last_along >= 0.25 * g.length[it->second] && along <= corridor_reach;
+        if(s < cos_max && !corridor)
           continue;
         path_v.push_back(w);
         path_e.push_back(it->second);
@@ -309,31 +415,33 @@ std::size_t close_gaps(const Graph& g, std::vector<signed char>& source, std::si
           Gap c;
           c.score = s;
           c.kind = 0;
+          bool ok = corridor;
           if(deg[w] == 1) {
             std::size_t nb = 0;
             free_end(w, nb, c.target_edge);
-            c.score = (std::min)(s, dot(d, direction(w, nb)));
+            c.score = s < cos_max ? -2 : (std::min)(s, dot(d, direction(w, nb)));
             c.kind = 1;
+            ok = corridor && corridor_meets(w);
           } else {
             for(auto jt = g.begin(w); jt != g.end(w); ++jt) // any trim edge at w names its source
               if(source[jt->second] != no_trim)
                 c.target_edge = jt->second;
           }
-          if(c.score >= cos_max) {
+          if(c.score >= cos_max || ok) {
             c.vertices = path_v;
             c.edges = path_e;
             if(best.kind < 0 || better(c, best))
               best = std::move(c);
           }
-        } else if(path_e.size() < max_edges) {
-          self(self, d, s);
+        } else if(path_e.size() < (corridor ? 2 * max_edges : max_edges)) {
+          self(self, d, s, corridor, along);
         }
         path_v.pop_back();
         path_e.pop_back();
       }
     };
     if(max_edges > 0)
-      extend(extend, direction(na, a), 1.0);
+      extend(extend, direction(na, a), 1.0, corridor_span > 0 && width_a > 0, 0.0);
     if(best.kind < 0)
       continue;
     const signed char s = gap_source(source[ea], source[best.target_edge]);
