@@ -575,9 +575,11 @@ TEST(TrimCurves, AlignedRoofCreaseIsFollowed)
   check_roof_crease(0);
 }
 
-// Not met yet (doc/design_decisions.md, "Trims at the mesh's resolution"): on
-// a grid whose edges zig-zag across the crease, the crease comes in pieces
-// and its regularized polyline strays up to 1.8 edge lengths from it.
+// Not met yet (doc/design_decisions.md, "Stair-stepped creases"): on a grid
+// whose edges zig-zag across the crease, the trim's regularized polyline is its
+// mesh vertices and strays up to 1.5 edge lengths from the crease (20°, where
+// it runs along a grid line into the border; 0.9 at 30°), and at 45° the
+// crease still comes in pieces.
 TEST(TrimCurves, DISABLED_StairSteppedCreaseIsFollowed)
 {
   for(double degrees : {20.0, 30.0, 45.0})
