@@ -4,6 +4,7 @@
 // hygiene, the shape-specific expectations, resolution control,
 // simplification ratio, and genericity (Polyhedron_3, custom vertex point map).
 #include <CGAL/FlowRep/compute_curve_network.h>
+#include <CGAL/FlowRep/compute_curve_network_hierarchy.h>
 #include <CGAL/FlowRep/descriptiveness.h>
 #include <flowrep_shapes/generate_shapes.h>
 #include <CGAL/FlowRep/IO/network_summary_json.h>
@@ -519,4 +520,130 @@ TEST(ComputeCurveNetwork, DISABLED_RealAlignedMeshesKeepDmaxWithoutFragments)
     if(spot)
       EXPECT_EQ(fragments, 0u); // spot's flowlines run through its irregular vertices
   }
+}
+
+// ---------------------------------------------------------------- d_max hierarchy
+namespace {
+
+using Hierarchy = FR::Curve_network_hierarchy<Mesh>;
+
+// The guarantees of Curve_network_hierarchy on one mesh (doc/design_decisions.md,
+// "d_max hierarchy"); returns the number of curves removed between the levels.
+std::size_t check_hierarchy(const Mesh& mesh, const std::vector<double>& levels, const std::string& label)
+{
+  Hierarchy h;
+  FR::compute_curve_network_hierarchy(mesh, h, levels);
+  EXPECT_EQ(h.number_of_levels(), levels.size()) << label;
+  EXPECT_EQ(h.d_max_levels(), levels) << label;
+  std::size_t removed = 0;
+  for(std::size_t k = 0; k < h.number_of_levels(); ++k) {
+    const auto& net = h.network(k);
+    // nesting: every curve of level k is one of level k-1, same kind, closedness and edge path
+    if(k > 0) {
+      const auto& finer = h.network(k - 1);
+      EXPECT_LE(net.number_of_curves(), finer.number_of_curves()) << label << " level " << k;
+      removed += finer.number_of_curves() - net.number_of_curves();
+      for(std::size_t id : net.curve_ids()) {
+        EXPECT_TRUE(finer.has_curve(id)) << label << ": curve " << id << " of level " << k << " not in level " << k - 1;
+        if(!finer.has_curve(id))
+          continue;
+        EXPECT_EQ(net.curve(id).kind, finer.curve(id).kind) << label << " curve " << id;
+        EXPECT_EQ(net.curve(id).closed, finer.curve(id).closed) << label << " curve " << id;
+        EXPECT_TRUE(net.curve(id).vertices == finer.curve(id).vertices)
+            << label << ": curve " << id << " changes its edge path from level " << k - 1 << " to " << k;
+      }
+      // trim curves are in every level
+      EXPECT_EQ(count_kind(net, FR::Curve_kind::TRIM), count_kind(finer, FR::Curve_kind::TRIM)) << label;
+    }
+    // every region below this level's d_max, measured afresh; regions the optimizer could
+    // not describe are listed in the level's report (as a single run lists them)
+    EXPECT_EQ(h.region_errors(k).size(), net.number_of_regions()) << label;
+    const auto& notes = h.report(k).regions_above_threshold;
+    std::size_t above = 0;
+    for(const FR::Region_error& re : h.region_errors(k))
+      above += re.error_deg < h.d_max(k) ? 0 : 1;
+    EXPECT_EQ(above, notes.size()) << label << " level " << k;
+    const double fresh = max_error_of_network(h.finest(), net);
+    if(notes.empty()) {
+      EXPECT_LT(fresh, h.d_max(k)) << label << " level " << k;
+    }
+    EXPECT_LE(fresh, h.max_region_error(k) + 1e-9) << label << " level " << k;
+    if(debug())
+      std::printf("%s level %g: %zu curves, %zu regions, max d_c %.2f, %.3f s\n", label.c_str(), h.d_max(k),
+                  net.number_of_curves(), net.number_of_regions(), fresh, h.level(k).seconds);
+  }
+  // importance: the coarsest level that keeps the curve; the curve is in every finer one
+  for(std::size_t id : h.network(0).curve_ids()) {
+    const double imp = h.importance_deg(id);
+    std::size_t last = 0;
+    for(std::size_t k = 0; k < h.number_of_levels(); ++k)
+      if(h.network(k).has_curve(id))
+        last = k;
+    EXPECT_EQ(imp, h.d_max(last)) << label << " curve " << id;
+    for(std::size_t k = 0; k <= last; ++k)
+      EXPECT_TRUE(h.network(k).has_curve(id)) << label << " curve " << id << " level " << k;
+    if(h.network(0).curve(id).kind == FR::Curve_kind::TRIM)
+      EXPECT_EQ(imp, levels.back()) << label << " trim " << id;
+  }
+  // network_at(d): the level of the largest d_max <= d, the same object (nothing recomputed)
+  for(std::size_t k = 0; k < h.number_of_levels(); ++k) {
+    EXPECT_EQ(h.level_at(h.d_max(k)), k) << label;
+    EXPECT_EQ(&h.network_at(h.d_max(k)), &h.network(k)) << label;
+    const double next = k + 1 < h.number_of_levels() ? h.d_max(k + 1) : 89.0;
+    EXPECT_EQ(h.level_at(0.5 * (h.d_max(k) + next)), k) << label;
+  }
+  EXPECT_THROW(h.network_at(0.5 * levels.front()), std::out_of_range) << label;
+  // the finest level is the finest() result's network
+  EXPECT_EQ(h.finest().network().curve_ids(), h.network(0).curve_ids()) << label;
+  EXPECT_EQ(h.finest().d_max(), levels.front()) << label;
+  return removed;
+}
+
+} // namespace
+
+// Nesting, d_c below each level's d_max, importance and network_at() on every bundled mesh of
+// data/; the coarser levels do remove curves (on the beveled crease, the rounded box, the
+// torus, the vase and the spheroid).
+TEST(CurveNetworkHierarchy, GuaranteesOnEveryBundledMesh)
+{
+  std::size_t meshes_with_removals = 0;
+  for(const char* name : {"beveled_crease", "capped_cylinder", "cylinder_band", "hyperboloid_band", "rounded_box",
+                          "spheroid", "torus", "vase"}) {
+    Mesh mesh;
+    ASSERT_TRUE(FR::read_mesh(std::string(FLOWREP_DATA_DIR) + "/" + name + ".obj", mesh).ok()) << name;
+    const std::size_t removed = check_hierarchy(mesh, FR::default_d_max_levels(), name);
+    check_hierarchy(mesh, {5.0, 12.5, 40.0}, std::string(name) + " (5, 12.5, 40)");
+    meshes_with_removals += removed > 0 ? 1 : 0;
+  }
+  EXPECT_GE(meshes_with_removals, 4u);
+}
+
+// The finest level is the single run at that d_max; a one-level hierarchy is the single run.
+TEST(CurveNetworkHierarchy, FinestLevelIsTheSingleRun)
+{
+  const auto shape = FR::shapes::make_shape("vase", 0.75);
+  for(double d : {10.0, 20.0}) {
+    FR::Curve_network_options op;
+    op.d_max = d;
+    Result single;
+    FR::compute_curve_network(shape.mesh, single, op);
+    Hierarchy h;
+    FR::compute_curve_network_hierarchy(shape.mesh, h, {d, 30.0});
+    ASSERT_EQ(single.network().curve_ids(), h.network(0).curve_ids()) << d;
+    for(std::size_t id : single.network().curve_ids())
+      EXPECT_TRUE(single.network().curve(id).vertices == h.network(0).curve(id).vertices) << d << " curve " << id;
+    EXPECT_EQ(single.region_errors().size(), h.region_errors(0).size()) << d;
+  }
+}
+
+TEST(CurveNetworkHierarchy, RejectsBadLevelLists)
+{
+  const auto shape = FR::shapes::make_shape("torus", 0.75);
+  Hierarchy h;
+  for(const std::vector<double>& bad : std::vector<std::vector<double>>{
+          {}, {-5.0}, {0.0, 10.0}, {10.0, 90.0}, {20.0, 10.0}, {10.0, 10.0}, {std::nan("")}}) {
+    EXPECT_FALSE(FR::check_d_max_levels(bad).empty());
+    EXPECT_THROW(FR::compute_curve_network_hierarchy(shape.mesh, h, bad), std::invalid_argument);
+  }
+  EXPECT_TRUE(FR::check_d_max_levels({10.0, 15.0, 20.0, 30.0}).empty());
 }

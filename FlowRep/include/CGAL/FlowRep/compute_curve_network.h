@@ -314,15 +314,34 @@ public:
   /// Runs every remaining stage.
   void run() { shorten_final(); }
 
+  /// The d_max hierarchy (compute_curve_network_hierarchy.h): runs every remaining
+  /// stage, then coarsens the network to `coarser_d_max` by removals only, every
+  /// curve left keeping its edge path. \pre `coarser_d_max >= options().d_max`
+  void coarsen(double coarser_d_max)
+  {
+    run();
+    m_optimizer->coarsen(coarser_d_max);
+    m_options.d_max = coarser_d_max;
+    m_result.m_d_max = coarser_d_max;
+    m_result.m_report = m_optimizer->report();
+  }
+
+  /// Every region of the current network with its d_c, by increasing region id.
+  std::vector<Region_error> region_errors()
+  {
+    initialize_network();
+    std::vector<Region_error> out;
+    for(std::size_t r : m_result.m_network->region_ids())
+      out.push_back(Region_error{r, m_result.m_network->faces_of_region(r).size(), m_optimizer->region_error(r)});
+    return out;
+  }
+
   /// Runs every remaining stage and hands the result over (the extractor is spent afterwards).
   Result release_result()
   {
     run();
     m_result.m_report = m_optimizer->report();
-    m_result.m_region_errors.clear();
-    for(std::size_t r : m_result.m_network->region_ids())
-      m_result.m_region_errors.push_back(
-          Region_error{r, m_result.m_network->faces_of_region(r).size(), m_optimizer->region_error(r)});
+    m_result.m_region_errors = region_errors();
     m_optimizer.reset();
     return std::move(m_result);
   }

@@ -20,6 +20,7 @@
 #include <algorithm>
 #include <chrono>
 #include <cmath>
+#include <functional>
 #include <cstddef>
 #include <limits>
 #include <map>
@@ -252,6 +253,66 @@ public:
       m_report.fragment_removals += remove_fragments(m_state, options().min_flowline_edges);
     fill_region_notes();
     end_phase(Pipeline_stage::FINAL_SHORTENING, t0);
+  }
+
+  /*!
+    The d_max hierarchy (doc/design_decisions.md, "d_max hierarchy"): after
+    `shorten_final()`, reaches the network of a larger `coarser_d_max` from the
+    current one by removals only: the simplification (§7.2.1–7.2.2), the
+    parallel-pair clean-up and the fragment removal run again under the new
+    d_max, each removal accepted only if it leaves no end to fix, so that every
+    curve left keeps its edge path. No swap, no end moved. The report's counters
+    accumulate over the levels.
+    \pre `coarser_d_max >= d_max()`
+  */
+  void coarsen(double coarser_d_max)
+  {
+    const auto t0 = clock();
+    m_state.set_d_max(coarser_d_max);
+    m_state.set_removals_keep_paths(true);
+    if(options().simplify) {
+      run_simplification();
+      while(remove_one_group()) // each removes at least two flowlines
+        run_simplification();
+    }
+    if(options().parallel_pair_cleanup)
+      run_parallel_cleanup();
+    if(options().min_flowline_edges > 1)
+      m_report.fragment_removals += remove_fragments(m_state, options().min_flowline_edges);
+    m_state.set_removals_keep_paths(false);
+    fill_region_notes();
+    end_phase(Pipeline_stage::SIMPLIFICATION, t0);
+  }
+
+  /// The largest group `remove_one_group()` removes at once.
+  static constexpr std::size_t max_removal_group = 6;
+
+  /// For `coarsen()`: a flowline on which others end cannot go alone without moving
+  /// their ends; this tries it together with the flowlines it would leave with an end
+  /// to fix (and theirs, up to `max_removal_group` flowlines), highest cost first,
+  /// keeping every region below d_max. Returns `true` after one such removal.
+  bool remove_one_group()
+  {
+    const std::vector<std::size_t> ids = m_state.flowline_ids();
+    m_state.prefetch_costs(ids, {}, m_state.thread_count());
+    std::vector<std::pair<double, std::size_t>> order;
+    for(std::size_t w : ids)
+      order.emplace_back(cost({w}), w);
+    std::sort(order.begin(), order.end(), std::greater<std::pair<double, std::size_t>>());
+    for(const auto& cw : order) {
+      std::vector<std::size_t> group{cw.second};
+      for(std::vector<std::size_t> more = m_state.flowlines_left_with_an_end_to_fix(group);
+          !more.empty() && group.size() <= max_removal_group; more = m_state.flowlines_left_with_an_end_to_fix(group))
+        group.insert(group.end(), more.begin(), more.end());
+      if(group.size() < 2 || group.size() > max_removal_group)
+        continue;
+      if(m_state.try_remove(group, nullptr)) {
+        m_report.removals += group.size();
+        return true;
+      }
+      ++m_report.rejected_removals;
+    }
+    return false;
   }
 
   /// Runs all phases (thesis Algorithm 2) and returns the report.

@@ -260,7 +260,8 @@ protected:
       valence.push_back({v, m_net.network_valence(v)});
     erase_curve(w);
     const std::size_t deleted = m_deleted_by_shortening;
-    if(!fix_bad_ends(mk) || m_deleted_by_shortening != deleted)
+    if(this->removals_keep_paths() ? !this->leaves_no_end_to_fix(mk)
+                                   : (!fix_bad_ends(mk) || m_deleted_by_shortening != deleted))
       return false;
     for(const auto& vv : valence) {
       const std::size_t now = m_net.network_valence(vv.first);

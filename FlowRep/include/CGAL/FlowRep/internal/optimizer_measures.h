@@ -307,6 +307,10 @@ public:
     return value;
   }
 
+  /// Forgets the values that depend on d_max (the projectivity weighs G(f) by
+  /// d_max / G_m, Eq. 5.5): called when the hierarchy changes d_max.
+  void forget_d_max_dependent_values() { m_projectivity.clear(); }
+
 private:
   void ensure_probes()
   {

@@ -18,6 +18,7 @@
 
 #include <algorithm>
 #include <cstddef>
+#include <set>
 #include <vector>
 
 namespace CGAL {
@@ -61,6 +62,14 @@ public:
 
   using Base::Base;
 
+  /// With `true`, a removal is accepted only if it leaves no flowline end that
+  /// would need fixing (no end moved, no flowlines joined): every other curve
+  /// keeps its edge path. The d_max hierarchy coarsens with it on
+  /// (doc/design_decisions.md, "d_max hierarchy").
+  void set_removals_keep_paths(bool on) { m_removals_keep_paths = on; }
+  /// See `set_removals_keep_paths()`.
+  bool removals_keep_paths() const { return m_removals_keep_paths; }
+
   /// Removes `members` and fixes the ends they leave; keeps it if every touched
   /// region stays below d_max. Fills `neighbours` with working ids whose cost may change.
   bool try_remove(const std::vector<std::size_t>& members, std::vector<std::size_t>* neighbours)
@@ -78,7 +87,7 @@ public:
     // (debug builds check the prediction on every removal of one flowline)
     const bool* predicted = nullptr;
     CGAL_assertion_code(const bool prediction = !merged.empty() && removal_fixes_no_end(members.front());)
-    CGAL_assertion_code(if(!merged.empty()) predicted = &prediction;)
+    CGAL_assertion_code(if(!merged.empty() && !m_removals_keep_paths) predicted = &prediction;)
     return remove_and_check(members, merged, neighbours, predicted);
   }
 
@@ -132,6 +141,48 @@ public:
     return true;
   }
 
+public:
+  /// The flowlines (working ids, not among `members`) that removing `members` would
+  /// leave with an end to fix: an open end at a vertex of a member where the other
+  /// curves keep 1 or 2 network edges (what `fix_bad_ends()` would shorten or join).
+  std::vector<std::size_t> flowlines_left_with_an_end_to_fix(const std::vector<std::size_t>& members) const
+  {
+    std::set<std::size_t> nets;
+    for(std::size_t w : members)
+      nets.insert(m_info[w].net);
+    std::set<std::size_t> out;
+    for(std::size_t w : members)
+      for(vertex_descriptor v : curve(w).vertices) {
+        std::size_t valence = 0; // network edges at v that a curve outside `members` keeps
+        for(halfedge_descriptor h : CGAL::halfedges_around_target(v, m_mesh)) {
+          const std::vector<std::size_t>& on = m_net.curves_on_edge(edge(h, m_mesh));
+          valence += std::any_of(on.begin(), on.end(), [&nets](std::size_t id) { return nets.count(id) == 0; }) ? 1 : 0;
+        }
+        if(valence != 1 && valence != 2)
+          continue;
+        for(const auto& end : flowline_ends_at(v))
+          if(nets.count(m_info[end.first].net) == 0)
+            out.insert(end.first);
+      }
+    return std::vector<std::size_t>(out.begin(), out.end());
+  }
+
+protected:
+  /// `true` if the curves erased since mark `mk` leave no valence 1 / 2 vertex
+  /// with a flowline end (what `fix_bad_ends()` would edit).
+  bool leaves_no_end_to_fix(std::size_t mk) const
+  {
+    for(std::size_t i = mk; i < m_log.size(); ++i)
+      for(vertex_descriptor v : m_log[i].curve.vertices) {
+        const std::size_t val = m_net.network_valence(v);
+        if((val == 1 || val == 2) && !flowline_ends_at(v).empty())
+          return false;
+      }
+    return true;
+  }
+
+  bool m_removals_keep_paths = false;
+
   /// `try_remove()` by editing: removes, fixes the ends, checks d_max, commits
   /// or rolls back. `fixes_no_end` (may be null): what `removal_fixes_no_end()`
   /// predicted for this removal, checked against the edit.
@@ -144,7 +195,7 @@ public:
     for(std::size_t w : members)
       if(m_info[w].alive)
         erase_curve(w);
-    if(!fix_bad_ends(mk)) {
+    if(m_removals_keep_paths ? !leaves_no_end_to_fix(mk) : !fix_bad_ends(mk)) {
       CGAL_assertion(fixes_no_end == nullptr || !*fixes_no_end);
       rollback();
       return false;

@@ -75,6 +75,13 @@ public:
   }
 
   const Optimizer_settings& options() const { return m_options; }
+  /// Changes d_max (the d_max hierarchy coarsens the network level by level;
+  /// doc/design_decisions.md, "d_max hierarchy"). Cached d_c values stay valid.
+  void set_d_max(double d_max)
+  {
+    m_options.d_max = d_max;
+    m_measures.forget_d_max_dependent_values();
+  }
   const Network& network() const { return m_net; }
   const Context& context() const { return m_ctx; }
 
