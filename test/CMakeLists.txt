@@ -100,6 +100,15 @@ if(TARGET flowrep)
                      --doc ${CMAKE_CURRENT_BINARY_DIR}/pipeline_suite_tiny.md)
     set_tests_properties(pipeline_suite_tiny PROPERTIES LABELS benchmark TIMEOUT 120)
   endif()
+  # flowrep --dmax-levels: bad level lists exit 2; network_dmax<L>.json per level, nested,
+  # d_c below each level, importance_deg; network.json the level of --dmax.
+  if(Python3_Interpreter_FOUND)
+    add_test(NAME flowrep_dmax_levels
+             COMMAND ${Python3_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/flowrep_dmax_levels_test.py
+                     --flowrep $<TARGET_FILE:flowrep> --data ${PROJECT_SOURCE_DIR}/data
+                     --work ${CMAKE_CURRENT_BINARY_DIR}/flowrep_dmax_levels)
+    set_tests_properties(flowrep_dmax_levels PROPERTIES LABELS cli TIMEOUT 300)
+  endif()
   # network.obj and regions.obj (+ regions.mtl) through Blender's own OBJ importers: every
   # curve segment, every region face and colour. Skipped (exit code 77) without `blender`.
   if(Python3_Interpreter_FOUND)

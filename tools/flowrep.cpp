@@ -27,6 +27,7 @@
 #include <CGAL/FlowRep/IO/write_trim_curves_obj.h>
 #include <CGAL/FlowRep/Mesh_context.h>
 #include <CGAL/FlowRep/compute_curve_network.h>
+#include <CGAL/FlowRep/compute_curve_network_hierarchy.h>
 #include <CGAL/FlowRep/detect_trim_curves.h>
 #include <CGAL/FlowRep/evaluate_network.h>
 #include <CGAL/FlowRep/prepare_input.h>
@@ -62,6 +63,7 @@ struct Command_line
   std::string input;
   std::string outdir;
   double dmax_deg = 20.0;  // thesis §4.1
+  std::string dmax_levels;  // --dmax-levels: the d_max hierarchy's levels, e.g. "10,15,20,30"
   std::size_t max_faces = 500000;  // face budget (doc/reliability.md): refuse bigger meshes
   bool repair_non_manifold = false;
   bool allow_triangles = false;
@@ -103,6 +105,28 @@ void print_summary(std::ostream& os, const std::string& path, const FR::Mesh_sum
   }
 }
 
+// Parses the --dmax-levels list "10,15,20,30" into `levels` (which holds --dmax):
+// sorted, without duplicates. Returns the empty string, or what is wrong.
+std::string parse_dmax_levels(const std::string& text, std::vector<double>& levels)
+{
+  if(text.find_first_not_of(" ,") == std::string::npos)
+    return "the list is empty";
+  std::size_t begin = 0;
+  while(begin <= text.size()) {
+    const std::size_t comma = std::min(text.find(',', begin), text.size());
+    const std::string item = text.substr(begin, comma - begin);
+    char* end = nullptr;
+    const double d = std::strtod(item.c_str(), &end);
+    if(item.empty() || end != item.c_str() + item.size())
+      return "'" + item + "' is not a number";
+    levels.push_back(d);
+    begin = comma + 1;
+  }
+  std::sort(levels.begin(), levels.end());
+  levels.erase(std::unique(levels.begin(), levels.end()), levels.end());
+  return std::string();
+}
+
 } // namespace
 
 int main(int argc, char** argv)
@@ -124,6 +148,11 @@ int main(int argc, char** argv)
             return number && d > 0 && d <= 90 ? std::string() : "must be a number in (0, 90]";
           },
           "DEG in (0, 90]"));
+  app.add_option("--dmax-levels", cl.dmax_levels,
+                 "compute the nested d_max hierarchy of these levels in one run (degrees, comma-separated, each in "
+                 "(0, 90), e.g. 10,15,20,30; --dmax is added if missing) and write network_dmax<L>.json per level; "
+                 "network.json is the level --dmax")
+      ->type_name("DEG,...");
   app.add_option("--max-faces", cl.max_faces,
                  "refuse meshes with more faces than N (exit 1; default 500000: time and memory grow with the "
                  "faces, about 25 s and 1.2 GB at 500K faces and 70 s and 2.3 GB at 1M on a torus)")
@@ -181,6 +210,18 @@ int main(int argc, char** argv)
   {
     app.exit(e);
     return EXIT_BAD_USAGE;
+  }
+
+  std::vector<double> levels{cl.dmax_deg}; // the d_max hierarchy (one level without --dmax-levels)
+  if(app.count("--dmax-levels") > 0) {
+    std::string why = parse_dmax_levels(cl.dmax_levels, levels);
+    if(why.empty())
+      why = FR::check_d_max_levels(levels);
+    if(!why.empty()) {
+      std::cerr << "flowrep: error: --dmax-levels " << cl.dmax_levels << ": " << why
+                << " (expected comma-separated degrees in (0, 90), e.g. 10,15,20,30)\n";
+      return EXIT_BAD_USAGE;
+    }
   }
 
   Mesh mesh;
@@ -341,68 +382,91 @@ int main(int argc, char** argv)
                 << " movable vertices, max displacement " << rr.max_total_displacement << "\n";
   }
 
-  FR::Curve_network_result<Mesh> result;
+  FR::Curve_network_hierarchy<Mesh> hierarchy; // one level without --dmax-levels
   try {
-    FR::compute_curve_network(work, result, options);
+    FR::compute_curve_network_hierarchy(work, hierarchy, levels, options);
   } catch(const std::exception& e) {
     std::cerr << "flowrep: error: the pipeline failed: " << e.what() << "\n";
     return EXIT_BAD_INPUT;
   }
+  const std::size_t main_level = hierarchy.find_level(cl.dmax_deg);
+  if(cl.verbose)
+    for(std::size_t k = 0; k < hierarchy.number_of_levels(); ++k) {
+      const auto& ph = hierarchy.report(k).phases.back();
+      std::cerr << "flowrep: level d_max " << hierarchy.d_max(k) << ": " << hierarchy.network(k).number_of_curves()
+                << " curves, " << ph.flowlines << " flowlines, " << ph.regions << " regions, max d_c "
+                << std::setprecision(4) << hierarchy.max_region_error(k) << " deg, E_N " << ph.energy << ", "
+                << hierarchy.level(k).seconds << " s\n";
+    }
+  const auto& result = hierarchy.finest(); // context, trims, flowlines, the pipeline's timings
+  const auto& network = hierarchy.network(main_level);
   for(const auto& st : result.timings().stages)
     timings.push_back(st);
+  if(hierarchy.number_of_levels() > 1) // doc/design_decisions.md, "d_max hierarchy"
+    timings.emplace_back("coarsen", hierarchy.seconds() - hierarchy.level(0).seconds);
 
-  std::vector<std::vector<Mesh::Point>> polylines;
+  // the regularized geometry of every level (§4.5: it depends on the level's junctions)
+  std::vector<std::vector<std::vector<Mesh::Point>>> level_polylines(hierarchy.number_of_levels());
   if(cl.regularize) {
     const auto t0 = std::chrono::steady_clock::now();
-    polylines = FR::regularize_network(result.network()).polylines();
-    if(prep.remeshed) // regularized on the remeshed surface; the curves belong on the input
-      FR::project_onto_surface(mesh, polylines);
+    for(std::size_t k = 0; k < hierarchy.number_of_levels(); ++k) {
+      level_polylines[k] = FR::regularize_network(hierarchy.network(k)).polylines();
+      if(prep.remeshed) // regularized on the remeshed surface; the curves belong on the input
+        FR::project_onto_surface(mesh, level_polylines[k]);
+    }
     timings.emplace_back("regularize", std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count());
   }
+  const auto& polylines = level_polylines[main_level];
 
-  // ------------------------------------------------------------- outputs
-  FR::Network_json_info info;
-  info.input = FR::input_summary_json(cl.input, summary, r, repaired_name);
-  info.input["alignment_deg"] = prep.alignment_deg;
+  FR::Network_json_info base;
+  base.input = FR::input_summary_json(cl.input, summary, r, repaired_name);
+  base.input["alignment_deg"] = prep.alignment_deg;
   if(!prep.ok())
-    info.input["remesh_failed"] = prep.message;
+    base.input["remesh_failed"] = prep.message;
   if(prep.remeshed) {
-    // doc/json_schema.md: the curves' vertex ids refer to remeshed_mesh.obj (no time here:
-    // it is timings_s.remesh, so that network.json without timings_s is reproducible)
-    info.input["vertex_ids_match_file"] = false;
-    info.input["remeshed_mesh"] = remeshed_name;
-    info.input["remesh"] = {{"faces", prep.remeshing.faces},
+    base.input["vertex_ids_match_file"] = false;
+    base.input["remeshed_mesh"] = remeshed_name;
+    base.input["remesh"] = {{"faces", prep.remeshing.faces},
                             {"quad_share", prep.remeshing.quad_share()},
                             {"irregular_vertices", prep.remeshing.irregular_vertices},
                             {"alignment_deg_before", prep.alignment_deg},
                             {"alignment_deg_after", prep.alignment_deg_after},
                             {"hausdorff_percent_diag", prep.hausdorff_percent_diag}};
   }
-  info.input_path = cl.input;
-  info.dmax_deg = cl.dmax_deg;
-  info.options = {{"realign", cl.realign},
+  base.input_path = cl.input;
+  base.options = {{"realign", cl.realign},
                   {"regularize", cl.regularize},
                   {"repair_non_manifold", cl.repair_non_manifold},
                   {"allow_triangles", cl.allow_triangles}}; // --threads does not change the result
+  if(hierarchy.number_of_levels() > 1)
+    base.options["dmax_levels_deg"] = hierarchy.d_max_levels();
   if(!prep.remeshed)
-    info.file_vertex_index = r.file_vertex_index;
-  info.summary = FR::summarize_network_topology(result.network());
-  for(FR::Region_summary& rs : info.summary.regions)
-    for(const FR::Region_error& re : result.region_errors())
-      if(re.region == rs.id)
-        rs.error_deg = re.error_deg;
-  info.summary.max_region_error_deg = result.max_region_error();
-  info.summary.errors_evaluated = true;
-  info.has_summary = true;
-  const auto& report = result.optimizer_report();
-  info.extra = {{"optimizer", FR::optimizer_report_to_json(report)},
-                {"regions_above_dmax", FR::regions_above_dmax_to_json(report, result.network())}};
-  info.min_flowline_edges = options.optimizer.min_flowline_edges;
+    base.file_vertex_index = r.file_vertex_index;
+  base.min_flowline_edges = options.optimizer.min_flowline_edges;
+  base.importance_deg = hierarchy.importance_by_curve();
+  // network.json's content for level k: its network summary, region errors and optimizer report
+  auto level_info = [&](std::size_t k) {
+    FR::Network_json_info info = base;
+    info.dmax_deg = hierarchy.d_max(k);
+    info.summary = FR::summarize_network_topology(hierarchy.network(k));
+    for(FR::Region_summary& rs : info.summary.regions)
+      for(const FR::Region_error& re : hierarchy.region_errors(k))
+        if(re.region == rs.id)
+          rs.error_deg = re.error_deg;
+    info.summary.max_region_error_deg = hierarchy.max_region_error(k);
+    info.summary.errors_evaluated = true;
+    info.has_summary = true;
+    info.extra = {{"optimizer", FR::optimizer_report_to_json(hierarchy.report(k))},
+                  {"regions_above_dmax", FR::regions_above_dmax_to_json(hierarchy.report(k), hierarchy.network(k))}};
+    return info;
+  };
+  FR::Network_json_info info = level_info(main_level);
+  const auto& report = hierarchy.report(main_level);
   if(cl.evaluate) {
     // doc/design_decisions.md, "Evaluation": fair everything but the network (and its one-ring)
     // and measure the distance.
     const auto t0 = std::chrono::steady_clock::now();
-    const FR::Network_evaluation ev = FR::evaluate_network(result.network());
+    const FR::Network_evaluation ev = FR::evaluate_network(network);
     nlohmann::ordered_json rec = nlohmann::ordered_json::object();
     for(const FR::Reconstruction_result* rr : {&ev.positions, &ev.positions_and_normals}) {
       nlohmann::ordered_json j = {{"success", rr->success}};
@@ -431,14 +495,52 @@ int main(int argc, char** argv)
 
   FR::Network_outputs_options out;
   out.views = views;
-  out.write_html = cl.html;
-  out.html.face_budget = cl.html_face_budget;
+  out.svg.importance_deg = base.importance_deg;
+  out.write_html = false; // below, over every level
   const FR::Network_outputs_result written =
-      cl.regularize ? FR::write_network_outputs(outdir.string(), result.network(), info, out, polylines)
-                    : FR::write_network_outputs(outdir.string(), result.network(), info, out);
+      cl.regularize ? FR::write_network_outputs(outdir.string(), network, info, out, polylines)
+                    : FR::write_network_outputs(outdir.string(), network, info, out);
   if(!written.ok) {
     std::cerr << "flowrep: error: " << written.message << "\n";
     return EXIT_OUTPUT_FAILED;
+  }
+  std::vector<std::string> files = written.files;
+  if(!cl.dmax_levels.empty()) // network_dmax<L>.json: every level, schema v1
+    for(std::size_t k = 0; k < hierarchy.number_of_levels(); ++k) {
+      FR::Network_json_info li = k == main_level ? info : level_info(k);
+      li.timings_s = timings;
+      const std::string path = (outdir / ("network_dmax" + FR::internal::angle_label(hierarchy.d_max(k)) + ".json")).string();
+      std::ofstream os(path, std::ios::binary);
+      if(!os || !FR::write_network_json(os, hierarchy.network(k), li, level_polylines[k])) {
+        std::cerr << "flowrep: error: cannot write " << path << "\n";
+        return EXIT_OUTPUT_FAILED;
+      }
+      files.push_back(path);
+    }
+  if(cl.html) { // the viewer: level 0's curves (every level's are among them), a slider over the levels
+    std::vector<FR::Network_html_level> html_levels;
+    for(std::size_t k = 0; k < hierarchy.number_of_levels(); ++k) {
+      const auto& nk = hierarchy.network(k);
+      FR::Network_html_level l = FR::network_html_level(nk, hierarchy.d_max(k), level_info(k).summary);
+      for(Mesh::Face_index f : faces(work)) {
+        const std::size_t rg = nk.region_of(f);
+        l.face_region.push_back(rg == nk.null_region ? -1 : static_cast<long long>(rg));
+      }
+      html_levels.push_back(std::move(l));
+    }
+    FR::Network_html_options html;
+    html.face_budget = cl.html_face_budget;
+    html.title = fs::path(cl.input).filename().string();
+    html.importance_deg = base.importance_deg;
+    html.initial_level = main_level;
+    const std::string path = (outdir / "network.html").string();
+    std::ofstream os(path, std::ios::binary);
+    if(!os || !FR::write_network_html(os, hierarchy.network(0), html_levels, html, level_polylines[0]) ||
+       !(os.flush())) {
+      std::cerr << "flowrep: error: cannot write " << path << "\n";
+      return EXIT_OUTPUT_FAILED;
+    }
+    files.push_back(path);
   }
   if(cl.dump_trims && !FR::write_trim_curves_obj((outdir / "trims.obj").string(), work, result.trim_curves())) {
     std::cerr << "flowrep: error: cannot write " << (outdir / "trims.obj").string() << "\n";
@@ -478,7 +580,7 @@ int main(int argc, char** argv)
               << " X flowline-trim, " << ns.junctions.t_flowline_trim << " T flowline-trim, "
               << ns.junctions.t_flowline_flowline << " T flowline-flowline, " << ns.junctions.valence2
               << " valence-2, " << ns.junctions.dangling << " dangling, " << ns.junctions.other << " other\n";
-    for(const std::string& f : written.files)
+    for(const std::string& f : files)
       std::cout << "wrote " << f << "\n";
     std::cout << "total " << std::setprecision(3) << total_s << " s\n";
   }

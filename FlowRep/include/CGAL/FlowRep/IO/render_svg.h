@@ -72,6 +72,12 @@ struct Svg_options
   double trim_width = 2.2;                   ///< Type `double`, default 2.2: trim curve stroke width
   std::string trim_color = "#1a1a1a";        ///< Type `std::string`, default `#1a1a1a`: trim curve colour
   double flowline_width = 1.1;               ///< Type `double`, default 1.1: flowline stroke width
+  /// Per curve id, its importance in degrees (`Curve_network_hierarchy::importance_by_curve()`).
+  /// When the flowlines drawn differ in importance, a flowline's stroke width grows linearly
+  /// from `flowline_width` (least important) to `flowline_width × (1 + importance_width_gain)`
+  /// (most important). Empty: every flowline `flowline_width`.
+  std::vector<double> importance_deg;
+  double importance_width_gain = 1.5;        ///< Type `double`, default 1.5: see `importance_deg`
   std::string flowline_color = "#3d6fb0";    ///< Type `std::string`, default `#3d6fb0`: flowline colour
   /// Type `bool`, default `false`: colour flowlines by strand (a fixed 8-colour palette) instead of `flowline_color`.
   bool color_flowlines_by_strand = false;
@@ -557,6 +563,14 @@ std::string render_network_svg(const Curve_network<PolygonMesh, VPM, GT>& networ
     os << "</g>\n";
   }
 
+  // the importance range of the flowlines drawn (their stroke width grows with it)
+  auto importance = [&](std::size_t id) { return id < options.importance_deg.size() ? options.importance_deg[id] : 0.0; };
+  double imp_lo = std::numeric_limits<double>::infinity(), imp_hi = -imp_lo;
+  for(std::size_t id : network.curve_ids())
+    if(network.curve(id).kind == Curve_kind::FLOWLINE && importance(id) > 0) {
+      imp_lo = (std::min)(imp_lo, importance(id));
+      imp_hi = (std::max)(imp_hi, importance(id));
+    }
   for(const Curve_kind kind : {Curve_kind::FLOWLINE, Curve_kind::TRIM}) {
     const bool trim = kind == Curve_kind::TRIM;
     os << "<g id=\"" << (trim ? "trims" : "flowlines") << "\" fill=\"none\" stroke=\""
@@ -581,6 +595,12 @@ std::string render_network_svg(const Curve_network<PolygonMesh, VPM, GT>& networ
       const char* sc = trim || !options.color_flowlines_by_strand ? nullptr : internal::strand_color(c.strand);
       if(sc)
         os << " stroke=\"" << sc << '"';
+      if(!trim && imp_hi > imp_lo && importance(id) > 0)
+        os << " stroke-width=\""
+           << internal::format_fixed(options.flowline_width * (1.0 + options.importance_width_gain *
+                                                                          (importance(id) - imp_lo) / (imp_hi - imp_lo)),
+                                     2)
+           << '"';
       os << " d=\"" << internal::svg_path_data(b.runs(), dec) << "\"/>\n";
     }
     os << "</g>\n";

@@ -91,6 +91,11 @@ struct Network_json_info
   /// optimizer's fragment clean-up keeps them only because removing them would
   /// leave a region at or above d_max. 0: no curve is marked.
   std::size_t min_flowline_edges = 5;
+  /// Per curve id, the d_max (degrees) of the coarsest level of a d_max hierarchy that
+  /// keeps the curve (`Curve_network_hierarchy::importance_by_curve()`), written as the
+  /// curve's `importance_deg`. Ids past its end (or with 0): `dmax_deg` (a single run
+  /// is a hierarchy of one level).
+  std::vector<double> importance_deg;
 };
 
 namespace internal {
@@ -275,6 +280,8 @@ nlohmann::ordered_json network_to_json(const Curve_network<PolygonMesh, VPM, GT>
     if(!identity)
       jc["mesh_vertices"] = std::move(mids);
     jc["length"] = internal::polyline_length(path, c.closed);
+    jc["importance_deg"] = id < info.importance_deg.size() && info.importance_deg[id] > 0 ? info.importance_deg[id]
+                                                                                          : info.dmax_deg;
     jc["regularized"] = regularized;
     jc["polyline"] = std::move(pl);
     curves.push_back(std::move(jc));
