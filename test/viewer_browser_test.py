@@ -8,10 +8,11 @@
 
 For each mesh (default: vase and spheroid) it runs flowrep, then opens
 OUTDIR/network.html from file:// with Chromium's --dump-dom and checks that
-  * the title is "flowrep <d>° <n> curves" for the level the URL asks for, with n the
-    number of curves of network.json: for #dmax=<d_max> (the level itself), for a larger
-    value (the level with the largest d_max not above it: the same level today) and for a
-    value below every level (the page shows the finest level);
+  * flowrep runs with --dmax-levels 10,15,20,30; the title is "flowrep <d>° <n> curves" for
+    the level the URL asks for, with n the number of curves of that level's
+    network_dmax<d>.json: for #dmax=20 (network.json's level), 30 and 10 (levels themselves),
+    17 (between two levels: the lower one), 55 (above every level: the coarsest) and 2.5
+    (below every level: the finest);
   * no JavaScript error is logged (console captured with --enable-logging=stderr);
   * with #...&probe=1 the page hovers the middle of a curve and clicks the middle of the
     view: the tooltip names a curve of network.json with its kind, and the clicked region's
@@ -38,6 +39,7 @@ import sys
 import zlib
 
 SKIP = 77
+LEVELS = (10.0, 15.0, 20.0, 30.0)  # flowrep --dmax-levels; --dmax 20 is network.json
 FLOWLINE_RGB = (0x2F, 0x6F, 0xD0)  # network_viewer.js, kindColour.flowline
 
 
@@ -224,7 +226,8 @@ def main():
     for k, name in enumerate(args.meshes):
         out = os.path.join(args.work, name)
         shutil.rmtree(out, ignore_errors=True)
-        p = subprocess.run([args.flowrep, os.path.join(args.data, name + ".obj"), "-o", out, "-q"])
+        p = subprocess.run([args.flowrep, os.path.join(args.data, name + ".obj"), "-o", out, "-q",
+                            "--dmax-levels", ",".join(fmt(d) for d in LEVELS)])
         html = os.path.join(out, "network.html")
         if p.returncode != 0 or not os.path.exists(html):
             failures.append("%s: flowrep failed (exit %d) or wrote no network.html" % (name, p.returncode))
@@ -238,8 +241,26 @@ def main():
               % (name, n, trims, fmt(dmax), os.path.getsize(html)))
         if args.corrupt:
             corrupt(html, html)
-        # One level today: a larger d shows it too, and so does a d below every level (the finest).
-        check_page(browser, html, [(fmt(dmax), expected), (fmt(dmax + 25), expected), (fmt(dmax / 4), expected)],
+        # The d_max slider's levels (network_dmax<L>.json): each level by its own d_max, a d between
+        # two levels shows the lower one, a d above every level the coarsest, a d below every
+        # level the finest.
+        counts = {}
+        for d in LEVELS:
+            path = os.path.join(out, "network_dmax%s.json" % fmt(d))
+            if not os.path.exists(path):
+                failures.append("%s: no %s" % (name, os.path.basename(path)))
+                continue
+            with open(path) as f:
+                counts[d] = len(json.load(f)["curves"])
+        if len(counts) != len(LEVELS):
+            continue
+        print("  %s: curves per level %s" % (name, ", ".join("%s: %d" % (fmt(d), counts[d]) for d in LEVELS)))
+        if counts[dmax] != n:
+            failures.append("%s: network.json has %d curves, network_dmax%s.json %d" % (name, n, fmt(dmax), counts[dmax]))
+        title = lambda d: "flowrep %s\u00b0 %d curves" % (fmt(d), counts[d])
+        check_page(browser, html, [(fmt(dmax), expected), (fmt(LEVELS[-1]), title(LEVELS[-1])),
+                                   (fmt(LEVELS[0]), title(LEVELS[0])), (fmt(0.5 * (LEVELS[1] + LEVELS[2])), title(LEVELS[1])),
+                                   (fmt(LEVELS[-1] + 25), title(LEVELS[-1])), (fmt(LEVELS[0] / 4), title(LEVELS[0]))],
                    failures, name, net)
 
         png = os.path.join(out, "viewer.png")
