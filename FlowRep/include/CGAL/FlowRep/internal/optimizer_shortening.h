@@ -37,6 +37,7 @@ protected:
   using Base::erase_curve;
   using Base::m_candidates;
   using Base::m_info;
+  using Base::m_ctx;
   using Base::m_log;
   using Base::m_net;
   using Base::m_open;
@@ -262,6 +263,8 @@ protected:
       return true;
     }
     Path pa = curve(a.first).vertices, pb = curve(b.first).vertices;
+    if(side_by_side(pa, pb))
+      return false; // two turns of a split spiral (§6.2.2): joining them would wind it up again
     if(a.second == 0)
       std::reverse(pa.begin(), pa.end()); // pa now ends at the joint
     if(b.second == 1)
@@ -271,6 +274,31 @@ protected:
     m_info[a.first].candidate = m_info[a.first].candidate; // keeps its own candidate
     set_path(a.first, pa, false);
     return true;
+  }
+
+  /// Whether an edge of path `pa` and one of `pb` are opposite sides of a mesh quad: the two
+  /// run side by side (consecutive turns of a spiral, §6.2.2), which a join would wind up.
+  bool side_by_side(const Path& pa, const Path& pb) const
+  {
+    const auto& pm = m_ctx.mesh();
+    std::set<std::size_t> eb;
+    for(std::size_t k = 0; k + 1 < pb.size(); ++k) {
+      const auto h = CGAL::halfedge(pb[k], pb[k + 1], pm);
+      if(h.second)
+        eb.insert(m_ctx.index(CGAL::edge(h.first, pm)));
+    }
+    for(std::size_t k = 0; k + 1 < pa.size(); ++k) {
+      const auto hh = CGAL::halfedge(pa[k], pa[k + 1], pm);
+      if(!hh.second)
+        continue;
+      for(const auto h : {hh.first, CGAL::opposite(hh.first, pm)}) {
+        if(CGAL::is_border(h, pm) || CGAL::next(CGAL::next(CGAL::next(CGAL::next(h, pm), pm), pm), pm) != h)
+          continue;
+        if(eb.count(m_ctx.index(CGAL::edge(CGAL::next(CGAL::next(h, pm), pm), pm))))
+          return true;
+      }
+    }
+    return false;
   }
 
   std::size_t m_deleted_by_shortening = 0; // flowlines shorten_to_intersection() deleted whole
