@@ -10,7 +10,14 @@ trims, curves, regions, regions with d_c >= d_max (d_c as reported per region),
 fragments (open flowlines of fewer than 5 edges that network.json does not mark
 "required_fragment", and open trims of fewer than 5 edges that do not link two junctions), dangling flowline ends (an end of an open flowline
 on no other curve), valence-2 joints (a curve end where exactly two network edges
-meet) and the time.
+meet), spiral flowlines (one with two edges on opposite sides of a mesh quad: it winds
+around beside itself, which §6.2.2 splits into single turns) and the time.
+
+Invariance (doc/evaluation.md, "Invariance"): a non-aligned version of a generated
+shape (data/real/<shape>_{isotropic,decimated,quadriflow,voxel}.obj) must give the network
+of the aligned mesh it was made from (data/<shape>.obj; spot_quadriflow: spot_quadrangulated,
+oloid_quadriflow: oloid4096_quad), run by the same flowrep: the same trims, a curve count
+within +-1 of the reference's (+-15 % above 8 curves), and every region below d_max.
 
 The expectations per mesh are the table CORPUS below (see doc/manual.md, "Real
 meshes"). Each one is marked holding (met by today's pipeline) or pending (not yet):
@@ -57,41 +64,89 @@ CLOSED_SHAPES = ["torus", "spheroid", "rounded_box", "capped_cylinder", "beveled
 # fix makes one hold, delete it here.
 PENDING = {
     "spot_quadrangulated": {"trims", "valence2_joints"},
-    "spot_quadriflow": {"trims", "valence2_joints"},
-    "vase_quadriflow": {"trims"},
-    "rounded_box_voxel": {"valence2_joints"},
-    "beveled_crease_quadriflow": {"trims", "valence2_joints"},
-    "beveled_crease_voxel": {"trims", "valence2_joints"},
+    "spot_quadriflow": {"trims", "valence2_joints", "regions_above_dmax", "trims_vs_reference",
+                        "curves_vs_reference"},
+    "oloid_quadriflow": {"curves_vs_reference"},
+    "torus_quadriflow": {"regions_above_dmax", "curves_vs_reference"},
+    "torus_voxel": {"regions_above_dmax", "curves_vs_reference"},
+    "spheroid_decimated": {"curves_vs_reference"},
+    "spheroid_voxel": {"regions_above_dmax", "curves_vs_reference"},
+    "vase_quadriflow": {"trims", "trims_vs_reference", "curves_vs_reference"},
+    "vase_decimated": {"curves_vs_reference"},
+    "rounded_box_quadriflow": {"regions_above_dmax", "curves_vs_reference"},
+    "rounded_box_decimated": {"curves_vs_reference"},
+    "rounded_box_voxel": {"valence2_joints", "regions_above_dmax", "curves_vs_reference"},
+    "beveled_crease_quadriflow": {"trims", "valence2_joints", "regions_above_dmax", "trims_vs_reference",
+                                  "curves_vs_reference"},
+    "beveled_crease_voxel": {"trims", "valence2_joints", "regions_above_dmax", "trims_vs_reference",
+                             "curves_vs_reference"},
 }
 
 
 def corpus():
-    """The corpus: file, made by, aligned, and the expectations (key, op, value, pending).
-    Every mesh: its trims (SHAPE_TRIMS for the generated shapes), no fragments and no
-    valence-2 joint (two curve ends meeting with nothing else there); the curvature-aligned
-    ones also no region with d_c >= d_max and no dangling flowline end."""
+    """The corpus: file, made by, aligned, reference, and the expectations (key, op, value,
+    pending). Every mesh: its trims (SHAPE_TRIMS for the generated shapes), no fragments and
+    no valence-2 joint (two curve ends meeting with nothing else there); the curvature-aligned
+    ones also no region with d_c >= d_max and no dangling flowline end. A non-aligned version
+    of an aligned mesh (its `reference`, a path from the repository root) also the invariance
+    expectations: every region below d_max, the reference's trims and curves ("ref" values,
+    filled in from the reference's network by resolve_references())."""
     rows = []
 
-    def add(name, made_by, aligned, trims):
+    def add(name, made_by, aligned, trims, reference=None):
         pending = PENDING.get(name, set())
-        exp = [("trims", "==", trims), ("fragments", "==", 0), ("valence2_joints", "==", 0)]
+        exp = [("trims", "==", trims), ("fragments", "==", 0), ("valence2_joints", "==", 0),
+               ("spiral_flowlines", "==", 0)]
         if aligned:
             exp += [("regions_above_dmax", "==", 0), ("dangling_flowline_ends", "==", 0)]
+        if reference:
+            exp += [("regions_above_dmax", "==", 0), ("trims", "==", "ref"), ("curves", "~", "ref")]
         rows.append({"name": name, "file": name + ".obj", "made_by": made_by, "aligned": aligned,
-                     "expect": [(k, op, v, k in pending) for k, op, v in exp]})
+                     "reference": reference,
+                     "expect": [(k, op, v, (k + "_vs_reference" if v == "ref" else k) in pending)
+                                for k, op, v in exp]})
 
     add("spot_quadrangulated", CRANE, True, 0)
     add("oloid1024_quad", CRANE, True, 2)
     add("oloid4096_quad", CRANE, True, 2)
-    add("spot_quadriflow", QF_CRANE, False, 0)
-    add("oloid_quadriflow", QF_CRANE, False, 2)
+    add("spot_quadriflow", QF_CRANE, False, 0, "data/real/spot_quadrangulated.obj")
+    add("oloid_quadriflow", QF_CRANE, False, 2, "data/real/oloid4096_quad.obj")
     for shape, trims in SHAPE_TRIMS.items():
-        add(shape + "_quadriflow", QF, False, trims)
-        add(shape + "_decimated", DEC, False, trims)
+        ref = "data/%s.obj" % shape
+        add(shape + "_quadriflow", QF, False, trims, ref)
+        add(shape + "_decimated", DEC, False, trims, ref)
         if shape in CLOSED_SHAPES:
-            add(shape + "_voxel", VOX, False, trims)
-        add(shape + "_isotropic", ISO, False, trims)
+            add(shape + "_voxel", VOX, False, trims, ref)
+        add(shape + "_isotropic", ISO, False, trims, ref)
     return rows
+
+
+def curve_tolerance(reference_curves):
+    """The invariance target's curve tolerance: +-1 up to 8 curves, +-15 % above."""
+    return 1 if reference_curves <= 8 else max(1, int(0.15 * reference_curves))
+
+
+def resolve_references(rows, flowrep, work):
+    """Runs flowrep on every reference mesh once and replaces the "ref" targets of the rows
+    by its trims and curves. Returns the failures (a reference that does not run)."""
+    failures, networks = [], {}
+    for r in rows:
+        ref = r.get("reference")
+        if not ref:
+            continue
+        if ref not in networks:
+            out = os.path.join(work, "reference_" + os.path.splitext(os.path.basename(ref))[0])
+            rc, _, err = run_flowrep(flowrep, os.path.join(ROOT, ref), out)
+            if rc != 0:
+                failures.append("%s: reference flowrep exit %d: %s" % (ref, rc, err[-500:]))
+                networks[ref] = None
+            else:
+                networks[ref] = judge(os.path.join(ROOT, ref), os.path.join(out, "network.json"))[0]
+        m = networks[ref]
+        r["reference_measured"] = m
+        r["expect"] = [(k, op, (m[k] if m else None) if v == "ref" else v, pending)
+                       for k, op, v, pending in r["expect"]]
+    return failures
 
 
 # ------------------------------------------------------------------ mesh and network
@@ -207,6 +262,20 @@ def judge(mesh_path, net_path):
         vs = c.get(ids) or c["vertices"]
         if c.get("kind") == "flowline" and not c.get("closed") and len(vs) > 1:
             dangling_flowline += sum(1 for v in (vs[0], vs[-1]) if degree.get(v) == 1)
+    quad_opposite = defaultdict(list)  # edge -> the opposite edges of its quads
+    for f in F:
+        if len(f) == 4:
+            for k in range(2):
+                a = (min(f[k], f[k + 1]), max(f[k], f[k + 1]))
+                b = (min(f[k + 2], f[(k + 3) % 4]), max(f[k + 2], f[(k + 3) % 4]))
+                quad_opposite[a].append(b)
+                quad_opposite[b].append(a)
+
+    def is_spiral(c):
+        vs = c.get(ids) or c["vertices"]
+        pos = {(min(a, b), max(a, b)): k for k, (a, b) in enumerate(zip(vs, vs[1:]))}
+        return any(o in pos and abs(pos[o] - k) > 2 for e, k in pos.items() for o in quad_opposite[e])
+
     dmax = float((J.get("options") or {}).get("dmax_deg", 20.0))
     errors = [r.get("error_deg", 0.0) for r in reported]
     timings = J.get("timings_s") or {}
@@ -221,6 +290,7 @@ def judge(mesh_path, net_path):
         "fragments": sum(1 for c in curves if is_fragment(c)),
         "dangling_flowline_ends": dangling_flowline,
         "valence2_joints": sum(1 for v, d in degree.items() if d == 2 and ends[v] > 0),
+        "spiral_flowlines": sum(1 for c in curves if c.get("kind") == "flowline" and is_spiral(c)),
         "flowrep_total_s": timings.get("total"),
         "repaired": bool(inp.get("repaired")),
         "remeshed": bool(inp.get("remeshed_mesh")),
@@ -249,6 +319,10 @@ def run_vsa(tool, mesh_path):
 
 
 def holds(value, op, target):
+    if target is None:  # the reference did not run
+        return False
+    if op == "~":  # the invariance target's curve count
+        return abs(value - target) <= curve_tolerance(target)
     return {"==": value == target, "<=": value <= target, ">=": value >= target}[op]
 
 
@@ -260,9 +334,21 @@ def fmt(x, digits=2):
     return str(x)
 
 
+def reference_cell(r):
+    """'trims / curves' of the reference network, with the invariance verdict; '—' without one."""
+    ref = r.get("reference_measured")
+    if not r.get("reference"):
+        return "—"
+    if ref is None:
+        return "failed"
+    m = r["measured"]
+    ok = m["trims"] == ref["trims"] and holds(m["curves"], "~", ref["curves"]) and m["regions_above_dmax"] == 0
+    return "%d / %d (%s)" % (ref["trims"], ref["curves"], "invariant" if ok else "not invariant")
+
+
 def markdown(results, with_vsa):
     head = ["mesh", "made by", "input alignment", "remeshed", "faces", "trims (expected / found)", "curves", "regions", "regions ≥ d_max",
-            "max d_c", "fragments", "dangling flowline ends", "valence-2 joints", "FlowRep s"]
+            "max d_c", "fragments", "dangling flowline ends", "valence-2 joints", "spiral flowlines", "reference trims / curves", "FlowRep s"]
     if with_vsa:
         head += ["VSA (50 proxies) s", "FlowRep / VSA"]
     lines = ["| " + " | ".join(head) + " |", "|" + "---|" * len(head)]
@@ -278,7 +364,7 @@ def markdown(results, with_vsa):
         row = [name, r["made_by"], "%.1f°" % align if align is not None else "—", "yes" if m.get("remeshed") else "no",
                str(m["faces"]), "%d / %d" % (exp_trims, m["trims"]), str(m["curves"]),
                str(m["regions"]), str(m["regions_above_dmax"]), "%.1f°" % m["max_dc"], str(m["fragments"]),
-               str(m["dangling_flowline_ends"]), str(m["valence2_joints"]), fmt(m["flowrep_total_s"])]
+               str(m["dangling_flowline_ends"]), str(m["valence2_joints"]), str(m["spiral_flowlines"]), reference_cell(r), fmt(m["flowrep_total_s"])]
         if with_vsa:
             vsa = r.get("vsa_s")
             row += [fmt(vsa), fmt(m["flowrep_total_s"] / vsa, 1) + "×" if vsa and m["flowrep_total_s"] else "n/a"]
@@ -311,7 +397,7 @@ def main():
             return 2
         rows = [r for r in rows if r["name"] in args.only]
     work = args.work or tempfile.mkdtemp(prefix="flowrep_corpus_")
-    failures = []
+    failures = resolve_references(rows, args.flowrep, work)
     for r in rows:
         path = os.path.join(REAL, r["file"])
         if not os.path.exists(path):
