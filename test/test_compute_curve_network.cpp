@@ -6,6 +6,7 @@
 #include <CGAL/FlowRep/compute_curve_network.h>
 #include <CGAL/FlowRep/descriptiveness.h>
 #include <flowrep_shapes/generate_shapes.h>
+#include <flowrep_shapes/test_shapes.h>
 #include <CGAL/FlowRep/IO/network_summary_json.h>
 #include <CGAL/FlowRep/IO/read_mesh.h>
 
@@ -17,11 +18,13 @@
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <array>
 #include <cmath>
 #include <cstdio>
 #include <cstdlib>
 #include <map>
+#include <set>
 #include <string>
 #include <utility>
 #include <vector>
@@ -392,6 +395,60 @@ TEST(ComputeCurveNetwork, GenericOverPolyhedronAndCustomPointMap)
   for(std::size_t id : cres.network().curve_ids())
     b.push_back(cres.network().curve(id).vertices.size());
   EXPECT_EQ(a, b);
+}
+
+// A spiral on a strip as a remesher leaves it (§6.2.2, "Mesh artifacts can result
+// in spiraling flowlines"): the helical grid of the flowline tests with every
+// sixth column of quads cut into two triangles, so a quarter of its vertices are
+// irregular (valence 5 or 3) and the opposite-edge chains between turns break at
+// every triangle. Every flowline of the extraction still winds at most once
+// (no edge (k, k+1) with (k+around, k+around+1) in the same flowline), and so
+// does every flowline of the network.
+TEST(ComputeCurveNetwork, SpiralOnAnIrregularStripIsSplitIntoTurns)
+{
+  const int around = 24, turns = 8;
+  const Mesh grid = flowline_test::make_helical_grid(around, turns, 1.0).mesh;
+  Mesh mesh;
+  for(auto v : vertices(grid))
+    mesh.add_vertex(grid.point(v));
+  auto V = [](int k) { return Mesh::Vertex_index(static_cast<Mesh::size_type>(k)); };
+  const int N = int(num_vertices(grid));
+  std::size_t irregular = 0;
+  for(int k = 0; k + around + 1 < N; ++k) {
+    if(k % 6 == 0) {
+      mesh.add_face(V(k), V(k + 1), V(k + 1 + around));
+      mesh.add_face(V(k), V(k + 1 + around), V(k + around));
+    } else {
+      mesh.add_face(V(k), V(k + 1), V(k + 1 + around), V(k + around));
+    }
+  }
+  for(auto v : vertices(mesh))
+    irregular += !mesh.is_border(v) && mesh.degree(v) != 4 ? 1 : 0;
+  ASSERT_GT(irregular, std::size_t(turns * around / 6));
+  auto winds = [&](const std::vector<Mesh::Vertex_index>& vs) {
+    std::set<std::pair<std::size_t, std::size_t>> es;
+    for(std::size_t k = 0; k + 1 < vs.size(); ++k)
+      es.insert(std::minmax(std::size_t(vs[k]), std::size_t(vs[k + 1])));
+    for(const auto& e : es)
+      if(e.second == e.first + 1 && es.count({e.first + std::size_t(around), e.second + std::size_t(around)}))
+        return true;
+    return false;
+  };
+  const FR::Mesh_context<Mesh> ctx(mesh);
+  const auto fl = FR::extract_flowlines(ctx, std::vector<bool>(num_edges(mesh), false));
+  EXPECT_GT(fl.statistics.initial_spiral_splits + fl.statistics.reliable_spiral_splits, 0u);
+  std::size_t helix_edges = 0;
+  for(const auto& f : fl.reliable_flowlines) {
+    EXPECT_FALSE(winds(f.vertices)) << "a reliable flowline of " << f.vertices.size() << " vertices winds twice";
+    for(std::size_t k = 0; k + 1 < f.vertices.size(); ++k)
+      helix_edges += std::size_t(f.vertices[k + 1]) == std::size_t(f.vertices[k]) + 1 ||
+                     std::size_t(f.vertices[k]) == std::size_t(f.vertices[k + 1]) + 1;
+  }
+  EXPECT_GE(helix_edges, std::size_t((turns - 1) * around)); // the helix is there, in pieces
+  Result res;
+  FR::compute_curve_network(mesh, res);
+  for(std::size_t id : res.network().curve_ids())
+    EXPECT_FALSE(winds(res.network().curve(id).vertices)) << "network curve " << id << " winds twice";
 }
 
 TEST(ComputeCurveNetwork, RejectsAnEmptyMesh)

@@ -7,11 +7,13 @@
 #include <CGAL/FlowRep/internal/Network_optimizer.h>
 #include <CGAL/FlowRep/descriptiveness.h>
 #include <flowrep_shapes/generate_shapes.h>
+#include <flowrep_shapes/test_shapes.h>
 #include <CGAL/FlowRep/IO/network_summary_json.h>
 #include <CGAL/FlowRep/internal/worker_pool.h>
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <atomic>
 #include <chrono>
 #include <cstddef>
@@ -883,6 +885,79 @@ TEST_F(NetworkOptimizer, ContractibleLoopSplitsTheTorus)
   }
   EXPECT_EQ(dense[0], 1u);
   EXPECT_GT(dense[1], 2u);
+}
+
+// §6.2.2 splits a spiral into single turns, so that one turn can describe the
+// surface; the optimizer must not wind them up again. On a helical torus (one
+// spiral of `rows` turns, cut where each turn completes, on meridian 0) the
+// turns meet end to end on meridian 0: removing that meridian leaves two turns
+// meeting at each of its vertices with straight tangents, a valence-2 joint that
+// fix_bad_ends() would join (thesis §7.2.1 shortens the ends instead, and the
+// optimizer joins only flowlines that do not run side by side,
+// doc/design_decisions.md, "Spirals stay split in the network").
+TEST(NetworkOptimizerSpiral, RemovalDoesNotWindTheTurnsOfASplitSpiralUp)
+{
+  const int around = 24, rows = 8, N = around * rows;
+  const Mesh mesh = flowline_test::make_helical_torus(around, rows, 1.0, 0.35);
+  const Context ctx(mesh);
+  auto vertex = [N](int k) { return vertex_descriptor(std::size_t(k % N)); };
+  std::vector<Test_flowline> fl;
+  for(int t = 0; t < rows; ++t) { // turn t: vertices t * around .. (t + 1) * around
+    Test_flowline f;
+    f.closed = false;
+    f.strand = 1;
+    for(int k = 0; k <= around; ++k)
+      f.vertices.push_back(vertex(t * around + k));
+    fl.push_back(f);
+  }
+  for(int i = 0; i < around; ++i) { // meridian i: vertices i + j * around
+    Test_flowline f;
+    f.strand = 0;
+    for(int j = 0; j < rows; ++j)
+      f.vertices.push_back(vertex(i + j * around));
+    fl.push_back(f);
+  }
+  // Two turn edges of one curve on opposite sides of a quad (k, k+1, k+1+around,
+  // k+around): (k, k+1) and (k+around, k+1+around).
+  auto winds = [&](const std::vector<vertex_descriptor>& vs) {
+    std::set<std::pair<std::size_t, std::size_t>> es;
+    for(std::size_t k = 0; k + 1 < vs.size(); ++k)
+      es.insert(std::minmax(std::size_t(vs[k]), std::size_t(vs[k + 1])));
+    for(const auto& e : es)
+      if((e.second - e.first == 1 || e.second - e.first == std::size_t(N - 1)) && // a turn edge
+         es.count(std::minmax((e.first + std::size_t(around)) % std::size_t(N),
+                              (e.second + std::size_t(around)) % std::size_t(N))))
+        return true;
+    return false;
+  };
+  Settings op;
+  op.coarse_to_fine_fallback = false;
+  Network net(ctx);
+  FR::internal::Optimizer_network_state<Mesh, CGAL::Default, CGAL::Default> st(ctx, net, op.d_max, op);
+  refine_state(st, fl);
+  std::size_t meridian0 = 0, turns = 0;
+  bool found = false;
+  for(std::size_t w : st.flowline_ids()) {
+    const auto& c = st.curve(w);
+    ASSERT_FALSE(winds(c.vertices));
+    turns += c.closed ? 0 : 1;
+    if(c.closed && std::find(c.vertices.begin(), c.vertices.end(), vertex(0)) != c.vertices.end()) {
+      meridian0 = w;
+      found = true;
+    }
+  }
+  ASSERT_EQ(turns, std::size_t(rows)) << "the dense network holds every turn";
+  ASSERT_TRUE(found) << "and meridian 0";
+  const bool removed = st.try_remove({meridian0}, nullptr);
+  std::size_t open = 0;
+  for(std::size_t w : st.flowline_ids()) {
+    EXPECT_FALSE(winds(st.curve(w).vertices)) << "flowline " << w << " winds twice around";
+    open += st.curve(w).closed ? 0 : 1;
+  }
+  if(removed) {
+    EXPECT_FALSE(st.is_alive_flowline(meridian0));
+    EXPECT_EQ(open, std::size_t(rows)) << "the turns stay apart (shortened, not joined)";
+  }
 }
 
 // The optimizer's worker pool: every index runs exactly once in every call,

@@ -283,18 +283,19 @@ protected:
     const auto& pm = m_ctx.mesh();
     std::set<std::size_t> eb;
     for(std::size_t k = 0; k + 1 < pb.size(); ++k) {
-      const auto h = CGAL::halfedge(pb[k], pb[k + 1], pm);
+      const auto h = halfedge(pb[k], pb[k + 1], pm);
       if(h.second)
-        eb.insert(m_ctx.index(CGAL::edge(h.first, pm)));
+        eb.insert(m_ctx.index(edge(h.first, pm)));
     }
     for(std::size_t k = 0; k + 1 < pa.size(); ++k) {
-      const auto hh = CGAL::halfedge(pa[k], pa[k + 1], pm);
+      const auto hh = halfedge(pa[k], pa[k + 1], pm);
       if(!hh.second)
         continue;
-      for(const auto h : {hh.first, CGAL::opposite(hh.first, pm)}) {
-        if(CGAL::is_border(h, pm) || CGAL::next(CGAL::next(CGAL::next(CGAL::next(h, pm), pm), pm), pm) != h)
-          continue;
-        if(eb.count(m_ctx.index(CGAL::edge(CGAL::next(CGAL::next(h, pm), pm), pm))))
+      for(int side = 0; side < 2; ++side) {
+        const auto h = side == 0 ? hh.first : opposite(hh.first, pm);
+        if(is_border(h, pm) || next(next(next(next(h, pm), pm), pm), pm) != h)
+          continue; // a quad's opposite side only
+        if(eb.count(m_ctx.index(edge(next(next(h, pm), pm), pm))))
           return true;
       }
     }
