@@ -293,10 +293,12 @@ TEST(Remesh, TargetEdgeLengthSetsTheResolution)
   EXPECT_NEAR(mean_edge_length(coarse) / mean_edge_length(fine), 2.0, 0.3);
 }
 
-// A quad mesh (polygon input, triangulated inside) and a real scanned-like mesh.
+// A quad mesh (polygon input, triangulated inside), a real scanned-like mesh,
+// and a mesh of slivers (QuadriFlow's oloid: strips 1.73 long and 0.006 wide
+// meeting in fans; doc/design_decisions.md, "Curvature-aligned remeshing: sliver inputs").
 TEST(Remesh, BundledMeshes)
 {
-  for(const char* name : {"torus.obj", "real/spot_quadrangulated.obj"}) {
+  for(const char* name : {"torus.obj", "real/spot_quadrangulated.obj", "real/oloid_quadriflow.obj"}) {
     Mesh input, output;
     ASSERT_TRUE(CGAL::IO::read_polygon_mesh(std::string(FLOWREP_DATA_DIR) + "/" + name, input));
     const auto r = FR::remesh_curvature_aligned(input, output);
@@ -307,7 +309,7 @@ TEST(Remesh, BundledMeshes)
     EXPECT_TRUE(CGAL::is_valid_polygon_mesh(output)) << name;
     EXPECT_EQ(r.border_edges, 0u) << name;
     EXPECT_GE(r.quad_share(), 0.80) << name;
-    if(std::string(name) == "torus.obj") { // smooth: the fidelity target
+    if(std::string(name) != "real/spot_quadrangulated.obj") { // smooth or developable: the fidelity target
       EXPECT_LE(hd, 0.2) << name;
     }
   }

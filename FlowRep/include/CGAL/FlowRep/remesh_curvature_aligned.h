@@ -158,8 +158,7 @@ void count_remeshed_elements(const Mesh& m, Curvature_aligned_remeshing_result& 
 // "Curvature-aligned remeshing").
 inline double default_target_edge_length(const Remesh_work& work)
 {
-  return work.input_face_edge > 0 && work.input_face_edge < 0.5 * work.input_mean_edge ? work.input_face_edge
-                                                                                     : work.input_mean_edge;
+  return is_sliver_mesh(work) ? work.input_face_edge : work.input_mean_edge;
 }
 
 } // namespace internal

@@ -13,9 +13,9 @@
 #include <CGAL/FlowRep/internal/instant_field_extraction.h>
 #include <CGAL/FlowRep/internal/instant_field_solver.h>
 
-#include <CGAL/AABB_face_graph_triangle_primitive.h>
 #include <CGAL/AABB_traits.h>
 #include <CGAL/AABB_tree.h>
+#include <CGAL/AABB_triangle_primitive.h>
 #include <CGAL/Exact_predicates_inexact_constructions_kernel.h>
 #include <CGAL/Polygon_mesh_processing/detect_features.h>
 #include <CGAL/Polygon_mesh_processing/measure.h>
@@ -26,13 +26,19 @@
 #include <CGAL/Polygon_mesh_processing/repair_polygon_soup.h>
 #include <CGAL/Polygon_mesh_processing/triangulate_faces.h>
 #include <CGAL/Surface_mesh.h>
+#include <CGAL/Surface_mesh_simplification/Policies/Edge_collapse/Bounded_normal_change_filter.h>
+#include <CGAL/Surface_mesh_simplification/Policies/Edge_collapse/Edge_length_cost.h>
+#include <CGAL/Surface_mesh_simplification/Policies/Edge_collapse/Edge_length_stop_predicate.h>
+#include <CGAL/Surface_mesh_simplification/edge_collapse.h>
 #include <CGAL/boost/graph/helpers.h>
 
+#include <algorithm>
 #include <cmath>
 #include <cstddef>
 #include <cstdint>
 #include <memory>
 #include <string>
+#include <utility>
 #include <vector>
 
 namespace CGAL {
@@ -44,10 +50,11 @@ struct Remesh_work
 {
   using Kernel = CGAL::Exact_predicates_inexact_constructions_kernel;
   using Mesh = CGAL::Surface_mesh<Kernel::Point_3>;
-  using Primitive = CGAL::AABB_face_graph_triangle_primitive<Mesh>;
+  using Triangle = Kernel::Triangle_3;
+  using Primitive = CGAL::AABB_triangle_primitive<Kernel, std::vector<Triangle>::const_iterator>;
   using Tree = CGAL::AABB_tree<CGAL::AABB_traits<Kernel, Primitive>>;
 
-  Mesh input;                  // the input, triangulated: the surface the output is projected onto
+  Mesh input;                  // the input, triangulated
   Mesh mesh;                   // the working mesh the fields live on
   std::vector<char> is_crease; // by edge index of `mesh`: crease or boundary edge
   double input_mean_edge = 0;
@@ -56,7 +63,8 @@ struct Remesh_work
   // of unit edge and the same degree).
   double input_face_edge = 0;
   double diagonal = 0;
-  std::unique_ptr<Tree> tree;
+  std::vector<Triangle> surface; // the triangles the output is projected onto (collect_projection_surface)
+  std::unique_ptr<Tree> tree;    // on `surface`
 };
 
 inline Eigen_vec3 to_vec3(const Remesh_work::Kernel::Point_3& p) { return Eigen_vec3(p.x(), p.y(), p.z()); }
@@ -122,6 +130,87 @@ int copy_and_check_input(const PolygonMesh& input, const VPM& vpm, Remesh_work& 
   return 0;
 }
 
+// A mesh of slivers: the edge length of a regular face of its mean face area
+// is below half its mean edge length (long strips across the surface, as a
+// quad remesher's degenerate output triangulated). The default target edge
+// length and the sliver clean-up key on it (doc/design_decisions.md,
+// "Curvature-aligned remeshing" and "Curvature-aligned remeshing: sliver inputs").
+inline bool is_sliver_mesh(const Remesh_work& work)
+{
+  return work.input_face_edge > 0 && work.input_face_edge < 0.5 * work.input_mean_edge;
+}
+
+// The vertex placement of the sliver decimation: a vertex on a crease or
+// boundary stays where it is or slides along its curve, a corner (end or
+// junction of crease curves) stays, so the decimation keeps the creases.
+template <class CreaseMap>
+struct Crease_keeping_placement
+{
+  const Remesh_work::Mesh* mesh;
+  CreaseMap crease;
+
+  // 0 off the creases, 1 on a crease curve, 2 at a corner.
+  int kind(Remesh_work::Mesh::Vertex_index v) const
+  {
+    std::size_t count = 0;
+    for(auto h : CGAL::halfedges_around_source(v, *mesh))
+      count += get(crease, mesh->edge(h));
+    return count == 0 ? 0 : count == 2 ? 1 : 2;
+  }
+
+  template <class Profile>
+  boost::optional<typename Profile::Point> operator()(const Profile& profile) const
+  {
+    using Result = boost::optional<typename Profile::Point>;
+    const int k0 = kind(profile.v0()), k1 = kind(profile.v1());
+    const bool along = get(crease, mesh->edge(profile.v0_v1())); // both ends on that crease curve
+    const int limit = along ? 2 : 1; // what an end must reach to hold its place
+    if(k0 >= limit && k1 >= limit)
+      return Result();
+    if(k0 >= limit)
+      return Result(profile.p0());
+    if(k1 >= limit)
+      return Result(profile.p1());
+    return Result(CGAL::midpoint(profile.p0(), profile.p1()));
+  }
+};
+
+// Decimation of a sliver mesh before its isotropic remeshing: its edges, shortest
+// first, are collapsed until none is shorter than `min_length` (Edge_length_cost
+// and stop predicate of CGAL::Surface_mesh_simplification), no face normal
+// turning by more than 90 degrees, creases kept (Crease_keeping_placement).
+// The isotropic remeshing of the strips themselves would first split their long
+// edges into columns of needles around the strip corners, whose collapses cost
+// time in their valence and whose projections onto the slivers in the strip
+// length (doc/design_decisions.md, "Curvature-aligned remeshing: sliver inputs").
+template <class CreaseMap>
+void decimate_slivers(Remesh_work::Mesh& m, CreaseMap crease, double min_length)
+{
+  namespace SMS = CGAL::Surface_mesh_simplification;
+  SMS::Edge_length_stop_predicate<double> stop(min_length);
+  SMS::edge_collapse(m, stop,
+                     CGAL::parameters::get_cost(SMS::Edge_length_cost<Remesh_work::Mesh>())
+                         .get_placement(Crease_keeping_placement<CreaseMap>{&m, crease})
+                         .filter(SMS::Bounded_normal_change_filter<>()));
+  m.collect_garbage();
+}
+
+// The triangles the output is projected onto: those of the input, or, on a
+// sliver mesh, those of the working mesh. Near the ends of a strip mesh's
+// slivers (the fans where thousands of them meet) every closest-point query
+// on the input visits thousands of triangles; the working mesh lies on the
+// input to within its chord error, far below the output's (doc/design_decisions.md,
+// "Curvature-aligned remeshing: sliver inputs").
+inline void collect_projection_surface(const Remesh_work::Mesh& m, std::vector<Remesh_work::Triangle>& out)
+{
+  out.clear();
+  out.reserve(num_faces(m));
+  for(auto f : faces(m)) {
+    const auto h = m.halfedge(f);
+    out.emplace_back(m.point(m.source(h)), m.point(m.target(h)), m.point(m.target(m.next(h))));
+  }
+}
+
 // The working mesh: the triangulated input, isotropically remeshed at
 // `working_edge_ratio` x target with creases and boundaries as constraints
 // (split and collapsed along themselves only), and the AABB tree of the input.
@@ -141,7 +230,19 @@ bool prepare_working_mesh(Remesh_work& work, double target, const Options& optio
   for(auto e : edges(work.mesh))
     if(work.mesh.is_border(e))
       put(crease, e, true);
-  PMP::isotropic_remeshing(faces(work.mesh), target * options.working_edge_ratio, work.mesh,
+  const double working_length = target * options.working_edge_ratio;
+  if(is_sliver_mesh(work)) {
+    decimate_slivers(work.mesh, crease, working_length * 4.0 / 5.0);
+    // the decimation merges edges: the creases and boundaries again, on the decimated mesh
+    for(auto e : edges(work.mesh))
+      put(crease, e, work.mesh.is_border(e));
+    if(options.crease_angle_deg < 180)
+      PMP::detect_sharp_edges(work.mesh, options.crease_angle_deg, crease);
+    for(auto e : edges(work.mesh))
+      if(work.mesh.is_border(e))
+        put(crease, e, true);
+  }
+  PMP::isotropic_remeshing(faces(work.mesh), working_length, work.mesh,
                            CGAL::parameters::number_of_iterations(options.cleanup_iterations)
                                .edge_is_constrained_map(crease)
                                .protect_constraints(false));
@@ -154,7 +255,8 @@ bool prepare_working_mesh(Remesh_work& work, double target, const Options& optio
     why = "the isotropic remeshing left no face";
     return false;
   }
-  work.tree = std::make_unique<Remesh_work::Tree>(faces(work.input).first, faces(work.input).second, work.input);
+  collect_projection_surface(is_sliver_mesh(work) ? work.mesh : work.input, work.surface);
+  work.tree = std::make_unique<Remesh_work::Tree>(work.surface.begin(), work.surface.end());
   work.tree->build();
   work.tree->accelerate_distance_queries(); // built now: the parallel projections only read the tree
   return true;
