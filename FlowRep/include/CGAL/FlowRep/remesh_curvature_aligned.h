@@ -177,8 +177,7 @@ inline std::vector<Eigen_vec3> border_directions(const Remesh_work::Mesh& m)
 // "Curvature-aligned remeshing").
 inline double default_target_edge_length(const Remesh_work& work)
 {
-  return work.input_face_edge > 0 && work.input_face_edge < 0.5 * work.input_mean_edge ? work.input_face_edge
-                                                                                     : work.input_mean_edge;
+  return is_sliver_mesh(work) ? work.input_face_edge : work.input_mean_edge;
 }
 
 } // namespace internal
