@@ -473,13 +473,10 @@ TEST(ComputeCurveNetwork, OptimizerCapIsReportedAndWrittenToJson)
 // Real curvature-aligned quad meshes made by others (data/README.md): the
 // d_max promise of Eq. 4.1 is kept, and the only open flowlines shorter than
 // 5 edges are ones whose removal would break it (design_decisions "No
-// fragments"); no dangling flowline end, no valence-2 joint.
-// Disabled: the target is not met yet. Spot with its trims off keeps every
-// region below d_max but has 4 valence-2 joints, each where two short marked
-// flowlines (3-4 edges) meet end to end; removing either one alone keeps d_max
-// here (8 fragments "not needed"), while the clean-up's removal, which also
-// shortens the end it leaves, does not. oloid1024 passes.
-TEST(ComputeCurveNetwork, DISABLED_RealAlignedMeshesKeepDmaxWithoutFragments)
+// fragments"); no dangling flowline end, no valence-2 joint (design_decisions
+// "Fragments grow to the next curve": spot's short flowlines end at its
+// irregular vertices, where two of them met end to end at 4 valence-2 joints).
+TEST(ComputeCurveNetwork, RealAlignedMeshesKeepDmaxWithoutFragments)
 {
   for(const char* name : {"spot_quadrangulated", "oloid1024_quad"}) {
     Mesh mesh;
