@@ -56,7 +56,7 @@ CLOSED_SHAPES = ["torus", "spheroid", "rounded_box", "capped_cylinder", "beveled
 # checks every other one; `corpus_expectations_pending` (disabled) checks these too. When a
 # fix makes one hold, delete it here.
 PENDING = {
-    "spot_quadrangulated": {"trims", "valence2_joints"},
+    "spot_quadrangulated": {"trims"},
     "spot_quadriflow": {"trims", "valence2_joints"},
     "vase_quadriflow": {"trims"},
     "rounded_box_voxel": {"valence2_joints"},
