@@ -286,7 +286,7 @@ protected:
     bool quads = true;
     for(halfedge_descriptor o = opposite(hv.first, m_mesh);;) {
       out.push_back(o);
-      if(is_border(o, m_mesh) || is_border(opposite(o, m_mesh), m_mesh) || CGAL::degree(face(o, m_mesh), m_mesh) != 4)
+      if(is_border(o, m_mesh) || is_border(opposite(o, m_mesh), m_mesh) || face_degree(o) != 4)
         quads = false;
       o = next(opposite(o, m_mesh), m_mesh);
       if(o == out.front() || out.size() > 64)
@@ -315,6 +315,17 @@ protected:
       }
     }
     return best;
+  }
+
+  /// The number of edges of the face of halfedge `h` (not a border halfedge).
+  std::size_t face_degree(halfedge_descriptor h) const
+  {
+    std::size_t d = 0;
+    for(halfedge_descriptor g : CGAL::halfedges_around_face(h, m_mesh)) {
+      (void)g;
+      ++d;
+    }
+    return d;
   }
 
   /// Both ends of open `w` meet other curves at joints of network valence 3 or more.
