@@ -512,8 +512,9 @@ TEST(ComputeCurveNetwork, RealAlignedMeshesKeepDmaxWithoutFragments)
       without.remove_curve(id);
       EXPECT_GE(max_error_of_network(res, without), op.d_max) << name << ": fragment " << id << " is not needed";
     }
-    EXPECT_GT(flowlines, 0u) << name;
-    if(spot)
+    if(spot) { // the oloid's two creases alone keep its one region below d_max: no flowline there
+      EXPECT_GT(flowlines, 0u);
       EXPECT_EQ(fragments, 0u); // spot's flowlines run through its irregular vertices
+    }
   }
 }
