@@ -488,6 +488,11 @@ TEST(Prepare_input, RemeshesAfterTheNetworkBreaksTheDmaxPromise)
   EXPECT_EQ(oloid_above, 0u);
   EXPECT_FALSE(FR::remesh_after_network(oloid, untouched, aligned, oloid_above).remeshed);
   EXPECT_TRUE(untouched.is_empty());
+
+  // a mesh that prepare_input() remeshed already is not remeshed (and run) again
+  Mesh twice;
+  EXPECT_FALSE(FR::remesh_after_network(quadriflow, twice, again, 1).remeshed);
+  EXPECT_TRUE(twice.is_empty());
 }
 
 // The whole chain on remeshed triangles: the network of the remeshed torus has

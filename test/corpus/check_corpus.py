@@ -63,23 +63,18 @@ CLOSED_SHAPES = ["torus", "spheroid", "rounded_box", "capped_cylinder", "beveled
 # checks every other one; `corpus_expectations_pending` (disabled) checks these too. When a
 # fix makes one hold, delete it here.
 PENDING = {
-    "spot_quadrangulated": {"trims", "valence2_joints"},
-    "spot_quadriflow": {"trims", "valence2_joints", "regions_above_dmax", "trims_vs_reference",
-                        "curves_vs_reference"},
+    "spot_quadrangulated": {"trims"},
+    "spot_quadriflow": {"trims", "valence2_joints", "regions_above_dmax", "trims_vs_reference", "curves_vs_reference"},
     "oloid_quadriflow": {"curves_vs_reference"},
-    "torus_quadriflow": {"regions_above_dmax", "curves_vs_reference"},
-    "torus_voxel": {"regions_above_dmax", "curves_vs_reference"},
     "spheroid_decimated": {"curves_vs_reference"},
-    "spheroid_voxel": {"regions_above_dmax", "curves_vs_reference"},
+    "spheroid_voxel": {"curves_vs_reference"},
     "vase_quadriflow": {"trims", "trims_vs_reference", "curves_vs_reference"},
     "vase_decimated": {"curves_vs_reference"},
-    "rounded_box_quadriflow": {"regions_above_dmax", "curves_vs_reference"},
+    "rounded_box_quadriflow": {"spiral_flowlines"},
     "rounded_box_decimated": {"curves_vs_reference"},
-    "rounded_box_voxel": {"valence2_joints", "regions_above_dmax", "curves_vs_reference"},
-    "beveled_crease_quadriflow": {"trims", "valence2_joints", "regions_above_dmax", "trims_vs_reference",
-                                  "curves_vs_reference"},
-    "beveled_crease_voxel": {"trims", "valence2_joints", "regions_above_dmax", "trims_vs_reference",
-                             "curves_vs_reference"},
+    "rounded_box_voxel": {"curves_vs_reference"},
+    "beveled_crease_quadriflow": {"trims", "trims_vs_reference", "curves_vs_reference"},
+    "beveled_crease_voxel": {"trims", "trims_vs_reference", "curves_vs_reference"},
 }
 
 

@@ -266,8 +266,9 @@ Input_preparation_result prepare_input(const PolygonMesh& input, PolygonMesh& re
   the policy is `AUTO`, `remesh_when_network_fails` is set, `input` was kept
   (`!prepare.remeshed`, `prepare.ok()`) and that number is not 0, the mesh is
   remeshed into `remeshed` as `prepare_input()` would, with `reason` saying why,
-  and the network is to be computed again on `remeshed`. Otherwise `prepare` is
-  returned as it is (`remeshed` false) and nothing is done.
+  and the network is to be computed again on `remeshed`. Otherwise nothing is
+  done and the result is `prepare` with `remeshed` false, also when `prepare`
+  itself had remeshed: `remeshed` says whether this call remeshed.
 
   The measures of `prepare_input()` (quad share, alignment) cannot tell a quad
   mesh whose cross field only nearly follows the curvature from one that follows
@@ -283,7 +284,10 @@ Input_preparation_result remesh_after_network(const PolygonMesh& input, PolygonM
   Input_preparation_result r = prepare;
   if(options.remesh != Remesh_policy::AUTO || !options.remesh_when_network_fails || prepare.remeshed ||
      !prepare.ok() || regions_above_dmax == 0)
+  {
+    r.remeshed = false; // nothing done here, also when `prepare` had remeshed already
     return r;
+  }
   const auto start = std::chrono::steady_clock::now();
   r.remeshed = true;
   r.regions_above_dmax_before = regions_above_dmax;
