@@ -7,7 +7,7 @@
 
 * Bad level lists (empty, negative, zero, non-numeric, >= 90) exit with code 2 and say why,
   and write nothing.
-* On bundled meshes, --dmax-levels 10,15,20,30 writes network_dmax<L>.json per level (schema
+* On bundled meshes and Crane's spot, --dmax-levels 10,15,20,30 writes network_dmax<L>.json per level (schema
   v1); network.json is the level of --dmax (20, or 12.5 added to the list when it is missing);
   the levels are nested (every curve of a coarser level is in the finer one with the same
   vertex path); every region of a level has d_c below its d_max or is listed in
@@ -132,6 +132,9 @@ def main():
     for m in ("vase", "beveled_crease", "rounded_box"):
         check_levels(args.flowrep, os.path.join(args.data, m + ".obj"), args.work, [10, 15, 20, 30], 20)
     check_levels(args.flowrep, os.path.join(args.data, "torus.obj"), args.work, [10, 15, 20, 30], 12.5)
+    # a real mesh whose fragment clean-up extends flowlines: the coarser levels must not
+    check_levels(args.flowrep, os.path.join(args.data, "real", "spot_quadrangulated.obj"), args.work,
+                 [10, 15, 20, 30], 20)
 
     # without --dmax-levels: one level, importance_deg = --dmax, no level file
     out = os.path.join(args.work, "single")

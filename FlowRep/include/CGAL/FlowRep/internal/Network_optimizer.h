@@ -259,7 +259,7 @@ public:
     The d_max hierarchy (doc/design_decisions.md, "d_max hierarchy"): after
     `shorten_final()`, reaches the network of a larger `coarser_d_max` from the
     current one by removals only: the simplification (§7.2.1–7.2.2), the
-    parallel-pair clean-up and the fragment removal run again under the new
+    parallel-pair clean-up and the removal of short flowlines run again under the new
     d_max, each removal accepted only if it leaves no end to fix, so that every
     curve left keeps its edge path. No swap, no end moved. The report's counters
     accumulate over the levels.
@@ -277,8 +277,8 @@ public:
     }
     if(options().parallel_pair_cleanup)
       run_parallel_cleanup();
-    if(options().min_flowline_edges > 1)
-      m_report.fragment_removals += remove_fragments(m_state, options().min_flowline_edges);
+    if(options().min_flowline_edges > 1) // the removals of the clean-up only: its extensions move ends
+      m_report.fragment_removals += remove_short_flowlines(m_state, options().min_flowline_edges);
     m_state.set_removals_keep_paths(false);
     fill_region_notes();
     end_phase(Pipeline_stage::SIMPLIFICATION, t0);
