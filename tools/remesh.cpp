@@ -6,7 +6,8 @@
 // in=PATH writes the input as remeshed (the non-aligned shape) to PATH.
 // keys: target (edge length), ratio (working_edge_ratio), pull (curvature_pull),
 // orientation, position (sweeps per level), relax, max_degree, cleanup, crease (deg),
-// jet (degree of the curvature fit), rings, neighbours (its neighbourhood), threads (0 = all cores).
+// jet (degree of the curvature fit), rings, neighbours (its neighbourhood), threads (0 = all cores),
+// measure (0: skip the alignment and Hausdorff measures, print the counts and times only).
 // Prints the face counts, the alignment with the principal directions before and
 // after (curvature_alignment_deg), the two-sided Hausdorff distance and the times.
 
@@ -85,6 +86,7 @@ int main(int argc, char** argv)
     return 2;
   }
   std::string out_path, in_path;
+  bool measure = true;
   FR::Curvature_aligned_remeshing_options options;
   for(int i = 2; i < argc; ++i) {
     const std::string arg = argv[i];
@@ -93,6 +95,8 @@ int main(int argc, char** argv)
       out_path = arg;
     else if(arg.substr(0, eq) == "in")
       in_path = arg.substr(eq + 1);
+    else if(arg.substr(0, eq) == "measure")
+      measure = std::stod(arg.substr(eq + 1)) != 0;
     else
       set_option(options, arg.substr(0, eq), std::stod(arg.substr(eq + 1)));
   }
@@ -106,6 +110,18 @@ int main(int argc, char** argv)
     std::cerr << r.message << "\n";
     return 1;
   }
+  if(!measure)
+    std::printf("input %zu faces; output %zu faces, %.1f %% quads, %zu triangles, %zu irregular vertices, %zu border edges\n"
+                "time %.3f s (preparation %.3f, fields %.3f, extraction %.3f), %zu working vertices, %zu levels\n",
+                std::size_t(num_faces(input)), r.faces, 100 * r.quad_share(), r.triangles, r.irregular_vertices,
+                r.border_edges, r.seconds, r.seconds_preparation, r.seconds_fields, r.seconds_extraction,
+                r.working_vertices, r.hierarchy_levels);
+  if(!measure && !out_path.empty() && !CGAL::IO::write_polygon_mesh(out_path, output, CGAL::parameters::stream_precision(10))) {
+    std::cerr << "cannot write " << out_path << "\n";
+    return 1;
+  }
+  if(!measure)
+    return 0;
   const FR::Mesh_context<Mesh> in_ctx(input), out_ctx(output);
   Mesh tin = input, tout = output; // the distance needs triangles
   PMP::triangulate_faces(tin);
