@@ -48,23 +48,31 @@ inline Eigen_vec3 any_tangent(const Eigen_vec3& n)
 
 // §4, extrinsic 4-RoSy compatibility: the representatives of the two
 // 4-direction fields (q0 about n0, q1 about n1) that are closest.
-inline std::pair<Eigen_vec3, Eigen_vec3> compat_orientation_4(const Eigen_vec3& q0, const Eigen_vec3& n0, const Eigen_vec3& q1, const Eigen_vec3& n1)
+// compat_orientation_4() with the rotated representatives t0 = n0 x q0 and
+// t1 = n1 x q1 given (the orientation sweeps keep n x q of every vertex).
+inline std::pair<Eigen_vec3, Eigen_vec3> compat_orientation_4_at(const Eigen_vec3& q0, const Eigen_vec3& t0,
+                                                                 const Eigen_vec3& q1, const Eigen_vec3& t1)
 {
-  const std::array<Eigen_vec3, 2> a{{q0, n0.cross(q0)}};
-  const std::array<Eigen_vec3, 2> b{{q1, n1.cross(q1)}};
+  const std::array<const Eigen_vec3*, 2> a{{&q0, &t0}};
+  const std::array<const Eigen_vec3*, 2> b{{&q1, &t1}};
   double best = -1;
   int bi = 0, bj = 0;
   for(int i = 0; i < 2; ++i)
     for(int j = 0; j < 2; ++j) {
-      const double d = std::abs(a[i].dot(b[j]));
+      const double d = std::abs(a[i]->dot(*b[j]));
       if(d > best) {
         best = d;
         bi = i;
         bj = j;
       }
     }
-  const double sign = a[bi].dot(b[bj]) < 0 ? -1.0 : 1.0;
-  return {a[bi], b[bj] * sign};
+  const double sign = a[bi]->dot(*b[bj]) < 0 ? -1.0 : 1.0;
+  return {*a[bi], *b[bj] * sign};
+}
+
+inline std::pair<Eigen_vec3, Eigen_vec3> compat_orientation_4(const Eigen_vec3& q0, const Eigen_vec3& n0, const Eigen_vec3& q1, const Eigen_vec3& n1)
+{
+  return compat_orientation_4_at(q0, n0.cross(q0), q1, n1.cross(q1));
 }
 
 // Angle in [0, 45] degrees between two 4-direction fields (after matching).
@@ -120,12 +128,16 @@ struct Position_match
   double error = 0;
 };
 
-inline Position_match compat_position_4(const Eigen_vec3& p0, const Eigen_vec3& n0, const Eigen_vec3& q0, const Eigen_vec3& o0, const Eigen_vec3& p1,
-                                        const Eigen_vec3& n1, const Eigen_vec3& q1, const Eigen_vec3& o1, double s)
+// compat_position_4() with the middle point `m` of the two vertices and the
+// second lattice axes t0 = n0 x q0, t1 = n1 x q1 given: the smoothing sweeps
+// take m from a table (it depends on the fixed points and normals only) and
+// the axes from the orientation field, which no longer changes; the same
+// arithmetic, so the same result.
+inline Position_match compat_position_4_at(const Eigen_vec3& m, const Eigen_vec3& q0, const Eigen_vec3& t0,
+                                           const Eigen_vec3& o0, const Eigen_vec3& q1, const Eigen_vec3& t1,
+                                           const Eigen_vec3& o1, double s)
 {
   const double inv_s = 1.0 / s;
-  const Eigen_vec3 m = middle_point(p0, n0, p1, n1);
-  const Eigen_vec3 t0 = n0.cross(q0), t1 = n1.cross(q1);
   const Eigen_vec3 d0 = m - o0, d1 = m - o1;
   const Eigen::Vector2i f0(int(std::floor(q0.dot(d0) * inv_s)), int(std::floor(t0.dot(d0) * inv_s)));
   const Eigen::Vector2i f1(int(std::floor(q1.dot(d1) * inv_s)), int(std::floor(t1.dot(d1) * inv_s)));
@@ -152,6 +164,12 @@ inline Position_match compat_position_4(const Eigen_vec3& p0, const Eigen_vec3& 
   r.point1 = x1[bb];
   r.error = best;
   return r;
+}
+
+inline Position_match compat_position_4(const Eigen_vec3& p0, const Eigen_vec3& n0, const Eigen_vec3& q0, const Eigen_vec3& o0, const Eigen_vec3& p1,
+                                        const Eigen_vec3& n1, const Eigen_vec3& q1, const Eigen_vec3& o1, double s)
+{
+  return compat_position_4_at(middle_point(p0, n0, p1, n1), q0, n0.cross(q0), o0, q1, n1.cross(q1), o1, s);
 }
 
 } // namespace internal

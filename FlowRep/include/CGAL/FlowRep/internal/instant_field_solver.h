@@ -231,18 +231,20 @@ void colour_sweep(const Field_level& L, Worker_pool& pool, const Update& update)
 // matched neighbour directions is followed by the curvature pull (the
 // principal direction as an extra neighbour of weight pull_weight x degree);
 // constrained vertices keep their direction.
-inline void smooth_orientation_at(Field_level& L, std::size_t i)
+// `T[i]` is n x q of every vertex, kept up to date with `L.Q`.
+inline void smooth_orientation_at(Field_level& L, std::vector<Eigen_vec3>& T, std::size_t i)
 {
   const Eigen_vec3& n = L.N[i];
   if(L.constraint[i] != Field_constraint::FREE) {
     L.Q[i] = L.constraint_dir[i];
+    T[i] = n.cross(L.Q[i]);
     return;
   }
   Eigen_vec3 sum = L.Q[i];
   double weight_sum = 0;
   for(std::size_t k = L.adj_offset[i]; k < L.adj_offset[i + 1]; ++k) {
     const std::uint32_t j = L.adj[k];
-    const auto m = compat_orientation_4(sum, n, L.Q[j], L.N[j]);
+    const auto m = compat_orientation_4_at(sum, n.cross(sum), L.Q[j], T[j]);
     sum = tangent_unit(m.first * weight_sum + m.second, n, sum);
     weight_sum += 1.0;
   }
@@ -252,15 +254,40 @@ inline void smooth_orientation_at(Field_level& L, std::size_t i)
     sum = tangent_unit(m.first * weight_sum + m.second * pull, n, sum);
   }
   L.Q[i] = sum;
+  T[i] = n.cross(sum);
 }
+
+// What the position sweeps of one level read and do not change: the middle
+// point of every directed edge (middle_point(), in the order of `adj`) and the
+// second lattice axis n x q of every vertex (the orientation field is solved
+// before the position field).
+struct Position_tables
+{
+  std::vector<Eigen_vec3> middle; // by adjacency entry
+  std::vector<Eigen_vec3> T;      // by vertex
+
+  void fill(const Field_level& L, Worker_pool& pool)
+  {
+    const std::size_t n = L.size(), chunk = 256;
+    middle.resize(L.adj.size());
+    T.resize(n);
+    pool.parallel_for((n + chunk - 1) / chunk, [&](std::size_t c) {
+      for(std::size_t i = c * chunk; i < std::min(n, (c + 1) * chunk); ++i) {
+        T[i] = L.N[i].cross(L.Q[i]);
+        for(std::size_t k = L.adj_offset[i]; k < L.adj_offset[i + 1]; ++k)
+          middle[k] = middle_point(L.V[i], L.N[i], L.V[L.adj[k]], L.N[L.adj[k]]);
+      }
+    });
+  }
+};
 
 // §5: the position update of one vertex: the running average of the matched
 // lattice points of the neighbours, kept in the tangent plane, then on the
 // constraint line (LINE) or at the vertex (CORNER), then rounded to the
 // lattice point nearest the vertex (position_round_4).
-inline void smooth_position_at(Field_level& L, std::size_t i, double s)
+inline void smooth_position_at(Field_level& L, const Position_tables& tables, std::size_t i, double s)
 {
-  const Eigen_vec3 &v = L.V[i], &n = L.N[i], &q = L.Q[i];
+  const Eigen_vec3 &v = L.V[i], &n = L.N[i], &q = L.Q[i], &t = tables.T[i];
   if(L.constraint[i] == Field_constraint::CORNER) {
     L.O[i] = v;
     return;
@@ -269,14 +296,14 @@ inline void smooth_position_at(Field_level& L, std::size_t i, double s)
   double weight_sum = 0;
   for(std::size_t k = L.adj_offset[i]; k < L.adj_offset[i + 1]; ++k) {
     const std::uint32_t j = L.adj[k];
-    const Position_match m = compat_position_4(v, n, q, sum, L.V[j], L.N[j], L.Q[j], L.O[j], s);
+    const Position_match m = compat_position_4_at(tables.middle[k], q, t, sum, L.Q[j], tables.T[j], L.O[j], s);
     sum = (m.point0 * weight_sum + m.point1) / (weight_sum + 1.0);
     weight_sum += 1.0;
     sum -= n * n.dot(sum - v);
   }
   if(L.constraint[i] == Field_constraint::LINE) {
-    const Eigen_vec3& t = L.constraint_dir[i];
-    sum = v + t * t.dot(sum - v);
+    const Eigen_vec3& d = L.constraint_dir[i];
+    sum = v + d * d.dot(sum - v);
   }
   L.O[i] = position_round_4(sum, q, n, v, s);
 }
@@ -301,6 +328,7 @@ inline void initialise_orientations(Field_level& L)
 inline void solve_orientation_field(std::vector<Field_level>& levels, int iterations, Worker_pool& pool)
 {
   initialise_orientations(levels.back());
+  std::vector<Eigen_vec3> T; // n x q, by vertex of the level being smoothed
   for(std::size_t l = levels.size(); l-- > 0;) {
     Field_level& L = levels[l];
     if(l + 1 < levels.size()) {
@@ -311,13 +339,17 @@ inline void solve_orientation_field(std::vector<Field_level>& levels, int iterat
     }
     if(L.colour_offset.empty())
       colour_level(L);
+    T.resize(L.size());
+    for(std::size_t i = 0; i < L.size(); ++i)
+      T[i] = L.N[i].cross(L.Q[i]);
     for(int it = 0; it < iterations; ++it)
-      colour_sweep(L, pool, [&L](std::size_t i) { smooth_orientation_at(L, i); });
+      colour_sweep(L, pool, [&L, &T](std::size_t i) { smooth_orientation_at(L, T, i); });
   }
 }
 
 inline void solve_position_field(std::vector<Field_level>& levels, int iterations, double s, Worker_pool& pool)
 {
+  Position_tables tables; // one level at a time, the finest last: its buffers are reused
   for(std::size_t l = levels.size(); l-- > 0;) {
     Field_level& L = levels[l];
     L.O.resize(L.size());
@@ -330,8 +362,9 @@ inline void solve_position_field(std::vector<Field_level>& levels, int iteration
     }
     if(L.colour_offset.empty())
       colour_level(L);
+    tables.fill(L, pool);
     for(int it = 0; it < iterations; ++it)
-      colour_sweep(L, pool, [&L, s](std::size_t i) { smooth_position_at(L, i, s); });
+      colour_sweep(L, pool, [&L, &tables, s](std::size_t i) { smooth_position_at(L, tables, i, s); });
   }
 }
 
