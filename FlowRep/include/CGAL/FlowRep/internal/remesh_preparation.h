@@ -18,6 +18,7 @@
 #include <CGAL/AABB_triangle_primitive.h>
 #include <CGAL/Exact_predicates_inexact_constructions_kernel.h>
 #include <CGAL/Polygon_mesh_processing/detect_features.h>
+#include <CGAL/Polygon_mesh_processing/manifoldness.h>
 #include <CGAL/Polygon_mesh_processing/measure.h>
 #include <CGAL/Polygon_mesh_processing/orient_polygon_soup.h>
 #include <CGAL/Polygon_mesh_processing/polygon_soup_to_polygon_mesh.h>
@@ -36,8 +37,11 @@
 #include <cmath>
 #include <cstddef>
 #include <cstdint>
+#include <exception>
+#include <iterator>
 #include <memory>
 #include <string>
+#include <thread>
 #include <utility>
 #include <vector>
 
@@ -69,6 +73,25 @@ struct Remesh_work
 
 inline Eigen_vec3 to_vec3(const Remesh_work::Kernel::Point_3& p) { return Eigen_vec3(p.x(), p.y(), p.z()); }
 
+// What is_polygon_soup_a_polygon_mesh() would say of the faces `polygons` of
+// the valid polygon mesh `pm`, in linear time: a halfedge graph has manifold,
+// consistently oriented edges by construction, so what it can still hold is a
+// face through a vertex twice or a vertex pinched between several umbrellas.
+template <class PolygonMesh>
+bool is_manifold_halfedge_graph(const PolygonMesh& pm, const std::vector<std::vector<std::size_t>>& polygons)
+{
+  std::vector<std::size_t> sorted;
+  for(const auto& polygon : polygons) {
+    sorted.assign(polygon.begin(), polygon.end());
+    std::sort(sorted.begin(), sorted.end());
+    if(std::adjacent_find(sorted.begin(), sorted.end()) != sorted.end())
+      return false;
+  }
+  std::vector<typename boost::graph_traits<PolygonMesh>::halfedge_descriptor> pinched; // a halfedge per extra umbrella
+  CGAL::Polygon_mesh_processing::non_manifold_vertices(pm, std::back_inserter(pinched));
+  return pinched.empty();
+}
+
 // Copies `input` into `work.input` through a polygon soup, which also checks
 // that it is a manifold polygon mesh. Returns 0 on success, 1 if empty, 2 if invalid.
 template <class PolygonMesh, class VPM>
@@ -95,12 +118,13 @@ int copy_and_check_input(const PolygonMesh& input, const VPM& vpm, Remesh_work& 
     points[get(vim, v)] = Point(x, y, z);
   }
   std::vector<std::vector<std::size_t>> polygons;
+  polygons.reserve(num_faces(input));
   for(auto f : faces(input)) {
     polygons.emplace_back();
     for(auto v : CGAL::vertices_around_face(halfedge(f, input), input))
       polygons.back().push_back(get(vim, v));
   }
-  if(!CGAL::Polygon_mesh_processing::is_polygon_soup_a_polygon_mesh(polygons)) {
+  if(!is_manifold_halfedge_graph(input, polygons)) {
     why = "the input is not a manifold polygon mesh (non-manifold vertex or edge)";
     return 2;
   }
@@ -211,6 +235,15 @@ inline void collect_projection_surface(const Remesh_work::Mesh& m, std::vector<R
   }
 }
 
+// The AABB tree of the projection surface, the triangles of `m` (collect_projection_surface).
+inline void build_projection_tree(Remesh_work& work, const Remesh_work::Mesh& m)
+{
+  collect_projection_surface(m, work.surface);
+  work.tree = std::make_unique<Remesh_work::Tree>(work.surface.begin(), work.surface.end());
+  work.tree->build();
+  work.tree->accelerate_distance_queries(); // built now: the parallel projections only read the tree
+}
+
 // The working mesh: the triangulated input, isotropically remeshed at
 // `working_edge_ratio` x target with creases and boundaries as constraints
 // (split and collapsed along themselves only), and the AABB tree of the input.
@@ -224,28 +257,59 @@ bool prepare_working_mesh(Remesh_work& work, double target, const Options& optio
     return false;
   }
   work.mesh = work.input;
+  // The projection surface of a mesh that is not made of slivers is the input's,
+  // so its tree is built on a second thread while the (sequential) crease
+  // detection and isotropic remeshing run; the tree is the same either way.
+  const bool tree_on_input = !is_sliver_mesh(work);
+  std::exception_ptr tree_error;
+  std::thread tree_builder;
+  auto build_input_tree = [&work, &tree_error] {
+    try {
+      build_projection_tree(work, work.input);
+    } catch(...) {
+      tree_error = std::current_exception();
+    }
+  };
+  if(tree_on_input && resolve_thread_count(options.threads) > 1)
+    tree_builder = std::thread(build_input_tree);
+  else if(tree_on_input)
+    build_input_tree();
+  struct Joiner // the builder is joined however the remeshing ends
+  {
+    std::thread& t;
+    ~Joiner()
+    {
+      if(t.joinable())
+        t.join();
+    }
+  };
   auto crease = work.mesh.add_property_map<Mesh::Edge_index, bool>("e:flowrep_remesh_crease", false).first;
-  if(options.crease_angle_deg < 180)
-    PMP::detect_sharp_edges(work.mesh, options.crease_angle_deg, crease);
-  for(auto e : edges(work.mesh))
-    if(work.mesh.is_border(e))
-      put(crease, e, true);
-  const double working_length = target * options.working_edge_ratio;
-  if(is_sliver_mesh(work)) {
-    decimate_slivers(work.mesh, crease, working_length * 4.0 / 5.0);
-    // the decimation merges edges: the creases and boundaries again, on the decimated mesh
-    for(auto e : edges(work.mesh))
-      put(crease, e, work.mesh.is_border(e));
+  {
+    Joiner joiner{tree_builder};
     if(options.crease_angle_deg < 180)
       PMP::detect_sharp_edges(work.mesh, options.crease_angle_deg, crease);
     for(auto e : edges(work.mesh))
       if(work.mesh.is_border(e))
         put(crease, e, true);
+    const double working_length = target * options.working_edge_ratio;
+    if(!tree_on_input) {
+      decimate_slivers(work.mesh, crease, working_length * 4.0 / 5.0);
+      // the decimation merges edges: the creases and boundaries again, on the decimated mesh
+      for(auto e : edges(work.mesh))
+        put(crease, e, work.mesh.is_border(e));
+      if(options.crease_angle_deg < 180)
+        PMP::detect_sharp_edges(work.mesh, options.crease_angle_deg, crease);
+      for(auto e : edges(work.mesh))
+        if(work.mesh.is_border(e))
+          put(crease, e, true);
+    }
+    PMP::isotropic_remeshing(faces(work.mesh), working_length, work.mesh,
+                             CGAL::parameters::number_of_iterations(options.cleanup_iterations)
+                                 .edge_is_constrained_map(crease)
+                                 .protect_constraints(false));
   }
-  PMP::isotropic_remeshing(faces(work.mesh), working_length, work.mesh,
-                           CGAL::parameters::number_of_iterations(options.cleanup_iterations)
-                               .edge_is_constrained_map(crease)
-                               .protect_constraints(false));
+  if(tree_error)
+    std::rethrow_exception(tree_error);
   work.mesh.collect_garbage();
   work.is_crease.assign(num_edges(work.mesh), 0);
   for(auto e : edges(work.mesh))
@@ -255,10 +319,8 @@ bool prepare_working_mesh(Remesh_work& work, double target, const Options& optio
     why = "the isotropic remeshing left no face";
     return false;
   }
-  collect_projection_surface(is_sliver_mesh(work) ? work.mesh : work.input, work.surface);
-  work.tree = std::make_unique<Remesh_work::Tree>(work.surface.begin(), work.surface.end());
-  work.tree->build();
-  work.tree->accelerate_distance_queries(); // built now: the parallel projections only read the tree
+  if(!tree_on_input)
+    build_projection_tree(work, work.mesh);
   return true;
 }
 
