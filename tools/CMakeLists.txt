@@ -5,12 +5,13 @@
 find_package(CLI11 REQUIRED)
 
 # flowrep_add_tool(<name> <sources>...): a program linked to FlowRep and the test shapes,
-# compiled with -O2 in Release builds (cmake/FlowRepOptimization.cmake) except `flowrep`.
+# compiled with -O2 in Release builds (cmake/FlowRepOptimization.cmake) except `flowrep` and
+# `remesh`, the remesher's benchmark, which keep the build type's flags as the benchmarks do.
 function(flowrep_add_tool name)
   add_executable(${name} ${ARGN})
   target_link_libraries(${name} PRIVATE FlowRep::FlowRep)
   flowrep_set_warnings(${name})
-  if(NOT name STREQUAL "flowrep")
+  if(NOT name STREQUAL "flowrep" AND NOT name STREQUAL "remesh")
     flowrep_use_quick_optimization(${name})
   endif()
 endfunction()
