@@ -87,7 +87,8 @@ bool is_manifold_halfedge_graph(const PolygonMesh& pm, const std::vector<std::ve
     if(std::adjacent_find(sorted.begin(), sorted.end()) != sorted.end())
       return false;
   }
-  std::vector<typename boost::graph_traits<PolygonMesh>::halfedge_descriptor> pinched; // a halfedge per extra umbrella
+  // a halfedge into every umbrella of every pinched vertex
+  std::vector<typename boost::graph_traits<PolygonMesh>::halfedge_descriptor> pinched;
   CGAL::Polygon_mesh_processing::non_manifold_vertices(pm, std::back_inserter(pinched));
   return pinched.empty();
 }
