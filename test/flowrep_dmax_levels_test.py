@@ -8,7 +8,8 @@
 * Bad level lists (empty, negative, zero, non-numeric, >= 90) exit with code 2 and say why,
   and write nothing.
 * On bundled meshes and Crane's spot, --dmax-levels 10,15,20,30 writes network_dmax<L>.json per level (schema
-  v1); network.json is the level of --dmax (20, or 12.5 added to the list when it is missing);
+  v1); network.json is the level of --dmax (20, or 12.5 added to the list when it is missing),
+  and its curves are those of a single run at --dmax;
   the levels are nested (every curve of a coarser level is in the finer one with the same
   vertex path); every region of a level has d_c below its d_max or is listed in
   regions_above_dmax; every curve has importance_deg, the d_max of the coarsest level holding
@@ -74,6 +75,16 @@ def check_levels(flowrep, mesh, work, levels, dmax):
     strip = lambda j: {k: v for k, v in j.items() if k != "timings_s"}
     if strip(main) != strip(nets[dmax]):
         fail("%s: network.json is not the level %s" % (name, label(dmax)))
+    # the level of --dmax is the single run at --dmax (the hierarchy's anchor)
+    single_out = out + "_single"
+    shutil.rmtree(single_out, ignore_errors=True)
+    rc, _, err = run(flowrep, [mesh, "-o", single_out, "-q", "--dmax", label(dmax)])
+    if rc != 0:
+        fail("%s: single run at %s: exit %d: %s" % (name, label(dmax), rc, err))
+    else:
+        key = lambda j: sorted((c["id"], c["kind"], c["closed"], c["vertices"]) for c in j["curves"])
+        if key(load(os.path.join(single_out, "network.json"))) != key(main):
+            fail("%s: network.json of --dmax-levels is not the single run at --dmax %s" % (name, label(dmax)))
     # nesting and d_c per level
     for a, b in zip(all_levels, all_levels[1:]):
         fine = {c["id"]: c for c in nets[a]["curves"]}

@@ -673,21 +673,34 @@ TEST(CurveNetworkHierarchy, GuaranteesOnEveryBundledMesh)
   EXPECT_GE(meshes_with_removals, 4u);
 }
 
-// The finest level is the single run at that d_max; a one-level hierarchy is the single run.
-TEST(CurveNetworkHierarchy, FinestLevelIsTheSingleRun)
+// The anchor level (the level of options.d_max, else the coarsest) is exactly the single run
+// at its d_max, whether it is the finest, a middle or the coarsest level; a one-level
+// hierarchy is the single run.
+TEST(CurveNetworkHierarchy, AnchorLevelIsTheSingleRun)
 {
   const auto shape = FR::shapes::make_shape("vase", 0.75);
-  for(double d : {10.0, 20.0}) {
+  struct Case
+  {
+    std::vector<double> levels;
+    double d_max;          // options.d_max
+    std::size_t anchor;    // the level that must equal the single run
+  };
+  for(const Case& c : std::vector<Case>{{{10.0, 30.0}, 10.0, 0}, {{10.0, 20.0, 30.0}, 20.0, 1},
+                                        {{10.0, 30.0}, 25.0, 1}, {{20.0}, 20.0, 0}}) {
+    const double d = c.levels[c.anchor];
     FR::Curve_network_options op;
     op.d_max = d;
     Result single;
     FR::compute_curve_network(shape.mesh, single, op);
     Hierarchy h;
-    FR::compute_curve_network_hierarchy(shape.mesh, h, {d, 30.0});
-    ASSERT_EQ(single.network().curve_ids(), h.network(0).curve_ids()) << d;
+    op.d_max = c.d_max;
+    FR::compute_curve_network_hierarchy(shape.mesh, h, c.levels, op);
+    ASSERT_EQ(h.anchor_level(), c.anchor) << d;
+    const auto& net = h.network(c.anchor);
+    ASSERT_EQ(single.network().curve_ids(), net.curve_ids()) << d;
     for(std::size_t id : single.network().curve_ids())
-      EXPECT_TRUE(single.network().curve(id).vertices == h.network(0).curve(id).vertices) << d << " curve " << id;
-    EXPECT_EQ(single.region_errors().size(), h.region_errors(0).size()) << d;
+      EXPECT_TRUE(single.network().curve(id).vertices == net.curve(id).vertices) << d << " curve " << id;
+    EXPECT_EQ(single.region_errors().size(), h.region_errors(c.anchor).size()) << d;
   }
 }
 

@@ -451,7 +451,7 @@ int main(int argc, char** argv)
   for(const auto& st : result.timings().stages)
     timings.push_back(st);
   if(hierarchy.number_of_levels() > 1) // doc/design_decisions.md, "d_max hierarchy"
-    timings.emplace_back("coarsen", hierarchy.seconds() - hierarchy.level(0).seconds);
+    timings.emplace_back("other_levels", hierarchy.seconds() - hierarchy.level(hierarchy.anchor_level()).seconds);
 
   // the regularized geometry of every level (§4.5: it depends on the level's junctions)
   std::vector<std::vector<std::vector<Mesh::Point>>> level_polylines(hierarchy.number_of_levels());

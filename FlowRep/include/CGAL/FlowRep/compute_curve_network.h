@@ -326,6 +326,37 @@ public:
     m_result.m_report = m_optimizer->report();
   }
 
+  /// The d_max hierarchy (compute_curve_network_hierarchy.h): runs every remaining
+  /// stage and remembers the network, which `restore_level()` brings back exactly
+  /// after `coarsen()`.
+  void save_level()
+  {
+    run();
+    m_optimizer->save_anchor();
+    m_saved_d_max = m_options.d_max;
+  }
+  /// Brings back the network of `save_level()`, with its d_max.
+  void restore_level()
+  {
+    m_optimizer->restore_anchor();
+    m_options.d_max = m_saved_d_max;
+    m_result.m_d_max = m_saved_d_max;
+    m_result.m_report = m_optimizer->report();
+  }
+
+  /// The d_max hierarchy built top-down (compute_curve_network_hierarchy.h): runs every
+  /// remaining stage, then locks the network's flowlines and refines and simplifies
+  /// under `finer_d_max` what it adds, every curve of the current network keeping its
+  /// edge path. \pre `finer_d_max <= options().d_max`
+  void refine_finer(double finer_d_max)
+  {
+    run();
+    m_optimizer->refine_finer(finer_d_max);
+    m_options.d_max = finer_d_max;
+    m_result.m_d_max = finer_d_max;
+    m_result.m_report = m_optimizer->report();
+  }
+
   /// Every region of the current network with its d_c, by increasing region id.
   std::vector<Region_error> region_errors()
   {
@@ -409,6 +440,7 @@ private:
   Result m_result;
   std::unique_ptr<Optimizer> m_optimizer;
   Pipeline_stage m_next = Pipeline_stage::CONTEXT;
+  double m_saved_d_max = 0; // save_level()
 };
 
 /*!

@@ -172,6 +172,9 @@ public:
   const Result& finest() const { return m_finest; }
   /// The mesh context every level is built on.
   const typename Result::Context& context() const { return m_finest.context(); }
+  /// The index of the anchor level: the one computed by the whole pipeline, exactly the
+  /// single run at its d_max (the level of `Curve_network_options::d_max`, else the coarsest).
+  std::size_t anchor_level() const { return m_anchor; }
   /// Wall-clock seconds of the whole run (all levels).
   double seconds() const
   {
@@ -185,6 +188,7 @@ public:
   Result m_finest;
   std::vector<Level> m_levels;
   std::vector<double> m_importance;
+  std::size_t m_anchor = 0;
 
   void fill_importance()
   {
@@ -252,17 +256,20 @@ void compute_curve_network_hierarchy(const PolygonMesh& mesh,
                                    get_const_property_map(CGAL::vertex_point, mesh));
   const GT gt = choose_parameter<GT>(get_parameter(np, internal_np::geom_traits));
 
+  // the anchor level is the single run at its d_max; coarser levels by removals from it,
+  // finer ones by additions to it (doc/design_decisions.md, "d_max hierarchy")
   Hierarchy h;
-  Curve_network_options finest = options;
-  finest.d_max = levels.front();
+  h.m_levels.resize(levels.size());
+  h.m_anchor = levels.size() - 1;
+  for(std::size_t k = 0; k < levels.size(); ++k)
+    if(std::abs(levels[k] - options.d_max) <= 1e-9)
+      h.m_anchor = k;
+  Curve_network_options anchor = options;
+  anchor.d_max = levels[h.m_anchor];
   auto t0 = Clock::now();
-  Extractor ex(mesh, finest, vpm, gt, traits);
-  for(std::size_t k = 0; k < levels.size(); ++k) {
-    if(k == 0)
-      ex.run();
-    else
-      ex.coarsen(levels[k]);
-    typename Hierarchy::Level l;
+  Extractor ex(mesh, anchor, vpm, gt, traits);
+  auto record = [&](std::size_t k) {
+    typename Hierarchy::Level& l = h.m_levels[k];
     l.d_max = levels[k];
     l.network = std::make_unique<Network>(ex.network());
     l.region_errors = ex.region_errors();
@@ -270,14 +277,22 @@ void compute_curve_network_hierarchy(const PolygonMesh& mesh,
     const auto t1 = Clock::now();
     l.seconds = std::chrono::duration<double>(t1 - t0).count();
     t0 = t1;
-    h.m_levels.push_back(std::move(l));
+  };
+  ex.run();
+  record(h.m_anchor);
+  if(h.m_anchor + 1 < levels.size()) {
+    ex.save_level();
+    for(std::size_t k = h.m_anchor + 1; k < levels.size(); ++k) {
+      ex.coarsen(levels[k]);
+      record(k);
+    }
+    ex.restore_level();
   }
-  h.m_finest = ex.release_result();
-  // the result's own network is the last state (the coarsest): give it the finest level's
-  h.m_finest.m_network = std::make_unique<Network>(*h.m_levels.front().network);
-  h.m_finest.m_region_errors = h.m_levels.front().region_errors;
-  h.m_finest.m_report = h.m_levels.front().report;
-  h.m_finest.m_d_max = levels.front();
+  for(std::size_t k = h.m_anchor; k-- > 0;) {
+    ex.refine_finer(levels[k]);
+    record(k);
+  }
+  h.m_finest = ex.release_result(); // its network is the last state: the finest level
   h.fill_importance();
   hierarchy = std::move(h);
 }

@@ -284,6 +284,46 @@ public:
     end_phase(Pipeline_stage::SIMPLIFICATION, t0);
   }
 
+  /*!
+    The d_max hierarchy built top-down (doc/design_decisions.md, "d_max hierarchy"):
+    after `shorten_final()`, reaches the network of a smaller `finer_d_max` by
+    additions only. Every flowline of the current network is locked (kept like a
+    trim: never removed, shortened or moved), then refinement (§7.1), the
+    simplification, the local swaps, the parallel-pair clean-up and the final
+    shortening (§7.2) run under the new d_max on the flowlines they add. The
+    candidates, their affinity and the d_c caches are those of the coarser level.
+    `energy()` and the phase statistics count the locked flowlines as flowlines.
+    The report's counters accumulate over the levels.
+    \pre `finer_d_max <= d_max()`
+  */
+  void refine_finer(double finer_d_max)
+  {
+    const std::vector<std::size_t> locked = m_state.lock_flowlines();
+    m_locked.insert(m_locked.end(), locked.begin(), locked.end());
+    m_state.set_d_max(finer_d_max);
+    refine();
+    simplify();
+    optimize_locally();
+    clean_up_parallel_pairs();
+    shorten_final();
+  }
+
+  /// The d_max hierarchy: opens a transaction that `restore_anchor()` reverts, so that
+  /// `coarsen()` can reach the coarser levels from the current network (the anchor
+  /// level) and the network comes back to it exactly, with the same curve and region ids.
+  void save_anchor()
+  {
+    m_anchor_d_max = d_max();
+    m_state.begin();
+  }
+  /// Reverts everything since `save_anchor()`, d_max included.
+  void restore_anchor()
+  {
+    m_state.rollback();
+    m_state.set_d_max(m_anchor_d_max);
+    fill_region_notes();
+  }
+
   /// The largest group `remove_one_group()` removes at once.
   static constexpr std::size_t max_removal_group = 6;
 
@@ -334,6 +374,8 @@ public:
     double e = 0;
     for(std::size_t w : m_state.flowline_ids())
       e += cost({w});
+    for(std::size_t w : m_locked) // the d_max hierarchy's locked flowlines (refine_finer())
+      e += cost({w});
     return e;
   }
 
@@ -362,8 +404,8 @@ private:
     Optimizer_phase_statistics s;
     s.seconds = std::chrono::duration<double>(clock() - t0).count(); // the diagnostics below are not timed
     s.phase = p;
-    s.flowlines = m_state.number_of_flowlines();
-    s.trim_curves = m_state.number_of_trims();
+    s.flowlines = m_state.number_of_flowlines() + m_locked.size(); // locked: refine_finer()
+    s.trim_curves = m_state.number_of_trims() - m_locked.size();
     s.regions = m_state.number_of_regions();
     s.max_region_error = m_state.max_region_error();
     s.hit_cap = m_hit_cap;
@@ -671,6 +713,8 @@ private:
   State m_state;
   OptimizerTraits m_traits;
   Network_optimizer_report m_report;
+  std::vector<std::size_t> m_locked; // working ids of the flowlines refine_finer() locked
+  double m_anchor_d_max = 0;         // save_anchor()
   bool m_hit_cap = false; // the running phase stopped at its iteration cap
 };
 

@@ -158,7 +158,7 @@ protected:
   bool regrowable(std::size_t c) const
   {
     const std::size_t w = m_candidate_curve[c];
-    if(w == npos || !m_info[w].alive || m_candidates[c].closed)
+    if(w == npos || !m_info[w].alive || m_info[w].fixed || m_candidates[c].closed)
       return false;
     return m_info[w].begin > 0 || m_info[w].end + 1 < m_candidates[c].vertices.size();
   }

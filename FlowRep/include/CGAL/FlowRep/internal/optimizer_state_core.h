@@ -85,6 +85,25 @@ public:
   const Network& network() const { return m_net; }
   const Context& context() const { return m_ctx; }
 
+  /*!
+    The d_max hierarchy built top-down (doc/design_decisions.md, "d_max hierarchy"):
+    makes every live flowline fixed (never removed, shortened or moved again, like a
+    trim) and lets refinement try again the candidates that have no live curve (the
+    ones the simplification removed). Returns the working ids it locked.
+  */
+  std::vector<std::size_t> lock_flowlines()
+  {
+    const std::vector<std::size_t> ids = flowline_ids();
+    for(std::size_t w : ids)
+      m_info[w].fixed = true;
+    for(std::size_t c = 0; c < m_candidates.size(); ++c) {
+      const std::size_t w = m_candidate_curve[c];
+      if(w == npos || w >= m_info.size() || !m_info[w].alive)
+        m_candidate_tried[c] = 0;
+    }
+    return ids;
+  }
+
   // ------------------------------------------------------------------ input
   template <class Range>
   void add_candidate(const Range& vertices, bool closed, int strand)
