@@ -56,8 +56,9 @@ inline std::string check_d_max_levels(const std::vector<double>& levels)
 
   The nested networks of several d_max values computed by one run
   (`compute_curve_network_hierarchy()`): level 0 is the network of the finest
-  (smallest) d_max, exactly what `compute_curve_network()` gives for it; each
-  coarser level is reached from the one before by removals only.
+  (smallest) d_max. The anchor level (`anchor_level()`) is exactly what
+  `compute_curve_network()` gives for its d_max; each coarser level is reached
+  from the one before by removals only, each finer one by additions only.
 
   Guarantees (doc/design_decisions.md, "d_max hierarchy"):
   - nesting: every curve of level k+1 is a curve of level k with the same id,
@@ -67,8 +68,8 @@ inline std::string check_d_max_levels(const std::vector<double>& levels)
     would report too);
   - `importance_deg(id)` is the d_max of the coarsest level that keeps curve `id`.
 
-  Owns the `Curve_network_result` of the finest level (context, trim curves,
-  flowlines, timings) and a copy of the network of every level, all built on the
+  Owns the `Curve_network_result` of the run (context, trim curves,
+  flowlines, the pipeline's timings, the finest level's network) and a copy of the network of every level, all built on the
   same `Mesh_context`. Movable, not copyable; the mesh must outlive it.
 */
 template <class PolygonMesh, class VertexPointMap = CGAL::Default, class GeomTraits = CGAL::Default>
@@ -85,7 +86,7 @@ public:
     std::unique_ptr<Network> network;          ///< the network of this level
     std::vector<Region_error> region_errors;   ///< every region with its d_c, by region id
     Network_optimizer_report report;           ///< the optimizer's report after this level (counters cumulative)
-    double seconds = 0;                        ///< wall-clock time to reach it from the level before (level 0: the whole pipeline)
+    double seconds = 0;                        ///< wall-clock time to reach it from the level computed before it (the anchor: the whole pipeline)
   };
 
   /// An empty hierarchy (no level).
@@ -168,7 +169,7 @@ public:
   /// indexed by curve id, e.g. for `Network_json_info::importance_deg`.
   const std::vector<double>& importance_by_curve() const { return m_importance; }
 
-  /// The finest level's result: context, trims, flowlines, timings, and its network and regions.
+  /// The run's result: context, trims, flowlines, the pipeline's timings, and the finest level's network and regions.
   const Result& finest() const { return m_finest; }
   /// The mesh context every level is built on.
   const typename Result::Context& context() const { return m_finest.context(); }
@@ -211,19 +212,22 @@ public:
   \ingroup PkgFlowRepRef
 
   Computes the nested d_max hierarchy of `mesh` in one run (doc/design_decisions.md,
-  "d_max hierarchy"): the pipeline of `compute_curve_network()` runs once with
-  d_max = `levels.front()` (refinement at the finest level, then the whole
-  simplification); then, level by level, the network of the next larger d_max is
+  "d_max hierarchy"): the pipeline of `compute_curve_network()` runs once at the
+  anchor level, the level equal to `options.d_max` (the coarsest level if none
+  is), which is therefore exactly the single run there. Each coarser level is
   reached from the one before by the simplification's removals (§7.2.1–7.2.2),
-  the parallel-pair clean-up and the fragment removal under that d_max, each
-  removal accepted only if every other curve keeps its edge path (no end to fix).
-  The local swaps (§7.2.3) and the final shortening run at the finest level only.
+  the parallel-pair clean-up and the removal of short flowlines under its d_max,
+  each removal accepted only if every other curve keeps its edge path; then the
+  network goes back to the anchor. Each finer level locks the network of the
+  level before and adds to it: refinement (§7.1) and the whole simplification
+  (§7.2) under its d_max, on the added flowlines only. Candidates and caches are
+  shared by all levels.
 
   \param mesh the input; it must outlive `hierarchy`.
   \param hierarchy receives the levels.
   \param levels the d_max of each level, degrees, strictly increasing, each in (0, 90)
          (default `default_d_max_levels()`: 10, 15, 20, 30).
-  \param options the options of every stage; `options.d_max` is ignored (the levels set it).
+  \param options the options of every stage; `options.d_max` chooses the anchor level.
   \param np, traits as in `compute_curve_network()`.
 
   \throws std::invalid_argument if `levels` is not valid (`check_d_max_levels()`) or `mesh` has no face.
