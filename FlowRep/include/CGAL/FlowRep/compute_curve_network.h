@@ -321,9 +321,7 @@ public:
   {
     run();
     m_optimizer->coarsen(coarser_d_max);
-    m_options.d_max = coarser_d_max;
-    m_result.m_d_max = coarser_d_max;
-    m_result.m_report = m_optimizer->report();
+    now_at_level(coarser_d_max);
   }
 
   /// The d_max hierarchy (compute_curve_network_hierarchy.h): runs every remaining
@@ -339,9 +337,7 @@ public:
   void restore_level()
   {
     m_optimizer->restore_anchor();
-    m_options.d_max = m_saved_d_max;
-    m_result.m_d_max = m_saved_d_max;
-    m_result.m_report = m_optimizer->report();
+    now_at_level(m_saved_d_max);
   }
 
   /// The d_max hierarchy built top-down (compute_curve_network_hierarchy.h): runs every
@@ -352,9 +348,7 @@ public:
   {
     run();
     m_optimizer->refine_finer(finer_d_max);
-    m_options.d_max = finer_d_max;
-    m_result.m_d_max = finer_d_max;
-    m_result.m_report = m_optimizer->report();
+    now_at_level(finer_d_max);
   }
 
   /// Every region of the current network with its d_c, by increasing region id.
@@ -402,6 +396,14 @@ private:
       f();
       finish(s, t0);
     }
+  }
+
+  // the d_max hierarchy: the network is now that of level `d_max`
+  void now_at_level(double d_max)
+  {
+    m_options.d_max = d_max;
+    m_result.m_d_max = d_max;
+    m_result.m_report = m_optimizer->report();
   }
 
   void run_stage(Pipeline_stage p)
