@@ -321,9 +321,34 @@ public:
   {
     run();
     m_optimizer->coarsen(coarser_d_max);
-    m_options.d_max = coarser_d_max;
-    m_result.m_d_max = coarser_d_max;
-    m_result.m_report = m_optimizer->report();
+    now_at_level(coarser_d_max);
+  }
+
+  /// The d_max hierarchy (compute_curve_network_hierarchy.h): runs every remaining
+  /// stage and remembers the network, which `restore_level()` brings back exactly
+  /// after `coarsen()`.
+  void save_level()
+  {
+    run();
+    m_optimizer->save_anchor();
+    m_saved_d_max = m_options.d_max;
+  }
+  /// Brings back the network of `save_level()`, with its d_max.
+  void restore_level()
+  {
+    m_optimizer->restore_anchor();
+    now_at_level(m_saved_d_max);
+  }
+
+  /// The d_max hierarchy built top-down (compute_curve_network_hierarchy.h): runs every
+  /// remaining stage, then locks the network's flowlines and refines and simplifies
+  /// under `finer_d_max` what it adds, every curve of the current network keeping its
+  /// edge path. \pre `finer_d_max <= options().d_max`
+  void refine_finer(double finer_d_max)
+  {
+    run();
+    m_optimizer->refine_finer(finer_d_max);
+    now_at_level(finer_d_max);
   }
 
   /// Every region of the current network with its d_c, by increasing region id.
@@ -373,6 +398,14 @@ private:
     }
   }
 
+  // the d_max hierarchy: the network is now that of level `d_max`
+  void now_at_level(double d_max)
+  {
+    m_options.d_max = d_max;
+    m_result.m_d_max = d_max;
+    m_result.m_report = m_optimizer->report();
+  }
+
   void run_stage(Pipeline_stage p)
   {
     switch(p) {
@@ -409,6 +442,7 @@ private:
   Result m_result;
   std::unique_ptr<Optimizer> m_optimizer;
   Pipeline_stage m_next = Pipeline_stage::CONTEXT;
+  double m_saved_d_max = 0; // save_level()
 };
 
 /*!

@@ -56,8 +56,9 @@ inline std::string check_d_max_levels(const std::vector<double>& levels)
 
   The nested networks of several d_max values computed by one run
   (`compute_curve_network_hierarchy()`): level 0 is the network of the finest
-  (smallest) d_max, exactly what `compute_curve_network()` gives for it; each
-  coarser level is reached from the one before by removals only.
+  (smallest) d_max. The anchor level (`anchor_level()`) is exactly what
+  `compute_curve_network()` gives for its d_max; each coarser level is reached
+  from the one before by removals only, each finer one by additions only.
 
   Guarantees (doc/design_decisions.md, "d_max hierarchy"):
   - nesting: every curve of level k+1 is a curve of level k with the same id,
@@ -67,8 +68,8 @@ inline std::string check_d_max_levels(const std::vector<double>& levels)
     would report too);
   - `importance_deg(id)` is the d_max of the coarsest level that keeps curve `id`.
 
-  Owns the `Curve_network_result` of the finest level (context, trim curves,
-  flowlines, timings) and a copy of the network of every level, all built on the
+  Owns the `Curve_network_result` of the run (context, trim curves,
+  flowlines, the pipeline's timings, the finest level's network) and a copy of the network of every level, all built on the
   same `Mesh_context`. Movable, not copyable; the mesh must outlive it.
 */
 template <class PolygonMesh, class VertexPointMap = CGAL::Default, class GeomTraits = CGAL::Default>
@@ -85,7 +86,7 @@ public:
     std::unique_ptr<Network> network;          ///< the network of this level
     std::vector<Region_error> region_errors;   ///< every region with its d_c, by region id
     Network_optimizer_report report;           ///< the optimizer's report after this level (counters cumulative)
-    double seconds = 0;                        ///< wall-clock time to reach it from the level before (level 0: the whole pipeline)
+    double seconds = 0;                        ///< wall-clock time to reach it from the level computed before it (the anchor: the whole pipeline)
   };
 
   /// An empty hierarchy (no level).
@@ -168,10 +169,13 @@ public:
   /// indexed by curve id, e.g. for `Network_json_info::importance_deg`.
   const std::vector<double>& importance_by_curve() const { return m_importance; }
 
-  /// The finest level's result: context, trims, flowlines, timings, and its network and regions.
+  /// The run's result: context, trims, flowlines, the pipeline's timings, and the finest level's network and regions.
   const Result& finest() const { return m_finest; }
   /// The mesh context every level is built on.
   const typename Result::Context& context() const { return m_finest.context(); }
+  /// The index of the anchor level: the one computed by the whole pipeline, exactly the
+  /// single run at its d_max (the level of `Curve_network_options::d_max`, else the coarsest).
+  std::size_t anchor_level() const { return m_anchor; }
   /// Wall-clock seconds of the whole run (all levels).
   double seconds() const
   {
@@ -185,6 +189,7 @@ public:
   Result m_finest;
   std::vector<Level> m_levels;
   std::vector<double> m_importance;
+  std::size_t m_anchor = 0;
 
   void fill_importance()
   {
@@ -207,19 +212,22 @@ public:
   \ingroup PkgFlowRepRef
 
   Computes the nested d_max hierarchy of `mesh` in one run (doc/design_decisions.md,
-  "d_max hierarchy"): the pipeline of `compute_curve_network()` runs once with
-  d_max = `levels.front()` (refinement at the finest level, then the whole
-  simplification); then, level by level, the network of the next larger d_max is
+  "d_max hierarchy"): the pipeline of `compute_curve_network()` runs once at the
+  anchor level, the level equal to `options.d_max` (the coarsest level if none
+  is), which is therefore exactly the single run there. Each coarser level is
   reached from the one before by the simplification's removals (§7.2.1–7.2.2),
-  the parallel-pair clean-up and the fragment removal under that d_max, each
-  removal accepted only if every other curve keeps its edge path (no end to fix).
-  The local swaps (§7.2.3) and the final shortening run at the finest level only.
+  the parallel-pair clean-up and the removal of short flowlines under its d_max,
+  each removal accepted only if every other curve keeps its edge path; then the
+  network goes back to the anchor. Each finer level locks the network of the
+  level before and adds to it: refinement (§7.1) and the whole simplification
+  (§7.2) under its d_max, on the added flowlines only. Candidates and caches are
+  shared by all levels.
 
   \param mesh the input; it must outlive `hierarchy`.
   \param hierarchy receives the levels.
   \param levels the d_max of each level, degrees, strictly increasing, each in (0, 90)
          (default `default_d_max_levels()`: 10, 15, 20, 30).
-  \param options the options of every stage; `options.d_max` is ignored (the levels set it).
+  \param options the options of every stage; `options.d_max` chooses the anchor level.
   \param np, traits as in `compute_curve_network()`.
 
   \throws std::invalid_argument if `levels` is not valid (`check_d_max_levels()`) or `mesh` has no face.
@@ -252,17 +260,20 @@ void compute_curve_network_hierarchy(const PolygonMesh& mesh,
                                    get_const_property_map(CGAL::vertex_point, mesh));
   const GT gt = choose_parameter<GT>(get_parameter(np, internal_np::geom_traits));
 
+  // the anchor level is the single run at its d_max; coarser levels by removals from it,
+  // finer ones by additions to it (doc/design_decisions.md, "d_max hierarchy")
   Hierarchy h;
-  Curve_network_options finest = options;
-  finest.d_max = levels.front();
+  h.m_levels.resize(levels.size());
+  h.m_anchor = levels.size() - 1;
+  for(std::size_t k = 0; k < levels.size(); ++k)
+    if(std::abs(levels[k] - options.d_max) <= 1e-9)
+      h.m_anchor = k;
+  Curve_network_options anchor = options;
+  anchor.d_max = levels[h.m_anchor];
   auto t0 = Clock::now();
-  Extractor ex(mesh, finest, vpm, gt, traits);
-  for(std::size_t k = 0; k < levels.size(); ++k) {
-    if(k == 0)
-      ex.run();
-    else
-      ex.coarsen(levels[k]);
-    typename Hierarchy::Level l;
+  Extractor ex(mesh, anchor, vpm, gt, traits);
+  auto record = [&](std::size_t k) {
+    typename Hierarchy::Level& l = h.m_levels[k];
     l.d_max = levels[k];
     l.network = std::make_unique<Network>(ex.network());
     l.region_errors = ex.region_errors();
@@ -270,14 +281,22 @@ void compute_curve_network_hierarchy(const PolygonMesh& mesh,
     const auto t1 = Clock::now();
     l.seconds = std::chrono::duration<double>(t1 - t0).count();
     t0 = t1;
-    h.m_levels.push_back(std::move(l));
+  };
+  ex.run();
+  record(h.m_anchor);
+  if(h.m_anchor + 1 < levels.size()) {
+    ex.save_level();
+    for(std::size_t k = h.m_anchor + 1; k < levels.size(); ++k) {
+      ex.coarsen(levels[k]);
+      record(k);
+    }
+    ex.restore_level();
   }
-  h.m_finest = ex.release_result();
-  // the result's own network is the last state (the coarsest): give it the finest level's
-  h.m_finest.m_network = std::make_unique<Network>(*h.m_levels.front().network);
-  h.m_finest.m_region_errors = h.m_levels.front().region_errors;
-  h.m_finest.m_report = h.m_levels.front().report;
-  h.m_finest.m_d_max = levels.front();
+  for(std::size_t k = h.m_anchor; k-- > 0;) {
+    ex.refine_finer(levels[k]);
+    record(k);
+  }
+  h.m_finest = ex.release_result(); // its network is the last state: the finest level
   h.fill_importance();
   hierarchy = std::move(h);
 }
