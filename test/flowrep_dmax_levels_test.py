@@ -7,8 +7,8 @@
 
 * Bad level lists (empty, negative, zero, non-numeric, >= 90) exit with code 2 and say why,
   and write nothing.
-* On bundled meshes and Crane's spot, --dmax-levels 10,15,20,30 writes network_dmax<L>.json per level (schema
-  v1); network.json is the level of --dmax (20, or 12.5 added to the list when it is missing),
+* On bundled meshes and Crane's spot, --dmax-levels 10,15,20,30 writes network_dmax<L>.json (schema
+  v1) and network_dmax<L>.svg per level; network.json is the level of --dmax (20, or 12.5 added to the list when it is missing),
   and its curves are those of a single run at --dmax;
   the levels are nested (every curve of a coarser level is in the finer one with the same
   vertex path); every region of a level has d_c below its d_max or is listed in
@@ -71,6 +71,21 @@ def check_levels(flowrep, mesh, work, levels, dmax):
         if nets[d]["schema_version"] != 1 or nets[d]["options"]["dmax_deg"] != d:
             fail("%s: %s: schema %s, dmax_deg %s" % (name, path, nets[d]["schema_version"],
                                                      nets[d]["options"]["dmax_deg"]))
+    # every level has its drawing, and the one of --dmax is network.svg
+    svgs = {}
+    for d in all_levels:
+        path = os.path.join(out, "network_dmax%s.svg" % label(d))
+        if not os.path.exists(path):
+            fail("%s: %s missing" % (name, path))
+            return
+        with open(path, "rb") as f:
+            svgs[d] = f.read()
+    with open(os.path.join(out, "network.svg"), "rb") as f:
+        if f.read() != svgs[dmax]:
+            fail("%s: network.svg is not network_dmax%s.svg" % (name, label(dmax)))
+    for d in all_levels:
+        if svgs[d].count(b"<path") < 1:
+            fail("%s: network_dmax%s.svg draws nothing" % (name, label(d)))
     main = load(os.path.join(out, "network.json"))
     strip = lambda j: {k: v for k, v in j.items() if k != "timings_s"}
     if strip(main) != strip(nets[dmax]):

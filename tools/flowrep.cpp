@@ -5,7 +5,8 @@
 // validates the input mesh, runs the whole pipeline (compute_curve_network: trim curves,
 // strands and flowlines, refinement, simplification, local optimisation), regularizes the
 // curve geometry, and writes OUTDIR/network.obj, network.json, regions.ply, regions.obj
-// (+ regions.mtl), network.svg (plus one SVG per --view) and network.html (unless --no-html).
+// (+ regions.mtl), network.svg (plus one SVG per --view) and network.html (unless --no-html);
+// with --dmax-levels also network_dmax<L>.json and network_dmax<L>.svg per level.
 // A mesh with too few quads or whose edges do not follow the curvature is first remeshed
 // (--remesh, prepare_input.h; OUTDIR/remeshed_mesh.obj); under --remesh auto a mesh kept as it
 // is whose network leaves a region with d_c >= d_max is remeshed and run again.
@@ -151,7 +152,8 @@ int main(int argc, char** argv)
           "DEG in (0, 90]"));
   app.add_option("--dmax-levels", cl.dmax_levels,
                  "compute the nested d_max hierarchy of these levels in one run (degrees, comma-separated, each in "
-                 "(0, 90), e.g. 10,15,20,30; --dmax is added if missing) and write network_dmax<L>.json per level; "
+                 "(0, 90), e.g. 10,15,20,30; --dmax is added if missing) and write network_dmax<L>.json and "
+                 "network_dmax<L>.svg per level; "
                  "network.json is the level --dmax")
       ->type_name("DEG,...");
   app.add_option("--max-faces", cl.max_faces,
@@ -570,6 +572,16 @@ int main(int argc, char** argv)
         return EXIT_OUTPUT_FAILED;
       }
       files.push_back(path);
+      // network_dmax<L>.svg: the level drawn as network.svg is, so the levels of one run can be compared
+      const std::string svg_path = (outdir / ("network_dmax" + FR::internal::angle_label(hierarchy.d_max(k)) + ".svg")).string();
+      std::ofstream ss(svg_path, std::ios::binary);
+      const std::string svg = cl.regularize ? FR::render_network_svg(hierarchy.network(k), out.svg, level_polylines[k])
+                                            : FR::render_network_svg(hierarchy.network(k), out.svg);
+      if(!ss || !(ss << svg) || !ss.flush()) {
+        std::cerr << "flowrep: error: cannot write " << svg_path << "\n";
+        return EXIT_OUTPUT_FAILED;
+      }
+      files.push_back(svg_path);
     }
   if(cl.html) { // the viewer: level 0's curves (every level's are among them), a slider over the levels
     std::vector<FR::Network_html_level> html_levels;
