@@ -70,7 +70,6 @@ PENDING = {
     "spheroid_voxel": {"curves_vs_reference"},
     "vase_quadriflow": {"trims", "trims_vs_reference", "curves_vs_reference"},
     "vase_decimated": {"curves_vs_reference"},
-    "rounded_box_quadriflow": {"spiral_flowlines"},
     "rounded_box_decimated": {"curves_vs_reference"},
     "rounded_box_voxel": {"curves_vs_reference"},
     "beveled_crease_quadriflow": {"trims", "trims_vs_reference", "curves_vs_reference"},

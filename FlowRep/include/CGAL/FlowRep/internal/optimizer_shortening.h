@@ -18,6 +18,7 @@
 #include <array>
 #include <cmath>
 #include <cstddef>
+#include <map>
 #include <set>
 #include <utility>
 #include <vector>
@@ -157,6 +158,8 @@ public:
       Path q(head.vertices.rend() - std::ptrdiff_t(nb), head.vertices.rend());
       q.insert(q.end(), p.begin(), p.end());
       q.insert(q.end(), tail.vertices.begin(), tail.vertices.begin() + std::ptrdiff_t(ne));
+      if(beside_itself(q))
+        continue; // it would wind a split spiral up again (§6.2.2)
       begin();
       const std::size_t mk = m_open.back();
       set_path(w, q, false);
@@ -204,6 +207,8 @@ public:
           q.insert(q.begin(), ext.vertices.rend() - std::ptrdiff_t(ext.stops[1]), ext.vertices.rend());
         else
           q.insert(q.end(), ext.vertices.begin(), ext.vertices.begin() + std::ptrdiff_t(ext.stops[1]));
+        if(beside_itself(q))
+          continue; // a spiral wound up again (§6.2.2): the end is shortened instead
         set_path(end.first, q, false);
       }
     }
@@ -286,7 +291,7 @@ protected:
     bool quads = true;
     for(halfedge_descriptor o = opposite(hv.first, m_mesh);;) {
       out.push_back(o);
-      if(is_border(o, m_mesh) || is_border(opposite(o, m_mesh), m_mesh) || face_degree(o) != 4)
+      if(!is_quad(o) || !is_quad(opposite(o, m_mesh)))
         quads = false;
       o = next(opposite(o, m_mesh), m_mesh);
       if(o == out.front() || out.size() > 64)
@@ -317,15 +322,13 @@ protected:
     return best;
   }
 
-  /// The number of edges of the face of halfedge `h` (not a border halfedge).
-  std::size_t face_degree(halfedge_descriptor h) const
+  /// Whether halfedge `h` borders a quad: not a border halfedge, and four
+  /// `next` steps lead back to it. Serves `straight_on()` (the quad grid's line
+  /// through a vertex of four quads) and `side_by_side()` (a quad's opposite side).
+  bool is_quad(halfedge_descriptor h) const
   {
-    std::size_t d = 0;
-    for(halfedge_descriptor g : CGAL::halfedges_around_face(h, m_mesh)) {
-      (void)g;
-      ++d;
-    }
-    return d;
+    return !is_border(h, m_mesh) && next(next(next(next(h, m_mesh), m_mesh), m_mesh), m_mesh) == h &&
+           next(h, m_mesh) != h && next(next(h, m_mesh), m_mesh) != h;
   }
 
   /// Both ends of open `w` meet other curves at joints of network valence 3 or more.
@@ -491,22 +494,47 @@ protected:
   /// run side by side (consecutive turns of a spiral, §6.2.2), which a join would wind up.
   bool side_by_side(const Path& pa, const Path& pb) const
   {
-    const auto& pm = m_ctx.mesh();
-    std::set<std::size_t> eb;
-    for(std::size_t k = 0; k + 1 < pb.size(); ++k) {
-      const auto h = halfedge(pb[k], pb[k + 1], pm);
+    const std::map<std::size_t, std::size_t> eb = edge_positions(pb);
+    return opposite_edge_in(pa, eb, [](std::size_t, std::size_t) { return true; });
+  }
+
+  /// Whether two edges of path `p` more than two steps apart are opposite sides of a mesh
+  /// quad: `p` runs beside itself, a spiral past its full turn (§6.2.2), which the
+  /// extraction cuts where the turn completes (doc/design_decisions.md, "Extensions do
+  /// not wind spirals up"). Two steps apart is a path around one quad's corner.
+  bool beside_itself(const Path& p) const
+  {
+    const std::map<std::size_t, std::size_t> ep = edge_positions(p);
+    return opposite_edge_in(p, ep, [](std::size_t k, std::size_t j) { return (k > j ? k - j : j - k) > 2; });
+  }
+
+  /// Mesh edge index -> position along `p` of each edge of `p`.
+  std::map<std::size_t, std::size_t> edge_positions(const Path& p) const
+  {
+    std::map<std::size_t, std::size_t> pos;
+    for(std::size_t k = 0; k + 1 < p.size(); ++k) {
+      const auto h = halfedge(p[k], p[k + 1], m_mesh);
       if(h.second)
-        eb.insert(m_ctx.index(edge(h.first, pm)));
+        pos.emplace(m_ctx.index(edge(h.first, m_mesh)), k);
     }
+    return pos;
+  }
+
+  /// Whether edge k of `pa` and the opposite side of one of its quads, an edge at
+  /// position j in `pos`, satisfy `accept(k, j)`.
+  template <class Accept>
+  bool opposite_edge_in(const Path& pa, const std::map<std::size_t, std::size_t>& pos, Accept accept) const
+  {
     for(std::size_t k = 0; k + 1 < pa.size(); ++k) {
-      const auto hh = halfedge(pa[k], pa[k + 1], pm);
+      const auto hh = halfedge(pa[k], pa[k + 1], m_mesh);
       if(!hh.second)
         continue;
       for(int side = 0; side < 2; ++side) {
-        const auto h = side == 0 ? hh.first : opposite(hh.first, pm);
-        if(is_border(h, pm) || next(next(next(next(h, pm), pm), pm), pm) != h)
+        const auto h = side == 0 ? hh.first : opposite(hh.first, m_mesh);
+        if(!is_quad(h))
           continue; // a quad's opposite side only
-        if(eb.count(m_ctx.index(edge(next(next(h, pm), pm), pm))))
+        const auto it = pos.find(m_ctx.index(edge(next(next(h, m_mesh), m_mesh), m_mesh)));
+        if(it != pos.end() && accept(k, it->second))
           return true;
       }
     }
