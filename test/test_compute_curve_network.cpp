@@ -10,6 +10,7 @@
 #include <flowrep_shapes/test_shapes.h>
 #include <CGAL/FlowRep/IO/network_summary_json.h>
 #include <CGAL/FlowRep/IO/read_mesh.h>
+#include <CGAL/FlowRep/prepare_input.h>
 
 #include <CGAL/Polyhedron_3.h>
 #include <CGAL/Polyhedron_items_with_id_3.h>
@@ -575,6 +576,52 @@ TEST(ComputeCurveNetwork, RealAlignedMeshesKeepDmaxWithoutFragments)
       EXPECT_EQ(fragments, 0u); // spot's flowlines run through its irregular vertices
     }
   }
+}
+
+// No network flowline runs beside itself (two of its edges, more than two steps
+// apart, on opposite sides of one quad: a spiral past its full turn, §6.2.2). The
+// extraction cuts spirals where they complete a turn; the clean-up's extensions of
+// flowline ends must not wind them up again (doc/design_decisions.md, "Extensions do
+// not wind spirals up"). QuadriFlow's rounded box, remeshed as `flowrep` does, had a
+// loop of 26 vertices extended into 100, its first four edges beside its last four.
+TEST(ComputeCurveNetwork, ExtensionsDoNotWindSpiralsUp)
+{
+  Mesh input, mesh;
+  ASSERT_TRUE(FR::read_mesh(std::string(FLOWREP_DATA_DIR) + "/real/rounded_box_quadriflow.obj", input).ok());
+  FR::Input_preparation_options prep_options;
+  prep_options.remesh = FR::Remesh_policy::ALWAYS; // what --remesh auto does after the first network
+  const FR::Input_preparation_result prep = FR::prepare_input(input, mesh, prep_options);
+  ASSERT_TRUE(prep.ok() && prep.remeshed) << prep.message;
+  auto beside_itself = [&](const std::vector<Mesh::Vertex_index>& vs) {
+    std::map<Mesh::Edge_index, std::size_t> pos;
+    for(std::size_t k = 0; k + 1 < vs.size(); ++k) {
+      const auto h = halfedge(vs[k], vs[k + 1], mesh);
+      if(h.second)
+        pos.emplace(edge(h.first, mesh), k);
+    }
+    for(const auto& [e, k] : pos)
+      for(auto h : {halfedge(e, mesh), opposite(halfedge(e, mesh), mesh)}) {
+        if(is_border(h, mesh) || mesh.degree(face(h, mesh)) != 4)
+          continue;
+        const auto it = pos.find(edge(next(next(h, mesh), mesh), mesh));
+        if(it != pos.end() && (it->second > k ? it->second - k : k - it->second) > 2)
+          return true;
+      }
+    return false;
+  };
+  Result res;
+  FR::compute_curve_network(mesh, res);
+  std::size_t flowlines = 0;
+  for(std::size_t id : res.network().curve_ids()) {
+    const auto& c = res.network().curve(id);
+    if(c.kind != FR::Curve_kind::FLOWLINE)
+      continue;
+    ++flowlines;
+    EXPECT_FALSE(beside_itself(c.vertices)) << "flowline " << id << " of " << c.vertices.size()
+                                            << " vertices runs beside itself";
+  }
+  EXPECT_GE(flowlines, 5u); // the box's loops are there
+  EXPECT_LT(res.max_region_error(), 20.0);
 }
 
 // ---------------------------------------------------------------- d_max hierarchy
