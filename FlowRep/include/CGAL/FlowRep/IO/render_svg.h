@@ -325,7 +325,8 @@ public:
   {
     const double len = std::sqrt(sq(b[0] - a[0]) + sq(b[1] - a[1]) + sq(b[2] - a[2]));
     const std::size_t n = (std::max)(std::size_t(1), std::size_t(std::ceil(len / m_spacing - 1e-9)));
-    bool vprev = m_tester.visible(a, m_hint);
+    // a polyline's segments chain: the visibility of a is that found for the previous end
+    bool vprev = m_has_last && a == m_last ? m_last_visible : m_tester.visible(a, m_hint);
     for(std::size_t k = 0; k < n; ++k) {
       const double t0 = double(k) / double(n), t1 = double(k + 1) / double(n);
       const bool vnext = m_tester.visible(lerp(a, b, t1), m_hint);
@@ -344,6 +345,9 @@ public:
       }
       vprev = vnext;
     }
+    m_has_last = true;
+    m_last = b;
+    m_last_visible = vprev;
   }
 
   /// Ends the current run (the next piece starts a new subpath).
@@ -378,6 +382,9 @@ private:
   double m_spacing;
   int m_bisections;
   bool m_open = false;
+  bool m_has_last = false; // m_last: the end of the last segment added, m_last_visible its visibility
+  P3 m_last{};
+  bool m_last_visible = false;
   std::vector<std::vector<P2>> m_runs;
 };
 

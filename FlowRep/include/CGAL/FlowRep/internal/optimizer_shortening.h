@@ -401,24 +401,30 @@ protected:
   {
     const std::size_t cap = 4 * (m_info.size() + 4);
     for(std::size_t it = 0; it < cap; ++it) {
-      // vertices touched since mk
-      std::set<vertex_descriptor> touched;
+      // vertices touched since mk at a valence 1 or 2 joint, in increasing order (the
+      // others cannot hold a bad end; filtering first keeps the sort short)
+      std::vector<vertex_descriptor> touched;
+      auto touch = [&](vertex_descriptor v) {
+        const std::size_t val = m_net.network_valence(v);
+        if(val == 1 || val == 2)
+          touched.push_back(v);
+      };
       for(std::size_t i = mk; i < m_log.size(); ++i) {
         for(vertex_descriptor v : m_log[i].curve.vertices)
-          touched.insert(v);
+          touch(v);
         if(m_info[m_log[i].w].alive) {
           const auto& c = curve(m_log[i].w);
           if(!c.closed && !c.vertices.empty()) {
-            touched.insert(c.vertices.front());
-            touched.insert(c.vertices.back());
+            touch(c.vertices.front());
+            touch(c.vertices.back());
           }
         }
       }
+      std::sort(touched.begin(), touched.end());
+      touched.erase(std::unique(touched.begin(), touched.end()), touched.end());
       bool changed = false, bad = false;
       for(vertex_descriptor v : touched) {
         const std::size_t val = m_net.network_valence(v);
-        if(val == 0 || val >= 3)
-          continue;
         const std::vector<std::pair<std::size_t, int>> ends = flowline_ends_at(v);
         if(ends.empty())
           continue; // only trims here: not ours to fix
