@@ -550,6 +550,7 @@ int main(int argc, char** argv)
   FR::Network_outputs_options out;
   out.views = views;
   out.svg.importance_deg = base.importance_deg;
+  out.svg.threads = cl.threads; // the hidden-line tests; the drawing does not depend on it
   out.write_html = false; // below, over every level
   const FR::Network_outputs_result written =
       cl.regularize ? FR::write_network_outputs(outdir.string(), network, info, out, polylines)

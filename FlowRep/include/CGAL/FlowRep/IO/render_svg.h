@@ -20,6 +20,7 @@
 #include <CGAL/FlowRep/Curve_network.h>
 #include <CGAL/FlowRep/internal/network_polylines.h>
 #include <CGAL/FlowRep/internal/region_colour.h>
+#include <CGAL/FlowRep/internal/worker_pool.h>
 #include <CGAL/FlowRep/version.h>
 
 #include <CGAL/AABB_traits.h>
@@ -88,6 +89,9 @@ struct Svg_options
   /// in `regions.ply` (write_regions_ply()), under the curves.
   bool fill_regions = false;
   int decimals = 2;                          ///< Type `int`, default 2 (0 to 6): decimals of the coordinates
+  /// Type `unsigned`, default 1: threads that run the hidden-line tests (the silhouette and
+  /// each curve are drawn apart, each from its own start); the drawing does not depend on it.
+  unsigned threads = 1;
 };
 
 /*!
@@ -545,7 +549,13 @@ std::string render_network_svg(const Curve_network<PolygonMesh, VPM, GT>& networ
   if(options.fill_regions)
     internal::write_svg_regions(os, network, proj, dec);
 
-  if(options.silhouette) {
+  // the silhouette's path data, then each curve's `path` element (empty: nothing visible)
+  std::vector<std::size_t> drawn; // the curves, flowlines first, then trims (drawn last, on top)
+  for(const Curve_kind kind : {Curve_kind::FLOWLINE, Curve_kind::TRIM})
+    for(std::size_t id : network.curve_ids())
+      if(network.curve(id).kind == kind)
+        drawn.push_back(id);
+  auto silhouette_data = [&]() {
     const auto& e = proj.eye_direction();
     auto front = [&](typename Context::face_descriptor f) {
       const auto n = ctx.face_normal(f);
@@ -562,13 +572,8 @@ std::string render_network_svg(const Curve_network<PolygonMesh, VPM, GT>& networ
       b.start_near(source(hd, mesh));
       b.add_segment(internal::to_array(ctx.point(source(hd, mesh))), internal::to_array(ctx.point(target(hd, mesh))));
     }
-    os << "<g id=\"silhouette\" fill=\"none\" stroke=\"" << internal::xml_escape(options.silhouette_color)
-       << "\" stroke-width=\"" << internal::format_fixed(options.silhouette_width, 2)
-       << "\" stroke-linecap=\"round\" stroke-linejoin=\"round\">\n";
-    if(!b.runs().empty())
-      os << "<path d=\"" << internal::svg_path_data(b.runs(), dec) << "\"/>\n";
-    os << "</g>\n";
-  }
+    return b.runs().empty() ? std::string() : internal::svg_path_data(b.runs(), dec);
+  };
 
   // the importance range of the flowlines drawn (their stroke width grows with it)
   auto importance = [&](std::size_t id) { return id < options.importance_deg.size() ? options.importance_deg[id] : 0.0; };
@@ -578,38 +583,60 @@ std::string render_network_svg(const Curve_network<PolygonMesh, VPM, GT>& networ
       imp_lo = (std::min)(imp_lo, importance(id));
       imp_hi = (std::max)(imp_hi, importance(id));
     }
+  auto curve_element = [&](std::size_t id) {
+    const auto& c = network.curve(id);
+    const bool trim = c.kind == Curve_kind::TRIM;
+    const std::vector<Point> pts = internal::curve_polyline(network, id, polylines);
+    Builder b(proj, tester, spacing, options.transition_bisections);
+    if(!c.vertices.empty())
+      b.start_near(c.vertices.front());
+    const std::size_t n = pts.size();
+    const std::size_t ne = n < 2 ? 0 : (c.closed ? n : n - 1);
+    for(std::size_t i = 0; i < ne; ++i)
+      b.add_segment(internal::to_array(pts[i]), internal::to_array(pts[(i + 1) % n]));
+    if(b.runs().empty())
+      return std::string();
+    std::ostringstream es;
+    es << "<path id=\"" << to_string(c.kind) << '_' << id << '"';
+    const char* sc = trim || !options.color_flowlines_by_strand ? nullptr : internal::strand_color(c.strand);
+    if(sc)
+      es << " stroke=\"" << sc << '"';
+    if(!trim && imp_hi > imp_lo && importance(id) > 0)
+      es << " stroke-width=\""
+         << internal::format_fixed(options.flowline_width * (1.0 + options.importance_width_gain *
+                                                                        (importance(id) - imp_lo) / (imp_hi - imp_lo)),
+                                   2)
+         << '"';
+    es << " d=\"" << internal::svg_path_data(b.runs(), dec) << "\"/>\n";
+    return es.str();
+  };
+  // task 0: the silhouette, task 1 + k: curve drawn[k]
+  std::vector<std::string> parts(drawn.size() + 1);
+  internal::Worker_pool pool((std::max)(1u, options.threads));
+  pool.parallel_for(parts.size(), [&](std::size_t k) {
+    if(k == 0)
+      parts[0] = options.silhouette ? silhouette_data() : std::string();
+    else
+      parts[k] = curve_element(drawn[k - 1]);
+  });
+
+  if(options.silhouette) {
+    os << "<g id=\"silhouette\" fill=\"none\" stroke=\"" << internal::xml_escape(options.silhouette_color)
+       << "\" stroke-width=\"" << internal::format_fixed(options.silhouette_width, 2)
+       << "\" stroke-linecap=\"round\" stroke-linejoin=\"round\">\n";
+    if(!parts[0].empty())
+      os << "<path d=\"" << parts[0] << "\"/>\n";
+    os << "</g>\n";
+  }
+  std::size_t k = 0;
   for(const Curve_kind kind : {Curve_kind::FLOWLINE, Curve_kind::TRIM}) {
     const bool trim = kind == Curve_kind::TRIM;
     os << "<g id=\"" << (trim ? "trims" : "flowlines") << "\" fill=\"none\" stroke=\""
        << internal::xml_escape(trim ? options.trim_color : options.flowline_color) << "\" stroke-width=\""
        << internal::format_fixed(trim ? options.trim_width : options.flowline_width, 2)
        << "\" stroke-linecap=\"round\" stroke-linejoin=\"round\">\n";
-    for(std::size_t id : network.curve_ids()) {
-      const auto& c = network.curve(id);
-      if(c.kind != kind)
-        continue;
-      const std::vector<Point> pts = internal::curve_polyline(network, id, polylines);
-      Builder b(proj, tester, spacing, options.transition_bisections);
-      if(!c.vertices.empty())
-        b.start_near(c.vertices.front());
-      const std::size_t n = pts.size();
-      const std::size_t ne = n < 2 ? 0 : (c.closed ? n : n - 1);
-      for(std::size_t i = 0; i < ne; ++i)
-        b.add_segment(internal::to_array(pts[i]), internal::to_array(pts[(i + 1) % n]));
-      if(b.runs().empty())
-        continue;
-      os << "<path id=\"" << to_string(kind) << '_' << id << '"';
-      const char* sc = trim || !options.color_flowlines_by_strand ? nullptr : internal::strand_color(c.strand);
-      if(sc)
-        os << " stroke=\"" << sc << '"';
-      if(!trim && imp_hi > imp_lo && importance(id) > 0)
-        os << " stroke-width=\""
-           << internal::format_fixed(options.flowline_width * (1.0 + options.importance_width_gain *
-                                                                          (importance(id) - imp_lo) / (imp_hi - imp_lo)),
-                                     2)
-           << '"';
-      os << " d=\"" << internal::svg_path_data(b.runs(), dec) << "\"/>\n";
-    }
+    for(; k < drawn.size() && network.curve(drawn[k]).kind == kind; ++k)
+      os << parts[k + 1];
     os << "</g>\n";
   }
   os << "</svg>\n";
