@@ -9,6 +9,7 @@
 #include <flowrep_shapes/generate_shapes.h>
 #include <flowrep_shapes/test_shapes.h>
 #include <CGAL/FlowRep/IO/network_summary_json.h>
+#include <CGAL/FlowRep/IO/render_svg.h>
 #include <CGAL/FlowRep/IO/read_mesh.h>
 
 #include <CGAL/Polyhedron_3.h>
@@ -227,6 +228,30 @@ TEST(ComputeCurveNetwork, SpheroidResolutionControl)
   RecordProperty("flowlines_30", int(r30.flowlines));
   EXPECT_LE(r30.flowlines, r10.flowlines);
   EXPECT_EQ(jc(r20, FR::Junction_type::T_FLOWLINE_FLOWLINE), 0u);
+}
+
+// network.svg's hidden-line tests run on Svg_options::threads workers (the silhouette and
+// each curve apart): the drawing is the same string for 1, 2 and 3 threads, on a capped
+// cylinder seen from low (its rims and flowlines are partly hidden).
+TEST(ComputeCurveNetwork, SvgDrawingDoesNotDependOnThreads)
+{
+  const auto shape = FR::shapes::make_shape("capped_cylinder", 0.75);
+  FR::Curve_network_options op;
+  Result res;
+  FR::compute_curve_network(shape.mesh, res, op);
+  FR::Svg_options o;
+  o.view.elevation_deg = 10;
+  o.threads = 1;
+  const std::string one = FR::render_network_svg(res.network(), o);
+  std::size_t paths = 0;
+  for(std::size_t at = one.find("<path id=\""); at != std::string::npos; at = one.find("<path id=\"", at + 1))
+    ++paths;
+  EXPECT_LE(paths, res.network().curve_ids().size());
+  EXPECT_GE(paths, 2u); // at least the two rims, partly hidden
+  for(unsigned threads : {2u, 3u}) {
+    o.threads = threads;
+    EXPECT_EQ(FR::render_network_svg(res.network(), o), one) << threads << " threads";
+  }
 }
 
 TEST(ComputeCurveNetwork, RoundedBoxHasNoTrimAndNoCurveDeepInAFlatFace)
