@@ -229,6 +229,33 @@ TEST_P(Remesh_shape_pending, DISABLED_MeetsTheTargets) { expect_remeshing_target
 INSTANTIATE_TEST_SUITE_P(Shapes, Remesh_shape_pending,
                          ::testing::Values("spheroid", "beveled_crease"));
 
+// The beveled crease as Blender's voxel remesher and QuadriFlow resampled it
+// (data/real/): the 45 degree middle line of each bevel still turns within
+// about one row of their edges, but runs through their faces (the voxel mesh
+// chamfers it, QuadriFlow stair-steps across it), so no edge carries the crease
+// angle along most of it and the remesher's crease constraints
+// (detect_sharp_edges) come in pieces or not at all. The target: every sample
+// of the generated mesh's creases within a quarter of the mean edge length of
+// a crease edge of the remeshed mesh (doc/design_decisions.md, "Creases through
+// faces of the beveled crease's resamplings"). To enable when the remesher
+// recovers creases that run through faces.
+TEST(Remesh, DISABLED_CreasesThroughFacesAreKept)
+{
+  const Mesh generated = FR::shapes::make_shape("beveled_crease").mesh;
+  for(const char* name : {"beveled_crease_voxel.obj", "beveled_crease_quadriflow.obj"}) {
+    Mesh input, output;
+    ASSERT_TRUE(CGAL::IO::read_polygon_mesh(std::string(FLOWREP_DATA_DIR) + "/real/" + name, input));
+    const auto r = FR::remesh_curvature_aligned(input, output);
+    ASSERT_TRUE(r.ok()) << name << ": " << r.message;
+    const double fidelity = crease_fidelity(generated, output);
+    std::printf("[remesh] %-30s crease edges in %zu, out %zu; generated crease within %.3f h of the output's, "
+                "Hausdorff %.3f %%\n",
+                name, crease_segments(input).size(), crease_segments(output).size(), fidelity,
+                hausdorff_percent(input, output));
+    EXPECT_LE(fidelity, 0.25) << name;
+  }
+}
+
 // Every generated shape, made non-aligned, gives a valid quad-dominant mesh,
 // closed where the shape is, and better aligned than its input. QuadriFlow's
 // quads of the same shape (data/real/NAME_quadriflow.obj) are measured beside
