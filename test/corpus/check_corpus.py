@@ -73,6 +73,9 @@ PENDING = {
     "rounded_box_quadriflow": {"spiral_flowlines"},
     "rounded_box_decimated": {"curves_vs_reference"},
     "rounded_box_voxel": {"curves_vs_reference"},
+    # The bevels' 45-degree lines run through these meshes' faces (stair-stepped, rounded over
+    # a row): still sharp at their resolution, so the reference's trims stay the expectation
+    # (doc/design_decisions.md, "Creases through faces of the beveled crease's resamplings").
     "beveled_crease_quadriflow": {"trims", "trims_vs_reference", "curves_vs_reference"},
     "beveled_crease_voxel": {"trims", "trims_vs_reference", "curves_vs_reference"},
 }
