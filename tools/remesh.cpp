@@ -106,6 +106,10 @@ int main(int argc, char** argv)
     std::cerr << r.message << "\n";
     return 1;
   }
+  if(!out_path.empty() && !CGAL::IO::write_polygon_mesh(out_path, output, CGAL::parameters::stream_precision(10))) {
+    std::cerr << "cannot write " << out_path << "\n";
+    return 1;
+  }
   const FR::Mesh_context<Mesh> in_ctx(input), out_ctx(output);
   Mesh tin = input, tout = output; // the distance needs triangles
   PMP::triangulate_faces(tin);
@@ -119,9 +123,5 @@ int main(int argc, char** argv)
               r.triangles, r.irregular_vertices, r.border_edges, FR::curvature_alignment_deg(out_ctx),
               100 * hd / CGAL::to_double(in_ctx.bbox_diagonal()), r.seconds, r.seconds_preparation, r.seconds_fields,
               r.seconds_extraction, r.working_vertices, r.hierarchy_levels);
-  if(!out_path.empty() && !CGAL::IO::write_polygon_mesh(out_path, output, CGAL::parameters::stream_precision(10))) {
-    std::cerr << "cannot write " << out_path << "\n";
-    return 1;
-  }
   return 0;
 }
