@@ -256,6 +256,29 @@ TEST(Remesh, DISABLED_CreasesThroughFacesAreKept)
   }
 }
 
+// Two output vertices that the crease projection puts at one point are one
+// vertex (doc/design_decisions.md, "Coincident vertices of the remeshed mesh"):
+// with creases from 30 degrees the voxel beveled crease's stair-steps become
+// many short crease pieces, and four faces had two corners at the same point
+// (an edge of length 0, on which PMP::triangulate_faces() crashed).
+TEST(Remesh, NoEdgeOfLengthZero)
+{
+  Mesh input, output;
+  ASSERT_TRUE(CGAL::IO::read_polygon_mesh(std::string(FLOWREP_DATA_DIR) + "/real/beveled_crease_voxel.obj", input));
+  FR::Curvature_aligned_remeshing_options options;
+  options.crease_angle_deg = 30;
+  const auto r = FR::remesh_curvature_aligned(input, output, options);
+  ASSERT_TRUE(r.ok()) << r.message;
+  const double tiny = 1e-9 * mean_edge_length(output);
+  std::size_t zero = 0;
+  for(auto e : edges(output))
+    zero += std::sqrt(CGAL::squared_distance(output.point(source(e, output)), output.point(target(e, output)))) <= tiny;
+  EXPECT_EQ(zero, 0u);
+  Mesh triangles = output;
+  EXPECT_TRUE(PMP::triangulate_faces(triangles));
+  EXPECT_TRUE(CGAL::is_valid_polygon_mesh(triangles));
+}
+
 // Every generated shape, made non-aligned, gives a valid quad-dominant mesh,
 // closed where the shape is, and better aligned than its input. QuadriFlow's
 // quads of the same shape (data/real/NAME_quadriflow.obj) are measured beside

@@ -415,6 +415,62 @@ inline void relax_extracted_mesh(const Remesh_work& work, const Field_level& L, 
   }
 }
 
+// Output vertices that the projection put at one point are one vertex: two
+// clusters on a crease whose projections clamp to the same crease vertex (at a
+// corner, or at the end of a short crease piece) would otherwise give an edge
+// of zero length, a valid polygon mesh with degenerate faces that CGAL's
+// triangulate_faces() crashes on (doc/design_decisions.md, "Coincident
+// vertices of the remeshed mesh"). The ends of every face edge shorter than
+// 1e-9 of the mean face edge are merged (to the lower index), repeated corners
+// are dropped from the faces, and faces left with fewer than three corners go.
+// Returns the number of merged vertices.
+inline std::size_t merge_coincident_corners(const std::vector<Eigen_vec3>& points,
+                                            std::vector<std::vector<std::size_t>>& polygons)
+{
+  double total = 0;
+  std::size_t count = 0;
+  for(const auto& f : polygons)
+    for(std::size_t k = 0; k < f.size(); ++k) {
+      total += (points[f[k]] - points[f[(k + 1) % f.size()]]).norm();
+      ++count;
+    }
+  if(count == 0)
+    return 0;
+  const double tiny = 1e-9 * total / double(count);
+  std::vector<std::size_t> parent(points.size());
+  for(std::size_t i = 0; i < parent.size(); ++i)
+    parent[i] = i;
+  auto root = [&](std::size_t i) {
+    while(parent[i] != i)
+      i = parent[i] = parent[parent[i]];
+    return i;
+  };
+  std::size_t merged = 0;
+  for(const auto& f : polygons)
+    for(std::size_t k = 0; k < f.size(); ++k) {
+      const std::size_t a = root(f[k]), b = root(f[(k + 1) % f.size()]);
+      if(a != b && (points[a] - points[b]).norm() <= tiny) {
+        parent[std::max(a, b)] = std::min(a, b);
+        ++merged;
+      }
+    }
+  if(merged == 0)
+    return 0;
+  std::vector<std::vector<std::size_t>> kept;
+  for(const auto& f : polygons) {
+    std::vector<std::size_t> g;
+    for(std::size_t v : f)
+      if(g.empty() || g.back() != root(v))
+        g.push_back(root(v));
+    while(g.size() > 1 && g.front() == g.back())
+      g.pop_back();
+    if(g.size() >= 3)
+      kept.push_back(std::move(g));
+  }
+  polygons = std::move(kept);
+  return merged;
+}
+
 // The output mesh from the extracted faces; vertices that no face uses are
 // dropped. Fails, with a reason, unless the faces make a valid manifold mesh.
 template <class PolygonMesh>
@@ -428,6 +484,7 @@ bool soup_to_mesh(const Extracted_mesh& ex, PolygonMesh& out, std::string& why)
   for(const Eigen_vec3& p : ex.points)
     points.emplace_back(p.x(), p.y(), p.z());
   std::vector<std::vector<std::size_t>> polygons = ex.faces;
+  merge_coincident_corners(ex.points, polygons);
   if(polygons.empty()) {
     why = "the extraction produced no face (is the target edge length too large for the input?)";
     return false;
