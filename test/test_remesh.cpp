@@ -229,6 +229,56 @@ TEST_P(Remesh_shape_pending, DISABLED_MeetsTheTargets) { expect_remeshing_target
 INSTANTIATE_TEST_SUITE_P(Shapes, Remesh_shape_pending,
                          ::testing::Values("spheroid", "beveled_crease"));
 
+// The beveled crease as Blender's voxel remesher and QuadriFlow resampled it
+// (data/real/): the 45 degree middle line of each bevel still turns within
+// about one row of their edges, but runs through their faces (the voxel mesh
+// chamfers it, QuadriFlow stair-steps across it), so no edge carries the crease
+// angle along most of it and the remesher's crease constraints
+// (detect_sharp_edges) come in pieces or not at all. The target: every sample
+// of the generated mesh's creases within a quarter of the mean edge length of
+// a crease edge of the remeshed mesh (doc/design_decisions.md, "Creases through
+// faces of the beveled crease's resamplings"). To enable when the remesher
+// recovers creases that run through faces.
+TEST(Remesh, DISABLED_CreasesThroughFacesAreKept)
+{
+  const Mesh generated = FR::shapes::make_shape("beveled_crease").mesh;
+  for(const char* name : {"beveled_crease_voxel.obj", "beveled_crease_quadriflow.obj"}) {
+    Mesh input, output;
+    ASSERT_TRUE(CGAL::IO::read_polygon_mesh(std::string(FLOWREP_DATA_DIR) + "/real/" + name, input));
+    const auto r = FR::remesh_curvature_aligned(input, output);
+    ASSERT_TRUE(r.ok()) << name << ": " << r.message;
+    const double fidelity = crease_fidelity(generated, output);
+    std::printf("[remesh] %-30s crease edges in %zu, out %zu; generated crease within %.3f h of the output's, "
+                "Hausdorff %.3f %%\n",
+                name, crease_segments(input).size(), crease_segments(output).size(), fidelity,
+                hausdorff_percent(input, output));
+    EXPECT_LE(fidelity, 0.25) << name;
+  }
+}
+
+// Two output vertices that the crease projection puts at one point are one
+// vertex (doc/design_decisions.md, "Coincident vertices of the remeshed mesh"):
+// with creases from 30 degrees the voxel beveled crease's stair-steps become
+// many short crease pieces, and four faces had two corners at the same point
+// (an edge of length 0, on which PMP::triangulate_faces() crashed).
+TEST(Remesh, NoEdgeOfLengthZero)
+{
+  Mesh input, output;
+  ASSERT_TRUE(CGAL::IO::read_polygon_mesh(std::string(FLOWREP_DATA_DIR) + "/real/beveled_crease_voxel.obj", input));
+  FR::Curvature_aligned_remeshing_options options;
+  options.crease_angle_deg = 30;
+  const auto r = FR::remesh_curvature_aligned(input, output, options);
+  ASSERT_TRUE(r.ok()) << r.message;
+  const double tiny = 1e-9 * mean_edge_length(output);
+  std::size_t zero = 0;
+  for(auto e : edges(output))
+    zero += std::sqrt(CGAL::squared_distance(output.point(source(e, output)), output.point(target(e, output)))) <= tiny;
+  EXPECT_EQ(zero, 0u);
+  Mesh triangles = output;
+  EXPECT_TRUE(PMP::triangulate_faces(triangles));
+  EXPECT_TRUE(CGAL::is_valid_polygon_mesh(triangles));
+}
+
 // Every generated shape, made non-aligned, gives a valid quad-dominant mesh,
 // closed where the shape is, and better aligned than its input. QuadriFlow's
 // quads of the same shape (data/real/NAME_quadriflow.obj) are measured beside

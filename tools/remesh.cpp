@@ -116,7 +116,8 @@ int main(int argc, char** argv)
                 std::size_t(num_faces(input)), r.faces, 100 * r.quad_share(), r.triangles, r.irregular_vertices,
                 r.border_edges, r.seconds, r.seconds_preparation, r.seconds_fields, r.seconds_extraction,
                 r.working_vertices, r.hierarchy_levels);
-  if(!measure && !out_path.empty() && !CGAL::IO::write_polygon_mesh(out_path, output, CGAL::parameters::stream_precision(10))) {
+  // written before the measures, so that a mesh the measures cannot handle is still there to look at
+  if(!out_path.empty() && !CGAL::IO::write_polygon_mesh(out_path, output, CGAL::parameters::stream_precision(10))) {
     std::cerr << "cannot write " << out_path << "\n";
     return 1;
   }
@@ -135,9 +136,5 @@ int main(int argc, char** argv)
               r.triangles, r.irregular_vertices, r.border_edges, FR::curvature_alignment_deg(out_ctx),
               100 * hd / CGAL::to_double(in_ctx.bbox_diagonal()), r.seconds, r.seconds_preparation, r.seconds_fields,
               r.seconds_extraction, r.working_vertices, r.hierarchy_levels);
-  if(!out_path.empty() && !CGAL::IO::write_polygon_mesh(out_path, output, CGAL::parameters::stream_precision(10))) {
-    std::cerr << "cannot write " << out_path << "\n";
-    return 1;
-  }
   return 0;
 }
