@@ -500,20 +500,14 @@ inline std::size_t merge_coincident_corners(const std::vector<Eigen_vec3>& point
   if(count == 0)
     return 0;
   const double tiny = 1e-9 * total / double(count);
-  std::vector<std::size_t> parent(points.size());
-  for(std::size_t i = 0; i < parent.size(); ++i)
-    parent[i] = i;
-  auto root = [&](std::size_t i) {
-    while(parent[i] != i)
-      i = parent[i] = parent[parent[i]];
-    return i;
-  };
+  Union_find clusters(points.size()); // the lower index is the root
+  auto root = [&](std::size_t i) { return std::size_t(clusters.find(std::uint32_t(i))); };
   std::size_t merged = 0;
   for(const auto& f : polygons)
     for(std::size_t k = 0; k < f.size(); ++k) {
       const std::size_t a = root(f[k]), b = root(f[(k + 1) % f.size()]);
       if(a != b && (points[a] - points[b]).norm() <= tiny) {
-        parent[std::max(a, b)] = std::min(a, b);
+        clusters.unite(std::uint32_t(a), std::uint32_t(b));
         ++merged;
       }
     }
