@@ -566,7 +566,8 @@ int main(int argc, char** argv)
     for(std::size_t k = 0; k < hierarchy.number_of_levels(); ++k) {
       FR::Network_json_info li = k == main_level ? info : level_info(k);
       li.timings_s = timings;
-      const std::string path = (outdir / ("network_dmax" + FR::internal::angle_label(hierarchy.d_max(k)) + ".json")).string();
+      const std::string stem = (outdir / ("network_dmax" + FR::internal::angle_label(hierarchy.d_max(k)))).string();
+      const std::string path = stem + ".json";
       std::ofstream os(path, std::ios::binary);
       if(!os || !FR::write_network_json(os, hierarchy.network(k), li, level_polylines[k])) {
         std::cerr << "flowrep: error: cannot write " << path << "\n";
@@ -574,7 +575,7 @@ int main(int argc, char** argv)
       }
       files.push_back(path);
       // network_dmax<L>.svg: the level drawn as network.svg is, so the levels of one run can be compared
-      const std::string svg_path = (outdir / ("network_dmax" + FR::internal::angle_label(hierarchy.d_max(k)) + ".svg")).string();
+      const std::string svg_path = stem + ".svg";
       std::ofstream ss(svg_path, std::ios::binary);
       const std::string svg = cl.regularize ? FR::render_network_svg(hierarchy.network(k), out.svg, level_polylines[k])
                                             : FR::render_network_svg(hierarchy.network(k), out.svg);
