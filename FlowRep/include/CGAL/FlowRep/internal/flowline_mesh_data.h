@@ -246,32 +246,6 @@ auto make_flowline_mesh_data(const Context& ctx, const TrimEdgeMap& trim, bool b
   return d;
 }
 
-/// Union-find with path halving; deterministic (the smaller index becomes the root).
-struct Union_find
-{
-  std::vector<std::size_t> parent;
-  explicit Union_find(std::size_t n) : parent(n) { for(std::size_t i = 0; i < n; ++i) parent[i] = i; }
-  std::size_t find(std::size_t x)
-  {
-    while(parent[x] != x) {
-      parent[x] = parent[parent[x]];
-      x = parent[x];
-    }
-    return x;
-  }
-  void unite(std::size_t a, std::size_t b)
-  {
-    a = find(a);
-    b = find(b);
-    if(a == b)
-      return;
-    if(a < b)
-      parent[b] = a;
-    else
-      parent[a] = b;
-  }
-};
-
 } // namespace flowlines
 } // namespace internal
 } // namespace FlowRep

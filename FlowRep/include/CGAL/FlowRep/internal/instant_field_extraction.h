@@ -11,6 +11,7 @@
 // ordered counter-clockwise about its normal.
 
 #include <CGAL/FlowRep/internal/instant_field_solver.h>
+#include <CGAL/FlowRep/internal/union_find.h>
 
 #include <algorithm>
 #include <cmath>
@@ -35,25 +36,6 @@ struct Extracted_mesh
   std::vector<Field_constraint> constraint; // the strongest constraint among the cluster's input vertices
   std::vector<std::uint32_t> anchor;        // an input vertex of that constraint (or any member)
   std::vector<std::vector<std::size_t>> faces;
-};
-
-struct Union_find
-{
-  std::vector<std::uint32_t> parent;
-  explicit Union_find(std::size_t n) : parent(n) { std::iota(parent.begin(), parent.end(), 0u); }
-  std::uint32_t find(std::uint32_t i)
-  {
-    while(parent[i] != i)
-      i = parent[i] = parent[parent[i]];
-    return i;
-  }
-  void unite(std::uint32_t a, std::uint32_t b)
-  {
-    a = find(a);
-    b = find(b);
-    if(a != b)
-      parent[std::max(a, b)] = std::min(a, b); // smallest index is the root: deterministic
-  }
 };
 
 // §7, first step: classify the input edges by the integer offset between the
@@ -97,9 +79,9 @@ inline Classified_edges classify_lattice_edges(const Field_level& L, double s)
 // error, except when the two clusters are already joined by an output edge
 // (merging them would fold an edge onto a point). Returns the root of every
 // input vertex; `unit` ends up holding, at each root, the roots it is joined to.
-inline Union_find collapse_clusters(std::size_t n, Classified_edges& c)
+inline Union_find<> collapse_clusters(std::size_t n, Classified_edges& c)
 {
-  Union_find uf(n);
+  Union_find<> uf(n);
   std::vector<std::uint32_t> merged;
   for(const auto& e : c.collapse) {
     const std::uint32_t a = uf.find(std::get<1>(e)), b = uf.find(std::get<2>(e));
@@ -136,7 +118,7 @@ collapse_lattice_graph(const Field_level& L, double s, Extracted_mesh& out, std:
 {
   const std::size_t n = L.size();
   Classified_edges classified = classify_lattice_edges(L, s);
-  Union_find uf = collapse_clusters(n, classified);
+  Union_find<> uf = collapse_clusters(n, classified);
 
   // Output vertices numbered by their smallest input vertex.
   const std::uint32_t none = std::uint32_t(-1);

@@ -10,6 +10,7 @@
 /// and the d_c computed ahead on several threads. Not part of the API.
 
 #include <CGAL/FlowRep/internal/optimizer_state_core.h>
+#include <CGAL/FlowRep/internal/union_find.h>
 
 #include <CGAL/assertions.h>
 #include <CGAL/boost/graph/helpers.h>
@@ -218,14 +219,8 @@ public:
     auto pos = [&](std::size_t r) {
       return std::size_t(std::lower_bound(regions.begin(), regions.end(), r) - regions.begin());
     };
-    std::vector<std::size_t> parent(regions.size());
-    for(std::size_t i = 0; i < parent.size(); ++i)
-      parent[i] = i;
-    auto find = [&](std::size_t x) {
-      while(parent[x] != x)
-        x = parent[x] = parent[parent[x]];
-      return x;
-    };
+    Union_find<std::size_t> joined(regions.size()); // regions joined across a freed edge
+    auto find = [&](std::size_t x) { return joined.find(x); };
     std::vector<std::array<std::size_t, 3>> freed; // (edge index, position of a region beside it, faces beside it)
     freed.reserve(sides.size());
     for(const Side& sd : sides) {
@@ -234,7 +229,7 @@ public:
       freed.push_back({sd.edge, pos(sd.a != Network::null_region ? sd.a : sd.b),
                        std::size_t(sd.a != Network::null_region) + std::size_t(sd.b != Network::null_region)});
       if(sd.a != Network::null_region && sd.b != Network::null_region)
-        parent[find(pos(sd.a))] = find(pos(sd.b));
+        joined.unite(pos(sd.a), pos(sd.b));
     }
     std::sort(freed.begin(), freed.end());
     freed.erase(std::unique(freed.begin(), freed.end(), [](const auto& x, const auto& y) { return x[0] == y[0]; }),

@@ -500,7 +500,7 @@ inline std::size_t merge_coincident_corners(const std::vector<Eigen_vec3>& point
   if(count == 0)
     return 0;
   const double tiny = 1e-9 * total / double(count);
-  Union_find clusters(points.size()); // the lower index is the root
+  Union_find<> clusters(points.size()); // the lower index is the root
   auto root = [&](std::size_t i) { return std::size_t(clusters.find(std::uint32_t(i))); };
   std::size_t merged = 0;
   for(const auto& f : polygons)

@@ -13,6 +13,8 @@
 
 #include <CGAL/number_utils.h>
 
+#include <CGAL/FlowRep/internal/union_find.h>
+
 #include <algorithm>
 #include <array>
 #include <cmath>
@@ -103,25 +105,6 @@ inline std::string short_number(double x)
   return os.str();
 }
 
-// Union-find over vertex ids, the smallest id of a set being its representative.
-inline std::size_t weld_find(std::vector<std::size_t>& parent, std::size_t v)
-{
-  while(parent[v] != v)
-  {
-    parent[v] = parent[parent[v]];
-    v = parent[v];
-  }
-  return v;
-}
-
-inline void weld_union(std::vector<std::size_t>& parent, std::size_t a, std::size_t b)
-{
-  a = weld_find(parent, a);
-  b = weld_find(parent, b);
-  if(a != b)
-    parent[(std::max)(a, b)] = (std::min)(a, b);
-}
-
 /// `face` with every vertex replaced by `rep(v)` and cyclically repeated neighbours
 /// dropped; empty when the result repeats a vertex elsewhere (the face is pinched) or
 /// has fewer than 3 vertices: it collapsed.
@@ -201,9 +184,8 @@ Weld_report weld_coincident_vertices(const std::vector<Point>& points, std::vect
     return report;
   report.tolerance = relative_tolerance * lengths[lengths.size() / 2];
 
-  // Defect faces, their coincident pairs merged in `parent`.
-  std::vector<std::size_t> parent(points.size());
-  std::iota(parent.begin(), parent.end(), std::size_t(0));
+  // Defect faces, their coincident pairs merged in `welded`.
+  Union_find<std::size_t> welded(points.size());
   std::vector<std::pair<std::size_t, std::size_t> > pairs;
   std::vector<std::size_t> local(points.size());
   std::vector<double> face_edges;
@@ -253,7 +235,7 @@ Weld_report weld_coincident_vertices(const std::vector<Point>& points, std::vect
       ++report.rejected_faces;
     ++report.defect_faces;
     for(const auto& p : pairs)
-      weld_union(parent, p.first, p.second);
+      welded.unite(p.first, p.second);
   }
   if(report.defect_faces == 0)
     return report;
@@ -264,7 +246,7 @@ Weld_report weld_coincident_vertices(const std::vector<Point>& points, std::vect
   out.reserve(faces.size());
   for(std::size_t f = 0; f < faces.size(); ++f)
   {
-    std::vector<std::size_t> face = welded_face(faces[f], [&](std::size_t v) { return weld_find(parent, v); });
+    std::vector<std::size_t> face = welded_face(faces[f], [&](std::size_t v) { return welded.find(v); });
     if(face.empty() || (face.size() < faces[f].size() && has_zero_area(points, face, degenerate_area_tolerance)))
     {
       ++report.removed_faces;
@@ -287,7 +269,7 @@ Weld_report weld_coincident_vertices(const std::vector<Point>& points, std::vect
     for(std::size_t v : face)
       used[v] = 1;
   for(std::size_t v = 0; v < points.size(); ++v)
-    report.welded_vertices += (used[v] && weld_find(parent, v) != v) ? 1 : 0;
+    report.welded_vertices += (used[v] && welded.find(v) != v) ? 1 : 0;
   faces.swap(out);
   if(!face_lines.empty())
     face_lines.swap(out_lines);
