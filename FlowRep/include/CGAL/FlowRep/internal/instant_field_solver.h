@@ -211,6 +211,75 @@ inline void colour_level(Field_level& L)
     L.colour_order[fill[colour[i]]++] = i;
 }
 
+// The storage order of a level for its sweeps: breadth first over its graph
+// (each connected component from its lowest vertex, neighbours in adjacency
+// order), so that the neighbours a sweep reads lie close together in memory
+// instead of scattered by the isotropic remeshing's vertex order.
+inline std::vector<std::uint32_t> breadth_first_order(const Field_level& L)
+{
+  std::vector<std::uint32_t> order;
+  order.reserve(L.size());
+  std::vector<char> seen(L.size(), 0);
+  for(std::uint32_t root = 0; root < L.size(); ++root) {
+    if(seen[root])
+      continue;
+    seen[root] = 1;
+    order.push_back(root);
+    for(std::size_t head = order.size() - 1; head < order.size(); ++head) {
+      const std::uint32_t i = order[head];
+      for(std::size_t k = L.adj_offset[i]; k < L.adj_offset[i + 1]; ++k)
+        if(!seen[L.adj[k]]) {
+          seen[L.adj[k]] = 1;
+          order.push_back(L.adj[k]);
+        }
+    }
+  }
+  return order;
+}
+
+// What the sweeps of a level read and write, with vertex order[p] stored at
+// p: the same graph (every adjacency list in its own order, translated), the
+// same constraints, pull and fields, and the same colour classes, each listed
+// by ascending storage index. The vertices of a class have no neighbour in
+// it, so the order within a class does not change a Gauss-Seidel sweep: the
+// sweeps over the copy compute what they would over `L`, bit for bit.
+inline Field_level sweep_copy(const Field_level& L, const std::vector<std::uint32_t>& order)
+{
+  const std::size_t n = L.size();
+  std::vector<std::uint32_t> slot(n);
+  for(std::uint32_t p = 0; p < n; ++p)
+    slot[order[p]] = p;
+  Field_level S;
+  auto gather = [&order](const auto& from, auto& to) {
+    to.resize(from.size());
+    for(std::size_t p = 0; p < from.size(); ++p)
+      to[p] = from[order[p]];
+  };
+  gather(L.V, S.V);
+  gather(L.N, S.N);
+  gather(L.constraint, S.constraint);
+  gather(L.constraint_dir, S.constraint_dir);
+  gather(L.pull_dir, S.pull_dir);
+  gather(L.pull_weight, S.pull_weight);
+  gather(L.Q, S.Q);
+  gather(L.O, S.O);
+  S.adj_offset.assign(n + 1, 0);
+  S.adj.reserve(L.adj.size());
+  for(std::size_t p = 0; p < n; ++p) {
+    for(std::size_t k = L.adj_offset[order[p]]; k < L.adj_offset[order[p] + 1]; ++k)
+      S.adj.push_back(slot[L.adj[k]]);
+    S.adj_offset[p + 1] = S.adj.size();
+  }
+  S.colour_offset = L.colour_offset;
+  S.colour_order.resize(n);
+  for(std::size_t r = 0; r < n; ++r)
+    S.colour_order[r] = slot[L.colour_order[r]];
+  for(std::size_t c = 0; c + 1 < S.colour_offset.size(); ++c)
+    std::sort(S.colour_order.begin() + std::ptrdiff_t(S.colour_offset[c]),
+              S.colour_order.begin() + std::ptrdiff_t(S.colour_offset[c + 1]));
+  return S;
+}
+
 // One Gauss-Seidel sweep: `update(i)` on every vertex, class after class, the
 // vertices of a class in parallel chunks.
 template <class Update>
@@ -339,11 +408,15 @@ inline void solve_orientation_field(std::vector<Field_level>& levels, int iterat
     }
     if(L.colour_offset.empty())
       colour_level(L);
-    T.resize(L.size());
-    for(std::size_t i = 0; i < L.size(); ++i)
-      T[i] = L.N[i].cross(L.Q[i]);
+    const std::vector<std::uint32_t> order = breadth_first_order(L);
+    Field_level S = sweep_copy(L, order);
+    T.resize(S.size());
+    for(std::size_t p = 0; p < S.size(); ++p)
+      T[p] = S.N[p].cross(S.Q[p]);
     for(int it = 0; it < iterations; ++it)
-      colour_sweep(L, pool, [&L, &T](std::size_t i) { smooth_orientation_at(L, T, i); });
+      colour_sweep(S, pool, [&S, &T](std::size_t p) { smooth_orientation_at(S, T, p); });
+    for(std::size_t p = 0; p < S.size(); ++p)
+      L.Q[order[p]] = S.Q[p];
   }
 }
 
@@ -362,9 +435,13 @@ inline void solve_position_field(std::vector<Field_level>& levels, int iteration
     }
     if(L.colour_offset.empty())
       colour_level(L);
-    tables.fill(L, pool);
+    const std::vector<std::uint32_t> order = breadth_first_order(L);
+    Field_level S = sweep_copy(L, order);
+    tables.fill(S, pool);
     for(int it = 0; it < iterations; ++it)
-      colour_sweep(L, pool, [&L, &tables, s](std::size_t i) { smooth_position_at(L, tables, i, s); });
+      colour_sweep(S, pool, [&S, &tables, s](std::size_t p) { smooth_position_at(S, tables, p, s); });
+    for(std::size_t p = 0; p < S.size(); ++p)
+      L.O[order[p]] = S.O[p];
   }
 }
 
