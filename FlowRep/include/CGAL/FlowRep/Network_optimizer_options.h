@@ -88,6 +88,12 @@ struct Network_optimizer_options
   /// valence-2 joint) when the angle between their tangents, taken pointing away
   /// from the vertex, is above this. Degrees; default 90 ("obtuse", §7.2.2).
   double composite_min_angle = 90.0;
+  /// A valence-2 join (§7.2.1) is refused when the joined flowline has completed a
+  /// turn of a spiral (§6.2.2): a chain of at most this many quad-opposite steps links
+  /// two of its edges farther apart along it, traversed the same way
+  /// (doc/design_decisions.md, "Joins do not wind spirals up"). Steps; default 64, as
+  /// `Flowline_extraction_options::spiral_chain_limit`; 0 turns the check off.
+  std::size_t spiral_chain_limit = 64;
   /// Arc length over which end tangents are averaged. Mean edge lengths; default 5 (§6.2.1).
   double tangent_length = 5.0;
   /// Bound on priority-queue pops per flowline in the simplification (stale

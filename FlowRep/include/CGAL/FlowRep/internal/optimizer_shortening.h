@@ -490,6 +490,8 @@ protected:
     if(b.second == 1)
       std::reverse(pb.begin(), pb.end()); // pb now starts at the joint
     pa.insert(pa.end(), pb.begin() + 1, pb.end());
+    if(completes_turn(pa))
+      return false; // the joined flowline would wind past a full turn (§6.2.2; design_decisions "Joins do not wind spirals up")
     erase_curve(b.first);
     m_info[a.first].candidate = m_info[a.first].candidate; // keeps its own candidate
     set_path(a.first, pa, false);
@@ -512,6 +514,40 @@ protected:
   {
     const std::map<std::size_t, std::size_t> ep = edge_positions(p);
     return opposite_edge_in(p, ep, [](std::size_t k, std::size_t j) { return (k > j ? k - j : j - k) > 2; });
+  }
+
+  /*!
+    Whether open path `p` has completed a turn in the sense of the extraction's
+    spiral split (§6.2.2; doc/design_decisions.md, "Flowline extraction",
+    **Spirals**, and "Joins do not wind spirals up"): a chain of c <=
+    `spiral_chain_limit` quad-opposite steps leads from an edge k of `p` to an edge
+    j of `p` that `p` runs through in the direction the chain transports, with c <
+    |k - j|. A chain step crosses a quad from one side to the opposite one; the
+    chains are not restricted to a strand, since the network's flowlines are no
+    longer labelled.
+  */
+  bool completes_turn(const Path& p) const
+  {
+    std::map<halfedge_descriptor, std::size_t> pos; // p's halfedges, in p's direction
+    for(std::size_t k = 0; k + 1 < p.size(); ++k) {
+      const auto h = halfedge(p[k], p[k + 1], m_mesh);
+      if(h.second)
+        pos.emplace(h.first, k);
+    }
+    for(const auto& [h0, k] : pos)
+      for(int side = 0; side < 2; ++side) {
+        // g runs along p's direction (side 0) or against it (side 1), with the quad to cross on its left
+        halfedge_descriptor g = side == 0 ? h0 : opposite(h0, m_mesh);
+        for(std::size_t c = 1; c <= m_options.spiral_chain_limit && is_quad(g); ++c) {
+          g = opposite(next(next(g, m_mesh), m_mesh), m_mesh); // the quad's opposite side, same orientation
+          const auto it = pos.find(side == 0 ? g : opposite(g, m_mesh));
+          if(it != pos.end() && c < (it->second > k ? it->second - k : k - it->second))
+            return true;
+          if(g == h0 || opposite(g, m_mesh) == h0)
+            break; // the chain closed around
+        }
+      }
+    return false;
   }
 
   /// Mesh edge index -> position along `p` of each edge of `p`.
