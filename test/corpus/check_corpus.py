@@ -66,8 +66,6 @@ PENDING = {
     "spot_quadrangulated": {"trims"},
     "spot_quadriflow": {"trims", "valence2_joints", "regions_above_dmax", "trims_vs_reference", "curves_vs_reference"},
     "oloid_quadriflow": {"curves_vs_reference"},
-    "spheroid_decimated": {"curves_vs_reference"},
-    "spheroid_voxel": {"curves_vs_reference"},
     "vase_quadriflow": {"trims", "trims_vs_reference", "curves_vs_reference"},
     "vase_decimated": {"curves_vs_reference"},
     "rounded_box_decimated": {"curves_vs_reference"},
