@@ -649,6 +649,30 @@ TEST(ComputeCurveNetwork, ExtensionsDoNotWindSpiralsUp)
   EXPECT_LT(res.max_region_error(), 20.0);
 }
 
+// The remeshed decimated spheroid has its meridians shifted in azimuth at each pole;
+// the clean-up's valence-2 joins wound the turns of such a meridian (§6.2.2) into one
+// curve 2.4 meridians long, which left 2 curves where the aligned spheroid has 4
+// (before the change: 2). A join
+// that completes a turn is refused now (doc/design_decisions.md, "Joins do not wind
+// spirals up"): the invariance target (curves within +-1 of the aligned mesh's, every
+// region below d_max) holds.
+TEST(ComputeCurveNetwork, JoinsDoNotWindSpiralsUp)
+{
+  Mesh input, mesh, aligned;
+  FR::Mesh_read_options triangles;
+  triangles.require_quads = false; // the remesh makes the quads, as with `flowrep --remesh auto`
+  ASSERT_TRUE(FR::read_mesh(std::string(FLOWREP_DATA_DIR) + "/real/spheroid_decimated.obj", input, triangles).ok());
+  ASSERT_TRUE(FR::read_mesh(std::string(FLOWREP_DATA_DIR) + "/spheroid.obj", aligned).ok());
+  const FR::Input_preparation_result prep = FR::prepare_input(input, mesh, FR::Input_preparation_options());
+  ASSERT_TRUE(prep.ok() && prep.remeshed) << prep.message; // triangles: --remesh auto remeshes
+  Result res, ref;
+  FR::compute_curve_network(mesh, res);
+  FR::compute_curve_network(aligned, ref);
+  const long found = long(res.network().number_of_curves()), wanted = long(ref.network().number_of_curves());
+  EXPECT_LE(std::abs(found - wanted), 1) << found << " curves, the aligned spheroid " << wanted; // the invariance target
+  EXPECT_LT(res.max_region_error(), 20.0);
+}
+
 // ---------------------------------------------------------------- d_max hierarchy
 namespace {
 
