@@ -213,14 +213,12 @@ TEST_P(Remesh_shape, MeetsTheTargets) { expect_remeshing_targets(GetParam()); }
 
 INSTANTIATE_TEST_SUITE_P(Shapes, Remesh_shape,
                          ::testing::Values("rounded_box", "cylinder_band", "hyperboloid_band", "torus",
-                                           "capped_cylinder", "vase"));
+                                           "capped_cylinder", "vase", "spheroid"));
 
-// The shapes that do not meet them yet: the spheroid (alignment, 3.5 degrees:
-// its anisotropy is small everywhere, so its jet-fitted directions are noisy
-// and the pull weak) and the beveled crease (Hausdorff distance, 0.26 %: the
-// 22.5 degree side rings of its two-row bevel are below the crease angle and
-// narrower than an output edge, so output faces cut across them). The same
-// targets, to enable when the remesher reaches them.
+// The shape that does not meet them yet: the beveled crease (Hausdorff
+// distance, 0.23 %: the 22.5 degree side rings of its two-row bevel are below
+// the crease angle and narrower than an output edge, so output faces cut
+// across them). The same targets, to enable when the remesher reaches them.
 class Remesh_shape_pending : public Remesh_shape
 {};
 

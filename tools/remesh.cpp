@@ -5,6 +5,7 @@
 //   remesh (mesh.obj | shape:NAME[@SCALE]) [out.obj] [in=input.obj] [key=value ...]
 // in=PATH writes the input as remeshed (the non-aligned shape) to PATH.
 // keys: target (edge length), ratio (working_edge_ratio), pull (curvature_pull),
+// saturation (anisotropy_saturation), smoothing (curvature_smoothing),
 // orientation, position (sweeps per level), relax, max_degree, cleanup, crease (deg),
 // jet (degree of the curvature fit), rings, neighbours (its neighbourhood), threads (0 = all cores),
 // measure (0: skip the alignment and Hausdorff measures, print the counts and times only).
@@ -61,6 +62,8 @@ static void set_option(FR::Curvature_aligned_remeshing_options& o, const std::st
   if(key == "target") o.target_edge_length = value;
   else if(key == "ratio") o.working_edge_ratio = value;
   else if(key == "pull") o.curvature_pull = value;
+  else if(key == "saturation") o.anisotropy_saturation = value;
+  else if(key == "smoothing") o.curvature_smoothing = int(value);
   else if(key == "orientation") o.orientation_iterations = int(value);
   else if(key == "position") o.position_iterations = int(value);
   else if(key == "relax") o.relaxation_iterations = int(value);

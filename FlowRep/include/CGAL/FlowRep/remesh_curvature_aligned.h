@@ -60,9 +60,18 @@ struct Curvature_aligned_remeshing_options
   double crease_angle_deg = 40;
   /// Type `double`, default 1: strength of the pull of the orientation field
   /// towards the principal direction. At a vertex of anisotropy a (see
-  /// `anisotropy_floor`) the pull weighs `curvature_pull` x a times as much as all
-  /// its neighbours together. 0 gives the plain smooth field of Instant Meshes.
+  /// `anisotropy_floor`) the pull weighs `curvature_pull` x min(1, a /
+  /// `anisotropy_saturation`) times as much as all its neighbours together. 0
+  /// gives the plain smooth field of Instant Meshes.
   double curvature_pull = 1;
+  /// Type `double`, default 0.3: the anisotropy at and above which the pull has
+  /// its full strength; 0 makes the pull proportional to the anisotropy
+  /// (doc/design_decisions.md, "Curvature pull from smoothed curvature tensors").
+  double anisotropy_saturation = 0.3;
+  /// Type `int`, default 2: passes of one-ring averaging of the jet-fitted
+  /// curvature tensors (not across creases) before the principal direction and
+  /// the anisotropy of the pull are taken from them; 0 uses each vertex's own fit.
+  int curvature_smoothing = 2;
   /// Type `double`, default 1: the anisotropy of a vertex is
   /// |k1 - k2| / max(|k1| + |k2|, `anisotropy_floor` / D), D the bounding-box
   /// diagonal, so that it is near 1 on cylinder-like parts, near 0 at umbilics

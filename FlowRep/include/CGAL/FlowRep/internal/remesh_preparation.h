@@ -344,9 +344,78 @@ inline void vertex_constraint(const Remesh_work& work, Remesh_work::Mesh::Vertex
   dir = tangent_unit(ends.size() == 2 ? Eigen_vec3(ends[1] - ends[0]) : Eigen_vec3(ends[0] - p), n, any_tangent(n));
 }
 
+// The curvature pull of every vertex of the working mesh from its jet fit
+// (doc/design_decisions.md, "Curvature pull from smoothed curvature tensors"):
+// the traceless curvature tensor (k1 - k2) / 2 (d1 d1^T - d2 d2^T) and the
+// curvature scale |k1| + |k2|, averaged `passes` times over the one-ring (not
+// across crease edges, not from constrained vertices, whose fits straddle a
+// crease), then the principal direction of the average in the tangent plane and
+// its anisotropy |k1 - k2| / max(|k1| + |k2|, floor_curvature). Noisy
+// directions of a nearly umbilic part cancel in the average, so their
+// anisotropy drops; a consistent one keeps both.
+template <class Curvatures>
+void smoothed_curvature_pull(const Remesh_work& work, const Curvatures& curvatures, const Field_level& L, int passes,
+                             double floor_curvature, std::vector<Eigen_vec3>& dir, std::vector<double>& anisotropy)
+{
+  using Mesh = Remesh_work::Mesh;
+  const Mesh& m = work.mesh;
+  const std::size_t n = num_vertices(m);
+  std::vector<Eigen::Matrix3d> T(n, Eigen::Matrix3d::Zero());
+  std::vector<double> S(n, 0.0);
+  std::vector<char> valid(n, 0);
+  for(auto v : vertices(m)) {
+    const std::size_t i = v.idx();
+    if(!curvatures.is_valid(v))
+      continue;
+    const auto& a = curvatures.d1(v);
+    const auto& b = curvatures.d2(v);
+    const Eigen_vec3 d1(a.x(), a.y(), a.z()), d2(b.x(), b.y(), b.z());
+    const double k1 = curvatures.k1(v), k2 = curvatures.k2(v);
+    T[i] = 0.5 * (k1 - k2) * (d1 * d1.transpose() - d2 * d2.transpose());
+    S[i] = std::abs(k1) + std::abs(k2);
+    valid[i] = 1;
+  }
+  for(int pass = 0; pass < passes; ++pass) {
+    std::vector<Eigen::Matrix3d> T2 = T;
+    std::vector<double> S2 = S;
+    for(auto v : vertices(m)) {
+      const std::size_t i = v.idx();
+      if(L.constraint[i] != Field_constraint::FREE && !valid[i])
+        continue;
+      double count = valid[i] ? 1.0 : 0.0;
+      for(auto h : CGAL::halfedges_around_source(v, m)) {
+        const std::size_t j = target(h, m).idx();
+        if(work.is_crease[m.edge(h).idx()] || !valid[j] || L.constraint[j] != Field_constraint::FREE)
+          continue;
+        T2[i] += T[j];
+        S2[i] += S[j];
+        count += 1;
+      }
+      if(count > 0) {
+        T2[i] /= count;
+        S2[i] /= count;
+      }
+    }
+    T = std::move(T2);
+    S = std::move(S2);
+  }
+  dir.assign(n, Eigen_vec3::Zero());
+  anisotropy.assign(n, 0.0);
+  for(std::size_t i = 0; i < n; ++i) {
+    if(!valid[i])
+      continue;
+    const Eigen_vec3 x = any_tangent(L.N[i]), y = L.N[i].cross(x);
+    const double mxx = x.dot(T[i] * x), myy = y.dot(T[i] * y), mxy = x.dot(T[i] * y);
+    const double theta = 0.5 * std::atan2(2 * mxy, mxx - myy);
+    dir[i] = std::cos(theta) * x + std::sin(theta) * y;
+    anisotropy[i] = std::sqrt(CGAL::square(mxx - myy) + 4 * mxy * mxy) / std::max(S[i], floor_curvature);
+  }
+}
+
 // The finest level of the hierarchy: the working mesh's vertices, normals,
 // areas (a third of the incident triangles), edges, constraints, and the
-// curvature pull d1 with weight curvature_pull x anisotropy.
+// curvature pull d1 with weight curvature_pull x min(1, anisotropy /
+// anisotropy_saturation) (smoothed_curvature_pull()).
 template <class Options>
 void make_finest_level(const Remesh_work& work, const Options& options, Field_level& L, std::vector<char>& on_border)
 {
@@ -371,12 +440,17 @@ void make_finest_level(const Remesh_work& work, const Options& options, Field_le
     L.N[i] = tangent_unit(Eigen_vec3(nv.x(), nv.y(), nv.z()), Eigen_vec3::Zero(), Eigen_vec3(0, 0, 1));
     on_border[i] = m.is_border(v);
     vertex_constraint(work, v, L.N[i], L.constraint[i], L.constraint_dir[i]);
-    if(!curvatures.is_valid(v))
+  }
+  std::vector<Eigen_vec3> dir;
+  std::vector<double> anisotropy;
+  smoothed_curvature_pull(work, curvatures, L, options.curvature_smoothing, floor_curvature, dir, anisotropy);
+  const double saturation = options.anisotropy_saturation;
+  for(std::size_t i = 0; i < n; ++i) {
+    if(anisotropy[i] == 0 && dir[i].squaredNorm() == 0)
       continue;
-    const auto& d1 = curvatures.d1(v);
-    const double k1 = curvatures.k1(v), k2 = curvatures.k2(v);
-    L.pull_dir[i] = tangent_unit(Eigen_vec3(d1.x(), d1.y(), d1.z()), L.N[i], any_tangent(L.N[i]));
-    L.pull_weight[i] = options.curvature_pull * std::abs(k1 - k2) / std::max(std::abs(k1) + std::abs(k2), floor_curvature);
+    L.pull_dir[i] = tangent_unit(dir[i], L.N[i], any_tangent(L.N[i]));
+    const double a = saturation > 0 ? std::min(1.0, anisotropy[i] / saturation) : anisotropy[i];
+    L.pull_weight[i] = options.curvature_pull * a;
   }
   for(auto f : faces(m)) {
     const auto h = halfedge(f, m);
