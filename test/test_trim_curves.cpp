@@ -531,7 +531,7 @@ Mesh rotated_roof(double degrees, int n = 24)
 // The crease is one trim from border to border (so it splits the border loop
 // in two), and its regularized polyline (§4.5) follows the crease line (x = 0,
 // z = 0) within half a mean edge length.
-void check_roof_crease(double degrees)
+void check_roof_crease(double degrees, bool fit_trim_creases = true)
 {
   {
     const Mesh mesh = rotated_roof(degrees);
@@ -552,7 +552,9 @@ void check_roof_crease(double degrees)
       if(c.source != FR::Trim_source::BOUNDARY)
         id = k;
     }
-    const auto reg = FR::regularize_network(net);
+    FR::Regularization_options ro;
+    ro.fit_trim_creases = fit_trim_creases;
+    const auto reg = FR::regularize_network(net, ro);
     const double h = ctx.mean_edge_length();
     double worst = 0, ymin = 1e9, ymax = -1e9;
     for(const auto& p : reg.polyline(id)) {
@@ -562,7 +564,11 @@ void check_roof_crease(double degrees)
     }
     std::printf("  regularized crease: %zu points, worst distance %.3f h, y in [%.1f, %.1f]\n",
                 reg.polyline(id).size(), worst / h, ymin, ymax);
-    EXPECT_LE(worst, 0.5 * h) << degrees;
+    if(fit_trim_creases) {
+      EXPECT_LE(worst, 0.5 * h) << degrees;
+    } else { // the edge path itself strays farther
+      EXPECT_GT(worst, 0.5 * h) << degrees;
+    }
     // The crease is covered: from near one border of the sheet to near the other.
     const double half = 12 / std::max(std::cos(degrees * pi / 180), std::sin(degrees * pi / 180)); // the crease's half length
     EXPECT_LE(ymin, -half + 3) << degrees;
@@ -575,14 +581,23 @@ TEST(TrimCurves, AlignedRoofCreaseIsFollowed)
   check_roof_crease(0);
 }
 
-// Not met yet (doc/design_decisions.md, "Stair-stepped creases"): on a grid
-// whose edges zig-zag across the crease, the trim's regularized polyline is its
-// mesh vertices and strays up to 1.5 edge lengths from the crease (20°, where
-// it runs along a grid line into the border; 0.9 at 30°), and at 45° the
-// crease still comes in pieces.
-TEST(TrimCurves, DISABLED_StairSteppedCreaseIsFollowed)
+// On a grid whose edges zig-zag across the crease (rotated by 30°), the
+// regularized polyline leaves the trim's mesh vertices (up to 0.9 edge lengths
+// off the crease, 0.935 at its ends on the border) for the crease line
+// (doc/design_decisions.md, "Stair-stepped creases in the regularization");
+// fails with `fit_trim_creases` off.
+TEST(TrimCurves, StairSteppedCreaseIsFollowed)
 {
-  for(double degrees : {20.0, 30.0, 45.0})
+  check_roof_crease(30.0);
+  check_roof_crease(30.0, false);
+}
+
+// Not met yet: at 20° the trim's edge path runs along a grid line into the
+// border, and its end there is 1.5 edge lengths off the crease, farther than
+// the border edges at it reach; at 45° the crease still comes in pieces.
+TEST(TrimCurves, DISABLED_StairSteppedCreaseIsFollowedAt20And45Degrees)
+{
+  for(double degrees : {20.0, 45.0})
     check_roof_crease(degrees);
 }
 

@@ -53,6 +53,14 @@ struct Regularization_options
   /// A smoothed vertex stays within `max_offset` × h of its mesh vertex (keeps
   /// the polyline next to its edge path, whatever the iteration count). Default 1.
   double max_offset = 1.0;
+  /// Stair-stepped creases: a point inside a trim curve whose edge path
+  /// zig-zags across its crease (a face next to it is cut by the crease) moves
+  /// onto the crease line, the intersection of the planes of the two sides
+  /// (doc/design_decisions.md, "Stair-stepped creases in the regularization"),
+  /// and where such a trim ends on the border, its end slides along the
+  /// border edges towards the crease line; points where the path follows the
+  /// crease, other trim ends and corners keep their positions. Default `true`.
+  bool fit_trim_creases = true;
   /// Replace near-planar flowlines by the intersection of their plane with the surface. Default `true`.
   bool make_planar = true;
   /// Near-planar: every point within `planarity_threshold` × h of the least-squares plane (§4.5). Default 0.5.
@@ -73,7 +81,7 @@ struct Regularization_options
 /// How a curve's regularized geometry was obtained.
 enum class Regularized_shape
 {
-  TRIM,     ///< trim curve: its mesh vertex positions, unchanged
+  TRIM,     ///< trim curve: its mesh vertex positions, but on the crease line where the path stair-steps across it (`fit_trim_creases`)
   SMOOTHED, ///< smoothed flowline (on the surface)
   PLANAR,   ///< near-planar flowline replaced by plane ∩ surface
   STRAIGHT  ///< near-linear open flowline replaced by straight segments (within `linearity_threshold` × h of the surface)
@@ -132,9 +140,19 @@ struct Regularized_network
   The points of the polylines are the network's mesh vertices; a mesh vertex
   used by several curves is one point shared by all of them, so the network
   stays connected. Trim curves, and every point on a trim curve, keep their
-  positions. Open-curve ends and junctions other than flowline crossings and
+  positions, except that with `fit_trim_creases` the points of a trim whose
+  edge path stair-steps across its crease move onto the crease line (step 0). Open-curve ends and junctions other than flowline crossings and
   flowline–flowline T's stay fixed too.
 
+  0. *Stair-stepped creases* (`fit_trim_creases`): at a point inside one
+     trim, off the mesh border, the faces with a corner in its one-ring are
+     split by their normals into the two sides of the crease and the faces the
+     crease cuts through; if one of those is next to the point, the point
+     moves to its foot on the intersection line of the two side planes
+     (within 2 h, the line along the trim within 45°); where such a trim ends
+     on the border (every other trim there a boundary), its end slides along
+     the border edges at it (up to 0.9 of each) to the point nearest the line;
+     these points stay fixed for the steps below.
   1. *Smoothing* (Gauss–Seidel sweeps until no point moved more than
      `tolerance` × h, at most `max_iterations`):
      - a point inside a flowline (or the foot of a flowline–flowline T, which

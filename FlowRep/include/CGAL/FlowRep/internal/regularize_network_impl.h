@@ -7,6 +7,7 @@
 
 #include <CGAL/FlowRep/Curve_network.h>
 #include <CGAL/FlowRep/internal/surface_projection.h>
+#include <CGAL/FlowRep/internal/trim_crease_line.h>
 
 #include <CGAL/Kernel/global_functions.h>
 #include <CGAL/boost/graph/iterator.h>
@@ -207,7 +208,7 @@ public:
       if(c.kind == Curve_kind::TRIM) {
         rc.shape = Shape::TRIM;
         for(vertex_descriptor v : c.vertices)
-          rc.points.push_back(m_ctx.point(v));
+          rc.points.push_back(node_of(v).pos);
         continue;
       }
       if(rc.points.empty()) { // not straightened
@@ -266,8 +267,11 @@ private:
       bool on_trim = false;
       for(const auto& vi : visits)
         on_trim = on_trim || m_net.curve(vi.curve).kind == Curve_kind::TRIM;
-      if(on_trim)
+      if(on_trim) {
+        if(m_opt.fit_trim_creases)
+          fit_to_crease_line(n);
         continue; // FIXED: trim curves keep their geometry
+      }
       auto set_through = [&](const typename Network::Visit& vi) {
         const auto& c = m_net.curve(vi.curve);
         const std::size_t k = c.vertices.size(), p = vi.position;
@@ -320,6 +324,52 @@ private:
             n.slot[s] = j;
       }
     }
+  }
+
+  // A point inside a single crease trim (not on the mesh border, not shared
+  // with another trim) moves onto the crease line where the trim's edge path
+  // stair-steps across it (doc/design_decisions.md, "Stair-stepped creases in
+  // the regularization"); it stays FIXED, and the flowlines ending there
+  // follow it, so the network stays connected.
+  void fit_to_crease_line(Node& n)
+  {
+    const Mesh& mesh = m_net.mesh();
+    const bool on_border = static_cast<bool>(CGAL::is_border(n.v, mesh));
+    // Inside: one trim passes through. On the border: one crease trim ends
+    // there, and the others are boundary trims.
+    const typename Network::Visit* crease = nullptr;
+    for(const auto& vi : m_net.visits(n.v)) {
+      const auto& c = m_net.curve(vi.curve);
+      if(c.kind != Curve_kind::TRIM)
+        continue;
+      const bool end = !c.closed && (vi.position == 0 || vi.position + 1 == c.vertices.size());
+      if(on_border && is_boundary_curve(c))
+        continue;
+      if(crease != nullptr || end != on_border)
+        return; // a corner, the end of a trim inside, or a trim through a border vertex
+      crease = &vi;
+    }
+    if(crease == nullptr)
+      return;
+    const auto& c = m_net.curve(crease->curve);
+    const long k = long(c.vertices.size()), p = long(crease->position);
+    auto at = [&](long i) {
+      return c.closed ? c.vertices[std::size_t(((i % k) + k) % k)] : c.vertices[std::size_t((std::max)(0L, (std::min)(k - 1, i)))];
+    };
+    const Eigen::Vector3d tangent = eig(m_ctx.point(at(p + 2))) - eig(m_ctx.point(at(p - 2)));
+    Eigen::Vector3d foot;
+    if(tangent.norm() > 0 && (on_border ? crease_end_on_border(m_ctx, n.v, tangent, m_h, Crease_line_parameters(), foot)
+                                        : crease_line_foot(m_ctx, n.v, tangent, m_h, Crease_line_parameters(), foot)))
+      n.pos = Point_3(foot.x(), foot.y(), foot.z());
+  }
+
+  // A trim along the mesh border (its first edge is a border edge).
+  bool is_boundary_curve(const typename Network::Curve& c) const
+  {
+    if(c.vertices.size() < 2)
+      return false;
+    const auto he = halfedge(c.vertices[0], c.vertices[1], m_net.mesh());
+    return he.second && CGAL::is_border_edge(he.first, m_net.mesh());
   }
 
   // Rotation angles (about the normal of crossing x) that bring its four
