@@ -35,24 +35,26 @@ struct Crease_line_parameters
   double max_move = 2.0;          // ... farther than this x h: no fit
   double max_tangent_deg = 45;    // the crease line and the trim's direction agree within this
   double border_share = 0.9;      // a trim end on the border slides along at most this share of a border edge
+  double plane_tolerance = 0.05;  // the corners of a cut face lie within this x h of a side plane
 };
 
 /*!
   The crease line near vertex `v` of a trim whose direction there is
   `tangent`: `foot`, the point of the line nearest to `v`, and its unit
   `direction`; `false` where the trim's edges follow the crease (no face near
-  `v` is cut by it), where no two sides can be told apart, or where the line
-  runs across the trim.
+  `v` is cut by it), where no two sides can be told apart, where a corner of
+  a cut face lies off both side planes (a rounding, not a crease), or where
+  the line runs across the trim.
 
   The faces are those with a corner in the closed one-ring of `v`; the two
   sides start from the two faces of most different normals and are refined by
   a few 2-means steps on the normals (a face whose normal is farther from both
   side normals than `p.side_share` of their angle is cut by the crease and
-  belongs to neither); each side's plane has its mean normal and passes
-  through the mean of its faces' corners.
+  belongs to neither); each side's plane has its mean normal and the
+  median offset of its faces' corners.
 */
 template <class Context>
-bool crease_line(const Context& ctx, typename Context::vertex_descriptor v, const Eigen::Vector3d& tangent,
+bool crease_line(const Context& ctx, typename Context::vertex_descriptor v, const Eigen::Vector3d& tangent, double h,
                  const Crease_line_parameters& p, Eigen::Vector3d& foot, Eigen::Vector3d& direction)
 {
   const auto& pm = ctx.mesh();
@@ -116,19 +118,29 @@ bool crease_line(const Context& ctx, typename Context::vertex_descriptor v, cons
   // The crease runs along the path's edges unless it cuts a face near v.
   if(std::find(side.begin(), side.end(), -1) == side.end())
     return false;
-  // Side planes n_s . y = d_s through the mean corner of their faces.
+  // Side planes n_s . y = d_s, d_s the median over the corners of the side's
+  // faces (a face of a side with one corner across the crease does not move it).
   double d[2];
   for(int s = 0; s < 2; ++s) {
-    Eigen::Vector3d c = Eigen::Vector3d::Zero();
-    std::size_t count = 0;
+    std::vector<double> offsets;
     for(std::size_t i = 0; i < nf; ++i)
       if(side[i] == s)
-        for(auto u : CGAL::vertices_around_face(halfedge(faces_near[i], pm), pm)) {
-          c += eig_p(u);
-          ++count;
-        }
-    d[s] = side_normal[s].dot(c / double(count));
+        for(auto u : CGAL::vertices_around_face(halfedge(faces_near[i], pm), pm))
+          offsets.push_back(side_normal[s].dot(eig_p(u)));
+    std::nth_element(offsets.begin(), offsets.begin() + std::ptrdiff_t(offsets.size() / 2), offsets.end());
+    d[s] = offsets[offsets.size() / 2];
   }
+  // A sharp crease: every corner of a cut face lies on one of the side
+  // planes (a rounding or a bevel has corners between them, and its side
+  // planes meet off the surface).
+  for(std::size_t i = 0; i < nf; ++i)
+    if(side[i] < 0)
+      for(auto u : CGAL::vertices_around_face(halfedge(faces_near[i], pm), pm)) {
+        const Eigen::Vector3d q = eig_p(u);
+        if((std::min)(std::abs(side_normal[0].dot(q) - d[0]), std::abs(side_normal[1].dot(q) - d[1])) >
+           p.plane_tolerance * h)
+          return false;
+      }
   direction = side_normal[0].cross(side_normal[1]).normalized();
   if(std::abs(direction.dot(tangent.normalized())) < std::cos(p.max_tangent_deg / deg))
     return false;
@@ -148,7 +160,7 @@ bool crease_line_foot(const Context& ctx, typename Context::vertex_descriptor v,
                       double h, const Crease_line_parameters& p, Eigen::Vector3d& foot)
 {
   Eigen::Vector3d y, direction;
-  if(!crease_line(ctx, v, tangent, p, y, direction))
+  if(!crease_line(ctx, v, tangent, h, p, y, direction))
     return false;
   const auto& q = ctx.point(v);
   const double move = (y - Eigen::Vector3d(CGAL::to_double(q.x()), CGAL::to_double(q.y()), CGAL::to_double(q.z()))).norm();
@@ -167,7 +179,7 @@ bool crease_end_on_border(const Context& ctx, typename Context::vertex_descripto
                           double h, const Crease_line_parameters& p, Eigen::Vector3d& end)
 {
   Eigen::Vector3d y, u;
-  if(!crease_line(ctx, v, tangent, p, y, u))
+  if(!crease_line(ctx, v, tangent, h, p, y, u))
     return false;
   const auto& pm = ctx.mesh();
   auto eig_p = [&](typename Context::vertex_descriptor w) {
