@@ -581,25 +581,26 @@ TEST(TrimCurves, AlignedRoofCreaseIsFollowed)
   check_roof_crease(0);
 }
 
-// Not met yet (doc/design_decisions.md, "Stair-stepped creases in the
-// regularization"): on a grid whose edges zig-zag across the crease (rotated
-// by 30°) the regularized polyline should leave the trim's mesh vertices (up
-// to 0.9 edge lengths off the crease, 0.935 at its ends on the border) for the
-// crease line; with the corner-on-plane check of the fit it reaches 0.894 only.
-// The second call (fit off: the edge path strays farther) passes.
-TEST(TrimCurves, DISABLED_StairSteppedCreaseIsFollowed)
+// On a grid whose edges zig-zag across the crease (rotated by 20° and 30°)
+// the trim's edge path strays up to 1.5 edge lengths from the crease (at 20°
+// it runs along a grid line into the border); the crease-line fit of the
+// regularization (doc/design_decisions.md, "Stair-stepped creases in the
+// regularization") brings its polyline within half an edge length; with the
+// fit off, the same check fails.
+TEST(TrimCurves, StairSteppedCreaseIsFollowed)
 {
-  check_roof_crease(30.0);
-  check_roof_crease(30.0, false);
+  for(double degrees : {20.0, 30.0}) {
+    check_roof_crease(degrees);
+    check_roof_crease(degrees, false);
+  }
 }
 
-// Not met yet: at 20° the trim's edge path runs along a grid line into the
-// border, and its end there is 1.5 edge lengths off the crease, farther than
-// the border edges at it reach; at 45° the crease still comes in pieces.
-TEST(TrimCurves, DISABLED_StairSteppedCreaseIsFollowedAt20And45Degrees)
+// Not met yet: at 45° the crease runs through the grid's vertices and the
+// diagonals of the faces it folds, and the trim detector still finds it in
+// pieces (two parallel two-edge paths around one folded face).
+TEST(TrimCurves, DISABLED_StairSteppedCreaseIsFollowedAt45Degrees)
 {
-  for(double degrees : {20.0, 45.0})
-    check_roof_crease(degrees);
+  check_roof_crease(45.0);
 }
 
 // The pieces of a crease that stair-steps across the grid are joined through

@@ -356,12 +356,59 @@ private:
     auto at = [&](long i) {
       return c.closed ? c.vertices[std::size_t(((i % k) + k) % k)] : c.vertices[std::size_t((std::max)(0L, (std::min)(k - 1, i)))];
     };
-    const Eigen::Vector3d tangent = eig(m_ctx.point(at(p + 2))) - eig(m_ctx.point(at(p - 2)));
-    Eigen::Vector3d foot;
-    if(tangent.norm() > 0 && (on_border ? crease_end_on_border(m_ctx, n.v, tangent, m_h, Crease_line_parameters(), foot)
-                                        : crease_line_foot(m_ctx, n.v, tangent, m_h, Crease_line_parameters(), foot)))
-      n.pos = Point_3(foot.x(), foot.y(), foot.z());
+    // The trim's direction at position i and the mean length of its edges there.
+    auto tangent = [&](long i) { return Eigen::Vector3d(eig(m_ctx.point(at(i + 2))) - eig(m_ctx.point(at(i - 2)))); };
+    auto edge_length = [&](long i) {
+      double sum = 0;
+      int count = 0;
+      for(long j : {i - 1, i + 1})
+        if(at(j) != at(i)) {
+          sum += (eig(m_ctx.point(at(j))) - eig(m_ctx.point(at(i)))).norm();
+          ++count;
+        }
+      return count == 0 ? 0.0 : sum / count;
+    };
+    const Crease_line_parameters params;
+    Eigen::Vector3d foot, direction;
+    if(!on_border) {
+      if(tangent(p).norm() > 0 && crease_line_foot(m_ctx, n.v, tangent(p), edge_length(p), params, foot))
+        n.pos = Point_3(foot.x(), foot.y(), foot.z());
+      return;
+    }
+    // A border end: the crease line there, or else at the next point inwards
+    // (a border vertex has few faces).
+    const long inward = p == 0 ? 1 : k - 2;
+    bool found = false;
+    for(long i : {p, inward})
+      if(!found && tangent(i).norm() > 0)
+        found = crease_line(m_ctx, at(i), tangent(i), edge_length(i), params, foot, direction);
+    if(!found)
+      return;
+    // The border vertices the end may pass: inside one boundary trim, nothing else there.
+    auto blocked = [&](vertex_descriptor w) {
+      if(m_node_index[m_ctx.index(w)] == none)
+        return true;
+      const auto& visits = m_net.visits(w);
+      if(visits.size() != 1)
+        return true;
+      const auto& b = m_net.curve(visits.front().curve);
+      return !b.closed && (visits.front().position == 0 || visits.front().position + 1 == b.vertices.size());
+    };
+    Eigen::Vector3d end;
+    std::vector<vertex_descriptor> passed;
+    if(!crease_end_on_border(m_ctx, n.v, foot, direction, edge_length(p), params, m_border_share, blocked, end, passed))
+      return;
+    n.pos = Point_3(end.x(), end.y(), end.z());
+    // The border keeps its order: the passed vertices spread evenly between
+    // the new end and the vertex that ends its border edge.
+    const Eigen::Vector3d last = eig(m_ctx.point(passed.back()));
+    for(std::size_t j = 0; j + 1 < passed.size(); ++j) {
+      const Eigen::Vector3d q = end + double(j + 1) / double(passed.size()) * (last - end);
+      node_of(passed[j]).pos = Point_3(q.x(), q.y(), q.z());
+    }
   }
+
+  static constexpr double m_border_share = 0.9; // a crease end slides along at most this share of its last border edge
 
   // A trim along the mesh border (its first edge is a border edge).
   bool is_boundary_curve(const typename Network::Curve& c) const

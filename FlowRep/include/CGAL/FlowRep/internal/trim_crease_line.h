@@ -26,60 +26,141 @@ namespace CGAL {
 namespace FlowRep {
 namespace internal {
 
-/// Thresholds of `crease_line_foot()`.
+/// Thresholds of `crease_line_foot()`; lengths in units of `l`, the mean
+/// length of the trim's edges at the vertex.
 struct Crease_line_parameters
 {
   double min_side_angle_deg = 20; // the two sides' normals differ at least this much
   double side_share = 0.25;       // a face belongs to a side within this share of that angle of its normal
-  double min_move = 0.05;         // feet closer to the vertex than this x h: the path is on the crease already
-  double max_move = 2.0;          // ... farther than this x h: no fit
+  double reach = 2.0;             // the one-ring neighbours whose faces count lie within this x l
+  double inlier = 0.1;            // a corner of a side face lies on the side plane within this x l
+  double cut = 0.1;               // a face is cut when corners lie this x l (or 3 sigma) on both sides of the line
+  double plane_tolerance = 0.05;  // the corners of a cut face lie within this x l (or 2 sigma) of a side plane
+  double min_move = 0.05;         // feet closer to the vertex than this x l: the path is on the crease already
+  double max_move = 2.0;          // ... farther than this x l: no fit
   double max_tangent_deg = 45;    // the crease line and the trim's direction agree within this
-  double border_share = 0.9;      // a trim end on the border slides along at most this share of a border edge
-  double plane_tolerance = 0.05;  // the corners of a cut face lie within this x h of a side plane
+};
+
+/// The plane n . y = d of one side of a crease and the scatter `sigma` (RMS
+/// distance) of the corners that lie on it.
+struct Side_plane
+{
+  Eigen::Vector3d n;
+  double d = 0, sigma = 0;
+  double residual(const Eigen::Vector3d& y) const { return n.dot(y) - d; }
 };
 
 /*!
+  The plane of one side from the corners `q` of its faces, robust to the
+  corners of faces that reach across the crease: of the faces' own planes
+  (`normal`, through their centroid `centre`) the one with the least
+  truncated squared distance of the corners (inliers within `tau`), then
+  three least-squares refits to the inliers. `false` with fewer than three.
+*/
+inline bool fit_side_plane(const std::vector<Eigen::Vector3d>& q, const std::vector<Eigen::Vector3d>& normal,
+                           const std::vector<Eigen::Vector3d>& centre, double tau, Side_plane& plane)
+{
+  double best = -1;
+  for(std::size_t f = 0; f < normal.size(); ++f) {
+    double score = 0;
+    for(const auto& y : q) {
+      const double r = normal[f].dot(y - centre[f]);
+      score += (std::min)(r * r, tau * tau);
+    }
+    if(best < 0 || score < best) {
+      best = score;
+      plane.n = normal[f];
+      plane.d = normal[f].dot(centre[f]);
+    }
+  }
+  const Eigen::Vector3d orientation = plane.n;
+  for(int refit = 0; refit < 4; ++refit) {
+    std::vector<Eigen::Vector3d> in;
+    for(const auto& y : q)
+      if(std::abs(plane.residual(y)) <= tau)
+        in.push_back(y);
+    if(in.size() < 3)
+      return false;
+    Eigen::Vector3d c = Eigen::Vector3d::Zero();
+    for(const auto& y : in)
+      c += y;
+    c /= double(in.size());
+    if(refit == 3) { // the scatter of the inliers about the final plane
+      double sum = 0;
+      for(const auto& y : in)
+        sum += plane.residual(y) * plane.residual(y);
+      plane.sigma = std::sqrt(sum / double(in.size()));
+      return true;
+    }
+    Eigen::Matrix3d cov = Eigen::Matrix3d::Zero();
+    for(const auto& y : in)
+      cov += (y - c) * (y - c).transpose();
+    Eigen::SelfAdjointEigenSolver<Eigen::Matrix3d> es(cov);
+    Eigen::Vector3d n = es.eigenvectors().col(0);
+    if(n.dot(orientation) < 0)
+      n = -n;
+    plane.n = n.normalized();
+    plane.d = plane.n.dot(c);
+  }
+  return true;
+}
+
+/*!
   The crease line near vertex `v` of a trim whose direction there is
-  `tangent`: `foot`, the point of the line nearest to `v`, and its unit
-  `direction`; `false` where the trim's edges follow the crease (no face near
-  `v` is cut by it), where no two sides can be told apart, where a corner of
-  a cut face lies off both side planes (a rounding, not a crease), or where
+  `tangent` and whose edges at `v` have mean length `l`: `foot`, the point of
+  the line nearest to `v`, and its unit `direction`; `false` where the trim's
+  edges follow the crease (no face near `v` is cut by it), where no two sides
+  can be told apart, where a corner of a cut face lies off both side planes
+  (a rounding or a bevel, whose side planes meet off the surface), or where
   the line runs across the trim.
 
-  The faces are those with a corner in the closed one-ring of `v`; the two
-  sides start from the two faces of most different normals and are refined by
-  a few 2-means steps on the normals (a face whose normal is farther from both
-  side normals than `p.side_share` of their angle is cut by the crease and
-  belongs to neither); each side's plane has its mean normal and the
-  median offset of its faces' corners.
+  The faces are those of `v` and of its one-ring neighbours within
+  `p.reach` x `l` (long edges of an anisotropic mesh reach other creases);
+  they fall into two sides by a few 2-means steps on their normals, seeded by
+  the two most different ones (a face whose normal is farther from both side
+  normals than `p.side_share` of their angle belongs to neither); each side's
+  plane is fitted robustly to its faces' corners (`fit_side_plane()`). A face
+  is cut by the line where its corners lie on both sides of it, beyond the
+  scatter of the side planes; its corners must then lie on the side planes
+  as closely as the sides' own corners do.
 */
 template <class Context>
-bool crease_line(const Context& ctx, typename Context::vertex_descriptor v, const Eigen::Vector3d& tangent, double h,
+bool crease_line(const Context& ctx, typename Context::vertex_descriptor v, const Eigen::Vector3d& tangent, double l,
                  const Crease_line_parameters& p, Eigen::Vector3d& foot, Eigen::Vector3d& direction)
 {
   const auto& pm = ctx.mesh();
-  using face_descriptor = typename boost::graph_traits<typename std::decay<decltype(pm)>::type>::face_descriptor;
+  using Mesh = typename std::decay<decltype(pm)>::type;
+  using face_descriptor = typename boost::graph_traits<Mesh>::face_descriptor;
   auto eig_p = [&](typename Context::vertex_descriptor u) {
     const auto& q = ctx.point(u);
     return Eigen::Vector3d(CGAL::to_double(q.x()), CGAL::to_double(q.y()), CGAL::to_double(q.z()));
   };
   const Eigen::Vector3d x = eig_p(v);
-  // Faces with a corner in the closed one-ring, each once; which of them touch v.
+  if(!(l > 0))
+    return false;
   std::vector<face_descriptor> faces_near;
   auto add_faces_of = [&](typename Context::vertex_descriptor u) {
     for(face_descriptor f : CGAL::faces_around_target(halfedge(u, pm), pm))
-      if(f != boost::graph_traits<typename std::decay<decltype(pm)>::type>::null_face() &&
+      if(f != boost::graph_traits<Mesh>::null_face() &&
          std::find(faces_near.begin(), faces_near.end(), f) == faces_near.end())
         faces_near.push_back(f);
   };
   add_faces_of(v);
   for(auto u : CGAL::vertices_around_target(halfedge(v, pm), pm))
-    add_faces_of(u);
+    if((eig_p(u) - x).norm() <= p.reach * l)
+      add_faces_of(u);
   const std::size_t nf = faces_near.size();
-  std::vector<Eigen::Vector3d> normal(nf);
+  std::vector<Eigen::Vector3d> normal(nf), centre(nf);
   for(std::size_t i = 0; i < nf; ++i) {
     const auto& n = ctx.face_normal(faces_near[i]);
     normal[i] = Eigen::Vector3d(CGAL::to_double(n.x()), CGAL::to_double(n.y()), CGAL::to_double(n.z()));
+    centre[i] = Eigen::Vector3d::Zero();
+    double k = 0;
+    for(auto u : CGAL::vertices_around_face(halfedge(faces_near[i], pm), pm)) {
+      centre[i] += eig_p(u);
+      ++k;
+    }
+    centre[i] /= k;
   }
   // Seeds: the two faces of most different normals.
   double lowest = 2;
@@ -113,76 +194,104 @@ bool crease_line(const Context& ctx, typename Context::vertex_descriptor v, cons
     side_normal[0] = sum[0].normalized();
     side_normal[1] = sum[1].normalized();
   }
-  if(angle(side_normal[0], side_normal[1]) < p.min_side_angle_deg)
-    return false;
-  // The crease runs along the path's edges unless it cuts a face near v.
-  if(std::find(side.begin(), side.end(), -1) == side.end())
-    return false;
-  // Side planes n_s . y = d_s, d_s the median over the corners of the side's
-  // faces (a face of a side with one corner across the crease does not move it).
-  double d[2];
+  // The two side planes.
+  Side_plane plane[2];
   for(int s = 0; s < 2; ++s) {
-    std::vector<double> offsets;
+    std::vector<Eigen::Vector3d> q, ns, cs;
     for(std::size_t i = 0; i < nf; ++i)
-      if(side[i] == s)
-        for(auto u : CGAL::vertices_around_face(halfedge(faces_near[i], pm), pm))
-          offsets.push_back(side_normal[s].dot(eig_p(u)));
-    std::nth_element(offsets.begin(), offsets.begin() + std::ptrdiff_t(offsets.size() / 2), offsets.end());
-    d[s] = offsets[offsets.size() / 2];
-  }
-  // A sharp crease: every corner of a cut face lies on one of the side
-  // planes (a rounding or a bevel has corners between them, and its side
-  // planes meet off the surface).
-  for(std::size_t i = 0; i < nf; ++i)
-    if(side[i] < 0)
-      for(auto u : CGAL::vertices_around_face(halfedge(faces_near[i], pm), pm)) {
-        const Eigen::Vector3d q = eig_p(u);
-        if((std::min)(std::abs(side_normal[0].dot(q) - d[0]), std::abs(side_normal[1].dot(q) - d[1])) >
-           p.plane_tolerance * h)
-          return false;
+      if(side[i] == s) {
+        ns.push_back(normal[i]);
+        cs.push_back(centre[i]);
+        for(auto u : CGAL::vertices_around_face(halfedge(faces_near[i], pm), pm)) {
+          const Eigen::Vector3d y = eig_p(u);
+          if(std::find(q.begin(), q.end(), y) == q.end())
+            q.push_back(y);
+        }
       }
-  direction = side_normal[0].cross(side_normal[1]).normalized();
+    if(!fit_side_plane(q, ns, cs, p.inlier * l, plane[s]))
+      return false;
+  }
+  if(angle(plane[0].n, plane[1].n) < p.min_side_angle_deg)
+    return false;
+  // Across the line: the difference of the distances to the two planes,
+  // scaled to a length (positive on side 1's part, negative on side 0's).
+  const double sigma = (std::max)(plane[0].sigma, plane[1].sigma);
+  const double across_scale = (plane[0].n - plane[1].n).norm();
+  const double cut = (std::max)(p.cut * l, 3 * sigma), tolerance = (std::max)(p.plane_tolerance * l, 2 * sigma);
+  bool any_cut = false;
+  for(std::size_t i = 0; i < nf; ++i) {
+    double lo = 0, hi = 0;
+    for(auto u : CGAL::vertices_around_face(halfedge(faces_near[i], pm), pm)) {
+      const Eigen::Vector3d y = eig_p(u);
+      const double s = (plane[0].residual(y) - plane[1].residual(y)) / across_scale;
+      lo = (std::min)(lo, s);
+      hi = (std::max)(hi, s);
+    }
+    if(lo >= -cut || hi <= cut)
+      continue; // not cut by the line
+    any_cut = true;
+    // A sharp crease: every corner of a cut face lies on a side plane.
+    for(auto u : CGAL::vertices_around_face(halfedge(faces_near[i], pm), pm)) {
+      const Eigen::Vector3d y = eig_p(u);
+      if((std::min)(std::abs(plane[0].residual(y)), std::abs(plane[1].residual(y))) > tolerance)
+        return false;
+    }
+  }
+  if(!any_cut)
+    return false; // the crease runs along the path's edges
+  direction = plane[0].n.cross(plane[1].n).normalized();
   if(std::abs(direction.dot(tangent.normalized())) < std::cos(p.max_tangent_deg / deg))
     return false;
   // The point of the line nearest to x: x + alpha n0 + beta n1 on both planes.
+  const double c01 = plane[0].n.dot(plane[1].n);
   Eigen::Matrix2d m;
-  m << 1, side_normal[0].dot(side_normal[1]), side_normal[0].dot(side_normal[1]), 1;
-  const Eigen::Vector2d rhs(d[0] - side_normal[0].dot(x), d[1] - side_normal[1].dot(x));
+  m << 1, c01, c01, 1;
+  const Eigen::Vector2d rhs(-plane[0].residual(x), -plane[1].residual(x));
   const Eigen::Vector2d ab = m.inverse() * rhs;
-  foot = x + ab[0] * side_normal[0] + ab[1] * side_normal[1];
+  foot = x + ab[0] * plane[0].n + ab[1] * plane[1].n;
   return true;
 }
 
 /// The foot of `v` on its crease line (see `crease_line()`), if it is at least
-/// `p.min_move` and at most `p.max_move` x `h` away from `v`.
+/// `p.min_move` and at most `p.max_move` x `l` away from `v`.
 template <class Context>
 bool crease_line_foot(const Context& ctx, typename Context::vertex_descriptor v, const Eigen::Vector3d& tangent,
-                      double h, const Crease_line_parameters& p, Eigen::Vector3d& foot)
+                      double l, const Crease_line_parameters& p, Eigen::Vector3d& foot)
 {
   Eigen::Vector3d y, direction;
-  if(!crease_line(ctx, v, tangent, h, p, y, direction))
+  if(!crease_line(ctx, v, tangent, l, p, y, direction))
     return false;
   const auto& q = ctx.point(v);
   const double move = (y - Eigen::Vector3d(CGAL::to_double(q.x()), CGAL::to_double(q.y()), CGAL::to_double(q.z()))).norm();
-  if(!(move >= p.min_move * h) || move > p.max_move * h)
+  if(!(move >= p.min_move * l) || move > p.max_move * l)
     return false;
   foot = y;
   return true;
 }
 
-/// Where a crease trim ends at border vertex `v`: the point of the border
-/// edges at `v` (up to `p.border_share` of each, so that the border keeps its
-/// order) nearest to the crease line, if it is at least `p.min_move` x `h`
-/// nearer to the line than `v`.
-template <class Context>
-bool crease_end_on_border(const Context& ctx, typename Context::vertex_descriptor v, const Eigen::Vector3d& tangent,
-                          double h, const Crease_line_parameters& p, Eigen::Vector3d& end)
+/*!
+  Where a crease trim whose crease line passes through `y` with direction
+  `u` ends at border vertex `v`: the point `end` of the border nearest to the
+  line, walking along the border from `v` either way for at most
+  `p.max_move` x `l`, if it is at least `p.min_move` x `l` nearer to the line
+  than `v`. `passed` are the border vertices between `v` and `end`, in order,
+  followed by the vertex that ends the border edge holding `end`: the caller
+  spreads the passed ones between `end` and that vertex, so that the border
+  keeps its order. `end` stays short of the vertex ending its edge by
+  `1 - border_share` of the edge, and the walk does not pass a vertex for
+  which `blocked(w)` holds (a junction: it keeps its place).
+*/
+template <class Context, class Blocked>
+bool crease_end_on_border(const Context& ctx, typename Context::vertex_descriptor v, const Eigen::Vector3d& y,
+                          const Eigen::Vector3d& u, double l, const Crease_line_parameters& p, double border_share,
+                          const Blocked& blocked, Eigen::Vector3d& end,
+                          std::vector<typename Context::vertex_descriptor>& passed)
 {
-  Eigen::Vector3d y, u;
-  if(!crease_line(ctx, v, tangent, h, p, y, u))
-    return false;
   const auto& pm = ctx.mesh();
-  auto eig_p = [&](typename Context::vertex_descriptor w) {
+  using Mesh = typename std::decay<decltype(pm)>::type;
+  using vertex_descriptor = typename Context::vertex_descriptor;
+  using halfedge_descriptor = typename boost::graph_traits<Mesh>::halfedge_descriptor;
+  auto eig_p = [&](vertex_descriptor w) {
     const auto& q = ctx.point(w);
     return Eigen::Vector3d(CGAL::to_double(q.x()), CGAL::to_double(q.y()), CGAL::to_double(q.z()));
   };
@@ -191,23 +300,48 @@ bool crease_end_on_border(const Context& ctx, typename Context::vertex_descripto
     return (r - r.dot(u) * u).norm();
   };
   const Eigen::Vector3d x = eig_p(v);
-  double best = off_line(x);
-  const double start = best;
-  for(auto hd : CGAL::halfedges_around_source(v, pm)) {
-    if(!CGAL::is_border_edge(hd, pm))
+  const double start = off_line(x);
+  double best = start;
+  for(int way = 0; way < 2; ++way) {
+    // The border halfedge leaving v (forward) or entering it (backward).
+    halfedge_descriptor h = boost::graph_traits<Mesh>::null_halfedge();
+    for(halfedge_descriptor hd : CGAL::halfedges_around_target(halfedge(v, pm), pm)) {
+      const halfedge_descriptor b = way == 0 ? opposite(hd, pm) : hd; // b: source v (way 0), target v (way 1)
+      if(CGAL::is_border(b, pm))
+        h = b;
+    }
+    if(h == boost::graph_traits<Mesh>::null_halfedge())
       continue;
-    const Eigen::Vector3d e = (eig_p(target(hd, pm)) - x) * p.border_share;
-    const Eigen::Vector3d pe = e - e.dot(u) * u, r = x - y, pr = r - r.dot(u) * u;
-    if(pe.squaredNorm() == 0)
-      continue;
-    const double s = (std::max)(0.0, (std::min)(1.0, -pr.dot(pe) / pe.squaredNorm()));
-    const Eigen::Vector3d z = x + s * e;
-    if(off_line(z) < best) {
-      best = off_line(z);
-      end = z;
+    std::vector<vertex_descriptor> walked;
+    double length = 0;
+    vertex_descriptor a = v;
+    while(length < p.max_move * l) {
+      const vertex_descriptor b = way == 0 ? target(h, pm) : source(h, pm);
+      if(b == v)
+        break;
+      const bool stop = blocked(b);
+      const Eigen::Vector3d pa = eig_p(a), e = eig_p(b) - pa;
+      const Eigen::Vector3d pe = e - e.dot(u) * u, r = pa - y, pr = r - r.dot(u) * u;
+      if(pe.squaredNorm() > 0) {
+        double s = (std::max)(0.0, (std::min)(border_share, -pr.dot(pe) / pe.squaredNorm()));
+        s = (std::min)(s, (p.max_move * l - length) / e.norm()); // within reach of v
+        const Eigen::Vector3d z = pa + (std::max)(0.0, s) * e;
+        if(off_line(z) < best - 1e-12 * l) {
+          best = off_line(z);
+          end = z;
+          passed = walked;
+          passed.push_back(b);
+        }
+      }
+      if(stop)
+        break;
+      length += (eig_p(b) - pa).norm();
+      walked.push_back(b);
+      a = b;
+      h = way == 0 ? next(h, pm) : prev(h, pm);
     }
   }
-  return start - best >= p.min_move * h;
+  return start - best >= p.min_move * l;
 }
 
 } // namespace internal
