@@ -54,12 +54,13 @@ struct Regularization_options
   /// the polyline next to its edge path, whatever the iteration count). Default 1.
   double max_offset = 1.0;
   /// Stair-stepped creases: a point inside a trim curve whose edge path
-  /// zig-zags across its crease (a face next to it is cut by the crease) moves
-  /// onto the crease line, the intersection of the planes of the two sides
-  /// (doc/design_decisions.md, "Stair-stepped creases in the regularization"),
-  /// and where such a trim ends on the border, its end slides along the
-  /// border edges towards the crease line; points where the path follows the
-  /// crease, other trim ends and corners keep their positions. Default `true`.
+  /// zig-zags across a sharp crease (the crease line cuts a face next to it)
+  /// moves onto the crease line, the intersection of the planes of the two
+  /// sides (doc/design_decisions.md, "Stair-stepped creases in the
+  /// regularization"), and where such a trim ends on the border, its end
+  /// slides along the border towards the crease line (the border vertices it
+  /// passes spread behind it); points where the path follows the crease,
+  /// other trim ends and corners keep their positions. Default `true`.
   bool fit_trim_creases = true;
   /// Replace near-planar flowlines by the intersection of their plane with the surface. Default `true`.
   bool make_planar = true;
@@ -145,14 +146,17 @@ struct Regularized_network
   flowline–flowline T's stay fixed too.
 
   0. *Stair-stepped creases* (`fit_trim_creases`): at a point inside one
-     trim, off the mesh border, the faces with a corner in its one-ring are
-     split by their normals into the two sides of the crease and the faces the
-     crease cuts through; if one of those is next to the point, the point
-     moves to its foot on the intersection line of the two side planes
-     (within 2 h, the line along the trim within 45°); where such a trim ends
-     on the border (every other trim there a boundary), its end slides along
-     the border edges at it (up to 0.9 of each) to the point nearest the line;
-     these points stay fixed for the steps below.
+     trim, off the mesh border, the faces near it are split by their normals
+     into the two sides of the crease, and a plane is fitted robustly to
+     each side's corners; if the planes' intersection line cuts a face near
+     the point (corners on both sides of it) and every corner of such a face
+     lies on a side plane (within the planes' scatter), the point moves to
+     its foot on the line (within 2 edge lengths of the trim, the line along
+     the trim within 45°); where such a trim ends on the border (every other
+     trim there a boundary), its end slides along the border (at most 2 edge
+     lengths, not past a junction) to the point nearest the line, and the
+     border points it passes are spread between it and the next one; these
+     points stay fixed for the steps below.
   1. *Smoothing* (Gauss–Seidel sweeps until no point moved more than
      `tolerance` × h, at most `max_iterations`):
      - a point inside a flowline (or the foot of a flowline–flowline T, which
