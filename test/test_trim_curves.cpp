@@ -573,6 +573,24 @@ void check_roof_crease(double degrees, bool fit_trim_creases = true)
     const double half = 12 / std::max(std::cos(degrees * pi / 180), std::sin(degrees * pi / 180)); // the crease's half length
     EXPECT_LE(ymin, -half + 3) << degrees;
     EXPECT_GE(ymax, half - 3) << degrees;
+    // The border keeps its order and its place where the crease's ends slid
+    // along it: every boundary segment runs the way of its mesh edge, and
+    // every point lies on the sheet's border (|u| or |v| = 12 in grid
+    // coordinates).
+    const double a = degrees * pi / 180;
+    for(std::size_t k = 0; k < net.number_of_curves(); ++k) {
+      if(k == id)
+        continue;
+      const auto& vs = net.curve(k).vertices;
+      const auto& pl = reg.polyline(k);
+      ASSERT_EQ(pl.size(), vs.size());
+      for(std::size_t i = 0; i + 1 < pl.size(); ++i)
+        EXPECT_GT((pl[i + 1] - pl[i]) * (mesh.point(vs[i + 1]) - mesh.point(vs[i])), 0) << degrees << " " << i;
+      for(const auto& q : pl) {
+        const double u = std::cos(a) * q.x() + std::sin(a) * q.y(), v = -std::sin(a) * q.x() + std::cos(a) * q.y();
+        EXPECT_NEAR((std::max)(std::abs(u), std::abs(v)), 12.0, 1e-9) << degrees;
+      }
+    }
   }
 }
 
@@ -592,6 +610,39 @@ TEST(TrimCurves, StairSteppedCreaseIsFollowed)
   for(double degrees : {20.0, 30.0}) {
     check_roof_crease(degrees);
     check_roof_crease(degrees, false);
+  }
+}
+
+// Where the trims' edge paths follow their creases (the generated shapes:
+// sharp rims, a vase's shoulder, a crease beveled over two rows whose flank
+// planes meet off the surface), also jittered by 10 % of the edge length, the
+// crease-line fit moves no point: every regularized trim point is its mesh
+// vertex.
+TEST(TrimCurves, CreaseLineFitKeepsAlignedTrims)
+{
+  for(const char* name : {"capped_cylinder", "vase", "beveled_crease"}) {
+    for(double jitter : {0.0, 0.1}) { // feature vertices move along their crease
+      S::Perturbation pert;
+      pert.jitter = jitter;
+      const Mesh mesh = S::make_shape(name, 1.0, pert).mesh;
+      const FR::Mesh_context<Mesh> ctx(mesh);
+      const Curves curves = FR::detect_trim_curves(ctx);
+      FR::Curve_network<Mesh> net(ctx);
+      for(const auto& c : curves) {
+        FR::Curve_network<Mesh>::Curve nc;
+        nc.kind = FR::Curve_kind::TRIM;
+        nc.vertices = c.vertices;
+        nc.closed = c.closed;
+        net.add_curve(nc);
+      }
+      ASSERT_GE(net.number_of_curves(), 2u) << name;
+      const auto reg = FR::regularize_network(net);
+      std::size_t points = 0;
+      for(std::size_t k = 0; k < net.number_of_curves(); ++k)
+        for(std::size_t i = 0; i < net.curve(k).vertices.size(); ++i, ++points)
+          EXPECT_EQ(reg.polyline(k)[i], mesh.point(net.curve(k).vertices[i])) << name << " curve " << k << " point " << i;
+      EXPECT_GT(points, 100u) << name;
+    }
   }
 }
 
