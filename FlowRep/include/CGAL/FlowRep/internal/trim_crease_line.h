@@ -39,6 +39,7 @@ struct Crease_line_parameters
   double min_move = 0.05;         // feet closer to the vertex than this x l: the path is on the crease already
   double max_move = 2.0;          // ... farther than this x l: no fit
   double max_tangent_deg = 45;    // the crease line and the trim's direction agree within this
+  double flat_share = 0.1;        // the faces on a side plane turn from it by at most this share of the crease's turn (RMS)
 };
 
 /// The plane n . y = d of one side of a crease and the scatter `sigma` (RMS
@@ -211,8 +212,31 @@ bool crease_line(const Context& ctx, typename Context::vertex_descriptor v, cons
     if(!fit_side_plane(q, ns, cs, p.inlier * l, plane[s]))
       return false;
   }
-  if(angle(plane[0].n, plane[1].n) < p.min_side_angle_deg)
+  const double turn = angle(plane[0].n, plane[1].n);
+  if(turn < p.min_side_angle_deg)
     return false;
+  // A sharp crease turns across the line, not on its sides: the faces of a
+  // side that lie on its plane (every corner within the inlier distance) have
+  // normals within a small share of the turn of it, in RMS (a coarse smooth
+  // surface turns as much on each side as between the sides).
+  for(int s = 0; s < 2; ++s) {
+    double sum = 0;
+    int count = 0;
+    for(std::size_t i = 0; i < nf; ++i) {
+      if(side[i] != s)
+        continue;
+      bool on_plane = true;
+      for(auto u : CGAL::vertices_around_face(halfedge(faces_near[i], pm), pm))
+        on_plane = on_plane && std::abs(plane[s].residual(eig_p(u))) <= p.inlier * l;
+      if(on_plane) {
+        const double a_i = angle(normal[i], plane[s].n);
+        sum += a_i * a_i;
+        ++count;
+      }
+    }
+    if(count == 0 || std::sqrt(sum / count) > p.flat_share * turn)
+      return false;
+  }
   // Across the line: the difference of the distances to the two planes,
   // scaled to a length (positive on side 1's part, negative on side 0's).
   const double sigma = (std::max)(plane[0].sigma, plane[1].sigma);
