@@ -636,7 +636,9 @@ TEST(TrimCurves, CreaseLineFitKeepsAlignedTrims)
         net.add_curve(nc);
       }
       ASSERT_GE(net.number_of_curves(), 2u) << name;
-      const auto reg = FR::regularize_network(net);
+      FR::Regularization_options ro;
+      ro.fit_trim_creases = true;
+      const auto reg = FR::regularize_network(net, ro);
       std::size_t points = 0;
       for(std::size_t k = 0; k < net.number_of_curves(); ++k)
         for(std::size_t i = 0; i < net.curve(k).vertices.size(); ++i, ++points)

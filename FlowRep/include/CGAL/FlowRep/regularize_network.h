@@ -60,8 +60,10 @@ struct Regularization_options
   /// regularization"), and where such a trim ends on the border, its end
   /// slides along the border towards the crease line (the border vertices it
   /// passes spread behind it); points where the path follows the crease,
-  /// other trim ends and corners keep their positions. Default `true`.
-  bool fit_trim_creases = true;
+  /// other trim ends and corners keep their positions. Default `false`: on a
+  /// coarse smooth surface (a torus jittered by a quarter of its edge length)
+  /// the fit still takes the turn between faces for a crease.
+  bool fit_trim_creases = false;
   /// Replace near-planar flowlines by the intersection of their plane with the surface. Default `true`.
   bool make_planar = true;
   /// Near-planar: every point within `planarity_threshold` × h of the least-squares plane (§4.5). Default 0.5.
