@@ -531,7 +531,7 @@ Mesh rotated_roof(double degrees, int n = 24)
 // The crease is one trim from border to border (so it splits the border loop
 // in two), and its regularized polyline (§4.5) follows the crease line (x = 0,
 // z = 0) within half a mean edge length.
-void check_roof_crease(double degrees)
+void check_roof_crease(double degrees, bool fit_trim_creases = true)
 {
   {
     const Mesh mesh = rotated_roof(degrees);
@@ -552,7 +552,9 @@ void check_roof_crease(double degrees)
       if(c.source != FR::Trim_source::BOUNDARY)
         id = k;
     }
-    const auto reg = FR::regularize_network(net);
+    FR::Regularization_options ro;
+    ro.fit_trim_creases = fit_trim_creases;
+    const auto reg = FR::regularize_network(net, ro);
     const double h = ctx.mean_edge_length();
     double worst = 0, ymin = 1e9, ymax = -1e9;
     for(const auto& p : reg.polyline(id)) {
@@ -562,11 +564,33 @@ void check_roof_crease(double degrees)
     }
     std::printf("  regularized crease: %zu points, worst distance %.3f h, y in [%.1f, %.1f]\n",
                 reg.polyline(id).size(), worst / h, ymin, ymax);
-    EXPECT_LE(worst, 0.5 * h) << degrees;
+    if(fit_trim_creases) {
+      EXPECT_LE(worst, 0.5 * h) << degrees;
+    } else { // the edge path itself strays farther
+      EXPECT_GT(worst, 0.5 * h) << degrees;
+    }
     // The crease is covered: from near one border of the sheet to near the other.
     const double half = 12 / std::max(std::cos(degrees * pi / 180), std::sin(degrees * pi / 180)); // the crease's half length
     EXPECT_LE(ymin, -half + 3) << degrees;
     EXPECT_GE(ymax, half - 3) << degrees;
+    // The border keeps its order and its place where the crease's ends slid
+    // along it: every boundary segment runs the way of its mesh edge, and
+    // every point lies on the sheet's border (|u| or |v| = 12 in grid
+    // coordinates).
+    const double a = degrees * pi / 180;
+    for(std::size_t k = 0; k < net.number_of_curves(); ++k) {
+      if(k == id)
+        continue;
+      const auto& vs = net.curve(k).vertices;
+      const auto& pl = reg.polyline(k);
+      ASSERT_EQ(pl.size(), vs.size());
+      for(std::size_t i = 0; i + 1 < pl.size(); ++i)
+        EXPECT_GT((pl[i + 1] - pl[i]) * (mesh.point(vs[i + 1]) - mesh.point(vs[i])), 0) << degrees << " " << i;
+      for(const auto& q : pl) {
+        const double u = std::cos(a) * q.x() + std::sin(a) * q.y(), v = -std::sin(a) * q.x() + std::cos(a) * q.y();
+        EXPECT_NEAR((std::max)(std::abs(u), std::abs(v)), 12.0, 1e-9) << degrees;
+      }
+    }
   }
 }
 
@@ -575,15 +599,61 @@ TEST(TrimCurves, AlignedRoofCreaseIsFollowed)
   check_roof_crease(0);
 }
 
-// Not met yet (doc/design_decisions.md, "Stair-stepped creases"): on a grid
-// whose edges zig-zag across the crease, the trim's regularized polyline is its
-// mesh vertices and strays up to 1.5 edge lengths from the crease (20°, where
-// it runs along a grid line into the border; 0.9 at 30°), and at 45° the
-// crease still comes in pieces.
-TEST(TrimCurves, DISABLED_StairSteppedCreaseIsFollowed)
+// On a grid whose edges zig-zag across the crease (rotated by 20° and 30°)
+// the trim's edge path strays up to 1.5 edge lengths from the crease (at 20°
+// it runs along a grid line into the border); the crease-line fit of the
+// regularization (doc/design_decisions.md, "Stair-stepped creases in the
+// regularization") brings its polyline within half an edge length; with the
+// fit off, the same check fails.
+TEST(TrimCurves, StairSteppedCreaseIsFollowed)
 {
-  for(double degrees : {20.0, 30.0, 45.0})
+  for(double degrees : {20.0, 30.0}) {
     check_roof_crease(degrees);
+    check_roof_crease(degrees, false);
+  }
+}
+
+// Where the trims' edge paths follow their creases (the generated shapes:
+// sharp rims, a vase's shoulder, a crease beveled over two rows whose flank
+// planes meet off the surface), also jittered by 10 % of the edge length, the
+// crease-line fit moves no point: every regularized trim point is its mesh
+// vertex.
+TEST(TrimCurves, CreaseLineFitKeepsAlignedTrims)
+{
+  for(const char* name : {"capped_cylinder", "vase", "beveled_crease"}) {
+    for(double jitter : {0.0, 0.1}) { // feature vertices move along their crease
+      S::Perturbation pert;
+      pert.jitter = jitter;
+      const Mesh mesh = S::make_shape(name, 1.0, pert).mesh;
+      const FR::Mesh_context<Mesh> ctx(mesh);
+      const Curves curves = FR::detect_trim_curves(ctx);
+      FR::Curve_network<Mesh> net(ctx);
+      for(const auto& c : curves) {
+        FR::Curve_network<Mesh>::Curve nc;
+        nc.kind = FR::Curve_kind::TRIM;
+        nc.vertices = c.vertices;
+        nc.closed = c.closed;
+        net.add_curve(nc);
+      }
+      ASSERT_GE(net.number_of_curves(), 2u) << name;
+      FR::Regularization_options ro;
+      ro.fit_trim_creases = true;
+      const auto reg = FR::regularize_network(net, ro);
+      std::size_t points = 0;
+      for(std::size_t k = 0; k < net.number_of_curves(); ++k)
+        for(std::size_t i = 0; i < net.curve(k).vertices.size(); ++i, ++points)
+          EXPECT_EQ(reg.polyline(k)[i], mesh.point(net.curve(k).vertices[i])) << name << " curve " << k << " point " << i;
+      EXPECT_GT(points, 100u) << name;
+    }
+  }
+}
+
+// Not met yet: at 45° the crease runs through the grid's vertices and the
+// diagonals of the faces it folds, and the trim detector still finds it in
+// pieces (two parallel two-edge paths around one folded face).
+TEST(TrimCurves, DISABLED_StairSteppedCreaseIsFollowedAt45Degrees)
+{
+  check_roof_crease(45.0);
 }
 
 // The pieces of a crease that stair-steps across the grid are joined through
