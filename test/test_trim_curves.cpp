@@ -442,6 +442,46 @@ TEST(TrimCurves, BentSheets)
   }
 }
 
+// A bevel over two rows (two 44-degree kinks, a crest line for Ridges_3)
+// between flanks that curve the same way by `flank_deg` per row: with flat or
+// nearly flat flanks a soft crease, between flanks curving by 8 degrees per
+// row (24 over three rows: a band of 88 degrees is not 6 times that) a smooth
+// feature, although the band test alone passes it (44 per row against 8 beside)
+// (doc/design_decisions.md, "Soft creases need flat flanks").
+trim_test::Polygon_soup curved_flank_bevel(double flank_deg, int rows = 8, int nx = 24, double h = 0.1)
+{
+  std::vector<std::array<double, 2>> pr{{{0, 0}}};
+  double dir = 0;
+  auto step = [&]() { pr.push_back({{pr.back()[0] + h * std::cos(dir), pr.back()[1] + h * std::sin(dir)}}); };
+  const double kink = 44 * pi / 180; // below the dihedral threshold: no edge is a crease
+  for(int k = 0; k < rows; ++k) {
+    step();
+    if(k + 1 < rows)
+      dir += flank_deg * pi / 180;
+  }
+  dir += kink;
+  step();
+  dir += kink;
+  for(int k = 0; k < rows; ++k) {
+    step();
+    dir += flank_deg * pi / 180;
+  }
+  return trim_test::sheet(pr, nx * h, nx);
+}
+
+TEST(TrimCurves, SoftCreaseNeedsFlatFlanks)
+{
+  for(double flank_deg : {0.0, 2.0, 8.0}) {
+    const Mesh mesh = trim_test::to_mesh(curved_flank_bevel(flank_deg));
+    std::printf("bevel between flanks curving by %.0f degrees per row\n", flank_deg);
+    const Summary s = summarize(run(mesh));
+    EXPECT_EQ(s.crease + s.ridge, flank_deg < 5 ? 1u : 0u) << flank_deg;
+    FR::Trim_curve_options no_flank_test;
+    no_flank_test.sharp_flank_contrast = 0;
+    EXPECT_EQ(summarize(run(mesh, nullptr, no_flank_test)).ridge, 1u) << flank_deg;
+  }
+}
+
 // Real quad meshes made by others. Spot is smooth and closed: its ears, horns
 // and muzzle are strongly curved but round at the mesh's resolution, so no
 // trim. The oloid (convex hull of two circles) is smooth except along its two
@@ -489,23 +529,30 @@ TEST(TrimCurves, RealMeshes)
       EXPECT_GT(sharp, 700u);
       EXPECT_GE(double(covered), 0.95 * double(sharp));
     } else {
-      // 22 trims before the sharpness test; the target (no trim) is in
-      // DISABLED_SpotHasNoTrim: three concave crests (the neck, the base of
-      // each horn) still pass it (doc/design_decisions.md, "Trims at the
-      // mesh's resolution").
-      EXPECT_LE(sm.total(), 3u);
+      // 22 trims before the sharpness test, 3 crests (the neck, the base of
+      // each horn) before the flank test of soft creases (doc/design_decisions.md,
+      // "Soft creases need flat flanks"), none now.
+      EXPECT_EQ(sm.total(), 0u);
     }
   }
 }
 
-// The target on spot, not met yet (see doc/design_decisions.md, "Trims at the
-// mesh's resolution"): no trim.
-TEST(TrimCurves, DISABLED_SpotHasNoTrim)
+// Spot's neck and horn bases are crests whose turn (55-100 degrees within
+// three rows) passes the band test, but the head, neck and horns beside them
+// turn by a third of that or more within three rows: no trim
+// (doc/design_decisions.md, "Soft creases need flat flanks"); without the
+// flank test the three crests come back.
+TEST(TrimCurves, SpotHasNoTrim)
 {
   Mesh mesh;
   const auto r = FR::read_mesh(std::string(FLOWREP_DATA_DIR) + "/real/spot_quadrangulated.obj", mesh);
   ASSERT_TRUE(r.ok()) << r.message;
   EXPECT_EQ(summarize(run(mesh)).total(), 0u);
+  FR::Trim_curve_options no_flank_test;
+  no_flank_test.sharp_flank_contrast = 0;
+  const Summary without = summarize(run(mesh, nullptr, no_flank_test));
+  EXPECT_EQ(without.ridge, 3u);
+  EXPECT_EQ(without.total(), 3u);
 }
 
 // A 90° roof crease (z = -|x|) under a quad grid rotated by `degrees` about

@@ -63,7 +63,6 @@ CLOSED_SHAPES = ["torus", "spheroid", "rounded_box", "capped_cylinder", "beveled
 # checks every other one; `corpus_expectations_pending` (disabled) checks these too. When a
 # fix makes one hold, delete it here.
 PENDING = {
-    "spot_quadrangulated": {"trims"},
     "spot_quadriflow": {"trims", "valence2_joints", "regions_above_dmax", "trims_vs_reference", "curves_vs_reference"},
     "oloid_quadriflow": {"curves_vs_reference"},
     "spheroid_decimated": {"curves_vs_reference"},

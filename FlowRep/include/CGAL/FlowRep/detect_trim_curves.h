@@ -135,6 +135,16 @@ struct Trim_curve_options
   /// it. A uniform curvature gives 1, a 90° rounding over four rows 2, a
   /// crease or a two-row bevel between flat parts gives infinity. Default 3.
   double sharp_contrast = 3;
+  /// Soft creases (doc/design_decisions.md, "Soft creases need flat flanks"):
+  /// a snapped crest line, whose turn is spread over rows with no kink, is
+  /// kept only along runs where the median, over their vertices, of the
+  /// band's turn over the largest turn across a flank on either side (three
+  /// rows, from two rows past the band) is at least this: a designed bevel
+  /// lies between surfaces much flatter than itself, a smooth feature (spot's
+  /// neck and the bases of its horns) between curved ones. Dihedral creases
+  /// are kinks of the mesh and are not subject to it. 0: no such test.
+  /// Default 10.
+  double sharp_flank_contrast = 10;
   /// See `sharp_at_resolution`: a row of the cross-section is as wide as the
   /// candidate's edges there, but not narrower than this, in units of `h`
   /// (faces of tiny edges, as at the ends of a mesh of rulings, have normals
@@ -188,7 +198,7 @@ struct Trim_curve_statistics
   std::size_t duplicate_ridge_edges = 0;  ///< ... dropped as a crease (or boundary) found twice
   std::size_t absorbed_crease_edges = 0;  ///< crease fragments replaced by a ridge path (smeared creases)
   std::size_t unsharp_crease_edges = 0;   ///< dihedral crease edges that failed the sharpness test
-  std::size_t unsharp_ridge_edges = 0;    ///< snapped ridge edges that failed it
+  std::size_t unsharp_ridge_edges = 0;    ///< snapped ridge edges that failed it (or the flank test of soft creases)
   std::size_t gaps_closed = 0;            ///< gaps closed
   std::size_t spur_edges_removed = 0;     ///< edges of dropped spurs
   std::size_t invalid_curvature_vertices = 0; ///< vertices where jet fitting failed
@@ -230,6 +240,7 @@ public:
       crease::Sharpness_parameters p;
       p.crease_angle_deg = m_options.sharp_turn_deg;
       p.contrast = m_options.sharp_contrast;
+      p.flank_contrast = m_options.sharp_flank_contrast;
       p.min_row_width = m_options.sharp_min_row * CGAL::to_double(m_ctx.mean_edge_length());
       m_filter.reset(new crease::Sharpness_filter<Graph>(m_g, m_walk, m_normal, p, m_options.sharp_max_gap));
     }
@@ -344,12 +355,12 @@ void add_ridges(const Context& ctx, const Graph& g, const Curvatures& curvatures
       paths.push_back(std::move(path));
       continue;
     }
-    // A crest is kept only where it is sharp at the mesh's resolution.
+    // A crest is kept only where it is sharp at the mesh's resolution, between flat flanks.
     const bool closed = path.size() > 3 && path.front() == path.back();
     if(closed)
       path.pop_back();
     std::size_t kept = 0;
-    for(std::vector<std::size_t>& run : sharpness->sharp_runs(path, closed)) {
+    for(std::vector<std::size_t>& run : sharpness->sharp_runs(path, closed, nullptr, true)) {
       kept += run.size() - 1;
       paths.push_back(std::move(run));
     }
@@ -426,7 +437,8 @@ std::vector<Trim_curve<PolygonMesh>> make_trim_curves(const PolygonMesh& pm, con
   \ingroup PkgFlowRepRef
 
   Detects the trim curves of a polygon mesh (thesis §7.1.1,
-  doc/design_decisions.md, "Trim curves" and "Trims at the mesh's resolution"):
+  doc/design_decisions.md, "Trim curves", "Trims at the mesh's resolution" and
+  "Soft creases need flat flanks"):
 
   1. *boundary* edges;
   2. *creases*: edges whose two face normals make an angle above
@@ -440,7 +452,8 @@ std::vector<Trim_curve<PolygonMesh>> make_trim_curves(const PolygonMesh& pm, con
      `options.ridge_strength_threshold` are snapped to paths of the mesh's own
      edges (never a triangulation diagonal) by Dijkstra with cost
      length x (1 + distance to the line / h) and kept only along their sharp
-     stretches (`options.sharp_at_resolution`); runs of snapped edges along a
+     stretches (`options.sharp_at_resolution`) between flat flanks
+     (`options.sharp_flank_contrast`); runs of snapped edges along a
      crease (or boundary), within `options.duplicate_rings` face rings of it,
      are dropped;
   4. gaps of up to `options.gap_max_edges` edges that continue a free end

@@ -306,7 +306,17 @@ struct Sharpness_parameters
   double contrast = 3;          // band turn per edge row over the largest turn beside the band
   double bin_width = 1;         // the sampling step across the curve, in local edge lengths
   double min_row_width = 0;     // ... but never narrower than this (a length)
+  // Soft creases (crest lines): the median, along a run, of the band's turn over the largest
+  // turn across a flank on either side (`flank_rows` rows, from `flank_gap` rows past the
+  // band) must reach this (0: no such test).
+  double flank_contrast = 0;
 };
+
+// The flanks whose turn the flank contrast compares with the band's: strips as wide as the
+// widest band (three rows), from two rows past the band's edge (beyond a two-row bevel of
+// which the band may hold only one kink, and beyond the rounding of its shoulders).
+constexpr std::size_t flank_rows = 3;
+constexpr std::size_t flank_gap = 2;
 
 /// What the test saw at one vertex of a candidate curve.
 struct Sharpness
@@ -314,20 +324,25 @@ struct Sharpness
   bool sharp = false;
   double turn = 0;     // the turn of the normal across the best band, degrees
   double contrast = 0; // its turn per row over the largest turn beside it (inf when flat beside)
+  double flank = 0;    // its turn over the largest turn across a flank on either side (inf when flat)
 };
 
 /*
   The cross-section at vertex `v` of a candidate curve with tangent `t`:
   straightest walks in the two directions normal to the curve sample the
-  surface normal in 4 bins of one edge length on each side (L4 ... L1 | R1 ...
-  R4). delta[i] is the turn between neighbouring bins (delta[3]: across the
+  surface normal in 8 bins of one edge length on each side (L8 ... L1 | R1 ...
+  R8). delta[i] is the turn between neighbouring bins (delta[7]: across the
   curve). A band of w = 1, 2 or 3 consecutive turns containing the middle one
   (at most two face rows) is sharp when the normal turns across it by at least
   the crease angle and its turn per row is at least `contrast` times the
   largest turn just beside it: a crease or a two-row bevel has flat neighbours,
   a rounding over four rows or a smooth ear keeps turning beside any band, and
   so does a protrusion thinner than a few rows (its other side is the next
-  turn).
+  turn). For the best band, `flank` compares its turn with the turn across
+  `flank_rows` bins on either side, from `flank_gap` bins past the band (up
+  to the border or the last bin a walk reached): the surface beyond a
+  designed bevel is much flatter than the bevel, the surface beside a smooth
+  feature (spot's neck) is not.
 */
 template <class Points>
 Sharpness cross_section_sharpness(const Walk_mesh& wm, const Points& point, std::size_t v, const Vec3& n,
@@ -338,46 +353,67 @@ Sharpness cross_section_sharpness(const Walk_mesh& wm, const Points& point, std:
   if(vdot(b, b) == 0 || !(h > 0))
     return s;
   const double row = (std::max)(p.bin_width * h, p.min_row_width);
-  const Walk_profile<4> right = walk_normals<4>(wm, point, v, b, row);
-  const Walk_profile<4> left = walk_normals<4>(wm, point, v, vscale(b, -1), row);
-  std::array<Vec3, 8> bin;
-  std::array<bool, 8> ok;
-  for(std::size_t k = 0; k < 4; ++k) {
-    bin[3 - k] = left.normal[k];
-    ok[3 - k] = left.valid[k];
-    bin[4 + k] = right.normal[k];
-    ok[4 + k] = right.valid[k];
+  constexpr std::size_t P = 8, N = 2 * P; // bins per side, in all
+  const Walk_profile<P> right = walk_normals<P>(wm, point, v, b, row);
+  const Walk_profile<P> left = walk_normals<P>(wm, point, v, vscale(b, -1), row);
+  std::array<Vec3, N> bin;
+  std::array<bool, N> ok;
+  for(std::size_t k = 0; k < P; ++k) {
+    bin[P - 1 - k] = left.normal[k];
+    ok[P - 1 - k] = left.valid[k];
+    bin[P + k] = right.normal[k];
+    ok[P + k] = right.valid[k];
   }
   // Past the border of the mesh nothing turns; a walk that failed (a folded or
   // degenerate face) leaves its bins unknown, and no band may rest on them.
-  std::array<bool, 8> known;
-  for(std::size_t k = 0; k < 4; ++k) {
-    known[3 - k] = ok[3 - k] || left.border;
-    known[4 + k] = ok[4 + k] || right.border;
+  std::array<bool, N> known;
+  for(std::size_t k = 0; k < P; ++k) {
+    known[P - 1 - k] = ok[P - 1 - k] || left.border;
+    known[P + k] = ok[P + k] || right.border;
   }
-  std::array<double, 7> delta;
-  for(std::size_t i = 0; i < 7; ++i)
+  std::array<double, N - 1> delta;
+  for(std::size_t i = 0; i + 1 < N; ++i)
     delta[i] = (ok[i] && ok[i + 1]) ? angle_deg(bin[i], bin[i + 1]) : 0.0;
+  // The turn across the flank that starts `flank_gap` bins past bin `edge` in direction
+  // `step` and spans up to `flank_rows` bins (to the last bin the walk reached; none: 0).
+  auto flank_turn = [&](std::size_t edge, long step) {
+    const long from = long(edge) + step * long(flank_gap);
+    if(from < 0 || from >= long(N) || !ok[std::size_t(from)])
+      return 0.0;
+    for(std::size_t r = flank_rows; r > 0; --r) {
+      const long k = from + step * long(r);
+      if(k >= 0 && k < long(N) && ok[std::size_t(k)])
+        return angle_deg(bin[std::size_t(from)], bin[std::size_t(k)]);
+    }
+    return 0.0;
+  };
   double best = -1;
+  std::size_t best_i = 0, best_j = 0;
   for(std::size_t w = 1; w <= 3; ++w)
-    for(std::size_t i = 4 - w; i <= 3; ++i) { // band of turns [i, i + w - 1] containing 3
+    for(std::size_t i = P - w; i <= P - 1; ++i) { // band of turns [i, i + w - 1] containing P - 1
       const std::size_t j = i + w - 1;
-      if(!ok[i] || !ok[j + 1] || (i > 0 && !known[i - 1]) || (j + 2 < 8 && !known[j + 2]))
+      if(!ok[i] || !ok[j + 1] || !known[i - 1] || !known[j + 2])
         continue;
       const double turn = angle_deg(bin[i], bin[j + 1]);
       // Every turn beside the band counts, however large: a thin protrusion (spot's tail)
       // turns as much beside its crest as across it. (A box of one face per side needs no
       // exception: its vertices are corners, see Sharpness_filter::sharp_runs().)
-      const double beside = (std::max)(i > 0 ? delta[i - 1] : 0.0, j + 1 < 7 ? delta[j + 1] : 0.0);
+      const double beside = (std::max)(delta[i - 1], delta[j + 1]);
       const double per_row = turn / double(w);
       const double c = beside > 0 ? per_row / beside : std::numeric_limits<double>::infinity();
       const double score = (std::min)(turn / p.crease_angle_deg, c / p.contrast);
       if(score > best) {
         best = score;
+        best_i = i;
+        best_j = j;
         s.turn = turn;
         s.contrast = c;
       }
     }
+  if(best >= 0) {
+    const double flank = (std::max)(flank_turn(best_i, -1), flank_turn(best_j + 1, 1));
+    s.flank = flank > 0 ? s.turn / flank : std::numeric_limits<double>::infinity();
+  }
   s.sharp = best >= 1;
   return s;
 }
@@ -404,18 +440,25 @@ public:
   /// (a vertex flagged in `corner`, where candidates meet and no cross-section
   /// is defined, passes: its edges are judged by their other ends):
   /// vertex paths of at least one edge. A closed path that is sharp all round
-  /// comes back whole, its first vertex repeated at the end.
+  /// comes back whole, its first vertex repeated at the end. With `soft` (a
+  /// crest line: the turn is spread over rows, no edge is a kink) a run is
+  /// kept only when the median flank contrast of its vertices (corners
+  /// aside) reaches `flank_contrast`: the crease is judged along its length.
   std::vector<std::vector<std::size_t>> sharp_runs(const std::vector<std::size_t>& path, bool closed,
-                                                   const std::vector<unsigned char>* corner = nullptr)
+                                                   const std::vector<unsigned char>* corner = nullptr,
+                                                   bool soft = false)
   {
     std::vector<std::vector<std::size_t>> runs;
     const std::size_t nvx = path.size();
     const std::size_t ne = closed ? nvx : (nvx == 0 ? 0 : nvx - 1);
     if(ne == 0)
       return runs;
-    std::vector<unsigned char> vsharp(nvx, 0);
-    for(std::size_t i = 0; i < nvx; ++i)
-      vsharp[i] = ((corner != nullptr && (*corner)[path[i]]) || vertex_is_sharp(path, closed, i)) ? 1 : 0;
+    std::vector<unsigned char> vsharp(nvx, 0), is_corner(nvx, 0);
+    std::vector<double> flank(nvx, 0);
+    for(std::size_t i = 0; i < nvx; ++i) {
+      is_corner[i] = (corner != nullptr && (*corner)[path[i]]) ? 1 : 0;
+      vsharp[i] = (is_corner[i] || vertex_is_sharp(path, closed, i, flank[i])) ? 1 : 0;
+    }
     std::vector<unsigned char> keep(ne, 0);
     for(std::size_t k = 0; k < ne; ++k)
       keep[k] = vsharp[k] && vsharp[(k + 1) % nvx];
@@ -424,38 +467,65 @@ public:
       bridge_end_at_border(keep, path.front(), false);
       bridge_end_at_border(keep, path.back(), true);
     }
+    // Runs as positions along the path.
+    std::vector<std::vector<std::size_t>> at;
     if(std::all_of(keep.begin(), keep.end(), [](unsigned char c) { return c != 0; })) {
-      runs.push_back(path);
+      at.emplace_back();
+      for(std::size_t i = 0; i < nvx; ++i)
+        at.back().push_back(i);
       if(closed)
-        runs.back().push_back(path.front());
-      return runs;
-    }
-    // Start after an unkept edge so that a run of a closed path is not cut in two.
-    std::size_t start = 0;
-    if(closed)
-      while(keep[start])
-        ++start;
-    std::vector<std::size_t> run;
-    for(std::size_t s = 0; s < ne; ++s) {
-      const std::size_t k = (start + s) % ne;
-      if(keep[k]) {
-        if(run.empty())
-          run.push_back(path[k]);
-        run.push_back(path[(k + 1) % nvx]);
-      } else if(!run.empty()) {
-        runs.push_back(std::move(run));
-        run.clear();
+        at.back().push_back(0);
+    } else {
+      // Start after an unkept edge so that a run of a closed path is not cut in two.
+      std::size_t start = 0;
+      if(closed)
+        while(keep[start])
+          ++start;
+      std::vector<std::size_t> run;
+      for(std::size_t s = 0; s < ne; ++s) {
+        const std::size_t k = (start + s) % ne;
+        if(keep[k]) {
+          if(run.empty())
+            run.push_back(k);
+          run.push_back((k + 1) % nvx);
+        } else if(!run.empty()) {
+          at.push_back(std::move(run));
+          run.clear();
+        }
       }
+      if(!run.empty())
+        at.push_back(std::move(run));
     }
-    if(!run.empty())
-      runs.push_back(std::move(run));
+    for(const std::vector<std::size_t>& r : at) {
+      if(soft && m_p.flank_contrast > 0 && median_flank(r, is_corner, flank) < m_p.flank_contrast)
+        continue;
+      runs.emplace_back();
+      for(std::size_t i : r)
+        runs.back().push_back(path[i]);
+    }
     return runs;
   }
 
   std::size_t vertices_tested() const { return m_tested; }
 
 private:
-  bool vertex_is_sharp(const std::vector<std::size_t>& path, bool closed, std::size_t i)
+  // The median flank contrast over the positions `run` of a path (a closed
+  // run repeats its first position; corners have no cross-section).
+  static double median_flank(const std::vector<std::size_t>& run, const std::vector<unsigned char>& is_corner,
+                             const std::vector<double>& flank)
+  {
+    std::vector<double> f;
+    for(std::size_t k = 0; k < run.size(); ++k)
+      if(!is_corner[run[k]] && (k == 0 || run[k] != run.front()))
+        f.push_back(flank[run[k]]);
+    if(f.empty())
+      return std::numeric_limits<double>::infinity();
+    std::nth_element(f.begin(), f.begin() + std::ptrdiff_t(f.size() / 2), f.end());
+    return f[f.size() / 2];
+  }
+
+  // Whether vertex `i` of `path` is sharp; `flank` receives its flank contrast.
+  bool vertex_is_sharp(const std::vector<std::size_t>& path, bool closed, std::size_t i, double& flank)
   {
     const std::size_t n = path.size();
     auto at = [&](long k) {
@@ -478,7 +548,11 @@ private:
         ++count;
       }
     ++m_tested;
-    return count > 0 && h > 0 && cross_section_sharpness(m_wm, m_g.point, v, nv, t, h / double(count), m_p).sharp;
+    if(count == 0 || !(h > 0))
+      return false;
+    const Sharpness sh = cross_section_sharpness(m_wm, m_g.point, v, nv, t, h / double(count), m_p);
+    flank = sh.flank;
+    return sh.sharp;
   }
 
   void bridge_gaps(std::vector<unsigned char>& keep, bool closed) const
