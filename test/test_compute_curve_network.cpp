@@ -565,14 +565,13 @@ TEST(ComputeCurveNetwork, RealAlignedMeshesKeepDmaxWithoutFragments)
   for(const char* name : {"spot_quadrangulated", "oloid1024_quad"}) {
     Mesh mesh;
     ASSERT_TRUE(FR::read_mesh(std::string(FLOWREP_DATA_DIR) + "/real/" + name + ".obj", mesh).ok()) << name;
-    FR::Curve_network_options op;
+    const FR::Curve_network_options op; // defaults: spot, smooth everywhere, gets no trim
     const bool spot = std::string(name) == "spot_quadrangulated";
-    if(spot) { // spot is smooth everywhere: its trim curves are none (no crease, no sharp crest)
-      op.trim_curves.creases = false;
-      op.trim_curves.ridges = false;
-    }
     Result res;
     FR::compute_curve_network(mesh, res, op);
+    if(spot) {
+      EXPECT_TRUE(res.trim_curves().empty()) << name;
+    }
     EXPECT_TRUE(res.optimizer_report().regions_above_threshold.empty()) << name;
     EXPECT_LT(res.max_region_error(), op.d_max) << name;
     EXPECT_LT(max_error_from_network(res), op.d_max) << name;
