@@ -27,6 +27,7 @@
 #include <cstdio>
 #include <iterator>
 #include <limits>
+#include <stdexcept>
 #include <utility>
 #include <string>
 #include <vector>
@@ -587,3 +588,114 @@ TEST(Prepare_input, PolylinesLieOnTheInputSurface)
 }
 
 } // namespace
+
+// The jet fit prepare_input() and remesh_after_network() hand on (so that stage 1
+// need not fit again) is the fit of the mesh the pipeline runs on, value for value,
+// and the trims computed from it are those stage 1 computes with its own fit; the
+// Hausdorff samples that max_sample_distance() skips (certainly nearer than the
+// maximum so far) leave the maximum as measuring every sample gives it, bit for bit.
+namespace {
+
+template <class Curvatures>
+void expect_same_fit(const Mesh& m, const Curvatures& given)
+{
+  const FR::Mesh_context<Mesh> ctx(m);
+  const auto fresh = FR::compute_principal_curvatures(ctx);
+  ASSERT_EQ(given.size(), fresh.size());
+  ASSERT_EQ(given.size(), std::size_t(num_vertices(m)));
+  std::size_t valid = 0;
+  for(auto v : vertices(m)) {
+    ASSERT_EQ(given.is_valid(v), fresh.is_valid(v));
+    valid += fresh.is_valid(v);
+    EXPECT_EQ(given.k1(v), fresh.k1(v));
+    EXPECT_EQ(given.k2(v), fresh.k2(v));
+    EXPECT_EQ(given.b0(v), fresh.b0(v));
+    EXPECT_EQ(given.d1(v), fresh.d1(v));
+  }
+  EXPECT_GT(valid, std::size_t(num_vertices(m)) / 2);
+}
+
+template <class Trims>
+std::vector<std::vector<std::size_t>> trim_vertex_ids(const Trims& trims)
+{
+  std::vector<std::vector<std::size_t>> out;
+  for(const auto& t : trims) {
+    out.emplace_back();
+    for(auto v : t.vertices)
+      out.back().push_back(std::size_t(v));
+  }
+  return out;
+}
+
+} // namespace
+
+TEST(Prepare_input, HandsOnTheJetFitOfTheMeshToUse)
+{
+  // kept: the fit of the input; stage 1 gives the same trims with it as without
+  const FR::shapes::Generated_shape shape = FR::shapes::make_shape("rounded_box");
+  Mesh remeshed;
+  FR::Prepared_curvatures<Mesh> kept_fit;
+  const FR::Input_preparation_result kept = FR::prepare_input(shape.mesh, remeshed, {}, &kept_fit);
+  ASSERT_TRUE(kept.ok() && !kept.remeshed) << kept.reason;
+  ASSERT_TRUE(kept_fit.has_value());
+  expect_same_fit(shape.mesh, *kept_fit);
+  FR::Curve_network_extractor<Mesh> own(shape.mesh), handed(shape.mesh);
+  handed.set_principal_curvatures(&*kept_fit);
+  const auto own_trims = trim_vertex_ids(own.detect_trim_curves());
+  EXPECT_FALSE(own_trims.empty());
+  EXPECT_EQ(trim_vertex_ids(handed.detect_trim_curves()), own_trims);
+  // (stage 1 reads what it is handed: a fit of another mesh is refused)
+  const FR::Principal_curvatures<Mesh, FR::Mesh_context<Mesh>::Geom_traits> other(
+      CGAL::get_initialized_vertex_index_map(shape.mesh), 3);
+  FR::Curve_network_extractor<Mesh> wrong(shape.mesh);
+  wrong.set_principal_curvatures(&other);
+  EXPECT_THROW(wrong.detect_trim_curves(), std::invalid_argument);
+
+  // remeshed: the fit of the remeshed mesh, not of the input
+  const Mesh triangles = non_aligned(FR::shapes::make_shape("torus"));
+  FR::Prepared_curvatures<Mesh> done_fit;
+  const FR::Input_preparation_result done = FR::prepare_input(triangles, remeshed, {}, &done_fit);
+  ASSERT_TRUE(done.ok() && done.remeshed) << done.message;
+  ASSERT_TRUE(done_fit.has_value());
+  EXPECT_NE(done_fit->size(), std::size_t(num_vertices(triangles)));
+  expect_same_fit(remeshed, *done_fit);
+
+  // the second criterion: the fit of what it remeshed
+  Mesh quadriflow, again_mesh;
+  ASSERT_TRUE(CGAL::IO::read_polygon_mesh(std::string(FLOWREP_DATA_DIR) + "/real/torus_quadriflow.obj", quadriflow));
+  const FR::Input_preparation_result as_is = FR::prepare_input(quadriflow, again_mesh);
+  ASSERT_TRUE(as_is.ok() && !as_is.remeshed) << as_is.reason;
+  FR::Prepared_curvatures<Mesh> again_fit;
+  const FR::Input_preparation_result again = FR::remesh_after_network(quadriflow, again_mesh, as_is, 1, {}, &again_fit);
+  ASSERT_TRUE(again.ok() && again.remeshed) << again.message;
+  ASSERT_TRUE(again_fit.has_value());
+  expect_same_fit(again_mesh, *again_fit);
+
+  // the measured distance: every sample against the skipping maximum, both ways
+  using GT = FR::Mesh_context<Mesh>::Geom_traits;
+  const FR::Mesh_context<Mesh> in_ctx(triangles), out_ctx(remeshed);
+  const FR::internal::Surface_projector<GT> on_input(triangles, get(CGAL::vertex_point, triangles));
+  const FR::internal::Surface_projector<GT> on_output(remeshed, get(CGAL::vertex_point, remeshed));
+  auto every_sample = [](const Mesh& from, const FR::internal::Surface_projector<GT>& to) {
+    double d = 0;
+    for(auto v : vertices(from))
+      d = (std::max)(d, to.distance(from.point(v)));
+    for(auto f : faces(from)) {
+      double x = 0, y = 0, z = 0, n = 0;
+      for(auto v : CGAL::vertices_around_face(halfedge(f, from), from)) {
+        x += from.point(v).x();
+        y += from.point(v).y();
+        z += from.point(v).z();
+        ++n;
+      }
+      d = (std::max)(d, to.distance(Kernel::Point_3(x / n, y / n, z / n)));
+    }
+    return d;
+  };
+  const double forth = every_sample(triangles, on_output), back = every_sample(remeshed, on_input);
+  EXPECT_GT(forth, 0.0);
+  EXPECT_GT(back, 0.0);
+  EXPECT_EQ(FR::internal::max_sample_distance(in_ctx, on_output), forth);
+  EXPECT_EQ(FR::internal::max_sample_distance(out_ctx, on_input), back);
+  EXPECT_EQ(100 * (std::max)(forth, back) / CGAL::to_double(in_ctx.bbox_diagonal()), done.hausdorff_percent_diag);
+}

@@ -271,7 +271,10 @@ int main(int argc, char** argv)
   prep_options.curvature.threads = cl.threads;
   prep_options.remeshing.curvature.threads = cl.threads;
   Mesh remeshed;
-  FR::Input_preparation_result prep = FR::prepare_input(mesh, remeshed, prep_options);
+  // the jet fit of the mesh the pipeline runs on, made for the alignment measure: stage 1 takes
+  // it instead of fitting again (run_pipeline() below)
+  FR::Prepared_curvatures<Mesh> prep_curvatures;
+  FR::Input_preparation_result prep = FR::prepare_input(mesh, remeshed, prep_options, &prep_curvatures);
   if(!prep.ok()) {
     if(prep_options.remesh == FR::Remesh_policy::ALWAYS) {
       std::cerr << "flowrep: error: REMESH_FAILED: " << cl.input << ": " << prep.reason << ", but "
@@ -365,8 +368,10 @@ int main(int argc, char** argv)
   };
 
   std::vector<std::pair<std::string, double>> timings{{"read", read_s}};
-  // Realigns (if asked) and runs the pipeline on `m`; false (with the message) if it threw.
-  auto run_pipeline = [&](Mesh& m, FR::Curve_network_hierarchy<Mesh>& res) {
+  // Realigns (if asked) and runs the pipeline on `m`, whose jet fit `curvatures` may hold (the same
+  // options as stage 1's, and `m` not moved by the re-alignment); false (with the message) if it threw.
+  auto run_pipeline = [&](Mesh& m, FR::Curve_network_hierarchy<Mesh>& res,
+                          const FR::Prepared_curvatures<Mesh>& curvatures) {
     if(cl.realign) {
       // §9.4.1: trim vertices stay fixed, so the trim curves come first (doc/design_decisions.md,
       // "Regularization and re-alignment").
@@ -381,7 +386,11 @@ int main(int argc, char** argv)
                   << " movable vertices, max displacement " << rr.max_total_displacement << "\n";
     }
     try {
-      FR::compute_curve_network_hierarchy(m, res, levels, options); // one level without --dmax-levels
+      const bool reuse = curvatures.has_value() && !cl.realign &&
+                         FR::same_jet_fit(prep_options.curvature, options.trim_curves.curvature);
+      // one level without --dmax-levels
+      FR::compute_curve_network_hierarchy(m, res, levels, options, CGAL::parameters::default_values(),
+                                          FR::Descriptive_network_traits(), reuse ? &*curvatures : nullptr);
     } catch(const std::exception& e) {
       std::cerr << "flowrep: error: the pipeline failed: " << e.what() << "\n";
       return false;
@@ -390,7 +399,7 @@ int main(int argc, char** argv)
   };
 
   FR::Curve_network_hierarchy<Mesh> hierarchy;
-  if(!run_pipeline(prep.remeshed ? remeshed : mesh, hierarchy))
+  if(!run_pipeline(prep.remeshed ? remeshed : mesh, hierarchy, prep_curvatures))
     return EXIT_BAD_INPUT;
   // --remesh auto, second criterion (prepare_input.h, remesh_after_network()): the mesh was kept
   // as it is and its network breaks the d_max promise, so it is remeshed and run again; the
@@ -401,7 +410,9 @@ int main(int argc, char** argv)
     return h.report(h.find_level(cl.dmax_deg)).regions_above_threshold.size();
   };
   const std::size_t raw_above = regions_above(hierarchy);
-  const FR::Input_preparation_result second = FR::remesh_after_network(mesh, remeshed, prep, raw_above, prep_options);
+  FR::Prepared_curvatures<Mesh> second_curvatures;
+  const FR::Input_preparation_result second =
+      FR::remesh_after_network(mesh, remeshed, prep, raw_above, prep_options, &second_curvatures);
   if(second.remeshed && !second.ok()) {
     if(!cl.quiet)
       std::cerr << "flowrep: warning: REMESH_FAILED: " << cl.input << ": " << second.reason << ", but "
@@ -414,7 +425,7 @@ int main(int argc, char** argv)
                    "keeps the first)\n";
     timings.emplace_back("network_as_is", hierarchy.seconds());
     FR::Curve_network_hierarchy<Mesh> again;
-    if(!run_pipeline(remeshed, again))
+    if(!run_pipeline(remeshed, again, second_curvatures))
       return EXIT_BAD_INPUT;
     const std::size_t remeshed_above = regions_above(again);
     if(remeshed_above <= raw_above) {

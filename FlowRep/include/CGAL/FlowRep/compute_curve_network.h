@@ -203,6 +203,8 @@ public:
   using Network = typename Result::Network;                                     ///< the network
   using Vertex_point_map = typename Context::Vertex_point_map; ///< positions
   using Geom_traits = typename Context::Geom_traits;            ///< kernel
+  /// The jet fit stage 1 reads (`set_principal_curvatures()`).
+  using Curvatures = Principal_curvatures<PolygonMesh, Geom_traits>;
 
   /*!
     Stage 0: computes the `Mesh_context` of `mesh`.
@@ -250,12 +252,23 @@ public:
   /// Times of the stages run so far.
   const Pipeline_timings& timings() const { return m_result.m_timings; }
 
+  /*!
+    Hands stage 1 the jet fit of the mesh (one entry per vertex), made with
+    options equal to `options().trim_curves.curvature` up to `threads`
+    (`same_jet_fit()`), e.g. the one `prepare_input()` measured the alignment
+    with: the trims are then the same as with their own fit, without fitting
+    again. `curvatures` must outlive stage 1; null: stage 1 fits itself.
+  */
+  void set_principal_curvatures(const Curvatures* curvatures) { m_curvatures = curvatures; }
+
   /// Stage 1: trim curves.
   const std::vector<Trim_curve<PolygonMesh>>& detect_trim_curves()
   {
     if(m_next <= Pipeline_stage::TRIM_CURVES) {
       const auto t0 = Clock::now();
-      m_result.m_trims = CGAL::FlowRep::detect_trim_curves(context(), m_options.trim_curves);
+      m_result.m_trims = m_curvatures != nullptr && m_options.trim_curves.ridges
+                             ? CGAL::FlowRep::detect_trim_curves(context(), *m_curvatures, m_options.trim_curves)
+                             : CGAL::FlowRep::detect_trim_curves(context(), m_options.trim_curves);
       finish(Pipeline_stage::TRIM_CURVES, t0);
     }
     return m_result.m_trims;
@@ -442,6 +455,7 @@ private:
   Result m_result;
   std::unique_ptr<Optimizer> m_optimizer;
   Pipeline_stage m_next = Pipeline_stage::CONTEXT;
+  const Curvatures* m_curvatures = nullptr; // set_principal_curvatures()
   double m_saved_d_max = 0; // save_level()
 };
 

@@ -229,6 +229,8 @@ public:
          (default `default_d_max_levels()`: 10, 15, 20, 30).
   \param options the options of every stage; `options.d_max` chooses the anchor level.
   \param np, traits as in `compute_curve_network()`.
+  \param curvatures null, or the jet fit of `mesh` for stage 1
+         (`Curve_network_extractor::set_principal_curvatures()`).
 
   \throws std::invalid_argument if `levels` is not valid (`check_d_max_levels()`) or `mesh` has no face.
 */
@@ -242,7 +244,9 @@ void compute_curve_network_hierarchy(const PolygonMesh& mesh,
                                      const std::vector<double>& levels = default_d_max_levels(),
                                      const Curve_network_options& options = Curve_network_options(),
                                      const NamedParameters& np = parameters::default_values(),
-                                     const OptimizerTraits& traits = OptimizerTraits())
+                                     const OptimizerTraits& traits = OptimizerTraits(),
+                                     const typename Curve_network_extractor<PolygonMesh, OptimizerTraits, VertexPointMap,
+                                                                            GeomTraits>::Curvatures* curvatures = nullptr)
 {
   using Hierarchy = Curve_network_hierarchy<PolygonMesh, VertexPointMap, GeomTraits>;
   using Extractor = Curve_network_extractor<PolygonMesh, OptimizerTraits, VertexPointMap, GeomTraits>;
@@ -272,6 +276,7 @@ void compute_curve_network_hierarchy(const PolygonMesh& mesh,
   anchor.d_max = levels[h.m_anchor];
   auto t0 = Clock::now();
   Extractor ex(mesh, anchor, vpm, gt, traits);
+  ex.set_principal_curvatures(curvatures);
   auto record = [&](std::size_t k) {
     typename Hierarchy::Level& l = h.m_levels[k];
     l.d_max = levels[k];

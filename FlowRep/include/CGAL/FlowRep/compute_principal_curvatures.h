@@ -81,6 +81,16 @@ struct Principal_curvature_options
   Jet_fitting_solver solver = Jet_fitting_solver::COMPLETE_ORTHOGONAL_DECOMPOSITION;
 };
 
+/// \ingroup PkgFlowRepRef
+/// `true` if `a` and `b` give the same fit on every mesh: all their fields are
+/// equal but `threads`, which does not change the result. A caller that has
+/// the curvatures of one may hand them where the other is asked for.
+inline bool same_jet_fit(const Principal_curvature_options& a, const Principal_curvature_options& b)
+{
+  return a.jet_degree == b.jet_degree && a.monge_degree == b.monge_degree && a.min_neighbours == b.min_neighbours &&
+         a.min_rings == b.min_rings && a.max_rings == b.max_rings && a.solver == b.solver;
+}
+
 /*!
   \ingroup PkgFlowRepRef
 

@@ -26,6 +26,7 @@
 #include <cmath>
 #include <cstddef>
 #include <cstdio>
+#include <optional>
 #include <string>
 #include <utility>
 #include <vector>
@@ -113,6 +114,14 @@ struct Input_preparation_result
   bool ok() const { return message.empty(); }
 };
 
+/// \ingroup PkgFlowRepRef
+/// The jet fit (`compute_principal_curvatures()` with `Input_preparation_options::curvature`)
+/// that `prepare_input()` and `remesh_after_network()` make for the alignment measure,
+/// handed on so that stage 1 need not fit the same mesh again (empty: none).
+template <class PolygonMesh>
+using Prepared_curvatures =
+    std::optional<Principal_curvatures<PolygonMesh, typename Mesh_context<PolygonMesh>::Geom_traits>>;
+
 namespace internal {
 
 template <class PolygonMesh>
@@ -127,15 +136,27 @@ double quad_share(const PolygonMesh& pm)
 }
 
 // Largest distance of the vertices and face centroids of `from` to the surface of `to`.
+// A sample that certainly lies nearer than the largest distance so far (a ball a little
+// smaller than it meets the surface, `Surface_projector::certainly_within()`: an exact
+// test that stops at the first triangle) cannot change the maximum and is not measured;
+// the margins (a billionth of the distance and of the diagonal) are far above the
+// rounding of `distance()`, so the result is the same, bit for bit, as measuring every
+// sample.
 template <class PolygonMesh, class VPM, class GT>
 double max_sample_distance(const Mesh_context<PolygonMesh, VPM, GT>& from,
                            const Surface_projector<typename Mesh_context<PolygonMesh, VPM, GT>::Geom_traits>& to)
 {
   using Point = typename Mesh_context<PolygonMesh, VPM, GT>::Point_3;
   const PolygonMesh& pm = from.mesh();
+  const double slack = 1e-9 * CGAL::to_double(from.bbox_diagonal());
   double d = 0;
+  auto sample = [&](const Point& p) {
+    if(d > 2 * slack && to.certainly_within(p, d * (1 - 1e-9) - slack))
+      return;
+    d = (std::max)(d, to.distance(p));
+  };
   for(auto v : vertices(pm))
-    d = (std::max)(d, to.distance(from.point(v)));
+    sample(from.point(v));
   for(auto f : faces(pm)) {
     double x = 0, y = 0, z = 0;
     std::size_t n = 0;
@@ -146,7 +167,7 @@ double max_sample_distance(const Mesh_context<PolygonMesh, VPM, GT>& from,
       z += CGAL::to_double(p.z());
       ++n;
     }
-    d = (std::max)(d, to.distance(Point(x / double(n), y / double(n), z / double(n))));
+    sample(Point(x / double(n), y / double(n), z / double(n)));
   }
   return d;
 }
@@ -154,10 +175,12 @@ double max_sample_distance(const Mesh_context<PolygonMesh, VPM, GT>& from,
 // Remeshes `ctx`'s mesh into `remeshed` and measures the result into `r`
 // (alignment after, two-sided distance); sets `r.message` and leaves `remeshed`
 // as it was when the remesher fails or its surface is farther than
-// `max_hausdorff_percent` from the input.
+// `max_hausdorff_percent` from the input. On success `curvatures` (if given)
+// receives the jet fit of `remeshed` that the alignment was measured with.
 template <class PolygonMesh>
 void remesh_and_check(const Mesh_context<PolygonMesh>& ctx, PolygonMesh& remeshed,
-                      const Input_preparation_options& options, Input_preparation_result& r)
+                      const Input_preparation_options& options, Input_preparation_result& r,
+                      Prepared_curvatures<PolygonMesh>* curvatures = nullptr)
 {
   const PolygonMesh& input = ctx.mesh();
   PolygonMesh out;
@@ -167,7 +190,8 @@ void remesh_and_check(const Mesh_context<PolygonMesh>& ctx, PolygonMesh& remeshe
     return;
   }
   const Mesh_context<PolygonMesh> out_ctx(out);
-  r.alignment_deg_after = curvature_alignment_deg(out_ctx, options.curvature);
+  auto out_curvatures = compute_principal_curvatures(out_ctx, options.curvature);
+  r.alignment_deg_after = curvature_alignment_deg(out_ctx, out_curvatures);
   using GT = typename Mesh_context<PolygonMesh>::Geom_traits;
   const Surface_projector<GT> on_input(input, get(CGAL::vertex_point, input));
   const Surface_projector<GT> on_output(out, get(CGAL::vertex_point, out));
@@ -184,6 +208,8 @@ void remesh_and_check(const Mesh_context<PolygonMesh>& ctx, PolygonMesh& remeshe
     return;
   }
   remeshed = std::move(out);
+  if(curvatures != nullptr) // indexed by vertex index: the same after the move
+    curvatures->emplace(std::move(out_curvatures));
 }
 
 } // namespace internal
@@ -203,6 +229,12 @@ void remesh_and_check(const Mesh_context<PolygonMesh>& ctx, PolygonMesh& remeshe
   mesh is farther than `max_hausdorff_percent` from the input) it is left as it
   was: never a partial mesh.
 
+  `curvatures` (if given) receives the jet fit of the mesh the pipeline is to
+  run on, made for the alignment measure: of `remeshed` when it was remeshed
+  (`result.remeshed && result.ok()`), of `input` otherwise; with the same
+  `Principal_curvature_options` (`same_jet_fit()`) stage 1 may take it
+  (`compute_curve_network_hierarchy()`).
+
   \code
   Mesh input, remeshed;              // input read with read_mesh()
   auto prep = prepare_input(input, remeshed);
@@ -218,13 +250,15 @@ void remesh_and_check(const Mesh_context<PolygonMesh>& ctx, PolygonMesh& remeshe
 */
 template <class PolygonMesh>
 Input_preparation_result prepare_input(const PolygonMesh& input, PolygonMesh& remeshed,
-                                       const Input_preparation_options& options = Input_preparation_options())
+                                       const Input_preparation_options& options = Input_preparation_options(),
+                                       Prepared_curvatures<PolygonMesh>* curvatures = nullptr)
 {
   const auto start = std::chrono::steady_clock::now();
   Input_preparation_result r;
   const Mesh_context<PolygonMesh> ctx(input);
   r.quad_share = internal::quad_share(input);
-  r.alignment_deg = curvature_alignment_deg(ctx, options.curvature);
+  auto input_curvatures = compute_principal_curvatures(ctx, options.curvature);
+  r.alignment_deg = curvature_alignment_deg(ctx, input_curvatures);
   char buffer[160];
   switch(options.remesh) {
   case Remesh_policy::NEVER:
@@ -251,7 +285,9 @@ Input_preparation_result prepare_input(const PolygonMesh& input, PolygonMesh& re
     break;
   }
   if(r.remeshed)
-    internal::remesh_and_check(ctx, remeshed, options, r);
+    internal::remesh_and_check(ctx, remeshed, options, r, curvatures);
+  if(curvatures != nullptr && !(r.remeshed && r.ok()))
+    curvatures->emplace(std::move(input_curvatures));
   r.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
   return r;
 }
@@ -268,7 +304,9 @@ Input_preparation_result prepare_input(const PolygonMesh& input, PolygonMesh& re
   remeshed into `remeshed` as `prepare_input()` would, with `reason` saying why,
   and the network is to be computed again on `remeshed`. Otherwise nothing is
   done and the result is `prepare` with `remeshed` false, also when `prepare`
-  itself had remeshed: `remeshed` says whether this call remeshed.
+  itself had remeshed: `remeshed` says whether this call remeshed. When it
+  remeshed successfully, `curvatures` (if given) receives the jet fit of
+  `remeshed`, as in `prepare_input()`.
 
   The measures of `prepare_input()` (quad share, alignment) cannot tell a quad
   mesh whose cross field only nearly follows the curvature from one that follows
@@ -279,7 +317,8 @@ template <class PolygonMesh>
 Input_preparation_result remesh_after_network(const PolygonMesh& input, PolygonMesh& remeshed,
                                               const Input_preparation_result& prepare,
                                               std::size_t regions_above_dmax,
-                                              const Input_preparation_options& options = Input_preparation_options())
+                                              const Input_preparation_options& options = Input_preparation_options(),
+                                              Prepared_curvatures<PolygonMesh>* curvatures = nullptr)
 {
   Input_preparation_result r = prepare;
   if(options.remesh != Remesh_policy::AUTO || !options.remesh_when_network_fails || prepare.remeshed ||
@@ -297,7 +336,7 @@ Input_preparation_result remesh_after_network(const PolygonMesh& input, PolygonM
                 prepare.reason.c_str());
   r.reason = buffer;
   const Mesh_context<PolygonMesh> ctx(input);
-  internal::remesh_and_check(ctx, remeshed, options, r);
+  internal::remesh_and_check(ctx, remeshed, options, r, curvatures);
   r.seconds = prepare.seconds + std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
   return r;
 }

@@ -299,7 +299,20 @@ template <class PolygonMesh, class VertexPointMap, class GeomTraits>
 double curvature_alignment_deg(const Mesh_context<PolygonMesh, VertexPointMap, GeomTraits>& ctx,
                                const Principal_curvature_options& options = Principal_curvature_options())
 {
-  const auto curvatures = compute_principal_curvatures(ctx, options);
+  return curvature_alignment_deg(ctx, compute_principal_curvatures(ctx, options));
+}
+
+/*!
+  \ingroup PkgFlowRepRef
+  Same as above, with the curvatures of `ctx`'s mesh already fitted (e.g. by
+  `compute_principal_curvatures(ctx)`, one entry per vertex).
+*/
+template <class PolygonMesh, class VertexPointMap, class GeomTraits>
+double curvature_alignment_deg(
+    const Mesh_context<PolygonMesh, VertexPointMap, GeomTraits>& ctx,
+    const Principal_curvatures<PolygonMesh, typename Mesh_context<PolygonMesh, VertexPointMap, GeomTraits>::Geom_traits>&
+        curvatures)
+{
   const PolygonMesh& pm = ctx.mesh();
   const double floor_curvature = 1.0 / CGAL::to_double(ctx.bbox_diagonal());
   const double to_deg = 180.0 / std::acos(-1.0);

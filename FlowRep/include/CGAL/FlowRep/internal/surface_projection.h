@@ -126,6 +126,15 @@ public:
 
   double distance(const Point_3& p) const { return std::sqrt(CGAL::to_double(m_tree.squared_distance(p))); }
 
+  /// `true` if the sphere of radius `r` about `p` certainly meets the surface, so
+  /// that the surface has a point within `r` of `p` (exact predicates; the search
+  /// stops at the first such triangle); `false` if not, or if every triangle it
+  /// reaches lies inside it (the sphere, not the ball, is tested): not a distance test.
+  bool certainly_within(const Point_3& p, double r) const
+  {
+    return r > 0 && !empty() && m_tree.do_intersect(typename GeomTraits::Sphere_3(p, r * r));
+  }
+
   /// `distance(p)`, the search started from `near`, a point of triangle `near_triangle`.
   double distance(const Point_3& p, const Point_3& near, std::size_t near_triangle) const
   {
