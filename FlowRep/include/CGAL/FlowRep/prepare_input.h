@@ -136,12 +136,11 @@ double quad_share(const PolygonMesh& pm)
 }
 
 // Largest distance of the vertices and face centroids of `from` to the surface of `to`.
-// A sample that certainly lies nearer than the largest distance so far (a ball a little
-// smaller than it meets the surface, `Surface_projector::certainly_within()`: an exact
-// test that stops at the first triangle) cannot change the maximum and is not measured;
-// the margins (a billionth of the distance and of the diagonal) are far above the
-// rounding of `distance()`, so the result is the same, bit for bit, as measuring every
-// sample.
+// A sample nearer to the triangle of the last measured closest point than the largest
+// distance so far is nearer to the surface too, so it cannot change the maximum and is
+// not measured (one point-triangle distance instead of a tree search); the margins (a
+// billionth of the distance and of the diagonal) are far above the rounding of either
+// distance, so the result is the same, bit for bit, as measuring every sample.
 template <class PolygonMesh, class VPM, class GT>
 double max_sample_distance(const Mesh_context<PolygonMesh, VPM, GT>& from,
                            const Surface_projector<typename Mesh_context<PolygonMesh, VPM, GT>::Geom_traits>& to)
@@ -150,10 +149,13 @@ double max_sample_distance(const Mesh_context<PolygonMesh, VPM, GT>& from,
   const PolygonMesh& pm = from.mesh();
   const double slack = 1e-9 * CGAL::to_double(from.bbox_diagonal());
   double d = 0;
+  std::size_t last = 0; // triangle of the last measured closest point
+  bool measured = false;
   auto sample = [&](const Point& p) {
-    if(d > 2 * slack && to.certainly_within(p, d * (1 - 1e-9) - slack))
+    if(measured && to.distance_to_triangle(p, last) < d * (1 - 1e-9) - slack)
       return;
-    d = (std::max)(d, to.distance(p));
+    d = (std::max)(d, to.distance(p, last));
+    measured = true;
   };
   for(auto v : vertices(pm))
     sample(from.point(v));

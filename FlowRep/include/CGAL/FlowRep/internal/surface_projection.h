@@ -126,13 +126,19 @@ public:
 
   double distance(const Point_3& p) const { return std::sqrt(CGAL::to_double(m_tree.squared_distance(p))); }
 
-  /// `true` if the sphere of radius `r` about `p` certainly meets the surface, so
-  /// that the surface has a point within `r` of `p` (exact predicates; the search
-  /// stops at the first such triangle); `false` if not, or if every triangle it
-  /// reaches lies inside it (the sphere, not the ball, is tested): not a distance test.
-  bool certainly_within(const Point_3& p, double r) const
+  /// `distance(p)`, the same value (the same search from the same hint), and in
+  /// `triangle` the index of the triangle of the closest point.
+  double distance(const Point_3& p, std::size_t& triangle) const
   {
-    return r > 0 && !empty() && m_tree.do_intersect(typename GeomTraits::Sphere_3(p, r * r));
+    const auto hit = m_tree.closest_point_and_primitive(p);
+    triangle = std::size_t(hit.second - m_triangles.begin());
+    return std::sqrt(CGAL::to_double(typename Tree::AABB_traits().squared_distance_object()(p, hit.first)));
+  }
+
+  /// Distance from `p` to triangle `triangle` alone: at least `distance(p)`, up to rounding.
+  double distance_to_triangle(const Point_3& p, std::size_t triangle) const
+  {
+    return std::sqrt(CGAL::to_double(CGAL::squared_distance(p, m_triangles[triangle])));
   }
 
   /// `distance(p)`, the search started from `near`, a point of triangle `near_triangle`.
