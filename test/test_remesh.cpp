@@ -631,8 +631,9 @@ std::vector<std::vector<std::size_t>> trim_vertex_ids(const Trims& trims)
 
 TEST(Prepare_input, HandsOnTheJetFitOfTheMeshToUse)
 {
-  // kept: the fit of the input; stage 1 gives the same trims with it as without
-  const FR::shapes::Generated_shape shape = FR::shapes::make_shape("rounded_box");
+  // kept: the fit of the input; stage 1 gives the same trims with it as without (the
+  // beveled crease has two: data/beveled_crease.obj)
+  const FR::shapes::Generated_shape shape = FR::shapes::make_shape("beveled_crease");
   Mesh remeshed;
   FR::Prepared_curvatures<Mesh> kept_fit;
   const FR::Input_preparation_result kept = FR::prepare_input(shape.mesh, remeshed, {}, &kept_fit);
