@@ -126,6 +126,21 @@ public:
 
   double distance(const Point_3& p) const { return std::sqrt(CGAL::to_double(m_tree.squared_distance(p))); }
 
+  /// `distance(p)`, the same value (the same search from the same hint), and in
+  /// `triangle` the index of the triangle of the closest point.
+  double distance(const Point_3& p, std::size_t& triangle) const
+  {
+    const auto hit = m_tree.closest_point_and_primitive(p);
+    triangle = std::size_t(hit.second - m_triangles.begin());
+    return std::sqrt(CGAL::to_double(typename Tree::AABB_traits().squared_distance_object()(p, hit.first)));
+  }
+
+  /// Distance from `p` to triangle `triangle` alone: at least `distance(p)`, up to rounding.
+  double distance_to_triangle(const Point_3& p, std::size_t triangle) const
+  {
+    return std::sqrt(CGAL::to_double(CGAL::squared_distance(p, m_triangles[triangle])));
+  }
+
   /// `distance(p)`, the search started from `near`, a point of triangle `near_triangle`.
   double distance(const Point_3& p, const Point_3& near, std::size_t near_triangle) const
   {
