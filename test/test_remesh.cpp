@@ -225,8 +225,7 @@ class Remesh_shape_pending : public Remesh_shape
 
 TEST_P(Remesh_shape_pending, DISABLED_MeetsTheTargets) { expect_remeshing_targets(GetParam()); }
 
-INSTANTIATE_TEST_SUITE_P(Shapes, Remesh_shape_pending,
-                         ::testing::Values("spheroid", "beveled_crease"));
+INSTANTIATE_TEST_SUITE_P(Shapes, Remesh_shape_pending, ::testing::Values("beveled_crease"));
 
 // The beveled crease as Blender's voxel remesher and QuadriFlow resampled it
 // (data/real/): the 45 degree middle line of each bevel still turns within
