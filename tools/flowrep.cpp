@@ -585,12 +585,21 @@ int main(int argc, char** argv)
         return EXIT_OUTPUT_FAILED;
       }
       files.push_back(path);
-      // network_dmax<L>.svg: the level drawn as network.svg is, so the levels of one run can be compared
+      // network_dmax<L>.svg: the level drawn as network.svg is, so the levels of one run can be
+      // compared; the level of --dmax is network.svg, drawn above, and copied
       const std::string svg_path = stem + ".svg";
-      std::ofstream ss(svg_path, std::ios::binary);
-      const std::string svg = cl.regularize ? FR::render_network_svg(hierarchy.network(k), out.svg, level_polylines[k])
-                                            : FR::render_network_svg(hierarchy.network(k), out.svg);
-      if(!ss || !(ss << svg) || !ss.flush()) {
+      bool svg_ok = true;
+      if(k == main_level) {
+        std::error_code copy_error;
+        fs::copy_file(outdir / "network.svg", svg_path, fs::copy_options::overwrite_existing, copy_error);
+        svg_ok = !copy_error;
+      } else {
+        std::ofstream ss(svg_path, std::ios::binary);
+        const std::string svg = cl.regularize ? FR::render_network_svg(hierarchy.network(k), out.svg, level_polylines[k])
+                                              : FR::render_network_svg(hierarchy.network(k), out.svg);
+        svg_ok = ss && (ss << svg) && ss.flush();
+      }
+      if(!svg_ok) {
         std::cerr << "flowrep: error: cannot write " << svg_path << "\n";
         return EXIT_OUTPUT_FAILED;
       }
