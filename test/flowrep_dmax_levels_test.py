@@ -61,24 +61,20 @@ def check_levels(flowrep, mesh, work, levels, dmax):
         fail("%s: flowrep %s: exit %d: %s" % (name, " ".join(args), rc, err))
         return
     all_levels = sorted(set(levels) | {dmax})
-    nets = {}
+    # every level has its network (schema v1) and its drawing; the one of --dmax is network.svg
+    nets, svgs = {}, {}
     for d in all_levels:
         path = os.path.join(out, "network_dmax%s.json" % label(d))
-        if not os.path.exists(path):
-            fail("%s: %s missing" % (name, path))
+        svg_path = os.path.join(out, "network_dmax%s.svg" % label(d))
+        missing = [p for p in (path, svg_path) if not os.path.exists(p)]
+        if missing:
+            fail("%s: %s missing" % (name, missing[0]))
             return
         nets[d] = load(path)
         if nets[d]["schema_version"] != 1 or nets[d]["options"]["dmax_deg"] != d:
             fail("%s: %s: schema %s, dmax_deg %s" % (name, path, nets[d]["schema_version"],
                                                      nets[d]["options"]["dmax_deg"]))
-    # every level has its drawing, and the one of --dmax is network.svg
-    svgs = {}
-    for d in all_levels:
-        path = os.path.join(out, "network_dmax%s.svg" % label(d))
-        if not os.path.exists(path):
-            fail("%s: %s missing" % (name, path))
-            return
-        with open(path, "rb") as f:
+        with open(svg_path, "rb") as f:
             svgs[d] = f.read()
     with open(os.path.join(out, "network.svg"), "rb") as f:
         if f.read() != svgs[dmax]:
