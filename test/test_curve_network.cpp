@@ -4,6 +4,7 @@
 #include <flowrep_shapes/test_shapes.h>
 
 #include <CGAL/FlowRep/Curve_network.h>
+#include <CGAL/FlowRep/Network_summary.h>
 #include <CGAL/FlowRep/Mesh_context.h>
 
 #include <gtest/gtest.h>

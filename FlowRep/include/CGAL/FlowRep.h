@@ -10,6 +10,7 @@
 #include <CGAL/FlowRep/version.h>
 #include <CGAL/FlowRep/Correlation_clustering.h>
 #include <CGAL/FlowRep/Curve_network.h>
+#include <CGAL/FlowRep/Network_summary.h>
 #include <CGAL/FlowRep/compute_principal_curvatures.h>
 #include <CGAL/FlowRep/descriptiveness.h>
 #include <CGAL/FlowRep/detect_trim_curves.h>

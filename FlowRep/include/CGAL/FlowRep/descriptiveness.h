@@ -10,6 +10,7 @@
 /// variant used for dominance (§5.2.2).
 
 #include <CGAL/FlowRep/Curve_network.h>
+#include <CGAL/FlowRep/Network_summary.h>
 #include <CGAL/FlowRep/internal/descriptiveness_impl.h>
 #include <CGAL/FlowRep/internal/network_geometry.h>
 #include <CGAL/FlowRep/internal/region_view.h>

@@ -10,6 +10,7 @@
 /// nlohmann-json.
 
 #include <CGAL/FlowRep/Curve_network.h>
+#include <CGAL/FlowRep/Network_summary.h>
 #include <CGAL/FlowRep/Network_optimizer_options.h>
 
 #include <nlohmann/json.hpp>

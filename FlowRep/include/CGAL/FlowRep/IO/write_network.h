@@ -23,6 +23,7 @@
 /// `nlohmann_json::nlohmann_json`).
 
 #include <CGAL/FlowRep/Curve_network.h>
+#include <CGAL/FlowRep/Network_summary.h>
 #include <CGAL/FlowRep/IO/network_summary_json.h>
 #include <CGAL/FlowRep/version.h>
 #include <CGAL/FlowRep/internal/network_polylines.h>

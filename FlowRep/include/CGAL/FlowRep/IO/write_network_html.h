@@ -14,6 +14,7 @@
 /// d_c of a clicked region.
 
 #include <CGAL/FlowRep/Curve_network.h>
+#include <CGAL/FlowRep/Network_summary.h>
 #include <CGAL/FlowRep/IO/internal/viewer_assets.h>  // generated: cmake/FlowRepViewerAssets.cmake
 #include <CGAL/FlowRep/internal/network_polylines.h>
 #include <CGAL/FlowRep/internal/region_colour.h>
