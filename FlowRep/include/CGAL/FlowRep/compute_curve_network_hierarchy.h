@@ -57,8 +57,9 @@ inline std::string check_d_max_levels(const std::vector<double>& levels)
   The nested networks of several d_max values computed by one run
   (`compute_curve_network_hierarchy()`): level 0 is the network of the finest
   (smallest) d_max. The anchor level (`anchor_level()`) is exactly what
-  `compute_curve_network()` gives for its d_max; each coarser level is reached
-  from the one before by removals only, each finer one by additions only.
+  `compute_curve_network()` gives for its d_max; the finest level is the anchor
+  plus added curves, every other level is reached by removals only (the coarser
+  ones from the anchor, the ones between the finest and the anchor from the finest).
 
   Guarantees (doc/design_decisions.md, "d_max hierarchy"):
   - nesting: every curve of level k+1 is a curve of level k with the same id,
@@ -218,10 +219,12 @@ public:
   reached from the one before by the simplification's removals (§7.2.1–7.2.2),
   the parallel-pair clean-up and the removal of short flowlines under its d_max,
   each removal accepted only if every other curve keeps its edge path; then the
-  network goes back to the anchor. Each finer level locks the network of the
-  level before and adds to it: refinement (§7.1) and the whole simplification
-  (§7.2) under its d_max, on the added flowlines only. Candidates and caches are
-  shared by all levels.
+  network goes back to the anchor. The finest level locks the anchor's network
+  and adds to it: refinement (§7.1) and the whole simplification (§7.2) under
+  its d_max, on the added flowlines only; the levels between the finest and the
+  anchor are reached from the finest by removals of added flowlines, as the
+  coarser levels are from the anchor. Candidates and caches are shared by all
+  levels.
 
   \param mesh the input; it must outlive `hierarchy`.
   \param hierarchy receives the levels.
@@ -297,9 +300,19 @@ void compute_curve_network_hierarchy(const PolygonMesh& mesh,
     }
     ex.restore_level();
   }
-  for(std::size_t k = h.m_anchor; k-- > 0;) {
-    ex.refine_finer(levels[k]);
-    record(k);
+  if(h.m_anchor > 0) {
+    // one refinement, to the finest level; the finer levels between it and the
+    // anchor by removals from it, the anchor's flowlines locked
+    ex.refine_finer(levels[0]);
+    record(0);
+    if(h.m_anchor > 1) {
+      ex.save_level();
+      for(std::size_t k = 1; k < h.m_anchor; ++k) {
+        ex.coarsen(levels[k]);
+        record(k);
+      }
+      ex.restore_level();
+    }
   }
   h.m_finest = ex.release_result(); // its network is the last state: the finest level
   h.fill_importance();
