@@ -6,6 +6,7 @@
 #include <flowrep_shapes/test_shapes.h>
 
 #include <CGAL/FlowRep/Curve_network.h>
+#include <CGAL/FlowRep/Network_summary.h>
 #include <CGAL/FlowRep/Mesh_context.h>
 #include <CGAL/FlowRep/realign_to_curvature.h>
 #include <CGAL/FlowRep/regularize_network.h>

@@ -28,6 +28,7 @@
 #include <CGAL/FlowRep/IO/write_network_outputs.h>
 #include <CGAL/FlowRep/IO/write_trim_curves_obj.h>
 #include <CGAL/FlowRep/Mesh_context.h>
+#include <CGAL/FlowRep/Network_summary.h>
 #include <CGAL/FlowRep/compute_curve_network.h>
 #include <CGAL/FlowRep/compute_curve_network_hierarchy.h>
 #include <CGAL/FlowRep/detect_trim_curves.h>
