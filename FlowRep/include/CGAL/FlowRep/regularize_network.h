@@ -60,10 +60,17 @@ struct Regularization_options
   /// regularization"), and where such a trim ends on the border, its end
   /// slides along the border towards the crease line (the border vertices it
   /// passes spread behind it); points where the path follows the crease,
-  /// other trim ends and corners keep their positions. Default `false`: on a
-  /// coarse smooth surface (a torus jittered by a quarter of its edge length)
-  /// the fit still takes the turn between faces for a crease.
-  bool fit_trim_creases = false;
+  /// other trim ends and corners keep their positions, and so does every
+  /// point where the two side planes turn by less than `crease_angle_deg`.
+  /// Default `true`.
+  bool fit_trim_creases = true;
+  /// See `fit_trim_creases`: the least turn between the two side planes, in
+  /// degrees, for a point to move onto their intersection; the crease angle
+  /// of the trim detector (`Trim_curve_options::dihedral_angle_deg`,
+  /// `sharp_turn_deg`), so a fit never takes the turn between faces of a
+  /// coarse smooth surface (33-36 degrees across a parallel of the jittered
+  /// torus of the tests) for a crease. Default 45.
+  double crease_angle_deg = 45;
   /// Replace near-planar flowlines by the intersection of their plane with the surface. Default `true`.
   bool make_planar = true;
   /// Near-planar: every point within `planarity_threshold` × h of the least-squares plane (§4.5). Default 0.5.
@@ -150,7 +157,8 @@ struct Regularized_network
   0. *Stair-stepped creases* (`fit_trim_creases`): at a point inside one
      trim, off the mesh border, the faces near it are split by their normals
      into the two sides of the crease, and a plane is fitted robustly to
-     each side's corners; if the planes' intersection line cuts a face near
+     each side's corners; if the planes turn by at least `crease_angle_deg`,
+     each is flat against that turn, and their intersection line cuts a face near
      the point (corners on both sides of it) and every corner of such a face
      lies on a side plane (within the planes' scatter), the point moves to
      its foot on the line (within 2 edge lengths of the trim, the line along

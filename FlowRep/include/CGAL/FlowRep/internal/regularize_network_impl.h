@@ -356,8 +356,14 @@ private:
     auto at = [&](long i) {
       return c.closed ? c.vertices[std::size_t(((i % k) + k) % k)] : c.vertices[std::size_t((std::max)(0L, (std::min)(k - 1, i)))];
     };
-    // The trim's direction at position i and the mean length of its edges there.
-    auto tangent = [&](long i) { return Eigen::Vector3d(eig(m_ctx.point(at(i + 2))) - eig(m_ctx.point(at(i - 2)))); };
+    // The trim's direction at position i, over four edges (near the end of an
+    // open trim, its first or last four: a clamped window would take a
+    // stair-step's last zig for the direction), and the mean length of its
+    // edges there.
+    auto tangent = [&](long i) {
+      const long lo = c.closed ? i - 2 : (std::max)(0L, (std::min)(i - 2, k - 5));
+      return Eigen::Vector3d(eig(m_ctx.point(at(lo + 4))) - eig(m_ctx.point(at(lo))));
+    };
     auto edge_length = [&](long i) {
       double sum = 0;
       int count = 0;
@@ -368,7 +374,8 @@ private:
         }
       return count == 0 ? 0.0 : sum / count;
     };
-    const Crease_line_parameters params;
+    Crease_line_parameters params;
+    params.min_side_angle_deg = m_opt.crease_angle_deg;
     Eigen::Vector3d foot, direction;
     if(!on_border) {
       if(tangent(p).norm() > 0 && crease_line_foot(m_ctx, n.v, tangent(p), edge_length(p), params, foot))

@@ -30,7 +30,7 @@ namespace internal {
 /// length of the trim's edges at the vertex.
 struct Crease_line_parameters
 {
-  double min_side_angle_deg = 20; // the two sides' normals differ at least this much
+  double min_side_angle_deg = 45; // the two sides' planes (and seed normals) differ at least this much: the crease angle
   double side_share = 0.25;       // a face belongs to a side within this share of that angle of its normal
   double reach = 2.0;             // the one-ring neighbours whose faces count lie within this x l
   double inlier = 0.1;            // a corner of a side face lies on the side plane within this x l
@@ -301,8 +301,9 @@ bool crease_line_foot(const Context& ctx, typename Context::vertex_descriptor v,
   than `v`. `passed` are the border vertices between `v` and `end`, in order,
   followed by the vertex that ends the border edge holding `end`: the caller
   spreads the passed ones between `end` and that vertex, so that the border
-  keeps its order. `end` stays short of the vertex ending its edge by
-  `1 - border_share` of the edge, and the walk does not pass a vertex for
+  keeps its order. `end` stays short of the vertex ending its edge, and
+  past `v` off the vertex starting it, by `1 - border_share` of the edge
+  (a passed vertex keeps a place between them), and the walk does not pass a vertex for
   which `blocked(w)` holds (a junction: it keeps its place).
 */
 template <class Context, class Blocked>
@@ -347,8 +348,12 @@ bool crease_end_on_border(const Context& ctx, typename Context::vertex_descripto
       const Eigen::Vector3d pa = eig_p(a), e = eig_p(b) - pa;
       const Eigen::Vector3d pe = e - e.dot(u) * u, r = pa - y, pr = r - r.dot(u) * u;
       if(pe.squaredNorm() > 0) {
-        double s = (std::max)(0.0, (std::min)(border_share, -pr.dot(pe) / pe.squaredNorm()));
+        // Past v, the end keeps off the vertex it passed as well.
+        const double low = a == v ? 0.0 : 1 - border_share;
+        double s = (std::max)(low, (std::min)(border_share, -pr.dot(pe) / pe.squaredNorm()));
         s = (std::min)(s, (p.max_move * l - length) / e.norm()); // within reach of v
+        if(s < low)
+          break;
         const Eigen::Vector3d z = pa + (std::max)(0.0, s) * e;
         if(off_line(z) < best - 1e-12 * l) {
           best = off_line(z);
