@@ -577,7 +577,8 @@ Mesh rotated_roof(double degrees, int n = 24)
 
 // The crease is one trim from border to border (so it splits the border loop
 // in two), and its regularized polyline (§4.5) follows the crease line (x = 0,
-// z = 0) within half a mean edge length.
+// z = 0) within half a mean edge length, with the default regularization
+// options (`fit_trim_creases` on; `false` here turns it off).
 void check_roof_crease(double degrees, bool fit_trim_creases = true)
 {
   {
@@ -599,9 +600,9 @@ void check_roof_crease(double degrees, bool fit_trim_creases = true)
       if(c.source != FR::Trim_source::BOUNDARY)
         id = k;
     }
-    FR::Regularization_options ro;
-    ro.fit_trim_creases = fit_trim_creases;
-    const auto reg = FR::regularize_network(net, ro);
+    FR::Regularization_options without_fit;
+    without_fit.fit_trim_creases = false;
+    const auto reg = fit_trim_creases ? FR::regularize_network(net) : FR::regularize_network(net, without_fit);
     const double h = ctx.mean_edge_length();
     double worst = 0, ymin = 1e9, ymax = -1e9;
     for(const auto& p : reg.polyline(id)) {
@@ -683,9 +684,7 @@ TEST(TrimCurves, CreaseLineFitKeepsAlignedTrims)
         net.add_curve(nc);
       }
       ASSERT_GE(net.number_of_curves(), 2u) << name;
-      FR::Regularization_options ro;
-      ro.fit_trim_creases = true;
-      const auto reg = FR::regularize_network(net, ro);
+      const auto reg = FR::regularize_network(net);
       std::size_t points = 0;
       for(std::size_t k = 0; k < net.number_of_curves(); ++k)
         for(std::size_t i = 0; i < net.curve(k).vertices.size(); ++i, ++points)
@@ -695,12 +694,20 @@ TEST(TrimCurves, CreaseLineFitKeepsAlignedTrims)
   }
 }
 
-// Not met yet: at 45° the crease runs through the grid's vertices and the
-// diagonals of the faces it folds, and the trim detector still finds it in
-// pieces (two parallel two-edge paths around one folded face).
-TEST(TrimCurves, DISABLED_StairSteppedCreaseIsFollowedAt45Degrees)
+// At 45° the crease runs through the grid's vertices and the diagonals of the
+// faces it folds; every edge of a folded face turns by 45°, so where both
+// two-edge paths around one pass the dihedral test the crease forks around
+// it. The weaker path goes (`unfold_faces`, doc/design_decisions.md,
+// "Stair-stepped creases"): one trim, which the crease-line fit brings onto
+// the line, its ends slid along the border towards the sheet's corners (which the
+// line passes through); without the unfolding the crease is in pieces.
+TEST(TrimCurves, StairSteppedCreaseIsFollowedAt45Degrees)
 {
   check_roof_crease(45.0);
+  FR::Trim_curve_options folded;
+  folded.unfold_faces = false;
+  const Summary pieces = summarize(run(rotated_roof(45.0), nullptr, folded));
+  EXPECT_GT(pieces.crease + pieces.ridge, 1u);
 }
 
 // The pieces of a crease that stair-steps across the grid are joined through

@@ -180,6 +180,13 @@ struct Trim_curve_options
   /// See `gap_corridor_span`: the half-width of the corridor, in mean edge
   /// lengths of the trim's last `gap_corridor_span` edges. Default 0.75.
   double gap_corridor_width = 0.75;
+  /// Folded faces (doc/design_decisions.md, "Stair-stepped creases"): where
+  /// the crease forks around one face into two chains joining the same two
+  /// corners (a crease through two opposite corners of a face folds it along
+  /// its diagonal, and both paths around it carry the crease), the chain of
+  /// the smaller mean dihedral angle is dropped, so the crease is one trim.
+  /// Default `true`.
+  bool unfold_faces = true;
   /// Jet fitting (degrees 4 / 4 by default) and its thread count, used by the
   /// overloads that compute the curvatures themselves.
   Principal_curvature_options curvature;
@@ -201,6 +208,7 @@ struct Trim_curve_statistics
   std::size_t unsharp_ridge_edges = 0;    ///< snapped ridge edges that failed it (or the flank test of soft creases)
   std::size_t gaps_closed = 0;            ///< gaps closed
   std::size_t spur_edges_removed = 0;     ///< edges of dropped spurs
+  std::size_t unfolded_edges = 0;         ///< edges of the weaker chain around a folded face, dropped (`unfold_faces`)
   std::size_t invalid_curvature_vertices = 0; ///< vertices where jet fitting failed
   bool ridges_ok = true;                  ///< false if no safe input for Ridges_3 could be made (no ridges then)
 };
@@ -380,6 +388,35 @@ void add_ridges(const Context& ctx, const Graph& g, const Curvatures& curvatures
   stats.absorbed_crease_edges = mc.absorbed_crease_edges;
 }
 
+// Folded faces (`Trim_curve_options::unfold_faces`): the faces all of whose
+// edges are trim edges (as vertex index lists) and the dihedral angle
+// (1 - cosine) of their edges go to `unfold_faces()`.
+template <class Context, class Graph>
+std::size_t unfold_trim_faces(const Context& ctx, const Graph& g, std::vector<signed char>& trim)
+{
+  const auto& pm = ctx.mesh();
+  std::vector<std::vector<std::size_t>> folded;
+  std::vector<double> strength(g.number_of_edges(), 0);
+  for(auto f : faces(pm)) {
+    std::vector<std::size_t> fv;
+    bool all_trim = true;
+    for(auto h : CGAL::halfedges_around_face(halfedge(f, pm), pm)) {
+      all_trim = all_trim && trim[ctx.index(edge(h, pm))] != no_trim;
+      fv.push_back(ctx.index(source(h, pm)));
+    }
+    if(!all_trim)
+      continue;
+    for(auto h : CGAL::halfedges_around_face(halfedge(f, pm), pm))
+      if(!is_border_edge(h, pm)) {
+        const auto& n1 = ctx.face_normal(face(h, pm));
+        const auto& n2 = ctx.face_normal(face(opposite(h, pm), pm));
+        strength[ctx.index(edge(h, pm))] = 1 - CGAL::to_double(n1 * n2);
+      }
+    folded.push_back(std::move(fv));
+  }
+  return unfold_faces(g, trim, folded, strength, boundary_source);
+}
+
 template <class PolygonMesh, class Graph>
 std::vector<Trim_curve<PolygonMesh>> make_trim_curves(const PolygonMesh& pm, const Graph& g,
                                                       const std::vector<signed char>& source)
@@ -460,7 +497,9 @@ std::vector<Trim_curve<PolygonMesh>> make_trim_curves(const PolygonMesh& pm, con
      (onto another free end or a trim) are closed, straight or, where the
      trim stair-steps across a crease, zig-zagging within its corridor
      (`options.gap_corridor_span`), trims with a free end
-     shorter than `options.min_spur_edges` are dropped, and the union is
+     shorter than `options.min_spur_edges` are dropped, of two chains that
+     fork around one folded face the weaker is dropped
+     (`options.unfold_faces`), and the union is
      chained into curves split at corners (vertices with a number of trim
      edges other than 2).
 
@@ -521,6 +560,8 @@ detect_trim_curves(const Mesh_context<PolygonMesh, VertexPointMap, GeomTraits>& 
       return (a == crease && (b == crease || b == boundary)) ? crease : ridge;
     }, options.gap_max_edge_ratio, options.gap_corridor_span, options.gap_corridor_width);
   stats.spur_edges_removed += internal::remove_spurs(g, source, options.min_spur_edges, boundary, ridge, early);
+  if(options.unfold_faces)
+    stats.unfolded_edges = internal::unfold_trim_faces(ctx, g, source);
 
   if(statistics != nullptr) {
     stats.invalid_curvature_vertices = options.ridges ? curvatures.number_of_invalid_vertices() : 0;

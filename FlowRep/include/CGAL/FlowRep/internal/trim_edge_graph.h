@@ -227,6 +227,72 @@ std::size_t remove_spurs(const Graph& g, std::vector<signed char>& source, std::
   return removed;
 }
 
+/// Folded faces (doc/design_decisions.md, "Stair-stepped creases"): where a
+/// crease runs through two opposite corners of a face, the face is folded
+/// along its diagonal, the paths on either side of it both carry the crease
+/// and the crease forks around the face into two chains joining the same two
+/// corners. Of such a pair, lying on the boundary of one face, the weaker
+/// chain (smaller mean `strength` of its edges; ties: the one holding the
+/// larger edge index) is removed, so that the crease chains through; a chain
+/// with a `protected_source` edge (the border) is never removed. `faces`: the
+/// vertex indices of each face, in order around it. Returns the number of
+/// removed edges.
+template <class Graph>
+std::size_t unfold_faces(const Graph& g, std::vector<signed char>& source,
+                         const std::vector<std::vector<std::size_t>>& faces, const std::vector<double>& strength,
+                         signed char protected_source)
+{
+  std::vector<std::size_t> deg = trim_degrees(g, source);
+  std::size_t removed = 0;
+  std::vector<std::size_t> edges, corners;
+  for(const std::vector<std::size_t>& f : faces) {
+    const std::size_t k = f.size();
+    edges.clear();
+    corners.clear();
+    for(std::size_t i = 0; i < k; ++i) {
+      const std::size_t e = g.edge_between(f[i], f[(i + 1) % k]);
+      if(e == Graph::npos || source[e] == no_trim)
+        break;
+      edges.push_back(e); // edges[i] joins f[i] and f[i + 1]
+      if(deg[f[i]] != 2)
+        corners.push_back(i);
+    }
+    // Every edge a trim edge, so a chain through a vertex of degree 2 stays
+    // on the face: with exactly two corners the face holds two chains.
+    if(edges.size() != k || corners.size() != 2)
+      continue;
+    std::vector<std::size_t> arc[2];
+    for(std::size_t i = corners[0]; i != corners[1]; ++i)
+      arc[0].push_back(edges[i]);
+    for(std::size_t i = corners[1]; i != corners[0] + k; ++i)
+      arc[1].push_back(edges[i % k]);
+    double mean[2];
+    bool kept[2];
+    for(int a = 0; a < 2; ++a) {
+      double sum = 0;
+      kept[a] = false;
+      for(std::size_t e : arc[a]) {
+        sum += strength[e];
+        kept[a] = kept[a] || source[e] == protected_source;
+      }
+      mean[a] = sum / double(arc[a].size());
+    }
+    const auto largest = [](const std::vector<std::size_t>& x) { return *std::max_element(x.begin(), x.end()); };
+    int weak = mean[0] != mean[1] ? (mean[0] < mean[1] ? 0 : 1) : (largest(arc[0]) > largest(arc[1]) ? 0 : 1);
+    if(kept[weak])
+      weak = 1 - weak;
+    if(kept[weak])
+      continue;
+    for(std::size_t e : arc[weak]) {
+      source[e] = no_trim;
+      --deg[g.eu[e]];
+      --deg[g.ev[e]];
+      ++removed;
+    }
+  }
+  return removed;
+}
+
 /// Where a trim runs at its free end: the line through the centroid of its
 /// last `span` + 1 vertices (fewer if the chain ends or meets a corner first),
 /// along the unit vector from the mean of the two oldest of them to the mean
