@@ -428,6 +428,9 @@ TEST(Regularize, RejectsInvalidOptions)
   opt = FR::Regularization_options();
   opt.max_offset = -1;
   EXPECT_THROW(FR::regularize_network(net, opt), std::invalid_argument);
+  opt = FR::Regularization_options();
+  opt.crease_angle_deg = 200;
+  EXPECT_THROW(FR::regularize_network(net, opt), std::invalid_argument);
   EXPECT_NO_THROW(FR::regularize_network(net)); // empty network
 }
 

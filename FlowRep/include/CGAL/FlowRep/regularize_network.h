@@ -67,8 +67,8 @@ struct Regularization_options
   /// See `fit_trim_creases`: the least turn between the two side planes, in
   /// degrees, for a point to move onto their intersection; the crease angle
   /// of the trim detector (`Trim_curve_options::dihedral_angle_deg`,
-  /// `sharp_turn_deg`), so a fit never takes the turn between faces of a
-  /// coarse smooth surface (33-36 degrees across a parallel of the jittered
+  /// `sharp_turn_deg`), so that the fit does not take the turn between the faces of a
+  /// coarse smooth surface (22-36 degrees across a parallel of the jittered
   /// torus of the tests) for a crease. Default 45.
   double crease_angle_deg = 45;
   /// Replace near-planar flowlines by the intersection of their plane with the surface. Default `true`.
@@ -213,7 +213,7 @@ struct Regularized_network
 
   \returns a polyline per curve id.
   \throws std::invalid_argument if `step` is not in (0, 1],
-          or a threshold / tolerance is negative.
+          `crease_angle_deg` not in [0, 180], or a threshold / tolerance is negative.
 */
 template <class PolygonMesh, class VPM, class GT>
 Regularized_network<typename Curve_network<PolygonMesh, VPM, GT>::Context::Point_3>
@@ -222,7 +222,8 @@ regularize_network(const Curve_network<PolygonMesh, VPM, GT>& network,
 {
   if(!(options.step > 0 && options.step <= 1) || !(options.tolerance >= 0) ||
      !(options.max_offset >= 0) || !(options.planarity_threshold >= 0) || !(options.linearity_threshold >= 0) ||
-     !(options.planarity_tolerance >= 0) || !(options.orthogonality_weight >= 0))
+     !(options.planarity_tolerance >= 0) || !(options.orthogonality_weight >= 0) ||
+     !(options.crease_angle_deg >= 0 && options.crease_angle_deg <= 180))
     throw std::invalid_argument("regularize_network: invalid options");
   internal::Network_regularizer<Curve_network<PolygonMesh, VPM, GT>, Regularization_options,
                                 Regularized_network<typename Curve_network<PolygonMesh, VPM, GT>::Context::Point_3>,
