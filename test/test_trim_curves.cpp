@@ -482,6 +482,58 @@ TEST(TrimCurves, SoftCreaseNeedsFlatFlanks)
   }
 }
 
+// A valley z = -s(y) v(x) on a quad grid of unit spacing: a 90-degree kink at
+// x = 0 along |y| <= `half_length` that fades out over 6 rows beyond (s goes
+// smoothly from 1 to 0), far from the border, between curved flanks (v(x) =
+// |x| - x^2 / 8 up to |x| = 4, then flat: they turn by about 7 degrees per row)
+// or flat ones (v(x) = |x|). Sharp at the mesh's resolution where it runs, so
+// without the isolated-kink rule every one gives a crease trim. A short one
+// between curved flanks (QuadriFlow's spot kinks its leg and neck junctions
+// so, over 5 to 10 edges) is a kink of a smooth feature; a long one is a
+// feature line that fades, and a short one between flat flanks a piece of a
+// crease (doc/design_decisions.md, "Isolated kinks are not trims").
+Mesh fading_valley(int half_length, bool flat_flanks)
+{
+  const int nx = flat_flanks ? 4 : 8, fade = 6, ny = half_length + fade + 4;
+  trim_test::Polygon_soup soup;
+  for(int j = -ny; j <= ny; ++j) {
+    const double t = double(std::abs(j) - half_length) / fade;
+    const double s = t <= 0 ? 1.0 : (t >= 1 ? 0.0 : 0.5 * (1 + std::cos(pi * t)));
+    for(int i = -nx; i <= nx; ++i) {
+      const double x = std::abs(i);
+      const double v = flat_flanks ? x : (x <= 4 ? x - x * x / 8 : 2.0);
+      soup.points.push_back(Kernel::Point_3(i, j, -s * v));
+    }
+  }
+  const std::size_t w = std::size_t(2 * nx + 1);
+  for(std::size_t j = 0; j + 1 < std::size_t(2 * ny + 1); ++j)
+    for(std::size_t i = 0; i + 1 < w; ++i) {
+      const std::size_t q = j * w + i;
+      soup.faces.push_back({q, q + 1, q + w + 1, q + w});
+    }
+  return trim_test::to_mesh(soup);
+}
+
+TEST(TrimCurves, ShortIsolatedKinkIsNoTrim)
+{
+  FR::Trim_curve_options no_kink_test;
+  no_kink_test.min_isolated_edges = 0;
+  struct Case { int half_length; bool flat_flanks; std::size_t trims; };
+  // 8 edges between curved flanks: a kink; 18 edges: a crease that fades;
+  // 8 edges between flat flanks: a piece of a crease.
+  for(const Case& k : {Case{2, false, 0}, Case{7, false, 1}, Case{2, true, 1}}) {
+    const Mesh mesh = fading_valley(k.half_length, k.flat_flanks);
+    std::printf("valley of half-length %d, %s flanks\n", k.half_length, k.flat_flanks ? "flat" : "curved");
+    FR::Trim_curve_statistics st;
+    const Summary s = summarize(run(mesh, &st));
+    EXPECT_EQ(s.boundary, 1u) << k.half_length;
+    EXPECT_EQ(s.crease + s.ridge, k.trims) << k.half_length << " " << k.flat_flanks;
+    EXPECT_EQ(st.isolated_edges_removed > 0, k.trims == 0) << k.half_length << " " << k.flat_flanks;
+    const Summary without = summarize(run(mesh, nullptr, no_kink_test));
+    EXPECT_EQ(without.crease + without.ridge, 1u) << k.half_length << " " << k.flat_flanks;
+  }
+}
+
 // Real quad meshes made by others. Spot is smooth and closed: its ears, horns
 // and muzzle are strongly curved but round at the mesh's resolution, so no
 // trim. The oloid (convex hull of two circles) is smooth except along its two

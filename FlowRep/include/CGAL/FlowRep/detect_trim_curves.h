@@ -159,6 +159,17 @@ struct Trim_curve_options
   /// loop or links two trims. Chains shorter than 3 edges made only of snapped
   /// ridge edges are dropped whatever their ends. Default 5.
   std::size_t min_spur_edges = 5;
+  /// Isolated kinks (doc/design_decisions.md, "Isolated kinks are not
+  /// trims"): a crease or crest trim that touches no other trim and no
+  /// boundary (both its ends are free) and has fewer edges than this is
+  /// dropped, and so is a loop of trim edges that are the sides of one face (a
+  /// face folded against its neighbours). A crease that fades out at both ends
+  /// within a few rows between curved flanks is where the mesh kinks a smooth
+  /// feature (QuadriFlow's spot: 5 to 10 edges at the leg and neck junctions),
+  /// not a feature line; an open one between flat flanks (its median flank
+  /// contrast, see `sharp_flank_contrast`, at least that threshold) is a piece
+  /// of a crease found in pieces and stays. 0: no such test. Default 12.
+  std::size_t min_isolated_edges = 12;
   /// Gaps of at most `gap_max_edges` edges are closed: between two free ends
   /// when the gap continues both pieces, and between a free end and a trim
   /// curve straight ahead of it (a T-junction missed by a gap). Default `true`.
@@ -201,6 +212,7 @@ struct Trim_curve_statistics
   std::size_t unsharp_ridge_edges = 0;    ///< snapped ridge edges that failed it (or the flank test of soft creases)
   std::size_t gaps_closed = 0;            ///< gaps closed
   std::size_t spur_edges_removed = 0;     ///< edges of dropped spurs
+  std::size_t isolated_edges_removed = 0; ///< edges of dropped isolated kinks (see `Trim_curve_options::min_isolated_edges`)
   std::size_t invalid_curvature_vertices = 0; ///< vertices where jet fitting failed
   bool ridges_ok = true;                  ///< false if no safe input for Ridges_3 could be made (no ridges then)
 };
@@ -380,6 +392,55 @@ void add_ridges(const Context& ctx, const Graph& g, const Curvatures& curvatures
   stats.absorbed_crease_edges = mc.absorbed_crease_edges;
 }
 
+// Whether the edges of `c` are exactly the sides of one face.
+template <class PolygonMesh, class Graph>
+bool bounds_one_face(const PolygonMesh& pm, const Graph& g, const Edge_chain& c)
+{
+  const auto e0 = g.he[c.edges.front()];
+  for(auto h : {e0, opposite(e0, pm)}) {
+    if(is_border(h, pm) || std::size_t(CGAL::halfedges_around_face(h, pm).size()) != c.edges.size())
+      continue;
+    std::size_t sides = 0;
+    for(std::size_t e : c.edges)
+      for(auto k : {g.he[e], opposite(g.he[e], pm)})
+        sides += !is_border(k, pm) && face(k, pm) == face(h, pm);
+    if(sides == c.edges.size())
+      return true;
+  }
+  return false;
+}
+
+// Isolated kinks (doc/design_decisions.md, "Isolated kinks are not trims"):
+// chains of crease and crest edges that meet no other trim, open with fewer
+// than `min_edges` edges and curved flanks (median flank contrast below
+// `flank_contrast`, when `sharpness` is given), or closed around a single
+// face, are dropped. Returns the number of edges removed.
+template <class PolygonMesh, class Graph>
+std::size_t remove_isolated_kinks(const PolygonMesh& pm, const Graph& g, std::vector<signed char>& source,
+                                  std::size_t min_edges, crease::Sharpness_filter<Graph>* sharpness,
+                                  double flank_contrast)
+{
+  if(min_edges == 0)
+    return 0;
+  const std::vector<std::size_t> deg = trim_degrees(g, source);
+  std::size_t removed = 0;
+  for(const Edge_chain& c : chain_trim_edges(g, source)) {
+    if(std::any_of(c.edges.begin(), c.edges.end(), [&](std::size_t e) { return source[e] == boundary_source; }))
+      continue;
+    const bool isolated = c.closed ? std::all_of(c.vertices.begin(), c.vertices.end(), [&](std::size_t v) { return deg[v] == 2; })
+                                   : deg[c.vertices.front()] == 1 && deg[c.vertices.back()] == 1;
+    if(!isolated || (c.closed ? !bounds_one_face(pm, g, c) : c.edges.size() >= min_edges))
+      continue;
+    if(!c.closed && sharpness != nullptr && flank_contrast > 0 &&
+       sharpness->median_flank_contrast(c.vertices, false) >= flank_contrast)
+      continue; // a piece of a crease between flat flanks
+    for(std::size_t e : c.edges)
+      source[e] = no_trim;
+    removed += c.edges.size();
+  }
+  return removed;
+}
+
 template <class PolygonMesh, class Graph>
 std::vector<Trim_curve<PolygonMesh>> make_trim_curves(const PolygonMesh& pm, const Graph& g,
                                                       const std::vector<signed char>& source)
@@ -459,10 +520,12 @@ std::vector<Trim_curve<PolygonMesh>> make_trim_curves(const PolygonMesh& pm, con
   4. gaps of up to `options.gap_max_edges` edges that continue a free end
      (onto another free end or a trim) are closed, straight or, where the
      trim stair-steps across a crease, zig-zagging within its corridor
-     (`options.gap_corridor_span`), trims with a free end
-     shorter than `options.min_spur_edges` are dropped, and the union is
-     chained into curves split at corners (vertices with a number of trim
-     edges other than 2).
+     (`options.gap_corridor_span`), and trims with a free end
+     shorter than `options.min_spur_edges` are dropped;
+  5. so are isolated kinks: trims that meet no other trim and no boundary,
+     open with fewer than `options.min_isolated_edges` edges or closed around
+     a single face; the union is chained into curves split at corners
+     (vertices with a number of trim edges other than 2).
 
   The result is deterministic (independent of `options.curvature.threads`).
 
@@ -521,6 +584,9 @@ detect_trim_curves(const Mesh_context<PolygonMesh, VertexPointMap, GeomTraits>& 
       return (a == crease && (b == crease || b == boundary)) ? crease : ridge;
     }, options.gap_max_edge_ratio, options.gap_corridor_span, options.gap_corridor_width);
   stats.spur_edges_removed += internal::remove_spurs(g, source, options.min_spur_edges, boundary, ridge, early);
+  // 5. Isolated kinks.
+  stats.isolated_edges_removed = internal::remove_isolated_kinks(pm, g, source, options.min_isolated_edges,
+                                                                 sharpness.filter(), options.sharp_flank_contrast);
 
   if(statistics != nullptr) {
     stats.invalid_curvature_vertices = options.ridges ? curvatures.number_of_invalid_vertices() : 0;

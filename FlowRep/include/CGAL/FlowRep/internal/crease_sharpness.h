@@ -506,6 +506,20 @@ public:
     return runs;
   }
 
+  /// The median over the vertices of the vertex path `path` of their flank
+  /// contrast (see `Sharpness::flank`): whether the surface beside a candidate
+  /// is much flatter than the band across it, judged along its length.
+  double median_flank_contrast(const std::vector<std::size_t>& path, bool closed)
+  {
+    std::vector<double> flank(path.size(), 0);
+    for(std::size_t i = 0; i < path.size(); ++i)
+      vertex_is_sharp(path, closed, i, flank[i]);
+    std::vector<std::size_t> all(path.size());
+    for(std::size_t i = 0; i < path.size(); ++i)
+      all[i] = i;
+    return median_flank(all, std::vector<unsigned char>(path.size(), 0), flank);
+  }
+
   std::size_t vertices_tested() const { return m_tested; }
 
 private:
