@@ -66,11 +66,11 @@ PENDING = {
     "spot_quadriflow": {"trims", "valence2_joints", "regions_above_dmax", "trims_vs_reference"},
     "oloid_quadriflow": {"curves_vs_reference"},
     "vase_quadriflow": {"trims", "trims_vs_reference", "curves_vs_reference"},
-    "rounded_box_decimated": {"curves_vs_reference"},
     # These two held before the curvature pull came from smoothed tensors (doc/design_decisions.md,
     # "Curvature pull from smoothed curvature tensors"), which made four others hold: the remesh
-    # of the isotropic rounded box now gives 9 curves for 6, the beveled crease's two flowlines
-    # across its flat cap beside its 2 trims.
+    # of the isotropic rounded box now gives 8 curves for 6 (its z-lines are helices; closing
+    # their turns across the seam, "Spiral turns closed across their seam", took it from 9), the
+    # beveled crease's two flowlines across its flat cap beside its 2 trims.
     "rounded_box_isotropic": {"curves_vs_reference"},
     "beveled_crease_isotropic": {"curves_vs_reference"},
     # The bevels' 45-degree lines run through these meshes' faces (stair-stepped, rounded over

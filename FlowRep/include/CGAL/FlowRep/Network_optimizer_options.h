@@ -94,6 +94,14 @@ struct Network_optimizer_options
   /// (doc/design_decisions.md, "Joins do not wind spirals up"). Steps; default 64, as
   /// `Flowline_extraction_options::spiral_chain_limit`; 0 turns the check off.
   std::size_t spiral_chain_limit = 64;
+  /// A flowline that is one turn of a spiral (§6.2.2: its two ends are the two ends
+  /// of a mesh edge that it steps across, the last edge and the first on the two
+  /// sides of it, and the reliable flowlines of its strand go on past both ends)
+  /// and whose ends are both dangling is closed through that edge instead of being
+  /// shortened to its nearest intersections (§7.2.1), which would open a gap in the
+  /// cycle it describes (doc/design_decisions.md, "Spiral turns closed across their
+  /// seam"). Default true; false restores the shortening.
+  bool close_spiral_seams = true;
   /// Arc length over which end tangents are averaged. Mean edge lengths; default 5 (§6.2.1).
   double tangent_length = 5.0;
   /// Bound on priority-queue pops per flowline in the simplification (stale

@@ -38,6 +38,7 @@ protected:
   using Base::end_tangent;
   using Base::erase_curve;
   using Base::m_candidates;
+  using Base::m_edge_candidate;
   using Base::m_info;
   using Base::m_ctx;
   using Base::m_log;
@@ -435,6 +436,10 @@ protected:
           changed = true;
           break;
         }
+        if(val == 1 && try_close_seam(ends[0].first)) {
+          changed = true;
+          break;
+        }
         if(!shorten_to_intersection(ends[0].first, ends[0].second))
           bad = true;
         changed = true;
@@ -496,6 +501,77 @@ protected:
     m_info[a.first].candidate = m_info[a.first].candidate; // keeps its own candidate
     set_path(a.first, pa, false);
     return true;
+  }
+
+  /*!
+    Closes open flowline `w` through the mesh edge (b, a) between its ends a and b when
+    both ends are dangling and `w` steps across that edge: its first edge and its last
+    lie in the two different faces of (b, a), so `w` is one turn of a spiral (§6.2.2)
+    that ends one row beside where it began. Shortening both ends (§7.2.1) would open a
+    gap in the cycle the turn describes; the closed turn describes it whole, with one
+    step of one edge (doc/design_decisions.md, "Spiral turns closed across their seam").
+  */
+  bool try_close_seam(std::size_t w)
+  {
+    if(!m_options.close_spiral_seams)
+      return false;
+    if(curve(w).closed)
+      return false;
+    const Path p = curve(w).vertices; // a copy: set_path() replaces the curve
+    if(p.size() < 8 || p.front() == p.back())
+      return false;
+    if(m_net.network_valence(p.front()) != 1 || m_net.network_valence(p.back()) != 1)
+      return false;
+    const auto hb = halfedge(p.back(), p.front(), m_mesh); // b -> a
+    if(!hb.second || is_border(hb.first, m_mesh) || is_border(opposite(hb.first, m_mesh), m_mesh))
+      return false;
+    const halfedge_descriptor h = hb.first, g = opposite(h, m_mesh);
+    auto in_face = [&](halfedge_descriptor f, vertex_descriptor v) {
+      for(halfedge_descriptor x : halfedges_around_face(f, m_mesh))
+        if(target(x, m_mesh) == v)
+          return true;
+      return false;
+    };
+    const vertex_descriptor last = p[p.size() - 2], first = p[1];
+    // the face of (b, a) on the side of the last edge, and the one on the side of the first
+    halfedge_descriptor fl = h, ff = g;
+    if(!(in_face(h, last) && in_face(g, first)))
+      std::swap(fl, ff);
+    if(!(in_face(fl, last) && in_face(ff, first)) || in_face(fl, first) || in_face(ff, last) ||
+       !is_quad(fl) || !is_quad(ff))
+      return false;
+    // The spiral goes on past both ends: the quad beside the last edge holds the edge into a
+    // (the previous turn's last edge), the one beside the first edge the edge out of b (the
+    // next turn's first); both must be ends of reliable flowlines there, the cuts of §6.2.2.
+    if(!cut_at(w, p.front(), side_vertex(fl, p.front(), p.back())) ||
+       !cut_at(w, p.back(), side_vertex(ff, p.back(), p.front())))
+      return false;
+    set_path(w, p, true);
+    return true;
+  }
+
+  /// The vertex of quad `f` (a face of edge (u, o)) adjacent to u other than o.
+  vertex_descriptor side_vertex(halfedge_descriptor f, vertex_descriptor u, vertex_descriptor o) const
+  {
+    for(halfedge_descriptor x : halfedges_around_face(f, m_mesh))
+      if(source(x, m_mesh) == u && target(x, m_mesh) != o)
+        return target(x, m_mesh);
+      else if(target(x, m_mesh) == u && source(x, m_mesh) != o)
+        return source(x, m_mesh);
+    return u;
+  }
+
+  /// Whether the candidate flowline owning mesh edge (u, x) ends at u and is of the strand
+  /// of network flowline `w`'s candidate: a spiral cut at u (§6.2.2).
+  bool cut_at(std::size_t w, vertex_descriptor u, vertex_descriptor x) const
+  {
+    const auto e = halfedge(u, x, m_mesh);
+    if(!e.second || m_info[w].candidate == npos)
+      return false;
+    const std::size_t k = m_edge_candidate[m_ctx.index(edge(e.first, m_mesh))];
+    if(k == npos || m_candidates[k].closed || m_candidates[k].strand != m_candidates[m_info[w].candidate].strand)
+      return false;
+    return m_candidates[k].vertices.front() == u || m_candidates[k].vertices.back() == u;
   }
 
   /// Whether an edge of path `pa` and one of `pb` are opposite sides of a mesh quad: the two
