@@ -672,6 +672,29 @@ TEST(ComputeCurveNetwork, JoinsDoNotWindSpiralsUp)
   EXPECT_LT(res.max_region_error(), 20.0);
 }
 
+// The remesh of the decimated rounded box winds the grid lines around two of its axes
+// into helices (dislocations on its flat faces), which §6.2.2 cuts into turns. A turn
+// whose two ends dangle at the ends of the mesh edge it steps across is closed through
+// that edge instead of shortened (doc/design_decisions.md, "Spiral turns closed across
+// their seam"); shortening opened a gap in the cycle, and a curve stayed only to carry
+// the seam (8 curves for the aligned box's 6). The invariance target holds.
+TEST(ComputeCurveNetwork, SpiralTurnsAreClosedAcrossTheirSeam)
+{
+  Mesh input, mesh, aligned;
+  FR::Mesh_read_options triangles;
+  triangles.require_quads = false;
+  ASSERT_TRUE(FR::read_mesh(std::string(FLOWREP_DATA_DIR) + "/real/rounded_box_decimated.obj", input, triangles).ok());
+  ASSERT_TRUE(FR::read_mesh(std::string(FLOWREP_DATA_DIR) + "/rounded_box.obj", aligned).ok());
+  const FR::Input_preparation_result prep = FR::prepare_input(input, mesh, FR::Input_preparation_options());
+  ASSERT_TRUE(prep.ok() && prep.remeshed) << prep.message;
+  Result res, ref;
+  FR::compute_curve_network(mesh, res);
+  FR::compute_curve_network(aligned, ref);
+  const long found = long(res.network().number_of_curves()), wanted = long(ref.network().number_of_curves());
+  EXPECT_LE(std::abs(found - wanted), 1) << found << " curves, the aligned rounded box " << wanted;
+  EXPECT_LT(res.max_region_error(), 20.0);
+}
+
 // ---------------------------------------------------------------- d_max hierarchy
 namespace {
 
