@@ -53,21 +53,19 @@ inline Eigen_vec3 any_tangent(const Eigen_vec3& n)
 inline std::pair<Eigen_vec3, Eigen_vec3> compat_orientation_4_at(const Eigen_vec3& q0, const Eigen_vec3& t0,
                                                                  const Eigen_vec3& q1, const Eigen_vec3& t1)
 {
-  const std::array<const Eigen_vec3*, 2> a{{&q0, &t0}};
-  const std::array<const Eigen_vec3*, 2> b{{&q1, &t1}};
+  // the first pair (a, b) of largest |dot| in the order (q0, q1), (q0, t1),
+  // (t0, q1), (t0, t1); one index k = 2 a + b, chosen by conditional moves
+  const double d[4] = {q0.dot(q1), q0.dot(t1), t0.dot(q1), t0.dot(t1)};
   double best = -1;
-  int bi = 0, bj = 0;
-  for(int i = 0; i < 2; ++i)
-    for(int j = 0; j < 2; ++j) {
-      const double d = std::abs(a[i]->dot(*b[j]));
-      if(d > best) {
-        best = d;
-        bi = i;
-        bj = j;
-      }
-    }
-  const double sign = a[bi]->dot(*b[bj]) < 0 ? -1.0 : 1.0;
-  return {*a[bi], *b[bj] * sign};
+  int bk = 0;
+  for(int k = 0; k < 4; ++k) {
+    const double a = std::abs(d[k]);
+    bk = a > best ? k : bk;
+    best = a > best ? a : best;
+  }
+  const Eigen_vec3& a = (bk >> 1) ? t0 : q0;
+  const Eigen_vec3& b = (bk & 1) ? t1 : q1;
+  return {a, b * (d[bk] < 0 ? -1.0 : 1.0)};
 }
 
 inline std::pair<Eigen_vec3, Eigen_vec3> compat_orientation_4(const Eigen_vec3& q0, const Eigen_vec3& n0, const Eigen_vec3& q1, const Eigen_vec3& n1)
@@ -146,17 +144,17 @@ inline Position_match compat_position_4_at(const Eigen_vec3& m, const Eigen_vec3
   const Eigen_vec3 qs0 = q0 * s, ts0 = t0 * s, qs1 = q1 * s, ts1 = t1 * s;
   const std::array<Eigen_vec3, 4> x0{{base0, base0 + qs0, base0 + ts0, base0 + qs0 + ts0}};
   const std::array<Eigen_vec3, 4> x1{{base1, base1 + qs1, base1 + ts1, base1 + qs1 + ts1}};
+  // the first pair of least distance, (a, b) in lexicographic order; one
+  // index k = 4 a + b so that the choice compiles to conditional moves (the
+  // outcome of each comparison is random, a branch on it mispredicted)
   double best = std::numeric_limits<double>::infinity();
-  int ba = 0, bb = 0;
-  for(int a = 0; a < 4; ++a)
-    for(int b = 0; b < 4; ++b) {
-      const double e = (x0[a] - x1[b]).squaredNorm();
-      if(e < best) {
-        best = e;
-        ba = a;
-        bb = b;
-      }
-    }
+  int bk = 0;
+  for(int k = 0; k < 16; ++k) {
+    const double e = (x0[k >> 2] - x1[k & 3]).squaredNorm();
+    bk = e < best ? k : bk;
+    best = e < best ? e : best;
+  }
+  const int ba = bk >> 2, bb = bk & 3;
   Position_match r;
   r.index0 = f0 + Eigen::Vector2i(ba & 1, ba >> 1);
   r.index1 = f1 + Eigen::Vector2i(bb & 1, bb >> 1);

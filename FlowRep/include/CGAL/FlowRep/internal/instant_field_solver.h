@@ -57,27 +57,33 @@ struct Field_level
   std::size_t degree(std::size_t i) const { return adj_offset[i + 1] - adj_offset[i]; }
 };
 
-// CSR adjacency from a list of undirected edges (i, j), duplicates allowed.
-inline void build_adjacency(std::size_t n, std::vector<std::pair<std::uint32_t, std::uint32_t>>& edges,
+// CSR adjacency from a list of undirected edges (i, j), duplicates allowed, no
+// edge (i, i): the neighbours of every vertex in ascending order, each once
+// (what sorting the edges (min, max) and filling the lists in that order gives,
+// by a counting sort and a sort of each short list).
+inline void build_adjacency(std::size_t n, const std::vector<std::pair<std::uint32_t, std::uint32_t>>& edges,
                             Field_level& level)
 {
-  for(auto& e : edges)
-    if(e.first > e.second)
-      std::swap(e.first, e.second);
-  std::sort(edges.begin(), edges.end());
-  edges.erase(std::unique(edges.begin(), edges.end()), edges.end());
   std::vector<std::size_t> count(n + 1, 0);
   for(const auto& e : edges) {
     ++count[e.first + 1];
     ++count[e.second + 1];
   }
   std::partial_sum(count.begin(), count.end(), count.begin());
-  level.adj_offset = count;
-  level.adj.assign(count[n], 0);
+  std::vector<std::uint32_t> all(count[n]);
   std::vector<std::size_t> fill(count.begin(), count.end() - 1);
   for(const auto& e : edges) {
-    level.adj[fill[e.first]++] = e.second;
-    level.adj[fill[e.second]++] = e.first;
+    all[fill[e.first]++] = e.second;
+    all[fill[e.second]++] = e.first;
+  }
+  level.adj_offset.assign(n + 1, 0);
+  level.adj.clear();
+  level.adj.reserve(all.size());
+  for(std::size_t i = 0; i < n; ++i) {
+    const auto begin = all.begin() + std::ptrdiff_t(count[i]), end = all.begin() + std::ptrdiff_t(count[i + 1]);
+    std::sort(begin, end);
+    level.adj.insert(level.adj.end(), begin, std::unique(begin, end));
+    level.adj_offset[i + 1] = level.adj.size();
   }
 }
 
