@@ -255,6 +255,43 @@ TEST(ComputeCurveNetwork, SvgDrawingDoesNotDependOnThreads)
   }
 }
 
+// Region_error::used_fallback says which regions the §5.1 planarity fallback judged:
+// the same regions as a fresh d_c with the result's reliable flowlines as probes (plus
+// the strip regions, which the pipeline judges by planarity). The rounded box's flat
+// faces are such regions on data/rounded_box.obj (few of their vertices lie on a run of
+// a crossing flowline).
+TEST(ComputeCurveNetwork, RegionErrorsReportThePlanarityFallback)
+{
+  Mesh mesh;
+  ASSERT_TRUE(FR::read_mesh(std::string(FLOWREP_DATA_DIR) + "/rounded_box.obj", mesh).ok());
+  Result res;
+  FR::compute_curve_network(mesh, res, FR::Curve_network_options());
+  using PM = std::decay_t<decltype(res.context().mesh())>;
+  std::vector<FR::Network_curve<PM>> probes;
+  for(const auto& f : res.flowlines().reliable_flowlines) {
+    FR::Network_curve<PM> c;
+    c.vertices = f.vertices;
+    c.closed = f.closed;
+    c.strand = f.strand;
+    probes.push_back(c);
+  }
+  const FR::Flowline_probes<PM> pr(res.context(), probes);
+  std::size_t fallback_regions = 0;
+  ASSERT_EQ(res.region_errors().size(), res.network().number_of_regions());
+  for(const FR::Region_error& re : res.region_errors()) {
+    const FR::Descriptiveness_result d = FR::compute_cycle_descriptiveness(res.network(), re.region, pr);
+    const bool strip = d.has_boundary && d.interior_vertices == 0;
+    if(!strip) {
+      EXPECT_EQ(re.used_fallback, d.used_fallback) << "region " << re.region;
+    }
+    if(d.used_fallback) {
+      EXPECT_NEAR(re.error_deg, d.fallback_error_deg, 1e-9) << "region " << re.region;
+    }
+    fallback_regions += re.used_fallback ? 1 : 0;
+  }
+  EXPECT_GE(fallback_regions, 4u); // flat sides of the box
+}
+
 TEST(ComputeCurveNetwork, RoundedBoxHasNoTrimAndNoCurveDeepInAFlatFace)
 {
   const auto shape = FR::shapes::make_shape("rounded_box", 0.6);

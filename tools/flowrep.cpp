@@ -52,6 +52,7 @@
 #include <map>
 #include <string>
 #include <utility>
+#include <unordered_map>
 #include <vector>
 
 namespace FR = CGAL::FlowRep;
@@ -517,10 +518,14 @@ int main(int argc, char** argv)
     FR::Network_json_info info = base;
     info.dmax_deg = hierarchy.d_max(k);
     info.summary = FR::summarize_network_topology(hierarchy.network(k));
+    std::unordered_map<std::size_t, const FR::Region_error*> error_of;
+    for(const FR::Region_error& re : hierarchy.region_errors(k))
+      error_of[re.region] = &re;
     for(FR::Region_summary& rs : info.summary.regions)
-      for(const FR::Region_error& re : hierarchy.region_errors(k))
-        if(re.region == rs.id)
-          rs.error_deg = re.error_deg;
+      if(const auto it = error_of.find(rs.id); it != error_of.end()) {
+        rs.error_deg = it->second->error_deg;
+        rs.used_fallback = it->second->used_fallback;
+      }
     info.summary.max_region_error_deg = hierarchy.max_region_error(k);
     info.summary.errors_evaluated = true;
     info.has_summary = true;

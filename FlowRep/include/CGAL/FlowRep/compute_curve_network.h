@@ -106,6 +106,7 @@ struct Region_error
   std::size_t region = 0;  ///< region id in the result's `Curve_network`
   std::size_t faces = 0;   ///< number of faces
   double error_deg = 0;    ///< d_c, degrees
+  bool used_fallback = false; ///< the planarity fallback of §5.1 decided d_c
 };
 
 /*!
@@ -370,7 +371,8 @@ public:
     initialize_network();
     std::vector<Region_error> out;
     for(std::size_t r : m_result.m_network->region_ids())
-      out.push_back(Region_error{r, m_result.m_network->faces_of_region(r).size(), m_optimizer->region_error(r)});
+      out.push_back(Region_error{r, m_result.m_network->faces_of_region(r).size(), m_optimizer->region_error(r),
+                                 m_optimizer->region_used_fallback(r)});
     return out;
   }
 

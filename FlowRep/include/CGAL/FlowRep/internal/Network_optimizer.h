@@ -391,6 +391,8 @@ public:
   /// doc/design_decisions.md, "Network model and measures", with the strip rule
   /// of `Network_optimizer_options::strip_regions_use_fallback`).
   double region_error(std::size_t r) { return m_state.region_error(r); }
+  /// Whether the planarity fallback of §5.1 decided `region_error(r)`.
+  bool region_used_fallback(std::size_t r) { return m_state.region_used_fallback(r); }
 
   /// The optimizer's state, for tests and tools (read-only).
   const State& state() const { return m_state; }

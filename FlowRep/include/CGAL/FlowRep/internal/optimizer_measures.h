@@ -89,6 +89,14 @@ public:
     m_restricted.clear();
   }
 
+  /// A region's d_c and whether the planarity fallback of §5.1 decided it
+  /// (too few interior vertices predicted, or a strip region's planarity).
+  struct Region_dc
+  {
+    double error_deg = 0;
+    bool used_fallback = false;
+  };
+
   /// d_c of region `r` (§5.1), cached by (id, stamp) and by content.
   double region_error(std::size_t r)
   {
@@ -101,15 +109,21 @@ public:
     return d;
   }
 
+  /// Whether the planarity fallback of §5.1 decided the d_c of region `r`.
+  bool region_used_fallback(std::size_t r)
+  {
+    region_error(r);
+    const auto it = m_by_content.find(content_key(r));
+    return it != m_by_content.end() && it->second.used_fallback;
+  }
+
   /// d_c of the region seen through `view` (§5.1), whose `content_key()` is `ck`; cached by content.
   double view_error(const Region_view<Network>& view, std::uint64_t ck)
   {
     auto jt = m_by_content.find(ck);
     if(jt != m_by_content.end())
-      return jt->second;
-    const double d = compute_view_error(view);
-    m_by_content.emplace(ck, d);
-    return d;
+      return jt->second.error_deg;
+    return m_by_content.emplace(ck, compute_view_error(view)).first->second.error_deg;
   }
 
   /// The flowlines one dominance test removes (§5.2.2), prepared once for all
@@ -175,7 +189,8 @@ public:
       Region_view<Network> view;
       std::uint64_t ck = 0, key = 0;
       const Removed_flowlines* removed = nullptr; // null: an ordinary d_c
-      double value = 0, plain = 0;
+      double value = 0;
+      Region_dc plain;
       bool restricted_found = false;
     };
     std::vector<Job> jobs;
@@ -186,14 +201,14 @@ public:
       const std::uint64_t ck = content_key(r);
       if(m_by_content.count(ck) || !queued_plain.insert(ck).second)
         continue;
-      jobs.push_back(Job{Region_view<Network>(m_net, {r}), ck, 0, nullptr});
+      jobs.push_back(Job{Region_view<Network>(m_net, {r}), ck, 0, nullptr, 0, Region_dc(), false});
     }
     for(const Merged_request& q : requests) {
       const std::uint64_t ck = merged_content_key(q.group, q.freed, q.sides);
       const std::uint64_t key = restricted_key(ck, *q.removed);
       if(m_restricted.count(key) || !queued_restricted.insert(key).second)
         continue;
-      jobs.push_back(Job{merged_view(q.group, q.freed), ck, key, q.removed});
+      jobs.push_back(Job{merged_view(q.group, q.freed), ck, key, q.removed, 0, Region_dc(), false});
     }
     if(jobs.size() < 2 || threads < 2) // not worth a thread
       return;
@@ -205,7 +220,7 @@ public:
     m_pool->parallel_for(jobs.size(), [&](std::size_t i) {
       Job& j = jobs[i];
       if(j.removed == nullptr) {
-        j.value = compute_view_error(j.view);
+        j.plain = compute_view_error(j.view);
         return;
       }
       j.restricted_found = compute_restricted(j.view, *j.removed, &j.value);
@@ -214,12 +229,12 @@ public:
     });
     for(Job& j : jobs) {
       if(j.removed == nullptr) {
-        m_by_content.emplace(j.ck, j.value);
+        m_by_content.emplace(j.ck, j.plain);
         continue;
       }
       if(!j.restricted_found) {
         auto it = m_by_content.find(j.ck);
-        j.value = it != m_by_content.end() ? it->second : m_by_content.emplace(j.ck, j.plain).first->second;
+        j.value = (it != m_by_content.end() ? it->second : m_by_content.emplace(j.ck, j.plain).first->second).error_deg;
       }
       m_restricted.emplace(j.key, j.value);
     }
@@ -268,7 +283,7 @@ public:
   const double* cached_error(const Content_sums& c) const
   {
     const auto it = m_by_content.find(finish(c));
-    return it == m_by_content.end() ? nullptr : &it->second;
+    return it == m_by_content.end() ? nullptr : &it->second.error_deg;
   }
 
   /// Number of d_c computed by `prefetch()` so far.
@@ -352,16 +367,19 @@ private:
   // at once (the d_c engine has per-thread scratch memory).
 
   /// d_c of the region seen through `view`, with the strip rule.
-  double compute_view_error(const Region_view<Network>& view) const
+  Region_dc compute_view_error(const Region_view<Network>& view) const
   {
     const Dc_raw res = compute_descriptiveness_impl(m_net, view, *m_probes, descriptiveness_options(),
                                                     static_cast<const Crossing_test<PolygonMesh>*>(nullptr));
-    double d = res.error_deg;
+    Region_dc d{res.error_deg, res.used_fallback};
     // A region without interior vertex (a strip one face wide) gets no
     // prediction at all and would count as perfectly described: judge it by
     // the planarity fallback of §5.1 instead (doc/design_decisions.md).
-    if(res.has_boundary && res.interior_vertices == 0 && m_options.strip_regions_use_fallback)
-      d = (std::max)(d, planarity_error(view));
+    if(res.has_boundary && res.interior_vertices == 0 && m_options.strip_regions_use_fallback) {
+      const double planarity = planarity_error(view);
+      if(planarity > d.error_deg)
+        d = Region_dc{planarity, true};
+    }
     return d;
   }
 
@@ -498,7 +516,7 @@ private:
     }
   };
   std::unordered_map<std::pair<std::size_t, std::size_t>, double, Id_stamp_hash> m_by_stamp; // (region, stamp)
-  std::unordered_map<std::uint64_t, double> m_by_content;
+  std::unordered_map<std::uint64_t, Region_dc> m_by_content;
   std::unordered_map<std::uint64_t, double> m_restricted;
   std::unordered_map<std::uint64_t, double> m_projectivity; // path hash -> path_projectivity()
   std::unordered_map<std::pair<std::size_t, std::size_t>, Content_sums, Id_stamp_hash> m_sums; // (region, stamp)

@@ -171,6 +171,7 @@ public:
 
   // ------------------------------------------------------------------ regions
   double region_error(std::size_t r) { return m_measures.region_error(r); }
+  bool region_used_fallback(std::size_t r) { return m_measures.region_used_fallback(r); }
 
   std::vector<std::size_t> uncovered_regions()
   {
