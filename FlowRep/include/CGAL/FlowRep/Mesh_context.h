@@ -26,6 +26,14 @@
 namespace CGAL {
 namespace FlowRep {
 
+/// \ingroup PkgFlowRepRef
+/// The crease angle, in degrees, shared by the stages that tell a crease from a
+/// smooth turn: the trim detector's dihedral and sharpness thresholds
+/// (`Trim_curve_options::dihedral_angle_deg`, `Trim_curve_options::sharp_turn_deg`)
+/// and the regularization's crease-line fit (`Regularization_options::crease_angle_deg`).
+/// Whoever changes one of them for a mesh should change the others with it.
+inline constexpr double default_crease_angle_deg = 45;
+
 /*!
   \ingroup PkgFlowRepRef
 

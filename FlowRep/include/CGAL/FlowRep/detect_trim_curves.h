@@ -82,8 +82,8 @@ struct Trim_curve_options
   /// `dihedral_angle_deg` are trim edges. Default `true`.
   bool creases = true;
   /// Crease threshold: angle between the two face normals, in degrees (an edge
-  /// is a crease when the angle is larger). Default 45.
-  double dihedral_angle_deg = 45;
+  /// is a crease when the angle is larger). Default `default_crease_angle_deg` (45).
+  double dihedral_angle_deg = default_crease_angle_deg;
   /// Strong crest lines of Ridges_3 (snapped to mesh edges) are trim edges. Default `true`.
   bool ridges = true;
   /// A crest line is strong when its strength / length x `h` (its mean
@@ -129,8 +129,9 @@ struct Trim_curve_options
   /// keeps creases and two-row bevels and rejects roundings over four or more
   /// rows and smooth features of high curvature (ears, legs, horns). Default `true`.
   bool sharp_at_resolution = true;
-  /// See `sharp_at_resolution`: the turn of the normal across the band, in degrees. Default 45.
-  double sharp_turn_deg = 45;
+  /// See `sharp_at_resolution`: the turn of the normal across the band, in
+  /// degrees. Default `default_crease_angle_deg` (45).
+  double sharp_turn_deg = default_crease_angle_deg;
   /// See `sharp_at_resolution`: band turn per row over the largest turn beside
   /// it. A uniform curvature gives 1, a 90° rounding over four rows 2, a
   /// crease or a two-row bevel between flat parts gives infinity. Default 3.

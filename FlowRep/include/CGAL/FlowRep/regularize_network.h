@@ -66,11 +66,12 @@ struct Regularization_options
   bool fit_trim_creases = true;
   /// See `fit_trim_creases`: the least turn between the two side planes, in
   /// degrees, for a point to move onto their intersection; the crease angle
-  /// of the trim detector (`Trim_curve_options::dihedral_angle_deg`,
-  /// `sharp_turn_deg`), so that the fit does not take the turn between the faces of a
-  /// coarse smooth surface (22-36 degrees across a parallel of the jittered
-  /// torus of the tests) for a crease. Default 45.
-  double crease_angle_deg = 45;
+  /// of the trim detector (`default_crease_angle_deg`, as
+  /// `Trim_curve_options::dihedral_angle_deg` and `sharp_turn_deg`), so that
+  /// the fit does not take the turn between the faces of a coarse smooth
+  /// surface (22-36 degrees across a parallel of the jittered torus of the
+  /// tests) for a crease. Default `default_crease_angle_deg` (45).
+  double crease_angle_deg = default_crease_angle_deg;
   /// Replace near-planar flowlines by the intersection of their plane with the surface. Default `true`.
   bool make_planar = true;
   /// Near-planar: every point within `planarity_threshold` × h of the least-squares plane (§4.5). Default 0.5.

@@ -11,6 +11,8 @@
 /// tells a crease (the normal turns within about two edge rows, the surface
 /// beside it turns much less) from a smooth feature of high curvature.
 
+#include <CGAL/FlowRep/Mesh_context.h>
+
 #include <CGAL/boost/graph/helpers.h>
 #include <CGAL/boost/graph/iterator.h>
 
@@ -302,7 +304,7 @@ Walk_profile<Bins> walk_normals(const Walk_mesh& wm, const Points& point, std::s
 /// Thresholds of the sharpness test.
 struct Sharpness_parameters
 {
-  double crease_angle_deg = 45; // the normal turns at least this much across the band
+  double crease_angle_deg = default_crease_angle_deg; // the normal turns at least this much across the band
   double contrast = 3;          // band turn per edge row over the largest turn beside the band
   double bin_width = 1;         // the sampling step across the curve, in local edge lengths
   double min_row_width = 0;     // ... but never narrower than this (a length)

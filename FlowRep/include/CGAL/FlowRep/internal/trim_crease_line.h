@@ -11,6 +11,8 @@
 // the crease line is the intersection of the two side planes, and the point
 // of the trim's polyline is the vertex's foot on that line.
 
+#include <CGAL/FlowRep/Mesh_context.h>
+
 #include <CGAL/boost/graph/helpers.h>
 #include <CGAL/boost/graph/iterator.h>
 
@@ -30,7 +32,7 @@ namespace internal {
 /// length of the trim's edges at the vertex.
 struct Crease_line_parameters
 {
-  double min_side_angle_deg = 45; // the two sides' planes (and seed normals) differ at least this much: the crease angle
+  double min_side_angle_deg = default_crease_angle_deg; // the two sides' planes (and seed normals) differ at least this much
   double side_share = 0.25;       // a face belongs to a side within this share of that angle of its normal
   double reach = 2.0;             // the one-ring neighbours whose faces count lie within this x l
   double inlier = 0.1;            // a corner of a side face lies on the side plane within this x l
