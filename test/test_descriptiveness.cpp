@@ -312,6 +312,41 @@ TEST(CycleDescriptiveness, RunsMustReachTheBoundaryAtBothEnds)
   EXPECT_TRUE(d.used_fallback);
 }
 
+// A sheet folded by 90 degrees along a column, with a trim along the fold that
+// stops one edge short of the border at both ends: the trim is a slit, both
+// flat pages are one region, and each row probe between the trim's two end rows
+// runs from the border to the fold on either page. The normal at the fold end
+// of a run is the page's own, the side from which the run meets the cycle
+// (Eq. 5.1; doc/design_decisions.md, "The run's side of a slit"), so the flat
+// pages are predicted exactly; the mean over both pages (45 degrees off either)
+// gave d_c 37 degrees. (At the trim's two end vertices the region surrounds the
+// vertex: the runs of rows 1 and 8 would end there with the mean.)
+TEST(CycleDescriptiveness, RunsEndingAtASlitTakeTheNormalOfTheirSide)
+{
+  Grid g = make_grid(12, 9);
+  for(int j = 0; j <= 9; ++j)
+    for(int i = 7; i <= 12; ++i)
+      g.mesh.point(g.at(i, j)) = Point(6, j, i - 6); // the page x > 6 folded up
+  const Context ctx(g.mesh);
+  Network net(ctx);
+  net.add_curve(make_curve(grid_col(g, 6, 1, 8), Curve_kind::TRIM));
+  std::vector<Curve> probes;
+  for(int j = 2; j < 8; ++j)
+    probes.push_back(make_curve(grid_row(g, j, 0, 12), Curve_kind::FLOWLINE, false, 0));
+  const auto d = FR::compute_cycle_descriptiveness(net, only_region(net), Probes(ctx, probes));
+  EXPECT_EQ(d.interior_vertices, 11u * 8u - 8u);
+  EXPECT_EQ(d.predicted_vertices, 6u * 10u);
+  EXPECT_EQ(d.runs, 12u);
+  EXPECT_FALSE(d.used_fallback);
+  EXPECT_NEAR(d.error_deg, 0.0, 1e-9);
+  // The rows' ends at the fold (the trim's vertices) seen from a region around
+  // the whole slit: every face of the vertex, the mean of the two pages.
+  const FR::internal::Region_view<Network> view(net, {only_region(net)});
+  const auto fold = FR::internal::region_vertex_normal(ctx, view, g.at(6, 4), false);
+  const auto page = FR::internal::region_vertex_normal(ctx, view, g.at(3, 4), false);
+  EXPECT_NEAR(FR::internal::angle_deg(fold, page), 45.0, 1e-9);
+}
+
 // ---------------------------------------------------------------- projectivity
 
 TEST(Projectivity, PlanarAndStraightCurves)

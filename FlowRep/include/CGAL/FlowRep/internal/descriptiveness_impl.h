@@ -145,6 +145,62 @@ Vec3 region_vertex_normal(const Context& ctx, const View& view, Vertex v, bool a
   return mean_face_normal(ctx, v, area_weighted, [&view](auto f) { return view.contains(f); });
 }
 
+/*
+  The normal at the end `b` of a probe run whose first interior vertex is `u`
+  (Eq. 5.1's n_i^1, n_i^2: "the normals at the cycle intersections"): the mean
+  of the normals of the faces around `b` that lie on the run's side, those
+  reached from the edge (b, u) without crossing a network edge of the view or
+  the mesh border (doc/design_decisions.md, "The run's side of a slit"). Where
+  a slit (a dangling trim, a curve that does not split the region) passes
+  through `b`, the cycle passes `b` on both of its sides, and the run meets it
+  on one. Where `b` has fewer than two such edges (the tip of a slit) the
+  region surrounds `b`, and the result is `region_vertex_normal()`'s (`whole`:
+  a callable giving it, the probes' stored one in the engine). Where the region
+  meets `b` in one sector only (the cycle passes `b` once) the faces are all
+  its faces around `b`, added in the same order: the same bits again.
+*/
+template <class Context, class View, class Vertex, class Whole>
+Vec3 run_end_normal(const Context& ctx, const View& view, Vertex b, Vertex u, bool area_weighted, const Whole& whole)
+{
+  const auto& pm = ctx.mesh();
+  using halfedge_descriptor = typename Context::halfedge_descriptor;
+  // The star of b in circulator order: face k lies between edges k and k + 1.
+  static thread_local std::vector<halfedge_descriptor> star;
+  static thread_local std::vector<char> cut, keep;
+  star.clear();
+  cut.clear();
+  std::size_t k0 = std::size_t(-1), sectors = 0;
+  for(halfedge_descriptor h : CGAL::halfedges_around_target(b, pm)) {
+    if(source(h, pm) == u)
+      k0 = star.size();
+    star.push_back(h);
+    cut.push_back(view.is_cut(edge(h, pm)) || CGAL::is_border_edge(h, pm) ? 1 : 0);
+    sectors += cut.back();
+  }
+  const std::size_t d = star.size();
+  if(k0 == std::size_t(-1) || sectors < 2)
+    return whole(); // the region surrounds b: all its faces there
+  keep.assign(d, 0);
+  for(std::size_t k = k0;; k = (k + 1) % d) { // forward from edge k0 to the next cut
+    keep[k] = 1;
+    if(cut[(k + 1) % d] || (k + 1) % d == k0)
+      break;
+  }
+  for(std::size_t k = (k0 + d - 1) % d; !cut[(k + 1) % d] && !keep[k]; k = (k + d - 1) % d)
+    keep[k] = 1; // backward from edge k0 to the previous cut
+  Vec3 s;
+  for(std::size_t k = 0; k < d; ++k) {
+    if(!keep[k] || CGAL::is_border(star[k], pm))
+      continue;
+    const auto f = face(star[k], pm);
+    if(view.contains(f)) {
+      const Vec3 n = Vec3::from(ctx.face_normal(f));
+      s += area_weighted ? n * CGAL::to_double(ctx.face_area(f)) : n;
+    }
+  }
+  return s.normalized();
+}
+
 /// Everything the engine reports; the public `Descriptiveness_result` copies it.
 struct Dc_raw
 {
@@ -512,8 +568,12 @@ Dc_raw compute_descriptiveness_impl(const Network& net,
         return;
     }
     ++out.runs;
-    const Vec3 n1 = probes.region_vertex_normal(ctx, view, ctx.index(b1), opt.area_weighted_normals);
-    const Vec3 n2 = probes.region_vertex_normal(ctx, view, ctx.index(b2), opt.area_weighted_normals);
+    // the normals at the cycle intersections, on the run's side (Eq. 5.1)
+    const bool aw = opt.area_weighted_normals;
+    const Vec3 n1 = run_end_normal(ctx, view, b1, at(s), aw,
+                                   [&] { return probes.region_vertex_normal(ctx, view, ctx.index(b1), aw); });
+    const Vec3 n2 = run_end_normal(ctx, view, b2, at(t), aw,
+                                   [&] { return probes.region_vertex_normal(ctx, view, ctx.index(b2), aw); });
     const double a0 = probes.arc(p, s - 1), a1 = probes.arc(p, t + 1);
     std::vector<Angle_sample>& errors = ws.bucket(probes.strand_key(p));
     for(long long k = s; k <= t; ++k) {

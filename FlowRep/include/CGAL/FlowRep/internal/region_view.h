@@ -71,6 +71,9 @@ public:
     return false;
   }
 
+  /// `true` if `e` is a network edge that is not excluded: the view's regions end there.
+  bool is_cut(edge_descriptor e) const { return m_net.is_network_edge(e) && !is_excluded(e); }
+
   /// Calls `fn(f)` for every face of the view.
   template <class Fn>
   void for_each_face(Fn fn) const
