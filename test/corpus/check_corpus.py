@@ -16,8 +16,10 @@ around beside itself, which §6.2.2 splits into single turns) and the time.
 Invariance (doc/evaluation.md, "Invariance"): a non-aligned version of a generated
 shape (data/real/<shape>_{isotropic,decimated,quadriflow,voxel}.obj) must give the network
 of the aligned mesh it was made from (data/<shape>.obj; spot_quadriflow: spot_quadrangulated,
-oloid_quadriflow: oloid4096_quad), run by the same flowrep: the same trims, a curve count
-within +-1 of the reference's (+-15 % above 8 curves), and every region below d_max.
+oloid_quadriflow: oloid4096_quad), run by the same flowrep: the same trims (as many, and
+their total length within 10 % of the reference's, in units of the bounding box diagonal: a
+count can match by accident), a curve count within +-1 of the reference's (+-15 % above 8
+curves), and every region below d_max.
 
 The expectations per mesh are the table CORPUS below (see doc/manual.md, "Real
 meshes"). Each one is marked holding (met by today's pipeline) or pending (not yet):
@@ -69,8 +71,19 @@ PENDING = {
     # flowline left to add, and the optimizer leaves 102 curves for the reference's 55 (62
     # before, when the head had none), 4 valence-2 joints (3 before).
     "spot_quadriflow": {"valence2_joints", "regions_above_dmax", "curves_vs_reference"},
+    # Not a property of the surface: every vertex of the reference (oloid4096_quad) lies on one of
+    # its two circles, so its d_c sees nothing inside the ruled sheets; the same surface with its
+    # rulings cut into 8 gives 13 curves, and the remesh's trims-only region goes to the planarity
+    # fallback (76 % of its interior on no trim-to-trim run; doc/design_decisions.md, "The run's
+    # side of a slit").
     "oloid_quadriflow": {"curves_vs_reference"},
-    "vase_quadriflow": {"curves_vs_reference"},
+    # The reference's (data/vase.obj) trims are its rim and its shoulder crease, two loops; here the
+    # rim loop (46 edges) and 17 of the shoulder's 46: QuadriFlow cuts the 60-degree shoulder crease
+    # through its faces along about 70 of its 360 degrees of azimuth, splitting the turn between two
+    # parallel edge rows of 20-37 degrees each, and elsewhere its edges turn by 40-60 degrees. No
+    # crease angle closes the loop (35: 39 edges, 30: pieces of 13 and 42 on both rows) and no crest
+    # line there passes the sharpness test; 12 curves for 8 around it.
+    "vase_quadriflow": {"trim_length_vs_reference", "curves_vs_reference"},
     # These two held before the curvature pull came from smoothed tensors (doc/design_decisions.md,
     # "Curvature pull from smoothed curvature tensors"), which made four others hold: the remesh
     # of the isotropic rounded box now gives 8 curves for 6 (its z-lines are helices; closing
@@ -81,8 +94,8 @@ PENDING = {
     # The bevels' 45-degree lines run through these meshes' faces (stair-stepped, rounded over
     # a row): still sharp at their resolution, so the reference's trims stay the expectation
     # (doc/design_decisions.md, "Creases through faces of the beveled crease's resamplings").
-    "beveled_crease_quadriflow": {"trims", "trims_vs_reference", "curves_vs_reference"},
-    "beveled_crease_voxel": {"trims", "trims_vs_reference", "curves_vs_reference"},
+    "beveled_crease_quadriflow": {"trims", "trims_vs_reference", "trim_length_vs_reference", "curves_vs_reference"},
+    "beveled_crease_voxel": {"trims", "trims_vs_reference", "trim_length_vs_reference", "curves_vs_reference"},
 }
 
 
@@ -103,7 +116,8 @@ def corpus():
         if aligned:
             exp += [("regions_above_dmax", "==", 0), ("dangling_flowline_ends", "==", 0)]
         if reference:
-            exp += [("regions_above_dmax", "==", 0), ("trims", "==", "ref"), ("curves", "~", "ref")]
+            exp += [("regions_above_dmax", "==", 0), ("trims", "==", "ref"), ("trim_length", "~10%", "ref"),
+                    ("curves", "~", "ref")]
         rows.append({"name": name, "file": name + ".obj", "made_by": made_by, "aligned": aligned,
                      "reference": reference,
                      "expect": [(k, op, v, (k + "_vs_reference" if v == "ref" else k) in pending)
@@ -279,6 +293,13 @@ def judge(mesh_path, net_path):
         pos = {(min(a, b), max(a, b)): k for k, (a, b) in enumerate(zip(vs, vs[1:]))}
         return any(o in pos and abs(pos[o] - k) > 2 for e, k in pos.items() for o in quad_opposite[e])
 
+    diagonal = math.dist([min(p[i] for p in V) for i in range(3)], [max(p[i] for p in V) for i in range(3)])
+    trim_length = 0.0
+    for c in curves:
+        vs = c.get(ids) or c["vertices"]
+        if c.get("kind") == "trim":
+            trim_length += sum(math.dist(V[a], V[b]) for a, b in
+                               list(zip(vs, vs[1:])) + ([(vs[-1], vs[0])] if c.get("closed") else []))
     dmax = float((J.get("options") or {}).get("dmax_deg", 20.0))
     errors = [r.get("error_deg", 0.0) for r in reported]
     timings = J.get("timings_s") or {}
@@ -286,6 +307,7 @@ def judge(mesh_path, net_path):
         "faces": len(F),
         "curves": len(curves),
         "trims": sum(1 for c in curves if c.get("kind") == "trim"),
+        "trim_length": trim_length / diagonal if diagonal > 0 else 0.0,  # in bounding box diagonals
         "flowlines": sum(1 for c in curves if c.get("kind") == "flowline"),
         "regions": regions,
         "regions_above_dmax": sum(1 for e in errors if e >= dmax),
@@ -326,6 +348,8 @@ def holds(value, op, target):
         return False
     if op == "~":  # the invariance target's curve count
         return abs(value - target) <= curve_tolerance(target)
+    if op == "~10%":  # the invariance target's trim length
+        return abs(value - target) <= 0.1 * target
     return {"==": value == target, "<=": value <= target, ">=": value >= target}[op]
 
 
@@ -345,7 +369,8 @@ def reference_cell(r):
     if ref is None:
         return "failed"
     m = r["measured"]
-    ok = m["trims"] == ref["trims"] and holds(m["curves"], "~", ref["curves"]) and m["regions_above_dmax"] == 0
+    ok = (m["trims"] == ref["trims"] and holds(m["trim_length"], "~10%", ref["trim_length"]) and
+          holds(m["curves"], "~", ref["curves"]) and m["regions_above_dmax"] == 0)
     return "%d / %d (%s)" % (ref["trims"], ref["curves"], "invariant" if ok else "not invariant")
 
 
@@ -425,7 +450,7 @@ def main():
             if args.expectations == "none" or (pending and args.expectations == "holding"):
                 continue
             if not holds(m[key], op, target):
-                failures.append("%s: expected %s %s %s, found %s%s" % (r["file"], key, op, target, m[key],
+                failures.append("%s: expected %s %s %s, found %s%s" % (r["file"], key, op, fmt(target, 3), fmt(m[key], 3),
                                                                         " (pending)" if pending else ""))
         print("%-28s %6d faces  %3d curves  %2d trims  %4d regions  %3d >= d_max  %3d fragments  "
               "%3d dangling  %6.2f s" % (r["file"], m["faces"], m["curves"], m["trims"], m["regions"],
