@@ -81,8 +81,11 @@ PENDING = {
     # rim loop (46 edges) and 17 of the shoulder's 46: QuadriFlow cuts the 60-degree shoulder crease
     # through its faces along about 70 of its 360 degrees of azimuth, splitting the turn between two
     # parallel edge rows of 20-37 degrees each, and elsewhere its edges turn by 40-60 degrees. No
-    # crease angle closes the loop (35: 39 edges, 30: pieces of 13 and 42 on both rows) and no crest
-    # line there passes the sharpness test; 12 curves for 8 around it.
+    # crease angle closes the loop (35: 39 edges, 30: pieces of 13 and 42 on both rows); its crest
+    # lines fail the flank test of soft creases (the generated vase's shoulder has a flank contrast of
+    # 1.5 against 10, doc/design_decisions.md, "Soft creases need flat flanks"); without that test
+    # (which brings spot's 3 crests back) and at strength 0.5 they add a piece of 28 edges beside
+    # the crease's 17, still no loop; 12 curves for 8 around the piece.
     "vase_quadriflow": {"trim_length_vs_reference", "curves_vs_reference"},
     # These two held before the curvature pull came from smoothed tensors (doc/design_decisions.md,
     # "Curvature pull from smoothed curvature tensors"), which made four others hold: the remesh
