@@ -14,6 +14,7 @@
 #include <CGAL/FlowRep/IO/write_network_html.h>
 #include <CGAL/FlowRep/IO/write_network_outputs.h>
 #include <CGAL/FlowRep/Mesh_context.h>
+#include <CGAL/FlowRep/internal/exact_fast_aabb_traits.h>
 #include <flowrep_shapes/generate_shapes.h>
 
 #include <gtest/gtest.h>
@@ -30,6 +31,7 @@
 #include <fstream>
 #include <iterator>
 #include <map>
+#include <random>
 #include <set>
 #include <sstream>
 #include <string>
@@ -733,6 +735,75 @@ TEST(NetworkSvg, VisibilityFromAHintIsTheVisibilityWithoutOne)
   }
   EXPECT_GT(hidden, 20u); // both answers occur
   EXPECT_GT(shown, 20u);
+}
+
+// The hidden-line tree's traits (internal/exact_fast_aabb_traits.h) answer as
+// CGAL::AABB_traits: the same ray hits and the same closest points and triangles, on
+// the torus's fanned quads, for rays from surface points (the hidden-line test's),
+// from vertices, through vertices and edges, and along the faces' planes, and for
+// closest-point searches started at the query point itself (radius 0) or nearby;
+// and a box the ray meets is never reported missed.
+TEST(NetworkSvg, ExactFastAabbTraitsAnswerAsCgal)
+{
+  using K = CGAL::Epick;
+  using Triangle = K::Triangle_3;
+  using Iterator = std::vector<Triangle>::const_iterator;
+  using Primitive = CGAL::AABB_triangle_primitive<K, Iterator>;
+  using Plain = CGAL::AABB_tree<CGAL::AABB_traits<K, Primitive>>;
+  using Fast_traits = FR::internal::Exact_fast_aabb_traits<K, Primitive>;
+  using Fast = CGAL::AABB_tree<Fast_traits>;
+  Torus_case t;
+  std::vector<Triangle> tris;
+  for(auto f : faces(t.mesh)) {
+    std::vector<Point> ps;
+    for(auto v : CGAL::vertices_around_face(halfedge(f, t.mesh), t.mesh))
+      ps.push_back(t.mesh.point(v));
+    for(std::size_t i = 1; i + 1 < ps.size(); ++i)
+      tris.emplace_back(ps[0], ps[i], ps[i + 1]);
+  }
+  Plain plain(tris.begin(), tris.end());
+  Fast fast(tris.begin(), tris.end());
+  const Fast_traits traits;
+  std::mt19937 rng(7);
+  std::uniform_real_distribution<double> u(-1, 1), w(0, 1);
+  std::size_t hits = 0, misses = 0, zero_radius = 0;
+  for(std::size_t k = 0; k < 1500; ++k) {
+    const Triangle& a = tris[k % tris.size()];
+    const Triangle& b = tris[(7 * k + 3) % tris.size()];
+    const double s = w(rng), r = w(rng) * (1 - s);
+    const Point on_a = a[0] + s * (a[1] - a[0]) + r * (a[2] - a[0]); // a point of triangle a
+    const Point off(on_a.x() + 0.01 * u(rng), on_a.y() + 0.01 * u(rng), on_a.z() + 0.01 * u(rng));
+    const K::Vector_3 random_dir(u(rng), u(rng), u(rng));
+    std::vector<K::Ray_3> rays = {K::Ray_3(off, random_dir),   K::Ray_3(off, b[1] - off),
+                                  K::Ray_3(on_a, random_dir),  K::Ray_3(a[0], random_dir),
+                                  K::Ray_3(on_a, b[1] - on_a), K::Ray_3(on_a, CGAL::midpoint(b[0], b[2]) - on_a),
+                                  K::Ray_3(on_a, a[1] - on_a), K::Ray_3(a[0], a[2] - a[0])};
+    for(const K::Ray_3& ray : rays) {
+      const bool reference = plain.do_intersect(ray);
+      ASSERT_EQ(fast.do_intersect(ray), reference) << k;
+      (reference ? hits : misses) += 1;
+      for(const Triangle& tr : {a, b}) { // the predicates one by one
+        const Primitive pr(std::find(tris.begin(), tris.end(), tr));
+        ASSERT_EQ(traits.do_intersect_object()(ray, pr), CGAL::do_intersect(ray, tr)) << k;
+        if(CGAL::do_intersect(ray, tr.bbox())) {
+          ASSERT_TRUE(traits.do_intersect_object()(ray, tr.bbox())) << k;
+        }
+      }
+    }
+    // closest points from the point itself (radius 0), from a corner, and off the surface
+    for(const Point& q : {on_a, off})
+      for(const Point& hint : {on_a, a[0], b[1]}) {
+        const Iterator at = std::find(tris.begin(), tris.end(), hint == b[1] ? b : a);
+        const auto reference = plain.closest_point_and_primitive(q, Plain::Point_and_primitive_id(hint, at));
+        const auto got = fast.closest_point_and_primitive(q, Fast::Point_and_primitive_id(hint, at));
+        ASSERT_EQ(got.first, reference.first) << k;
+        ASSERT_EQ(got.second, reference.second) << k;
+        zero_radius += q == hint;
+      }
+  }
+  EXPECT_GT(hits, 1000u); // both answers occur
+  EXPECT_GT(misses, 500u) << hits;
+  EXPECT_EQ(zero_radius, 1500u);
 }
 
 TEST(NetworkSvg, WellFormedDeterministicAndOnThePage)

@@ -19,6 +19,7 @@
 
 #include <CGAL/FlowRep/Curve_network.h>
 #include <CGAL/FlowRep/internal/network_polylines.h>
+#include <CGAL/FlowRep/internal/exact_fast_aabb_traits.h>
 #include <CGAL/FlowRep/internal/region_colour.h>
 #include <CGAL/FlowRep/internal/worker_pool.h>
 #include <CGAL/FlowRep/version.h>
@@ -219,7 +220,8 @@ class Visibility_tester
   using Point = typename K::Point_3;
   using Iterator = typename std::vector<Triangle>::const_iterator;
   using Primitive = CGAL::AABB_triangle_primitive<K, Iterator>;
-  using Tree = CGAL::AABB_tree<CGAL::AABB_traits<K, Primitive>>;
+  // exact_fast_aabb_traits.h: CGAL's answers, sooner (the tests of a point on the mesh)
+  using Tree = CGAL::AABB_tree<Exact_fast_aabb_traits<K, Primitive>>;
   using Point_and_primitive_id = typename Tree::Point_and_primitive_id;
 
 public:
