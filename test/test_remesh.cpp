@@ -264,6 +264,7 @@ TEST(Remesh, NoEdgeOfLengthZero)
   Mesh input, output;
   ASSERT_TRUE(CGAL::IO::read_polygon_mesh(std::string(FLOWREP_DATA_DIR) + "/real/beveled_crease_voxel.obj", input));
   FR::Curvature_aligned_remeshing_options options;
+  options.crease_source = FR::Remesh_crease_source::SHARP_EDGES;
   options.crease_angle_deg = 30;
   const auto r = FR::remesh_curvature_aligned(input, output, options);
   ASSERT_TRUE(r.ok()) << r.message;
@@ -275,6 +276,52 @@ TEST(Remesh, NoEdgeOfLengthZero)
   Mesh triangles = output;
   EXPECT_TRUE(PMP::triangulate_faces(triangles));
   EXPECT_TRUE(CGAL::is_valid_polygon_mesh(triangles));
+}
+
+// The remesher's creases are the trim detector's (doc/design_decisions.md,
+// "Remesh creases are the trim detector's"). QuadriFlow's spot kinks its smooth
+// surface at the horns, the chin and the leg junctions: runs of a few edges
+// above 40 degrees, which the trim detector rejects as isolated kinks
+// (doc/design_decisions.md, "Isolated kinks are not trims"). Held as creases
+// (the sharp edges of `SHARP_EDGES`, the default before) they left triangles
+// and pentagons along them in the remesh; now none is a constraint. Real
+// creases stay constraints and are kept: the rims of the capped cylinder as
+// Blender's decimation and CGAL's isotropic remeshing resampled it, and the
+// beveled crease's middle ring in the isotropic resampling, which the trim
+// detector finds as ridge trims (data/real/): every sample of the generated
+// mesh's creases within a quarter of the mean edge length of a crease edge of
+// the output.
+TEST(Remesh, IsolatedKinksAreNoCreasesRealCreasesAre)
+{
+  Mesh spot, output;
+  ASSERT_TRUE(CGAL::IO::read_polygon_mesh(std::string(FLOWREP_DATA_DIR) + "/real/spot_quadriflow.obj", spot));
+  FR::Curvature_aligned_remeshing_options sharp_edges;
+  sharp_edges.crease_source = FR::Remesh_crease_source::SHARP_EDGES;
+  const auto by_angle = FR::remesh_curvature_aligned(spot, output, sharp_edges);
+  ASSERT_TRUE(by_angle.ok()) << by_angle.message;
+  const auto by_trims = FR::remesh_curvature_aligned(spot, output);
+  ASSERT_TRUE(by_trims.ok()) << by_trims.message;
+  std::printf("[remesh] spot_quadriflow: crease edges %zu (sharp edges) -> %zu (trims), irregular vertices %zu -> %zu, "
+              "triangles %zu -> %zu\n",
+              by_angle.crease_edges, by_trims.crease_edges, by_angle.irregular_vertices, by_trims.irregular_vertices,
+              by_angle.triangles, by_trims.triangles);
+  EXPECT_GT(by_angle.crease_edges, 0u); // the kinks are sharp edges
+  EXPECT_EQ(by_trims.crease_edges, 0u); // but no trims
+  EXPECT_LT(by_trims.irregular_vertices, by_angle.irregular_vertices);
+
+  for(const char* shape : {"capped_cylinder_decimated", "capped_cylinder_isotropic", "beveled_crease_isotropic"}) {
+    const std::string name = std::string(shape) + ".obj";
+    const Mesh generated = FR::shapes::make_shape(name.substr(0, name.rfind('_'))).mesh;
+    Mesh input, remeshed;
+    ASSERT_TRUE(CGAL::IO::read_polygon_mesh(std::string(FLOWREP_DATA_DIR) + "/real/" + name, input));
+    const auto r = FR::remesh_curvature_aligned(input, remeshed);
+    ASSERT_TRUE(r.ok()) << name << ": " << r.message;
+    const double fidelity = crease_fidelity(generated, remeshed);
+    std::printf("[remesh] %-30s crease edges %zu, generated creases within %.3f h of the output's, Hausdorff %.3f %%\n",
+                name.c_str(), r.crease_edges, fidelity, hausdorff_percent(input, remeshed));
+    EXPECT_GT(r.crease_edges, 0u) << name;
+    EXPECT_LE(fidelity, 0.25) << name;
+  }
 }
 
 // Every generated shape, made non-aligned, gives a valid quad-dominant mesh,

@@ -271,6 +271,7 @@ int main(int argc, char** argv)
   prep_options.max_alignment_deg = cl.max_alignment_deg;
   prep_options.curvature.threads = cl.threads;
   prep_options.remeshing.curvature.threads = cl.threads;
+  prep_options.remeshing.trim_curves.curvature.threads = cl.threads;
   Mesh remeshed;
   // the jet fit of the mesh the pipeline runs on, made for the alignment measure: stage 1 takes
   // it instead of fitting again (run_pipeline() below)

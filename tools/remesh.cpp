@@ -6,7 +6,8 @@
 // in=PATH writes the input as remeshed (the non-aligned shape) to PATH.
 // keys: target (edge length), ratio (working_edge_ratio), pull (curvature_pull),
 // saturation (anisotropy_saturation), smoothing (curvature_smoothing),
-// orientation, position (sweeps per level), relax, max_degree, cleanup, crease (deg),
+// orientation, position (sweeps per level), relax, max_degree, cleanup, crease (deg: the
+// dihedral creases of detect_sharp_edges instead of the trim edges),
 // jet (degree of the curvature fit), rings, neighbours (its neighbourhood), threads (0 = all cores),
 // measure (0: skip the alignment and Hausdorff measures, print the counts and times only).
 // Prints the face counts, the alignment with the principal directions before and
@@ -69,11 +70,14 @@ static void set_option(FR::Curvature_aligned_remeshing_options& o, const std::st
   else if(key == "relax") o.relaxation_iterations = int(value);
   else if(key == "max_degree") o.max_face_degree = std::size_t(value);
   else if(key == "cleanup") o.cleanup_iterations = unsigned(value);
-  else if(key == "crease") o.crease_angle_deg = value;
+  else if(key == "crease") { // the dihedral creases of detect_sharp_edges instead of the trim edges
+    o.crease_source = FR::Remesh_crease_source::SHARP_EDGES;
+    o.crease_angle_deg = value;
+  }
   else if(key == "jet") o.curvature.jet_degree = o.curvature.monge_degree = std::size_t(value);
   else if(key == "rings") o.curvature.min_rings = std::size_t(value);
   else if(key == "neighbours") o.curvature.min_neighbours = std::size_t(value);
-  else if(key == "threads") o.threads = o.curvature.threads = unsigned(value);
+  else if(key == "threads") o.threads = o.curvature.threads = o.trim_curves.curvature.threads = unsigned(value);
   else throw std::invalid_argument("unknown option " + key);
 }
 

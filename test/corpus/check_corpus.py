@@ -64,10 +64,11 @@ CLOSED_SHAPES = ["torus", "spheroid", "rounded_box", "capped_cylinder", "beveled
 # fix makes one hold, delete it here.
 PENDING = {
     # Its 5 trims are gone (doc/design_decisions.md, "Isolated kinks are not trims"), and with
-    # them the head region of 1531 faces at 166 degrees that no flowline crossed; but the
-    # remeshed mesh's horns and chin keep 3 regions (31-81 faces, 92-123 degrees) with no
-    # flowline left to add, and the optimizer leaves 102 curves for the reference's 55 (62
-    # before, when the head had none), 4 valence-2 joints (3 before).
+    # them the head region of 1531 faces at 166 degrees that no flowline crossed; since its
+    # kinks are no remesh creases either ("Remesh creases are the trim detector's"), 89 curves
+    # for the reference's 55 (102 before), 1 valence-2 joint (4), and 3 regions of 3-10 faces
+    # at 22-73 degrees at the tips of the horns (31-81 faces at 92-123 degrees at the horns
+    # and the chin), where the remesh leaves clusters of valence-3 vertices and pentagons.
     "spot_quadriflow": {"valence2_joints", "regions_above_dmax", "curves_vs_reference"},
     "oloid_quadriflow": {"curves_vs_reference"},
     "vase_quadriflow": {"curves_vs_reference"},

@@ -13,6 +13,7 @@
 
 #include <CGAL/FlowRep/Mesh_context.h>
 #include <CGAL/FlowRep/compute_principal_curvatures.h>
+#include <CGAL/FlowRep/detect_trim_curves.h>
 #include <CGAL/FlowRep/internal/remesh_preparation.h>
 #include <CGAL/FlowRep/internal/instant_field_extraction.h>
 #include <CGAL/FlowRep/internal/instant_field_solver.h>
@@ -34,6 +35,23 @@
 namespace CGAL {
 namespace FlowRep {
 
+/// \ingroup PkgFlowRepRef
+/// Which edges of the input `remesh_curvature_aligned()` holds as creases
+/// (boundaries always are).
+enum class Remesh_crease_source
+{
+  /// The trim curves of `detect_trim_curves()` on the input, with
+  /// `Curvature_aligned_remeshing_options::trim_curves` (the default): the
+  /// features FlowRep's stage 1 keeps, not the isolated kinks it rejects: the
+  /// edges of its crease trims, and the sharp edges (`crease_angle_deg`)
+  /// connected through sharp edges to a vertex within two rings of a trim.
+  TRIM_CURVES,
+  /// The edges whose dihedral angle exceeds
+  /// `Curvature_aligned_remeshing_options::crease_angle_deg`
+  /// (`CGAL::Polygon_mesh_processing::detect_sharp_edges`).
+  SHARP_EDGES
+};
+
 /*!
   \ingroup PkgFlowRepRef
   Options of `remesh_curvature_aligned()`. Lengths are in model units.
@@ -54,9 +72,22 @@ struct Curvature_aligned_remeshing_options
   double working_edge_ratio = 0.8;
   /// Type `unsigned`, default 3: iterations of the isotropic remeshing.
   unsigned cleanup_iterations = 3;
+  /// Type `Remesh_crease_source`, default `TRIM_CURVES`: the creases, hard
+  /// constraints of the isotropic clean-up and of both fields like the
+  /// boundaries, are the sharp features of the input that its trims
+  /// (`trim_curves`) pass (`TRIM_CURVES`), or all its sharp edges (`SHARP_EDGES`)
+  /// (doc/design_decisions.md, "Remesh creases are the trim detector's").
+  Remesh_crease_source crease_source = Remesh_crease_source::TRIM_CURVES;
+  /// The trim detector's options with `crease_source` `TRIM_CURVES`: the
+  /// defaults of stage 1 (`Curve_network_options::trim_curves`). Setting
+  /// `creases` and `ridges` off leaves the boundaries only.
+  Trim_curve_options trim_curves;
   /// Type `double`, default 40: edges whose dihedral angle exceeds this (in
-  /// degrees) are creases (`CGAL::Polygon_mesh_processing::detect_sharp_edges`),
-  /// hard constraints of both fields like the boundaries; 180 disables them.
+  /// degrees) are sharp (`CGAL::Polygon_mesh_processing::detect_sharp_edges`):
+  /// creases with `crease_source` `SHARP_EDGES`; with `TRIM_CURVES`, those
+  /// connected through sharp edges to a trim (on a mesh of slivers, whose
+  /// decimation merges edges, to a vertex of the decimated mesh on a trim of the
+  /// input); 180: no sharp edge.
   double crease_angle_deg = 40;
   /// Type `double`, default 1: strength of the pull of the orientation field
   /// towards the principal direction. At a vertex of anisotropy a (see
@@ -124,6 +155,8 @@ struct Curvature_aligned_remeshing_result
   std::string message;                                 ///< why it failed (empty on success)
   double target_edge_length = 0;                       ///< the lattice spacing used
   std::size_t working_vertices = 0;                    ///< vertices of the mesh the fields live on
+  /// Edges of that mesh held as creases (`Curvature_aligned_remeshing_options::crease_source`), boundaries not counted.
+  std::size_t crease_edges = 0;
   std::size_t hierarchy_levels = 0;                    ///< levels of the multiresolution hierarchy
   std::size_t faces = 0;                               ///< faces of the output
   std::size_t quads = 0;                               ///< quadrilaterals among them
@@ -202,7 +235,8 @@ inline double default_target_edge_length(const Remesh_work& work)
   The steps (Jakob et al. 2015; doc/design_decisions.md, "Curvature-aligned remeshing"):
   -# the input is triangulated and isotropically remeshed at
      `working_edge_ratio` times the target edge length, creases
-     (`crease_angle_deg`) and boundaries kept;
+     (`crease_source`: by default the edges of the input's trim curves,
+     `detect_trim_curves()`) and boundaries kept;
   -# principal directions by jet fitting (`compute_principal_curvatures()`);
   -# a 4-RoSy orientation field, smoothed extrinsically (§4) on a
      multiresolution hierarchy (§6), pulled towards the principal directions
@@ -254,13 +288,16 @@ remesh_curvature_aligned(const PolygonMesh& input, PolygonMesh& output,
 
   internal::Remesh_work work;
   std::string why;
-  const int input_code = internal::copy_and_check_input(input, vpm, work, why);
+  const Trim_curve_options* trims =
+      options.crease_source == Remesh_crease_source::TRIM_CURVES ? &options.trim_curves : nullptr;
+  const int input_code = internal::copy_and_check_input(input, vpm, trims, work, why);
   if(input_code != 0)
     return fail(input_code == 1 ? Remeshing_status::EMPTY_INPUT : Remeshing_status::INVALID_INPUT, why);
   result.target_edge_length = options.target_edge_length > 0 ? options.target_edge_length : default_target_edge_length(work);
   if(!internal::prepare_working_mesh(work, result.target_edge_length, options, why))
     return fail(Remeshing_status::INVALID_INPUT, why);
   result.working_vertices = num_vertices(work.mesh);
+  result.crease_edges = work.crease_edges;
   result.seconds_preparation = since(start);
   const auto fields_start = std::chrono::steady_clock::now();
 

@@ -12,6 +12,7 @@
 #include <CGAL/FlowRep/compute_principal_curvatures.h>
 #include <CGAL/FlowRep/internal/instant_field_extraction.h>
 #include <CGAL/FlowRep/internal/instant_field_solver.h>
+#include <CGAL/FlowRep/internal/remesh_creases.h>
 
 #include <CGAL/AABB_traits.h>
 #include <CGAL/AABB_tree.h>
@@ -61,6 +62,11 @@ struct Remesh_work
   Mesh input;                  // the input, triangulated
   Mesh mesh;                   // the working mesh the fields live on
   std::vector<char> is_crease; // by edge index of `mesh`: crease or boundary edge
+  // The trim detector's options when the creases come from its trims (null: the
+  // dihedral angle of `crease_angle_deg`), and the input's trims (remesh_creases.h).
+  const Trim_curve_options* trim_options = nullptr;
+  Remesh_trims trims;
+  std::size_t crease_edges = 0; // edges of `mesh` held as creases, boundaries not counted
   double input_mean_edge = 0;
   // The edge length of a regular face of the input's mean area (faces weighted by
   // their degree): sqrt(total area / sum over faces of the area of a regular face
@@ -94,9 +100,12 @@ bool is_manifold_halfedge_graph(const PolygonMesh& pm, const std::vector<std::ve
 }
 
 // Copies `input` into `work.input` through a polygon soup, which also checks
-// that it is a manifold polygon mesh. Returns 0 on success, 1 if empty, 2 if invalid.
+// that it is a manifold polygon mesh; with `trims`, the trims of the copy
+// (before it is triangulated) go to `work.trims`. Returns 0 on success, 1
+// if empty, 2 if invalid.
 template <class PolygonMesh, class VPM>
-int copy_and_check_input(const PolygonMesh& input, const VPM& vpm, Remesh_work& work, std::string& why)
+int copy_and_check_input(const PolygonMesh& input, const VPM& vpm, const Trim_curve_options* trims, Remesh_work& work,
+                         std::string& why)
 {
   using Point = Remesh_work::Kernel::Point_3;
   if(faces(input).empty()) {
@@ -130,6 +139,9 @@ int copy_and_check_input(const PolygonMesh& input, const VPM& vpm, Remesh_work& 
     return 2;
   }
   CGAL::Polygon_mesh_processing::polygon_soup_to_polygon_mesh(points, polygons, work.input);
+  work.trim_options = trims;
+  if(trims != nullptr) // on the input's own polygons, as stage 1 would see them
+    work.trims = remesh_trims(work.input, *trims);
   double total = 0; // the mean edge length of the input's own edges, before triangulation
   for(auto e : edges(work.input))
     total += std::sqrt(CGAL::squared_distance(work.input.point(source(e, work.input)),
@@ -287,7 +299,9 @@ bool prepare_working_mesh(Remesh_work& work, double target, const Options& optio
   auto crease = work.mesh.add_property_map<Mesh::Edge_index, bool>("e:flowrep_remesh_crease", false).first;
   {
     Joiner joiner{tree_builder};
-    if(options.crease_angle_deg < 180)
+    if(work.trim_options != nullptr)
+      mark_trim_creases(work.mesh, work.trims, options.crease_angle_deg, trim_crease_rings, crease);
+    else if(options.crease_angle_deg < 180)
       PMP::detect_sharp_edges(work.mesh, options.crease_angle_deg, crease);
     for(auto e : edges(work.mesh))
       if(work.mesh.is_border(e))
@@ -298,7 +312,10 @@ bool prepare_working_mesh(Remesh_work& work, double target, const Options& optio
       // the decimation merges edges: the creases and boundaries again, on the decimated mesh
       for(auto e : edges(work.mesh))
         put(crease, e, work.mesh.is_border(e));
-      if(options.crease_angle_deg < 180)
+      if(work.trim_options != nullptr) // the sharp edges along the input's trims
+        mark_decimated_trim_creases(work.mesh, std::vector<Mesh::Point>(work.input.points().begin(), work.input.points().end()),
+                                    work.trims, options.crease_angle_deg, 0.05 * working_length, crease);
+      else if(options.crease_angle_deg < 180)
         PMP::detect_sharp_edges(work.mesh, options.crease_angle_deg, crease);
       for(auto e : edges(work.mesh))
         if(work.mesh.is_border(e))
@@ -313,8 +330,11 @@ bool prepare_working_mesh(Remesh_work& work, double target, const Options& optio
     std::rethrow_exception(tree_error);
   work.mesh.collect_garbage();
   work.is_crease.assign(num_edges(work.mesh), 0);
-  for(auto e : edges(work.mesh))
+  work.crease_edges = 0;
+  for(auto e : edges(work.mesh)) {
     work.is_crease[e.idx()] = get(crease, e) || work.mesh.is_border(e);
+    work.crease_edges += get(crease, e) && !work.mesh.is_border(e);
+  }
   work.mesh.remove_property_map(crease);
   if(num_faces(work.mesh) == 0) {
     why = "the isotropic remeshing left no face";
