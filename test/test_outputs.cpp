@@ -778,6 +778,40 @@ TEST(NetworkSvg, WellFormedDeterministicAndOnThePage)
   EXPECT_EQ(FR::internal::format_fixed(3.0, 0), "3");
 }
 
+// One Svg_renderer for several networks of a mesh (the levels of a d_max hierarchy)
+// reuses the visible runs of a curve id only while the curve keeps its geometry:
+// every drawing is the one render_network_svg() makes alone, also after a curve
+// is removed, gets another path under the same id or regularized points, and when
+// the importance range (the flowlines' stroke widths) changes.
+TEST(NetworkSvg, OneRendererDrawsEveryNetworkAsAloneDrawn)
+{
+  Torus_case t;
+  FR::Svg_options o;
+  o.color_flowlines_by_strand = true;
+  FR::Svg_renderer<Mesh> r(*t.ctx, o);
+  EXPECT_EQ(r.render(*t.net), FR::render_network_svg(*t.net, o));
+  const std::vector<std::size_t> ids = t.net->curve_ids();
+  // the open piece (the last curve) moves to another parallel, same id
+  std::vector<V> moved;
+  for(int i = 1; i <= 5; ++i)
+    moved.push_back(torus_at(t.tp, i, 9));
+  t.net->set_curve_vertices(ids.back(), moved, false);
+  const std::string after_move = r.render(*t.net);
+  EXPECT_EQ(after_move, FR::render_network_svg(*t.net, o));
+  t.net->remove_curve(ids[0]);
+  EXPECT_EQ(r.render(*t.net), FR::render_network_svg(*t.net, o));
+  const Polylines pl = fake_polylines(*t.net, ids[1]);
+  EXPECT_EQ(r.render(*t.net, pl), FR::render_network_svg(*t.net, o, pl));
+  EXPECT_EQ(r.render(*t.net), FR::render_network_svg(*t.net, o));
+  FR::Svg_options oi = o; // importance by curve id: the stroke widths depend on the range drawn
+  oi.importance_deg.assign(ids.back() + 1, 10.0);
+  oi.importance_deg[ids.back()] = 30.0;
+  FR::Svg_renderer<Mesh> ri(*t.ctx, oi);
+  EXPECT_EQ(ri.render(*t.net), FR::render_network_svg(*t.net, oi));
+  t.net->remove_curve(ids.back());
+  EXPECT_EQ(ri.render(*t.net), FR::render_network_svg(*t.net, oi));
+}
+
 // With fill_regions, the faces seen from the viewpoint are painted in their
 // region's colour (the colours of regions.ply), under the curves; the bottom cap
 // of the cylinder, seen from above, is back-facing and not painted.

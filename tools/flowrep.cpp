@@ -574,7 +574,9 @@ int main(int argc, char** argv)
     return EXIT_OUTPUT_FAILED;
   }
   std::vector<std::string> files = written.files;
-  if(!cl.dmax_levels.empty()) // network_dmax<L>.json: every level, schema v1
+  if(!cl.dmax_levels.empty()) { // network_dmax<L>.json: every level, schema v1
+    // the levels' drawings share the hidden-line tests of their common curves (nesting)
+    FR::Svg_renderer<Mesh> level_svg(hierarchy.network(0).context(), out.svg);
     for(std::size_t k = 0; k < hierarchy.number_of_levels(); ++k) {
       FR::Network_json_info li = k == main_level ? info : level_info(k);
       li.timings_s = timings;
@@ -596,8 +598,8 @@ int main(int argc, char** argv)
         svg_ok = !copy_error;
       } else {
         std::ofstream ss(svg_path, std::ios::binary);
-        const std::string svg = cl.regularize ? FR::render_network_svg(hierarchy.network(k), out.svg, level_polylines[k])
-                                              : FR::render_network_svg(hierarchy.network(k), out.svg);
+        const std::string svg = cl.regularize ? level_svg.render(hierarchy.network(k), level_polylines[k])
+                                              : level_svg.render(hierarchy.network(k));
         svg_ok = ss && (ss << svg) && ss.flush();
       }
       if(!svg_ok) {
@@ -606,6 +608,7 @@ int main(int argc, char** argv)
       }
       files.push_back(svg_path);
     }
+  }
   if(cl.html) { // the viewer: level 0's curves (every level's are among them), a slider over the levels
     std::vector<FR::Network_html_level> html_levels;
     for(std::size_t k = 0; k < hierarchy.number_of_levels(); ++k) {

@@ -36,6 +36,7 @@
 #include <fstream>
 #include <limits>
 #include <locale>
+#include <map>
 #include <ostream>
 #include <sstream>
 #include <string>
@@ -485,6 +486,16 @@ void write_svg_regions(std::ostream& os, const Network& network, const Svg_proje
   os << "</g>\n";
 }
 
+/// The projection of the drawings of networks on `ctx`: fits the mesh vertices to the page.
+template <class Context>
+Svg_projection svg_projection_of(const Context& ctx, const Svg_options& options)
+{
+  std::vector<Svg_projection::Point_3d> pts;
+  for(auto v : vertices(ctx.mesh()))
+    pts.push_back(to_array(ctx.point(v)));
+  return Svg_projection(options.view, pts, options.width, options.height, options.margin);
+}
+
 } // namespace internal
 
 /*!
@@ -495,11 +506,224 @@ void write_svg_regions(std::ostream& os, const Network& network, const Svg_proje
 template <class PolygonMesh, class VPM, class GT>
 Svg_projection svg_projection(const Curve_network<PolygonMesh, VPM, GT>& network, const Svg_options& options)
 {
-  std::vector<Svg_projection::Point_3d> pts;
-  for(auto v : vertices(network.mesh()))
-    pts.push_back(internal::to_array(network.context().point(v)));
-  return Svg_projection(options.view, pts, options.width, options.height, options.margin);
+  return internal::svg_projection_of(network.context(), options);
 }
+
+/*!
+  \ingroup PkgFlowRepRef
+  Draws curve networks of one mesh as SVG documents (strings) following one
+  `Svg_options`, as `render_network_svg()` does. What does not depend on the
+  network is computed once: the hidden-line tester (an AABB tree of the mesh),
+  the projection and the silhouette; and the visible runs of a curve are kept
+  by curve id and reused when a later network has a curve of that id with the
+  same kind, closedness and geometry. The nested levels of a d_max hierarchy
+  share their curves (doc/design_decisions.md, "d_max hierarchy"), so drawing
+  all of them costs little more than drawing the finest one. Each document is
+  exactly what `render_network_svg()` gives for that network.
+
+  \pre every network drawn lies on `ctx`, which outlives the renderer.
+*/
+template <class PolygonMesh, class VPM = CGAL::Default, class GT = CGAL::Default>
+class Svg_renderer
+{
+public:
+  using Network = Curve_network<PolygonMesh, VPM, GT>; ///< the networks drawn
+  using Context = typename Network::Context;          ///< their mesh context
+
+  /// Prepares the drawings of networks on `ctx` with `options`.
+  Svg_renderer(const Context& ctx, const Svg_options& options)
+      : m_ctx(ctx), m_options(options), m_proj(internal::svg_projection_of(ctx, options)),
+        m_h((std::max)(double(CGAL::to_double(ctx.mean_edge_length())), 1e-300)),
+        m_tester(ctx, m_proj.eye_direction(), options.visibility_offset * m_h, options.remove_hidden),
+        m_spacing((std::max)(options.sample_spacing, 1e-3) * m_h), m_dec(std::clamp(options.decimals, 0, 6))
+  {}
+
+  /// The SVG document of `network` (see `render_network_svg()`); `polylines` as there.
+  template <class Point>
+  std::string render(const Network& network, const std::vector<std::vector<Point>>& polylines)
+  {
+    const Svg_options& options = m_options;
+    const int dec = m_dec;
+    const std::string W = internal::format_fixed(options.width, dec), H = internal::format_fixed(options.height, dec);
+
+    std::ostringstream os;
+    os << "<?xml version=\"1.0\" encoding=\"UTF-8\"?>\n"
+       << "<svg xmlns=\"http://www.w3.org/2000/svg\" width=\"" << W << "\" height=\"" << H << "\" viewBox=\"0 0 " << W
+       << ' ' << H << "\">\n"
+       << "<!-- FlowRep " << version_string << " curve network: orthographic view, azimuth "
+       << internal::format_fixed(options.view.azimuth_deg, 2) << " deg, elevation "
+       << internal::format_fixed(options.view.elevation_deg, 2) << " deg"
+       << (options.remove_hidden ? ", hidden lines removed" : "") << " -->\n";
+    if(!options.background.empty())
+      os << "<rect x=\"0\" y=\"0\" width=\"" << W << "\" height=\"" << H << "\" fill=\""
+         << internal::xml_escape(options.background) << "\"/>\n";
+    if(options.fill_regions)
+      internal::write_svg_regions(os, network, m_proj, dec);
+
+    // the curves, flowlines first, then trims (drawn last, on top), with their geometry
+    std::vector<std::size_t> drawn;
+    for(const Curve_kind kind : {Curve_kind::FLOWLINE, Curve_kind::TRIM})
+      for(std::size_t id : network.curve_ids())
+        if(network.curve(id).kind == kind)
+          drawn.push_back(id);
+    std::vector<Drawn_curve> shapes(drawn.size());
+    std::vector<std::size_t> to_draw; // indices into `drawn` whose runs are not kept yet
+    for(std::size_t k = 0; k < drawn.size(); ++k) {
+      const auto& c = network.curve(drawn[k]);
+      Drawn_curve& s = shapes[k];
+      s.kind = c.kind;
+      s.closed = c.closed;
+      s.has_start = !c.vertices.empty();
+      if(s.has_start)
+        s.start = c.vertices.front();
+      for(const Point& q : internal::curve_polyline(network, drawn[k], polylines))
+        s.points.push_back(internal::to_array(q));
+      const auto it = m_curves.find(drawn[k]);
+      if(it != m_curves.end() && it->second.same_shape(s))
+        s.path_data = it->second.path_data;
+      else
+        to_draw.push_back(k);
+    }
+    // task 0: the silhouette (once), task 1 + j: the runs of curve drawn[to_draw[j]]
+    const bool need_silhouette = options.silhouette && !m_has_silhouette;
+    internal::Worker_pool pool((std::max)(1u, options.threads));
+    pool.parallel_for(to_draw.size() + 1, [&](std::size_t j) {
+      if(j == 0) {
+        if(need_silhouette)
+          m_silhouette = silhouette_data();
+      } else
+        shapes[to_draw[j - 1]].path_data = curve_data(shapes[to_draw[j - 1]]);
+    });
+    m_has_silhouette = m_has_silhouette || need_silhouette;
+    for(std::size_t k : to_draw)
+      m_curves[drawn[k]] = shapes[k];
+
+    // the importance range of the flowlines drawn (their stroke width grows with it)
+    auto importance = [&](std::size_t id) { return id < options.importance_deg.size() ? options.importance_deg[id] : 0.0; };
+    double imp_lo = std::numeric_limits<double>::infinity(), imp_hi = -imp_lo;
+    for(std::size_t id : network.curve_ids())
+      if(network.curve(id).kind == Curve_kind::FLOWLINE && importance(id) > 0) {
+        imp_lo = (std::min)(imp_lo, importance(id));
+        imp_hi = (std::max)(imp_hi, importance(id));
+      }
+    auto curve_element = [&](std::size_t k) {
+      const std::size_t id = drawn[k];
+      if(shapes[k].path_data.empty())
+        return std::string(); // nothing visible
+      const auto& c = network.curve(id);
+      const bool trim = c.kind == Curve_kind::TRIM;
+      std::ostringstream es;
+      es << "<path id=\"" << to_string(c.kind) << '_' << id << '"';
+      const char* sc = trim || !options.color_flowlines_by_strand ? nullptr : internal::strand_color(c.strand);
+      if(sc)
+        es << " stroke=\"" << sc << '"';
+      if(!trim && imp_hi > imp_lo && importance(id) > 0)
+        es << " stroke-width=\""
+           << internal::format_fixed(options.flowline_width * (1.0 + options.importance_width_gain *
+                                                                          (importance(id) - imp_lo) / (imp_hi - imp_lo)),
+                                     2)
+           << '"';
+      es << " d=\"" << shapes[k].path_data << "\"/>\n";
+      return es.str();
+    };
+
+    if(options.silhouette) {
+      os << "<g id=\"silhouette\" fill=\"none\" stroke=\"" << internal::xml_escape(options.silhouette_color)
+         << "\" stroke-width=\"" << internal::format_fixed(options.silhouette_width, 2)
+         << "\" stroke-linecap=\"round\" stroke-linejoin=\"round\">\n";
+      if(!m_silhouette.empty())
+        os << "<path d=\"" << m_silhouette << "\"/>\n";
+      os << "</g>\n";
+    }
+    std::size_t k = 0;
+    for(const Curve_kind kind : {Curve_kind::FLOWLINE, Curve_kind::TRIM}) {
+      const bool trim = kind == Curve_kind::TRIM;
+      os << "<g id=\"" << (trim ? "trims" : "flowlines") << "\" fill=\"none\" stroke=\""
+         << internal::xml_escape(trim ? options.trim_color : options.flowline_color) << "\" stroke-width=\""
+         << internal::format_fixed(trim ? options.trim_width : options.flowline_width, 2)
+         << "\" stroke-linecap=\"round\" stroke-linejoin=\"round\">\n";
+      for(; k < drawn.size() && network.curve(drawn[k]).kind == kind; ++k)
+        os << curve_element(k);
+      os << "</g>\n";
+    }
+    os << "</svg>\n";
+    return os.str();
+  }
+
+  /// `render()` with the edge-path geometry.
+  std::string render(const Network& network)
+  {
+    return render(network, std::vector<std::vector<typename Context::Point_3>>());
+  }
+
+private:
+  using Tester = internal::Visibility_tester<Context>;
+  using Builder = internal::Svg_path_builder<Tester>;
+  using P3 = std::array<double, 3>;
+
+  /// A curve as drawn: what its visible runs depend on, and their path data.
+  struct Drawn_curve
+  {
+    Curve_kind kind = Curve_kind::FLOWLINE;
+    bool closed = false;
+    bool has_start = false;
+    typename Context::vertex_descriptor start{}; // where the closest-point searches start
+    std::vector<P3> points;
+    std::string path_data; // empty: nothing visible
+    bool same_shape(const Drawn_curve& o) const
+    {
+      return kind == o.kind && closed == o.closed && has_start == o.has_start && (!has_start || start == o.start) &&
+             points == o.points;
+    }
+  };
+
+  /// The silhouette's path data: mesh edges between a front- and a back-facing face, and border edges.
+  std::string silhouette_data() const
+  {
+    const auto& mesh = m_ctx.mesh();
+    const auto& e = m_proj.eye_direction();
+    auto front = [&](typename Context::face_descriptor f) {
+      const auto n = m_ctx.face_normal(f);
+      return CGAL::to_double(n.x()) * e[0] + CGAL::to_double(n.y()) * e[1] + CGAL::to_double(n.z()) * e[2] > 0;
+    };
+    Builder b(m_proj, m_tester, m_spacing, m_options.transition_bisections);
+    for(auto ed : edges(mesh)) {
+      const auto hd = halfedge(ed, mesh);
+      const auto f1 = face(hd, mesh), f2 = face(opposite(hd, mesh), mesh);
+      const bool border = f1 == boost::graph_traits<PolygonMesh>::null_face() ||
+                          f2 == boost::graph_traits<PolygonMesh>::null_face();
+      if(!border && front(f1) == front(f2))
+        continue;
+      b.start_near(source(hd, mesh));
+      b.add_segment(internal::to_array(m_ctx.point(source(hd, mesh))), internal::to_array(m_ctx.point(target(hd, mesh))));
+    }
+    return b.runs().empty() ? std::string() : internal::svg_path_data(b.runs(), m_dec);
+  }
+
+  /// The path data of the visible runs of curve `s`.
+  std::string curve_data(const Drawn_curve& s) const
+  {
+    Builder b(m_proj, m_tester, m_spacing, m_options.transition_bisections);
+    if(s.has_start)
+      b.start_near(s.start);
+    const std::size_t n = s.points.size();
+    const std::size_t ne = n < 2 ? 0 : (s.closed ? n : n - 1);
+    for(std::size_t i = 0; i < ne; ++i)
+      b.add_segment(s.points[i], s.points[(i + 1) % n]);
+    return b.runs().empty() ? std::string() : internal::svg_path_data(b.runs(), m_dec);
+  }
+
+  const Context& m_ctx;
+  Svg_options m_options;
+  Svg_projection m_proj;
+  double m_h;
+  Tester m_tester;
+  double m_spacing;
+  int m_dec;
+  bool m_has_silhouette = false;
+  std::string m_silhouette;
+  std::map<std::size_t, Drawn_curve> m_curves; // by curve id: the last shape drawn with that id
+};
 
 /*!
   \ingroup PkgFlowRepRef
@@ -517,130 +741,14 @@ Svg_projection svg_projection(const Curve_network<PolygonMesh, VPM, GT>& network
   printed with `decimals` fixed decimals, so the output is deterministic.
 
   `polylines` as in write_network.h: indexed by curve id, empty entries fall
-  back to the edge-path geometry.
+  back to the edge-path geometry. To draw several networks of one mesh, use one
+  `Svg_renderer`.
 */
 template <class PolygonMesh, class VPM, class GT, class Point>
 std::string render_network_svg(const Curve_network<PolygonMesh, VPM, GT>& network, const Svg_options& options,
                                const std::vector<std::vector<Point>>& polylines)
 {
-  using Context = typename Curve_network<PolygonMesh, VPM, GT>::Context;
-  const Context& ctx = network.context();
-  const PolygonMesh& mesh = network.mesh();
-  const Svg_projection proj = svg_projection(network, options);
-  const double h = (std::max)(double(CGAL::to_double(ctx.mean_edge_length())), 1e-300);
-  const internal::Visibility_tester<Context> tester(ctx, proj.eye_direction(), options.visibility_offset * h,
-                                                    options.remove_hidden);
-  const double spacing = (std::max)(options.sample_spacing, 1e-3) * h;
-  using Builder = internal::Svg_path_builder<internal::Visibility_tester<Context>>;
-  const int dec = std::clamp(options.decimals, 0, 6);
-  const std::string W = internal::format_fixed(options.width, dec), H = internal::format_fixed(options.height, dec);
-
-  std::ostringstream os;
-  os << "<?xml version=\"1.0\" encoding=\"UTF-8\"?>\n"
-     << "<svg xmlns=\"http://www.w3.org/2000/svg\" width=\"" << W << "\" height=\"" << H << "\" viewBox=\"0 0 " << W
-     << ' ' << H << "\">\n"
-     << "<!-- FlowRep " << version_string << " curve network: orthographic view, azimuth "
-     << internal::format_fixed(options.view.azimuth_deg, 2) << " deg, elevation "
-     << internal::format_fixed(options.view.elevation_deg, 2) << " deg"
-     << (options.remove_hidden ? ", hidden lines removed" : "") << " -->\n";
-  if(!options.background.empty())
-    os << "<rect x=\"0\" y=\"0\" width=\"" << W << "\" height=\"" << H << "\" fill=\""
-       << internal::xml_escape(options.background) << "\"/>\n";
-  if(options.fill_regions)
-    internal::write_svg_regions(os, network, proj, dec);
-
-  // the silhouette's path data, then each curve's `path` element (empty: nothing visible)
-  std::vector<std::size_t> drawn; // the curves, flowlines first, then trims (drawn last, on top)
-  for(const Curve_kind kind : {Curve_kind::FLOWLINE, Curve_kind::TRIM})
-    for(std::size_t id : network.curve_ids())
-      if(network.curve(id).kind == kind)
-        drawn.push_back(id);
-  auto silhouette_data = [&]() {
-    const auto& e = proj.eye_direction();
-    auto front = [&](typename Context::face_descriptor f) {
-      const auto n = ctx.face_normal(f);
-      return CGAL::to_double(n.x()) * e[0] + CGAL::to_double(n.y()) * e[1] + CGAL::to_double(n.z()) * e[2] > 0;
-    };
-    Builder b(proj, tester, spacing, options.transition_bisections);
-    for(auto ed : edges(mesh)) {
-      const auto hd = halfedge(ed, mesh);
-      const auto f1 = face(hd, mesh), f2 = face(opposite(hd, mesh), mesh);
-      const bool border = f1 == boost::graph_traits<PolygonMesh>::null_face() ||
-                          f2 == boost::graph_traits<PolygonMesh>::null_face();
-      if(!border && front(f1) == front(f2))
-        continue;
-      b.start_near(source(hd, mesh));
-      b.add_segment(internal::to_array(ctx.point(source(hd, mesh))), internal::to_array(ctx.point(target(hd, mesh))));
-    }
-    return b.runs().empty() ? std::string() : internal::svg_path_data(b.runs(), dec);
-  };
-
-  // the importance range of the flowlines drawn (their stroke width grows with it)
-  auto importance = [&](std::size_t id) { return id < options.importance_deg.size() ? options.importance_deg[id] : 0.0; };
-  double imp_lo = std::numeric_limits<double>::infinity(), imp_hi = -imp_lo;
-  for(std::size_t id : network.curve_ids())
-    if(network.curve(id).kind == Curve_kind::FLOWLINE && importance(id) > 0) {
-      imp_lo = (std::min)(imp_lo, importance(id));
-      imp_hi = (std::max)(imp_hi, importance(id));
-    }
-  auto curve_element = [&](std::size_t id) {
-    const auto& c = network.curve(id);
-    const bool trim = c.kind == Curve_kind::TRIM;
-    const std::vector<Point> pts = internal::curve_polyline(network, id, polylines);
-    Builder b(proj, tester, spacing, options.transition_bisections);
-    if(!c.vertices.empty())
-      b.start_near(c.vertices.front());
-    const std::size_t n = pts.size();
-    const std::size_t ne = n < 2 ? 0 : (c.closed ? n : n - 1);
-    for(std::size_t i = 0; i < ne; ++i)
-      b.add_segment(internal::to_array(pts[i]), internal::to_array(pts[(i + 1) % n]));
-    if(b.runs().empty())
-      return std::string();
-    std::ostringstream es;
-    es << "<path id=\"" << to_string(c.kind) << '_' << id << '"';
-    const char* sc = trim || !options.color_flowlines_by_strand ? nullptr : internal::strand_color(c.strand);
-    if(sc)
-      es << " stroke=\"" << sc << '"';
-    if(!trim && imp_hi > imp_lo && importance(id) > 0)
-      es << " stroke-width=\""
-         << internal::format_fixed(options.flowline_width * (1.0 + options.importance_width_gain *
-                                                                        (importance(id) - imp_lo) / (imp_hi - imp_lo)),
-                                   2)
-         << '"';
-    es << " d=\"" << internal::svg_path_data(b.runs(), dec) << "\"/>\n";
-    return es.str();
-  };
-  // task 0: the silhouette, task 1 + k: curve drawn[k]
-  std::vector<std::string> parts(drawn.size() + 1);
-  internal::Worker_pool pool((std::max)(1u, options.threads));
-  pool.parallel_for(parts.size(), [&](std::size_t k) {
-    if(k == 0)
-      parts[0] = options.silhouette ? silhouette_data() : std::string();
-    else
-      parts[k] = curve_element(drawn[k - 1]);
-  });
-
-  if(options.silhouette) {
-    os << "<g id=\"silhouette\" fill=\"none\" stroke=\"" << internal::xml_escape(options.silhouette_color)
-       << "\" stroke-width=\"" << internal::format_fixed(options.silhouette_width, 2)
-       << "\" stroke-linecap=\"round\" stroke-linejoin=\"round\">\n";
-    if(!parts[0].empty())
-      os << "<path d=\"" << parts[0] << "\"/>\n";
-    os << "</g>\n";
-  }
-  std::size_t k = 0;
-  for(const Curve_kind kind : {Curve_kind::FLOWLINE, Curve_kind::TRIM}) {
-    const bool trim = kind == Curve_kind::TRIM;
-    os << "<g id=\"" << (trim ? "trims" : "flowlines") << "\" fill=\"none\" stroke=\""
-       << internal::xml_escape(trim ? options.trim_color : options.flowline_color) << "\" stroke-width=\""
-       << internal::format_fixed(trim ? options.trim_width : options.flowline_width, 2)
-       << "\" stroke-linecap=\"round\" stroke-linejoin=\"round\">\n";
-    for(; k < drawn.size() && network.curve(drawn[k]).kind == kind; ++k)
-      os << parts[k + 1];
-    os << "</g>\n";
-  }
-  os << "</svg>\n";
-  return os.str();
+  return Svg_renderer<PolygonMesh, VPM, GT>(network.context(), options).render(network, polylines);
 }
 
 /// \ingroup PkgFlowRepRef
