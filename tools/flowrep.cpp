@@ -566,17 +566,16 @@ int main(int argc, char** argv)
   out.svg.importance_deg = base.importance_deg;
   out.svg.threads = cl.threads; // the hidden-line tests; the drawing does not depend on it
   out.write_html = false; // below, over every level
+  // network.svg and the levels' drawings share the hidden-line tests of their common curves (nesting)
+  FR::Svg_renderer<Mesh> svg_renderer(network.context(), out.svg);
   const FR::Network_outputs_result written =
-      cl.regularize ? FR::write_network_outputs(outdir.string(), network, info, out, polylines)
-                    : FR::write_network_outputs(outdir.string(), network, info, out);
+      FR::write_network_outputs(outdir.string(), network, info, out, polylines, &svg_renderer);
   if(!written.ok) {
     std::cerr << "flowrep: error: " << written.message << "\n";
     return EXIT_OUTPUT_FAILED;
   }
   std::vector<std::string> files = written.files;
-  if(!cl.dmax_levels.empty()) { // network_dmax<L>.json: every level, schema v1
-    // the levels' drawings share the hidden-line tests of their common curves (nesting)
-    FR::Svg_renderer<Mesh> level_svg(hierarchy.network(0).context(), out.svg);
+  if(!cl.dmax_levels.empty()) // network_dmax<L>.json: every level, schema v1
     for(std::size_t k = 0; k < hierarchy.number_of_levels(); ++k) {
       FR::Network_json_info li = k == main_level ? info : level_info(k);
       li.timings_s = timings;
@@ -598,8 +597,7 @@ int main(int argc, char** argv)
         svg_ok = !copy_error;
       } else {
         std::ofstream ss(svg_path, std::ios::binary);
-        const std::string svg = cl.regularize ? level_svg.render(hierarchy.network(k), level_polylines[k])
-                                              : level_svg.render(hierarchy.network(k));
+        const std::string svg = svg_renderer.render(hierarchy.network(k), level_polylines[k]);
         svg_ok = ss && (ss << svg) && ss.flush();
       }
       if(!svg_ok) {
@@ -608,7 +606,6 @@ int main(int argc, char** argv)
       }
       files.push_back(svg_path);
     }
-  }
   if(cl.html) { // the viewer: level 0's curves (every level's are among them), a slider over the levels
     std::vector<FR::Network_html_level> html_levels;
     for(std::size_t k = 0; k < hierarchy.number_of_levels(); ++k) {

@@ -90,7 +90,10 @@ inline std::string svg_view_file_name(const Svg_view& view)
   (`network_to_json()`), whose `timings_s` gets an entry `outputs` (the time
   spent writing the other files; added to `total` too when `info` gives one).
   `polylines` as in write_network.h (indexed by curve id; empty entries fall
-  back to the edge paths).
+  back to the edge paths). `svg`, if not null, draws `network.svg`: a renderer
+  made with `options.svg` on the network's context, which keeps what it computed
+  for the drawings that follow (the other levels of a d_max hierarchy,
+  `Svg_renderer`); null: one is made for it.
 
   Never throws for I/O problems: the result says which file failed.
 */
@@ -99,7 +102,8 @@ Network_outputs_result write_network_outputs(const std::string& directory,
                                              const Curve_network<PolygonMesh, VPM, GT>& network,
                                              const Network_json_info& info,
                                              const Network_outputs_options& options,
-                                             const std::vector<std::vector<Point>>& polylines)
+                                             const std::vector<std::vector<Point>>& polylines,
+                                             Svg_renderer<PolygonMesh, VPM, GT>* svg = nullptr)
 {
   namespace fs = std::filesystem;
   Network_outputs_result r;
@@ -141,7 +145,9 @@ Network_outputs_result write_network_outputs(const std::string& directory,
     emit("regions.mtl", [&](std::ostream& os) { return write_regions_mtl(os, network); });
   }
   if(options.write_svg) {
-    emit("network.svg", [&](std::ostream& os) { return bool(os << render_network_svg(network, options.svg, polylines)); });
+    emit("network.svg", [&](std::ostream& os) {
+      return bool(os << (svg ? svg->render(network, polylines) : render_network_svg(network, options.svg, polylines)));
+    });
     for(const Svg_view& v : options.views) {
       Svg_options o = options.svg;
       o.view = v;
