@@ -572,9 +572,10 @@ int main(int argc, char** argv)
   out.svg.importance_deg = base.importance_deg;
   out.svg.threads = cl.threads; // the hidden-line tests; the drawing does not depend on it
   out.write_html = false; // below, over every level
+  // network.svg and the levels' drawings share the hidden-line tests of their common curves (nesting)
+  FR::Svg_renderer<Mesh> svg_renderer(network.context(), out.svg);
   const FR::Network_outputs_result written =
-      cl.regularize ? FR::write_network_outputs(outdir.string(), network, info, out, polylines)
-                    : FR::write_network_outputs(outdir.string(), network, info, out);
+      FR::write_network_outputs(outdir.string(), network, info, out, polylines, &svg_renderer);
   if(!written.ok) {
     std::cerr << "flowrep: error: " << written.message << "\n";
     return EXIT_OUTPUT_FAILED;
@@ -602,8 +603,7 @@ int main(int argc, char** argv)
         svg_ok = !copy_error;
       } else {
         std::ofstream ss(svg_path, std::ios::binary);
-        const std::string svg = cl.regularize ? FR::render_network_svg(hierarchy.network(k), out.svg, level_polylines[k])
-                                              : FR::render_network_svg(hierarchy.network(k), out.svg);
+        const std::string svg = svg_renderer.render(hierarchy.network(k), level_polylines[k]);
         svg_ok = ss && (ss << svg) && ss.flush();
       }
       if(!svg_ok) {
