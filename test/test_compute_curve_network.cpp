@@ -68,10 +68,9 @@ double strip_planarity(const R& res, const Net& net, std::size_t r)
   return worst;
 }
 
-// The largest d_c over the regions of `net` as the pipeline measures it (with the
-// strip rule), with the result's reliable flowlines as probes.
-template <class R, class Net>
-double max_error_of_network(const R& res, const Net& net)
+// The result's reliable flowlines as the probes of d_c (§5.1).
+template <class R>
+auto reliable_probes(const R& res)
 {
   using PM = std::decay_t<decltype(res.context().mesh())>;
   std::vector<FR::Network_curve<PM>> probes;
@@ -82,7 +81,15 @@ double max_error_of_network(const R& res, const Net& net)
     c.strand = f.strand;
     probes.push_back(c);
   }
-  const FR::Flowline_probes<PM> pr(res.context(), probes);
+  return FR::Flowline_probes<PM>(res.context(), probes);
+}
+
+// The largest d_c over the regions of `net` as the pipeline measures it (with the
+// strip rule), with the result's reliable flowlines as probes.
+template <class R, class Net>
+double max_error_of_network(const R& res, const Net& net)
+{
+  const auto pr = reliable_probes(res);
   double m = 0;
   for(std::size_t r : net.region_ids()) {
     const FR::Descriptiveness_result d = FR::compute_cycle_descriptiveness(net, r, pr);
@@ -266,16 +273,7 @@ TEST(ComputeCurveNetwork, RegionErrorsReportThePlanarityFallback)
   ASSERT_TRUE(FR::read_mesh(std::string(FLOWREP_DATA_DIR) + "/rounded_box.obj", mesh).ok());
   Result res;
   FR::compute_curve_network(mesh, res, FR::Curve_network_options());
-  using PM = std::decay_t<decltype(res.context().mesh())>;
-  std::vector<FR::Network_curve<PM>> probes;
-  for(const auto& f : res.flowlines().reliable_flowlines) {
-    FR::Network_curve<PM> c;
-    c.vertices = f.vertices;
-    c.closed = f.closed;
-    c.strand = f.strand;
-    probes.push_back(c);
-  }
-  const FR::Flowline_probes<PM> pr(res.context(), probes);
+  const auto pr = reliable_probes(res);
   std::size_t fallback_regions = 0;
   ASSERT_EQ(res.region_errors().size(), res.network().number_of_regions());
   for(const FR::Region_error& re : res.region_errors()) {
