@@ -620,9 +620,11 @@ TEST(ComputeCurveNetwork, RealAlignedMeshesKeepDmaxWithoutFragments)
         continue;
       ++flowlines;
       // no flowline end dangles: each open end meets another curve
-      if(!c.closed)
-        for(auto v : {c.vertices.front(), c.vertices.back()})
+      if(!c.closed) {
+        for(auto v : {c.vertices.front(), c.vertices.back()}) {
           EXPECT_GE(res.network().network_valence(v), 2u) << name << " flowline " << id;
+        }
+      }
       if(c.closed || c.number_of_edges() >= op.optimizer.min_flowline_edges)
         continue;
       ++fragments;
@@ -790,8 +792,9 @@ std::size_t check_hierarchy(const Mesh& mesh, const std::vector<double>& levels,
     EXPECT_EQ(imp, h.d_max(last)) << label << " curve " << id;
     for(std::size_t k = 0; k <= last; ++k)
       EXPECT_TRUE(h.network(k).has_curve(id)) << label << " curve " << id << " level " << k;
-    if(h.network(0).curve(id).kind == FR::Curve_kind::TRIM)
+    if(h.network(0).curve(id).kind == FR::Curve_kind::TRIM) {
       EXPECT_EQ(imp, levels.back()) << label << " trim " << id;
+    }
   }
   // network_at(d): the level of the largest d_max <= d, the same object (nothing recomputed)
   for(std::size_t k = 0; k < h.number_of_levels(); ++k) {

@@ -968,9 +968,10 @@ TEST_F(IO_test, CoincidentVerticesOfQuadriflowOutputAreWelded)
   EXPECT_EQ(s.faces_of_degree(3), 4u);
   EXPECT_EQ(long(s.vertices) - long(s.edges) + long(s.faces), 0) << "still a torus";
   for(const FR::Mesh_read_warning& w : r.warnings)
-    if(w.code == Warning::COINCIDENT_VERTICES_WELDED)
+    if(w.code == Warning::COINCIDENT_VERTICES_WELDED) {
       EXPECT_EQ(w.message, "4 coincident vertices (closer than 0.0001 median edge lengths) of 4 degenerate faces "
                            "were merged: 2 faces that collapsed were removed, 4 faces lost a vertex");
+    }
   // Every mesh vertex traces to a file vertex that was kept (the lower of each pair).
   std::vector<std::size_t> sorted = r.file_vertex_index;
   std::sort(sorted.begin(), sorted.end());
