@@ -76,7 +76,10 @@ PENDING = {
     # its two circles, so its d_c sees nothing inside the ruled sheets; the same surface with its
     # rulings cut into 8 gives 13 curves, and the remesh's trims-only region goes to the planarity
     # fallback (76 % of its interior on no trim-to-trim run; doc/design_decisions.md, "The run's
-    # side of a slit").
+    # side of a slit"). 15 curves with the remesher's creases from the trim detector, 12 with the
+    # 40-degree dihedral creases, 7 with none (tools/remesh crease=180; but then the remesh rounds
+    # the arcs off: 0.94 % of the diagonal away, for 0.11 %): the crease constraint aligns the
+    # field with the arcs, which the rulings cross obliquely.
     "oloid_quadriflow": {"curves_vs_reference"},
     # The reference's (data/vase.obj) trims are its rim and its shoulder crease, two loops; here the
     # rim loop (46 edges) and 17 of the shoulder's 46: QuadriFlow cuts the 60-degree shoulder crease
