@@ -350,6 +350,66 @@ TEST(Remesh, EveryShapeGivesAValidQuadDominantMeshBetterAligned)
   }
 }
 
+// Shapes (b) and (c) of the alignment target: the generated shapes as real
+// tools resample them (data/real/SHAPE_quadriflow.obj, SHAPE_decimated.obj and
+// SHAPE_voxel.obj: Blender's QuadriFlow, decimation and voxel remesher, made
+// once by data/real/make_corpus.sh), remeshed with the defaults. The same
+// targets as for shape (a), the crease fidelity measured against the creases
+// of the generated mesh (the resampled input may have lost them).
+void expect_targets_on_resampling(const std::string& file)
+{
+  const std::string shape_name = file.substr(0, file.rfind('_'));
+  const FR::shapes::Generated_shape shape = FR::shapes::make_shape(shape_name);
+  Mesh input, output;
+  ASSERT_TRUE(CGAL::IO::read_polygon_mesh(std::string(FLOWREP_DATA_DIR) + "/real/" + file + ".obj", input));
+  const Measured m = remesh_and_measure(shape, input, output);
+  ASSERT_TRUE(m.result.ok()) << file << ": " << m.result.message;
+  const double crease = crease_fidelity(shape.mesh, output);
+  std::printf("[remesh] %-28s crease of the generated mesh within %.3f h\n", file.c_str(), crease);
+  EXPECT_TRUE(CGAL::is_valid_polygon_mesh(output));
+  EXPECT_GE(m.result.quad_share(), 0.95);
+  EXPECT_LE(m.hausdorff_percent, 0.2);
+  EXPECT_LE(m.alignment_deg, 3.0);
+  EXPECT_LE(crease, 0.25); // -1 without creases
+}
+
+class Remesh_resampling : public ::testing::TestWithParam<std::string>
+{};
+
+// The resamplings that meet every target today.
+TEST_P(Remesh_resampling, MeetsTheTargets) { expect_targets_on_resampling(GetParam()); }
+
+INSTANTIATE_TEST_SUITE_P(Tools, Remesh_resampling,
+                         ::testing::Values("torus_voxel", "spheroid_voxel",
+                                           "rounded_box_quadriflow", "rounded_box_voxel",
+                                           "capped_cylinder_decimated", "cylinder_band_decimated",
+                                           "hyperboloid_band_quadriflow", "hyperboloid_band_decimated"));
+
+// The resamplings that miss a target (doc/benchmarks.md, "Curvature-aligned
+// remeshing", the tools' resamplings). Quads: QuadriFlow's torus (94.998 %)
+// and spheroid (94.4 %), and the decimated torus, spheroid, vase and beveled
+// crease (92.6 to 93.8 %), which are remeshed at their own mean edge length, a
+// third of the generated mesh's faces (the torus and the spheroid are then
+// also 3.71 and 3.48 degrees off). Hausdorff distance: where QuadriFlow or the
+// voxel remesher rounded or stair-stepped a crease, the remesh keeps only what
+// the trim detector finds of it (QuadriFlow's vase 0.68 % and 8.9 edge lengths
+// from its shoulder crease, its capped cylinder 1.74 % and 0.95, its beveled
+// crease 0.87 % and 16.7, its cylinder band 0.38 % and 0.27; the voxel capped
+// cylinder 0.42 % and 0.65, the voxel beveled crease 0.32 % and 47.5), and the
+// decimated vase, rounded box and beveled crease (0.29, 0.31 and 0.56 %). To
+// enable as the remesher reaches them.
+class Remesh_resampling_pending : public Remesh_resampling
+{};
+
+TEST_P(Remesh_resampling_pending, DISABLED_MeetsTheTargets) { expect_targets_on_resampling(GetParam()); }
+
+INSTANTIATE_TEST_SUITE_P(Tools, Remesh_resampling_pending,
+                         ::testing::Values("torus_quadriflow", "torus_decimated", "spheroid_decimated", "spheroid_quadriflow",
+                                           "vase_quadriflow", "vase_decimated", "rounded_box_decimated",
+                                           "capped_cylinder_quadriflow", "capped_cylinder_voxel",
+                                           "cylinder_band_quadriflow", "beveled_crease_quadriflow",
+                                           "beveled_crease_decimated", "beveled_crease_voxel"));
+
 // The output does not depend on the thread count (of the jet fit, and of the
 // field sweeps and projections): the same points, bit for bit, and the same faces.
 TEST(Remesh, SameOutputForAnyThreadCount)
