@@ -262,7 +262,7 @@ TEST(Remesh, DISABLED_CreasesThroughFacesAreKept)
 TEST(Remesh, NoEdgeOfLengthZero)
 {
   Mesh input, output;
-  ASSERT_TRUE(CGAL::IO::read_polygon_mesh(std::string(FLOWREP_DATA_DIR) + "/real/beveled_crease_voxel.obj", input));
+  ASSERT_TRUE(CGAL::IO::read_polygon_mesh(std::string(FLOWREP_DATA_DIR) + "/real/beveled_crease_quadriflow.obj", input));
   FR::Curvature_aligned_remeshing_options options;
   options.crease_source = FR::Remesh_crease_source::SHARP_EDGES;
   options.crease_angle_deg = 30;
@@ -352,15 +352,9 @@ TEST(Remesh, EveryShapeGivesAValidQuadDominantMeshBetterAligned)
 
 // The output does not depend on the thread count (of the jet fit, and of the
 // field sweeps and projections): the same points, bit for bit, and the same faces.
-TEST(Remesh, SameOutputForAnyThreadCount)
+// The same vertices, bit for bit, and the same faces in the same order.
+void expect_same_mesh(const Mesh& a, const Mesh& b)
 {
-  const Mesh input = non_aligned(FR::shapes::make_shape("rounded_box", 0.75));
-  FR::Curvature_aligned_remeshing_options one, two;
-  one.curvature.threads = one.threads = 1;
-  two.curvature.threads = two.threads = 2;
-  Mesh a, b;
-  ASSERT_TRUE(FR::remesh_curvature_aligned(input, a, one).ok());
-  ASSERT_TRUE(FR::remesh_curvature_aligned(input, b, two).ok());
   ASSERT_EQ(num_vertices(a), num_vertices(b));
   ASSERT_EQ(num_faces(a), num_faces(b));
   for(auto v : vertices(a))
@@ -370,6 +364,61 @@ TEST(Remesh, SameOutputForAnyThreadCount)
     auto vb = CGAL::vertices_around_face(halfedge(f, b), b);
     ASSERT_TRUE(std::equal(va.begin(), va.end(), vb.begin(), vb.end()));
   }
+}
+
+TEST(Remesh, SameOutputForAnyThreadCount)
+{
+  const Mesh input = non_aligned(FR::shapes::make_shape("rounded_box", 0.75));
+  FR::Curvature_aligned_remeshing_options one, two;
+  one.curvature.threads = one.threads = 1;
+  two.curvature.threads = two.threads = 2;
+  Mesh a, b;
+  ASSERT_TRUE(FR::remesh_curvature_aligned(input, a, one).ok());
+  ASSERT_TRUE(FR::remesh_curvature_aligned(input, b, two).ok());
+  expect_same_mesh(a, b);
+}
+
+// What a caller hands over of the input (Remeshing_precomputed: its jet fit, as
+// prepare_input() has it, or its trims, as stage 1 of a network on it has them)
+// gives the remesh the remesher makes without, bit for bit: QuadriFlow's
+// beveled crease (data/real/beveled_crease_quadriflow.obj: crease and ridge
+// trims, remeshed after its network). And what is handed over is what the
+// remesher uses: no trim at all leaves the creases unheld.
+TEST(Remesh, PrecomputedInputGivesTheSameRemesh)
+{
+  Mesh input;
+  ASSERT_TRUE(CGAL::IO::read_polygon_mesh(std::string(FLOWREP_DATA_DIR) + "/real/beveled_crease_quadriflow.obj", input));
+  const FR::Curvature_aligned_remeshing_options options;
+  const FR::Mesh_context<Mesh> ctx(input);
+  const auto fit = FR::compute_principal_curvatures(ctx, options.trim_curves.curvature);
+  const auto trims = FR::detect_trim_curves(ctx, fit, options.trim_curves);
+  ASSERT_FALSE(trims.empty());
+  FR::Remeshing_precomputed<Mesh> with_fit, with_trims, with_none;
+  with_fit.curvatures = &fit;
+  with_trims.trim_curves = &trims;
+  const std::vector<FR::Trim_curve<Mesh>> no_trims;
+  with_none.trim_curves = &no_trims;
+  Mesh own, from_fit, from_trims, from_none;
+  const auto r = FR::remesh_curvature_aligned(input, own, options);
+  ASSERT_TRUE(r.ok()) << r.message;
+  EXPECT_GT(r.crease_edges, 0u);
+  ASSERT_TRUE(FR::remesh_curvature_aligned(input, from_fit, options, CGAL::parameters::default_values(), with_fit).ok());
+  expect_same_mesh(own, from_fit);
+  const auto t = FR::remesh_curvature_aligned(input, from_trims, options, CGAL::parameters::default_values(), with_trims);
+  ASSERT_TRUE(t.ok());
+  EXPECT_EQ(t.crease_edges, r.crease_edges);
+  expect_same_mesh(own, from_trims);
+  const auto n = FR::remesh_curvature_aligned(input, from_none, options, CGAL::parameters::default_values(), with_none);
+  ASSERT_TRUE(n.ok());
+  EXPECT_EQ(n.crease_edges, 0u);
+  // (a fit of another mesh is refused)
+  const FR::Principal_curvatures<Mesh, FR::Mesh_context<Mesh>::Geom_traits> other(
+      CGAL::get_initialized_vertex_index_map(input), 3);
+  FR::Remeshing_precomputed<Mesh> wrong;
+  wrong.curvatures = &other;
+  Mesh unused;
+  EXPECT_THROW(FR::remesh_curvature_aligned(input, unused, options, CGAL::parameters::default_values(), wrong),
+               std::invalid_argument);
 }
 
 // The target edge length sets the resolution: twice the length, about a quarter of the faces.

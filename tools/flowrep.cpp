@@ -272,7 +272,11 @@ int main(int argc, char** argv)
   prep_options.max_alignment_deg = cl.max_alignment_deg;
   prep_options.curvature.threads = cl.threads;
   prep_options.remeshing.curvature.threads = cl.threads;
-  prep_options.remeshing.trim_curves.curvature.threads = cl.threads;
+  // stage 1's trim options are the remesher's (the same object), so the trims of stage 1 on the
+  // mesh as it is are the remesher's trims of it (remesh_after_network() below)
+  FR::Trim_curve_options trim_options;
+  trim_options.curvature.threads = cl.threads;
+  prep_options.remeshing.trim_curves = trim_options;
   Mesh remeshed;
   // the jet fit of the mesh the pipeline runs on, made for the alignment measure: stage 1 takes
   // it instead of fitting again (run_pipeline() below)
@@ -351,7 +355,7 @@ int main(int argc, char** argv)
 
   FR::Curve_network_options options;
   options.d_max = cl.dmax_deg;
-  options.trim_curves.curvature.threads = cl.threads;
+  options.trim_curves = trim_options;
   options.optimizer.threads = cl.threads;
   options.optimizer.compute_energy = cl.verbose;
   const auto pipeline_start = std::chrono::steady_clock::now();
@@ -414,8 +418,10 @@ int main(int argc, char** argv)
   };
   const std::size_t raw_above = regions_above(hierarchy);
   FR::Prepared_curvatures<Mesh> second_curvatures;
+  FR::Remeshing_precomputed<Mesh> as_is; // the remesher's creases: the trims of that network's stage 1
+  as_is.trim_curves = &hierarchy.finest().trim_curves();
   const FR::Input_preparation_result second =
-      FR::remesh_after_network(mesh, remeshed, prep, raw_above, prep_options, &second_curvatures);
+      FR::remesh_after_network(mesh, remeshed, prep, raw_above, prep_options, &second_curvatures, as_is);
   if(second.remeshed && !second.ok()) {
     if(!cl.quiet)
       std::cerr << "flowrep: warning: REMESH_FAILED: " << cl.input << ": " << second.reason << ", but "

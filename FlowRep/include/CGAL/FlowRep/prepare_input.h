@@ -179,14 +179,16 @@ double max_sample_distance(const Mesh_context<PolygonMesh, VPM, GT>& from,
 // as it was when the remesher fails or its surface is farther than
 // `max_hausdorff_percent` from the input. On success `curvatures` (if given)
 // receives the jet fit of `remeshed` that the alignment was measured with.
+// `precomputed`: what the remesher may take instead of computing it on the input.
 template <class PolygonMesh>
 void remesh_and_check(const Mesh_context<PolygonMesh>& ctx, PolygonMesh& remeshed,
                       const Input_preparation_options& options, Input_preparation_result& r,
-                      Prepared_curvatures<PolygonMesh>* curvatures = nullptr)
+                      Prepared_curvatures<PolygonMesh>* curvatures,
+                      const Remeshing_precomputed<PolygonMesh>& precomputed)
 {
   const PolygonMesh& input = ctx.mesh();
   PolygonMesh out;
-  r.remeshing = remesh_curvature_aligned(input, out, options.remeshing);
+  r.remeshing = remesh_curvature_aligned(input, out, options.remeshing, parameters::default_values(), precomputed);
   if(!r.remeshing.ok()) {
     r.message = r.remeshing.message;
     return;
@@ -235,7 +237,9 @@ void remesh_and_check(const Mesh_context<PolygonMesh>& ctx, PolygonMesh& remeshe
   run on, made for the alignment measure: of `remeshed` when it was remeshed
   (`result.remeshed && result.ok()`), of `input` otherwise; with the same
   `Principal_curvature_options` (`same_jet_fit()`) stage 1 may take it
-  (`compute_curve_network_hierarchy()`).
+  (`compute_curve_network_hierarchy()`). The remesher's trim detector takes the
+  same fit of `input` when it is made with the same options
+  (`Curvature_aligned_remeshing_options::trim_curves.curvature`, `same_jet_fit()`).
 
   \code
   Mesh input, remeshed;              // input read with read_mesh()
@@ -286,8 +290,13 @@ Input_preparation_result prepare_input(const PolygonMesh& input, PolygonMesh& re
     r.reason = buffer;
     break;
   }
-  if(r.remeshed)
-    internal::remesh_and_check(ctx, remeshed, options, r, curvatures);
+  if(r.remeshed) {
+    // the remesher's trim detector takes the fit of the alignment measure when it is the same fit
+    Remeshing_precomputed<PolygonMesh> precomputed;
+    if(same_jet_fit(options.curvature, options.remeshing.trim_curves.curvature))
+      precomputed.curvatures = &input_curvatures;
+    internal::remesh_and_check(ctx, remeshed, options, r, curvatures, precomputed);
+  }
   if(curvatures != nullptr && !(r.remeshed && r.ok()))
     curvatures->emplace(std::move(input_curvatures));
   r.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
@@ -308,7 +317,10 @@ Input_preparation_result prepare_input(const PolygonMesh& input, PolygonMesh& re
   done and the result is `prepare` with `remeshed` false, also when `prepare`
   itself had remeshed: `remeshed` says whether this call remeshed. When it
   remeshed successfully, `curvatures` (if given) receives the jet fit of
-  `remeshed`, as in `prepare_input()`.
+  `remeshed`, as in `prepare_input()`. `precomputed` hands the remesher what
+  is known of `input` already (`Remeshing_precomputed`), e.g. the trim curves
+  of stage 1 of that network when its `Curve_network_options::trim_curves` are
+  `options.remeshing.trim_curves`; the remesh is the same as without.
 
   The measures of `prepare_input()` (quad share, alignment) cannot tell a quad
   mesh whose cross field only nearly follows the curvature from one that follows
@@ -320,7 +332,9 @@ Input_preparation_result remesh_after_network(const PolygonMesh& input, PolygonM
                                               const Input_preparation_result& prepare,
                                               std::size_t regions_above_dmax,
                                               const Input_preparation_options& options = Input_preparation_options(),
-                                              Prepared_curvatures<PolygonMesh>* curvatures = nullptr)
+                                              Prepared_curvatures<PolygonMesh>* curvatures = nullptr,
+                                              const Remeshing_precomputed<PolygonMesh>& precomputed =
+                                                  Remeshing_precomputed<PolygonMesh>())
 {
   Input_preparation_result r = prepare;
   if(options.remesh != Remesh_policy::AUTO || !options.remesh_when_network_fails || prepare.remeshed ||
@@ -338,7 +352,7 @@ Input_preparation_result remesh_after_network(const PolygonMesh& input, PolygonM
                 prepare.reason.c_str());
   r.reason = buffer;
   const Mesh_context<PolygonMesh> ctx(input);
-  internal::remesh_and_check(ctx, remeshed, options, r, curvatures);
+  internal::remesh_and_check(ctx, remeshed, options, r, curvatures, precomputed);
   r.seconds = prepare.seconds + std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
   return r;
 }

@@ -173,6 +173,36 @@ struct Curvature_aligned_remeshing_result
   bool ok() const { return status == Remeshing_status::SUCCESS; }
 };
 
+/*!
+  \ingroup PkgFlowRepRef
+  What a caller of `remesh_curvature_aligned()` may already have computed on
+  its input, handed over so that the remesher does not compute it again; both
+  are optional (null: the remesher computes what it needs itself) and only
+  read when `Curvature_aligned_remeshing_options::crease_source` is
+  `TRIM_CURVES`. They must outlive the call.
+
+  The remesher detects the trims on its copy of the input, whose vertex of
+  index i is the input's of index i and whose faces are the input's in their
+  order; for a `CGAL::Surface_mesh` built from a polygon soup (as
+  `read_mesh()` builds it) the copy has the input's halfedge layout, so the
+  input's trims and jet fit are the copy's, bit for bit (doc/design_decisions.md,
+  "Remesh creases are the trim detector's").
+*/
+template <class PolygonMesh, class GeomTraits = typename Mesh_context<PolygonMesh>::Geom_traits>
+struct Remeshing_precomputed
+{
+  /// The jet fit of the input (`compute_principal_curvatures()`, one entry per
+  /// vertex) with options equal to `Curvature_aligned_remeshing_options::trim_curves.curvature`
+  /// up to `threads` (`same_jet_fit()`), e.g. the one `prepare_input()` measured
+  /// the alignment with; the trim detector takes it instead of fitting (read
+  /// when `trim_curves.ridges` is set and `trim_curves` below is null).
+  const Principal_curvatures<PolygonMesh, GeomTraits>* curvatures = nullptr;
+  /// The trim curves of the input (`detect_trim_curves()` with
+  /// `Curvature_aligned_remeshing_options::trim_curves`), e.g. those of stage 1
+  /// of a network computed on it; they replace the remesher's detection.
+  const std::vector<Trim_curve<PolygonMesh>>* trim_curves = nullptr;
+};
+
 namespace internal {
 
 // Face and vertex counts of the output (Curvature_aligned_remeshing_result).
@@ -253,6 +283,9 @@ inline double default_target_edge_length(const Remesh_work& work)
   `curvature.threads`): the jet fits are independent, the field sweeps are
   Gauss-Seidel by colour classes, and the projections are independent.
 
+  `precomputed` hands over the input's jet fit or trim curves if the caller
+  has them (`Remeshing_precomputed`); the remesh is the same as without.
+
   \tparam PolygonMesh a model of `MutableFaceGraph` (e.g. `CGAL::Surface_mesh`);
           `output` is written through its internal vertex point map.
 
@@ -267,7 +300,8 @@ template <class PolygonMesh, class NamedParameters = parameters::Default_named_p
 Curvature_aligned_remeshing_result
 remesh_curvature_aligned(const PolygonMesh& input, PolygonMesh& output,
                          const Curvature_aligned_remeshing_options& options = Curvature_aligned_remeshing_options(),
-                         const NamedParameters& np = parameters::default_values())
+                         const NamedParameters& np = parameters::default_values(),
+                         const Remeshing_precomputed<PolygonMesh>& precomputed = Remeshing_precomputed<PolygonMesh>())
 {
   using VPM = typename CGAL::GetVertexPointMap<PolygonMesh, NamedParameters>::const_type;
   using parameters::choose_parameter;
@@ -290,7 +324,7 @@ remesh_curvature_aligned(const PolygonMesh& input, PolygonMesh& output,
   std::string why;
   const Trim_curve_options* trims =
       options.crease_source == Remesh_crease_source::TRIM_CURVES ? &options.trim_curves : nullptr;
-  const int input_code = internal::copy_and_check_input(input, vpm, trims, work, why);
+  const int input_code = internal::copy_and_check_input(input, vpm, trims, precomputed, work, why);
   if(input_code != 0)
     return fail(input_code == 1 ? Remeshing_status::EMPTY_INPUT : Remeshing_status::INVALID_INPUT, why);
   result.target_edge_length = options.target_edge_length > 0 ? options.target_edge_length : default_target_edge_length(work);

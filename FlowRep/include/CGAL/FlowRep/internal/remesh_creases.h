@@ -41,16 +41,30 @@ struct Remesh_trims
 // crest line reaches (`Trim_curve_options::snap_corridor_rings`, 2).
 constexpr std::size_t trim_crease_rings = 2;
 
-template <class Point>
-Remesh_trims remesh_trims(const CGAL::Surface_mesh<Point>& m, const Trim_curve_options& options)
+// The edges of `curves`, trim curves of `pm`, as pairs of indices of `vim`.
+template <class PolygonMesh, class VertexIndexMap>
+Remesh_trims remesh_trims_of(const PolygonMesh& pm, const VertexIndexMap& vim,
+                             const std::vector<Trim_curve<PolygonMesh>>& curves)
 {
   Remesh_trims trims;
-  const Mesh_context<CGAL::Surface_mesh<Point>> ctx(m);
-  for(const auto& curve : detect_trim_curves(ctx, options))
+  for(const auto& curve : curves)
     for(auto h : curve.halfedges)
       (curve.source == Trim_source::RIDGE ? trims.ridge_edges : trims.edges)
-          .emplace_back(std::uint32_t(m.source(h).idx()), std::uint32_t(m.target(h).idx()));
+          .emplace_back(std::uint32_t(get(vim, source(h, pm))), std::uint32_t(get(vim, target(h, pm))));
   return trims;
+}
+
+// The trims of `m` (detect_trim_curves() with `options`); with `curvatures`
+// (the jet fit of `m` with `options.curvature`, one entry per vertex) the
+// detector takes that fit instead of making its own.
+template <class Point, class Curvatures>
+Remesh_trims remesh_trims(const CGAL::Surface_mesh<Point>& m, const Trim_curve_options& options,
+                          const Curvatures* curvatures)
+{
+  const Mesh_context<CGAL::Surface_mesh<Point>> ctx(m);
+  return remesh_trims_of(m, CGAL::get_initialized_vertex_index_map(m),
+                         curvatures != nullptr && options.ridges ? detect_trim_curves(ctx, *curvatures, options)
+                                                                 : detect_trim_curves(ctx, options));
 }
 
 // Marks in `crease` the edges of `m` whose dihedral angle exceeds

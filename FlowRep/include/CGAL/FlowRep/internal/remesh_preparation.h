@@ -41,6 +41,7 @@
 #include <exception>
 #include <iterator>
 #include <memory>
+#include <stdexcept>
 #include <string>
 #include <thread>
 #include <utility>
@@ -99,13 +100,43 @@ bool is_manifold_halfedge_graph(const PolygonMesh& pm, const std::vector<std::ve
   return pinched.empty();
 }
 
+// The trims of `copy`, the copy of `input` whose vertex of index i is the
+// vertex of `input` of index i in `vim` (copy_and_check_input()), detected
+// with `options`: the caller's trims of `input` (`pre.trim_curves`) if it has
+// them, else those detected on `copy` with the caller's jet fit of `input`
+// (`pre.curvatures`) if it has one, else with the detector's own fit of `copy`
+// (Remeshing_precomputed; doc/design_decisions.md, "Remesh creases are the
+// trim detector's").
+template <class PolygonMesh, class VIM, class Precomputed>
+Remesh_trims input_trims(const PolygonMesh& input, const VIM& vim, const Remesh_work::Mesh& copy,
+                         const Trim_curve_options& options, const Precomputed& pre)
+{
+  using Curvatures = Principal_curvatures<Remesh_work::Mesh, typename Mesh_context<Remesh_work::Mesh>::Geom_traits>;
+  using Vector = typename Curvatures::Vector_3;
+  if(pre.trim_curves != nullptr)
+    return remesh_trims_of(input, vim, *pre.trim_curves);
+  if(pre.curvatures == nullptr || !options.ridges)
+    return remesh_trims(copy, options, static_cast<const Curvatures*>(nullptr));
+  const auto& given = *pre.curvatures;
+  if(given.size() != num_vertices(input))
+    throw std::invalid_argument("remesh_curvature_aligned: the precomputed curvatures are not those of the input");
+  auto vec = [](const auto& d) { return Vector(CGAL::to_double(d.x()), CGAL::to_double(d.y()), CGAL::to_double(d.z())); };
+  Curvatures fit(CGAL::get_initialized_vertex_index_map(copy), num_vertices(copy));
+  for(auto v : vertices(input))
+    if(given.is_valid(v))
+      fit.set(get(vim, v), CGAL::to_double(given.k1(v)), CGAL::to_double(given.k2(v)), CGAL::to_double(given.b0(v)),
+              CGAL::to_double(given.b3(v)), CGAL::to_double(given.P1(v)), CGAL::to_double(given.P2(v)),
+              vec(given.d1(v)), vec(given.d2(v)), vec(given.normal(v)));
+  return remesh_trims(copy, options, &fit);
+}
+
 // Copies `input` into `work.input` through a polygon soup, which also checks
 // that it is a manifold polygon mesh; with `trims`, the trims of the copy
-// (before it is triangulated) go to `work.trims`. Returns 0 on success, 1
-// if empty, 2 if invalid.
-template <class PolygonMesh, class VPM>
-int copy_and_check_input(const PolygonMesh& input, const VPM& vpm, const Trim_curve_options* trims, Remesh_work& work,
-                         std::string& why)
+// (before it is triangulated, input_trims() with `pre`) go to `work.trims`.
+// Returns 0 on success, 1 if empty, 2 if invalid.
+template <class PolygonMesh, class VPM, class Precomputed>
+int copy_and_check_input(const PolygonMesh& input, const VPM& vpm, const Trim_curve_options* trims,
+                         const Precomputed& pre, Remesh_work& work, std::string& why)
 {
   using Point = Remesh_work::Kernel::Point_3;
   if(faces(input).empty()) {
@@ -141,7 +172,7 @@ int copy_and_check_input(const PolygonMesh& input, const VPM& vpm, const Trim_cu
   CGAL::Polygon_mesh_processing::polygon_soup_to_polygon_mesh(points, polygons, work.input);
   work.trim_options = trims;
   if(trims != nullptr) // on the input's own polygons, as stage 1 would see them
-    work.trims = remesh_trims(work.input, *trims);
+    work.trims = input_trims(input, vim, work.input, *trims, pre);
   double total = 0; // the mean edge length of the input's own edges, before triangulation
   for(auto e : edges(work.input))
     total += std::sqrt(CGAL::squared_distance(work.input.point(source(e, work.input)),
