@@ -78,8 +78,11 @@ PENDING = {
     # fallback (76 % of its interior on no trim-to-trim run; doc/design_decisions.md, "The run's
     # side of a slit"). 15 curves with the remesher's creases from the trim detector, 12 with the
     # 40-degree dihedral creases, 7 with none (tools/remesh crease=180; but then the remesh rounds
-    # the arcs off: 0.94 % of the diagonal away, for 0.11 %): the crease constraint aligns the
-    # field with the arcs, which the rulings cross obliquely.
+    # the arcs off: 0.94 % of the diagonal away, for 0.11 %). The remesh's trims run the whole
+    # arcs (4.19 and 4.04 for 4.19; the reference's 3.85, 3.81): every ruling goes from trim to
+    # trim, but the runs across the rulings do not follow the arc between their end normals, so
+    # §5.1 needs flowlines on the exact surface too (doc/design_decisions.md, "One-sided
+    # curvature beside remesh creases: tried, not kept"; one-sided fits: 17 curves, an arc cut by 0.93 %).
     "oloid_quadriflow": {"curves_vs_reference"},
     # The reference's (data/vase.obj) trims are its rim and its shoulder crease, two loops; here the
     # rim loop (46 edges) and 17 of the shoulder's 46: QuadriFlow cuts the 60-degree shoulder crease
