@@ -68,10 +68,20 @@ PENDING = {
     # Its 5 trims are gone (doc/design_decisions.md, "Isolated kinks are not trims"), and with
     # them the head region of 1531 faces at 166 degrees that no flowline crossed; since its
     # kinks are no remesh creases either ("Remesh creases are the trim detector's"), 89 curves
-    # for the reference's 55 (102 before), 1 valence-2 joint (4), and 3 regions of 3-10 faces
-    # at 22-73 degrees at the tips of the horns (31-81 faces at 92-123 degrees at the horns
-    # and the chin), where the remesh leaves clusters of valence-3 vertices and pentagons.
-    "spot_quadriflow": {"valence2_joints", "regions_above_dmax", "curves_vs_reference"},
+    # for the reference's 55 (102 before); its valence-2 joint slides to a crossing ("Spiral
+    # splits slide to a crossing"). Left: 3 regions of 3-10 faces at 22-73 degrees at the tips
+    # of the horns. The remesh's edges are uniform (0.033 at the tips, 0.036 overall), Crane's
+    # adaptive (0.023 at the tips, 0.043 overall): each tip is a cap of about ten faces where
+    # its valence-3 vertices (five, and three pentagons) sit side by side; a reliable flowline
+    # does not pass a valence-3 vertex (a join turns by at most 45 degrees, §6.2.2) and none
+    # crosses the cap, so its d_c is the planarity fallback (§5.1). A uniform remesh at edge
+    # 0.02 (14289 faces) leaves one (3 faces at 22 degrees, at a tip) and gives 113 curves.
+    # The curves: the remesh's 582 irregular vertices (254 triangle-pentagon dislocations) cut
+    # the grid lines, 900 of the 966 open ends of its 504 reliable flowlines (21 closed) are
+    # at irregular vertices, for 196 of 248 of Crane's 193 (69 closed); the network has 76
+    # open curves (25) and 13 closed ones (30). Pulling less toward the curvature (strength 0:
+    # 220 irregular vertices, alignment 15.8 degrees for 8.3) gives 84 curves, 4 regions above.
+    "spot_quadriflow": {"regions_above_dmax", "curves_vs_reference"},
     # Not a property of the surface: every vertex of the reference (oloid4096_quad) lies on one of
     # its two circles, so its d_c sees nothing inside the ruled sheets; the same surface with its
     # rulings cut into 8 gives 13 curves, and the remesh's trims-only region goes to the planarity

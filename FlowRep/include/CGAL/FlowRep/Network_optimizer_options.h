@@ -102,6 +102,15 @@ struct Network_optimizer_options
   /// cycle it describes (doc/design_decisions.md, "Spiral turns closed across their
   /// seam"). Default true; false restores the shortening.
   bool close_spiral_seams = true;
+  /// Two open flowlines that meet end to end at a valence-2 joint, do not join
+  /// (the turns of a spiral split there, §6.2.2) and whose ends cannot be shortened
+  /// within d_max, have their common end moved along the path the two form to the
+  /// nearest vertex on another curve at the end of the final shortening (§7.2.3,
+  /// after the fragment clean-up; counted in `final_shortenings`), where
+  /// neither part runs beside itself: the network's edges stay, the joint becomes a
+  /// crossing (doc/design_decisions.md, "Spiral splits slide to a crossing").
+  /// Default true; false leaves the joint.
+  bool slide_spiral_joints = true;
   /// Arc length over which end tangents are averaged. Mean edge lengths; default 5 (§6.2.1).
   double tangent_length = 5.0;
   /// Bound on priority-queue pops per flowline in the simplification (stale

@@ -251,6 +251,8 @@ public:
       m_report.final_shortenings += m_state.shorten_ends_toward_trims();
     if(options().min_flowline_edges > 1) // design_decisions "No fragments"
       m_report.fragment_removals += remove_fragments(m_state, options().min_flowline_edges);
+    if(options().final_shortening && options().slide_spiral_joints) // design_decisions "Spiral splits slide to a crossing"
+      m_report.final_shortenings += m_state.slide_spiral_joints();
     fill_region_notes();
     end_phase(Pipeline_stage::FINAL_SHORTENING, t0);
   }

@@ -128,6 +128,28 @@ public:
     return moves;
   }
 
+  /// The last resort for the valence-2 joints that the final shortening and the
+  /// fragment clean-up leave: `try_slide_joint()` on each (doc/design_decisions.md,
+  /// "Spiral splits slide to a crossing"). Returns the joints moved.
+  std::size_t slide_spiral_joints()
+  {
+    std::size_t moved = 0;
+    for(std::size_t w : flowline_ids())
+      for(int side = 0; side < 2; ++side) {
+        if(!m_info[w].alive || curve(w).closed)
+          break;
+        const vertex_descriptor v = side == 0 ? curve(w).vertices.front() : curve(w).vertices.back();
+        const std::vector<std::pair<std::size_t, int>> ends = flowline_ends_at(v);
+        if(m_net.network_valence(v) != 2 || ends.size() != 2)
+          continue;
+        begin();
+        const bool slid = try_slide_joint(ends[0], ends[1]);
+        commit();
+        moved += slid ? 1 : 0;
+      }
+    return moved;
+  }
+
   /*!
     design_decisions "Fragments grow to the next curve": lengthens the open
     flowline `w` past one or both ends along its flow direction (its own
@@ -501,6 +523,54 @@ protected:
     m_info[a.first].candidate = m_info[a.first].candidate; // keeps its own candidate
     set_path(a.first, pa, false);
     return true;
+  }
+
+  /*!
+    Moves the joint of two open flowline ends `a`, `b` that meet at a valence-2 joint and
+    do not join (two turns of a spiral split there, §6.2.2) along the path the two form
+    together, to the nearest vertex of it on another network curve where neither part
+    runs beside itself nor completes a turn and each keeps `min_flowline_edges` edges.
+    The network's edges, hence its regions and their d_c, stay as they are; the two
+    ends become ends at a crossing instead of a valence-2 joint, the split point of
+    §6.2.2 "which results in the most projectable flowlines" (endiness, §5.2) once the
+    network is known (doc/design_decisions.md, "Spiral splits slide to a crossing").
+  */
+  bool try_slide_joint(std::pair<std::size_t, int> a, std::pair<std::size_t, int> b)
+  {
+    if(!m_options.slide_spiral_joints || a.first == b.first)
+      return false;
+    Path pa = curve(a.first).vertices, pb = curve(b.first).vertices;
+    if(a.second == 0)
+      std::reverse(pa.begin(), pa.end()); // pa now ends at the joint
+    if(b.second == 1)
+      std::reverse(pb.begin(), pb.end()); // pb now starts at the joint
+    Path joined = pa;
+    joined.insert(joined.end(), pb.begin() + 1, pb.end());
+    const std::size_t n = joined.size(), j0 = pa.size() - 1, min_edges = m_options.min_flowline_edges;
+    auto crossed = [&](vertex_descriptor v) {
+      for(const auto& vi : m_net.visits(v)) {
+        const std::size_t w = m_working_of_net[vi.curve];
+        if(w != a.first && w != b.first)
+          return true;
+      }
+      return false;
+    };
+    auto turn_free = [&](const Path& q) { return !beside_itself(q) && !completes_turn(q); };
+    for(std::size_t d = 1; d < n; ++d)
+      for(int dir = 0; dir < 2; ++dir) {
+        if(dir == 0 ? d > j0 : j0 + d >= n)
+          continue;
+        const std::size_t i = dir == 0 ? j0 - d : j0 + d;
+        if(i < min_edges || i + min_edges >= n || !crossed(joined[i]))
+          continue;
+        const Path qa(joined.begin(), joined.begin() + std::ptrdiff_t(i) + 1), qb(joined.begin() + std::ptrdiff_t(i), joined.end());
+        if(!turn_free(qa) || !turn_free(qb))
+          continue;
+        set_path(a.first, qa, false);
+        set_path(b.first, qb, false);
+        return true;
+      }
+    return false;
   }
 
   /*!
