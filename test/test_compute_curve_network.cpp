@@ -40,6 +40,27 @@ namespace {
 
 bool debug() { return std::getenv("FLOWREP_DEBUG") != nullptr; }
 
+// Whether two edges of path `vs`, more than two steps apart, are opposite sides of a quad
+// of `mesh`: the path runs beside itself, a spiral past its full turn (§6.2.2).
+bool runs_beside_itself(const Mesh& mesh, const std::vector<Mesh::Vertex_index>& vs)
+{
+  std::map<Mesh::Edge_index, std::size_t> pos;
+  for(std::size_t k = 0; k + 1 < vs.size(); ++k) {
+    const auto h = halfedge(vs[k], vs[k + 1], mesh);
+    if(h.second)
+      pos.emplace(edge(h.first, mesh), k);
+  }
+  for(const auto& [e, k] : pos)
+    for(auto h : {halfedge(e, mesh), opposite(halfedge(e, mesh), mesh)}) {
+      if(is_border(h, mesh) || mesh.degree(face(h, mesh)) != 4)
+        continue;
+      const auto it = pos.find(edge(next(next(h, mesh), mesh), mesh));
+      if(it != pos.end() && (it->second > k ? it->second - k : k - it->second) > 2)
+        return true;
+    }
+  return false;
+}
+
 // §5.1 planarity fallback of region `r`: the largest angle between a face normal
 // and the mean of the region's unit face normals, degrees.
 template <class R, class Net>
@@ -653,23 +674,6 @@ TEST(ComputeCurveNetwork, ExtensionsDoNotWindSpiralsUp)
   prep_options.remesh = FR::Remesh_policy::ALWAYS; // what --remesh auto does after the first network
   const FR::Input_preparation_result prep = FR::prepare_input(input, mesh, prep_options);
   ASSERT_TRUE(prep.ok() && prep.remeshed) << prep.message;
-  auto beside_itself = [&](const std::vector<Mesh::Vertex_index>& vs) {
-    std::map<Mesh::Edge_index, std::size_t> pos;
-    for(std::size_t k = 0; k + 1 < vs.size(); ++k) {
-      const auto h = halfedge(vs[k], vs[k + 1], mesh);
-      if(h.second)
-        pos.emplace(edge(h.first, mesh), k);
-    }
-    for(const auto& [e, k] : pos)
-      for(auto h : {halfedge(e, mesh), opposite(halfedge(e, mesh), mesh)}) {
-        if(is_border(h, mesh) || mesh.degree(face(h, mesh)) != 4)
-          continue;
-        const auto it = pos.find(edge(next(next(h, mesh), mesh), mesh));
-        if(it != pos.end() && (it->second > k ? it->second - k : k - it->second) > 2)
-          return true;
-      }
-    return false;
-  };
   Result res;
   FR::compute_curve_network(mesh, res);
   std::size_t flowlines = 0;
@@ -678,7 +682,7 @@ TEST(ComputeCurveNetwork, ExtensionsDoNotWindSpiralsUp)
     if(c.kind != FR::Curve_kind::FLOWLINE)
       continue;
     ++flowlines;
-    EXPECT_FALSE(beside_itself(c.vertices)) << "flowline " << id << " of " << c.vertices.size()
+    EXPECT_FALSE(runs_beside_itself(mesh, c.vertices)) << "flowline " << id << " of " << c.vertices.size()
                                             << " vertices runs beside itself";
   }
   EXPECT_GE(flowlines, 5u); // the box's loops are there
@@ -730,6 +734,34 @@ TEST(ComputeCurveNetwork, SpiralTurnsAreClosedAcrossTheirSeam)
   const long found = long(res.network().number_of_curves()), wanted = long(ref.network().number_of_curves());
   EXPECT_LE(std::abs(found - wanted), 1) << found << " curves, the aligned rounded box " << wanted;
   EXPECT_LT(res.max_region_error(), 20.0);
+}
+
+// The remesh of QuadriFlow's spot (as `flowrep --remesh auto` makes it) has a line that
+// §6.2.2 cuts into two turns at a valence-4 vertex; the crossing flowline there goes in the
+// simplification, the two turns do not join (the join would wind the spiral up again) and
+// shortening either breaks d_max, so the turns met at a valence-2 joint. The final
+// shortening moves their common end to the nearest crossing along them (doc/
+// design_decisions.md, "Spiral splits slide to a crossing"): no valence-2 joint, no
+// flowline beside itself, and the regions' d_c as they were (the same network edges).
+TEST(ComputeCurveNetwork, SpiralSplitsSlideToACrossing)
+{
+  Mesh input, mesh;
+  ASSERT_TRUE(FR::read_mesh(std::string(FLOWREP_DATA_DIR) + "/real/spot_quadriflow.obj", input).ok());
+  FR::Input_preparation_options prep_options;
+  prep_options.remesh = FR::Remesh_policy::ALWAYS; // what --remesh auto does with its 18-degree edges
+  const FR::Input_preparation_result prep = FR::prepare_input(input, mesh, prep_options);
+  ASSERT_TRUE(prep.ok() && prep.remeshed) << prep.message;
+  Result slid, kept;
+  FR::compute_curve_network(mesh, slid);
+  FR::Curve_network_options no_slide;
+  no_slide.optimizer.slide_spiral_joints = false;
+  FR::compute_curve_network(mesh, kept, no_slide);
+  EXPECT_EQ(FR::summarize_network_topology(kept.network()).junctions.valence2, 1u); // the joint the slide removes
+  EXPECT_EQ(FR::summarize_network_topology(slid.network()).junctions.valence2, 0u);
+  for(std::size_t id : slid.network().curve_ids())
+    EXPECT_FALSE(runs_beside_itself(mesh, slid.network().curve(id).vertices)) << "flowline " << id;
+  EXPECT_LE(slid.network().number_of_curves(), kept.network().number_of_curves());
+  EXPECT_LE(slid.max_region_error(), kept.max_region_error() + 1e-9);
 }
 
 // ---------------------------------------------------------------- d_max hierarchy
