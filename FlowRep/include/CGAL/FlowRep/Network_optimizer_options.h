@@ -198,7 +198,7 @@ struct Network_optimizer_report
   std::size_t swaps = 0;                          ///< accepted local-optimisation swaps
   std::size_t parallel_removals = 0;              ///< flowlines removed by the parallel-pair clean-up
   std::size_t parallel_pairs_kept = 0;            ///< close parallel pairs seen and left (neither removal allowed), last round
-  std::size_t final_shortenings = 0;              ///< ends moved by the final shortening
+  std::size_t final_shortenings = 0;              ///< ends moved by the final shortening (§7.2.3), spiral joints slid to a crossing included
   std::size_t fragment_removals = 0;              ///< flowlines shorter than `min_flowline_edges` removed after it
   /// Regions of the final network with d_c >= d_max, each with its reason.
   std::vector<Optimizer_region_note> regions_above_threshold;
