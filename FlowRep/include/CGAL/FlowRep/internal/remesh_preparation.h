@@ -257,6 +257,27 @@ inline void build_projection_tree(Remesh_work& work, const Remesh_work::Mesh& m)
   work.tree->accelerate_distance_queries(); // built now: the parallel projections only read the tree
 }
 
+// Instant Meshes subdivides its input until no edge is longer than half the
+// lattice spacing (Jakob et al. 2015, batch and viewer front ends), so that every
+// lattice point has an input vertex near it. The isotropic clean-up keeps edges
+// up to 4/3 of `working_edge_ratio` x target, longer than the spacing: along a
+// crease, whose vertices round their lattice origins along the crease only,
+// two consecutive crease vertices then round to lattice points two apart,
+// and the lattice point between them, on the crease, has no cluster: the faces
+// beside it cut the crease off (doc/design_decisions.md, "Crease edges at half
+// the lattice spacing"). The crease and boundary edges are split (at their
+// middles, the split edges staying creases) until shorter than half the target.
+template <class CreaseMap>
+void split_long_crease_edges(Remesh_work::Mesh& m, CreaseMap crease, double target)
+{
+  std::vector<Remesh_work::Mesh::Edge_index> held;
+  for(auto e : edges(m))
+    if(get(crease, e))
+      held.push_back(e);
+  CGAL::Polygon_mesh_processing::split_long_edges(held, 0.5 * target, m,
+                                                 CGAL::parameters::edge_is_constrained_map(crease));
+}
+
 // The working mesh: the triangulated input, isotropically remeshed at
 // `working_edge_ratio` x target with creases and boundaries as constraints
 // (split and collapsed along themselves only), and the AABB tree of the input.
@@ -325,6 +346,7 @@ bool prepare_working_mesh(Remesh_work& work, double target, const Options& optio
                              CGAL::parameters::number_of_iterations(options.cleanup_iterations)
                                  .edge_is_constrained_map(crease)
                                  .protect_constraints(false));
+    split_long_crease_edges(work.mesh, crease, target);
   }
   if(tree_error)
     std::rethrow_exception(tree_error);
