@@ -382,24 +382,21 @@ TEST_P(Remesh_resampling, MeetsTheTargets) { expect_targets_on_resampling(GetPar
 INSTANTIATE_TEST_SUITE_P(Tools, Remesh_resampling,
                          ::testing::Values("torus_voxel", "spheroid_voxel",
                                            "rounded_box_quadriflow", "rounded_box_voxel",
-                                           "capped_cylinder_quadriflow", "cylinder_band_quadriflow",
-                                           "cylinder_band_decimated",
+                                           "capped_cylinder_quadriflow", "capped_cylinder_decimated",
+                                           "cylinder_band_quadriflow", "cylinder_band_decimated",
                                            "hyperboloid_band_quadriflow", "hyperboloid_band_decimated"));
 
 // The resamplings that miss a target (doc/benchmarks.md, "Curvature-aligned
 // remeshing", the tools' resamplings). Quads: QuadriFlow's torus (94.998 %)
-// and spheroid (94.4 %), and the decimated torus, spheroid, vase, beveled
-// crease and capped cylinder (92.6 to 94.1 %), which are remeshed at their own
-// mean edge length, a third of the generated mesh's faces (the torus and the
-// spheroid are then also 3.71 and 3.48 degrees off; the capped cylinder met
-// the target, 95.3 %, until its crease edges were split to half the lattice
-// spacing, which moved its field's singularities: 50 non-quads of 844, 2 of
-// them at a rim). Hausdorff distance: where QuadriFlow or the
+// and spheroid (94.4 %), and the decimated torus, spheroid, vase and beveled
+// crease (92.6 to 93.8 %), which are remeshed at their own mean edge length, a
+// third of the generated mesh's faces (the torus and the spheroid are then
+// also 3.71 and 3.48 degrees off). Hausdorff distance: where QuadriFlow or the
 // voxel remesher rounded or stair-stepped a crease, the remesh keeps only what
-// the trim detector finds of it (QuadriFlow's vase 0.66 % and 3.5 edge lengths
-// from its shoulder crease, its beveled crease 0.59 % and 9.8; the voxel capped
-// cylinder 0.42 % and 0.55, the voxel beveled crease 0.32 % and 47.5), and the
-// decimated vase, rounded box and beveled crease (0.30, 0.32 and 0.60 %). To
+// the trim detector finds of it (QuadriFlow's vase 0.68 % and 8.9 edge lengths
+// from its shoulder crease, its beveled crease 0.58 % and 12.6; the voxel capped
+// cylinder 0.42 % and 0.65, the voxel beveled crease 0.32 % and 47.5), and the
+// decimated vase, rounded box and beveled crease (0.29, 0.31 and 0.56 %). To
 // enable as the remesher reaches them.
 class Remesh_resampling_pending : public Remesh_resampling
 {};
@@ -409,8 +406,7 @@ TEST_P(Remesh_resampling_pending, DISABLED_MeetsTheTargets) { expect_targets_on_
 INSTANTIATE_TEST_SUITE_P(Tools, Remesh_resampling_pending,
                          ::testing::Values("torus_quadriflow", "torus_decimated", "spheroid_decimated", "spheroid_quadriflow",
                                            "vase_quadriflow", "vase_decimated", "rounded_box_decimated",
-                                           "capped_cylinder_decimated", "capped_cylinder_voxel",
-                                           "beveled_crease_quadriflow",
+                                           "capped_cylinder_voxel", "beveled_crease_quadriflow",
                                            "beveled_crease_decimated", "beveled_crease_voxel"));
 
 // The output does not depend on the thread count (of the jet fit, and of the

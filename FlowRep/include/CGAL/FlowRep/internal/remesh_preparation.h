@@ -258,15 +258,16 @@ inline void build_projection_tree(Remesh_work& work, const Remesh_work::Mesh& m)
 }
 
 // Instant Meshes subdivides its input until no edge is longer than half the
-// lattice spacing (Jakob et al. 2015, batch and viewer front ends), so that every
-// lattice point has an input vertex near it. The isotropic clean-up keeps edges
-// up to 4/3 of `working_edge_ratio` x target, longer than the spacing: along a
+// lattice spacing (Jakob et al. 2015, its front ends), so that every lattice
+// point has an input vertex near it. The isotropic clean-up keeps edges up to
+// 4/3 of `working_edge_ratio` x target, longer than the spacing: along a
 // crease, whose vertices round their lattice origins along the crease only,
-// two consecutive crease vertices then round to lattice points two apart,
-// and the lattice point between them, on the crease, has no cluster: the faces
-// beside it cut the crease off (doc/design_decisions.md, "Crease edges at half
-// the lattice spacing"). The crease and boundary edges are split (at their
-// middles, the split edges staying creases) until shorter than half the target.
+// two consecutive crease vertices more than a spacing apart can round to
+// lattice points two apart, and the lattice point between them, on the crease,
+// has no cluster: the faces beside it cut the crease off. The crease and
+// boundary edges are split (at their middles, the split edges staying creases)
+// until shorter than the target, which closes that gap with the fewest new
+// vertices (doc/design_decisions.md, "Crease edges within the lattice spacing").
 template <class CreaseMap>
 void split_long_crease_edges(Remesh_work::Mesh& m, CreaseMap crease, double target)
 {
@@ -274,7 +275,7 @@ void split_long_crease_edges(Remesh_work::Mesh& m, CreaseMap crease, double targ
   for(auto e : edges(m))
     if(get(crease, e))
       held.push_back(e);
-  CGAL::Polygon_mesh_processing::split_long_edges(held, 0.5 * target, m,
+  CGAL::Polygon_mesh_processing::split_long_edges(held, target, m,
                                                  CGAL::parameters::edge_is_constrained_map(crease));
 }
 
