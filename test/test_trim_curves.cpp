@@ -256,9 +256,9 @@ Curves run(const Mesh& mesh, FR::Trim_curve_statistics* st = nullptr,
   FR::Trim_curve_statistics local;
   Curves c = FR::detect_trim_curves(ctx, opt, st ? st : &local);
   const FR::Trim_curve_statistics& s = st ? *st : local;
-  std::printf("  boundary %zu crease %zu (unsharp %zu) ridges %zu strong %zu max %.3f snapped %zu (unsharp %zu) dup %zu "
+  std::printf("  boundary %zu crease %zu (unsharp %zu; bands %zu, curved %zu) ridges %zu strong %zu max %.3f snapped %zu (unsharp %zu) dup %zu "
               "absorbed %zu gaps %zu spurs %zu -> %zu curves:",
-              s.boundary_edges, s.crease_edges, s.unsharp_crease_edges, s.ridge_lines, s.strong_ridge_lines,
+              s.boundary_edges, s.crease_edges, s.unsharp_crease_edges, s.band_edges, s.curved_band_edges, s.ridge_lines, s.strong_ridge_lines,
               s.max_ridge_measure, s.snapped_ridge_edges, s.unsharp_ridge_edges, s.duplicate_ridge_edges,
               s.absorbed_crease_edges, s.gaps_closed, s.spur_edges_removed, c.size());
   for(const auto& cc : c)
@@ -603,13 +603,14 @@ TEST(TrimCurves, SpotHasNoTrim)
   FR::Trim_curve_options no_flank_test;
   no_flank_test.sharp_flank_contrast = 0;
   const Summary without = summarize(run(mesh, nullptr, no_flank_test));
-  EXPECT_EQ(without.ridge, 3u);
+  EXPECT_EQ(without.crease + without.ridge, 3u); // as crease bands (their rows turn by 15-45 degrees)
   EXPECT_EQ(without.total(), 3u);
 }
 
-// A 90° roof crease (z = -|x|) under a quad grid rotated by `degrees` about
-// the z axis: for 0 < degrees < 90 the edges stair-step across the crease.
-Mesh rotated_roof(double degrees, int n = 24)
+// A 90° roof crease (z = -|x|; z = -slope |x| turns the normal by 2 atan(slope))
+// under a quad grid rotated by `degrees` about the z axis: for 0 < degrees < 90
+// the edges stair-step across the crease.
+Mesh rotated_roof(double degrees, int n = 24, double slope = 1)
 {
   const double a = degrees * pi / 180.0, c = std::cos(a), s = std::sin(a);
   trim_test::Polygon_soup soup;
@@ -617,7 +618,7 @@ Mesh rotated_roof(double degrees, int n = 24)
     for(int i = 0; i <= n; ++i) {
       const double u = i - 0.5 * n, v = j - 0.5 * n;
       const double x = c * u - s * v, y = s * u + c * v;
-      soup.points.push_back(Kernel::Point_3(x, y, -std::abs(x)));
+      soup.points.push_back(Kernel::Point_3(x, y, -slope * std::abs(x)));
     }
   for(int j = 0; j < n; ++j)
     for(int i = 0; i < n; ++i) {
@@ -631,10 +632,10 @@ Mesh rotated_roof(double degrees, int n = 24)
 // in two), and its regularized polyline (§4.5) follows the crease line (x = 0,
 // z = 0) within half a mean edge length, with the default regularization
 // options (`fit_trim_creases` on; `false` here turns it off).
-void check_roof_crease(double degrees, bool fit_trim_creases = true)
+void check_roof_crease(double degrees, bool fit_trim_creases = true, double slope = 1)
 {
   {
-    const Mesh mesh = rotated_roof(degrees);
+    const Mesh mesh = rotated_roof(degrees, 24, slope);
     std::printf("roof rotated by %.0f degrees\n", degrees);
     const Curves curves = run(mesh);
     const Summary sm = summarize(curves);
@@ -796,10 +797,40 @@ TEST(TrimCurves, StairSteppedRoofPiecesAreJoined)
   EXPECT_GE(inner, 15u); // a good part of the crease (37 vertices) is checked
   FR::Trim_curve_options straight;
   straight.gap_corridor_span = 0;
+  straight.crease_bands = false; // the rows beside the steps would fill them in
   std::printf("straight gaps only\n");
   const Summary st = summarize(run(mesh, nullptr, straight));
   EXPECT_GT(st.crease + st.ridge, 1u);
   EXPECT_EQ(st.boundary, 1u);
+}
+
+// A 60° roof crease under a grid rotated by 30°: the faces it crosses split
+// its turn between two parallel edge rows of 20 to 40 degrees, no edge reaches
+// the crease angle (QuadriFlow's vase shoulder), and Ridges_3 finds no strong
+// crest line. Together the two rows turn by 60 degrees within two rows between
+// flat flanks: a two-row band (doc/design_decisions.md, "Creases split over
+// two edge rows"), one trim from border to border whose regularized polyline
+// follows the crease line within half an edge length. Without the band test
+// there is no trim but the border.
+TEST(TrimCurves, TwoRowCreaseIsOneTrim)
+{
+  const double slope = std::tan(30 * pi / 180), degrees = 30;
+  check_roof_crease(degrees, true, slope);
+  const Mesh mesh = rotated_roof(degrees, 24, slope);
+  FR::Trim_curve_options no_ridges;
+  no_ridges.ridges = false;
+  std::printf("roof of 60 degrees rotated by 30 degrees, no ridges\n");
+  FR::Trim_curve_statistics st;
+  const Summary bands = summarize(run(mesh, &st, no_ridges));
+  EXPECT_EQ(bands.crease, 1u);
+  EXPECT_EQ(bands.boundary, 2u);
+  EXPECT_GT(st.band_edges, 0u);
+  FR::Trim_curve_options no_bands;
+  no_bands.crease_bands = false;
+  std::printf("roof of 60 degrees rotated by 30 degrees, no band test\n");
+  const Summary without = summarize(run(mesh, nullptr, no_bands));
+  EXPECT_EQ(without.crease + without.ridge, 0u);
+  EXPECT_EQ(without.boundary, 1u);
 }
 
 TEST(TrimCurves, ThreadCountInvariance)

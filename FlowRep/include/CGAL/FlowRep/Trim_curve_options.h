@@ -115,6 +115,19 @@ struct Trim_curve_options
   /// keeps creases and two-row bevels and rejects roundings over four or more
   /// rows and smooth features of high curvature (ears, legs, horns). Default `true`.
   bool sharp_at_resolution = true;
+  /// Creases split over two edge rows (doc/design_decisions.md, "Creases
+  /// split over two edge rows"): with `sharp_at_resolution`, an edge below
+  /// `dihedral_angle_deg` but of at least `band_min_row_deg` whose turn
+  /// together with a parallel row one face row away reaches
+  /// `dihedral_angle_deg` is a crease candidate too when the parallel row
+  /// turns less (one row per band, so that the crease is one path); it must
+  /// pass the sharpness test, and, like a soft crease, lie between flat
+  /// flanks (`sharp_flank_contrast`). Default `true`.
+  bool crease_bands = true;
+  /// See `crease_bands`: the smallest dihedral angle of an edge of a band, in
+  /// degrees. Default 15 (a third of the crease angle: QuadriFlow splits the
+  /// generated vase's 60-degree shoulder into rows of 20 to 37 degrees).
+  double band_min_row_deg = 15;
   /// See `sharp_at_resolution`: the turn of the normal across the band, in
   /// degrees. Default `default_crease_angle_deg` (45).
   double sharp_turn_deg = default_crease_angle_deg;
@@ -202,6 +215,8 @@ struct Trim_curve_statistics
   std::size_t snapped_ridge_edges = 0;    ///< distinct edges of the snapped strong lines
   std::size_t duplicate_ridge_edges = 0;  ///< ... dropped as a crease (or boundary) found twice
   std::size_t absorbed_crease_edges = 0;  ///< crease fragments replaced by a ridge path (smeared creases)
+  std::size_t band_edges = 0;              ///< crease candidates of two-row bands (`Trim_curve_options::crease_bands`)
+  std::size_t curved_band_edges = 0;       ///< ... sharp, dropped between curved flanks (`Trim_curve_options::sharp_flank_contrast`)
   std::size_t unsharp_crease_edges = 0;   ///< dihedral crease edges that failed the sharpness test
   std::size_t unsharp_ridge_edges = 0;    ///< snapped ridge edges that failed it (or the flank test of soft creases)
   std::size_t gaps_closed = 0;            ///< gaps closed

@@ -11,6 +11,7 @@
 #include <CGAL/FlowRep/Mesh_context.h>
 #include <CGAL/FlowRep/Trim_curve_options.h>
 #include <CGAL/FlowRep/compute_principal_curvatures.h>
+#include <CGAL/FlowRep/internal/crease_bands.h>
 #include <CGAL/FlowRep/internal/crease_sharpness.h>
 #include <CGAL/FlowRep/internal/merge_ridges.h>
 #include <CGAL/FlowRep/internal/ridge_snapping.h>
@@ -135,8 +136,23 @@ void mark_creases(const Context& ctx, const Graph& g, const Trim_curve_options& 
     if(CGAL::to_double(n1 * n2) < cos_max)
       source[e] = crease_source;
   }
+  // Creases split over two edge rows: the stronger row of each band is a candidate.
+  std::vector<double> dihedral;
+  std::vector<unsigned char> band;
+  if(options.crease_bands && options.sharp_at_resolution) {
+    dihedral = dihedral_angles_deg(ctx, g);
+    band = mark_crease_bands(ctx, g, dihedral, options.dihedral_angle_deg, options.band_min_row_deg, source,
+                             crease_source);
+    stats.band_edges = std::size_t(std::count(band.begin(), band.end(), 1));
+  }
   if(std::find(source.begin(), source.end(), crease_source) != source.end() && sharpness.filter() != nullptr)
     stats.unsharp_crease_edges = keep_sharp_creases(g, *sharpness.filter(), source);
+  if(stats.band_edges > 0) { // the unsharp band candidates were no creases
+    for(std::size_t e = 0; e < band.size(); ++e)
+      stats.unsharp_crease_edges -= (band[e] && source[e] == no_trim) ? 1 : 0;
+    stats.curved_band_edges = drop_curved_bands(g, *sharpness.filter(), band, source, crease_source,
+                                                options.sharp_flank_contrast);
+  }
   remove_spurs(g, source, (std::min)(early_spur_edges, options.min_spur_edges), boundary_source);
   stats.crease_edges = std::size_t(std::count(source.begin(), source.end(), crease_source));
 }

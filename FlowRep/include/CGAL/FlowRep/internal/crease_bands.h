@@ -1,0 +1,220 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
+// Copyright (c) 2026 The FlowRep developers.
+#ifndef CGAL_FLOWREP_INTERNAL_CREASE_BANDS_H
+#define CGAL_FLOWREP_INTERNAL_CREASE_BANDS_H
+
+/// \file crease_bands.h
+/// Two-row crease bands (doc/design_decisions.md, "Creases split over two edge
+/// rows"): a crease whose turn a mesh splits between two parallel edge rows
+/// one face row apart (a stair-stepped or rounded crease, a two-row bevel) has
+/// no edge above the crease angle, but the two rows together turn the normal
+/// by at least that much. Their edges are crease candidates of the sharpness
+/// test (§7.1.1's "only sharp features", at the mesh's resolution), and of
+/// the two rows only the stronger is a candidate, so that the crease is one
+/// edge path.
+
+#include <CGAL/FlowRep/internal/trim_edge_graph.h>
+
+#include <CGAL/boost/graph/helpers.h>
+#include <CGAL/boost/graph/iterator.h>
+
+#include <algorithm>
+#include <cmath>
+#include <cstddef>
+#include <limits>
+#include <type_traits>
+#include <vector>
+
+namespace CGAL {
+namespace FlowRep {
+namespace internal {
+
+// The angle between two face normals, in degrees (0 when one is null).
+template <class Vector>
+double normal_angle_deg(const Vector& a, const Vector& b)
+{
+  const double la = std::sqrt(CGAL::to_double(a.squared_length())), lb = std::sqrt(CGAL::to_double(b.squared_length()));
+  if(!(la > 0) || !(lb > 0))
+    return 0;
+  const double c = (std::max)(-1.0, (std::min)(1.0, CGAL::to_double(a * b) / (la * lb)));
+  return std::acos(c) * 180.0 / std::acos(-1.0);
+}
+
+/// The dihedral angle of every edge of the `Edge_graph` `g` of the mesh of
+/// `ctx` (the angle between its two face normals, degrees; 0 on the border).
+template <class Context, class Graph>
+std::vector<double> dihedral_angles_deg(const Context& ctx, const Graph& g)
+{
+  const auto& pm = ctx.mesh();
+  std::vector<double> angle(g.number_of_edges(), 0);
+  for(std::size_t e = 0; e < g.number_of_edges(); ++e)
+    if(!g.border[e])
+      angle[e] = normal_angle_deg(ctx.face_normal(face(g.he[e], pm)), ctx.face_normal(face(opposite(g.he[e], pm), pm)));
+  return angle;
+}
+
+// Of the two rows of a band, only the one turning more is a candidate (a
+// non-maximum suppression across the band, as an edge detector thins its
+// edges to one pixel): `e` (halfedge `h`) is taken when no edge of the row
+// beside it has a larger dihedral angle (ties: the smaller edge index). The
+// row beside it is, in each of its two faces, the sides that share no vertex
+// with `e` (the opposite side of a quad); a triangle has none, and there they
+// are those of the faces across its two other sides (on a strip of triangles,
+// the edges of the other row). Where the band stair-steps from one pair of
+// rows to the next, the kept edges step with it, and the gaps between them
+// are closed as a stair-stepped crease's (`close_gaps()`). Beside a dihedral
+// crease a row never is a candidate.
+template <class PolygonMesh, class Context>
+bool strongest_across(const PolygonMesh& pm, const Context& ctx, const std::vector<double>& dihedral, std::size_t e,
+                      typename boost::graph_traits<PolygonMesh>::halfedge_descriptor h)
+{
+  const auto u = source(h, pm), v = target(h, pm);
+  // Whether a side of the face of `f` that avoids `u` and `v` turns more; `any`: whether it has one.
+  auto stronger_side = [&](typename boost::graph_traits<PolygonMesh>::halfedge_descriptor f, bool& any) {
+    any = false;
+    for(auto k : CGAL::halfedges_around_face(f, pm)) {
+      const auto a = source(k, pm), b = target(k, pm);
+      if(a == u || a == v || b == u || b == v)
+        continue;
+      any = true;
+      const std::size_t o = ctx.index(edge(k, pm));
+      if(dihedral[o] > dihedral[e] || (dihedral[o] == dihedral[e] && o < e))
+        return true;
+    }
+    return false;
+  };
+  for(auto side : {h, opposite(h, pm)}) {
+    bool any = false;
+    if(stronger_side(side, any))
+      return false;
+    if(any)
+      continue;
+    for(auto k = next(side, pm); k != side; k = next(k, pm)) // a triangle: the faces across its other sides
+      if(!is_border(opposite(k, pm), pm) && stronger_side(opposite(k, pm), any))
+        return false;
+  }
+  return true;
+}
+
+/*
+  Band candidates: edges that are no crease (`source[e]` no trim) with a
+  dihedral angle of at least `min_row_deg` whose turn, together with that of
+  a parallel row one face row away, reaches `crease_deg`: some face C
+  touching a vertex of one of the edge's faces A, B (on a quad strip the face
+  beyond the next row; on a triangle strip the face beyond the row through
+  the apex of A or B) makes an angle of at least `crease_deg` with A or B.
+  Of two parallel rows only the stronger is taken (`strongest_across()`).
+  They become `crease` in `source` and 1 in the returned mask; the sharpness
+  test decides which stay (the turn within two rows, flat beside it).
+*/
+template <class Context, class Graph>
+std::vector<unsigned char> mark_crease_bands(const Context& ctx, const Graph& g, const std::vector<double>& dihedral,
+                                             double crease_deg, double min_row_deg, std::vector<signed char>& source,
+                                             signed char crease)
+{
+  const auto& pm = ctx.mesh();
+  using PolygonMesh = typename std::decay<decltype(pm)>::type;
+  const auto null_face = boost::graph_traits<PolygonMesh>::null_face();
+  std::vector<unsigned char> band(g.number_of_edges(), 0);
+  for(std::size_t e = 0; e < g.number_of_edges(); ++e) {
+    if(g.border[e] || source[e] != no_trim || !(dihedral[e] >= min_row_deg) || dihedral[e] >= crease_deg)
+      continue;
+    const auto fa = face(g.he[e], pm), fb = face(opposite(g.he[e], pm), pm);
+    const auto& na = ctx.face_normal(fa);
+    const auto& nb = ctx.face_normal(fb);
+    bool together = false;
+    for(auto f : {fa, fb}) {
+      for(auto v : CGAL::vertices_around_face(halfedge(f, pm), pm)) {
+        for(auto c : CGAL::faces_around_target(halfedge(v, pm), pm))
+          if(c != null_face &&
+             (normal_angle_deg(na, ctx.face_normal(c)) >= crease_deg ||
+              normal_angle_deg(nb, ctx.face_normal(c)) >= crease_deg)) {
+            together = true;
+            break;
+          }
+        if(together)
+          break;
+      }
+      if(together)
+        break;
+    }
+    if(together && strongest_across(pm, ctx, dihedral, e, g.he[e])) {
+      source[e] = crease;
+      band[e] = 1;
+    }
+  }
+  return band;
+}
+
+/*
+  A band carries no kink of the mesh: like a soft crease (doc/design_decisions.md,
+  "Soft creases need flat flanks") it must lie between flanks much flatter than
+  itself, unless it links two dihedral creases. Each run of consecutive band
+  edges of a crease chain (as a vertex path) whose two ends are not both on a
+  dihedral crease edge of the chain or a corner (a vertex of three or more
+  crease edges) is dropped when the median flank contrast of its vertices is
+  below `flank_contrast`: a smooth feature (spot's horns and neck) turns
+  beside the band too, while a crease that the mesh splits over two rows
+  along a stretch (QuadriFlow's vase shoulder, between a wall and a cone only
+  a few rows long) is carried by dihedral creases on either side of the
+  stretch. `Filter` is a `crease::Sharpness_filter`. Returns the number of
+  edges dropped.
+*/
+template <class Graph, class Filter>
+std::size_t drop_curved_bands(const Graph& g, Filter& filter, const std::vector<unsigned char>& band,
+                              std::vector<signed char>& source, signed char crease, double flank_contrast)
+{
+  if(!(flank_contrast > 0))
+    return 0;
+  std::vector<signed char> crease_only(source.size(), no_trim);
+  for(std::size_t e = 0; e < source.size(); ++e)
+    if(source[e] == crease)
+      crease_only[e] = crease;
+  const std::vector<std::size_t> deg = trim_degrees(g, crease_only);
+  std::size_t dropped = 0;
+  for(const Edge_chain& c : chain_trim_edges(g, crease_only)) {
+    const std::size_t n = c.edges.size(), nv = c.vertices.size();
+    // Start after a non-band edge, so that a run of a closed chain is not cut in two.
+    std::size_t start = 0;
+    while(start < n && band[c.edges[start]])
+      ++start;
+    const bool all = start == n;
+    if(all || !c.closed)
+      start = 0;
+    for(std::size_t s = 0; s < n;) {
+      if(!band[c.edges[(start + s) % n]]) {
+        ++s;
+        continue;
+      }
+      // An end of the run is carried when it is a corner or a dihedral crease edge of the
+      // chain continues it (`k`: that edge's position, n or more past an open chain's end).
+      auto carried = [&](std::size_t vertex, std::size_t k, bool exists) {
+        return deg[vertex] >= 3 || (exists && !band[c.edges[k % n]]);
+      };
+      const std::size_t k0 = (start + s) % n;
+      const bool first = carried(c.vertices[k0], k0 + n - 1, c.closed || k0 > 0);
+      std::vector<std::size_t> run_edges, run_vertices(1, c.vertices[k0]);
+      while(s < n && band[c.edges[(start + s) % n]]) {
+        run_edges.push_back(c.edges[(start + s) % n]);
+        run_vertices.push_back(c.vertices[(start + s + 1) % nv]);
+        ++s;
+      }
+      const bool linked = !all && first && carried(run_vertices.back(), start + s, c.closed || start + s < n);
+      const bool closed = all && c.closed;
+      if(closed)
+        run_vertices.pop_back();
+      if(!linked && filter.median_flank_contrast(run_vertices, closed) < flank_contrast)
+        for(std::size_t e : run_edges) {
+          source[e] = no_trim;
+          ++dropped;
+        }
+    }
+  }
+  return dropped;
+}
+
+} // namespace internal
+} // namespace FlowRep
+} // namespace CGAL
+
+#endif // CGAL_FLOWREP_INTERNAL_CREASE_BANDS_H
