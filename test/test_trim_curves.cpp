@@ -632,12 +632,13 @@ Mesh rotated_roof(double degrees, int n = 24, double slope = 1)
 // in two), and its regularized polyline (§4.5) follows the crease line (x = 0,
 // z = 0) within half a mean edge length, with the default regularization
 // options (`fit_trim_creases` on; `false` here turns it off).
-void check_roof_crease(double degrees, bool fit_trim_creases = true, double slope = 1)
+void check_roof_crease(double degrees, bool fit_trim_creases = true, double slope = 1,
+                       const FR::Trim_curve_options& options = FR::Trim_curve_options())
 {
   {
     const Mesh mesh = rotated_roof(degrees, 24, slope);
     std::printf("roof rotated by %.0f degrees\n", degrees);
-    const Curves curves = run(mesh);
+    const Curves curves = run(mesh, nullptr, options);
     const Summary sm = summarize(curves);
     EXPECT_EQ(sm.boundary, 2u) << degrees;
     ASSERT_EQ(sm.crease + sm.ridge, 1u) << degrees;
@@ -815,9 +816,11 @@ TEST(TrimCurves, StairSteppedRoofPiecesAreJoined)
 TEST(TrimCurves, TwoRowCreaseIsOneTrim)
 {
   const double slope = std::tan(30 * pi / 180), degrees = 30;
-  check_roof_crease(degrees, true, slope);
+  FR::Trim_curve_options with_bands;
+  with_bands.crease_bands = true;
+  check_roof_crease(degrees, true, slope, with_bands);
   const Mesh mesh = rotated_roof(degrees, 24, slope);
-  FR::Trim_curve_options no_ridges;
+  FR::Trim_curve_options no_ridges = with_bands;
   no_ridges.ridges = false;
   std::printf("roof of 60 degrees rotated by 30 degrees, no ridges\n");
   FR::Trim_curve_statistics st;
@@ -825,7 +828,7 @@ TEST(TrimCurves, TwoRowCreaseIsOneTrim)
   EXPECT_EQ(bands.crease, 1u);
   EXPECT_EQ(bands.boundary, 2u);
   EXPECT_GT(st.band_edges, 0u);
-  FR::Trim_curve_options no_bands;
+  FR::Trim_curve_options no_bands; // the default
   no_bands.crease_bands = false;
   std::printf("roof of 60 degrees rotated by 30 degrees, no band test\n");
   const Summary without = summarize(run(mesh, nullptr, no_bands));

@@ -71,7 +71,8 @@ PENDING = {
     # for the reference's 55 (102 before), 1 valence-2 joint (4), and 3 regions of 3-10 faces
     # at 22-73 degrees at the tips of the horns (31-81 faces at 92-123 degrees at the horns
     # and the chin), where the remesh leaves clusters of valence-3 vertices and pentagons.
-    # Worse with the crease bands (doc/design_decisions.md, "Creases split over two edge rows"):
+    # Worse with the crease bands on (Trim_curve_options::crease_bands, off by default;
+    # doc/design_decisions.md, "Creases split over two edge rows"):
     # 109 curves (89), 7 valence-2 joints (1): bands prolong two of the input's kinks into open
     # trims of 13 and 15 edges, which the remesher holds as creases; the output has 0 trims.
     "spot_quadriflow": {"valence2_joints", "regions_above_dmax", "curves_vs_reference"},
@@ -93,7 +94,8 @@ PENDING = {
     # 1.5 against 10, doc/design_decisions.md, "Soft creases need flat flanks"); without that test
     # (which brings spot's 3 crests back) and at strength 0.5 they add a piece of 28 edges beside
     # the crease's 17, still no loop; 12 curves for 8 around the piece.
-    # With the crease bands (doc/design_decisions.md, "Creases split over two edge rows") the shoulder
+    # With the crease bands on (off by default; doc/design_decisions.md, "Creases split over two
+    # edge rows") the shoulder
     # trim has 36 of the 46 edges (trim length 2.08 for 2.63), still open: where the kept row of
     # the band switches, the rung is beyond the stair-step gaps' corridor; 12 curves for 8.
     "vase_quadriflow": {"trim_length_vs_reference", "curves_vs_reference"},
@@ -107,7 +109,7 @@ PENDING = {
     # The bevels' 45-degree lines run through these meshes' faces (stair-stepped, rounded over
     # a row): still sharp at their resolution, so the reference's trims stay the expectation
     # (doc/design_decisions.md, "Creases through faces of the beveled crease's resamplings").
-    # With the crease bands: 4 trims (6), trim length 2.63 (1.96), 9 curves (15); the voxel mesh's
+    # With the crease bands on (off by default): 4 trims (6), trim length 2.63 (1.96), 9 curves (15); the voxel mesh's
     # two rows across the apex turn by 43 degrees, below the crease angle: still 0 trims.
     "beveled_crease_quadriflow": {"trims", "trims_vs_reference", "trim_length_vs_reference", "curves_vs_reference"},
     "beveled_crease_voxel": {"trims", "trims_vs_reference", "trim_length_vs_reference", "curves_vs_reference"},

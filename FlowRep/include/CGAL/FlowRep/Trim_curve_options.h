@@ -122,8 +122,10 @@ struct Trim_curve_options
   /// `dihedral_angle_deg` is a crease candidate too when the parallel row
   /// turns less (one row per band, so that the crease is one path); it must
   /// pass the sharpness test, and, like a soft crease, lie between flat
-  /// flanks (`sharp_flank_contrast`). Default `true`.
-  bool crease_bands = true;
+  /// flanks (`sharp_flank_contrast`). Default `false`: on QuadriFlow's spot
+  /// it prolongs two kinks into trims of 13 and 15 edges that the remesher
+  /// holds as creases (doc/design_decisions.md, "Creases split over two edge rows").
+  bool crease_bands = false;
   /// See `crease_bands`: the smallest dihedral angle of an edge of a band, in
   /// degrees. Default 15 (a third of the crease angle: QuadriFlow splits the
   /// generated vase's 60-degree shoulder into rows of 20 to 37 degrees).
