@@ -90,7 +90,8 @@ PENDING = {
     # its two circles, so its d_c sees nothing inside the ruled sheets; the same surface with its
     # rulings cut into 8 gives 13 curves, and the remesh's trims-only region goes to the planarity
     # fallback (76 % of its interior on no trim-to-trim run; doc/design_decisions.md, "The run's
-    # side of a slit"). 15 curves with the remesher's creases from the trim detector, 12 with the
+    # side of a slit"). 9 curves since the remesher splits its crease edges within the lattice
+    # spacing ("Crease edges within the lattice spacing"; 15 before), 12 before that with the
     # 40-degree dihedral creases, 7 with none (tools/remesh crease=180; but then the remesh rounds
     # the arcs off: 0.94 % of the diagonal away, for 0.11 %). The remesh's trims run the whole
     # arcs (4.19 and 4.04 for 4.19; the reference's 3.85, 3.81): every ruling goes from trim to
@@ -122,7 +123,9 @@ PENDING = {
     # The bevels' 45-degree lines run through these meshes' faces (stair-stepped, rounded over
     # a row): still sharp at their resolution, so the reference's trims stay the expectation
     # (doc/design_decisions.md, "Creases through faces of the beveled crease's resamplings").
-    # With the crease bands on (off by default): 4 trims (6), trim length 2.63 (1.96), 9 curves (15); the voxel mesh's
+    # QuadriFlow's: 3 trims, 9 curves (6 and 15 before "Crease edges within the lattice spacing").
+    # With the crease bands on (off by default; measured before that): 4 trims (6), trim length
+    # 2.63 (1.96), 9 curves (15); the voxel mesh's
     # two rows across the apex turn by 43 degrees, below the crease angle: still 0 trims.
     "beveled_crease_quadriflow": {"trims", "trims_vs_reference", "trim_length_vs_reference", "curves_vs_reference"},
     "beveled_crease_voxel": {"trims", "trims_vs_reference", "trim_length_vs_reference", "curves_vs_reference"},
