@@ -166,8 +166,11 @@ struct Measured
   double crease_fidelity = -1; // in output mean edge lengths, -1 without creases
 };
 
+// `crease_reference`: the mesh whose creases the output must keep (the input
+// if null).
 Measured remesh_and_measure(const FR::shapes::Generated_shape& shape, const Mesh& input, Mesh& output,
-                            const FR::Curvature_aligned_remeshing_options& options = {})
+                            const FR::Curvature_aligned_remeshing_options& options = {},
+                            const Mesh* crease_reference = nullptr)
 {
   Measured r;
   r.result = FR::remesh_curvature_aligned(input, output, options);
@@ -176,7 +179,7 @@ Measured remesh_and_measure(const FR::shapes::Generated_shape& shape, const Mesh
   r.hausdorff_percent = hausdorff_percent(input, output);
   r.alignment_deg = analytic_alignment_deg(output, shape);
   r.input_alignment_deg = analytic_alignment_deg(input, shape);
-  r.crease_fidelity = crease_fidelity(input, output);
+  r.crease_fidelity = crease_fidelity(crease_reference != nullptr ? *crease_reference : input, output);
   std::printf("[remesh] %-16s in %6zu faces (align %5.2f deg) -> %6zu faces, quads %5.1f %%, tri %zu, irregular %zu, "
               "align %5.2f deg, Hausdorff %.3f %%, crease %.3f h, %.3f s\n",
               shape.name.c_str(), std::size_t(num_faces(input)), r.input_alignment_deg, r.result.faces,
@@ -192,6 +195,15 @@ class Remesh_shape : public ::testing::TestWithParam<std::string>
 // remeshing"): at least 95 % quads, a two-sided Hausdorff distance of at most
 // 0.2 % of the diagonal, and an anisotropy-weighted alignment with the
 // analytic principal directions of at most 3 degrees.
+void expect_targets(const Measured& m, const Mesh& output)
+{
+  EXPECT_TRUE(CGAL::is_valid_polygon_mesh(output));
+  EXPECT_GE(m.result.quad_share(), 0.95);
+  EXPECT_LE(m.hausdorff_percent, 0.2);
+  EXPECT_LE(m.alignment_deg, 3.0);
+  EXPECT_LE(m.crease_fidelity, 0.25); // -1 without creases
+}
+
 void expect_remeshing_targets(const std::string& name)
 {
   const FR::shapes::Generated_shape shape = FR::shapes::make_shape(name);
@@ -199,12 +211,8 @@ void expect_remeshing_targets(const std::string& name)
   Mesh output;
   const Measured m = remesh_and_measure(shape, input, output);
   ASSERT_TRUE(m.result.ok()) << m.result.message;
-  EXPECT_TRUE(CGAL::is_valid_polygon_mesh(output));
   EXPECT_EQ(m.result.border_edges == 0, shape.closed);
-  EXPECT_GE(m.result.quad_share(), 0.95);
-  EXPECT_LE(m.hausdorff_percent, 0.2);
-  EXPECT_LE(m.alignment_deg, 3.0);
-  EXPECT_LE(m.crease_fidelity, 0.25); // -1 without creases
+  expect_targets(m, output);
 }
 
 // The generated shapes that meet every target today, made non-aligned (and,
@@ -362,15 +370,9 @@ void expect_targets_on_resampling(const std::string& file)
   const FR::shapes::Generated_shape shape = FR::shapes::make_shape(shape_name);
   Mesh input, output;
   ASSERT_TRUE(CGAL::IO::read_polygon_mesh(std::string(FLOWREP_DATA_DIR) + "/real/" + file + ".obj", input));
-  const Measured m = remesh_and_measure(shape, input, output);
+  const Measured m = remesh_and_measure(shape, input, output, {}, &shape.mesh);
   ASSERT_TRUE(m.result.ok()) << file << ": " << m.result.message;
-  const double crease = crease_fidelity(shape.mesh, output);
-  std::printf("[remesh] %-28s crease of the generated mesh within %.3f h\n", file.c_str(), crease);
-  EXPECT_TRUE(CGAL::is_valid_polygon_mesh(output));
-  EXPECT_GE(m.result.quad_share(), 0.95);
-  EXPECT_LE(m.hausdorff_percent, 0.2);
-  EXPECT_LE(m.alignment_deg, 3.0);
-  EXPECT_LE(crease, 0.25); // -1 without creases
+  expect_targets(m, output);
 }
 
 class Remesh_resampling : public ::testing::TestWithParam<std::string>
