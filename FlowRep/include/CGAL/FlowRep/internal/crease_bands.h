@@ -14,6 +14,7 @@
 /// edge path.
 
 #include <CGAL/FlowRep/internal/trim_edge_graph.h>
+#include <CGAL/FlowRep/internal/vector_angle.h>
 
 #include <CGAL/boost/graph/helpers.h>
 #include <CGAL/boost/graph/iterator.h>
@@ -33,11 +34,7 @@ namespace internal {
 template <class Vector>
 double normal_angle_deg(const Vector& a, const Vector& b)
 {
-  const double la = std::sqrt(CGAL::to_double(a.squared_length())), lb = std::sqrt(CGAL::to_double(b.squared_length()));
-  if(!(la > 0) || !(lb > 0))
-    return 0;
-  const double c = (std::max)(-1.0, (std::min)(1.0, CGAL::to_double(a * b) / (la * lb)));
-  return std::acos(c) * 180.0 / std::acos(-1.0);
+  return clamped_angle_deg(a, b, [](const Vector& u, const Vector& v) { return CGAL::to_double(u * v); });
 }
 
 /// The dihedral angle of every edge of the `Edge_graph` `g` of the mesh of

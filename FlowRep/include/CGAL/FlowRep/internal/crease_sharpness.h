@@ -12,6 +12,7 @@
 /// beside it turns much less) from a smooth feature of high curvature.
 
 #include <CGAL/FlowRep/Mesh_context.h>
+#include <CGAL/FlowRep/internal/vector_angle.h>
 
 #include <CGAL/boost/graph/helpers.h>
 #include <CGAL/boost/graph/iterator.h>
@@ -47,14 +48,7 @@ inline Vec3 vunit(const Vec3& a)
   return n > 0 ? vscale(a, 1 / n) : Vec3{{0, 0, 0}};
 }
 /// Angle between two vectors in degrees (0 if one is null).
-inline double angle_deg(const Vec3& a, const Vec3& b)
-{
-  const double na = vnorm(a), nb = vnorm(b);
-  if(!(na > 0) || !(nb > 0))
-    return 0;
-  const double c = (std::max)(-1.0, (std::min)(1.0, vdot(a, b) / (na * nb)));
-  return std::acos(c) * 180.0 / std::acos(-1.0);
-}
+inline double angle_deg(const Vec3& a, const Vec3& b) { return clamped_angle_deg(a, b, vdot); }
 
 /// Faces in index form for walking on the surface: corners in order, unit
 /// normals, and the face across each side (side i joins corners i and i+1).

@@ -12,6 +12,8 @@
 #include <boost/graph/graph_traits.hpp>
 #include <boost/property_map/property_map.hpp>
 
+#include <CGAL/FlowRep/internal/vector_angle.h>
+
 #include <CGAL/boost/graph/helpers.h>
 #include <CGAL/boost/graph/iterator.h>
 
@@ -50,13 +52,11 @@ inline Vec3 normalized(const Vec3& a)
 inline double rad_to_deg(double a) { return a * 57.295779513082320876798154814105; }
 
 /// Angle in degrees in [0°, 180°] between two non-null vectors (0 if either is null).
+/// (Its own conversion to degrees: the flowlines' turn tests meet ties on
+/// symmetric meshes, which the last bit of another conversion would break.)
 inline double angle_deg(const Vec3& a, const Vec3& b)
 {
-  const double la = norm(a), lb = norm(b);
-  if(!(la > 0) || !(lb > 0))
-    return 0;
-  const double c = (std::max)(-1.0, (std::min)(1.0, dot(a, b) / (la * lb)));
-  return rad_to_deg(std::acos(c));
+  return rad_to_deg(clamped_angle_rad(a, b, [](const Vec3& u, const Vec3& v) { return dot(u, v); }));
 }
 
 /// `d` projected to the plane with unit normal `n`; `d` itself when the
