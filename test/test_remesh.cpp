@@ -316,6 +316,14 @@ TEST(Remesh, IsolatedKinksAreNoCreasesRealCreasesAre)
   EXPECT_GT(by_angle.crease_edges, 0u); // the kinks are sharp edges
   EXPECT_EQ(by_trims.crease_edges, 0u); // but no trims
   EXPECT_LT(by_trims.irregular_vertices, by_angle.irregular_vertices);
+  // Nor with the two-row crease bands, which link two of the kinks to
+  // fragments beside them (doc/design_decisions.md, "Creases split over two
+  // edge rows": 34 crease edges when the links made the kinks longer).
+  FR::Curvature_aligned_remeshing_options bands;
+  bands.trim_curves.crease_bands = true;
+  const auto by_band_trims = FR::remesh_curvature_aligned(spot, output, bands);
+  ASSERT_TRUE(by_band_trims.ok()) << by_band_trims.message;
+  EXPECT_EQ(by_band_trims.crease_edges, 0u);
 
   for(const char* shape : {"capped_cylinder_decimated", "capped_cylinder_isotropic", "beveled_crease_isotropic"}) {
     const std::string name = std::string(shape) + ".obj";

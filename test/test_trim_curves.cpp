@@ -478,7 +478,8 @@ TEST(TrimCurves, SoftCreaseNeedsFlatFlanks)
     EXPECT_EQ(s.crease + s.ridge, flank_deg < 5 ? 1u : 0u) << flank_deg;
     FR::Trim_curve_options no_flank_test;
     no_flank_test.sharp_flank_contrast = 0;
-    EXPECT_EQ(summarize(run(mesh, nullptr, no_flank_test)).ridge, 1u) << flank_deg;
+    const Summary without = summarize(run(mesh, nullptr, no_flank_test));
+    EXPECT_EQ(without.crease + without.ridge, 1u) << flank_deg; // a band crease, and a crest line
   }
 }
 
@@ -605,6 +606,27 @@ TEST(TrimCurves, SpotHasNoTrim)
   const Summary without = summarize(run(mesh, nullptr, no_flank_test));
   EXPECT_EQ(without.crease + without.ridge, 3u); // as crease bands (their rows turn by 15-45 degrees)
   EXPECT_EQ(without.total(), 3u);
+}
+
+// QuadriFlow's spot has kinks at its legs and neck, dihedral creases of 9 and
+// 10 edges between curved flanks, that the isolated-kink rule drops
+// (doc/design_decisions.md, "Isolated kinks are not trims"). Two-row bands
+// beside them link them to fragments of 1 and 2 edges into open trims of 13
+// and 15 edges; the rule counts a chain without its band edges and the
+// fragments only they link (doc/design_decisions.md, "Creases split over two
+// edge rows"), so the bands prolong no kink: no trim, as without them.
+TEST(TrimCurves, BandsProlongNoIsolatedKink)
+{
+  Mesh mesh;
+  const auto r = FR::read_mesh(std::string(FLOWREP_DATA_DIR) + "/real/spot_quadriflow.obj", mesh);
+  ASSERT_TRUE(r.ok()) << r.message;
+  FR::Trim_curve_options bands;
+  bands.crease_bands = true;
+  FR::Trim_curve_statistics st;
+  EXPECT_EQ(summarize(run(mesh, &st, bands)).total(), 0u);
+  EXPECT_GT(st.band_edges, 0u);
+  EXPECT_GT(st.isolated_edges_removed, 0u);
+  EXPECT_EQ(summarize(run(mesh)).total(), 0u); // without the bands (the default)
 }
 
 // A 90° roof crease (z = -|x|; z = -slope |x| turns the normal by 2 atan(slope))
@@ -834,6 +856,53 @@ TEST(TrimCurves, TwoRowCreaseIsOneTrim)
   const Summary without = summarize(run(mesh, nullptr, no_bands));
   EXPECT_EQ(without.crease + without.ridge, 0u);
   EXPECT_EQ(without.boundary, 1u);
+}
+
+// A 60° crease split over two parallel edge rows (y = 0 and y = 1) whose
+// stronger row switches halfway along it: left of the middle the row y = 0
+// turns by 35° and y = 1 by 25°, right of it the other way round. The kept
+// rows (one per band) end at the two ends of a rung, an edge across the
+// crease that no stair-step gap takes (it turns by 90° and does not advance
+// along the crease); joined through it (doc/design_decisions.md, "Creases
+// split over two edge rows") the crease is one trim from border to border.
+// Without the rung it is two trims, each with a free end at the switch.
+Mesh switching_band(int n = 24)
+{
+  const double t = std::tan(60 * pi / 180);
+  trim_test::Polygon_soup soup;
+  for(int j = 0; j <= n; ++j)
+    for(int i = 0; i <= n; ++i) {
+      const double x = i - 0.5 * n, y = j - 0.5 * n;
+      const double lower = std::tan((i < n / 2 ? 35 : 25) * pi / 180); // the slope between the two rows
+      const double z = y <= 0 ? 0 : y <= 1 ? lower * y : lower + t * (y - 1);
+      soup.points.push_back(Kernel::Point_3(x, y, z));
+    }
+  for(int j = 0; j < n; ++j)
+    for(int i = 0; i < n; ++i) {
+      const std::size_t q = std::size_t(j * (n + 1) + i);
+      soup.faces.push_back({q, q + 1, q + std::size_t(n) + 2, q + std::size_t(n) + 1});
+    }
+  return trim_test::to_mesh(soup);
+}
+
+TEST(TrimCurves, BandRowSwitchIsJoinedThroughItsRung)
+{
+  const Mesh mesh = switching_band();
+  FR::Trim_curve_options bands;
+  bands.crease_bands = true;
+  FR::Trim_curve_statistics st;
+  const Curves curves = run(mesh, &st, bands);
+  const Summary sm = summarize(curves);
+  EXPECT_EQ(sm.boundary, 2u); // the crease splits the border loop
+  ASSERT_EQ(sm.crease + sm.ridge, 1u);
+  EXPECT_GE(st.band_rungs, 1u);
+  for(const auto& c : curves)
+    if(c.source != FR::Trim_source::BOUNDARY) {
+      EXPECT_FALSE(c.closed);
+      EXPECT_GE(c.halfedges.size(), 25u); // 24 along the crease and the rung
+      for(auto v : {c.vertices.front(), c.vertices.back()})
+        EXPECT_TRUE(mesh.is_border(v)) << "the trim ends at a free end, not at the border";
+    }
 }
 
 TEST(TrimCurves, ThreadCountInvariance)

@@ -82,9 +82,9 @@ PENDING = {
     # open curves (25) and 13 closed ones (30). Pulling less toward the curvature (strength 0:
     # 220 irregular vertices, alignment 15.8 degrees for 8.3) gives 84 curves, 4 regions above.
     # With the crease bands on (Trim_curve_options::crease_bands, off by default;
-    # doc/design_decisions.md, "Creases split over two edge rows"):
-    # 109 curves (89), 7 valence-2 joints (1): bands prolong two of the input's kinks into open
-    # trims of 13 and 15 edges, which the remesher holds as creases; the output has 0 trims.
+    # doc/design_decisions.md, "Creases split over two edge rows"): the same 89 curves and 0
+    # trims, since the isolated-kink rule counts a chain's runs of band and non-band edges of 3
+    # or more (109 curves and 7 valence-2 joints when the bands prolonged two kinks).
     "spot_quadriflow": {"regions_above_dmax", "curves_vs_reference"},
     # Not a property of the surface: every vertex of the reference (oloid4096_quad) lies on one of
     # its two circles, so its d_c sees nothing inside the ruled sheets; the same surface with its
@@ -109,9 +109,8 @@ PENDING = {
     # (which brings spot's 3 crests back) and at strength 0.5 they add a piece of 28 edges beside
     # the crease's 17, still no loop; 12 curves for 8 around the piece.
     # With the crease bands on (off by default; doc/design_decisions.md, "Creases split over two
-    # edge rows") the shoulder
-    # trim has 36 of the 46 edges (trim length 2.08 for 2.63), still open: where the kept row of
-    # the band switches, the rung is beyond the stair-step gaps' corridor; 12 curves for 8.
+    # edge rows") the shoulder is one closed loop of 60 edges, joined through the rungs where the
+    # kept row of the band switches: trim length 2.68 for 2.63 (holds), 10 curves for 8.
     "vase_quadriflow": {"trim_length_vs_reference", "curves_vs_reference"},
     # These two held before the curvature pull came from smoothed tensors (doc/design_decisions.md,
     # "Curvature pull from smoothed curvature tensors"), which made four others hold: the remesh
@@ -124,9 +123,10 @@ PENDING = {
     # a row): still sharp at their resolution, so the reference's trims stay the expectation
     # (doc/design_decisions.md, "Creases through faces of the beveled crease's resamplings").
     # QuadriFlow's: 3 trims, 9 curves (6 and 15 before "Crease edges within the lattice spacing").
-    # With the crease bands on (off by default; measured before that): 4 trims (6), trim length
-    # 2.63 (1.96), 9 curves (15); the voxel mesh's
-    # two rows across the apex turn by 43 degrees, below the crease angle: still 0 trims.
+    # With the crease bands on (off by default): 5 trims (3), trim length 2.82 (1.93), 13 curves
+    # (9): QuadriFlow spreads the bevel over three edge rows of 15-45 degrees, and its band
+    # candidates stay in pieces on both rims; the voxel mesh's two rows across the apex turn by
+    # 43 degrees, below the crease angle: still 0 trims.
     "beveled_crease_quadriflow": {"trims", "trims_vs_reference", "trim_length_vs_reference", "curves_vs_reference"},
     "beveled_crease_voxel": {"trims", "trims_vs_reference", "trim_length_vs_reference", "curves_vs_reference"},
 }

@@ -120,11 +120,13 @@ struct Trim_curve_options
   /// `dihedral_angle_deg` but of at least `band_min_row_deg` whose turn
   /// together with a parallel row one face row away reaches
   /// `dihedral_angle_deg` is a crease candidate too when the parallel row
-  /// turns less (one row per band, so that the crease is one path); it must
-  /// pass the sharpness test, and, like a soft crease, lie between flat
-  /// flanks (`sharp_flank_contrast`). Default `false`: on QuadriFlow's spot
-  /// it prolongs two kinks into trims of 13 and 15 edges that the remesher
-  /// holds as creases (doc/design_decisions.md, "Creases split over two edge rows").
+  /// turns less (one row per band, so that the crease is one path), and
+  /// where the kept row switches the rung between the two rows joins them;
+  /// it must pass the sharpness test, and, like a soft crease, lie between
+  /// flat flanks (`sharp_flank_contrast`). Default `false`: on QuadriFlow's
+  /// beveled crease it gives 5 trims and 13 curves for 3 and 9 (the vase's
+  /// shoulder becomes one loop; doc/design_decisions.md, "Creases split over
+  /// two edge rows").
   bool crease_bands = false;
   /// See `crease_bands`: the smallest dihedral angle of an edge of a band, in
   /// degrees. Default 15 (a third of the crease angle: QuadriFlow splits the
@@ -218,6 +220,7 @@ struct Trim_curve_statistics
   std::size_t duplicate_ridge_edges = 0;  ///< ... dropped as a crease (or boundary) found twice
   std::size_t absorbed_crease_edges = 0;  ///< crease fragments replaced by a ridge path (smeared creases)
   std::size_t band_edges = 0;              ///< crease candidates of two-row bands (`Trim_curve_options::crease_bands`)
+  std::size_t band_rungs = 0;               ///< ... of which rungs joining the two rows where the kept row switches
   std::size_t curved_band_edges = 0;       ///< ... sharp, dropped between curved flanks (`Trim_curve_options::sharp_flank_contrast`)
   std::size_t unsharp_crease_edges = 0;   ///< dihedral crease edges that failed the sharpness test
   std::size_t unsharp_ridge_edges = 0;    ///< snapped ridge edges that failed it (or the flank test of soft creases)

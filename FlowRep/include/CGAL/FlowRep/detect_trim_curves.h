@@ -118,11 +118,12 @@ std::size_t keep_sharp_creases(const Graph& g, crease::Sharpness_filter<Graph>& 
 
 // Edges whose face normals differ by more than the threshold, kept where they
 // are sharp at the mesh's resolution; then crease fragments too short to be
-// anything (a spur with a free end) go at once.
+// anything (a spur with a free end) go at once. `band`: 1 for the candidates
+// of two-row bands (empty when `options.crease_bands` is off).
 template <class Context, class Graph>
 void mark_creases(const Context& ctx, const Graph& g, const Trim_curve_options& options,
                   Trim_sharpness<Context, Graph>& sharpness, std::vector<signed char>& source,
-                  Trim_curve_statistics& stats)
+                  std::vector<unsigned char>& band, Trim_curve_statistics& stats)
 {
   const auto& pm = ctx.mesh();
   const double cos_max = std::cos(options.dihedral_angle_deg * std::acos(-1.0) / 180.0);
@@ -138,11 +139,11 @@ void mark_creases(const Context& ctx, const Graph& g, const Trim_curve_options& 
   }
   // Creases split over two edge rows: the stronger row of each band is a candidate.
   std::vector<double> dihedral;
-  std::vector<unsigned char> band;
   if(options.crease_bands && options.sharp_at_resolution) {
     dihedral = dihedral_angles_deg(ctx, g);
     band = mark_crease_bands(ctx, g, dihedral, options.dihedral_angle_deg, options.band_min_row_deg, source,
                              crease_source);
+    stats.band_rungs = join_row_switches(ctx, g, band, source, crease_source);
     stats.band_edges = std::size_t(std::count(band.begin(), band.end(), 1));
   }
   if(std::find(source.begin(), source.end(), crease_source) != source.end() && sharpness.filter() != nullptr)
@@ -272,15 +273,38 @@ bool bounds_one_face(const PolygonMesh& pm, const Graph& g, const Edge_chain& c)
   return false;
 }
 
+// The edges of an open chain that count as its length where two-row bands
+// link fragments (doc/design_decisions.md, "Creases split over two edge
+// rows"): its maximal runs of band edges and of non-band edges, each of at
+// least `early_spur_edges` (a shorter run is a fragment that the early spur
+// rule drops when no run of the other kind links it). All of its edges when
+// `band` is empty.
+inline std::size_t kink_edges(const Edge_chain& c, const std::vector<unsigned char>& band)
+{
+  if(band.empty())
+    return c.edges.size();
+  std::size_t kept = 0, run = 0;
+  for(std::size_t k = 0; k < c.edges.size(); ++k) {
+    ++run;
+    if(k + 1 == c.edges.size() || band[c.edges[k + 1]] != band[c.edges[k]]) {
+      kept += run >= early_spur_edges ? run : 0;
+      run = 0;
+    }
+  }
+  return kept;
+}
+
 // Isolated kinks (doc/design_decisions.md, "Isolated kinks are not trims"):
 // chains of crease and crest edges that meet no other trim, open with fewer
 // than `min_edges` edges and curved flanks (median flank contrast below
 // `flank_contrast`, when `sharpness` is given), or closed around a single
-// face, are dropped. Returns the number of edges removed.
+// face, are dropped. Returns the number of edges removed. With two-row bands
+// (`band` not empty) an open chain's length is `kink_edges()`: bands never
+// make a kink longer by linking fragments to it.
 template <class PolygonMesh, class Graph>
 std::size_t remove_isolated_kinks(const PolygonMesh& pm, const Graph& g, std::vector<signed char>& source,
                                   std::size_t min_edges, crease::Sharpness_filter<Graph>* sharpness,
-                                  double flank_contrast)
+                                  double flank_contrast, const std::vector<unsigned char>& band)
 {
   if(min_edges == 0)
     return 0;
@@ -291,7 +315,7 @@ std::size_t remove_isolated_kinks(const PolygonMesh& pm, const Graph& g, std::ve
       continue;
     const bool isolated = c.closed ? std::all_of(c.vertices.begin(), c.vertices.end(), [&](std::size_t v) { return deg[v] == 2; })
                                    : deg[c.vertices.front()] == 1 && deg[c.vertices.back()] == 1;
-    if(!isolated || (c.closed ? !bounds_one_face(pm, g, c) : c.edges.size() >= min_edges))
+    if(!isolated || (c.closed ? !bounds_one_face(pm, g, c) : kink_edges(c, band) >= min_edges))
       continue;
     if(!c.closed && sharpness != nullptr && flank_contrast > 0 &&
        sharpness->median_flank_contrast(c.vertices, false) >= flank_contrast)
@@ -432,8 +456,9 @@ detect_trim_curves(const Mesh_context<PolygonMesh, VertexPointMap, GeomTraits>& 
   if(options.ridges && curvatures.size() != nv)
     throw std::invalid_argument("detect_trim_curves: the curvatures are not those of this mesh");
   internal::Trim_sharpness<Mesh_context<PolygonMesh, VertexPointMap, GeomTraits>, Graph> sharpness(ctx, g, options);
+  std::vector<unsigned char> band; // two-row band candidates (`options.crease_bands`)
   if(options.creases)
-    internal::mark_creases(ctx, g, options, sharpness, source, stats);
+    internal::mark_creases(ctx, g, options, sharpness, source, band, stats);
   if(options.ridges && nv > 0)
     internal::add_ridges(ctx, g, curvatures, options, sharpness, source, stats);
 
@@ -451,7 +476,7 @@ detect_trim_curves(const Mesh_context<PolygonMesh, VertexPointMap, GeomTraits>& 
     stats.unfolded_edges = internal::unfold_trim_faces(ctx, g, source);
   // 5. Isolated kinks.
   stats.isolated_edges_removed = internal::remove_isolated_kinks(pm, g, source, options.min_isolated_edges,
-                                                                 sharpness.filter(), options.sharp_flank_contrast);
+                                                                 sharpness.filter(), options.sharp_flank_contrast, band);
 
   if(statistics != nullptr) {
     stats.invalid_curvature_vertices = options.ridges ? curvatures.number_of_invalid_vertices() : 0;

@@ -144,6 +144,69 @@ std::vector<unsigned char> mark_crease_bands(const Context& ctx, const Graph& g,
 }
 
 /*
+  Row switches: where the crease crosses a face row obliquely, the stronger
+  row of the band changes from one row to the parallel one, and the kept
+  edges of the two rows (`strongest_across()`) end at the two ends of a rung,
+  the edge shared by the last face of one row and the first of the other. A
+  rung is one edge across the crease, so it is no gap of the stair-step rules
+  (it turns by 90° and does not advance along the crease). Each free end `a`
+  of the candidates (`source[e] != no_trim`, one edge `ea` at `a`) whose
+  neighbour `b` across a non-candidate edge `r` is another free end (edge
+  `eb`) is joined through `r` when `ea` or `eb` is a band edge and `ea` and
+  `eb` are sides of the two different faces of `r`: the two pieces leave the
+  rung on opposite sides, as the rows of a band do. The rung becomes a band
+  candidate (`crease` in `source`, 1 in `band`) and goes through the
+  sharpness test with its chain. Returns the number of rungs joined.
+*/
+template <class Context, class Graph>
+std::size_t join_row_switches(const Context& ctx, const Graph& g, std::vector<unsigned char>& band,
+                              std::vector<signed char>& source, signed char crease)
+{
+  const auto& pm = ctx.mesh();
+  std::vector<std::size_t> deg = trim_degrees(g, source);
+  // The one candidate edge at a free end `v`.
+  auto end_edge = [&](std::size_t v) {
+    for(auto it = g.begin(v); it != g.end(v); ++it)
+      if(source[it->second] != no_trim)
+        return it->second;
+    return Graph::npos;
+  };
+  // Whether edge `s` is a side of the face of halfedge `f`.
+  auto side_of = [&](auto f, std::size_t s) {
+    if(is_border(f, pm))
+      return false;
+    for(auto k : CGAL::halfedges_around_face(f, pm))
+      if(ctx.index(edge(k, pm)) == s)
+        return true;
+    return false;
+  };
+  std::size_t joined = 0;
+  for(std::size_t a = 0; a < g.number_of_vertices(); ++a) {
+    if(deg[a] != 1)
+      continue;
+    const std::size_t ea = end_edge(a);
+    for(auto it = g.begin(a); it != g.end(a); ++it) {
+      const std::size_t b = it->first, r = it->second;
+      if(source[r] != no_trim || g.border[r] || deg[b] != 1)
+        continue;
+      const std::size_t eb = end_edge(b);
+      if(!band[ea] && !band[eb])
+        continue;
+      const auto h = g.he[r], o = opposite(h, pm);
+      if(!((side_of(h, ea) && side_of(o, eb)) || (side_of(o, ea) && side_of(h, eb))))
+        continue;
+      source[r] = crease;
+      band[r] = 1;
+      ++deg[a];
+      ++deg[b];
+      ++joined;
+      break;
+    }
+  }
+  return joined;
+}
+
+/*
   A band carries no kink of the mesh: like a soft crease (doc/design_decisions.md,
   "Soft creases need flat flanks") it must lie between flanks much flatter than
   itself, unless it links two dihedral creases. Each run of consecutive band
