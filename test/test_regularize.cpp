@@ -15,6 +15,7 @@
 #include <CGAL/AABB_face_graph_triangle_primitive.h>
 #include <CGAL/AABB_traits.h>
 #include <CGAL/AABB_tree.h>
+#include <CGAL/Polygon_mesh_processing/compute_normal.h>
 #include <CGAL/Polygon_mesh_processing/triangulate_faces.h>
 
 #include <gtest/gtest.h>
@@ -210,6 +211,61 @@ TEST(Regularize, ProjectionFromAnEarlierHitFindsTheClosestPoint)
     EXPECT_EQ(same.face_normal, near.face_normal);
   }
   EXPECT_GT(queries, 100u);
+}
+
+// The hinted search prunes the tree with a tighter sphere than CGAL's (the projection onto
+// the hint's triangle) but must give CGAL's answer bit for bit, point and triangle, ties
+// included: the last of the triangles sharing a closest edge or vertex, in the tree's order.
+// The reference: CGAL's own search with the same hint on a tree of the same triangles.
+TEST(Regularize, HintedProjectionGivesTheTreesOwnAnswerBitForBit)
+{
+  const Torus_setup t(0.2);
+  const Mesh& m = t.shape.mesh;
+  const FR::internal::Surface_projector<K> surface(m, get(CGAL::vertex_point, m));
+  std::vector<K::Triangle_3> triangles; // Surface_projector's fan triangulation, in its order
+  for(auto f : faces(m)) {
+    std::vector<Point> vs;
+    for(auto h : CGAL::halfedges_around_face(halfedge(f, m), m))
+      vs.push_back(m.point(target(h, m)));
+    for(std::size_t i = 1; i + 1 < vs.size(); ++i)
+      triangles.emplace_back(vs[0], vs[i], vs[i + 1]);
+  }
+  using Primitive = CGAL::AABB_triangle_primitive<K, std::vector<K::Triangle_3>::const_iterator>;
+  const CGAL::AABB_tree<CGAL::AABB_traits<K, Primitive>> tree(triangles.cbegin(), triangles.cend());
+  const double h = CGAL::to_double(Context(m).mean_edge_length());
+  std::mt19937 rng(3);
+  std::uniform_real_distribution<double> off(-0.5 * h, 0.5 * h);
+  std::size_t queries = 0, ties = 0, other_answers = 0;
+  for(auto v : vertices(m)) {
+    const Point& x = m.point(v);
+    const std::size_t tv = surface.triangle_at_vertex(std::size_t(v));
+    // off the surface near the vertex, and straight above it (the vertex is closest:
+    // a tie of its triangles where the surface is convex)
+    const K::Vector_3 n = CGAL::Polygon_mesh_processing::compute_vertex_normal(v, m);
+    const Point moved(x.x() + off(rng), x.y() + off(rng), x.z() + off(rng));
+    for(const Point& p : {moved, x + 0.3 * h * n, x}) {
+      const auto first = surface.closest(moved); // an earlier hit close by
+      for(const auto& [near, tri] : {std::make_pair(x, tv), std::make_pair(first.point, first.triangle)}) {
+        const auto hit = surface.closest(p, near, tri);
+        const auto ref = tree.closest_point_and_primitive(p, {near, triangles.cbegin() + std::ptrdiff_t(tri)});
+        ASSERT_EQ(hit.point, ref.first) << "vertex " << std::size_t(v);
+        ASSERT_EQ(hit.triangle, std::size_t(ref.second - triangles.cbegin())) << "vertex " << std::size_t(v);
+        ties += hit.point == x && tri != hit.triangle;
+        // the shortcut the hinted search does not take: CGAL's search from the projection onto
+        // the hint's triangle keeps that triangle at a tie, so it answers otherwise
+        const Point on_hint = K().construct_projected_point_3_object()(triangles[tri], p);
+        const auto shortcut = tree.closest_point_and_primitive(p, {on_hint, triangles.cbegin() + std::ptrdiff_t(tri)});
+        other_answers += shortcut.first != ref.first || shortcut.second != ref.second;
+        ++queries;
+      }
+    }
+  }
+  EXPECT_GT(queries, 1000u);
+  EXPECT_GT(other_answers, 0u); // the ties are there, and their rule matters
+  std::cout << "[regularize] " << queries << " hinted projections, " << ties
+            << " at a mesh vertex answered in another triangle than the hint's; the search from the"
+               " projection onto the hint's triangle answers otherwise "
+            << other_answers << " times\n";
 }
 
 // The regularizer starts every projection from a hint, so that the tree never

@@ -20,6 +20,7 @@
 #include <CGAL/FlowRep/Curve_network.h>
 #include <CGAL/FlowRep/internal/network_polylines.h>
 #include <CGAL/FlowRep/internal/exact_fast_aabb_traits.h>
+#include <CGAL/FlowRep/internal/hinted_projection.h>
 #include <CGAL/FlowRep/internal/region_colour.h>
 #include <CGAL/FlowRep/internal/worker_pool.h>
 #include <CGAL/FlowRep/version.h>
@@ -286,7 +287,7 @@ public:
       return true;
     const Point q(p[0], p[1], p[2]);
     const Point_and_primitive_id pp = hint.valid
-                                          ? m_tree.closest_point_and_primitive(q, Point_and_primitive_id(hint.point, hint.triangle))
+                                          ? hinted_closest_point(m_tree, q, Point_and_primitive_id(hint.point, hint.triangle))
                                           : m_tree.closest_point_and_primitive(q);
     hint.point = pp.first;
     hint.triangle = pp.second;

@@ -22,6 +22,7 @@
 #include <CGAL/boost/graph/helpers.h>
 #include <CGAL/boost/graph/iterator.h>
 #include <CGAL/boost/graph/named_params_helper.h>
+#include <CGAL/FlowRep/internal/hinted_projection.h>
 
 #include <array>
 #include <cmath>
@@ -108,10 +109,13 @@ public:
   /// closest point; where several triangles share it (an edge or a vertex) the
   /// triangle reported may be another of them, and the interpolated normal then
   /// differs by rounding only (doc/design_decisions.md, "Projection hints").
+  ///
+  /// The answer is that of CGAL's `AABB_tree::closest_point_and_primitive(p, hint)` with
+  /// the hint (near, near_triangle), the search pruned sooner (hinted_projection.h).
   Hit closest(const Point_3& p, const Point_3& near, std::size_t near_triangle) const
   {
-    return make_hit(m_tree.closest_point_and_primitive(
-        p, typename Tree::Point_and_primitive_id(near, m_triangles.begin() + std::ptrdiff_t(near_triangle))));
+    return make_hit(hinted_closest_point(
+        m_tree, p, typename Tree::Point_and_primitive_id(near, m_triangles.begin() + std::ptrdiff_t(near_triangle))));
   }
 
   /// A triangle with the mesh vertex of index `vertex` as a corner (the index of

@@ -1,0 +1,122 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
+// Copyright (c) 2026 The FlowRep developers.
+#ifndef CGAL_FLOWREP_INTERNAL_HINTED_PROJECTION_H
+#define CGAL_FLOWREP_INTERNAL_HINTED_PROJECTION_H
+
+/// \file hinted_projection.h
+/// CGAL's closest-point search from a hint, `AABB_tree::closest_point_and_primitive(p,
+/// hint)`, with the same answer bit for bit and fewer boxes and triangles visited
+/// (doc/design_decisions.md, "Projection hints"). For the trees of triangles whose
+/// primitive id dereferences to the triangle (`CGAL::AABB_triangle_primitive` on a
+/// vector): the regularizer's surface projections and the drawing's hidden-line feet.
+
+#include <CGAL/Bbox_3.h>
+
+#include <algorithm>
+#include <cmath>
+
+namespace CGAL {
+namespace FlowRep {
+namespace internal {
+
+// The traversal of CGAL's search (AABB_traversal_traits.h, Projection_traits): the leaves
+// in the tree's order, each replacing the held point when its projection is at most as
+// far and another point, so the last of tied triangles wins; a box is entered when the
+// sphere through the held point meets it. Here the held point and its triangle change by
+// the same rule from the same hint, so the answer is CGAL's (it depends only on the
+// triangles whose projection is the closest), but the boxes are tested against a sphere
+// through the nearest point seen so far, the projection onto the hint's triangle
+// included: at least as far as the closest point, so no box of a triangle holding it is
+// skipped. Its radius is widened by `slack` (1e-12 of the largest coordinate, far above
+// the rounding of a projected point, which may lie a rounding error off its triangle's
+// box), so that the box tests may run in doubles and the box of a tied triangle is
+// entered too.
+template <class Tree>
+class Hinted_projection
+{
+  using Traits = typename Tree::AABB_traits;
+  using Point_3 = typename Traits::Point_3;
+  using Primitive = typename Traits::Primitive;
+  using Point_and_primitive_id = typename Tree::Point_and_primitive_id;
+
+public:
+  Hinted_projection(const Point_3& p, const Point_and_primitive_id& hint, const Tree& tree)
+      : m_held(hint), m_traits(tree.traits())
+  {
+    const CGAL::Bbox_3 box = tree.bbox();
+    for(int i = 0; i < 3; ++i)
+      m_slack = (std::max)(m_slack, (std::max)(std::abs(box.min(i)), std::abs(box.max(i))));
+    m_slack *= 1e-12;
+    const Point_3 on_triangle = typename Traits::Geom_traits().construct_projected_point_3_object()(*hint.second, p);
+    m_radius = widened((std::min)(squared_distance(p, hint.first), squared_distance(p, on_triangle)));
+  }
+
+  constexpr bool go_further() const { return true; }
+
+  void intersection(const Point_3& p, const Primitive& primitive)
+  {
+    // A triangle whose box is beyond the radius cannot hold the closest point: CGAL's
+    // search may hold its projection a while, but replaces it by the closest point's.
+    if(!within_radius(p, primitive.datum().bbox()))
+      return;
+    const Point_3 q = m_traits.closest_point_object()(p, primitive, m_held.first);
+    if(!m_traits.equal_3_object()(q, m_held.first)) {
+      m_held = Point_and_primitive_id(q, primitive.id());
+      m_radius = (std::min)(m_radius, widened(squared_distance(p, q)));
+    }
+  }
+
+  template <class Node>
+  bool do_intersect(const Point_3& p, const Node& node) const
+  {
+    return within_radius(p, node.bbox());
+  }
+
+  const Point_and_primitive_id& result() const { return m_held; }
+
+private:
+  // Whether the box may hold a point within the radius: a box only prunes the search, so
+  // the squared distance in doubles will do, its rounding far below the slack.
+  bool within_radius(const Point_3& p, const CGAL::Bbox_3& box) const
+  {
+    double d = 0;
+    for(int i = 0; i < 3; ++i) {
+      const double x = CGAL::to_double(p[i]);
+      const double gap = x < box.min(i) ? box.min(i) - x : (x > box.max(i) ? x - box.max(i) : 0.0);
+      d += gap * gap;
+    }
+    return d <= m_radius;
+  }
+
+  static double squared_distance(const Point_3& p, const Point_3& q)
+  {
+    return CGAL::to_double(typename Traits::Geom_traits().compute_squared_distance_3_object()(p, q));
+  }
+
+  double widened(double squared) const
+  {
+    const double r = std::sqrt(squared) * (1 + 1e-12) + m_slack;
+    return r * r;
+  }
+
+  Point_and_primitive_id m_held;
+  const Traits& m_traits;
+  double m_slack = 0;
+  double m_radius = 0; // squared
+};
+
+/// `tree.closest_point_and_primitive(p, hint)`, the same answer, sooner (`Hinted_projection`).
+template <class Tree>
+typename Tree::Point_and_primitive_id hinted_closest_point(const Tree& tree, const typename Tree::Point& p,
+                                                           const typename Tree::Point_and_primitive_id& hint)
+{
+  Hinted_projection<Tree> search(p, hint, tree);
+  tree.traversal(p, search);
+  return search.result();
+}
+
+} // namespace internal
+} // namespace FlowRep
+} // namespace CGAL
+
+#endif // CGAL_FLOWREP_INTERNAL_HINTED_PROJECTION_H
