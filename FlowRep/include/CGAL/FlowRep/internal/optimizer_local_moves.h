@@ -169,18 +169,32 @@ public:
     const double d = m_options.parallel_pair_distance * m_h;
     const double d2 = d * d;
     std::vector<std::size_t> ids = flowline_ids();
-    std::vector<std::array<double, 6>> box;
+    std::vector<std::array<double, 6>> box, tight; // the boxes widened by d, and not
     for(std::size_t w : ids) {
-      std::array<double, 6> b = {1e300, 1e300, 1e300, -1e300, -1e300, -1e300};
+      std::array<double, 6> b = {1e300, 1e300, 1e300, -1e300, -1e300, -1e300}, t = b;
       for(vertex_descriptor v : curve(w).vertices) {
         const auto p = m_ctx.point(v);
         for(int k = 0; k < 3; ++k) {
           b[k] = (std::min)(b[k], CGAL::to_double(p[k]) - d);
           b[k + 3] = (std::max)(b[k + 3], CGAL::to_double(p[k]) + d);
+          t[k] = (std::min)(t[k], CGAL::to_double(p[k]));
+          t[k + 3] = (std::max)(t[k + 3], CGAL::to_double(p[k]));
         }
       }
       box.push_back(b);
+      tight.push_back(t);
     }
+    // A point farther than d (1 + 1e-9) from the box of l along an axis is farther than d
+    // from every point of l: that coordinate's difference, rounded, is at least as large
+    // (rounding is monotonic), so its rounded square alone exceeds d2.
+    const double far = d * (1 + 1e-9);
+    const auto beyond = [&](vertex_descriptor v, const std::array<double, 6>& t) {
+      const auto p = m_ctx.point(v);
+      for(int k = 0; k < 3; ++k)
+        if(t[k] - CGAL::to_double(p[k]) > far || CGAL::to_double(p[k]) - t[k + 3] > far)
+          return true;
+      return false;
+    };
     std::vector<std::pair<std::size_t, std::size_t>> out;
     for(std::size_t a = 0; a < ids.size(); ++a)
       for(std::size_t b = a + 1; b < ids.size(); ++b) {
@@ -193,8 +207,11 @@ public:
         const Path& pb = curve(ids[b]).vertices;
         const Path& s = pa.size() <= pb.size() ? pa : pb;
         const Path& l = pa.size() <= pb.size() ? pb : pa;
+        const std::array<double, 6>& lt = tight[pa.size() <= pb.size() ? b : a];
         std::size_t close = 0;
         for(vertex_descriptor v : s) {
+          if(beyond(v, lt))
+            continue; // not close
           double best = 1e300;
           for(vertex_descriptor u : l)
             best = (std::min)(best, squared_distance(v, u));
