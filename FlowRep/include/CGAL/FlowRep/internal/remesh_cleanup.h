@@ -23,6 +23,7 @@
 #include <algorithm>
 #include <cstddef>
 #include <exception>
+#include <functional>
 #include <map>
 #include <memory>
 #include <thread>
@@ -213,27 +214,57 @@ void cleanup_relaxation(CGAL::Surface_mesh<Point>& m, CreaseMap crease, Worker_p
   }
 }
 
-// The projection step of isotropic_remeshing() (Patch_projection), every
-// vertex that moves in the clean-up (`moves`, by index) onto its patch, in parallel.
-template <class Point, class Projection>
-void cleanup_projection(CGAL::Surface_mesh<Point>& m, const std::vector<char>& moves, const Projection& projection,
-                        Worker_pool& pool)
+/*
+  The projection functor of isotropic_remeshing() that makes the relaxation
+  step too (the call's own is switched off): CGAL asks for the projections of
+  the vertices of a pass one after the other (those that move in the
+  clean-up, moves_in_cleanup()), after the pass's splits, collapses and flips.
+  At the first question of a pass the relaxation is made (cleanup_relaxation())
+  and the projections of all the vertices it moved are computed in parallel;
+  the pass ends when each of them has been asked for. A question about another
+  vertex (none, if CGAL's statuses are as moves_in_cleanup() has them) is
+  answered with its projection alone.
+*/
+template <class Mesh, class CreaseMap, class Projection>
+struct Cleanup_passes
 {
-  using Vertex = typename CGAL::Surface_mesh<Point>::Vertex_index;
-  parallel_chunks(pool, moves.size(), [&](std::size_t i) {
-    const Vertex v(static_cast<typename Vertex::size_type>(i));
-    if(moves[i])
-      m.point(v) = projection.project(v);
-  });
-}
+  Mesh& m;
+  CreaseMap crease;
+  const Projection& projection;
+  Worker_pool& pool;
+  std::function<void()> wait_for_trees;
+  std::vector<char> moves;
+  std::vector<typename Mesh::Point> answers;
+  std::size_t expected = 0, answered = 0;
+
+  typename Mesh::Point answer(typename Mesh::Vertex_index v)
+  {
+    using Vertex = typename Mesh::Vertex_index;
+    if(answered == expected) { // a new pass
+      wait_for_trees();
+      cleanup_relaxation(m, crease, pool, moves);
+      answers.resize(moves.size());
+      parallel_chunks(pool, moves.size(), [&](std::size_t i) {
+        if(moves[i])
+          answers[i] = projection.project(Vertex(static_cast<typename Vertex::size_type>(i)));
+      });
+      expected = std::size_t(std::count(moves.begin(), moves.end(), char(1)));
+      answered = 0;
+    }
+    if(v.idx() < moves.size() && moves[v.idx()]) {
+      ++answered;
+      return answers[v.idx()];
+    }
+    return projection.project(v);
+  }
+};
 
 // isotropic_remeshing() of all of `m` at `length` with `iterations`, the edges
 // of `crease` constrained and not protected, one relaxation step per
 // iteration; the same mesh as that call with its defaults, its relaxation and
-// projection made on `threads` threads (cleanup_relaxation(),
-// Patch_projection): CGAL's call makes one iteration's splits, collapses and
-// flips, its relaxation and projection are ours. The patch trees are built on
-// a second thread during the first iteration (doc/design_decisions.md,
+// projection made on `threads` threads (Cleanup_passes, cleanup_relaxation(),
+// Patch_projection). The patch trees are built on a second thread during the
+// first iteration's splits, collapses and flips (doc/design_decisions.md,
 // "Curvature-aligned remeshing: parallel clean-up").
 template <class Point, class CreaseMap>
 void isotropic_cleanup(CGAL::Surface_mesh<Point>& m, double length, unsigned iterations, CreaseMap crease,
@@ -242,13 +273,14 @@ void isotropic_cleanup(CGAL::Surface_mesh<Point>& m, double length, unsigned ite
   namespace PMP = CGAL::Polygon_mesh_processing;
   using Mesh = CGAL::Surface_mesh<Point>;
   using PatchMap = typename Mesh::template Property_map<typename Mesh::Face_index, std::size_t>;
+  using Projection = Patch_projection<Mesh, PatchMap>;
   PatchMap patch = m.template add_property_map<typename Mesh::Face_index, std::size_t>("f:flowrep_cleanup_patch", 0).first;
   // the default face_patch_map: connected components between constrained edges
   PMP::connected_components(m, patch,
                             CGAL::parameters::edge_is_constrained_map(crease)
                                 .face_index_map(CGAL::get_initialized_face_index_map(m)));
   Worker_pool pool(threads);
-  Patch_projection<Mesh, PatchMap> projection(m, patch);
+  Projection projection(m, patch);
   std::exception_ptr error;
   std::thread builder;
   auto build = [&] {
@@ -271,24 +303,25 @@ void isotropic_cleanup(CGAL::Surface_mesh<Point>& m, double length, unsigned ite
         t.join();
     }
   } joiner{builder};
-  auto no_projection = [](typename Mesh::Vertex_index) -> Point { return Point(); }; // not called: do_project(false)
-  std::vector<char> moves;
-  for(unsigned it = 0; it < iterations; ++it) {
-    PMP::isotropic_remeshing(faces(m), length, m,
-                             CGAL::parameters::number_of_iterations(1)
-                                 .edge_is_constrained_map(crease)
-                                 .protect_constraints(false)
-                                 .face_patch_map(patch)
-                                 .number_of_relaxation_steps(0)
-                                 .do_project(false)
-                                 .projection_functor(no_projection));
-    cleanup_relaxation(m, crease, pool, moves);
+  auto wait_for_trees = [&] {
     if(builder.joinable())
       builder.join();
     if(error)
       std::rethrow_exception(error);
-    cleanup_projection(m, moves, projection, pool);
-  }
+  };
+  Cleanup_passes<Mesh, CreaseMap, Projection> passes{m, crease, projection, pool, wait_for_trees, {}, {}};
+  struct Functor
+  {
+    Cleanup_passes<Mesh, CreaseMap, Projection>* passes;
+    Point operator()(typename Mesh::Vertex_index v) const { return passes->answer(v); }
+  };
+  PMP::isotropic_remeshing(faces(m), length, m,
+                           CGAL::parameters::number_of_iterations(iterations)
+                               .edge_is_constrained_map(crease)
+                               .protect_constraints(false)
+                               .face_patch_map(patch)
+                               .number_of_relaxation_steps(0)
+                               .projection_functor(Functor{&passes}));
   m.remove_property_map(patch);
 }
 
