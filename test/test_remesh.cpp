@@ -439,61 +439,6 @@ TEST(Remesh, SameOutputForAnyThreadCount)
   expect_same_mesh(a, b);
 }
 
-// The remesher's isotropic clean-up (internal::isotropic_cleanup(): CGAL's
-// splits, collapses and flips, its own parallel relaxation and projection onto
-// the patches of the input) makes the mesh of CGAL's isotropic_remeshing() with
-// its defaults, bit for bit, on one thread or two: QuadriFlow's beveled crease
-// (creases between patches), the decimated vase (borders) and the non-aligned
-// spheroid (no constraint), creases above 40 degrees and the border constrained.
-TEST(Remesh, ParallelCleanupIsCgalIsotropicRemeshing)
-{
-  namespace PMP = CGAL::Polygon_mesh_processing;
-  std::vector<std::pair<std::string, Mesh>> inputs;
-  for(const char* name : {"beveled_crease_quadriflow.obj", "vase_decimated.obj"}) {
-    inputs.emplace_back(name, Mesh());
-    ASSERT_TRUE(CGAL::IO::read_polygon_mesh(std::string(FLOWREP_DATA_DIR) + "/real/" + name, inputs.back().second));
-  }
-  inputs.emplace_back("spheroid", non_aligned(FR::shapes::make_shape("spheroid", 0.75)));
-  for(auto& [name, input] : inputs) {
-    SCOPED_TRACE(name);
-    ASSERT_TRUE(PMP::triangulate_faces(input));
-    auto crease = input.add_property_map<Mesh::Edge_index, bool>("e:test_crease", false).first;
-    PMP::detect_sharp_edges(input, 40, crease);
-    for(auto e : edges(input))
-      if(input.is_border(e))
-        put(crease, e, true);
-    double length = 0; // 0.8 x the mean edge length, about the remesher's working length
-    for(auto e : edges(input))
-      length += 0.8 * PMP::edge_length(e, input) / double(num_edges(input));
-    Mesh cgal = input;
-    auto cgal_crease = cgal.property_map<Mesh::Edge_index, bool>("e:test_crease").first;
-    PMP::isotropic_remeshing(faces(cgal), length, cgal,
-                             CGAL::parameters::number_of_iterations(3).edge_is_constrained_map(cgal_crease)
-                                 .protect_constraints(false));
-    for(unsigned threads : {1u, 2u}) {
-      SCOPED_TRACE(threads);
-      Mesh ours = input;
-      auto our_crease = ours.property_map<Mesh::Edge_index, bool>("e:test_crease").first;
-      FR::internal::isotropic_cleanup(ours, length, 3, our_crease, threads);
-      ASSERT_EQ(ours.num_vertices(), cgal.num_vertices());
-      ASSERT_EQ(ours.num_faces(), cgal.num_faces());
-      std::size_t moved = 0;
-      for(auto v : vertices(cgal)) {
-        ASSERT_FALSE(ours.is_removed(v));
-        ASSERT_EQ(ours.point(v), cgal.point(v)) << "vertex " << v.idx();
-        moved += v.idx() >= input.num_vertices() || !(cgal.point(v) == input.point(v));
-      }
-      EXPECT_GT(moved, cgal.number_of_vertices() / 2); // the clean-up did move the vertices
-      for(auto f : faces(cgal)) {
-        ASSERT_FALSE(ours.is_removed(f));
-        auto a = CGAL::vertices_around_face(cgal.halfedge(f), cgal);
-        auto b = CGAL::vertices_around_face(ours.halfedge(f), ours);
-        ASSERT_TRUE(std::equal(a.begin(), a.end(), b.begin(), b.end()));
-      }
-    }
-  }
-}
-
 // What a caller hands over of the input (Remeshing_precomputed: its jet fit, as
 // prepare_input() has it, or its trims, as stage 1 of a network on it has them)
 // gives the remesh the remesher makes without, bit for bit: QuadriFlow's

@@ -12,7 +12,6 @@
 #include <CGAL/FlowRep/compute_principal_curvatures.h>
 #include <CGAL/FlowRep/internal/instant_field_extraction.h>
 #include <CGAL/FlowRep/internal/instant_field_solver.h>
-#include <CGAL/FlowRep/internal/remesh_cleanup.h>
 #include <CGAL/FlowRep/internal/remesh_creases.h>
 
 #include <CGAL/AABB_traits.h>
@@ -375,8 +374,10 @@ bool prepare_working_mesh(Remesh_work& work, double target, const Options& optio
         if(work.mesh.is_border(e))
           put(crease, e, true);
     }
-    isotropic_cleanup(work.mesh, working_length, options.cleanup_iterations, crease,
-                      resolve_thread_count(options.threads));
+    PMP::isotropic_remeshing(faces(work.mesh), working_length, work.mesh,
+                             CGAL::parameters::number_of_iterations(options.cleanup_iterations)
+                                 .edge_is_constrained_map(crease)
+                                 .protect_constraints(false));
     split_long_crease_edges(work.mesh, crease, target);
   }
   if(tree_error)
@@ -570,6 +571,17 @@ inline Eigen_vec3 project_vertex(const Remesh_work& work, const Field_level& L, 
   if(out.constraint[c] == Field_constraint::LINE)
     return project_onto_crease(work, out.anchor[c], p);
   return to_vec3(work.tree->closest_point(Remesh_work::Kernel::Point_3(p.x(), p.y(), p.z())));
+}
+
+// `fn(c)` for c in [0, n), in parallel chunks (each c independent).
+template <class Fn>
+void parallel_chunks(Worker_pool& pool, std::size_t n, const Fn& fn)
+{
+  const std::size_t chunk = 256;
+  pool.parallel_for((n + chunk - 1) / chunk, [&](std::size_t k) {
+    for(std::size_t c = k * chunk; c < std::min(n, (k + 1) * chunk); ++c)
+      fn(c);
+  });
 }
 
 inline void project_onto_input(const Remesh_work& work, const Field_level& L, Extracted_mesh& out, Worker_pool& pool)
