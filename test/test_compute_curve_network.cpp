@@ -736,6 +736,38 @@ TEST(ComputeCurveNetwork, SpiralTurnsAreClosedAcrossTheirSeam)
   EXPECT_LT(res.max_region_error(), 20.0);
 }
 
+// The remesh of the isotropic beveled crease: its caps are flat, but the jet fits of the
+// cap vertices beside the bevel's 22.5-degree side ring straddle it, and their pull made
+// the cap's rows polar for three to four rows inside the rim, with some forty
+// dislocations where the rings shrink; too few reliable flowlines ran from trim to trim
+// across the top cap (37.8 % of its interior unpredicted), its d_c was the planarity
+// fallback of §5.1 (22.6 degrees, the bevel's first row in the cap) and two flowlines
+// crossed it: 4 curves for the aligned mesh's 2. Beside a curvature the lattice cannot
+// follow, a vertex whose faces are coplanar keeps no pull (doc/design_decisions.md, "No
+// curvature pull where the one-ring is flat"): the trims alone describe it, as on the
+// aligned mesh.
+TEST(ComputeCurveNetwork, FlatCapsBesideABevelKeepNoCurvaturePull)
+{
+  Mesh input, aligned;
+  FR::Mesh_read_options triangles;
+  triangles.require_quads = false;
+  ASSERT_TRUE(FR::read_mesh(std::string(FLOWREP_DATA_DIR) + "/real/beveled_crease_isotropic.obj", input, triangles).ok());
+  ASSERT_TRUE(FR::read_mesh(std::string(FLOWREP_DATA_DIR) + "/beveled_crease.obj", aligned).ok());
+  Result ref;
+  FR::compute_curve_network(aligned, ref);
+  const long wanted = long(ref.network().number_of_curves());
+  FR::Input_preparation_options options;
+  options.remeshing.flat_one_ring_release = true; // off by default (a held corpus expectation elsewhere)
+  Mesh mesh;
+  const FR::Input_preparation_result prep = FR::prepare_input(input, mesh, options);
+  ASSERT_TRUE(prep.ok() && prep.remeshed) << prep.message; // triangles: --remesh auto remeshes
+  Result res;
+  FR::compute_curve_network(mesh, res);
+  const long found = long(res.network().number_of_curves());
+  EXPECT_LE(std::abs(found - wanted), 1) << found << " curves, the aligned beveled crease " << wanted; // 4 when off
+  EXPECT_LT(res.max_region_error(), 20.0);
+}
+
 // The remesh of QuadriFlow's spot (as `flowrep --remesh auto` makes it) has a line that
 // §6.2.2 cuts into two turns at a valence-4 vertex; the crossing flowline there goes in the
 // simplification, the two turns do not join (the join would wind the spiral up again) and

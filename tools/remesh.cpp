@@ -5,7 +5,7 @@
 //   remesh (mesh.obj | shape:NAME[@SCALE]) [out.obj] [in=input.obj] [key=value ...]
 // in=PATH writes the input as remeshed (the non-aligned shape) to PATH.
 // keys: target (edge length), ratio (working_edge_ratio), pull (curvature_pull),
-// saturation (anisotropy_saturation), smoothing (curvature_smoothing),
+// saturation (anisotropy_saturation), smoothing (curvature_smoothing), flat (flat_one_ring_release, 0/1),
 // orientation, position (sweeps per level), relax, max_degree, cleanup, crease (deg: the
 // dihedral creases of detect_sharp_edges instead of the trim edges),
 // jet (degree of the curvature fit), rings, neighbours (its neighbourhood), threads (0 = all cores),
@@ -65,6 +65,7 @@ static void set_option(FR::Curvature_aligned_remeshing_options& o, const std::st
   else if(key == "pull") o.curvature_pull = value;
   else if(key == "saturation") o.anisotropy_saturation = value;
   else if(key == "smoothing") o.curvature_smoothing = int(value);
+  else if(key == "flat") o.flat_one_ring_release = value != 0;
   else if(key == "orientation") o.orientation_iterations = int(value);
   else if(key == "position") o.position_iterations = int(value);
   else if(key == "relax") o.relaxation_iterations = int(value);

@@ -118,6 +118,16 @@ PENDING = {
     # of the isotropic rounded box now gives 8 curves for 6 (its z-lines are helices; closing
     # their turns across the seam, "Spiral turns closed across their seam", took it from 9), the
     # beveled crease's two flowlines across its flat cap beside its 2 trims.
+    # The box: not a property of the surface but of the remesh's dislocations, which move with
+    # any setting: over seven remeshes with one sweep count changed by one (tools/remesh
+    # orientation/position 9 or 11, relax 1 or 3, or none) its curves were 8 23 10 9 8 10 6;
+    # releasing the pull of every flat one-ring gave 7 6 7 7 6 6 6 but cost the decimated box
+    # its invariance (10 curves) ("No curvature pull where the one-ring is flat").
+    # The beveled crease: its top cap's d_c is the planarity fallback (22.6 degrees, 37.8 % of
+    # its interior on no trim-to-trim flowline), since the pull from fits straddling the bevel's
+    # side ring makes the cap's outer rows polar, with some forty dislocations inside them.
+    # flat_one_ring_release (off) gives 2 curves, but QuadriFlow's oloid 3 valence-2 joints
+    # and the decimated vase 6 curves (same section).
     "rounded_box_isotropic": {"curves_vs_reference"},
     "beveled_crease_isotropic": {"curves_vs_reference"},
     # The bevels' 45-degree lines run through these meshes' faces (stair-stepped, rounded over
