@@ -9,7 +9,7 @@
 /// (Debian: nlohmann-json3-dev; CMake target `nlohmann_json::nlohmann_json`).
 
 #include <CGAL/FlowRep/IO/mesh_summary.h>
-#include <CGAL/FlowRep/IO/read_mesh.h>
+#include <CGAL/FlowRep/IO/Mesh_read_result.h>
 
 #include <nlohmann/json.hpp>
 
