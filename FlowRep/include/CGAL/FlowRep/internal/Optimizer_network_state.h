@@ -25,10 +25,12 @@ namespace internal {
      per network state (kept across a rollback by the layer above);
   3. `Optimizer_edit_log`: curve edits, logged in nested transactions;
   4. `Optimizer_shortening`: end shortening (§7.1.3, §7.2.1, §7.2.3);
-  5. `Optimizer_refinement`: the dense network (§7.1.2);
-  6. `Optimizer_composites`: composite flowlines and what the traits see (§7.2.2);
-  7. `Optimizer_removal`: the removals of the simplification (§7.2.1);
-  8. `Optimizer_local_moves`: swaps and the parallel-pair clean-up (§7.2.3).
+  5. `Optimizer_extension`: ends grown straight on to the next curve, for the
+     fragment clean-up (design_decisions "Fragments grow to the next curve");
+  6. `Optimizer_refinement`: the dense network (§7.1.2);
+  7. `Optimizer_composites`: composite flowlines and what the traits see (§7.2.2);
+  8. `Optimizer_removal`: the removals of the simplification (§7.2.1);
+  9. `Optimizer_local_moves`: swaps and the parallel-pair clean-up (§7.2.3).
 
   The layers are one object (plain inheritance, no virtual function), so a
   call across layers costs what a member call did in one class.

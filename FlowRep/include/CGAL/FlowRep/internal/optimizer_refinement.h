@@ -10,7 +10,7 @@
 /// candidate splits (doc/design_decisions.md, "Network optimizer").
 /// Not part of the API.
 
-#include <CGAL/FlowRep/internal/optimizer_shortening.h>
+#include <CGAL/FlowRep/internal/optimizer_extension.h>
 
 #include <CGAL/assertions.h>
 #include <CGAL/boost/graph/helpers.h>
@@ -31,9 +31,9 @@ namespace FlowRep {
 namespace internal {
 
 template <class PolygonMesh, class VertexPointMap, class GeomTraits>
-class Optimizer_refinement : public Optimizer_shortening<PolygonMesh, VertexPointMap, GeomTraits>
+class Optimizer_refinement : public Optimizer_extension<PolygonMesh, VertexPointMap, GeomTraits>
 {
-  using Base = Optimizer_shortening<PolygonMesh, VertexPointMap, GeomTraits>;
+  using Base = Optimizer_extension<PolygonMesh, VertexPointMap, GeomTraits>;
 
 protected:
   using typename Base::GT;
