@@ -87,44 +87,40 @@ public:
   std::size_t shorten_ends_toward_trims()
   {
     std::size_t moves = 0;
-    for(std::size_t w : flowline_ids())
-      for(int side = 0; side < 2; ++side) {
-        if(!m_info[w].alive || curve(w).closed)
+    for_each_open_end([&](std::size_t w, int side, vertex_descriptor v) {
+      if(m_net.trim_passes_through(v))
+        return;
+      const Path& p = curve(w).vertices;
+      const std::size_t n = p.size();
+      // nearest trim crossing from this end, inward
+      std::size_t cut = npos;
+      for(std::size_t k = 1; k + 1 < n; ++k) {
+        const std::size_t i = side == 0 ? k : n - 1 - k;
+        if(m_net.trim_passes_through(p[i])) {
+          cut = i;
           break;
-        const Path& p = curve(w).vertices;
-        const std::size_t n = p.size();
-        const vertex_descriptor v = side == 0 ? p.front() : p.back();
-        if(m_net.trim_passes_through(v))
-          continue;
-        // nearest trim crossing from this end, inward
-        std::size_t cut = npos;
-        for(std::size_t k = 1; k + 1 < n; ++k) {
-          const std::size_t i = side == 0 ? k : n - 1 - k;
-          if(m_net.trim_passes_through(p[i])) {
-            cut = i;
-            break;
-          }
         }
-        const bool bad = m_net.network_valence(v) <= 2;
-        if(cut == npos && !bad)
-          continue;
-        begin();
-        const std::size_t mk = m_open.back();
-        if(cut != npos) {
-          Path q = side == 0 ? Path(p.begin() + std::ptrdiff_t(cut), p.end())
-                             : Path(p.begin(), p.begin() + std::ptrdiff_t(cut) + 1);
-          set_path(w, q, false);
-        } else {
-          shorten_to_intersection(w, side); // a valence 1 / 2 end left over
-        }
-        if(!fix_bad_ends(mk) || !(max_error_of(affected_regions(mk)) < m_options.d_max)) {
-          rollback();
-          continue;
-        }
-        const bool changed = m_log.size() > mk;
-        commit();
-        moves += changed ? 1 : 0;
       }
+      const bool bad = m_net.network_valence(v) <= 2;
+      if(cut == npos && !bad)
+        return;
+      begin();
+      const std::size_t mk = m_open.back();
+      if(cut != npos) {
+        Path q = side == 0 ? Path(p.begin() + std::ptrdiff_t(cut), p.end())
+                           : Path(p.begin(), p.begin() + std::ptrdiff_t(cut) + 1);
+        set_path(w, q, false);
+      } else {
+        shorten_to_intersection(w, side); // a valence 1 / 2 end left over
+      }
+      if(!fix_bad_ends(mk) || !(max_error_of(affected_regions(mk)) < m_options.d_max)) {
+        rollback();
+        return;
+      }
+      const bool changed = m_log.size() > mk;
+      commit();
+      moves += changed ? 1 : 0;
+    });
     return moves;
   }
 
@@ -134,26 +130,40 @@ public:
   std::size_t slide_spiral_joints()
   {
     std::size_t moved = 0;
-    for(std::size_t w : flowline_ids())
-      for(int side = 0; side < 2; ++side) {
-        if(!m_info[w].alive || curve(w).closed)
-          break;
-        const vertex_descriptor v = side == 0 ? curve(w).vertices.front() : curve(w).vertices.back();
-        const std::vector<std::pair<std::size_t, int>> ends = flowline_ends_at(v);
-        if(m_net.network_valence(v) != 2 || ends.size() != 2)
-          continue;
-        begin();
-        const bool slid = try_slide_joint(ends[0], ends[1]);
-        commit();
-        moved += slid ? 1 : 0;
-      }
+    for_each_open_end([&](std::size_t, int, vertex_descriptor v) {
+      const std::vector<std::pair<std::size_t, int>> ends = flowline_ends_at(v);
+      if(m_net.network_valence(v) != 2 || ends.size() != 2)
+        return;
+      begin();
+      const bool slid = try_slide_joint(ends[0], ends[1]);
+      commit();
+      moved += slid ? 1 : 0;
+    });
     return moved;
   }
 
 protected:
+  /// Calls `visit(w, side, v)` for each end `side` (0 first vertex, 1 last) at
+  /// vertex `v` of each open flowline `w` of the network, as of the call
+  /// (`flowline_ids()`): the first end, then the last, which is read after
+  /// `visit` has edited the first; a flowline that `visit` removed or closed
+  /// is left. The final shortening's walk over the ends (§7.2.3).
+  template <class Visit>
+  void for_each_open_end(Visit visit)
+  {
+    for(std::size_t w : flowline_ids())
+      for(int side = 0; side < 2; ++side) {
+        if(!m_info[w].alive || curve(w).closed)
+          break;
+        const Path& p = curve(w).vertices;
+        visit(w, side, side == 0 ? p.front() : p.back());
+      }
+  }
+
   /// Whether halfedge `h` borders a quad: not a border halfedge, and four
-  /// `next` steps lead back to it. Serves `straight_on()` (internal/optimizer_extension.h: the quad grid's line
-  /// through a vertex of four quads) and `side_by_side()` (a quad's opposite side).
+  /// `next` steps lead back to it. Serves `straight_on()` (the quad grid's line
+  /// through a vertex of four quads; internal/optimizer_extension.h) and
+  /// `side_by_side()` (a quad's opposite side).
   bool is_quad(halfedge_descriptor h) const
   {
     return !is_border(h, m_mesh) && next(next(next(next(h, m_mesh), m_mesh), m_mesh), m_mesh) == h &&
