@@ -463,13 +463,15 @@ TEST(Remesh, PrecomputedInputGivesTheSameRemesh)
   const auto r = FR::remesh_curvature_aligned(input, own, options);
   ASSERT_TRUE(r.ok()) << r.message;
   EXPECT_GT(r.crease_edges, 0u);
-  ASSERT_TRUE(FR::remesh_curvature_aligned(input, from_fit, options, CGAL::parameters::default_values(), with_fit).ok());
+  ASSERT_TRUE(FR::remesh_curvature_aligned(input, from_fit, options, CGAL::parameters::remeshing_precomputed(with_fit)).ok());
   expect_same_mesh(own, from_fit);
-  const auto t = FR::remesh_curvature_aligned(input, from_trims, options, CGAL::parameters::default_values(), with_trims);
+  const auto t = FR::remesh_curvature_aligned(
+      input, from_trims, options,
+      CGAL::parameters::remeshing_precomputed(with_trims, CGAL::parameters::vertex_point_map(get(CGAL::vertex_point, input))));
   ASSERT_TRUE(t.ok());
   EXPECT_EQ(t.crease_edges, r.crease_edges);
   expect_same_mesh(own, from_trims);
-  const auto n = FR::remesh_curvature_aligned(input, from_none, options, CGAL::parameters::default_values(), with_none);
+  const auto n = FR::remesh_curvature_aligned(input, from_none, options, CGAL::parameters::remeshing_precomputed(with_none));
   ASSERT_TRUE(n.ok());
   EXPECT_EQ(n.crease_edges, 0u);
   // (a fit of another mesh is refused)
@@ -478,7 +480,7 @@ TEST(Remesh, PrecomputedInputGivesTheSameRemesh)
   FR::Remeshing_precomputed<Mesh> wrong;
   wrong.curvatures = &other;
   Mesh unused;
-  EXPECT_THROW(FR::remesh_curvature_aligned(input, unused, options, CGAL::parameters::default_values(), wrong),
+  EXPECT_THROW(FR::remesh_curvature_aligned(input, unused, options, CGAL::parameters::remeshing_precomputed(wrong)),
                std::invalid_argument);
 }
 

@@ -188,7 +188,7 @@ void remesh_and_check(const Mesh_context<PolygonMesh>& ctx, PolygonMesh& remeshe
 {
   const PolygonMesh& input = ctx.mesh();
   PolygonMesh out;
-  r.remeshing = remesh_curvature_aligned(input, out, options.remeshing, parameters::default_values(), precomputed);
+  r.remeshing = remesh_curvature_aligned(input, out, options.remeshing, parameters::remeshing_precomputed(precomputed));
   if(!r.remeshing.ok()) {
     r.message = r.remeshing.message;
     return;

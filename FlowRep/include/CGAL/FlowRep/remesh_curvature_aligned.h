@@ -176,7 +176,8 @@ struct Curvature_aligned_remeshing_result
 /*!
   \ingroup PkgFlowRepRef
   What a caller of `remesh_curvature_aligned()` may already have computed on
-  its input, handed over so that the remesher does not compute it again; both
+  its input, handed over so that the remesher does not compute it again (the
+  named parameter `CGAL::parameters::remeshing_precomputed()`); both
   are optional (null: the remesher computes what it needs itself) and only
   read when `Curvature_aligned_remeshing_options::crease_source` is
   `TRIM_CURVES`. They must outlive the call.
@@ -203,6 +204,53 @@ struct Remeshing_precomputed
   const std::vector<Trim_curve<PolygonMesh>>* trim_curves = nullptr;
 };
 
+namespace internal {
+
+// The tag of the named parameter `CGAL::parameters::remeshing_precomputed()`.
+// CGAL 5.5's `Named_function_parameters` takes its chaining members from CGAL's
+// own list of tags, so a FlowRep tag has the free function (below) only, and
+// its two-argument form to join the others.
+enum remeshing_precomputed_t { remeshing_precomputed };
+
+} // namespace internal
+} // namespace FlowRep
+
+namespace parameters {
+
+/*!
+  \ingroup PkgFlowRepRef
+  The named parameter `remeshing_precomputed` of `CGAL::FlowRep::remesh_curvature_aligned()`:
+  what is known of the input already (`CGAL::FlowRep::Remeshing_precomputed`). The
+  struct is copied; what its pointers point to must outlive the call.
+*/
+template <class PolygonMesh, class GeomTraits>
+Named_function_parameters<FlowRep::Remeshing_precomputed<PolygonMesh, GeomTraits>,
+                          FlowRep::internal::remeshing_precomputed_t>
+remeshing_precomputed(const FlowRep::Remeshing_precomputed<PolygonMesh, GeomTraits>& known)
+{
+  return Named_function_parameters<FlowRep::Remeshing_precomputed<PolygonMesh, GeomTraits>,
+                                   FlowRep::internal::remeshing_precomputed_t>(known);
+}
+
+/*!
+  \ingroup PkgFlowRepRef
+  `remeshing_precomputed(known)` joined to the named parameters `np`, e.g.
+  `remeshing_precomputed(known, CGAL::parameters::vertex_point_map(vpm))`.
+*/
+template <class PolygonMesh, class GeomTraits, class T, class Tag, class Base>
+Named_function_parameters<FlowRep::Remeshing_precomputed<PolygonMesh, GeomTraits>,
+                          FlowRep::internal::remeshing_precomputed_t, Named_function_parameters<T, Tag, Base>>
+remeshing_precomputed(const FlowRep::Remeshing_precomputed<PolygonMesh, GeomTraits>& known,
+                      const Named_function_parameters<T, Tag, Base>& np)
+{
+  return Named_function_parameters<FlowRep::Remeshing_precomputed<PolygonMesh, GeomTraits>,
+                                   FlowRep::internal::remeshing_precomputed_t,
+                                   Named_function_parameters<T, Tag, Base>>(known, np);
+}
+
+} // namespace parameters
+
+namespace FlowRep {
 namespace internal {
 
 // Face and vertex counts of the output (Curvature_aligned_remeshing_result).
@@ -283,8 +331,9 @@ inline double default_target_edge_length(const Remesh_work& work)
   `curvature.threads`): the jet fits are independent, the field sweeps are
   Gauss-Seidel by colour classes, and the projections are independent.
 
-  `precomputed` hands over the input's jet fit or trim curves if the caller
-  has them (`Remeshing_precomputed`); the remesh is the same as without.
+  The named parameter `remeshing_precomputed` hands over the input's jet fit or
+  trim curves if the caller has them (`Remeshing_precomputed`); the remesh is
+  the same as without.
 
   \tparam PolygonMesh a model of `MutableFaceGraph` (e.g. `CGAL::Surface_mesh`);
           `output` is written through its internal vertex point map.
@@ -294,14 +343,18 @@ inline double default_target_edge_length(const Remesh_work& work)
       \cgalParamDescription{a property map associating points to the vertices of `input`}
       \cgalParamDefault{`boost::get(CGAL::vertex_point, input)`}
     \cgalParamNEnd
+    \cgalParamNBegin{remeshing_precomputed}
+      \cgalParamDescription{what is known of `input` already, a `Remeshing_precomputed<PolygonMesh>`
+        (`CGAL::parameters::remeshing_precomputed()`)}
+      \cgalParamDefault{nothing: the remesher computes what it needs}
+    \cgalParamNEnd
   \cgalNamedParamsEnd
 */
 template <class PolygonMesh, class NamedParameters = parameters::Default_named_parameters>
 Curvature_aligned_remeshing_result
 remesh_curvature_aligned(const PolygonMesh& input, PolygonMesh& output,
                          const Curvature_aligned_remeshing_options& options = Curvature_aligned_remeshing_options(),
-                         const NamedParameters& np = parameters::default_values(),
-                         const Remeshing_precomputed<PolygonMesh>& precomputed = Remeshing_precomputed<PolygonMesh>())
+                         const NamedParameters& np = parameters::default_values())
 {
   using VPM = typename CGAL::GetVertexPointMap<PolygonMesh, NamedParameters>::const_type;
   using parameters::choose_parameter;
@@ -311,6 +364,8 @@ remesh_curvature_aligned(const PolygonMesh& input, PolygonMesh& output,
     return std::chrono::duration<double>(std::chrono::steady_clock::now() - t).count();
   };
   const VPM vpm = choose_parameter(get_parameter(np, internal_np::vertex_point), get_const_property_map(vertex_point, input));
+  const Remeshing_precomputed<PolygonMesh> precomputed =
+      choose_parameter(get_parameter(np, internal::remeshing_precomputed), Remeshing_precomputed<PolygonMesh>());
 
   Curvature_aligned_remeshing_result result;
   auto fail = [&](Remeshing_status status, std::string why) {
