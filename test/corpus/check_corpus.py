@@ -81,7 +81,7 @@ PENDING = {
     # at irregular vertices, for 196 of 248 of Crane's 193 (69 closed); the network has 76
     # open curves (25) and 13 closed ones (30). Pulling less toward the curvature (strength 0:
     # 220 irregular vertices, alignment 15.8 degrees for 8.3) gives 84 curves, 4 regions above.
-    # With the crease bands on (Trim_curve_options::crease_bands, off by default;
+    # With the crease bands (Trim_curve_options::crease_bands;
     # doc/design_decisions.md, "Creases split over two edge rows"): the same 89 curves and 0
     # trims, since the isolated-kink rule counts a chain's runs of band and non-band edges of 3
     # or more (109 curves and 7 valence-2 joints when the bands prolonged two kinks).
@@ -108,10 +108,10 @@ PENDING = {
     # 1.5 against 10, doc/design_decisions.md, "Soft creases need flat flanks"); without that test
     # (which brings spot's 3 crests back) and at strength 0.5 they add a piece of 28 edges beside
     # the crease's 17, still no loop; 12 curves for 8 around the piece.
-    # With the crease bands on (off by default; doc/design_decisions.md, "Creases split over two
-    # edge rows") the shoulder is one closed loop of 60 edges, joined through the rungs where the
-    # kept row of the band switches: trim length 2.68 for 2.63 (holds), 10 curves for 8.
-    "vase_quadriflow": {"trim_length_vs_reference", "curves_vs_reference"},
+    # With the crease bands (doc/design_decisions.md, "Creases split over two edge rows") the
+    # shoulder is one closed loop of 60 edges, joined through the rungs where the kept row of the
+    # band switches: trim length 2.68 for 2.63 (1.46 without the bands), 10 curves for 8 (12).
+    "vase_quadriflow": {"curves_vs_reference"},
     # These two held before the curvature pull came from smoothed tensors (doc/design_decisions.md,
     # "Curvature pull from smoothed curvature tensors"), which made four others hold: the remesh
     # of the isotropic rounded box now gives 8 curves for 6 (its z-lines are helices; closing
@@ -132,9 +132,9 @@ PENDING = {
     # The bevels' 45-degree lines run through these meshes' faces (stair-stepped, rounded over
     # a row): still sharp at their resolution, so the reference's trims stay the expectation
     # (doc/design_decisions.md, "Creases through faces of the beveled crease's resamplings").
-    # QuadriFlow's: 3 trims, 9 curves (6 and 15 before "Crease edges within the lattice spacing").
-    # With the crease bands on (off by default): 5 trims (3), trim length 2.82 (1.93), 13 curves
-    # (9): QuadriFlow spreads the bevel over three edge rows of 15-45 degrees, and its band
+    # QuadriFlow's: 5 trims, trim length 2.82, 13 curves since the crease bands (3, 1.93 and 9
+    # without them; 6 trims and 15 curves before "Crease edges within the lattice spacing"):
+    # QuadriFlow spreads the bevel over three edge rows of 15-45 degrees, and its band
     # candidates stay in pieces on both rims; the voxel mesh's two rows across the apex turn by
     # 43 degrees, below the crease angle: still 0 trims.
     "beveled_crease_quadriflow": {"trims", "trims_vs_reference", "trim_length_vs_reference", "curves_vs_reference"},

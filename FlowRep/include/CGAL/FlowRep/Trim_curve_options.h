@@ -123,11 +123,11 @@ struct Trim_curve_options
   /// turns less (one row per band, so that the crease is one path), and
   /// where the kept row switches the rung between the two rows joins them;
   /// it must pass the sharpness test, and, like a soft crease, lie between
-  /// flat flanks (`sharp_flank_contrast`). Default `false`: on QuadriFlow's
-  /// beveled crease it gives 5 trims and 13 curves for 3 and 9 (the vase's
-  /// shoulder becomes one loop; doc/design_decisions.md, "Creases split over
-  /// two edge rows").
-  bool crease_bands = false;
+  /// flat flanks (`sharp_flank_contrast`). Default `true` (QuadriFlow's vase:
+  /// the shoulder crease one loop instead of a 17-edge piece; a bevel spread
+  /// over three rows stays in pieces; doc/design_decisions.md, "Creases split
+  /// over two edge rows").
+  bool crease_bands = true;
   /// See `crease_bands`: the smallest dihedral angle of an edge of a band, in
   /// degrees. Default 15 (a third of the crease angle: QuadriFlow splits the
   /// generated vase's 60-degree shoulder into rows of 20 to 37 degrees).
