@@ -14,6 +14,7 @@ set(FLOWREP_DOC_OUTPUT_DIR ${CMAKE_CURRENT_BINARY_DIR})
 # time: step_by_step_example --figures on the generated vase (data/vase.obj,
 # written by make_shapes), one SVG per stage; Doxygen's IMAGE_PATH points here.
 set(FLOWREP_DOC_FIGURES_DIR ${CMAKE_CURRENT_BINARY_DIR}/figures)
+set(FLOWREP_DOC_GALLERY ${FLOWREP_DOC_FIGURES_DIR}/corpus_gallery.md) # the manual's corpus gallery (below)
 configure_file(Doxyfile.in ${CMAKE_CURRENT_BINARY_DIR}/Doxyfile @ONLY)
 
 if(NOT TARGET step_by_step_example)
@@ -31,6 +32,25 @@ add_custom_command(
   DEPENDS step_by_step_example ${PROJECT_SOURCE_DIR}/data/vase.obj
   COMMENT "Manual figures: step_by_step_example --figures ${FLOWREP_DOC_FIGURES_DIR}"
   VERBATIM)
+
+# The manual's "Real meshes" gallery: one picture per corpus mesh with its measured counts,
+# drawn by the flowrep program at doc build time (test/corpus/check_corpus.py --gallery;
+# about half a minute), so that the pictures are always those of this code.
+find_package(Python3 COMPONENTS Interpreter REQUIRED)
+if(NOT TARGET flowrep)
+  message(FATAL_ERROR "FLOWREP_BUILD_DOC needs FLOWREP_BUILD_TOOLS=ON: the manual's corpus gallery is drawn by "
+                      "tools/flowrep")
+endif()
+file(GLOB flowrep_corpus_meshes CONFIGURE_DEPENDS ${PROJECT_SOURCE_DIR}/data/real/*.obj)
+add_custom_command(
+  OUTPUT ${FLOWREP_DOC_GALLERY}
+  COMMAND ${Python3_EXECUTABLE} ${PROJECT_SOURCE_DIR}/test/corpus/check_corpus.py --flowrep $<TARGET_FILE:flowrep>
+          --expectations none --work ${CMAKE_CURRENT_BINARY_DIR}/corpus_runs --markdown ${CMAKE_CURRENT_BINARY_DIR}/corpus_runs.md
+          --gallery ${FLOWREP_DOC_FIGURES_DIR}
+  DEPENDS flowrep ${PROJECT_SOURCE_DIR}/test/corpus/check_corpus.py ${flowrep_corpus_meshes}
+  COMMENT "Manual corpus gallery: check_corpus.py --gallery ${FLOWREP_DOC_FIGURES_DIR}"
+  VERBATIM)
+list(APPEND flowrep_doc_figures ${FLOWREP_DOC_GALLERY})
 add_custom_target(doc_figures DEPENDS ${flowrep_doc_figures})
 
 file(GLOB_RECURSE flowrep_doc_inputs CONFIGURE_DEPENDS

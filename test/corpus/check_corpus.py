@@ -39,6 +39,7 @@ import argparse
 import json
 import math
 import os
+import shutil
 import subprocess
 import sys
 import tempfile
@@ -443,6 +444,44 @@ def markdown(results, with_vsa):
     return "\n".join(lines) + "\n"
 
 
+def gallery(rows, work, directory):
+    """Writes the manual's page "Real-mesh corpus, one picture per mesh" (doc/manual.md, "Real
+    meshes"): DIRECTORY/corpus_gallery.md and each run's network.svg as DIRECTORY/corpus_NAME.svg,
+    with the counts the checker measured (not the ones flowrep reports)."""
+    os.makedirs(directory, exist_ok=True)
+    lines = ["# Real-mesh corpus, one picture per mesh {#corpus_gallery}", "",
+             "Every mesh of `data/real/` as `flowrep` draws it with its defaults (`network.svg`: trims dark,",
+             "flowlines blue, hidden lines removed), drawn when this reference was built, with the counts",
+             "that `test/corpus/check_corpus.py` measures on the network (\\ref manual_real_meshes). Where",
+             "the mesh was remeshed, the picture is of the remeshed mesh's network.", ""]
+    for r in rows:
+        m = r.get("measured")
+        lines.append("## %s {#corpus_%s}" % (r["file"].replace("_", "\\_"), r["name"]))
+        lines.append("")
+        if m is None:
+            lines += ["%s. flowrep failed: %s." % (r["made_by"], r.get("error", "?")), ""]
+            continue
+        svg = os.path.join(work, r["name"], "network.svg")
+        ok = os.path.exists(svg)
+        if ok:
+            shutil.copyfile(svg, os.path.join(directory, "corpus_%s.svg" % r["name"]))
+        exp_trims = next(v for k, op, v, _ in r["expect"] if k == "trims")
+        ref = r.get("reference_measured")
+        lines.append("%s; %d faces%s%s. Trims %d (expected %d), curves %d, regions %d, regions with d_c at or "
+                     "above d_max %d (max d_c %.1f°), fragments %d, dangling flowline ends %d, valence-2 joints %d%s."
+                     % (r["made_by"], m["faces"], ", curvature-aligned" if r["aligned"] else "",
+                        ", remeshed" if m.get("remeshed") else "", m["trims"], exp_trims, m["curves"], m["regions"],
+                        m["regions_above_dmax"], m["max_dc"], m["fragments"], m["dangling_flowline_ends"],
+                        m["valence2_joints"],
+                        "; its aligned reference `%s`: %d trims, %d curves" % (r["reference"], ref["trims"], ref["curves"])
+                        if ref else ""))
+        lines.append("")
+        if ok:
+            lines += ["\\image html corpus_%s.svg \"%s\" width=360px" % (r["name"], r["file"]), ""]
+    with open(os.path.join(directory, "corpus_gallery.md"), "w") as f:
+        f.write("\n".join(lines))
+
+
 def main():
     ap = argparse.ArgumentParser(description=__doc__.split("\n")[0])
     ap.add_argument("--flowrep", required=True, help="the flowrep program")
@@ -452,6 +491,8 @@ def main():
     ap.add_argument("--json", help="write the measured numbers to FILE")
     ap.add_argument("--only", nargs="*", help="only these corpus meshes (names without .obj)")
     ap.add_argument("--work", help="output directory of the flowrep runs (default: a temporary one)")
+    ap.add_argument("--gallery", help="write the manual's page of one picture per mesh (corpus_gallery.md and "
+                    "corpus_NAME.svg) to DIR")
     args = ap.parse_args()
     if not os.path.isfile(args.flowrep):
         print("check_corpus: no flowrep program at %s" % args.flowrep, file=sys.stderr)
@@ -500,6 +541,8 @@ def main():
                                         m["regions_above_dmax"], m["fragments"], m["dangling_flowline_ends"],
                                         m["flowrep_total_s"]), file=sys.stderr)
     table = markdown(rows, bool(args.vsa))
+    if args.gallery:
+        gallery(rows, work, args.gallery)
     if args.markdown:
         with open(args.markdown, "w") as f:
             f.write(table)
