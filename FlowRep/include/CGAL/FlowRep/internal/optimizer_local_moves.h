@@ -169,19 +169,18 @@ public:
     const double d = m_options.parallel_pair_distance * m_h;
     const double d2 = d * d;
     std::vector<std::size_t> ids = flowline_ids();
-    std::vector<std::array<double, 6>> box, tight; // the boxes widened by d, and not
+    // Each flowline's box; widened by d on every side it is the box of the points within d of
+    // it (min (x - d) = min x - d exactly, since rounding is monotonic).
+    std::vector<std::array<double, 6>> tight;
     for(std::size_t w : ids) {
-      std::array<double, 6> b = {1e300, 1e300, 1e300, -1e300, -1e300, -1e300}, t = b;
+      std::array<double, 6> t = {1e300, 1e300, 1e300, -1e300, -1e300, -1e300};
       for(vertex_descriptor v : curve(w).vertices) {
         const auto p = m_ctx.point(v);
         for(int k = 0; k < 3; ++k) {
-          b[k] = (std::min)(b[k], CGAL::to_double(p[k]) - d);
-          b[k + 3] = (std::max)(b[k + 3], CGAL::to_double(p[k]) + d);
           t[k] = (std::min)(t[k], CGAL::to_double(p[k]));
           t[k + 3] = (std::max)(t[k + 3], CGAL::to_double(p[k]));
         }
       }
-      box.push_back(b);
       tight.push_back(t);
     }
     // A point farther than d (1 + 1e-9) from the box of l along an axis is farther than d
@@ -200,7 +199,7 @@ public:
       for(std::size_t b = a + 1; b < ids.size(); ++b) {
         bool overlap = true;
         for(int k = 0; k < 3; ++k)
-          overlap = overlap && box[a][k] <= box[b][k + 3] && box[b][k] <= box[a][k + 3];
+          overlap = overlap && tight[a][k] - d <= tight[b][k + 3] + d && tight[b][k] - d <= tight[a][k + 3] + d;
         if(!overlap)
           continue;
         const Path& pa = curve(ids[a]).vertices;
