@@ -93,6 +93,27 @@ bool strongest_across(const PolygonMesh& pm, const Context& ctx, const std::vect
   return true;
 }
 
+// Whether the two faces A, B of halfedge `h` and some face C touching a vertex
+// of A or B make an angle of at least `crease_deg` (C against A or B), the
+// faces visited A's vertices first, then B's.
+template <class Context, class Halfedge>
+bool turns_with_a_parallel_row(const Context& ctx, Halfedge h, double crease_deg)
+{
+  const auto& pm = ctx.mesh();
+  using PolygonMesh = typename std::decay<decltype(pm)>::type;
+  const auto null_face = boost::graph_traits<PolygonMesh>::null_face();
+  const auto fa = face(h, pm), fb = face(opposite(h, pm), pm);
+  const auto& na = ctx.face_normal(fa);
+  const auto& nb = ctx.face_normal(fb);
+  for(auto f : {fa, fb})
+    for(auto v : CGAL::vertices_around_face(halfedge(f, pm), pm))
+      for(auto c : CGAL::faces_around_target(halfedge(v, pm), pm))
+        if(c != null_face && (normal_angle_deg(na, ctx.face_normal(c)) >= crease_deg ||
+                              normal_angle_deg(nb, ctx.face_normal(c)) >= crease_deg))
+          return true;
+  return false;
+}
+
 /*
   Band candidates: edges that are no crease (`source[e]` no trim) with a
   dihedral angle of at least `min_row_deg` whose turn, together with that of
@@ -110,32 +131,11 @@ std::vector<unsigned char> mark_crease_bands(const Context& ctx, const Graph& g,
                                              signed char crease)
 {
   const auto& pm = ctx.mesh();
-  using PolygonMesh = typename std::decay<decltype(pm)>::type;
-  const auto null_face = boost::graph_traits<PolygonMesh>::null_face();
   std::vector<unsigned char> band(g.number_of_edges(), 0);
   for(std::size_t e = 0; e < g.number_of_edges(); ++e) {
     if(g.border[e] || source[e] != no_trim || !(dihedral[e] >= min_row_deg) || dihedral[e] >= crease_deg)
       continue;
-    const auto fa = face(g.he[e], pm), fb = face(opposite(g.he[e], pm), pm);
-    const auto& na = ctx.face_normal(fa);
-    const auto& nb = ctx.face_normal(fb);
-    bool together = false;
-    for(auto f : {fa, fb}) {
-      for(auto v : CGAL::vertices_around_face(halfedge(f, pm), pm)) {
-        for(auto c : CGAL::faces_around_target(halfedge(v, pm), pm))
-          if(c != null_face &&
-             (normal_angle_deg(na, ctx.face_normal(c)) >= crease_deg ||
-              normal_angle_deg(nb, ctx.face_normal(c)) >= crease_deg)) {
-            together = true;
-            break;
-          }
-        if(together)
-          break;
-      }
-      if(together)
-        break;
-    }
-    if(together && strongest_across(pm, ctx, dihedral, e, g.he[e])) {
+    if(turns_with_a_parallel_row(ctx, g.he[e], crease_deg) && strongest_across(pm, ctx, dihedral, e, g.he[e])) {
       source[e] = crease;
       band[e] = 1;
     }
