@@ -61,7 +61,7 @@ public:
     if(!m_options.sharp_at_resolution)
       return nullptr;
     if(!m_filter) {
-      m_walk = crease::Walk_mesh::build(m_ctx.mesh(), m_ctx);
+      m_walk = crease::Walk_mesh::build(m_ctx.mesh(), m_ctx, m_g.point);
       m_normal.resize(m_g.number_of_vertices());
       for(std::size_t v = 0; v < m_g.number_of_vertices(); ++v) {
         const auto& n = m_ctx.vertex_normal(m_g.vertex[v]);

@@ -264,6 +264,7 @@ public:
     m_tree.insert(m_triangles.begin(), m_triangles.end());
     m_tree.build();
     m_enabled = !m_triangles.empty();
+    m_slack = hinted_projection_slack(m_tree);
   }
 
   /// A hint at mesh vertex `v` (invalid if `v` is on no triangle).
@@ -287,7 +288,7 @@ public:
       return true;
     const Point q(p[0], p[1], p[2]);
     const Point_and_primitive_id pp = hint.valid
-                                          ? hinted_closest_point(m_tree, q, Point_and_primitive_id(hint.point, hint.triangle))
+                                          ? hinted_closest_point(m_tree, q, Point_and_primitive_id(hint.point, hint.triangle), m_slack)
                                           : m_tree.closest_point_and_primitive(q);
     hint.point = pp.first;
     hint.triangle = pp.second;
@@ -305,6 +306,7 @@ private:
   std::vector<Triangle> m_triangles;
   std::vector<std::size_t> m_triangle_at_vertex; // by vertex index: its first non-degenerate triangle
   Tree m_tree;
+  double m_slack = 0; // hinted_projection_slack(m_tree)
 };
 
 /// Collects the visible parts of 3D polylines as page-space runs.

@@ -61,12 +61,20 @@ struct Walk_mesh
   std::vector<Vec3> normal;           // by face
   std::vector<std::size_t> vf_offsets, vf_corner; // corners around each vertex (indices into `corner`)
   std::vector<std::size_t> corner_face;           // face of each corner
+  // What a walk asks of the side starting at each corner, the same values it would compute
+  // there (a walk crosses the same sides many times: the slivers of an oloid's creases):
+  std::vector<double> side_length;  // its length
+  std::vector<Vec3> axis;           // its unit direction
+  std::vector<Vec3> out_of;         // unit, in the face's plane, normal to the side (either way)
+  std::vector<Vec3> into;           // unit, in the plane of the face across, normal to the side, into that face
+  std::vector<std::size_t> back;    // local index in the face across of its side back to this face (last such)
 
   std::size_t size(std::size_t f) const { return offsets[f + 1] - offsets[f]; }
 
-  /// `ctx`: a `Mesh_context` of `pm`.
-  template <class PolygonMesh, class Context>
-  static Walk_mesh build(const PolygonMesh& pm, const Context& ctx)
+  /// `ctx`: a `Mesh_context` of `pm`; `point`: the points of its vertices by index, those
+  /// the walks are given.
+  template <class PolygonMesh, class Context, class Points>
+  static Walk_mesh build(const PolygonMesh& pm, const Context& ctx, const Points& point)
   {
     Walk_mesh w;
     const std::size_t nf = ctx.number_of_faces(), nv = ctx.number_of_vertices();
@@ -99,7 +107,45 @@ struct Walk_mesh
     std::vector<std::size_t> fill(w.vf_offsets.begin(), w.vf_offsets.end() - 1);
     for(std::size_t k = 0; k < w.corner.size(); ++k)
       w.vf_corner[fill[w.corner[k]]++] = k;
+    w.side_geometry(point);
     return w;
+  }
+
+private:
+  template <class Points>
+  void side_geometry(const Points& point)
+  {
+    const std::size_t nc = corner.size();
+    side_length.resize(nc);
+    axis.resize(nc);
+    out_of.resize(nc);
+    into.assign(nc, Vec3{{0, 0, 0}});
+    back.assign(nc, npos);
+    for(std::size_t f = 0; f + 1 < offsets.size(); ++f) {
+      const std::size_t b = offsets[f], n = size(f);
+      for(std::size_t i = 0; i < n; ++i) {
+        const std::size_t c = b + i, ia = corner[c], ib = corner[b + (i + 1) % n];
+        const Vec3 d = vsub(point[ib], point[ia]);
+        side_length[c] = vnorm(d);
+        axis[c] = vunit(d);
+        out_of[c] = vunit(vcross(normal[f], axis[c]));
+        const std::size_t g = across[c];
+        if(g == npos)
+          continue;
+        const std::size_t nb = offsets[g], nsz = size(g);
+        Vec3 in = vunit(vcross(normal[g], axis[c]));
+        Vec3 centre{{0, 0, 0}};
+        for(std::size_t j = 0; j < nsz; ++j)
+          centre = vadd(centre, point[corner[nb + j]]);
+        centre = vscale(centre, 1.0 / double(nsz));
+        if(vdot(in, vsub(centre, point[ia])) < 0)
+          in = vscale(in, -1);
+        into[c] = in;
+        for(std::size_t j = 0; j < nsz; ++j)
+          if(across[nb + j] == f)
+            back[c] = j;
+      }
+    }
   }
 };
 
@@ -176,12 +222,17 @@ Walk_step step_from_vertex(const Walk_mesh& wm, const Points& point, std::size_t
 /// The surface normal integrated over bins of arc length along a straightest
 /// walk (a polyline that unfolds every face it crosses and goes straight on
 /// through the vertices it meets), from vertex `v` in a tangent direction.
+/// The walk stops once it has filled the first `reach` bins (at most `Bins`):
+/// those bins, and `border` whenever one of them is left invalid, are the
+/// full walk's bit for bit (the same steps up to there); a later bin is then
+/// valid only if complete.
 template <std::size_t Bins, class Points>
 Walk_profile<Bins> walk_normals(const Walk_mesh& wm, const Points& point, std::size_t v, const Vec3& direction,
-                                double bin_width)
+                                double bin_width, std::size_t reach = Bins)
 {
   Walk_profile<Bins> out;
   const double total = bin_width * double(Bins);
+  const double stop = bin_width * double((std::min)(reach, Bins));
   double walked = 0;
   // Adds `normal` over the arc length [walked, walked + length).
   auto integrate = [&](const Vec3& normal, double length) {
@@ -199,7 +250,7 @@ Walk_profile<Bins> walk_normals(const Walk_mesh& wm, const Points& point, std::s
   std::size_t at_vertex = v;           // the walk is at a vertex (npos: on a side)
   std::size_t face = Walk_mesh::npos;
   std::size_t entry = Walk_mesh::npos; // local index of the side entered by
-  for(int step = 0; step < 256 && walked < total; ++step) {
+  for(int step = 0; step < 256 && walked < stop; ++step) {
     if(at_vertex != Walk_mesh::npos) {
       const Walk_step st = step_from_vertex(wm, point, at_vertex, dir);
       if(st.to != Walk_mesh::npos) { // along an edge
@@ -231,7 +282,7 @@ Walk_profile<Bins> walk_normals(const Walk_mesh& wm, const Points& point, std::s
         continue;
       const Vec3& pa = point[ia];
       const Vec3& pb = point[ib];
-      const double tol = 1e-6 * vnorm(vsub(pb, pa));
+      const double tol = 1e-6 * wm.side_length[b + i];
       const double wa = vdot(side, vsub(pa, x)), wb = vdot(side, vsub(pb, x));
       std::size_t hit_vertex = Walk_mesh::npos;
       Vec3 p;
@@ -270,25 +321,14 @@ Walk_profile<Bins> walk_normals(const Walk_mesh& wm, const Points& point, std::s
     if(vdot(wm.normal[next], wm.normal[next]) == 0)
       break; // a degenerate face: the walk fails
     // Unfold: keep the angle with the crossed side, rotate into the next face.
-    const std::size_t ia = wm.corner[b + exit], ib = wm.corner[b + (exit + 1) % n];
-    const Vec3 axis = vunit(vsub(point[ib], point[ia]));
-    const Vec3& nn = wm.normal[next];
-    Vec3 out_of = vunit(vcross(nf, axis)); // in the old face's plane, across the side
+    const std::size_t c = b + exit;
+    const Vec3& axis = wm.axis[c];
+    Vec3 out_of = wm.out_of[c]; // in the old face's plane, across the side
     if(vdot(out_of, dir) < 0)
       out_of = vscale(out_of, -1);
-    Vec3 into = vunit(vcross(nn, axis));   // in the new face's plane, away from the side
-    const std::size_t nb = wm.offsets[next], nsz = wm.size(next);
-    Vec3 centre{{0, 0, 0}};
-    for(std::size_t i = 0; i < nsz; ++i)
-      centre = vadd(centre, point[wm.corner[nb + i]]);
-    centre = vscale(centre, 1.0 / double(nsz));
-    if(vdot(into, vsub(centre, point[ia])) < 0)
-      into = vscale(into, -1);
+    const Vec3& into = wm.into[c]; // in the new face's plane, away from the side
     dir = vunit(vadd(vscale(axis, vdot(dir, axis)), vscale(into, vdot(dir, out_of))));
-    entry = Walk_mesh::npos;
-    for(std::size_t i = 0; i < nsz; ++i)
-      if(wm.across[nb + i] == face)
-        entry = i;
+    entry = wm.back[c];
     face = next;
     at_vertex = Walk_mesh::npos;
   }
@@ -313,6 +353,9 @@ struct Sharpness_parameters
 // which the band may hold only one kink, and beyond the rounding of its shoulders).
 constexpr std::size_t flank_rows = 3;
 constexpr std::size_t flank_gap = 2;
+// The bins per side that the band test reads: the widest band (three turns) reaches two
+// bins past the curve on one side, and the turn beside it one more.
+constexpr std::size_t band_reach = 4;
 
 /// What the test saw at one vertex of a candidate curve.
 struct Sharpness
@@ -338,11 +381,13 @@ struct Sharpness
   `flank_rows` bins on either side, from `flank_gap` bins past the band (up
   to the border or the last bin a walk reached): the surface beyond a
   designed bevel is much flatter than the bevel, the surface beside a smooth
-  feature (spot's neck) is not.
+  feature (spot's neck) is not. Without `with_flank` the walks stop at the
+  `band_reach` bins the band test reads (the same `sharp`, `turn` and
+  `contrast`, about half the steps) and `flank` is left 0.
 */
 template <class Points>
 Sharpness cross_section_sharpness(const Walk_mesh& wm, const Points& point, std::size_t v, const Vec3& n,
-                                  const Vec3& t, double h, const Sharpness_parameters& p)
+                                  const Vec3& t, double h, const Sharpness_parameters& p, bool with_flank = true)
 {
   Sharpness s;
   const Vec3 b = vunit(vcross(n, t));
@@ -350,8 +395,9 @@ Sharpness cross_section_sharpness(const Walk_mesh& wm, const Points& point, std:
     return s;
   const double row = (std::max)(p.bin_width * h, p.min_row_width);
   constexpr std::size_t P = 8, N = 2 * P; // bins per side, in all
-  const Walk_profile<P> right = walk_normals<P>(wm, point, v, b, row);
-  const Walk_profile<P> left = walk_normals<P>(wm, point, v, vscale(b, -1), row);
+  const std::size_t reach = with_flank ? P : band_reach;
+  const Walk_profile<P> right = walk_normals<P>(wm, point, v, b, row, reach);
+  const Walk_profile<P> left = walk_normals<P>(wm, point, v, vscale(b, -1), row, reach);
   std::array<Vec3, N> bin;
   std::array<bool, N> ok;
   for(std::size_t k = 0; k < P; ++k) {
@@ -406,7 +452,7 @@ Sharpness cross_section_sharpness(const Walk_mesh& wm, const Points& point, std:
         s.contrast = c;
       }
     }
-  if(best >= 0) {
+  if(best >= 0 && with_flank) {
     const double flank = (std::max)(flank_turn(best_i, -1), flank_turn(best_j + 1, 1));
     s.flank = flank > 0 ? s.turn / flank : std::numeric_limits<double>::infinity();
   }
@@ -451,9 +497,10 @@ public:
       return runs;
     std::vector<unsigned char> vsharp(nvx, 0), is_corner(nvx, 0);
     std::vector<double> flank(nvx, 0);
+    const bool with_flank = soft && m_p.flank_contrast > 0; // only then is the flank read
     for(std::size_t i = 0; i < nvx; ++i) {
       is_corner[i] = (corner != nullptr && (*corner)[path[i]]) ? 1 : 0;
-      vsharp[i] = (is_corner[i] || vertex_is_sharp(path, closed, i, flank[i])) ? 1 : 0;
+      vsharp[i] = (is_corner[i] || vertex_is_sharp(path, closed, i, flank[i], with_flank)) ? 1 : 0;
     }
     std::vector<unsigned char> keep(ne, 0);
     for(std::size_t k = 0; k < ne; ++k)
@@ -493,7 +540,7 @@ public:
         at.push_back(std::move(run));
     }
     for(const std::vector<std::size_t>& r : at) {
-      if(soft && m_p.flank_contrast > 0 && median_flank(r, is_corner, flank) < m_p.flank_contrast)
+      if(with_flank && median_flank(r, is_corner, flank) < m_p.flank_contrast)
         continue;
       runs.emplace_back();
       for(std::size_t i : r)
@@ -509,7 +556,7 @@ public:
   {
     std::vector<double> flank(path.size(), 0);
     for(std::size_t i = 0; i < path.size(); ++i)
-      vertex_is_sharp(path, closed, i, flank[i]);
+      vertex_is_sharp(path, closed, i, flank[i], true);
     std::vector<std::size_t> all(path.size());
     for(std::size_t i = 0; i < path.size(); ++i)
       all[i] = i;
@@ -534,8 +581,10 @@ private:
     return f[f.size() / 2];
   }
 
-  // Whether vertex `i` of `path` is sharp; `flank` receives its flank contrast.
-  bool vertex_is_sharp(const std::vector<std::size_t>& path, bool closed, std::size_t i, double& flank)
+  // Whether vertex `i` of `path` is sharp; `flank` receives its flank contrast (with
+  // `with_flank`, else 0).
+  bool vertex_is_sharp(const std::vector<std::size_t>& path, bool closed, std::size_t i, double& flank,
+                       bool with_flank)
   {
     const std::size_t n = path.size();
     auto at = [&](long k) {
@@ -560,7 +609,7 @@ private:
     ++m_tested;
     if(count == 0 || !(h > 0))
       return false;
-    const Sharpness sh = cross_section_sharpness(m_wm, m_g.point, v, nv, t, h / double(count), m_p);
+    const Sharpness sh = cross_section_sharpness(m_wm, m_g.point, v, nv, t, h / double(count), m_p, with_flank);
     flank = sh.flank;
     return sh.sharp;
   }

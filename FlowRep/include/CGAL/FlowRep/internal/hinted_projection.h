@@ -19,6 +19,21 @@ namespace CGAL {
 namespace FlowRep {
 namespace internal {
 
+/// The slack of `Hinted_projection` for `tree` (1e-12 of its largest coordinate; 0 for an
+/// empty tree): a property of the tree, computed once by the owner of the tree and passed
+/// to every search (precondition of a search: the tree has not changed since).
+template <class Tree>
+double hinted_projection_slack(const Tree& tree)
+{
+  if(tree.empty())
+    return 0;
+  const CGAL::Bbox_3 box = tree.bbox();
+  double slack = 0;
+  for(int i = 0; i < 3; ++i)
+    slack = (std::max)(slack, (std::max)(std::abs(box.min(i)), std::abs(box.max(i))));
+  return slack * 1e-12;
+}
+
 // The traversal of CGAL's search (AABB_traversal_traits.h, Projection_traits): the leaves
 // in the tree's order, each replacing the held point when its projection is at most as
 // far and another point, so the last of tied triangles wins; a box is entered when the
@@ -40,13 +55,10 @@ class Hinted_projection
   using Point_and_primitive_id = typename Tree::Point_and_primitive_id;
 
 public:
-  Hinted_projection(const Point_3& p, const Point_and_primitive_id& hint, const Tree& tree)
-      : m_held(hint), m_traits(tree.traits())
+  /// `slack`: `hinted_projection_slack(tree)`.
+  Hinted_projection(const Point_3& p, const Point_and_primitive_id& hint, const Tree& tree, double slack)
+      : m_held(hint), m_traits(tree.traits()), m_slack(slack)
   {
-    const CGAL::Bbox_3 box = tree.bbox();
-    for(int i = 0; i < 3; ++i)
-      m_slack = (std::max)(m_slack, (std::max)(std::abs(box.min(i)), std::abs(box.max(i))));
-    m_slack *= 1e-12;
     const Point_3 on_triangle = typename Traits::Geom_traits().construct_projected_point_3_object()(*hint.second, p);
     m_radius = widened((std::min)(squared_distance(p, hint.first), squared_distance(p, on_triangle)));
   }
@@ -101,16 +113,18 @@ private:
 
   Point_and_primitive_id m_held;
   const Traits& m_traits;
-  double m_slack = 0;
+  double m_slack;
   double m_radius = 0; // squared
 };
 
-/// `tree.closest_point_and_primitive(p, hint)`, the same answer, sooner (`Hinted_projection`).
+/// `tree.closest_point_and_primitive(p, hint)`, the same answer, sooner (`Hinted_projection`);
+/// `slack`: `hinted_projection_slack(tree)`.
 template <class Tree>
 typename Tree::Point_and_primitive_id hinted_closest_point(const Tree& tree, const typename Tree::Point& p,
-                                                           const typename Tree::Point_and_primitive_id& hint)
+                                                           const typename Tree::Point_and_primitive_id& hint,
+                                                           double slack)
 {
-  Hinted_projection<Tree> search(p, hint, tree);
+  Hinted_projection<Tree> search(p, hint, tree, slack);
   tree.traversal(p, search);
   return search.result();
 }

@@ -89,6 +89,10 @@ public:
     for(const Triangle_3& t : m_triangles)
       m_face_normals.push_back(unit(CGAL::cross_product(t[1] - t[0], t[2] - t[0])));
     m_tree.insert(m_triangles.begin(), m_triangles.end());
+    if(!m_triangles.empty()) {
+      m_tree.build();
+      m_slack = hinted_projection_slack(m_tree);
+    }
   }
 
   /// No triangle (`triangle_at_vertex()` of a vertex on no face).
@@ -115,7 +119,8 @@ public:
   Hit closest(const Point_3& p, const Point_3& near, std::size_t near_triangle) const
   {
     return make_hit(hinted_closest_point(
-        m_tree, p, typename Tree::Point_and_primitive_id(near, m_triangles.begin() + std::ptrdiff_t(near_triangle))));
+        m_tree, p, typename Tree::Point_and_primitive_id(near, m_triangles.begin() + std::ptrdiff_t(near_triangle)),
+        m_slack));
   }
 
   /// A triangle with the mesh vertex of index `vertex` as a corner (the index of
@@ -194,6 +199,7 @@ private:
   std::vector<Vector_3> m_vertex_normals;
   std::vector<std::size_t> m_triangle_at_vertex; // by vertex index; none on no face
   Tree m_tree;
+  double m_slack = 0; // hinted_projection_slack(m_tree)
 };
 
 } // namespace internal
