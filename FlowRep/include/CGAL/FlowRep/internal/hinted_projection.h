@@ -14,6 +14,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <limits>
 
 namespace CGAL {
 namespace FlowRep {
@@ -69,7 +70,7 @@ public:
   {
     // A triangle whose box is beyond the radius cannot hold the closest point: CGAL's
     // search may hold its projection a while, but replaces it by the closest point's.
-    if(!within_radius(p, primitive.datum().bbox()))
+    if(!within_radius(p, primitive.datum().bbox()) || plane_beyond_radius(p, primitive.datum()))
       return;
     const Point_3 q = m_traits.closest_point_object()(p, primitive, m_held.first);
     if(!m_traits.equal_3_object()(q, m_held.first)) {
@@ -98,6 +99,33 @@ private:
       d += gap * gap;
     }
     return d <= m_radius;
+  }
+
+  // Whether the plane of triangle abc is provably farther from `p` than the radius r,
+  // hence the triangle too. In doubles, n = (b - a) x (c - a) is off by about 10 units in
+  // the last place (ulp) of |b - a| |c - a|, and s = n . (p - a) by about 10 ulp of that
+  // times |p - a|: s > |n| r holds exactly when it holds in doubles with 64 ulp of
+  // |b - a| |c - a| (|p - a| + r) to spare. (A degenerate or needle-thin triangle,
+  // |n| below 1e-6 |b - a| |c - a|, is never skipped here: its box alone decides.)
+  bool plane_beyond_radius(const Point_3& p, const typename Primitive::Datum& t) const
+  {
+    double a[3], u[3], v[3], w[3];
+    for(int i = 0; i < 3; ++i) {
+      a[i] = CGAL::to_double(t[0][i]);
+      u[i] = CGAL::to_double(t[1][i]) - a[i];
+      v[i] = CGAL::to_double(t[2][i]) - a[i];
+      w[i] = CGAL::to_double(p[i]) - a[i];
+    }
+    const double n[3] = {u[1] * v[2] - u[2] * v[1], u[2] * v[0] - u[0] * v[2], u[0] * v[1] - u[1] * v[0]};
+    const double nn = n[0] * n[0] + n[1] * n[1] + n[2] * n[2];
+    const double uv = std::sqrt((u[0] * u[0] + u[1] * u[1] + u[2] * u[2]) * (v[0] * v[0] + v[1] * v[1] + v[2] * v[2]));
+    if(!(nn > 1e-12 * uv * uv))
+      return false;
+    const double s = std::abs(n[0] * w[0] + n[1] * w[1] + n[2] * w[2]);
+    const double pw = std::sqrt(w[0] * w[0] + w[1] * w[1] + w[2] * w[2]);
+    const double r = std::sqrt(m_radius);
+    const double err = 64 * std::numeric_limits<double>::epsilon() * uv * (pw + r);
+    return s > std::sqrt(nn) * r * (1 + 1e-9) + err;
   }
 
   static double squared_distance(const Point_3& p, const Point_3& q)
