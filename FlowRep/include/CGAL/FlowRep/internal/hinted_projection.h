@@ -14,10 +14,26 @@
 
 #include <algorithm>
 #include <cmath>
+#include <limits>
 
 namespace CGAL {
 namespace FlowRep {
 namespace internal {
+
+/// The slack of `Hinted_projection` for `tree` (1e-12 of its largest coordinate; 0 for an
+/// empty tree): a property of the tree, computed once by the owner of the tree and passed
+/// to every search (precondition of a search: the tree has not changed since).
+template <class Tree>
+double hinted_projection_slack(const Tree& tree)
+{
+  if(tree.empty())
+    return 0;
+  const CGAL::Bbox_3 box = tree.bbox();
+  double slack = 0;
+  for(int i = 0; i < 3; ++i)
+    slack = (std::max)(slack, (std::max)(std::abs(box.min(i)), std::abs(box.max(i))));
+  return slack * 1e-12;
+}
 
 // The traversal of CGAL's search (AABB_traversal_traits.h, Projection_traits): the leaves
 // in the tree's order, each replacing the held point when its projection is at most as
@@ -40,13 +56,10 @@ class Hinted_projection
   using Point_and_primitive_id = typename Tree::Point_and_primitive_id;
 
 public:
-  Hinted_projection(const Point_3& p, const Point_and_primitive_id& hint, const Tree& tree)
-      : m_held(hint), m_traits(tree.traits())
+  /// `slack`: `hinted_projection_slack(tree)`.
+  Hinted_projection(const Point_3& p, const Point_and_primitive_id& hint, const Tree& tree, double slack)
+      : m_held(hint), m_traits(tree.traits()), m_slack(slack)
   {
-    const CGAL::Bbox_3 box = tree.bbox();
-    for(int i = 0; i < 3; ++i)
-      m_slack = (std::max)(m_slack, (std::max)(std::abs(box.min(i)), std::abs(box.max(i))));
-    m_slack *= 1e-12;
     const Point_3 on_triangle = typename Traits::Geom_traits().construct_projected_point_3_object()(*hint.second, p);
     m_radius = widened((std::min)(squared_distance(p, hint.first), squared_distance(p, on_triangle)));
   }
@@ -57,7 +70,7 @@ public:
   {
     // A triangle whose box is beyond the radius cannot hold the closest point: CGAL's
     // search may hold its projection a while, but replaces it by the closest point's.
-    if(!within_radius(p, primitive.datum().bbox()))
+    if(!within_radius(p, primitive.datum().bbox()) || plane_beyond_radius(p, primitive.datum()))
       return;
     const Point_3 q = m_traits.closest_point_object()(p, primitive, m_held.first);
     if(!m_traits.equal_3_object()(q, m_held.first)) {
@@ -88,6 +101,33 @@ private:
     return d <= m_radius;
   }
 
+  // Whether the plane of triangle abc is provably farther from `p` than the radius r,
+  // hence the triangle too. In doubles, n = (b - a) x (c - a) is off by about 10 units in
+  // the last place (ulp) of |b - a| |c - a|, and s = n . (p - a) by about 10 ulp of that
+  // times |p - a|: s > |n| r holds exactly when it holds in doubles with 64 ulp of
+  // |b - a| |c - a| (|p - a| + r) to spare. (A degenerate or needle-thin triangle,
+  // |n| below 1e-6 |b - a| |c - a|, is never skipped here: its box alone decides.)
+  bool plane_beyond_radius(const Point_3& p, const typename Primitive::Datum& t) const
+  {
+    double a[3], u[3], v[3], w[3];
+    for(int i = 0; i < 3; ++i) {
+      a[i] = CGAL::to_double(t[0][i]);
+      u[i] = CGAL::to_double(t[1][i]) - a[i];
+      v[i] = CGAL::to_double(t[2][i]) - a[i];
+      w[i] = CGAL::to_double(p[i]) - a[i];
+    }
+    const double n[3] = {u[1] * v[2] - u[2] * v[1], u[2] * v[0] - u[0] * v[2], u[0] * v[1] - u[1] * v[0]};
+    const double nn = n[0] * n[0] + n[1] * n[1] + n[2] * n[2];
+    const double uv = std::sqrt((u[0] * u[0] + u[1] * u[1] + u[2] * u[2]) * (v[0] * v[0] + v[1] * v[1] + v[2] * v[2]));
+    if(!(nn > 1e-12 * uv * uv))
+      return false;
+    const double s = std::abs(n[0] * w[0] + n[1] * w[1] + n[2] * w[2]);
+    const double pw = std::sqrt(w[0] * w[0] + w[1] * w[1] + w[2] * w[2]);
+    const double r = std::sqrt(m_radius);
+    const double err = 64 * std::numeric_limits<double>::epsilon() * uv * (pw + r);
+    return s > std::sqrt(nn) * r * (1 + 1e-9) + err;
+  }
+
   static double squared_distance(const Point_3& p, const Point_3& q)
   {
     return CGAL::to_double(typename Traits::Geom_traits().compute_squared_distance_3_object()(p, q));
@@ -101,16 +141,18 @@ private:
 
   Point_and_primitive_id m_held;
   const Traits& m_traits;
-  double m_slack = 0;
+  double m_slack;
   double m_radius = 0; // squared
 };
 
-/// `tree.closest_point_and_primitive(p, hint)`, the same answer, sooner (`Hinted_projection`).
+/// `tree.closest_point_and_primitive(p, hint)`, the same answer, sooner (`Hinted_projection`);
+/// `slack`: `hinted_projection_slack(tree)`.
 template <class Tree>
 typename Tree::Point_and_primitive_id hinted_closest_point(const Tree& tree, const typename Tree::Point& p,
-                                                           const typename Tree::Point_and_primitive_id& hint)
+                                                           const typename Tree::Point_and_primitive_id& hint,
+                                                           double slack)
 {
-  Hinted_projection<Tree> search(p, hint, tree);
+  Hinted_projection<Tree> search(p, hint, tree, slack);
   tree.traversal(p, search);
   return search.result();
 }
