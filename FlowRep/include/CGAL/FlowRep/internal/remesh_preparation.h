@@ -13,6 +13,7 @@
 #include <CGAL/FlowRep/internal/instant_field_extraction.h>
 #include <CGAL/FlowRep/internal/instant_field_solver.h>
 #include <CGAL/FlowRep/internal/remesh_creases.h>
+#include <CGAL/FlowRep/internal/remesh_curvature_pull.h>
 
 #include <CGAL/AABB_traits.h>
 #include <CGAL/AABB_tree.h>
@@ -491,78 +492,6 @@ void smoothed_curvature_pull(const Remesh_work& work, const Curvatures& curvatur
   }
 }
 
-// Mean length of the edges of vertex `v` of the working mesh (0 for an isolated vertex).
-inline double mean_edge_length_at(const Remesh_work::Mesh& m, Remesh_work::Mesh::Vertex_index v)
-{
-  double length = 0;
-  std::size_t edges = 0;
-  for(auto h : CGAL::halfedges_around_target(v, m)) {
-    length += (to_vec3(m.point(source(h, m))) - to_vec3(m.point(v))).norm();
-    ++edges;
-  }
-  return edges == 0 ? 0.0 : length / double(edges);
-}
-
-// The vertices whose curvature fit (over `rings` rings, then smoothed over
-// `passes` more) may reach a curvature sharper than the lattice follows: a
-// vertex whose own fit has a principal curvature κ with κ ℓ >= 0.4 (ℓ its mean
-// edge length; a curvature radius below 2.5 working edges, 2 lattice spacings:
-// a bevel's ring), and every vertex within rings + passes rings of one, not
-// across creases (doc/design_decisions.md, "No curvature pull where the
-// one-ring is flat").
-template <class Curvatures>
-std::vector<char> near_sub_lattice_curvature(const Remesh_work& work, const Curvatures& curvatures, std::size_t rings)
-{
-  const auto& m = work.mesh;
-  std::vector<char> near(num_vertices(m), 0);
-  for(auto v : vertices(m)) {
-    if(!curvatures.is_valid(v))
-      continue;
-    const double kappa = (std::max)(std::abs(double(curvatures.k1(v))), std::abs(double(curvatures.k2(v))));
-    near[v.idx()] = kappa * mean_edge_length_at(m, v) >= 0.4;
-  }
-  for(std::size_t r = 0; r < rings; ++r) {
-    std::vector<char> grown = near;
-    for(auto e : edges(m)) {
-      if(work.is_crease[e.idx()])
-        continue;
-      const std::size_t a = source(halfedge(e, m), m).idx(), b = target(halfedge(e, m), m).idx();
-      grown[a] |= near[b];
-      grown[b] |= near[a];
-    }
-    near = std::move(grown);
-  }
-  return near;
-}
-
-// The share of the curvature pull that vertex `v` of the working mesh keeps (same
-// section): min(1, θ / (κ ℓ / 2)), θ the largest angle between the normal `n` of
-// `v` and its faces' normals, ℓ its mean edge length, κ its largest smoothed
-// principal curvature (`smoothed_curvature_pull()`'s `curvature`). On a smooth
-// surface a face normal is about κ ℓ / 2 off the vertex normal (share 1); a
-// vertex whose faces are coplanar got its curvature from the fit's farther rings
-// (a flat cap beside a bevel) and keeps none: the smoothing decides there.
-inline double one_ring_pull_share(const Remesh_work::Mesh& m, Remesh_work::Mesh::Vertex_index v,
-                                  const Eigen_vec3& n, double kappa)
-{
-  if(!(kappa > 0))
-    return 1.0;
-  double theta = 0;
-  const Eigen_vec3 p = to_vec3(m.point(v));
-  for(auto h : CGAL::halfedges_around_target(v, m)) {
-    if(m.is_border(h))
-      continue;
-    const Eigen_vec3 a = to_vec3(m.point(source(h, m))), b = to_vec3(m.point(target(m.next(h), m)));
-    const Eigen_vec3 fn = (p - a).cross(b - p); // the face a, v, b
-    if(fn.squaredNorm() > 0)
-      theta = (std::max)(theta, std::acos(std::clamp(fn.normalized().dot(n), -1.0, 1.0)));
-  }
-  const double length = mean_edge_length_at(m, v);
-  if(!(length > 0))
-    return 1.0;
-  return (std::min)(1.0, theta / (0.5 * kappa * length));
-}
-
 // The finest level of the hierarchy: the working mesh's vertices, normals,
 // areas (a third of the incident triangles), edges, constraints, and the
 // curvature pull d1 with weight curvature_pull x min(1, anisotropy /
@@ -597,7 +526,7 @@ void make_finest_level(const Remesh_work& work, const Options& options, Field_le
   smoothed_curvature_pull(work, curvatures, L, options.curvature_smoothing, floor_curvature, dir, anisotropy, curvature);
   const double saturation = options.anisotropy_saturation;
   const std::vector<char> near = options.flat_one_ring_release
-                                     ? near_sub_lattice_curvature(work, curvatures, options.curvature.min_rings +
+                                     ? near_sub_lattice_curvature(work.mesh, work.is_crease, curvatures, options.curvature.min_rings +
                                                                                      std::size_t(std::max(0, options.curvature_smoothing)))
                                      : std::vector<char>(n, 0);
   for(std::size_t i = 0; i < n; ++i) {
