@@ -768,6 +768,27 @@ TEST(ComputeCurveNetwork, FlatCapsBesideABevelKeepNoCurvaturePull)
   EXPECT_LT(res.max_region_error(), 20.0);
 }
 
+// With the flat one-ring release on, a crease vertex seeds no release: its jet fit
+// straddles the crease (κ ℓ >= 0.4 on QuadriFlow's oloid, whose surface has κ ℓ ≈ 0.03
+// beside it), and seeding there cut the pull of the curved flanks within four rings of
+// both creases to a fifth (their one-ring turns by 0.9 degrees for the smoothed tensor's
+// 5), the flowlines bent along the creases and met them at valence-2 joints
+// (doc/design_decisions.md, "No curvature pull where the one-ring is flat").
+TEST(ComputeCurveNetwork, CreaseVerticesSeedNoPullRelease)
+{
+  Mesh input, mesh;
+  ASSERT_TRUE(FR::read_mesh(std::string(FLOWREP_DATA_DIR) + "/real/oloid_quadriflow.obj", input).ok());
+  FR::Input_preparation_options options;
+  options.remeshing.flat_one_ring_release = true; // off by default (spot_quadriflow's spiral)
+  const FR::Input_preparation_result prep = FR::prepare_input(input, mesh, options);
+  ASSERT_TRUE(prep.ok() && prep.remeshed) << prep.message; // QuadriFlow's 22-degree edges: remeshed
+  Result res;
+  FR::compute_curve_network(mesh, res);
+  EXPECT_EQ(res.trim_curves().size(), 2u);
+  const auto jcs = junction_counts(res.network());
+  EXPECT_EQ(jcs.count(FR::Junction_type::VALENCE2) ? jcs.at(FR::Junction_type::VALENCE2) : 0u, 0u); // 2 with crease seeds
+}
+
 // The remesh of QuadriFlow's spot (as `flowrep --remesh auto` makes it) has a line that
 // §6.2.2 cuts into two turns at a valence-4 vertex; the crossing flowline there goes in the
 // simplification, the two turns do not join (the join would wind the spiral up again) and

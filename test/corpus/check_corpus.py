@@ -126,8 +126,9 @@ PENDING = {
     # The beveled crease: its top cap's d_c is the planarity fallback (22.6 degrees, 37.8 % of
     # its interior on no trim-to-trim flowline), since the pull from fits straddling the bevel's
     # side ring makes the cap's outer rows polar, with some forty dislocations inside them.
-    # flat_one_ring_release (off) gives 2 curves, but QuadriFlow's oloid 3 valence-2 joints
-    # and the decimated vase 6 curves (same section).
+    # flat_one_ring_release (off) gives 2 curves; since crease vertices seed no release the
+    # oloid keeps its 0 valence-2 joints (2 with crease seeds) and the decimated vase its 7
+    # curves (6), but QuadriFlow's spot, which has no crease, gets 1 spiral flowline (same section).
     "rounded_box_isotropic": {"curves_vs_reference"},
     "beveled_crease_isotropic": {"curves_vs_reference"},
     # The bevels' 45-degree lines run through these meshes' faces (stair-stepped, rounded over

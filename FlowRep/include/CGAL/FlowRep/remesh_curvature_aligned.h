@@ -100,13 +100,13 @@ struct Curvature_aligned_remeshing_options
   /// (doc/design_decisions.md, "Curvature pull from smoothed curvature tensors").
   double anisotropy_saturation = 0.3;
   /// Type `bool`, default `false`: within `curvature.min_rings` +
-  /// `curvature_smoothing` rings of a vertex whose own fit has a curvature κ
-  /// with κ ℓ >= 0.4 (ℓ its mean edge length), the pull of a vertex is scaled
+  /// `curvature_smoothing` rings of a vertex off the creases whose own fit has
+  /// a curvature κ with κ ℓ >= 0.4 (ℓ its mean edge length), the pull of a vertex is scaled
   /// by min(1, θ / (κ' ℓ / 2)), θ the largest angle between its normal and its
   /// faces' normals, κ' its largest smoothed principal curvature: a vertex
   /// whose faces are coplanar (a flat cap beside a bevel, whose curvature the
-  /// fit takes from its farther rings) is left to the smoothing. Off by default
-  /// until it costs no held corpus expectation (doc/design_decisions.md, "No
+  /// fit takes from its farther rings) is left to the smoothing. Off by default:
+  /// on, QuadriFlow's spot gets a spiral flowline (doc/design_decisions.md, "No
   /// curvature pull where the one-ring is flat").
   bool flat_one_ring_release = false;
   /// Type `int`, default 2: passes of one-ring averaging of the jet-fitted

@@ -44,20 +44,32 @@ double mean_edge_length_at(const Mesh& m, typename Mesh::Vertex_index v)
   return edges == 0 ? 0.0 : length / double(edges);
 }
 
+// Whether vertex `v` of `m` ends a crease edge (`is_crease`, by edge index).
+template <class Mesh>
+bool on_crease(const Mesh& m, const std::vector<char>& is_crease, typename Mesh::Vertex_index v)
+{
+  for(auto h : CGAL::halfedges_around_target(v, m))
+    if(is_crease[m.edge(h).idx()])
+      return true;
+  return false;
+}
+
 // The vertices whose curvature fit (over `rings` rings, then smoothed over
 // `passes` more) may reach a curvature sharper than the lattice follows: a
-// vertex whose own fit has a principal curvature κ with κ ℓ >= 0.4 (ℓ its mean
-// edge length; a curvature radius below 2.5 working edges, 2 lattice spacings:
-// a bevel's ring), and every vertex within rings + passes rings of one, not
-// across the creases `is_crease` (by edge index) (doc/design_decisions.md, "No curvature pull where the
-// one-ring is flat").
+// vertex off the creases `is_crease` (by edge index) whose own fit has a
+// principal curvature κ with κ ℓ >= 0.4 (ℓ its mean edge length; a curvature
+// radius below 2.5 working edges, 2 lattice spacings: a bevel's ring), and
+// every vertex within rings + passes rings of one, not across creases. A crease
+// vertex is no seed: its fit straddles the crease, whose turn the lattice
+// follows as a constraint (doc/design_decisions.md, "No curvature pull where
+// the one-ring is flat").
 template <class Mesh, class Curvatures>
 std::vector<char> near_sub_lattice_curvature(const Mesh& m, const std::vector<char>& is_crease,
                                              const Curvatures& curvatures, std::size_t rings)
 {
   std::vector<char> near(num_vertices(m), 0);
   for(auto v : vertices(m)) {
-    if(!curvatures.is_valid(v))
+    if(!curvatures.is_valid(v) || on_crease(m, is_crease, v))
       continue;
     const double kappa = (std::max)(std::abs(double(curvatures.k1(v))), std::abs(double(curvatures.k2(v))));
     near[v.idx()] = kappa * mean_edge_length_at(m, v) >= 0.4;
