@@ -108,6 +108,35 @@ if(NOT no_remesh)
 endif()
 json_equal(triangles_raw 3072 input faces_by_degree 3)
 row(allow_and_remesh 2 ERR "excludes" "${triangles}" --allow-triangles --remesh always)
+
+# ---------------------------------------------------------------- the remesh's resolution
+# By default the input's mean edge length (input.remesh.edge_length); --remesh-faces N asks for
+# about N faces (edge sqrt(area / N)), --remesh-edge-length L for edges of L; both are recorded
+# under options. Asking for twice the default's faces gives about twice the faces.
+json_get(default_edge triangles input remesh edge_length)
+expect_range(triangles_default_edge "${default_edge}" 0 1)
+row(faces_target 0 OUT "remeshed" "${triangles}" --remesh-faces 3000)
+json_get(target_faces faces_target input remesh faces)
+expect_range(faces_target_faces "${target_faces}" 2700 3300)
+json_equal(faces_target 3000 options remesh_faces)
+if(NOT faces STREQUAL "" AND NOT target_faces STREQUAL "")
+  math(EXPR twice "2 * ${faces}")
+  row(faces_twice 0 OUT "remeshed" "${triangles}" --remesh-faces ${twice})
+  json_get(twice_faces faces_twice input remesh faces)
+  math(EXPR low "${twice} * 9 / 10")
+  math(EXPR high "${twice} * 11 / 10")
+  expect_range(faces_twice_faces "${twice_faces}" ${low} ${high})
+endif()
+row(edge_target 0 OUT "remeshed" "${triangles}" --remesh-edge-length 0.05)
+json_equal(edge_target 0.05 input remesh edge_length)
+json_equal(edge_target 0.05 options remesh_edge_length)
+row(faces_and_edge 2 ERR "excludes" "${triangles}" --remesh-faces 3000 --remesh-edge-length 0.05)
+row(faces_never 2 ERR "which --remesh never turns off" "${triangles}" --remesh-faces 3000 --remesh never)
+row(faces_raw 2 ERR "excludes" "${triangles}" --remesh-faces 3000 --allow-triangles)
+row(faces_zero 2 ERR "--remesh-faces" "${triangles}" --remesh-faces 0)
+row(faces_over_budget 2 ERR "is above the face budget --max-faces 10000" "${triangles}" --remesh-faces 20000 --max-faces 10000)
+row(edge_over_budget 2 ERR "faces for this mesh's area, above the face budget --max-faces 500000" "${triangles}" --remesh-edge-length 0.0001)
+row(edge_negative 2 ERR "--remesh-edge-length" "${triangles}" --remesh-edge-length -1)
 row(bad_policy 2 ERR "--remesh" "${triangles}" --remesh sometimes)
 
 # A tiny input the lattice cannot cover: the remesh fails and says why. Under --remesh

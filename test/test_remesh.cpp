@@ -401,7 +401,9 @@ INSTANTIATE_TEST_SUITE_P(Tools, Remesh_resampling,
 // and spheroid (94.4 %), and the decimated torus, spheroid, vase and beveled
 // crease (92.6 to 93.8 %), which are remeshed at their own mean edge length, a
 // third of the generated mesh's faces (the torus and the spheroid are then
-// also 3.71 and 3.48 degrees off). Hausdorff distance: where QuadriFlow or the
+// also 3.71 and 3.48 degrees off; with as many quads as they have triangles,
+// `target_face_count`, all four pass 95 %: doc/design_decisions.md,
+// "Curvature-aligned remeshing: the default resolution"). Hausdorff distance: where QuadriFlow or the
 // voxel remesher rounded or stair-stepped a crease, the remesh keeps only what
 // the trim detector finds of it (QuadriFlow's vase 0.58 % and 3.4 edge lengths
 // from its shoulder crease, its beveled crease 0.60 % and 5.0; the voxel capped
@@ -508,6 +510,36 @@ TEST(Remesh, TargetEdgeLengthSetsTheResolution)
   EXPECT_GT(ratio, 0.18);
   EXPECT_LT(ratio, 0.35);
   EXPECT_NEAR(mean_edge_length(coarse) / mean_edge_length(fine), 2.0, 0.3);
+}
+
+// A face target N gives about N faces, whatever the input's own edges: on the
+// decimated torus (3072 long-edged triangles, whose mean edge length gives about
+// 1200 quads) and on the generated torus's quads, N = 1500, 3072 and 6000 give
+// N faces within 10 %; the spacing is sqrt(area / N); an explicit edge length wins.
+TEST(Remesh, TargetFaceCountSetsTheResolution)
+{
+  Mesh decimated;
+  ASSERT_TRUE(CGAL::IO::read_polygon_mesh(std::string(FLOWREP_DATA_DIR) + "/real/torus_decimated.obj", decimated));
+  const Mesh quads = FR::shapes::make_shape("torus").mesh;
+  for(const Mesh* input : {&decimated, &quads}) {
+    Mesh triangles = *input;
+    PMP::triangulate_faces(triangles);
+    const double area = CGAL::to_double(PMP::area(triangles));
+    for(std::size_t n : {1500u, 3072u, 6000u}) {
+      FR::Curvature_aligned_remeshing_options options;
+      options.target_face_count = n;
+      Mesh output;
+      const auto r = FR::remesh_curvature_aligned(*input, output, options);
+      ASSERT_TRUE(r.ok()) << r.message;
+      EXPECT_NEAR(r.target_edge_length, std::sqrt(area / double(n)), 1e-9 * r.target_edge_length);
+      EXPECT_NEAR(double(r.faces) / double(n), 1.0, 0.1) << n << " faces asked, " << r.faces << " made";
+    }
+  }
+  FR::Curvature_aligned_remeshing_options both;
+  both.target_face_count = 6000;
+  both.target_edge_length = 0.2;
+  Mesh output;
+  EXPECT_EQ(FR::remesh_curvature_aligned(decimated, output, both).target_edge_length, 0.2);
 }
 
 // A quad mesh (polygon input, triangulated inside), a real scanned-like mesh,

@@ -73,6 +73,8 @@ struct Command_line
   bool allow_triangles = false;
   std::string remesh = "auto";
   double max_alignment_deg = FR::Input_preparation_options().max_alignment_deg;
+  double remesh_edge_length = 0;  // --remesh-edge-length: the remesh's lattice spacing (0: the default)
+  std::size_t remesh_faces = 0;   // --remesh-faces: the remesh's face target (0: the default)
   bool quiet = false;
   bool verbose = false;
   bool realign = false;
@@ -85,6 +87,19 @@ struct Command_line
   unsigned threads = 2;
   std::vector<std::string> views;
 };
+
+// The area of a polygon mesh, each face as the fan of triangles from its first vertex.
+double surface_area(const Mesh& mesh)
+{
+  double area = 0;
+  for(auto f : faces(mesh)) {
+    auto h = halfedge(f, mesh);
+    const auto& p0 = mesh.point(source(h, mesh));
+    for(h = next(h, mesh); target(h, mesh) != source(halfedge(f, mesh), mesh); h = next(h, mesh))
+      area += std::sqrt(CGAL::squared_area(p0, mesh.point(source(h, mesh)), mesh.point(target(h, mesh))));
+  }
+  return area;
+}
 
 void print_summary(std::ostream& os, const std::string& path, const FR::Mesh_summary& s, const FR::Mesh_read_result& r,
                    bool verbose)
@@ -183,10 +198,23 @@ int main(int argc, char** argv)
                  "(input.alignment_deg; default 17.5)")
       ->check(CLI::Range(0.0, 45.0))
       ->type_name("DEG");
+  auto* remesh_edge = app.add_option("--remesh-edge-length", cl.remesh_edge_length,
+                                     "edge length of the remeshed mesh, in the mesh's units (default: the input's "
+                                     "mean edge length)")
+                          ->check(CLI::PositiveNumber)
+                          ->type_name("L");
+  auto* remesh_faces = app.add_option("--remesh-faces", cl.remesh_faces,
+                                      "about N faces in the remeshed mesh: edge length sqrt(area / N) (default: the "
+                                      "input's mean edge length)")
+                           ->check(CLI::PositiveNumber)
+                           ->excludes(remesh_edge)
+                           ->type_name("N");
   app.add_flag("--allow-triangles", cl.allow_triangles,
                "process the mesh as it is, even without any quad (no remesh; FlowRep needs a quad-dominant, "
                "curvature-aligned mesh)")
-      ->excludes(remesh);
+      ->excludes(remesh)
+      ->excludes(remesh_edge)
+      ->excludes(remesh_faces);
   auto* quiet = app.add_flag("-q,--quiet", cl.quiet, "print errors only");
   app.add_flag("-v,--verbose", cl.verbose, "print more details (per-stage diagnostics)")->excludes(quiet);
   app.add_flag("--realign", cl.realign, "re-align the mesh to curvature before extraction (thesis §9.4.1)");
@@ -215,6 +243,17 @@ int main(int argc, char** argv)
   catch(const CLI::ParseError& e)
   {
     app.exit(e);
+    return EXIT_BAD_USAGE;
+  }
+
+  if((cl.remesh_edge_length > 0 || cl.remesh_faces > 0) && cl.remesh == "never") {
+    std::cerr << "flowrep: error: --remesh-edge-length and --remesh-faces set the remesh, which --remesh never "
+                 "turns off\n";
+    return EXIT_BAD_USAGE;
+  }
+  if(cl.remesh_faces > cl.max_faces) {
+    std::cerr << "flowrep: error: --remesh-faces " << cl.remesh_faces << " is above the face budget --max-faces "
+              << cl.max_faces << "\n";
     return EXIT_BAD_USAGE;
   }
 
@@ -270,6 +309,17 @@ int main(int argc, char** argv)
                         : cl.remesh == "always"                   ? FR::Remesh_policy::ALWAYS
                                                                   : FR::Remesh_policy::AUTO;
   prep_options.max_alignment_deg = cl.max_alignment_deg;
+  prep_options.remeshing.target_edge_length = cl.remesh_edge_length;
+  prep_options.remeshing.target_face_count = cl.remesh_faces;
+  if(cl.remesh_edge_length > 0) { // about area / L^2 quads: refused above the face budget, before any work
+    const double faces = surface_area(mesh) / (cl.remesh_edge_length * cl.remesh_edge_length);
+    if(faces > double(cl.max_faces)) {
+      std::cerr << "flowrep: error: --remesh-edge-length " << cl.remesh_edge_length << " gives about "
+                << std::llround(faces) << " faces for this mesh's area, above the face budget --max-faces "
+                << cl.max_faces << "\n";
+      return EXIT_BAD_USAGE;
+    }
+  }
   prep_options.curvature.threads = cl.threads;
   prep_options.remeshing.curvature.threads = cl.threads;
   // stage 1's trim options are the remesher's (the same object), so the trims of stage 1 on the
@@ -502,6 +552,7 @@ int main(int argc, char** argv)
     base.input["remeshed_mesh"] = remeshed_name;
     base.input["remesh"] = {{"reason", prep.reason},
                             {"regions_above_dmax_before", prep.regions_above_dmax_before},
+                            {"edge_length", prep.remeshing.target_edge_length},
                             {"faces", prep.remeshing.faces},
                             {"quad_share", prep.remeshing.quad_share()},
                             {"irregular_vertices", prep.remeshing.irregular_vertices},
@@ -516,6 +567,10 @@ int main(int argc, char** argv)
                   {"allow_triangles", cl.allow_triangles}}; // --threads does not change the result
   if(hierarchy.number_of_levels() > 1)
     base.options["dmax_levels_deg"] = hierarchy.d_max_levels();
+  if(cl.remesh_edge_length > 0)
+    base.options["remesh_edge_length"] = cl.remesh_edge_length;
+  if(cl.remesh_faces > 0)
+    base.options["remesh_faces"] = cl.remesh_faces;
   if(!prep.remeshed)
     base.file_vertex_index = r.file_vertex_index;
   base.min_flowline_edges = options.optimizer.min_flowline_edges;

@@ -65,6 +65,13 @@ struct Curvature_aligned_remeshing_options
   /// so that the output keeps about the input's number of faces
   /// (doc/design_decisions.md, "Curvature-aligned remeshing").
   double target_edge_length = 0;
+  /// Type `std::size_t`, default 0: when `target_edge_length` is 0, the number
+  /// of faces the output should have, about: the lattice spacing is then
+  /// sqrt(A / N), A the input's area, so that N quads of that edge cover it
+  /// (a remesher's usual face target, e.g. QuadriFlow's); 0 means the default
+  /// spacing above (doc/design_decisions.md, "Curvature-aligned remeshing:
+  /// the default resolution").
+  std::size_t target_face_count = 0;
   /// Type `double`, default 0.8: the input is first remeshed isotropically
   /// (`CGAL::Polygon_mesh_processing::isotropic_remeshing`) at this fraction of
   /// the target edge length; the fields live on that mesh (see
@@ -301,12 +308,16 @@ inline std::vector<Eigen_vec3> border_directions(const Remesh_work::Mesh& m)
   return dir;
 }
 
-// The default lattice spacing: the input's mean edge length, unless its faces are
-// slivers (a strip mesh whose long edges would give a handful of faces), then the
-// edge length of a regular face of its mean face area (doc/design_decisions.md,
-// "Curvature-aligned remeshing").
-inline double default_target_edge_length(const Remesh_work& work)
+// The lattice spacing when the caller gives none: sqrt(area / N) for a face target
+// N (N quads of edge h cover the area N h^2); else the input's mean edge length,
+// unless its faces are slivers (a strip mesh whose long edges would give a handful
+// of faces), then the edge length of a regular face of its mean face area
+// (doc/design_decisions.md, "Curvature-aligned remeshing" and "Curvature-aligned
+// remeshing: the default resolution").
+inline double default_target_edge_length(const Remesh_work& work, std::size_t target_face_count)
 {
+  if(target_face_count > 0)
+    return std::sqrt(work.input_area / double(target_face_count));
   return is_sliver_mesh(work) ? work.input_face_edge : work.input_mean_edge;
 }
 
@@ -392,7 +403,9 @@ remesh_curvature_aligned(const PolygonMesh& input, PolygonMesh& output,
   const int input_code = internal::copy_and_check_input(input, vpm, trims, precomputed, work, why);
   if(input_code != 0)
     return fail(input_code == 1 ? Remeshing_status::EMPTY_INPUT : Remeshing_status::INVALID_INPUT, why);
-  result.target_edge_length = options.target_edge_length > 0 ? options.target_edge_length : default_target_edge_length(work);
+  result.target_edge_length = options.target_edge_length > 0
+                                  ? options.target_edge_length
+                                  : default_target_edge_length(work, options.target_face_count);
   if(!internal::prepare_working_mesh(work, result.target_edge_length, options, why))
     return fail(Remeshing_status::INVALID_INPUT, why);
   result.working_vertices = num_vertices(work.mesh);

@@ -74,6 +74,7 @@ struct Remesh_work
   // their degree): sqrt(total area / sum over faces of the area of a regular face
   // of unit edge and the same degree).
   double input_face_edge = 0;
+  double input_area = 0; // the input's surface area
   double diagonal = 0;
   std::vector<Triangle> surface; // the triangles the output is projected onto (collect_projection_surface)
   std::unique_ptr<Tree> tree;    // on `surface`
@@ -188,7 +189,8 @@ int copy_and_check_input(const PolygonMesh& input, const VPM& vpm, const Trim_cu
     why = "a face of the input could not be triangulated";
     return 2;
   }
-  work.input_face_edge = std::sqrt(CGAL::to_double(CGAL::Polygon_mesh_processing::area(work.input)) / unit_area);
+  work.input_area = CGAL::to_double(CGAL::Polygon_mesh_processing::area(work.input));
+  work.input_face_edge = std::sqrt(work.input_area / unit_area);
   const auto box = CGAL::bbox_3(points.begin(), points.end());
   work.diagonal = std::sqrt(CGAL::square(box.xmax() - box.xmin()) + CGAL::square(box.ymax() - box.ymin()) +
                             CGAL::square(box.zmax() - box.zmin()));
