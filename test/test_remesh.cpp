@@ -25,6 +25,7 @@
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
+#include <initializer_list>
 #include <iterator>
 #include <limits>
 #include <stdexcept>
@@ -521,7 +522,7 @@ TEST(Remesh, TargetFaceCountSetsTheResolution)
   Mesh decimated;
   ASSERT_TRUE(CGAL::IO::read_polygon_mesh(std::string(FLOWREP_DATA_DIR) + "/real/torus_decimated.obj", decimated));
   const Mesh quads = FR::shapes::make_shape("torus").mesh;
-  for(const Mesh* input : {&decimated, &quads}) {
+  for(const Mesh* input : std::initializer_list<const Mesh*>{&decimated, &quads}) {
     Mesh triangles = *input;
     PMP::triangulate_faces(triangles);
     const double area = CGAL::to_double(PMP::area(triangles));
