@@ -15,6 +15,7 @@
 #include <CGAL/FlowRep/IO/write_network_outputs.h>
 #include <CGAL/FlowRep/Mesh_context.h>
 #include <CGAL/FlowRep/internal/exact_fast_aabb_traits.h>
+#include <CGAL/FlowRep/internal/view_ray_grid.h>
 #include <flowrep_shapes/generate_shapes.h>
 
 #include <gtest/gtest.h>
@@ -804,6 +805,78 @@ TEST(NetworkSvg, ExactFastAabbTraitsAnswerAsCgal)
   EXPECT_GT(hits, 1000u); // both answers occur
   EXPECT_GT(misses, 500u) << hits;
   EXPECT_EQ(zero_radius, 1500u);
+}
+
+// The hidden-line rays' grid (internal/view_ray_grid.h) lists among a ray's candidates
+// every triangle the ray meets, so that its exact test on them gives the tree's answer:
+// on the torus's fanned quads and 300 random slivers, from six views (one along an
+// axis), for rays from points of the triangles (the hidden-line test's), from just
+// above them, from their corners and from their edges' midpoints (met at the source);
+// and it prunes: a ray reads few of the triangles.
+TEST(NetworkSvg, ViewRayGridHoldsEveryTriangleTheRayMeets)
+{
+  using K = CGAL::Epick;
+  using Triangle = K::Triangle_3;
+  using Primitive = CGAL::AABB_triangle_primitive<K, std::vector<Triangle>::const_iterator>;
+  using Tree = CGAL::AABB_tree<FR::internal::Exact_fast_aabb_traits<K, Primitive>>;
+  using P3 = FR::internal::View_ray_grid::P3;
+  Torus_case t;
+  std::vector<Triangle> tris;
+  for(auto f : faces(t.mesh)) {
+    std::vector<Point> ps;
+    for(auto v : CGAL::vertices_around_face(halfedge(f, t.mesh), t.mesh))
+      ps.push_back(t.mesh.point(v));
+    for(std::size_t i = 1; i + 1 < ps.size(); ++i)
+      tris.emplace_back(ps[0], ps[i], ps[i + 1]);
+  }
+  std::mt19937 rng(11);
+  std::uniform_real_distribution<double> u(-1, 1), w(0, 1);
+  const CGAL::Bbox_3 box = CGAL::bbox_3(tris.begin(), tris.end());
+  for(int k = 0; k < 300; ++k) { // slivers: long and needle-thin, as a trim's
+    const Point a(box.xmin() + w(rng) * (box.xmax() - box.xmin()), box.ymin() + w(rng) * (box.ymax() - box.ymin()),
+                  box.zmin() + w(rng) * (box.zmax() - box.zmin()));
+    const K::Vector_3 along(u(rng), u(rng), u(rng));
+    const K::Vector_3 across(1e-4 * u(rng), 1e-4 * u(rng), 1e-4 * u(rng));
+    tris.emplace_back(a, a + along, a + 0.5 * along + across);
+  }
+  const Tree tree(tris.begin(), tris.end());
+  const auto hits = tree.traits().do_intersect_object();
+  std::vector<std::array<P3, 3>> corners;
+  for(const Triangle& tr : tris)
+    corners.push_back({{FR::internal::to_array(tr[0]), FR::internal::to_array(tr[1]), FR::internal::to_array(tr[2])}});
+  std::size_t rays = 0, met = 0, read = 0;
+  for(const std::array<double, 2> view : {std::array<double, 2>{45, 30}, {10, 10}, {-120, 60}, {0, 0}, {200, -45}, {0, 90}}) {
+    FR::Svg_view sv;
+    sv.azimuth_deg = view[0];
+    sv.elevation_deg = view[1];
+    const P3 eye = FR::Svg_projection(sv, {}, 800, 800, 24).eye_direction();
+    const FR::internal::View_ray_grid grid(corners, eye, 10);
+    const K::Vector_3 d(eye[0], eye[1], eye[2]);
+    for(std::size_t k = 0; k < tris.size(); k += 3) {
+      const Triangle& a = tris[k];
+      const double s = w(rng), r = w(rng) * (1 - s);
+      const Point on_a = a[0] + s * (a[1] - a[0]) + r * (a[2] - a[0]);
+      for(const Point& source : {on_a, on_a + 0.001 * d, a[0], CGAL::midpoint(a[1], a[2])}) {
+        const K::Ray_3 ray(source, d);
+        ASSERT_TRUE(grid.answers_for(FR::internal::to_array(source)));
+        std::set<std::size_t> candidates;
+        EXPECT_FALSE(grid.any(FR::internal::to_array(source), [&](std::size_t c) { return !candidates.insert(c).second; }));
+        for(std::size_t c = 0; c < tris.size(); ++c)
+          if(hits(ray, Primitive(tris.begin() + std::ptrdiff_t(c)))) {
+            ASSERT_EQ(candidates.count(c), 1u) << "view " << view[0] << "," << view[1] << " triangle " << c;
+            ++met;
+          }
+        const bool any = grid.any(FR::internal::to_array(source), [&](std::size_t c) {
+          return hits(ray, Primitive(tris.begin() + std::ptrdiff_t(c)));
+        });
+        ASSERT_EQ(any, tree.do_intersect(ray));
+        read += candidates.size();
+        ++rays;
+      }
+    }
+  }
+  EXPECT_GT(met, rays); // the source's own triangle and more
+  EXPECT_LT(double(read), 0.02 * double(rays) * double(tris.size())) << read / rays << " of " << tris.size();
 }
 
 TEST(NetworkSvg, WellFormedDeterministicAndOnThePage)

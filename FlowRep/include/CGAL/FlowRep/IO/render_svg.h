@@ -22,6 +22,7 @@
 #include <CGAL/FlowRep/internal/exact_fast_aabb_traits.h>
 #include <CGAL/FlowRep/internal/hinted_projection.h>
 #include <CGAL/FlowRep/internal/region_colour.h>
+#include <CGAL/FlowRep/internal/view_ray_grid.h>
 #include <CGAL/FlowRep/internal/worker_pool.h>
 #include <CGAL/FlowRep/version.h>
 
@@ -264,7 +265,17 @@ public:
     m_tree.insert(m_triangles.begin(), m_triangles.end());
     m_tree.build();
     m_enabled = !m_triangles.empty();
+    if(!m_enabled)
+      return;
     m_slack = hinted_projection_slack(m_tree);
+    std::vector<std::array<std::array<double, 3>, 3>> corners;
+    for(const Triangle& t : m_triangles)
+      corners.push_back({{to_array(t[0]), to_array(t[1]), to_array(t[2])}});
+    const CGAL::Bbox_3 box = m_tree.bbox();
+    double bound = 0;
+    for(int i = 0; i < 3; ++i)
+      bound = (std::max)({bound, std::abs(box.min(i)), std::abs(box.max(i))});
+    m_grid = View_ray_grid(corners, eye, 2 * bound + std::abs(offset)); // a ray from farther: the tree
   }
 
   /// A hint at mesh vertex `v` (invalid if `v` is on no triangle).
@@ -294,7 +305,12 @@ public:
     hint.triangle = pp.second;
     hint.valid = true;
     const Point start = pp.first + m_offset * m_eye;
-    return !m_tree.do_intersect(typename K::Ray_3(start, m_eye));
+    const typename K::Ray_3 ray(start, m_eye);
+    if(!m_grid.answers_for(to_array(start)))
+      return !m_tree.do_intersect(ray);
+    // the tree's answer: its exact test on candidates that include every triangle hit
+    const auto hits = m_tree.traits().do_intersect_object();
+    return !m_grid.any(to_array(start), [&](std::size_t t) { return hits(ray, Primitive(m_triangles.begin() + std::ptrdiff_t(t))); });
   }
 
 private:
@@ -307,6 +323,7 @@ private:
   std::vector<std::size_t> m_triangle_at_vertex; // by vertex index: its first non-degenerate triangle
   Tree m_tree;
   double m_slack = 0; // hinted_projection_slack(m_tree)
+  View_ray_grid m_grid; // the candidates of the rays (its triangle t: m_triangles[t])
 };
 
 /// Collects the visible parts of 3D polylines as page-space runs.
