@@ -738,6 +738,20 @@ TEST(NetworkSvg, VisibilityFromAHintIsTheVisibilityWithoutOne)
   EXPECT_GT(shown, 20u);
 }
 
+/// The faces of `mesh` fanned into triangles from their first corner.
+std::vector<CGAL::Epick::Triangle_3> fanned_triangles(const Mesh& mesh)
+{
+  std::vector<CGAL::Epick::Triangle_3> tris;
+  for(auto f : faces(mesh)) {
+    std::vector<Point> ps;
+    for(auto v : CGAL::vertices_around_face(halfedge(f, mesh), mesh))
+      ps.push_back(mesh.point(v));
+    for(std::size_t i = 1; i + 1 < ps.size(); ++i)
+      tris.emplace_back(ps[0], ps[i], ps[i + 1]);
+  }
+  return tris;
+}
+
 // The hidden-line tree's traits (internal/exact_fast_aabb_traits.h) answer as
 // CGAL::AABB_traits: the same ray hits and the same closest points and triangles, on
 // the torus's fanned quads, for rays from surface points (the hidden-line test's),
@@ -754,14 +768,7 @@ TEST(NetworkSvg, ExactFastAabbTraitsAnswerAsCgal)
   using Fast_traits = FR::internal::Exact_fast_aabb_traits<K, Primitive>;
   using Fast = CGAL::AABB_tree<Fast_traits>;
   Torus_case t;
-  std::vector<Triangle> tris;
-  for(auto f : faces(t.mesh)) {
-    std::vector<Point> ps;
-    for(auto v : CGAL::vertices_around_face(halfedge(f, t.mesh), t.mesh))
-      ps.push_back(t.mesh.point(v));
-    for(std::size_t i = 1; i + 1 < ps.size(); ++i)
-      tris.emplace_back(ps[0], ps[i], ps[i + 1]);
-  }
+  std::vector<Triangle> tris = fanned_triangles(t.mesh);
   Plain plain(tris.begin(), tris.end());
   Fast fast(tris.begin(), tris.end());
   const Fast_traits traits;
@@ -821,14 +828,7 @@ TEST(NetworkSvg, ViewRayGridHoldsEveryTriangleTheRayMeets)
   using Tree = CGAL::AABB_tree<FR::internal::Exact_fast_aabb_traits<K, Primitive>>;
   using P3 = FR::internal::View_ray_grid::P3;
   Torus_case t;
-  std::vector<Triangle> tris;
-  for(auto f : faces(t.mesh)) {
-    std::vector<Point> ps;
-    for(auto v : CGAL::vertices_around_face(halfedge(f, t.mesh), t.mesh))
-      ps.push_back(t.mesh.point(v));
-    for(std::size_t i = 1; i + 1 < ps.size(); ++i)
-      tris.emplace_back(ps[0], ps[i], ps[i + 1]);
-  }
+  std::vector<Triangle> tris = fanned_triangles(t.mesh);
   std::mt19937 rng(11);
   std::uniform_real_distribution<double> u(-1, 1), w(0, 1);
   const CGAL::Bbox_3 box = CGAL::bbox_3(tris.begin(), tris.end());
@@ -841,16 +841,13 @@ TEST(NetworkSvg, ViewRayGridHoldsEveryTriangleTheRayMeets)
   }
   const Tree tree(tris.begin(), tris.end());
   const auto hits = tree.traits().do_intersect_object();
-  std::vector<std::array<P3, 3>> corners;
-  for(const Triangle& tr : tris)
-    corners.push_back({{FR::internal::to_array(tr[0]), FR::internal::to_array(tr[1]), FR::internal::to_array(tr[2])}});
   std::size_t rays = 0, met = 0, read = 0;
   for(const std::array<double, 2> view : {std::array<double, 2>{45, 30}, {10, 10}, {-120, 60}, {0, 0}, {200, -45}, {0, 90}}) {
     FR::Svg_view sv;
     sv.azimuth_deg = view[0];
     sv.elevation_deg = view[1];
     const P3 eye = FR::Svg_projection(sv, {}, 800, 800, 24).eye_direction();
-    const FR::internal::View_ray_grid grid(corners, eye, 10);
+    const FR::internal::View_ray_grid grid = FR::internal::view_ray_grid_of(tris, eye, 0.001);
     const K::Vector_3 d(eye[0], eye[1], eye[2]);
     for(std::size_t k = 0; k < tris.size(); k += 3) {
       const Triangle& a = tris[k];

@@ -268,14 +268,7 @@ public:
     if(!m_enabled)
       return;
     m_slack = hinted_projection_slack(m_tree);
-    std::vector<std::array<std::array<double, 3>, 3>> corners;
-    for(const Triangle& t : m_triangles)
-      corners.push_back({{to_array(t[0]), to_array(t[1]), to_array(t[2])}});
-    const CGAL::Bbox_3 box = m_tree.bbox();
-    double bound = 0;
-    for(int i = 0; i < 3; ++i)
-      bound = (std::max)({bound, std::abs(box.min(i)), std::abs(box.max(i))});
-    m_grid = View_ray_grid(corners, eye, 2 * bound + std::abs(offset)); // a ray from farther: the tree
+    m_grid = view_ray_grid_of(m_triangles, eye, offset);
   }
 
   /// A hint at mesh vertex `v` (invalid if `v` is on no triangle).

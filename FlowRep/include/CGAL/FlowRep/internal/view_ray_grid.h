@@ -7,14 +7,16 @@
 /// The candidates of the drawing's hidden-line rays (doc/design_decisions.md, "A grid
 /// of the view for the hidden-line rays"). Every ray of one drawing runs along the eye
 /// direction d; in a frame (r, u, d) each ray is nearly a point (x, y) = (r.s, u.s) of
-/// the view plane, and only a triangle whose (r, u) box holds that point, and whose
+/// the view plane, and only a triangle whose (r, u) shape holds that point, and whose
 /// largest d-coordinate is not below the source's, can meet it. A uniform grid over
-/// the view plane lists each triangle in the cells of its (widened) box; a ray reads
-/// the one cell of its point. The widening is a proven bound on the rounding of the
-/// frame's coordinates and on the ray's drift away from d (its second point s + d is
-/// rounded), so every triangle that the ray meets is among the candidates: the caller
+/// the view plane lists each triangle in the cells its (widened) shape meets; a ray
+/// reads the one cell of its point. The widening is a proven bound on the rounding of
+/// the frame's coordinates and on the ray's drift away from d (its second point s + d
+/// is rounded), so every triangle that the ray meets is among the candidates: the caller
 /// runs its exact ray-triangle test on them, and whether one of them is hit is the
 /// answer of a tree that runs the same test on the triangles of the boxes it enters.
+
+#include <CGAL/number_utils.h>
 
 #include <algorithm>
 #include <array>
@@ -279,6 +281,27 @@ private:
   std::vector<std::size_t> m_start;   // by cell: its first item; one more at the end
   std::vector<std::uint32_t> m_items; // triangle indices
 };
+
+/// The grid of `triangles` (`Triangle_3`s) for rays from sources within `offset` of them
+/// (the bound given: twice their largest coordinate and `offset`; the caller asks
+/// `answers_for()` of each source, and a source beyond takes another test).
+template <class Triangle>
+View_ray_grid view_ray_grid_of(const std::vector<Triangle>& triangles, const View_ray_grid::P3& eye, double offset)
+{
+  std::vector<std::array<View_ray_grid::P3, 3>> corners;
+  corners.reserve(triangles.size());
+  double bound = 0;
+  for(const Triangle& t : triangles) {
+    std::array<View_ray_grid::P3, 3> c;
+    for(int v = 0; v < 3; ++v) {
+      c[std::size_t(v)] = {{CGAL::to_double(t[v].x()), CGAL::to_double(t[v].y()), CGAL::to_double(t[v].z())}};
+      for(double x : c[std::size_t(v)])
+        bound = (std::max)(bound, std::abs(x));
+    }
+    corners.push_back(c);
+  }
+  return View_ray_grid(corners, eye, 2 * bound + std::abs(offset));
+}
 
 } // namespace internal
 } // namespace FlowRep
