@@ -10,6 +10,7 @@
 #include <CGAL/FlowRep/Mesh_context.h>
 #include <CGAL/FlowRep/realign_to_curvature.h>
 #include <CGAL/FlowRep/regularize_network.h>
+#include <CGAL/FlowRep/internal/hinted_projection.h>
 #include <CGAL/FlowRep/internal/surface_projection.h>
 
 #include <CGAL/AABB_face_graph_triangle_primitive.h>
@@ -262,6 +263,33 @@ TEST(Regularize, HintedProjectionGivesTheTreesOwnAnswerBitForBit)
   }
   EXPECT_GT(queries, 1000u);
   EXPECT_GT(other_answers, 0u); // the ties are there, and their rule matters
+  // Points on the surface (an edge's midpoint, a point in a face, a corner), the hinted
+  // search run alone: CGAL's answer, and a hint at the point itself is the answer with no
+  // triangle projected (the search stops once it holds the query point).
+  using Tree = std::decay_t<decltype(tree)>;
+  const double slack = FR::internal::hinted_projection_slack(tree);
+  std::size_t on_surface = 0;
+  for(std::size_t k = 0; k < triangles.size(); ++k) {
+    const K::Triangle_3& tr = triangles[k];
+    const std::size_t other = (7 * k + 1) % triangles.size();
+    for(const Point& p : {CGAL::midpoint(tr[0], tr[1]), tr[0] + 0.3 * (tr[1] - tr[0]) + 0.3 * (tr[2] - tr[0]), tr[2]}) {
+      for(std::size_t at : {k, other}) {
+        const Tree::Point_and_primitive_id hint(triangles[at][1], triangles.cbegin() + std::ptrdiff_t(at));
+        FR::internal::Hinted_projection<Tree> search(p, hint, tree, slack);
+        tree.traversal(p, search);
+        const auto ref = tree.closest_point_and_primitive(p, hint);
+        ASSERT_EQ(search.result().first, ref.first) << k;
+        ASSERT_EQ(search.result().second, ref.second) << k;
+        on_surface += ref.first == p;
+      }
+      const Tree::Point_and_primitive_id itself(p, triangles.cbegin() + std::ptrdiff_t(k));
+      FR::internal::Hinted_projection<Tree> search(p, itself, tree, slack);
+      tree.traversal(p, search);
+      EXPECT_EQ(search.projected(), 0u) << k;
+      ASSERT_EQ(search.result().second, tree.closest_point_and_primitive(p, itself).second) << k;
+    }
+  }
+  EXPECT_GT(on_surface, triangles.size()); // the search often holds the query point itself
   std::cout << "[regularize] " << queries << " hinted projections, " << ties
             << " at a mesh vertex answered in another triangle than the hint's; the search from the"
                " projection onto the hint's triangle answers otherwise "

@@ -14,6 +14,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstddef>
 #include <limits>
 
 namespace CGAL {
@@ -46,7 +47,10 @@ double hinted_projection_slack(const Tree& tree)
 // skipped. Its radius is widened by `slack` (1e-12 of the largest coordinate, far above
 // the rounding of a projected point, which may lie a rounding error off its triangle's
 // box), so that the box tests may run in doubles and the box of a tied triangle is
-// entered too.
+// entered too. Once the held point is the query point itself (a point on the surface),
+// the search stops: no triangle is closer, and one as close projects to that same point,
+// which never replaces it, so CGAL's search keeps it too; a hint at the query point is
+// the answer at once.
 template <class Tree>
 class Hinted_projection
 {
@@ -58,34 +62,42 @@ class Hinted_projection
 public:
   /// `slack`: `hinted_projection_slack(tree)`.
   Hinted_projection(const Point_3& p, const Point_and_primitive_id& hint, const Tree& tree, double slack)
-      : m_held(hint), m_traits(tree.traits()), m_slack(slack)
+      : m_held(hint), m_traits(tree.traits()), m_slack(slack), m_query(p), m_done(m_traits.equal_3_object()(hint.first, p))
   {
+    if(m_done)
+      return;
     const Point_3 on_triangle = typename Traits::Geom_traits().construct_projected_point_3_object()(*hint.second, p);
     m_radius = widened((std::min)(squared_distance(p, hint.first), squared_distance(p, on_triangle)));
   }
 
-  constexpr bool go_further() const { return true; }
+  bool go_further() const { return !m_done; }
 
   void intersection(const Point_3& p, const Primitive& primitive)
   {
+    if(m_done)
+      return;
     // A triangle whose box is beyond the radius cannot hold the closest point: CGAL's
     // search may hold its projection a while, but replaces it by the closest point's.
     if(!within_radius(p, primitive.datum().bbox()) || plane_beyond_radius(p, primitive.datum()))
       return;
+    ++m_projected;
     const Point_3 q = m_traits.closest_point_object()(p, primitive, m_held.first);
     if(!m_traits.equal_3_object()(q, m_held.first)) {
       m_held = Point_and_primitive_id(q, primitive.id());
       m_radius = (std::min)(m_radius, widened(squared_distance(p, q)));
+      m_done = m_traits.equal_3_object()(q, m_query);
     }
   }
 
   template <class Node>
   bool do_intersect(const Point_3& p, const Node& node) const
   {
-    return within_radius(p, node.bbox());
+    return !m_done && within_radius(p, node.bbox());
   }
 
   const Point_and_primitive_id& result() const { return m_held; }
+  /// The triangles projected so far.
+  std::size_t projected() const { return m_projected; }
 
 private:
   // Whether the box may hold a point within the radius: a box only prunes the search, so
@@ -142,7 +154,10 @@ private:
   Point_and_primitive_id m_held;
   const Traits& m_traits;
   double m_slack;
+  Point_3 m_query;
+  bool m_done;         // the held point is the query point
   double m_radius = 0; // squared
+  std::size_t m_projected = 0;
 };
 
 /// `tree.closest_point_and_primitive(p, hint)`, the same answer, sooner (`Hinted_projection`);
