@@ -905,6 +905,88 @@ TEST(TrimCurves, BandRowSwitchIsJoinedThroughItsRung)
     }
 }
 
+// A vase's shoulder that the mesh splits over two rows (QuadriFlow's vase): a
+// tube of radius 1 that turns at z = 0 by 60° into a cone, its vertex rows
+// parallel to the crease but none on it: the wall's last row lies d0 below
+// the crease, the cone's first row d1 from it along the cone, d0 + d1 = 1.5 s
+// (s = 2 pi / sectors, the rows' spacing), so the two rows of the band turn
+// by 19° to 41°. d0 varies around the axis, so the nearer row, which turns
+// more and is the one the band keeps, switches four times, each time through
+// a rung.
+Mesh banded_shoulder(int sectors = 64)
+{
+  const double al = 60 * pi / 180, s = 2 * pi / sectors;
+  const int rows = 5; // vertex rows on each side of the band
+  trim_test::Polygon_soup soup;
+  for(int j = 0; j < 2 * rows; ++j) // wall rows from the bottom (j < rows), then cone rows
+    for(int i = 0; i < sectors; ++i) {
+      const double phi = 2 * pi * i / sectors;
+      const double d0 = s * (0.75 + 0.25 * std::sin(2 * phi + 0.3)), d1 = 1.5 * s - d0;
+      const double t = d1 + (j - rows) * s; // cone rows: the distance along the cone
+      const double r = j < rows ? 1.0 : 1 - t * std::sin(al), z = j < rows ? -d0 - (rows - 1 - j) * s : t * std::cos(al);
+      soup.points.push_back(Kernel::Point_3(r * std::cos(phi), r * std::sin(phi), z));
+    }
+  for(int j = 0; j + 1 < 2 * rows; ++j)
+    for(int i = 0; i < sectors; ++i) {
+      const std::size_t a = std::size_t(j * sectors + i), b = std::size_t(j * sectors + (i + 1) % sectors);
+      soup.faces.push_back({a, b, b + std::size_t(sectors), a + std::size_t(sectors)});
+    }
+  return trim_test::to_mesh(soup);
+}
+
+// The band of `banded_shoulder()` is one closed trim whose edge path runs
+// along the nearer row and crosses the band at the rungs, up to 0.75 s off
+// the crease circle. The crease-line fit (doc/design_decisions.md,
+// "Stair-stepped creases in the regularization") brings its regularized
+// polyline, through the rungs too, within half a mean edge length of the
+// circle; its sides bend along the crease (a tube's wall and a cone), which
+// side planes fitted over the neighbourhood of a point do not model without
+// straightening them along the crease. With the fit off the check fails.
+TEST(TrimCurves, CurvedTwoRowCreaseIsFollowedThroughItsRungs)
+{
+  const Mesh mesh = banded_shoulder();
+  FR::Trim_curve_statistics st;
+  const Curves curves = run(mesh, &st);
+  const Summary sm = summarize(curves);
+  EXPECT_EQ(sm.boundary, 2u);
+  ASSERT_EQ(sm.crease + sm.ridge, 1u);
+  EXPECT_GE(st.band_rungs, 4u);
+  const FR::Mesh_context<Mesh> ctx(mesh);
+  FR::Curve_network<Mesh> net(ctx);
+  std::size_t id = 0;
+  for(const auto& c : curves) {
+    FR::Curve_network<Mesh>::Curve nc;
+    nc.kind = FR::Curve_kind::TRIM;
+    nc.vertices = c.vertices;
+    nc.closed = c.closed;
+    const std::size_t k = net.add_curve(nc);
+    if(c.source != FR::Trim_source::BOUNDARY)
+      id = k;
+  }
+  ASSERT_TRUE(net.curve(id).closed);
+  const double h = ctx.mean_edge_length();
+  auto off_circle = [](const Kernel::Point_3& p) { return std::hypot(std::hypot(p.x(), p.y()) - 1, p.z()); };
+  for(bool fit : {true, false}) {
+    FR::Regularization_options options;
+    options.fit_trim_creases = fit;
+    const auto reg = FR::regularize_network(net, options);
+    const auto& pl = reg.polyline(id);
+    double worst = 0, sum = 0;
+    for(std::size_t i = 0; i < pl.size(); ++i) {
+      sum += off_circle(pl[i]);
+      for(int k = 0; k <= 4; ++k) // along the segment to the next point
+        worst = (std::max)(worst, off_circle(pl[i] + (k / 4.0) * (pl[(i + 1) % pl.size()] - pl[i])));
+    }
+    std::printf("  fit %d: %zu points, worst distance %.3f h, mean %.3f h\n", int(fit), pl.size(), worst / h,
+                sum / double(pl.size()) / h);
+    if(fit) {
+      EXPECT_LE(worst, 0.5 * h);
+    } else {
+      EXPECT_GT(worst, 0.5 * h); // the edge path itself strays farther
+    }
+  }
+}
+
 TEST(TrimCurves, ThreadCountInvariance)
 {
   S::Perturbation pert = variant_perturbation(1);

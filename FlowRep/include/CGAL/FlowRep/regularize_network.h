@@ -56,8 +56,8 @@ struct Regularization_options
   /// Stair-stepped creases: a point inside a trim curve whose edge path
   /// zig-zags across a sharp crease (the crease line cuts a face next to it)
   /// moves onto the crease line, the intersection of the planes of the two
-  /// sides (doc/design_decisions.md, "Stair-stepped creases in the
-  /// regularization"), and where such a trim ends on the border, its end
+  /// sides, each straightened along a crease that curves (doc/design_decisions.md,
+  /// "Stair-stepped creases in the regularization"), and where such a trim ends on the border, its end
   /// slides along the border towards the crease line (the border vertices it
   /// passes spread behind it); points where the path follows the crease,
   /// other trim ends and corners keep their positions, and so does every
@@ -157,11 +157,14 @@ struct Regularized_network
 
   0. *Stair-stepped creases* (`fit_trim_creases`): at a point inside one
      trim, off the mesh border, the faces near it are split by their normals
-     into the two sides of the crease, and a plane is fitted robustly to
-     each side's corners; if the planes turn by at least `crease_angle_deg`,
-     each is flat against that turn, and their intersection line cuts a face near
-     the point (corners on both sides of it) and every corner of such a face
-     lies on a side plane (within the planes' scatter), the point moves to
+     into the two sides of the crease, each side is straightened along the
+     crease by the bending of its face normals (a crease that curves along
+     its line), and a plane is fitted robustly to each side's corners; if
+     the planes turn by at least `crease_angle_deg`, no face near the point
+     turns beyond them, each is flat against that turn, and their
+     intersection line cuts a face near the point (corners on both sides of
+     it) and every corner of such a face lies on a side plane (within the
+     planes' scatter) and on no other trim, the point moves to
      its foot on the line (within 2 edge lengths of the trim, the line along
      the trim within 45°); where such a trim ends on the border (every other
      trim there a boundary), its end slides along the border (at most 2 edge

@@ -376,9 +376,20 @@ private:
     };
     Crease_line_parameters params;
     params.min_side_angle_deg = m_opt.crease_angle_deg;
+    // A vertex of another trim than this one, not along the mesh border.
+    auto on_other_trim = [&](vertex_descriptor w) {
+      if(m_node_index[m_ctx.index(w)] == none)
+        return false;
+      for(const auto& vi : m_net.visits(w)) {
+        const auto& other = m_net.curve(vi.curve);
+        if(vi.curve != crease->curve && other.kind == Curve_kind::TRIM && !is_boundary_curve(other))
+          return true;
+      }
+      return false;
+    };
     Eigen::Vector3d foot, direction;
     if(!on_border) {
-      if(tangent(p).norm() > 0 && crease_line_foot(m_ctx, n.v, tangent(p), edge_length(p), params, foot))
+      if(tangent(p).norm() > 0 && crease_line_foot(m_ctx, n.v, tangent(p), edge_length(p), params, on_other_trim, foot))
         n.pos = Point_3(foot.x(), foot.y(), foot.z());
       return;
     }
@@ -388,7 +399,7 @@ private:
     bool found = false;
     for(long i : {p, inward})
       if(!found && tangent(i).norm() > 0)
-        found = crease_line(m_ctx, at(i), tangent(i), edge_length(i), params, foot, direction);
+        found = crease_line(m_ctx, at(i), tangent(i), edge_length(i), params, on_other_trim, foot, direction);
     if(!found)
       return;
     // The border vertices the end may pass: inside one boundary trim, nothing else there.

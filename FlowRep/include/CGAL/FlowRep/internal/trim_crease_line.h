@@ -42,6 +42,7 @@ struct Crease_line_parameters
   double max_move = 2.0;          // ... farther than this x l: no fit
   double max_tangent_deg = 45;    // the crease line and the trim's direction agree within this
   double flat_share = 0.1;        // the faces on a side plane turn from it by at most this share of the crease's turn (RMS)
+  double bending_spread = 0.25;   // a side's bending along the crease is fitted where its faces spread this x l along it (RMS)
 };
 
 /// The plane n . y = d of one side of a crease and the scatter `sigma` (RMS
@@ -52,6 +53,55 @@ struct Side_plane
   double d = 0, sigma = 0;
   double residual(const Eigen::Vector3d& y) const { return n.dot(y) - d; }
 };
+
+/// How the faces of one side of a crease bend along it (a crease that curves
+/// along its line, such as a parallel of a surface of revolution, bends its
+/// sides with it): the side's normal `n` at the vertex, the rate `rate` at
+/// which its faces' normals turn per unit of length along the crease, and the
+/// normal curvature `k` = -rate . u along the crease direction `u`.
+struct Side_bending
+{
+  Eigen::Vector3d n = Eigen::Vector3d::Zero(), rate = Eigen::Vector3d::Zero();
+  double k = 0;
+};
+
+/*!
+  The bending of one side from its faces' unit `normal`s at distances `t`
+  along the crease from the vertex: `rate`, the least-squares slope of the
+  normals over `t`, `n` the fitted normal at t = 0; none (zero `k`) with
+  fewer than two faces or where the faces spread less than `min_spread`
+  along the crease (their RMS distance from their mean `t`). On such a side
+  the corner y at distance t lies k t^2 / 2 above the side's tangent plane,
+  along `n` (a height field k t^2 / 2 has the normal slope -k u).
+*/
+inline Side_bending side_bending(const std::vector<Eigen::Vector3d>& normal, const std::vector<double>& t,
+                                 const Eigen::Vector3d& u, double min_spread)
+{
+  Side_bending b;
+  const std::size_t m = normal.size();
+  if(m < 2)
+    return b;
+  double mean_t = 0;
+  Eigen::Vector3d mean_n = Eigen::Vector3d::Zero();
+  for(std::size_t i = 0; i < m; ++i) {
+    mean_t += t[i];
+    mean_n += normal[i];
+  }
+  mean_t /= double(m);
+  mean_n /= double(m);
+  double stt = 0;
+  Eigen::Vector3d snt = Eigen::Vector3d::Zero();
+  for(std::size_t i = 0; i < m; ++i) {
+    stt += (t[i] - mean_t) * (t[i] - mean_t);
+    snt += (t[i] - mean_t) * (normal[i] - mean_n);
+  }
+  if(!(stt > double(m) * min_spread * min_spread))
+    return b;
+  b.rate = snt / stt;
+  b.n = (mean_n - mean_t * b.rate).normalized();
+  b.k = -b.rate.dot(u);
+  return b;
+}
 
 /*!
   The plane of one side from the corners `q` of its faces, robust to the
@@ -114,8 +164,10 @@ inline bool fit_side_plane(const std::vector<Eigen::Vector3d>& q, const std::vec
   the line nearest to `v`, and its unit `direction`; `false` where the trim's
   edges follow the crease (no face near `v` is cut by it), where no two sides
   can be told apart, where a corner of a cut face lies off both side planes
-  (a rounding or a bevel, whose side planes meet off the surface), or where
-  the line runs across the trim.
+  (a rounding or a bevel, whose side planes meet off the surface), where a
+  corner of a cut face lies on another trim (`on_other_trim(u)`: a bevel one
+  face row wide, each of whose two kinks is a trim of its own), or where the
+  line runs across the trim.
 
   The faces are those of `v` and of its one-ring neighbours within
   `p.reach` x `l` (long edges of an anisotropic mesh reach other creases);
@@ -127,9 +179,10 @@ inline bool fit_side_plane(const std::vector<Eigen::Vector3d>& q, const std::vec
   scatter of the side planes; its corners must then lie on the side planes
   as closely as the sides' own corners do.
 */
-template <class Context>
+template <class Context, class Other_trim>
 bool crease_line(const Context& ctx, typename Context::vertex_descriptor v, const Eigen::Vector3d& tangent, double l,
-                 const Crease_line_parameters& p, Eigen::Vector3d& foot, Eigen::Vector3d& direction)
+                 const Crease_line_parameters& p, const Other_trim& on_other_trim, Eigen::Vector3d& foot,
+                 Eigen::Vector3d& direction)
 {
   const auto& pm = ctx.mesh();
   using Mesh = typename std::decay<decltype(pm)>::type;
@@ -197,16 +250,45 @@ bool crease_line(const Context& ctx, typename Context::vertex_descriptor v, cons
     side_normal[0] = sum[0].normalized();
     side_normal[1] = sum[1].normalized();
   }
+  // A crease that curves along its line bends its sides with it
+  // (`side_bending()`): each side is straightened along the crease before
+  // its plane is fitted and tested, its corners lowered by k t^2 / 2 and its
+  // normals turned back by rate x t, t being the distance from v along the
+  // crease; at v (t = 0) nothing changes, and on flat sides k and rate are 0.
+  const Eigen::Vector3d along = side_normal[0].cross(side_normal[1]).normalized();
+  auto along_of = [&](const Eigen::Vector3d& y) { return (y - x).dot(along); };
+  Side_bending bend[2];
+  for(int s = 0; s < 2; ++s) {
+    std::vector<Eigen::Vector3d> ns;
+    std::vector<double> ts;
+    for(std::size_t i = 0; i < nf; ++i)
+      if(side[i] == s) {
+        ns.push_back(normal[i]);
+        ts.push_back(along_of(centre[i]));
+      }
+    bend[s] = side_bending(ns, ts, along, p.bending_spread * l);
+  }
+  auto straight = [&](int s, const Eigen::Vector3d& y) {
+    if(bend[s].k == 0)
+      return y;
+    const double t = along_of(y);
+    return Eigen::Vector3d(y - 0.5 * bend[s].k * t * t * bend[s].n);
+  };
+  auto straight_normal = [&](int s, std::size_t i) {
+    if(bend[s].rate == Eigen::Vector3d::Zero())
+      return normal[i];
+    return Eigen::Vector3d((normal[i] - along_of(centre[i]) * bend[s].rate).normalized());
+  };
   // The two side planes.
   Side_plane plane[2];
   for(int s = 0; s < 2; ++s) {
     std::vector<Eigen::Vector3d> q, ns, cs;
     for(std::size_t i = 0; i < nf; ++i)
       if(side[i] == s) {
-        ns.push_back(normal[i]);
-        cs.push_back(centre[i]);
+        ns.push_back(straight_normal(s, i));
+        cs.push_back(straight(s, centre[i]));
         for(auto u : CGAL::vertices_around_face(halfedge(faces_near[i], pm), pm)) {
-          const Eigen::Vector3d y = eig_p(u);
+          const Eigen::Vector3d y = straight(s, eig_p(u));
           if(std::find(q.begin(), q.end(), y) == q.end())
             q.push_back(y);
         }
@@ -217,6 +299,14 @@ bool crease_line(const Context& ctx, typename Context::vertex_descriptor v, cons
   const double turn = angle(plane[0].n, plane[1].n);
   if(turn < p.min_side_angle_deg)
     return false;
+  // The sides are the crease's flanks, the extremes of the surface near v: no
+  // face turns from a side plane by more than the turn and `p.side_share` of
+  // it (beside a bevel two rows wide the sides found are a bevel row and a
+  // flank, and the other flank lies beyond them).
+  for(std::size_t i = 0; i < nf; ++i)
+    for(int s = 0; s < 2; ++s)
+      if(angle(normal[i], plane[s].n) > (1 + p.side_share) * turn)
+        return false;
   // A sharp crease turns across the line, not on its sides: the faces of a
   // side that lie on its plane (every corner within the inlier distance) have
   // normals within a small share of the turn of it, in RMS (a coarse smooth
@@ -229,9 +319,9 @@ bool crease_line(const Context& ctx, typename Context::vertex_descriptor v, cons
         continue;
       bool on_plane = true;
       for(auto u : CGAL::vertices_around_face(halfedge(faces_near[i], pm), pm))
-        on_plane = on_plane && std::abs(plane[s].residual(eig_p(u))) <= p.inlier * l;
+        on_plane = on_plane && std::abs(plane[s].residual(straight(s, eig_p(u)))) <= p.inlier * l;
       if(on_plane) {
-        const double a_i = angle(normal[i], plane[s].n);
+        const double a_i = angle(straight_normal(s, i), plane[s].n);
         sum += a_i * a_i;
         ++count;
       }
@@ -240,7 +330,9 @@ bool crease_line(const Context& ctx, typename Context::vertex_descriptor v, cons
       return false;
   }
   // Across the line: the difference of the distances to the two planes,
-  // scaled to a length (positive on side 1's part, negative on side 0's).
+  // scaled to a length (positive on side 1's part, negative on side 0's);
+  // the distance to a side's plane is that of the straightened corner.
+  auto residual = [&](int s, const Eigen::Vector3d& y) { return plane[s].residual(straight(s, y)); };
   const double sigma = (std::max)(plane[0].sigma, plane[1].sigma);
   const double across_scale = (plane[0].n - plane[1].n).norm();
   const double cut = (std::max)(p.cut * l, 3 * sigma), tolerance = (std::max)(p.plane_tolerance * l, 2 * sigma);
@@ -249,17 +341,20 @@ bool crease_line(const Context& ctx, typename Context::vertex_descriptor v, cons
     double lo = 0, hi = 0;
     for(auto u : CGAL::vertices_around_face(halfedge(faces_near[i], pm), pm)) {
       const Eigen::Vector3d y = eig_p(u);
-      const double s = (plane[0].residual(y) - plane[1].residual(y)) / across_scale;
+      const double s = (residual(0, y) - residual(1, y)) / across_scale;
       lo = (std::min)(lo, s);
       hi = (std::max)(hi, s);
     }
     if(lo >= -cut || hi <= cut)
       continue; // not cut by the line
     any_cut = true;
-    // A sharp crease: every corner of a cut face lies on a side plane.
+    // A sharp crease: every corner of a cut face lies on a side plane, and
+    // on no other trim.
     for(auto u : CGAL::vertices_around_face(halfedge(faces_near[i], pm), pm)) {
+      if(on_other_trim(u))
+        return false;
       const Eigen::Vector3d y = eig_p(u);
-      if((std::min)(std::abs(plane[0].residual(y)), std::abs(plane[1].residual(y))) > tolerance)
+      if((std::min)(std::abs(residual(0, y)), std::abs(residual(1, y))) > tolerance)
         return false;
     }
   }
@@ -280,12 +375,12 @@ bool crease_line(const Context& ctx, typename Context::vertex_descriptor v, cons
 
 /// The foot of `v` on its crease line (see `crease_line()`), if it is at least
 /// `p.min_move` and at most `p.max_move` x `l` away from `v`.
-template <class Context>
+template <class Context, class Other_trim>
 bool crease_line_foot(const Context& ctx, typename Context::vertex_descriptor v, const Eigen::Vector3d& tangent,
-                      double l, const Crease_line_parameters& p, Eigen::Vector3d& foot)
+                      double l, const Crease_line_parameters& p, const Other_trim& on_other_trim, Eigen::Vector3d& foot)
 {
   Eigen::Vector3d y, direction;
-  if(!crease_line(ctx, v, tangent, l, p, y, direction))
+  if(!crease_line(ctx, v, tangent, l, p, on_other_trim, y, direction))
     return false;
   const auto& q = ctx.point(v);
   const double move = (y - Eigen::Vector3d(CGAL::to_double(q.x()), CGAL::to_double(q.y()), CGAL::to_double(q.z()))).norm();
