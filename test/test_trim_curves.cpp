@@ -632,6 +632,23 @@ TEST(TrimCurves, BandsProlongNoIsolatedKink)
 // A 90° roof crease (z = -|x|; z = -slope |x| turns the normal by 2 atan(slope))
 // under a quad grid rotated by `degrees` about the z axis: for 0 < degrees < 90
 // the edges stair-step across the crease.
+// Adds the trims `curves` to `net`; returns the id of the last one that is no
+// boundary (0 if none).
+std::size_t add_trims(FR::Curve_network<Mesh>& net, const Curves& curves)
+{
+  std::size_t id = 0;
+  for(const auto& c : curves) {
+    FR::Curve_network<Mesh>::Curve nc;
+    nc.kind = FR::Curve_kind::TRIM;
+    nc.vertices = c.vertices;
+    nc.closed = c.closed;
+    const std::size_t k = net.add_curve(nc);
+    if(c.source != FR::Trim_source::BOUNDARY)
+      id = k;
+  }
+  return id;
+}
+
 Mesh rotated_roof(double degrees, int n = 24, double slope = 1)
 {
   const double a = degrees * pi / 180.0, c = std::cos(a), s = std::sin(a);
@@ -666,16 +683,7 @@ void check_roof_crease(double degrees, bool fit_trim_creases = true, double slop
     ASSERT_EQ(sm.crease + sm.ridge, 1u) << degrees;
     const FR::Mesh_context<Mesh> ctx(mesh);
     FR::Curve_network<Mesh> net(ctx);
-    std::size_t id = 0;
-    for(const auto& c : curves) {
-      FR::Curve_network<Mesh>::Curve nc;
-      nc.kind = FR::Curve_kind::TRIM;
-      nc.vertices = c.vertices;
-      nc.closed = c.closed;
-      const std::size_t k = net.add_curve(nc);
-      if(c.source != FR::Trim_source::BOUNDARY)
-        id = k;
-    }
+    const std::size_t id = add_trims(net, curves);
     FR::Regularization_options without_fit;
     without_fit.fit_trim_creases = false;
     const auto reg = fit_trim_creases ? FR::regularize_network(net) : FR::regularize_network(net, without_fit);
@@ -953,16 +961,7 @@ TEST(TrimCurves, CurvedTwoRowCreaseIsFollowedThroughItsRungs)
   EXPECT_GE(st.band_rungs, 4u);
   const FR::Mesh_context<Mesh> ctx(mesh);
   FR::Curve_network<Mesh> net(ctx);
-  std::size_t id = 0;
-  for(const auto& c : curves) {
-    FR::Curve_network<Mesh>::Curve nc;
-    nc.kind = FR::Curve_kind::TRIM;
-    nc.vertices = c.vertices;
-    nc.closed = c.closed;
-    const std::size_t k = net.add_curve(nc);
-    if(c.source != FR::Trim_source::BOUNDARY)
-      id = k;
-  }
+  const std::size_t id = add_trims(net, curves);
   ASSERT_TRUE(net.curve(id).closed);
   const double h = ctx.mean_edge_length();
   auto off_circle = [](const Kernel::Point_3& p) { return std::hypot(std::hypot(p.x(), p.y()) - 1, p.z()); };

@@ -112,6 +112,16 @@ PENDING = {
     # With the crease bands (doc/design_decisions.md, "Creases split over two edge rows") the
     # shoulder is one closed loop of 60 edges, joined through the rungs where the kept row of the
     # band switches: trim length 2.68 for 2.63 (1.46 without the bands), 10 curves for 8 (12).
+    # The 2 extra curves are the mesh's singularities breaking the parallels: the reference has 2
+    # trims, 4 closed parallels (wall z = 0.5, cone z = 1.37, neck z = 1.77, bottom rim z = 0) and 2
+    # meridian flowlines that run top - bottom - top; here the neck parallel (z = 1.84) is the only
+    # closed one; the 4 valence-3 vertices of QuadriFlow's bottom disc (z < 0.05) leave only two open
+    # arcs of the bottom fillet's parallels (44 and 41 vertices, 268 and 264 degrees of azimuth,
+    # ending as T's on other flowlines), and beside the valence-3 and valence-5 vertices on the cone
+    # and the neck fillet (z 1.23 and 1.49, azimuth 68 and 51 degrees) the flowlines from the top rim
+    # to the shoulder trim wind around the axis (515 and 168 degrees: spirals, 131 and 72 vertices)
+    # where the reference has its cone parallel, with a third top - bottom - top meridian:
+    # 3 closed parallels become 2 arcs, 2 spirals and 1 meridian (network.svg, baseline a9e3447).
     "vase_quadriflow": {"curves_vs_reference"},
     # These two held before the curvature pull came from smoothed tensors (doc/design_decisions.md,
     # "Curvature pull from smoothed curvature tensors"), which made four others hold: the remesh
