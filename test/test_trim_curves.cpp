@@ -256,9 +256,9 @@ Curves run(const Mesh& mesh, FR::Trim_curve_statistics* st = nullptr,
   FR::Trim_curve_statistics local;
   Curves c = FR::detect_trim_curves(ctx, opt, st ? st : &local);
   const FR::Trim_curve_statistics& s = st ? *st : local;
-  std::printf("  boundary %zu crease %zu (unsharp %zu; bands %zu, curved %zu) ridges %zu strong %zu max %.3f snapped %zu (unsharp %zu) dup %zu "
+  std::printf("  boundary %zu crease %zu (unsharp %zu; bands %zu, strips %zu, curved %zu) ridges %zu strong %zu max %.3f snapped %zu (unsharp %zu) dup %zu "
               "absorbed %zu gaps %zu spurs %zu -> %zu curves:",
-              s.boundary_edges, s.crease_edges, s.unsharp_crease_edges, s.band_edges, s.curved_band_edges, s.ridge_lines, s.strong_ridge_lines,
+              s.boundary_edges, s.crease_edges, s.unsharp_crease_edges, s.band_edges, s.band_strip_edges, s.curved_band_edges, s.ridge_lines, s.strong_ridge_lines,
               s.max_ridge_measure, s.snapped_ridge_edges, s.unsharp_ridge_edges, s.duplicate_ridge_edges,
               s.absorbed_crease_edges, s.gaps_closed, s.spur_edges_removed, c.size());
   for(const auto& cc : c)
@@ -903,6 +903,46 @@ TEST(TrimCurves, BandRowSwitchIsJoinedThroughItsRung)
       for(auto v : {c.vertices.front(), c.vertices.back()})
         EXPECT_TRUE(mesh.is_border(v)) << "the trim ends at a free end, not at the border";
     }
+}
+
+// QuadriFlow's remesh of the beveled crease (data/real/beveled_crease_quadriflow.obj)
+// cuts each 45-degree crease of the bevel (22.5, 45 and 22.5 degrees over three
+// rows in data/beveled_crease.obj) through its faces: along stretches of the rims
+// the cross-section turns by about 90 degrees over four rows (13, 31, 34, 11), its
+// middle two by 65 between shoulders of 11 to 14, so the sharpness test (a turn
+// per row three times that beside it) drops a third of each rim and the crease
+// falls into six pieces. Across those stretches a strip of up to three rows still
+// turns by the crease angle between flat flanks, and the sharp pieces on either
+// side carry them (doc/design_decisions.md, "Crease strips of up to three rows"):
+// each rim is one closed trim, every vertex of it within one edge length of the
+// reference's 45-degree ring. Without the strips (band_strip_max_edges 0) the
+// rims stay in pieces.
+TEST(TrimCurves, CreaseStripsCloseQuadriflowBevel)
+{
+  Mesh mesh;
+  const auto r = FR::read_mesh(std::string(FLOWREP_DATA_DIR) + "/real/beveled_crease_quadriflow.obj", mesh);
+  ASSERT_TRUE(r.ok()) << r.message;
+  const FR::Mesh_context<Mesh> ctx(mesh);
+  const double h = ctx.mean_edge_length();
+  FR::Trim_curve_statistics st;
+  const Curves curves = run(mesh, &st);
+  EXPECT_GT(st.band_strip_edges, 0u);
+  ASSERT_EQ(curves.size(), 2u);
+  const double ring = 0.9624; // radius and |z| of the reference's 45-degree rings
+  for(const auto& c : curves) {
+    EXPECT_TRUE(c.closed);
+    EXPECT_GE(c.halfedges.size(), 70u); // about 75 edges round a rim
+    double worst = 0;
+    for(auto v : c.vertices) {
+      const auto& p = mesh.point(v);
+      worst = (std::max)(worst, std::hypot(std::hypot(p.x(), p.y()) - ring, std::abs(p.z()) - ring));
+    }
+    EXPECT_LE(worst, h) << "a trim vertex " << worst / h << " h from the crease ring";
+  }
+  FR::Trim_curve_options no_strips;
+  no_strips.band_strip_max_edges = 0;
+  const Summary pieces = summarize(run(mesh, nullptr, no_strips));
+  EXPECT_GT(pieces.crease + pieces.ridge, 2u);
 }
 
 TEST(TrimCurves, ThreadCountInvariance)

@@ -134,12 +134,19 @@ PENDING = {
     # The bevels' 45-degree lines run through these meshes' faces (stair-stepped, rounded over
     # a row): still sharp at their resolution, so the reference's trims stay the expectation
     # (doc/design_decisions.md, "Creases through faces of the beveled crease's resamplings").
-    # QuadriFlow's: 5 trims, trim length 2.82, 13 curves since the crease bands (3, 1.93 and 9
-    # without them; 6 trims and 15 curves before "Crease edges within the lattice spacing"):
-    # QuadriFlow spreads the bevel over three edge rows of 15-45 degrees, and its band
-    # candidates stay in pieces on both rims; the voxel mesh's two rows across the apex turn by
-    # 43 degrees, below the crease angle: still 0 trims.
-    "beveled_crease_quadriflow": {"trims", "trims_vs_reference", "trim_length_vs_reference", "curves_vs_reference"},
+    # QuadriFlow's: along stretches of its rims the cross-section turns by 90 degrees over four
+    # rows (13/31/34/11, 22/37/17/14), below the sharpness test's contrast; since the crease
+    # strips ("Crease strips of up to three rows") each rim is one closed trim (74 and 82
+    # edges; 6 pieces on the input, 5 trims, trim length 2.82 and 13 curves on its remesh
+    # before), trim length 3.76 for 3.49. The input is no longer remeshed (--remesh auto:
+    # 5.5 degrees off the principal directions, and its network leaves no region at d_max).
+    # Left: 10 curves for 2: the top trim keeps about six one-row steps where the kept band row
+    # switches (rungs), which the crease-line fit does not take out, and flowlines end there.
+    "beveled_crease_quadriflow": {"curves_vs_reference"},
+    # The voxel mesh: 0 trims. Its two rows across the apex turn by 43 degrees (below the crease
+    # angle) and along the rims the strips have flank contrasts of 2-9 (its stair-steps turn
+    # the flanks by 5-10 degrees per row), below 10: the band candidates fail the sharpness
+    # test, and the 64 edges that the strips restore go again as curved bands (flank test).
     "beveled_crease_voxel": {"trims", "trims_vs_reference", "trim_length_vs_reference", "curves_vs_reference"},
 }
 

@@ -125,13 +125,23 @@ struct Trim_curve_options
   /// it must pass the sharpness test, and, like a soft crease, lie between
   /// flat flanks (`sharp_flank_contrast`). Default `true` (QuadriFlow's vase:
   /// the shoulder crease one loop instead of a 17-edge piece; a bevel spread
-  /// over three rows stays in pieces; doc/design_decisions.md, "Creases split
-  /// over two edge rows").
+  /// over three or four rows along stretches is joined through them by
+  /// `band_strip_max_edges`; doc/design_decisions.md, "Creases split over two
+  /// edge rows").
   bool crease_bands = true;
   /// See `crease_bands`: the smallest dihedral angle of an edge of a band, in
   /// degrees. Default 15 (a third of the crease angle: QuadriFlow splits the
   /// generated vase's 60-degree shoulder into rows of 20 to 37 degrees).
   double band_min_row_deg = 15;
+  /// See `crease_bands`: a path of at most this many band candidates that the
+  /// sharpness test drops between two free ends of the creases it keeps is
+  /// kept when across every vertex of it a strip of up to three rows turns by
+  /// `sharp_turn_deg` between flanks flat by `sharp_flank_contrast` (a crease
+  /// that the mesh spreads over three or four rows along a stretch;
+  /// doc/design_decisions.md, "Crease strips of up to three rows"). 0: never.
+  /// Default 32 (the longest such stretch of QuadriFlow's beveled crease has
+  /// 22 edges of the rim's 82).
+  std::size_t band_strip_max_edges = 32;
   /// See `sharp_at_resolution`: the turn of the normal across the band, in
   /// degrees. Default `default_crease_angle_deg` (45).
   double sharp_turn_deg = default_crease_angle_deg;
@@ -221,6 +231,7 @@ struct Trim_curve_statistics
   std::size_t absorbed_crease_edges = 0;  ///< crease fragments replaced by a ridge path (smeared creases)
   std::size_t band_edges = 0;              ///< crease candidates of two-row bands (`Trim_curve_options::crease_bands`)
   std::size_t band_rungs = 0;               ///< ... of which rungs joining the two rows where the kept row switches
+  std::size_t band_strip_edges = 0;        ///< ... unsharp, kept as stretches of crease strips (`Trim_curve_options::band_strip_max_edges`)
   std::size_t curved_band_edges = 0;       ///< ... sharp, dropped between curved flanks (`Trim_curve_options::sharp_flank_contrast`)
   std::size_t unsharp_crease_edges = 0;   ///< dihedral crease edges that failed the sharpness test
   std::size_t unsharp_ridge_edges = 0;    ///< snapped ridge edges that failed it (or the flank test of soft creases)

@@ -146,9 +146,12 @@ void mark_creases(const Context& ctx, const Graph& g, const Trim_curve_options& 
     stats.band_rungs = join_row_switches(ctx, g, band, source, crease_source);
     stats.band_edges = std::size_t(std::count(band.begin(), band.end(), 1));
   }
+  const std::vector<signed char> candidates = stats.band_edges > 0 ? source : std::vector<signed char>();
   if(std::find(source.begin(), source.end(), crease_source) != source.end() && sharpness.filter() != nullptr)
     stats.unsharp_crease_edges = keep_sharp_creases(g, *sharpness.filter(), source);
   if(stats.band_edges > 0) { // the unsharp band candidates were no creases
+    stats.band_strip_edges = restore_band_strips(g, *sharpness.filter(), band, candidates, source, crease_source,
+                                                 options.band_strip_max_edges);
     for(std::size_t e = 0; e < band.size(); ++e)
       stats.unsharp_crease_edges -= (band[e] && source[e] == no_trim) ? 1 : 0;
     stats.curved_band_edges = drop_curved_bands(g, *sharpness.filter(), band, source, crease_source,

@@ -207,6 +207,87 @@ std::size_t join_row_switches(const Context& ctx, const Graph& g, std::vector<un
 }
 
 /*
+  Crease strips of up to three rows (doc/design_decisions.md, "Crease strips
+  of up to three rows"): where a mesh spreads a crease over three or four
+  rows along a stretch (QuadriFlow's beveled crease: 90 degrees over rows of
+  11-34 degrees), the rows just beside its strongest two turn by more than a
+  third of them and the sharpness test drops the stretch, so that the crease
+  falls into pieces. From each free end of the crease edges the test kept
+  (in vertex order), the shortest path of at most `max_edges` band
+  candidates (`band`, crease in `candidates`, the candidates before the
+  test) that the test dropped (`source[e] == no_trim`) to another free end
+  is restored when every vertex inside it has a strip
+  (`Sharpness_filter::strip_at()`: some band of up to three rows turns by the
+  crease angle between flat flanks): the crease is judged along its length,
+  and the sharp pieces on both sides carry the stretch; where the candidates
+  fork around a face, the shorter way is taken. A rounding with no sharp run beside it (a 90-degree turn over four
+  rows) gains nothing. `Filter` is a `crease::Sharpness_filter`. Returns the
+  number of edges restored.
+*/
+template <class Graph, class Filter>
+std::size_t restore_band_strips(const Graph& g, Filter& filter, const std::vector<unsigned char>& band,
+                                const std::vector<signed char>& candidates, std::vector<signed char>& source,
+                                signed char crease, std::size_t max_edges)
+{
+  if(max_edges == 0)
+    return 0;
+  const std::size_t nv = g.number_of_vertices(), npos = Graph::npos;
+  std::vector<signed char> kept(source.size(), no_trim);
+  for(std::size_t e = 0; e < source.size(); ++e)
+    if(source[e] == crease)
+      kept[e] = crease;
+  std::vector<std::size_t> deg = trim_degrees(g, kept);
+  auto dropped_band = [&](std::size_t e) { return band[e] && candidates[e] == crease && source[e] == no_trim; };
+  std::vector<std::size_t> from(nv, npos), via(nv, npos), depth(nv, 0), visited;
+  std::size_t restored = 0;
+  for(std::size_t a = 0; a < nv; ++a) {
+    if(deg[a] != 1)
+      continue;
+    // Breadth-first through dropped band candidates to the nearest other free end.
+    for(std::size_t v : visited)
+      from[v] = npos;
+    visited.assign(1, a);
+    from[a] = a;
+    std::size_t b = npos;
+    for(std::size_t q = 0; q < visited.size() && b == npos; ++q) {
+      const std::size_t v = visited[q];
+      if(depth[v] == max_edges || (v != a && deg[v] > 0)) // not through a kept crease
+        continue;
+      for(auto it = g.begin(v); it != g.end(v) && b == npos; ++it) {
+        const std::size_t w = it->first;
+        if(from[w] != npos || !dropped_band(it->second))
+          continue;
+        from[w] = v;
+        via[w] = it->second;
+        depth[w] = depth[v] + 1;
+        visited.push_back(w);
+        if(deg[w] == 1)
+          b = w;
+      }
+    }
+    if(b == npos)
+      continue;
+    std::vector<std::size_t> path(1, b), edges;
+    for(std::size_t v = b; v != a; v = from[v]) {
+      edges.push_back(via[v]);
+      path.push_back(from[v]);
+    }
+    bool all = true;
+    for(std::size_t k = 1; k + 1 < path.size() && all; ++k)
+      all = filter.strip_at(path, false, k);
+    if(!all)
+      continue;
+    for(std::size_t e : edges) {
+      source[e] = crease;
+      ++restored;
+    }
+    deg[a] += 1;
+    deg[b] += 1;
+  }
+  return restored;
+}
+
+/*
   A band carries no kink of the mesh: like a soft crease (doc/design_decisions.md,
   "Soft creases need flat flanks") it must lie between flanks much flatter than
   itself, unless it links two dihedral creases. Each run of consecutive band

@@ -364,6 +364,9 @@ struct Sharpness
   double turn = 0;     // the turn of the normal across the best band, degrees
   double contrast = 0; // its turn per row over the largest turn beside it (inf when flat beside)
   double flank = 0;    // its turn over the largest turn across a flank on either side (inf when flat)
+  // With the flanks read: some band of the test turns by at least the crease angle between flanks
+  // flat by `flank_contrast`, however much the rows just beside it turn (a strip of up to three rows).
+  bool strip = false;
 };
 
 /*
@@ -381,9 +384,15 @@ struct Sharpness
   `flank_rows` bins on either side, from `flank_gap` bins past the band (up
   to the border or the last bin a walk reached): the surface beyond a
   designed bevel is much flatter than the bevel, the surface beside a smooth
-  feature (spot's neck) is not. Without `with_flank` the walks stop at the
-  `band_reach` bins the band test reads (the same `sharp`, `turn` and
-  `contrast`, about half the steps) and `flank` is left 0.
+  feature (spot's neck) is not. `strip`: some band (not only the best) turns
+  by at least the crease angle with a flank contrast of at least
+  `flank_contrast`, whatever the rows just beside it turn: the flanks start
+  two rows past the band, so a crease that the mesh spreads over up to three
+  rows, its shoulder rows turning by a third of its middle's, is a strip
+  (doc/design_decisions.md, "Crease strips of up to three rows"). Without
+  `with_flank` the walks stop at the `band_reach` bins the band test reads
+  (the same `sharp`, `turn` and `contrast`, about half the steps), `flank`
+  is left 0 and `strip` false.
 */
 template <class Points>
 Sharpness cross_section_sharpness(const Walk_mesh& wm, const Points& point, std::size_t v, const Vec3& n,
@@ -431,12 +440,19 @@ Sharpness cross_section_sharpness(const Walk_mesh& wm, const Points& point, std:
   };
   double best = -1;
   std::size_t best_i = 0, best_j = 0;
+  // The turn of a band over the largest turn across its flanks (inf when flat).
+  auto flank_contrast = [&](double turn, std::size_t i, std::size_t j) {
+    const double flank = (std::max)(flank_turn(i, -1), flank_turn(j + 1, 1));
+    return flank > 0 ? turn / flank : std::numeric_limits<double>::infinity();
+  };
   for(std::size_t w = 1; w <= 3; ++w)
     for(std::size_t i = P - w; i <= P - 1; ++i) { // band of turns [i, i + w - 1] containing P - 1
       const std::size_t j = i + w - 1;
       if(!ok[i] || !ok[j + 1] || !known[i - 1] || !known[j + 2])
         continue;
       const double turn = angle_deg(bin[i], bin[j + 1]);
+      if(with_flank && p.flank_contrast > 0 && !s.strip && turn >= p.crease_angle_deg)
+        s.strip = flank_contrast(turn, i, j) >= p.flank_contrast;
       // Every turn beside the band counts, however large: a thin protrusion (spot's tail)
       // turns as much beside its crest as across it. (A box of one face per side needs no
       // exception: its vertices are corners, see Sharpness_filter::sharp_runs().)
@@ -452,10 +468,8 @@ Sharpness cross_section_sharpness(const Walk_mesh& wm, const Points& point, std:
         s.contrast = c;
       }
     }
-  if(best >= 0 && with_flank) {
-    const double flank = (std::max)(flank_turn(best_i, -1), flank_turn(best_j + 1, 1));
-    s.flank = flank > 0 ? s.turn / flank : std::numeric_limits<double>::infinity();
-  }
+  if(best >= 0 && with_flank)
+    s.flank = flank_contrast(s.turn, best_i, best_j);
   s.sharp = best >= 1;
   return s;
 }
@@ -563,6 +577,17 @@ public:
     return median_flank(all, std::vector<unsigned char>(path.size(), 0), flank);
   }
 
+  /// Whether vertex `i` of the vertex path `path` (see `sharp_runs()`) has
+  /// a strip (`Sharpness::strip`; false when `flank_contrast` is 0).
+  bool strip_at(const std::vector<std::size_t>& path, bool closed, std::size_t i)
+  {
+    double flank = 0;
+    bool strip = false;
+    if(m_p.flank_contrast > 0)
+      vertex_is_sharp(path, closed, i, flank, true, &strip);
+    return strip;
+  }
+
   std::size_t vertices_tested() const { return m_tested; }
 
 private:
@@ -582,9 +607,9 @@ private:
   }
 
   // Whether vertex `i` of `path` is sharp; `flank` receives its flank contrast (with
-  // `with_flank`, else 0).
+  // `with_flank`, else 0), `strip` (when not null) whether it has a strip.
   bool vertex_is_sharp(const std::vector<std::size_t>& path, bool closed, std::size_t i, double& flank,
-                       bool with_flank)
+                       bool with_flank, bool* strip = nullptr)
   {
     const std::size_t n = path.size();
     auto at = [&](long k) {
@@ -611,6 +636,8 @@ private:
       return false;
     const Sharpness sh = cross_section_sharpness(m_wm, m_g.point, v, nv, t, h / double(count), m_p, with_flank);
     flank = sh.flank;
+    if(strip != nullptr)
+      *strip = sh.strip;
     return sh.sharp;
   }
 
