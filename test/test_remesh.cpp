@@ -404,7 +404,7 @@ INSTANTIATE_TEST_SUITE_P(Tools, Remesh_resampling,
 // also 3.71 and 3.48 degrees off). Hausdorff distance: where QuadriFlow or the
 // voxel remesher rounded or stair-stepped a crease, the remesh keeps only what
 // the trim detector finds of it (QuadriFlow's vase 0.58 % and 3.4 edge lengths
-// from its shoulder crease, its beveled crease 0.60 % and 5.0; the voxel capped
+// from its shoulder crease, its beveled crease 0.60 % and 3.9; the voxel capped
 // cylinder 0.42 % and 0.65, the voxel beveled crease 0.32 % and 47.5), and the
 // decimated vase, rounded box and beveled crease (0.29, 0.31 and 0.56 %). To
 // enable as the remesher reaches them.
