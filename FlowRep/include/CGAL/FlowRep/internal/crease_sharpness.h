@@ -388,7 +388,7 @@ struct Sharpness
   by at least the crease angle with a flank contrast of at least
   `flank_contrast`, whatever the rows just beside it turn: the flanks start
   two rows past the band, so a crease that the mesh spreads over up to three
-  rows, its shoulder rows turning by a third of its middle's, is a strip
+  rows, its shoulder rows turning by more than a third of its middle's, is a strip
   (doc/design_decisions.md, "Crease strips of up to three rows"). Without
   `with_flank` the walks stop at the `band_reach` bins the band test reads
   (the same `sharp`, `turn` and `contrast`, about half the steps), `flank`
