@@ -115,6 +115,47 @@ TEST(PrincipalCurvatures, JetFitterMatchesCgalFitter)
   }
 }
 
+// internal::Jet_fitter's Monge basis (its 2 x 2 matrices in plain doubles) is
+// CGAL's compute_Monge_basis() bit for bit: on scattered patches of quadratic
+// to quartic height fields in tilted frames, cubic and quartic jets, the two
+// give the same origin, directions, normal and coefficients, compared with ==.
+TEST(PrincipalCurvatures, JetFitterMongeBasisIsCgalsBitForBit)
+{
+  using SC = CGAL::Simple_cartesian<double>;
+  using Solver = FR::internal::Eigen_cod_solver;
+  FR::internal::Jet_fitter<Solver> fitter, reference;
+  reference.cgal_monge_basis = true;
+  std::uint64_t state = 987654321;
+  auto uniform = [&state]() { // xorshift, in [-1, 1)
+    state ^= state << 13;
+    state ^= state >> 7;
+    state ^= state << 17;
+    return double(state >> 11) / double(1ull << 52) - 1.0;
+  };
+  const SC::Vector_3 ex(0.8, 0.6, 0), ey(-0.36, 0.48, 0.8), ez(0.48, -0.64, 0.6); // orthonormal
+  auto same = [](const SC::Vector_3& a, const SC::Vector_3& b) { return a.x() == b.x() && a.y() == b.y() && a.z() == b.z(); };
+  for(int patch = 0; patch < 200; ++patch) {
+    const double c[6] = {uniform(), uniform(), uniform(), 0.3 * uniform(), 0.3 * uniform(), 2 * uniform()};
+    const double scale = 0.05 + 0.5 * (uniform() + 1);
+    std::vector<SC::Point_3> pts;
+    for(int i = 0; i < 30; ++i) {
+      const double x = scale * uniform(), y = scale * uniform();
+      const double z = c[5] * x + c[0] * x * x + c[1] * x * y + c[2] * y * y + c[3] * x * x * x * y + c[4] * y * y * y * y;
+      pts.push_back(SC::Point_3(1, 2, 3) + x * ex + y * ey + z * ez);
+    }
+    const std::size_t degree = patch % 2 == 0 ? 3 : 4;
+    const auto a = reference(pts.begin(), pts.end(), degree, degree);
+    const auto b = fitter(pts.begin(), pts.end(), degree, degree);
+    ASSERT_EQ(a.coefficients().size(), b.coefficients().size());
+    for(std::size_t k = 0; k < a.coefficients().size(); ++k)
+      EXPECT_EQ(a.coefficients()[k], b.coefficients()[k]) << "patch " << patch << " coefficient " << k;
+    EXPECT_TRUE(a.origin() == b.origin()) << "patch " << patch;
+    EXPECT_TRUE(same(a.maximal_principal_direction(), b.maximal_principal_direction())) << "patch " << patch;
+    EXPECT_TRUE(same(a.minimal_principal_direction(), b.minimal_principal_direction())) << "patch " << patch;
+    EXPECT_TRUE(same(a.normal_direction(), b.normal_direction())) << "patch " << patch;
+  }
+}
+
 // A fit needs (d+1)(d+2)/2 points: on a component that small every vertex is
 // invalid (and has zero curvature), whatever the rings.
 TEST(PrincipalCurvatures, TooFewPointsAreInvalid)

@@ -26,6 +26,7 @@
 #include <Eigen/QR>
 
 #include <algorithm>
+#include <array>
 #include <atomic>
 #include <cmath>
 #include <cstddef>
@@ -246,12 +247,15 @@ struct Eigen_cod_solver
   }
 };
 
-// `CGAL::Monge_via_jet_fitting` with one step done differently: the
+// `CGAL::Monge_via_jet_fitting` with two steps done differently: the
 // least-squares matrix of the fit (entries x^(k-i) y^i / ((k-i)! i! h^k), h the
 // preconditioning) is filled from running products of x, y and h, where CGAL's
 // `fill_matrix()` calls `std::pow(double, int)`, a libm `pow`, three times per
-// entry (15% of the whole pipeline's CPU time at 30K faces, doc/benchmarks.md).
-// The other steps (PCA, solve, Monge basis and coefficients) are CGAL's own,
+// entry (15% of the whole pipeline's CPU time at 30K faces, doc/benchmarks.md);
+// and the Monge basis (monge_basis()) is CGAL's `compute_Monge_basis()` with
+// its 2 x 2 matrices in plain doubles instead of heap-allocated
+// `Linear_algebraCd` matrices, the same operations in the same order, so the
+// same bits. The other steps (PCA, solve, Monge coefficients) are CGAL's own,
 // called in CGAL's order through the protected interface.
 template <class SvdTraits>
 class Jet_fitter : public CGAL::Monge_via_jet_fitting<CGAL::Simple_cartesian<double>,
@@ -267,6 +271,9 @@ class Jet_fitter : public CGAL::Monge_via_jet_fitting<CGAL::Simple_cartesian<dou
 
 public:
   using typename Base::Monge_form;
+
+  /// For the tests: CGAL's own `compute_Monge_basis()` instead of monge_basis()'s.
+  bool cgal_monge_basis = false;
 
   /// Same contract as `CGAL::Monge_via_jet_fitting::operator()`.
   template <class InputIterator>
@@ -285,7 +292,7 @@ public:
     this->compute_PCA(begin, end);
     fill_matrix(begin, end, d, M, Z);
     this->solve_linear_system(M, Z);
-    this->compute_Monge_basis(Z.vector(), monge_form);
+    monge_basis(Z.vector(), monge_form);
     if(dprime >= 3)
       this->compute_Monge_coefficients(Z.vector(), dprime, monge_form);
     return monge_form;
@@ -313,6 +320,13 @@ private:
     m_hp.assign(d + 1, 1.);
     for(std::size_t k = 1; k <= d; ++k)
       m_hp[k] = m_hp[k - 1] * h;
+    // the denominator of column k (k + 1) / 2 + i, i! (k-i)! h^k, as CGAL forms
+    // it (the factorials' product in unsigned, then times h^k), once per fit
+    m_denominator.resize((d + 1) * (d + 2) / 2);
+    for(std::size_t k = 0; k <= d; ++k)
+      for(std::size_t i = 0; i <= k; ++i)
+        m_denominator[k * (k + 1) / 2 + i] =
+            CGAL::fact(static_cast<unsigned int>(i)) * CGAL::fact(static_cast<unsigned int>(k - i)) * m_hp[k];
     for(std::size_t row = 0; row < m_points.size(); ++row) {
       const Point_3& p = m_points[row];
       Z.set(row, p.z());
@@ -322,15 +336,104 @@ private:
       }
       for(std::size_t k = 0; k <= d; ++k)
         for(std::size_t i = 0; i <= k; ++i)
-          M.set(row, k * (k + 1) / 2 + i,
-                m_xp[k - i] * m_yp[i] /
-                    (CGAL::fact(static_cast<unsigned int>(i)) * CGAL::fact(static_cast<unsigned int>(k - i)) *
-                     m_hp[k]));
+          M.set(row, k * (k + 1) / 2 + i, m_xp[k - i] * m_yp[i] / m_denominator[k * (k + 1) / 2 + i]);
     }
   }
 
+  // CGAL 5.5's compute_Monge_basis() for deg_monge >= 2 on a finite fit (any
+  // other case goes to CGAL's): the Weingarten map in the orthonormal basis
+  // (Y, Z) of the tangent plane, inv(C) W C with C the change from (Xu, Xv) to
+  // (Y, Z), its eigenvectors the principal directions. C = [c00 c01; 0 c11] is
+  // upper triangular with c00, c11 != 0, so Linear_algebraCd::inverse()'s
+  // Gaussian elimination takes c00 and then c11 - c01 x 0 / c00 as pivots
+  // without a swap and returns D = 1; every entry below is computed by the
+  // operations CGAL's Matrix_ makes, in its order (a product entry sums from
+  // 0, l = 0 first). The change of frame back to the world is inverted once,
+  // not four times (the same transformation each time).
+  void monge_basis(const FT* A, Monge_form& monge_form)
+  {
+    if(cgal_monge_basis || this->deg_monge < 2 || !std::isfinite(A[1]) || !std::isfinite(A[2])) {
+      this->compute_Monge_basis(A, monge_form);
+      return;
+    }
+    const Point_3 orig_monge(0., 0., A[0]);
+    using Vector_3 = typename Base::Vector_3;
+    const Vector_3 Xu(1., 0., A[1]), Xv(0., 1., A[2]);
+    Vector_3 normal(-A[1], -A[2], 1.);
+    const FT norm2 = normal * normal;
+    normal = normal / this->Lsqrt(norm2);
+    const FT e = 1 + A[1] * A[1], f = A[1] * A[2], g = 1 + A[2] * A[2], l = A[3], m = A[4], n = A[5];
+    FT W[2][2];
+    W[0][0] = (g * l - f * m) / (this->Lsqrt(norm2) * norm2);
+    W[0][1] = (g * m - f * n) / (this->Lsqrt(norm2) * norm2);
+    W[1][0] = (e * m - f * l) / (this->Lsqrt(norm2) * norm2);
+    W[1][1] = (e * n - f * m) / (this->Lsqrt(norm2) * norm2);
+    const FT normXu = this->Lsqrt(Xu * Xu);
+    const Vector_3 Y = Xu / normXu;
+    const FT XudotXv = Xu * Xv;
+    Vector_3 Z = Xv - XudotXv * Xu / (normXu * normXu);
+    const FT normZ = this->Lsqrt(Z * Z);
+    Z = Z / normZ;
+    FT C[2][2];
+    C[0][0] = 1 / normXu;
+    C[0][1] = -XudotXv / (normXu * normXu * normZ);
+    C[1][0] = 0;
+    C[1][1] = 1 / normZ;
+    if(C[0][0] == FT(0) || !std::isfinite(C[0][1]) || !(C[1][1] != FT(0))) {
+      this->compute_Monge_basis(A, monge_form);
+      return;
+    }
+    // Gaussian_elimination(): L C = U
+    const FT temp = C[1][0] / C[0][0];
+    const FT L10 = FT(0) - FT(1) * temp, L11 = FT(1) - FT(0) * temp;
+    const FT U00 = C[0][0], U01 = C[0][1], U11 = C[1][1] - C[0][1] * temp;
+    if(!(U11 != FT(0))) {
+      this->compute_Monge_basis(A, monge_form);
+      return;
+    }
+    // Triangular_left_inverse(U), then times L
+    FT Ui[2][2] = {{FT(0), FT(0)}, {FT(0), FT(0)}};
+    Ui[1][1] = FT(1) / U11;
+    Ui[0][0] = FT(1) / U00;
+    Ui[0][1] -= Ui[0][0] * U01;
+    Ui[0][1] /= U11;
+    const FT Lm[2][2] = {{FT(1), FT(0)}, {L10, L11}};
+    auto product = [](const FT (&P)[2][2], const FT (&Q)[2][2], FT (&R)[2][2]) {
+      for(int i = 0; i < 2; ++i)
+        for(int j = 0; j < 2; ++j) {
+          R[i][j] = FT(0);
+          for(int k = 0; k < 2; ++k)
+            R[i][j] += P[i][k] * Q[k][j];
+        }
+    };
+    FT inv[2][2], scaled[2][2], IW[2][2], weingarten[2][2];
+    product(Ui, Lm, inv);
+    for(int i = 0; i < 2; ++i) // inv * (1 / det), det = 1
+      for(int j = 0; j < 2; ++j)
+        scaled[i][j] = inv[i][j] * (FT(1) / FT(1));
+    product(scaled, W, IW);
+    product(IW, C, weingarten);
+
+    std::array<FT, 3> Wd = {{weingarten[0][0], weingarten[1][0], weingarten[1][1]}};
+    std::array<FT, 2> eval = {{0., 0.}};
+    std::array<FT, 4> evec = {{0., 0., 0., 0.}};
+    CGAL::Default_diagonalize_traits<FT, 2>::diagonalize_selfadjoint_covariance_matrix(Wd, eval, evec);
+    Vector_3 d_max = evec[2] * Y + evec[3] * Z, d_min = evec[0] * Y + evec[1] * Z;
+    this->switch_to_direct_orientation(d_max, d_min, normal);
+    const Aff_transformation change_basis(d_max[0], d_max[1], d_max[2], d_min[0], d_min[1], d_min[2], normal[0],
+                                          normal[1], normal[2]);
+    this->change_fitting2monge = change_basis;
+    const Aff_transformation to_world = this->change_world2fitting.inverse();
+    monge_form.origin() = this->L2D_converter((this->translate_p0.inverse() * to_world)(orig_monge));
+    monge_form.maximal_principal_direction() = this->L2D_converter(to_world(d_max));
+    monge_form.minimal_principal_direction() = this->L2D_converter(to_world(d_min));
+    monge_form.normal_direction() = this->L2D_converter(to_world(normal));
+    monge_form.coefficients()[0] = typename Base::L2D_NTconverter()(eval[1]);
+    monge_form.coefficients()[1] = typename Base::L2D_NTconverter()(eval[0]);
+  }
+
   std::vector<Point_3> m_points; // scratch, reused between fits
-  std::vector<FT> m_xp, m_yp, m_hp;
+  std::vector<FT> m_xp, m_yp, m_hp, m_denominator;
 };
 
 // Fits the jets of the vertices handed out by `next` (shared counter) and
