@@ -73,6 +73,15 @@ TEST(PrincipalCurvatures, SolversAgree)
   }
 }
 
+// The next number of a xorshift sequence, in [-1, 1): the fitters' tests' scattered samples.
+static double xorshift_uniform(std::uint64_t& state)
+{
+  state ^= state << 13;
+  state ^= state >> 7;
+  state ^= state << 17;
+  return double(state >> 11) / double(1ull << 52) - 1.0;
+}
+
 // internal::Jet_fitter fills the least-squares matrix by running products
 // instead of std::pow; on scattered patches of a quartic height field, in a
 // tilted frame, it returns CGAL::Monge_via_jet_fitting's Monge form up to
@@ -84,12 +93,7 @@ TEST(PrincipalCurvatures, JetFitterMatchesCgalFitter)
   CGAL::Monge_via_jet_fitting<SC, SC, Solver> cgal_fitter;
   FR::internal::Jet_fitter<Solver> fitter;
   std::uint64_t state = 12345;
-  auto uniform = [&state]() { // xorshift, in [-1, 1)
-    state ^= state << 13;
-    state ^= state >> 7;
-    state ^= state << 17;
-    return double(state >> 11) / double(1ull << 52) - 1.0;
-  };
+  auto uniform = [&state]() { return xorshift_uniform(state); };
   const SC::Vector_3 ex(0.8, 0.6, 0), ey(-0.36, 0.48, 0.8), ez(0.48, -0.64, 0.6); // orthonormal
   for(int patch = 0; patch < 50; ++patch) {
     const double c[5] = {uniform(), uniform(), uniform(), 0.3 * uniform(), 0.3 * uniform()};
@@ -126,12 +130,7 @@ TEST(PrincipalCurvatures, JetFitterMongeBasisIsCgalsBitForBit)
   FR::internal::Jet_fitter<Solver> fitter, reference;
   reference.cgal_monge_basis = true;
   std::uint64_t state = 987654321;
-  auto uniform = [&state]() { // xorshift, in [-1, 1)
-    state ^= state << 13;
-    state ^= state >> 7;
-    state ^= state << 17;
-    return double(state >> 11) / double(1ull << 52) - 1.0;
-  };
+  auto uniform = [&state]() { return xorshift_uniform(state); };
   const SC::Vector_3 ex(0.8, 0.6, 0), ey(-0.36, 0.48, 0.8), ez(0.48, -0.64, 0.6); // orthonormal
   auto same = [](const SC::Vector_3& a, const SC::Vector_3& b) { return a.x() == b.x() && a.y() == b.y() && a.z() == b.z(); };
   for(int patch = 0; patch < 200; ++patch) {
