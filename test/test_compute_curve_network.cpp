@@ -817,6 +817,32 @@ TEST(ComputeCurveNetwork, SpiralSplitsSlideToACrossing)
   EXPECT_LE(slid.max_region_error(), kept.max_region_error() + 1e-9);
 }
 
+// §6.2.2 calls a flowline a spiral where "one edge is directly or indirectly parallel to
+// another edge". On the remesh of QuadriFlow's spot with the flat one-ring release, a
+// reliable flowline of 76 edges loops round a triangle and crosses itself at a valence-4
+// vertex, its edges 37 and 69 on opposite sides of one quad, running the other way; the
+// split took only returns in the chain's direction and kept it whole, and it stayed in the
+// network beside itself. Directly parallel edges (one quad apart) are a completed turn in
+// either direction (doc/design_decisions.md, "Flowline extraction", **Spirals**): no
+// reliable flowline and no network flowline runs beside itself.
+TEST(ComputeCurveNetwork, FlowlinesLoopingBackBesideThemselvesAreSplit)
+{
+  Mesh input, mesh;
+  ASSERT_TRUE(FR::read_mesh(std::string(FLOWREP_DATA_DIR) + "/real/spot_quadriflow.obj", input).ok());
+  FR::Input_preparation_options prep_options;
+  prep_options.remesh = FR::Remesh_policy::ALWAYS; // what --remesh auto does with its 18-degree edges
+  prep_options.remeshing.flat_one_ring_release = true;
+  const FR::Input_preparation_result prep = FR::prepare_input(input, mesh, prep_options);
+  ASSERT_TRUE(prep.ok() && prep.remeshed) << prep.message;
+  Result res;
+  FR::compute_curve_network(mesh, res);
+  ASSERT_GT(res.flowlines().reliable_flowlines.size(), 100u);
+  for(const auto& f : res.flowlines().reliable_flowlines)
+    EXPECT_FALSE(runs_beside_itself(mesh, f.vertices)) << "a reliable flowline of " << f.vertices.size() << " vertices";
+  for(std::size_t id : res.network().curve_ids())
+    EXPECT_FALSE(runs_beside_itself(mesh, res.network().curve(id).vertices)) << "flowline " << id;
+}
+
 // ---------------------------------------------------------------- d_max hierarchy
 namespace {
 

@@ -150,7 +150,11 @@ std::vector<Edge_path> trace_strand_paths(const MeshData& d, const std::vector<s
   that
    - the flowline runs through e_j in the direction the chain transports
      from e_k (it came back beside itself going the same way: a closed planar
-     loop over two poles meets its own edges running the other way), and
+     loop over two poles meets its own edges running the other way), or in
+     either direction when e_j is the opposite side of one of e_k's quads
+     (c = 1, "directly parallel": a flowline that loops round and crosses
+     itself comes back beside its own first edges the other way) and k - j > 2,
+     and
    - c < k - j: the flowline travelled further than the chain, so it is the
      flowline that winds, not the chain (on a helical grid the straight
      rulings are linked to their next edge by a chain once around the
@@ -290,7 +294,12 @@ private:
         if(m_stamp[x] == m_stamp_id) {
           const std::size_t j = m_pos[x];
           const std::size_t along = cyclic > 0 ? (std::min)(k - j, cyclic - (k - j)) : k - j;
-          if(j < k && along > c && (fwd[j] != 0) == orient)
+          // Indirectly parallel (c > 1): only in the transported direction (a
+          // planar loop over two poles meets its own edges running the other
+          // way). Directly parallel (c = 1, opposite sides of one quad): in
+          // either direction, as §6.2.2 has it; more than two edges along (two
+          // is a path around one quad's corner).
+          if(j < k && along > c && ((fwd[j] != 0) == orient || (c == 1 && along > 2)))
             return true;
         }
         const Link& a = m_opp[2 * x];
