@@ -757,7 +757,7 @@ TEST(ComputeCurveNetwork, FlatCapsBesideABevelKeepNoCurvaturePull)
   FR::compute_curve_network(aligned, ref);
   const long wanted = long(ref.network().number_of_curves());
   FR::Input_preparation_options options;
-  options.remeshing.flat_one_ring_release = true; // off by default (a held corpus expectation elsewhere)
+  options.remeshing.flat_one_ring_release = true; // the default; false gives 4 curves
   Mesh mesh;
   const FR::Input_preparation_result prep = FR::prepare_input(input, mesh, options);
   ASSERT_TRUE(prep.ok() && prep.remeshed) << prep.message; // triangles: --remesh auto remeshes
@@ -779,7 +779,7 @@ TEST(ComputeCurveNetwork, CreaseVerticesSeedNoPullRelease)
   Mesh input, mesh;
   ASSERT_TRUE(FR::read_mesh(std::string(FLOWREP_DATA_DIR) + "/real/oloid_quadriflow.obj", input).ok());
   FR::Input_preparation_options options;
-  options.remeshing.flat_one_ring_release = true; // off by default (spot_quadriflow's spiral)
+  options.remeshing.flat_one_ring_release = true; // the default
   const FR::Input_preparation_result prep = FR::prepare_input(input, mesh, options);
   ASSERT_TRUE(prep.ok() && prep.remeshed) << prep.message; // QuadriFlow's 22-degree edges: remeshed
   Result res;
@@ -796,6 +796,8 @@ TEST(ComputeCurveNetwork, CreaseVerticesSeedNoPullRelease)
 // shortening moves their common end to the nearest crossing along them (doc/
 // design_decisions.md, "Spiral splits slide to a crossing"): no valence-2 joint, no
 // flowline beside itself, and the regions' d_c as they were (the same network edges).
+// With the flat one-ring release (the default) the remesh has two such joints (one
+// without it).
 TEST(ComputeCurveNetwork, SpiralSplitsSlideToACrossing)
 {
   Mesh input, mesh;
@@ -809,7 +811,7 @@ TEST(ComputeCurveNetwork, SpiralSplitsSlideToACrossing)
   FR::Curve_network_options no_slide;
   no_slide.optimizer.slide_spiral_joints = false;
   FR::compute_curve_network(mesh, kept, no_slide);
-  EXPECT_EQ(FR::summarize_network_topology(kept.network()).junctions.valence2, 1u); // the joint the slide removes
+  EXPECT_EQ(FR::summarize_network_topology(kept.network()).junctions.valence2, 2u); // the joints the slide removes
   EXPECT_EQ(FR::summarize_network_topology(slid.network()).junctions.valence2, 0u);
   for(std::size_t id : slid.network().curve_ids())
     EXPECT_FALSE(runs_beside_itself(mesh, slid.network().curve(id).vertices)) << "flowline " << id;
@@ -831,7 +833,7 @@ TEST(ComputeCurveNetwork, FlowlinesLoopingBackBesideThemselvesAreSplit)
   ASSERT_TRUE(FR::read_mesh(std::string(FLOWREP_DATA_DIR) + "/real/spot_quadriflow.obj", input).ok());
   FR::Input_preparation_options prep_options;
   prep_options.remesh = FR::Remesh_policy::ALWAYS; // what --remesh auto does with its 18-degree edges
-  prep_options.remeshing.flat_one_ring_release = true;
+  prep_options.remeshing.flat_one_ring_release = true; // the default
   const FR::Input_preparation_result prep = FR::prepare_input(input, mesh, prep_options);
   ASSERT_TRUE(prep.ok() && prep.remeshed) << prep.message;
   Result res;

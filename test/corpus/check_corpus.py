@@ -70,8 +70,10 @@ PENDING = {
     # them the head region of 1531 faces at 166 degrees that no flowline crossed; since its
     # kinks are no remesh creases either ("Remesh creases are the trim detector's"), 89 curves
     # for the reference's 55 (102 before); its valence-2 joint slides to a crossing ("Spiral
-    # splits slide to a crossing"). Left: 3 regions of 3-10 faces at 22-73 degrees at the tips
-    # of the horns. The remesh's edges are uniform (0.033 at the tips, 0.036 overall), Crane's
+    # splits slide to a crossing"). With the flat one-ring release ("No curvature pull where the
+    # one-ring is flat") 82 curves, 360 regions, but the horn-tip regions grow: 47 and 73 faces
+    # at 95 and 97 degrees, and 6 faces at 86 at the tail's tip. Before the release: 3 regions
+    # of 3-10 faces at 22-73 degrees at the tips of the horns. The remesh's edges are uniform (0.033 at the tips, 0.036 overall), Crane's
     # adaptive (0.023 at the tips, 0.043 overall): each tip is a cap of about ten faces where
     # its valence-3 vertices (five, and three pentagons) sit side by side; a reliable flowline
     # does not pass a valence-3 vertex (a join turns by at most 45 degrees, §6.2.2) and none
@@ -113,32 +115,26 @@ PENDING = {
     # shoulder is one closed loop of 60 edges, joined through the rungs where the kept row of the
     # band switches: trim length 2.68 for 2.63 (1.46 without the bands), 10 curves for 8 (12).
     "vase_quadriflow": {"curves_vs_reference"},
-    # These two held before the curvature pull came from smoothed tensors (doc/design_decisions.md,
+    # This held before the curvature pull came from smoothed tensors (doc/design_decisions.md,
     # "Curvature pull from smoothed curvature tensors"), which made four others hold: the remesh
     # of the isotropic rounded box now gives 8 curves for 6 (its z-lines are helices; closing
-    # their turns across the seam, "Spiral turns closed across their seam", took it from 9), the
-    # beveled crease's two flowlines across its flat cap beside its 2 trims.
+    # their turns across the seam, "Spiral turns closed across their seam", took it from 9).
     # The box: not a property of the surface but of the remesh's dislocations, which move with
     # any setting: over seven remeshes with one sweep count changed by one (tools/remesh
     # orientation/position 9 or 11, relax 1 or 3, or none) its curves were 8 23 10 9 8 10 6;
     # releasing the pull of every flat one-ring gave 7 6 7 7 6 6 6 but cost the decimated box
-    # its invariance (10 curves) ("No curvature pull where the one-ring is flat").
-    # The beveled crease: its top cap's d_c is the planarity fallback (22.6 degrees, 37.8 % of
-    # its interior on no trim-to-trim flowline), since the pull from fits straddling the bevel's
-    # side ring makes the cap's outer rows polar, with some forty dislocations inside them.
-    # flat_one_ring_release (off) gives 2 curves; since crease vertices seed no release the
-    # oloid keeps its 0 valence-2 joints (2 with crease seeds) and the decimated vase its 7
-    # curves (6), but QuadriFlow's spot, which has no crease, gets 1 spiral flowline (same section).
+    # its invariance (10 curves) ("No curvature pull where the one-ring is flat"); the release as
+    # it is, gated to curvatures the lattice cannot follow, releases no vertex of the boxes: 8.
     "rounded_box_isotropic": {"curves_vs_reference"},
-    "beveled_crease_isotropic": {"curves_vs_reference"},
     # The bevels' 45-degree lines run through these meshes' faces (stair-stepped, rounded over
     # a row): still sharp at their resolution, so the reference's trims stay the expectation
     # (doc/design_decisions.md, "Creases through faces of the beveled crease's resamplings").
-    # QuadriFlow's: 5 trims, trim length 2.82, 13 curves since the crease bands (3, 1.93 and 9
-    # without them; 6 trims and 15 curves before "Crease edges within the lattice spacing"):
-    # QuadriFlow spreads the bevel over three edge rows of 15-45 degrees, and its band
-    # candidates stay in pieces on both rims; the voxel mesh's two rows across the apex turn by
-    # 43 degrees, below the crease angle: still 0 trims.
+    # QuadriFlow's: 5 trims, trim length 2.60 (2.82 before the flat one-ring release), 13 curves
+    # since the crease bands (3, 1.93 and 9 without them; 6 trims and 15 curves before "Crease
+    # edges within the lattice spacing"): QuadriFlow spreads the bevel over three edge rows of
+    # 15-45 degrees, and its band candidates stay in pieces on both rims; the voxel mesh's two
+    # rows across the apex turn by 43 degrees, below the crease angle: still 0 trims, 4 curves
+    # (6 before the release and the direct-parallel spiral split).
     "beveled_crease_quadriflow": {"trims", "trims_vs_reference", "trim_length_vs_reference", "curves_vs_reference"},
     "beveled_crease_voxel": {"trims", "trims_vs_reference", "trim_length_vs_reference", "curves_vs_reference"},
 }

@@ -99,16 +99,16 @@ struct Curvature_aligned_remeshing_options
   /// its full strength; 0 makes the pull proportional to the anisotropy
   /// (doc/design_decisions.md, "Curvature pull from smoothed curvature tensors").
   double anisotropy_saturation = 0.3;
-  /// Type `bool`, default `false`: within `curvature.min_rings` +
+  /// Type `bool`, default `true`: within `curvature.min_rings` +
   /// `curvature_smoothing` rings of a vertex off the creases whose own fit has
   /// a curvature κ with κ ℓ >= 0.4 (ℓ its mean edge length), the pull of a vertex is scaled
   /// by min(1, θ / (κ' ℓ / 2)), θ the largest angle between its normal and its
   /// faces' normals, κ' its largest smoothed principal curvature: a vertex
   /// whose faces are coplanar (a flat cap beside a bevel, whose curvature the
-  /// fit takes from its farther rings) is left to the smoothing. Off by default:
-  /// on, QuadriFlow's spot gets a spiral flowline (doc/design_decisions.md, "No
-  /// curvature pull where the one-ring is flat").
-  bool flat_one_ring_release = false;
+  /// fit takes from its farther rings) is left to the smoothing; `false` keeps
+  /// the pull everywhere (doc/design_decisions.md, "No curvature pull where the
+  /// one-ring is flat").
+  bool flat_one_ring_release = true;
   /// Type `int`, default 2: passes of one-ring averaging of the jet-fitted
   /// curvature tensors (not across creases) before the principal direction and
   /// the anisotropy of the pull are taken from them; 0 uses each vertex's own fit.
