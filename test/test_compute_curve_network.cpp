@@ -757,7 +757,7 @@ TEST(ComputeCurveNetwork, FlatCapsBesideABevelKeepNoCurvaturePull)
   FR::compute_curve_network(aligned, ref);
   const long wanted = long(ref.network().number_of_curves());
   FR::Input_preparation_options options;
-  options.remeshing.flat_one_ring_release = true; // off by default (a held corpus expectation elsewhere)
+  options.remeshing.flat_one_ring_release = true; // the default; false gives 4 curves
   Mesh mesh;
   const FR::Input_preparation_result prep = FR::prepare_input(input, mesh, options);
   ASSERT_TRUE(prep.ok() && prep.remeshed) << prep.message; // triangles: --remesh auto remeshes
@@ -779,7 +779,7 @@ TEST(ComputeCurveNetwork, CreaseVerticesSeedNoPullRelease)
   Mesh input, mesh;
   ASSERT_TRUE(FR::read_mesh(std::string(FLOWREP_DATA_DIR) + "/real/oloid_quadriflow.obj", input).ok());
   FR::Input_preparation_options options;
-  options.remeshing.flat_one_ring_release = true; // off by default (spot_quadriflow's spiral)
+  options.remeshing.flat_one_ring_release = true; // the default
   const FR::Input_preparation_result prep = FR::prepare_input(input, mesh, options);
   ASSERT_TRUE(prep.ok() && prep.remeshed) << prep.message; // QuadriFlow's 22-degree edges: remeshed
   Result res;
@@ -796,6 +796,8 @@ TEST(ComputeCurveNetwork, CreaseVerticesSeedNoPullRelease)
 // shortening moves their common end to the nearest crossing along them (doc/
 // design_decisions.md, "Spiral splits slide to a crossing"): no valence-2 joint, no
 // flowline beside itself, and the regions' d_c as they were (the same network edges).
+// With the flat one-ring release (the default) the remesh has two such joints (one
+// without it).
 TEST(ComputeCurveNetwork, SpiralSplitsSlideToACrossing)
 {
   Mesh input, mesh;
@@ -809,12 +811,38 @@ TEST(ComputeCurveNetwork, SpiralSplitsSlideToACrossing)
   FR::Curve_network_options no_slide;
   no_slide.optimizer.slide_spiral_joints = false;
   FR::compute_curve_network(mesh, kept, no_slide);
-  EXPECT_EQ(FR::summarize_network_topology(kept.network()).junctions.valence2, 1u); // the joint the slide removes
+  EXPECT_EQ(FR::summarize_network_topology(kept.network()).junctions.valence2, 2u); // the joints the slide removes
   EXPECT_EQ(FR::summarize_network_topology(slid.network()).junctions.valence2, 0u);
   for(std::size_t id : slid.network().curve_ids())
     EXPECT_FALSE(runs_beside_itself(mesh, slid.network().curve(id).vertices)) << "flowline " << id;
   EXPECT_LE(slid.network().number_of_curves(), kept.network().number_of_curves());
   EXPECT_LE(slid.max_region_error(), kept.max_region_error() + 1e-9);
+}
+
+// §6.2.2 calls a flowline a spiral where "one edge is directly or indirectly parallel to
+// another edge". On the remesh of QuadriFlow's spot with the flat one-ring release, a
+// reliable flowline of 76 edges loops round a triangle and crosses itself at a valence-4
+// vertex, its edges 37 and 69 on opposite sides of one quad, running the other way; the
+// split took only returns in the chain's direction and kept it whole, and it stayed in the
+// network beside itself. Directly parallel edges (one quad apart) are a completed turn in
+// either direction (doc/design_decisions.md, "Flowline extraction", **Spirals**): no
+// reliable flowline and no network flowline runs beside itself.
+TEST(ComputeCurveNetwork, FlowlinesLoopingBackBesideThemselvesAreSplit)
+{
+  Mesh input, mesh;
+  ASSERT_TRUE(FR::read_mesh(std::string(FLOWREP_DATA_DIR) + "/real/spot_quadriflow.obj", input).ok());
+  FR::Input_preparation_options prep_options;
+  prep_options.remesh = FR::Remesh_policy::ALWAYS; // what --remesh auto does with its 18-degree edges
+  prep_options.remeshing.flat_one_ring_release = true; // the default
+  const FR::Input_preparation_result prep = FR::prepare_input(input, mesh, prep_options);
+  ASSERT_TRUE(prep.ok() && prep.remeshed) << prep.message;
+  Result res;
+  FR::compute_curve_network(mesh, res);
+  ASSERT_GT(res.flowlines().reliable_flowlines.size(), 100u);
+  for(const auto& f : res.flowlines().reliable_flowlines)
+    EXPECT_FALSE(runs_beside_itself(mesh, f.vertices)) << "a reliable flowline of " << f.vertices.size() << " vertices";
+  for(std::size_t id : res.network().curve_ids())
+    EXPECT_FALSE(runs_beside_itself(mesh, res.network().curve(id).vertices)) << "flowline " << id;
 }
 
 // ---------------------------------------------------------------- d_max hierarchy
