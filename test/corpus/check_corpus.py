@@ -152,13 +152,7 @@ PENDING = {
     # angle) and along the rims the strips have flank contrasts of 2-9 (its stair-steps turn
     # the flanks by 5-10 degrees per row), below 10: the band candidates fail the sharpness
     # test, and the 64 edges that the strips restore go again as curved bands (flank test).
-    # QuadriFlow's: 5 trims, trim length 2.60 (2.82 before the flat one-ring release), 13 curves
-    # since the crease bands (3, 1.93 and 9 without them; 6 trims and 15 curves before "Crease
-    # edges within the lattice spacing"): QuadriFlow spreads the bevel over three edge rows of
-    # 15-45 degrees, and its band candidates stay in pieces on both rims; the voxel mesh's two
-    # rows across the apex turn by 43 degrees, below the crease angle: still 0 trims, 4 curves
-    # (6 before the release and the direct-parallel spiral split).
-    "beveled_crease_quadriflow": {"trims", "trims_vs_reference", "trim_length_vs_reference", "curves_vs_reference"},
+    # Its remesh: 4 curves (6 before the flat one-ring release and the direct-parallel spiral split).
     "beveled_crease_voxel": {"trims", "trims_vs_reference", "trim_length_vs_reference", "curves_vs_reference"},
 }
 
