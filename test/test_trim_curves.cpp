@@ -1024,6 +1024,8 @@ TEST(TrimCurves, CurvedTwoRowCreaseIsFollowedThroughItsRungs)
       EXPECT_GT(worst, 0.5 * h); // the edge path itself strays farther
     }
   }
+}
+
 // QuadriFlow's remesh of the beveled crease (data/real/beveled_crease_quadriflow.obj)
 // cuts each 45-degree crease of the bevel (22.5, 45 and 22.5 degrees over three
 // rows in data/beveled_crease.obj) through its faces: along stretches of the rims
