@@ -399,17 +399,18 @@ INSTANTIATE_TEST_SUITE_P(Tools, Remesh_resampling,
 
 // The resamplings that miss a target (doc/benchmarks.md, "Curvature-aligned
 // remeshing", the tools' resamplings). Quads: QuadriFlow's torus (94.998 %)
-// and spheroid (94.4 %), and the decimated torus, spheroid, vase and beveled
-// crease (92.6 to 93.8 %), which are remeshed at their own mean edge length, a
-// third of the generated mesh's faces (the torus and the spheroid are then
-// also 3.71 and 3.48 degrees off; with as many quads as they have triangles,
-// `target_face_count`, all four pass 95 %: doc/design_decisions.md,
-// "Curvature-aligned remeshing: the default resolution"). Hausdorff distance: where QuadriFlow or the
-// voxel remesher rounded or stair-stepped a crease, the remesh keeps only what
-// the trim detector finds of it (QuadriFlow's vase 0.58 % and 3.4 edge lengths
-// from its shoulder crease, its beveled crease 0.60 % and 3.9; the voxel capped
-// cylinder 0.42 % and 0.65, the voxel beveled crease 0.32 % and 47.5), and the
-// decimated vase, rounded box and beveled crease (0.29, 0.31 and 0.56 %). To
+// and spheroid (94.4 %), and the decimated torus, spheroid and vase (92.6 to
+// 93.9 %), which are remeshed at their own mean edge length, a third of the
+// generated mesh's faces (the torus and the spheroid are then also 3.71 and
+// 3.48 degrees off; with as many quads as they have triangles,
+// `target_face_count`, they pass 95 %: doc/design_decisions.md,
+// "Curvature-aligned remeshing: the default resolution"). Hausdorff distance:
+// where QuadriFlow or the voxel remesher rounded or stair-stepped a crease, the
+// remesh keeps only what the trim detector finds of it (QuadriFlow's vase 0.59 %
+// and 3.0 edge lengths from its shoulder crease, its beveled crease 0.47 % and
+// 3.9; the voxel capped cylinder 0.48 % and 0.89, the voxel beveled crease 0.30 %
+// and 40.6), and the decimated vase, rounded box and beveled crease (0.27, 0.32
+// and 0.62 %). To
 // enable as the remesher reaches them.
 class Remesh_resampling_pending : public Remesh_resampling
 {};
