@@ -88,19 +88,6 @@ struct Command_line
   std::vector<std::string> views;
 };
 
-// The area of a polygon mesh, each face as the fan of triangles from its first vertex.
-double surface_area(const Mesh& mesh)
-{
-  double area = 0;
-  for(auto f : faces(mesh)) {
-    auto h = halfedge(f, mesh);
-    const auto& p0 = mesh.point(source(h, mesh));
-    for(h = next(h, mesh); target(h, mesh) != source(halfedge(f, mesh), mesh); h = next(h, mesh))
-      area += std::sqrt(CGAL::squared_area(p0, mesh.point(source(h, mesh)), mesh.point(target(h, mesh))));
-  }
-  return area;
-}
-
 void print_summary(std::ostream& os, const std::string& path, const FR::Mesh_summary& s, const FR::Mesh_read_result& r,
                    bool verbose)
 {
@@ -312,10 +299,13 @@ int main(int argc, char** argv)
   prep_options.remeshing.target_edge_length = cl.remesh_edge_length;
   prep_options.remeshing.target_face_count = cl.remesh_faces;
   if(cl.remesh_edge_length > 0) { // about area / L^2 quads: refused above the face budget, before any work
-    const double faces = surface_area(mesh) / (cl.remesh_edge_length * cl.remesh_edge_length);
-    if(faces > double(cl.max_faces)) {
+    double area = 0;
+    for(auto f : faces(mesh))
+      area += CGAL::to_double(context.face_area(f));
+    const double estimate = area / (cl.remesh_edge_length * cl.remesh_edge_length);
+    if(estimate > double(cl.max_faces)) {
       std::cerr << "flowrep: error: --remesh-edge-length " << cl.remesh_edge_length << " gives about "
-                << std::llround(faces) << " faces for this mesh's area, above the face budget --max-faces "
+                << std::llround(estimate) << " faces for this mesh's area, above the face budget --max-faces "
                 << cl.max_faces << "\n";
       return EXIT_BAD_USAGE;
     }
