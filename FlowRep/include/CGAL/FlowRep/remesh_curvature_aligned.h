@@ -427,7 +427,7 @@ remesh_curvature_aligned(const PolygonMesh& input, PolygonMesh& output,
   const auto extraction_start = std::chrono::steady_clock::now();
   internal::Extracted_mesh extracted =
       internal::extract_lattice_mesh(levels[0], result.target_edge_length, on_border, border_dir,
-                                     options.max_face_degree);
+                                     options.max_face_degree, pool);
   internal::project_onto_input(work, levels[0], extracted, pool);
   internal::relax_extracted_mesh(work, levels[0], extracted, options.relaxation_iterations, pool);
 

@@ -17,7 +17,6 @@
 #include <cmath>
 #include <cstddef>
 #include <cstdint>
-#include <map>
 #include <limits>
 #include <numeric>
 #include <set>
@@ -50,12 +49,15 @@ struct Classified_edges
   std::vector<std::vector<std::uint32_t>> unit;                           // unit-offset neighbours of each vertex
 };
 
-inline Classified_edges classify_lattice_edges(const Field_level& L, double s)
+inline Classified_edges classify_lattice_edges(const Field_level& L, double s, Worker_pool& pool)
 {
   const std::size_t n = L.size();
-  Classified_edges c;
-  c.unit.resize(n);
-  for(std::uint32_t i = 0; i < n; ++i)
+  // by adjacency slot (i, j > i), in parallel: 1 collapse candidate (with its
+  // error), 2 unit offset, 0 neither; then gathered in slot order
+  enum : unsigned char { NEITHER, COLLAPSE, UNIT };
+  std::vector<unsigned char> kind(L.adj.size(), NEITHER);
+  std::vector<double> error(L.adj.size(), 0.0);
+  parallel_chunks(pool, n, [&](std::size_t i) {
     for(std::size_t k = L.adj_offset[i]; k < L.adj_offset[i + 1]; ++k) {
       const std::uint32_t j = L.adj[k];
       if(j <= i)
@@ -64,9 +66,21 @@ inline Classified_edges classify_lattice_edges(const Field_level& L, double s)
       const Position_match m = compat_position_4(L.V[i], L.N[i], q.first, L.O[i], L.V[j], L.N[j], q.second, L.O[j], s);
       const Eigen::Vector2i diff = (m.index0 - m.index1).cwiseAbs();
       const double close = (L.O[i] - L.O[j]).squaredNorm();
-      if(diff.sum() == 0 || close < 0.25 * s * s)
-        c.collapse.emplace_back(diff.sum() == 0 ? m.error : close, i, j);
-      else if(diff.sum() == 1) {
+      if(diff.sum() == 0 || close < 0.25 * s * s) {
+        kind[k] = COLLAPSE;
+        error[k] = diff.sum() == 0 ? m.error : close;
+      } else if(diff.sum() == 1)
+        kind[k] = UNIT;
+    }
+  });
+  Classified_edges c;
+  c.unit.resize(n);
+  for(std::uint32_t i = 0; i < n; ++i)
+    for(std::size_t k = L.adj_offset[i]; k < L.adj_offset[i + 1]; ++k) {
+      const std::uint32_t j = L.adj[k];
+      if(kind[k] == COLLAPSE)
+        c.collapse.emplace_back(error[k], i, j);
+      else if(kind[k] == UNIT) {
         c.unit[i].push_back(j);
         c.unit[j].push_back(i);
       }
@@ -114,10 +128,11 @@ inline Union_find<> collapse_clusters(std::size_t n, Classified_edges& c)
 // Meshes, so that origins far from their vertex count less) and returns the
 // output edges; `cluster` maps input vertices to output vertices.
 inline std::vector<std::pair<std::uint32_t, std::uint32_t>>
-collapse_lattice_graph(const Field_level& L, double s, Extracted_mesh& out, std::vector<std::uint32_t>& cluster)
+collapse_lattice_graph(const Field_level& L, double s, Extracted_mesh& out, std::vector<std::uint32_t>& cluster,
+                       Worker_pool& pool)
 {
   const std::size_t n = L.size();
-  Classified_edges classified = classify_lattice_edges(L, s);
+  Classified_edges classified = classify_lattice_edges(L, s, pool);
   Union_find<> uf = collapse_clusters(n, classified);
 
   // Output vertices numbered by their smallest input vertex.
@@ -403,29 +418,52 @@ inline void prune_dangling_edges(Rotation_graph& g)
   }
 }
 
+// The face of every directed edge (u, v) of a rotation system, stored at the
+// slot of v in u's neighbour list (flat arrays: the walks and the bridge test
+// of a million-face extraction look every directed edge up once or twice).
+struct Directed_edge_faces
+{
+  static constexpr std::size_t none = std::size_t(-1);
+  std::vector<std::size_t> offset; // by vertex: the slot of its first neighbour
+  std::vector<std::size_t> face;   // by slot
+
+  void reset(const Rotation_graph& g)
+  {
+    offset.assign(g.nbrs.size() + 1, 0);
+    for(std::size_t v = 0; v < g.nbrs.size(); ++v)
+      offset[v + 1] = offset[v] + g.nbrs[v].size();
+    face.assign(offset.back(), none);
+  }
+  std::size_t of(const Rotation_graph& g, std::uint32_t u, std::uint32_t v) const
+  {
+    return face[offset[u] + g.position(u, v)];
+  }
+};
+
 // The face walks of the rotation system: the face left of the directed edge
 // (u, v) continues at v with the neighbour preceding u counter-clockwise.
-// `face_of` receives the face of every directed edge, keyed (u, v).
-inline std::vector<std::vector<std::size_t>>
-face_walks(const Rotation_graph& g, std::map<std::pair<std::uint32_t, std::uint32_t>, std::size_t>& face_of)
+// `face_of` receives the face of every directed edge.
+inline std::vector<std::vector<std::size_t>> face_walks(const Rotation_graph& g, Directed_edge_faces& face_of)
 {
-  face_of.clear();
+  face_of.reset(g);
   std::vector<std::vector<std::size_t>> faces;
   for(std::uint32_t u0 = 0; u0 < g.nbrs.size(); ++u0)
-    for(std::uint32_t v0 : g.nbrs[u0]) {
-      if(face_of.count({u0, v0}))
+    for(std::size_t k0 = 0; k0 < g.nbrs[u0].size(); ++k0) {
+      std::size_t slot = face_of.offset[u0] + k0;
+      if(face_of.face[slot] != Directed_edge_faces::none)
         continue;
+      const std::uint32_t v0 = g.nbrs[u0][k0];
       const std::size_t f = faces.size();
       faces.emplace_back();
       std::uint32_t u = u0, v = v0;
       do {
-        face_of[{u, v}] = f;
+        face_of.face[slot] = f;
         faces[f].push_back(u);
         const auto& r = g.nbrs[v];
-        const std::size_t k = g.position(v, u);
-        const std::uint32_t w = r[(k + r.size() - 1) % r.size()];
+        const std::size_t k = (g.position(v, u) + r.size() - 1) % r.size();
+        slot = face_of.offset[v] + k;
         u = v;
-        v = w;
+        v = r[k];
       } while(!(u == u0 && v == v0));
     }
   return faces;
@@ -436,18 +474,21 @@ face_walks(const Rotation_graph& g, std::map<std::pair<std::uint32_t, std::uint3
 // faces walked again (a few rounds at most).
 inline std::vector<std::vector<std::size_t>> extract_faces(Rotation_graph& g)
 {
-  std::map<std::pair<std::uint32_t, std::uint32_t>, std::size_t> face_of;
+  Directed_edge_faces face_of;
   std::vector<std::vector<std::size_t>> faces;
   for(int round = 0; round < 8; ++round) {
     prune_dangling_edges(g);
     faces = face_walks(g, face_of);
     std::vector<std::pair<std::uint32_t, std::uint32_t>> bridges;
-    for(const auto& entry : face_of)
-      if(entry.first.first < entry.first.second &&
-         face_of.at({entry.first.second, entry.first.first}) == entry.second)
-        bridges.push_back(entry.first);
+    for(std::uint32_t u = 0; u < g.nbrs.size(); ++u)
+      for(std::size_t k = 0; k < g.nbrs[u].size(); ++k) {
+        const std::uint32_t v = g.nbrs[u][k];
+        if(u < v && face_of.of(g, v, u) == face_of.face[face_of.offset[u] + k])
+          bridges.emplace_back(u, v);
+      }
     if(bridges.empty())
       break;
+    std::sort(bridges.begin(), bridges.end());
     for(const auto& b : bridges)
       g.remove_edge(b.first, b.second);
   }
@@ -469,13 +510,46 @@ inline bool has_repeated_vertex(std::vector<std::size_t> face)
   return std::adjacent_find(face.begin(), face.end()) != face.end();
 }
 
+// The undirected edges of the face walks (a sorted vector: the walks of a
+// million-face extraction have two million) and the diagonals that
+// split_long_face() adds to them.
+class Face_edge_set
+{
+public:
+  explicit Face_edge_set(const std::vector<std::vector<std::size_t>>& walks)
+  {
+    for(const auto& f : walks)
+      for(std::size_t k = 0; k < f.size(); ++k)
+        m_walk_edges.push_back(key(f[k], f[(k + 1) % f.size()]));
+    std::sort(m_walk_edges.begin(), m_walk_edges.end());
+    m_walk_edges.erase(std::unique(m_walk_edges.begin(), m_walk_edges.end()), m_walk_edges.end());
+  }
+  bool contains(std::size_t a, std::size_t b) const
+  {
+    const auto e = key(a, b);
+    return std::binary_search(m_walk_edges.begin(), m_walk_edges.end(), e) || m_added.count(e) > 0;
+  }
+  void insert(std::size_t a, std::size_t b)
+  {
+    if(!contains(a, b))
+      m_added.insert(key(a, b));
+  }
+
+private:
+  static std::pair<std::size_t, std::size_t> key(std::size_t a, std::size_t b)
+  {
+    return std::make_pair((std::min)(a, b), (std::max)(a, b));
+  }
+  std::vector<std::pair<std::size_t, std::size_t>> m_walk_edges;
+  std::set<std::pair<std::size_t, std::size_t>> m_added;
+};
+
 // Cuts a quad off `face` along the shortest diagonal (k, k+3) that is not an
 // edge yet, until at most `max_degree` sides remain; falls back to triangles
 // about the centroid when no such diagonal exists.
-inline void split_long_face(std::vector<std::size_t> f, std::size_t max_degree,
-                            std::set<std::pair<std::size_t, std::size_t>>& edges, Extracted_mesh& m)
+inline void split_long_face(std::vector<std::size_t> f, std::size_t max_degree, Face_edge_set& edges,
+                            Extracted_mesh& m)
 {
-  auto key = [](std::size_t a, std::size_t b) { return std::make_pair(std::min(a, b), std::max(a, b)); };
   while(f.size() > max_degree) {
     const std::size_t n = f.size();
     std::size_t best = n;
@@ -483,7 +557,7 @@ inline void split_long_face(std::vector<std::size_t> f, std::size_t max_degree,
     for(std::size_t k = 0; k < n; ++k) {
       const std::size_t a = f[k], b = f[(k + 3) % n];
       const double len = (m.points[a] - m.points[b]).squaredNorm();
-      if(len < best_len && !edges.count(key(a, b))) {
+      if(len < best_len && !edges.contains(a, b)) {
         best_len = len;
         best = k;
       }
@@ -495,7 +569,7 @@ inline void split_long_face(std::vector<std::size_t> f, std::size_t max_degree,
       quad.push_back(f[(best + k) % n]);
     for(std::size_t k = 3; k <= n; ++k)
       rest.push_back(f[(best + k) % n]);
-    edges.insert(key(quad.front(), quad.back()));
+    edges.insert(quad.front(), quad.back());
     m.faces.push_back(std::move(quad));
     f = std::move(rest);
   }
@@ -545,10 +619,7 @@ inline void select_faces(std::vector<std::vector<std::size_t>> walks, const std:
                          const std::vector<Eigen_vec3>& border_dir, std::size_t max_degree, Extracted_mesh& m)
 {
   m.faces.clear();
-  std::set<std::pair<std::size_t, std::size_t>> edges;
-  for(const auto& f : walks)
-    for(std::size_t k = 0; k < f.size(); ++k)
-      edges.insert({std::min(f[k], f[(k + 1) % f.size()]), std::max(f[k], f[(k + 1) % f.size()])});
+  Face_edge_set edges(walks);
   for(auto& f : walks) {
     if(f.size() < 3 || has_repeated_vertex(f))
       continue;
@@ -570,11 +641,12 @@ inline void select_faces(std::vector<std::vector<std::size_t>> walks, const std:
 // §7: the whole extraction. `on_border[i]` flags the input vertices on a boundary,
 // `border_dir[i]` is the sum of the unit directions of their border halfedges.
 inline Extracted_mesh extract_lattice_mesh(const Field_level& L, double s, const std::vector<char>& on_border,
-                                           const std::vector<Eigen_vec3>& border_dir, std::size_t max_degree)
+                                           const std::vector<Eigen_vec3>& border_dir, std::size_t max_degree,
+                                           Worker_pool& pool)
 {
   Extracted_mesh m;
   std::vector<std::uint32_t> cluster;
-  const auto raw_edges = collapse_lattice_graph(L, s, m, cluster);
+  const auto raw_edges = collapse_lattice_graph(L, s, m, cluster, pool);
   const auto edges = clean_lattice_graph(m, raw_edges, s, cluster);
   std::vector<char> cluster_on_border(m.points.size(), 0);
   std::vector<Eigen_vec3> cluster_border_dir(m.points.size(), Eigen_vec3::Zero());

@@ -587,17 +587,6 @@ inline Eigen_vec3 project_vertex(const Remesh_work& work, const Field_level& L, 
   return to_vec3(work.tree->closest_point(Remesh_work::Kernel::Point_3(p.x(), p.y(), p.z())));
 }
 
-// `fn(c)` for c in [0, n), in parallel chunks (each c independent).
-template <class Fn>
-void parallel_chunks(Worker_pool& pool, std::size_t n, const Fn& fn)
-{
-  const std::size_t chunk = 256;
-  pool.parallel_for((n + chunk - 1) / chunk, [&](std::size_t k) {
-    for(std::size_t c = k * chunk; c < std::min(n, (k + 1) * chunk); ++c)
-      fn(c);
-  });
-}
-
 inline void project_onto_input(const Remesh_work& work, const Field_level& L, Extracted_mesh& out, Worker_pool& pool)
 {
   parallel_chunks(pool, out.points.size(), [&](std::size_t c) { out.points[c] = project_vertex(work, L, out, c, out.points[c]); });

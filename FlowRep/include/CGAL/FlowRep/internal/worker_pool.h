@@ -153,6 +153,17 @@ private:
   bool m_stop = false;
 };
 
+// `fn(c)` for c in [0, n), in parallel chunks (each c independent).
+template <class Fn>
+void parallel_chunks(Worker_pool& pool, std::size_t n, const Fn& fn)
+{
+  const std::size_t chunk = 256;
+  pool.parallel_for((n + chunk - 1) / chunk, [&](std::size_t k) {
+    for(std::size_t c = k * chunk; c < (std::min)(n, (k + 1) * chunk); ++c)
+      fn(c);
+  });
+}
+
 } // namespace internal
 } // namespace FlowRep
 } // namespace CGAL
