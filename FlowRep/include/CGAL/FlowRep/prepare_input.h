@@ -26,8 +26,10 @@
 #include <cmath>
 #include <cstddef>
 #include <cstdio>
+#include <exception>
 #include <optional>
 #include <string>
+#include <thread>
 #include <utility>
 #include <vector>
 
@@ -194,12 +196,44 @@ void remesh_and_check(const Mesh_context<PolygonMesh>& ctx, PolygonMesh& remeshe
     return;
   }
   const Mesh_context<PolygonMesh> out_ctx(out);
+  // The distance of the output's samples to the input (its own tree) is measured
+  // on a second thread while this one fits the output's jets and measures the
+  // other way; each side is computed as it would be alone, so the result is the
+  // same for every thread count.
+  using GT = typename Mesh_context<PolygonMesh>::Geom_traits;
+  double to_input = 0;
+  std::exception_ptr to_input_error;
+  auto measure_to_input = [&] {
+    try {
+      const Surface_projector<GT> on_input(input, get(CGAL::vertex_point, input));
+      to_input = max_sample_distance(out_ctx, on_input);
+    } catch(...) {
+      to_input_error = std::current_exception();
+    }
+  };
+  std::thread to_input_thread;
+  if(resolve_thread_count(options.curvature.threads) > 1)
+    to_input_thread = std::thread(measure_to_input);
+  else
+    measure_to_input();
+  struct Joiner // joined however this function ends
+  {
+    std::thread& t;
+    ~Joiner()
+    {
+      if(t.joinable())
+        t.join();
+    }
+  } joiner{to_input_thread};
   auto out_curvatures = compute_principal_curvatures(out_ctx, options.curvature);
   r.alignment_deg_after = curvature_alignment_deg(out_ctx, out_curvatures);
-  using GT = typename Mesh_context<PolygonMesh>::Geom_traits;
-  const Surface_projector<GT> on_input(input, get(CGAL::vertex_point, input));
   const Surface_projector<GT> on_output(out, get(CGAL::vertex_point, out));
-  const double d = (std::max)(max_sample_distance(ctx, on_output), max_sample_distance(out_ctx, on_input));
+  const double to_output = max_sample_distance(ctx, on_output);
+  if(to_input_thread.joinable())
+    to_input_thread.join();
+  if(to_input_error)
+    std::rethrow_exception(to_input_error);
+  const double d = (std::max)(to_output, to_input);
   r.hausdorff_percent_diag = 100 * d / CGAL::to_double(ctx.bbox_diagonal());
   if(!(r.hausdorff_percent_diag <= options.max_hausdorff_percent)) {
     char buffer[256];

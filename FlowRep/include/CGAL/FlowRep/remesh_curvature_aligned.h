@@ -415,11 +415,11 @@ remesh_curvature_aligned(const PolygonMesh& input, PolygonMesh& output,
 
   std::vector<internal::Field_level> levels(1);
   std::vector<char> on_border;
-  internal::make_finest_level(work, options, levels[0], on_border);
+  internal::Worker_pool pool(internal::resolve_thread_count(options.threads));
+  internal::make_finest_level(work, options, levels[0], on_border, pool);
   const std::vector<internal::Eigen_vec3> border_dir = internal::border_directions(work.mesh);
   internal::build_hierarchy(levels, 64);
   result.hierarchy_levels = levels.size();
-  internal::Worker_pool pool(internal::resolve_thread_count(options.threads));
   internal::solve_orientation_field(levels, options.orientation_iterations, pool);
   internal::solve_position_field(levels, options.position_iterations, result.target_edge_length, pool);
 

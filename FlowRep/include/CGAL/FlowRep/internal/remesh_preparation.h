@@ -434,7 +434,7 @@ inline void vertex_constraint(const Remesh_work& work, Remesh_work::Mesh::Vertex
 template <class Curvatures>
 void smoothed_curvature_pull(const Remesh_work& work, const Curvatures& curvatures, const Field_level& L, int passes,
                              double floor_curvature, std::vector<Eigen_vec3>& dir, std::vector<double>& anisotropy,
-                             std::vector<double>& curvature)
+                             std::vector<double>& curvature, Worker_pool& pool)
 {
   using Mesh = Remesh_work::Mesh;
   const Mesh& m = work.mesh;
@@ -457,10 +457,11 @@ void smoothed_curvature_pull(const Remesh_work& work, const Curvatures& curvatur
   for(int pass = 0; pass < passes; ++pass) {
     std::vector<Eigen::Matrix3d> T2 = T;
     std::vector<double> S2 = S;
-    for(auto v : vertices(m)) {
-      const std::size_t i = v.idx();
+    // each vertex reads the last pass only: the vertices in parallel
+    parallel_chunks(pool, n, [&](std::size_t i) {
+      const Mesh::Vertex_index v(static_cast<std::uint32_t>(i));
       if(L.constraint[i] != Field_constraint::FREE && !valid[i])
-        continue;
+        return;
       double count = valid[i] ? 1.0 : 0.0;
       for(auto h : CGAL::halfedges_around_source(v, m)) {
         const std::size_t j = target(h, m).idx();
@@ -474,16 +475,16 @@ void smoothed_curvature_pull(const Remesh_work& work, const Curvatures& curvatur
         T2[i] /= count;
         S2[i] /= count;
       }
-    }
+    });
     T = std::move(T2);
     S = std::move(S2);
   }
   dir.assign(n, Eigen_vec3::Zero());
   anisotropy.assign(n, 0.0);
   curvature.assign(n, 0.0);
-  for(std::size_t i = 0; i < n; ++i) {
+  parallel_chunks(pool, n, [&](std::size_t i) {
     if(!valid[i])
-      continue;
+      return;
     const Eigen_vec3 x = any_tangent(L.N[i]), y = L.N[i].cross(x);
     const double mxx = x.dot(T[i] * x), myy = y.dot(T[i] * y), mxy = x.dot(T[i] * y);
     const double theta = 0.5 * std::atan2(2 * mxy, mxx - myy);
@@ -491,7 +492,7 @@ void smoothed_curvature_pull(const Remesh_work& work, const Curvatures& curvatur
     const double difference = std::sqrt(CGAL::square(mxx - myy) + 4 * mxy * mxy);
     anisotropy[i] = difference / std::max(S[i], floor_curvature);
     curvature[i] = 0.5 * (S[i] + difference);
-  }
+  });
 }
 
 // The finest level of the hierarchy: the working mesh's vertices, normals,
@@ -499,7 +500,8 @@ void smoothed_curvature_pull(const Remesh_work& work, const Curvatures& curvatur
 // curvature pull d1 with weight curvature_pull x min(1, anisotropy /
 // anisotropy_saturation) (smoothed_curvature_pull()).
 template <class Options>
-void make_finest_level(const Remesh_work& work, const Options& options, Field_level& L, std::vector<char>& on_border)
+void make_finest_level(const Remesh_work& work, const Options& options, Field_level& L, std::vector<char>& on_border,
+                       Worker_pool& pool)
 {
   using Mesh = Remesh_work::Mesh;
   const Mesh& m = work.mesh;
@@ -525,7 +527,8 @@ void make_finest_level(const Remesh_work& work, const Options& options, Field_le
   }
   std::vector<Eigen_vec3> dir;
   std::vector<double> anisotropy, curvature;
-  smoothed_curvature_pull(work, curvatures, L, options.curvature_smoothing, floor_curvature, dir, anisotropy, curvature);
+  smoothed_curvature_pull(work, curvatures, L, options.curvature_smoothing, floor_curvature, dir, anisotropy, curvature,
+                          pool);
   const double saturation = options.anisotropy_saturation;
   const std::vector<char> near = options.flat_one_ring_release
                                      ? near_sub_lattice_curvature(work.mesh, work.is_crease, curvatures, options.curvature.min_rings +
@@ -697,10 +700,16 @@ bool soup_to_mesh(const Extracted_mesh& ex, PolygonMesh& out, std::string& why)
     why = "the extraction produced no face (is the target edge length too large for the input?)";
     return false;
   }
-  PMP::orient_polygon_soup(points, polygons); // splits non-manifold vertices, keeps our orientation otherwise
+  // orient_polygon_soup() splits non-manifold vertices and keeps our orientation
+  // otherwise; on a soup that is a polygon mesh already (no oriented edge twice,
+  // no singular vertex: the usual extraction) it changes nothing, so it runs only
+  // when the first check fails.
   if(!PMP::is_polygon_soup_a_polygon_mesh(polygons)) {
-    why = "the extracted faces do not form a manifold polygon mesh";
-    return false;
+    PMP::orient_polygon_soup(points, polygons);
+    if(!PMP::is_polygon_soup_a_polygon_mesh(polygons)) {
+      why = "the extracted faces do not form a manifold polygon mesh";
+      return false;
+    }
   }
   // Unused points leave the soup before the mesh is built, so that the mesh's
   // vertex indices are contiguous (a Surface_mesh keeps removed vertices as garbage).
