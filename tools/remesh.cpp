@@ -4,7 +4,7 @@
 // shape made non-aligned (triangulated, then isotropically remeshed, creases kept):
 //   remesh (mesh.obj | shape:NAME[@SCALE]) [out.obj] [in=input.obj] [key=value ...]
 // in=PATH writes the input as remeshed (the non-aligned shape) to PATH.
-// keys: target (edge length), ratio (working_edge_ratio), pull (curvature_pull),
+// keys: target (edge length), faces (target_face_count), ratio (working_edge_ratio), pull (curvature_pull),
 // saturation (anisotropy_saturation), smoothing (curvature_smoothing), flat (flat_one_ring_release, 0/1),
 // orientation, position (sweeps per level), relax, max_degree, cleanup, crease (deg: the
 // dihedral creases of detect_sharp_edges instead of the trim edges),
@@ -61,6 +61,7 @@ static bool load_input(const std::string& what, Mesh& mesh)
 static void set_option(FR::Curvature_aligned_remeshing_options& o, const std::string& key, double value)
 {
   if(key == "target") o.target_edge_length = value;
+  else if(key == "faces") o.target_face_count = std::size_t(value);
   else if(key == "ratio") o.working_edge_ratio = value;
   else if(key == "pull") o.curvature_pull = value;
   else if(key == "saturation") o.anisotropy_saturation = value;

@@ -408,20 +408,32 @@ remesh_curvature_aligned(const PolygonMesh& input, PolygonMesh& output,
                                   : default_target_edge_length(work, options.target_face_count);
   if(!internal::prepare_working_mesh(work, result.target_edge_length, options, why))
     return fail(Remeshing_status::INVALID_INPUT, why);
-  result.working_vertices = num_vertices(work.mesh);
-  result.crease_edges = work.crease_edges;
   result.seconds_preparation = since(start);
   const auto fields_start = std::chrono::steady_clock::now();
 
-  std::vector<internal::Field_level> levels(1);
+  // The fields, solved again (a few rounds at most) after splitting the crease
+  // and boundary edges whose ends round to lattice points two apart, so that
+  // no lattice point of a crease is left without a vertex (skipped_crease_edges()).
+  std::vector<internal::Field_level> levels;
   std::vector<char> on_border;
-  internal::make_finest_level(work, options, levels[0], on_border);
-  const std::vector<internal::Eigen_vec3> border_dir = internal::border_directions(work.mesh);
-  internal::build_hierarchy(levels, 64);
-  result.hierarchy_levels = levels.size();
   internal::Worker_pool pool(internal::resolve_thread_count(options.threads));
-  internal::solve_orientation_field(levels, options.orientation_iterations, pool);
-  internal::solve_position_field(levels, options.position_iterations, result.target_edge_length, pool);
+  for(int round = 0;; ++round) {
+    levels.assign(1, internal::Field_level());
+    internal::make_finest_level(work, options, levels[0], on_border);
+    internal::build_hierarchy(levels, 64);
+    internal::solve_orientation_field(levels, options.orientation_iterations, pool);
+    internal::solve_position_field(levels, options.position_iterations, result.target_edge_length, pool);
+    if(round == 3)
+      break;
+    const auto skipped = internal::skipped_crease_edges(work, levels[0], result.target_edge_length);
+    if(skipped.empty())
+      break;
+    internal::split_skipped_crease_edges(work, skipped);
+  }
+  const std::vector<internal::Eigen_vec3> border_dir = internal::border_directions(work.mesh);
+  result.working_vertices = num_vertices(work.mesh);
+  result.crease_edges = work.crease_edges;
+  result.hierarchy_levels = levels.size();
 
   result.seconds_fields = since(fields_start);
   const auto extraction_start = std::chrono::steady_clock::now();

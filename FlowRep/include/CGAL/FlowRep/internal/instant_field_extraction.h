@@ -50,6 +50,14 @@ struct Classified_edges
   std::vector<std::vector<std::uint32_t>> unit;                           // unit-offset neighbours of each vertex
 };
 
+// The matched lattice points of the ends of the edge (i, j) (§7: orientations,
+// then positions matched).
+inline Position_match match_lattice_points(const Field_level& L, std::uint32_t i, std::uint32_t j, double s)
+{
+  const auto q = compat_orientation_4(L.Q[i], L.N[i], L.Q[j], L.N[j]);
+  return compat_position_4(L.V[i], L.N[i], q.first, L.O[i], L.V[j], L.N[j], q.second, L.O[j], s);
+}
+
 inline Classified_edges classify_lattice_edges(const Field_level& L, double s)
 {
   const std::size_t n = L.size();
@@ -60,8 +68,7 @@ inline Classified_edges classify_lattice_edges(const Field_level& L, double s)
       const std::uint32_t j = L.adj[k];
       if(j <= i)
         continue;
-      const auto q = compat_orientation_4(L.Q[i], L.N[i], L.Q[j], L.N[j]);
-      const Position_match m = compat_position_4(L.V[i], L.N[i], q.first, L.O[i], L.V[j], L.N[j], q.second, L.O[j], s);
+      const Position_match m = match_lattice_points(L, i, j, s);
       const Eigen::Vector2i diff = (m.index0 - m.index1).cwiseAbs();
       const double close = (L.O[i] - L.O[j]).squaredNorm();
       if(diff.sum() == 0 || close < 0.25 * s * s)

@@ -313,6 +313,53 @@ void split_long_crease_edges(Remesh_work::Mesh& m, CreaseMap crease, double targ
                                                  CGAL::parameters::edge_is_constrained_map(crease));
 }
 
+// The crease and boundary edges of the working mesh whose ends' lattice origins
+// (the solved position field `L`, spacing s) are two or more lattice steps
+// apart: the lattice point between them has no vertex, so no cluster (§7).
+// Shorter than s (split_long_crease_edges()) is not enough: the two ends round
+// in their own lattices, whose phases differ by a few hundredths of s, so ends
+// 0.98 s apart can straddle a lattice point (doc/design_decisions.md, "Crease
+// edges within the lattice spacing").
+inline std::vector<Remesh_work::Mesh::Edge_index> skipped_crease_edges(const Remesh_work& work, const Field_level& L,
+                                                                       double s)
+{
+  const auto& m = work.mesh;
+  std::vector<Remesh_work::Mesh::Edge_index> skipped;
+  for(auto e : edges(m)) {
+    if(!work.is_crease[e.idx()])
+      continue;
+    const Position_match match =
+        match_lattice_points(L, std::uint32_t(source(e, m).idx()), std::uint32_t(target(e, m).idx()), s);
+    if((match.index0 - match.index1).cwiseAbs().sum() >= 2)
+      skipped.push_back(e);
+  }
+  return skipped;
+}
+
+// Splits the crease edges `skipped` at their middles (the halves staying creases,
+// the faces beside them triangulated), so that the lattice point they skipped gets
+// a vertex; updates `is_crease` and `crease_edges`. The surface is unchanged.
+inline void split_skipped_crease_edges(Remesh_work& work, const std::vector<Remesh_work::Mesh::Edge_index>& skipped)
+{
+  using Mesh = Remesh_work::Mesh;
+  Mesh& m = work.mesh;
+  auto crease = m.add_property_map<Mesh::Edge_index, bool>("e:flowrep_skipped_crease", false).first;
+  for(auto e : edges(m))
+    put(crease, e, work.is_crease[e.idx()] != 0);
+  for(auto e : skipped) {
+    const double length = std::sqrt(CGAL::squared_distance(m.point(source(e, m)), m.point(target(e, m))));
+    CGAL::Polygon_mesh_processing::split_long_edges(std::vector<Mesh::Edge_index>{e}, 0.75 * length, m,
+                                                   CGAL::parameters::edge_is_constrained_map(crease));
+  }
+  work.is_crease.assign(num_edges(m), 0);
+  work.crease_edges = 0;
+  for(auto e : edges(m)) {
+    work.is_crease[e.idx()] = get(crease, e) || m.is_border(e);
+    work.crease_edges += get(crease, e) && !m.is_border(e);
+  }
+  m.remove_property_map(crease);
+}
+
 // The working mesh: the triangulated input, isotropically remeshed at
 // `working_edge_ratio` x target with creases and boundaries as constraints
 // (split and collapsed along themselves only), and the AABB tree of the input.
