@@ -591,7 +591,72 @@ TEST(Remesh, HoleAtTheEndOfATubeStaysOpen)
   EXPECT_LT(hausdorff_percent(input, output), 1.0);
 }
 
-// Bad inputs: a clear status and message, and the output left as it was.
+// Distance from `p` to the nearest boundary edge of `m` (infinity if it has none).
+double distance_to_border(const Mesh& m, const Kernel::Point_3& p)
+{
+  double best = std::numeric_limits<double>::infinity();
+  for(auto h : halfedges(m))
+    if(m.is_border(h))
+      best = std::min(best, std::sqrt(CGAL::squared_distance(
+                                p, Kernel::Segment_3(m.point(source(h, m)), m.point(target(h, m))))));
+  return best;
+}
+
+// The boundary of an open mesh remeshed at a face target: every border vertex of
+// the output on the input's boundary (within a tenth of a spacing: the chords of
+// the working mesh), about as many border edges as lattice steps fit along it (its
+// length over the spacing, within 5 %: the lattice stretches a little along a
+// boundary; a lattice point lost makes the boundary detour through the next row),
+// and the output close to the input.
+void expect_open_boundary_kept(const std::string& file, std::size_t faces, double max_hausdorff_percent)
+{
+  Mesh input, output;
+  ASSERT_TRUE(CGAL::IO::read_polygon_mesh(std::string(FLOWREP_DATA_DIR) + "/real/" + file + ".obj", input));
+  FR::Curvature_aligned_remeshing_options options;
+  options.target_face_count = faces;
+  const auto r = FR::remesh_curvature_aligned(input, output, options);
+  ASSERT_TRUE(r.ok()) << r.message;
+  double length = 0;
+  for(auto h : halfedges(input))
+    if(input.is_border(h))
+      length += std::sqrt(CGAL::squared_distance(input.point(source(h, input)), input.point(target(h, input))));
+  const double steps = length / r.target_edge_length;
+  EXPECT_NEAR(double(r.border_edges) / steps, 1.0, 0.05) << file << " " << faces;
+  double off_border = 0;
+  for(auto h : halfedges(output))
+    if(output.is_border(h))
+      off_border = std::max(off_border, distance_to_border(input, output.point(target(h, output))));
+  EXPECT_LE(off_border, 0.1 * r.target_edge_length) << file << " " << faces;
+  const double hd = hausdorff_percent(input, output);
+  std::printf("[remesh] %-26s %4zu faces asked: %4zu made, %3zu border edges for %.2f spacings, border %.3f h "
+              "from the input's, Hausdorff %.3f %%\n",
+              file.c_str(), faces, r.faces, r.border_edges, steps, off_border / r.target_edge_length, hd);
+  EXPECT_LE(hd, max_hausdorff_percent) << file << " " << faces;
+}
+
+// The decimated vase at 1473 faces (`flowrep --remesh-faces 1473`, spacing
+// 0.0988): its mouth's working edges are 0.98 spacings long, and two of them,
+// whose lattices differ in phase by 0.03 spacing, rounded their origins to
+// lattice points two apart, so the mouth's lattice point between them had no
+// vertex, the two faces beside it were missing and the boundary ran through the
+// next row (35 border edges, 1.4 spacings below the mouth, 3.7 % of the diagonal
+// away). The edge is split and the fields solved again (skipped_crease_edges()):
+// 32 border edges on the mouth, 0.20 % like the spacings around it.
+TEST(Remesh, CoarseVaseKeepsEveryLatticePointOfItsMouth)
+{
+  expect_open_boundary_kept("vase_decimated", 1473, 0.3);
+}
+
+// The same on the decimated cylinder band at 550 faces (spacing 0.131): a lattice
+// point of a rim lost the same way made 104 border edges for 96 spacings, 1.3
+// spacings off the rim and 5.3 % of the diagonal away; 94 on the rims and 0.14 %
+// once its edge is split (the stage's fidelity target, 0.2 %).
+TEST(Remesh, CoarseOpenBandKeepsEveryLatticePointOfItsRims)
+{
+  expect_open_boundary_kept("cylinder_band_decimated", 550, 0.2);
+}
+
+// Bad inputs: a clear status and message, and the output left as it was.// Bad inputs: a clear status and message, and the output left as it was.
 TEST(Remesh, BadInputsFailWithAReason)
 {
   Mesh sentinel;
