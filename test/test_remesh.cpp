@@ -398,17 +398,17 @@ INSTANTIATE_TEST_SUITE_P(Tools, Remesh_resampling,
                                            "hyperboloid_band_quadriflow", "hyperboloid_band_decimated"));
 
 // The resamplings that miss a target (doc/benchmarks.md, "Curvature-aligned
-// remeshing", the tools' resamplings). Quads: QuadriFlow's torus (94.998 %)
-// and spheroid (94.4 %), and the decimated torus, spheroid and vase (92.6 to
+// remeshing", the tools' resamplings). Quads: QuadriFlow's torus (94.998 %),
+// spheroid (94.4 %) and vase (94.9 %), and the decimated torus, spheroid and vase (92.6 to
 // 93.9 %), which are remeshed at their own mean edge length, a third of the
 // generated mesh's faces (the torus and the spheroid are then also 3.71 and
 // 3.48 degrees off; with as many quads as they have triangles,
 // `target_face_count`, they pass 95 %: doc/design_decisions.md,
 // "Curvature-aligned remeshing: the default resolution"). Hausdorff distance:
 // where QuadriFlow or the voxel remesher rounded or stair-stepped a crease, the
-// remesh keeps only what the trim detector finds of it (QuadriFlow's vase 0.59 %
-// and 3.0 edge lengths from its shoulder crease, its beveled crease 0.47 % and
-// 3.9; the voxel capped cylinder 0.48 % and 0.89, the voxel beveled crease 0.30 %
+// remesh keeps only what the trim detector finds of it (QuadriFlow's vase 0.33 %
+// and 2.9 edge lengths from its shoulder crease, its beveled crease 0.63 % and
+// 3.9; the voxel capped cylinder 0.49 % and 0.64, the voxel beveled crease 0.30 %
 // and 40.6), and the decimated vase, rounded box and beveled crease (0.27, 0.32
 // and 0.62 %). To
 // enable as the remesher reaches them.
