@@ -398,17 +398,17 @@ INSTANTIATE_TEST_SUITE_P(Tools, Remesh_resampling,
                                            "hyperboloid_band_quadriflow", "hyperboloid_band_decimated"));
 
 // The resamplings that miss a target (doc/benchmarks.md, "Curvature-aligned
-// remeshing", the tools' resamplings). Quads: QuadriFlow's torus (94.998 %)
-// and spheroid (94.4 %), and the decimated torus, spheroid and vase (92.6 to
+// remeshing", the tools' resamplings). Quads: QuadriFlow's torus (94.998 %),
+// spheroid (94.4 %) and vase (94.9 %), and the decimated torus, spheroid and vase (92.6 to
 // 93.9 %), which are remeshed at their own mean edge length, a third of the
 // generated mesh's faces (the torus and the spheroid are then also 3.71 and
 // 3.48 degrees off; with as many quads as they have triangles,
 // `target_face_count`, they pass 95 %: doc/design_decisions.md,
 // "Curvature-aligned remeshing: the default resolution"). Hausdorff distance:
 // where QuadriFlow or the voxel remesher rounded or stair-stepped a crease, the
-// remesh keeps only what the trim detector finds of it (QuadriFlow's vase 0.59 %
-// and 3.0 edge lengths from its shoulder crease, its beveled crease 0.47 % and
-// 3.9; the voxel capped cylinder 0.48 % and 0.89, the voxel beveled crease 0.30 %
+// remesh keeps only what the trim detector finds of it (QuadriFlow's vase 0.33 %
+// and 2.9 edge lengths from its shoulder crease, its beveled crease 0.63 % and
+// 3.9; the voxel capped cylinder 0.49 % and 0.64, the voxel beveled crease 0.30 %
 // and 40.6), and the decimated vase, rounded box and beveled crease (0.27, 0.32
 // and 0.62 %). To
 // enable as the remesher reaches them.
@@ -591,7 +591,72 @@ TEST(Remesh, HoleAtTheEndOfATubeStaysOpen)
   EXPECT_LT(hausdorff_percent(input, output), 1.0);
 }
 
-// Bad inputs: a clear status and message, and the output left as it was.
+// Distance from `p` to the nearest boundary edge of `m` (infinity if it has none).
+double distance_to_border(const Mesh& m, const Kernel::Point_3& p)
+{
+  double best = std::numeric_limits<double>::infinity();
+  for(auto h : halfedges(m))
+    if(m.is_border(h))
+      best = std::min(best, std::sqrt(CGAL::squared_distance(
+                                p, Kernel::Segment_3(m.point(source(h, m)), m.point(target(h, m))))));
+  return best;
+}
+
+// The boundary of an open mesh remeshed at a face target: every border vertex of
+// the output on the input's boundary (within a tenth of a spacing: the chords of
+// the working mesh), about as many border edges as lattice steps fit along it (its
+// length over the spacing, within 5 %: the lattice stretches a little along a
+// boundary; a lattice point lost makes the boundary detour through the next row),
+// and the output close to the input.
+void expect_open_boundary_kept(const std::string& file, std::size_t faces, double max_hausdorff_percent)
+{
+  Mesh input, output;
+  ASSERT_TRUE(CGAL::IO::read_polygon_mesh(std::string(FLOWREP_DATA_DIR) + "/real/" + file + ".obj", input));
+  FR::Curvature_aligned_remeshing_options options;
+  options.target_face_count = faces;
+  const auto r = FR::remesh_curvature_aligned(input, output, options);
+  ASSERT_TRUE(r.ok()) << r.message;
+  double length = 0;
+  for(auto h : halfedges(input))
+    if(input.is_border(h))
+      length += std::sqrt(CGAL::squared_distance(input.point(source(h, input)), input.point(target(h, input))));
+  const double steps = length / r.target_edge_length;
+  EXPECT_NEAR(double(r.border_edges) / steps, 1.0, 0.05) << file << " " << faces;
+  double off_border = 0;
+  for(auto h : halfedges(output))
+    if(output.is_border(h))
+      off_border = std::max(off_border, distance_to_border(input, output.point(target(h, output))));
+  EXPECT_LE(off_border, 0.1 * r.target_edge_length) << file << " " << faces;
+  const double hd = hausdorff_percent(input, output);
+  std::printf("[remesh] %-26s %4zu faces asked: %4zu made, %3zu border edges for %.2f spacings, border %.3f h "
+              "from the input's, Hausdorff %.3f %%\n",
+              file.c_str(), faces, r.faces, r.border_edges, steps, off_border / r.target_edge_length, hd);
+  EXPECT_LE(hd, max_hausdorff_percent) << file << " " << faces;
+}
+
+// The decimated vase at 1473 faces (`flowrep --remesh-faces 1473`, spacing
+// 0.0988): its mouth's working edges are 0.98 spacings long, and two of them,
+// whose lattices differ in phase by 0.03 spacing, rounded their origins to
+// lattice points two apart, so the mouth's lattice point between them had no
+// vertex, the two faces beside it were missing and the boundary ran through the
+// next row (35 border edges, 1.4 spacings below the mouth, 3.7 % of the diagonal
+// away). The edge is split and the fields solved again (skipped_crease_edges()):
+// 32 border edges on the mouth, 0.20 % like the spacings around it.
+TEST(Remesh, CoarseVaseKeepsEveryLatticePointOfItsMouth)
+{
+  expect_open_boundary_kept("vase_decimated", 1473, 0.3);
+}
+
+// The same on the decimated cylinder band at 550 faces (spacing 0.131): a lattice
+// point of a rim lost the same way made 104 border edges for 96 spacings, 1.3
+// spacings off the rim and 5.3 % of the diagonal away; 94 on the rims and 0.14 %
+// once its edge is split (the stage's fidelity target, 0.2 %).
+TEST(Remesh, CoarseOpenBandKeepsEveryLatticePointOfItsRims)
+{
+  expect_open_boundary_kept("cylinder_band_decimated", 550, 0.2);
+}
+
+// Bad inputs: a clear status and message, and the output left as it was.// Bad inputs: a clear status and message, and the output left as it was.
 TEST(Remesh, BadInputsFailWithAReason)
 {
   Mesh sentinel;
