@@ -483,26 +483,55 @@ protected:
   */
   bool completes_turn(const Path& p) const
   {
-    std::map<halfedge_descriptor, std::size_t> pos; // p's halfedges, in p's direction
+    // p's halfedges, in p's direction, each with the first position k of p along it: a list, and
+    // a table by halfedge (`halfedge_slot()`) for the chains' lookups, emptied again below; a
+    // thread's own, as the optimizer's threads shorten ends side by side
+    static thread_local std::vector<std::size_t> position;
+    std::vector<std::pair<halfedge_descriptor, std::size_t>> along;
+    auto at = [&](halfedge_descriptor h) -> std::size_t& {
+      const std::size_t s = halfedge_slot(h);
+      if(s >= position.size())
+        position.resize((std::max)(s + 1, 2 * m_ctx.number_of_edges()), npos);
+      return position[s];
+    };
     for(std::size_t k = 0; k + 1 < p.size(); ++k) {
       const auto h = halfedge(p[k], p[k + 1], m_mesh);
-      if(h.second)
-        pos.emplace(h.first, k);
-    }
-    for(const auto& [h0, k] : pos)
-      for(int side = 0; side < 2; ++side) {
-        // g runs along p's direction (side 0) or against it (side 1), with the quad to cross on its left
-        halfedge_descriptor g = side == 0 ? h0 : opposite(h0, m_mesh);
-        for(std::size_t c = 1; c <= m_options.spiral_chain_limit && is_quad(g); ++c) {
-          g = opposite(next(next(g, m_mesh), m_mesh), m_mesh); // the quad's opposite side, same orientation
-          const auto it = pos.find(side == 0 ? g : opposite(g, m_mesh));
-          if(it != pos.end() && c < (it->second > k ? it->second - k : k - it->second))
-            return true;
-          if(g == h0 || opposite(g, m_mesh) == h0)
-            break; // the chain closed around
-        }
+      if(h.second && at(h.first) == npos) {
+        at(h.first) = k;
+        along.emplace_back(h.first, k);
       }
-    return false;
+    }
+    // The chains run from each halfedge h0 of p with the quad to cross on their left only: a
+    // chain of c steps from the opposite of p's halfedge x (across the quads on x's right) to
+    // the opposite of p's halfedge y is, run backwards, the chain of c steps from y across the
+    // quads on y's left to x (each step's quad the same, its sides in turn), and on an
+    // orientable mesh neither closes around before the other, so both find the same pairs.
+    bool turn = false;
+    for(std::size_t a = 0; a < along.size() && !turn; ++a) {
+      const auto [h0, k] = along[a];
+      halfedge_descriptor g = h0;
+      for(std::size_t c = 1; c <= m_options.spiral_chain_limit && is_quad(g); ++c) {
+        g = opposite(next(next(g, m_mesh), m_mesh), m_mesh); // the quad's opposite side, same orientation
+        const std::size_t j = at(g);
+        if(j != npos && c < (j > k ? j - k : k - j)) {
+          turn = true;
+          break;
+        }
+        if(g == h0 || opposite(g, m_mesh) == h0)
+          break; // the chain closed around
+      }
+    }
+    for(const auto& hk : along)
+      at(hk.first) = npos;
+    return turn;
+  }
+
+  /// An index of halfedge `h` in [0, 2 E): twice its edge's, plus 1 if it runs from the
+  /// higher vertex index to the lower (an edge descriptor may hold either halfedge).
+  std::size_t halfedge_slot(halfedge_descriptor h) const
+  {
+    return 2 * m_ctx.index(edge(h, m_mesh)) +
+           (m_ctx.index(source(h, m_mesh)) < m_ctx.index(target(h, m_mesh)) ? 0 : 1);
   }
 
   /// Mesh edge index -> position along `p` of each edge of `p`.
