@@ -51,6 +51,7 @@
 #include <iostream>
 #include <map>
 #include <string>
+#include <thread>
 #include <utility>
 #include <unordered_map>
 #include <vector>
@@ -87,6 +88,38 @@ struct Command_line
   unsigned threads = 2;
   std::vector<std::string> views;
 };
+
+// The remesh of --remesh auto's second criterion (prepare_input.h, remesh_after_network()),
+// started on a thread of its own beside the optimizer of the network of the mesh as it is, once
+// that network's refinement has left a region at or above d_max (doc/design_decisions.md,
+// "Remeshing beside the first network"). Joined before its owner goes.
+struct Remesh_ahead
+{
+  std::thread worker;
+  std::vector<FR::Trim_curve<Mesh>> trims; // stage 1's trims of the mesh as it is, detected here as stage 1 does
+  Mesh mesh;                               // the remeshed mesh, if `result.ok()`
+  FR::Prepared_curvatures<Mesh> curvatures;
+  FR::Input_preparation_result result;
+  bool failed = false; // it threw: the remesh is made again after the network, as without it
+  ~Remesh_ahead()
+  {
+    if(worker.joinable())
+      worker.join();
+  }
+};
+
+// Whether the remesher reads the same creases from `a` as from `b` (remesh_trims_of(): the
+// halfedges and their source).
+bool same_trims(const std::vector<FR::Trim_curve<Mesh>>& a, const std::vector<FR::Trim_curve<Mesh>>& b)
+{
+  if(a.size() != b.size())
+    return false;
+  for(std::size_t i = 0; i < a.size(); ++i)
+    if(a[i].vertices != b[i].vertices || a[i].halfedges != b[i].halfedges || a[i].closed != b[i].closed ||
+       a[i].source != b[i].source)
+      return false;
+  return true;
+}
 
 void print_summary(std::ostream& os, const std::string& path, const FR::Mesh_summary& s, const FR::Mesh_read_result& r,
                    bool verbose)
@@ -399,7 +432,40 @@ int main(int argc, char** argv)
   options.optimizer.threads = cl.threads;
   options.optimizer.compute_energy = cl.verbose;
   const auto pipeline_start = std::chrono::steady_clock::now();
+  // stage 1 takes the jet fit `curvatures` of the mesh instead of fitting it again
+  const auto reuses_fit = [&](const FR::Prepared_curvatures<Mesh>& curvatures) {
+    return curvatures.has_value() && !cl.realign && FR::same_jet_fit(prep_options.curvature, options.trim_curves.curvature);
+  };
+  // --remesh auto, second criterion, ahead (Remesh_ahead): with a second thread to spare, one
+  // level, no re-alignment (that moves the mesh) and the mesh kept as it is by prepare_input()
+  Remesh_ahead ahead;
+  bool may_remesh_ahead = cl.threads >= 2 && !cl.realign && levels.size() == 1 &&
+                          prep_options.remesh == FR::Remesh_policy::AUTO && prep_options.remesh_when_network_fails &&
+                          !prep.remeshed && prep.ok();
+  const auto start_remesh_ahead = [&]() {
+    may_remesh_ahead = false;
+    if(cl.verbose)
+      std::cerr << "flowrep: the refinement left a region at or above d_max: remeshing beside the optimizer\n";
+    ahead.worker = std::thread([&]() {
+      try {
+        const FR::Mesh_context<Mesh> ctx(mesh); // stage 1's trims (Curve_network_extractor::detect_trim_curves())
+        ahead.trims = reuses_fit(prep_curvatures) && options.trim_curves.ridges
+                          ? FR::detect_trim_curves(ctx, *prep_curvatures, options.trim_curves)
+                          : FR::detect_trim_curves(ctx, options.trim_curves);
+        FR::Remeshing_precomputed<Mesh> known;
+        known.trim_curves = &ahead.trims;
+        // any nonzero count: the remesh does not depend on it (set_regions_above_dmax_before())
+        ahead.result = FR::remesh_after_network(mesh, ahead.mesh, prep, 1, prep_options, &ahead.curvatures, known);
+      } catch(...) {
+        ahead.failed = true;
+      }
+    });
+  };
   options.progress = [&](const FR::Pipeline_progress& p) {
+    // no region reaches d_max after the refinement (every later edit keeps the regions it touches
+    // below d_max), so a network that breaks the promise has broken it by then
+    if(may_remesh_ahead && p.stage == FR::Pipeline_stage::REFINEMENT && !(p.network.max_region_error < cl.dmax_deg))
+      start_remesh_ahead();
     if(cl.verbose && p.stage >= FR::Pipeline_stage::NETWORK_INIT) { // one line per optimizer phase
       const FR::Optimizer_phase_statistics& s = p.network;
       std::cerr << "flowrep:        " << FR::phase_json_name(s.phase) << ": " << s.flowlines << " flowlines, "
@@ -433,8 +499,7 @@ int main(int argc, char** argv)
                   << " movable vertices, max displacement " << rr.max_total_displacement << "\n";
     }
     try {
-      const bool reuse = curvatures.has_value() && !cl.realign &&
-                         FR::same_jet_fit(prep_options.curvature, options.trim_curves.curvature);
+      const bool reuse = reuses_fit(curvatures);
       // one level without --dmax-levels
       FR::compute_curve_network_hierarchy(m, res, levels, options, CGAL::parameters::default_values(),
                                           FR::Descriptive_network_traits(), reuse ? &*curvatures : nullptr);
@@ -457,11 +522,24 @@ int main(int argc, char** argv)
     return h.report(h.find_level(cl.dmax_deg)).regions_above_threshold.size();
   };
   const std::size_t raw_above = regions_above(hierarchy);
+  may_remesh_ahead = false;
   FR::Prepared_curvatures<Mesh> second_curvatures;
-  FR::Remeshing_precomputed<Mesh> as_is; // the remesher's creases: the trims of that network's stage 1
-  as_is.trim_curves = &hierarchy.finest().trim_curves();
-  const FR::Input_preparation_result second =
-      FR::remesh_after_network(mesh, remeshed, prep, raw_above, prep_options, &second_curvatures, as_is);
+  FR::Input_preparation_result second;
+  const bool started_ahead = ahead.worker.joinable();
+  if(started_ahead)
+    ahead.worker.join();
+  if(started_ahead && !ahead.failed && raw_above > 0 && same_trims(ahead.trims, hierarchy.finest().trim_curves())) {
+    second = ahead.result; // what remesh_after_network() below makes with the same trims
+    FR::set_regions_above_dmax_before(second, prep, raw_above);
+    if(second.ok()) {
+      remeshed = std::move(ahead.mesh);
+      second_curvatures = std::move(ahead.curvatures);
+    }
+  } else {
+    FR::Remeshing_precomputed<Mesh> as_is; // the remesher's creases: the trims of that network's stage 1
+    as_is.trim_curves = &hierarchy.finest().trim_curves();
+    second = FR::remesh_after_network(mesh, remeshed, prep, raw_above, prep_options, &second_curvatures, as_is);
+  }
   if(second.remeshed && !second.ok()) {
     if(!cl.quiet)
       std::cerr << "flowrep: warning: REMESH_FAILED: " << cl.input << ": " << second.reason << ", but "

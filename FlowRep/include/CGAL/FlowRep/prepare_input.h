@@ -303,6 +303,24 @@ Input_preparation_result prepare_input(const PolygonMesh& input, PolygonMesh& re
   return r;
 }
 
+/// \ingroup PkgFlowRepRef
+/// Sets `r.regions_above_dmax_before` to `regions_above_dmax` and `r.reason` to
+/// the sentence of `remesh_after_network()` for it, `prepare` being what that
+/// call was given: for a remesh made before that number was known (with any
+/// other nonzero number; the remesh does not depend on it), e.g. `flowrep`'s,
+/// started beside the optimizer of the network on the mesh as it is
+/// (doc/design_decisions.md, "Remeshing beside the first network").
+inline void set_regions_above_dmax_before(Input_preparation_result& r, const Input_preparation_result& prepare,
+                                          std::size_t regions_above_dmax)
+{
+  r.regions_above_dmax_before = regions_above_dmax;
+  char buffer[200];
+  std::snprintf(buffer, sizeof buffer,
+                "the network of the mesh as it is left %zu region(s) with d_c >= d_max (%s)", regions_above_dmax,
+                prepare.reason.c_str());
+  r.reason = buffer;
+}
+
 /*!
   \ingroup PkgFlowRepRef
 
@@ -345,12 +363,7 @@ Input_preparation_result remesh_after_network(const PolygonMesh& input, PolygonM
   }
   const auto start = std::chrono::steady_clock::now();
   r.remeshed = true;
-  r.regions_above_dmax_before = regions_above_dmax;
-  char buffer[200];
-  std::snprintf(buffer, sizeof buffer,
-                "the network of the mesh as it is left %zu region(s) with d_c >= d_max (%s)", regions_above_dmax,
-                prepare.reason.c_str());
-  r.reason = buffer;
+  set_regions_above_dmax_before(r, prepare, regions_above_dmax);
   const Mesh_context<PolygonMesh> ctx(input);
   internal::remesh_and_check(ctx, remeshed, options, r, curvatures, precomputed);
   r.seconds = prepare.seconds + std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
