@@ -240,7 +240,8 @@ int main(int argc, char** argv)
   app.add_flag("--realign", cl.realign, "re-align the mesh to curvature before extraction (thesis §9.4.1)");
   app.add_flag("!--no-regularize", cl.regularize, "keep the raw edge-path geometry (skip §4.5 regularization)");
   app.add_option("--view", cl.views, "extra SVG view AZIMUTH,ELEVATION in degrees (repeatable)")->type_name("AZ,EL");
-  app.add_option("--threads", cl.threads, "worker threads for the curvature fits and the optimizer's d_c evaluations (default 2; results do not depend on it)")
+  app.add_option("--threads", cl.threads, "worker threads for the curvature fits and the optimizer's d_c evaluations; with 2 or more, --remesh auto's "
+                 "remesh after the network can start beside it (default 2; results do not depend on it)")
       ->check(CLI::Range(1u, 256u));
   app.add_flag("--dump-trims", cl.dump_trims, "also write trims.obj (the trim curves of stage 1)");
   app.add_flag("--evaluate", cl.evaluate,
@@ -434,7 +435,8 @@ int main(int argc, char** argv)
   const auto pipeline_start = std::chrono::steady_clock::now();
   // stage 1 takes the jet fit `curvatures` of the mesh instead of fitting it again
   const auto reuses_fit = [&](const FR::Prepared_curvatures<Mesh>& curvatures) {
-    return curvatures.has_value() && !cl.realign && FR::same_jet_fit(prep_options.curvature, options.trim_curves.curvature);
+    return curvatures.has_value() && !cl.realign &&
+           FR::same_jet_fit(prep_options.curvature, options.trim_curves.curvature);
   };
   // --remesh auto, second criterion, ahead (Remesh_ahead): with a second thread to spare, one
   // level, no re-alignment (that moves the mesh) and the mesh kept as it is by prepare_input()
