@@ -906,6 +906,25 @@ TEST(TrimCurves, TwoRowCreaseIsOneTrim)
   EXPECT_EQ(without.boundary, 1u);
 }
 
+// An n x n grid of unit quads centred at the origin, its vertex of column i
+// and ordinate y at height z(i, y).
+template <class Height>
+Mesh height_grid(int n, const Height& z)
+{
+  trim_test::Polygon_soup soup;
+  for(int j = 0; j <= n; ++j)
+    for(int i = 0; i <= n; ++i) {
+      const double x = i - 0.5 * n, y = j - 0.5 * n;
+      soup.points.push_back(Kernel::Point_3(x, y, z(i, y)));
+    }
+  for(int j = 0; j < n; ++j)
+    for(int i = 0; i < n; ++i) {
+      const std::size_t q = std::size_t(j * (n + 1) + i);
+      soup.faces.push_back({q, q + 1, q + std::size_t(n) + 2, q + std::size_t(n) + 1});
+    }
+  return trim_test::to_mesh(soup);
+}
+
 // A 60° crease split over two parallel edge rows (y = 0 and y = 1) whose
 // stronger row switches halfway along it: left of the middle the row y = 0
 // turns by 35° and y = 1 by 25°, right of it the other way round. The kept
@@ -917,20 +936,10 @@ TEST(TrimCurves, TwoRowCreaseIsOneTrim)
 Mesh switching_band(int n = 24)
 {
   const double t = std::tan(60 * pi / 180);
-  trim_test::Polygon_soup soup;
-  for(int j = 0; j <= n; ++j)
-    for(int i = 0; i <= n; ++i) {
-      const double x = i - 0.5 * n, y = j - 0.5 * n;
-      const double lower = std::tan((i < n / 2 ? 35 : 25) * pi / 180); // the slope between the two rows
-      const double z = y <= 0 ? 0 : y <= 1 ? lower * y : lower + t * (y - 1);
-      soup.points.push_back(Kernel::Point_3(x, y, z));
-    }
-  for(int j = 0; j < n; ++j)
-    for(int i = 0; i < n; ++i) {
-      const std::size_t q = std::size_t(j * (n + 1) + i);
-      soup.faces.push_back({q, q + 1, q + std::size_t(n) + 2, q + std::size_t(n) + 1});
-    }
-  return trim_test::to_mesh(soup);
+  return height_grid(n, [&](int i, double y) {
+    const double lower = std::tan((i < n / 2 ? 35 : 25) * pi / 180); // the slope between the two rows
+    return y <= 0 ? 0 : y <= 1 ? lower * y : lower + t * (y - 1);
+  });
 }
 
 TEST(TrimCurves, BandRowSwitchIsJoinedThroughItsRung)
@@ -951,6 +960,59 @@ TEST(TrimCurves, BandRowSwitchIsJoinedThroughItsRung)
       for(auto v : {c.vertices.front(), c.vertices.back()})
         EXPECT_TRUE(mesh.is_border(v)) << "the trim ends at a free end, not at the border";
     }
+}
+
+// A 60-degree crease over two rows, y = 0 (35 degrees) and y = 1 (25), except
+// along columns [lo, hi), where the turn spreads over three: y = -1 turns by 8
+// degrees, y = 0 by 25 and y = 1 by 27. There the stronger row of the band is
+// y = 1, and the kept rows leave y = 0 through a rung and come back through
+// another around a strip of quads: a notch. Half the turn is reached near
+// y = 0 there too, and the strip turns less from the surface beyond y = 1 (27
+// degrees) than from that beyond y = 0 (33): the trim takes the strip's side
+// on y = 0 (`notch_max_edges`, doc/design_decisions.md, "A row switch and back
+// is a notch"), one straight trim of 24 edges, border to border. Without it
+// the trim has the two rungs and the strip's edges on y = 1.
+Mesh notched_band(int n, int lo, int hi)
+{
+  const double t = std::tan(60 * pi / 180);
+  return height_grid(n, [&](int i, double y) {
+    const bool notch = i >= lo && i < hi;
+    const double s0 = std::tan((notch ? 8 : 0) * pi / 180), s1 = std::tan((notch ? 33 : 35) * pi / 180);
+    return y <= -1 ? 0 : y <= 0 ? s0 * (y + 1) : y <= 1 ? s0 + s1 * y : s0 + s1 + t * (y - 1);
+  });
+}
+
+TEST(TrimCurves, RowSwitchAndBackIsFlattened)
+{
+  const int n = 24;
+  const Mesh mesh = notched_band(n, 11, 14);
+  for(std::size_t notch_max : {std::size_t(4), std::size_t(0)}) {
+    FR::Trim_curve_options options;
+    options.notch_max_edges = notch_max;
+    FR::Trim_curve_statistics st;
+    const Curves curves = run(mesh, &st, options);
+    const Summary sm = summarize(curves);
+    ASSERT_EQ(sm.crease + sm.ridge, 1u);
+    for(const auto& c : curves) {
+      if(c.source == FR::Trim_source::BOUNDARY)
+        continue;
+      double off_row = 0; // the largest |y| of a trim vertex
+      for(auto v : c.vertices)
+        off_row = (std::max)(off_row, std::abs(mesh.point(v).y()));
+      std::printf("  notch_max_edges %zu: %zu edges, %zu rungs taken out, largest |y| %.2f\n", notch_max,
+                  c.halfedges.size(), st.notch_rungs_removed, off_row);
+      for(auto v : {c.vertices.front(), c.vertices.back()})
+        EXPECT_TRUE(mesh.is_border(v));
+      if(notch_max > 0) {
+        EXPECT_EQ(c.halfedges.size(), std::size_t(n));
+        EXPECT_EQ(st.notch_rungs_removed, 2u);
+        EXPECT_EQ(off_row, 0.0);
+      } else {
+        EXPECT_GE(c.halfedges.size(), std::size_t(n) + 2); // the notch: two rungs
+        EXPECT_EQ(off_row, 1.0);
+      }
+    }
+  }
 }
 
 // A vase's shoulder that the mesh splits over two rows (QuadriFlow's vase): a

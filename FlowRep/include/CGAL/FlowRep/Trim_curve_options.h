@@ -212,6 +212,15 @@ struct Trim_curve_options
   /// the smaller mean dihedral angle is dropped, so the crease is one trim.
   /// Default `true`.
   bool unfold_faces = true;
+  /// Row notches (doc/design_decisions.md, "A row switch and back is a
+  /// notch"): where a trim leaves its edge row through a rung, runs at most
+  /// this many edges along the parallel row and comes back through a second
+  /// rung, around a strip of quads that turns less from the surface beyond
+  /// the row it runs on than from that beyond the row it left, it takes the
+  /// strip's other side instead. 0: never. Default 0: on QuadriFlow's beveled
+  /// crease (4: its top rim's trim within 0.61 edge lengths of the crease ring
+  /// for 1.27) the caps' d_c does not drop and the network gets 13 curves for 10.
+  std::size_t notch_max_edges = 0;
   /// Jet fitting (degrees 4 / 4 by default) and its thread count, used by the
   /// overloads that compute the curvatures themselves.
   Principal_curvature_options curvature;
@@ -238,6 +247,7 @@ struct Trim_curve_statistics
   std::size_t gaps_closed = 0;            ///< gaps closed
   std::size_t spur_edges_removed = 0;     ///< edges of dropped spurs
   std::size_t unfolded_edges = 0;         ///< edges of the weaker chain around a folded face, dropped (`unfold_faces`)
+  std::size_t notch_rungs_removed = 0;    ///< rungs of row notches taken out, 2 per notch (`notch_max_edges`)
   std::size_t isolated_edges_removed = 0; ///< edges of dropped isolated kinks (see `Trim_curve_options::min_isolated_edges`)
   std::size_t invalid_curvature_vertices = 0; ///< vertices where jet fitting failed
   bool ridges_ok = true;                  ///< false if no safe input for Ridges_3 could be made (no ridges then)

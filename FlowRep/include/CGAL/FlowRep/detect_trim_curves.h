@@ -477,6 +477,7 @@ detect_trim_curves(const Mesh_context<PolygonMesh, VertexPointMap, GeomTraits>& 
   stats.spur_edges_removed += internal::remove_spurs(g, source, options.min_spur_edges, boundary, ridge, early);
   if(options.unfold_faces)
     stats.unfolded_edges = internal::unfold_trim_faces(ctx, g, source);
+  stats.notch_rungs_removed = internal::flatten_row_notches(ctx, g, source, band, options.notch_max_edges);
   // 5. Isolated kinks.
   stats.isolated_edges_removed = internal::remove_isolated_kinks(pm, g, source, options.min_isolated_edges,
                                                                  sharpness.filter(), options.sharp_flank_contrast, band);

@@ -354,6 +354,117 @@ std::size_t drop_curved_bands(const Graph& g, Filter& filter, const std::vector<
   return dropped;
 }
 
+/*
+  Row notches (doc/design_decisions.md, "A row switch and back is a notch"):
+  where the mesh's rows wave about a crease, the kept band row can switch to
+  the parallel row and back within a few edges: the trim leaves its row
+  through a rung x0-y0, runs k edges y0 ... yk along the next row and comes
+  back through a rung yk-xk, around a strip of k quads whose other long side
+  x0 ... xk joins the two rungs' outer ends; its two rungs make four corners
+  of the regions beside it. Each such notch with k <= `max_edges` (every face
+  of the strip a quad, the inner vertices y1 ... yk-1 and the rungs' inner
+  ends on no other trim edge, the outer side x0 ... xk on no trim edge but at
+  its ends) whose strip turns less from the surface `notch_far_rows` rows
+  beyond the piece than from that beyond its outer side is replaced by the
+  outer side, which takes the piece's `source` (and band) value: the strip
+  goes to the region it is nearer to. Repeats until no notch is left.
+  Returns the number of rungs taken out (2 per notch).
+*/
+// Rows looked across on each side of a notch's strip (`flatten_row_notches()`).
+constexpr std::size_t notch_far_rows = 3;
+
+template <class Context, class Graph>
+std::size_t flatten_row_notches(const Context& ctx, const Graph& g, std::vector<signed char>& source,
+                                std::vector<unsigned char>& band, std::size_t max_edges)
+{
+  if(max_edges == 0)
+    return 0;
+  const auto& pm = ctx.mesh();
+  using halfedge_descriptor = typename boost::graph_traits<typename std::decay<decltype(pm)>::type>::halfedge_descriptor;
+  auto vi = [&](halfedge_descriptor h) { return ctx.index(target(h, pm)); };
+  auto ei = [&](halfedge_descriptor h) { return ctx.index(edge(h, pm)); };
+  auto is_quad = [&](halfedge_descriptor h) { return !is_border(h, pm) && next(next(next(next(h, pm), pm), pm), pm) == h; };
+  // The face `rows` quads straight on across the rows from the face of `h`,
+  // leaving it through `h` (the last face reached where the rows end).
+  auto across_rows = [&](halfedge_descriptor h) {
+    auto f = face(h, pm);
+    for(std::size_t i = 0; i < notch_far_rows && !is_border(opposite(h, pm), pm); ++i) {
+      h = opposite(h, pm);
+      f = face(h, pm);
+      if(!is_quad(h))
+        break;
+      h = next(next(h, pm), pm);
+    }
+    return f;
+  };
+  // Whether the strip's faces (of the piece's halfedges `strip`) turn less
+  // from the surface a few rows beyond the piece than from that beyond the
+  // outer side: the normal turns over more rows than the band's two, so the
+  // faces next to the strip share its tilt (QuadriFlow's beveled crease: a
+  // strip tilted by 69 degrees from the cap between rows of 22 and 21).
+  auto strip_belongs_across = [&](const std::vector<halfedge_descriptor>& strip) {
+    double beyond_piece = 0, beyond_side = 0;
+    for(halfedge_descriptor piece : strip) {
+      const auto& n = ctx.face_normal(face(piece, pm));
+      beyond_piece += normal_angle_deg(n, ctx.face_normal(across_rows(piece)));
+      beyond_side += normal_angle_deg(n, ctx.face_normal(across_rows(next(next(piece, pm), pm))));
+    }
+    return beyond_piece < beyond_side;
+  };
+  std::size_t removed = 0;
+  for(bool changed = true; changed;) {
+    changed = false;
+    std::vector<std::size_t> deg = trim_degrees(g, source);
+    for(std::size_t r = 0; r < g.number_of_edges() && !changed; ++r) {
+      if(source[r] == no_trim || g.border[r])
+        continue;
+      for(halfedge_descriptor h : {g.he[r], opposite(g.he[r], pm)}) {
+        // h: x0 -> y0 in the strip's first face.
+        if(deg[vi(h)] != 2)
+          continue;
+        std::vector<std::size_t> inner, outer; // the piece's and the outer side's edges
+        std::vector<halfedge_descriptor> strip; // the piece's halfedges, each in its strip face
+        std::size_t closing = Graph::npos;     // the second rung
+        halfedge_descriptor k = h;
+        while(inner.size() < max_edges && is_quad(k)) {
+          const halfedge_descriptor piece = next(k, pm), across = next(piece, pm), side = next(across, pm);
+          if(source[ei(piece)] == no_trim || g.border[ei(piece)] || source[ei(side)] != no_trim ||
+             deg[vi(piece)] != 2)
+            break;
+          inner.push_back(ei(piece));
+          outer.push_back(ei(side));
+          strip.push_back(piece);
+          if(source[ei(across)] != no_trim) { // y_i -> x_i is the second rung
+            closing = g.border[ei(across)] ? Graph::npos : ei(across);
+            break;
+          }
+          if(deg[vi(across)] != 0 || is_border(opposite(across, pm), pm))
+            break; // x_i on another trim, or the strip ends at the border
+          k = opposite(across, pm);
+        }
+        if(closing == Graph::npos || !strip_belongs_across(strip))
+          continue;
+        const signed char s = source[inner.front()];
+        const unsigned char b = band.empty() ? 0 : band[inner.front()];
+        for(std::size_t e : inner)
+          source[e] = no_trim;
+        source[r] = source[closing] = no_trim;
+        for(std::size_t e : outer) {
+          source[e] = s;
+          if(!band.empty())
+            band[e] = b;
+        }
+        if(!band.empty())
+          band[r] = band[closing] = 0;
+        removed += 2;
+        changed = true;
+        break;
+      }
+    }
+  }
+  return removed;
+}
+
 } // namespace internal
 } // namespace FlowRep
 } // namespace CGAL
