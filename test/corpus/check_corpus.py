@@ -145,8 +145,13 @@ PENDING = {
     # edges; 6 pieces on the input, 5 trims, trim length 2.82 and 13 curves on its remesh
     # before), trim length 3.76 for 3.49. The input is no longer remeshed (--remesh auto:
     # 5.5 degrees off the principal directions, and its network leaves no region at d_max).
-    # Left: 10 curves for 2: the top trim keeps about six one-row steps where the kept band row
-    # switches (rungs), which the crease-line fit does not take out, and flowlines end there.
+    # Left: 10 curves for 2. Not the rungs' topology nor the regularization (--no-regularize: the
+    # same 10): the trims-only regions are all above d_max (wall 22.1, caps 23.9 and 25.4; the
+    # reference's 18.3 and 18.4), as QuadriFlow cuts the crease through faces and one side of the
+    # trim holds the faces that straddle it (region-side normals at the trim 26-27 degrees off on
+    # average, 14 and 19 vertices beyond 40; the reference's 22.5). Taking the notches (a row switch
+    # and back) out brings the top trim within 0.61 h of the crease ring for 1.27 but gives 13
+    # curves (doc/design_decisions.md, "A row switch and back is a notch": off by default).
     "beveled_crease_quadriflow": {"curves_vs_reference"},
     # The voxel mesh: 0 trims. Its two rows across the apex turn by 43 degrees (below the crease
     # angle) and along the rims the strips have flank contrasts of 2-9 (its stair-steps turn
