@@ -153,7 +153,8 @@ PENDING = {
     # and back) out brings the top trim within 0.61 h of the crease ring for 1.27 but gives 13
     # curves (doc/design_decisions.md, "A row switch and back is a notch": off by default);
     # Eq. 5.1's end normals taken one row in give the reference's 2 curves (trims-only d_c 15.3,
-    # 14.5, 17.3) but, applied at every boundary, break three holding expectations.
+    # 14.5, 17.3): applied at every boundary they break three holding expectations, at trims only
+    # none (oloid_quadriflow 9 curves for 11; an experiment, not yet an option).
     "beveled_crease_quadriflow": {"curves_vs_reference"},
     # The voxel mesh: 0 trims. Its two rows across the apex turn by 43 degrees (below the crease
     # angle) and along the rims the strips have flank contrasts of 2-9 (its stair-steps turn
