@@ -347,6 +347,52 @@ TEST(CycleDescriptiveness, RunsEndingAtASlitTakeTheNormalOfTheirSide)
   EXPECT_NEAR(FR::internal::angle_deg(fold, page), 45.0, 1e-9);
 }
 
+// A crease trim whose mesh cuts it through faces (as remeshers such as QuadriFlow
+// do): the page x > 6 folded up, and the fold's vertices moved by `inset` into
+// the 90-degree corner, so that the faces on both sides of the trim straddle it.
+// Rows from the flat page's border to the trim predict its interior normals.
+// Taken at the trim vertex (the thesis' "normals at the cycle intersections"),
+// the run's end normal is the straddling faces' tilt, and every prediction leans
+// towards it; taken one row in (Descriptiveness_options::crease_end_normals_inside)
+// it is the normal the last interior vertex really has.
+namespace {
+double flat_page_dc_beside_a_straddled_crease(double inset, bool crease_end_normals_inside)
+{
+  Grid g = make_grid(12, 9);
+  for(int j = 0; j <= 9; ++j) {
+    for(int i = 7; i <= 12; ++i)
+      g.mesh.point(g.at(i, j)) = Point(6, j, i - 6);
+    g.mesh.point(g.at(6, j)) = Point(6 - inset, j, inset);
+  }
+  const Context ctx(g.mesh);
+  Network net(ctx);
+  net.add_curve(make_curve(grid_col(g, 6, 0, 9), Curve_kind::TRIM));
+  std::vector<Curve> probes;
+  for(int j = 1; j < 9; ++j)
+    probes.push_back(make_curve(grid_row(g, j, 0, 12), Curve_kind::FLOWLINE, false, 0));
+  EXPECT_EQ(net.number_of_regions(), 2u);
+  const std::size_t flat = net.region_of(face(halfedge(g.at(1, 1), g.mesh), g.mesh)); // x < 6
+  FR::Descriptiveness_options opt;
+  opt.crease_end_normals_inside = crease_end_normals_inside;
+  const auto d = FR::compute_cycle_descriptiveness(net, flat, Probes(ctx, probes), opt);
+  EXPECT_FALSE(d.used_fallback);
+  EXPECT_EQ(d.predicted_vertices, 5u * 8u);
+  return d.error_deg;
+}
+} // namespace
+
+TEST(CycleDescriptiveness, CreaseEndNormalsAreTakenOneRowIn)
+{
+  // an exact crease: the same answer (0) either way
+  EXPECT_NEAR(flat_page_dc_beside_a_straddled_crease(0.0, false), 0.0, 1e-9);
+  EXPECT_NEAR(flat_page_dc_beside_a_straddled_crease(0.0, true), 0.0, 1e-9);
+  // straddled by 0.3 of an edge: the faces at the trim tilt by atan(0.3 / 0.7) = 23.2 degrees
+  const double at_trim = flat_page_dc_beside_a_straddled_crease(0.3, false);
+  const double inside = flat_page_dc_beside_a_straddled_crease(0.3, true);
+  EXPECT_GT(at_trim, 10.0);
+  EXPECT_LT(inside, 0.6 * at_trim);
+}
+
 // ---------------------------------------------------------------- projectivity
 
 TEST(Projectivity, PlanarAndStraightCurves)

@@ -101,6 +101,8 @@ PENDING = {
     # trim, but the runs across the rulings do not follow the arc between their end normals, so
     # §5.1 needs flowlines on the exact surface too (doc/design_decisions.md, "One-sided
     # curvature beside remesh creases: tried, not kept"; one-sided fits: 17 curves, an arc cut by 0.93 %).
+    # With the flat one-ring release 11 curves; 9 again since Eq. 5.1's end normals at a crease are taken one row in
+    # ("End normals at a crease, one row in").
     "oloid_quadriflow": {"curves_vs_reference"},
     # The reference's (data/vase.obj) trims are its rim and its shoulder crease, two loops; here the
     # rim loop (46 edges) and 17 of the shoulder's 46: QuadriFlow cuts the 60-degree shoulder crease
@@ -139,23 +141,6 @@ PENDING = {
     # The bevels' 45-degree lines run through these meshes' faces (stair-stepped, rounded over
     # a row): still sharp at their resolution, so the reference's trims stay the expectation
     # (doc/design_decisions.md, "Creases through faces of the beveled crease's resamplings").
-    # QuadriFlow's: along stretches of its rims the cross-section turns by 90 degrees over four
-    # rows (13/31/34/11, 22/37/17/14), below the sharpness test's contrast; since the crease
-    # strips ("Crease strips of up to three rows") each rim is one closed trim (74 and 82
-    # edges; 6 pieces on the input, 5 trims, trim length 2.82 and 13 curves on its remesh
-    # before), trim length 3.76 for 3.49. The input is no longer remeshed (--remesh auto:
-    # 5.5 degrees off the principal directions, and its network leaves no region at d_max).
-    # Left: 10 curves for 2. Not the rungs' topology nor the regularization (--no-regularize: the
-    # same 10): the trims-only regions are all above d_max (wall 22.1, caps 23.9 and 25.4; the
-    # reference's 18.3 and 18.4), as QuadriFlow cuts the crease through faces and one side of the
-    # trim holds the faces that straddle it (region-side normals at the trim 26-27 degrees off on
-    # average, 14 and 19 vertices beyond 40; the reference's 22.5). Taking the notches (a row switch
-    # and back) out brings the top trim within 0.61 h of the crease ring for 1.27 but gives 13
-    # curves (doc/design_decisions.md, "A row switch and back is a notch": off by default);
-    # Eq. 5.1's end normals taken one row in give the reference's 2 curves (trims-only d_c 15.3,
-    # 14.5, 17.3): applied at every boundary they break three holding expectations, at trims only
-    # none (oloid_quadriflow 9 curves for 11; an experiment, not yet an option).
-    "beveled_crease_quadriflow": {"curves_vs_reference"},
     # The voxel mesh: 0 trims. Its two rows across the apex turn by 43 degrees (below the crease
     # angle) and along the rims the strips have flank contrasts of 2-9 (its stair-steps turn
     # the flanks by 5-10 degrees per row), below 10: the band candidates fail the sharpness

@@ -42,6 +42,14 @@ struct Descriptiveness_options
   /// Weigh face normals by face area in the region-restricted vertex normals and
   /// in the fallback's mean normal. The thesis takes a plain mean. Default `false`.
   bool area_weighted_normals = false;
+  /// Where a probe run ends on a crease (a trim curve that is not on the mesh
+  /// border), take Eq. 5.1's end normal one row in, at the run's first interior
+  /// vertex (the mean of its region faces), instead of from the region's faces
+  /// at the crease vertex: on a mesh whose faces cut through a crease those faces
+  /// straddle it (doc/design_decisions.md, "End normals at a crease, one row
+  /// in"). `false` is the thesis' "normals at the cycle intersections"
+  /// everywhere. Default `true`.
+  bool crease_end_normals_inside = true;
 };
 
 /*!

@@ -8,6 +8,7 @@
 /// doc/design_decisions.md, "Network model and measures"). Not part of the
 /// public API.
 
+#include <CGAL/FlowRep/Curve_network.h>
 #include <CGAL/FlowRep/internal/network_geometry.h>
 #include <CGAL/FlowRep/internal/region_view.h>
 
@@ -199,6 +200,23 @@ Vec3 run_end_normal(const Context& ctx, const View& view, Vertex b, Vertex u, bo
     }
   }
   return s.normalized();
+}
+
+/// Whether a trim curve that is not on the mesh border runs along an edge at `b`
+/// that `view` cuts: `b` lies on a crease of the region's boundary (§4.1).
+template <class Context, class View, class Vertex>
+bool on_crease_trim(const Context& ctx, const View& view, Vertex b)
+{
+  const auto& pm = ctx.mesh();
+  for(const auto h : CGAL::halfedges_around_target(b, pm)) {
+    const auto e = edge(h, pm);
+    if(CGAL::is_border_edge(h, pm) || !view.is_cut(e))
+      continue;
+    for(std::size_t id : view.network().curves_on_edge(e))
+      if(view.network().curve(id).kind == Curve_kind::TRIM)
+        return true;
+  }
+  return false;
 }
 
 /// Everything the engine reports; the public `Descriptiveness_result` copies it.
@@ -568,12 +586,17 @@ Dc_raw compute_descriptiveness_impl(const Network& net,
         return;
     }
     ++out.runs;
-    // the normals at the cycle intersections, on the run's side (Eq. 5.1)
+    // the normals at the cycle intersections, on the run's side (Eq. 5.1); at a
+    // crease, one row in (Descriptiveness_options::crease_end_normals_inside)
     const bool aw = opt.area_weighted_normals;
-    const Vec3 n1 = run_end_normal(ctx, view, b1, at(s), aw,
-                                   [&] { return probes.region_vertex_normal(ctx, view, ctx.index(b1), aw); });
-    const Vec3 n2 = run_end_normal(ctx, view, b2, at(t), aw,
-                                   [&] { return probes.region_vertex_normal(ctx, view, ctx.index(b2), aw); });
+    const auto end_normal = [&](vertex_descriptor b, vertex_descriptor u) {
+      if(opt.crease_end_normals_inside && on_crease_trim(ctx, view, b))
+        return probes.region_vertex_normal(ctx, view, ctx.index(u), aw);
+      return run_end_normal(ctx, view, b, u, aw,
+                            [&] { return probes.region_vertex_normal(ctx, view, ctx.index(b), aw); });
+    };
+    const Vec3 n1 = end_normal(b1, at(s));
+    const Vec3 n2 = end_normal(b2, at(t));
     const double a0 = probes.arc(p, s - 1), a1 = probes.arc(p, t + 1);
     std::vector<Angle_sample>& errors = ws.bucket(probes.strand_key(p));
     for(long long k = s; k <= t; ++k) {
