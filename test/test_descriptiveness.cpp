@@ -91,6 +91,28 @@ std::size_t only_region(const Network& net)
   return net.region_ids().front();
 }
 
+/// A 12 x 9 grid with the page x > 6 folded up by 90 degrees along the column
+/// x = 6, whose vertices are moved by `inset` into the corner (0: an exact crease).
+Grid folded_grid(double inset = 0.0)
+{
+  Grid g = make_grid(12, 9);
+  for(int j = 0; j <= 9; ++j) {
+    for(int i = 7; i <= 12; ++i)
+      g.mesh.point(g.at(i, j)) = Point(6, j, i - 6);
+    g.mesh.point(g.at(6, j)) = Point(6 - inset, j, inset);
+  }
+  return g;
+}
+
+/// The grid rows j0 <= j < j1, whole, as probes of one strand.
+std::vector<Curve> row_probes(const Grid& g, int j0, int j1)
+{
+  std::vector<Curve> probes;
+  for(int j = j0; j < j1; ++j)
+    probes.push_back(make_curve(grid_row(g, j, 0, g.nx), Curve_kind::FLOWLINE, false, 0));
+  return probes;
+}
+
 } // namespace
 
 // ---------------------------------------------------------------- d_c
@@ -323,17 +345,11 @@ TEST(CycleDescriptiveness, RunsMustReachTheBoundaryAtBothEnds)
 // vertex: the runs of rows 1 and 8 would end there with the mean.)
 TEST(CycleDescriptiveness, RunsEndingAtASlitTakeTheNormalOfTheirSide)
 {
-  Grid g = make_grid(12, 9);
-  for(int j = 0; j <= 9; ++j)
-    for(int i = 7; i <= 12; ++i)
-      g.mesh.point(g.at(i, j)) = Point(6, j, i - 6); // the page x > 6 folded up
+  const Grid g = folded_grid();
   const Context ctx(g.mesh);
   Network net(ctx);
   net.add_curve(make_curve(grid_col(g, 6, 1, 8), Curve_kind::TRIM));
-  std::vector<Curve> probes;
-  for(int j = 2; j < 8; ++j)
-    probes.push_back(make_curve(grid_row(g, j, 0, 12), Curve_kind::FLOWLINE, false, 0));
-  const auto d = FR::compute_cycle_descriptiveness(net, only_region(net), Probes(ctx, probes));
+  const auto d = FR::compute_cycle_descriptiveness(net, only_region(net), Probes(ctx, row_probes(g, 2, 8)));
   EXPECT_EQ(d.interior_vertices, 11u * 8u - 8u);
   EXPECT_EQ(d.predicted_vertices, 6u * 10u);
   EXPECT_EQ(d.runs, 12u);
@@ -358,23 +374,15 @@ TEST(CycleDescriptiveness, RunsEndingAtASlitTakeTheNormalOfTheirSide)
 namespace {
 double flat_page_dc_beside_a_straddled_crease(double inset, bool crease_end_normals_inside)
 {
-  Grid g = make_grid(12, 9);
-  for(int j = 0; j <= 9; ++j) {
-    for(int i = 7; i <= 12; ++i)
-      g.mesh.point(g.at(i, j)) = Point(6, j, i - 6);
-    g.mesh.point(g.at(6, j)) = Point(6 - inset, j, inset);
-  }
+  const Grid g = folded_grid(inset);
   const Context ctx(g.mesh);
   Network net(ctx);
   net.add_curve(make_curve(grid_col(g, 6, 0, 9), Curve_kind::TRIM));
-  std::vector<Curve> probes;
-  for(int j = 1; j < 9; ++j)
-    probes.push_back(make_curve(grid_row(g, j, 0, 12), Curve_kind::FLOWLINE, false, 0));
   EXPECT_EQ(net.number_of_regions(), 2u);
   const std::size_t flat = net.region_of(face(halfedge(g.at(1, 1), g.mesh), g.mesh)); // x < 6
   FR::Descriptiveness_options opt;
   opt.crease_end_normals_inside = crease_end_normals_inside;
-  const auto d = FR::compute_cycle_descriptiveness(net, flat, Probes(ctx, probes), opt);
+  const auto d = FR::compute_cycle_descriptiveness(net, flat, Probes(ctx, row_probes(g, 1, 9)), opt);
   EXPECT_FALSE(d.used_fallback);
   EXPECT_EQ(d.predicted_vertices, 5u * 8u);
   return d.error_deg;
