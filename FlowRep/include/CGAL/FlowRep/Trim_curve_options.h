@@ -217,10 +217,10 @@ struct Trim_curve_options
   /// this many edges along the parallel row and comes back through a second
   /// rung, around a strip of quads that turns less from the surface beyond
   /// the row it runs on than from that beyond the row it left, it takes the
-  /// strip's other side instead. 0: never. Default 0: on QuadriFlow's beveled
-  /// crease (4: its top rim's trim within 0.61 edge lengths of the crease ring
-  /// for 1.27) the caps' d_c does not drop and the network gets 13 curves for 10.
-  std::size_t notch_max_edges = 0;
+  /// strip's other side instead. 0: never. Default 4: on QuadriFlow's beveled
+  /// crease its top rim's trim comes within 0.61 edge lengths of the crease
+  /// ring (1.27 with 0), and no other corpus or bundled network changes.
+  std::size_t notch_max_edges = 4;
   /// Jet fitting (degrees 4 / 4 by default) and its thread count, used by the
   /// overloads that compute the curvatures themselves.
   Principal_curvature_options curvature;
