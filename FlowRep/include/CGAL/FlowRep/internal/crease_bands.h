@@ -383,7 +383,7 @@ std::size_t flatten_row_notches(const Context& ctx, const Graph& g, std::vector<
   using halfedge_descriptor = typename boost::graph_traits<typename std::decay<decltype(pm)>::type>::halfedge_descriptor;
   auto vi = [&](halfedge_descriptor h) { return ctx.index(target(h, pm)); };
   auto ei = [&](halfedge_descriptor h) { return ctx.index(edge(h, pm)); };
-  auto is_quad = [&](halfedge_descriptor h) { return !is_border(h, pm) && next(next(next(next(h, pm), pm), pm), pm) == h; };
+  auto is_quad = [&](halfedge_descriptor h) { return !is_border(h, pm) && CGAL::is_quad(h, pm); };
   // The face `rows` quads straight on across the rows from the face of `h`,
   // leaving it through `h` (the last face reached where the rows end).
   auto across_rows = [&](halfedge_descriptor h) {
