@@ -88,6 +88,12 @@ PENDING = {
     # doc/design_decisions.md, "Creases split over two edge rows"): the same 89 curves and 0
     # trims, since the isolated-kink rule counts a chain's runs of band and non-band edges of 3
     # or more (109 curves and 7 valence-2 joints when the bands prolonged two kinks).
+    # Not the spacing (doc/design_decisions.md, "The spot's horn tips: remesh-side fixes tried,
+    # not kept"): 30 remesh variants (uniform h 0.025-0.042, a finer working mesh, a spacing
+    # adapted to the curvature, the failing caps refined, triangle-pentagon pairs merged) leave
+    # 1-11 regions >= d_max with 78-120 curves, the count moving like noise; 148 of their 150
+    # regions >= d_max contain a valence-3 vertex (176 of the default network's 360 regions do).
+    # Left: a last-resort candidate through a valence-3 vertex for a region no candidate crosses.
     "spot_quadriflow": {"regions_above_dmax", "curves_vs_reference"},
     # Not a property of the surface: every vertex of the reference (oloid4096_quad) lies on one of
     # its two circles, so its d_c sees nothing inside the ruled sheets; the same surface with its
