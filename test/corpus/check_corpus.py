@@ -93,7 +93,9 @@ PENDING = {
     # adapted to the curvature, the failing caps refined, triangle-pentagon pairs merged) leave
     # 1-11 regions >= d_max with 78-120 curves, the count moving like noise; 148 of their 150
     # regions >= d_max contain a valence-3 vertex (176 of the default network's 360 regions do).
-    # Left: a last-resort candidate through a valence-3 vertex for a region no candidate crosses.
+    # The reliable joins widened from 45 to 90 degrees (the initial flowlines kept) give 80 curves
+    # and 0 regions >= d_max here, but break four held corpus expectations: left, a second network
+    # with the wider joins only when the first leaves a region >= d_max (not built).
     "spot_quadriflow": {"regions_above_dmax", "curves_vs_reference"},
     # Not a property of the surface: every vertex of the reference (oloid4096_quad) lies on one of
     # its two circles, so its d_c sees nothing inside the ruled sheets; the same surface with its
