@@ -677,6 +677,36 @@ TEST(ReliableFlowlines, NearMissesAreBridgedThroughRegularAndIrregularVertices)
   EXPECT_EQ(fl::bridge_near_misses(d3, three, fl::Reliable_extraction_parameters()).size(), 3u);
 }
 
+// Flowline_extraction_options::reliable_join_angle, the last resort of
+// doc/design_decisions.md, "Reliable joins through valence-3 vertices, a last
+// resort": the rounded box's eight corners are valence-3 vertices (every pair of
+// their edges turns by about 60°), which end every reliable flowline at the
+// default 45°; at 90° the joins and bridges of §6.2.2 carry flowlines through
+// them.
+TEST(ReliableFlowlines, WideJoinsPassValenceThreeVertices)
+{
+  const FR::shapes::Generated_shape shape = FR::shapes::make_shape("rounded_box", 0.5);
+  const FR::Mesh_context<Mesh> ctx(shape.mesh);
+  std::size_t corners = 0;
+  for(auto v : vertices(shape.mesh))
+    corners += CGAL::halfedges_around_target(v, shape.mesh).size() == 3;
+  ASSERT_EQ(corners, 8u);
+  auto through_valence_three = [&](const Result& r) {
+    std::size_t count = 0;
+    for(const Line& f : r.reliable_flowlines) {
+      const std::vector<std::size_t> v = ids(f);
+      for(std::size_t i = f.closed ? 0 : 1; i + (f.closed ? 0 : 1) < v.size(); ++i)
+        count += CGAL::halfedges_around_target(Mesh::Vertex_index(Mesh::size_type(v[i])), shape.mesh).size() == 3;
+    }
+    return count;
+  };
+  const std::vector<bool> no_trims(ctx.number_of_edges(), false);
+  FR::Flowline_extraction_options options;
+  EXPECT_EQ(through_valence_three(FR::extract_flowlines(ctx, no_trims, options)), 0u);
+  options.reliable_join_angle = 90;
+  EXPECT_GT(through_valence_three(FR::extract_flowlines(ctx, no_trims, options)), 0u);
+}
+
 // A grid loop cut into pieces of different strands (as the reliable strand
 // clustering of a real mesh cuts them) is bridged back into one closed
 // flowline, not into an open one whose two ends meet (reliable_flowlines.h).

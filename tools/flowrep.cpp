@@ -570,6 +570,29 @@ int main(int argc, char** argv)
         std::cerr << "flowrep: note: " << remesh_not_kept << "; keeping the latter\n";
     }
   }
+  // The last resort (doc/design_decisions.md, "Reliable joins through valence-3 vertices, a
+  // last resort"): a network that still leaves a region at or above d_max is computed again with
+  // the reliable flowlines' joins widened to 90 degrees (§6.2.2 allows a valence-3 vertex then),
+  // and kept if it leaves fewer such regions.
+  std::size_t narrow_joins_above = 0;
+  if(const std::size_t above = regions_above(hierarchy);
+     above > 0 && !cl.realign && options.flowlines.reliable_join_angle == 0) {
+    options.flowlines.reliable_join_angle = 90;
+    FR::Curve_network_hierarchy<Mesh> wide;
+    const bool ran = run_pipeline(prep.remeshed ? remeshed : mesh, wide,
+                                  second.remeshed && second.ok() && prep.remeshed ? second_curvatures : prep_curvatures);
+    options.flowlines.reliable_join_angle = 0;
+    if(!ran)
+      return EXIT_BAD_INPUT;
+    if(regions_above(wide) < above) {
+      if(!cl.quiet)
+        std::cerr << "flowrep: note: the network left " << above << " region(s) with d_c >= d_max; with the "
+                  << "reliable flowlines' joins widened to 90 degrees " << regions_above(wide) << "\n";
+      timings.emplace_back("network_narrow_joins", hierarchy.seconds());
+      hierarchy = std::move(wide);
+      narrow_joins_above = above;
+    }
+  }
   const Mesh& work = prep.remeshed ? remeshed : mesh; // the mesh the network lies on
   const std::string remeshed_name = prep.remeshed ? "remeshed_mesh.obj" : "";
   if(prep.remeshed && !FR::write_mesh((outdir / remeshed_name).string(), remeshed))
@@ -615,6 +638,9 @@ int main(int argc, char** argv)
     base.input["remesh_failed"] = prep.message;
   if(!remesh_not_kept.empty())
     base.input["remesh_not_kept"] = remesh_not_kept;
+  if(narrow_joins_above > 0) // the last resort above was taken
+    base.input["wide_reliable_joins"] = {{"reliable_join_angle_deg", 90},
+                                         {"regions_above_dmax_before", narrow_joins_above}};
   if(prep.remeshed) {
     // doc/json_schema.md: the curves' vertex ids refer to remeshed_mesh.obj (no time here:
     // it is timings_s.remesh, so that network.json without timings_s is reproducible)

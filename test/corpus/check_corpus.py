@@ -93,10 +93,10 @@ PENDING = {
     # adapted to the curvature, the failing caps refined, triangle-pentagon pairs merged) leave
     # 1-11 regions >= d_max with 78-120 curves, the count moving like noise; 148 of their 150
     # regions >= d_max contain a valence-3 vertex (176 of the default network's 360 regions do).
-    # The reliable joins widened from 45 to 90 degrees (the initial flowlines kept) give 80 curves
-    # and 0 regions >= d_max here, but break four held corpus expectations: left, a second network
-    # with the wider joins only when the first leaves a region >= d_max (not built).
-    "spot_quadriflow": {"regions_above_dmax", "curves_vs_reference"},
+    # Met since a network that leaves a region >= d_max is computed again with the reliable joins
+    # widened to 90 degrees (doc/design_decisions.md, "Reliable joins through valence-3 vertices, a
+    # last resort"): 80 curves, 572 regions, 0 >= d_max (max d_c 19.9); the curves stay pending.
+    "spot_quadriflow": {"curves_vs_reference"},
     # Not a property of the surface: every vertex of the reference (oloid4096_quad) lies on one of
     # its two circles, so its d_c sees nothing inside the ruled sheets; the same surface with its
     # rulings cut into 8 gives 13 curves, and the remesh's trims-only region goes to the planarity

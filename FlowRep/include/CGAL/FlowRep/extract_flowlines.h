@@ -104,6 +104,14 @@ struct Flowline_extraction_options
   /// initial flowlines that a reliable flowline joins. Default 45° (the
   /// positive branch of Eq. 6.1).
   double max_join_angle = 45;
+  /// Largest turn, in degrees, of the joins that make reliable flowlines
+  /// (§6.2.2) and of the near-miss bridges, both in the tangent plane and
+  /// between end tangents; 0 (the default) keeps `max_turn_angle` and
+  /// `max_join_angle` there. Above 60° a reliable flowline may pass a valence-3
+  /// vertex; `flowrep` takes 90° only as a last resort, for a network that
+  /// leaves a region at or above d_max otherwise (doc/design_decisions.md,
+  /// "Reliable joins through valence-3 vertices, a last resort").
+  double reliable_join_angle = 0;
   /// Split spirals where they complete a turn (doc/design_decisions.md,
   /// "Flowline extraction"). Default `true`.
   bool split_spirals = true;
@@ -217,8 +225,8 @@ inline void check_options(const Flowline_extraction_options& o)
   if(!positive(o.sigma1) || !positive(o.sigma2) || !positive(o.sigma3) || !positive(o.sigma1_flowline) ||
      !positive(o.tangent_window))
     throw std::invalid_argument("extract_flowlines: sigma1, sigma2, sigma3, sigma1_flowline and tangent_window must be positive");
-  if(!angle(o.max_turn_angle) || !angle(o.max_join_angle))
-    throw std::invalid_argument("extract_flowlines: max_turn_angle and max_join_angle must be in [0, 180] degrees");
+  if(!angle(o.max_turn_angle) || !angle(o.max_join_angle) || !angle(o.reliable_join_angle))
+    throw std::invalid_argument("extract_flowlines: max_turn_angle, max_join_angle and reliable_join_angle must be in [0, 180] degrees");
   if(!std::isfinite(o.w_n) || !std::isfinite(o.w_p) || !std::isfinite(o.crossing_weight))
     throw std::invalid_argument("extract_flowlines: w_n, w_p and crossing_weight must be finite");
 }
@@ -378,6 +386,8 @@ extract_flowlines(const Context& ctx, const TrimEdgeMap& is_trim_edge,
   rp.max_join_angle = options.max_join_angle;
   rp.max_turn_angle = options.max_turn_angle;
   rp.tangent_window = options.tangent_window;
+  if(options.reliable_join_angle > 0)
+    rp.max_join_angle = rp.max_turn_angle = options.reliable_join_angle;
   std::vector<Edge_path> reliable = fl::Flowline_joiner<std::decay_t<decltype(d)>>(d, initial, reliable_of_initial, rp, score).extract();
   for(const Edge_path& p : reliable) // a bridged flowline keeps one strand (reliable_flowlines.h)
     for(std::size_t e : p.edges)
