@@ -572,7 +572,7 @@ int main(int argc, char** argv)
   }
   // The last resort (doc/design_decisions.md, "Reliable joins through valence-3 vertices, a
   // last resort"): a network that still leaves a region at or above d_max is computed again with
-  // the reliable flowlines' joins widened to 90 degrees (§6.2.2 allows a valence-3 vertex then),
+  // the reliable flowlines' joins widened to 90 degrees (a flowline may then pass a valence-3 vertex),
   // and kept if it leaves fewer such regions.
   std::size_t narrow_joins_above = 0;
   if(const std::size_t above = regions_above(hierarchy);
