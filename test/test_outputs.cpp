@@ -31,6 +31,7 @@
 #include <filesystem>
 #include <fstream>
 #include <iterator>
+#include <limits>
 #include <map>
 #include <random>
 #include <set>
@@ -226,6 +227,43 @@ TEST(NetworkJson, FileVertexIdsAndMeshVertexIds)
   // Identity numbering: no mesh_vertices key.
   FR::Network_json_info plain;
   EXPECT_FALSE(FR::network_to_json(*t.net, plain)["curves"][0].contains("mesh_vertices"));
+}
+
+// write_network_json() writes the curves and regions as text (internal/network_json_text.h):
+// the file must be network_to_json().dump(2) byte for byte, with every optional key of a curve
+// (strand, required_fragment, mesh_vertices, a regularized polyline), region errors, numbers
+// with exponents and non-finite ones, and with no curve or region at all.
+TEST(NetworkJson, WrittenFileIsTheDocumentDumped)
+{
+  const auto expect_same = [](const Network& net, const FR::Network_json_info& info, const Polylines& pl) {
+    std::ostringstream os;
+    ASSERT_TRUE(FR::write_network_json(os, net, info, pl));
+    EXPECT_EQ(os.str(), FR::network_to_json(net, info, pl).dump(2) + "\n");
+  };
+  Torus_case t;
+  FR::Network_json_info info;
+  info.input_path = "torus \"x\".obj";
+  info.min_flowline_edges = 6; // the 4-edge piece is a required fragment
+  info.importance_deg = {0, 30, 1e-7, 20};
+  info.timings_s = {{"read", 0.25}, {"network", std::numeric_limits<double>::infinity()}};
+  info.extra = {{"note", "curves"}, {"curves", "not written: a fixed key"}};
+  Polylines pl = fake_polylines(*t.net, 4);
+  pl[4][0] = Point(1e-300, -0.0, 123456789012345678.0);
+  expect_same(*t.net, info, pl);
+  info.summary = FR::summarize_network_topology(*t.net);
+  for(FR::Region_summary& r : info.summary.regions) {
+    r.error_deg = 1.0 / double(r.id + 3);
+    r.used_fallback = r.id % 2 == 1;
+  }
+  info.has_summary = true;
+  const std::size_t n = t.ctx->number_of_vertices();
+  for(std::size_t k = 0; k < n; ++k)
+    info.file_vertex_index.push_back(n - 1 - k);
+  expect_same(*t.net, info, pl);
+  Network empty(*t.ctx);
+  FR::Network_json_info none;
+  none.has_summary = true; // no region either
+  expect_same(empty, none, Polylines());
 }
 
 TEST(NetworkJson, BadDocumentsAreRejectedAndLeaveNoCurve)

@@ -26,6 +26,7 @@
 #include <CGAL/FlowRep/Network_summary.h>
 #include <CGAL/FlowRep/IO/network_summary_json.h>
 #include <CGAL/FlowRep/version.h>
+#include <CGAL/FlowRep/internal/network_json_text.h>
 #include <CGAL/FlowRep/internal/network_polylines.h>
 #include <CGAL/FlowRep/internal/region_colour.h>
 
@@ -46,6 +47,7 @@
 #include <locale>
 #include <ostream>
 #include <sstream>
+#include <stdexcept>
 #include <string>
 #include <utility>
 #include <vector>
@@ -207,42 +209,43 @@ bool write_network_obj(std::ostream& os, const Curve_network<PolygonMesh, VPM, G
   return write_network_obj(os, network, std::vector<std::vector<Point>>());
 }
 
-/*!
-  \ingroup PkgFlowRepRef
-  The `network.json` document of `network` (doc/json_schema.md):
-  `schema_version`, `flowrep_version`, `input`, `options`, `curves`, `regions`,
-  `summary`, `timings_s`, then the keys of `info.extra`.
-  Each curve: `id`, `kind`, `closed`, `strand` (only for flowlines with a strand),
-  `vertices` (0-based ids in the input file's vertex order, via
-  `info.file_vertex_index`), `mesh_vertices` (ids in `vertices(mesh)` order; only
-  when they differ from `vertices`), `length` (of the edge path, model units),
-  `regularized` (whether `polyline` is the regularized geometry) and
-  `polyline` (`[[x, y, z], ...]`).
-  \throws std::invalid_argument if `info.file_vertex_index` is neither empty nor one entry per mesh vertex.
-*/
-template <class PolygonMesh, class VPM, class GT, class Point>
-nlohmann::ordered_json network_to_json(const Curve_network<PolygonMesh, VPM, GT>& network, const Network_json_info& info,
-                                       const std::vector<std::vector<Point>>& polylines)
+namespace internal {
+
+/// Calls `f(record)` with the `Curve_json_record` of every curve of `network`, by increasing id.
+/// \throws std::invalid_argument if `info.file_vertex_index` is neither empty nor one entry per mesh vertex.
+template <class PolygonMesh, class VPM, class GT, class Point, class F>
+void for_each_curve_json_record(const Curve_network<PolygonMesh, VPM, GT>& network, const Network_json_info& info,
+                                const std::vector<std::vector<Point>>& polylines, const F& f)
 {
-  using json = nlohmann::ordered_json;
-  const auto& ctx = network.context();
-  const std::size_t nv = ctx.number_of_vertices();
+  const std::size_t nv = network.context().number_of_vertices();
   if(!info.file_vertex_index.empty() && info.file_vertex_index.size() != nv)
     throw std::invalid_argument("network_to_json: file_vertex_index has " + std::to_string(info.file_vertex_index.size()) +
                                 " entries for " + std::to_string(nv) + " mesh vertices");
-  const std::vector<std::size_t> order = internal::vertex_order(network);
+  const std::vector<std::size_t> order = vertex_order(network);
   bool identity = true;
   for(std::size_t k = 0; k < info.file_vertex_index.size(); ++k)
     identity = identity && info.file_vertex_index[k] == k;
   auto file_id = [&](std::size_t mesh_id) {
     return info.file_vertex_index.empty() ? mesh_id : info.file_vertex_index[mesh_id];
   };
+  for(std::size_t id : network.curve_ids())
+    f(curve_json_record(network, id, polylines, order, file_id, identity, info.min_flowline_edges, info.importance_deg,
+                        info.dmax_deg));
+}
 
+/// `network_to_json()`'s document with the given `curves` and `regions` values.
+template <class PolygonMesh, class VPM, class GT>
+nlohmann::ordered_json network_json_document(const Curve_network<PolygonMesh, VPM, GT>& network,
+                                             const Network_json_info& info, const Network_summary& summary,
+                                             nlohmann::ordered_json curves, nlohmann::ordered_json regions)
+{
+  using json = nlohmann::ordered_json;
+  const auto& ctx = network.context();
   json input = info.input.is_object() ? info.input : json::object();
   if(!input.contains("path"))
     input["path"] = info.input_path;
   if(!input.contains("vertices"))
-    input["vertices"] = nv;
+    input["vertices"] = ctx.number_of_vertices();
   if(!input.contains("faces"))
     input["faces"] = ctx.number_of_faces();
 
@@ -252,43 +255,6 @@ nlohmann::ordered_json network_to_json(const Curve_network<PolygonMesh, VPM, GT>
     for(auto it = info.options.begin(); it != info.options.end(); ++it)
       if(it.key() != "dmax_deg")
         options[it.key()] = it.value();
-
-  json curves = json::array();
-  for(std::size_t id : network.curve_ids()) {
-    const auto& c = network.curve(id);
-    bool regularized = false;
-    const std::vector<Point> pts = internal::curve_polyline(network, id, polylines, &regularized);
-    std::vector<Point> path;
-    json vids = json::array(), mids = json::array();
-    for(auto v : c.vertices) {
-      const std::size_t m = order[ctx.index(v)];
-      vids.push_back(file_id(m));
-      mids.push_back(m);
-      path.push_back(ctx.point(v));
-    }
-    json pl = json::array();
-    for(const Point& p : pts)
-      pl.push_back(json::array({CGAL::to_double(p.x()), CGAL::to_double(p.y()), CGAL::to_double(p.z())}));
-    json jc = json::object();
-    jc["id"] = id;
-    jc["kind"] = to_string(c.kind);
-    jc["closed"] = c.closed;
-    if(c.kind == Curve_kind::FLOWLINE && c.strand != std::size_t(-1))
-      jc["strand"] = c.strand;
-    if(c.kind == Curve_kind::FLOWLINE && !c.closed && c.number_of_edges() < info.min_flowline_edges)
-      jc["required_fragment"] = true;
-    jc["vertices"] = std::move(vids);
-    if(!identity)
-      jc["mesh_vertices"] = std::move(mids);
-    jc["length"] = internal::polyline_length(path, c.closed);
-    jc["importance_deg"] = id < info.importance_deg.size() && info.importance_deg[id] > 0 ? info.importance_deg[id]
-                                                                                          : info.dmax_deg;
-    jc["regularized"] = regularized;
-    jc["polyline"] = std::move(pl);
-    curves.push_back(std::move(jc));
-  }
-
-  const Network_summary summary = info.has_summary ? info.summary : summarize_network_topology(network);
 
   json timings = json::object();
   double sum = 0;
@@ -309,7 +275,7 @@ nlohmann::ordered_json network_to_json(const Curve_network<PolygonMesh, VPM, GT>
   j["input"] = std::move(input);
   j["options"] = std::move(options);
   j["curves"] = std::move(curves);
-  j["regions"] = json(regions_to_json(summary));
+  j["regions"] = std::move(regions);
   j["summary"] = json(nlohmann::json(summary));
   j["timings_s"] = std::move(timings);
   if(info.extra.is_object())
@@ -317,6 +283,52 @@ nlohmann::ordered_json network_to_json(const Curve_network<PolygonMesh, VPM, GT>
       if(!j.contains(it.key()))
         j[it.key()] = it.value();
   return j;
+}
+
+} // namespace internal
+
+/*!
+  \ingroup PkgFlowRepRef
+  The `network.json` document of `network` (doc/json_schema.md):
+  `schema_version`, `flowrep_version`, `input`, `options`, `curves`, `regions`,
+  `summary`, `timings_s`, then the keys of `info.extra`.
+  Each curve: `id`, `kind`, `closed`, `strand` (only for flowlines with a strand),
+  `vertices` (0-based ids in the input file's vertex order, via
+  `info.file_vertex_index`), `mesh_vertices` (ids in `vertices(mesh)` order; only
+  when they differ from `vertices`), `length` (of the edge path, model units),
+  `regularized` (whether `polyline` is the regularized geometry) and
+  `polyline` (`[[x, y, z], ...]`).
+  \throws std::invalid_argument if `info.file_vertex_index` is neither empty nor one entry per mesh vertex.
+*/
+template <class PolygonMesh, class VPM, class GT, class Point>
+nlohmann::ordered_json network_to_json(const Curve_network<PolygonMesh, VPM, GT>& network, const Network_json_info& info,
+                                       const std::vector<std::vector<Point>>& polylines)
+{
+  using json = nlohmann::ordered_json;
+  json curves = json::array();
+  internal::for_each_curve_json_record(network, info, polylines, [&](const internal::Curve_json_record<Point>& r) {
+    json jc = json::object();
+    jc["id"] = r.id;
+    jc["kind"] = r.kind;
+    jc["closed"] = r.closed;
+    if(r.has_strand)
+      jc["strand"] = r.strand;
+    if(r.required_fragment)
+      jc["required_fragment"] = true;
+    jc["vertices"] = r.vertices;
+    if(r.has_mesh_vertices)
+      jc["mesh_vertices"] = r.mesh_vertices;
+    jc["length"] = r.length;
+    jc["importance_deg"] = r.importance_deg;
+    jc["regularized"] = r.regularized;
+    json pl = json::array();
+    for(const Point& p : r.polyline)
+      pl.push_back(json::array({CGAL::to_double(p.x()), CGAL::to_double(p.y()), CGAL::to_double(p.z())}));
+    jc["polyline"] = std::move(pl);
+    curves.push_back(std::move(jc));
+  });
+  const Network_summary summary = info.has_summary ? info.summary : summarize_network_topology(network);
+  return internal::network_json_document(network, info, summary, std::move(curves), json(regions_to_json(summary)));
 }
 
 /// \ingroup PkgFlowRepRef
@@ -338,7 +350,33 @@ template <class PolygonMesh, class VPM, class GT, class Point>
 bool write_network_json(std::ostream& os, const Curve_network<PolygonMesh, VPM, GT>& network, const Network_json_info& info,
                         const std::vector<std::vector<Point>>& polylines)
 {
-  os << network_to_json(network, info, polylines).dump(2) << '\n';
+  // network_to_json(...).dump(2), with the curves and regions written as text
+  // (internal/network_json_text.h): the document holds a placeholder for each,
+  // found as a top-level key (indentation 2 after a newline: nothing nested is).
+  using json = nlohmann::ordered_json;
+  const char* const placeholder = "\x01";
+  const Network_summary summary = info.has_summary ? info.summary : summarize_network_topology(network);
+  std::string curves = "[";
+  internal::for_each_curve_json_record(network, info, polylines, [&](const internal::Curve_json_record<Point>& r) {
+    curves += curves.size() == 1 ? "\n    " : ",\n    ";
+    internal::append_curve_json(curves, r, 4);
+  });
+  curves += curves.size() == 1 ? "]" : "\n  ]";
+  std::string regions;
+  internal::append_object_array(regions, summary.regions, 2, internal::append_region_json);
+  const std::string text = internal::network_json_document(network, info, summary, json(placeholder), json(placeholder)).dump(2);
+  const std::string curves_key = "\n  \"curves\": \"\\u0001\"", regions_key = "\n  \"regions\": \"\\u0001\"";
+  const std::size_t c = text.find(curves_key), r = text.find(regions_key);
+  if(c == std::string::npos || r == std::string::npos || r < c) // cannot happen: the keys are written in this order
+    throw std::logic_error("write_network_json: no curves or regions key");
+  const std::size_t quoted = 8; // the placeholder as dumped: "\u0001"
+  const std::size_t c_value = c + curves_key.size() - quoted, r_value = r + regions_key.size() - quoted;
+  os.write(text.data(), std::streamsize(c_value));
+  os << curves;
+  os.write(text.data() + c_value + quoted, std::streamsize(r_value - (c_value + quoted)));
+  os << regions;
+  os.write(text.data() + r_value + quoted, std::streamsize(text.size() - (r_value + quoted)));
+  os << '\n';
   return bool(os);
 }
 
