@@ -164,33 +164,51 @@ public:
     return std::vector<std::size_t>(ws.begin(), ws.end());
   }
 
+  /// §7.2.3: the pairs of network flowlines closer than `parallel_pair_distance` h: of
+  /// the shorter one's vertices, at least half have a nearest vertex of the other at a
+  /// distance in (0, d] (a shared vertex, at distance 0, does not count).
   std::vector<std::pair<std::size_t, std::size_t>> parallel_pairs() const
   {
     const double d = m_options.parallel_pair_distance * m_h;
     const double d2 = d * d;
-    std::vector<std::size_t> ids = flowline_ids();
-    // Each flowline's box; widened by d on every side it is the box of the points within d of
-    // it (min (x - d) = min x - d exactly, since rounding is monotonic).
-    std::vector<std::array<double, 6>> tight;
-    for(std::size_t w : ids) {
-      std::array<double, 6> t = {1e300, 1e300, 1e300, -1e300, -1e300, -1e300};
-      for(vertex_descriptor v : curve(w).vertices) {
-        const auto p = m_ctx.point(v);
-        for(int k = 0; k < 3; ++k) {
-          t[k] = (std::min)(t[k], CGAL::to_double(p[k]));
-          t[k + 3] = (std::max)(t[k + 3], CGAL::to_double(p[k]));
-        }
+    const std::vector<std::size_t> ids = flowline_ids();
+    using Box = std::array<double, 6>; // min x, y, z, max x, y, z
+    using Xyz = std::array<double, 3>;
+    constexpr std::size_t chunk = 16; // consecutive path vertices per box
+    // Each flowline's points, its box, and the boxes of its chunks of `chunk` vertices; widened
+    // by d on every side a box is the box of the points within d of it (min (x - d) = min x - d
+    // exactly, since rounding is monotonic).
+    std::vector<std::vector<Xyz>> pts(ids.size());
+    std::vector<Box> tight(ids.size());
+    std::vector<std::vector<Box>> chunks(ids.size());
+    const auto grow = [](Box& b, const Xyz& p) {
+      for(int k = 0; k < 3; ++k) {
+        b[k] = (std::min)(b[k], p[k]);
+        b[k + 3] = (std::max)(b[k + 3], p[k]);
       }
-      tight.push_back(t);
+    };
+    const Box empty = {1e300, 1e300, 1e300, -1e300, -1e300, -1e300};
+    for(std::size_t a = 0; a < ids.size(); ++a) {
+      const Path& path = curve(ids[a]).vertices;
+      pts[a].reserve(path.size());
+      tight[a] = empty;
+      for(std::size_t i = 0; i < path.size(); ++i) {
+        const auto p = m_ctx.point(path[i]);
+        pts[a].push_back(Xyz{CGAL::to_double(p.x()), CGAL::to_double(p.y()), CGAL::to_double(p.z())});
+        if(i % chunk == 0)
+          chunks[a].push_back(empty);
+        grow(tight[a], pts[a].back());
+        grow(chunks[a].back(), pts[a].back());
+      }
     }
-    // A point farther than d (1 + 1e-9) from the box of l along an axis is farther than d
-    // from every point of l: that coordinate's difference, rounded, is at least as large
-    // (rounding is monotonic), so its rounded square alone exceeds d2.
+    // A point farther than d (1 + 1e-9) from a box of points along an axis is farther than d
+    // from each of them: that coordinate's difference, rounded, is at least as large
+    // (rounding is monotonic), so its rounded square alone exceeds d2. Skipping those
+    // points leaves the test below unchanged: the nearest one is in (0, d] or at 0 either way.
     const double far = d * (1 + 1e-9);
-    const auto beyond = [&](vertex_descriptor v, const std::array<double, 6>& t) {
-      const auto p = m_ctx.point(v);
+    const auto beyond = [&](const Xyz& p, const Box& t) {
       for(int k = 0; k < 3; ++k)
-        if(t[k] - CGAL::to_double(p[k]) > far || CGAL::to_double(p[k]) - t[k + 3] > far)
+        if(t[k] - p[k] > far || p[k] - t[k + 3] > far)
           return true;
       return false;
     };
@@ -202,18 +220,24 @@ public:
           overlap = overlap && tight[a][k] - d <= tight[b][k + 3] + d && tight[b][k] - d <= tight[a][k + 3] + d;
         if(!overlap)
           continue;
-        const Path& pa = curve(ids[a]).vertices;
-        const Path& pb = curve(ids[b]).vertices;
-        const Path& s = pa.size() <= pb.size() ? pa : pb;
-        const Path& l = pa.size() <= pb.size() ? pb : pa;
-        const std::array<double, 6>& lt = tight[pa.size() <= pb.size() ? b : a];
+        const bool a_shorter = pts[a].size() <= pts[b].size();
+        const std::vector<Xyz>& s = a_shorter ? pts[a] : pts[b];
+        const std::size_t li = a_shorter ? b : a;
+        const std::vector<Xyz>& l = pts[li];
         std::size_t close = 0;
-        for(vertex_descriptor v : s) {
-          if(beyond(v, lt))
+        for(const Xyz& v : s) {
+          if(beyond(v, tight[li]))
             continue; // not close
           double best = 1e300;
-          for(vertex_descriptor u : l)
-            best = (std::min)(best, squared_distance(v, u));
+          for(std::size_t c = 0; c < chunks[li].size() && best > 0; ++c) {
+            if(beyond(v, chunks[li][c]))
+              continue;
+            const std::size_t end = (std::min)(l.size(), (c + 1) * chunk);
+            for(std::size_t i = c * chunk; i < end; ++i) {
+              const double dx = v[0] - l[i][0], dy = v[1] - l[i][1], dz = v[2] - l[i][2]; // squared_distance()
+              best = (std::min)(best, dx * dx + dy * dy + dz * dz);
+            }
+          }
           close += (best <= d2 && best > 0) ? 1 : 0;
         }
         if(2 * close >= s.size())
