@@ -252,6 +252,10 @@ public:
   bool evaluate_removal(std::size_t w, double* before, double* after)
   {
     *before = max_error_of(regions_beside(w));
+    if(this->keeping_paths_rejects(w)) { // open_cleanup_removal() would fail: same answer without the edit
+      *after = 0;
+      return false;
+    }
     const std::size_t mk = mark();
     const bool ok = open_cleanup_removal(w);
     *after = ok ? max_error_of(affected_regions(mk)) : 0;
@@ -264,6 +268,8 @@ public:
   bool remove_relaxed(std::size_t w, double factor, std::vector<std::size_t>* faces_out)
   {
     const double before = max_error_of(regions_beside(w));
+    if(this->keeping_paths_rejects(w)) // open_cleanup_removal() would fail: same answer without the edit
+      return false;
     const std::size_t mk = mark();
     if(!open_cleanup_removal(w)) {
       rollback();

@@ -70,10 +70,24 @@ public:
   /// See `set_removals_keep_paths()`.
   bool removals_keep_paths() const { return m_removals_keep_paths; }
 
+  /// `true` if `set_removals_keep_paths()` is on and erasing alive flowline `w` would leave
+  /// an end to fix: the edit of a removal (`leaves_no_end_to_fix()` after erasing `w`) would
+  /// reject it, and `removal_fixes_no_end()` reads the same before the edit. The d_max
+  /// hierarchy's removals (`try_remove()`, the parallel-pair clean-up) skip that edit.
+  bool keeping_paths_rejects(std::size_t w) const
+  {
+    return m_removals_keep_paths && w < m_info.size() && m_info[w].alive && !removal_fixes_no_end(w);
+  }
+
   /// Removes `members` and fixes the ends they leave; keeps it if every touched
   /// region stays below d_max. Fills `neighbours` with working ids whose cost may change.
   bool try_remove(const std::vector<std::size_t>& members, std::vector<std::size_t>* neighbours)
   {
+    if(members.size() == 1 && keeping_paths_rejects(members.front())) {
+      CGAL_assertion_code(const bool removed = remove_and_check(members, merged_contents(members), neighbours, nullptr);)
+      CGAL_assertion(!removed);
+      return false;
+    }
     const std::vector<Merged_content> merged = merged_contents(members);
     // A removal that fixes no end makes exactly the merged groups: if the d_c of
     // one of them is known (cached by content) to reach d_max, the edit below
