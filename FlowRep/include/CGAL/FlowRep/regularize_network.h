@@ -64,6 +64,14 @@ struct Regularization_options
   /// point where the two side planes turn by less than `crease_angle_deg`.
   /// Default `true`.
   bool fit_trim_creases = true;
+  /// With `fit_trim_creases`: where the crease is rounded or beveled across
+  /// the faces it cuts (a corner of a cut face off both side planes, whose
+  /// intersection then lies off the surface), the point moves to the point of
+  /// the surface nearest to that intersection in the cross-section through
+  /// it, the side planes fitted over three vertex rings
+  /// (doc/design_decisions.md, "Rounded creases: the point of the surface
+  /// nearest the flanks' line"). Default `true`.
+  bool fit_rounded_trim_creases = true;
   /// See `fit_trim_creases`: the least turn between the two side planes, in
   /// degrees, for a point to move onto their intersection; the crease angle
   /// of the trim detector (`default_crease_angle_deg`, as
@@ -169,8 +177,12 @@ struct Regularized_network
      the trim within 45°); where such a trim ends on the border (every other
      trim there a boundary), its end slides along the border (at most 2 edge
      lengths, not past a junction) to the point nearest the line, and the
-     border points it passes are spread between it and the next one; these
-     points stay fixed for the steps below.
+     border points it passes are spread between it and the next one. Where
+     a corner of such a face lies off both planes instead (a rounded or
+     beveled crease cut through its faces), with `fit_rounded_trim_creases`
+     the planes are fitted again over three vertex rings and the point moves
+     to the point of the surface nearest their line in the cross-section
+     through it. These points stay fixed for the steps below.
   1. *Smoothing* (Gauss–Seidel sweeps until no point moved more than
      `tolerance` × h, at most `max_iterations`):
      - a point inside a flowline (or the foot of a flowline–flowline T, which

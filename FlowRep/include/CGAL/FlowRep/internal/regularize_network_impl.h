@@ -376,6 +376,7 @@ private:
     };
     Crease_line_parameters params;
     params.min_side_angle_deg = m_opt.crease_angle_deg;
+    params.roundings = m_opt.fit_rounded_trim_creases;
     // A vertex of another trim than this one, not along the mesh border.
     auto on_other_trim = [&](vertex_descriptor w) {
       if(m_node_index[m_ctx.index(w)] == none)

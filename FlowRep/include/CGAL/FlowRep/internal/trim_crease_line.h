@@ -34,7 +34,8 @@ struct Crease_line_parameters
 {
   double min_side_angle_deg = default_crease_angle_deg; // the two sides' planes (and seed normals) differ at least this much
   double side_share = 0.25;       // a face belongs to a side within this share of that angle of its normal
-  double reach = 2.0;             // the one-ring neighbours whose faces count lie within this x l
+  std::size_t rings = 1;          // the faces of the vertices this many rings around the vertex count ...
+  double reach = 2.0;             // ... if they lie within this x l of it
   double inlier = 0.1;            // a corner of a side face lies on the side plane within this x l
   double cut = 0.1;               // a face is cut when corners lie this x l (or 3 sigma) on both sides of the line
   double plane_tolerance = 0.05;  // the corners of a cut face lie within this x l (or 2 sigma) of a side plane
@@ -43,6 +44,10 @@ struct Crease_line_parameters
   double max_tangent_deg = 45;    // the crease line and the trim's direction agree within this
   double flat_share = 0.1;        // the faces on a side plane turn from it by at most this share of the crease's turn (RMS)
   double bending_spread = 0.25;   // a side's bending along the crease is fitted where its faces spread this x l along it (RMS)
+  bool roundings = true;          // a crease rounded over its cut faces: the point of the surface nearest the line, ...
+  std::size_t rounding_rings = 3; // ... its sides fitted over this many rings (`rings`) ...
+  double rounding_reach = 4.0;    // ... within this x l (`reach`), ...
+  double rounding_narrow_share = 0.15; // ... and, where they are not the flanks, again with this `side_share`
 };
 
 /// The plane n . y = d of one side of a crease and the scatter `sigma` (RMS
@@ -159,6 +164,50 @@ inline bool fit_side_plane(const std::vector<Eigen::Vector3d>& q, const std::vec
 }
 
 /*!
+  The point of the polygons (each fanned into triangles from its first
+  corner, as the regularizer's surface is) that lies in the plane through
+  `x` normal to `u` and nearest to `c`, a point of that plane: `q`; `false`
+  where no polygon meets the plane.
+*/
+inline bool nearest_on_section(const std::vector<std::vector<Eigen::Vector3d>>& polygons, const Eigen::Vector3d& x,
+                               const Eigen::Vector3d& u, const Eigen::Vector3d& c, Eigen::Vector3d& q)
+{
+  double best = -1;
+  Eigen::Vector3d found = c;
+  for(const auto& poly : polygons)
+    for(std::size_t k = 1; k + 1 < poly.size(); ++k) {
+      const Eigen::Vector3d t[3] = {poly[0], poly[k], poly[k + 1]};
+      double s[3];
+      for(int i = 0; i < 3; ++i)
+        s[i] = (t[i] - x).dot(u);
+      // The triangle's section: the points of its edges where s changes sign.
+      std::vector<Eigen::Vector3d> ends;
+      for(int i = 0; i < 3; ++i) {
+        const int j = (i + 1) % 3;
+        if(s[i] == 0)
+          ends.push_back(t[i]);
+        else if((s[i] < 0) != (s[j] < 0) && s[j] != 0)
+          ends.push_back(t[i] + (s[i] / (s[i] - s[j])) * (t[j] - t[i]));
+      }
+      if(ends.empty())
+        continue;
+      const Eigen::Vector3d a = ends.front(), e = ends.back() - a;
+      const double e2 = e.squaredNorm();
+      const double w = e2 > 0 ? (std::max)(0.0, (std::min)(1.0, (c - a).dot(e) / e2)) : 0.0;
+      const Eigen::Vector3d y = a + w * e;
+      const double d = (y - c).squaredNorm();
+      if(best < 0 || d < best) {
+        best = d;
+        found = y;
+      }
+    }
+  if(best < 0)
+    return false;
+  q = found;
+  return true;
+}
+
+/*!
   The crease line near vertex `v` of a trim whose direction there is
   `tangent` and whose edges at `v` have mean length `l`: `foot`, the point of
   the line nearest to `v`, and its unit `direction`; `false` where the trim's
@@ -178,11 +227,17 @@ inline bool fit_side_plane(const std::vector<Eigen::Vector3d>& q, const std::vec
   is cut by the line where its corners lie on both sides of it, beyond the
   scatter of the side planes; its corners must then lie on the side planes
   as closely as the sides' own corners do.
+
+  With `rounding`, the other way round: some corner of a cut face must lie
+  off both side planes (a rounding, or a bevel whose rows the mesh cuts
+  through its faces), and `foot` is then the point of the surface nearest
+  to the line in the cross-section through `v`, its crease on the surface
+  (the middle of a symmetric rounding, the middle kink of a bevel).
 */
 template <class Context, class Other_trim>
-bool crease_line(const Context& ctx, typename Context::vertex_descriptor v, const Eigen::Vector3d& tangent, double l,
-                 const Crease_line_parameters& p, const Other_trim& on_other_trim, Eigen::Vector3d& foot,
-                 Eigen::Vector3d& direction)
+bool crease_line_fit(const Context& ctx, typename Context::vertex_descriptor v, const Eigen::Vector3d& tangent,
+                     double l, const Crease_line_parameters& p, bool rounding, const Other_trim& on_other_trim,
+                     Eigen::Vector3d& foot, Eigen::Vector3d& direction)
 {
   const auto& pm = ctx.mesh();
   using Mesh = typename std::decay<decltype(pm)>::type;
@@ -201,10 +256,19 @@ bool crease_line(const Context& ctx, typename Context::vertex_descriptor v, cons
          std::find(faces_near.begin(), faces_near.end(), f) == faces_near.end())
         faces_near.push_back(f);
   };
+  // The vertices `p.rings` rings around v within `p.reach` x l, ring by ring.
+  std::vector<typename Context::vertex_descriptor> near{v};
   add_faces_of(v);
-  for(auto u : CGAL::vertices_around_target(halfedge(v, pm), pm))
-    if((eig_p(u) - x).norm() <= p.reach * l)
-      add_faces_of(u);
+  for(std::size_t ring = 0, begin = 0; ring < p.rings; ++ring) {
+    const std::size_t end = near.size();
+    for(std::size_t k = begin; k < end; ++k)
+      for(auto u : CGAL::vertices_around_target(halfedge(near[k], pm), pm))
+        if((eig_p(u) - x).norm() <= p.reach * l && std::find(near.begin(), near.end(), u) == near.end()) {
+          near.push_back(u);
+          add_faces_of(u);
+        }
+    begin = end;
+  }
   const std::size_t nf = faces_near.size();
   std::vector<Eigen::Vector3d> normal(nf), centre(nf);
   for(std::size_t i = 0; i < nf; ++i) {
@@ -336,7 +400,7 @@ bool crease_line(const Context& ctx, typename Context::vertex_descriptor v, cons
   const double sigma = (std::max)(plane[0].sigma, plane[1].sigma);
   const double across_scale = (plane[0].n - plane[1].n).norm();
   const double cut = (std::max)(p.cut * l, 3 * sigma), tolerance = (std::max)(p.plane_tolerance * l, 2 * sigma);
-  bool any_cut = false;
+  bool any_cut = false, rounded = false;
   for(std::size_t i = 0; i < nf; ++i) {
     double lo = 0, hi = 0;
     for(auto u : CGAL::vertices_around_face(halfedge(faces_near[i], pm), pm)) {
@@ -349,17 +413,16 @@ bool crease_line(const Context& ctx, typename Context::vertex_descriptor v, cons
       continue; // not cut by the line
     any_cut = true;
     // A sharp crease: every corner of a cut face lies on a side plane, and
-    // on no other trim.
+    // on no other trim; a corner off both planes: a rounding.
     for(auto u : CGAL::vertices_around_face(halfedge(faces_near[i], pm), pm)) {
       if(on_other_trim(u))
         return false;
       const Eigen::Vector3d y = eig_p(u);
-      if((std::min)(std::abs(residual(0, y)), std::abs(residual(1, y))) > tolerance)
-        return false;
+      rounded = rounded || (std::min)(std::abs(residual(0, y)), std::abs(residual(1, y))) > tolerance;
     }
   }
-  if(!any_cut)
-    return false; // the crease runs along the path's edges
+  if(!any_cut || rounded != rounding)
+    return false; // the crease runs along the path's edges, or it is not the kind looked for
   direction = plane[0].n.cross(plane[1].n).normalized();
   if(std::abs(direction.dot(tangent.normalized())) < std::cos(p.max_tangent_deg / deg))
     return false;
@@ -370,7 +433,40 @@ bool crease_line(const Context& ctx, typename Context::vertex_descriptor v, cons
   const Eigen::Vector2d rhs(-plane[0].residual(x), -plane[1].residual(x));
   const Eigen::Vector2d ab = m.inverse() * rhs;
   foot = x + ab[0] * plane[0].n + ab[1] * plane[1].n;
-  return true;
+  if(!rounded)
+    return true;
+  // A rounding (or a bevel the mesh cuts through its faces) meets the line
+  // off the surface: its crease is where the surface comes nearest to the
+  // line, in the cross-section through x (`nearest_on_section()`).
+  std::vector<std::vector<Eigen::Vector3d>> polygons;
+  for(face_descriptor f : faces_near) {
+    polygons.emplace_back();
+    for(auto u : CGAL::vertices_around_face(halfedge(f, pm), pm))
+      polygons.back().push_back(eig_p(u));
+  }
+  return nearest_on_section(polygons, x, direction, foot, foot);
+}
+
+/// The crease line at `v` (`crease_line_fit()`), a sharp one over the
+/// faces near `v` or else, with `p.roundings`, a rounded one over the faces
+/// `p.rounding_rings` rings around it (a rounding two rows wide holds no
+/// flank face within one ring of its middle).
+template <class Context, class Other_trim>
+bool crease_line(const Context& ctx, typename Context::vertex_descriptor v, const Eigen::Vector3d& tangent, double l,
+                 const Crease_line_parameters& p, const Other_trim& on_other_trim, Eigen::Vector3d& foot,
+                 Eigen::Vector3d& direction)
+{
+  if(crease_line_fit(ctx, v, tangent, l, p, false, on_other_trim, foot, direction))
+    return true;
+  if(!p.roundings)
+    return false;
+  Crease_line_parameters wide = p;
+  wide.rings = p.rounding_rings;
+  wide.reach = p.rounding_reach;
+  if(crease_line_fit(ctx, v, tangent, l, wide, true, on_other_trim, foot, direction))
+    return true;
+  wide.side_share = p.rounding_narrow_share;
+  return crease_line_fit(ctx, v, tangent, l, wide, true, on_other_trim, foot, direction);
 }
 
 /// The foot of `v` on its crease line (see `crease_line()`), if it is at least
