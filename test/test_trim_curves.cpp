@@ -1088,6 +1088,91 @@ TEST(TrimCurves, CurvedTwoRowCreaseIsFollowedThroughItsRungs)
   }
 }
 
+// A 90-degree roof beveled over two strips of width b either side of its
+// crease line (x = 0, z = 0): 22.5, 45 and 22.5 degrees at x = -b, 0, b (the
+// generated beveled crease's profile, data/beveled_crease.obj), under a grid
+// rotated by `degrees`, so that the grid's edges stair-step across the three
+// kinks and cut the bevel through its faces.
+Mesh beveled_roof(double degrees, double b, int n = 24)
+{
+  const double a = degrees * pi / 180.0, c = std::cos(a), s = std::sin(a), t = std::tan(22.5 * pi / 180);
+  trim_test::Polygon_soup soup;
+  for(int j = 0; j <= n; ++j)
+    for(int i = 0; i <= n; ++i) {
+      const double u = i - 0.5 * n, v = j - 0.5 * n;
+      const double x = c * u - s * v, y = s * u + c * v, ax = std::abs(x);
+      soup.points.push_back(Kernel::Point_3(x, y, ax <= b ? -t * ax : -t * b - (ax - b)));
+    }
+  for(int j = 0; j < n; ++j)
+    for(int i = 0; i < n; ++i) {
+      const std::size_t q = std::size_t(j * (n + 1) + i);
+      soup.faces.push_back({q, q + 1, q + std::size_t(n) + 2, q + std::size_t(n) + 1});
+    }
+  return trim_test::to_mesh(soup);
+}
+
+// The beveled roof's crease, cut through its faces by a grid rotated by 30°
+// (QuadriFlow's beveled crease, "A row switch and back is a notch"): the
+// trim's edge path stair-steps across the bevel, and the faces it cuts have
+// corners off both flank planes, which meet off the surface, above the
+// crease line; the sharp crease-line fit moves no point there. The rounded
+// fit (`fit_rounded_trim_creases`, doc/design_decisions.md, "Rounded
+// creases: the point of the surface nearest the flanks' line") places each
+// point where the surface comes nearest to the flanks' line across the
+// crease, and the regularized polyline, away from the sheet's border, lies
+// within half a mean edge length of the crease line, on the surface; with
+// the rounded fit off it does not.
+TEST(TrimCurves, BeveledCreaseCutThroughFacesIsFollowed)
+{
+  const double degrees = 30, b = 1.0;
+  const Mesh mesh = beveled_roof(degrees, b);
+  const Curves curves = run(mesh);
+  const Summary sm = summarize(curves);
+  ASSERT_EQ(sm.crease + sm.ridge, 1u);
+  const FR::Mesh_context<Mesh> ctx(mesh);
+  FR::Curve_network<Mesh> net(ctx);
+  const std::size_t id = add_trims(net, curves);
+  const double h = ctx.mean_edge_length(), a = degrees * pi / 180;
+  auto inner = [&](const Kernel::Point_3& p) { // off the border of the sheet by 2 h
+    const double u = std::cos(a) * p.x() + std::sin(a) * p.y(), v = -std::sin(a) * p.x() + std::cos(a) * p.y();
+    return 12 - (std::max)(std::abs(u), std::abs(v)) >= 2 * h;
+  };
+  for(bool rounded : {true, false}) {
+    FR::Regularization_options options;
+    options.fit_rounded_trim_creases = rounded;
+    const auto reg = FR::regularize_network(net, options);
+    double worst = 0, sum = 0, off_surface = 0;
+    std::size_t count = 0;
+    for(const auto& p : reg.polyline(id)) {
+      if(!inner(p))
+        continue;
+      const double d = std::hypot(p.x(), p.z());
+      worst = (std::max)(worst, d);
+      sum += d;
+      ++count;
+      // On the mesh's surface: its faces fanned from their first corner.
+      double nearest = 1e300;
+      for(auto f : mesh.faces()) {
+        std::vector<Kernel::Point_3> c;
+        for(auto w : CGAL::vertices_around_face(mesh.halfedge(f), mesh))
+          c.push_back(mesh.point(w));
+        for(std::size_t k = 1; k + 1 < c.size(); ++k)
+          nearest = (std::min)(nearest, CGAL::squared_distance(p, Kernel::Triangle_3(c[0], c[k], c[k + 1])));
+      }
+      off_surface = (std::max)(off_surface, std::sqrt(nearest));
+    }
+    std::printf("  rounded fit %d: %zu inner points, worst distance %.3f h, mean %.3f h, off the surface %.2g h\n",
+                int(rounded), count, worst / h, sum / double(count) / h, off_surface / h);
+    EXPECT_GE(count, 15u);
+    if(rounded) {
+      EXPECT_LE(worst, 0.5 * h);
+      EXPECT_LE(off_surface, 1e-6 * h);
+    } else {
+      EXPECT_GT(worst, 0.5 * h); // the edge path and the sharp fit stray farther
+    }
+  }
+}
+
 // QuadriFlow's remesh of the beveled crease (data/real/beveled_crease_quadriflow.obj)
 // cuts each 45-degree crease of the bevel (22.5, 45 and 22.5 degrees over three
 // rows in data/beveled_crease.obj) through its faces: along stretches of the rims
