@@ -68,7 +68,8 @@ struct Regularization_options
   /// the faces it cuts (a corner of a cut face off both side planes, whose
   /// intersection then lies off the surface), the point moves to the point of
   /// the surface nearest to that intersection in the cross-section through
-  /// it, the side planes fitted over three vertex rings
+  /// it, the side planes fitted over three vertex rings, where most faces
+  /// there belong to a side and most of a side's faces lie on its plane
   /// (doc/design_decisions.md, "Rounded creases: the point of the surface
   /// nearest the flanks' line"). Default `true`.
   bool fit_rounded_trim_creases = true;

@@ -47,7 +47,9 @@ struct Crease_line_parameters
   bool roundings = true;          // a crease rounded over its cut faces: the point of the surface nearest the line, ...
   std::size_t rounding_rings = 3; // ... its sides fitted over this many rings (`rings`) ...
   double rounding_reach = 4.0;    // ... within this x l (`reach`), ...
-  double rounding_narrow_share = 0.15; // ... and, where they are not the flanks, again with this `side_share`
+  double rounding_narrow_share = 0.15; // ... and, where they are not the flanks, again with this `side_share`;
+  double rounding_on_plane = 0.5; // a rounding's sides: at least this share of their faces on their planes, ...
+  double rounding_sided = 0.5;    // ... and at least this share of the faces near the vertex on a side
 };
 
 /// The plane n . y = d of one side of a crease and the scatter `sigma` (RMS
@@ -363,6 +365,13 @@ bool crease_line_fit(const Context& ctx, typename Context::vertex_descriptor v, 
   const double turn = angle(plane[0].n, plane[1].n);
   if(turn < p.min_side_angle_deg)
     return false;
+  // A rounding's turn is narrow: most faces near v belong to a side (on a
+  // coarse smooth surface the normals spread evenly, and most lie between).
+  if(rounding) {
+    const double sided = double(std::count_if(side.begin(), side.end(), [](int s) { return s >= 0; }));
+    if(sided < p.rounding_sided * double(nf))
+      return false;
+  }
   // The sides are the crease's flanks, the extremes of the surface near v: no
   // face turns from a side plane by more than the turn and `p.side_share` of
   // it (beside a bevel two rows wide the sides found are a bevel row and a
@@ -377,10 +386,11 @@ bool crease_line_fit(const Context& ctx, typename Context::vertex_descriptor v, 
   // surface turns as much on each side as between the sides).
   for(int s = 0; s < 2; ++s) {
     double sum = 0;
-    int count = 0;
+    int count = 0, members = 0;
     for(std::size_t i = 0; i < nf; ++i) {
       if(side[i] != s)
         continue;
+      ++members;
       bool on_plane = true;
       for(auto u : CGAL::vertices_around_face(halfedge(faces_near[i], pm), pm))
         on_plane = on_plane && std::abs(plane[s].residual(straight(s, eig_p(u)))) <= p.inlier * l;
@@ -391,6 +401,10 @@ bool crease_line_fit(const Context& ctx, typename Context::vertex_descriptor v, 
       }
     }
     if(count == 0 || std::sqrt(sum / count) > p.flat_share * turn)
+      return false;
+    // A rounding's flanks are flat: most of a side's faces lie on its plane
+    // (on a smooth surface, such as a coarse torus, few do beyond the point).
+    if(rounding && double(count) < p.rounding_on_plane * double(members))
       return false;
   }
   // Across the line: the difference of the distances to the two planes,
