@@ -526,6 +526,8 @@ int main(int argc, char** argv)
   const std::size_t raw_above = regions_above(hierarchy);
   may_remesh_ahead = false;
   FR::Prepared_curvatures<Mesh> second_curvatures;
+  // the jet fit of the mesh the kept network lies on (`prep.remeshed ? remeshed : mesh`)
+  const FR::Prepared_curvatures<Mesh>* work_curvatures = &prep_curvatures;
   FR::Input_preparation_result second;
   const bool started_ahead = ahead.worker.joinable();
   if(started_ahead)
@@ -560,6 +562,7 @@ int main(int argc, char** argv)
     if(remeshed_above <= raw_above) {
       hierarchy = std::move(again);
       prep = second;
+      work_curvatures = &second_curvatures;
       if(!cl.quiet)
         print_remesh(prep);
     } else {
@@ -574,13 +577,13 @@ int main(int argc, char** argv)
   // last resort"): a network that still leaves a region at or above d_max is computed again with
   // the reliable flowlines' joins widened to 90 degrees (a flowline may then pass a valence-3 vertex),
   // and kept if it leaves fewer such regions.
+  constexpr int wide_join_angle_deg = 90; // an integer in network.json (input.wide_reliable_joins)
   std::size_t narrow_joins_above = 0;
   if(const std::size_t above = regions_above(hierarchy);
      above > 0 && !cl.realign && options.flowlines.reliable_join_angle == 0) {
-    options.flowlines.reliable_join_angle = 90;
+    options.flowlines.reliable_join_angle = wide_join_angle_deg;
     FR::Curve_network_hierarchy<Mesh> wide;
-    const bool ran = run_pipeline(prep.remeshed ? remeshed : mesh, wide,
-                                  second.remeshed && second.ok() && prep.remeshed ? second_curvatures : prep_curvatures);
+    const bool ran = run_pipeline(prep.remeshed ? remeshed : mesh, wide, *work_curvatures);
     options.flowlines.reliable_join_angle = 0;
     if(!ran)
       return EXIT_BAD_INPUT;
@@ -639,7 +642,7 @@ int main(int argc, char** argv)
   if(!remesh_not_kept.empty())
     base.input["remesh_not_kept"] = remesh_not_kept;
   if(narrow_joins_above > 0) // the last resort above was taken
-    base.input["wide_reliable_joins"] = {{"reliable_join_angle_deg", 90},
+    base.input["wide_reliable_joins"] = {{"reliable_join_angle_deg", wide_join_angle_deg},
                                          {"regions_above_dmax_before", narrow_joins_above}};
   if(prep.remeshed) {
     // doc/json_schema.md: the curves' vertex ids refer to remeshed_mesh.obj (no time here:
